@@ -1,0 +1,44 @@
+// sdomain tf EXPR: a transfer function normalised and described.
+#include "cli/common.h"
+#include "core/transfer_function.h"
+#include "core/verify.h"
+#include "render/tf_render.h"
+
+#include <algorithm>
+
+namespace sdomain::cli {
+namespace {
+
+int run_tf(invocation& inv) {
+    core::context ctx;
+    std::vector<std::string> notes;
+    GiNaC::ex g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
+    apply_assumptions(inv, ctx);
+    core::tf_result r = core::analyze_tf(g, ctx);
+    r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
+    if (inv.verify) {
+        r.check = core::verify_roots(r.g.den, r.poles);
+        core::verification z = r.g.num.is_zero() ? core::verification{} : core::verify_roots(r.g.num, r.zeros);
+        r.check.passed = r.check.passed && z.passed;
+        r.check.max_error = std::max(r.check.max_error, z.max_error);
+        r.check.what = "poles and zeros substituted into D(s) and N(s) (40 digits)";
+    }
+    return emit(inv, render::render_tf(r, inv.out), r.check);
+}
+
+const bool registered = register_command({
+    "tf",
+    "a transfer function normalised: numerator, denominator, poles, zeros, DC gain, type",
+    "tf EXPR",
+    "EXPR is rational in s, optionally times a delay exp(-T*s). Inside it,\n"
+    "feedback(G, H) closes a negative loop (feedback(G, H, +1) a positive one),\n"
+    "series(G1, G2, ...) and parallel(G1, G2, ...) combine blocks.\n"
+    "example: sdomain tf \"feedback(10/(s*(s+2)), 1)\"",
+    {},
+    1,
+    1,
+    run_tf,
+});
+
+} // namespace
+} // namespace sdomain::cli

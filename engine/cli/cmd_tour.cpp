@@ -1,0 +1,82 @@
+// sdomain tour: a guided run through bundled worked examples of what the engine does.
+#include "cli/common.h"
+
+#include <ostream>
+#include <sstream>
+
+namespace sdomain::cli {
+namespace {
+
+struct stop {
+    const char* title;
+    const char* why;
+    std::vector<std::string> argv;
+};
+
+// The tour grows with every capability: one entry per thing worth seeing.
+const std::vector<stop>& stops() {
+    static const std::vector<stop> s = {
+        {"A transfer function, normalised",
+         "Poles, zeros, DC gain and system type of (s+3)/((s+1)(s+2)).",
+         {"tf", "(s+3)/((s+1)*(s+2))"}},
+        {"Common factors cancel exactly",
+         "(s^2-1)/((s+1)(s+4)(s-2)): the factor s+1 cancels before anything else is computed.",
+         {"tf", "(s^2-1)/((s+1)*(s+4)*(s-2))"}},
+        {"A symbolic gain",
+         "K/(s(s+1)(s+2)) keeps K as a symbol: type 1, order 3.",
+         {"tf", "K/(s*(s+1)*(s+2))"}},
+        {"Closing a loop",
+         "feedback(G, H) computes G/(1+GH) exactly: the closed loop of 10/(s(s+2)).",
+         {"tf", "feedback(10/(s*(s+2)), 1)"}},
+        {"A symbolic second-order system",
+         "With 0<zeta<1 assumed, the poles come out in the underdamped form.",
+         {"tf", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--assume", "0<zeta<1", "--assume", "wn>0"}},
+        {"Exact roots",
+         "s^3+2s^2+s+2 = (s+2)(s^2+1): the roots -2 and +-I exactly.",
+         {"roots", "s^3+2*s^2+s+2"}},
+        {"Exact where possible, numeric where not",
+         "s^5+s+1 = (s^2+s+1)(s^3-s^2+1): two exact roots, three numeric ones (30 digits).",
+         {"roots", "s^5+s+1"}},
+        {"Multiplicities",
+         "(s+1)^3 (s^2+4): -1 three times and +-2I.",
+         {"roots", "(s+1)^3*(s^2+4)"}},
+    };
+    return s;
+}
+
+int run_tour(invocation& inv) {
+    std::ostream& os = *inv.os;
+    os << "sdomain tour: exact s-domain analysis, one worked example at a time.\n";
+    int k = 1;
+    int failures = 0;
+    for (const auto& st : stops()) {
+        std::string cmdline = "sdomain";
+        for (const auto& a : st.argv)
+            cmdline += " " + (a.find_first_of(" *()^<>|;") != std::string::npos ? "\"" + a + "\"" : a);
+        os << "\n" << k++ << ". " << st.title << "\n   " << st.why << "\n\n$ " << cmdline << "\n";
+        std::ostringstream out, err;
+        int status = run(st.argv, out, err);
+        os << out.str();
+        if (status != 0) {
+            os << err.str();
+            ++failures;
+        }
+    }
+    os << "\nEvery command also takes --format json|latex|markdown and --steps (the derivation).\n"
+          "See sdomain --help for all commands.\n";
+    return failures == 0 ? 0 : 1;
+}
+
+const bool registered = register_command({
+    "tour",
+    "a guided run through worked examples of what sdomain does",
+    "tour",
+    "",
+    {},
+    0,
+    0,
+    run_tour,
+});
+
+} // namespace
+} // namespace sdomain::cli

@@ -1,0 +1,57 @@
+// The sub-command registry of the CLI. Each cmd_*.cpp registers one command (its name,
+// options and help) and stays thin: parse the arguments, call the engine, render.
+#pragma once
+
+#include "render/options.h"
+
+#include <functional>
+#include <iosfwd>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sdomain::cli {
+
+struct option_spec {
+    std::string name;     ///< without the dashes: "H", "shift", "ic"
+    std::string metavar;  ///< empty for a flag
+    std::string help;
+    bool repeatable = false;
+};
+
+struct invocation;
+
+struct command_spec {
+    std::string name;
+    std::string summary;   ///< one line for `sdomain --help`
+    std::string usage;     ///< e.g. "tf EXPR"
+    std::string details;   ///< the rest of `sdomain CMD --help`
+    std::vector<option_spec> options;
+    int min_args = 1, max_args = 1;
+    std::function<int(invocation&)> run;
+};
+
+/// What the command line asked for.
+struct invocation {
+    const command_spec* command = nullptr;
+    std::vector<std::string> args;                           ///< positional ("-" = stdin, already read)
+    std::map<std::string, std::vector<std::string>> values;  ///< command options
+    render::options out;
+    std::vector<std::string> assumptions;
+    bool verify = false;
+    std::ostream* os = nullptr;
+
+    bool has(const std::string& opt) const { return values.count(opt) > 0; }
+    std::string value(const std::string& opt, const std::string& fallback = {}) const;
+    const std::vector<std::string>& all(const std::string& opt) const;
+};
+
+/// Register a command (called from a static initialiser in each cmd_*.cpp).
+bool register_command(command_spec spec);
+const std::map<std::string, command_spec>& commands();
+
+/// Run `sdomain ARGV...` (argv without the program name); returns the exit status and
+/// writes the error line to `err` on failure.
+int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err);
+
+} // namespace sdomain::cli

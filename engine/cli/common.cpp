@@ -1,0 +1,52 @@
+#include "cli/common.h"
+
+#include "core/assumptions.h"
+#include "core/errors.h"
+
+#include <ostream>
+#include <stdexcept>
+
+namespace sdomain::cli {
+
+GiNaC::ex parse_argument(const std::string& text, core::context& ctx, const core::parse_options& opt,
+                         std::vector<std::string>* notes, const std::string& what) {
+    try {
+        core::parsed p = core::parse(text, ctx, opt);
+        if (notes) notes->insert(notes->end(), p.notes.begin(), p.notes.end());
+        return p.value;
+    } catch (const parse_error& e) {
+        if (what.empty()) throw;
+        throw parse_error(what + ": " + e.what(), e.column());
+    } catch (const input_error& e) {
+        if (what.empty()) throw;
+        throw input_error(what + ": " + e.what(), e.column());
+    }
+}
+
+void apply_assumptions(const invocation& inv, core::context& ctx) {
+    for (const auto& a : inv.assumptions) {
+        try {
+            core::add_assumption(ctx, a);
+        } catch (const input_error& e) {
+            throw input_error(std::string("--assume ") + a + ": " + e.what(), e.column());
+        }
+    }
+}
+
+core::parse_options transfer_function_options() {
+    core::parse_options opt;
+    opt.where = core::domain::s_domain;
+    opt.rational_in_s = true;
+    opt.allow_delay = true;
+    return opt;
+}
+
+int emit(const invocation& inv, const std::string& text, const core::verification& check) {
+    *inv.os << text;
+    if (inv.verify && check.done && !check.passed)
+        throw std::logic_error("--verify failed: " + check.what + " (largest error " +
+                               std::to_string(check.max_error) + ")");
+    return 0;
+}
+
+} // namespace sdomain::cli

@@ -1,0 +1,30 @@
+// Helpers shared by the sub-commands: reading expression arguments into a context with
+// the user's assumptions, and writing the rendered result.
+#pragma once
+
+#include "cli/command.h"
+#include "core/context.h"
+#include "core/parser.h"
+#include "core/verification.h"
+
+#include <string>
+
+namespace sdomain::cli {
+
+/// Parse argument `text` (with `what` naming it in errors other than the main argument).
+/// Notes from the parser (decimals read as rationals) are appended to `notes`.
+GiNaC::ex parse_argument(const std::string& text, core::context& ctx, const core::parse_options& opt,
+                         std::vector<std::string>* notes = nullptr, const std::string& what = {});
+
+/// Add the --assume conditions to the context (after the expressions were read, so the
+/// parameters keep the order of the expression).
+void apply_assumptions(const invocation& inv, core::context& ctx);
+
+/// Parse options for a transfer function G(s): rational in s, delays allowed.
+core::parse_options transfer_function_options();
+
+/// Write a rendered result and return the exit status: 0, or 1 when --verify found the
+/// answer wrong (then the error line says so: it is a bug).
+int emit(const invocation& inv, const std::string& text, const core::verification& check = {});
+
+} // namespace sdomain::cli

@@ -1,0 +1,35 @@
+target_sources(sdomain_engine PRIVATE
+  assumptions.cpp
+  context.cpp
+  delta.cpp
+  derivation.cpp
+  errors.cpp
+  numeric_roots.cpp
+  parser.cpp
+  poly.cpp
+  print.cpp
+  qpoly.cpp
+  radicals.cpp
+  roots.cpp
+  sign.cpp
+  transfer_function.cpp
+  verify.cpp)
+
+sdomain_public_headers(
+  assumptions.h
+  context.h
+  delta.h
+  derivation.h
+  errors.h
+  expr_util.h
+  numeric_roots.h
+  parser.h
+  poly.h
+  print.h
+  qpoly.h
+  radicals.h
+  roots.h
+  sign.h
+  transfer_function.h
+  verification.h
+  verify.h)

@@ -1,0 +1,55 @@
+// A derivation: the ordered steps of how a result was obtained, as the course writes
+// them. Algorithms fill it with expressions and words; engine/render prints it as text,
+// Markdown, LaTeX or JSON. Nothing here prints.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace sdomain::core {
+
+/// A piece of a displayed formula: an expression, or notation given in both spellings.
+struct math_piece {
+    bool is_expr = false;
+    GiNaC::ex expr;
+    std::string plain; ///< text form (when !is_expr)
+    std::string latex; ///< LaTeX form (when !is_expr)
+};
+
+/// One displayed formula, e.g. b_1 = (a_1 a_2 - a_0 a_3)/a_1 = 3.
+struct math_line {
+    std::vector<math_piece> pieces;
+
+    math_line& operator<<(const GiNaC::ex& e) {
+        pieces.push_back({true, e, {}, {}});
+        return *this;
+    }
+    /// Notation: `plain` in text, `latex` in LaTeX (defaults to plain).
+    math_line& note(const std::string& plain, const std::string& latex = {}) {
+        pieces.push_back({false, 0, plain, latex.empty() ? plain : latex});
+        return *this;
+    }
+    math_line& eq() { return note(" = ", " = "); }
+    /// num/den kept as written (see core::fraction_text).
+    math_line& frac(const GiNaC::ex& num, const GiNaC::ex& den);
+};
+
+struct step {
+    std::string title;
+    std::string text; ///< prose, plain text
+    std::vector<math_line> math;
+};
+
+struct derivation {
+    std::vector<step> steps;
+
+    step& add(std::string title, std::string text = {}) {
+        steps.push_back({std::move(title), std::move(text), {}});
+        return steps.back();
+    }
+    bool empty() const { return steps.empty(); }
+};
+
+} // namespace sdomain::core

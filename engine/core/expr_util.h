@@ -1,0 +1,26 @@
+// Small structural questions about GiNaC expressions, asked all over the engine.
+#pragma once
+
+#include <ginac/ginac.h>
+
+namespace sdomain::core {
+
+/// e is a call of the GiNaC function `name` ("exp", "sin", "step", "DiracDelta", ...).
+inline bool is_function(const GiNaC::ex& e, const char* name) {
+    return GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == name;
+}
+
+/// e contains some symbol (is not a constant like 2, sqrt(3) or pi).
+inline bool has_symbol(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_symbol(e.op(i))) return true;
+    return false;
+}
+
+/// e is a rational number.
+inline bool is_rational_number(const GiNaC::ex& e) {
+    return GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
+}
+
+} // namespace sdomain::core

@@ -1,0 +1,494 @@
+#include "core/parser.h"
+
+#include "core/delta.h"
+#include "core/errors.h"
+#include "core/radicals.h"
+
+#include <cctype>
+#include <map>
+#include <sstream>
+
+namespace sdomain::core {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+namespace {
+
+enum class tok { number, name, op, end };
+
+struct token {
+    tok kind;
+    std::string text;
+    int column; // 1-based, in characters
+};
+
+std::string show(const token& t) {
+    if (t.kind == tok::end) return "end of input";
+    return "'" + t.text + "'";
+}
+
+// Split into tokens, counting columns in characters (UTF-8 aware).
+std::vector<token> lex(const std::string& s, int offset) {
+    std::vector<token> out;
+    size_t i = 0;
+    int col = offset + 1;
+    auto advance = [&](size_t n) {
+        for (size_t k = 0; k < n; ++k) {
+            unsigned char c = static_cast<unsigned char>(s[i + k]);
+            if ((c & 0xC0) != 0x80) ++col;
+        }
+        i += n;
+    };
+    while (i < s.size()) {
+        unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+            advance(1);
+            continue;
+        }
+        int start = col;
+        if (std::isdigit(c) || (c == '.' && i + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[i + 1])))) {
+            size_t j = i;
+            while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+            if (j < s.size() && s[j] == '.') {
+                ++j;
+                while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+            }
+            if (j < s.size() && (s[j] == 'e' || s[j] == 'E')) {
+                size_t k = j + 1;
+                if (k < s.size() && (s[k] == '+' || s[k] == '-')) ++k;
+                if (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) {
+                    while (k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]))) ++k;
+                    j = k;
+                }
+            }
+            out.push_back({tok::number, s.substr(i, j - i), start});
+            advance(j - i);
+            continue;
+        }
+        if (std::isalpha(c) || c == '_') {
+            size_t j = i;
+            while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_')) ++j;
+            out.push_back({tok::name, s.substr(i, j - i), start});
+            advance(j - i);
+            continue;
+        }
+        if (c == '*' && i + 1 < s.size() && s[i + 1] == '*') {
+            out.push_back({tok::op, "^", start});
+            advance(2);
+            continue;
+        }
+        if (std::string("+-*/^(),'").find(static_cast<char>(c)) != std::string::npos) {
+            out.push_back({tok::op, std::string(1, static_cast<char>(c)), start});
+            advance(1);
+            continue;
+        }
+        if (c >= 0x80) {
+            size_t n = (c >= 0xF0) ? 4 : (c >= 0xE0) ? 3 : (c >= 0xC0) ? 2 : 1;
+            throw parse_error("unexpected character '" + s.substr(i, n) + "'", start);
+        }
+        if (c < 0x20 || c == 0x7f) throw parse_error("unexpected control character", start);
+        throw parse_error(std::string("unexpected character '") + static_cast<char>(c) + "'", start);
+    }
+    out.push_back({tok::end, "", col});
+    return out;
+}
+
+// Exact value of a decimal literal: digits[.digits][e[+-]digits].
+numeric decimal_value(const std::string& text, int column, bool& inexact_form) {
+    std::string mant, expo;
+    size_t e = text.find_first_of("eE");
+    mant = text.substr(0, e);
+    if (e != std::string::npos) expo = text.substr(e + 1);
+    size_t dot = mant.find('.');
+    std::string digits = mant;
+    long scale = 0;
+    if (dot != std::string::npos) {
+        digits = mant.substr(0, dot) + mant.substr(dot + 1);
+        scale = -static_cast<long>(mant.size() - dot - 1);
+    }
+    if (!expo.empty()) {
+        if (expo.size() > 6) throw unsupported_error("number exponent too large in " + text, column);
+        scale += std::stol(expo);
+    }
+    if (digits.size() > 5000) throw unsupported_error("number too long", column);
+    if (scale > 10000 || scale < -10000)
+        throw unsupported_error("number " + text + " is beyond the supported range (|exponent| <= 10000)", column);
+    inexact_form = dot != std::string::npos || !expo.empty();
+    while (digits.size() > 1 && digits[0] == '0') digits.erase(0, 1);
+    numeric n(digits.c_str());
+    return n * GiNaC::pow(numeric(10), numeric(scale));
+}
+
+bool depends_on(const ex& e, const ex& x) { return e.has(x); }
+
+struct node {
+    ex value;
+    int column; // where the sub-expression starts
+};
+
+class parser {
+public:
+    parser(const std::string& text, context& ctx, const parse_options& opt)
+        : toks_(lex(text, opt.column_offset)), ctx_(ctx), opt_(opt) {}
+
+    parsed run() {
+        if (toks_.front().kind == tok::end) throw parse_error("empty expression", opt_.column_offset + 1);
+        node n = expression();
+        const token& t = peek();
+        if (t.kind != tok::end) {
+            if (t.text == ")") throw parse_error("unmatched ')'", t.column);
+            if (t.kind == tok::name || t.kind == tok::number || t.text == "(")
+                throw parse_error("missing operator before " + show(t), t.column);
+            throw parse_error("unexpected " + show(t), t.column);
+        }
+        return {n.value, notes_};
+    }
+
+private:
+    std::vector<token> toks_;
+    size_t pos_ = 0;
+    context& ctx_;
+    const parse_options& opt_;
+    std::vector<std::string> notes_;
+    int depth_ = 0;
+
+    const token& peek() const { return toks_[pos_]; }
+    const token& next() { return toks_[pos_++]; }
+    bool accept(const char* op) {
+        if (peek().kind == tok::op && peek().text == op) {
+            ++pos_;
+            return true;
+        }
+        return false;
+    }
+
+    struct depth_guard {
+        int& d;
+        depth_guard(int& dd, int column) : d(dd) {
+            if (++d > 200) throw unsupported_error("expression nested too deeply (limit 200)", column);
+        }
+        ~depth_guard() { --d; }
+    };
+
+    node expression() {
+        depth_guard g(depth_, peek().column);
+        node left = term();
+        while (peek().kind == tok::op && (peek().text == "+" || peek().text == "-")) {
+            bool plus = next().text == "+";
+            node right = term();
+            left.value = plus ? left.value + right.value : left.value - right.value;
+        }
+        return left;
+    }
+
+    node term() {
+        node left = unary();
+        while (peek().kind == tok::op && (peek().text == "*" || peek().text == "/")) {
+            const token& op = next();
+            node right = unary();
+            if (op.text == "*") {
+                left.value = left.value * right.value;
+            } else {
+                check_nonzero_divisor(right.value, op.column);
+                left.value = safely([&] { return left.value / right.value; }, op.column);
+            }
+        }
+        return left;
+    }
+
+    template <class F>
+    ex safely(F f, int column) {
+        try {
+            return f();
+        } catch (const GiNaC::pole_error&) {
+            throw input_error("division by zero", column);
+        } catch (const std::overflow_error&) {
+            throw input_error("division by zero", column);
+        } catch (const std::domain_error& e) {
+            throw input_error(std::string("undefined: ") + e.what(), column);
+        }
+    }
+
+    void check_nonzero_divisor(const ex& d, int column) {
+        if (d.is_zero()) throw input_error("division by zero", column);
+        if (is_a<numeric>(d)) return;
+        ex n;
+        try {
+            n = GiNaC::normal(d);
+        } catch (const std::exception&) {
+            throw input_error("division by zero", column);
+        }
+        if (n.is_zero()) throw input_error("division by zero (the divisor simplifies to 0)", column);
+    }
+
+    node unary() {
+        const token& t = peek();
+        if (t.kind == tok::op && (t.text == "-" || t.text == "+")) {
+            next();
+            node n = unary();
+            if (t.text == "-") n.value = -n.value;
+            n.column = t.column;
+            return n;
+        }
+        return power();
+    }
+
+    node power() {
+        node base = postfix();
+        if (peek().kind == tok::op && peek().text == "^") {
+            const token& op = next();
+            if (peek().kind == tok::op && peek().text == "^")
+                throw parse_error("unexpected '^'", peek().column);
+            node expo = unary(); // right associative: a^b^c = a^(b^c); 2^-1 allowed
+            check_power(base.value, expo.value, op.column);
+            base.value = safely([&] { return GiNaC::pow(base.value, expo.value); }, op.column);
+        }
+        return base;
+    }
+
+    void check_power(const ex& b, const ex& x, int column) {
+        if (is_a<numeric>(x)) {
+            const numeric& n = ex_to<numeric>(x);
+            if (n.is_integer() && GiNaC::abs(n) > max_exponent)
+                throw unsupported_error("exponent " + std::to_string(n.to_long()) +
+                                            " is over the limit " + std::to_string(max_exponent),
+                                        column);
+            if (!n.is_integer() && n.is_rational() && n.denom() > max_exponent)
+                throw unsupported_error("exponent denominator over the limit", column);
+        }
+        if (b.is_zero() && is_a<numeric>(x) && ex_to<numeric>(x).is_negative())
+            throw input_error("division by zero (0 to a negative power)", column);
+        if (opt_.rational_in_s) {
+            const ex& s = ctx_.s();
+            if (depends_on(x, s))
+                throw input_error("not a rational function of s: s in an exponent", column);
+            if (depends_on(b, s) && !(is_a<numeric>(x) && ex_to<numeric>(x).is_integer()))
+                throw input_error("not a rational function of s: non-integer power of an "
+                                  "expression in s",
+                                  column);
+        }
+    }
+
+    node postfix() {
+        node n = primary();
+        if (peek().kind == tok::op && peek().text == "'") {
+            // primes after a name: derivatives (ODE input)
+            throw parse_error("unexpected \"'\" (derivatives are written x', x'' only in "
+                              "differential equations)",
+                              peek().column);
+        }
+        return n;
+    }
+
+    std::vector<node> arguments(const token& name) {
+        std::vector<node> args;
+        // '(' already consumed
+        if (accept(")")) return args;
+        while (true) {
+            args.push_back(expression());
+            if (accept(",")) continue;
+            if (accept(")")) break;
+            const token& t = peek();
+            if (t.kind == tok::end)
+                throw parse_error("missing ')' to close " + name.text + "(", name.column);
+            if (t.kind != tok::op || t.text == "(")
+                throw parse_error("missing operator before " + show(t) + " (write * for a product)",
+                                  t.column);
+            throw parse_error("expected ',' or ')' but found " + show(t), t.column);
+        }
+        return args;
+    }
+
+    void arity(const token& name, const std::vector<node>& args, size_t lo, size_t hi) {
+        if (args.size() < lo || args.size() > hi) {
+            std::string want = lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi);
+            if (hi > 100) want = "at least " + std::to_string(lo);
+            throw input_error(name.text + " takes " + want + " argument" + (hi == 1 ? "" : "s") + ", not " +
+                                  std::to_string(args.size()),
+                              name.column);
+        }
+    }
+
+    ex call(const token& name, std::vector<node> args) {
+        const std::string& f = name.text;
+        static const std::map<std::string, ex (*)(const ex&)> unary_fns = {
+            {"exp", [](const ex& x) -> ex { return GiNaC::exp(x); }},
+            {"sin", [](const ex& x) -> ex { return GiNaC::sin(x); }},
+            {"cos", [](const ex& x) -> ex { return GiNaC::cos(x); }},
+            {"tan", [](const ex& x) -> ex { return GiNaC::tan(x); }},
+            {"sinh", [](const ex& x) -> ex { return GiNaC::sinh(x); }},
+            {"cosh", [](const ex& x) -> ex { return GiNaC::cosh(x); }},
+            {"tanh", [](const ex& x) -> ex { return GiNaC::tanh(x); }},
+            {"acos", [](const ex& x) -> ex { return GiNaC::acos(x); }},
+            {"asin", [](const ex& x) -> ex { return GiNaC::asin(x); }},
+            {"atan", [](const ex& x) -> ex { return GiNaC::atan(x); }},
+            {"log", [](const ex& x) -> ex { return GiNaC::log(x); }},
+            {"ln", [](const ex& x) -> ex { return GiNaC::log(x); }},
+            {"abs", [](const ex& x) -> ex { return GiNaC::abs(x); }},
+            {"Abs", [](const ex& x) -> ex { return GiNaC::abs(x); }},
+            {"Heaviside", [](const ex& x) -> ex { return GiNaC::step(x); }},
+        };
+        const ex& s = ctx_.s();
+        auto it = unary_fns.find(f);
+        if (it != unary_fns.end()) {
+            arity(name, args, 1, 1);
+            const ex& x = args[0].value;
+            if (opt_.rational_in_s && depends_on(x, s)) {
+                bool delay_ok = f == "exp" && opt_.allow_delay && x.is_polynomial(s) &&
+                                GiNaC::expand(x).degree(s) == 1 && GiNaC::expand(x).coeff(s, 0).is_zero();
+                if (!delay_ok)
+                    throw input_error("not a rational function of s: " + f + "(...) of s" +
+                                          (f == "exp" ? " (only delays exp(-T*s) are allowed)" : ""),
+                                      name.column);
+            }
+            if ((f == "log" || f == "ln") && x.is_zero()) throw input_error("log(0) is undefined", name.column);
+            return safely([&] { return it->second(x); }, name.column);
+        }
+        if (f == "sqrt") {
+            arity(name, args, 1, 1);
+            const ex& x = args[0].value;
+            if (opt_.rational_in_s && depends_on(x, s))
+                throw input_error("not a rational function of s: sqrt of an expression in s", name.column);
+            if (is_a<numeric>(x)) return sqrt_simplified(ex_to<numeric>(x));
+            return GiNaC::sqrt(x);
+        }
+        if (f == "DiracDelta") {
+            arity(name, args, 1, 2);
+            int order = 0;
+            if (args.size() == 2) {
+                const ex& n = args[1].value;
+                if (!is_a<numeric>(n) || !ex_to<numeric>(n).is_nonneg_integer() || ex_to<numeric>(n) > 100)
+                    throw input_error("the derivative order of DiracDelta must be an integer 0..100",
+                                      args[1].column);
+                order = ex_to<numeric>(n).to_int();
+            }
+            return dirac_delta(args[0].value, order);
+        }
+        if (f == "feedback" || f == "series" || f == "parallel") {
+            if (!opt_.allow_tf_ops)
+                throw input_error(f + "(...) is not allowed here", name.column);
+            if (f == "feedback") {
+                arity(name, args, 1, 3);
+                ex G = args[0].value, H = args.size() > 1 ? args[1].value : ex(1);
+                int sgn = -1;
+                if (args.size() == 3) {
+                    const ex& k = args[2].value;
+                    if (k.is_equal(1)) sgn = 1;
+                    else if (k.is_equal(-1)) sgn = -1;
+                    else
+                        throw input_error("the feedback sign must be +1 (positive) or -1 (negative)",
+                                          args[2].column);
+                }
+                ex den = GiNaC::normal(1 - sgn * G * H);
+                if (den.is_zero()) throw input_error("feedback loop with 1 - sign*G*H = 0", name.column);
+                return GiNaC::normal(G / den);
+            }
+            arity(name, args, 1, 1000);
+            ex r = f == "series" ? ex(1) : ex(0);
+            for (const auto& a : args) r = f == "series" ? r * a.value : r + a.value;
+            return GiNaC::normal(r);
+        }
+        std::vector<ex> vals;
+        for (const auto& a : args) vals.push_back(a.value);
+        ex result;
+        if (opt_.on_function && opt_.on_function(f, vals, name.column, result)) return result;
+        throw parse_error("unknown function '" + f + "'", name.column);
+    }
+
+    ex identifier(const token& t) {
+        const std::string& n = t.text;
+        if (n == "I") return GiNaC::I;
+        if (n == "pi") return GiNaC::Pi;
+        if (n == "oo") throw input_error("infinity (oo) is not a value", t.column);
+        if (n == "s") {
+            if (opt_.where == domain::t_domain)
+                throw input_error("s is the Laplace variable; it cannot appear in a function of t", t.column);
+            if (opt_.where == domain::constants)
+                throw input_error("s cannot appear here (a value free of s and t is expected)", t.column);
+            return ctx_.s();
+        }
+        if (n == "t") {
+            if (opt_.where == domain::s_domain)
+                throw input_error("t cannot appear in a function of s", t.column);
+            if (opt_.where == domain::constants)
+                throw input_error("t cannot appear here (a value free of s and t is expected)", t.column);
+            return ctx_.t();
+        }
+        ex result;
+        if (opt_.on_name && opt_.on_name(n, t.column, result)) return result;
+        if (context::is_reserved(n))
+            throw parse_error("'" + n + "' is a function: write " + n + "(...)", t.column);
+        return ctx_.parameter(n, t.column);
+    }
+
+    node primary() {
+        const token& t = next();
+        switch (t.kind) {
+        case tok::number: {
+            bool inexact = false;
+            numeric v = decimal_value(t.text, t.column, inexact);
+            if (inexact && !(v.is_integer() && t.text.find('.') == std::string::npos)) {
+                std::ostringstream os;
+                os << v;
+                if (os.str() != t.text) notes_.push_back(t.text + " read as the exact " + os.str());
+            }
+            if (peek().kind == tok::name)
+                throw parse_error("missing operator between " + t.text + " and " + peek().text +
+                                      " (write " + t.text + "*" + peek().text + ")",
+                                  peek().column);
+            return {v, t.column};
+        }
+        case tok::name: {
+            if (peek().kind == tok::op && peek().text == "(") {
+                const token& open = next();
+                (void)open;
+                std::vector<node> args = arguments(t);
+                return {call(t, std::move(args)), t.column};
+            }
+            if (peek().kind == tok::op && peek().text == "'") {
+                int primes = 0, col = peek().column;
+                while (accept("'")) ++primes;
+                if (!opt_.on_primes)
+                    throw parse_error("unexpected \"'\" (derivatives x', x'' are only written in "
+                                      "differential equations)",
+                                      col);
+                return {opt_.on_primes(t.text, primes, t.column), t.column};
+            }
+            return {identifier(t), t.column};
+        }
+        case tok::op:
+            if (t.text == "(") {
+                node inner = expression();
+                if (!accept(")")) {
+                    const token& u = peek();
+                    if (u.kind == tok::end) throw parse_error("missing ')' for the '(' here", t.column);
+                    if (u.kind != tok::op || u.text == "(")
+                        throw parse_error("missing operator before " + show(u) + " (write * for a product)",
+                                          u.column);
+                    throw parse_error("expected ')' but found " + show(u), u.column);
+                }
+                inner.column = t.column;
+                return inner;
+            }
+            if (t.text == ")") throw parse_error("unmatched ')'", t.column);
+            throw parse_error("unexpected " + show(t), t.column);
+        case tok::end:
+            throw parse_error("unexpected end of input", t.column);
+        }
+        throw parse_error("unexpected " + show(t), t.column);
+    }
+};
+
+} // namespace
+
+parsed parse(const std::string& text, context& ctx, const parse_options& options) {
+    if (text.size() > max_input_length)
+        throw unsupported_error("input longer than " + std::to_string(max_input_length) + " characters");
+    parser p(text, ctx, options);
+    return p.run();
+}
+
+} // namespace sdomain::core

@@ -1,0 +1,64 @@
+// The expression syntax of DESIGN.md §3: + - * / with ^ or ** for powers, numbers
+// (decimals become exact rationals), identifiers (s, t, I, pi and parameters), and the
+// functions exp sin cos tan sinh cosh tanh sqrt acos asin atan log abs Heaviside
+// DiracDelta(x[, n]) plus feedback/series/parallel on transfer functions.
+//
+// Errors carry the 1-based column where the input went wrong.
+#pragma once
+
+#include "core/context.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sdomain::core {
+
+/// Which of the variables may occur.
+enum class domain {
+    any,       ///< both s and t (and no checks)
+    s_domain,  ///< s allowed, t is an error
+    t_domain,  ///< t allowed, s is an error
+    constants  ///< neither (parameters and numbers only)
+};
+
+struct parse_options {
+    domain where = domain::any;
+    /// The result must be a rational function of s: powers of s-dependent bases need
+    /// integer exponents, and s may appear in no function (but see allow_delay).
+    bool rational_in_s = false;
+    /// With rational_in_s: allow exp(c*s) factors (dead time); the caller checks c.
+    bool allow_delay = false;
+    /// feedback(G, H[, sign]), series(G1, ...), parallel(G1, ...).
+    bool allow_tf_ops = true;
+    /// Column of the first character of `text` in the user's input (for substrings).
+    int column_offset = 0;
+    /// Called for a name followed by primes (x'' -> count 2), e.g. for ODEs; without it
+    /// primes are an error.
+    std::function<GiNaC::ex(const std::string& name, int primes, int column)> on_primes;
+    /// Called for a call to a function the parser does not know (e.g. x(t), diff(...));
+    /// return true and set the result to accept it. Without it an unknown function is an
+    /// error.
+    std::function<bool(const std::string& name, const std::vector<GiNaC::ex>& args,
+                       int column, GiNaC::ex& result)>
+        on_function;
+    /// Called for every identifier that is not s, t, I or pi before it becomes a
+    /// parameter; return true and set the result to substitute something else.
+    std::function<bool(const std::string& name, int column, GiNaC::ex& result)> on_name;
+};
+
+struct parsed {
+    GiNaC::ex value;
+    std::vector<std::string> notes; ///< e.g. "0.6 read as 3/5"
+};
+
+/// Parse `text`. Throws parse_error (syntax), input_error (meaning: division by zero,
+/// a variable where it makes no sense, not rational in s) or unsupported_error (limits).
+parsed parse(const std::string& text, context& ctx, const parse_options& options = {});
+
+/// Largest integer exponent accepted by the parser.
+constexpr int max_exponent = 1000;
+/// Longest input accepted (characters).
+constexpr std::size_t max_input_length = 100000;
+
+} // namespace sdomain::core

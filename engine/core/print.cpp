@@ -1,0 +1,662 @@
+#include "core/print.h"
+
+#include "core/context.h"
+#include "core/delta.h"
+#include "core/expr_util.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace sdomain::core {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+std::string format_double(double x) {
+    if (std::isnan(x)) return "nan";
+    if (std::isinf(x)) return x > 0 ? "oo" : "-oo";
+    if (x == 0) return "0";
+    char buf[40];
+    for (int prec = 15; prec <= 17; ++prec) {
+        std::snprintf(buf, sizeof buf, "%.*g", prec, x);
+        if (std::strtod(buf, nullptr) == x) break;
+    }
+    return buf;
+}
+
+namespace {
+
+enum class style { text, latex };
+
+// Precedence of the context a sub-expression is printed in.
+enum prec { in_sum = 0, in_product = 1, in_power = 2 };
+
+bool is_named(const ex& e, const char* name) {
+    return is_a<GiNaC::symbol>(e) && ex_to<GiNaC::symbol>(e).get_name() == name;
+}
+
+const GiNaC::symbol* find_symbol(const ex& e, const char* name) {
+    if (is_named(e, name)) return &ex_to<GiNaC::symbol>(e);
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (auto* p = find_symbol(e.op(i), name)) return p;
+    return nullptr;
+}
+
+// Degree of a term in the symbol, counting only integer powers in products.
+int term_degree(const ex& term, const GiNaC::symbol* x) {
+    if (!x) return 0;
+    if (term.is_equal(*x)) return 1;
+    if (is_a<GiNaC::power>(term) && term.op(0).is_equal(*x) && is_a<numeric>(term.op(1)) &&
+        ex_to<numeric>(term.op(1)).is_integer())
+        return ex_to<numeric>(term.op(1)).to_int();
+    if (is_a<GiNaC::mul>(term)) {
+        int d = 0;
+        for (size_t i = 0; i < term.nops(); ++i) d += term_degree(term.op(i), x);
+        return d;
+    }
+    return 0;
+}
+
+int symbol_count(const ex& e) {
+    if (is_a<GiNaC::symbol>(e)) return 1;
+    int n = 0;
+    for (size_t i = 0; i < e.nops(); ++i) n += symbol_count(e.op(i));
+    return n;
+}
+
+bool has_imaginary(const ex& e) {
+    if (is_a<numeric>(e)) return !ex_to<numeric>(e).is_real();
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_imaginary(e.op(i))) return true;
+    return false;
+}
+
+// The numeric c of a factor exp(c*t) in a term (0 when there is none or c is symbolic).
+double decay_rate(const ex& term, const GiNaC::symbol* t) {
+    if (!t) return 0;
+    if (is_function(term, "exp")) {
+        ex c = term.op(0).coeff(*t, 1);
+        if (is_a<numeric>(c) && ex_to<numeric>(c).is_real() && term.op(0).is_polynomial(*t))
+            return ex_to<numeric>(c).to_double();
+        return 0;
+    }
+    if (is_a<GiNaC::mul>(term))
+        for (const auto& f : term)
+            if (double r = decay_rate(f, t); r != 0) return r;
+    return 0;
+}
+
+// Highest derivative order of a DiracDelta in e (-1 for none).
+int delta_order(const ex& e) {
+    int n = -1;
+    if (is_dirac_delta(e, &n)) return n;
+    for (size_t i = 0; i < e.nops(); ++i) n = std::max(n, delta_order(e.op(i)));
+    return n;
+}
+
+// A numeric coefficient and the rest of a product.
+void split_coefficient(const ex& e, numeric& coeff, ex& rest) {
+    if (is_a<numeric>(e)) {
+        coeff = ex_to<numeric>(e);
+        rest = 1;
+        return;
+    }
+    if (is_a<GiNaC::mul>(e)) {
+        const ex& last = e.op(e.nops() - 1); // GiNaC keeps the overall coefficient last
+        if (is_a<numeric>(last)) {
+            coeff = ex_to<numeric>(last);
+            rest = e / last;
+            return;
+        }
+    }
+    coeff = 1;
+    rest = e;
+}
+
+class printer {
+public:
+    explicit printer(style st) : st_(st) {}
+
+    std::string run(const ex& e) {
+        std::ostringstream os;
+        print(e, os, in_sum);
+        return os.str();
+    }
+
+private:
+    style st_;
+    bool latex() const { return st_ == style::latex; }
+
+    // --- numbers -------------------------------------------------------------------
+    void print_real(const numeric& n, std::ostream& os, int p) {
+        if (n.is_integer()) {
+            if (n.is_negative() && p > in_sum) os << (latex() ? "\\left(" : "(") << n << (latex() ? "\\right)" : ")");
+            else os << n;
+        } else if (n.is_rational()) {
+            bool neg = n.is_negative();
+            numeric a = GiNaC::abs(n.numer()), b = n.denom();
+            if (latex()) {
+                if (neg && p > in_sum) os << "\\left(-\\frac{" << a << "}{" << b << "}\\right)";
+                else os << (neg ? "-" : "") << "\\frac{" << a << "}{" << b << "}";
+            } else {
+                bool paren = p >= in_product && (neg || p >= in_power);
+                if (paren) os << "(";
+                os << (neg ? "-" : "") << a << "/" << b;
+                if (paren) os << ")";
+            }
+        } else {
+            double d = n.to_double();
+            bool paren = d < 0 && p > in_sum;
+            if (paren) os << (latex() ? "\\left(" : "(");
+            os << format_double(d);
+            if (paren) os << (latex() ? "\\right)" : ")");
+        }
+    }
+
+    void print_numeric(const numeric& n, std::ostream& os, int p) {
+        if (n.is_real()) {
+            print_real(n, os, p);
+            return;
+        }
+        numeric re = n.real(), im = n.imag();
+        const char* i_name = latex() ? "i" : "I";
+        auto imag_part = [&](const numeric& v, std::ostream& o) {
+            // v*I with v > 0
+            if (v == 1) o << i_name;
+            else {
+                print_real(v, o, in_product);
+                o << (latex() ? " " : "*") << i_name;
+            }
+        };
+        if (re.is_zero()) {
+            bool paren = p >= in_power || (im.is_negative() && p > in_sum);
+            if (paren) os << (latex() ? "\\left(" : "(");
+            if (im.is_negative()) os << "-";
+            imag_part(GiNaC::abs(im), os);
+            if (paren) os << (latex() ? "\\right)" : ")");
+            return;
+        }
+        bool paren = p > in_sum;
+        if (paren) os << (latex() ? "\\left(" : "(");
+        print_real(re, os, in_sum);
+        os << (im.is_negative() ? " - " : " + ");
+        imag_part(GiNaC::abs(im), os);
+        if (paren) os << (latex() ? "\\right)" : ")");
+    }
+
+    // --- sums ----------------------------------------------------------------------
+    std::vector<ex> ordered_terms(const ex& e) {
+        std::vector<ex> terms(e.begin(), e.end());
+        const GiNaC::symbol* s = find_symbol(e, "s");
+        const GiNaC::symbol* t = find_symbol(e, "t");
+        struct key {
+            int sdeg, tdeg, number, nsym, imag, delta;
+            double rate;
+            std::string text;
+        };
+        std::vector<std::pair<key, ex>> keyed;
+        for (const auto& term : terms) {
+            key k;
+            k.sdeg = term_degree(term, s);
+            k.tdeg = term_degree(term, t);
+            k.number = is_a<numeric>(term) ? 1 : 0;
+            k.nsym = symbol_count(term);
+            k.imag = has_imaginary(term) ? 1 : 0;
+            k.delta = delta_order(term);
+            k.rate = decay_rate(term, t);
+            numeric c;
+            ex rest;
+            split_coefficient(term, c, rest);
+            k.text = printer(style::text).run(rest);
+            keyed.emplace_back(k, term);
+        }
+        // Polynomials in s or t list their constant last (s^2 + 3*s + 2, t - 2); other
+        // sums list it first (1 - exp(-t)).
+        bool numbers_last = false;
+        for (const auto& kv : keyed) numbers_last = numbers_last || kv.first.sdeg != 0 || kv.first.tdeg != 0;
+        std::stable_sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
+            const key &x = a.first, &y = b.first;
+            if (x.sdeg != y.sdeg) return x.sdeg > y.sdeg;
+            if (x.delta != y.delta) return x.delta > y.delta;
+            if (x.imag != y.imag) return x.imag < y.imag;
+            if (x.number != y.number) return numbers_last ? x.number < y.number : x.number > y.number;
+            if (x.tdeg != y.tdeg) return x.tdeg > y.tdeg;
+            if (x.rate != y.rate) return x.rate > y.rate; // slowest exponential first
+            if (x.nsym != y.nsym) return x.nsym < y.nsym;
+            return natural_less(x.text, y.text);
+        });
+        std::vector<ex> out;
+        for (auto& kv : keyed) out.push_back(kv.second);
+        return out;
+    }
+
+    // Is the term printed with a leading minus sign?
+    static bool negative_term(const ex& term) {
+        numeric c;
+        ex rest;
+        split_coefficient(term, c, rest);
+        if (c.is_real()) return c.is_negative();
+        return c.real().is_zero() && c.imag().is_negative();
+    }
+
+    void print_add(const ex& e, std::ostream& os, int p) {
+        bool paren = p > in_sum;
+        if (paren) os << (latex() ? "\\left(" : "(");
+        bool first = true;
+        for (const auto& term : ordered_terms(e)) {
+            if (first) {
+                print(term, os, in_sum);
+                first = false;
+                continue;
+            }
+            if (negative_term(term)) {
+                os << " - ";
+                print(-term, os, in_sum);
+            } else {
+                os << " + ";
+                print(term, os, in_sum);
+            }
+        }
+        if (paren) os << (latex() ? "\\right)" : ")");
+    }
+
+    // --- products ------------------------------------------------------------------
+    static int factor_rank(const ex& f) {
+        ex b = is_a<GiNaC::power>(f) ? f.op(0) : f;
+        if (is_a<numeric>(b) || is_a<GiNaC::constant>(b)) return 0; // sqrt(2), pi
+        if (is_a<GiNaC::symbol>(b)) return 1;
+        if (is_a<GiNaC::add>(b)) return 2;
+        if (is_function(b, "exp")) return 3;
+        return 4;
+    }
+
+    std::vector<ex> ordered_factors(std::vector<ex> fs) {
+        std::stable_sort(fs.begin(), fs.end(), [&](const ex& a, const ex& b) {
+            int ra = factor_rank(a), rb = factor_rank(b);
+            if (ra != rb) return ra < rb;
+            return natural_less(printer(style::text).run(a), printer(style::text).run(b));
+        });
+        return fs;
+    }
+
+    void print_factor_list(const std::vector<ex>& fs, std::ostream& os) {
+        bool first = true;
+        for (const auto& f : ordered_factors(fs)) {
+            if (!first) os << (latex() ? " " : "*");
+            print(f, os, in_product);
+            first = false;
+        }
+    }
+
+    void print_mul(const ex& e, std::ostream& os, int p) {
+        numeric c;
+        ex rest;
+        split_coefficient(e, c, rest);
+        std::vector<ex> num, den;
+        auto classify = [&](const ex& f) {
+            if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) &&
+                ex_to<numeric>(f.op(1)).is_negative()) {
+                den.push_back(GiNaC::pow(f.op(0), -f.op(1)));
+            } else {
+                num.push_back(f);
+            }
+        };
+        if (is_a<GiNaC::mul>(rest))
+            for (const auto& f : rest) classify(f);
+        else
+            classify(rest);
+
+        // Complex or float coefficients stay a factor of their own.
+        bool neg = false;
+        numeric a = 1, b = 1;
+        if (c.is_rational()) {
+            neg = c.is_negative();
+            a = GiNaC::abs(c.numer());
+            b = c.denom();
+        } else if (c.is_real()) {
+            neg = c.is_negative();
+            a = GiNaC::abs(c);
+        } else if (c.real().is_zero() && c.imag().is_rational()) {
+            neg = c.imag().is_negative();
+            a = GiNaC::abs(c.imag().numer());
+            b = c.imag().denom();
+            num.insert(num.begin(), GiNaC::I); // printed as the factor I
+        } else {
+            // (a + b*I)*rest: print as a*rest + b*I*rest
+            bool paren = p > in_sum;
+            if (paren) os << (latex() ? "\\left(" : "(");
+            ex re = c.real() * rest, im = c.imag() * GiNaC::I * rest;
+            print(re, os, in_sum);
+            os << (c.imag().is_negative() ? " - " : " + ");
+            print(c.imag().is_negative() ? ex(-im) : im, os, in_sum);
+            if (paren) os << (latex() ? "\\right)" : ")");
+            return;
+        }
+        bool paren = neg && p > in_sum;
+        if (paren) os << (latex() ? "\\left(" : "(");
+        if (neg) os << "-";
+        // Put I first among the factors.
+        std::vector<ex> numf;
+        bool has_i = false;
+        for (const auto& f : num) {
+            if (f.is_equal(GiNaC::I)) has_i = true;
+            else numf.push_back(f);
+        }
+        numf = ordered_factors(numf);
+        if (latex()) print_mul_latex(a, b, has_i, numf, den, os);
+        else print_mul_text(a, b, has_i, numf, den, os);
+        if (paren) os << (latex() ? "\\right)" : ")");
+    }
+
+    void print_mul_text(const numeric& a, const numeric& b, bool has_i, const std::vector<ex>& numf,
+                        const std::vector<ex>& den, std::ostream& os) {
+        bool wrote = false;
+        auto sep = [&]() {
+            if (wrote) os << "*";
+            wrote = true;
+        };
+        if (den.empty()) {
+            if (a != 1 || b != 1) {
+                sep();
+                os << a;
+                if (b != 1) os << "/" << b;
+            }
+        } else if (a != 1) {
+            sep();
+            os << a;
+        }
+        if (has_i) {
+            sep();
+            os << "I";
+        }
+        for (const auto& f : numf) {
+            sep();
+            print(f, os, in_product);
+        }
+        if (!wrote) os << "1";
+        if (!den.empty()) {
+            std::vector<ex> d = den;
+            if (b != 1) d.insert(d.begin(), b);
+            os << "/";
+            if (d.size() == 1) {
+                print(d[0], os, in_power);
+            } else {
+                os << "(";
+                bool first = true;
+                for (const auto& f : ordered_factors(d)) {
+                    if (!first) os << "*";
+                    print(f, os, in_product);
+                    first = false;
+                }
+                os << ")";
+            }
+        }
+    }
+
+    void print_mul_latex(const numeric& a, const numeric& b, bool has_i,
+                         const std::vector<ex>& numf, const std::vector<ex>& den,
+                         std::ostream& os) {
+        std::ostringstream top, bottom;
+        bool wrote = false;
+        if (a != 1 || (numf.empty() && !has_i)) {
+            top << a;
+            wrote = true;
+        }
+        if (has_i) {
+            top << (wrote ? " " : "") << "i";
+            wrote = true;
+        }
+        bool lone = !den.empty() && numf.size() == 1 && !wrote;
+        for (const auto& f : numf) {
+            if (wrote) top << (is_a<numeric>(f) ? " \\cdot " : " ");
+            print(f, top, lone ? in_sum : in_product);
+            wrote = true;
+        }
+        std::vector<ex> d = den;
+        if (b != 1) d.insert(d.begin(), b);
+        if (d.empty()) {
+            os << top.str();
+            return;
+        }
+        bool firstd = true;
+        for (const auto& f : d) {
+            if (!firstd) bottom << " ";
+            print(f, bottom, d.size() > 1 ? in_product : in_sum);
+            firstd = false;
+        }
+        os << "\\frac{" << top.str() << "}{" << bottom.str() << "}";
+    }
+
+    // --- powers --------------------------------------------------------------------
+    void print_power(const ex& e, std::ostream& os) {
+        const ex &base = e.op(0), &expo = e.op(1);
+        if (is_a<numeric>(expo)) {
+            numeric n = ex_to<numeric>(expo);
+            if (n == numeric(1, 2)) {
+                if (latex()) {
+                    os << "\\sqrt{";
+                    print(base, os, in_sum);
+                    os << "}";
+                } else {
+                    os << "sqrt(";
+                    print(base, os, in_sum);
+                    os << ")";
+                }
+                return;
+            }
+        }
+        if (is_function(base, "exp") && latex()) {
+            // (e^x)^n is rare; print with braces
+            os << "\\left(";
+            print(base, os, in_sum);
+            os << "\\right)";
+        } else {
+            print(base, os, in_power);
+        }
+        if (latex()) {
+            os << "^{";
+            print(expo, os, in_sum);
+            os << "}";
+        } else {
+            os << "^";
+            bool simple = (is_a<numeric>(expo) && ex_to<numeric>(expo).is_integer() &&
+                           !ex_to<numeric>(expo).is_negative()) ||
+                          is_a<GiNaC::symbol>(expo);
+            if (simple) print(expo, os, in_power);
+            else {
+                os << "(";
+                print(expo, os, in_sum);
+                os << ")";
+            }
+        }
+    }
+
+    // --- functions -----------------------------------------------------------------
+    void print_function(const ex& e, std::ostream& os) {
+        const auto& f = ex_to<GiNaC::function>(e);
+        std::string name = f.get_name();
+        int order = 0;
+        if (is_dirac_delta(e, &order)) {
+            if (latex()) {
+                os << "\\delta";
+                if (order == 1) os << "'";
+                else if (order == 2) os << "''";
+                else if (order > 2) os << "^{(" << order << ")}";
+                os << "\\left(";
+                print(e.op(0), os, in_sum);
+                os << "\\right)";
+            } else {
+                os << "DiracDelta(";
+                print(e.op(0), os, in_sum);
+                if (order != 0) os << ", " << order;
+                os << ")";
+            }
+            return;
+        }
+        if (latex()) {
+            if (name == "exp") {
+                os << "e^{";
+                print(e.op(0), os, in_sum);
+                os << "}";
+                return;
+            }
+            if (name == "step") {
+                os << "u\\left(";
+                print(e.op(0), os, in_sum);
+                os << "\\right)";
+                return;
+            }
+            if (name == "abs") {
+                os << "\\left|";
+                print(e.op(0), os, in_sum);
+                os << "\\right|";
+                return;
+            }
+            static const std::map<std::string, std::string> known = {
+                {"sin", "\\sin"},   {"cos", "\\cos"},   {"tan", "\\tan"},       {"sinh", "\\sinh"},
+                {"cosh", "\\cosh"}, {"tanh", "\\tanh"}, {"acos", "\\arccos"},   {"asin", "\\arcsin"},
+                {"atan", "\\arctan"}, {"log", "\\ln"}};
+            auto it = known.find(name);
+            os << (it != known.end() ? it->second : "\\operatorname{" + name + "}") << "\\left(";
+        } else {
+            if (name == "step") name = "Heaviside";
+            else if (name == "abs") name = "Abs";
+            os << name << "(";
+        }
+        for (size_t i = 0; i < e.nops(); ++i) {
+            if (i) os << ", ";
+            print(e.op(i), os, in_sum);
+        }
+        os << (latex() ? "\\right)" : ")");
+    }
+
+    // --- dispatch ------------------------------------------------------------------
+    void print(const ex& e, std::ostream& os, int p) {
+        if (is_a<numeric>(e)) {
+            print_numeric(ex_to<numeric>(e), os, p);
+        } else if (is_a<GiNaC::symbol>(e)) {
+            const std::string& n = ex_to<GiNaC::symbol>(e).get_name();
+            os << (latex() ? latex_name(n) : n);
+        } else if (is_a<GiNaC::constant>(e)) {
+            if (e.is_equal(GiNaC::Pi)) os << (latex() ? "\\pi" : "pi");
+            else os << e;
+        } else if (is_a<GiNaC::add>(e)) {
+            print_add(e, os, p);
+        } else if (is_a<GiNaC::mul>(e)) {
+            print_mul(e, os, p);
+        } else if (is_a<GiNaC::power>(e)) {
+            const ex& expo = e.op(1);
+            if (is_a<numeric>(expo) && ex_to<numeric>(expo).is_negative()) {
+                // 1/x^n: print as a one-factor product with a denominator.
+                numeric n = -ex_to<numeric>(expo);
+                bool paren = p >= in_power;
+                if (paren) os << (latex() ? "\\left(" : "(");
+                if (latex()) {
+                    os << "\\frac{1}{";
+                    print(GiNaC::pow(e.op(0), n), os, in_sum);
+                    os << "}";
+                } else {
+                    os << "1/";
+                    ex d = GiNaC::pow(e.op(0), n);
+                    if (is_a<GiNaC::add>(d)) {
+                        os << "(";
+                        print(d, os, in_sum);
+                        os << ")";
+                    } else {
+                        print(d, os, in_power);
+                    }
+                }
+                if (paren) os << (latex() ? "\\right)" : ")");
+            } else {
+                print_power(e, os);
+            }
+        } else if (is_a<GiNaC::function>(e)) {
+            print_function(e, os);
+        } else if (is_a<GiNaC::relational>(e)) {
+            const auto& r = ex_to<GiNaC::relational>(e);
+            print(r.lhs(), os, in_sum);
+            static const char* text_ops[] = {" == ", " != ", " < ", " <= ", " > ", " >= "};
+            static const char* latex_ops[] = {" = ", " \\neq ", " < ", " \\leq ", " > ", " \\geq "};
+            int k = r.info(GiNaC::info_flags::relation_equal)           ? 0
+                    : r.info(GiNaC::info_flags::relation_not_equal)     ? 1
+                    : r.info(GiNaC::info_flags::relation_less)          ? 2
+                    : r.info(GiNaC::info_flags::relation_less_or_equal) ? 3
+                    : r.info(GiNaC::info_flags::relation_greater)       ? 4
+                                                                        : 5;
+            os << (latex() ? latex_ops[k] : text_ops[k]);
+            print(r.rhs(), os, in_sum);
+        } else {
+            if (latex()) e.print(GiNaC::print_latex(os));
+            else os << e;
+        }
+    }
+};
+
+} // namespace
+
+std::string to_text(const ex& e) { return printer(style::text).run(e); }
+std::string to_latex(const ex& e) { return printer(style::latex).run(e); }
+
+std::string fraction_text(const ex& num, const ex& den) {
+    if (den.is_equal(1)) return to_text(num);
+    auto wrap = [](const ex& e, bool strict) {
+        std::string t = to_text(e);
+        bool simple = is_a<GiNaC::symbol>(e) || (is_a<numeric>(e) && ex_to<numeric>(e).is_pos_integer()) ||
+                      (!strict && (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e)));
+        if (!strict && is_a<GiNaC::mul>(e) && t.find('/') == std::string::npos && t[0] != '-') simple = true;
+        return simple ? t : "(" + t + ")";
+    };
+    return wrap(num, false) + "/" + wrap(den, true);
+}
+
+std::string fraction_latex(const ex& num, const ex& den) {
+    if (den.is_equal(1)) return to_latex(num);
+    return "\\frac{" + to_latex(num) + "}{" + to_latex(den) + "}";
+}
+
+std::string latex_name(const std::string& name) {
+    static const char* greek[] = {"alpha", "beta",  "gamma",   "delta", "epsilon", "zeta",
+                                  "eta",   "theta", "iota",    "kappa", "lambda",  "mu",
+                                  "nu",    "xi",    "rho",     "sigma", "tau",     "upsilon",
+                                  "phi",   "chi",   "psi",     "omega", "Gamma",   "Delta",
+                                  "Theta", "Lambda", "Xi",     "Sigma", "Phi",     "Psi",
+                                  "Omega", "varepsilon"};
+    auto greek_of = [&](const std::string& n) -> std::string {
+        for (const char* g : greek)
+            if (n == g) return std::string("\\") + g;
+        return "";
+    };
+    if (auto g = greek_of(name); !g.empty()) return g;
+    // Split a subscript: trailing digits (K1, T12), or w<sub> (wn, wd, w0).
+    size_t split = name.size();
+    while (split > 0 && std::isdigit(static_cast<unsigned char>(name[split - 1]))) --split;
+    std::string head = name.substr(0, split), sub = name.substr(split);
+    if (sub.empty() && name.size() >= 2 && name[0] == 'w' && name.size() <= 3) {
+        head = "w";
+        sub = name.substr(1);
+    } else if (sub.empty() && name.size() == 2 && std::isupper(static_cast<unsigned char>(name[0])) &&
+               std::islower(static_cast<unsigned char>(name[1]))) {
+        head = name.substr(0, 1); // Kp -> K_p
+        sub = name.substr(1);
+    } else if (sub.empty()) {
+        // zeta1-like names were handled by the digit split; a plain word stays upright.
+        if (name.size() == 1) return name;
+        if (auto g = greek_of(name); !g.empty()) return g;
+        size_t us = name.find('_');
+        if (us != std::string::npos && us > 0)
+            return latex_name(name.substr(0, us)) + "_{" + name.substr(us + 1) + "}";
+        return "\\mathrm{" + name + "}";
+    }
+    std::string h = head == "w" ? "\\omega" : greek_of(head);
+    if (h.empty()) h = head.size() == 1 ? head : "\\mathrm{" + head + "}";
+    if (head.empty()) return name;
+    return h + "_{" + sub + "}";
+}
+
+} // namespace sdomain::core

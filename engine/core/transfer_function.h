@@ -1,0 +1,52 @@
+// Rational functions of s (transfer functions): num/den as polys with common factors
+// cancelled, the denominator's leading coefficient positive where decidable, an optional
+// dead time exp(-T*s); and the `tf` analysis (order, poles, zeros, DC gain, type).
+#pragma once
+
+#include "core/derivation.h"
+#include "core/poly.h"
+#include "core/roots.h"
+
+#include <string>
+#include <vector>
+
+namespace sdomain::core {
+
+class context;
+
+struct rational_function {
+    poly num, den;       ///< in s; den is never zero
+    GiNaC::ex delay = 0; ///< T in exp(-T*s) (0: none)
+    GiNaC::ex cancelled = 1; ///< the common factor removed from num and den (1: none)
+
+    GiNaC::ex to_expr(const GiNaC::ex& s) const;
+    /// num/den without the delay.
+    GiNaC::ex rational_part(const GiNaC::ex& s) const;
+};
+
+/// Normalise an expression that is rational in s (times at most one exp(-T*s)).
+/// Throws input_error when it is not rational in s, unsupported_error for sums of
+/// differently delayed terms or a time advance.
+rational_function make_rational_function(const GiNaC::ex& e, const context& ctx);
+
+/// The `tf` command's result.
+struct tf_result {
+    GiNaC::ex input;              ///< the expression as parsed
+    rational_function g;
+    GiNaC::ex expr, numerator, denominator; ///< the normalised G(s) and its parts
+    GiNaC::ex delay_factor = 1;             ///< exp(-T*s), or 1
+    int order = 0;                ///< degree of the denominator
+    int relative_degree = 0;      ///< deg den - deg num
+    root_set poles, zeros;
+    GiNaC::ex dc_gain;            ///< G(0) (0 when the numerator vanishes there)
+    bool dc_gain_infinite = false;///< a pole at the origin
+    int type = 0;                 ///< number of poles at s = 0
+    bool proper = true, strictly_proper = true;
+    std::vector<std::string> notes;
+    derivation steps;
+    verification check; ///< filled by --verify
+};
+
+tf_result analyze_tf(const GiNaC::ex& g, const context& ctx);
+
+} // namespace sdomain::core

@@ -1,0 +1,32 @@
+// Private to engine/render: JSON building blocks (nlohmann's ordered_json keeps fields in
+// the order they are written). Expression fields are written through core::to_text, with
+// a `_latex` twin.
+#pragma once
+
+#include "core/derivation.h"
+#include "core/verification.h"
+
+#include <ginac/ginac.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace sdomain::render {
+
+using json = nlohmann::ordered_json;
+
+std::string text(const GiNaC::ex& e);
+/// obj[key] = text(e) and obj[key + "_latex"] = LaTeX of e.
+void put_expr(json& obj, const std::string& key, const GiNaC::ex& e);
+json expr_list(const std::vector<GiNaC::ex>& v);
+/// A float for `*_value` fields (null when not a finite real number).
+json number_value(const GiNaC::ex& e);
+json steps_json(const core::derivation& d);
+/// `verified` (true/false, null when nothing could be checked) and `verify_max_error`,
+/// only when a check was requested.
+void put_verification(json& obj, const core::verification& v, bool requested);
+/// The final text: one JSON object and a newline.
+std::string dump(const json& j);
+
+} // namespace sdomain::render

@@ -1,0 +1,19 @@
+// How a result is to be written.
+#pragma once
+
+#include <string>
+
+namespace sdomain::render {
+
+enum class format { text, json, latex, markdown, csv };
+
+struct options {
+    format fmt = format::text;
+    bool steps = false;  ///< include the derivation
+    bool verify = false; ///< show the outcome of the --verify self-check
+};
+
+/// "text" -> format::text ...; throws sdomain::input_error for an unknown name.
+format parse_format(const std::string& name);
+
+} // namespace sdomain::render

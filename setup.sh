@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# sdomain setup: install what is missing (Debian packages only), build, and then
+#   ./setup.sh         run the tour (the main job)
+#   ./setup.sh test    run the whole test suite
+#   ./setup.sh build   only install and build
+# Idempotent: packages already installed are not touched, and the build is incremental.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+BUILD_DIR=${SDOMAIN_BUILD_DIR:-build}
+JOBS=${SDOMAIN_JOBS:-2}
+
+# Tools and libraries (a fresh Debian 12 may lack even g++ and cmake).
+PACKAGES=(
+  g++ make cmake ninja-build pkg-config git ca-certificates
+  python3 python3-sympy
+  libginac-dev libcln-dev libeigen3-dev doctest-dev nlohmann-json3-dev
+  libbenchmark-dev
+)
+
+missing_packages() {
+  local p
+  for p in "${PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      echo "$p"
+    fi
+  done
+}
+
+install_missing() {
+  local missing
+  mapfile -t missing < <(missing_packages)
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "setup: installing ${missing[*]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then sudo="sudo"; else
+      echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 1
+    fi
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
+    cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  fi
+  cmake --build "$BUILD_DIR" -j "$JOBS"
+}
+
+install_missing
+build
+case "${1:-tour}" in
+  tour)  "$BUILD_DIR/sdomain" tour ;;
+  test)  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" ;;
+  build) ;;
+  *) echo "usage: ./setup.sh [tour|test|build]" >&2; exit 2 ;;
+esac
