@@ -27,18 +27,26 @@ endif()
 # The engine library. Every area adds its sources from engine/<area>/CMakeLists.txt.
 add_library(sdomain_engine STATIC)
 add_library(sdomain::engine ALIAS sdomain_engine)
+include(GNUInstallDirs)
 target_include_directories(sdomain_engine PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/engine>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sdomain>)
 target_link_libraries(sdomain_engine PUBLIC PkgConfig::GINAC PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(sdomain_engine PRIVATE -Wall -Wextra)
-set_target_properties(sdomain_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(sdomain_engine PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME engine)
 
 # Public headers (installed); private ones stay in the source tree.
 set(SDOMAIN_PUBLIC_HEADERS "" CACHE INTERNAL "")
 function(sdomain_public_headers)
   foreach(h ${ARGN})
-    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/engine ${CMAKE_CURRENT_SOURCE_DIR}/${h})
+    if(IS_ABSOLUTE ${h})
+      set(abs ${h})
+    else()
+      set(abs ${CMAKE_CURRENT_SOURCE_DIR}/${h})
+    endif()
+    file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/engine ${abs})
     set(SDOMAIN_PUBLIC_HEADERS ${SDOMAIN_PUBLIC_HEADERS} ${rel} CACHE INTERNAL "")
   endforeach()
 endfunction()
@@ -52,6 +60,9 @@ endforeach()
 
 # The command-line tool.
 add_subdirectory(engine/cli)
+
+sdomain_public_headers(engine/sdomain/sdomain.h)
+include(cmake/install.cmake)
 
 if(SDOMAIN_BUILD_TESTS)
   enable_testing()

@@ -34,3 +34,9 @@ endforeach()
 if(SDOMAIN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The installed package works for a consumer project (find_package(sdomain)).
+add_test(NAME package.consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)

@@ -3,10 +3,15 @@
 #include "core/errors.h"
 #include "sdomain_version.h"
 
+#include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <iterator>
 #include <new>
 #include <sstream>
+
+#include <sys/time.h>
+#include <unistd.h>
 
 namespace sdomain::cli {
 
@@ -34,6 +39,7 @@ const std::vector<option_spec>& global_options() {
         {"steps", "", "include the derivation"},
         {"assume", "COND", "an assumption such as K>0 or 0<zeta<1 (repeatable)", true},
         {"verify", "", "re-check the answer numerically and report it"},
+        {"timeout", "SECONDS", "give up after this long (default 60; 0 = no limit), exit 3"},
         {"help", "", "show this help"},
     };
     return g;
@@ -81,6 +87,34 @@ std::string read_stdin() {
     std::string data((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
     while (!data.empty() && (data.back() == '\n' || data.back() == '\r')) data.pop_back();
     return data;
+}
+
+double parse_timeout(const std::string& v) {
+    char* end = nullptr;
+    double t = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !(t >= 0) || t > 86400)
+        throw input_error("--timeout needs a number of seconds between 0 and 86400, not '" + v + "'");
+    return t;
+}
+
+// The time limit: SIGALRM ends the process with exit status 3 and one error line. Only
+// async-signal-safe calls in the handler.
+void on_alarm(int) {
+    static const char msg[] = "error: time limit exceeded (raise it with --timeout SECONDS, 0 for none)\n";
+    ssize_t n = ::write(2, msg, sizeof msg - 1);
+    (void)n;
+    ::_exit(3);
+}
+
+void arm_timeout(double seconds) {
+    struct itimerval it {};
+    if (seconds > 0) {
+        std::signal(SIGALRM, on_alarm);
+        it.it_value.tv_sec = static_cast<long>(seconds);
+        it.it_value.tv_usec = static_cast<long>((seconds - static_cast<long>(seconds)) * 1e6);
+        if (it.it_value.tv_sec == 0 && it.it_value.tv_usec == 0) it.it_value.tv_usec = 1;
+    }
+    ::setitimer(ITIMER_REAL, &it, nullptr);
 }
 
 const option_spec* find_option(const std::vector<option_spec>& list, const std::string& name) {
@@ -149,6 +183,7 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
                 else if (name == "steps") inv.out.steps = true;
                 else if (name == "assume") inv.assumptions.push_back(val);
                 else if (name == "verify") inv.verify = inv.out.verify = true;
+                else if (name == "timeout") inv.timeout = parse_timeout(val);
                 continue;
             }
             if (!spec->repeatable && inv.values.count(name))
@@ -172,6 +207,13 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
                           " argument" + (cmd.max_args == 1 ? "" : "s") + ", not " + std::to_string(n) +
                           " (quote an expression that contains spaces)");
     }
+    // Nested runs (the tour, batch lines) live inside the outer command's time limit.
+    static int depth = 0;
+    struct scope {
+        bool outer;
+        scope(double t) : outer(depth++ == 0) { if (outer) arm_timeout(t); }
+        ~scope() { if (--depth == 0 && outer) arm_timeout(0); }
+    } limit(inv.timeout);
     return cmd.run(inv);
 }
 

@@ -21,6 +21,9 @@ struct option_spec {
 
 struct invocation;
 
+/// Seconds a command may run before it is stopped with exit status 3 (--timeout).
+constexpr double default_timeout = 60;
+
 struct command_spec {
     std::string name;
     std::string summary;   ///< one line for `sdomain --help`
@@ -39,6 +42,7 @@ struct invocation {
     render::options out;
     std::vector<std::string> assumptions;
     bool verify = false;
+    double timeout = default_timeout; ///< seconds; 0 = none
     std::ostream* os = nullptr;
 
     bool has(const std::string& opt) const { return values.count(opt) > 0; }
