@@ -106,6 +106,8 @@ void on_alarm(int) {
     ::_exit(3);
 }
 
+} // namespace
+
 void arm_timeout(double seconds) {
     struct itimerval it {};
     if (seconds > 0) {
@@ -116,6 +118,8 @@ void arm_timeout(double seconds) {
     }
     ::setitimer(ITIMER_REAL, &it, nullptr);
 }
+
+namespace {
 
 const option_spec* find_option(const std::vector<option_spec>& list, const std::string& name) {
     for (const auto& o : list)
@@ -190,7 +194,7 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
                 throw input_error("--" + name + " given twice");
             inv.values[name].push_back(val);
         } else {
-            if (a == "-") {
+            if (a == "-" && !cmd.reads_files) {
                 if (stdin_used) throw input_error("only one argument can be read from stdin");
                 stdin_used = true;
                 a = read_stdin();
@@ -213,7 +217,7 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
         bool outer;
         scope(double t) : outer(depth++ == 0) { if (outer) arm_timeout(t); }
         ~scope() { if (--depth == 0 && outer) arm_timeout(0); }
-    } limit(inv.timeout);
+    } limit(cmd.own_timeout ? 0 : inv.timeout);
     return cmd.run(inv);
 }
 

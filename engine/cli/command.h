@@ -32,6 +32,10 @@ struct command_spec {
     std::vector<option_spec> options;
     int min_args = 1, max_args = 1;
     std::function<int(invocation&)> run;
+    /// The command applies --timeout itself (batch: per line) instead of to its whole run.
+    bool own_timeout = false;
+    /// Positional arguments are file names ("-" is stdin), opened by the command itself.
+    bool reads_files = false;
 };
 
 /// What the command line asked for.
@@ -49,6 +53,10 @@ struct invocation {
     std::string value(const std::string& opt, const std::string& fallback = {}) const;
     const std::vector<std::string>& all(const std::string& opt) const;
 };
+
+/// Start (seconds > 0) or stop (0) the time limit: when it runs out the process writes
+/// one error line and exits with status 3.
+void arm_timeout(double seconds);
 
 /// Register a command (called from a static initialiser in each cmd_*.cpp).
 bool register_command(command_spec spec);

@@ -96,6 +96,13 @@ root_set find_roots(const poly& p, const context& ctx) {
         for (const auto& x : f) add_part(x);
     else
         add_part(f);
+    // GiNaC orders factors by hash, which differs between runs: sort by degree and text so
+    // the output is the same every time.
+    std::stable_sort(parts.begin(), parts.end(), [&](const auto& a, const auto& b) {
+        int da = a.first.degree(s), db = b.first.degree(s);
+        if (da != db) return da < db;
+        return to_text(a.first) < to_text(b.first);
+    });
 
     for (auto& [g0, m] : parts) {
         ex g = GiNaC::expand(g0);

@@ -59,6 +59,12 @@ void put_verification(json& obj, const core::verification& v, bool requested) {
     obj["verify_method"] = v.what;
 }
 
-std::string dump(const json& j) { return j.dump(2) + "\n"; }
+namespace {
+bool compact_json = false;
+}
+
+void set_compact_json(bool on) { compact_json = on; }
+
+std::string dump(const json& j) { return (compact_json ? j.dump() : j.dump(2)) + "\n"; }
 
 } // namespace sdomain::render

@@ -26,7 +26,8 @@ json steps_json(const core::derivation& d);
 /// `verified` (true/false, null when nothing could be checked) and `verify_max_error`,
 /// only when a check was requested.
 void put_verification(json& obj, const core::verification& v, bool requested);
-/// The final text: one JSON object and a newline.
+/// The final text: one JSON object and a newline (indented, or on one line when
+/// set_compact_json(true) was called, as batch does).
 std::string dump(const json& j);
 
 } // namespace sdomain::render

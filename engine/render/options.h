@@ -13,6 +13,9 @@ struct options {
     bool verify = false; ///< show the outcome of the --verify self-check
 };
 
+/// Write JSON on one line (batch output) instead of indented.
+void set_compact_json(bool on);
+
 /// "text" -> format::text ...; throws sdomain::input_error for an unknown name.
 format parse_format(const std::string& name);
 

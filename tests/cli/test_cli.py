@@ -99,6 +99,12 @@ check(code == 0 and out.startswith("usage: sdomain tf EXPR"), "command help")
 code, out, _ = run("--version")
 check(code == 0 and re.match(r"sdomain \d+\.\d+\.\d+", out), "version")
 
+# --- determinism: GiNaC orders terms by hash; our output must not depend on it -----------
+for args in [("roots", "s^3+2*s^2+s+2"), ("roots", "s^6+3*s^5+s^2+7"), ("tf", "K/(J*s^2+F*s+K)"),
+             ("tf", "(s^2-1)/((s+1)*(s+4)*(s-2))", "--steps")]:
+    outs = {run(*args, "--format", "json")[1] for _ in range(4)}
+    check(len(outs) == 1, f"{args}: the same output every run")
+
 # --- text layout (golden) --------------------------------------------------------------
 code, out, _ = run("tf", "(s+3)/((s+1)*(s+2))")
 want = """Transfer function
