@@ -32,6 +32,10 @@ foreach(cases ${SDOMAIN_CASE_FILES})
                    --bin ${SDOMAIN_BIN} --verbose ${cases})
 endforeach()
 
+if(SDOMAIN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 if(SDOMAIN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

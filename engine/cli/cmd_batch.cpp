@@ -67,7 +67,9 @@ std::vector<std::string> argv_of(const std::string& text, double& timeout) {
     }
     if (j.contains("options")) {
         if (!j["options"].is_object()) throw input_error("\"options\" must be an object");
-        for (const auto& [k, v] : j["options"].items()) {
+        for (const auto& item : j["options"].items()) {
+            const std::string k = item.key();
+            const json& v = item.value();
             if (k == "format") continue; // batch output is always JSON
             if (k == "timeout") {        // applied by the worker to this line
                 try {

@@ -213,10 +213,15 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
     }
     // Nested runs (the tour, batch lines) live inside the outer command's time limit.
     static int depth = 0;
+    // Only a limit we set is cleared again (an embedding program, e.g. a fuzzer, may have
+    // its own timer).
     struct scope {
-        bool outer;
-        scope(double t) : outer(depth++ == 0) { if (outer) arm_timeout(t); }
-        ~scope() { if (--depth == 0 && outer) arm_timeout(0); }
+        bool armed;
+        scope(double t) : armed(depth++ == 0 && t > 0) { if (armed) arm_timeout(t); }
+        ~scope() {
+            --depth;
+            if (armed) arm_timeout(0);
+        }
     } limit(cmd.own_timeout ? 0 : inv.timeout);
     return cmd.run(inv);
 }

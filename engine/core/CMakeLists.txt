@@ -22,6 +22,7 @@ sdomain_public_headers(
   derivation.h
   errors.h
   expr_util.h
+  limits.h
   numeric_roots.h
   parser.h
   poly.h

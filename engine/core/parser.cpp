@@ -168,7 +168,9 @@ private:
     struct depth_guard {
         int& d;
         depth_guard(int& dd, int column) : d(dd) {
-            if (++d > 200) throw unsupported_error("expression nested too deeply (limit 200)", column);
+            if (++d > max_nesting)
+                throw unsupported_error("expression nested too deeply (the limit is " + std::to_string(max_nesting) + ")",
+                                        column);
         }
         ~depth_guard() { --d; }
     };
@@ -261,6 +263,7 @@ private:
         }
         if (b.is_zero() && is_a<numeric>(x) && ex_to<numeric>(x).is_negative())
             throw input_error("division by zero (0 to a negative power)", column);
+        if (b.is_zero() && x.is_zero()) throw input_error("0^0 is undefined", column);
         if (opt_.rational_in_s) {
             const ex& s = ctx_.s();
             if (depends_on(x, s))

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/context.h"
+#include "core/limits.h"
 
 #include <functional>
 #include <string>
@@ -55,10 +56,5 @@ struct parsed {
 /// Parse `text`. Throws parse_error (syntax), input_error (meaning: division by zero,
 /// a variable where it makes no sense, not rational in s) or unsupported_error (limits).
 parsed parse(const std::string& text, context& ctx, const parse_options& options = {});
-
-/// Largest integer exponent accepted by the parser.
-constexpr int max_exponent = 1000;
-/// Longest input accepted (characters).
-constexpr std::size_t max_input_length = 100000;
 
 } // namespace sdomain::core

@@ -1,6 +1,7 @@
 #include "core/poly.h"
 
 #include "core/errors.h"
+#include "core/limits.h"
 
 #include <algorithm>
 
@@ -14,6 +15,14 @@ poly::poly(std::vector<ex> high_first) : c_(std::move(high_first)) {
 }
 
 poly poly::from_expr(const ex& e, const ex& x) {
+    // The degree is known before expanding (GiNaC computes it structurally), so a huge
+    // product is refused before it is multiplied out.
+    if (e.is_polynomial(x)) {
+        int d = e.degree(x);
+        if (d > max_degree)
+            throw unsupported_error("degree " + std::to_string(d) + " in " + GiNaC::ex_to<GiNaC::symbol>(x).get_name() +
+                                    " is over the limit of " + std::to_string(max_degree));
+    }
     ex expanded = GiNaC::expand(e);
     if (!expanded.is_polynomial(x)) throw input_error("not a polynomial in " + GiNaC::ex_to<GiNaC::symbol>(x).get_name());
     int n = expanded.degree(x);

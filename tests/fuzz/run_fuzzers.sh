@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Run every fuzz target for SECONDS each, starting from the committed seed corpus.
+# Fails (exit 1) on any finding: a crash, a sanitizer report, an internal error, a
+# time-out or an out-of-memory; the reproducer is left in BUILD_DIR/fuzz-findings/.
+#   tests/fuzz/run_fuzzers.sh BUILD_DIR [SECONDS]
+set -uo pipefail
+build=$1
+seconds=${2:-60}
+here=$(cd "$(dirname "$0")" && pwd)
+findings="$build/fuzz-findings"
+mkdir -p "$findings"
+status=0
+for target in fuzz_parser fuzz_commands; do
+  name=${target#fuzz_}
+  work=$(mktemp -d)
+  cp "$here/corpus/$name"/* "$work"/ 2>/dev/null || true
+  echo "fuzz: $target for ${seconds}s"
+  if ! LSAN_OPTIONS=suppressions=$here/lsan.supp "$build/tests/fuzz/$target" "$work" -max_total_time="$seconds" -timeout=20 \
+        -rss_limit_mb=3072 -max_len=512 -artifact_prefix="$findings/$name-" \
+        -print_final_stats=1 > "$findings/$name.log" 2>&1; then
+    echo "fuzz: $target found a problem:"
+    tail -n 40 "$findings/$name.log"
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|cov:" "$findings/$name.log" | tail -n 2
+  fi
+  rm -rf "$work"
+done
+exit $status
