@@ -27,7 +27,7 @@ lines = [
     json.dumps({"command": "tf", "args": ["1/0"]}),
     json.dumps({"command": "nosuch", "args": ["1"]}),
     json.dumps({"command": "tf", "args": ["wn^2/(s^2+2*zeta*wn*s+wn^2)"], "assume": ["0<zeta<1", "wn>0"]}),
-    json.dumps({"command": "roots", "args": ["s^600+s+1"], "options": {"timeout": 0.2}}),
+    json.dumps({"command": "roots", "args": ["s^199+s+1"], "options": {"timeout": 0.2}}),
     json.dumps({"command": "tf", "args": ["K/(s*(s+1))"], "options": {"steps": True}}),
 ]
 code, out1, err = batch(lines, "--jobs", "1")
