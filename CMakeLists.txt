@@ -68,6 +68,12 @@ endforeach()
 # The command-line tool.
 add_subdirectory(engine/cli)
 
+# The Python module (pybind11).
+option(SDOMAIN_BUILD_PYTHON "Build the Python module" ON)
+if(SDOMAIN_BUILD_PYTHON)
+  add_subdirectory(engine/python)
+endif()
+
 sdomain_public_headers(engine/sdomain/sdomain.h)
 include(cmake/install.cmake)
 

@@ -13,7 +13,7 @@ JOBS=${SDOMAIN_JOBS:-2}
 # Tools and libraries (a fresh Debian 12 may lack even g++ and cmake).
 PACKAGES=(
   g++ make cmake ninja-build pkg-config git ca-certificates
-  python3 python3-sympy
+  python3 python3-dev python3-sympy pybind11-dev
   libginac-dev libcln-dev libeigen3-dev doctest-dev nlohmann-json3-dev
   libbenchmark-dev
 )

@@ -45,3 +45,9 @@ add_test(NAME package.consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)
+
+# The Python module and the notebooks (Debian's python3, the build's module).
+if(TARGET _sdomain)
+  add_test(NAME python.module COMMAND ${SDOMAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
+  set_tests_properties(python.module PROPERTIES ENVIRONMENT "PYTHONPATH=${SDOMAIN_PYTHON_PATH}")
+endif()

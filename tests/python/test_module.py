@@ -1,0 +1,59 @@
+"""The Python module: results as objects, errors as exceptions, Jupyter displays, SymPy.
+Run with PYTHONPATH=build/python (CTest sets it)."""
+import sys
+
+import sdomain
+
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL", what)
+
+
+r = sdomain.tf("(s+3)/((s+1)*(s+2))")
+check(r.poles == ["-1", "-2"] and r.zeros == ["-3"], f"tf poles/zeros {r.poles} {r.zeros}")
+check(r.dc_gain == "3/2" and r.type == 0 and r["order"] == 2, "tf fields")
+check("poles" in r and "poles" in dir(r), "fields listed")
+check(r.json()["strictly_proper"] is True, "json()")
+md = r._repr_markdown_()
+check(md.startswith("## Transfer function") and "\\frac{s + 3}{s^{2} + 3 s + 2}" in md, "markdown display")
+check("denominator  s^2 + 3*s + 2" in repr(r), "repr is the text form")
+check("\\frac" in r.latex(), "latex()")
+
+r = sdomain.tf("wn^2/(s^2+2*zeta*wn*s+wn^2)", assume=["0<zeta<1", "wn>0"], steps=True)
+check(r.poles[0] == "-wn*zeta + I*wn*sqrt(1 - zeta^2)", f"assume keyword: {r.poles}")
+check(isinstance(r.steps, list) and r.steps, "steps keyword")
+
+try:
+    import sympy
+    s = sdomain.roots("s^3+2*s^2+s+2").sympy()
+    check(set(s["roots"]) == {sympy.Integer(-2), sympy.I, -sympy.I}, f"sympy roots {s['roots']}")
+    k = sdomain.tf("K/(s+1)").sympy()
+    check(sympy.simplify(k["numerator"] - sympy.Symbol("K", real=True)) == 0, "sympy keeps parameters real")
+except ImportError:
+    pass
+
+for text, cls, column in [("(s+1))/(s+2", sdomain.ParseError, 6), ("1/0", sdomain.ParseError, 2),
+                          ("exp(2*s)/(s+1)", sdomain.Unsupported, None)]:
+    try:
+        sdomain.tf(text)
+        check(False, f"{text}: no exception")
+    except cls as e:
+        check(e.column == column, f"{text}: column {e.column}, want {column}")
+        check(isinstance(e, sdomain.Error) and e.message, f"{text}: message")
+
+try:
+    r.nosuchfield
+    check(False, "missing field raises")
+except AttributeError as e:
+    check("has no field" in str(e), "AttributeError names the fields")
+
+check("tf" in sdomain.commands() and "roots" in sdomain.commands(), "commands()")
+
+if failures:
+    print(f"{len(failures)} failed")
+    sys.exit(1)
+print("all passed")
