@@ -1,0 +1,383 @@
+#include "locus/trace.h"
+
+#include "locus/assignment.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <stdexcept>
+
+namespace sdomain::locus {
+
+namespace {
+
+using cd = std::complex<double>;
+constexpr double eps = std::numeric_limits<double>::epsilon();
+/// Residual (relative to the size of the terms) at which a root counts as converged:
+/// a few rounding errors of the evaluation, far below the 1e-9 the tests ask for.
+constexpr double converged = 1e-13;
+
+std::vector<double> coefficients(const locus_problem& p, double K) {
+    std::vector<double> c(p.A.size(), 0.0);
+    for (size_t i = 0; i < p.A.size(); ++i) c[i] = p.A[i];
+    for (size_t i = 0; i < p.B.size(); ++i) c[i] += K * p.B[i];
+    while (c.size() > 1 && c.back() == 0.0) c.pop_back();
+    return c;
+}
+
+// p(z), p'(z) and sum |p_i| |z|^i by Horner.
+void horner(const std::vector<double>& c, cd z, cd& v, cd& d, double& scale) {
+    int n = static_cast<int>(c.size()) - 1;
+    v = c[n];
+    d = 0;
+    scale = std::abs(c[n]);
+    double az = std::abs(z);
+    for (int k = n - 1; k >= 0; --k) {
+        d = d * z + v;
+        v = v * z + c[k];
+        scale = scale * az + std::abs(c[k]);
+    }
+}
+
+double residual(const std::vector<double>& c, cd z) {
+    cd v, d;
+    double sc;
+    horner(c, z, v, d, sc);
+    return sc > 0 ? std::abs(v) / sc : 0.0;
+}
+
+// Aberth-Ehrlich iterations (Gauss-Seidel form) from the approximations z.
+bool aberth(const std::vector<double>& c, std::vector<cd>& z, int max_iter) {
+    int n = static_cast<int>(z.size());
+    std::vector<char> done(n, 0);
+    for (int it = 0; it < max_iter; ++it) {
+        bool all = true;
+        for (int i = 0; i < n; ++i) {
+            if (done[i]) continue;
+            cd v, d;
+            double sc;
+            horner(c, z[i], v, d, sc);
+            if (std::abs(v) <= converged * sc) {
+                done[i] = 1;
+                continue;
+            }
+            all = false;
+            cd sum = 0;
+            for (int j = 0; j < n; ++j) {
+                if (j == i) continue;
+                cd diff = z[i] - z[j];
+                if (diff == 0.0) diff = cd(eps, eps) * std::max(1.0, std::abs(z[i]));
+                sum += 1.0 / diff;
+            }
+            if (d == 0.0) d = cd(eps, 0) * sc;
+            cd ratio = v / d;
+            cd w = ratio / (1.0 - ratio * sum);
+            if (!std::isfinite(w.real()) || !std::isfinite(w.imag())) return false;
+            z[i] -= w;
+        }
+        if (all) return true;
+    }
+    return false;
+}
+
+// Vieta check: the sum and the sum of squares of the roots (Newton's identities) agree
+// with the coefficients. Catches two approximations on one root with another missed.
+bool vieta_ok(const std::vector<double>& c, const std::vector<cd>& z) {
+    int n = static_cast<int>(c.size()) - 1;
+    if (n < 1) return z.empty();
+    cd s1 = 0, s2 = 0;
+    double mag = 0, mag2 = 0;
+    for (const auto& r : z) {
+        s1 += r;
+        s2 += r * r;
+        mag += std::abs(r);
+        mag2 += std::norm(r);
+    }
+    double e1 = -c[n - 1] / c[n];
+    double e2 = n >= 2 ? c[n - 2] / c[n] : 0.0;
+    double want2 = e1 * e1 - 2 * e2;
+    return std::abs(s1 - e1) <= 1e-8 * (mag + 1e-300) + 1e-300 &&
+           std::abs(s2 - want2) <= 1e-8 * (mag2 + 1e-300) + 1e-300;
+}
+
+std::vector<cd> eigen_roots(const std::vector<double>& c) {
+    int n = static_cast<int>(c.size()) - 1;
+    std::vector<cd> out;
+    if (n < 1) return out;
+    if (n == 1) {
+        out.push_back(-c[0] / c[1]);
+        return out;
+    }
+    // Scale s = alpha*t so that the monic coefficients are balanced.
+    double alpha = std::pow(std::max(std::abs(c[0] / c[n]), 1e-300), 1.0 / n);
+    if (!std::isfinite(alpha) || alpha == 0) alpha = 1;
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 1; i < n; ++i) m(i, i - 1) = 1.0;
+    for (int i = 0; i < n; ++i) m(i, n - 1) = -c[i] / c[n] * std::pow(alpha, i - n);
+    Eigen::EigenSolver<Eigen::MatrixXd> es(m, false);
+    for (int i = 0; i < n; ++i) out.push_back(alpha * cd(es.eigenvalues()[i]));
+    return out;
+}
+
+struct solver {
+    const locus_problem& p;
+    int degree;
+    int fallbacks = 0;
+
+    std::vector<cd> solve(double K, const std::vector<cd>* start) {
+        std::vector<double> c = coefficients(p, K);
+        if (static_cast<int>(c.size()) - 1 != degree) throw std::logic_error("trace: degree drop at a node");
+        if (start) {
+            std::vector<cd> z = *start;
+            bool distinct = true;
+            for (size_t i = 0; i < z.size() && distinct; ++i)
+                for (size_t j = i + 1; j < z.size(); ++j)
+                    if (std::abs(z[i] - z[j]) <= 1e-12 * std::max(1.0, std::abs(z[i]))) {
+                        distinct = false;
+                        break;
+                    }
+            if (distinct && aberth(c, z, 40) && vieta_ok(c, z)) return z;
+        }
+        ++fallbacks;
+        std::vector<cd> z = eigen_roots(c);
+        std::vector<cd> polished = z;
+        if (aberth(c, polished, 60) && vieta_ok(c, polished)) return polished;
+        // keep whichever is closer to the polynomial
+        double r1 = 0, r2 = 0;
+        for (const auto& x : z) r1 = std::max(r1, residual(c, x));
+        for (const auto& x : polished) r2 = std::max(r2, residual(c, x));
+        return vieta_ok(c, polished) && r2 <= r1 ? polished : z;
+    }
+};
+
+// The point projected onto the disc of radius R about c (points far out all look alike).
+cd clamp(cd z, cd c, double R) {
+    cd d = z - c;
+    double a = std::abs(d);
+    return a <= R ? z : c + d * (R / a);
+}
+
+// Hausdorff distance between two root sets, each root clamped to the view.
+double spread(const std::vector<cd>& a, const std::vector<cd>& b, cd c, double R) {
+    double worst = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+        const auto &x = pass ? b : a, &y = pass ? a : b;
+        for (const auto& u : x) {
+            double best = std::numeric_limits<double>::infinity();
+            cd cu = clamp(u, c, R);
+            for (const auto& v : y) best = std::min(best, std::abs(cu - clamp(v, c, R)));
+            worst = std::max(worst, best);
+        }
+    }
+    return worst;
+}
+
+double separation(const std::vector<cd>& a) {
+    double s = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < a.size(); ++i)
+        for (size_t j = i + 1; j < a.size(); ++j) s = std::min(s, std::abs(a[i] - a[j]));
+    return s;
+}
+
+} // namespace
+
+double relative_residual(const locus_problem& p, double K, std::complex<double> s) {
+    return residual(coefficients(p, K), s);
+}
+
+std::vector<std::complex<double>> roots_at_gain(const locus_problem& p, double K) {
+    std::vector<double> c = coefficients(p, K);
+    std::vector<cd> z = eigen_roots(c);
+    std::vector<cd> polished = z;
+    if (aberth(c, polished, 60) && vieta_ok(c, polished)) return polished;
+    return z;
+}
+
+double choose_gain_end(const locus_problem& p, bool* complete) {
+    int n = static_cast<int>(p.A.size()) - 1, m = static_cast<int>(p.B.size()) - 1;
+    int q = n - m;
+    double bm = std::abs(p.B.back());
+    double R = p.radius;
+    double t = 0;
+    for (double g : p.critical_gains) t = std::max(t, 1.5 * g);
+    if (q > 0) t = std::max(t, std::pow(3.0 * R, q) / bm);
+    if (t <= 0) t = 1.0 / bm;
+    auto ok = [&](double tt) {
+        double K = p.sign * tt;
+        std::vector<double> c = coefficients(p, K);
+        if (static_cast<int>(c.size()) - 1 != n) return false;
+        for (const auto& r : roots_at_gain(p, K)) {
+            double dz = std::numeric_limits<double>::infinity();
+            for (const auto& z : p.zeros) dz = std::min(dz, std::abs(r - z));
+            bool near_zero = dz <= 0.02 * R;
+            bool far = q > 0 && std::abs(r - cd(p.centroid, 0)) >= 2.5 * R;
+            if (!near_zero && !far) return false;
+        }
+        return true;
+    };
+    for (int i = 0; i < 400; ++i) {
+        if (ok(t)) {
+            if (complete) *complete = true;
+            return t;
+        }
+        if (t > 1e60) break;
+        t *= 2;
+    }
+    if (complete) *complete = false;
+    return t;
+}
+
+trace_result trace_branches(const locus_problem& p, const trace_options& opt) {
+    int n = static_cast<int>(p.A.size()) - 1, m = static_cast<int>(p.B.size()) - 1;
+    if (n < 1 || m < 0 || m > n || p.A.back() != 1.0 || static_cast<int>(p.poles.size()) != n ||
+        static_cast<int>(p.zeros.size()) != m || (p.sign != 1 && p.sign != -1) || opt.steps < 1)
+        throw std::invalid_argument("trace_branches: inconsistent locus problem");
+    trace_result out;
+    bool complete = true;
+    double t_end = opt.gain_end > 0 ? opt.gain_end : choose_gain_end(p, &complete);
+    out.complete = complete;
+    out.gain_end = t_end;
+
+    // n = m: the leading coefficient 1 + K*b_n vanishes at one gain, where a root passes
+    // through infinity; that gain is never a node.
+    double t_inf = 0;
+    if (n == m) {
+        double k_inf = -1.0 / p.B.back();
+        if (k_inf * p.sign > 0 && std::abs(k_inf) < t_end) t_inf = std::abs(k_inf);
+    }
+    out.infinity_gain = t_inf;
+    auto admissible = [&](double t) {
+        return !(t_inf > 0 && std::abs(t - t_inf) <= 1e-9 * t_inf);
+    };
+
+    std::map<double, std::vector<cd>> nodes; // |K| -> roots (unordered)
+    nodes[0.0] = p.poles;
+    solver sv{p, n};
+
+    // Initial grid: t_end * (i/M)^3 (roots leave multiple poles like K^(1/k) and head out
+    // like K^(1/(n-m))), the critical gains, the end.
+    std::vector<double> init;
+    for (double g : p.critical_gains)
+        if (g > 0 && g < t_end && admissible(g)) init.push_back(g);
+    int budget_nodes = opt.steps + 1;
+    int M = std::max(2, std::min(opt.steps / 4, budget_nodes - 1 - static_cast<int>(init.size())));
+    for (int i = 1; i < M; ++i) {
+        double u = static_cast<double>(i) / M;
+        double t = t_end * u * u * u;
+        if (admissible(t)) init.push_back(t);
+    }
+    init.push_back(t_end);
+    std::sort(init.begin(), init.end());
+    init.erase(std::unique(init.begin(), init.end()), init.end());
+    const std::vector<cd>* prev = &nodes[0.0];
+    for (double t : init) {
+        auto roots = sv.solve(p.sign * t, prev);
+        prev = &(nodes[t] = std::move(roots));
+    }
+
+    // Refinement: split the interval where the roots move most until the budget is spent.
+    cd c = p.center;
+    double R = p.radius, view = 3.0 * R;
+    double min_width = 1e-13 * t_end;
+    auto badness = [&](double a, double b) {
+        const auto &ra = nodes.at(a), &rb = nodes.at(b);
+        double d = spread(ra, rb, c, view);
+        double sep = std::max(std::min(separation(ra), separation(rb)), 1e-3 * R);
+        return d / std::min(R / 20.0, 0.5 * sep);
+    };
+    using item = std::pair<double, std::pair<double, double>>;
+    std::priority_queue<item> heap;
+    for (auto it = nodes.begin(); std::next(it) != nodes.end(); ++it) {
+        double a = it->first, b = std::next(it)->first;
+        heap.push({badness(a, b), {a, b}});
+    }
+    while (static_cast<int>(nodes.size()) < budget_nodes && !heap.empty()) {
+        auto [bad, ab] = heap.top();
+        heap.pop();
+        auto [a, b] = ab;
+        if (b - a <= min_width || bad <= 0) continue;
+        double t = 0.5 * (a + b);
+        if (!admissible(t)) t = t < t_inf ? t_inf * (1 - 1e-7) : t_inf * (1 + 1e-7);
+        if (t <= a || t >= b || nodes.count(t)) continue;
+        auto roots = sv.solve(p.sign * t, &nodes.at(a));
+        nodes[t] = std::move(roots);
+        heap.push({badness(a, t), {a, t}});
+        heap.push({badness(t, b), {t, b}});
+    }
+
+    // Order every node's roots like the previous node's: the branches.
+    std::vector<std::vector<cd>> ordered;
+    ordered.reserve(nodes.size());
+    for (auto& [t, roots] : nodes) {
+        out.gains.push_back(p.sign * t);
+        if (ordered.empty()) {
+            ordered.push_back(roots);
+        } else {
+            std::vector<cd> next = roots;
+            match_roots(ordered.back(), next);
+            ordered.push_back(std::move(next));
+        }
+    }
+    out.fallbacks = sv.fallbacks;
+    for (size_t k = 0; k < ordered.size(); ++k)
+        for (const auto& z : ordered[k])
+            out.max_residual = std::max(out.max_residual, relative_residual(p, out.gains[k], z));
+
+    out.branches.resize(n);
+    for (int i = 0; i < n; ++i) {
+        traced_branch& br = out.branches[i];
+        br.from_pole = i;
+        br.s.reserve(ordered.size());
+        for (const auto& row : ordered) br.s.push_back(row[i]);
+        if (t_inf > 0) {
+            // the branch whose root is largest on either side of t_inf
+            auto after = nodes.upper_bound(t_inf);
+            if (after != nodes.end() && after != nodes.begin()) {
+                size_t k = static_cast<size_t>(std::distance(nodes.begin(), after));
+                double big = 0;
+                int who = 0;
+                for (int j = 0; j < n; ++j)
+                    if (std::abs(ordered[k][j]) > big) big = std::abs(ordered[k][j]), who = j;
+                br.through_infinity = who == i;
+            }
+        }
+    }
+    // Where each branch ends: at a zero (closest assignment) or out along an asymptote.
+    std::vector<int> near;
+    for (int i = 0; i < n; ++i) {
+        const cd& z = out.branches[i].s.back();
+        double dz = std::numeric_limits<double>::infinity();
+        for (const auto& zz : p.zeros) dz = std::min(dz, std::abs(z - zz));
+        if (dz <= 0.05 * R) near.push_back(i);
+    }
+    if (!near.empty() && !p.zeros.empty()) {
+        int k = static_cast<int>(std::max(near.size(), p.zeros.size()));
+        std::vector<double> cost(static_cast<size_t>(k) * k, 0.0);
+        for (int a = 0; a < k; ++a)
+            for (int b = 0; b < k; ++b)
+                cost[a * k + b] = (a < static_cast<int>(near.size()) && b < static_cast<int>(p.zeros.size()))
+                                      ? std::norm(out.branches[near[a]].s.back() - p.zeros[b])
+                                      : 0.0;
+        auto asg = min_cost_assignment(cost, k);
+        for (size_t a = 0; a < near.size(); ++a)
+            if (asg[a] < static_cast<int>(p.zeros.size())) out.branches[near[a]].to_zero = asg[a];
+    }
+    for (auto& br : out.branches) {
+        if (br.to_zero >= 0 || n == m) continue;
+        cd d = br.s.back() - cd(p.centroid, 0);
+        double ang = std::atan2(d.imag(), d.real()) * 180.0 / M_PI;
+        double best = 1e9;
+        for (double a : p.asymptote_angles) {
+            double diff = std::abs(std::remainder(ang - a, 360.0));
+            if (diff < best) best = diff, br.asymptote_angle = a;
+        }
+        br.to_infinity = true;
+    }
+    return out;
+}
+
+} // namespace sdomain::locus
