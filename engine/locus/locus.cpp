@@ -116,7 +116,7 @@ void describe(root_locus& r, core::context& ctx) {
                                "The branches start at the open-loop poles (" + kn + " = 0) and end at the open-loop zeros or at "
                                "infinity (" + kn + " -> " + (pos ? "oo" : "-oo") + ").");
         math_line a;
-        a.note("A(s)", "A(s)").eq() << GiNaC::factor(Ae);
+        a.note("A(s)", "A(s)").eq() << factored_expr(r.loop.A.leading(), factors_of(r.poles), s);
         st.math.push_back(a);
         math_line p;
         p.note("poles: ", "\\text{poles: }");
@@ -127,7 +127,7 @@ void describe(root_locus& r, core::context& ctx) {
         }
         st.math.push_back(p);
         math_line b;
-        b.note("B(s)", "B(s)").eq() << GiNaC::factor(Be);
+        b.note("B(s)", "B(s)").eq() << factored_expr(r.loop.B.leading(), factors_of(r.zeros), s);
         st.math.push_back(b);
         math_line z;
         z.note("zeros: ", "\\text{zeros: }");
@@ -213,7 +213,7 @@ void describe(root_locus& r, core::context& ctx) {
         st.math.push_back(dk);
         math_line e;
         e.note("B(s)A'(s) - B'(s)A(s)", "B(s)A'(s) - B'(s)A(s)").eq() << D;
-        ex f = GiNaC::factor(D);
+        ex f = factored_expr(r.breaks.derivative_numerator.leading(), r.breaks.factors, s);
         if (!f.is_equal(D)) e.eq() << f;
         e.note(" = 0", " = 0");
         st.math.push_back(e);
@@ -243,7 +243,8 @@ void describe(root_locus& r, core::context& ctx) {
                                "Substitute s = jw in the characteristic equation and set its real and imaginary parts to "
                                "zero; the solutions w > 0 (and w = 0, a root through the origin) with their gains are the "
                                "crossings.");
-        ex w = ctx.parameter(kn == "omega" ? "w" : "omega");
+        std::string w_name = kn == "omega" ? "w" : "omega";
+        ex w = ctx.parameter(w_name);
         ex u = GiNaC::pow(w, 2);
         ex re = GiNaC::expand(r.jw.RA.to_expr(u) + K * r.jw.RB.to_expr(u));
         ex im = GiNaC::expand(w * (r.jw.IA.to_expr(u) + K * r.jw.IB.to_expr(u)));
@@ -262,14 +263,14 @@ void describe(root_locus& r, core::context& ctx) {
             math_line el;
             ex E = GiNaC::expand(w * r.jw.eliminant.to_expr(u));
             el.note("eliminating " + kn + ": ", "\\text{eliminating } " + core::latex_name(kn) + ":\\ ") << E;
-            ex fe = GiNaC::factor(E);
+            ex fe = w * factored_expr(r.jw.eliminant.leading(), r.jw.eliminant_factors, u);
             if (!fe.is_equal(E)) el.eq() << fe;
             el.note(" = 0", " = 0");
             st.math.push_back(el);
         }
         for (const auto& c : r.jw.crossings) {
             math_line x;
-            x.note("w", "\\omega").eq() << c.omega;
+            x.note(w_name, "\\omega").eq() << c.omega;
             approx_note(x, c.omega, c.omega_value);
             x.note(",  " + kn, ",\\quad " + core::latex_name(kn)).eq() << c.K;
             approx_note(x, c.K, c.K_value);
@@ -323,8 +324,10 @@ void describe(root_locus& r, core::context& ctx) {
             st.math.push_back(p);
             math_line th;
             int k = a.at.multiplicity;
-            th.note(k > 1 ? std::to_string(k) + "*theta = " + base + " deg + phi (mod 360 deg): theta" : "theta = " + base + " deg + phi",
-                    k > 1 ? std::to_string(k) + "\\theta = " + base + "^\\circ + \\phi \\pmod{360^\\circ}:\\ \\theta" : "\\theta = " + base + "^\\circ + \\phi");
+            th.note(k > 1 ? std::to_string(k) + "*theta = " + base + " deg + phi (mod 360 deg): theta"
+                          : "theta = " + base + " deg + phi (mod 360 deg)",
+                    k > 1 ? std::to_string(k) + "\\theta = " + base + "^\\circ + \\phi \\pmod{360^\\circ}:\\ \\theta"
+                          : "\\theta = " + base + "^\\circ + \\phi \\pmod{360^\\circ}");
             th.eq() << a.angle;
             if (!is_a<numeric>(a.angle)) degrees(th.note(" = ", " = "), deg(a.angle_value));
             else th.note(" deg", "^\\circ");

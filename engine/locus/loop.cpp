@@ -49,8 +49,8 @@ loop_form make_loop(const ex& g, core::context& ctx, const std::string& gain_nam
 
     core::rational_function rf = core::make_rational_function(g, ctx);
     if (!rf.delay.is_zero())
-        throw unsupported_error("the loop has a dead time exp(-" + core::to_text(rf.delay) +
-                                "*s); the root locus of a delayed loop is not a polynomial problem "
+        throw unsupported_error("the loop has a dead time " + core::to_text(GiNaC::exp(-rf.delay * s)) +
+                                "; the root locus of a delayed loop is not a polynomial problem "
                                 "and is not supported");
     ex N = rf.num.to_expr(s), D = rf.den.to_expr(s);
     lf.gain_in_input = GiNaC::expand(N).has(K) || GiNaC::expand(D).has(K);

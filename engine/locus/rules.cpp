@@ -117,6 +117,32 @@ std::vector<algebraic_point> roots_of(const core::qpoly& p, const core::context&
     return out;
 }
 
+std::vector<std::pair<core::qpoly, int>> factors_of(const std::vector<algebraic_point>& roots) {
+    std::vector<std::pair<core::qpoly, int>> out;
+    for (const auto& r : roots) {
+        bool seen = false;
+        for (const auto& f : out) seen = seen || f.first == r.factor;
+        if (!seen) out.emplace_back(r.factor, r.multiplicity);
+    }
+    return out;
+}
+
+ex factored_expr(const numeric& lc, const std::vector<std::pair<core::qpoly, int>>& factors, const ex& x) {
+    numeric content = lc;
+    ex prod = 1;
+    for (const auto& [f, m] : factors) {
+        // f monic rational: times the lcm of the denominators, divided by the gcd of the
+        // numerators, is a primitive integer polynomial
+        numeric l = 1, g = 0;
+        for (const auto& c : f.coeffs()) l = GiNaC::lcm(l, c.denom());
+        for (const auto& c : f.coeffs()) g = GiNaC::gcd(g, (c * l).numer());
+        numeric scale = l / g;
+        prod *= GiNaC::pow((f * scale).to_expr(x), m);
+        content /= GiNaC::pow(scale, numeric(m));
+    }
+    return content * prod;
+}
+
 int effective_sign(const core::qpoly& B, int sign) { return B.leading().is_negative() ? -sign : sign; }
 
 GiNaC::ex normalize_degrees(const ex& angle, double value, double* normalized) {
@@ -222,7 +248,9 @@ break_rule break_points(const core::qpoly& A, const core::qpoly& B, int sign, co
     break_rule r;
     r.derivative_numerator = B * A.derivative() - B.derivative() * A;
     digits_guard guard(work_digits);
-    for (auto& pt : roots_of(r.derivative_numerator, ctx)) {
+    std::vector<algebraic_point> roots = roots_of(r.derivative_numerator, ctx);
+    r.factors = factors_of(roots);
+    for (auto& pt : roots) {
         break_point bp;
         bp.branches = pt.multiplicity + 1;
         if (divides(pt.factor, A)) {
@@ -308,7 +336,9 @@ jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign, const
         r.notes.push_back("A(jw)*B(-jw) is real for every w: the locus runs along the jw axis");
         return r;
     }
-    for (auto& u : roots_of(r.eliminant, ctx)) {
+    std::vector<algebraic_point> us = roots_of(r.eliminant, ctx);
+    r.eliminant_factors = factors_of(us);
+    for (auto& u : us) {
         if (u.factor.degree() == 1 && u.factor.coeff(0).is_zero()) continue; // u = 0: done above
         bool positive;
         if (u.has_quad) positive = u.q.is_real() && u.q.sign() > 0;

@@ -44,6 +44,15 @@ struct algebraic_point {
 /// imaginary part (descending).
 std::vector<algebraic_point> roots_of(const core::qpoly& p, const core::context& ctx);
 
+/// The distinct irreducible factors (monic) of the points' polynomial with multiplicities.
+std::vector<std::pair<core::qpoly, int>> factors_of(const std::vector<algebraic_point>& roots);
+
+/// lc * prod f_i(x)^m_i with each factor scaled to integer coefficients (content and sign
+/// moved into the constant): the factored form GiNaC's factor() prints, without factoring
+/// again.
+GiNaC::ex factored_expr(const GiNaC::numeric& lc, const std::vector<std::pair<core::qpoly, int>>& factors,
+                        const GiNaC::ex& x);
+
 /// A closed part of the real axis on the locus; an infinite end has no value.
 struct axis_segment {
     bool lower_infinite = false, upper_infinite = false;
@@ -86,6 +95,7 @@ struct break_point {
 
 struct break_rule {
     core::qpoly derivative_numerator; ///< B*A' - B'*A
+    std::vector<std::pair<core::qpoly, int>> factors; ///< its irreducible factors
     std::vector<break_point> points;
     std::vector<std::string> notes;   ///< e.g. multiple zeros (K infinite) left out
 };
@@ -106,6 +116,7 @@ struct jw_rule {
     core::qpoly RA, IA, RB, IB;
     /// IA*RB - RA*IB in u = w^2: its roots u > 0 (and w = 0) are the crossings.
     core::qpoly eliminant;
+    std::vector<std::pair<core::qpoly, int>> eliminant_factors;
     bool whole_axis = false;          ///< eliminant identically zero: A(jw)B(-jw) real for all w
     std::vector<jw_crossing> crossings; ///< every sign of K, increasing omega
     std::vector<std::string> notes;

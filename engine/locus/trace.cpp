@@ -21,6 +21,16 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 /// a few rounding errors of the evaluation, far below the 1e-9 the tests ask for.
 constexpr double converged = 1e-13;
 
+// |z| without hypot's care for overflow (the values here stay far below 1e150).
+inline double mag(cd z) { return std::sqrt(z.real() * z.real() + z.imag() * z.imag()); }
+inline double abs_fast(cd z) { return mag(z); }
+inline double mag2(cd z) { return z.real() * z.real() + z.imag() * z.imag(); }
+// a/b without the C99 Annex G special cases of __divdc3.
+inline cd quot(cd a, cd b) {
+    double d = mag2(b);
+    return {(a.real() * b.real() + a.imag() * b.imag()) / d, (a.imag() * b.real() - a.real() * b.imag()) / d};
+}
+
 std::vector<double> coefficients(const locus_problem& p, double K) {
     std::vector<double> c(p.A.size(), 0.0);
     for (size_t i = 0; i < p.A.size(); ++i) c[i] = p.A[i];
@@ -35,7 +45,7 @@ void horner(const std::vector<double>& c, cd z, cd& v, cd& d, double& scale) {
     v = c[n];
     d = 0;
     scale = std::abs(c[n]);
-    double az = std::abs(z);
+    double az = mag(z);
     for (int k = n - 1; k >= 0; --k) {
         d = d * z + v;
         v = v * z + c[k];
@@ -47,13 +57,15 @@ double residual(const std::vector<double>& c, cd z) {
     cd v, d;
     double sc;
     horner(c, z, v, d, sc);
-    return sc > 0 ? std::abs(v) / sc : 0.0;
+    return sc > 0 ? mag(v) / sc : 0.0;
 }
 
 // Aberth-Ehrlich iterations (Gauss-Seidel form) from the approximations z.
-bool aberth(const std::vector<double>& c, std::vector<cd>& z, int max_iter) {
+// On success `worst` is the largest relative residual of the converged roots.
+bool aberth(const std::vector<double>& c, std::vector<cd>& z, int max_iter, double* worst = nullptr) {
     int n = static_cast<int>(z.size());
     std::vector<char> done(n, 0);
+    double res = 0;
     for (int it = 0; it < max_iter; ++it) {
         bool all = true;
         for (int i = 0; i < n; ++i) {
@@ -61,8 +73,9 @@ bool aberth(const std::vector<double>& c, std::vector<cd>& z, int max_iter) {
             cd v, d;
             double sc;
             horner(c, z[i], v, d, sc);
-            if (std::abs(v) <= converged * sc) {
+            if (mag2(v) <= converged * converged * sc * sc) {
                 done[i] = 1;
+                if (sc > 0) res = std::max(res, mag(v) / sc);
                 continue;
             }
             all = false;
@@ -70,16 +83,19 @@ bool aberth(const std::vector<double>& c, std::vector<cd>& z, int max_iter) {
             for (int j = 0; j < n; ++j) {
                 if (j == i) continue;
                 cd diff = z[i] - z[j];
-                if (diff == 0.0) diff = cd(eps, eps) * std::max(1.0, std::abs(z[i]));
-                sum += 1.0 / diff;
+                if (diff == 0.0) diff = cd(eps, eps) * std::max(1.0, mag(z[i]));
+                sum += quot(1.0, diff);
             }
             if (d == 0.0) d = cd(eps, 0) * sc;
-            cd ratio = v / d;
-            cd w = ratio / (1.0 - ratio * sum);
+            cd ratio = quot(v, d);
+            cd w = quot(ratio, 1.0 - ratio * sum);
             if (!std::isfinite(w.real()) || !std::isfinite(w.imag())) return false;
             z[i] -= w;
         }
-        if (all) return true;
+        if (all) {
+            if (worst) *worst = res;
+            return true;
+        }
     }
     return false;
 }
@@ -90,18 +106,19 @@ bool vieta_ok(const std::vector<double>& c, const std::vector<cd>& z) {
     int n = static_cast<int>(c.size()) - 1;
     if (n < 1) return z.empty();
     cd s1 = 0, s2 = 0;
-    double mag = 0, mag2 = 0;
+    double mag_sum = 0, mag2_sum = 0;
     for (const auto& r : z) {
         s1 += r;
         s2 += r * r;
-        mag += std::abs(r);
-        mag2 += std::norm(r);
+        mag_sum += abs_fast(r);
+        mag2_sum += std::norm(r);
     }
     double e1 = -c[n - 1] / c[n];
     double e2 = n >= 2 ? c[n - 2] / c[n] : 0.0;
     double want2 = e1 * e1 - 2 * e2;
-    return std::abs(s1 - e1) <= 1e-8 * (mag + 1e-300) + 1e-300 &&
-           std::abs(s2 - want2) <= 1e-8 * (mag2 + 1e-300) + 1e-300;
+    // Near a multiple root the converged approximations scatter by ~sqrt(1e-13); a lost
+    // root shows as an error of the order of the distance between roots.
+    return abs_fast(s1 - e1) <= 1e-6 * mag_sum + 1e-300 && abs_fast(s2 - want2) <= 1e-6 * mag2_sum + 1e-300;
 }
 
 std::vector<cd> eigen_roots(const std::vector<double>& c) {
@@ -127,6 +144,7 @@ struct solver {
     const locus_problem& p;
     int degree;
     int fallbacks = 0;
+    double worst = 0; ///< largest relative residual of the roots returned so far
 
     std::vector<cd> solve(double K, const std::vector<cd>* start) {
         std::vector<double> c = coefficients(p, K);
@@ -136,51 +154,72 @@ struct solver {
             bool distinct = true;
             for (size_t i = 0; i < z.size() && distinct; ++i)
                 for (size_t j = i + 1; j < z.size(); ++j)
-                    if (std::abs(z[i] - z[j]) <= 1e-12 * std::max(1.0, std::abs(z[i]))) {
+                    if (mag2(z[i] - z[j]) <= 1e-24 * std::max(1.0, mag2(z[i]))) {
                         distinct = false;
                         break;
                     }
-            if (distinct && aberth(c, z, 40) && vieta_ok(c, z)) return z;
+            double res = 0;
+            if (distinct && aberth(c, z, 40, &res) && vieta_ok(c, z)) {
+                worst = std::max(worst, res);
+                return z;
+            }
         }
         ++fallbacks;
         std::vector<cd> z = eigen_roots(c);
         std::vector<cd> polished = z;
-        if (aberth(c, polished, 60) && vieta_ok(c, polished)) return polished;
+        double res = 0;
+        if (aberth(c, polished, 60, &res) && vieta_ok(c, polished)) {
+            worst = std::max(worst, res);
+            return polished;
+        }
         // keep whichever is closer to the polynomial
         double r1 = 0, r2 = 0;
         for (const auto& x : z) r1 = std::max(r1, residual(c, x));
         for (const auto& x : polished) r2 = std::max(r2, residual(c, x));
-        return vieta_ok(c, polished) && r2 <= r1 ? polished : z;
+        bool take = vieta_ok(c, polished) && r2 <= r1;
+        worst = std::max(worst, take ? r2 : r1);
+        return take ? polished : z;
     }
 };
 
 // The point projected onto the disc of radius R about c (points far out all look alike).
 cd clamp(cd z, cd c, double R) {
     cd d = z - c;
-    double a = std::abs(d);
+    double a = mag(d);
     return a <= R ? z : c + d * (R / a);
 }
 
+// A node of the gain grid: its roots, their projections onto the view disc, and the
+// smallest distance between two of them.
+struct node {
+    std::vector<cd> roots, clamped;
+    double sep = 0;
+    bool out_of_view = false;
+
+    node() = default;
+    node(std::vector<cd> r, cd c, double R) : roots(std::move(r)) {
+        double s2 = std::numeric_limits<double>::infinity();
+        for (size_t i = 0; i < roots.size(); ++i) {
+            clamped.push_back(clamp(roots[i], c, R));
+            if (mag2(roots[i] - c) > R * R) out_of_view = true;
+            for (size_t j = i + 1; j < roots.size(); ++j) s2 = std::min(s2, mag2(roots[i] - roots[j]));
+        }
+        sep = std::sqrt(s2);
+    }
+};
+
 // Hausdorff distance between two root sets, each root clamped to the view.
-double spread(const std::vector<cd>& a, const std::vector<cd>& b, cd c, double R) {
+double spread(const node& a, const node& b) {
     double worst = 0;
     for (int pass = 0; pass < 2; ++pass) {
-        const auto &x = pass ? b : a, &y = pass ? a : b;
+        const auto &x = pass ? b.clamped : a.clamped, &y = pass ? a.clamped : b.clamped;
         for (const auto& u : x) {
             double best = std::numeric_limits<double>::infinity();
-            cd cu = clamp(u, c, R);
-            for (const auto& v : y) best = std::min(best, std::abs(cu - clamp(v, c, R)));
+            for (const auto& v : y) best = std::min(best, mag2(u - v));
             worst = std::max(worst, best);
         }
     }
-    return worst;
-}
-
-double separation(const std::vector<cd>& a) {
-    double s = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < a.size(); ++i)
-        for (size_t j = i + 1; j < a.size(); ++j) s = std::min(s, std::abs(a[i] - a[j]));
-    return s;
+    return std::sqrt(worst);
 }
 
 } // namespace
@@ -254,8 +293,10 @@ trace_result trace_branches(const locus_problem& p, const trace_options& opt) {
         return !(t_inf > 0 && std::abs(t - t_inf) <= 1e-9 * t_inf);
     };
 
-    std::map<double, std::vector<cd>> nodes; // |K| -> roots (unordered)
-    nodes[0.0] = p.poles;
+    cd c = p.center;
+    double R = p.radius, view = 3.0 * R;
+    std::map<double, node> nodes; // |K| -> roots (unordered)
+    nodes[0.0] = node(p.poles, c, view);
     solver sv{p, n};
 
     // Initial grid: t_end * (i/M)^3 (roots leave multiple poles like K^(1/k) and head out
@@ -273,20 +314,21 @@ trace_result trace_branches(const locus_problem& p, const trace_options& opt) {
     init.push_back(t_end);
     std::sort(init.begin(), init.end());
     init.erase(std::unique(init.begin(), init.end()), init.end());
-    const std::vector<cd>* prev = &nodes[0.0];
+    const std::vector<cd>* prev = &nodes[0.0].roots;
     for (double t : init) {
         auto roots = sv.solve(p.sign * t, prev);
-        prev = &(nodes[t] = std::move(roots));
+        prev = &(nodes[t] = node(std::move(roots), c, view)).roots;
     }
 
     // Refinement: split the interval where the roots move most until the budget is spent.
-    cd c = p.center;
-    double R = p.radius, view = 3.0 * R;
     double min_width = 1e-13 * t_end;
     auto badness = [&](double a, double b) {
-        const auto &ra = nodes.at(a), &rb = nodes.at(b);
-        double d = spread(ra, rb, c, view);
-        double sep = std::max(std::min(separation(ra), separation(rb)), 1e-3 * R);
+        const node &na = nodes.at(a), &nb = nodes.at(b);
+        // Around the gain where a root passes through infinity nothing more is to be seen
+        // once it is out of the picture on both sides.
+        if (t_inf > a && t_inf < b && na.out_of_view && nb.out_of_view) return 0.0;
+        double d = spread(na, nb);
+        double sep = std::max(std::min(na.sep, nb.sep), 1e-3 * R);
         return d / std::min(R / 20.0, 0.5 * sep);
     };
     using item = std::pair<double, std::pair<double, double>>;
@@ -303,8 +345,10 @@ trace_result trace_branches(const locus_problem& p, const trace_options& opt) {
         double t = 0.5 * (a + b);
         if (!admissible(t)) t = t < t_inf ? t_inf * (1 - 1e-7) : t_inf * (1 + 1e-7);
         if (t <= a || t >= b || nodes.count(t)) continue;
-        auto roots = sv.solve(p.sign * t, &nodes.at(a));
-        nodes[t] = std::move(roots);
+        // start from the end whose roots are distinct (not the multiple poles at K = 0)
+        const auto& from = a == 0.0 ? nodes.at(b).roots : nodes.at(a).roots;
+        auto roots = sv.solve(p.sign * t, &from);
+        nodes[t] = node(std::move(roots), c, view);
         heap.push({badness(a, t), {a, t}});
         heap.push({badness(t, b), {t, b}});
     }
@@ -312,20 +356,18 @@ trace_result trace_branches(const locus_problem& p, const trace_options& opt) {
     // Order every node's roots like the previous node's: the branches.
     std::vector<std::vector<cd>> ordered;
     ordered.reserve(nodes.size());
-    for (auto& [t, roots] : nodes) {
+    for (auto& [t, nd] : nodes) {
         out.gains.push_back(p.sign * t);
         if (ordered.empty()) {
-            ordered.push_back(roots);
+            ordered.push_back(nd.roots);
         } else {
-            std::vector<cd> next = roots;
+            std::vector<cd> next = nd.roots;
             match_roots(ordered.back(), next);
             ordered.push_back(std::move(next));
         }
     }
     out.fallbacks = sv.fallbacks;
-    for (size_t k = 0; k < ordered.size(); ++k)
-        for (const auto& z : ordered[k])
-            out.max_residual = std::max(out.max_residual, relative_residual(p, out.gains[k], z));
+    out.max_residual = sv.worst; // the K = 0 node holds the poles, exact to rounding
 
     out.branches.resize(n);
     for (int i = 0; i < n; ++i) {

@@ -353,6 +353,10 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
             if (b.to_zero >= 0) to << nth_value(r.zeros, b.to_zero);
             else if (b.to_infinity) to.note("oo along " + fixed(b.asymptote_angle, 4) + " deg", "\\infty \\text{ along } " + fixed(b.asymptote_angle, 4) + "^\\circ");
             else to.note("(unsettled)", "\\text{(unsettled)}");
+            if (b.through_infinity)
+                to.note("  (through oo at " + kn + " = " + core::format_double(r.sign * tr.infinity_gain) + ")",
+                        "\\ (\\text{through } \\infty \\text{ at } " + core::latex_name(kn) + " = " +
+                            core::format_double(r.sign * tr.infinity_gain) + ")");
             t.rows.push_back({expr_line(nth_value(r.poles, b.from_pole)), to});
         }
         rep.add_table(t);
