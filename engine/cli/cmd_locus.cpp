@@ -42,19 +42,23 @@ int run_locus(invocation& inv) {
         po.where = core::domain::constants;
         GiNaC::ex k = parse_argument(inv.value("kmax"), ctx, po, &notes, "--kmax");
         GiNaC::ex f = GiNaC::evalf(k);
-        if (core::has_symbol(k) || !GiNaC::is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real() ||
+        if (core::has_symbol(k) || !GiNaC::is_a<GiNaC::numeric>(f) ||
+            !GiNaC::ex_to<GiNaC::numeric>(f).is_real() ||
             !GiNaC::ex_to<GiNaC::numeric>(f).is_positive())
-            throw input_error("--kmax: the end of the gain range must be a positive number (|K| for --negative)");
+            throw input_error(
+                "--kmax: the end of the gain range must be a positive number (|K| for --negative)");
         opt.gain_end = GiNaC::ex_to<GiNaC::numeric>(f).to_double();
         if (!std::isfinite(opt.gain_end) || opt.gain_end > 1e100)
-            throw unsupported_error("--kmax: " + inv.value("kmax") + " is beyond the range traced (1e100)");
+            throw unsupported_error("--kmax: " + inv.value("kmax") +
+                                    " is beyond the range traced (1e100)");
     }
     if (inv.has("at")) {
         core::parse_options po;
         po.where = core::domain::constants;
         GiNaC::ex s0 = parse_argument(inv.value("at"), ctx, po, &notes, "--at");
         if (core::has_symbol(s0))
-            throw input_error("--at: the test point must be a number such as -1+2*I, not " + core::to_text(s0));
+            throw input_error("--at: the test point must be a number such as -1+2*I, not " +
+                              core::to_text(s0));
         opt.at = s0;
     }
     apply_assumptions(inv, ctx);
@@ -67,7 +71,8 @@ int run_locus(invocation& inv) {
 
 const bool registered = register_command({
     "locus",
-    "root locus: segments, asymptotes, break points, jw crossings, departure angles (exact), traced branches",
+    "root locus: segments, asymptotes, break points, jw crossings, departure angles (exact), "
+    "traced branches",
     "locus GH",
     "GH is the open loop K*B(s)/A(s), rational in s; the gain is the symbol named by --gain\n"
     "(default K), or, when GH has no such symbol, a gain multiplying the whole loop. The\n"
@@ -79,9 +84,11 @@ const bool registered = register_command({
     {
         {"gain", "NAME", "the gain symbol (default K)"},
         {"negative", "", "the complementary root locus (K < 0)"},
-        {"at", "S0", "test point: angle criterion (on the locus?) and the gain by the magnitude criterion"},
+        {"at", "S0",
+         "test point: angle criterion (on the locus?) and the gain by the magnitude criterion"},
         {"samples", "N", "gain steps of the traced branches (default 400)"},
-        {"kmax", "K", "end of the traced gain range, |K| (default: chosen to show every branch's limit)"},
+        {"kmax", "K",
+         "end of the traced gain range, |K| (default: chosen to show every branch's limit)"},
     },
     1,
     1,

@@ -7,7 +7,8 @@
 namespace sdomain::locus {
 
 std::vector<int> min_cost_assignment(const std::vector<double>& cost, int n) {
-    if (static_cast<int>(cost.size()) != n * n) throw std::invalid_argument("min_cost_assignment: not n x n");
+    if (static_cast<int>(cost.size()) != n * n)
+        throw std::invalid_argument("min_cost_assignment: not n x n");
     // Shortest augmenting paths with row/column potentials u, v (1-based; column 0 is
     // the virtual start). p[j] is the row matched to column j.
     const double inf = std::numeric_limits<double>::infinity();
@@ -58,9 +59,11 @@ std::vector<int> min_cost_assignment(const std::vector<double>& cost, int n) {
     return row_to_col;
 }
 
-void match_roots(const std::vector<std::complex<double>>& prev, std::vector<std::complex<double>>& next) {
+void match_roots(const std::vector<std::complex<double>>& prev,
+                 std::vector<std::complex<double>>& next) {
     int n = static_cast<int>(prev.size());
-    if (static_cast<int>(next.size()) != n) throw std::invalid_argument("match_roots: sizes differ");
+    if (static_cast<int>(next.size()) != n)
+        throw std::invalid_argument("match_roots: sizes differ");
     std::vector<int> nearest(n);
     std::vector<char> taken(n, 0);
     bool bijective = true;

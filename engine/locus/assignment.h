@@ -14,6 +14,7 @@ std::vector<int> min_cost_assignment(const std::vector<double>& cost, int n);
 /// Reorder `next` so that next[i] continues prev[i]: the assignment minimising the sum of
 /// squared distances. When every root's nearest neighbour is distinct (the usual case for
 /// small steps) that is the nearest-neighbour map, found without the O(n^3) method.
-void match_roots(const std::vector<std::complex<double>>& prev, std::vector<std::complex<double>>& next);
+void match_roots(const std::vector<std::complex<double>>& prev,
+                 std::vector<std::complex<double>>& next);
 
 } // namespace sdomain::locus

@@ -35,8 +35,8 @@ numeric eval_numeric(const core::qpoly& p, const numeric& x) {
 } // namespace
 
 point_test test_point(const ex& s0, const core::qpoly& A, const core::qpoly& B,
-                      const std::vector<algebraic_point>& poles, const std::vector<algebraic_point>& zeros,
-                      int sign) {
+                      const std::vector<algebraic_point>& poles,
+                      const std::vector<algebraic_point>& zeros, int sign) {
     point_test r;
     r.s0 = s0;
     digits_guard guard(50);

@@ -21,15 +21,15 @@ namespace sdomain::locus {
 struct point_test {
     GiNaC::ex s0;
     std::complex<double> s0_value;
-    bool exact = true;            ///< decided exactly (s0 in a quadratic field); else at 50 digits
-    GiNaC::ex angle;              ///< arg(B(s0)/A(s0)) in degrees, (-180, 180] (the angle of G at K > 0)
+    bool exact = true; ///< decided exactly (s0 in a quadratic field); else at 50 digits
+    GiNaC::ex angle;   ///< arg(B(s0)/A(s0)) in degrees, (-180, 180] (the angle of G at K > 0)
     double angle_value = 0;
-    bool on_locus = false;        ///< on the locus of the requested sign
+    bool on_locus = false; ///< on the locus of the requested sign
     point_kind kind = point_kind::off;
     bool at_pole = false, at_zero = false;
-    GiNaC::ex K_magnitude;        ///< |A(s0)/B(s0)|: the gain by the magnitude criterion
+    GiNaC::ex K_magnitude; ///< |A(s0)/B(s0)|: the gain by the magnitude criterion
     double K_magnitude_value = 0;
-    GiNaC::ex K;                  ///< -A(s0)/B(s0) when real (on a locus), else undefined
+    GiNaC::ex K; ///< -A(s0)/B(s0) when real (on a locus), else undefined
     double K_value = 0;
     std::vector<angle_term> terms; ///< angles and lengths of the vectors from poles and zeros
     std::vector<double> lengths;   ///< |s0 - pole/zero| in the order of terms
@@ -39,7 +39,7 @@ struct point_test {
 
 /// Test s0 (a constant expression). Throws input_error when s0 is not a number.
 point_test test_point(const GiNaC::ex& s0, const core::qpoly& A, const core::qpoly& B,
-                      const std::vector<algebraic_point>& poles, const std::vector<algebraic_point>& zeros,
-                      int sign);
+                      const std::vector<algebraic_point>& poles,
+                      const std::vector<algebraic_point>& zeros, int sign);
 
 } // namespace sdomain::locus

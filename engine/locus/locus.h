@@ -25,10 +25,10 @@ class context;
 namespace sdomain::locus {
 
 struct locus_options {
-    int sign = 1;            ///< +1: the root locus (K >= 0); -1: the complementary locus (--negative)
-    int steps = 400;         ///< gain steps of the trace
-    double gain_end = 0;     ///< |K| at the end of the trace; 0 chooses it
-    bool trace = true;       ///< trace the branches
+    int sign = 1;        ///< +1: the root locus (K >= 0); -1: the complementary locus (--negative)
+    int steps = 400;     ///< gain steps of the trace
+    double gain_end = 0; ///< |K| at the end of the trace; 0 chooses it
+    bool trace = true;   ///< trace the branches
     std::optional<GiNaC::ex> at; ///< test point s0 (--at)
 };
 
@@ -42,26 +42,26 @@ struct view_box {
 
 struct root_locus {
     loop_form loop;
-    GiNaC::ex s;                               ///< the context's s
+    GiNaC::ex s; ///< the context's s
     /// The equivalent loop K*numerator/denominator, A + K*B and B*A' - B'*A in s.
     GiNaC::ex numerator, denominator, characteristic, break_polynomial;
     int sign = 1;
-    int n = 0, m = 0;                          ///< open-loop poles, zeros
-    std::vector<algebraic_point> poles, zeros; ///< distinct, with multiplicities
-    bool exact = true;                         ///< every pole and zero exact
-    std::vector<axis_segment> segments;        ///< rule 3
-    asymptote_rule asymptotes;                 ///< rules 4, 5
-    break_rule breaks;                         ///< rule 6
-    jw_rule jw;                                ///< jw crossings (every sign of K)
+    int n = 0, m = 0;                             ///< open-loop poles, zeros
+    std::vector<algebraic_point> poles, zeros;    ///< distinct, with multiplicities
+    bool exact = true;                            ///< every pole and zero exact
+    std::vector<axis_segment> segments;           ///< rule 3
+    asymptote_rule asymptotes;                    ///< rules 4, 5
+    break_rule breaks;                            ///< rule 6
+    jw_rule jw;                                   ///< jw crossings (every sign of K)
     std::vector<angle_rule> departures, arrivals; ///< rule 7
-    locus_problem problem;                     ///< the numeric data the trace used
+    locus_problem problem;                        ///< the numeric data the trace used
     bool traced = false;
     trace_result trace;
     std::optional<point_test> at;
     view_box view;
     std::vector<std::string> notes;
     core::derivation steps;
-    core::verification check;                  ///< filled by verify_locus (--verify)
+    core::verification check; ///< filled by verify_locus (--verify)
 };
 
 /// Everything for the loop. Throws std::invalid_argument-derived input_error for bad

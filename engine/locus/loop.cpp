@@ -14,9 +14,13 @@ using GiNaC::ex_to;
 using GiNaC::is_a;
 using GiNaC::numeric;
 
-ex loop_form::loop_expr(const ex& s) const { return gain * B.to_expr(s) / A.to_expr(s); }
+ex loop_form::loop_expr(const ex& s) const {
+    return gain * B.to_expr(s) / A.to_expr(s);
+}
 
-ex loop_form::characteristic(const ex& s) const { return A.to_expr(s) + gain * B.to_expr(s); }
+ex loop_form::characteristic(const ex& s) const {
+    return A.to_expr(s) + gain * B.to_expr(s);
+}
 
 namespace {
 
@@ -31,8 +35,9 @@ core::qpoly rational_poly(const ex& e, const ex& s) {
     core::poly p = core::poly::from_expr(GiNaC::expand(e), s);
     for (const auto& c : p.coeffs()) {
         if (!core::is_rational_number(c))
-            throw unsupported_error("the loop has the coefficient " + core::to_text(c) +
-                                    "; the root locus needs rational coefficients (decimals are fine)");
+            throw unsupported_error(
+                "the loop has the coefficient " + core::to_text(c) +
+                "; the root locus needs rational coefficients (decimals are fine)");
     }
     return core::qpoly::from_poly(p);
 }
@@ -49,7 +54,8 @@ loop_form make_loop(const ex& g, core::context& ctx, const std::string& gain_nam
 
     core::rational_function rf = core::make_rational_function(g, ctx);
     if (!rf.delay.is_zero())
-        throw unsupported_error("the loop has a dead time " + core::to_text(GiNaC::exp(-rf.delay * s)) +
+        throw unsupported_error("the loop has a dead time " +
+                                core::to_text(GiNaC::exp(-rf.delay * s)) +
                                 "; the root locus of a delayed loop is not a polynomial problem "
                                 "and is not supported");
     ex N = rf.num.to_expr(s), D = rf.den.to_expr(s);
@@ -62,7 +68,8 @@ loop_form make_loop(const ex& g, core::context& ctx, const std::string& gain_nam
         std::string hint = !lf.gain_in_input && others.size() == 1
                                ? "; to vary it, name it with --gain " + core::to_text(others[0])
                                : "; give them numeric values";
-        throw input_error("the loop depends on " + names_of(others) + " besides the gain " + gain_name + hint);
+        throw input_error("the loop depends on " + names_of(others) + " besides the gain " +
+                          gain_name + hint);
     }
     if (GiNaC::expand(N).is_zero()) throw input_error("the loop is zero: there is no root locus");
 
@@ -70,29 +77,33 @@ loop_form make_loop(const ex& g, core::context& ctx, const std::string& gain_nam
     if (lf.gain_in_input) {
         ex P = GiNaC::expand(D + N);
         if (!P.is_polynomial(K))
-            throw unsupported_error("the gain " + gain_name + " enters the loop non-polynomially; a root "
-                                    "locus needs 1 + G = 0 in the form A(s) + " + gain_name + "*B(s) = 0");
+            throw unsupported_error("the gain " + gain_name +
+                                    " enters the loop non-polynomially; a root "
+                                    "locus needs 1 + G = 0 in the form A(s) + " +
+                                    gain_name + "*B(s) = 0");
         int deg = P.degree(K);
         if (deg == 0)
-            throw input_error("the gain " + gain_name + " cancels from 1 + G = 0: the closed-loop poles do not "
+            throw input_error("the gain " + gain_name +
+                              " cancels from 1 + G = 0: the closed-loop poles do not "
                               "depend on it");
         if (deg > 1)
             throw unsupported_error("the gain " + gain_name + " enters 1 + G = 0 non-linearly (" +
-                                    core::to_text(P.collect(K)) + " = 0 has degree " + std::to_string(deg) +
-                                    " in " + gain_name + "); a root locus needs A(s) + " + gain_name +
-                                    "*B(s) = 0");
+                                    core::to_text(P.collect(K)) + " = 0 has degree " +
+                                    std::to_string(deg) + " in " + gain_name +
+                                    "); a root locus needs A(s) + " + gain_name + "*B(s) = 0");
         P0 = P.coeff(K, 0);
         P1 = P.coeff(K, 1);
         lf.standard_form = !GiNaC::expand(D).has(K) && GiNaC::expand(N / K).is_polynomial(s) &&
                            !GiNaC::expand(N / K).has(K);
         if (!lf.standard_form)
-            lf.notes.push_back("1 + G = 0 is linear in " + gain_name + ": it reads A(s) + " + gain_name +
-                               "*B(s) = 0 with the equivalent loop " + gain_name + "*B(s)/A(s) below");
+            lf.notes.push_back("1 + G = 0 is linear in " + gain_name + ": it reads A(s) + " +
+                               gain_name + "*B(s) = 0 with the equivalent loop " + gain_name +
+                               "*B(s)/A(s) below");
     } else {
         P0 = D;
         P1 = N;
-        lf.notes.push_back("G has no " + gain_name + ": the gain " + gain_name + " multiplies the whole loop, " +
-                           gain_name + "*G(s)");
+        lf.notes.push_back("G has no " + gain_name + ": the gain " + gain_name +
+                           " multiplies the whole loop, " + gain_name + "*G(s)");
     }
 
     core::qpoly A = rational_poly(P0, s), B = rational_poly(P1, s);
@@ -106,13 +117,15 @@ loop_form make_loop(const ex& g, core::context& ctx, const std::string& gain_nam
         A = core::quo(A, g0);
         B = core::quo(B, g0);
         lf.fixed = g0;
-        lf.notes.push_back("the factor " + core::to_text(g0.to_expr(s)) +
-                           " is common to both sides of A + K*B = 0: its roots are closed-loop poles for "
-                           "every gain and are left out of the locus");
+        lf.notes.push_back(
+            "the factor " + core::to_text(g0.to_expr(s)) +
+            " is common to both sides of A + K*B = 0: its roots are closed-loop poles for "
+            "every gain and are left out of the locus");
     }
     if (B.degree() > A.degree())
-        throw unsupported_error("the loop has more zeros than poles (" + std::to_string(B.degree()) + " > " +
-                                std::to_string(A.degree()) + "): improper loops are not supported");
+        throw unsupported_error("the loop has more zeros than poles (" +
+                                std::to_string(B.degree()) + " > " + std::to_string(A.degree()) +
+                                "): improper loops are not supported");
     if (A.degree() < 1)
         throw input_error("the characteristic equation has no roots that move with " + gain_name);
     if (A.degree() > max_locus_order)

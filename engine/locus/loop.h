@@ -16,14 +16,14 @@ class context;
 namespace sdomain::locus {
 
 struct loop_form {
-    GiNaC::ex input;          ///< G as parsed
-    GiNaC::ex gain;           ///< the gain symbol K (a real parameter of the context)
+    GiNaC::ex input; ///< G as parsed
+    GiNaC::ex gain;  ///< the gain symbol K (a real parameter of the context)
     std::string gain_name;
     bool gain_in_input = true; ///< K occurs in G (else it multiplies the whole loop)
     /// G = K*B/A with A, B free of K; false when 1 + G = 0 only becomes A + K*B = 0
     /// after clearing denominators (e.g. K/(s*(s + K)) gives s^2 + K*(s + 1)).
     bool standard_form = true;
-    core::qpoly A, B;         ///< A monic; the closed-loop poles are the roots of A + K*B
+    core::qpoly A, B; ///< A monic; the closed-loop poles are the roots of A + K*B
     /// A common factor of the two sides (roots that are closed-loop poles for every K),
     /// divided out; 1 when there is none.
     core::qpoly fixed;

@@ -53,7 +53,8 @@ bool is_square(const numeric& q, numeric& root) {
 
 } // namespace
 
-quad::quad(numeric a_, numeric b_, numeric d_) : a(std::move(a_)), b(std::move(b_)), d(std::move(d_)) {
+quad::quad(numeric a_, numeric b_, numeric d_)
+    : a(std::move(a_)), b(std::move(b_)), d(std::move(d_)) {
     if (b.is_zero() || d == 1) {
         if (d == 1) a += b;
         b = 0;
@@ -77,7 +78,9 @@ quad quad::sqrt_of(const numeric& r) {
     return quad(0, c / den, d);
 }
 
-quad quad::conjugate() const { return quad(a, -b, d); }
+quad quad::conjugate() const {
+    return quad(a, -b, d);
+}
 
 int quad::sign() const {
     if (!is_real()) throw std::logic_error("quad::sign of a complex number");
@@ -114,9 +117,15 @@ std::complex<double> quad::approx() const {
     return {ad, bd * std::sqrt(-dd)};
 }
 
-quad operator+(const quad& x, const quad& y) { return quad(x.a + y.a, x.b + y.b, field_of(x, y)); }
-quad operator-(const quad& x, const quad& y) { return quad(x.a - y.a, x.b - y.b, field_of(x, y)); }
-quad operator-(const quad& x) { return quad(-x.a, -x.b, x.d); }
+quad operator+(const quad& x, const quad& y) {
+    return quad(x.a + y.a, x.b + y.b, field_of(x, y));
+}
+quad operator-(const quad& x, const quad& y) {
+    return quad(x.a - y.a, x.b - y.b, field_of(x, y));
+}
+quad operator-(const quad& x) {
+    return quad(-x.a, -x.b, x.d);
+}
 
 quad operator*(const quad& x, const quad& y) {
     numeric d = field_of(x, y);
@@ -180,9 +189,12 @@ ex arg_degrees(const quad& w, double* value) {
     int st = ratio.is_positive() ? 1 : -1;
     ex base;
     double base_value;
-    if (t2 == 1) base = 45 * st;
-    else if (t2 == 3) base = 60 * st;
-    else if (t2 == numeric(1, 3)) base = 30 * st;
+    if (t2 == 1)
+        base = 45 * st;
+    else if (t2 == 3)
+        base = 60 * st;
+    else if (t2 == numeric(1, 3))
+        base = 30 * st;
     if (!base.is_zero()) {
         base_value = ex_to<numeric>(base).to_double();
     } else {
@@ -201,12 +213,16 @@ namespace {
 // One term c*sqrt(r)^(+-1) of an expanded constant: c complex rational, r rational > 0.
 bool radical_term(const ex& t, numeric& coeff, numeric& radicand) {
     auto half_power = [&](const ex& p, numeric& r) {
-        if (!is_a<GiNaC::power>(p) || !is_a<numeric>(p.op(0)) || !is_a<numeric>(p.op(1))) return false;
+        if (!is_a<GiNaC::power>(p) || !is_a<numeric>(p.op(0)) || !is_a<numeric>(p.op(1)))
+            return false;
         numeric base = ex_to<numeric>(p.op(0)), e = ex_to<numeric>(p.op(1));
         if (!base.is_rational() || !base.is_positive()) return false;
-        if (e == numeric(1, 2)) r = base;
-        else if (e == numeric(-1, 2)) r = 1 / base;
-        else return false;
+        if (e == numeric(1, 2))
+            r = base;
+        else if (e == numeric(-1, 2))
+            r = 1 / base;
+        else
+            return false;
         return true;
     };
     if (half_power(t, radicand)) {

@@ -58,7 +58,9 @@ quad operator*(const quad& x, const quad& y);
 /// Throws std::domain_error for a division by zero.
 quad operator/(const quad& x, const quad& y);
 bool operator==(const quad& x, const quad& y);
-inline bool operator!=(const quad& x, const quad& y) { return !(x == y); }
+inline bool operator!=(const quad& x, const quad& y) {
+    return !(x == y);
+}
 
 /// p(x) by Horner.
 quad eval(const core::qpoly& p, const quad& x);

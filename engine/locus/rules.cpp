@@ -58,9 +58,13 @@ core::qpoly taylor_poly(const core::qpoly& p, int k) {
     return d * (1 / factorial(k));
 }
 
-bool divides(const core::qpoly& f, const core::qpoly& p) { return core::rem(p, f).is_zero(); }
+bool divides(const core::qpoly& f, const core::qpoly& p) {
+    return core::rem(p, f).is_zero();
+}
 
-numeric tiny(int digits) { return GiNaC::pow(numeric(10), numeric(-digits)); }
+numeric tiny(int digits) {
+    return GiNaC::pow(numeric(10), numeric(-digits));
+}
 
 } // namespace
 
@@ -109,11 +113,13 @@ std::vector<algebraic_point> roots_of(const core::qpoly& p, const core::context&
             }
         }
     }
-    std::stable_sort(out.begin(), out.end(), [](const algebraic_point& a, const algebraic_point& b) {
-        double ta = 1e-12 * std::max(1.0, std::abs(a.approx));
-        if (std::abs(a.approx.real() - b.approx.real()) > ta) return a.approx.real() > b.approx.real();
-        return a.approx.imag() > b.approx.imag() + ta;
-    });
+    std::stable_sort(out.begin(), out.end(),
+                     [](const algebraic_point& a, const algebraic_point& b) {
+                         double ta = 1e-12 * std::max(1.0, std::abs(a.approx));
+                         if (std::abs(a.approx.real() - b.approx.real()) > ta)
+                             return a.approx.real() > b.approx.real();
+                         return a.approx.imag() > b.approx.imag() + ta;
+                     });
     return out;
 }
 
@@ -127,7 +133,8 @@ std::vector<std::pair<core::qpoly, int>> factors_of(const std::vector<algebraic_
     return out;
 }
 
-ex factored_expr(const numeric& lc, const std::vector<std::pair<core::qpoly, int>>& factors, const ex& x) {
+ex factored_expr(const numeric& lc, const std::vector<std::pair<core::qpoly, int>>& factors,
+                 const ex& x) {
     numeric content = lc;
     ex prod = 1;
     for (const auto& [f, m] : factors) {
@@ -143,7 +150,9 @@ ex factored_expr(const numeric& lc, const std::vector<std::pair<core::qpoly, int
     return content * prod;
 }
 
-int effective_sign(const core::qpoly& B, int sign) { return B.leading().is_negative() ? -sign : sign; }
+int effective_sign(const core::qpoly& B, int sign) {
+    return B.leading().is_negative() ? -sign : sign;
+}
 
 GiNaC::ex normalize_degrees(const ex& angle, double value, double* normalized) {
     if (is_a<numeric>(angle) && ex_to<numeric>(angle).is_rational()) {
@@ -164,7 +173,8 @@ double degrees_of(std::complex<double> z) {
 }
 
 std::vector<axis_segment> real_axis_segments(const std::vector<algebraic_point>& poles,
-                                             const std::vector<algebraic_point>& zeros, int eff_sign) {
+                                             const std::vector<algebraic_point>& zeros,
+                                             int eff_sign) {
     struct pt {
         ex value;
         numeric x;
@@ -173,13 +183,16 @@ std::vector<axis_segment> real_axis_segments(const std::vector<algebraic_point>&
     std::vector<pt> pts;
     for (const auto* list : {&poles, &zeros})
         for (const auto& p : *list)
-            if (p.real) pts.push_back({p.has_quad ? p.q.to_ex() : p.value, p.numeric_value.real(), p.multiplicity});
+            if (p.real)
+                pts.push_back(
+                    {p.has_quad ? p.q.to_ex() : p.value, p.numeric_value.real(), p.multiplicity});
     std::sort(pts.begin(), pts.end(), [](const pt& a, const pt& b) { return a.x > b.x; });
     for (size_t i = 1; i < pts.size(); ++i) {
         numeric scale = std::max(numeric(1), GiNaC::abs(pts[i].x));
         if (GiNaC::abs(pts[i - 1].x - pts[i].x) < scale * tiny(25))
-            throw unsupported_error("two real poles/zeros agree to 25 digits; their order on the real axis "
-                                    "cannot be decided numerically");
+            throw unsupported_error(
+                "two real poles/zeros agree to 25 digits; their order on the real axis "
+                "cannot be decided numerically");
     }
     auto on = [&](int count) { return eff_sign > 0 ? count % 2 == 1 : count % 2 == 0; };
     std::vector<axis_segment> segs;
@@ -236,15 +249,20 @@ asymptote_rule asymptotes(const core::qpoly& A, const core::qpoly& B, int eff_si
 
 const char* to_string(point_kind k) {
     switch (k) {
-    case point_kind::locus: return "locus";
-    case point_kind::complementary: return "complementary";
-    case point_kind::pole: return "pole";
-    case point_kind::off: break;
+    case point_kind::locus:
+        return "locus";
+    case point_kind::complementary:
+        return "complementary";
+    case point_kind::pole:
+        return "pole";
+    case point_kind::off:
+        break;
     }
     return "off";
 }
 
-break_rule break_points(const core::qpoly& A, const core::qpoly& B, int sign, const core::context& ctx) {
+break_rule break_points(const core::qpoly& A, const core::qpoly& B, int sign,
+                        const core::context& ctx) {
     break_rule r;
     r.derivative_numerator = B * A.derivative() - B.derivative() * A;
     digits_guard guard(work_digits);
@@ -264,7 +282,8 @@ break_rule break_points(const core::qpoly& A, const core::qpoly& B, int sign, co
         }
         if (divides(pt.factor, B)) {
             r.notes.push_back("s = " + core::to_text(pt.value) +
-                              " is a multiple zero of the loop (K -> oo there): not a break point at a finite gain");
+                              " is a multiple zero of the loop (K -> oo there): not a break point "
+                              "at a finite gain");
             continue;
         }
         bool real_K;
@@ -285,17 +304,22 @@ break_rule break_points(const core::qpoly& A, const core::qpoly& B, int sign, co
             bp.K_value = core::to_complex(Kn);
             if (real_K) sgn = Kn.is_positive() ? 1 : Kn.is_negative() ? -1 : 0;
         }
-        if (real_K && sgn > 0) bp.kind = point_kind::locus;
-        else if (real_K && sgn < 0) bp.kind = point_kind::complementary;
-        else bp.kind = point_kind::off;
-        bp.on_locus = (bp.kind == point_kind::locus && sign > 0) || (bp.kind == point_kind::complementary && sign < 0);
+        if (real_K && sgn > 0)
+            bp.kind = point_kind::locus;
+        else if (real_K && sgn < 0)
+            bp.kind = point_kind::complementary;
+        else
+            bp.kind = point_kind::off;
+        bp.on_locus = (bp.kind == point_kind::locus && sign > 0) ||
+                      (bp.kind == point_kind::complementary && sign < 0);
         bp.s = std::move(pt);
         r.points.push_back(std::move(bp));
     }
     return r;
 }
 
-jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign, const core::context& ctx) {
+jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign,
+                     const core::context& ctx) {
     jw_rule r;
     auto split = [](const core::qpoly& p, core::qpoly& re, core::qpoly& im) {
         std::vector<numeric> cr, ci;
@@ -341,15 +365,19 @@ jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign, const
     for (auto& u : us) {
         if (u.factor.degree() == 1 && u.factor.coeff(0).is_zero()) continue; // u = 0: done above
         bool positive;
-        if (u.has_quad) positive = u.q.is_real() && u.q.sign() > 0;
-        else positive = u.real && u.numeric_value.real().is_positive();
+        if (u.has_quad)
+            positive = u.q.is_real() && u.q.sign() > 0;
+        else
+            positive = u.real && u.numeric_value.real().is_positive();
         if (!positive) continue;
         if (divides(u.factor, r.RA) && divides(u.factor, r.IA)) {
-            r.notes.push_back("an open-loop pole lies on the jw axis: a branch starts there at K = 0");
+            r.notes.push_back(
+                "an open-loop pole lies on the jw axis: a branch starts there at K = 0");
             continue;
         }
         if (divides(u.factor, r.RB) && divides(u.factor, r.IB)) {
-            r.notes.push_back("an open-loop zero lies on the jw axis: a branch ends there (K -> oo)");
+            r.notes.push_back(
+                "an open-loop zero lies on the jw axis: a branch ends there (K -> oo)");
             continue;
         }
         bool use_real = !divides(u.factor, r.RB);
@@ -377,8 +405,9 @@ jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign, const
         classify(c, sgn);
         r.crossings.push_back(c);
     }
-    std::stable_sort(r.crossings.begin(), r.crossings.end(),
-                     [](const jw_crossing& a, const jw_crossing& b) { return a.omega_value < b.omega_value; });
+    std::stable_sort(
+        r.crossings.begin(), r.crossings.end(),
+        [](const jw_crossing& a, const jw_crossing& b) { return a.omega_value < b.omega_value; });
     return r;
 }
 
@@ -406,7 +435,8 @@ std::vector<angle_rule> angles_at(const core::qpoly& own, const core::qpoly& oth
             quad w = quad(-sign) * eval(other, p.q) / eval(lead, p.q);
             base = arg_degrees(w, &base_value);
         } else {
-            numeric w = numeric(-sign) * eval_numeric(other, p.numeric_value) / eval_numeric(lead, p.numeric_value);
+            numeric w = numeric(-sign) * eval_numeric(other, p.numeric_value) /
+                        eval_numeric(lead, p.numeric_value);
             base_value = degrees_of(core::to_complex(w));
             base = base_value;
         }

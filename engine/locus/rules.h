@@ -29,15 +29,15 @@ namespace sdomain::locus {
 /// A root of a polynomial over Q: exact (rational or in a quadratic field, or a
 /// biquadratic's radical), or numeric.
 struct algebraic_point {
-    GiNaC::ex value;               ///< exact expression, or a complex float when !exact
+    GiNaC::ex value; ///< exact expression, or a complex float when !exact
     std::complex<double> approx;
-    GiNaC::numeric numeric_value;  ///< 30 significant digits (complex)
+    GiNaC::numeric numeric_value; ///< 30 significant digits (complex)
     bool exact = true;
-    bool has_quad = false;         ///< q holds the value exactly
+    bool has_quad = false; ///< q holds the value exactly
     quad q;
     int multiplicity = 1;
-    core::qpoly factor;            ///< its irreducible factor over Q (monic)
-    bool real = true;              ///< decided exactly
+    core::qpoly factor; ///< its irreducible factor over Q (monic)
+    bool real = true;   ///< decided exactly
 };
 
 /// The distinct roots of p with multiplicities, sorted by real part (descending), then
@@ -50,7 +50,8 @@ std::vector<std::pair<core::qpoly, int>> factors_of(const std::vector<algebraic_
 /// lc * prod f_i(x)^m_i with each factor scaled to integer coefficients (content and sign
 /// moved into the constant): the factored form GiNaC's factor() prints, without factoring
 /// again.
-GiNaC::ex factored_expr(const GiNaC::numeric& lc, const std::vector<std::pair<core::qpoly, int>>& factors,
+GiNaC::ex factored_expr(const GiNaC::numeric& lc,
+                        const std::vector<std::pair<core::qpoly, int>>& factors,
                         const GiNaC::ex& x);
 
 /// A closed part of the real axis on the locus; an infinite end has no value.
@@ -65,15 +66,16 @@ struct axis_segment {
 int effective_sign(const core::qpoly& B, int sign);
 
 std::vector<axis_segment> real_axis_segments(const std::vector<algebraic_point>& poles,
-                                             const std::vector<algebraic_point>& zeros, int eff_sign);
+                                             const std::vector<algebraic_point>& zeros,
+                                             int eff_sign);
 
 struct asymptote_rule {
-    int count = 0;                    ///< n - m
-    std::vector<GiNaC::ex> angles;    ///< degrees in (-180, 180], k = 0, 1, ...
+    int count = 0;                 ///< n - m
+    std::vector<GiNaC::ex> angles; ///< degrees in (-180, 180], k = 0, 1, ...
     std::vector<double> angle_values;
-    GiNaC::ex centroid;               ///< sigma_A (exact: from the coefficients)
+    GiNaC::ex centroid; ///< sigma_A (exact: from the coefficients)
     double centroid_value = 0;
-    GiNaC::ex pole_sum, zero_sum;     ///< sum of poles, sum of zeros (for the steps)
+    GiNaC::ex pole_sum, zero_sum; ///< sum of poles, sum of zeros (for the steps)
 };
 
 asymptote_rule asymptotes(const core::qpoly& A, const core::qpoly& B, int eff_sign);
@@ -85,30 +87,31 @@ const char* to_string(point_kind k);
 
 struct break_point {
     algebraic_point s;
-    GiNaC::ex K;                      ///< exact when K_exact
+    GiNaC::ex K; ///< exact when K_exact
     std::complex<double> K_value;
     bool K_exact = true;
     point_kind kind = point_kind::off;
-    bool on_locus = false;            ///< on the locus of the requested sign
-    int branches = 2;                 ///< branches that meet there (multiplicity + 1)
+    bool on_locus = false; ///< on the locus of the requested sign
+    int branches = 2;      ///< branches that meet there (multiplicity + 1)
 };
 
 struct break_rule {
-    core::qpoly derivative_numerator; ///< B*A' - B'*A
+    core::qpoly derivative_numerator;                 ///< B*A' - B'*A
     std::vector<std::pair<core::qpoly, int>> factors; ///< its irreducible factors
     std::vector<break_point> points;
-    std::vector<std::string> notes;   ///< e.g. multiple zeros (K infinite) left out
+    std::vector<std::string> notes; ///< e.g. multiple zeros (K infinite) left out
 };
 
-break_rule break_points(const core::qpoly& A, const core::qpoly& B, int sign, const core::context& ctx);
+break_rule break_points(const core::qpoly& A, const core::qpoly& B, int sign,
+                        const core::context& ctx);
 
 struct jw_crossing {
-    GiNaC::ex omega;                  ///< >= 0; the roots are s = +-j*omega
+    GiNaC::ex omega; ///< >= 0; the roots are s = +-j*omega
     double omega_value = 0;
     GiNaC::ex K;
     double K_value = 0;
     bool exact = true;
-    bool on_locus = false;            ///< K has the requested sign
+    bool on_locus = false; ///< K has the requested sign
 };
 
 struct jw_rule {
@@ -117,20 +120,21 @@ struct jw_rule {
     /// IA*RB - RA*IB in u = w^2: its roots u > 0 (and w = 0) are the crossings.
     core::qpoly eliminant;
     std::vector<std::pair<core::qpoly, int>> eliminant_factors;
-    bool whole_axis = false;          ///< eliminant identically zero: A(jw)B(-jw) real for all w
+    bool whole_axis = false;            ///< eliminant identically zero: A(jw)B(-jw) real for all w
     std::vector<jw_crossing> crossings; ///< every sign of K, increasing omega
     std::vector<std::string> notes;
 };
 
-jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign, const core::context& ctx);
+jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign,
+                     const core::context& ctx);
 
 /// One angle term of rule 7: the vector from a pole or zero to the point.
 struct angle_term {
-    GiNaC::ex from;        ///< the other pole or zero
-    bool is_zero = false;  ///< from a zero (else from a pole)
+    GiNaC::ex from;       ///< the other pole or zero
+    bool is_zero = false; ///< from a zero (else from a pole)
     int multiplicity = 1;
     std::complex<double> vector;
-    double angle = 0;      ///< degrees in (-180, 180]
+    double angle = 0; ///< degrees in (-180, 180]
 };
 
 /// Departure (at a pole) or arrival (at a zero) angle of one branch, degrees in (-180, 180].
@@ -139,8 +143,8 @@ struct angle_rule {
     GiNaC::ex angle;
     double angle_value = 0;
     bool exact = true;
-    int branch = 0;                   ///< 0..multiplicity-1 for a multiple pole/zero
-    std::vector<angle_term> terms;    ///< the angle sum of the course (for the steps)
+    int branch = 0;                ///< 0..multiplicity-1 for a multiple pole/zero
+    std::vector<angle_term> terms; ///< the angle sum of the course (for the steps)
     /// The net angle phi of the course (degrees): at a pole, sum of zero angles - sum of
     /// the other pole angles; at a zero, sum of pole angles - sum of the other zero angles.
     double net = 0;

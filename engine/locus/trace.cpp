@@ -22,13 +22,20 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr double converged = 1e-13;
 
 // |z| without hypot's care for overflow (the values here stay far below 1e150).
-inline double mag(cd z) { return std::sqrt(z.real() * z.real() + z.imag() * z.imag()); }
-inline double abs_fast(cd z) { return mag(z); }
-inline double mag2(cd z) { return z.real() * z.real() + z.imag() * z.imag(); }
+inline double mag(cd z) {
+    return std::sqrt(z.real() * z.real() + z.imag() * z.imag());
+}
+inline double abs_fast(cd z) {
+    return mag(z);
+}
+inline double mag2(cd z) {
+    return z.real() * z.real() + z.imag() * z.imag();
+}
 // a/b without the C99 Annex G special cases of __divdc3.
 inline cd quot(cd a, cd b) {
     double d = mag2(b);
-    return {(a.real() * b.real() + a.imag() * b.imag()) / d, (a.imag() * b.real() - a.real() * b.imag()) / d};
+    return {(a.real() * b.real() + a.imag() * b.imag()) / d,
+            (a.imag() * b.real() - a.real() * b.imag()) / d};
 }
 
 std::vector<double> coefficients(const locus_problem& p, double K) {
@@ -62,7 +69,8 @@ double residual(const std::vector<double>& c, cd z) {
 
 // Aberth-Ehrlich iterations (Gauss-Seidel form) from the approximations z.
 // On success `worst` is the largest relative residual of the converged roots.
-bool aberth(const std::vector<double>& c, std::vector<cd>& z, int max_iter, double* worst = nullptr) {
+bool aberth(const std::vector<double>& c, std::vector<cd>& z, int max_iter,
+            double* worst = nullptr) {
     int n = static_cast<int>(z.size());
     std::vector<char> done(n, 0);
     double res = 0;
@@ -118,7 +126,8 @@ bool vieta_ok(const std::vector<double>& c, const std::vector<cd>& z) {
     double want2 = e1 * e1 - 2 * e2;
     // Near a multiple root the converged approximations scatter by ~sqrt(1e-13); a lost
     // root shows as an error of the order of the distance between roots.
-    return abs_fast(s1 - e1) <= 1e-6 * mag_sum + 1e-300 && abs_fast(s2 - want2) <= 1e-6 * mag2_sum + 1e-300;
+    return abs_fast(s1 - e1) <= 1e-6 * mag_sum + 1e-300 &&
+           abs_fast(s2 - want2) <= 1e-6 * mag2_sum + 1e-300;
 }
 
 std::vector<cd> eigen_roots(const std::vector<double>& c) {
@@ -148,7 +157,8 @@ struct solver {
 
     std::vector<cd> solve(double K, const std::vector<cd>* start) {
         std::vector<double> c = coefficients(p, K);
-        if (static_cast<int>(c.size()) - 1 != degree) throw std::logic_error("trace: degree drop at a node");
+        if (static_cast<int>(c.size()) - 1 != degree)
+            throw std::logic_error("trace: degree drop at a node");
         if (start) {
             std::vector<cd> z = *start;
             bool distinct = true;
@@ -202,7 +212,8 @@ struct node {
         for (size_t i = 0; i < roots.size(); ++i) {
             clamped.push_back(clamp(roots[i], c, R));
             if (mag2(roots[i] - c) > R * R) out_of_view = true;
-            for (size_t j = i + 1; j < roots.size(); ++j) s2 = std::min(s2, mag2(roots[i] - roots[j]));
+            for (size_t j = i + 1; j < roots.size(); ++j)
+                s2 = std::min(s2, mag2(roots[i] - roots[j]));
         }
         sep = std::sqrt(s2);
     }
@@ -289,9 +300,7 @@ trace_result trace_branches(const locus_problem& p, const trace_options& opt) {
         if (k_inf * p.sign > 0 && std::abs(k_inf) < t_end) t_inf = std::abs(k_inf);
     }
     out.infinity_gain = t_inf;
-    auto admissible = [&](double t) {
-        return !(t_inf > 0 && std::abs(t - t_inf) <= 1e-9 * t_inf);
-    };
+    auto admissible = [&](double t) { return !(t_inf > 0 && std::abs(t - t_inf) <= 1e-9 * t_inf); };
 
     cd c = p.center;
     double R = p.radius, view = 3.0 * R;
@@ -401,9 +410,10 @@ trace_result trace_branches(const locus_problem& p, const trace_options& opt) {
         std::vector<double> cost(static_cast<size_t>(k) * k, 0.0);
         for (int a = 0; a < k; ++a)
             for (int b = 0; b < k; ++b)
-                cost[a * k + b] = (a < static_cast<int>(near.size()) && b < static_cast<int>(p.zeros.size()))
-                                      ? std::norm(out.branches[near[a]].s.back() - p.zeros[b])
-                                      : 0.0;
+                cost[a * k + b] =
+                    (a < static_cast<int>(near.size()) && b < static_cast<int>(p.zeros.size()))
+                        ? std::norm(out.branches[near[a]].s.back() - p.zeros[b])
+                        : 0.0;
         auto asg = min_cost_assignment(cost, k);
         for (size_t a = 0; a < near.size(); ++a)
             if (asg[a] < static_cast<int>(p.zeros.size())) out.branches[near[a]].to_zero = asg[a];

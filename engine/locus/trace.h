@@ -18,20 +18,20 @@ namespace sdomain::locus {
 
 /// The numeric data of a locus (everything in doubles).
 struct locus_problem {
-    std::vector<double> A, B;                 ///< coefficients, lowest power first; A monic
-    int sign = 1;                             ///< +1: K >= 0; -1: K <= 0
-    std::vector<std::complex<double>> poles;  ///< the roots of A, repeated by multiplicity
-    std::vector<std::complex<double>> zeros;  ///< the roots of B, repeated by multiplicity
-    std::complex<double> center;              ///< middle of the interesting region
-    double radius = 1;                        ///< its size (poles, zeros, break points, crossings)
-    double centroid = 0;                      ///< of the asymptotes (when n > m)
-    std::vector<double> asymptote_angles;     ///< degrees
-    std::vector<double> critical_gains;       ///< |K| of break points and crossings on the locus
+    std::vector<double> A, B;                ///< coefficients, lowest power first; A monic
+    int sign = 1;                            ///< +1: K >= 0; -1: K <= 0
+    std::vector<std::complex<double>> poles; ///< the roots of A, repeated by multiplicity
+    std::vector<std::complex<double>> zeros; ///< the roots of B, repeated by multiplicity
+    std::complex<double> center;             ///< middle of the interesting region
+    double radius = 1;                       ///< its size (poles, zeros, break points, crossings)
+    double centroid = 0;                     ///< of the asymptotes (when n > m)
+    std::vector<double> asymptote_angles;    ///< degrees
+    std::vector<double> critical_gains;      ///< |K| of break points and crossings on the locus
 };
 
 struct trace_options {
-    int steps = 400;       ///< gain steps (intervals of the grid)
-    double gain_end = 0;   ///< |K| at the end; 0 chooses it (choose_gain_end)
+    int steps = 400;     ///< gain steps (intervals of the grid)
+    double gain_end = 0; ///< |K| at the end; 0 chooses it (choose_gain_end)
 };
 
 struct traced_branch {
@@ -44,13 +44,13 @@ struct traced_branch {
 };
 
 struct trace_result {
-    std::vector<double> gains;           ///< K at each node (signed), |K| increasing
+    std::vector<double> gains; ///< K at each node (signed), |K| increasing
     std::vector<traced_branch> branches;
-    double gain_end = 0;                 ///< |K| at the end
-    double infinity_gain = 0;            ///< |K| where a root passes through oo (0: none)
-    double max_residual = 0;             ///< max |A + K*B| / sum |coeff|*|s|^i over all points
-    int fallbacks = 0;                   ///< eigenvalue solves (Aberth did not converge)
-    bool complete = true;                ///< the end gain shows every branch's limit
+    double gain_end = 0;      ///< |K| at the end
+    double infinity_gain = 0; ///< |K| where a root passes through oo (0: none)
+    double max_residual = 0;  ///< max |A + K*B| / sum |coeff|*|s|^i over all points
+    int fallbacks = 0;        ///< eigenvalue solves (Aberth did not converge)
+    bool complete = true;     ///< the end gain shows every branch's limit
 };
 
 /// A gain range that shows every branch's limit: each root within 2% of the picture's

@@ -15,7 +15,9 @@ using locus::point_kind;
 
 namespace {
 
-json complex_value(std::complex<double> z) { return json::array({z.real(), z.imag()}); }
+json complex_value(std::complex<double> z) {
+    return json::array({z.real(), z.imag()});
+}
 
 std::string fixed(double x, int digits) {
     char buf[48];
@@ -59,8 +61,10 @@ json crossing_json(const locus::jw_crossing& c) {
     o["K_value"] = c.K_value;
     o["exact"] = c.exact;
     o["on_locus"] = c.on_locus;
-    if (c.omega_value == 0) o["roots"] = json::array({"0"});
-    else o["roots"] = json::array({text(GiNaC::I * c.omega), text(-GiNaC::I * c.omega)});
+    if (c.omega_value == 0)
+        o["roots"] = json::array({"0"});
+    else
+        o["roots"] = json::array({text(GiNaC::I * c.omega), text(-GiNaC::I * c.omega)});
     return o;
 }
 
@@ -81,10 +85,14 @@ json angles_json(const std::vector<locus::angle_rule>& list, const char* key) {
 
 std::string kind_text(point_kind k, bool pos) {
     switch (k) {
-    case point_kind::locus: return pos ? "on the locus (K > 0)" : "root locus (K > 0), not this one";
-    case point_kind::complementary: return pos ? "complementary locus (K < 0)" : "on the locus (K < 0)";
-    case point_kind::pole: return "multiple pole (K = 0)";
-    case point_kind::off: break;
+    case point_kind::locus:
+        return pos ? "on the locus (K > 0)" : "root locus (K > 0), not this one";
+    case point_kind::complementary:
+        return pos ? "complementary locus (K < 0)" : "on the locus (K < 0)";
+    case point_kind::pole:
+        return "multiple pole (K = 0)";
+    case point_kind::off:
+        break;
     }
     return "complex K: on neither locus";
 }
@@ -94,7 +102,8 @@ math_line value_line(const ex& e, std::complex<double> v, bool exact) {
     m << e;
     if (!GiNaC::is_a<GiNaC::numeric>(e) && exact) {
         std::string t = v.imag() == 0 ? fixed(v.real(), 6)
-                                      : fixed(v.real(), 6) + (v.imag() < 0 ? " - " : " + ") + fixed(std::abs(v.imag()), 6) + "j";
+                                      : fixed(v.real(), 6) + (v.imag() < 0 ? " - " : " + ") +
+                                            fixed(std::abs(v.imag()), 6) + "j";
         m.note("  (~ " + t + ")", "\\ (\\approx " + t + ")");
     }
     return m;
@@ -107,7 +116,8 @@ math_line list_line(const std::vector<locus::algebraic_point>& pts) {
         if (i) m.note(", ", ",\\ ");
         m << pts[i].value;
         if (pts[i].multiplicity > 1)
-            m.note(" (x" + std::to_string(pts[i].multiplicity) + ")", "\\ (\\times " + std::to_string(pts[i].multiplicity) + ")");
+            m.note(" (x" + std::to_string(pts[i].multiplicity) + ")",
+                   "\\ (\\times " + std::to_string(pts[i].multiplicity) + ")");
     }
     return m;
 }
@@ -118,8 +128,9 @@ std::string csv(const locus::root_locus& r) {
     for (size_t b = 0; b < r.trace.branches.size(); ++b) {
         const auto& br = r.trace.branches[b];
         for (size_t k = 0; k < br.s.size(); ++k)
-            os << b << ',' << core::format_double(r.trace.gains[k]) << ',' << core::format_double(br.s[k].real()) << ','
-               << core::format_double(br.s[k].imag()) << '\n';
+            os << b << ',' << core::format_double(r.trace.gains[k]) << ','
+               << core::format_double(br.s[k].real()) << ',' << core::format_double(br.s[k].imag())
+               << '\n';
     }
     return os.str();
 }
@@ -210,7 +221,9 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
             for (const auto& b : tr.branches) {
                 json o;
                 o["from"] = text(nth_value(r.poles, b.from_pole));
-                o["to"] = b.to_zero >= 0 ? json(text(nth_value(r.zeros, b.to_zero))) : b.to_infinity ? json("oo") : json(nullptr);
+                o["to"] = b.to_zero >= 0  ? json(text(nth_value(r.zeros, b.to_zero)))
+                          : b.to_infinity ? json("oo")
+                                          : json(nullptr);
                 o["asymptote_angle"] = b.to_infinity ? json(b.asymptote_angle) : json(nullptr);
                 o["through_infinity"] = b.through_infinity;
                 o["K"] = tr.gains;
@@ -224,11 +237,15 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
             g["steps"] = static_cast<int>(tr.gains.size()) - 1;
             g["complete"] = tr.complete;
             g["max_residual"] = tr.max_residual;
-            g["infinity_gain"] = tr.infinity_gain > 0 ? json(r.sign * tr.infinity_gain) : json(nullptr);
+            g["infinity_gain"] =
+                tr.infinity_gain > 0 ? json(r.sign * tr.infinity_gain) : json(nullptr);
             j["gain_range"] = g;
         }
         j["branches"] = brs;
-        j["view"] = {{"xmin", r.view.xmin}, {"xmax", r.view.xmax}, {"ymin", r.view.ymin}, {"ymax", r.view.ymax}};
+        j["view"] = {{"xmin", r.view.xmin},
+                     {"xmax", r.view.xmax},
+                     {"ymin", r.view.ymin},
+                     {"ymax", r.view.ymax}};
 
         if (r.at) {
             const auto& t = *r.at;
@@ -279,17 +296,22 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
     std::vector<field> f;
     f.push_back({"poles", list_line(r.poles)});
     f.push_back({"zeros", list_line(r.zeros)});
-    f.push_back({"branches", text_line(std::to_string(r.n) + " (n - m = " + std::to_string(r.n - r.m) + " to infinity)")});
+    f.push_back({"branches", text_line(std::to_string(r.n) + " (n - m = " +
+                                       std::to_string(r.n - r.m) + " to infinity)")});
     math_line seg;
     if (r.segments.empty()) seg.note("none", "\\text{none}");
     for (size_t i = 0; i < r.segments.size(); ++i) {
         const auto& g = r.segments[i];
         if (i) seg.note(", ", ",\\ ");
-        if (g.lower_infinite) seg.note("(-oo", "(-\\infty");
-        else seg.note("[", "[") << g.lower;
+        if (g.lower_infinite)
+            seg.note("(-oo", "(-\\infty");
+        else
+            seg.note("[", "[") << g.lower;
         seg.note(", ", ", ");
-        if (g.upper_infinite) seg.note("oo)", "\\infty)");
-        else seg << g.upper, seg.note("]", "]");
+        if (g.upper_infinite)
+            seg.note("oo)", "\\infty)");
+        else
+            seg << g.upper, seg.note("]", "]");
     }
     f.push_back({"real-axis segments", seg});
     if (r.asymptotes.count > 0) {
@@ -323,10 +345,14 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         t.caption = "Crossings of the jw axis";
         t.header = {"omega", kn, "where"};
         for (const auto& c : r.jw.crossings)
-            t.rows.push_back({value_line(c.omega, c.omega_value, c.exact), value_line(c.K, c.K_value, c.exact),
-                              text_line(c.on_locus ? "the locus crosses here" : "the other locus")});
-        if (!t.rows.empty()) rep.add_table(t);
-        else rep.paragraph(r.jw.whole_axis ? "The locus runs along the jw axis." : "The locus does not cross the jw axis.");
+            t.rows.push_back(
+                {value_line(c.omega, c.omega_value, c.exact), value_line(c.K, c.K_value, c.exact),
+                 text_line(c.on_locus ? "the locus crosses here" : "the other locus")});
+        if (!t.rows.empty())
+            rep.add_table(t);
+        else
+            rep.paragraph(r.jw.whole_axis ? "The locus runs along the jw axis."
+                                          : "The locus does not cross the jw axis.");
     }
     for (int pass = 0; pass < 2; ++pass) {
         const auto& list = pass == 0 ? r.departures : r.arrivals;
@@ -337,7 +363,9 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         for (const auto& a : list) {
             math_line m;
             m << a.angle;
-            if (!GiNaC::is_a<GiNaC::numeric>(a.angle)) m.note("  (" + fixed(a.angle_value, 4) + ")", "\\ (" + fixed(a.angle_value, 4) + ")");
+            if (!GiNaC::is_a<GiNaC::numeric>(a.angle))
+                m.note("  (" + fixed(a.angle_value, 4) + ")",
+                       "\\ (" + fixed(a.angle_value, 4) + ")");
             t.rows.push_back({expr_line(a.at.value), m});
         }
         rep.add_table(t);
@@ -345,18 +373,24 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
     if (r.traced) {
         const auto& tr = r.trace;
         table t;
-        t.caption = "Branches (traced for " + kn + " from 0 to " + core::format_double(r.sign * tr.gain_end) + ", " +
+        t.caption = "Branches (traced for " + kn + " from 0 to " +
+                    core::format_double(r.sign * tr.gain_end) + ", " +
                     std::to_string(tr.gains.size() - 1) + " steps; --format csv gives the points)";
         t.header = {"from", "to"};
         for (const auto& b : tr.branches) {
             math_line to;
-            if (b.to_zero >= 0) to << nth_value(r.zeros, b.to_zero);
-            else if (b.to_infinity) to.note("oo along " + fixed(b.asymptote_angle, 4) + " deg", "\\infty \\text{ along } " + fixed(b.asymptote_angle, 4) + "^\\circ");
-            else to.note("(unsettled)", "\\text{(unsettled)}");
+            if (b.to_zero >= 0)
+                to << nth_value(r.zeros, b.to_zero);
+            else if (b.to_infinity)
+                to.note("oo along " + fixed(b.asymptote_angle, 4) + " deg",
+                        "\\infty \\text{ along } " + fixed(b.asymptote_angle, 4) + "^\\circ");
+            else
+                to.note("(unsettled)", "\\text{(unsettled)}");
             if (b.through_infinity)
-                to.note("  (through oo at " + kn + " = " + core::format_double(r.sign * tr.infinity_gain) + ")",
-                        "\\ (\\text{through } \\infty \\text{ at } " + core::latex_name(kn) + " = " +
-                            core::format_double(r.sign * tr.infinity_gain) + ")");
+                to.note("  (through oo at " + kn + " = " +
+                            core::format_double(r.sign * tr.infinity_gain) + ")",
+                        "\\ (\\text{through } \\infty \\text{ at } " + core::latex_name(kn) +
+                            " = " + core::format_double(r.sign * tr.infinity_gain) + ")");
             t.rows.push_back({expr_line(nth_value(r.poles, b.from_pole)), to});
         }
         rep.add_table(t);
@@ -373,10 +407,16 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
             math_line a;
             a << t.angle;
             a.note(" deg", "^\\circ");
-            if (!GiNaC::is_a<GiNaC::numeric>(t.angle)) a.note("  (" + fixed(t.angle_value, 4) + " deg)", "\\ (" + fixed(t.angle_value, 4) + "^\\circ)");
+            if (!GiNaC::is_a<GiNaC::numeric>(t.angle))
+                a.note("  (" + fixed(t.angle_value, 4) + " deg)",
+                       "\\ (" + fixed(t.angle_value, 4) + "^\\circ)");
             af.push_back({"angle of G(s0)", a});
-            af.push_back({"on the locus", text_line(t.on_locus ? "yes (angle criterion)" : t.kind == point_kind::off ? "no" : "no (on the other locus)")});
-            af.push_back({"|" + kn + "| by the magnitude criterion", value_line(t.K_magnitude, t.K_magnitude_value, t.exact)});
+            af.push_back({"on the locus",
+                          text_line(t.on_locus                  ? "yes (angle criterion)"
+                                    : t.kind == point_kind::off ? "no"
+                                                                : "no (on the other locus)")});
+            af.push_back({"|" + kn + "| by the magnitude criterion",
+                          value_line(t.K_magnitude, t.K_magnitude_value, t.exact)});
             if (t.kind != point_kind::off) af.push_back({kn, value_line(t.K, t.K_value, t.exact)});
         }
         rep.paragraph("Test point:");

@@ -15,8 +15,7 @@ using namespace sdomain;
 
 namespace {
 
-template <class F>
-void timed(const char* what, int size, int reps, F f) {
+template <class F> void timed(const char* what, int size, int reps, F f) {
     std::vector<double> t;
     for (int r = 0; r < reps; ++r) {
         auto t0 = std::chrono::steady_clock::now();
@@ -52,7 +51,8 @@ int main() {
         {"course K/(s(s+1)(s+2))", "K/(s*(s+1)*(s+2))"},
         {"10th order, 3 zeros (mixed real/complex)",
          "K*(s+1)*(s^2+2*s+5)/(s*(s+2)*(s+3)^2*(s^2+s+4)*(s^2+6*s+10)*(s+1/2)*(s+4))"},
-        {"10th order, no zeros, distinct real poles", "K/((s+1)*(s+2)*(s+3)*(s+4)*(s+5)*(s+6)*(s+7)*(s+8)*(s+9)*(s+10))"},
+        {"10th order, no zeros, distinct real poles",
+         "K/((s+1)*(s+2)*(s+3)*(s+4)*(s+5)*(s+6)*(s+7)*(s+8)*(s+9)*(s+10))"},
         {"10th order, 5 zeros, irreducible cubic factors",
          "K*(s^3+2*s^2+3*s+5)*(s^2+s+1)/((s^3+3*s^2+4*s+1)*(s^3+s+7)*(s^4+2*s^3+6*s^2+3*s+2))"},
     };
@@ -64,8 +64,9 @@ int main() {
             timed("  rules + traced branches", steps, 7, [&] { run(w.loop, steps, true); });
         }
         locus::root_locus r = run(w.loop, 2000, true);
-        std::printf("  order %d, K_end %.4g, %zu nodes, max residual %.2e, eigen fallbacks %d\n", r.n,
-                    r.trace.gain_end, r.trace.gains.size(), r.trace.max_residual, r.trace.fallbacks);
+        std::printf("  order %d, K_end %.4g, %zu nodes, max residual %.2e, eigen fallbacks %d\n",
+                    r.n, r.trace.gain_end, r.trace.gains.size(), r.trace.max_residual,
+                    r.trace.fallbacks);
     }
     return 0;
 }

@@ -58,19 +58,19 @@ TEST_CASE("locus: 1 + G = 0 linear in K but G not of the form K*B/A") {
 }
 
 TEST_CASE("locus: bad and unsupported loops") {
-    CHECK_THROWS_AS(loop_of("K^2/(s+1)"), unsupported_error);           // K non-linear
+    CHECK_THROWS_AS(loop_of("K^2/(s+1)"), unsupported_error); // K non-linear
     CHECK_THROWS_AS(loop_of("K/(s^2+K^2)"), unsupported_error);
     CHECK_THROWS_AS(loop_of("sqrt(K)/(s+1)"), unsupported_error);
-    CHECK_THROWS_AS(loop_of("K*sin(s)/(s+1)"), input_error);            // not rational in s
+    CHECK_THROWS_AS(loop_of("K*sin(s)/(s+1)"), input_error); // not rational in s
     CHECK_THROWS_AS(loop_of("K*s^(1/2)/(s+1)"), input_error);
-    CHECK_THROWS_AS(loop_of("K*exp(-2*s)/(s+1)"), unsupported_error);   // dead time
-    CHECK_THROWS_AS(loop_of("K*(s+1)^2/(s+2)"), unsupported_error);     // improper
-    CHECK_THROWS_AS(loop_of("K*a/(s+1)"), input_error);                 // another parameter
+    CHECK_THROWS_AS(loop_of("K*exp(-2*s)/(s+1)"), unsupported_error); // dead time
+    CHECK_THROWS_AS(loop_of("K*(s+1)^2/(s+2)"), unsupported_error);   // improper
+    CHECK_THROWS_AS(loop_of("K*a/(s+1)"), input_error);               // another parameter
     CHECK_THROWS_AS(loop_of("a/(s+1)"), input_error);
-    CHECK_THROWS_AS(loop_of("0*K/(s+1)"), input_error);                 // zero loop
-    CHECK_THROWS_AS(loop_of("K*sqrt(2)/(s+1)"), unsupported_error);     // irrational coefficient
-    CHECK_THROWS_AS(loop_of("K/(s+1)^41"), unsupported_error);          // over the order limit
-    CHECK_THROWS_AS(loop_of("K/(s+1)", "s"), input_error);              // reserved name
+    CHECK_THROWS_AS(loop_of("0*K/(s+1)"), input_error);             // zero loop
+    CHECK_THROWS_AS(loop_of("K*sqrt(2)/(s+1)"), unsupported_error); // irrational coefficient
+    CHECK_THROWS_AS(loop_of("K/(s+1)^41"), unsupported_error);      // over the order limit
+    CHECK_THROWS_AS(loop_of("K/(s+1)", "s"), input_error);          // reserved name
     try {
         loop_of("K^2/(s+1)");
     } catch (const unsupported_error& e) {

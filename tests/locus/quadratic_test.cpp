@@ -37,9 +37,9 @@ TEST_CASE("locus: arithmetic in Q(sqrt(d)) is exact and rationalises denominator
 }
 
 TEST_CASE("locus: exact signs of real quadratic irrationals") {
-    CHECK(quad(-2, 1, 3).sign() == -1);    // -2 + sqrt(3) = -0.27
-    CHECK(quad(2, -1, 3).sign() == 1);     // 2 - sqrt(3)
-    CHECK(quad(-1, 1, 2).sign() == 1);     // -1 + sqrt(2)
+    CHECK(quad(-2, 1, 3).sign() == -1);               // -2 + sqrt(3) = -0.27
+    CHECK(quad(2, -1, 3).sign() == 1);                // 2 - sqrt(3)
+    CHECK(quad(-1, 1, 2).sign() == 1);                // -1 + sqrt(2)
     CHECK(quad(numeric(-17, 12), 1, 2).sign() == -1); // -17/12 + sqrt(2) = -0.0025
     CHECK(quad(0, -3, 5).sign() == -1);
     CHECK(quad(0).sign() == 0);
@@ -98,7 +98,9 @@ TEST_CASE("locus: recognising quadratic numbers in expressions") {
     sdomain::core::context ctx;
     sdomain::core::parse_options po;
     po.where = sdomain::core::domain::constants;
-    auto q = [&](const std::string& t, quad& out) { return to_quad(sdomain::core::parse(t, ctx, po).value, out); };
+    auto q = [&](const std::string& t, quad& out) {
+        return to_quad(sdomain::core::parse(t, ctx, po).value, out);
+    };
     quad out;
     REQUIRE(q("-1+2*I", out));
     CHECK(out == quad(-1, 2, -1));

@@ -42,7 +42,10 @@ bool same(const ex& a, const std::string& b) {
     GiNaC::Digits = 40;
     ex d = GiNaC::evalf(a - eb);
     GiNaC::Digits = old;
-    return GiNaC::is_a<GiNaC::numeric>(d) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(d)) < GiNaC::numeric(1, 1000000000) * GiNaC::numeric(1, 1000000000) * GiNaC::numeric(1, 1000000000);
+    return GiNaC::is_a<GiNaC::numeric>(d) &&
+           GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(d)) < GiNaC::numeric(1, 1000000000) *
+                                                             GiNaC::numeric(1, 1000000000) *
+                                                             GiNaC::numeric(1, 1000000000);
 }
 
 const break_point* break_at(const root_locus& r, const std::string& s) {
@@ -115,11 +118,13 @@ TEST_CASE("locus: the course's second example K(s+2)/(s^2+2s+3)") {
     for (const auto& d : r.departures) {
         CHECK(d.exact);
         double want = d.at.approx.imag() > 0 ? 90 + std::atan(std::sqrt(2.0)) * 180 / M_PI
-                                              : -(90 + std::atan(std::sqrt(2.0)) * 180 / M_PI);
+                                             : -(90 + std::atan(std::sqrt(2.0)) * 180 / M_PI);
         CHECK(d.angle_value == doctest::Approx(want).epsilon(1e-12));
-        CHECK(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(d.angle)).to_double() == doctest::Approx(want).epsilon(1e-12));
+        CHECK(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(d.angle)).to_double() ==
+              doctest::Approx(want).epsilon(1e-12));
         // the course's angle sum: 180 + angle from the zero - angle from the other pole
-        CHECK(std::remainder(180 + d.net - d.angle_value, 360.0) == doctest::Approx(0).epsilon(1e-9));
+        CHECK(std::remainder(180 + d.net - d.angle_value, 360.0) ==
+              doctest::Approx(0).epsilon(1e-9));
     }
     CHECK(r.asymptotes.count == 1);
     CHECK(r.asymptotes.angles[0].is_equal(180));
@@ -192,7 +197,8 @@ TEST_CASE("locus: arrival angles at complex zeros and departure at a double comp
     const auto& r = f.r;
     REQUIRE(r.arrivals.size() == 2);
     std::complex<double> z(-1, 1);
-    double want = 180 + std::arg(z) * 180 / M_PI + std::arg(z + 3.0) * 180 / M_PI + std::arg(z + 4.0) * 180 / M_PI -
+    double want = 180 + std::arg(z) * 180 / M_PI + std::arg(z + 3.0) * 180 / M_PI +
+                  std::arg(z + 4.0) * 180 / M_PI -
                   std::arg(z - std::complex<double>(-1, -1)) * 180 / M_PI;
     want = std::remainder(want, 360.0);
     const auto& a = r.arrivals[0].at.approx.imag() > 0 ? r.arrivals[0] : r.arrivals[1];
@@ -220,8 +226,8 @@ TEST_CASE("locus: numeric break points of a higher-order loop carry their exact 
     for (const auto& b : r.breaks.points) {
         // every reported point is a root of B A' - B' A and K = -A/B there
         std::complex<double> s = b.s.approx, A = s * (s + 1.0) * (s + 2.0) * (s + 4.0), B = s + 3.0;
-        std::complex<double> dA = (s + 1.0) * (s + 2.0) * (s + 4.0) + s * (s + 2.0) * (s + 4.0) + s * (s + 1.0) * (s + 4.0) +
-                                  s * (s + 1.0) * (s + 2.0);
+        std::complex<double> dA = (s + 1.0) * (s + 2.0) * (s + 4.0) + s * (s + 2.0) * (s + 4.0) +
+                                  s * (s + 1.0) * (s + 4.0) + s * (s + 1.0) * (s + 2.0);
         CHECK(std::abs(B * dA - A) < 1e-9 * (1 + std::abs(A)));
         CHECK(std::abs(b.K_value + A / B) < 1e-9 * (1 + std::abs(A / B)));
         if (b.on_locus) ++real_on;

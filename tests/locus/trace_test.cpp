@@ -94,12 +94,14 @@ void check_trace(const root_locus& r, const std::string& what) {
     REQUIRE(t.gains.size() >= 2);
     CHECK(t.gains.front() == 0.0);
     CHECK(t.complete);
-    for (size_t k = 1; k < t.gains.size(); ++k) CHECK(std::abs(t.gains[k]) > std::abs(t.gains[k - 1]));
+    for (size_t k = 1; k < t.gains.size(); ++k)
+        CHECK(std::abs(t.gains[k]) > std::abs(t.gains[k - 1]));
 
     // 1. every traced point is a root of A + K B
     double worst = 0;
     for (const auto& b : t.branches)
-        for (size_t k = 0; k < b.s.size(); ++k) worst = std::max(worst, relative_residual(p, t.gains[k], b.s[k]));
+        for (size_t k = 0; k < b.s.size(); ++k)
+            worst = std::max(worst, relative_residual(p, t.gains[k], b.s[k]));
     CHECK(worst <= 1e-9);
 
     // 2. continuity: the next point is within the root-inclusion radius of the previous
@@ -114,7 +116,8 @@ void check_trace(const root_locus& r, const std::string& what) {
         for (const auto& b : t.branches) {
             cd z = b.s[k], w = b.s[k + 1];
             double radius = n * std::abs(eval(P, z)) / std::abs(deriv(P, z));
-            if (std::abs(w - z) > radius * (1 + 1e-6) + 1e-9 * std::max(1.0, std::abs(z))) continuous = false;
+            if (std::abs(w - z) > radius * (1 + 1e-6) + 1e-9 * std::max(1.0, std::abs(z)))
+                continuous = false;
         }
         for (int i = 0; i < n; ++i)
             for (int j = i + 1; j < n; ++j) {
@@ -131,7 +134,9 @@ void check_trace(const root_locus& r, const std::string& what) {
     std::vector<cd> starts;
     for (const auto& b : t.branches) starts.push_back(b.s.front());
     for (const auto& pole : p.poles) {
-        auto it = std::find_if(starts.begin(), starts.end(), [&](cd z) { return std::abs(z - pole) <= 1e-12 * std::max(1.0, std::abs(pole)); });
+        auto it = std::find_if(starts.begin(), starts.end(), [&](cd z) {
+            return std::abs(z - pole) <= 1e-12 * std::max(1.0, std::abs(pole));
+        });
         CHECK(it != starts.end());
         if (it != starts.end()) starts.erase(it);
     }
@@ -148,7 +153,8 @@ void check_trace(const root_locus& r, const std::string& what) {
         }
         cd d = e - cd(r.asymptotes.centroid_value, 0);
         double ang = std::arg(d) * 180 / M_PI, best = 1e9;
-        for (double a : r.asymptotes.angle_values) best = std::min(best, std::abs(std::remainder(ang - a, 360.0)));
+        for (double a : r.asymptotes.angle_values)
+            best = std::min(best, std::abs(std::remainder(ang - a, 360.0)));
         if (std::abs(d) >= 2.5 * R && best <= 15) ++at_infinity;
     }
     CHECK(at_zero == r.m);
