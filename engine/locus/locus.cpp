@@ -564,6 +564,10 @@ root_locus analyze_locus(const loop_form& loop, core::context& ctx, const locus_
         to.gain_end = opt.gain_end;
         r.trace = trace_branches(p, to);
         r.traced = true;
+        if (r.trace.max_residual > 1e-9)
+            r.notes.push_back(
+                "some traced points are roots of A + K*B only to a relative residual of " +
+                num(r.trace.max_residual) + " (ill-conditioned clusters of roots)");
         if (!r.trace.complete)
             r.notes.push_back("no gain below 1e60 brings every branch to its zero or asymptote; "
                               "the trace stops at " +

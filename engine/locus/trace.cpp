@@ -130,6 +130,41 @@ bool vieta_ok(const std::vector<double>& c, const std::vector<cd>& z) {
            abs_fast(s2 - want2) <= 1e-6 * mag2_sum + 1e-300;
 }
 
+// Diagonal similarity scaling by powers of 2 so that rows and columns have comparable
+// norms (Parlett and Reinsch 1969, as in LAPACK's xGEBAL): the eigenvalues of a companion
+// matrix with widely varying coefficients become accurate.
+void balance(Eigen::MatrixXd& m) {
+    const double radix = 2.0, sq = radix * radix;
+    int n = static_cast<int>(m.rows());
+    for (bool done = false; !done;) {
+        done = true;
+        for (int i = 0; i < n; ++i) {
+            double r = 0, c = 0;
+            for (int j = 0; j < n; ++j)
+                if (j != i) {
+                    c += std::abs(m(j, i));
+                    r += std::abs(m(i, j));
+                }
+            if (c == 0 || r == 0) continue;
+            double g = r / radix, f = 1, total = c + r;
+            while (c < g) {
+                f *= radix;
+                c *= sq;
+            }
+            g = r * radix;
+            while (c > g) {
+                f /= radix;
+                c /= sq;
+            }
+            if ((c + r) / f < 0.95 * total) {
+                done = false;
+                m.row(i) /= f;
+                m.col(i) *= f;
+            }
+        }
+    }
+}
+
 std::vector<cd> eigen_roots(const std::vector<double>& c) {
     int n = static_cast<int>(c.size()) - 1;
     std::vector<cd> out;
@@ -144,6 +179,7 @@ std::vector<cd> eigen_roots(const std::vector<double>& c) {
     Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
     for (int i = 1; i < n; ++i) m(i, i - 1) = 1.0;
     for (int i = 0; i < n; ++i) m(i, n - 1) = -c[i] / c[n] * std::pow(alpha, i - n);
+    balance(m);
     Eigen::EigenSolver<Eigen::MatrixXd> es(m, false);
     for (int i = 0; i < n; ++i) out.push_back(alpha * cd(es.eigenvalues()[i]));
     return out;
@@ -178,7 +214,7 @@ struct solver {
         std::vector<cd> z = eigen_roots(c);
         std::vector<cd> polished = z;
         double res = 0;
-        if (aberth(c, polished, 60, &res) && vieta_ok(c, polished)) {
+        if (aberth(c, polished, 200, &res) && vieta_ok(c, polished)) {
             worst = std::max(worst, res);
             return polished;
         }
@@ -243,7 +279,7 @@ std::vector<std::complex<double>> roots_at_gain(const locus_problem& p, double K
     std::vector<double> c = coefficients(p, K);
     std::vector<cd> z = eigen_roots(c);
     std::vector<cd> polished = z;
-    if (aberth(c, polished, 60) && vieta_ok(c, polished)) return polished;
+    if (aberth(c, polished, 200) && vieta_ok(c, polished)) return polished;
     return z;
 }
 

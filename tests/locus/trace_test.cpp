@@ -104,9 +104,11 @@ void check_trace(const root_locus& r, const std::string& what) {
             worst = std::max(worst, relative_residual(p, t.gains[k], b.s[k]));
     CHECK(worst <= 1e-9);
 
-    // 2. continuity: the next point is within the root-inclusion radius of the previous
-    //    one for the next gain, n |P(z)/P'(z)|, which is proportional to the K step
-    //    (P(z) = (K2 - K1) B(z) at a root z of A + K1 B); 3. no swaps (2-opt optimal)
+    // 2. continuity: the next point w is within the root-inclusion radius of the previous
+    //    point z for the next gain, n |P(z)/P'(z)|, which is proportional to the K step
+    //    (P(z) = (K2 - K1) B(z) at a root z of A + K1 B), up to w's own accuracy as a root
+    //    (the same radius at w: ill-conditioned roots are only backward accurate);
+    //    3. no swaps (2-opt optimal)
     std::vector<double> A = p.A, B = p.B;
     bool continuous = true, swapped = false;
     for (size_t k = 0; k + 1 < t.gains.size(); ++k) {
@@ -115,7 +117,8 @@ void check_trace(const root_locus& r, const std::string& what) {
         for (size_t i = 0; i < B.size(); ++i) P[i] += K2 * B[i];
         for (const auto& b : t.branches) {
             cd z = b.s[k], w = b.s[k + 1];
-            double radius = n * std::abs(eval(P, z)) / std::abs(deriv(P, z));
+            double radius = n * std::abs(eval(P, z)) / std::abs(deriv(P, z)) +
+                            n * std::abs(eval(P, w)) / std::abs(deriv(P, w));
             if (std::abs(w - z) > radius * (1 + 1e-6) + 1e-9 * std::max(1.0, std::abs(z)))
                 continuous = false;
         }
@@ -176,6 +179,16 @@ TEST_CASE("locus: traced branches of 20 seeded random loops up to order 10") {
     CHECK(max_order >= 8); // the sample reaches high orders
 }
 
+TEST_CASE("locus: traced complementary loci (K < 0) of 10 seeded random loops") {
+    std::mt19937 rng(6);
+    for (int i = 0; i < 10; ++i) {
+        random_loop l = make_random(rng);
+        core::context ctx;
+        root_locus r = analyze(l.text, ctx, 300, -1);
+        check_trace(r, l.text + " (K < 0)");
+    }
+}
+
 TEST_CASE("locus: a tenth-order locus traced with 2000 steps, and its complementary locus") {
     const char* g = "K*(s+1)*(s^2+2*s+5)/(s*(s+2)*(s+3)^2*(s^2+s+4)*(s^2+6*s+10)*(s+0.5)*(s+4))";
     core::context ctx;
@@ -220,4 +233,13 @@ TEST_CASE("locus: a branch through infinity when n = m") {
     CHECK(r.trace.branches[0].through_infinity);
     CHECK(std::abs(r.trace.branches[0].s.back() - cd(1, 0)) < 0.1);
     CHECK(r.trace.max_residual <= 1e-9);
+}
+
+TEST_CASE("locus: clusters of roots at a 20-fold pole and a 10-fold zero") {
+    // ill-conditioned in the coefficients: the companion matrix is balanced and the roots
+    // polished, so every traced point is still a root to 1e-9
+    core::context ctx;
+    root_locus r = analyze("K*(s+1)^10/(s+2)^20", ctx, 400);
+    CHECK(r.n == 20);
+    check_trace(r, "K*(s+1)^10/(s+2)^20");
 }
