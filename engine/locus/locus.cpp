@@ -307,6 +307,36 @@ void describe(root_locus& r, core::context& ctx) {
         ex u = GiNaC::pow(w, 2);
         ex re = GiNaC::expand(r.jw.RA.to_expr(u) + K * r.jw.RB.to_expr(u));
         ex im = GiNaC::expand(w * (r.jw.IA.to_expr(u) + K * r.jw.IB.to_expr(u)));
+        {
+            // the substitution as the course writes it: (jw)^3 + 3 (jw)^2 + 2 (jw) + K = 0
+            math_line sub;
+            bool first = true;
+            for (int k = std::max(r.loop.A.degree(), r.loop.B.degree()); k >= 0; --k) {
+                ex c = GiNaC::expand(r.loop.A.coeff(k) + K * r.loop.B.coeff(k));
+                if (c.is_zero()) continue;
+                bool neg = is_a<numeric>(c) && ex_to<numeric>(c).is_negative();
+                if (neg) c = -c;
+                if (!first || neg)
+                    sub.note(neg ? (first ? "-" : " - ") : " + ",
+                             neg ? (first ? "-" : " - ") : " + ");
+                first = false;
+                bool one = c.is_equal(1) && k > 0;
+                if (!one) {
+                    bool paren = is_a<GiNaC::add>(c);
+                    if (paren) sub.note("(", "\\left(");
+                    sub << c;
+                    if (paren) sub.note(")", "\\right)");
+                    if (k > 0) sub.note("*", " ");
+                }
+                if (k == 1)
+                    sub.note("(j*" + w_name + ")", "(j\\omega)");
+                else if (k > 1)
+                    sub.note("(j*" + w_name + ")^" + std::to_string(k),
+                             "(j\\omega)^{" + std::to_string(k) + "}");
+            }
+            sub.note(" = 0", " = 0");
+            st.math.push_back(sub);
+        }
         math_line l;
         l.note("A(jw) + " + kn + "*B(jw)", "A(j\\omega) + " + core::latex_name(kn) + " B(j\\omega)")
             .eq();
@@ -329,6 +359,14 @@ void describe(root_locus& r, core::context& ctx) {
             if (!fe.is_equal(E)) el.eq() << fe;
             el.note(" = 0", " = 0");
             st.math.push_back(el);
+        }
+        if (r.loop.A.coeff(0).is_zero()) {
+            math_line x;
+            x.note(w_name + " = 0,  " + kn +
+                       " = 0  (the open-loop pole at s = 0: a branch starts there)",
+                   "\\omega = 0,\\quad " + core::latex_name(kn) +
+                       " = 0\\ (\\text{the open-loop pole at } s = 0)");
+            st.math.push_back(x);
         }
         for (const auto& c : r.jw.crossings) {
             math_line x;

@@ -15,6 +15,13 @@ using locus::point_kind;
 
 namespace {
 
+// Six significant digits for prose ("140.296", "2.806e+10").
+std::string short_number(double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return buf;
+}
+
 json complex_value(std::complex<double> z) {
     return json::array({z.real(), z.imag()});
 }
@@ -374,7 +381,7 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         const auto& tr = r.trace;
         table t;
         t.caption = "Branches (traced for " + kn + " from 0 to " +
-                    core::format_double(r.sign * tr.gain_end) + ", " +
+                    short_number(r.sign * tr.gain_end) + ", " +
                     std::to_string(tr.gains.size() - 1) + " steps; --format csv gives the points)";
         t.header = {"from", "to"};
         for (const auto& b : tr.branches) {
