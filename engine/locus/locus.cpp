@@ -607,9 +607,13 @@ root_locus analyze_locus(const loop_form& loop, core::context& ctx, const locus_
                 "some traced points are roots of A + K*B only to a relative residual of " +
                 num(r.trace.max_residual) + " (ill-conditioned clusters of roots)");
         if (!r.trace.complete)
-            r.notes.push_back("no gain below 1e60 brings every branch to its zero or asymptote; "
-                              "the trace stops at " +
-                              loop.gain_name + " = " + num(r.sign * r.trace.gain_end));
+            r.notes.push_back(
+                opt.gain_end > 0
+                    ? "at " + loop.gain_name + " = " + num(r.sign * r.trace.gain_end) +
+                          " (--kmax) some branches have not reached their zeros or asymptotes"
+                    : "no gain below 1e60 brings every branch to its zero or asymptote; the "
+                      "trace stops at " +
+                          loop.gain_name + " = " + num(r.sign * r.trace.gain_end));
     }
     if (opt.at) {
         r.at = test_point(*opt.at, A, B, r.poles, r.zeros, r.sign);

@@ -344,9 +344,7 @@ jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign,
 
     // w = 0: a real root through the origin at K = -A(0)/B(0).
     numeric A0 = A.coeff(0), B0 = B.coeff(0);
-    if (A0.is_zero()) {
-        r.notes.push_back("s = 0 is an open-loop pole: a branch starts on the jw axis at K = 0");
-    } else if (!B0.is_zero()) {
+    if (!A0.is_zero() && !B0.is_zero()) { // (A(0) = 0: a pole at the origin, K = 0 there)
         jw_crossing c;
         c.omega = 0;
         numeric K = -A0 / B0;

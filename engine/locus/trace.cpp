@@ -463,8 +463,12 @@ trace_result trace_branches(const locus_problem& p, const trace_options& opt) {
             double diff = std::abs(std::remainder(ang - a, 360.0));
             if (diff < best) best = diff, br.asymptote_angle = a;
         }
-        br.to_infinity = true;
+        // out on its asymptote only when well outside the picture (a short --kmax may
+        // stop a branch half way: then it is unsettled)
+        br.to_infinity = mag(d) >= 2.0 * R;
     }
+    for (const auto& br : out.branches)
+        if (br.to_zero < 0 && !br.to_infinity) out.complete = false;
     return out;
 }
 

@@ -50,7 +50,7 @@ struct trace_result {
     double infinity_gain = 0; ///< |K| where a root passes through oo (0: none)
     double max_residual = 0;  ///< max |A + K*B| / sum |coeff|*|s|^i over all points
     int fallbacks = 0;        ///< eigenvalue solves (Aberth did not converge)
-    bool complete = true;     ///< the end gain shows every branch's limit
+    bool complete = true;     ///< every branch ends at a zero or out on an asymptote
 };
 
 /// A gain range that shows every branch's limit: each root within 2% of the picture's
