@@ -528,7 +528,8 @@ void describe(root_locus& r, core::context& ctx) {
             a.note("angle G(s0) = sum angle(s0 - z_i) - sum angle(s0 - p_j)",
                    "\\angle G(s_0) = \\sum \\angle(s_0 - z_i) - \\sum \\angle(s_0 - p_j)");
             degrees(a.eq(), deg(sum));
-            degrees(a.note(" = ", " \\equiv "), deg(t.angle_value));
+            if (std::abs(sum - t.angle_value) > 1e-9)
+                degrees(a.note(" = ", " \\equiv "), deg(t.angle_value));
             a.note(t.on_locus ? "  : on the locus" : "  : not on the locus",
                    t.on_locus ? "\\ \\text{on the locus}" : "\\ \\text{not on the locus}");
             st.math.push_back(a);
@@ -539,6 +540,20 @@ void describe(root_locus& r, core::context& ctx) {
                 << t.K_magnitude;
             approx_note(m, t.K_magnitude, t.K_magnitude_value);
             st.math.push_back(m);
+            // the course's form: |K| = prod |s0 - p_j| / (|b_m| prod |s0 - z_i|)
+            double pp = 1, zz = 1;
+            for (size_t i = 0; i < t.terms.size(); ++i)
+                (t.terms[i].is_zero ? zz : pp) *= std::pow(t.lengths[i], t.terms[i].multiplicity);
+            math_line lm;
+            lm.note("|" + kn + "| = prod |s0 - p_j| / (|b_m| prod |s0 - z_i|) = " + num(pp) + "/(" +
+                        num(std::abs(r.loop.B.leading().to_double())) + "*" + num(zz) +
+                        ") = " + num(pp / (std::abs(r.loop.B.leading().to_double()) * zz)),
+                    "|" + core::latex_name(kn) +
+                        "| = \\frac{\\prod |s_0 - p_j|}{|b_m| \\prod |s_0 - z_i|} = \\frac{" +
+                        num(pp) + "}{" + num(std::abs(r.loop.B.leading().to_double())) +
+                        " \\cdot " + num(zz) +
+                        "} = " + num(pp / (std::abs(r.loop.B.leading().to_double()) * zz)));
+            st.math.push_back(lm);
         }
     }
 }

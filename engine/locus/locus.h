@@ -64,8 +64,8 @@ struct root_locus {
     core::verification check; ///< filled by verify_locus (--verify)
 };
 
-/// Everything for the loop. Throws std::invalid_argument-derived input_error for bad
-/// options (steps out of range), unsupported_error over limits.
+/// Everything for the loop. Throws input_error for a bad option (fewer than 1 step) and
+/// unsupported_error over a limit (more than max_locus_steps).
 root_locus analyze_locus(const loop_form& loop, core::context& ctx, const locus_options& opt);
 
 /// --verify: break points are roots of B*A' - B'*A with K = -A/B; jw crossings satisfy
