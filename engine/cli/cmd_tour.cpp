@@ -40,6 +40,17 @@ const std::vector<stop>& stops() {
         {"Multiplicities",
          "(s+1)^3 (s^2+4): -1 three times and +-2I.",
          {"roots", "(s+1)^3*(s^2+4)"}},
+        {"Root locus, every rule exact",
+         "K/(s(s+1)(s+2)): centroid -1, break-away at -1+sqrt(3)/3 with K = 2*sqrt(3)/9, "
+         "jw crossing at sqrt(2) with K = 6.",
+         {"locus", "K/(s*(s+1)*(s+2))"}},
+        {"Departure from complex poles",
+         "K(s+2)/(s^2+2s+3): the branches leave -1+j*sqrt(2) at 144.74 deg and break in at "
+         "-2-sqrt(3) with K = 2+2*sqrt(3).",
+         {"locus", "K*(s+2)/(s^2+2*s+3)"}},
+        {"Is this point on the locus?",
+         "The angle criterion at j*sqrt(2) holds, and the magnitude criterion gives K = 6.",
+         {"locus", "K/(s*(s+1)*(s+2))", "--at", "I*sqrt(2)"}},
     };
     return s;
 }

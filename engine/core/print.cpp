@@ -361,6 +361,26 @@ private:
             if (wrote) os << "*";
             wrote = true;
         };
+        // A rational times radicals or constants reads best as sqrt(3)/3, 2*sqrt(3)/9, pi/2.
+        bool constants_only = !numf.empty() && std::all_of(numf.begin(), numf.end(), [](const ex& f) {
+            return is_a<GiNaC::constant>(f) || (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(0)));
+        });
+        if (den.empty() && b != 1 && constants_only) {
+            if (a != 1) {
+                sep();
+                os << a;
+            }
+            if (has_i) {
+                sep();
+                os << "I";
+            }
+            for (const auto& f : numf) {
+                sep();
+                print(f, os, in_product);
+            }
+            os << "/" << b;
+            return;
+        }
         if (den.empty()) {
             if (a != 1 || b != 1) {
                 sep();

@@ -29,7 +29,8 @@ TEST_CASE("core: text printer, textbook order") {
     CHECK(round("a/s^2") == "a/s^2");
     CHECK(round("Heaviside(t-2)") == "Heaviside(t - 2)");
     CHECK(round("DiracDelta(t) + 2*DiracDelta(t, 1) + exp(-t)") == "2*DiracDelta(t, 1) + DiracDelta(t) + exp(-t)");
-    CHECK(round("pi/2") == "1/2*pi");
+    CHECK(round("pi/2") == "pi/2");
+    CHECK(round("sqrt(3)/3 - 1") == "-1 + sqrt(3)/3");
     CHECK(round("(-2)^3") == "-8");
     CHECK(round("x^(1/3)") == "x^(1/3)");
     CHECK(round("1/sqrt(1-zeta^2)") == "1/sqrt(1 - zeta^2)");

@@ -79,7 +79,7 @@ TEST_CASE("core: simplified square roots") {
     CHECK(to_text(sqrt_simplified(GiNaC::numeric(8))) == "2*sqrt(2)");
     CHECK(to_text(sqrt_simplified(GiNaC::numeric(-12))) == "2*I*sqrt(3)");
     CHECK(to_text(sqrt_simplified(GiNaC::numeric(9, 4))) == "3/2");
-    CHECK(to_text(sqrt_simplified(GiNaC::numeric(1, 2))) == "1/2*sqrt(2)");
+    CHECK(to_text(sqrt_simplified(GiNaC::numeric(1, 2))) == "sqrt(2)/2");
     ex e = parse("4*wn^2*(zeta^2-1)", ctx).value;
     add_assumption(ctx, "wn>0");
     add_assumption(ctx, "0<zeta<1");

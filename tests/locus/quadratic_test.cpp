@@ -91,7 +91,7 @@ TEST_CASE("locus: exact angles of quadratic numbers") {
     CHECK(v == doctest::Approx(144.7356103172453).epsilon(1e-13));
     double check = GiNaC::ex_to<numeric>(GiNaC::evalf(a)).to_double();
     CHECK(check == doctest::Approx(v).epsilon(1e-14));
-    CHECK(sdomain::core::to_text(a) == "180 - 180*atan(1/2*sqrt(2))/pi");
+    CHECK(sdomain::core::to_text(a) == "180 - 180*atan(sqrt(2)/2)/pi");
 }
 
 TEST_CASE("locus: recognising quadratic numbers in expressions") {
