@@ -400,6 +400,10 @@ private:
 
     ex identifier(const token& t) {
         const std::string& n = t.text;
+        if (opt_.on_name_sees_constants && opt_.on_name && (n == "I" || n == "pi")) {
+            ex named;
+            if (opt_.on_name(n, t.column, named)) return named;
+        }
         if (n == "I") return GiNaC::I;
         if (n == "pi") return GiNaC::Pi;
         if (n == "oo") throw input_error("infinity (oo) is not a value", t.column);

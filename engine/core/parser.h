@@ -45,6 +45,9 @@ struct parse_options {
     /// Called for every identifier that is not s, t, I or pi before it becomes a
     /// parameter; return true and set the result to substitute something else.
     std::function<bool(const std::string& name, int column, GiNaC::ex& result)> on_name;
+    /// Ask on_name about I and pi too (before they become the constants), e.g. for a
+    /// block-diagram signal called I (a current).
+    bool on_name_sees_constants = false;
 };
 
 struct parsed {
