@@ -1,0 +1,50 @@
+// The `blocks` command's computation: read a block diagram (signal equations or a
+// signal-flow graph), solve it exactly for every output/input transfer function, and on
+// request apply Mason's gain formula, reduce it by the rules of block-diagram algebra
+// for the derivation, and check the answer.
+#pragma once
+
+#include "blocks/diagram.h"
+#include "blocks/loops.h"
+#include "blocks/mason.h"
+#include "blocks/parse_diagram.h"
+#include "blocks/reduction.h"
+#include "blocks/solve.h"
+#include "core/derivation.h"
+#include "core/verification.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sdomain::core {
+class context;
+}
+
+namespace sdomain::blocks {
+
+struct blocks_options {
+    diagram_options io;  ///< --inputs / --outputs
+    bool mason = false;  ///< Mason's gain formula too (always for a signal-flow graph)
+    bool steps = false;  ///< write the derivation
+    bool verify = false; ///< check the answer
+};
+
+struct blocks_result {
+    diagram d;
+    solution sol;            ///< the exact solve; sol.tfs are the transfer functions
+    std::vector<chain> loops; ///< the loops of the graph
+    bool loops_complete = true; ///< false when there were too many to list
+    std::optional<mason_result> mason;
+    std::vector<reduction_result> reductions; ///< one per output (with steps)
+    core::derivation steps;
+    core::verification check;
+    std::vector<std::string> notes;
+};
+
+blocks_result analyze_blocks(const std::string& text, core::context& ctx, const blocks_options& opt);
+
+/// Diagrams up to this many signals get the course-style derivation in full.
+constexpr int max_steps_signals = 40;
+
+} // namespace sdomain::blocks

@@ -1,0 +1,114 @@
+#include "blocks/show.h"
+
+#include "core/print.h"
+
+namespace sdomain::blocks {
+
+using GiNaC::ex;
+using GiNaC::is_a;
+
+bool prints_negative(const ex& c) {
+    if (is_a<GiNaC::numeric>(c)) {
+        const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(c);
+        return n.is_real() && n.is_negative();
+    }
+    if (is_a<GiNaC::mul>(c))
+        for (const auto& f : c)
+            if (is_a<GiNaC::numeric>(f) && prints_negative(f)) return true;
+    if (is_a<GiNaC::add>(c)) {
+        for (const auto& t : c)
+            if (!prints_negative(t)) return false;
+        return true; // -G1 - H2 prints as -(G1 + H2)
+    }
+    return false;
+}
+
+std::vector<shown_term> shown(const linear_form& f) {
+    std::vector<shown_term> v;
+    for (const auto& t : f) v.push_back({t.coeff, t.signal, nullptr});
+    return v;
+}
+
+std::string signal_latex(const diagram& d, int i) { return core::latex_name(d.signals[i].name); }
+
+namespace {
+
+struct texts {
+    std::string plain, latex;
+};
+
+texts form_texts(const std::vector<shown_term>& terms, const diagram& d);
+
+// One term with its sign: " - G*H*F" (or "-G*H*F" first).
+texts term_texts(const shown_term& t, const diagram& d, bool first) {
+    ex c = t.coeff;
+    // A one-term group merges into the coefficient: -H*(G*F) is -G*H*F.
+    int sig = t.signal;
+    const linear_form* group = t.group;
+    if (group && group->size() == 1) {
+        c = c * group->front().coeff;
+        sig = group->front().signal;
+        group = nullptr;
+    }
+    bool neg = prints_negative(c);
+    if (neg) c = -c;
+    texts out;
+    out.plain = first ? (neg ? "-" : "") : (neg ? " - " : " + ");
+    out.latex = out.plain;
+    texts body;
+    if (group) {
+        texts inner = form_texts(shown(*group), d);
+        body.plain = "(" + inner.plain + ")";
+        body.latex = "\\left(" + inner.latex + "\\right)";
+    } else {
+        body.plain = d.signals[sig].name;
+        body.latex = signal_latex(d, sig);
+    }
+    if (!c.is_equal(1)) {
+        std::string cp = core::to_text(c), cl = core::to_latex(c);
+        if (is_a<GiNaC::add>(c)) {
+            cp = "(" + cp + ")";
+            cl = "\\left(" + cl + "\\right)";
+        }
+        body.plain = cp + "*" + body.plain;
+        body.latex = cl + " \\, " + body.latex;
+    }
+    out.plain += body.plain;
+    out.latex += body.latex;
+    return out;
+}
+
+texts form_texts(const std::vector<shown_term>& terms, const diagram& d) {
+    texts out;
+    if (terms.empty()) return {"0", "0"};
+    bool first = true;
+    for (const auto& t : terms) {
+        texts x = term_texts(t, d, first);
+        first = false;
+        out.plain += x.plain;
+        out.latex += x.latex;
+    }
+    return out;
+}
+
+} // namespace
+
+core::math_line& show_form(core::math_line& m, const std::vector<shown_term>& terms, const diagram& d) {
+    texts t = form_texts(terms, d);
+    return m.note(t.plain, t.latex);
+}
+
+core::math_line equation_line(const diagram& d, int lhs, const std::vector<shown_term>& terms) {
+    core::math_line m;
+    m.note(d.signals[lhs].name, signal_latex(d, lhs)).eq();
+    return show_form(m, terms, d);
+}
+
+core::math_line equation_line(const diagram& d, int lhs, const linear_form& f) {
+    return equation_line(d, lhs, shown(f));
+}
+
+std::string form_text(const linear_form& f, const diagram& d) { return form_texts(shown(f), d).plain; }
+std::string form_latex(const linear_form& f, const diagram& d) { return form_texts(shown(f), d).latex; }
+
+} // namespace sdomain::blocks

@@ -1,0 +1,37 @@
+// Signal equations written for the derivation the way the course writes them:
+// E = R - H*Y, terms in the order written, a substituted signal in parentheses
+// (E = R - G*H*(D + U)). Only formatting; the algebra is done elsewhere.
+#pragma once
+
+#include "blocks/diagram.h"
+#include "core/derivation.h"
+
+#include <string>
+#include <vector>
+
+namespace sdomain::blocks {
+
+/// A displayed term: coeff * signal, or coeff * (group) for a substituted signal.
+struct shown_term {
+    GiNaC::ex coeff;
+    int signal = 0;
+    const linear_form* group = nullptr; ///< when set: shown as coeff*(group)
+};
+
+std::vector<shown_term> shown(const linear_form& f);
+
+/// Append sum of terms ("0" when empty) to a math line.
+core::math_line& show_form(core::math_line& m, const std::vector<shown_term>& terms, const diagram& d);
+/// "X = form".
+core::math_line equation_line(const diagram& d, int lhs, const linear_form& f);
+core::math_line equation_line(const diagram& d, int lhs, const std::vector<shown_term>& terms);
+/// Plain text of a linear form (for JSON: "C*G/(C*G*H + 1)*R + G/(C*G*H + 1)*D").
+std::string form_text(const linear_form& f, const diagram& d);
+std::string form_latex(const linear_form& f, const diagram& d);
+/// The signal's name in LaTeX (E_i for Ei).
+std::string signal_latex(const diagram& d, int i);
+
+/// A coefficient that prints with a leading minus (-H, -G/(1 + G*H), -2).
+bool prints_negative(const GiNaC::ex& c);
+
+} // namespace sdomain::blocks

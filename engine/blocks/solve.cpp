@@ -1,0 +1,512 @@
+#include "blocks/solve.h"
+
+#include "blocks/loops.h"
+#include "blocks/show.h"
+#include "core/context.h"
+#include "core/errors.h"
+#include "core/print.h"
+#include "core/sign.h"
+#include "core/transfer_function.h"
+
+#include <algorithm>
+#include <climits>
+#include <functional>
+
+namespace sdomain::blocks {
+
+using GiNaC::ex;
+using core::math_line;
+
+namespace {
+
+// Add coeff*signal, simplifying a coefficient only when two contributions meet.
+void merge(linear_form& f, int signal, const ex& coeff) {
+    if (coeff.is_zero()) return;
+    for (size_t k = 0; k < f.size(); ++k)
+        if (f[k].signal == signal) {
+            ex c = GiNaC::normal(f[k].coeff + coeff);
+            if (c.is_zero()) f.erase(f.begin() + static_cast<long>(k));
+            else f[k].coeff = c;
+            return;
+        }
+    f.push_back({signal, coeff});
+}
+
+// f with `signal` replaced by `def`.
+linear_form substitute(const linear_form& f, int signal, const linear_form& def) {
+    linear_form out;
+    for (const auto& t : f) {
+        if (t.signal == signal)
+            for (const auto& u : def) merge(out, u.signal, t.coeff * u.coeff);
+        else
+            merge(out, t.signal, t.coeff);
+    }
+    return out;
+}
+
+ex coefficient(const linear_form& f, int signal) {
+    for (const auto& t : f)
+        if (t.signal == signal) return t.coeff;
+    return 0;
+}
+
+std::string names(const diagram& d, const std::vector<int>& v) {
+    std::string s;
+    for (size_t k = 0; k < v.size(); ++k)
+        s += (k ? (k + 1 == v.size() ? " and " : ", ") : "") + d.signals[v[k]].name;
+    return s;
+}
+
+// The signals at which every loop is broken (a feedback vertex set, greedily small).
+std::vector<int> choose_cut(const diagram& d) {
+    const int n = static_cast<int>(d.signals.size());
+    std::vector<int> pos(n, INT_MAX);
+    for (size_t k = 0; k < d.order.size(); ++k) pos[d.order[k]] = static_cast<int>(k);
+    bool complete = true;
+    std::vector<chain> loops = find_loops(d, false, &complete);
+    std::vector<int> cut;
+    if (complete) {
+        std::vector<bool> alive(loops.size(), true);
+        size_t left = loops.size();
+        while (left > 0) {
+            std::vector<int> count(n, 0);
+            for (size_t l = 0; l < loops.size(); ++l)
+                if (alive[l])
+                    for (int s : loops[l].signals) ++count[s];
+            int best = -1;
+            for (int i = 0; i < n; ++i)
+                if (count[i] > 0 && (best < 0 || count[i] > count[best] || (count[i] == count[best] && pos[i] < pos[best])))
+                    best = i;
+            cut.push_back(best);
+            for (size_t l = 0; l < loops.size(); ++l)
+                if (alive[l] && std::find(loops[l].signals.begin(), loops[l].signals.end(), best) != loops[l].signals.end()) {
+                    alive[l] = false;
+                    --left;
+                }
+        }
+    } else {
+        // Too many loops to count: cut the signal with the most in*out branches of each
+        // strongly connected part until none is left.
+        std::vector<bool> is_cut(n, false);
+        while (true) {
+            diagram sub;
+            sub.signals = d.signals;
+            for (const auto& b : d.branches)
+                if (!is_cut[b.from] && !is_cut[b.to]) sub.branches.push_back(b);
+            int nc = 0;
+            std::vector<int> comp = strong_components(sub, &nc);
+            std::vector<int> size(nc, 0);
+            std::vector<bool> cyclic(nc, false);
+            for (int i = 0; i < n; ++i) ++size[comp[i]];
+            for (const auto& b : sub.branches)
+                if (b.from == b.to) cyclic[comp[b.from]] = true;
+            for (int c = 0; c < nc; ++c)
+                if (size[c] > 1) cyclic[c] = true;
+            bool any = false;
+            for (int c = 0; c < nc; ++c) {
+                if (!cyclic[c]) continue;
+                any = true;
+                int best = -1;
+                long best_score = -1;
+                for (int i = 0; i < n; ++i) {
+                    if (comp[i] != c) continue;
+                    long in = 0, out = 0;
+                    bool self = false;
+                    for (const auto& b : sub.branches) {
+                        if (b.to == i && comp[b.from] == c) ++in;
+                        if (b.from == i && comp[b.to] == c) ++out;
+                        if (b.from == i && b.to == i) self = true;
+                    }
+                    long score = self ? LONG_MAX : in * out;
+                    if (score > best_score || (score == best_score && pos[i] < pos[best])) {
+                        best = i;
+                        best_score = score;
+                    }
+                }
+                is_cut[best] = true;
+                cut.push_back(best);
+            }
+            if (!any) break;
+        }
+    }
+    std::sort(cut.begin(), cut.end(), [&](int a, int b) { return pos[a] < pos[b]; });
+    return cut;
+}
+
+class solver {
+public:
+    solver(const diagram& d, const core::context& ctx, core::derivation* steps)
+        : d_(d), ctx_(ctx), steps_(steps), n_(static_cast<int>(d.signals.size())) {}
+
+    solution run() {
+        eq_.resize(n_);
+        defined_.assign(n_, false);
+        for (int i : d_.order) {
+            eq_[i] = d_.equation(i);
+            defined_[i] = true;
+        }
+        show_ = steps_ && n_ <= 40;
+        solution sol;
+        sol.cut = choose_cut(d_);
+        is_cut_.assign(n_, false);
+        for (int c : sol.cut) is_cut_[c] = true;
+        order_non_cut();
+        reduce();
+        if (steps_) equations_step();
+        solve_cut(sol.cut);
+        back_substitute(sol);
+        for (int o : d_.outputs)
+            for (int u : d_.inputs) {
+                transfer t = make_transfer(coefficient(sol.of[o], u), ctx_);
+                t.output = o;
+                t.input = u;
+                sol.tfs.push_back(t);
+            }
+        if (steps_) {
+            output_steps(sol);
+            superposition_step(sol);
+        }
+        return sol;
+    }
+
+private:
+    const diagram& d_;
+    const core::context& ctx_;
+    core::derivation* steps_;
+    int n_;
+    bool show_ = false;
+    std::vector<linear_form> eq_, red_, cut_sol_;
+    std::vector<bool> defined_, is_cut_;
+    std::vector<int> topo_, topo_index_;
+
+    bool eliminable(int j) const { return defined_[j] && !is_cut_[j]; }
+
+    // Non-cut signals ordered so that each comes after the signals its equation uses.
+    void order_non_cut() {
+        std::vector<int> state(n_, 0);
+        topo_index_.assign(n_, -1);
+        std::function<void(int)> visit = [&](int i) {
+            state[i] = 1;
+            for (const auto& t : eq_[i])
+                if (eliminable(t.signal) && state[t.signal] == 0) visit(t.signal);
+            state[i] = 2;
+            topo_index_[i] = static_cast<int>(topo_.size());
+            topo_.push_back(i);
+        };
+        for (int i : d_.order)
+            if (eliminable(i) && state[i] == 0) visit(i);
+    }
+
+    // Every signal's equation in terms of the cut signals and the inputs only.
+    linear_form reduced(const linear_form& f) const {
+        linear_form r;
+        for (const auto& t : f) {
+            if (!eliminable(t.signal)) merge(r, t.signal, t.coeff);
+            else
+                for (const auto& u : red_[t.signal]) merge(r, u.signal, t.coeff * u.coeff);
+        }
+        return normalized(r);
+    }
+
+    void reduce() {
+        red_.assign(n_, {});
+        for (int i : topo_) red_[i] = reduced(eq_[i]);
+    }
+
+    // E = R - H*Y = R - G*H*F = R - G*H*(D + U) = R - G*H*D - C*G*H*E: substitute the most
+    // downstream eliminable signal first, so that each is substituted once.
+    std::vector<math_line> chain_lines(int x) const {
+        std::vector<math_line> out;
+        linear_form form = eq_[x];
+        out.push_back(equation_line(d_, x, form));
+        bool paren = false;
+        for (int guard = 0; guard <= n_; ++guard) {
+            int pick = -1;
+            for (const auto& t : form)
+                if (eliminable(t.signal) && (pick < 0 || topo_index_[t.signal] > topo_index_[pick])) pick = t.signal;
+            if (pick < 0) break;
+            std::vector<shown_term> sh = shown(form);
+            for (auto& st : sh)
+                if (st.signal == pick) st.group = &eq_[pick];
+            out.push_back(equation_line(d_, x, sh));
+            paren = eq_[pick].size() > 1;
+            form = substitute(form, pick, eq_[pick]);
+        }
+        if (paren) out.push_back(equation_line(d_, x, form));
+        return out;
+    }
+
+    void equations_step() {
+        std::vector<int> ins = d_.inputs;
+        core::step& st = steps_->add(
+            "Signal equations",
+            "One equation per signal: each is a sum of blocks times signals. The inputs are " + names(d_, ins) +
+                "; every other signal is unknown.");
+        for (int i : d_.order) st.math.push_back(equation_line(d_, i, eq_[i]));
+    }
+
+    // Gauss-Jordan on the cut signals' equations x = A*x + B*u, diagonal pivots 1 - a_kk.
+    void solve_cut(const std::vector<int>& cut) {
+        const size_t k = cut.size();
+        cut_sol_.assign(n_, {});
+        if (k == 0) return;
+        std::vector<linear_form> row(k);
+        for (size_t r = 0; r < k; ++r) row[r] = reduced(eq_[cut[r]]);
+        if (steps_) {
+            std::string text =
+                k == 1 ? "Every loop of the diagram passes through " + d_.signals[cut[0]].name +
+                             ". Substitute the other signals' equations into the equation of " +
+                             d_.signals[cut[0]].name + " until only it and the inputs remain."
+                       : "Every loop of the diagram passes through one of " + names(d_, cut) +
+                             ". Substitute the other signals' equations into theirs until only these and the "
+                             "inputs remain.";
+            core::step& st = steps_->add("Eliminate the signals around the loop" + std::string(k > 1 ? "s" : ""), text);
+            for (int c : cut) {
+                if (show_) {
+                    auto lines = chain_lines(c);
+                    st.math.insert(st.math.end(), lines.begin(), lines.end());
+                } else {
+                    st.math.push_back(equation_line(d_, c, eq_[c]));
+                }
+                size_t r = static_cast<size_t>(std::find(cut.begin(), cut.end(), c) - cut.begin());
+                if (!show_) st.math.push_back(equation_line(d_, c, row[r]));
+            }
+        }
+        std::vector<bool> solved(k, false);
+        core::step* st = steps_ ? &steps_->add(k == 1 ? "Solve for " + d_.signals[cut[0]].name
+                                                      : "Solve for " + names(d_, cut),
+                                               k == 1 ? "Collect the terms in " + d_.signals[cut[0]].name +
+                                                            " on the left and divide by their coefficient."
+                                                      : "Solve one signal at a time and substitute it into the "
+                                                        "other equations (Gauss-Jordan elimination).")
+                                : nullptr;
+        for (size_t done = 0; done < k; ++done) {
+            size_t r = k;
+            ex pivot;
+            for (size_t q = 0; q < k; ++q) {
+                if (solved[q]) continue;
+                ex p = GiNaC::normal(1 - coefficient(row[q], cut[q]));
+                if (!p.is_zero()) {
+                    r = q;
+                    pivot = p;
+                    break;
+                }
+            }
+            if (r == k) {
+                general_pivot(cut, row, solved, st);
+                break;
+            }
+            const int x = cut[r];
+            linear_form rest;
+            for (const auto& t : row[r])
+                if (t.signal != x) rest.push_back(t);
+            linear_form s;
+            for (const auto& t : rest) s.push_back({t.signal, GiNaC::normal(t.coeff / pivot)});
+            if (st) {
+                if (!pivot.is_equal(1)) {
+                    math_line m;
+                    linear_form lhs = {{x, pivot}};
+                    show_form(m, shown(lhs), d_).eq();
+                    show_form(m, shown(rest), d_);
+                    st->math.push_back(m);
+                }
+                st->math.push_back(equation_line(d_, x, s));
+            }
+            row[r] = s;
+            solved[r] = true;
+            for (size_t q = 0; q < k; ++q) {
+                if (q == r || coefficient(row[q], x).is_zero()) continue;
+                row[q] = normalized(substitute(row[q], x, s));
+                if (st && !solved[q]) st->math.push_back(equation_line(d_, cut[q], row[q]));
+            }
+        }
+        for (size_t r = 0; r < k; ++r) cut_sol_[cut[r]] = row[r];
+        if (st && k > 1)
+            for (size_t r = 0; r < k; ++r) st->math.push_back(equation_line(d_, cut[r], row[r]));
+    }
+
+    // Every remaining diagonal pivot is 0: solve the rest by general elimination.
+    void general_pivot(const std::vector<int>& cut, std::vector<linear_form>& row, std::vector<bool>& solved,
+                       core::step* st) {
+        std::vector<size_t> open;
+        for (size_t q = 0; q < cut.size(); ++q)
+            if (!solved[q]) open.push_back(q);
+        const size_t m = open.size();
+        GiNaC::matrix M(static_cast<unsigned>(m), static_cast<unsigned>(m));
+        for (size_t i = 0; i < m; ++i)
+            for (size_t j = 0; j < m; ++j)
+                M(i, j) = (i == j ? ex(1) : ex(0)) - coefficient(row[open[i]], cut[open[j]]);
+        std::vector<int> open_signals;
+        for (size_t q : open) open_signals.push_back(cut[q]);
+        if (GiNaC::normal(M.determinant()).is_zero()) throw_singular(d_, open_signals);
+        GiNaC::matrix Minv = M.inverse();
+        // x_open = Minv * (input part of each open row)
+        std::vector<linear_form> sol(m);
+        for (size_t i = 0; i < m; ++i) {
+            linear_form f;
+            for (size_t j = 0; j < m; ++j)
+                for (const auto& t : row[open[j]])
+                    if (std::find(open_signals.begin(), open_signals.end(), t.signal) == open_signals.end())
+                        merge(f, t.signal, Minv(i, j) * t.coeff);
+            sol[i] = normalized(f);
+        }
+        if (st)
+            st->text += " The remaining equations have no signal to solve for on its own (each 1 - loop gain is "
+                        "0); they are solved together.";
+        for (size_t i = 0; i < m; ++i) {
+            row[open[i]] = sol[i];
+            solved[open[i]] = true;
+        }
+        for (size_t q = 0; q < cut.size(); ++q)
+            for (size_t i = 0; i < m; ++i)
+                if (!coefficient(row[q], open_signals[i]).is_zero())
+                    row[q] = normalized(substitute(row[q], open_signals[i], sol[i]));
+    }
+
+    void back_substitute(solution& sol) {
+        sol.of.assign(n_, {});
+        for (int u : d_.inputs) sol.of[u] = {{u, 1}};
+        for (int c : sol.cut) sol.of[c] = cut_sol_[c];
+        for (int i : topo_) {
+            linear_form f;
+            for (const auto& t : red_[i]) {
+                if (is_cut_[t.signal])
+                    for (const auto& v : cut_sol_[t.signal]) merge(f, v.signal, t.coeff * v.coeff);
+                else
+                    merge(f, t.signal, t.coeff);
+            }
+            sol.of[i] = normalized(f);
+        }
+    }
+
+    linear_form tf_form(const solution& sol, int o) const {
+        linear_form f;
+        for (const auto& t : sol.tfs)
+            if (t.output == o && !t.tf.is_zero()) f.push_back({t.input, t.tf});
+        return f;
+    }
+
+    void output_steps(const solution& sol) {
+        for (int o : d_.outputs) {
+            if (is_cut_[o]) continue;
+            core::step& st = steps_->add("Substitute back: " + d_.signals[o].name,
+                                         sol.cut.empty() ? "Substitute the equations of the signals it depends on."
+                                                         : "Substitute the equations down to " + names(d_, sol.cut) +
+                                                               " and the inputs, then the solution for " +
+                                                               names(d_, sol.cut) + ".");
+            if (show_) {
+                auto lines = chain_lines(o);
+                st.math.insert(st.math.end(), lines.begin(), lines.end());
+            } else {
+                st.math.push_back(equation_line(d_, o, eq_[o]));
+            }
+            bool has_cut = false;
+            std::vector<shown_term> sh = shown(red_[o]);
+            for (auto& t : sh)
+                if (is_cut_[t.signal]) {
+                    t.group = &cut_sol_[t.signal];
+                    has_cut = true;
+                }
+            if (has_cut) st.math.push_back(equation_line(d_, o, sh));
+            st.math.push_back(equation_line(d_, o, tf_form(sol, o)));
+        }
+    }
+
+    void superposition_step(const solution& sol) {
+        bool several = d_.inputs.size() > 1;
+        core::step& st = steps_->add(
+            several ? "Superposition" : "Transfer functions",
+            several ? "The system is linear: each output is the sum of the inputs' contributions. Setting all "
+                      "inputs but one to zero gives each transfer function."
+                    : "Each output divided by the input.");
+        for (int o : d_.outputs) {
+            if (several) st.math.push_back(equation_line(d_, o, tf_form(sol, o)));
+            for (const auto& t : sol.tfs) {
+                if (t.output != o) continue;
+                math_line m;
+                m.note(d_.signals[o].name + "/" + d_.signals[t.input].name,
+                       "\\frac{" + signal_latex(d_, o) + "}{" + signal_latex(d_, t.input) + "}")
+                    .eq()
+                    .frac(t.num, t.den);
+                if (!t.delay_factor.is_equal(1)) m.note("*", " ") << t.delay_factor;
+                if (several) {
+                    std::string zero, zl;
+                    for (int u : d_.inputs)
+                        if (u != t.input) {
+                            zero += (zero.empty() ? "" : ", ") + d_.signals[u].name + " = 0";
+                            zl += (zl.empty() ? "" : ",\\ ") + signal_latex(d_, u) + " = 0";
+                        }
+                    m.note("   (" + zero + ")", "\\quad (" + zl + ")");
+                }
+                st.math.push_back(m);
+            }
+        }
+    }
+};
+
+} // namespace
+
+solution solve(const diagram& d, const core::context& ctx, core::derivation* steps) {
+    solver s(d, ctx, steps);
+    return s.run();
+}
+
+transfer make_transfer(const ex& coeff, const core::context& ctx) {
+    transfer t;
+    const ex& s = ctx.s();
+    ex e = GiNaC::normal(coeff);
+    bool settled = false; // the rational-function normal form fixed the denominator's sign
+    try {
+        core::rational_function rf = core::make_rational_function(e, ctx);
+        t.num = rf.num.to_expr(s);
+        t.den = rf.den.to_expr(s);
+        if (!rf.delay.is_zero()) t.delay_factor = GiNaC::exp(-rf.delay * s);
+        settled = rf.den.is_rational() || core::sign_of(rf.den.leading(), ctx) == core::sign::positive;
+    } catch (const std::exception&) {
+        // a loop around a dead time: not one delay times a rational function
+        ex nd = GiNaC::numer_denom(e);
+        t.num = nd.op(0);
+        t.den = nd.op(1);
+    }
+    // Otherwise the constant term of the denominator (every symbol 0) positive: 1 + G*H.
+    if (!settled) {
+        GiNaC::exmap zero;
+        for (const auto& p : ctx.parameters())
+            if (t.den.has(p)) zero[p] = 0;
+        zero[s] = 0;
+        ex c0 = t.den.subs(zero);
+        if (GiNaC::is_a<GiNaC::numeric>(c0) && GiNaC::ex_to<GiNaC::numeric>(c0).is_real() &&
+            GiNaC::ex_to<GiNaC::numeric>(c0).is_negative()) {
+            t.num = GiNaC::expand(-t.num);
+            t.den = GiNaC::expand(-t.den);
+        }
+    }
+    t.tf = t.num / t.den * t.delay_factor;
+    return t;
+}
+
+void throw_singular(const diagram& d, const std::vector<int>& signals) {
+    std::vector<int> comp = strong_components(d);
+    std::vector<bool> within(d.signals.size(), false);
+    for (size_t i = 0; i < d.signals.size(); ++i)
+        for (int s : signals)
+            if (comp[i] == comp[s]) within[i] = true;
+    bool complete = true;
+    std::vector<chain> loops = find_loops(d, false, &complete, &within);
+    std::string msg;
+    if (loops.size() == 1) {
+        msg = "the algebraic loop " + chain_text(d, loops[0], true) + " has loop gain " + core::to_text(GiNaC::normal(loops[0].gain)) +
+              ": 1 - (loop gain) = 0, so the signal equations are singular (" + names(d, signals) +
+              (signals.size() == 1 ? " is" : " are") + " not determined)";
+    } else {
+        msg = "the algebraic loops ";
+        for (size_t k = 0; k < loops.size() && k < 6; ++k)
+            msg += (k ? ", " : "") + chain_text(d, loops[k], true) + " (gain " + core::to_text(GiNaC::normal(loops[k].gain)) + ")";
+        if (loops.size() > 6) msg += " and " + std::to_string(loops.size() - 6) + " more";
+        msg += " make the signal equations singular (the determinant 1 - (sum of loop gains) + ... is 0; " +
+               names(d, signals) + (signals.size() == 1 ? " is" : " are") + " not determined)";
+    }
+    throw unsupported_error(msg);
+}
+
+} // namespace sdomain::blocks
