@@ -21,8 +21,9 @@ ex coefficient_of(const linear_form& f, int signal) {
 core::verification check(const blocks_result& r, const core::context& ctx) {
     core::verification v;
     v.done = true;
-    v.what = "every signal's solution substituted into its equation at random rational s and parameters "
-             "(exact)";
+    v.what =
+        "every signal's solution substituted into its equation at random rational s and parameters "
+        "(exact)";
     const diagram& d = r.d;
     std::mt19937 rng(20240607);
     std::uniform_int_distribution<int> num(1, 40), den(1, 13);
@@ -35,7 +36,8 @@ core::verification check(const blocks_result& r, const core::context& ctx) {
             bool ok = true;
             for (int u : d.inputs) {
                 std::vector<ex> x(d.signals.size(), 0);
-                for (size_t i = 0; i < d.signals.size(); ++i) x[i] = coefficient_of(r.sol.of[i], u).subs(point);
+                for (size_t i = 0; i < d.signals.size(); ++i)
+                    x[i] = coefficient_of(r.sol.of[i], u).subs(point);
                 for (int i : d.order) {
                     ex rhs = 0;
                     for (const auto& b : d.branches)
@@ -59,7 +61,8 @@ core::verification check(const blocks_result& r, const core::context& ctx) {
             if (t.output == o && t.input == u && !GiNaC::normal(t.tf - tf).is_zero()) {
                 v.passed = false;
                 v.max_error = 1;
-                v.what += "; " + what + " disagrees for " + d.signals[o].name + "/" + d.signals[u].name;
+                v.what +=
+                    "; " + what + " disagrees for " + d.signals[o].name + "/" + d.signals[u].name;
             }
     };
     if (r.mason) {
@@ -69,20 +72,24 @@ core::verification check(const blocks_result& r, const core::context& ctx) {
     if (!r.reductions.empty()) {
         v.what += "; the rule-based reduction against the elimination";
         for (const auto& red : r.reductions)
-            for (int u : d.inputs) compare(red.output, u, coefficient_of(red.gains, u), "the reduction");
+            if (red.complete)
+                for (int u : d.inputs)
+                    compare(red.output, u, coefficient_of(red.gains, u), "the reduction");
     }
     return v;
 }
 
 } // namespace
 
-blocks_result analyze_blocks(const std::string& text, core::context& ctx, const blocks_options& opt) {
+blocks_result analyze_blocks(const std::string& text, core::context& ctx,
+                             const blocks_options& opt) {
     blocks_result r;
     r.d = parse_diagram(text, ctx, opt.io);
     const diagram& d = r.d;
     r.notes = d.notes;
     bool use_mason = opt.mason || d.from_graph;
-    if (d.from_graph && !opt.mason) r.notes.push_back("a signal-flow graph: Mason's gain formula is applied");
+    if (d.from_graph && !opt.mason)
+        r.notes.push_back("a signal-flow graph: Mason's gain formula is applied");
     bool small = static_cast<int>(d.signals.size()) <= max_steps_signals;
     core::derivation elimination, reduction, mason_terms;
     r.sol = solve(d, ctx, opt.steps ? &elimination : nullptr);
@@ -96,7 +103,8 @@ blocks_result analyze_blocks(const std::string& text, core::context& ctx, const 
     }
     if ((opt.steps || opt.verify) && small)
         for (int o : d.outputs)
-            r.reductions.push_back(reduce_to(d, o, block_algebra_rules(), opt.steps ? &reduction : nullptr));
+            r.reductions.push_back(
+                reduce_to(d, o, block_algebra_rules(), opt.steps ? &reduction : nullptr));
     if (opt.steps && !small)
         r.notes.push_back("more than " + std::to_string(max_steps_signals) +
                           " signals: the derivation shows the equations and the result only");

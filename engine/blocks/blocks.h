@@ -32,8 +32,8 @@ struct blocks_options {
 
 struct blocks_result {
     diagram d;
-    solution sol;            ///< the exact solve; sol.tfs are the transfer functions
-    std::vector<chain> loops; ///< the loops of the graph
+    solution sol;               ///< the exact solve; sol.tfs are the transfer functions
+    std::vector<chain> loops;   ///< the loops of the graph
     bool loops_complete = true; ///< false when there were too many to list
     std::optional<mason_result> mason;
     std::vector<reduction_result> reductions; ///< one per output (with steps)
@@ -42,7 +42,8 @@ struct blocks_result {
     std::vector<std::string> notes;
 };
 
-blocks_result analyze_blocks(const std::string& text, core::context& ctx, const blocks_options& opt);
+blocks_result analyze_blocks(const std::string& text, core::context& ctx,
+                             const blocks_options& opt);
 
 /// Diagrams up to this many signals get the course-style derivation in full.
 constexpr int max_steps_signals = 40;

@@ -19,7 +19,7 @@ struct source_pos {
 
 struct signal {
     std::string name;
-    GiNaC::symbol sym; ///< stands for the signal in displayed equations (never in a tf)
+    GiNaC::symbol sym;    ///< stands for the signal in displayed equations (never in a tf)
     bool defined = false; ///< has an equation (equations) or incoming branches (graph)
     bool input = false, output = false;
     source_pos defined_at; ///< the left side of its equation (equations input)
@@ -42,11 +42,11 @@ struct term {
 using linear_form = std::vector<term>;
 
 struct diagram {
-    std::vector<signal> signals; ///< in the order of first appearance
-    std::vector<branch> branches; ///< in the order written
+    std::vector<signal> signals;      ///< in the order of first appearance
+    std::vector<branch> branches;     ///< in the order written
     std::vector<int> inputs, outputs; ///< signal indices, in the order given / defined
-    std::vector<int> order; ///< defined signals in the order of their equations
-    bool from_graph = false; ///< given as `A -> B : gain` lines
+    std::vector<int> order;           ///< defined signals in the order of their equations
+    bool from_graph = false;          ///< given as `A -> B : gain` lines
     std::vector<std::string> notes;
 
     int find(const std::string& name) const; ///< -1 when there is no such signal

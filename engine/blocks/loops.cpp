@@ -27,7 +27,8 @@ signal_set signals_of(const chain& c, size_t n) {
 
 std::string chain_text(const diagram& d, const chain& c, bool loop) {
     std::string s;
-    for (size_t k = 0; k < c.signals.size(); ++k) s += (k ? " -> " : "") + d.signals[c.signals[k]].name;
+    for (size_t k = 0; k < c.signals.size(); ++k)
+        s += (k ? " -> " : "") + d.signals[c.signals[k]].name;
     if (loop) s += " -> " + d.signals[c.signals.front()].name;
     return s;
 }
@@ -45,10 +46,12 @@ ex product(const diagram& d, const std::vector<int>& branches) {
 
 } // namespace
 
-std::vector<chain> find_loops(const diagram& d, bool strict, bool* complete, const std::vector<bool>* within) {
+std::vector<chain> find_loops(const diagram& d, bool strict, bool* complete,
+                              const std::vector<bool>* within) {
     const int n = static_cast<int>(d.signals.size());
     std::vector<std::vector<int>> out(n);
-    for (size_t k = 0; k < d.branches.size(); ++k) out[d.branches[k].from].push_back(static_cast<int>(k));
+    for (size_t k = 0; k < d.branches.size(); ++k)
+        out[d.branches[k].from].push_back(static_cast<int>(k));
     std::vector<chain> loops;
     if (complete) *complete = true;
     size_t visits = 0;
@@ -116,7 +119,8 @@ std::vector<chain> find_loops(const diagram& d, bool strict, bool* complete, con
 std::vector<chain> find_paths(const diagram& d, int input, int output) {
     const int n = static_cast<int>(d.signals.size());
     std::vector<std::vector<int>> out(n);
-    for (size_t k = 0; k < d.branches.size(); ++k) out[d.branches[k].from].push_back(static_cast<int>(k));
+    for (size_t k = 0; k < d.branches.size(); ++k)
+        out[d.branches[k].from].push_back(static_cast<int>(k));
     // Signals from which the output can be reached.
     std::vector<bool> reach(n, false);
     std::vector<int> stack = {output};
@@ -139,8 +143,9 @@ std::vector<chain> find_paths(const diagram& d, int input, int output) {
     std::function<void(int)> dfs = [&](int v) {
         for (int k : out[v]) {
             if (++visits > max_visits)
-                throw unsupported_error("the diagram has too many forward paths for Mason's gain formula "
-                                        "(solve it without --mason)");
+                throw unsupported_error(
+                    "the diagram has too many forward paths for Mason's gain formula "
+                    "(solve it without --mason)");
             int w = d.branches[k].to;
             if (on[w] || !reach[w]) continue;
             sig.push_back(w);
@@ -148,8 +153,9 @@ std::vector<chain> find_paths(const diagram& d, int input, int output) {
             if (w == output) {
                 paths.push_back({sig, br, product(d, br)});
                 if (paths.size() > max_paths)
-                    throw unsupported_error("the diagram has more than " + std::to_string(max_paths) +
-                                            " forward paths for Mason's gain formula (solve it without --mason)");
+                    throw unsupported_error(
+                        "the diagram has more than " + std::to_string(max_paths) +
+                        " forward paths for Mason's gain formula (solve it without --mason)");
             } else {
                 on[w] = true;
                 dfs(w);
@@ -163,7 +169,8 @@ std::vector<chain> find_paths(const diagram& d, int input, int output) {
     return paths;
 }
 
-std::vector<std::vector<std::vector<int>>> non_touching_sets(const std::vector<chain>& loops, size_t n) {
+std::vector<std::vector<std::vector<int>>> non_touching_sets(const std::vector<chain>& loops,
+                                                             size_t n) {
     std::vector<signal_set> sets;
     for (const auto& l : loops) sets.push_back(signals_of(l, n));
     std::vector<std::vector<std::vector<int>>> by_size;
@@ -176,9 +183,10 @@ std::vector<std::vector<std::vector<int>>> non_touching_sets(const std::vector<c
             if (by_size.size() < cur.size()) by_size.resize(cur.size());
             by_size[cur.size() - 1].push_back(cur);
             if (++count > max_loop_sets)
-                throw unsupported_error("the diagram has more than " + std::to_string(max_loop_sets) +
-                                        " sets of non-touching loops for Mason's gain formula (solve it "
-                                        "without --mason)");
+                throw unsupported_error(
+                    "the diagram has more than " + std::to_string(max_loop_sets) +
+                    " sets of non-touching loops for Mason's gain formula (solve it "
+                    "without --mason)");
             signal_set u = used;
             u.unite(sets[j]);
             grow(j + 1, u);

@@ -48,7 +48,8 @@ std::vector<chain> find_paths(const diagram& d, int input, int output);
 
 /// All sets of pairwise non-touching loops (each set's indices ascending), singletons
 /// included, grouped by size: sets[k-1] holds the sets of k loops.
-std::vector<std::vector<std::vector<int>>> non_touching_sets(const std::vector<chain>& loops, size_t n);
+std::vector<std::vector<std::vector<int>>> non_touching_sets(const std::vector<chain>& loops,
+                                                             size_t n);
 
 /// The signals in the strongly connected components of the graph (Tarjan):
 /// component[i] for each signal; components in reverse topological order.

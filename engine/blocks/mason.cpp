@@ -6,8 +6,8 @@
 
 namespace sdomain::blocks {
 
-using GiNaC::ex;
 using core::math_line;
+using GiNaC::ex;
 
 namespace {
 
@@ -41,12 +41,14 @@ std::string loop_name(int l, bool latex) {
 
 std::string set_name(const std::vector<int>& set, bool latex) {
     std::string s;
-    for (size_t k = 0; k < set.size(); ++k) s += (k ? (latex ? " " : "*") : "") + loop_name(set[k], latex);
+    for (size_t k = 0; k < set.size(); ++k)
+        s += (k ? (latex ? " " : "*") : "") + loop_name(set[k], latex);
     return s;
 }
 
 // 1 - (L1 + L2) + (L1*L2) - ..., over the sets whose loops all satisfy keep.
-std::pair<std::string, std::string> determinant_formula(const mason_result& m, const std::vector<bool>& keep) {
+std::pair<std::string, std::string> determinant_formula(const mason_result& m,
+                                                        const std::vector<bool>& keep) {
     std::string p = "1", l = "1";
     for (size_t k = 0; k < m.sets.size(); ++k) {
         std::vector<const std::vector<int>*> in;
@@ -119,7 +121,8 @@ void mason_steps(const diagram& d, const mason_result& m, core::derivation& step
         core::step& st = steps.add(
             "Signal-flow graph",
             d.from_graph ? "The branches as given: each is a block from one signal to another."
-                         : "The graph the equations imply: one branch per term, from the signal on the right to "
+                         : "The graph the equations imply: one branch per term, from the signal on "
+                           "the right to "
                            "the signal on the left.");
         for (const auto& b : d.branches) {
             math_line l;
@@ -130,11 +133,14 @@ void mason_steps(const diagram& d, const mason_result& m, core::derivation& step
         }
     }
     {
-        core::step& st = steps.add("Loops", m.loops.empty() ? "The graph has no loops: Delta = 1."
-                                                            : "Each loop gain is the product of the gains around it.");
+        core::step& st = steps.add(
+            "Loops", m.loops.empty() ? "The graph has no loops: Delta = 1."
+                                     : "Each loop gain is the product of the gains around it.");
         for (size_t l = 0; l < m.loops.size(); ++l) {
             math_line line;
-            line.note(loop_name(static_cast<int>(l), false), loop_name(static_cast<int>(l), true)).eq() << m.loops[l].gain;
+            line.note(loop_name(static_cast<int>(l), false), loop_name(static_cast<int>(l), true))
+                    .eq()
+                << m.loops[l].gain;
             std::string path = chain_text(d, m.loops[l], true);
             line.note("   (" + path + ")", "\\quad (\\text{" + path + "})");
             st.math.push_back(line);
@@ -142,9 +148,10 @@ void mason_steps(const diagram& d, const mason_result& m, core::derivation& step
     }
     if (!m.loops.empty()) {
         bool any = m.sets.size() > 1;
-        core::step& st = steps.add("Non-touching loops",
-                                   any ? "Loops that share no signal; their products enter Delta."
-                                       : "Every two loops share a signal: there are no non-touching loops.");
+        core::step& st =
+            steps.add("Non-touching loops",
+                      any ? "Loops that share no signal; their products enter Delta."
+                          : "Every two loops share a signal: there are no non-touching loops.");
         for (size_t k = 1; k < m.sets.size(); ++k)
             for (const auto& set : m.sets[k]) {
                 math_line line;
@@ -153,9 +160,10 @@ void mason_steps(const diagram& d, const mason_result& m, core::derivation& step
             }
     }
     {
-        core::step& st = steps.add("Determinant",
-                                   "Delta = 1 - (sum of all loop gains) + (sum of products of two non-touching "
-                                   "loops) - (three) + ...");
+        core::step& st =
+            steps.add("Determinant",
+                      "Delta = 1 - (sum of all loop gains) + (sum of products of two non-touching "
+                      "loops) - (three) + ...");
         std::vector<bool> all(m.loops.size(), true);
         auto f = determinant_formula(m, all);
         math_line line;
@@ -165,11 +173,13 @@ void mason_steps(const diagram& d, const mason_result& m, core::derivation& step
     }
     for (const auto& pr : m.pairs) {
         const std::string o = d.signals[pr.output].name, u = d.signals[pr.input].name;
-        core::step& st = steps.add(
-            "Forward paths " + u + " to " + o,
-            pr.paths.empty() ? "No path leads from " + u + " to " + o + ": the transfer function is 0."
-                             : "Each path gain P_k with its cofactor Delta_k, the Delta of the loops the path does "
-                               "not touch.");
+        core::step& st =
+            steps.add("Forward paths " + u + " to " + o,
+                      pr.paths.empty()
+                          ? "No path leads from " + u + " to " + o + ": the transfer function is 0."
+                          : "Each path gain P_k with its cofactor Delta_k, the Delta of the loops "
+                            "the path does "
+                            "not touch.");
         std::string sum_p, sum_l;
         for (size_t k = 0; k < pr.paths.size(); ++k) {
             const auto& mp = pr.paths[k];
@@ -191,8 +201,11 @@ void mason_steps(const diagram& d, const mason_result& m, core::derivation& step
             sum_l += (k ? " + " : "") + std::string("P_{") + ks + "} \\Delta_{" + ks + "}";
         }
         math_line t;
-        t.note(o + "/" + u, "\\frac{" + signal_latex(d, pr.output) + "}{" + signal_latex(d, pr.input) + "}").eq();
-        if (!pr.paths.empty()) t.note("(" + sum_p + ")/Delta", "\\frac{" + sum_l + "}{\\Delta}").eq();
+        t.note(o + "/" + u,
+               "\\frac{" + signal_latex(d, pr.output) + "}{" + signal_latex(d, pr.input) + "}")
+            .eq();
+        if (!pr.paths.empty())
+            t.note("(" + sum_p + ")/Delta", "\\frac{" + sum_l + "}{\\Delta}").eq();
         t << pr.tf;
         st.math.push_back(t);
     }

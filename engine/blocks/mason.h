@@ -16,7 +16,7 @@ namespace sdomain::blocks {
 
 struct mason_path {
     chain path;
-    GiNaC::ex cofactor;        ///< Delta_k, simplified
+    GiNaC::ex cofactor;         ///< Delta_k, simplified
     std::vector<int> untouched; ///< the loops (indices) that do not touch the path
 };
 
@@ -31,8 +31,8 @@ struct mason_result {
     std::vector<chain> loops;
     /// sets[k-1]: the sets of k loops that touch pairwise nowhere (k = 1: every loop).
     std::vector<std::vector<std::vector<int>>> sets;
-    GiNaC::ex delta;         ///< simplified
-    GiNaC::ex delta_written; ///< 1 - (L1 + L2) + L1*L2 ... in the loop gains, unsimplified
+    GiNaC::ex delta;               ///< simplified
+    GiNaC::ex delta_written;       ///< 1 - (L1 + L2) + L1*L2 ... in the loop gains, unsimplified
     std::vector<mason_pair> pairs; ///< every output, every input
 };
 

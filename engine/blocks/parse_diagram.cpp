@@ -29,13 +29,15 @@ int chars(const std::string& s, size_t n) {
 struct segment {
     std::string text;
     int line = 0;
-    size_t start = 0;     ///< byte offset of text in the line
+    size_t start = 0; ///< byte offset of text in the line
     std::string line_text;
     int column_of(size_t byte_in_text) const { return chars(line_text, start + byte_in_text) + 1; }
     int offset_of(size_t byte_in_text) const { return chars(line_text, start + byte_in_text); }
 };
 
-std::string where(int line) { return "line " + std::to_string(line) + ": "; }
+std::string where(int line) {
+    return "line " + std::to_string(line) + ": ";
+}
 
 [[noreturn]] void fail(const segment& s, size_t at, const std::string& msg) {
     throw input_error(where(s.line) + msg, s.column_of(at));
@@ -67,8 +69,12 @@ std::vector<segment> split_segments(const std::string& text) {
     return out;
 }
 
-bool is_name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_name_start(char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
+bool is_name_char(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
 
 // A signal name alone (optionally written X(s)), surrounded by blanks: returns the name
 // and sets `at` to its byte offset; "" when the text is not that.
@@ -87,7 +93,8 @@ std::string lone_name(const std::string& t, size_t& at) {
 }
 
 // Names that cannot be signals.
-void check_signal_name(const std::string& name, const std::function<void(const std::string&)>& bad) {
+void check_signal_name(const std::string& name,
+                       const std::function<void(const std::string&)>& bad) {
     if (name == "s" || name == "t")
         bad("'" + name + "' is the " + (name == "s" ? "Laplace variable" : "time variable") +
             " and cannot be a signal");
@@ -110,18 +117,22 @@ std::vector<listed> parse_list(const std::string& text, const std::string& optio
         std::string piece = text.substr(a, comma - a);
         size_t p = piece.find_first_not_of(" \t");
         if (p == std::string::npos)
-            throw input_error("--" + option + ": an empty name in '" + text + "'", chars(text, a) + 1);
+            throw input_error("--" + option + ": an empty name in '" + text + "'",
+                              chars(text, a) + 1);
         size_t q = p;
         while (q < piece.size() && is_name_char(piece[q])) ++q;
         size_t r = piece.find_first_not_of(" \t", q);
         if (!is_name_start(piece[p]) || r != std::string::npos)
-            throw input_error("--" + option + ": '" + piece.substr(p) + "' is not a signal name",
-                              chars(text, a + (r != std::string::npos && is_name_start(piece[p]) ? r : p)) + 1);
+            throw input_error(
+                "--" + option + ": '" + piece.substr(p) + "' is not a signal name",
+                chars(text, a + (r != std::string::npos && is_name_start(piece[p]) ? r : p)) + 1);
         std::string name = piece.substr(p, q - p);
         int col = chars(text, a + p) + 1;
-        check_signal_name(name, [&](const std::string& m) { throw input_error("--" + option + ": " + m, col); });
+        check_signal_name(
+            name, [&](const std::string& m) { throw input_error("--" + option + ": " + m, col); });
         for (const auto& l : out)
-            if (l.name == name) throw input_error("--" + option + ": " + name + " is listed twice", col);
+            if (l.name == name)
+                throw input_error("--" + option + ": " + name + " is listed twice", col);
         out.push_back({name, col});
         if (comma == text.size()) break;
         a = comma + 1;
@@ -137,7 +148,8 @@ public:
         : segs_(split_segments(text)), ctx_(ctx), opt_(opt) {}
 
     diagram run() {
-        if (segs_.empty()) throw input_error("no signal equations (write e.g. \"E = R - H*Y; Y = G*E\")");
+        if (segs_.empty())
+            throw input_error("no signal equations (write e.g. \"E = R - H*Y; Y = G*E\")");
         if (opt_.have_inputs) inputs_ = parse_list(opt_.inputs, "inputs");
         if (opt_.have_outputs) outputs_ = parse_list(opt_.outputs, "outputs");
         bool graph = segs_.front().text.find("->") != std::string::npos;
@@ -145,14 +157,18 @@ public:
             bool g = s.text.find("->") != std::string::npos;
             if (g != graph) {
                 size_t at = s.text.find_first_not_of(" \t");
-                fail(s, at, graph ? "expected a branch A -> B : gain (the first line is a signal-flow graph)"
-                                  : "expected an equation SIGNAL = ... (the first line is a signal "
-                                    "equation; a signal-flow graph has only A -> B lines)");
+                fail(s, at,
+                     graph
+                         ? "expected a branch A -> B : gain (the first line is a signal-flow graph)"
+                         : "expected an equation SIGNAL = ... (the first line is a signal "
+                           "equation; a signal-flow graph has only A -> B lines)");
             }
         }
         d_.from_graph = graph;
-        if (graph) read_graph();
-        else read_equations();
+        if (graph)
+            read_graph();
+        else
+            read_equations();
         if (static_cast<int>(d_.signals.size()) > max_signals)
             throw unsupported_error("more than " + std::to_string(max_signals) + " signals");
         if (static_cast<int>(d_.branches.size()) > max_branches)
@@ -226,7 +242,8 @@ private:
         for (const auto& s : segs_) {
             size_t e = s.text.find('=');
             size_t first = s.text.find_first_not_of(" \t");
-            if (e == std::string::npos) fail(s, first, "expected an equation SIGNAL = ... (no '=')");
+            if (e == std::string::npos)
+                fail(s, first, "expected an equation SIGNAL = ... (no '=')");
             if (size_t e2 = s.text.find('=', e + 1); e2 != std::string::npos)
                 fail(s, e2, "one '=' per equation (separate equations with ';' or new lines)");
             size_t at = 0;
@@ -235,16 +252,19 @@ private:
             if (name.empty())
                 fail(s, first == e ? e : first,
                      first == e ? "missing the signal on the left of '='"
-                                : "the left side must be one signal name (SIGNAL = linear combination of signals)");
+                                : "the left side must be one signal name (SIGNAL = linear "
+                                  "combination of signals)");
             check_signal_name(name, [&](const std::string& m) { fail(s, at, m); });
             int i = d_.find(name);
             if (i >= 0 && d_.signals[i].defined) {
                 const auto& p = d_.signals[i].defined_at;
-                fail(s, at, name + " is defined twice (first on line " + std::to_string(p.line) +
-                                ", column " + std::to_string(p.column) + ")");
+                fail(s, at,
+                     name + " is defined twice; the first definition is on line " +
+                         std::to_string(p.line) + " at column " + std::to_string(p.column));
             }
             if (listed_has(inputs_, name))
-                fail(s, at, name + " is listed in --inputs but has an equation here (an input is "
+                fail(s, at,
+                     name + " is listed in --inputs but has an equation here (an input is "
                             "never defined by an equation)");
             i = add_signal(name);
             d_.signals[i].defined = true;
@@ -260,24 +280,28 @@ private:
             int i = d_.find(l.name);
             if (i < 0 || !d_.signals[i].defined) {
                 if (listed_has(inputs_, l.name))
-                    throw input_error("--outputs: " + l.name + " is an input (listed in --inputs)", l.column);
+                    throw input_error("--outputs: " + l.name + " is an input (listed in --inputs)",
+                                      l.column);
                 pending_outputs_.push_back(l);
-                add_signal(l.name); // a signal, so that its uses are found
             }
+        }
+        // An output must have an equation: say where it is used instead, if it is.
+        for (const auto& l : pending_outputs_) {
+            for (const auto& q : eqs) {
+                size_t at = find_word(q.rhs, l.name);
+                if (at != std::string::npos)
+                    throw input_error(
+                        where(q.seg->line) + "the output " + l.name +
+                            " (--outputs) is not defined by any equation; it is only used here",
+                        q.seg->column_of(q.rhs_at + at));
+            }
+            throw input_error("--outputs: " + l.name +
+                              " is not a signal of the diagram: no equation defines it (column " +
+                              std::to_string(l.column) + " of --outputs)");
         }
         if (!opt_.have_inputs) infer_inputs(eqs);
         // The right sides, now that the signals are known.
         for (const auto& q : eqs) read_rhs(q);
-        for (const auto& l : pending_outputs_) {
-            int i = d_.find(l.name);
-            if (i >= 0 && d_.signals[i].first_use.line > 0) {
-                const auto& p = d_.signals[i].first_use;
-                throw input_error(where(p.line) + "the output " + l.name +
-                                      " (--outputs) is not defined by any equation; it is only used here",
-                                  p.column);
-            }
-            throw input_error("--outputs: " + l.name + " is not defined by any equation", l.column);
-        }
         // Inputs and outputs.
         if (opt_.have_inputs) {
             for (const auto& l : inputs_) {
@@ -285,7 +309,8 @@ private:
                 d_.signals[i].input = true;
                 d_.inputs.push_back(i);
                 if (d_.signals[i].first_use.line == 0)
-                    d_.notes.push_back("the input " + l.name + " appears in no equation: its transfer functions are 0");
+                    d_.notes.push_back("the input " + l.name +
+                                       " appears in no equation: its transfer functions are 0");
             }
         } else {
             std::vector<int> ins;
@@ -298,7 +323,8 @@ private:
             d_.inputs = ins;
         }
         if (d_.inputs.empty())
-            throw input_error("no inputs: every signal used is defined by an equation (name the inputs with --inputs)");
+            throw input_error("no inputs: every signal used is defined by an equation (name the "
+                              "inputs with --inputs)");
         set_outputs();
     }
 
@@ -369,7 +395,8 @@ private:
                 if (defined.count(n) || blocks.count(n) || !t.has(sym)) continue;
                 if (nd.op(1).has(sym)) continue;
                 ex num = GiNaC::expand(nd.op(0));
-                if (num.is_polynomial(sym) && num.degree(sym) == 1 && num.ldegree(sym) == 1) c.push_back(n);
+                if (num.is_polynomial(sym) && num.degree(sym) == 1 && num.ldegree(sym) == 1)
+                    c.push_back(n);
             }
             return c;
         };
@@ -378,7 +405,8 @@ private:
             for (auto& f : free_terms) {
                 if (f.resolved) continue;
                 auto c = candidates(f.term);
-                bool known = std::any_of(c.begin(), c.end(), [&](const std::string& n) { return inputs.count(n) > 0; });
+                bool known = std::any_of(c.begin(), c.end(),
+                                         [&](const std::string& n) { return inputs.count(n) > 0; });
                 if (known) {
                     f.resolved = true;
                 } else if (c.size() == 1) {
@@ -392,8 +420,16 @@ private:
         for (auto& f : free_terms) {
             if (f.resolved) continue;
             auto c = candidates(f.term);
-            if (c.empty()) continue; // no signal at all: reported when the equation is read
-            if (std::any_of(c.begin(), c.end(), [&](const std::string& n) { return inputs.count(n) > 0; }))
+            if (c.empty()) {
+                // No name stands alone to the first power: a signal used nonlinearly (E^2, 1/E)
+                // or a constant. Its unknown names become signals, so that reading the
+                // equation reports the nonlinearity where it is.
+                for (const auto& [n, sym] : scratch)
+                    if (!defined.count(n) && !blocks.count(n) && f.term.has(sym)) inputs.insert(n);
+                continue;
+            }
+            if (std::any_of(c.begin(), c.end(),
+                            [&](const std::string& n) { return inputs.count(n) > 0; }))
                 continue;
             std::string last = c[0];
             for (const auto& n : c)
@@ -402,8 +438,9 @@ private:
             std::string others;
             for (const auto& n : c)
                 if (n != last) others += (others.empty() ? "" : ", ") + n;
-            d_.notes.push_back("line " + std::to_string(f.eq->seg->line) + ": in " + core::to_text(f.term) +
-                               " the input signal is taken to be " + last + " (written last) and " + others +
+            d_.notes.push_back("line " + std::to_string(f.eq->seg->line) + ": in " +
+                               core::to_text(f.term) + " the input signal is taken to be " + last +
+                               " (written last) and " + others +
                                " a block; --inputs says otherwise");
         }
         for (const auto& n : inputs) {
@@ -426,7 +463,8 @@ private:
         ex rhs = parse_expr(s, q.rhs_at, q.rhs, name_of);
         std::vector<int> used;
         for (const auto& [i, c] : first_col) used.push_back(i);
-        std::sort(used.begin(), used.end(), [&](int a, int b) { return first_col[a] < first_col[b]; });
+        std::sort(used.begin(), used.end(),
+                  [&](int a, int b) { return first_col[a] < first_col[b]; });
         const std::string& lhs = d_.signals[q.signal].name;
         auto signal_in = [&](const ex& e) {
             for (int j : used)
@@ -460,8 +498,9 @@ private:
                 if (at != std::string::npos) col = s.column_of(q.rhs_at + at);
                 break;
             }
-            throw input_error(where(s.line) + "the equation for " + lhs + " has a term with no signal: " +
-                                  core::to_text(rest) + hint + "; every term is a block times a signal",
+            throw input_error(where(s.line) + "the equation for " + lhs +
+                                  " has a term with no signal: " + core::to_text(rest) + hint +
+                                  "; every term is a block times a signal",
                               col);
         }
         for (const auto& [j, c] : coeffs) {
@@ -486,8 +525,8 @@ private:
         return std::string::npos;
     }
 
-    [[noreturn]] void nonlinear(const segment& s, const eq_text& q, const ex& rhs, const std::vector<int>& used,
-                                std::map<int, int>& first_col) {
+    [[noreturn]] void nonlinear(const segment& s, const eq_text& q, const ex& rhs,
+                                const std::vector<int>& used, std::map<int, int>& first_col) {
         // Find the offending term of the expanded right side: signal degree other than 1.
         ex e = GiNaC::expand(rhs);
         std::vector<ex> terms;
@@ -503,7 +542,8 @@ private:
             if (ratio.is_equal(lambda)) continue;
             int col = 0;
             for (int j : used)
-                if (t.has(d_.signals[j].sym) && (col == 0 || first_col[j] < col)) col = first_col[j];
+                if (t.has(d_.signals[j].sym) && (col == 0 || first_col[j] < col))
+                    col = first_col[j];
             throw input_error(where(s.line) + "the equation for " + d_.signals[q.signal].name +
                                   " is not linear in the signals: " + core::to_text(t) +
                                   " (each term must be a block times one signal)",
@@ -512,9 +552,10 @@ private:
         int col = 0;
         for (int j : used)
             if (col == 0 || first_col[j] < col) col = first_col[j];
-        throw input_error(where(s.line) + "the equation for " + d_.signals[q.signal].name +
-                              " is not linear in the signals (each term must be a block times one signal)",
-                          col);
+        throw input_error(
+            where(s.line) + "the equation for " + d_.signals[q.signal].name +
+                " is not linear in the signals (each term must be a block times one signal)",
+            col);
     }
 
     // ---- signal-flow graph ----
@@ -532,23 +573,29 @@ private:
             size_t at = 0;
             std::string from = lone_name(s.text.substr(0, arrow), at);
             if (from.empty())
-                fail(s, s.text.find_first_not_of(" \t") == arrow ? arrow : s.text.find_first_not_of(" \t"),
+                fail(s,
+                     s.text.find_first_not_of(" \t") == arrow ? arrow
+                                                              : s.text.find_first_not_of(" \t"),
                      "expected a branch A -> B : gain (one signal name before '->')");
             check_signal_name(from, [&](const std::string& m) { fail(s, at, m); });
             size_t colon = s.text.find(':', arrow + 2);
-            std::string right = s.text.substr(arrow + 2, colon == std::string::npos ? std::string::npos : colon - arrow - 2);
+            std::string right = s.text.substr(
+                arrow + 2, colon == std::string::npos ? std::string::npos : colon - arrow - 2);
             if (right.find("->") != std::string::npos)
                 fail(s, arrow + 2 + right.find("->"), "one branch per line (A -> B : gain)");
             size_t at2 = 0;
             std::string to = lone_name(right, at2);
             if (to.empty()) {
                 size_t p = right.find_first_not_of(" \t");
-                fail(s, arrow + 2 + (p == std::string::npos ? 0 : p), "expected the signal after '->' (A -> B : gain)");
+                fail(s, arrow + 2 + (p == std::string::npos ? 0 : p),
+                     "expected the signal after '->' (A -> B : gain)");
             }
             check_signal_name(to, [&](const std::string& m) { fail(s, arrow + 2 + at2, m); });
             int a = add_signal(from), b = add_signal(to);
-            if (d_.signals[a].first_use.line == 0) d_.signals[a].first_use = {s.line, s.column_of(at)};
-            if (d_.signals[b].first_use.line == 0) d_.signals[b].first_use = {s.line, s.column_of(arrow + 2 + at2)};
+            if (d_.signals[a].first_use.line == 0)
+                d_.signals[a].first_use = {s.line, s.column_of(at)};
+            if (d_.signals[b].first_use.line == 0)
+                d_.signals[b].first_use = {s.line, s.column_of(arrow + 2 + at2)};
             std::string gain = colon == std::string::npos ? "1" : s.text.substr(colon + 1);
             if (colon != std::string::npos && gain.find_first_not_of(" \t") == std::string::npos)
                 fail(s, colon, "missing the gain after ':'");
@@ -557,20 +604,23 @@ private:
                 d_.signals[b].defined_at = {s.line, s.column_of(arrow + 2 + at2)};
                 d_.order.push_back(b);
             }
-            edges.push_back({&s, a, b, colon == std::string::npos ? std::string::npos : colon + 1, gain});
+            edges.push_back(
+                {&s, a, b, colon == std::string::npos ? std::string::npos : colon + 1, gain});
         }
         for (const auto& e : edges) {
             ex g = 1;
             if (e.gain_at != std::string::npos) {
-                g = parse_expr(*e.seg, e.gain_at, e.gain, [&](const std::string& n, int column, ex&) {
-                    if (d_.find(n) >= 0)
-                        throw input_error(where(e.seg->line) + n + " is a signal of the graph; a gain cannot contain it",
-                                          column);
-                    return false;
-                });
+                g = parse_expr(
+                    *e.seg, e.gain_at, e.gain, [&](const std::string& n, int column, ex&) {
+                        if (d_.find(n) >= 0)
+                            throw input_error(
+                                n + " is a signal of the graph; a gain cannot contain it", column);
+                        return false;
+                    });
             }
             if (GiNaC::normal(g).is_zero()) {
-                d_.notes.push_back("line " + std::to_string(e.seg->line) + ": a branch with gain 0 is left out");
+                d_.notes.push_back("line " + std::to_string(e.seg->line) +
+                                   ": a branch with gain 0 is left out");
                 continue;
             }
             branch b;
@@ -583,12 +633,15 @@ private:
         // Inputs: the sources (no incoming branches), or the listed ones.
         for (const auto& l : inputs_) {
             int i = d_.find(l.name);
-            if (i < 0) throw input_error("--inputs: " + l.name + " is not a signal of the graph", l.column);
+            if (i < 0)
+                throw input_error("--inputs: " + l.name + " is not a signal of the graph",
+                                  l.column);
             if (d_.signals[i].defined) {
                 const auto& p = d_.signals[i].defined_at;
-                throw input_error(where(p.line) + "the input " + l.name +
-                                      " has an incoming branch here (an input is a source of the graph)",
-                                  p.column);
+                throw input_error(
+                    where(p.line) + "the input " + l.name +
+                        " has an incoming branch here (an input is a source of the graph)",
+                    p.column);
             }
             d_.signals[i].input = true;
             d_.inputs.push_back(i);
@@ -604,11 +657,16 @@ private:
             d_.inputs.push_back(static_cast<int>(i));
         }
         if (d_.inputs.empty())
-            throw input_error("no inputs: every signal of the graph has an incoming branch (name the inputs with --inputs)");
+            throw input_error("no inputs: every signal of the graph has an incoming branch (name "
+                              "the inputs with --inputs)");
         for (const auto& l : outputs_) {
             int i = d_.find(l.name);
-            if (i < 0) throw input_error("--outputs: " + l.name + " is not a signal of the graph", l.column);
-            if (d_.signals[i].input) throw input_error("--outputs: " + l.name + " is an input (a source of the graph)", l.column);
+            if (i < 0)
+                throw input_error("--outputs: " + l.name + " is not a signal of the graph",
+                                  l.column);
+            if (d_.signals[i].input)
+                throw input_error("--outputs: " + l.name + " is an input (a source of the graph)",
+                                  l.column);
         }
         set_outputs();
     }

@@ -30,7 +30,8 @@ struct binding {
 class reducer {
 public:
     reducer(const diagram& d, int output, const rule_set& rules, core::derivation* steps)
-        : d_(d), output_(output), rules_(rules), steps_(steps), n_(static_cast<int>(d.signals.size())) {
+        : d_(d), output_(output), rules_(rules), steps_(steps),
+          n_(static_cast<int>(d.signals.size())) {
         for (const auto& b : d.branches) edges_.push_back({b.from, b.to, b.gain, true});
         alive_node_.assign(n_, true);
         terminal_.assign(n_, false);
@@ -48,10 +49,11 @@ public:
             std::string ins;
             for (int u : d_.inputs) ins += (ins.empty() ? "" : ", ") + d_.signals[u].name;
             steps_->add("Reduce the diagram to " + d_.signals[output_].name,
-                        "Keep the input" + std::string(d_.inputs.size() > 1 ? "s " : " ") + ins + " and the output " +
-                            d_.signals[output_].name +
+                        "Keep the input" + std::string(d_.inputs.size() > 1 ? "s " : " ") + ins +
+                            " and the output " + d_.signals[output_].name +
                             (others.empty() ? "" : "; eliminate " + others) +
-                            " by the rules of block-diagram algebra (move branch points and summing points, "
+                            " by the rules of block-diagram algebra (move branch points and "
+                            "summing points, "
                             "combine blocks, eliminate feedback loops).");
         }
         const int limit = 100000;
@@ -67,7 +69,8 @@ public:
             }
             if (!applied) break;
         }
-        if (r.applications >= limit) throw unsupported_error("the block-diagram reduction did not finish");
+        if (r.applications >= limit)
+            throw unsupported_error("the block-diagram reduction did not finish");
         r.complete = true;
         for (const auto& e : edges_) {
             if (!e.alive) continue;
@@ -81,10 +84,11 @@ public:
             if (!g.is_zero()) r.gains.push_back({u, g});
         }
         if (steps_) {
-            core::step& st = steps_->add(
-                d_.signals[output_].name + " reduced",
-                r.complete ? "Only blocks from the inputs to the output are left."
-                           : "No rule of rules/block_algebra.txt applies any more; the diagram is not fully reduced.");
+            core::step& st =
+                steps_->add(d_.signals[output_].name + " reduced",
+                            r.complete ? "Only blocks from the inputs to the output are left."
+                                       : "No rule of rules/block_algebra.txt applies any more; the "
+                                         "diagram is not fully reduced.");
             st.math.push_back(equation_line(d_, output_, r.gains));
         }
         return r;
@@ -124,12 +128,15 @@ private:
     }
 
     // Every way of matching pats[i..] with unused alive edges; f returns true to stop.
-    bool match(const std::vector<edge_pattern>& pats, size_t i, binding& b, const std::function<bool(binding&)>& f) {
+    bool match(const std::vector<edge_pattern>& pats, size_t i, binding& b,
+               const std::function<bool(binding&)>& f) {
         if (i == pats.size()) return f(b);
         const edge_pattern& p = pats[i];
         for (size_t k = 0; k < edges_.size(); ++k) {
             const edge& e = edges_[k];
-            if (!e.alive || std::find(b.used.begin(), b.used.end(), static_cast<int>(k)) != b.used.end()) continue;
+            if (!e.alive ||
+                std::find(b.used.begin(), b.used.end(), static_cast<int>(k)) != b.used.end())
+                continue;
             std::vector<std::string> added;
             bool ok = bind(b, p.from, e.from, added) && bind(b, p.to, e.to, added);
             if (ok) {
@@ -150,21 +157,30 @@ private:
 
     bool holds(const condition& c, const binding& b) const {
         int a = b.node.at(c.a);
-        auto cmp = [&](int v) { return c.op == '=' ? v == c.value : c.op == '>' ? v > c.value : v < c.value; };
+        auto cmp = [&](int v) {
+            return c.op == '=' ? v == c.value : c.op == '>' ? v > c.value : v < c.value;
+        };
         switch (c.kind) {
-        case condition::internal: return !terminal_[a];
-        case condition::in_degree: return cmp(in_degree(a));
-        case condition::out_degree: return cmp(out_degree(a));
-        case condition::loop: return has_loop(a);
-        case condition::noloop: return !has_loop(a);
-        case condition::distinct: return a != b.node.at(c.b);
+        case condition::internal:
+            return !terminal_[a];
+        case condition::in_degree:
+            return cmp(in_degree(a));
+        case condition::out_degree:
+            return cmp(out_degree(a));
+        case condition::loop:
+            return has_loop(a);
+        case condition::noloop:
+            return !has_loop(a);
+        case condition::distinct:
+            return a != b.node.at(c.b);
         }
         return false;
     }
 
     bool try_rule(const rule& r) {
         std::vector<int> focus;
-        if (r.node.empty()) focus.push_back(-1);
+        if (r.node.empty())
+            focus.push_back(-1);
         else
             for (int i = 0; i < n_; ++i)
                 if (alive_node_[i]) focus.push_back(i);
@@ -173,17 +189,19 @@ private:
             if (x >= 0) b.node[r.node] = x;
             bool done = match(r.match, 0, b, [&](binding& m) {
                 for (const auto& c : r.where)
-                    if (!m.node.count(c.a) || (c.kind == condition::distinct && !m.node.count(c.b)) || !holds(c, m))
+                    if (!m.node.count(c.a) ||
+                        (c.kind == condition::distinct && !m.node.count(c.b)) || !holds(c, m))
                         return false;
-                apply(r, m);
-                return true;
+                return apply(r, m);
             });
             if (done) return true;
         }
         return false;
     }
 
-    void apply(const rule& r, const binding& m) {
+    // Apply a match; false (and nothing changed) when a new gain cannot be formed, e.g.
+    // G/(1 - L) for a loop gain L = 1.
+    bool apply(const rule& r, const binding& m) {
         // The `each` combinations.
         std::vector<binding> combos;
         std::set<int> consumed(m.used.begin(), m.used.end());
@@ -211,31 +229,39 @@ private:
         for (const auto& g : r.give)
             for (const auto& c : combos) {
                 int t = c.node.at(g.to);
-                if (std::find(targets.begin(), targets.end(), t) == targets.end()) targets.push_back(t);
+                if (std::find(targets.begin(), targets.end(), t) == targets.end())
+                    targets.push_back(t);
             }
         if (steps_) {
             for (const auto& v : r.remove) before.push_back(equation_of(m.node.at(v)));
             for (int k : m.used)
                 if (edges_[k].from == edges_[k].to) before.push_back(equation_of(edges_[k].to));
         }
+        std::vector<edge> added;
+        try {
+            for (const auto& c : combos)
+                for (const auto& g : r.give) {
+                    GiNaC::exmap sub;
+                    for (const auto& [name, sym] : rules_.placeholders)
+                        if (c.gain.count(name)) sub[sym] = c.gain.at(name);
+                    ex gain = GiNaC::normal(g.gain_expr.subs(sub));
+                    if (!gain.is_zero())
+                        added.push_back({c.node.at(g.from), c.node.at(g.to), gain, true});
+                }
+        } catch (const std::exception&) {
+            return false; // a division by zero: the rule does not apply here
+        }
         for (int k : consumed) edges_[k].alive = false;
-        for (const auto& c : combos)
-            for (const auto& g : r.give) {
-                GiNaC::exmap sub;
-                for (const auto& [name, sym] : rules_.placeholders)
-                    if (c.gain.count(name)) sub[sym] = c.gain.at(name);
-                ex gain = GiNaC::normal(g.gain_expr.subs(sub));
-                if (!gain.is_zero()) edges_.push_back({c.node.at(g.from), c.node.at(g.to), gain, true});
-            }
+        edges_.insert(edges_.end(), added.begin(), added.end());
         for (const auto& v : r.remove) {
             int x = m.node.at(v);
             for (const auto& e : edges_)
                 if (e.alive && (e.from == x || e.to == x))
-                    throw std::logic_error("rules/block_algebra.txt: rule " + r.id + " removes " + d_.signals[x].name +
-                                           " but leaves a branch on it");
+                    throw std::logic_error("rules/block_algebra.txt: rule " + r.id + " removes " +
+                                           d_.signals[x].name + " but leaves a branch on it");
             alive_node_[x] = false;
         }
-        if (!steps_) return;
+        if (!steps_) return true;
         std::map<std::string, std::string> values;
         for (const auto& [k, v] : m.node) values[k] = d_.signals[v].name;
         for (const auto& [k, v] : m.gain) values[k] = core::to_text(v);
@@ -245,10 +271,23 @@ private:
             for (const auto& [k, v] : combos.front().gain)
                 if (!values.count(k)) values[k] = core::to_text(v);
         }
-        std::string title = fill_text(r.title, values);
-        core::step& st = steps_->add(title, fill_text(r.text, values) + (r.course.empty() ? "" : " [" + fill_text(r.course, values) + "]"));
+        std::map<std::string, ex> gains = m.gain;
+        if (!combos.empty())
+            for (const auto& [k, v] : combos.front().gain) gains.emplace(k, v);
+        auto evaluate = [&](const std::string& expr) {
+            GiNaC::exmap sub;
+            for (const auto& [name, sym] : rules_.placeholders)
+                if (gains.count(name)) sub[sym] = gains.at(name);
+            return core::to_text(GiNaC::normal(rule_expression(rules_, expr).subs(sub)));
+        };
+        std::string title = fill_text(r.title, values, evaluate);
+        core::step& st = steps_->add(
+            title,
+            fill_text(r.text, values, evaluate) +
+                (r.course.empty() ? "" : " [" + fill_text(r.course, values, evaluate) + "]"));
         st.math = before;
         for (int t : targets) st.math.push_back(equation_of(t));
+        return true;
     }
 
     core::math_line equation_of(int x) const {
@@ -261,7 +300,8 @@ private:
 
 } // namespace
 
-reduction_result reduce_to(const diagram& d, int output, const rule_set& rules, core::derivation* steps) {
+reduction_result reduce_to(const diagram& d, int output, const rule_set& rules,
+                           core::derivation* steps) {
     reducer r(d, output, rules, steps);
     return r.run();
 }

@@ -15,13 +15,14 @@ namespace sdomain::blocks {
 
 struct reduction_result {
     int output = 0;
-    std::vector<term> gains;    ///< input -> simplified gain into the output (inputs in order)
-    bool complete = false;      ///< only input -> output branches were left
-    int applications = 0;       ///< rules applied
+    std::vector<term> gains; ///< input -> simplified gain into the output (inputs in order)
+    bool complete = false;   ///< only input -> output branches were left
+    int applications = 0;    ///< rules applied
     std::vector<std::string> rules_used; ///< rule ids, in order of application
 };
 
 /// Reduce `d` to `output`; with `steps`, write each rule application into it.
-reduction_result reduce_to(const diagram& d, int output, const rule_set& rules, core::derivation* steps = nullptr);
+reduction_result reduce_to(const diagram& d, int output, const rule_set& rules,
+                           core::derivation* steps = nullptr);
 
 } // namespace sdomain::blocks

@@ -59,7 +59,8 @@ public:
             l = trim(l);
             if (l.empty()) continue;
             size_t sp = l.find_first_of(" \t");
-            std::string key = l.substr(0, sp), value = sp == std::string::npos ? "" : trim(l.substr(sp));
+            std::string key = l.substr(0, sp),
+                        value = sp == std::string::npos ? "" : trim(l.substr(sp));
             if (key == "rule") {
                 finish();
                 if (!is_name_or_dash(value)) bad("a rule needs an id: rule ID");
@@ -70,15 +71,21 @@ public:
                 continue;
             }
             if (!open_) bad("'" + key + "' outside a rule (start one with: rule ID)");
-            if (key == "title") cur_.title = value;
-            else if (key == "course") cur_.course = value;
-            else if (key == "text") cur_.text = value;
+            if (key == "title")
+                cur_.title = value;
+            else if (key == "course")
+                cur_.course = value;
+            else if (key == "text")
+                cur_.text = value;
             else if (key == "node") {
                 if (!is_name(value)) bad("node takes one signal name");
                 cur_.node = value;
-            } else if (key == "match") cur_.match = edges(value, false);
-            else if (key == "each") cur_.each = edges(value, false);
-            else if (key == "give") cur_.give = edges(value, true);
+            } else if (key == "match")
+                cur_.match = edges(value, false);
+            else if (key == "each")
+                cur_.each = edges(value, false);
+            else if (key == "give")
+                cur_.give = edges(value, true);
             else if (key == "remove") {
                 for (const auto& n : split(value, ',')) {
                     if (!is_name(n)) bad("remove takes signal names");
@@ -103,13 +110,15 @@ private:
     core::context scratch_; // only for parsing give gains (their names are placeholders)
 
     [[noreturn]] void bad(const std::string& msg) const {
-        throw std::runtime_error("rules/block_algebra.txt line " + std::to_string(line_) + ": " + msg);
+        throw std::runtime_error("rules/block_algebra.txt line " + std::to_string(line_) + ": " +
+                                 msg);
     }
 
     static bool is_name_or_dash(const std::string& s) {
         if (s.empty()) return false;
         for (char c : s)
-            if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_')) return false;
+            if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
+                return false;
         return true;
     }
 
@@ -123,7 +132,8 @@ private:
             p.from = trim(e.substr(0, arrow));
             p.to = trim(e.substr(arrow + 2, colon - arrow - 2));
             p.gain = trim(e.substr(colon + 1));
-            if (!is_name(p.from) || !is_name(p.to)) bad("signal names expected around '->' in '" + e + "'");
+            if (!is_name(p.from) || !is_name(p.to))
+                bad("signal names expected around '->' in '" + e + "'");
             if (!give && !is_name(p.gain)) bad("a matched gain is one name, got '" + p.gain + "'");
             if (give) {
                 core::parse_options po;
@@ -131,7 +141,8 @@ private:
                 po.allow_tf_ops = false;
                 po.on_name = [&](const std::string& n, int, GiNaC::ex& r) {
                     auto it = set_.placeholders.find(n);
-                    if (it == set_.placeholders.end()) bad("the gain " + p.gain + " uses " + n + ", which no match or each binds");
+                    if (it == set_.placeholders.end())
+                        bad("the gain " + p.gain + " uses " + n + ", which no match or each binds");
                     r = it->second;
                     return true;
                 };
@@ -158,22 +169,27 @@ private:
             return k;
         }
         size_t open = c.find('('), close = c.find(')');
-        if (open == std::string::npos || close == std::string::npos || close < open) bad("cannot read the condition '" + c + "'");
+        if (open == std::string::npos || close == std::string::npos || close < open)
+            bad("cannot read the condition '" + c + "'");
         std::string f = trim(c.substr(0, open));
         k.a = trim(c.substr(open + 1, close - open - 1));
         if (!is_name(k.a)) bad("a signal name expected in '" + c + "'");
         std::string rest = trim(c.substr(close + 1));
         if (f == "internal" || f == "loop" || f == "noloop") {
             if (!rest.empty()) bad("nothing may follow " + f + "(...)");
-            k.kind = f == "internal" ? condition::internal : f == "loop" ? condition::loop : condition::noloop;
+            k.kind = f == "internal" ? condition::internal
+                     : f == "loop"   ? condition::loop
+                                     : condition::noloop;
             return k;
         }
         if (f != "in" && f != "out") bad("unknown condition '" + f + "'");
         k.kind = f == "in" ? condition::in_degree : condition::out_degree;
-        if (rest.empty() || std::string("=<>").find(rest[0]) == std::string::npos) bad("in(X)/out(X) need = n, > n or < n");
+        if (rest.empty() || std::string("=<>").find(rest[0]) == std::string::npos)
+            bad("in(X)/out(X) need = n, > n or < n");
         k.op = rest[0];
         std::string n = trim(rest.substr(1));
-        if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos) bad("a count expected in '" + c + "'");
+        if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos)
+            bad("a count expected in '" + c + "'");
         k.value = std::stoi(n);
         return k;
     }
@@ -182,7 +198,8 @@ private:
         if (!open_) return;
         open_ = false;
         if (cur_.title.empty()) bad("rule " + cur_.id + " has no title");
-        if (cur_.match.empty() && cur_.each.empty()) bad("rule " + cur_.id + " matches nothing (match or each)");
+        if (cur_.match.empty() && cur_.each.empty())
+            bad("rule " + cur_.id + " matches nothing (match or each)");
         // Every signal of give / remove / where is bound by node, match or each.
         std::set<std::string> bound;
         if (!cur_.node.empty()) bound.insert(cur_.node);
@@ -192,7 +209,8 @@ private:
                 bound.insert(p.to);
             }
         auto need = [&](const std::string& n) {
-            if (!bound.count(n)) bad("rule " + cur_.id + ": " + n + " is not bound by node, match or each");
+            if (!bound.count(n))
+                bad("rule " + cur_.id + ": " + n + " is not bound by node, match or each");
         };
         std::set<std::string> gains;
         for (const auto* list : {&cur_.match, &cur_.each})
@@ -202,20 +220,33 @@ private:
             need(p.to);
             for (const auto& [n, sym] : set_.placeholders)
                 if (p.gain_expr.has(sym) && !gains.count(n))
-                    bad("rule " + cur_.id + ": the gain " + p.gain + " uses " + n + ", which its match or each does not bind");
+                    bad("rule " + cur_.id + ": the gain " + p.gain + " uses " + n +
+                        ", which its match or each does not bind");
         }
         for (const auto& n : cur_.remove) need(n);
         for (const auto& c : cur_.where) {
             need(c.a);
             if (c.kind == condition::distinct) need(c.b);
         }
+        for (const std::string* t : {&cur_.text, &cur_.title, &cur_.course})
+            for (size_t a = t->find("{="); a != std::string::npos; a = t->find("{=", a + 1)) {
+                size_t b = t->find('}', a);
+                if (b == std::string::npos) bad("rule " + cur_.id + ": '{=' without '}'");
+                try {
+                    rule_expression(set_, t->substr(a + 2, b - a - 2));
+                } catch (const std::exception& x) {
+                    bad("rule " + cur_.id + ": " + x.what());
+                }
+            }
         set_.rules.push_back(std::move(cur_));
     }
 };
 
 } // namespace
 
-rule_set parse_rules(const std::string& text) { return reader(text).run(); }
+rule_set parse_rules(const std::string& text) {
+    return reader(text).run();
+}
 
 const std::string& block_algebra_text() {
     static const std::string text = sdomain_block_algebra_rules;
@@ -227,11 +258,34 @@ const rule_set& block_algebra_rules() {
     return rules;
 }
 
-std::string fill_text(const std::string& text, const std::map<std::string, std::string>& values) {
+GiNaC::ex rule_expression(const rule_set& rules, const std::string& text) {
+    core::context scratch;
+    core::parse_options po;
+    po.where = core::domain::constants;
+    po.allow_tf_ops = false;
+    po.on_name = [&](const std::string& n, int column, GiNaC::ex& r) {
+        auto it = rules.placeholders.find(n);
+        if (it == rules.placeholders.end())
+            throw std::runtime_error("rules/block_algebra.txt: " + n + " in {=" + text +
+                                     "} is no matched gain (column " + std::to_string(column) +
+                                     ")");
+        r = it->second;
+        return true;
+    };
+    return core::parse(text, scratch, po).value;
+}
+
+std::string fill_text(const std::string& text, const std::map<std::string, std::string>& values,
+                      const std::function<std::string(const std::string&)>& evaluate) {
     std::string out;
     for (size_t i = 0; i < text.size(); ++i) {
         if (text[i] == '{') {
             size_t close = text.find('}', i);
+            if (close != std::string::npos && evaluate && text[i + 1] == '=') {
+                out += evaluate(text.substr(i + 2, close - i - 2));
+                i = close;
+                continue;
+            }
             if (close != std::string::npos) {
                 auto it = values.find(text.substr(i + 1, close - i - 1));
                 if (it != values.end()) {

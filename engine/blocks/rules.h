@@ -6,6 +6,7 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -37,7 +38,8 @@ struct rule {
 
 struct rule_set {
     std::vector<rule> rules;
-    std::map<std::string, GiNaC::symbol> placeholders; ///< gain variable -> its symbol in give gains
+    std::map<std::string, GiNaC::symbol>
+        placeholders; ///< gain variable -> its symbol in give gains
 };
 
 /// Read rules in the format of rules/block_algebra.txt. Throws std::runtime_error naming
@@ -49,7 +51,11 @@ const rule_set& block_algebra_rules();
 /// Its text (for tests and `--steps` references).
 const std::string& block_algebra_text();
 
-/// "{X} feeds {G}" with the bound names filled in.
-std::string fill_text(const std::string& text, const std::map<std::string, std::string>& values);
+/// "{X} feeds {G}" with the bound names filled in; "{=G1*G2}" is handed to `evaluate`
+/// (an expression in the matched gains, printed).
+std::string fill_text(const std::string& text, const std::map<std::string, std::string>& values,
+                      const std::function<std::string(const std::string&)>& evaluate = {});
+/// An expression of a rule (a give gain or a {=...} in a text) in the placeholder symbols.
+GiNaC::ex rule_expression(const rule_set& rules, const std::string& text);
 
 } // namespace sdomain::blocks

@@ -29,7 +29,9 @@ std::vector<shown_term> shown(const linear_form& f) {
     return v;
 }
 
-std::string signal_latex(const diagram& d, int i) { return core::latex_name(d.signals[i].name); }
+std::string signal_latex(const diagram& d, int i) {
+    return core::latex_name(d.signals[i].name);
+}
 
 namespace {
 
@@ -93,7 +95,8 @@ texts form_texts(const std::vector<shown_term>& terms, const diagram& d) {
 
 } // namespace
 
-core::math_line& show_form(core::math_line& m, const std::vector<shown_term>& terms, const diagram& d) {
+core::math_line& show_form(core::math_line& m, const std::vector<shown_term>& terms,
+                           const diagram& d) {
     texts t = form_texts(terms, d);
     return m.note(t.plain, t.latex);
 }
@@ -108,7 +111,11 @@ core::math_line equation_line(const diagram& d, int lhs, const linear_form& f) {
     return equation_line(d, lhs, shown(f));
 }
 
-std::string form_text(const linear_form& f, const diagram& d) { return form_texts(shown(f), d).plain; }
-std::string form_latex(const linear_form& f, const diagram& d) { return form_texts(shown(f), d).latex; }
+std::string form_text(const linear_form& f, const diagram& d) {
+    return form_texts(shown(f), d).plain;
+}
+std::string form_latex(const linear_form& f, const diagram& d) {
+    return form_texts(shown(f), d).latex;
+}
 
 } // namespace sdomain::blocks

@@ -21,7 +21,8 @@ struct shown_term {
 std::vector<shown_term> shown(const linear_form& f);
 
 /// Append sum of terms ("0" when empty) to a math line.
-core::math_line& show_form(core::math_line& m, const std::vector<shown_term>& terms, const diagram& d);
+core::math_line& show_form(core::math_line& m, const std::vector<shown_term>& terms,
+                           const diagram& d);
 /// "X = form".
 core::math_line equation_line(const diagram& d, int lhs, const linear_form& f);
 core::math_line equation_line(const diagram& d, int lhs, const std::vector<shown_term>& terms);

@@ -42,7 +42,8 @@ solution solve(const diagram& d, const core::context& ctx, core::derivation* ste
 
 /// A coefficient as a transfer function: normal form, numerator/denominator in s with the
 /// denominator's constant term positive when that is a number (1 + G*H, not -1 - G*H).
-transfer make_transfer(const GiNaC::ex& coeff, const core::context& ctx);
+/// `simplified`: coeff is already GiNaC::normal()ed.
+transfer make_transfer(const GiNaC::ex& coeff, const core::context& ctx, bool simplified = false);
 
 /// Throws the unsupported_error for a singular system, naming the loops through
 /// `signals` (their strongly connected parts).

@@ -22,12 +22,14 @@ std::string read_file(const std::string& path) {
 int run_blocks(invocation& inv) {
     std::string text;
     if (inv.has("file")) {
-        if (!inv.args.empty()) throw input_error("give the equations either as an argument or with --file, not both");
+        if (!inv.args.empty())
+            throw input_error("give the equations either as an argument or with --file, not both");
         text = read_file(inv.value("file"));
     } else {
         if (inv.args.empty())
-            throw input_error("blocks needs the signal equations: sdomain blocks \"E = R - H*Y; Y = G*E\" "
-                              "(or --file PATH, or - for stdin)");
+            throw input_error(
+                "blocks needs the signal equations: sdomain blocks \"E = R - H*Y; Y = G*E\" "
+                "(or --file PATH, or - for stdin)");
         text = inv.args[0];
     }
     blocks::blocks_options opt;
@@ -46,7 +48,8 @@ int run_blocks(invocation& inv) {
 
 const bool registered = register_command({
     "blocks",
-    "block diagrams and signal-flow graphs: every transfer function, superposition, Mason's formula",
+    "block diagrams and signal-flow graphs: every transfer function, superposition, Mason's "
+    "formula",
     "blocks EQUATIONS",
     "EQUATIONS are signal equations, one per line or separated by ';', each defining one\n"
     "signal as blocks times signals: \"E = R - H*Y; U = C*E; F = D + U; Y = G*F\".\n"
@@ -59,7 +62,8 @@ const bool registered = register_command({
     {
         {"inputs", "R,D", "the input signals (default: the signals used but never defined)"},
         {"outputs", "Y", "the output signals (default: every defined signal)"},
-        {"mason", "", "Mason's gain formula: loops, non-touching loops, Delta, forward paths, Delta_k"},
+        {"mason", "",
+         "Mason's gain formula: loops, non-touching loops, Delta, forward paths, Delta_k"},
         {"file", "PATH", "read the equations (or the graph) from a file"},
     },
     0,

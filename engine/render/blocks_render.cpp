@@ -24,7 +24,9 @@ std::string tf_latex(const transfer& t) {
     return s;
 }
 
-std::string name(const diagram& d, int i) { return d.signals[i].name; }
+std::string name(const diagram& d, int i) {
+    return d.signals[i].name;
+}
 
 json names(const diagram& d, const std::vector<int>& v) {
     json a = json::array();
@@ -41,11 +43,14 @@ linear_form superposition(const blocks_result& r, int o) {
 
 math_line ratio(const diagram& d, int o, int u) {
     math_line m;
-    m.note(name(d, o) + "/" + name(d, u), "\\frac{" + signal_latex(d, o) + "}{" + signal_latex(d, u) + "}");
+    m.note(name(d, o) + "/" + name(d, u),
+           "\\frac{" + signal_latex(d, o) + "}{" + signal_latex(d, u) + "}");
     return m;
 }
 
-std::string loop_label(size_t l) { return "L" + std::to_string(l + 1); }
+std::string loop_label(size_t l) {
+    return "L" + std::to_string(l + 1);
+}
 
 json chain_json(const diagram& d, const chain& c, bool loop) {
     json j;
@@ -207,7 +212,8 @@ std::string render_blocks(const blocks_result& r, const options& opt) {
         t.header = {"loop", "signals", "gain"};
         for (size_t l = 0; l < r.loops.size(); ++l)
             t.rows.push_back({text_line(loop_label(l), "L_{" + std::to_string(l + 1) + "}"),
-                              text_line(chain_text(d, r.loops[l], true)), expr_line(r.loops[l].gain)});
+                              text_line(chain_text(d, r.loops[l], true)),
+                              expr_line(r.loops[l].gain)});
         rep.add_table(t);
     }
     if (r.mason) {
