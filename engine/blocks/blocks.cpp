@@ -101,10 +101,15 @@ blocks_result analyze_blocks(const std::string& text, core::context& ctx,
         r.loops = find_loops(d, false, &r.loops_complete);
         if (!r.loops_complete) r.notes.push_back("too many loops to list them all");
     }
-    if ((opt.steps || opt.verify) && small)
-        for (int o : d.outputs)
-            r.reductions.push_back(
-                reduce_to(d, o, block_algebra_rules(), opt.steps ? &reduction : nullptr));
+    if ((opt.steps || opt.verify) && small) {
+        for (size_t k = 0; k < d.outputs.size() && k < max_reduced_outputs; ++k)
+            r.reductions.push_back(reduce_to(d, d.outputs[k], block_algebra_rules(),
+                                             opt.steps ? &reduction : nullptr));
+        if (opt.steps && d.outputs.size() > max_reduced_outputs)
+            r.notes.push_back("the block-diagram reduction is written for the first " +
+                              std::to_string(max_reduced_outputs) +
+                              " outputs (--outputs chooses them)");
+    }
     if (opt.steps && !small)
         r.notes.push_back("more than " + std::to_string(max_steps_signals) +
                           " signals: the derivation shows the equations and the result only");

@@ -47,5 +47,7 @@ blocks_result analyze_blocks(const std::string& text, core::context& ctx,
 
 /// Diagrams up to this many signals get the course-style derivation in full.
 constexpr int max_steps_signals = 40;
+/// The rule-based reduction is written (and checked) for this many outputs at most.
+constexpr size_t max_reduced_outputs = 4;
 
 } // namespace sdomain::blocks

@@ -719,8 +719,12 @@ private:
                     t.group = &cut_sol_[t.signal];
                     has_cut = true;
                 }
-            if (has_cut) st.math.push_back(equation_line(d_, o, sh));
-            st.math.push_back(equation_line(d_, o, tf_form(sol, o)));
+            core::math_line last = equation_line(d_, o, tf_form(sol, o));
+            if (has_cut) {
+                core::math_line with = equation_line(d_, o, sh);
+                if (with.pieces.back().plain != last.pieces.back().plain) st.math.push_back(with);
+            }
+            st.math.push_back(last);
         }
     }
 

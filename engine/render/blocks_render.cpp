@@ -48,6 +48,15 @@ math_line ratio(const diagram& d, int o, int u) {
     return m;
 }
 
+// E \to U \to E for a loop (the start repeated), R \to E for a path.
+math_line chain_line(const diagram& d, const chain& c, bool loop) {
+    std::string l;
+    for (size_t k = 0; k < c.signals.size(); ++k)
+        l += (k ? " \\to " : "") + signal_latex(d, c.signals[k]);
+    if (loop) l += " \\to " + signal_latex(d, c.signals.front());
+    return text_line(chain_text(d, c, loop), l);
+}
+
 std::string loop_label(size_t l) {
     return "L" + std::to_string(l + 1);
 }
@@ -212,8 +221,7 @@ std::string render_blocks(const blocks_result& r, const options& opt) {
         t.header = {"loop", "signals", "gain"};
         for (size_t l = 0; l < r.loops.size(); ++l)
             t.rows.push_back({text_line(loop_label(l), "L_{" + std::to_string(l + 1) + "}"),
-                              text_line(chain_text(d, r.loops[l], true)),
-                              expr_line(r.loops[l].gain)});
+                              chain_line(d, r.loops[l], true), expr_line(r.loops[l].gain)});
         rep.add_table(t);
     }
     if (r.mason) {
@@ -224,7 +232,7 @@ std::string render_blocks(const blocks_result& r, const options& opt) {
             for (const auto& mp : p.paths)
                 t.rows.push_back({text_line(name(d, p.input), signal_latex(d, p.input)),
                                   text_line(name(d, p.output), signal_latex(d, p.output)),
-                                  text_line(chain_text(d, mp.path, false)), expr_line(mp.path.gain),
+                                  chain_line(d, mp.path, false), expr_line(mp.path.gain),
                                   expr_line(mp.cofactor)});
         if (!t.rows.empty()) rep.add_table(t);
     }
