@@ -57,8 +57,8 @@ struct diagram {
     std::vector<int> out_of(int i) const;
 };
 
-/// coeff1 + coeff2 for the same signal is merged into the first; zero terms dropped
-/// (coefficients are compared after GiNaC::normal only when `simplify`).
+/// Add coeff*signal: a second term of the same signal adds to the first (unsimplified);
+/// a coefficient that is literally 0 is not added.
 void add_term(linear_form& f, int signal, const GiNaC::ex& coeff);
 /// f with every coefficient normal()ed and zero terms dropped.
 linear_form normalized(const linear_form& f);
