@@ -48,6 +48,16 @@ const std::vector<stop>& stops() {
          "K(s+2)/(s^2+2s+3): the branches leave -1+j*sqrt(2) at 144.74 deg and break in at "
          "-2-sqrt(3) with K = 2+2*sqrt(3).",
          {"locus", "K*(s+2)/(s^2+2*s+3)"}},
+        {"Disturbance rejection by superposition",
+         "One command gives every transfer function of a two-input loop: Y/R = CG/(1+CGH), "
+         "Y/D = G/(1+CGH), with the course's elimination.",
+         {"blocks", "E = R - H*Y; U = C*E; F = D + U; Y = G*F", "--inputs", "R,D", "--outputs", "Y"}},
+        {"Mason's gain formula on a nested multi-loop graph",
+         "Loops, Delta and Delta_k exactly, no hand reduction.",
+         {"blocks",
+          "R -> E1 : 1\nC -> E1 : -1\nE1 -> E2 : 1\nX2 -> E2 : H1\nE2 -> X1 : G1\nX1 -> E3 : 1\n"
+          "C -> E3 : -H2\nE3 -> X2 : G2\nX2 -> C : G3",
+          "--outputs", "C"}},
         {"Is this point on the locus?",
          "The angle criterion at j*sqrt(2) holds, and the magnitude criterion gives K = 6.",
          {"locus", "K/(s*(s+1)*(s+2))", "--at", "I*sqrt(2)"}},
