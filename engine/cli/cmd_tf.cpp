@@ -1,7 +1,9 @@
 // sdomain tf EXPR: a transfer function normalised and described.
 #include "cli/common.h"
+#include "core/errors.h"
 #include "core/transfer_function.h"
 #include "core/verify.h"
+#include "laplace/ode.h"
 #include "render/tf_render.h"
 
 #include <algorithm>
@@ -12,7 +14,17 @@ namespace {
 int run_tf(invocation& inv) {
     core::context ctx;
     std::vector<std::string> notes;
-    GiNaC::ex g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
+    GiNaC::ex g;
+    if (inv.has("ode")) {
+        // --ode EQ: Y(s)/U(s) of a differential equation, zero initial values
+        if (!inv.args.empty()) throw input_error("tf takes either EXPR or --ode EQ, not both");
+        laplace::ode_tf o = laplace::ode_transfer_function(inv.value("ode"), ctx);
+        g = o.tf;
+        notes.push_back("transfer function " + o.output + "/" + o.input + " of the ODE (zero initial values)");
+    } else {
+        if (inv.args.empty()) throw input_error("tf needs an argument: sdomain tf EXPR (or tf --ode EQ)");
+        g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
+    }
     apply_assumptions(inv, ctx);
     core::tf_result r = core::analyze_tf(g, ctx);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
@@ -33,9 +45,11 @@ const bool registered = register_command({
     "EXPR is rational in s, optionally times a delay exp(-T*s). Inside it,\n"
     "feedback(G, H) closes a negative loop (feedback(G, H, +1) a positive one),\n"
     "series(G1, G2, ...) and parallel(G1, G2, ...) combine blocks.\n"
-    "example: sdomain tf \"feedback(10/(s*(s+2)), 1)\"",
-    {},
-    1,
+    "example: sdomain tf \"feedback(10/(s*(s+2)), 1)\"\n"
+    "With --ode EQ, the transfer function of a linear ODE relating an output and an input,\n"
+    "e.g. sdomain tf --ode \"y'' + 3*y' + 2*y = u' + u\" (zero initial values).",
+    {{"ode", "EQ", "the transfer function Y(s)/U(s) of a differential equation (zero initial values)"}},
+    0,
     1,
     run_tf,
 });

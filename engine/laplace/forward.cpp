@@ -1,0 +1,394 @@
+#include "laplace/forward.h"
+
+#include "core/delta.h"
+#include "core/errors.h"
+#include "core/expr_util.h"
+#include "core/print.h"
+#include "core/sign.h"
+#include "laplace/rule_match.h"
+
+#include <algorithm>
+
+namespace sdomain::laplace {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+bool time_function_hook(const std::string& name, const std::vector<ex>& args,
+                        const core::context& ctx, ex& result) {
+    if (name == "integral" && args.size() == 1) {
+        result = time_integral(args[0]);
+        return true;
+    }
+    if (name == "diff" && (args.size() == 2 || args.size() == 3)) {
+        if (!args[1].is_equal(ctx.t())) throw input_error("diff(EXPR, t, n): the variable is t");
+        ex n = args.size() == 3 ? args[2] : ex(1);
+        if (!is_a<numeric>(n) || !ex_to<numeric>(n).is_nonneg_integer() || ex_to<numeric>(n) > 100)
+            throw input_error("diff(EXPR, t, n): n must be an integer 0..100");
+        int k = ex_to<numeric>(n).to_int();
+        if (core::is_function(args[0], "DiracDelta")) {
+            result = core::dirac_delta(args[0].op(0), ex_to<numeric>(args[0].op(1)).to_int() + k);
+            return true;
+        }
+        result = GiNaC::diff(args[0], ex_to<GiNaC::symbol>(ctx.t()), k);
+        return true;
+    }
+    return false;
+}
+
+namespace {
+
+struct no_rule_error {
+    ex part, term;
+};
+struct branch_error {
+    ex shift;
+};
+
+std::string binding_text(const compiled_rule& r, const GiNaC::exmap& b) {
+    std::string out;
+    for (size_t i = 0; i < r.vars.size(); ++i) {
+        auto it = b.find(r.vars[i]);
+        if (it == b.end()) continue;
+        if (!out.empty()) out += ", ";
+        out += r.record->vars[i] + " = " + core::to_text(it->second);
+    }
+    return out;
+}
+
+struct engine {
+    const core::context& ctx;
+    compiled_rules rules;
+    bool steps;
+    core::derivation der;
+    std::vector<std::string> used;
+    ex t, s;
+
+    engine(const core::context& c, const rule_set& rs, bool st)
+        : ctx(c), rules(compile_rules(rs, const_cast<core::context&>(c))), steps(st), t(c.t()),
+          s(c.s()) {}
+
+    void note_rule(const compiled_rule& r, const GiNaC::exmap& b, const ex& time, const ex& result,
+                   const std::string& extra = {}) {
+        if (std::find(used.begin(), used.end(), r.record->name) == used.end())
+            used.push_back(r.record->name);
+        if (!steps) return;
+        bool pair = r.record->kind == rule_record::pair;
+        core::step& st = der.add(
+            (pair ? "Pair: " : "Property: ") + r.record->name,
+            std::string(pair ? "The table entry " : "The theorem ") + r.record->time + "  <->  " +
+                r.record->s + (b.empty() ? "" : ", with " + binding_text(r, b)) + extra + ".");
+        core::math_line rule;
+        rule.note("L[" + r.record->time + "] = " + r.record->s,
+                  r.record->latex.empty() ? r.record->time : r.record->latex);
+        st.math.push_back(rule);
+        core::math_line l;
+        l.note("L[", "\\mathcal{L}\\left[") << time;
+        l.note("]", "\\right]").eq() << result;
+        st.math.push_back(l);
+    }
+
+    std::vector<ex> terms_of(const ex& e) {
+        ex x = GiNaC::expand(e);
+        std::vector<ex> out;
+        if (is_a<GiNaC::add>(x))
+            out.assign(x.begin(), x.end());
+        else if (!x.is_zero())
+            out.push_back(x);
+        return out;
+    }
+
+    tterm canonical(const ex& term, ex& rewritten, bool& rewrite) {
+        canon_outcome co = canonicalise(term, ctx);
+        rewrite = false;
+        switch (co.status) {
+        case canon_outcome::ok:
+            return co.term;
+        case canon_outcome::rewrite:
+            rewrite = true;
+            rewritten = co.rewritten;
+            return {};
+        case canon_outcome::no_rule:
+            throw no_rule_error{co.offending, term};
+        case canon_outcome::branch:
+            throw branch_error{co.shift};
+        }
+        return {};
+    }
+
+    // Sum patterns (the rectangular pulse) against a subset of the terms.
+    bool sum_pattern(std::vector<ex>& terms, ex& result, std::vector<forward_term>* out) {
+        for (const auto& r : rules.pairs) {
+            if (r.pattern.size() < 2 || terms.size() < r.pattern.size() || terms.size() > 12)
+                continue;
+            std::vector<tterm> canon;
+            bool all = true;
+            for (const auto& x : terms) {
+                canon_outcome co = canonicalise(x, ctx);
+                if (co.status != canon_outcome::ok) {
+                    all = false;
+                    break;
+                }
+                canon.push_back(co.term);
+            }
+            if (!all) return false;
+            size_t k = r.pattern.size();
+            std::vector<int> pick(k, -1);
+            std::vector<bool> used_t(terms.size(), false);
+            GiNaC::exmap bind;
+            ex ratio;
+            std::function<bool(size_t)> search = [&](size_t i) -> bool {
+                if (i == k) return conditions_hold(r, bind, ctx);
+                for (size_t j = 0; j < terms.size(); ++j) {
+                    if (used_t[j]) continue;
+                    tterm pat = r.pattern[i];
+                    pat.coeff = pat.coeff.subs(bind);
+                    for (auto& f : pat.factors) {
+                        f.k = f.k.subs(bind);
+                        f.c = f.c.subs(bind);
+                        f.power = f.power.subs(bind);
+                        f.order = f.order.subs(bind);
+                    }
+                    GiNaC::exmap b;
+                    if (!match_term(r, pat, canon[j], ctx, b)) continue;
+                    GiNaC::exmap merged = bind;
+                    for (auto& kv : b) merged[kv.first] = kv.second;
+                    ex rt = GiNaC::normal(canon[j].coeff / pat.coeff.subs(merged));
+                    if (i > 0 && !GiNaC::normal(rt - ratio).is_zero()) continue;
+                    GiNaC::exmap saved = bind;
+                    ex saved_ratio = ratio;
+                    bind = merged;
+                    ratio = rt;
+                    used_t[j] = true;
+                    pick[i] = static_cast<int>(j);
+                    if (search(i + 1)) return true;
+                    used_t[j] = false;
+                    bind = saved;
+                    ratio = saved_ratio;
+                }
+                return false;
+            };
+            if (!search(0)) continue;
+            ex time = 0;
+            for (size_t i = 0; i < k; ++i) time += terms[pick[i]];
+            ex F = ratio * r.s_form.subs(bind);
+            note_rule(r, bind, time, F);
+            result += F;
+            if (out) out->push_back({time, F, {r.record->name}});
+            std::vector<ex> rest;
+            for (size_t j = 0; j < terms.size(); ++j)
+                if (!used_t[j]) rest.push_back(terms[j]);
+            terms = rest;
+            return true;
+        }
+        return false;
+    }
+
+    ex transform_sum(const ex& e, int depth, std::vector<forward_term>* out) {
+        std::vector<ex> terms = terms_of(e);
+        ex result = 0;
+        while (sum_pattern(terms, result, out)) {
+        }
+        for (const auto& term : terms) {
+            std::vector<std::string> names;
+            size_t before = used.size();
+            (void)before;
+            std::vector<std::string> chain;
+            ex F = transform_term(term, depth, &chain);
+            result += F;
+            if (out) out->push_back({term, F, chain});
+        }
+        return result;
+    }
+
+    ex transform_term(const ex& term, int depth, std::vector<std::string>* chain) {
+        if (depth > 16) throw no_rule_error{term, term};
+        ex rewritten;
+        bool rewrite;
+        tterm tt = canonical(term, rewritten, rewrite);
+        if (rewrite) return transform_sum(rewritten, depth + 1, nullptr);
+        ex c = tt.coeff;
+        tterm bare = tt;
+        bare.coeff = 1;
+        ex bare_expr = bare.expr(t);
+        // pairs
+        for (const auto& r : rules.pairs) {
+            if (r.pattern.size() != 1) continue;
+            GiNaC::exmap b;
+            if (!match_term(r, r.pattern[0], bare, ctx, b)) continue;
+            if (!conditions_hold(r, b, ctx)) continue;
+            ex F = r.s_form.subs(b) / r.pattern[0].coeff.subs(b);
+            note_rule(r, b, bare_expr, F);
+            if (chain) chain->push_back(r.record->name);
+            return c * F;
+        }
+        // integral(g): G(s)/s
+        if (bare.factors.size() == 1 && bare.factors[0].kind == tfactor::integral) {
+            const compiled_rule* r = rules.property("integral");
+            if (r) {
+                ex G = transform_sum(bare.factors[0].inner, depth + 1, nullptr);
+                ex F = r->s_form.subs(GiNaC::exmap{{r->F_sym, G.subs(s == r->F_arg)}});
+                note_rule(*r, {}, bare_expr, F);
+                if (chain) chain->push_back(r->record->name);
+                return c * F;
+            }
+        }
+        // properties that peel a factor off
+        no_rule_error deepest{bare_expr, term};
+        bool have_deepest = false;
+        for (const auto& r : rules.properties) {
+            if (r.record->property_kind != "factor" || r.pattern.empty()) continue;
+            GiNaC::exmap b;
+            std::vector<tfactor> rest;
+            if (!match_term(r, r.pattern[0], bare, ctx, b, &rest)) continue;
+            // f's argument k*t + c: bind what the factors left open from the image
+            ex fk, fc;
+            {
+                ex a = GiNaC::expand(r.f_arg.subs(b));
+                fk = a.coeff(t, 1);
+                fc = a.coeff(t, 0);
+            }
+            tterm image;
+            image.factors = rest;
+            for (const auto& v : r.vars) {
+                if (b.count(v) || !(fk.has(v) || fc.has(v))) continue;
+                // time scaling: the scale of the first function argument
+                ex scale;
+                for (const auto& f : rest)
+                    if (f.kind == tfactor::function || f.kind == tfactor::exponential) {
+                        scale = f.k;
+                        break;
+                    }
+                if (scale.is_zero() || !fk.has(v)) break;
+                GiNaC::lst eq{fk == scale}, un{v};
+                ex sol;
+                try {
+                    sol = GiNaC::lsolve(eq, un);
+                } catch (const std::exception&) {
+                    break;
+                }
+                if (sol.nops() == 1) b[v] = sol.op(0).rhs();
+            }
+            fk = GiNaC::normal(fk.subs(b));
+            fc = GiNaC::normal(fc.subs(b));
+            bool bound = true;
+            for (const auto& v : r.vars)
+                if (fk.has(v) || fc.has(v)) bound = false;
+            if (!bound || fk.is_zero()) continue;
+            if (!conditions_hold(r, b, ctx)) continue;
+            if (rest.empty() && fk.is_equal(1) && fc.is_zero()) continue; // nothing peeled off
+            if (r.pattern[0].factors.size() == 1 && fk.is_equal(1) && fc.is_zero()) continue;
+            // f(t) = image((t - c)/k)
+            ex img = image.expr(t);
+            ex f = GiNaC::expand(img.subs(t == (t - fc) / fk));
+            ex G;
+            std::vector<std::string> sub;
+            try {
+                G = transform_sum_chain(f, depth + 1, &sub);
+            } catch (const no_rule_error& e) {
+                if (!have_deepest) {
+                    deepest = e;
+                    have_deepest = true;
+                }
+                continue;
+            }
+            GiNaC::exmap m;
+            m[r.F_sym] = G.subs(s == r.F_arg.subs(b));
+            if (!r.dF_order.is_zero() || r.s_form.has(r.dF_sym)) {
+                ex n = r.dF_order.subs(b);
+                if (!is_a<numeric>(n) || !ex_to<numeric>(n).is_pos_integer()) continue;
+                m[r.dF_sym] = GiNaC::diff(G, ex_to<GiNaC::symbol>(s), ex_to<numeric>(n).to_int());
+            }
+            ex F = r.s_form.subs(b).subs(m);
+            note_rule(r, b, bare_expr, F, ", f(t) = " + core::to_text(f));
+            if (chain) {
+                chain->push_back(r.record->name);
+                chain->insert(chain->end(), sub.begin(), sub.end());
+            }
+            return c * F;
+        }
+        if (have_deepest) throw deepest;
+        throw no_rule_error{bare_expr, term};
+    }
+
+    ex transform_sum_chain(const ex& e, int depth, std::vector<std::string>* chain) {
+        std::vector<ex> terms = terms_of(e);
+        if (terms.size() == 1) return transform_term(terms[0], depth, chain);
+        return transform_sum(e, depth, nullptr);
+    }
+};
+
+// Rewrite u(c - k t) (k > 0) as 1 - u(k t - c) before expanding, so every step rises.
+forward_result run(const ex& f, const core::context& ctx, const rule_set& rules, bool steps,
+                   int depth) {
+    forward_result r;
+    r.input = f;
+    engine eng(ctx, rules, steps);
+    try {
+        if (steps) {
+            core::step& st = eng.der.add(
+                "Linearity", "Expand f(t) and transform term by term: L[a f + b g] = a F + b G.");
+            core::math_line l;
+            l.note("f(t)", "f(t)").eq() << GiNaC::expand(f);
+            st.math.push_back(l);
+        }
+        r.result = eng.transform_sum(f, 0, &r.terms);
+    } catch (const no_rule_error& e) {
+        std::string part = core::to_text(e.part);
+        std::string whole = core::to_text(e.term);
+        throw unsupported_error("no transform rule covers " + part +
+                                (part != whole ? " (in the term " + whole + ")" : "") +
+                                "; rules/laplace.txt lists the pairs and properties");
+    } catch (const branch_error& b) {
+        if (depth > 6) throw unsupported_error("too many shift cases; add assumptions (--assume)");
+        r.has_result = false;
+        for (int k = 0; k < 2; ++k) {
+            core::context sub = ctx;
+            core::assumption a{b.shift, k == 0 ? core::relation::ge : core::relation::lt,
+                               core::to_text(b.shift) + (k == 0 ? " >= 0" : " < 0")};
+            sub.add_assumption(a);
+            forward_result c = run(f, sub, rules, steps, depth + 1);
+            std::string cond = a.text,
+                        latex = core::to_latex(b.shift) + (k == 0 ? " \\geq 0" : " < 0");
+            if (c.has_result) {
+                r.cases.push_back({cond, latex, std::move(c)});
+            } else {
+                for (auto& cc : c.cases) {
+                    cc.condition = cond + " & " + cc.condition;
+                    cc.condition_latex = latex + ",\\ " + cc.condition_latex;
+                    r.cases.push_back(std::move(cc));
+                }
+            }
+        }
+        r.notes.push_back("the answer depends on the sign of " + core::to_text(b.shift) +
+                          ": both cases are listed");
+        return r;
+    }
+    r.combined = GiNaC::normal(r.result);
+    r.rules_used = eng.used;
+    r.steps = std::move(eng.der);
+    if (steps) {
+        core::step& st = r.steps.add("Result", "Add the transforms of the terms.");
+        core::math_line l;
+        l.note("F(s)", "F(s)").eq() << r.result;
+        st.math.push_back(l);
+        if (!r.combined.is_equal(r.result)) {
+            core::math_line l2;
+            l2.note("F(s)", "F(s)").eq() << r.combined;
+            st.math.push_back(l2);
+        }
+    }
+    return r;
+}
+
+} // namespace
+
+forward_result laplace_transform(const ex& f, const core::context& ctx, const rule_set& rules,
+                                 bool steps) {
+    if (f.has(ctx.s())) throw input_error("f(t) cannot contain s");
+    return run(f, ctx, rules, steps, 0);
+}
+
+} // namespace sdomain::laplace

@@ -1,0 +1,54 @@
+// The forward Laplace transform by the rules (rules/laplace.txt): linearity, then the
+// pairs (first match wins), then the properties that peel a factor off (frequency shift,
+// multiplication by t^n, time delay, time scaling), recursively. Every rule application is
+// recorded for the derivation. A shift a in Heaviside(t - a) or DiracDelta(t - a) whose sign
+// the assumptions leave open splits the answer into the cases a >= 0 and a < 0.
+#pragma once
+
+#include "core/context.h"
+#include "core/derivation.h"
+#include "laplace/rules.h"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace sdomain::laplace {
+
+/// One term of the linear split and its transform.
+struct forward_term {
+    GiNaC::ex time;
+    GiNaC::ex transform;
+    std::vector<std::string> rules; ///< the rules used, outermost first
+};
+
+struct forward_case;
+
+struct forward_result {
+    GiNaC::ex input;
+    bool has_result = true; ///< false: the answer is given by `cases`
+    GiNaC::ex result;       ///< F(s): the sum of the term transforms
+    GiNaC::ex combined;     ///< the same as one fraction
+    std::vector<forward_term> terms;
+    std::vector<forward_case> cases;
+    std::vector<std::string> rules_used;
+    std::vector<std::string> notes;
+    core::derivation steps;
+};
+
+struct forward_case {
+    std::string condition, condition_latex;
+    forward_result result;
+};
+
+/// L[f(t)]. Throws unsupported_error naming the part of f no rule covers.
+forward_result laplace_transform(const GiNaC::ex& f, const core::context& ctx,
+                                 const rule_set& rules = builtin_rules(), bool steps = true);
+
+/// The parse hooks for time functions: diff(EXPR, t[, n]) (diff(DiracDelta(t), t, n) is
+/// DiracDelta(t, n)) and integral(EXPR) (from 0 to t).
+bool time_function_hook(const std::string& name, const std::vector<GiNaC::ex>& args,
+                        const core::context& ctx, GiNaC::ex& result);
+
+} // namespace sdomain::laplace

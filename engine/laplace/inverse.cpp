@@ -1,0 +1,638 @@
+// The driver of the inverse transform: delay groups, normalisation of the factors under
+// the assumptions, and the parametric case split.
+#include "laplace/inverse.h"
+
+#include "core/errors.h"
+#include "core/expr_util.h"
+#include "core/numeric_roots.h"
+#include "core/print.h"
+#include "core/qpoly.h"
+#include "core/sign.h"
+#include "laplace/inverse_detail.h"
+
+#include <algorithm>
+#include <optional>
+
+namespace sdomain::laplace {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+namespace detail {
+
+namespace {
+
+void product_parts(const ex& e, int k, std::vector<std::pair<ex, int>>& out) {
+    if (is_a<GiNaC::mul>(e)) {
+        for (const auto& f : e) product_parts(f, k, out);
+    } else if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) &&
+               ex_to<numeric>(e.op(1)).is_integer()) {
+        product_parts(e.op(0), k * ex_to<numeric>(e.op(1)).to_int(), out);
+    } else {
+        out.emplace_back(e, k);
+    }
+}
+
+int sign_value(core::sign s) {
+    switch (s) {
+    case core::sign::negative:
+        return -1;
+    case core::sign::zero:
+        return 0;
+    case core::sign::positive:
+        return 1;
+    default:
+        return 2;
+    }
+}
+
+} // namespace
+
+sign_decision decide_sign(const ex& e, const core::context& ctx) {
+    sign_decision d;
+    ex n = GiNaC::normal(e);
+    int direct = sign_value(core::sign_of(n, ctx));
+    if (direct != 2) {
+        d.sign = direct;
+        d.reduced = n;
+        return d;
+    }
+    ex nd = GiNaC::numer_denom(n);
+    std::vector<std::pair<ex, int>> parts;
+    product_parts(GiNaC::factor(nd.op(0)), 1, parts);
+    product_parts(GiNaC::factor(nd.op(1)), 1, parts); // the sign of 1/g is the sign of g
+    ex E = 1;
+    for (const auto& [g, k0] : parts) {
+        int k = std::abs(k0);
+        if (is_a<numeric>(g)) {
+            const numeric& v = ex_to<numeric>(g);
+            if (v.is_real() && v.is_negative() && k % 2) d.mu = -d.mu;
+            continue;
+        }
+        int sg = sign_value(core::sign_of(g, ctx));
+        if (sg == 0) {
+            d.sign = 0;
+            d.reduced = g;
+            return d;
+        }
+        if (sg == 1) continue;
+        if (sg == -1) {
+            if (k % 2) d.mu = -d.mu;
+            continue;
+        }
+        if (k % 2 == 0) {
+            if (!core::known_nonzero(g, ctx)) d.nonzero.push_back(g);
+            continue;
+        }
+        E *= g;
+    }
+    d.reduced = E;
+    if (E.is_equal(1)) {
+        d.sign = d.mu;
+        return d;
+    }
+    int se = sign_value(core::sign_of(E, ctx));
+    if (se != 2) d.sign = se == 0 ? 0 : d.mu * se;
+    return d;
+}
+
+bool known_zero_reduced(const ex& e, const core::context& ctx) {
+    return decide_sign(e, ctx).sign == 0;
+}
+
+bool known_nonzero_reduced(const ex& e, const core::context& ctx) {
+    if (core::known_nonzero(e, ctx)) return true;
+    ex nd = GiNaC::numer_denom(GiNaC::normal(e));
+    if (nd.op(0).is_zero()) return false;
+    std::vector<std::pair<ex, int>> parts;
+    product_parts(GiNaC::factor(nd.op(0)), 1, parts);
+    for (const auto& [g, k] : parts) {
+        if (is_a<numeric>(g)) continue;
+        if (!core::known_nonzero(g, ctx)) return false;
+    }
+    return true;
+}
+
+} // namespace detail
+
+namespace {
+
+using detail::work_group;
+
+bool has_exp_of(const ex& e, const ex& s) {
+    if (core::is_function(e, "exp") && e.has(s)) return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_exp_of(e.op(i), s)) return true;
+    return false;
+}
+
+// One term of a sum: its exp(a*s + b) factors give the delay -a; the rest is returned.
+ex strip_exps(const ex& term, const ex& s, ex& a) {
+    ex rest = 1;
+    auto take = [&](const ex& f) {
+        ex base = f, k = 1;
+        if (is_a<GiNaC::power>(f) && core::is_function(f.op(0), "exp") && is_a<numeric>(f.op(1))) {
+            base = f.op(0);
+            k = f.op(1);
+        }
+        if (core::is_function(base, "exp") && base.has(s)) {
+            ex arg = GiNaC::expand(base.op(0));
+            if (!arg.is_polynomial(s) || arg.degree(s) != 1)
+                throw unsupported_error("exp(" + core::to_text(base.op(0)) +
+                                        ") is not a delay exp(-T*s): only rational functions times "
+                                        "delays are supported");
+            a += k * arg.coeff(s, 1);
+            ex b = arg.coeff(s, 0);
+            if (!b.is_zero()) rest *= GiNaC::exp(k * b);
+            return;
+        }
+        if (has_exp_of(f, s))
+            throw unsupported_error(
+                "F(s) is not a sum of delayed rational functions (exp(...s...) inside " +
+                core::to_text(f) + "); periodic or other transcendental forms are not supported");
+        rest *= f;
+    };
+    if (is_a<GiNaC::mul>(term))
+        for (const auto& f : term) take(f);
+    else
+        take(term);
+    return rest;
+}
+
+std::vector<work_group> split_delays(const ex& F, const ex& s) {
+    if (!has_exp_of(F, s)) return {{0, F, {}}};
+    ex e = GiNaC::expand(F);
+    std::vector<ex> terms;
+    if (is_a<GiNaC::add>(e))
+        terms.assign(e.begin(), e.end());
+    else
+        terms.push_back(e);
+    std::vector<work_group> groups;
+    for (const auto& term : terms) {
+        ex a = 0;
+        ex rest = strip_exps(term, s, a);
+        ex T = GiNaC::normal(-a);
+        bool found = false;
+        for (auto& g : groups)
+            if (GiNaC::normal(g.T - T).is_zero()) {
+                g.R += rest;
+                found = true;
+                break;
+            }
+        if (!found) groups.push_back({T, rest, {}});
+    }
+    std::stable_sort(groups.begin(), groups.end(), [](const work_group& x, const work_group& y) {
+        return x.T.is_zero() && !y.T.is_zero();
+    });
+    return groups;
+}
+
+// --- normalising the factors under the assumptions -------------------------------------
+
+ex linear_pole(const den_factor& f) {
+    return GiNaC::normal(-f.coeffs[0]);
+}
+
+ex quad_disc(const den_factor& f) {
+    return GiNaC::normal(f.coeffs[1] * f.coeffs[1] - 4 * f.coeffs[0]);
+}
+
+den_factor linear_factor(const ex& pole, int m) {
+    den_factor d;
+    d.coeffs = {GiNaC::normal(-pole), 1};
+    d.multiplicity = m;
+    return d;
+}
+
+// Merge factors that the assumptions make equal, split quadratics that become squares or
+// share a root with a linear factor. Only for parametric factors.
+void normalise(factored_rational& fr, const core::context& ctx) {
+    if (fr.rational) return;
+    bool changed = true;
+    int guard = 0;
+    while (changed && guard++ < 100) {
+        changed = false;
+        auto& den = fr.den;
+        for (size_t i = 0; i < den.size() && !changed; ++i) {
+            if (den[i].degree() != 2) continue;
+            if (detail::decide_sign(quad_disc(den[i]), ctx).sign == 0) {
+                ex p = GiNaC::normal(-den[i].coeffs[1] / 2);
+                den[i] = linear_factor(p, 2 * den[i].multiplicity);
+                changed = true;
+                break;
+            }
+            for (size_t j = 0; j < den.size(); ++j) {
+                if (den[j].degree() != 1) continue;
+                ex p = linear_pole(den[j]);
+                ex v = GiNaC::normal(p * p + den[i].coeffs[1] * p + den[i].coeffs[0]);
+                if (detail::known_zero_reduced(v, ctx)) {
+                    ex other = GiNaC::normal(-den[i].coeffs[1] - p);
+                    int m = den[i].multiplicity;
+                    den[i] = linear_factor(p, m);
+                    den.push_back(linear_factor(other, m));
+                    changed = true;
+                    break;
+                }
+            }
+        }
+        for (size_t i = 0; i < den.size() && !changed; ++i)
+            for (size_t j = i + 1; j < den.size() && !changed; ++j) {
+                if (den[i].degree() != den[j].degree()) continue;
+                bool same = true;
+                for (int k = 0; k < den[i].degree() && same; ++k)
+                    same = detail::known_zero_reduced(den[i].coeffs[k] - den[j].coeffs[k], ctx) ||
+                           GiNaC::normal(den[i].coeffs[k] - den[j].coeffs[k]).is_zero();
+                if (same) {
+                    den[i].multiplicity += den[j].multiplicity;
+                    den.erase(den.begin() + static_cast<long>(j));
+                    changed = true;
+                }
+            }
+    }
+}
+
+// --- branch points -------------------------------------------------------------------------
+
+struct branch_option {
+    std::string cond, cond_latex;
+    std::vector<core::assumption> assume;
+    GiNaC::exmap subs;
+};
+
+std::string rel_text(core::relation r) {
+    switch (r) {
+    case core::relation::lt:
+        return " < ";
+    case core::relation::le:
+        return " <= ";
+    case core::relation::gt:
+        return " > ";
+    case core::relation::ge:
+        return " >= ";
+    case core::relation::eq:
+        return " == ";
+    default:
+        return " != ";
+    }
+}
+
+std::string rel_latex(core::relation r) {
+    switch (r) {
+    case core::relation::lt:
+        return " < ";
+    case core::relation::le:
+        return " \\leq ";
+    case core::relation::gt:
+        return " > ";
+    case core::relation::ge:
+        return " \\geq ";
+    case core::relation::eq:
+        return " = ";
+    default:
+        return " \\neq ";
+    }
+}
+
+branch_option make_option(const ex& lhs, core::relation r, const ex& rhs) {
+    branch_option o;
+    o.cond = core::to_text(lhs) + rel_text(r) + core::to_text(rhs);
+    o.cond_latex = core::to_latex(lhs) + rel_latex(r) + core::to_latex(rhs);
+    o.assume.push_back({GiNaC::expand(lhs - rhs), r, o.cond});
+    return o;
+}
+
+// A parameter in which g is linear with a coefficient that does not vanish: g = 0 <=> p = sol.
+bool solve_linear(const ex& g, const core::context& ctx, ex& p, ex& sol) {
+    for (const auto& q : ctx.parameters_in(g)) {
+        ex e = GiNaC::expand(g);
+        if (e.degree(q) != 1) continue;
+        ex c1 = e.coeff(q, 1), c0 = e.coeff(q, 0);
+        if (!core::known_nonzero(c1, ctx)) continue;
+        p = q;
+        sol = GiNaC::normal(-c0 / c1);
+        return true;
+    }
+    return false;
+}
+
+// Options for "g == 0 or not" (factor g of a difference of poles or a resultant).
+std::vector<branch_option> coincidence_options(const ex& g, const core::context& ctx) {
+    ex p, sol;
+    std::vector<branch_option> out;
+    if (solve_linear(g, ctx, p, sol)) {
+        branch_option ne = make_option(p, core::relation::ne, sol);
+        ne.assume = {{GiNaC::expand(g), core::relation::ne, ne.cond}};
+        branch_option eq;
+        eq.cond = core::to_text(p) + " == " + core::to_text(sol);
+        eq.cond_latex = core::to_latex(p) + " = " + core::to_latex(sol);
+        eq.subs[p] = sol;
+        out.push_back(ne);
+        out.push_back(eq);
+    } else {
+        out.push_back(make_option(g, core::relation::ne, 0));
+        out.push_back(make_option(g, core::relation::eq, 0));
+    }
+    return out;
+}
+
+// Options for the sign of E (a discriminant's deciding factor).
+std::vector<branch_option> sign_options(const ex& E, const core::context& ctx) {
+    std::vector<branch_option> out;
+    auto params = ctx.parameters_in(E);
+    if (params.size() == 1) {
+        const ex& p = params[0];
+        try {
+            core::qpoly q = core::qpoly::from_expr(GiNaC::expand(E), p);
+            core::bounds b = ctx.bounds_of(p);
+            const numeric* lo = b.lower ? &*b.lower : nullptr;
+            const numeric* hi = b.upper ? &*b.upper : nullptr;
+            auto roots = core::isolate_real_roots_in(q, lo, hi);
+            bool closed_lo = lo && !b.lower_open && q.eval(*lo).is_zero();
+            bool closed_hi = hi && !b.upper_open && q.eval(*hi).is_zero();
+            std::vector<ex> vals;
+            bool ok = roots.size() <= 3 && !closed_lo && !closed_hi;
+            for (auto& r : roots) {
+                bool exact = false;
+                ex v = r.exact(&exact);
+                if (!exact) ok = false;
+                vals.push_back(v);
+            }
+            if (ok && !roots.empty()) {
+                // intervals between the roots, and the roots themselves
+                for (size_t i = 0; i <= roots.size(); ++i) {
+                    numeric sample;
+                    if (i == 0) {
+                        roots[0].refine(numeric(1, 1000));
+                        sample = lo ? (*lo + roots[0].lo) / 2 : roots[0].lo - 1;
+                        if (lo && roots[0].lo <= *lo) sample = (*lo + roots[0].hi) / 2;
+                    } else if (i == roots.size()) {
+                        roots[i - 1].refine(numeric(1, 1000));
+                        sample = hi ? (*hi + roots[i - 1].hi) / 2 : roots[i - 1].hi + 1;
+                    } else {
+                        roots[i - 1].refine(numeric(1, 1000));
+                        roots[i].refine(numeric(1, 1000));
+                        sample = (roots[i - 1].hi + roots[i].lo) / 2;
+                    }
+                    int sg = q.sign_at(sample);
+                    branch_option o;
+                    std::string t, l;
+                    if (i == 0) {
+                        t = core::to_text(p) + " < " + core::to_text(vals[0]);
+                        l = core::to_latex(p) + " < " + core::to_latex(vals[0]);
+                    } else if (i == roots.size()) {
+                        t = core::to_text(p) + " > " + core::to_text(vals[i - 1]);
+                        l = core::to_latex(p) + " > " + core::to_latex(vals[i - 1]);
+                    } else {
+                        t = core::to_text(vals[i - 1]) + " < " + core::to_text(p) + " < " +
+                            core::to_text(vals[i]);
+                        l = core::to_latex(vals[i - 1]) + " < " + core::to_latex(p) + " < " +
+                            core::to_latex(vals[i]);
+                    }
+                    o.cond = t;
+                    o.cond_latex = l;
+                    o.assume.push_back(
+                        {GiNaC::expand(E), sg > 0 ? core::relation::gt : core::relation::lt, t});
+                    if (i > 0) o.assume.push_back({p - vals[i - 1], core::relation::gt, t});
+                    if (i < roots.size()) o.assume.push_back({p - vals[i], core::relation::lt, t});
+                    out.push_back(o);
+                    if (i < roots.size()) {
+                        branch_option z;
+                        z.cond = core::to_text(p) + " == " + core::to_text(vals[i]);
+                        z.cond_latex = core::to_latex(p) + " = " + core::to_latex(vals[i]);
+                        z.subs[p] = vals[i];
+                        out.push_back(z);
+                    }
+                }
+                // order: as the parameter increases
+                return out;
+            }
+        } catch (const std::exception&) {
+            out.clear();
+        }
+    }
+    out.push_back(make_option(E, core::relation::lt, 0));
+    ex p, sol;
+    if (solve_linear(E, ctx, p, sol)) {
+        branch_option z;
+        z.cond = core::to_text(p) + " == " + core::to_text(sol);
+        z.cond_latex = core::to_latex(p) + " = " + core::to_latex(sol);
+        z.subs[p] = sol;
+        out.push_back(z);
+    } else {
+        out.push_back(make_option(E, core::relation::eq, 0));
+    }
+    out.push_back(make_option(E, core::relation::gt, 0));
+    return out;
+}
+
+// The first question the assumptions leave open, if any.
+std::optional<std::vector<branch_option>> find_branch(const std::vector<work_group>& groups,
+                                                      const core::context& ctx,
+                                                      const inverse_options& opt) {
+    for (const auto& g : groups) {
+        const auto& den = g.fr.den;
+        if (g.fr.rational) continue;
+        for (const auto& f : den)
+            if (f.degree() >= 3)
+                throw unsupported_error(
+                    "the factor " + core::to_text(f.expr(ctx.s())) + " of degree " +
+                    std::to_string(f.degree()) +
+                    " has symbolic coefficients: its roots have no closed form");
+        std::vector<int> dsign(den.size(), 2);
+        for (size_t i = 0; i < den.size(); ++i) {
+            if (den[i].degree() != 2) continue;
+            detail::sign_decision d = detail::decide_sign(quad_disc(den[i]), ctx);
+            dsign[i] = d.sign;
+            if (d.sign == 2 && opt.time_domain) return sign_options(d.reduced, ctx);
+        }
+        auto first_open_factor = [&](const ex& v) -> std::optional<ex> {
+            if (detail::known_nonzero_reduced(v, ctx)) return std::nullopt;
+            ex nd = GiNaC::numer_denom(GiNaC::normal(v));
+            std::vector<std::pair<ex, int>> parts;
+            detail::product_parts(GiNaC::factor(nd.op(0)), 1, parts);
+            for (const auto& [h, k] : parts)
+                if (!is_a<numeric>(h) && !core::known_nonzero(h, ctx)) return h;
+            return GiNaC::normal(v);
+        };
+        for (size_t i = 0; i < den.size(); ++i)
+            for (size_t j = i + 1; j < den.size(); ++j) {
+                const den_factor &a = den[i], &b = den[j];
+                std::optional<ex> open;
+                if (a.degree() == 1 && b.degree() == 1) {
+                    open = first_open_factor(linear_pole(a) - linear_pole(b));
+                } else if (a.degree() + b.degree() == 3) {
+                    const den_factor& q = a.degree() == 2 ? a : b;
+                    const den_factor& l = a.degree() == 1 ? a : b;
+                    int qs = dsign[a.degree() == 2 ? i : j];
+                    if (qs == -1) continue; // complex roots never meet a real pole
+                    ex p = linear_pole(l);
+                    open = first_open_factor(p * p + q.coeffs[1] * p + q.coeffs[0]);
+                } else {
+                    ex res = GiNaC::resultant(a.expr(ctx.s()), b.expr(ctx.s()), ctx.s());
+                    open = first_open_factor(res);
+                }
+                if (open) return coincidence_options(*open, ctx);
+            }
+    }
+    return std::nullopt;
+}
+
+struct solver {
+    const inverse_options& opt;
+    int leaves = 0;
+
+    inverse_result solve(std::vector<work_group> groups, const core::context& ctx, int depth) {
+        for (auto& g : groups) {
+            g.fr = factor_rational(g.R, ctx);
+            normalise(g.fr, ctx);
+        }
+        auto branch = find_branch(groups, ctx, opt);
+        if (!branch) {
+            if (++leaves > opt.max_cases)
+                throw unsupported_error(
+                    "the answer splits into more than " + std::to_string(opt.max_cases) +
+                    " parameter cases; add assumptions (--assume) to narrow it");
+            return detail::leaf_result(groups, ctx, opt);
+        }
+        if (depth > 12)
+            throw unsupported_error("too many nested parameter cases; add assumptions (--assume)");
+        inverse_result r;
+        r.has_result = false;
+        for (const auto& o : *branch) {
+            core::context sub = ctx;
+            try {
+                for (const auto& a : o.assume) sub.add_assumption(a);
+            } catch (const input_error&) {
+                continue; // contradicts the assumptions: the case cannot occur
+            }
+            std::vector<work_group> gs = groups;
+            if (!o.subs.empty())
+                for (auto& g : gs) {
+                    g.R = g.R.subs(o.subs);
+                    g.T = g.T.subs(o.subs);
+                }
+            inverse_result c = solve(gs, sub, depth + 1);
+            bool restricted =
+                std::any_of(o.assume.begin(), o.assume.end(),
+                            [](const core::assumption& a) { return a.rel == core::relation::eq; });
+            if (c.has_result) {
+                inverse_case ic;
+                ic.condition = o.cond;
+                ic.condition_latex = o.cond_latex;
+                ic.result = std::move(c);
+                ic.restricted = restricted;
+                r.cases.push_back(std::move(ic));
+            } else {
+                for (auto& cc : c.cases) {
+                    cc.condition = o.cond + " & " + cc.condition;
+                    cc.condition_latex = o.cond_latex + ",\\ " + cc.condition_latex;
+                    cc.restricted = cc.restricted || restricted;
+                    r.cases.push_back(std::move(cc));
+                }
+            }
+        }
+        r.exact = true;
+        for (const auto& c : r.cases) r.exact = r.exact && c.result.exact;
+        return r;
+    }
+};
+
+} // namespace
+
+inverse_result inverse_laplace(const ex& F, const core::context& ctx, const inverse_options& opt) {
+    const ex& s = ctx.s();
+    if (F.has(ctx.t())) throw input_error("F(s) cannot contain t");
+    std::vector<work_group> groups = split_delays(F, s);
+    std::vector<std::string> conditions;
+    std::vector<std::string> notes;
+    for (auto& g : groups) {
+        if (g.T.is_zero()) continue;
+        core::sign sg = core::sign_of(g.T, ctx);
+        if (sg == core::sign::negative)
+            throw unsupported_error("exp(" + core::to_text(GiNaC::expand(-g.T * s)) +
+                                    ") is a time advance: F(s) has no causal inverse (only delays "
+                                    "exp(-T*s) with T >= 0)");
+        if (sg != core::sign::positive && sg != core::sign::nonnegative && sg != core::sign::zero) {
+            conditions.push_back(core::to_text(g.T) + " >= 0");
+            notes.push_back("the delay " + core::to_text(g.T) + " is taken as >= 0 (for " +
+                            core::to_text(g.T) + " < 0, exp(" +
+                            core::to_text(GiNaC::expand(-g.T * s)) +
+                            ") would be a time advance with no causal inverse)");
+        }
+    }
+    solver sv{opt};
+    inverse_result r = sv.solve(groups, ctx, 0);
+    r.input = F;
+    auto add_context = [&](inverse_result& x) {
+        x.conditions.insert(x.conditions.begin(), conditions.begin(), conditions.end());
+        x.notes.insert(x.notes.begin(), notes.begin(), notes.end());
+    };
+    add_context(r);
+    for (auto& c : r.cases) add_context(c.result);
+    if (!r.has_result)
+        r.notes.push_back(
+            "the answer depends on the parameters: " + std::to_string(r.cases.size()) +
+            " cases (every branch is listed; add --assume to select one)");
+    return r;
+}
+
+namespace {
+
+numeric sample_value(const core::bounds& b, int k) {
+    numeric step(k + 3, 7);
+    if (b.lower && b.upper) return *b.lower + (*b.upper - *b.lower) * numeric(k + 2, 2 * k + 5);
+    if (b.lower) return *b.lower + step;
+    if (b.upper) return *b.upper - step;
+    return numeric(11, 10) + step;
+}
+
+void verify_one(const inverse_result& r, const core::context& ctx, core::verification& v) {
+    const ex& s = ctx.s();
+    ex both = r.input + r.expansion;
+    GiNaC::exmap vals;
+    int k = 0;
+    for (const auto& p : ctx.parameters_in(both)) vals[p] = sample_value(ctx.bounds_of(p), k++);
+    long old = GiNaC::Digits;
+    GiNaC::Digits = 40;
+    for (int i = 0; i < 4; ++i) {
+        ex z = numeric(7 + 3 * i, 10) + GiNaC::I * numeric(4 + 2 * i, 10);
+        GiNaC::exmap m = vals;
+        m[s] = z;
+        ex a = GiNaC::evalf(r.input.subs(m)), b = GiNaC::evalf(r.expansion.subs(m));
+        if (!is_a<numeric>(a) || !is_a<numeric>(b)) {
+            v.passed = false;
+            continue;
+        }
+        double da = std::abs(core::to_complex(ex_to<numeric>(a))),
+               err = std::abs(core::to_complex(ex_to<numeric>(a - b)));
+        double rel = err / std::max(1.0, da);
+        v.max_error = std::max(v.max_error, rel);
+        if (!(rel <= 1e-25)) v.passed = false;
+    }
+    GiNaC::Digits = old;
+}
+
+} // namespace
+
+core::verification verify_expansion(const inverse_result& r, const core::context& ctx) {
+    core::verification v;
+    v.done = true;
+    v.what = "partial fractions recombined against F(s) at 4 complex points (40 digits)";
+    if (r.has_result) {
+        verify_one(r, ctx, v);
+    } else {
+        int checked = 0;
+        for (const auto& c : r.cases) {
+            if (c.restricted) continue;
+            verify_one(c.result, ctx, v);
+            ++checked;
+        }
+        if (checked < static_cast<int>(r.cases.size()))
+            v.what += "; cases holding only on an equation not sampled";
+    }
+    return v;
+}
+
+} // namespace sdomain::laplace

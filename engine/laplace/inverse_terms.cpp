@@ -1,0 +1,716 @@
+// The per-factor work of the inverse transform: real-form time functions, poles and
+// residues, the limit theorems, and the derivation as the course writes it.
+#include "core/delta.h"
+#include "core/errors.h"
+#include "core/numeric_roots.h"
+#include "core/print.h"
+#include "core/qpoly.h"
+#include "core/radicals.h"
+#include "core/sign.h"
+#include "laplace/inverse_detail.h"
+#include "laplace/upoly.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <map>
+
+namespace sdomain::laplace::detail {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+
+namespace {
+
+struct digits_guard {
+    long old;
+    explicit digits_guard(long d) : old(GiNaC::Digits) { GiNaC::Digits = std::max<long>(d, old); }
+    ~digits_guard() { GiNaC::Digits = old; }
+};
+
+ex norm(const ex& e) {
+    return is_a<numeric>(e) ? e : GiNaC::normal(e);
+}
+
+ex shifted(const ex& f, const ex& T, const ex& t) {
+    if (T.is_zero()) return f;
+    return f.subs(t == t - T) * GiNaC::step(t - T);
+}
+
+// sum_k t^k (x_k C(t) + y_k S(t))
+struct tseries {
+    std::vector<ex> x, y;
+    void resize(size_t n) {
+        x.resize(n, 0);
+        y.resize(n, 0);
+    }
+};
+
+tseries times_t(const tseries& a) {
+    tseries r;
+    r.x.push_back(0);
+    r.y.push_back(0);
+    r.x.insert(r.x.end(), a.x.begin(), a.x.end());
+    r.y.insert(r.y.end(), a.y.begin(), a.y.end());
+    return r;
+}
+
+tseries lin(const ex& a, const tseries& p, const ex& b, const tseries& q) {
+    tseries r;
+    r.resize(std::max(p.x.size(), q.x.size()));
+    for (size_t k = 0; k < p.x.size(); ++k) {
+        r.x[k] += a * p.x[k];
+        r.y[k] += a * p.y[k];
+    }
+    for (size_t k = 0; k < q.x.size(); ++k) {
+        r.x[k] += b * q.x[k];
+        r.y[k] += b * q.y[k];
+    }
+    return r;
+}
+
+// I_k = L^-1[1/(u^2+sigma)^k], J_k = L^-1[u/(u^2+sigma)^k] as t-series in C = cos, S = sin
+// (sigma = beta^2 > 0) or C = cosh, S = sinh (sigma = -beta^2 < 0), k = 1..m.
+void quadratic_series(int m, const ex& sigma, const ex& beta, std::vector<tseries>& I,
+                      std::vector<tseries>& J) {
+    I.assign(m + 1, {});
+    J.assign(m + 1, {});
+    I[1].x = {0};
+    I[1].y = {1 / beta};
+    J[1].x = {1};
+    J[1].y = {0};
+    for (int k = 1; k < m; ++k) {
+        J[k + 1] = lin(ex(1) / (2 * k), times_t(I[k]), 0, tseries{});
+        I[k + 1] =
+            lin(ex(2 * k - 1) / (2 * k * sigma), I[k], ex(-1) / (2 * k * sigma), times_t(J[k]));
+    }
+}
+
+std::string label(int k) {
+    return "a" + std::to_string(k);
+}
+
+GiNaC::symbol& label_symbol(int k) {
+    static std::map<int, GiNaC::symbol> syms;
+    auto it = syms.find(k);
+    if (it == syms.end()) it = syms.emplace(k, GiNaC::symbol(label(k))).first;
+    return it->second;
+}
+
+// "[(s + 1)^3*F(s)]" at s = p, in both spellings.
+core::math_line& bracket(core::math_line& m, const ex& fpow, const char* what = "F(s)") {
+    std::string f = core::to_text(fpow), fl = core::to_latex(fpow);
+    bool simple = is_a<GiNaC::symbol>(fpow);
+    std::string ft = simple ? f : "(" + f + ")";
+    if (is_a<GiNaC::power>(fpow)) ft = f;
+    m.note("[" + ft + "*" + what + "]",
+           "\\left[" + (simple || is_a<GiNaC::power>(fpow) ? fl : "\\left(" + fl + "\\right)") +
+               " " + std::string(what) + "\\right]");
+    return m;
+}
+
+core::math_line& at_point(core::math_line& m, const ex& p) {
+    m.note(" at s = " + core::to_text(p), "_{s = " + core::to_latex(p) + "}");
+    return m;
+}
+
+std::string pm_text(const ex& re, const ex& im) {
+    std::string i = core::to_text(im * GiNaC::I);
+    if (re.is_zero()) return "±" + i;
+    return core::to_text(re) + " ± " + i;
+}
+
+struct leaf_builder {
+    const core::context& ctx;
+    const inverse_options& opt;
+    inverse_result r;
+    ex s, t;
+    int next_label = 1;
+
+    leaf_builder(const core::context& c, const inverse_options& o)
+        : ctx(c), opt(o), s(c.s()), t(c.t()) {}
+
+    void real_pole(const pf_factor_term& term, const ex& T, int fi) {
+        factor_term& ft = r.factors[fi];
+        ft.kind = factor_term::real_pole;
+        int m = term.factor.multiplicity;
+        ex p = norm(-term.factor.coeffs[0]);
+        pole_term pt;
+        pt.pole = p;
+        pt.multiplicity = m;
+        pt.factor = fi;
+        pt.delay = T;
+        ex tf = 0;
+        for (int j = 1; j <= m; ++j) {
+            ex c = term.numerators[j - 1].empty() ? ex(0) : term.numerators[j - 1][0];
+            pt.coefficients.push_back(c);
+            if (opt.time_domain && !c.is_zero())
+                tf += c / GiNaC::factorial(j - 1) * GiNaC::pow(t, j - 1) * GiNaC::exp(p * t);
+        }
+        pt.time_function = tf;
+        ft.time_function = tf;
+        r.terms.push_back(pt);
+    }
+
+    void quadratic(const pf_factor_term& term, const ex& T, int fi, int disc_sign) {
+        factor_term& ft = r.factors[fi];
+        int m = term.factor.multiplicity;
+        const ex &b = term.factor.coeffs[1], &c = term.factor.coeffs[0];
+        ex alpha = norm(b / 2);
+        ex sigma = norm(c - b * b / 4);
+        ft.alpha = alpha;
+        if (disc_sign == 2) {
+            // parfrac of an undecided quadratic: no poles listed
+            ft.kind = factor_term::complex_pair;
+            return;
+        }
+        bool complex = disc_sign < 0;
+        ft.kind = complex ? factor_term::complex_pair : factor_term::real_pair;
+        ex beta = core::sqrt_simplified(complex ? sigma : ex(norm(-sigma)), ctx);
+        ft.beta = beta;
+        std::vector<tseries> I, J;
+        quadratic_series(m, sigma, beta, I, J);
+        tseries tot;
+        tot.resize(m);
+        for (int j = 1; j <= m; ++j) {
+            const auto& R = term.numerators[j - 1];
+            ex A = R.size() > 1 ? R[1] : ex(0), B = R.empty() ? ex(0) : R[0];
+            tot = lin(1, tot, A, J[j]);
+            tot = lin(1, tot, norm(B - A * alpha), I[j]);
+        }
+        tot.resize(m);
+        for (int k = 0; k < m; ++k) {
+            tot.x[k] = norm(tot.x[k]);
+            tot.y[k] = norm(tot.y[k]);
+        }
+        if (complex) {
+            pole_term pt;
+            pt.pole = -alpha + GiNaC::I * beta;
+            pt.multiplicity = m;
+            pt.conjugate = true;
+            pt.factor = fi;
+            pt.delay = T;
+            for (int k = 0; k < m; ++k) {
+                ex f = GiNaC::factorial(k) / 2;
+                pt.coefficients.push_back(f * tot.x[k] - GiNaC::I * f * tot.y[k]);
+            }
+            if (opt.time_domain) {
+                // e^(-alpha t) (P(t) cos(beta t) + Q(t) sin(beta t)), distributed term by term
+                ex e = GiNaC::exp(-alpha * t), c = GiNaC::cos(beta * t), sn = GiNaC::sin(beta * t);
+                ex tf = 0;
+                for (int k = 0; k < m; ++k) {
+                    ex tk = GiNaC::pow(t, k);
+                    if (!tot.x[k].is_zero()) tf += tot.x[k] * tk * e * c;
+                    if (!tot.y[k].is_zero()) tf += tot.y[k] * tk * e * sn;
+                }
+                pt.time_function = tf;
+            }
+            ft.time_function = pt.time_function;
+            r.terms.push_back(pt);
+        } else {
+            ex tf = 0;
+            for (int sg : {1, -1}) {
+                pole_term pt;
+                pt.pole = norm(-alpha + sg * beta);
+                pt.multiplicity = m;
+                pt.factor = fi;
+                pt.delay = T;
+                ex ptf = 0;
+                for (int k = 0; k < m; ++k) {
+                    ex ck = norm((tot.x[k] + sg * tot.y[k]) / 2);
+                    pt.coefficients.push_back(norm(GiNaC::factorial(k) * ck));
+                    if (!ck.is_zero()) ptf += ck * GiNaC::pow(t, k) * GiNaC::exp(pt.pole * t);
+                }
+                pt.time_function = ptf;
+                tf += ptf;
+                r.terms.push_back(pt);
+            }
+            ft.time_function = tf;
+        }
+    }
+
+    void numeric_factor(const pf_factor_term& term, const ex& T, int fi) {
+        factor_term& ft = r.factors[fi];
+        ft.kind = factor_term::numeric_roots;
+        r.exact = false;
+        int m = term.factor.multiplicity;
+        std::vector<numeric> fq;
+        for (const auto& c : term.factor.coeffs) fq.push_back(ex_to<numeric>(c));
+        core::numeric_roots nr = core::solve_numeric(core::qpoly(fq), 30);
+        if (nr.status != core::solver_status::ok)
+            throw unsupported_error("the numeric roots of " + core::to_text(ft.factor) +
+                                    " did not converge");
+        struct numeric_pole {
+            std::complex<double> rho;
+            std::vector<std::complex<double>> coef; // over (s - rho)^i, i = 1..m
+        };
+        std::vector<numeric_pole> poles;
+        {
+            digits_guard dg(32);
+            using P = upoly<numeric>;
+            P f(fq.begin(), fq.end());
+            for (const auto& rho : nr.roots) {
+                if (rho.imag().is_negative()) continue; // the conjugate of an upper one
+                // g = f / (s - rho), by synthetic division
+                P g(f.size() - 1, numeric(0));
+                numeric acc = 0;
+                for (size_t i = f.size(); i-- > 1;) {
+                    acc = acc * rho + f[i];
+                    g[i - 1] = acc;
+                }
+                std::vector<numeric> gt = taylor(g, rho, m);
+                std::vector<numeric> coef(m + 1, numeric(0));
+                for (int j = 1; j <= m; ++j) {
+                    const auto& R = term.numerators[j - 1];
+                    if (R.empty()) continue;
+                    P rp;
+                    for (const auto& x : R) rp.push_back(ex_to<numeric>(x));
+                    std::vector<numeric> rt = taylor(rp, rho, j);
+                    std::vector<numeric> gj(j, numeric(0));
+                    gj[0] = 1;
+                    for (int k = 0; k < j; ++k) gj = series_mul(gj, gt, j);
+                    std::vector<numeric> q = series_div(rt, gj, j);
+                    for (int i = 1; i <= j; ++i) coef[i] += q[j - i];
+                }
+                numeric_pole np;
+                np.rho = core::to_complex(rho);
+                for (int i = 1; i <= m; ++i) np.coef.push_back(core::to_complex(coef[i]));
+                poles.push_back(np);
+            }
+        }
+        // the expressions are built at the default precision (doubles)
+        ex tf = 0;
+        for (const auto& np : poles) {
+            bool cplx = np.rho.imag() != 0;
+            pole_term pt;
+            numeric re = np.rho.real(), im = np.rho.imag();
+            pt.pole = cplx ? ex(re + im * GiNaC::I) : ex(re);
+            pt.multiplicity = m;
+            pt.exact = false;
+            pt.conjugate = cplx;
+            pt.factor = fi;
+            pt.delay = T;
+            ex ptf = 0;
+            ex e = GiNaC::exp(re * t);
+            for (int i = 1; i <= m; ++i) {
+                numeric cr = np.coef[i - 1].real(),
+                        ci = cplx ? numeric(np.coef[i - 1].imag()) : numeric(0);
+                pt.coefficients.push_back(cplx ? ex(cr + ci * GiNaC::I) : ex(cr));
+                if (!opt.time_domain) continue;
+                ex tk = GiNaC::pow(t, i - 1) / GiNaC::factorial(i - 1);
+                if (cplx) {
+                    ptf += 2 * cr * tk * e * GiNaC::cos(im * t);
+                    ptf += -2 * ci * tk * e * GiNaC::sin(im * t);
+                } else {
+                    ptf += cr * tk * e;
+                }
+            }
+            pt.time_function = ptf;
+            tf += ptf;
+            r.terms.push_back(pt);
+        }
+        ft.time_function = tf;
+    }
+
+    // --- the derivation ---------------------------------------------------------------
+
+    void step_decomposition(const work_group& g, const pf_result& pf, size_t first_factor) {
+        core::step& st = r.steps.add(
+            g.T.is_zero() ? "Partial fractions"
+                          : "Partial fractions of the part delayed by " + core::to_text(g.T),
+            "Factor the denominator; F(s) is a sum of fractions over the factors, "
+            "a_k the coefficients to find.");
+        core::math_line ml;
+        ml.note(g.T.is_zero() ? "F(s)" : "R(s)", g.T.is_zero() ? "F(s)" : "R(s)").eq();
+        ml.frac(g.fr.num_expr(s), g.fr.den_expr(s));
+        ml.eq();
+        bool first = true;
+        int lbl = next_label;
+        if (!pf.polynomial.empty()) {
+            ml << numerator_expr(pf.polynomial, s);
+            first = false;
+        }
+        for (size_t i = 0; i < pf.terms.size(); ++i) {
+            const auto& term = pf.terms[i];
+            ex f = term.factor.expr(s);
+            int d = term.factor.degree();
+            for (int j = 1; j <= term.factor.multiplicity; ++j) {
+                ex numer;
+                if (d == 1)
+                    numer = label_symbol(lbl++);
+                else {
+                    numer = 0;
+                    for (int k = d - 1; k >= 0; --k)
+                        numer += label_symbol(lbl++) * GiNaC::pow(s, k);
+                }
+                if (!first) ml.note(" + ", " + ");
+                first = false;
+                ml.frac(numer, GiNaC::pow(f, j));
+            }
+        }
+        st.math.push_back(ml);
+        (void)first_factor;
+        if (!pf.polynomial.empty()) {
+            core::step& dv = r.steps.add(
+                "Divide", "F(s) is not strictly proper: long division gives the polynomial part, "
+                          "whose inverse is a sum of impulses (L^-1[s^k] = DiracDelta(t, k)).");
+            core::math_line l;
+            l.note("Q(s)", "Q(s)").eq() << numerator_expr(pf.polynomial, s);
+            dv.math.push_back(l);
+        }
+    }
+
+    void step_factor(const work_group& g, const pf_factor_term& term, const factor_term& ft,
+                     const ex& C) {
+        int m = term.factor.multiplicity;
+        ex f = term.factor.expr(s);
+        ex fm = GiNaC::pow(f, m);
+        ex N = g.fr.num_expr(s);
+        if (ft.kind == factor_term::real_pole) {
+            ex p = norm(-term.factor.coeffs[0]);
+            if (m == 1) {
+                core::step& st =
+                    r.steps.add("Residue at s = " + core::to_text(p),
+                                "Multiply by the factor and put s = " + core::to_text(p) + ".");
+                core::math_line l;
+                l << label_symbol(next_label);
+                l.eq();
+                bracket(l, f);
+                at_point(l, p).eq();
+                l.note("[", "\\left[").frac(N, C).note("]", "\\right]");
+                at_point(l, p).eq();
+                ex c = term.numerators[0].empty() ? ex(0) : term.numerators[0][0];
+                l << c;
+                st.math.push_back(l);
+                ++next_label;
+                return;
+            }
+            core::step& st = r.steps.add("Repeated pole s = " + core::to_text(p) +
+                                             " (multiplicity " + std::to_string(m) + ")",
+                                         "a_(m-k) = 1/k! * d^k/ds^k [(s - p)^m F(s)] at s = p. The "
+                                         "derivatives are the Taylor coefficients of "
+                                         "(s - p)^m F(s) = N(s)/C(s) at p: put s = p + h and "
+                                         "divide the truncated series (no differentiation).");
+            for (int k = 0; k < m; ++k) {
+                int j = m - k; // over f^j
+                core::math_line l;
+                l << label_symbol(next_label + j - 1);
+                l.eq();
+                if (k > 0) {
+                    std::string kk = std::to_string(k);
+                    if (k > 1) l.note("1/" + kk + "! * ", "\\frac{1}{" + kk + "!}");
+                    l.note(k == 1 ? "d/ds " : "d^" + kk + "/ds^" + kk + " ",
+                           k == 1 ? "\\frac{d}{ds}" : "\\frac{d^{" + kk + "}}{ds^{" + kk + "}}");
+                }
+                bracket(l, fm);
+                at_point(l, p).eq();
+                ex c = term.numerators[j - 1].empty() ? ex(0) : term.numerators[j - 1][0];
+                l << c;
+                st.math.push_back(l);
+            }
+            next_label += m;
+            return;
+        }
+        int d = term.factor.degree();
+        if (ft.kind == factor_term::numeric_roots) {
+            core::step& st = r.steps.add(
+                "Irreducible factor " + core::to_text(f),
+                "No linear or quadratic factors over Q: the exact numerators over it come from "
+                "N(s) * C(s)^-1 modulo the factor (extended Euclid); its roots are computed "
+                "numerically (30 digits) and the residues there by Laurent expansion.");
+            for (int j = 1; j <= m; ++j) {
+                core::math_line l;
+                ex numer = 0;
+                for (int k = d - 1; k >= 0; --k)
+                    numer +=
+                        label_symbol(next_label + (j - 1) * d + (d - 1 - k)) * GiNaC::pow(s, k);
+                l << numer;
+                l.eq() << ft.numerators[j - 1];
+                st.math.push_back(l);
+            }
+            next_label += m * d;
+            return;
+        }
+        bool complex = ft.kind == factor_term::complex_pair;
+        core::step& st = r.steps.add(std::string(complex ? "Complex pair" : "Real pair") +
+                                         " from " + core::to_text(f),
+                                     m == 1 ? "The numerator is [(factor) F(s)] reduced modulo the "
+                                              "factor, i.e. its value at the roots "
+                                              "(extended Euclid: N(s) * C(s)^-1 mod the factor)."
+                                            : "The numerators are the digits of N(s) * C(s)^-1 mod "
+                                              "factor^m written in powers of the factor "
+                                              "(extended Euclid; no differentiation).");
+        for (int j = m; j >= 1; --j) {
+            core::math_line l;
+            int a = next_label + (j - 1) * 2;
+            l << label_symbol(a) * s + label_symbol(a + 1);
+            l.eq() << ft.numerators[j - 1];
+            st.math.push_back(l);
+        }
+        next_label += 2 * m;
+        if (ft.beta.is_zero() && ft.alpha.is_zero()) return;
+        if (!ft.beta.is_zero() || !ft.alpha.is_zero()) {
+            core::math_line l;
+            std::string u = core::to_text(s + ft.alpha), ul = core::to_latex(s + ft.alpha);
+            std::string b = core::to_text(ft.beta), bl = core::to_latex(ft.beta);
+            bool ub = !ft.alpha.is_zero();
+            std::string bt = is_a<numeric>(ft.beta) && ex_to<numeric>(ft.beta).is_pos_integer()
+                                 ? b
+                                 : "(" + b + ")";
+            std::string btl =
+                (is_a<numeric>(ft.beta) && ex_to<numeric>(ft.beta).is_pos_integer()) ||
+                        is_a<GiNaC::symbol>(ft.beta)
+                    ? bl
+                    : "\\left(" + bl + "\\right)";
+            l << f;
+            l.note(" = " + (ub ? "(" + u + ")" : u) + "^2 " + (complex ? "+ " : "- ") + bt + "^2",
+                   " = " + (ub ? "\\left(" + ul + "\\right)" : ul) + "^2 " +
+                       (complex ? "+ " : "- ") + btl + "^2");
+            st.text += complex
+                           ? " Complete the square: the roots are " + pm_text(-ft.alpha, ft.beta) +
+                                 "; L[e^(-at) cos(bt)] = (s+a)/((s+a)^2+b^2), L[e^(-at) sin(bt)] = "
+                                 "b/((s+a)^2+b^2)."
+                           : " Complete the square: the real roots are " +
+                                 core::to_text(-ft.alpha) + " ± " + core::to_text(ft.beta) +
+                                 "; L[e^(-at) cosh(bt)] = (s+a)/((s+a)^2-b^2), "
+                                 "L[e^(-at) sinh(bt)] = b/((s+a)^2-b^2).";
+            st.math.push_back(l);
+        }
+    }
+
+    void step_inverse() {
+        core::step& st = r.steps.add(
+            "Invert term by term",
+            "L^-1[1/(s-p)^n] = t^(n-1)/(n-1)! e^(pt); complex pairs in real form; a delay "
+            "exp(-T*s) shifts the part to t - T and switches it on with Heaviside(t - T).");
+        core::math_line l;
+        l.note("f(t)", "f(t)").eq() << r.result;
+        st.math.push_back(l);
+    }
+
+    // --- theorems -------------------------------------------------------------------------
+
+    void theorems(const std::vector<work_group>& groups) {
+        // initial value
+        theorem_value iv;
+        iv.applies = true;
+        iv.value = 0;
+        for (const auto& g : groups) {
+            if (!g.T.is_zero()) continue;
+            int dn = static_cast<int>(g.fr.num.size()) - 1, dd = g.fr.den_degree();
+            if (dn >= dd) {
+                iv.applies = false;
+                iv.note = "F(s) is not strictly proper: f(t) has an impulse at t = 0 and s*F(s) "
+                          "has no finite limit as s -> oo";
+                break;
+            }
+            if (dn == dd - 1) iv.value = g.fr.num.back();
+        }
+        if (!iv.applies) iv.value = ex();
+        r.initial_value = iv;
+        // final value
+        theorem_value fv;
+        fv.applies = true;
+        fv.value = 0;
+        auto offend = [&](const std::string& why) {
+            if (fv.applies) {
+                fv.applies = false;
+                fv.note = why;
+            }
+        };
+        for (const auto& pt : r.terms) {
+            const factor_term& ft = r.factors[pt.factor];
+            if (ft.kind == factor_term::numeric_roots) {
+                std::complex<double> z = core::to_complex(ex_to<numeric>(GiNaC::evalf(pt.pole)));
+                double tol = 1e-20 * std::max(1.0, std::abs(z));
+                std::string where =
+                    "s = " + core::to_text(pt.pole) + (pt.conjugate ? " (and its conjugate)" : "");
+                if (z.real() > tol)
+                    offend("pole at " + where +
+                           " in the right half-plane: the final value theorem does not apply (f(t) "
+                           "grows without bound)");
+                else if (z.real() >= -tol)
+                    offend("pole at " + where +
+                           " on the imaginary axis: the final value theorem does not apply (f(t) "
+                           "does not settle)");
+                continue;
+            }
+            if (ft.kind == factor_term::complex_pair) {
+                int sa = decide_sign(ft.alpha, ctx).sign;
+                std::string where = "s = " + pm_text(-ft.alpha, ft.beta);
+                if (sa == 0)
+                    offend("pole at " + where +
+                           ": the final value theorem does not apply (f(t) keeps oscillating)");
+                else if (sa == -1)
+                    offend("pole at " + where +
+                           " in the right half-plane: the final value theorem does not apply (f(t) "
+                           "grows without bound)");
+                else if (sa == 2)
+                    offend("the sign of the real part " + core::to_text(-ft.alpha) +
+                           " of the poles " + where +
+                           " is not decided by the assumptions: the final value theorem needs it "
+                           "negative");
+                continue;
+            }
+            if (ft.kind == factor_term::real_pair) {
+                // both roots of s^2 + b s + c negative <=> b > 0 and c > 0
+                if (&pt != &r.terms[0] && r.terms[&pt - &r.terms[0] - 1].factor == pt.factor)
+                    continue; // once per factor
+                ex c = GiNaC::normal(ft.factor.coeff(s, 0));
+                int sc = decide_sign(c, ctx).sign, sa = decide_sign(ft.alpha, ctx).sign;
+                std::string where = "s = " + core::to_text(pt.pole);
+                if (sc == 1 && sa == 1) continue;
+                if (sc == -1 || (sc == 1 && sa == -1))
+                    offend("pole at " + where +
+                           " in the right half-plane: the final value theorem does not apply (f(t) "
+                           "grows without bound)");
+                else if (sc == 0)
+                    offend("pole at s = 0: the final value theorem does not apply");
+                else
+                    offend("the signs of the poles " + where +
+                           " and its pair are not decided by the assumptions: "
+                           "the final value theorem needs both negative");
+                continue;
+            }
+            int sp = decide_sign(pt.pole, ctx).sign;
+            std::string where = "s = " + core::to_text(pt.pole);
+            if (sp == -1) continue;
+            if (sp == 0) {
+                if (pt.multiplicity == 1) {
+                    fv.value += pt.coefficients[0];
+                    continue;
+                }
+                offend((pt.multiplicity == 2 ? std::string("double") : "multiple") +
+                       " pole at s = 0: the final value theorem does not apply (f(t) grows without "
+                       "bound)");
+            } else if (sp == 1) {
+                offend("pole at " + where +
+                       " in the right half-plane: the final value theorem does not apply (f(t) "
+                       "grows without bound)");
+            } else {
+                offend("the sign of the pole " + where +
+                       " is not decided by the assumptions: the final value theorem needs it "
+                       "negative");
+            }
+        }
+        if (fv.applies)
+            fv.value = norm(fv.value);
+        else
+            fv.value = ex();
+        r.final_value = fv;
+    }
+};
+
+} // namespace
+
+inverse_result leaf_result(std::vector<work_group>& groups, const core::context& ctx,
+                           const inverse_options& opt) {
+    leaf_builder b(ctx, opt);
+    inverse_result& r = b.r;
+    const ex &s = ctx.s(), &t = ctx.t();
+    r.input = 0;
+    r.result = 0;
+    r.expansion = 0;
+    for (auto& g : groups) {
+        r.input += (g.T.is_zero() ? ex(1) : GiNaC::exp(-g.T * s)) * g.R;
+        for (const auto& z : g.fr.nonzero) {
+            std::string c = core::to_text(z) + " != 0";
+            if (std::find(r.conditions.begin(), r.conditions.end(), c) == r.conditions.end())
+                r.conditions.push_back(c);
+        }
+    }
+    for (auto& g : groups) {
+        pf_result pf;
+        try {
+            pf = partial_fractions(g.fr);
+        } catch (const std::domain_error&) {
+            throw unsupported_error(
+                "two factors of the denominator share a root for these parameter values; "
+                "this case is not supported");
+        }
+        if (g.fr.rational) {
+            // slowest poles first: by the mean real part of the roots of each factor
+            auto key = [](const pf_factor_term& x) {
+                int d = x.factor.degree();
+                return -ex_to<numeric>(x.factor.coeffs[d - 1]).to_double() / d;
+            };
+            std::stable_sort(pf.terms.begin(), pf.terms.end(),
+                             [&](const pf_factor_term& x, const pf_factor_term& y) {
+                                 double kx = key(x), ky = key(y);
+                                 if (kx != ky) return kx > ky;
+                                 return x.factor.degree() < y.factor.degree();
+                             });
+        }
+        size_t first_factor = r.factors.size();
+        if (opt.steps) b.step_decomposition(g, pf, first_factor);
+        ex part_t = 0, impulses_t = 0;
+        for (size_t k = 0; k < pf.polynomial.size(); ++k) {
+            if (pf.polynomial[k].is_zero()) continue;
+            r.impulses.push_back({static_cast<int>(k), pf.polynomial[k], g.T});
+            impulses_t += pf.polynomial[k] * core::dirac_delta(t - g.T, static_cast<int>(k));
+        }
+        ex part_s = numerator_expr(pf.polynomial, s);
+        for (size_t i = 0; i < pf.terms.size(); ++i) {
+            const auto& term = pf.terms[i];
+            factor_term ft;
+            ft.factor = term.factor.expr(s);
+            ft.degree = term.factor.degree();
+            ft.multiplicity = term.factor.multiplicity;
+            ft.delay = g.T;
+            for (const auto& n : term.numerators) ft.numerators.push_back(numerator_expr(n, s));
+            for (size_t j = 0; j < ft.numerators.size(); ++j)
+                if (!ft.numerators[j].is_zero())
+                    part_s += ft.numerators[j] * GiNaC::pow(ft.factor, -static_cast<int>(j + 1));
+            int fi = static_cast<int>(r.factors.size());
+            r.factors.push_back(ft);
+            if (ft.degree == 1) {
+                b.real_pole(term, g.T, fi);
+            } else if (ft.degree == 2) {
+                int ds = 2;
+                ex disc = GiNaC::normal(term.factor.coeffs[1] * term.factor.coeffs[1] -
+                                        4 * term.factor.coeffs[0]);
+                if (g.fr.rational)
+                    ds = ex_to<numeric>(disc).is_negative() ? -1 : 1;
+                else {
+                    sign_decision dd = decide_sign(disc, ctx);
+                    ds = dd.sign;
+                    if (opt.time_domain)
+                        for (const auto& z : dd.nonzero) {
+                            std::string c = core::to_text(z) + " != 0";
+                            if (std::find(r.conditions.begin(), r.conditions.end(), c) ==
+                                r.conditions.end())
+                                r.conditions.push_back(c);
+                        }
+                }
+                if (ds == 2 && opt.time_domain)
+                    throw std::logic_error("undecided discriminant reached the leaf");
+                b.quadratic(term, g.T, fi, ds);
+            } else {
+                if (!g.fr.rational)
+                    throw unsupported_error("the factor " + core::to_text(ft.factor) +
+                                            " has symbolic coefficients and degree >= 3");
+                b.numeric_factor(term, g.T, fi);
+            }
+            part_t += r.factors[fi].time_function;
+            if (opt.steps) {
+                ex C = 1;
+                for (size_t j = 0; j < pf.terms.size(); ++j)
+                    if (j != i)
+                        C *=
+                            GiNaC::pow(pf.terms[j].factor.expr(s), pf.terms[j].factor.multiplicity);
+                b.step_factor(g, term, r.factors[fi], C);
+            }
+        }
+        r.result += impulses_t + shifted(part_t, g.T, t);
+        r.expansion += (g.T.is_zero() ? ex(1) : GiNaC::exp(-g.T * s)) * part_s;
+    }
+    if (opt.time_domain) {
+        b.theorems(groups);
+        if (opt.steps) b.step_inverse();
+    }
+    return r;
+}
+
+} // namespace sdomain::laplace::detail
