@@ -1,6 +1,7 @@
 // sdomain tf EXPR: a transfer function normalised and described.
 #include "cli/common.h"
 #include "core/errors.h"
+#include "core/print.h"
 #include "core/transfer_function.h"
 #include "core/verify.h"
 #include "laplace/ode.h"
@@ -20,7 +21,8 @@ int run_tf(invocation& inv) {
         if (!inv.args.empty()) throw input_error("tf takes either EXPR or --ode EQ, not both");
         laplace::ode_tf o = laplace::ode_transfer_function(inv.value("ode"), ctx);
         g = o.tf;
-        notes.push_back("transfer function " + o.output + "/" + o.input + " of the ODE (zero initial values)");
+        notes.push_back("from the ODE (zero initial values): " + o.output + "/" + o.input + " = " +
+                        core::to_text(o.tf) + " before common factors cancel");
     } else {
         if (inv.args.empty()) throw input_error("tf needs an argument: sdomain tf EXPR (or tf --ode EQ)");
         g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);

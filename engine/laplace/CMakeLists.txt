@@ -4,6 +4,7 @@ target_sources(sdomain_engine PRIVATE
   forward.cpp
   inverse.cpp
   inverse_terms.cpp
+  modes.cpp
   ode.cpp
   partial_fractions.cpp
   rational_factor.cpp
@@ -13,6 +14,7 @@ target_sources(sdomain_engine PRIVATE
 sdomain_public_headers(
   forward.h
   inverse.h
+  modes.h
   ode.h
   partial_fractions.h
   rational_factor.h

@@ -320,10 +320,11 @@ struct leaf_builder {
         core::step& st = r.steps.add(
             g.T.is_zero() ? "Partial fractions"
                           : "Partial fractions of the part delayed by " + core::to_text(g.T),
-            "Factor the denominator; F(s) is a sum of fractions over the factors, "
-            "a_k the coefficients to find.");
+            "Factor the denominator; " + opt.name +
+                "(s) is a sum of fractions over the factors, a_k the coefficients to find.");
         core::math_line ml;
-        ml.note(g.T.is_zero() ? "F(s)" : "R(s)", g.T.is_zero() ? "F(s)" : "R(s)").eq();
+        std::string fname = g.T.is_zero() ? opt.name + "(s)" : "R(s)";
+        ml.note(fname, fname).eq();
         ml.frac(g.fr.num_expr(s), g.fr.den_expr(s));
         ml.eq();
         bool first = true;
@@ -364,6 +365,7 @@ struct leaf_builder {
 
     void step_factor(const work_group& g, const pf_factor_term& term, const factor_term& ft,
                      const ex& C) {
+        const char* F = opt.name == "X" ? "X(s)" : "F(s)";
         int m = term.factor.multiplicity;
         ex f = term.factor.expr(s);
         ex fm = GiNaC::pow(f, m);
@@ -377,7 +379,7 @@ struct leaf_builder {
                 core::math_line l;
                 l << label_symbol(next_label);
                 l.eq();
-                bracket(l, f);
+                bracket(l, f, F);
                 at_point(l, p).eq();
                 l.note("[", "\\left[").frac(N, C).note("]", "\\right]");
                 at_point(l, p).eq();
@@ -404,7 +406,7 @@ struct leaf_builder {
                     l.note(k == 1 ? "d/ds " : "d^" + kk + "/ds^" + kk + " ",
                            k == 1 ? "\\frac{d}{ds}" : "\\frac{d^{" + kk + "}}{ds^{" + kk + "}}");
                 }
-                bracket(l, fm);
+                bracket(l, fm, F);
                 at_point(l, p).eq();
                 ex c = term.numerators[j - 1].empty() ? ex(0) : term.numerators[j - 1][0];
                 l << c;
@@ -477,6 +479,32 @@ struct leaf_builder {
                                  "; L[e^(-at) cosh(bt)] = (s+a)/((s+a)^2-b^2), "
                                  "L[e^(-at) sinh(bt)] = b/((s+a)^2-b^2).";
             st.math.push_back(l);
+            if (m == 1) {
+                // (A s + B)/q = A (s + alpha)/q + ((B - A alpha)/beta) beta/q
+                const ex& R = ft.numerators[0];
+                ex A = R.coeff(s, 1), B = R.coeff(s, 0);
+                ex k2 = GiNaC::normal((B - A * ft.alpha) / ft.beta);
+                std::string q = "(" + (ub ? "(" + u + ")" : u) + "^2 " + (complex ? "+ " : "- ") +
+                                bt + "^2)";
+                std::string ql = (ub ? "\\left(" + ul + "\\right)" : ul) + "^2 " +
+                                 (complex ? "+ " : "- ") + btl + "^2";
+                core::math_line l2;
+                l2.note("(", "\\frac{") << R;
+                l2.note(")/" + q + " = ", "}{" + ql + "} = ");
+                bool any = false;
+                if (!A.is_zero()) {
+                    l2 << A;
+                    l2.note("*(" + u + ")/" + q, " \\frac{" + ul + "}{" + ql + "}");
+                    any = true;
+                }
+                if (!k2.is_zero()) {
+                    bool neg = is_a<numeric>(k2) && GiNaC::ex_to<numeric>(k2).is_negative();
+                    if (any || neg) l2.note(neg ? " - " : " + ", neg ? " - " : " + ");
+                    l2 << (neg ? ex(-k2) : k2);
+                    l2.note("*" + b + "/" + q, " \\frac{" + bl + "}{" + ql + "}");
+                }
+                st.math.push_back(l2);
+            }
         }
     }
 
@@ -486,7 +514,8 @@ struct leaf_builder {
             "L^-1[1/(s-p)^n] = t^(n-1)/(n-1)! e^(pt); complex pairs in real form; a delay "
             "exp(-T*s) shifts the part to t - T and switches it on with Heaviside(t - T).");
         core::math_line l;
-        l.note("f(t)", "f(t)").eq() << r.result;
+        std::string lhs = opt.name == "X" ? "x(t)" : "f(t)";
+        l.note(lhs, lhs).eq() << r.result;
         st.math.push_back(l);
     }
 
@@ -630,11 +659,14 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
                 "two factors of the denominator share a root for these parameter values; "
                 "this case is not supported");
         }
-        if (g.fr.rational) {
+        {
             // slowest poles first: by the mean real part of the roots of each factor
+            // (factors with symbolic coefficients keep their order, after the others)
             auto key = [](const pf_factor_term& x) {
                 int d = x.factor.degree();
-                return -ex_to<numeric>(x.factor.coeffs[d - 1]).to_double() / d;
+                const ex& c = x.factor.coeffs[d - 1];
+                if (!is_a<numeric>(c) || !ex_to<numeric>(c).is_real()) return -1e300;
+                return -ex_to<numeric>(c).to_double() / d;
             };
             std::stable_sort(pf.terms.begin(), pf.terms.end(),
                              [&](const pf_factor_term& x, const pf_factor_term& y) {

@@ -235,9 +235,14 @@ ode_result finish(ode_result r, const ex& G, const core::context& ctx, bool step
         core::step& st =
             r.steps.add("Solve for X(s)", "Collect X(s) on the left: A(s) X(s) = P(s) + G(s).");
         core::math_line l;
-        l << r.characteristic;
-        l.note(" * X(s) = ", " X(s) = ") << GiNaC::collect(GiNaC::expand(r.initial_terms), s);
-        if (!G.is_zero()) l.note(" + ", " + ") << G;
+        l.note("(", "\\left(") << r.characteristic;
+        l.note(")*X(s) = ", "\\right) X(s) = ");
+        ex P = GiNaC::collect(GiNaC::expand(r.initial_terms), s);
+        if (!P.is_zero() || G.is_zero()) l << P;
+        if (!G.is_zero()) {
+            if (!P.is_zero()) l.note(" + ", " + ");
+            l << G;
+        }
         st.math.push_back(l);
         core::math_line l2;
         l2.note("X(s)", "X(s)").eq() << r.transform;
@@ -245,6 +250,7 @@ ode_result finish(ode_result r, const ex& G, const core::context& ctx, bool step
     }
     inverse_options opt;
     opt.steps = steps;
+    opt.name = "X";
     r.inverse = inverse_laplace(r.transform, ctx, opt);
     auto take = [&](ode_result& x, const inverse_result& inv) {
         x.result = inv.result;
@@ -368,10 +374,20 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
     if (steps) {
         core::step& st = r.steps.add("The equation", "Linear with constant coefficients, order " +
                                                          std::to_string(n) + ".");
-        ex left = 0;
-        for (int k = n; k >= 0; --k) left += r.coefficients[k] * p.symbols[u][k];
+        // as written: highest derivative first
         core::math_line l;
-        l << left;
+        bool first = true;
+        for (int k = n; k >= 0; --k) {
+            ex c = r.coefficients[k];
+            if (c.is_zero()) continue;
+            bool neg = is_a<numeric>(c) && ex_to<numeric>(c).is_negative();
+            if (!first) l.note(neg ? " - " : " + ", neg ? " - " : " + ");
+            else if (neg) l.note("-", "-");
+            ex a = neg ? ex(-c) : c;
+            if (a.is_equal(1)) l << p.symbols[u][k];
+            else l << a * p.symbols[u][k];
+            first = false;
+        }
         l.eq() << r.forcing;
         st.math.push_back(l);
         for (int k = 0; k < n; ++k) {
@@ -391,8 +407,16 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
             core::math_line l2;
             l2.note("L[" + derivative_name(u, k) + "]",
                     "\\mathcal{L}\\left[" + derivative_name(u, k) + "\\right]")
-                    .eq()
-                << GiNaC::expand(Lk[k]);
+                .eq();
+            l2 << GiNaC::pow(s, k);
+            l2.note("*X(s)", " X(s)");
+            ex rest = GiNaC::collect(GiNaC::expand(GiNaC::pow(s, k) * X - Lk[k]), s);
+            if (is_a<GiNaC::add>(rest)) {
+                l2.note(" - (", " - \\left(") << rest;
+                l2.note(")", "\\right)");
+            } else if (!rest.is_zero()) {
+                l2.note(" - ", " - ") << rest;
+            }
             tr.math.push_back(l2);
         }
     }

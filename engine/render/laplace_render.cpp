@@ -44,14 +44,14 @@ json terms_json(const inverse_result& r, bool time_domain) {
     json a = json::array();
     for (const auto& t : r.terms) {
         json o;
-        put_expr(o, "pole", t.pole);
+        o["pole"] = text(t.pole);
         o["multiplicity"] = t.multiplicity;
         o["coefficients"] = expr_list(t.coefficients);
         o["conjugate"] = t.conjugate;
         o["exact"] = t.exact;
         o["factor"] = text(r.factors[t.factor].factor);
-        if (!t.delay.is_zero()) put_expr(o, "delay", t.delay);
-        if (time_domain) put_expr(o, "time_function", t.time_function);
+        if (!t.delay.is_zero()) o["delay"] = text(t.delay);
+        if (time_domain) o["time_function"] = text(t.time_function);
         o["pole_value"] = complex_value(t.pole);
         json cv = json::array();
         for (const auto& c : t.coefficients) cv.push_back(complex_value(c));
@@ -61,21 +61,20 @@ json terms_json(const inverse_result& r, bool time_domain) {
     return a;
 }
 
-json factors_json(const inverse_result& r, bool time_domain) {
+json factors_json(const inverse_result& r) {
     json a = json::array();
     for (const auto& f : r.factors) {
         json o;
-        put_expr(o, "factor", f.factor);
+        o["factor"] = text(f.factor);
         o["degree"] = f.degree;
         o["multiplicity"] = f.multiplicity;
         o["kind"] = kind_name(f.kind);
         o["numerators"] = expr_list(f.numerators);
-        if (!f.delay.is_zero()) put_expr(o, "delay", f.delay);
+        if (!f.delay.is_zero()) o["delay"] = text(f.delay);
         if (f.degree == 2 && !f.beta.is_zero()) {
             o["alpha"] = text(f.alpha);
             o["beta"] = text(f.beta);
         }
-        if (time_domain) put_expr(o, "time_function", f.time_function);
         a.push_back(o);
     }
     return a;
@@ -110,7 +109,7 @@ void inverse_fields(json& j, const inverse_result& r, bool time_domain) {
         put_expr(j, "result", r.expansion);
     j["exact"] = r.exact;
     j["terms"] = terms_json(r, time_domain);
-    j["factors"] = factors_json(r, time_domain);
+    j["factors"] = factors_json(r);
     j["impulses"] = impulses_json(r);
     if (time_domain) {
         put_expr(j, "expansion", r.expansion);
