@@ -484,8 +484,8 @@ struct leaf_builder {
                 const ex& R = ft.numerators[0];
                 ex A = R.coeff(s, 1), B = R.coeff(s, 0);
                 ex k2 = GiNaC::normal((B - A * ft.alpha) / ft.beta);
-                std::string q = "(" + (ub ? "(" + u + ")" : u) + "^2 " + (complex ? "+ " : "- ") +
-                                bt + "^2)";
+                std::string q =
+                    "(" + (ub ? "(" + u + ")" : u) + "^2 " + (complex ? "+ " : "- ") + bt + "^2)";
                 std::string ql = (ub ? "\\left(" + ul + "\\right)" : ul) + "^2 " +
                                  (complex ? "+ " : "- ") + btl + "^2";
                 core::math_line l2;

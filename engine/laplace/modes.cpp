@@ -35,7 +35,8 @@ double power(double x, int k) {
 } // namespace
 
 compiled_modes compile_modes(const inverse_result& r, const GiNaC::exmap& values) {
-    if (!r.has_result) throw unsupported_error("compile_modes: the answer is split into cases; compile one case");
+    if (!r.has_result)
+        throw unsupported_error("compile_modes: the answer is split into cases; compile one case");
     compiled_modes out;
     for (const auto& t : r.terms) {
         std::complex<double> p = value(t.pole, values, "pole");
@@ -44,7 +45,8 @@ compiled_modes compile_modes(const inverse_result& r, const GiNaC::exmap& values
             std::complex<double> c = value(t.coefficients[j], values, "coefficient");
             if (c == std::complex<double>(0, 0)) continue;
             mode m;
-            m.coefficient = c / factorial(static_cast<int>(j)); // c_j/(s-p)^(j+1) <-> c_j t^j/j! e^(pt)
+            m.coefficient =
+                c / factorial(static_cast<int>(j)); // c_j/(s-p)^(j+1) <-> c_j t^j/j! e^(pt)
             m.power = static_cast<int>(j);
             m.pole = p;
             m.conjugate = t.conjugate;
@@ -53,7 +55,8 @@ compiled_modes compile_modes(const inverse_result& r, const GiNaC::exmap& values
         }
     }
     for (const auto& im : r.impulses)
-        out.impulses.push_back({im.order, value(im.coefficient, values, "impulse coefficient").real(),
+        out.impulses.push_back({im.order,
+                                value(im.coefficient, values, "impulse coefficient").real(),
                                 value(im.delay, values, "delay").real()});
     return out;
 }
@@ -78,8 +81,10 @@ std::vector<double> compiled_modes::sample(double t0, double dt, size_t n) const
             double t = t0 + dt * static_cast<double>(i);
             double u = t - m.delay;
             if (u < 0) continue;
-            if (i % 1024 == 0 || t - dt - m.delay < 0) e = std::exp(m.pole * u);
-            else e *= step;
+            if (i % 1024 == 0 || t - dt - m.delay < 0)
+                e = std::exp(m.pole * u);
+            else
+                e *= step;
             std::complex<double> v = m.coefficient * power(u, m.power) * e;
             out[i] += m.conjugate ? 2 * v.real() : v.real();
         }

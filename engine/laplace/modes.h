@@ -18,7 +18,7 @@ struct mode {
     std::complex<double> pole;        ///< p
     /// true: the mode stands for itself plus its conjugate, 2 Re(c t^k e^(p t)).
     bool conjugate = false;
-    double delay = 0;                 ///< T: the mode is c (t-T)^k e^(p (t-T)) for t >= T
+    double delay = 0; ///< T: the mode is c (t-T)^k e^(p (t-T)) for t >= T
 };
 
 struct impulse {
@@ -29,7 +29,7 @@ struct impulse {
 
 struct compiled_modes {
     std::vector<mode> modes;
-    std::vector<impulse> impulses;   ///< not part of the samples (they live at t = delay)
+    std::vector<impulse> impulses; ///< not part of the samples (they live at t = delay)
 
     /// The smooth part of f at t (t > 0).
     double operator()(double t) const;

@@ -381,11 +381,15 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
             ex c = r.coefficients[k];
             if (c.is_zero()) continue;
             bool neg = is_a<numeric>(c) && ex_to<numeric>(c).is_negative();
-            if (!first) l.note(neg ? " - " : " + ", neg ? " - " : " + ");
-            else if (neg) l.note("-", "-");
+            if (!first)
+                l.note(neg ? " - " : " + ", neg ? " - " : " + ");
+            else if (neg)
+                l.note("-", "-");
             ex a = neg ? ex(-c) : c;
-            if (a.is_equal(1)) l << p.symbols[u][k];
-            else l << a * p.symbols[u][k];
+            if (a.is_equal(1))
+                l << p.symbols[u][k];
+            else
+                l << a * p.symbols[u][k];
             first = false;
         }
         l.eq() << r.forcing;

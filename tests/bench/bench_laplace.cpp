@@ -17,8 +17,7 @@ using namespace sdomain;
 
 namespace {
 
-template <class F>
-double best_of(int reps, F f) {
+template <class F> double best_of(int reps, F f) {
     double best = 1e99;
     for (int r = 0; r < reps; ++r) {
         auto t0 = std::chrono::steady_clock::now();
@@ -34,11 +33,13 @@ std::string workload(int degree) {
     int real = degree <= 16 ? degree / 2 : 8;
     int pairs = (degree - real) / 2;
     std::string den;
-    for (int k = 1; k <= real; ++k) den += (den.empty() ? "" : "*") + std::string("(s+") + std::to_string(k) + ")";
+    for (int k = 1; k <= real; ++k)
+        den += (den.empty() ? "" : "*") + std::string("(s+") + std::to_string(k) + ")";
     for (int j = 1; j <= pairs; ++j) den += "*(s^2+2*s+" + std::to_string(1 + j * j) + ")";
     std::string num;
     for (int c = 0; c < degree; ++c)
-        num += (num.empty() ? "" : "+") + std::to_string(c + 1) + (c ? "*s^" + std::to_string(c) : "");
+        num +=
+            (num.empty() ? "" : "+") + std::to_string(c + 1) + (c ? "*s^" + std::to_string(c) : "");
     return "(" + num + ")/(" + den + ")";
 }
 
@@ -70,10 +71,12 @@ int main() {
         laplace::inverse_result r = laplace::inverse_laplace(e, ctx, quiet);
         laplace::compiled_modes m = laplace::compile_modes(r);
         double sample = best_of(5, [&] { m.sample(0, 1e-3, 10000); });
-        std::printf("%-58s %6d %10.3f\n", "ilaplace, parse + inverse (targets: 16: 3 ms, 32: 15 ms)", n, all);
+        std::printf("%-58s %6d %10.3f\n",
+                    "ilaplace, parse + inverse (targets: 16: 3 ms, 32: 15 ms)", n, all);
         std::printf("%-58s %6d %10.3f\n", "ilaplace, inverse of the parsed F", n, inv);
         std::printf("%-58s %6d %10.3f\n", "ilaplace with the derivation (--steps)", n, steps);
-        std::printf("%-58s %6d %10.3f\n", "10000 samples of f(t) from the compiled modes", n, sample);
+        std::printf("%-58s %6d %10.3f\n", "10000 samples of f(t) from the compiled modes", n,
+                    sample);
     }
     for (int n : {8, 16}) {
         // the same denominators typed expanded: the factorisation is then GiNaC's
@@ -88,8 +91,11 @@ int main() {
         core::context ctx;
         core::parse_options o;
         o.where = core::domain::t_domain;
-        GiNaC::ex f = core::parse("3*t^2*exp(-t) + exp(-3*t)*sin(5*t) + t*cos(2*t) + Heaviside(t-1)", ctx, o).value;
-        double ms = best_of(10, [&] { laplace::laplace_transform(f, ctx, laplace::builtin_rules(), false); });
+        GiNaC::ex f =
+            core::parse("3*t^2*exp(-t) + exp(-3*t)*sin(5*t) + t*cos(2*t) + Heaviside(t-1)", ctx, o)
+                .value;
+        double ms = best_of(
+            10, [&] { laplace::laplace_transform(f, ctx, laplace::builtin_rules(), false); });
         std::printf("%-58s %6d %10.3f\n", "laplace of 4 terms (rules compiled per call)", 4, ms);
     }
     {

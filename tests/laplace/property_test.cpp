@@ -45,8 +45,9 @@ MatL expm(const MatL& A, long double h) {
 
 // Impulse response of N/D (D monic of degree n, deg N < n) at t = dt, 2 dt, ..., steps*dt,
 // from the controllable canonical form x' = A x + B u, y = C x.
-std::vector<long double> impulse_response(const std::vector<long double>& num, const std::vector<long double>& den,
-                                          long double dt, int steps) {
+std::vector<long double> impulse_response(const std::vector<long double>& num,
+                                          const std::vector<long double>& den, long double dt,
+                                          int steps) {
     int n = static_cast<int>(den.size()) - 1;
     MatL A = MatL::Zero(n, n);
     for (int i = 0; i + 1 < n; ++i) A(i, i + 1) = 1;
@@ -102,9 +103,11 @@ random_case make_case(std::mt19937& rng, const core::context& ctx) {
     random_case rc;
     // half of them with the denominator as typed (factored), half expanded
     rc.F = uni(0, 1) ? N / D : N / De;
-    for (int k = 0; k <= deg; ++k) rc.den.push_back(GiNaC::ex_to<numeric>(De.coeff(s, k)).to_double());
+    for (int k = 0; k <= deg; ++k)
+        rc.den.push_back(GiNaC::ex_to<numeric>(De.coeff(s, k)).to_double());
     ex Ne = GiNaC::expand(N);
-    for (int k = 0; k <= Ne.degree(s); ++k) rc.num.push_back(GiNaC::ex_to<numeric>(Ne.coeff(s, k)).to_double());
+    for (int k = 0; k <= Ne.degree(s); ++k)
+        rc.num.push_back(GiNaC::ex_to<numeric>(Ne.coeff(s, k)).to_double());
     return rc;
 }
 
@@ -115,7 +118,8 @@ double eval_at(const ex& f, const ex& t, double at) {
 
 } // namespace
 
-TEST_CASE("laplace: 2000 random proper rational functions invert exactly and agree with a simulation") {
+TEST_CASE(
+    "laplace: 2000 random proper rational functions invert exactly and agree with a simulation") {
     std::mt19937 rng(20261213);
     const int count = 2000;
     int checked = 0;
@@ -133,7 +137,8 @@ TEST_CASE("laplace: 2000 random proper rational functions invert exactly and agr
         CHECK(r.exact);
         CHECK_FALSE(r.result.has(GiNaC::I));
         // 1. back through the forward rules
-        laplace::forward_result back = laplace::laplace_transform(r.result, ctx, laplace::builtin_rules(), false);
+        laplace::forward_result back =
+            laplace::laplace_transform(r.result, ctx, laplace::builtin_rules(), false);
         REQUIRE(back.has_result);
         CHECK(GiNaC::normal(back.result - rc.F).is_zero());
         // 2. a state-space simulation, at t = 0.25, 0.75, 1.5, 3
@@ -146,8 +151,10 @@ TEST_CASE("laplace: 2000 random proper rational functions invert exactly and agr
             double exact = eval_at(r.result, t, at);
             double scale = 1;
             for (const auto& m : modes.modes)
-                scale += std::abs(m.coefficient) * std::pow(at, m.power) * std::exp(m.pole.real() * at) * (m.conjugate ? 2 : 1);
-            INFO("t = " << at << ": ilaplace " << exact << ", simulation " << static_cast<double>(sim[k - 1]));
+                scale += std::abs(m.coefficient) * std::pow(at, m.power) *
+                         std::exp(m.pole.real() * at) * (m.conjugate ? 2 : 1);
+            INFO("t = " << at << ": ilaplace " << exact << ", simulation "
+                        << static_cast<double>(sim[k - 1]));
             CHECK(std::abs(exact - static_cast<double>(sim[k - 1])) <= 1e-9 * scale);
             CHECK(std::abs(modes(at) - exact) <= 1e-12 * scale);
         }

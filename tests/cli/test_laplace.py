@@ -1,0 +1,149 @@
+"""CLI tests of laplace, ilaplace, parfrac, ode and tf --ode: JSON fields with the right
+mathematics, exit statuses, the derivation text, round trips of the time functions through
+SymPy and sdomain's own parser, and the rules working from any directory."""
+import os
+import random
+import subprocess
+
+import sympy as sp
+
+from clitest import BIN, check, finish, run, run_json
+
+rng = random.Random(4)
+T = sp.Symbol("t", positive=True)
+S = sp.Symbol("s")
+
+
+def sym(text, **extra):
+    names = {n: sp.Symbol(n, real=True) for n in ("a", "b", "zeta", "wn", "K", "J", "F", "alpha", "w")}
+    names.update({"t": T, "s": S, "Heaviside": sp.Heaviside, "DiracDelta": sp.DiracDelta, "I": sp.I, "pi": sp.pi})
+    names.update(extra)
+    return sp.sympify(text.replace("^", "**"), locals=names)
+
+
+def same_t(got, want, point=None, times=(0.3, 1.1, 2.9)):
+    g, w = sym(got), sym(want)
+    pt = dict(point or {})
+    for tv in times:
+        pt[T] = tv
+        x, y = complex(g.subs(pt).evalf()), complex(w.subs(pt).evalf())
+        if abs(x - y) > 1e-9 * max(1, abs(y)):
+            return False
+    return True
+
+
+def same_s(got, want):
+    g, w = sym(got), sym(want)
+    for _ in range(4):
+        pt = {S: complex(rng.uniform(0.5, 2), rng.uniform(-1, 1))}
+        for x in (g.free_symbols | w.free_symbols) - {S}:
+            pt[x] = rng.uniform(0.3, 0.9)
+        if abs(complex(g.subs(pt).evalf()) - complex(w.subs(pt).evalf())) > 1e-9:
+            return False
+    return True
+
+
+# --- ilaplace ---------------------------------------------------------------------------
+j = run_json("ilaplace", "(s+3)/((s+1)*(s+2))")
+check(j["result"] == "2*exp(-t) - exp(-2*t)", f"ilaplace result {j['result']}")
+check([(x["pole"], x["multiplicity"], x["coefficients"]) for x in j["terms"]] == [("-1", 1, ["2"]), ("-2", 1, ["-1"])],
+      f"ilaplace terms {j['terms']}")
+check(j["exact"] is True and j["cases"] == [], "exact, no cases")
+check(j["initial_value"] == "1" and j["final_value"] == "0", "theorems")
+
+j = run_json("ilaplace", "3/(s*(s^2+2*s+5))")
+check("I" not in j["result"], f"real form: {j['result']}")
+check(same_t(j["result"], "3/5 - 3/10*exp(-t)*sin(2*t) - 3/5*exp(-t)*cos(2*t)"), "complex pair")
+pair = [x for x in j["terms"] if x["conjugate"]]
+check(len(pair) == 1 and pair[0]["pole"] == "-1 + 2*I", f"the pair {pair}")
+check(j["final_value"] == "3/5", "final value 3/5")
+
+j = run_json("ilaplace", "1/(s^2+4)")
+check(j["final_value"] is None and j["final_value_note"].startswith("pole at s = ±2*I"), f"FVT note {j.get('final_value_note')}")
+
+j = run_json("ilaplace", "1/(s^3+s+1)")
+check(j["exact"] is False and j["factors"][0]["factor"] == "s^3 + s + 1", "numeric poles, exact factor kept")
+check("I" not in j["result"], "numeric result is real")
+
+j = run_json("ilaplace", "1/((s+a)*(s+b))")
+check(j["result"] is None and [c["condition"] for c in j["cases"]] == ["a != b", "a == b"], f"cases {j['cases']}")
+check(same_t(j["cases"][1]["result"], "t*exp(-b*t)", {sym("b"): 0.7}), "a == b branch")
+
+j = run_json("ilaplace", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--assume", "0<zeta<1", "--assume", "wn>0")
+check(j["result"] is not None and j["cases"] == [], "assumptions pick the underdamped form")
+check(same_t(j["result"], "wn/sqrt(1-zeta^2)*exp(-zeta*wn*t)*sin(wn*sqrt(1-zeta^2)*t)",
+             {sym("zeta"): 0.4, sym("wn"): 2.0}), "underdamped impulse response")
+j = run_json("ilaplace", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--assume", "zeta>0", "--assume", "wn>0")
+check([c["condition"] for c in j["cases"]] == ["zeta < 1", "zeta == 1", "zeta > 1"], f"zeta cases {[c['condition'] for c in j['cases']]}")
+
+j = run_json("ilaplace", "exp(-2*s)/(s+1) + 1/s")
+check(same_t(j["result"], "1 + exp(-(t-2))*Heaviside(t-2)"), f"delay {j['result']}")
+j = run_json("ilaplace", "(s^3+5*s^2+9*s+7)/((s+1)*(s+2))")
+check(j["result"] == "DiracDelta(t, 1) + 2*DiracDelta(t) + 2*exp(-t) - exp(-2*t)", f"impulses {j['result']}")
+check(j["initial_value"] is None and "strictly proper" in j["initial_value_note"], "IVT does not apply")
+
+# the derivation as the course writes it
+code, out, err = run("ilaplace", "(s+3)/((s+1)*(s+2))", "--steps")
+check("a1 = [(s + 1)*F(s)] at s = -1 = [(s + 3)/(s + 2)] at s = -1 = 2" in out, "residue line")
+code, out, err = run("ilaplace", "(s^2+2*s+3)/(s+1)^3", "--steps")
+check("a2 = d/ds [(s + 1)^3*F(s)] at s = -1 = 0" in out and "a1 = 1/2! * d^2/ds^2" in out, "derivative formula")
+code, out, err = run("ilaplace", "3/(s*(s^2+2*s+5))", "--steps")
+check("s^2 + 2*s + 5 = (s + 1)^2 + 2^2" in out, "completing the square")
+code, out, err = run("ilaplace", "1/(s^2+1)", "--verify", "--format", "json")
+check(code == 0 and '"verified": true' in out, "verify")
+
+# --- bad input ----------------------------------------------------------------------------
+code, out, err = run("ilaplace", "sin(s)/s")
+check(code == 2 and err.startswith("error:") and "column" in err, f"sin(s)/s: {code} {err}")
+code, out, err = run("ilaplace", "exp(2*s)/(s+1)")
+check(code == 3 and "time advance" in err, f"exp(2s): {code} {err}")
+code, out, err = run("ilaplace", "1/(s*(1-exp(-s)))")
+check(code in (2, 3) and err.startswith("error:"), f"periodic: {code} {err}")
+code, out, err = run("laplace", "t*sin(t)^2")
+check(code == 3 and "no transform rule covers sin(t)^2" in err, f"no rule: {code} {err}")
+code, out, err = run("laplace", "s*t")
+check(code == 2, f"s in laplace: {code}")
+code, out, err = run("ode", "x'' + x = 0", "--ic", "x(1)=0")
+check(code == 2 and "initial value" in err, f"bad ic: {code} {err}")
+code, out, err = run("ode", "x'' + x*x' = 0")
+check(code == 3 and "not linear" in err, f"non-linear: {code} {err}")
+
+# --- laplace ------------------------------------------------------------------------------
+j = run_json("laplace", "exp(-3*t)*sin(5*t)")
+check(same_s(j["result"], "5/((s+3)^2+25)") and j["rules_used"] == ["damped sine"], f"laplace {j['result']}")
+j = run_json("laplace", "Heaviside(t-c)")
+check(j["result"] is None and [c["condition"] for c in j["cases"]] == ["c >= 0", "c < 0"], "shift cases")
+code, out, err = run("laplace", "t*sin(w*t)", "--steps")
+check("Property: multiplication by a power of t" in out and "Pair: sine" in out, "laplace steps")
+
+# --- parfrac --------------------------------------------------------------------------------
+j = run_json("parfrac", "(s^2+2*s+3)/(s+1)^3")
+check(j["result"] == "1/(s + 1) + 2/(s + 1)^3", f"parfrac {j['result']}")
+j = run_json("parfrac", "3/(s*(s^2+2*s+5))")
+check(same_s(j["result"], "3/(5*s) - (3/5*s + 6/5)/(s^2+2*s+5)"), f"parfrac complex {j['result']}")
+
+# --- ode, tf --ode ----------------------------------------------------------------------------
+j = run_json("ode", "x'' + 3*x' + 2*x = 0", "--ic", "x(0)=a", "--ic", "x'(0)=b")
+check(same_t(j["result"], "(2*a+b)*exp(-t) - (a+b)*exp(-2*t)", {sym("a"): 0.5, sym("b"): -1.2}), "ode free")
+check(same_s(j["transform"], "((s+3)*a+b)/(s^2+3*s+2)"), f"ode transform {j['transform']}")
+j = run_json("ode", "x' + x = Heaviside(t-c)", "--ic", "x(0)=0")
+check(j["result"] is None and len(j["cases"]) == 2, "ode cases from the right side")
+code, out, err = run("ode", "x'' + x = 0", "--ic", "x(0)=1", "--verify")
+check(code == 0 and "verified" in out.lower(), "ode verify")
+j = run_json("tf", "--ode", "y'' + 3*y' + 2*y = u' + u")
+check(same_s(j["transfer_function"], "(s+1)/(s^2+3*s+2)"), f"tf --ode {j['transfer_function']}")
+check(any("(s + 1)/(s^2 + 3*s + 2)" in n for n in j["notes"]), f"tf --ode note {j['notes']}")
+
+# --- round trips: the time functions read back by sdomain itself and by SymPy --------------------
+for F in ["(s+3)/((s+1)*(s+2))", "3/(s*(s^2+2*s+5))", "1/(s^2+1)^2", "(s+1)/(s^2+2*s-1)", "exp(-s)/(s*(s+2))"]:
+    f = run_json("ilaplace", F)["result"]
+    back = run_json("laplace", f)
+    check(back["result"] is not None and same_s(back["result"], F), f"laplace(ilaplace({F})) = {back['result']}")
+    sym(f)  # SymPy reads it
+
+# --- from any directory: the rules are in the binary ------------------------------------------
+p = subprocess.run([os.path.abspath(BIN), "laplace", "t^2*exp(-t)", "--format", "json"], capture_output=True,
+                   text=True, cwd="/", timeout=60)
+check(p.returncode == 0 and '"power of t times exponential"' in p.stdout, f"from /: {p.returncode} {p.stderr}")
+
+finish()

@@ -1,0 +1,123 @@
+#include "core/errors.h"
+#include "laplace/forward.h"
+#include "laplace_test_util.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+using namespace sdomain;
+using GiNaC::ex;
+
+namespace {
+
+laplace::forward_result L(const std::string& f, core::context& ctx) {
+    return laplace::laplace_transform(lt::t_expr(f, ctx), ctx);
+}
+
+bool used(const laplace::forward_result& r, const std::string& name) {
+    return std::find(r.rules_used.begin(), r.rules_used.end(), name) != r.rules_used.end();
+}
+
+} // namespace
+
+TEST_CASE("laplace: forward transforms of the table and the properties") {
+    struct row {
+        const char* f;
+        const char* F;
+    };
+    const row rows[] = {
+        {"exp(-a*t)", "1/(s+a)"},
+        {"exp(a*t)", "1/(s-a)"},
+        {"a*t", "a/s^2"},
+        {"A*Heaviside(t)", "A/s"},
+        {"7", "7/s"},
+        {"DiracDelta(t)", "1"},
+        {"DiracDelta(t, 2)", "s^2"},
+        {"diff(DiracDelta(t), t, 3)", "s^3"},
+        {"sin(w*t)", "w/(s^2+w^2)"},
+        {"cos(3*t)", "s/(s^2+9)"},
+        {"sinh(2*t)", "2/(s^2-4)"},
+        {"cosh(w*t)", "s/(s^2-w^2)"},
+        {"exp(-3*t)*sin(5*t)", "5/((s+3)^2+25)"},
+        {"exp(-3*t)*cos(5*t)", "(s+3)/((s+3)^2+25)"},
+        {"t*sin(w*t)", "2*s*w/(s^2+w^2)^2"},
+        {"t^3*exp(-2*t)", "6/(s+2)^4"},
+        {"t^2", "2/s^3"},
+        {"t*exp(-t)*sin(t)", "2*(s+1)/((s+1)^2+1)^2"},
+        {"t^2*cos(t)", "2*s*(s^2-3)/(s^2+1)^3"},
+        {"exp(-t)*cosh(2*t)", "(s+1)/((s+1)^2-4)"},
+        {"sin(t-1)*Heaviside(t-1)", "exp(-s)/(s^2+1)"},
+        {"t*Heaviside(t-1)", "exp(-s)*(1/s^2 + 1/s)"},
+        {"Heaviside(t-2)", "exp(-2*s)/s"},
+        {"Heaviside(t+2)", "1/s"},
+        {"Heaviside(2-t)", "(1-exp(-2*s))/s"},
+        {"exp(-t)*DiracDelta(t-1)", "exp(-1)*exp(-s)"},
+        {"t^2*DiracDelta(t-2)", "4*exp(-2*s)"},
+        {"DiracDelta(t+1)", "0"},
+        {"sin(2*t+1)", "(s*sin(1)+2*cos(1))/(s^2+4)"},
+        {"integral(sin(t))", "1/(s*(s^2+1))"},
+        {"exp(2-3*t)", "exp(2)/(s+3)"},
+        {"3*exp(-t) - 2*t + 5", "3/(s+1) - 2/s^2 + 5/s"},
+        {"(1 + t)^2", "2/s^3 + 2/s^2 + 1/s"},
+    };
+    for (const auto& r : rows) {
+        core::context ctx;
+        laplace::forward_result got = L(r.f, ctx);
+        INFO(r.f << " -> " << core::to_text(got.result));
+        REQUIRE(got.has_result);
+        CHECK(lt::same(got.result, lt::s_expr(r.F, ctx)));
+    }
+}
+
+TEST_CASE("laplace: the rule that gave each term is recorded") {
+    core::context ctx;
+    auto r = L("exp(-3*t)*sin(5*t)", ctx);
+    CHECK(r.rules_used == std::vector<std::string>{"damped sine"});
+    r = L("t*sin(w*t)", ctx);
+    CHECK(used(r, "multiplication by a power of t"));
+    CHECK(used(r, "sine"));
+    r = L("t*exp(-t)*sin(t)", ctx);
+    CHECK(used(r, "frequency shift"));
+    core::add_assumption(ctx, "alpha>0");
+    r = L("(Heaviside(t)-Heaviside(t-alpha))/alpha", ctx);
+    CHECK(r.rules_used == std::vector<std::string>{"rectangular pulse"});
+    CHECK(lt::same(r.result, lt::s_expr("(1-exp(-alpha*s))/(alpha*s)", ctx)));
+    REQUIRE(!r.steps.steps.empty());
+    bool mentions = false;
+    for (const auto& st : r.steps.steps)
+        mentions = mentions || st.title == "Pair: rectangular pulse";
+    CHECK(mentions);
+}
+
+TEST_CASE("laplace: a shift of unknown sign gives both cases") {
+    core::context ctx;
+    auto r = L("Heaviside(t-c)", ctx);
+    REQUIRE_FALSE(r.has_result);
+    REQUIRE(r.cases.size() == 2);
+    CHECK(r.cases[0].condition == "c >= 0");
+    CHECK(lt::same(r.cases[0].result.result, lt::s_expr("exp(-c*s)/s", ctx)));
+    CHECK(r.cases[1].condition == "c < 0");
+    CHECK(lt::same(r.cases[1].result.result, lt::s_expr("1/s", ctx)));
+    core::context c2;
+    core::add_assumption(c2, "c>0");
+    auto d = L("Heaviside(t-c)", c2);
+    CHECK(d.has_result);
+}
+
+TEST_CASE("laplace: no rule -> unsupported, naming the part") {
+    auto message = [](const std::string& f) {
+        core::context ctx;
+        try {
+            L(f, ctx);
+        } catch (const unsupported_error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    CHECK(message("sin(t)^2").find("no transform rule covers sin(t)^2") == 0);
+    CHECK(message("1/t").find("no transform rule covers 1/t") == 0);
+    std::string m = message("exp(-t) + t*log(t)");
+    CHECK(m.find("no transform rule covers log(t) (in the term t*log(t))") == 0);
+    CHECK(message("sin(t^2)").find("sin(t^2)") != std::string::npos);
+}

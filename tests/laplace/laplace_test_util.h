@@ -1,0 +1,62 @@
+// Helpers shared by the Laplace tests: parse in the right domain, compare exactly.
+#pragma once
+
+#include "core/assumptions.h"
+#include "core/context.h"
+#include "core/parser.h"
+#include "core/print.h"
+#include "laplace/forward.h"
+
+#include <ginac/ginac.h>
+
+#include <string>
+
+namespace lt {
+
+inline GiNaC::ex s_expr(const std::string& text, sdomain::core::context& ctx) {
+    sdomain::core::parse_options o;
+    o.where = sdomain::core::domain::s_domain;
+    o.rational_in_s = true;
+    o.allow_delay = true;
+    return sdomain::core::parse(text, ctx, o).value;
+}
+
+inline GiNaC::ex t_expr(const std::string& text, sdomain::core::context& ctx) {
+    sdomain::core::parse_options o;
+    o.where = sdomain::core::domain::t_domain;
+    o.on_function = [&ctx](const std::string& n, const std::vector<GiNaC::ex>& a, int,
+                           GiNaC::ex& r) {
+        return sdomain::laplace::time_function_hook(n, a, ctx, r);
+    };
+    return sdomain::core::parse(text, ctx, o).value;
+}
+
+inline GiNaC::ex any_expr(const std::string& text, sdomain::core::context& ctx) {
+    return sdomain::core::parse(text, ctx).value;
+}
+
+/// a - b normalises to 0
+inline bool same(const GiNaC::ex& a, const GiNaC::ex& b) {
+    return GiNaC::normal(a - b).is_zero();
+}
+
+/// equal as functions: at a few sample points of t (and parameters), 30 digits
+inline bool same_values(const GiNaC::ex& a, const GiNaC::ex& b, const sdomain::core::context& ctx,
+                        GiNaC::exmap values = {}) {
+    long old = GiNaC::Digits;
+    GiNaC::Digits = 30;
+    bool ok = true;
+    for (double tv : {0.3, 1.1, 2.7}) {
+        values[ctx.t()] = GiNaC::numeric(tv);
+        GiNaC::ex d = GiNaC::evalf((a - b).subs(values));
+        GiNaC::ex m = GiNaC::evalf(GiNaC::abs(a.subs(values)) + 1);
+        if (!GiNaC::is_a<GiNaC::numeric>(d) || !GiNaC::is_a<GiNaC::numeric>(m) ||
+            GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(d)) >
+                GiNaC::numeric(1, 1000000000000LL) * GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(m)))
+            ok = false;
+    }
+    GiNaC::Digits = old;
+    return ok;
+}
+
+} // namespace lt
