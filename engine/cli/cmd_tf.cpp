@@ -24,7 +24,8 @@ int run_tf(invocation& inv) {
         notes.push_back("from the ODE (zero initial values): " + o.output + "/" + o.input + " = " +
                         core::to_text(o.tf) + " before common factors cancel");
     } else {
-        if (inv.args.empty()) throw input_error("tf needs an argument: sdomain tf EXPR (or tf --ode EQ)");
+        if (inv.args.empty())
+            throw input_error("tf needs an argument: sdomain tf EXPR (or tf --ode EQ)");
         g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
     }
     apply_assumptions(inv, ctx);
@@ -50,7 +51,8 @@ const bool registered = register_command({
     "example: sdomain tf \"feedback(10/(s*(s+2)), 1)\"\n"
     "With --ode EQ, the transfer function of a linear ODE relating an output and an input,\n"
     "e.g. sdomain tf --ode \"y'' + 3*y' + 2*y = u' + u\" (zero initial values).",
-    {{"ode", "EQ", "the transfer function Y(s)/U(s) of a differential equation (zero initial values)"}},
+    {{"ode", "EQ",
+      "the transfer function Y(s)/U(s) of a differential equation (zero initial values)"}},
     0,
     1,
     run_tf,
