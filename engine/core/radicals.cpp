@@ -50,7 +50,13 @@ ex sqrt_simplified(const numeric& q) {
 ex sqrt_simplified(const ex& e, const context& ctx, bool up_to_sign) {
     if (GiNaC::is_a<numeric>(e)) return sqrt_simplified(GiNaC::ex_to<numeric>(e));
     ex nd = GiNaC::numer_denom(GiNaC::normal(e));
-    ex num = GiNaC::factor(nd.op(0)), den = GiNaC::factor(nd.op(1));
+    ex num = nd.op(0), den = nd.op(1);
+    try {
+        num = GiNaC::factor(num);
+        den = GiNaC::factor(den);
+    } catch (const std::exception&) {
+        // GiNaC factors over Q only: coefficients such as pi stay unfactored
+    }
     // sqrt(num/den) = sqrt(num*den)/den pulls everything into one radicand.
     ex rad = num * den;
     ex outside = 1 / den;

@@ -402,7 +402,12 @@ sign sign_of(const ex& e, const context& ctx) {
     if (m == NEG || m == ZERO || m == POS) return from_mask(m);
     // Factor and try again: (zeta-1)*(zeta+1) is decided where zeta^2-1 is not.
     ex nd = GiNaC::numer_denom(GiNaC::normal(e));
-    ex f = GiNaC::factor(nd.op(0)) / GiNaC::factor(nd.op(1));
+    ex f;
+    try {
+        f = GiNaC::factor(nd.op(0)) / GiNaC::factor(nd.op(1));
+    } catch (const std::exception&) {
+        f = e; // GiNaC factors over Q only: coefficients such as pi stay unfactored
+    }
     if (!f.is_equal(e)) m &= structural(f, ctx);
     if (m == NEG || m == ZERO || m == POS) return from_mask(m);
     m &= univariate_mask(e, ctx);

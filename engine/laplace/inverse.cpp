@@ -50,6 +50,14 @@ int sign_value(core::sign s) {
 
 } // namespace
 
+ex factor_or_self(const ex& e) {
+    try {
+        return GiNaC::factor(e);
+    } catch (const std::exception&) {
+        return e;
+    }
+}
+
 sign_decision decide_sign(const ex& e, const core::context& ctx) {
     sign_decision d;
     ex n = GiNaC::normal(e);
@@ -61,8 +69,8 @@ sign_decision decide_sign(const ex& e, const core::context& ctx) {
     }
     ex nd = GiNaC::numer_denom(n);
     std::vector<std::pair<ex, int>> parts;
-    product_parts(GiNaC::factor(nd.op(0)), 1, parts);
-    product_parts(GiNaC::factor(nd.op(1)), 1, parts); // the sign of 1/g is the sign of g
+    product_parts(factor_or_self(nd.op(0)), 1, parts);
+    product_parts(factor_or_self(nd.op(1)), 1, parts); // the sign of 1/g is the sign of g
     ex E = 1;
     for (const auto& [g, k0] : parts) {
         int k = std::abs(k0);
@@ -107,7 +115,7 @@ bool known_nonzero_reduced(const ex& e, const core::context& ctx) {
     ex nd = GiNaC::numer_denom(GiNaC::normal(e));
     if (nd.op(0).is_zero()) return false;
     std::vector<std::pair<ex, int>> parts;
-    product_parts(GiNaC::factor(nd.op(0)), 1, parts);
+    product_parts(factor_or_self(nd.op(0)), 1, parts);
     for (const auto& [g, k] : parts) {
         if (is_a<numeric>(g)) continue;
         if (!core::known_nonzero(g, ctx)) return false;
@@ -451,7 +459,7 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
             if (detail::known_nonzero_reduced(v, ctx)) return std::nullopt;
             ex nd = GiNaC::numer_denom(GiNaC::normal(v));
             std::vector<std::pair<ex, int>> parts;
-            detail::product_parts(GiNaC::factor(nd.op(0)), 1, parts);
+            detail::product_parts(detail::factor_or_self(nd.op(0)), 1, parts);
             for (const auto& [h, k] : parts)
                 if (!is_a<numeric>(h) && !core::known_nonzero(h, ctx)) return h;
             return GiNaC::normal(v);
@@ -504,6 +512,27 @@ struct solver {
             core::context sub = ctx;
             try {
                 for (const auto& a : o.assume) sub.add_assumption(a);
+                // a substituted parameter carries its assumptions over to what replaces it
+                // (b < 0 with b = -a^2 says -a^2 < 0); a false one rules the case out
+                bool possible = true;
+                for (const auto& a : ctx.assumptions()) {
+                    if (o.subs.empty()) break;
+                    ex e = GiNaC::expand(a.expr.subs(o.subs));
+                    if (e.is_equal(GiNaC::expand(a.expr))) continue;
+                    if (is_a<numeric>(e)) {
+                        const numeric& v = ex_to<numeric>(e);
+                        bool holds = a.rel == core::relation::lt   ? v.is_negative()
+                                     : a.rel == core::relation::le ? !v.is_positive()
+                                     : a.rel == core::relation::gt ? v.is_positive()
+                                     : a.rel == core::relation::ge ? !v.is_negative()
+                                     : a.rel == core::relation::eq ? v.is_zero()
+                                                                   : !v.is_zero();
+                        if (!holds) possible = false;
+                        continue;
+                    }
+                    sub.add_assumption({e, a.rel, a.text});
+                }
+                if (!possible) continue;
             } catch (const input_error&) {
                 continue; // contradicts the assumptions: the case cannot occur
             }

@@ -10,6 +10,10 @@
 
 namespace sdomain::laplace::detail {
 
+/// GiNaC::factor where it applies (polynomials over Q in the parameters); the polynomial
+/// itself where it does not (coefficients such as pi or sqrt(2)).
+GiNaC::ex factor_or_self(const GiNaC::ex& e);
+
 /// The sign of an expression under the assumptions, with the part that decides it:
 /// e = mu * E * (factors of known sign) * (even powers assumed non-zero).
 struct sign_decision {

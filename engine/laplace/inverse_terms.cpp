@@ -535,7 +535,7 @@ struct leaf_builder {
                           "has no finite limit as s -> oo";
                 break;
             }
-            if (dn == dd - 1) iv.value = g.fr.num.back();
+            if (dn >= 0 && dn == dd - 1) iv.value = g.fr.num.back();
         }
         if (!iv.applies) iv.value = ex();
         r.initial_value = iv;

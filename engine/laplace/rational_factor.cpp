@@ -296,7 +296,13 @@ factored_rational general(const ex& F, const core::context& ctx) {
             parts.emplace_back(g, k);
             continue;
         }
-        product_parts(GiNaC::factor(GiNaC::expand(g)), k, parts);
+        ex fg;
+        try {
+            fg = GiNaC::factor(GiNaC::expand(g));
+        } catch (const std::exception&) {
+            fg = g; // coefficients beyond Q(parameters), e.g. pi: kept as typed
+        }
+        product_parts(fg, k, parts);
     }
     ex content = 1;
     for (const auto& [h, m] : parts) {

@@ -119,6 +119,51 @@ double eval_at(const ex& f, const ex& t, double at) {
 } // namespace
 
 TEST_CASE(
+    "laplace: random functions with a parameter agree with the numeric inverse at a value of it") {
+    // poles -a, -(a + k) (never equal), a quadratic with a parameter-free negative
+    // discriminant, and a numerator in a: no case split, the parametric arithmetic alone
+    std::mt19937 rng(7);
+    auto uni = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+    for (int i = 0; i < 200; ++i) {
+        core::context ctx;
+        const ex &s = ctx.s(), &t = ctx.t();
+        ex a = ctx.parameter("a");
+        ex D = GiNaC::pow(s + a, uni(1, 3)) * (s + a + uni(1, 4));
+        if (uni(0, 1)) D *= GiNaC::pow(GiNaC::pow(s + uni(0, 2), 2) + uni(1, 9), uni(1, 2));
+        if (uni(0, 1)) D *= s + uni(1, 5);
+        int deg = GiNaC::expand(D).degree(s);
+        ex N = 0;
+        for (int k = 0; k < deg; ++k) N += (uni(-3, 3) + uni(0, 2) * a) * GiNaC::pow(s, k);
+        if (GiNaC::normal(N).is_zero()) N = a;
+        ex F = N / D;
+        laplace::inverse_options opt;
+        opt.steps = false;
+        laplace::inverse_result r = laplace::inverse_laplace(F, ctx, opt);
+        INFO("F(s) = " << core::to_text(F));
+        INFO("f(t) = " << core::to_text(r.result));
+        if (!r.has_result) {
+            // a pole -a coincides with a fixed pole for one value of a: pick the generic case
+            REQUIRE(!r.cases.empty());
+            CHECK(r.cases[0].condition.find("!=") != std::string::npos);
+            laplace::inverse_result generic = r.cases[0].result;
+            r = generic;
+        }
+        CHECK_FALSE(r.result.has(GiNaC::I));
+        numeric av(7, 10);
+        core::context c2;
+        ex Fa = F.subs(GiNaC::lst{a, s}, GiNaC::lst{av, c2.s()});
+        laplace::inverse_result ra = laplace::inverse_laplace(Fa, c2, opt);
+        long old = GiNaC::Digits;
+        GiNaC::Digits = 25;
+        for (double tv : {0.4, 1.3, 2.6}) {
+            double x = eval_at(r.result.subs(a == av), t, tv), y = eval_at(ra.result, c2.t(), tv);
+            CHECK(std::abs(x - y) <= 1e-12 * std::max(1.0, std::abs(y)));
+        }
+        GiNaC::Digits = old;
+    }
+}
+
+TEST_CASE(
     "laplace: 2000 random proper rational functions invert exactly and agree with a simulation") {
     std::mt19937 rng(20261213);
     const int count = 2000;
