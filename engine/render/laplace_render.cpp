@@ -367,9 +367,13 @@ std::string render_ode(const laplace::ode_result& r, const std::string& equation
             fields_of(j, r);
         } else {
             j["result"] = nullptr;
-            put_expr(j, "transform", r.cases.empty() ? ex(0) : r.cases[0].result.transform);
-            if (r.cases.empty()) j["transform"] = nullptr;
-            j["exact"] = true;
+            // X(s) is one function when only its inversion splits (a case with a parameter
+            // substituted carries its own); cases of the right side each have their own
+            if (!r.transform.is_zero()) put_expr(j, "transform", r.transform);
+            else j["transform"] = nullptr;
+            bool exact = true;
+            for (const auto& c : r.cases) exact = exact && c.result.inverse.exact;
+            j["exact"] = exact;
         }
         json cs = json::array();
         for (const auto& c : r.cases) {
