@@ -478,7 +478,14 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
                     ex p = linear_pole(l);
                     open = first_open_factor(p * p + q.coeffs[1] * p + q.coeffs[0]);
                 } else {
-                    ex res = GiNaC::resultant(a.expr(ctx.s()), b.expr(ctx.s()), ctx.s());
+                    ex res;
+                    try {
+                        res = GiNaC::resultant(a.expr(ctx.s()), b.expr(ctx.s()), ctx.s());
+                    } catch (const std::exception&) {
+                        throw unsupported_error("cannot decide whether " +
+                                                core::to_text(a.expr(ctx.s())) + " and " +
+                                                core::to_text(b.expr(ctx.s())) + " share a root");
+                    }
                     open = first_open_factor(res);
                 }
                 if (open) return coincidence_options(*open, ctx);

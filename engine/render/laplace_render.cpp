@@ -131,6 +131,12 @@ json cases_json(const inverse_result& r, bool time_domain) {
     return a;
 }
 
+math_line case_line(const std::string& cond, const std::string& cond_latex) {
+    math_line m;
+    m.note("Case " + cond + ":", "\\text{Case } " + cond_latex + ":");
+    return m;
+}
+
 math_line headline(const char* lhs, const char* lhs_latex, const ex& e) {
     math_line m;
     m.note(lhs, lhs_latex).eq() << e;
@@ -228,7 +234,7 @@ std::string render_ilaplace(const inverse_result& r, const options& opt) {
     } else {
         rep.display({headline("F(s)", "F(s)", r.input)});
         for (const auto& c : r.cases) {
-            rep.paragraph("Case " + c.condition + ":");
+            rep.display({case_line(c.condition, c.condition_latex)});
             add_inverse_blocks(rep, c.result, td, {opt.fmt, false, false});
         }
         if (opt.verify) rep.fields({verification_field(r.check)});
@@ -264,7 +270,7 @@ std::string render_parfrac(const inverse_result& r, const options& opt) {
     } else {
         rep.display({headline("F(s)", "F(s)", r.input)});
         for (const auto& c : r.cases) {
-            rep.paragraph("Case " + c.condition + ":");
+            rep.display({case_line(c.condition, c.condition_latex)});
             add_inverse_blocks(rep, c.result, td, {opt.fmt, false, false});
         }
         if (opt.verify) rep.fields({verification_field(r.check)});
@@ -335,7 +341,7 @@ std::string render_laplace(const laplace::forward_result& r, const options& opt)
         in.note("f(t)", "f(t)").eq() << r.input;
         rep.display({in});
         for (const auto& c : r.cases) {
-            rep.paragraph("Case " + c.condition + ":");
+            rep.display({case_line(c.condition, c.condition_latex)});
             blocks(c.result);
         }
         if (!r.cases.empty()) rep.steps = &r.cases[0].result.steps;
@@ -369,8 +375,10 @@ std::string render_ode(const laplace::ode_result& r, const std::string& equation
             j["result"] = nullptr;
             // X(s) is one function when only its inversion splits (a case with a parameter
             // substituted carries its own); cases of the right side each have their own
-            if (!r.transform.is_zero()) put_expr(j, "transform", r.transform);
-            else j["transform"] = nullptr;
+            if (!r.transform.is_zero())
+                put_expr(j, "transform", r.transform);
+            else
+                j["transform"] = nullptr;
             bool exact = true;
             for (const auto& c : r.cases) exact = exact && c.result.inverse.exact;
             j["exact"] = exact;
@@ -400,7 +408,7 @@ std::string render_ode(const laplace::ode_result& r, const std::string& equation
         blocks(r);
     } else {
         for (const auto& c : r.cases) {
-            rep.paragraph("Case " + c.condition + ":");
+            rep.display({case_line(c.condition, c.condition_latex)});
             blocks(c.result);
         }
     }
