@@ -381,7 +381,12 @@ struct leaf_builder {
                 l.eq();
                 bracket(l, f, F);
                 at_point(l, p).eq();
-                l.note("[", "\\left[").frac(N, C).note("]", "\\right]");
+                // the reduced fraction written out while it is short (the course's size)
+                bool small = g.fr.num.size() <= 6 && g.fr.den.size() <= 6;
+                if (small)
+                    l.note("[", "\\left[").frac(N, C).note("]", "\\right]");
+                else
+                    l.note("[N(s)/C(s)]", "\\left[\\frac{N(s)}{C(s)}\\right]");
                 at_point(l, p).eq();
                 ex c = term.numerators[0].empty() ? ex(0) : term.numerators[0][0];
                 l << c;
