@@ -1,0 +1,604 @@
+#include "render/response_render.h"
+
+#include "core/expr_util.h"
+#include "core/print.h"
+#include "render/json_support.h"
+#include "render/report.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace sdomain::render {
+
+using GiNaC::ex;
+using response::limit_value;
+using response::spec_value;
+
+namespace {
+
+json opt_number(const std::optional<double>& v) {
+    if (!v || !std::isfinite(*v)) return nullptr;
+    return *v;
+}
+
+void put_theorem(json& j, const std::string& key, const laplace::theorem_value& v) {
+    if (v.applies) {
+        put_expr(j, key, v.value);
+        j[key + "_value"] = number_value(v.value);
+    } else {
+        j[key] = nullptr;
+        j[key + "_note"] = v.note;
+    }
+}
+
+json identification_json(const response::identification& id) {
+    json j;
+    j["order"] = id.order;
+    if (id.has_first) {
+        const auto& f = id.first;
+        json o;
+        put_expr(o, "T", f.T);
+        put_expr(o, "K", f.K);
+        o["canonical"] = f.canonical;
+        put_expr(o, "c0", f.c0);
+        put_expr(o, "c_at_T", f.cT);
+        o["c_at_T_value"] = number_value(f.cT);
+        put_expr(o, "initial_slope", f.slope);
+        put_expr(o, "half_life", f.half_life);
+        o["half_life_value"] = number_value(f.half_life);
+        j["first_order"] = o;
+    } else {
+        j["first_order"] = nullptr;
+    }
+    if (id.has_second && !id.second.wn.is_zero()) {
+        const auto& q = id.second;
+        json o;
+        put_expr(o, "wn", q.wn);
+        put_expr(o, "zeta", q.zeta);
+        put_expr(o, "sigma", q.sigma);
+        if (q.has_wd)
+            put_expr(o, "wd", q.wd);
+        else
+            o["wd"] = nullptr;
+        if (!q.K.is_zero() || q.a0.is_zero()) put_expr(o, "K", q.K);
+        o["class"] = q.cls.empty() ? json(nullptr) : json(q.cls);
+        json cc = json::array();
+        for (const auto& c : q.cases)
+            cc.push_back({{"condition", c.condition}, {"condition_latex", c.condition_latex},
+                          {"class", c.cls}});
+        o["class_cases"] = cc;
+        put_expr(o, "discriminant", q.discriminant);
+        o["canonical"] = q.canonical;
+        o["zeros"] = expr_list(q.zeros);
+        j["second_order"] = o;
+    } else {
+        j["second_order"] = nullptr;
+    }
+    return j;
+}
+
+json poles_json(const std::vector<response::pole_location>& poles) {
+    json a = json::array();
+    for (const auto& p : poles) {
+        json o;
+        o["value"] = text(p.value);
+        o["multiplicity"] = p.multiplicity;
+        o["exact"] = p.exact;
+        if (p.numeric)
+            o["value_numeric"] = {p.approx.real(), p.approx.imag()};
+        o["half_plane"] = p.region == -1   ? json("left")
+                          : p.region == 0  ? json("axis")
+                          : p.region == 1  ? json("right")
+                                           : json(nullptr);
+        a.push_back(o);
+    }
+    return a;
+}
+
+void put_dominant(json& j, const response::dominant_result& d) {
+    if (!d.available) {
+        j["dominant_poles"] = nullptr;
+        j["dominant_poles_note"] = d.note;
+        return;
+    }
+    j["dominant_poles"] = expr_list(d.poles);
+    j["next_poles"] = expr_list(d.next);
+    if (d.has_ratio_exact)
+        put_expr(j, "dominant_ratio", d.ratio_exact);
+    else
+        j["dominant_ratio"] = nullptr;
+    j["dominant_ratio_value"] = opt_number(d.ratio);
+    if (d.reduced) {
+        put_expr(j, "reduced_model", d.reduced_model);
+        j["reduced_model_exact"] = d.reduced_exact;
+    } else {
+        j["reduced_model"] = nullptr;
+    }
+    if (!d.note.empty()) j["dominant_poles_note"] = d.note;
+}
+
+math_line theorem_line(const laplace::theorem_value& v) {
+    math_line m;
+    if (v.applies)
+        m << v.value;
+    else
+        m.note("does not apply: " + v.note, "\\text{does not apply}");
+    return m;
+}
+
+std::vector<field> identification_fields(const response::identification& id) {
+    std::vector<field> f;
+    if (id.has_first) {
+        f.push_back({"time constant T", expr_line(id.first.T)});
+        math_line c;
+        c << id.first.cT;
+        if (!core::has_symbol(id.first.cT)) {
+            json n = number_value(id.first.cT);
+            if (n.is_number())
+                c.note(" = " + core::format_double(n.get<double>()),
+                       " = " + core::format_double(n.get<double>()));
+        }
+        f.push_back({"c(T)", c});
+        f.push_back({"initial slope", expr_line(id.first.slope)});
+        f.push_back({"half-life T ln 2", expr_line(id.first.half_life)});
+    }
+    if (id.has_second && !id.second.wn.is_zero()) {
+        const auto& q = id.second;
+        f.push_back({"wn", expr_line(q.wn)});
+        f.push_back({"zeta", expr_line(q.zeta)});
+        f.push_back({"sigma = zeta wn", expr_line(q.sigma)});
+        if (q.has_wd) f.push_back({"wd = wn sqrt(1 - zeta^2)", expr_line(q.wd)});
+        if (!q.cls.empty()) {
+            f.push_back({"class", text_line(q.cls)});
+        } else {
+            math_line m;
+            bool first = true;
+            for (const auto& c : q.cases) {
+                if (!first) m.note("; ", ";\\ ");
+                first = false;
+                m.note(c.condition + ": " + c.cls,
+                       c.condition_latex + ": \\text{" + c.cls + "}");
+            }
+            f.push_back({"class", m});
+        }
+    }
+    return f;
+}
+
+math_line pole_line(const std::vector<ex>& v) {
+    math_line m;
+    for (size_t i = 0; i < v.size(); ++i) {
+        if (i) m.note(", ", ",\\ ");
+        m << v[i];
+    }
+    return m;
+}
+
+} // namespace
+
+std::string render_response(const response::response_result& r, const options& opt,
+                            const response::sampled_response* samples) {
+    if (opt.fmt == format::json) {
+        json j;
+        j["command"] = "response";
+        put_expr(j, "system", r.tf.expr);
+        json in;
+        in["name"] = r.input.name;
+        put_expr(in, "r", r.input.r_t);
+        put_expr(in, "R", r.input.R_s);
+        j["input"] = in;
+        put_expr(j, "transform", r.C_s);
+        put_expr(j, "error_transform", r.E_s);
+        if (r.has_result) {
+            put_expr(j, "output", r.c_t);
+            put_expr(j, "error", r.e_t);
+            put_theorem(j, "final_value", r.final_value);
+            put_theorem(j, "final_error", r.final_error);
+        } else {
+            j["output"] = nullptr;
+            j["error"] = nullptr;
+            j["final_value"] = nullptr;
+            j["final_value_note"] = "depends on the case";
+            j["final_error"] = nullptr;
+            j["final_error_note"] = "depends on the case";
+        }
+        j["exact"] = r.exact;
+        json cs = json::array();
+        for (const auto& c : r.cases) {
+            json o;
+            o["condition"] = c.condition;
+            o["condition_latex"] = c.condition_latex;
+            put_expr(o, "output", c.output);
+            put_expr(o, "error", c.error);
+            put_theorem(o, "final_value", c.final_value);
+            put_theorem(o, "final_error", c.final_error);
+            cs.push_back(o);
+        }
+        j["cases"] = cs;
+        put_dominant(j, r.dominant);
+        j["poles"] = poles_json(r.poles);
+        j["zeros"] = expr_list(r.tf.zeros.values_with_multiplicity());
+        j["identification"] = identification_json(r.id);
+        if (samples) j["samples"] = {{"t", samples->t}, {"c", samples->c}, {"e", samples->e}};
+        put_verification(j, r.check, opt.verify);
+        j["notes"] = r.notes;
+        if (opt.steps) j["steps"] = steps_json(r.steps);
+        return dump(j);
+    }
+    report rep;
+    rep.title = "Time response (" + r.input.name + " input)";
+    math_line head;
+    head.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq() << r.C_s;
+    std::vector<math_line> lines{head};
+    if (r.has_result) {
+        math_line c, e;
+        c.note("c(t)", "c(t)").eq() << r.c_t;
+        e.note("e(t) = r(t) - c(t)", "e(t) = r(t) - c(t)").eq() << r.e_t;
+        lines.push_back(c);
+        lines.push_back(e);
+    }
+    rep.display(lines);
+    std::vector<field> f;
+    math_line in;
+    in.note("r(t) = ", "r(t) = ") << r.input.r_t;
+    in.note(",  R(s) = ", ",\\quad R(s) = ") << r.input.R_s;
+    f.push_back({"input", in});
+    if (r.has_result) {
+        f.push_back({"final value c(oo)", theorem_line(r.final_value)});
+        f.push_back({"final error e(oo)", theorem_line(r.final_error)});
+    }
+    f.push_back({"exact", text_line(r.exact ? "yes" : "no (numeric poles)")});
+    if (r.dominant.available) {
+        f.push_back({"dominant poles", pole_line(r.dominant.poles)});
+        if (r.dominant.ratio) {
+            math_line q;
+            if (r.dominant.has_ratio_exact)
+                q << r.dominant.ratio_exact;
+            else
+                q.note(core::format_double(*r.dominant.ratio));
+            q.note("  (next poles: ", "\\quad(\\text{next poles: }");
+            math_line nx = pole_line(r.dominant.next);
+            q.pieces.insert(q.pieces.end(), nx.pieces.begin(), nx.pieces.end());
+            q.note(")", ")");
+            f.push_back({"distance ratio", q});
+        }
+        if (r.dominant.reduced) f.push_back({"reduced model", expr_line(r.dominant.reduced_model)});
+    } else {
+        f.push_back({"dominant poles", text_line(r.dominant.note)});
+    }
+    auto idf = identification_fields(r.id);
+    f.insert(f.end(), idf.begin(), idf.end());
+    if (opt.verify) f.push_back(verification_field(r.check));
+    rep.fields(f);
+    for (const auto& c : r.cases) {
+        math_line h;
+        h.note("Case " + c.condition + ":", "\\text{Case } " + c.condition_latex + ":");
+        math_line co, e;
+        co.note("c(t)", "c(t)").eq() << c.output;
+        e.note("e(t)", "e(t)").eq() << c.error;
+        rep.display({h, co, e});
+        rep.fields({{"final value c(oo)", theorem_line(c.final_value)},
+                    {"final error e(oo)", theorem_line(c.final_error)}});
+    }
+    rep.notes = r.notes;
+    rep.steps = &r.steps;
+    return write(rep, opt);
+}
+
+std::string render_response_csv(const response::sampled_response& s) {
+    std::string out = "t,c,e\n";
+    out.reserve(out.size() + s.t.size() * 64);
+    char buf[96];
+    auto put = [&](double v, char end) {
+        auto res = std::to_chars(buf, buf + sizeof buf - 1, v);
+        *res.ptr++ = end;
+        out.append(buf, res.ptr);
+    };
+    for (size_t i = 0; i < s.t.size(); ++i) {
+        put(s.t[i], ',');
+        put(s.c[i], ',');
+        put(s.e[i], '\n');
+    }
+    return out;
+}
+
+namespace {
+
+json spec_json(const spec_value& v) {
+    json o;
+    o["value"] = opt_number(v.value);
+    if (v.has_formula) {
+        put_expr(o, "formula", v.formula);
+        o["formula_general"] = v.formula_general;
+        o["formula_general_latex"] = v.formula_general_latex;
+        o["formula_value"] = number_value(v.formula);
+    }
+    if (v.has_approx) {
+        put_expr(o, "approx", v.approx);
+        o["approx_general"] = v.approx_general;
+        o["approx_general_latex"] = v.approx_general_latex;
+        o["approx_value"] = number_value(v.approx);
+    }
+    if (!v.note.empty()) o["note"] = v.note;
+    return o;
+}
+
+void put_opt_expr(json& j, const std::string& key, bool has, const ex& e) {
+    if (has) {
+        put_expr(j, key, e);
+        j[key + "_value"] = number_value(e);
+    } else {
+        j[key] = nullptr;
+    }
+}
+
+math_line value_cell(const std::optional<double>& v, const char* suffix = "") {
+    math_line m;
+    if (v)
+        m.note(core::format_double(*v) + suffix, core::format_double(*v) + suffix);
+    else
+        m.note("-", "-");
+    return m;
+}
+
+math_line formula_cell(const spec_value& v, bool approx) {
+    math_line m;
+    if (approx ? !v.has_approx : !v.has_formula) {
+        m.note("", "");
+        return m;
+    }
+    const ex& f = approx ? v.approx : v.formula;
+    const std::string& g = approx ? v.approx_general : v.formula_general;
+    const std::string& gl = approx ? v.approx_general_latex : v.formula_general_latex;
+    m.note(g + " = ", gl + " = ") << f;
+    if (!core::has_symbol(f)) {
+        json n = number_value(f);
+        if (n.is_number())
+            m.note(" = " + core::format_double(n.get<double>()),
+                   " = " + core::format_double(n.get<double>()));
+    }
+    return m;
+}
+
+} // namespace
+
+std::string render_specs(const response::specs_result& r, const options& opt) {
+    if (opt.fmt == format::json) {
+        json j;
+        j["command"] = "specs";
+        put_expr(j, "system", r.tf.expr);
+        j["order"] = r.order;
+        j["poles"] = poles_json(r.poles);
+        j["zeros"] = expr_list(r.tf.zeros.values_with_multiplicity());
+        j["stable"] = r.stability.stable ? json(*r.stability.stable) : json(nullptr);
+        j["stability_conditions"] = r.stability.conditions;
+        put_opt_expr(j, "zeta", r.has_damping, r.zeta);
+        put_opt_expr(j, "wn", r.has_damping, r.wn);
+        put_opt_expr(j, "wd", r.has_damping && r.has_wd, r.wd);
+        put_opt_expr(j, "sigma", r.has_damping, r.sigma);
+        j["class"] = r.cls.empty() ? json(nullptr) : json(r.cls);
+        json cc = json::array();
+        for (const auto& c : r.class_cases)
+            cc.push_back({{"condition", c.condition}, {"condition_latex", c.condition_latex},
+                          {"class", c.cls}});
+        j["class_cases"] = cc;
+        j["damping_from"] = r.from_dominant ? json("dominant poles")
+                                            : r.has_damping ? json("system") : json(nullptr);
+        put_opt_expr(j, "time_constant", r.has_time_constant, r.time_constant);
+        put_expr(j, "final_value", r.final_value);
+        j["final_value_value"] = number_value(r.final_value);
+        if (!r.delay.is_zero()) put_expr(j, "delay", r.delay);
+        j["band"] = r.band_percent;
+        j["exact"] = r.exact;
+        j["td"] = spec_json(r.td);
+        json tr = spec_json(r.tr);
+        tr["definition"] = r.tr_definition.empty() ? json(nullptr) : json(r.tr_definition);
+        tr["value_0_100"] = opt_number(r.tr_0_100);
+        tr["value_10_90"] = opt_number(r.tr_10_90);
+        j["tr"] = tr;
+        j["tp"] = spec_json(r.tp);
+        json mp = spec_json(r.Mp);
+        mp["percent"] = r.Mp.value ? json(100 * *r.Mp.value) : json(nullptr);
+        j["Mp"] = mp;
+        json ts = spec_json(r.ts);
+        ts["band"] = r.band_percent;
+        j["ts"] = ts;
+        if (r.numeric) {
+            put_expr(j, "step_response", r.step_response.result);
+            json marks = json::array();
+            for (const auto& m : r.marks) marks.push_back({{"name", m.name}, {"t", m.t}, {"c", m.c}});
+            j["marks"] = marks;
+        }
+        j["dominant_poles"] = r.dominant.available ? expr_list(r.dominant.poles) : json(nullptr);
+        put_verification(j, r.check, opt.verify);
+        j["notes"] = r.notes;
+        if (opt.steps) j["steps"] = steps_json(r.steps);
+        return dump(j);
+    }
+    report rep;
+    rep.title = "Transient specifications (unit step, " + std::to_string(r.band_percent) + "% band)";
+    math_line head;
+    head.note("G(s)", "G(s)").eq() << r.tf.expr;
+    rep.display({head});
+    std::vector<field> f;
+    f.push_back({"order", text_line(std::to_string(r.order), std::to_string(r.order))});
+    std::vector<ex> pv;
+    for (const auto& p : r.poles)
+        for (int k = 0; k < p.multiplicity; ++k) pv.push_back(p.value);
+    f.push_back({"poles", pole_line(pv)});
+    if (r.stability.stable)
+        f.push_back({"stable", text_line("yes")});
+    else {
+        std::string c;
+        for (const auto& x : r.stability.conditions) c += (c.empty() ? "" : " and ") + x;
+        f.push_back({"stable", text_line(c.empty() ? "open" : "when " + c)});
+    }
+    f.push_back({"final value c(oo)", expr_line(r.final_value)});
+    std::string from = r.from_dominant ? " (dominant poles)" : "";
+    if (r.has_damping) {
+        f.push_back({"zeta" + from, expr_line(r.zeta)});
+        f.push_back({"wn", expr_line(r.wn)});
+        if (r.has_wd) f.push_back({"wd", expr_line(r.wd)});
+        f.push_back({"sigma", expr_line(r.sigma)});
+    }
+    if (r.has_time_constant) f.push_back({"time constant T" + from, expr_line(r.time_constant)});
+    if (!r.cls.empty())
+        f.push_back({"class", text_line(r.cls)});
+    else if (!r.class_cases.empty()) {
+        math_line m;
+        bool first = true;
+        for (const auto& c : r.class_cases) {
+            if (!first) m.note("; ", ";\\ ");
+            first = false;
+            m.note(c.condition + ": " + c.cls, c.condition_latex + ": \\text{" + c.cls + "}");
+        }
+        f.push_back({"class", m});
+    }
+    if (!r.delay.is_zero()) f.push_back({"dead time", expr_line(r.delay)});
+    if (opt.verify) f.push_back(verification_field(r.check));
+    rep.fields(f);
+    table t;
+    t.header = {"spec", "value", "formula", "approximation"};
+    std::string trn = "tr" + (r.tr_definition.empty() ? "" : " (" + r.tr_definition + ")");
+    t.rows.push_back({text_line("td"), value_cell(r.td.value), formula_cell(r.td, false),
+                      formula_cell(r.td, true)});
+    t.rows.push_back({text_line(trn), value_cell(r.tr.value), formula_cell(r.tr, false),
+                      formula_cell(r.tr, true)});
+    if (r.tr_0_100 && r.tr_10_90) {
+        std::string other = r.tr_definition == "0-100%" ? "tr (10-90%)" : "tr (0-100%)";
+        t.rows.push_back({text_line(other),
+                          value_cell(r.tr_definition == "0-100%" ? r.tr_10_90 : r.tr_0_100),
+                          text_line(""), text_line("")});
+    }
+    t.rows.push_back({text_line("tp"), value_cell(r.tp.value), formula_cell(r.tp, false),
+                      formula_cell(r.tp, true)});
+    math_line mp = value_cell(r.Mp.value);
+    if (r.Mp.value)
+        mp.note(" (" + core::format_double(100 * *r.Mp.value) + "%)",
+                "\\ (" + core::format_double(100 * *r.Mp.value) + "\\%)");
+    t.rows.push_back({text_line("Mp"), mp, formula_cell(r.Mp, false), formula_cell(r.Mp, true)});
+    t.rows.push_back({text_line("ts (" + std::to_string(r.band_percent) + "%)"),
+                      value_cell(r.ts.value), formula_cell(r.ts, false), formula_cell(r.ts, true)});
+    rep.add_table(t);
+    std::vector<std::string> notes = r.notes;
+    for (const auto* v : {&r.td, &r.tr, &r.tp, &r.Mp, &r.ts})
+        if (!v->note.empty() &&
+            std::find(notes.begin(), notes.end(), v->note) == notes.end())
+            notes.push_back(v->note);
+    rep.notes = notes;
+    rep.steps = &r.steps;
+    return write(rep, opt);
+}
+
+namespace {
+
+json limit_json(const limit_value& v) { return v.infinite ? json("oo") : json(text(v.value)); }
+
+json limit_value_json(const limit_value& v) {
+    if (v.infinite) return nullptr;
+    return number_value(v.value);
+}
+
+json ess_json(const response::error_constants& c) {
+    return {{"step", limit_json(c.step)},
+            {"ramp", limit_json(c.ramp)},
+            {"parabola", limit_json(c.parabola)}};
+}
+
+void constants_json(json& j, const response::error_constants& c) {
+    put_expr(j, "open_loop", c.open_loop);
+    j["type"] = c.type;
+    j["Kp"] = limit_json(c.Kp);
+    j["Kv"] = limit_json(c.Kv);
+    j["Ka"] = limit_json(c.Ka);
+    j["Kp_value"] = limit_value_json(c.Kp);
+    j["Kv_value"] = limit_value_json(c.Kv);
+    j["Ka_value"] = limit_value_json(c.Ka);
+}
+
+math_line limit_cell(const limit_value& v) {
+    math_line m;
+    if (v.infinite)
+        m.note("oo", "\\infty");
+    else
+        m << v.value;
+    return m;
+}
+
+} // namespace
+
+std::string render_sserror(const response::sserror_result& r, const options& opt) {
+    bool holds = !(r.stable && !*r.stable);
+    if (opt.fmt == format::json) {
+        json j;
+        j["command"] = "sserror";
+        put_expr(j, "G", r.G);
+        put_expr(j, "H", r.H);
+        j["unity_feedback"] = r.unity;
+        constants_json(j, r.loop);
+        put_expr(j, "gain", r.loop.gain);
+        if (holds) {
+            j["ess"] = ess_json(r.equivalent);
+        } else {
+            j["ess"] = {{"step", nullptr}, {"ramp", nullptr}, {"parabola", nullptr}};
+            j["ess_note"] = "the closed loop is unstable: the error grows without bound";
+            j["ess_if_stable"] = ess_json(r.equivalent);
+        }
+        json values = {{"step", limit_value_json(r.equivalent.step)},
+                       {"ramp", limit_value_json(r.equivalent.ramp)},
+                       {"parabola", limit_value_json(r.equivalent.parabola)}};
+        j["ess_value"] = holds ? values : json(nullptr);
+        if (!r.unity) {
+            json e;
+            constants_json(e, r.equivalent);
+            j["equivalent_unity"] = e;
+            j["ess_actuating"] = ess_json(r.loop);
+        }
+        put_expr(j, "characteristic", r.characteristic);
+        j["closed_loop_stable"] = r.stable ? json(*r.stable) : json(nullptr);
+        j["stability_conditions"] = r.conditions;
+        if (!r.stability_reason.empty()) j["stability_note"] = r.stability_reason;
+        j["unstable_poles"] = expr_list(r.rhp);
+        j["axis_poles"] = expr_list(r.jw);
+        j["notes"] = r.notes;
+        if (opt.steps) j["steps"] = steps_json(r.steps);
+        return dump(j);
+    }
+    report rep;
+    rep.title = "Steady-state error";
+    math_line head;
+    head.note("G(s)H(s)", "G(s)H(s)").eq() << r.loop.open_loop;
+    rep.display({head});
+    std::vector<field> f;
+    f.push_back({"type N", text_line(std::to_string(r.loop.type), std::to_string(r.loop.type))});
+    f.push_back({"Kp", limit_cell(r.loop.Kp)});
+    f.push_back({"Kv", limit_cell(r.loop.Kv)});
+    f.push_back({"Ka", limit_cell(r.loop.Ka)});
+    if (!r.unity) {
+        f.push_back({"equivalent unity loop", expr_line(r.equivalent.open_loop)});
+        f.push_back({"its type",
+                     text_line(std::to_string(r.equivalent.type), std::to_string(r.equivalent.type))});
+    }
+    std::string st = r.stable ? (*r.stable ? "stable" : "unstable (" + r.stability_reason + ")")
+                              : "not decided";
+    if (!r.stable && !r.conditions.empty()) {
+        st = "stable when ";
+        for (size_t i = 0; i < r.conditions.size(); ++i) st += (i ? " and " : "") + r.conditions[i];
+    }
+    f.push_back({"closed loop", text_line(st)});
+    rep.fields(f);
+    table t;
+    t.caption = holds ? "Steady-state error e_ss = lim (r - c)"
+                      : "Steady-state error if the loop were stable (it is not)";
+    t.header = {"input", "r(t)", "e_ss"};
+    t.rows.push_back({text_line("unit step"), text_line("1"), limit_cell(r.equivalent.step)});
+    t.rows.push_back({text_line("unit ramp"), text_line("t"), limit_cell(r.equivalent.ramp)});
+    t.rows.push_back(
+        {text_line("unit parabola"), text_line("t^2/2", "t^2/2"), limit_cell(r.equivalent.parabola)});
+    rep.add_table(t);
+    rep.notes = r.notes;
+    rep.steps = &r.steps;
+    return write(rep, opt);
+}
+
+} // namespace sdomain::render

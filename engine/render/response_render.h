@@ -1,0 +1,22 @@
+// Writers for the response area: `response` (also its sampled CSV), `specs`, `sserror`
+// (JSON fields of DESIGN.md §3, and text / Markdown / LaTeX reports).
+#pragma once
+
+#include "render/options.h"
+#include "response/specs.h"
+#include "response/steady_state.h"
+#include "response/time_response.h"
+
+#include <string>
+
+namespace sdomain::render {
+
+/// `samples` (optional) are written into the JSON as {t, c, e}.
+std::string render_response(const response::response_result& r, const options& opt,
+                            const response::sampled_response* samples = nullptr);
+/// t,c,e lines (shortest round-trip decimals).
+std::string render_response_csv(const response::sampled_response& s);
+std::string render_specs(const response::specs_result& r, const options& opt);
+std::string render_sserror(const response::sserror_result& r, const options& opt);
+
+} // namespace sdomain::render

@@ -1,0 +1,31 @@
+// Small exact decisions shared by the response analyses: the sign of an expression under
+// the assumptions (trying its normal and factored forms), and an open sign question stated
+// as a readable condition ("zeta < 1", "F^2 - 4*J*K < 0").
+#pragma once
+
+#include "core/context.h"
+
+#include <ginac/ginac.h>
+
+#include <string>
+
+namespace sdomain::response {
+
+/// -1, 0, 1, or 2 when the assumptions do not decide it.
+int decided_sign(const GiNaC::ex& e, const core::context& ctx);
+
+/// The part of e whose sign is open: e = (positive factors) * sign * E; returns E and sets
+/// `flip` when the known factors are negative. Never throws (e itself when it cannot factor).
+GiNaC::ex open_factor(const GiNaC::ex& e, const core::context& ctx, bool& flip);
+
+/// "E REL 0" for the open part of e (REL one of <, ==, >), solved for a parameter when E
+/// is linear in it with a numeric coefficient ("zeta < 1"); plain and LaTeX.
+struct condition_text {
+    std::string text, latex;
+};
+condition_text sign_condition(const GiNaC::ex& e, int sign, const core::context& ctx);
+
+/// e with every parameter replaced by a value allowed by its bounds, for sampling checks.
+GiNaC::exmap sample_point(const GiNaC::ex& e, const core::context& ctx, int seed = 0);
+
+} // namespace sdomain::response

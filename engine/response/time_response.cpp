@@ -1,0 +1,347 @@
+#include "response/time_response.h"
+
+#include "core/delta.h"
+#include "core/errors.h"
+#include "core/expr_util.h"
+#include "core/numeric_roots.h"
+#include "core/print.h"
+#include "laplace/forward.h"
+#include "response/decide.h"
+#include "response/mode_sum.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sdomain::response {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::is_a;
+using GiNaC::numeric;
+using core::math_line;
+
+namespace {
+
+laplace::theorem_value theorem_from(const laplace::inverse_result& r) { return r.final_value; }
+
+const laplace::inverse_case* find_case(const laplace::inverse_result& r, const std::string& cond) {
+    for (const auto& c : r.cases)
+        if (c.condition == cond) return &c;
+    return nullptr;
+}
+
+void append_steps(core::derivation& d, const core::derivation& from, const std::string& prefix) {
+    for (const auto& st : from.steps) {
+        core::step c = st;
+        if (!prefix.empty()) c.title = prefix + c.title;
+        d.steps.push_back(std::move(c));
+    }
+}
+
+math_line fvt_line(const char* name, const char* latex_name, const laplace::theorem_value& v) {
+    math_line l;
+    l.note(name, latex_name).eq();
+    if (v.applies)
+        l << v.value;
+    else
+        l.note("(does not apply: " + v.note + ")", "\\text{(does not apply)}");
+    return l;
+}
+
+} // namespace
+
+response_result analyze_response(const ex& G, const input_signal& input, const core::context& ctx,
+                                 const response_options& opt) {
+    response_result r;
+    const ex& s = ctx.s();
+    r.G = G;
+    r.input = input;
+    r.tf = core::analyze_tf(G, ctx);
+    ex Gn = r.tf.expr;
+    bool delayed = !r.tf.g.delay.is_zero() || input.R_s.has(GiNaC::exp(GiNaC::wild()));
+    if (delayed) {
+        r.C_s = Gn * input.R_s;
+        r.E_s = input.R_s - r.C_s;
+    } else {
+        r.C_s = GiNaC::normal(Gn * input.R_s);
+        r.E_s = GiNaC::normal(input.R_s * (1 - Gn));
+    }
+    laplace::inverse_options io;
+    io.steps = opt.steps;
+    io.name = "C";
+    r.output = laplace::inverse_laplace(r.C_s, ctx, io);
+    io.name = "E";
+    io.steps = false;
+    r.error = laplace::inverse_laplace(r.E_s, ctx, io);
+    r.exact = r.output.exact && r.error.exact;
+    r.parameters = ctx.parameters_in(r.C_s + r.E_s);
+    r.has_result = r.output.has_result && r.error.has_result;
+    if (r.has_result) {
+        r.c_t = r.output.result;
+        r.e_t = r.error.result;
+        r.final_value = theorem_from(r.output);
+        r.final_error = theorem_from(r.error);
+    } else {
+        // pair the cases of c(t) with those of e(t) (the same questions are asked of the
+        // same denominators, so the conditions agree); e = r - c where they do not
+        auto add = [&](const std::string& cond, const std::string& cond_latex,
+                       const laplace::inverse_result& c, const laplace::inverse_result* e) {
+            response_case rc;
+            rc.condition = cond;
+            rc.condition_latex = cond_latex;
+            rc.output = c.result;
+            rc.final_value = c.final_value;
+            rc.output_inverse = &c;
+            if (e) {
+                rc.error = e->result;
+                rc.final_error = e->final_value;
+            } else {
+                rc.error = input.r_t - c.result;
+                rc.final_error.applies = false;
+                rc.final_error.note = "not paired with a case of E(s)";
+            }
+            r.cases.push_back(rc);
+        };
+        if (!r.output.has_result) {
+            for (const auto& oc : r.output.cases) {
+                const laplace::inverse_result* e = nullptr;
+                if (r.error.has_result)
+                    e = &r.error;
+                else if (const auto* ec = find_case(r.error, oc.condition))
+                    e = &ec->result;
+                add(oc.condition, oc.condition_latex, oc.result, e);
+            }
+        } else {
+            for (const auto& ec : r.error.cases)
+                add(ec.condition, ec.condition_latex, r.output, &ec.result);
+        }
+    }
+    r.notes.insert(r.notes.end(), r.tf.notes.begin(), r.tf.notes.end());
+    for (const auto& n : r.output.notes) r.notes.push_back(n);
+    r.poles = locate_poles(r.tf.poles, ctx);
+    r.dominant = dominant_poles(r.tf, r.poles, ctx);
+    r.id = identify(r.tf.g, ctx);
+    r.notes.insert(r.notes.end(), r.id.notes.begin(), r.id.notes.end());
+
+    if (!opt.steps) return r;
+    core::derivation& d = r.steps;
+    {
+        core::step& st = d.add("Input", input.standard ? "The test signal and its transform."
+                                                        : "The input for t >= 0 and its transform.");
+        math_line l;
+        l.note("r(t)", "r(t)").eq() << input.r_t;
+        st.math.push_back(l);
+        math_line m;
+        m.note("R(s)", "R(s)").eq() << input.R_s;
+        st.math.push_back(m);
+    }
+    {
+        core::step& st = d.add("Output transform", "C(s) = G(s) R(s).");
+        math_line l;
+        l.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq() << r.C_s;
+        st.math.push_back(l);
+    }
+    if (r.output.has_result) {
+        append_steps(d, r.output.steps, "");
+    } else {
+        for (const auto& c : r.output.cases)
+            append_steps(d, c.result.steps, "Case " + c.condition + ": ");
+    }
+    {
+        core::step& st = d.add("Error", "e(t) = r(t) - c(t); its transform is E(s) = R(s) - C(s) "
+                                        "= R(s) (1 - G(s)).");
+        math_line l;
+        l.note("E(s)", "E(s)").eq() << r.E_s;
+        st.math.push_back(l);
+        if (r.has_result) {
+            math_line m;
+            m.note("e(t) = r(t) - c(t)", "e(t) = r(t) - c(t)").eq() << r.e_t;
+            st.math.push_back(m);
+        } else {
+            for (const auto& c : r.cases) {
+                math_line m;
+                m.note("Case " + c.condition + ": e(t)",
+                       "\\text{Case } " + c.condition_latex + ":\\ e(t)")
+                    .eq()
+                    << c.error;
+                st.math.push_back(m);
+            }
+        }
+    }
+    {
+        core::step& st =
+            d.add("Final value theorem",
+                  "c(oo) = lim_{s->0} s C(s) and e(oo) = lim_{s->0} s E(s) hold only when every "
+                  "pole of s C(s) (resp. s E(s)) lies in the open left half-plane; otherwise the "
+                  "limit of s F(s) exists but says nothing about f(t).");
+        if (r.has_result) {
+            st.math.push_back(fvt_line("c(oo)", "c(\\infty)", r.final_value));
+            st.math.push_back(fvt_line("e(oo)", "e(\\infty)", r.final_error));
+        } else {
+            for (const auto& c : r.cases) {
+                math_line h;
+                h.note("Case " + c.condition + ":", "\\text{Case } " + c.condition_latex + ":");
+                st.math.push_back(h);
+                st.math.push_back(fvt_line("c(oo)", "c(\\infty)", c.final_value));
+                st.math.push_back(fvt_line("e(oo)", "e(\\infty)", c.final_error));
+            }
+        }
+    }
+    identification_steps(r.id, ctx, d);
+    if (r.dominant.available && !r.dominant.next.empty()) {
+        core::step& st = d.add(
+            "Dominant poles",
+            "The poles nearest the jw axis decay slowest and dominate the response; when the "
+            "next poles are at least 5 times as far from the axis, the dominant poles alone "
+            "with the same DC gain G(0) approximate G.");
+        math_line l;
+        l.note("dominant", "\\text{dominant}");
+        for (const auto& p : r.dominant.poles) l.note(" ", "\\ ") << p;
+        st.math.push_back(l);
+        math_line n;
+        n.note("next", "\\text{next}");
+        for (const auto& p : r.dominant.next) n.note(" ", "\\ ") << p;
+        st.math.push_back(n);
+        if (r.dominant.ratio) {
+            math_line q;
+            q.note("ratio of real parts", "\\text{ratio of real parts}").eq();
+            if (r.dominant.has_ratio_exact)
+                q << r.dominant.ratio_exact;
+            else
+                q << numeric(*r.dominant.ratio);
+            st.math.push_back(q);
+        }
+        if (r.dominant.reduced) {
+            math_line m;
+            m.note("G(s) ~ ", "G(s) \\approx ") << r.dominant.reduced_model;
+            st.math.push_back(m);
+        }
+    }
+    (void)s;
+    return r;
+}
+
+compiled_response compile_response(const response_result& r) {
+    if (!r.has_result)
+        throw unsupported_error("the response is split into parameter cases; add assumptions "
+                                "(--assume) that select one before sampling");
+    if (!r.parameters.empty()) {
+        std::string names;
+        for (const auto& p : r.parameters) names += (names.empty() ? "" : ", ") + core::to_text(p);
+        throw unsupported_error("sampling needs numbers: the response depends on " + names +
+                                " (put the values into G)");
+    }
+    compiled_response m;
+    m.output = laplace::compile_modes(r.output);
+    m.error = laplace::compile_modes(r.error);
+    auto fv = [](const laplace::theorem_value& v, bool& has, double& x) {
+        if (!v.applies) return;
+        ex f = GiNaC::evalf(v.value);
+        if (!is_a<numeric>(f) || !ex_to<numeric>(f).is_real()) return;
+        has = true;
+        x = ex_to<numeric>(f).to_double();
+    };
+    fv(r.final_value, m.has_final_value, m.final_value);
+    fv(r.final_error, m.has_final_error, m.final_error);
+    return m;
+}
+
+sampled_response sample_response(const compiled_response& m, std::size_t n, double tmax) {
+    sampled_response s;
+    if (n == 0) return s;
+    double dt = n > 1 ? tmax / static_cast<double>(n - 1) : 0;
+    s.t.resize(n);
+    for (std::size_t i = 0; i < n; ++i) s.t[i] = dt * static_cast<double>(i);
+    s.c = mode_sum(m.output).sample(0, dt, n);
+    s.e = mode_sum(m.error).sample(0, dt, n);
+    return s;
+}
+
+double default_tmax(const response_result& r) {
+    double slow = 0;
+    bool any = false;
+    for (const auto& p : r.poles) {
+        if (!p.numeric) return 10;
+        double re = std::abs(p.approx.real());
+        double mag = std::abs(p.approx);
+        double rate = p.region == -1 ? re : (mag > 0 ? mag : 1);
+        if (!any || rate < slow) slow = rate;
+        any = true;
+    }
+    if (!any || !(slow > 0)) return 10;
+    double T = 8 / slow;
+    if (!r.tf.g.delay.is_zero()) {
+        ex d = GiNaC::evalf(r.tf.g.delay);
+        if (is_a<numeric>(d)) T += ex_to<numeric>(d).to_double();
+    }
+    return T;
+}
+
+core::verification verify_response(const response_result& r, const core::context& ctx) {
+    core::verification v;
+    v.done = true;
+    v.what = "c(t) and e(t) transformed back by the rules against C(s) and E(s) at 4 complex "
+             "points, and c + e = r at 3 times (40 digits)";
+    const ex &s = ctx.s(), &t = ctx.t();
+    struct item {
+        ex c, e, C, E;
+    };
+    std::vector<item> items;
+    if (r.has_result)
+        items.push_back({r.c_t, r.e_t, r.C_s, r.E_s});
+    else
+        for (size_t i = 0; i < r.cases.size(); ++i) {
+            if (r.output.cases.size() > i && r.output.cases[i].restricted) continue;
+            items.push_back({r.cases[i].output, r.cases[i].error, r.C_s, r.E_s});
+        }
+    long old = GiNaC::Digits;
+    GiNaC::Digits = 40;
+    auto rel = [](const ex& a, const ex& b) {
+        ex x = GiNaC::evalf(a), y = GiNaC::evalf(b);
+        if (!is_a<numeric>(x) || !is_a<numeric>(y)) return 1.0;
+        std::complex<double> p = core::to_complex(ex_to<numeric>(x)),
+                             q = core::to_complex(ex_to<numeric>(y));
+        return std::abs(p - q) / std::max(1.0, std::abs(q));
+    };
+    try {
+        for (const auto& it : items) {
+            GiNaC::exmap vals = sample_point(it.C + it.c + it.e, ctx);
+            for (int which = 0; which < 2; ++which) {
+                ex f = which == 0 ? it.c : it.e, F = which == 0 ? it.C : it.E;
+                laplace::forward_result fr =
+                    laplace::laplace_transform(f, ctx, laplace::builtin_rules(), false);
+                if (!fr.has_result) {
+                    v.passed = false;
+                    continue;
+                }
+                for (int k = 0; k < 4; ++k) {
+                    GiNaC::exmap m = vals;
+                    m[s] = numeric(9 + 4 * k, 10) + GiNaC::I * numeric(3 + 5 * k, 10);
+                    double e = rel(fr.result.subs(m), F.subs(m));
+                    v.max_error = std::max(v.max_error, e);
+                    if (!(e <= 1e-12)) v.passed = false;
+                }
+            }
+            // c + e = r away from t = 0 (impulses are at t = 0 or at a delay)
+            for (double tv : {0.37, 1.3, 2.9}) {
+                GiNaC::exmap m = vals;
+                m[t] = numeric(tv);
+                ex sum = (it.c + it.e).subs(m), want = r.input.r_t.subs(m);
+                auto drop = [](const ex& e) {
+                    return e.subs(GiNaC::lst{GiNaC::DiracDelta(GiNaC::wild(0), GiNaC::wild(1))},
+                                  GiNaC::lst{0});
+                };
+                double e = rel(drop(sum), drop(want));
+                v.max_error = std::max(v.max_error, e);
+                if (!(e <= 1e-12)) v.passed = false;
+            }
+        }
+    } catch (const std::exception& ex_) {
+        v.passed = false;
+        v.what += std::string(" (failed: ") + ex_.what() + ")";
+    }
+    GiNaC::Digits = old;
+    return v;
+}
+
+} // namespace sdomain::response

@@ -1,0 +1,89 @@
+// The time response c(t) = L^-1[G(s) R(s)] of a system G = C(s)/R(s) to a test signal, in
+// closed form through laplace::inverse_laplace (real form, symbolic parameters, cases when
+// the assumptions leave the damping open), the error e(t) = r(t) - c(t) = L^-1[R(s)(1 -
+// G(s))], the final values by the final value theorem with its applicability check, the
+// dominant poles with the reduced model, and the first/second-order identification.
+#pragma once
+
+#include "core/context.h"
+#include "core/derivation.h"
+#include "core/transfer_function.h"
+#include "core/verification.h"
+#include "laplace/inverse.h"
+#include "laplace/modes.h"
+#include "response/identify.h"
+#include "response/poles.h"
+#include "response/signals.h"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace sdomain::response {
+
+struct response_options {
+    bool steps = true;
+};
+
+/// One parametric case of the answer.
+struct response_case {
+    std::string condition, condition_latex;
+    GiNaC::ex output;                     ///< c(t)
+    GiNaC::ex error;                      ///< e(t)
+    laplace::theorem_value final_value;   ///< c(oo)
+    laplace::theorem_value final_error;   ///< e(oo)
+    const laplace::inverse_result* output_inverse = nullptr; ///< into response_result::output
+};
+
+struct response_result {
+    GiNaC::ex G;        ///< as given
+    core::tf_result tf; ///< normalised, poles, zeros, DC gain
+    input_signal input;
+    GiNaC::ex C_s;      ///< G(s) R(s)
+    GiNaC::ex E_s;      ///< R(s) (1 - G(s))
+    laplace::inverse_result output; ///< c(t) (its cases, if any)
+    laplace::inverse_result error;  ///< e(t)
+    bool has_result = true;         ///< false: the answer is given by `cases`
+    GiNaC::ex c_t, e_t;             ///< when has_result
+    laplace::theorem_value final_value, final_error;
+    std::vector<response_case> cases;
+    std::vector<pole_location> poles;
+    dominant_result dominant;
+    identification id;
+    bool exact = true;
+    std::vector<GiNaC::ex> parameters; ///< the parameters the answer depends on
+    std::vector<std::string> notes;
+    core::derivation steps;
+    core::verification check;
+};
+
+response_result analyze_response(const GiNaC::ex& G, const input_signal& input,
+                                 const core::context& ctx, const response_options& opt = {});
+
+/// c(t) and e(t) compiled for sampling (and plotting): the modes of the closed form, in
+/// complex double, with the final values. Throws unsupported_error when parameters remain
+/// or the answer is split into cases.
+struct compiled_response {
+    laplace::compiled_modes output, error;
+    bool has_final_value = false, has_final_error = false;
+    double final_value = 0, final_error = 0;
+};
+compiled_response compile_response(const response_result& r);
+
+/// Uniform samples t_i = i * tmax / (n - 1), i < n, of c and e.
+struct sampled_response {
+    std::vector<double> t, c, e;
+};
+sampled_response sample_response(const compiled_response& m, std::size_t n, double tmax);
+
+/// A time span that shows the response: 8 time constants of the slowest decaying pole
+/// (10 / |p| for a pole at the origin or on the axis, 10 when nothing decides it).
+double default_tmax(const response_result& r);
+
+/// --verify: c(t) and e(t) of each case transformed back by the forward rules and compared
+/// with C(s) and E(s) at complex sample points, and c + e = r checked at sample times
+/// (40 digits, parameters at sample values inside their bounds).
+core::verification verify_response(const response_result& r, const core::context& ctx);
+
+} // namespace sdomain::response
