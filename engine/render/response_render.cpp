@@ -5,7 +5,9 @@
 #include "render/json_support.h"
 #include "render/report.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 
 namespace sdomain::render {
@@ -15,6 +17,13 @@ using response::limit_value;
 using response::spec_value;
 
 namespace {
+
+// A number for reading (10 significant digits); JSON keeps the full double.
+std::string short_number(double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.10g", x);
+    return buf;
+}
 
 json opt_number(const std::optional<double>& v) {
     if (!v || !std::isfinite(*v)) return nullptr;
@@ -109,7 +118,8 @@ void put_dominant(json& j, const response::dominant_result& d) {
         j["dominant_ratio"] = nullptr;
     j["dominant_ratio_value"] = opt_number(d.ratio);
     if (d.reduced) {
-        put_expr(j, "reduced_model", d.reduced_model);
+        j["reduced_model"] = core::fraction_text(d.reduced_num, d.reduced_den);
+        j["reduced_model_latex"] = core::fraction_latex(d.reduced_num, d.reduced_den);
         j["reduced_model_exact"] = d.reduced_exact;
     } else {
         j["reduced_model"] = nullptr;
@@ -135,8 +145,7 @@ std::vector<field> identification_fields(const response::identification& id) {
         if (!core::has_symbol(id.first.cT)) {
             json n = number_value(id.first.cT);
             if (n.is_number())
-                c.note(" = " + core::format_double(n.get<double>()),
-                       " = " + core::format_double(n.get<double>()));
+                c.note(" = " + short_number(n.get<double>()), " = " + short_number(n.get<double>()));
         }
         f.push_back({"c(T)", c});
         f.push_back({"initial slope", expr_line(id.first.slope)});
@@ -187,7 +196,7 @@ std::string render_response(const response::response_result& r, const options& o
         put_expr(in, "r", r.input.r_t);
         put_expr(in, "R", r.input.R_s);
         j["input"] = in;
-        put_expr(j, "transform", r.C_s);
+        put_expr(j, "transform", r.C_shown);
         put_expr(j, "error_transform", r.E_s);
         if (r.has_result) {
             put_expr(j, "output", r.c_t);
@@ -228,7 +237,7 @@ std::string render_response(const response::response_result& r, const options& o
     report rep;
     rep.title = "Time response (" + r.input.name + " input)";
     math_line head;
-    head.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq() << r.C_s;
+    head.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq() << r.C_shown;
     std::vector<math_line> lines{head};
     if (r.has_result) {
         math_line c, e;
@@ -262,7 +271,11 @@ std::string render_response(const response::response_result& r, const options& o
             q.note(")", ")");
             f.push_back({"distance ratio", q});
         }
-        if (r.dominant.reduced) f.push_back({"reduced model", expr_line(r.dominant.reduced_model)});
+        if (r.dominant.reduced) {
+            math_line m;
+            m.frac(r.dominant.reduced_num, r.dominant.reduced_den);
+            f.push_back({"reduced model", m});
+        }
     } else {
         f.push_back({"dominant poles", text_line(r.dominant.note)});
     }
@@ -335,7 +348,7 @@ void put_opt_expr(json& j, const std::string& key, bool has, const ex& e) {
 math_line value_cell(const std::optional<double>& v, const char* suffix = "") {
     math_line m;
     if (v)
-        m.note(core::format_double(*v) + suffix, core::format_double(*v) + suffix);
+        m.note(short_number(*v) + suffix, short_number(*v) + suffix);
     else
         m.note("-", "-");
     return m;
@@ -353,9 +366,8 @@ math_line formula_cell(const spec_value& v, bool approx) {
     m.note(g + " = ", gl + " = ") << f;
     if (!core::has_symbol(f)) {
         json n = number_value(f);
-        if (n.is_number())
-            m.note(" = " + core::format_double(n.get<double>()),
-                   " = " + core::format_double(n.get<double>()));
+        std::string x = n.is_number() ? short_number(n.get<double>()) : "";
+        if (!x.empty() && x != core::to_text(f)) m.note(" = " + x, " = " + x);
     }
     return m;
 }
@@ -474,8 +486,8 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
                       formula_cell(r.tp, true)});
     math_line mp = value_cell(r.Mp.value);
     if (r.Mp.value)
-        mp.note(" (" + core::format_double(100 * *r.Mp.value) + "%)",
-                "\\ (" + core::format_double(100 * *r.Mp.value) + "\\%)");
+        mp.note(" (" + short_number(100 * *r.Mp.value) + "%)",
+                "\\ (" + short_number(100 * *r.Mp.value) + "\\%)");
     t.rows.push_back({text_line("Mp"), mp, formula_cell(r.Mp, false), formula_cell(r.Mp, true)});
     t.rows.push_back({text_line("ts (" + std::to_string(r.band_percent) + "%)"),
                       value_cell(r.ts.value), formula_cell(r.ts, false), formula_cell(r.ts, true)});

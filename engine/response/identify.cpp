@@ -1,5 +1,6 @@
 #include "response/identify.h"
 
+#include "core/expr_util.h"
 #include "core/print.h"
 #include "core/radicals.h"
 #include "response/decide.h"
@@ -74,6 +75,7 @@ identification identify(const core::rational_function& g, const core::context& c
         return id;
     }
     q.wn = core::sqrt_simplified(r0, ctx);
+    if (core::has_symbol(r0)) q.wn = shorter(q.wn, GiNaC::sqrt(r0)); // sqrt(K/J)
     q.zeta = tidy(r1 / (2 * q.wn));
     q.sigma = tidy(r1 / 2);
     if (s0 == 2)
@@ -160,7 +162,8 @@ void identification_steps(const identification& id, const core::context& ctx,
         math_line l;
         l.note("wn^2 = a0/a2", "\\omega_n^2 = \\frac{a_0}{a_2}").eq();
         l.frac(q.a0, q.a2);
-        if (!q.wn.is_zero()) l.eq() << GiNaC::normal(q.a0 / q.a2);
+        ex r0 = GiNaC::normal(q.a0 / q.a2);
+        if (core::to_text(r0) != core::fraction_text(q.a0, q.a2)) l.eq() << r0;
         st.math.push_back(l);
     }
     if (q.wn.is_zero()) return;

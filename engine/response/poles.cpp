@@ -69,6 +69,9 @@ stability_verdict decide_stability(const core::poly& den, const std::vector<pole
                                    const core::context& ctx) {
     stability_verdict v;
     bool open = false;
+    int listed = 0;
+    for (const auto& p : poles) listed += p.multiplicity;
+    if (listed < den.degree()) open = true; // a factor whose roots have no closed form
     for (const auto& p : poles) {
         if (p.region == 1) v.rhp.push_back(p.value);
         if (p.region == 0) v.jw.push_back(p.value);
@@ -227,6 +230,8 @@ dominant_result dominant_poles(const core::tf_result& tf, const std::vector<pole
     ex k = GiNaC::normal(tf.dc_gain * P0);
     d.reduced = true;
     d.reduced_model = k / P;
+    d.reduced_num = k;
+    d.reduced_den = P;
     for (const auto& z : tf.zeros.roots) {
         if (core::has_symbol(z.value)) continue;
         std::complex<double> zv = z.has_approx ? z.approx : approx_of(z.value);

@@ -57,6 +57,7 @@ struct dominant_result {
     bool has_ratio_exact = false;
     bool reduced = false;             ///< ratio >= 5: the reduced model is given
     GiNaC::ex reduced_model;          ///< G(0) prod(-p) / prod(s - p) over the dominant group
+    GiNaC::ex reduced_num, reduced_den; ///< its numerator and denominator (as written)
     bool reduced_exact = true;
     std::string note;
 };

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace sdomain::response {
 
@@ -25,6 +26,12 @@ std::optional<double> number_of(const ex& e) {
     ex v = GiNaC::evalf(e);
     if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) return std::nullopt;
     return ex_to<numeric>(v).to_double();
+}
+
+std::string short_number(double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.10g", x);
+    return buf;
 }
 
 void formula(spec_value& v, const ex& f, const std::string& general, const std::string& latex) {
@@ -77,7 +84,9 @@ void second_order_formulas(specs_result& r) {
         approximation(r.ts, plus_delay(4 / sigma), "4/(zeta*wn)", "\\frac{4}{\\zeta\\omega_n}");
     else
         approximation(r.ts, plus_delay(3 / sigma), "3/(zeta*wn)", "\\frac{3}{\\zeta\\omega_n}");
-    approximation(r.td, plus_delay((1 + numeric(7, 10) * zeta) / wn), "(1 + 0.7*zeta)/wn",
+    ex td = (1 + numeric(7, 10) * zeta) / wn, tdn = GiNaC::normal(td);
+    if (core::to_text(tdn).size() < core::to_text(td).size()) td = tdn;
+    approximation(r.td, plus_delay(td), "(1 + 0.7*zeta)/wn",
                   "\\frac{1 + 0.7\\zeta}{\\omega_n}");
 }
 
@@ -108,7 +117,8 @@ math_line formula_line(const std::string& name, const std::string& latex_name,
     l.eq() << f;
     if (!core::has_symbol(f)) {
         auto x = number_of(f);
-        if (x) l.note(" = " + core::format_double(*x), " = " + core::format_double(*x));
+        std::string t = x ? short_number(*x) : "";
+        if (!t.empty() && t != core::to_text(f)) l.note(" = " + t, " = " + t);
     }
     return l;
 }
@@ -271,8 +281,13 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         l.note("G(s)", "G(s)").eq() << r.tf.expr;
         st.math.push_back(l);
         math_line p;
-        p.note("poles:", "\\text{poles:}");
-        for (const auto& x : r.poles) p.note(" ", "\\ ") << x.value;
+        p.note("poles: ", "\\text{poles: }");
+        bool first = true;
+        for (const auto& x : r.poles) {
+            if (!first) p.note(", ", ",\\ ");
+            first = false;
+            p << x.value;
+        }
         st.math.push_back(p);
         math_line c;
         c.note("c(oo) = G(0)", "c(\\infty) = G(0)").eq() << r.final_value;
@@ -284,8 +299,11 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
                                "The specifications of a higher-order system are governed by "
                                "the poles nearest the jw axis; their zeta and wn describe it.");
         math_line l;
-        l.note("dominant", "\\text{dominant}");
-        for (const auto& p : r.dominant.poles) l.note(" ", "\\ ") << p;
+        l.note("dominant: ", "\\text{dominant: }");
+        for (size_t i = 0; i < r.dominant.poles.size(); ++i) {
+            if (i) l.note(", ", ",\\ ");
+            l << r.dominant.poles[i];
+        }
         st.math.push_back(l);
         if (r.has_damping) {
             math_line z;
@@ -329,8 +347,8 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         auto val = [&](const char* n, const char* nl, std::optional<double> v) {
             if (!v) return;
             math_line l;
-            l.note(std::string(n) + " = " + core::format_double(*v),
-                   std::string(nl) + " = " + core::format_double(*v));
+            l.note(std::string(n) + " = " + short_number(*v),
+                   std::string(nl) + " = " + short_number(*v));
             st.math.push_back(l);
         };
         val("td", "t_d", r.td.value);

@@ -58,6 +58,7 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     r.input = input;
     r.tf = core::analyze_tf(G, ctx);
     ex Gn = r.tf.expr;
+    r.C_shown = G * input.R_s;
     bool delayed = !r.tf.g.delay.is_zero() || input.R_s.has(GiNaC::exp(GiNaC::wild()));
     if (delayed) {
         r.C_s = Gn * input.R_s;
@@ -138,7 +139,8 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     {
         core::step& st = d.add("Output transform", "C(s) = G(s) R(s).");
         math_line l;
-        l.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq() << r.C_s;
+        l.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq() << r.C_shown;
+        if (!r.C_shown.is_equal(r.C_s)) l.eq() << r.C_s;
         st.math.push_back(l);
     }
     if (r.output.has_result) {
@@ -195,12 +197,18 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
             "next poles are at least 5 times as far from the axis, the dominant poles alone "
             "with the same DC gain G(0) approximate G.");
         math_line l;
-        l.note("dominant", "\\text{dominant}");
-        for (const auto& p : r.dominant.poles) l.note(" ", "\\ ") << p;
+        l.note("dominant: ", "\\text{dominant: }");
+        for (size_t i = 0; i < r.dominant.poles.size(); ++i) {
+            if (i) l.note(", ", ",\\ ");
+            l << r.dominant.poles[i];
+        }
         st.math.push_back(l);
         math_line n;
-        n.note("next", "\\text{next}");
-        for (const auto& p : r.dominant.next) n.note(" ", "\\ ") << p;
+        n.note("next: ", "\\text{next: }");
+        for (size_t i = 0; i < r.dominant.next.size(); ++i) {
+            if (i) n.note(", ", ",\\ ");
+            n << r.dominant.next[i];
+        }
         st.math.push_back(n);
         if (r.dominant.ratio) {
             math_line q;
@@ -213,7 +221,7 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
         }
         if (r.dominant.reduced) {
             math_line m;
-            m.note("G(s) ~ ", "G(s) \\approx ") << r.dominant.reduced_model;
+            m.note("G(s) ~ ", "G(s) \\approx ").frac(r.dominant.reduced_num, r.dominant.reduced_den);
             st.math.push_back(m);
         }
     }

@@ -40,7 +40,8 @@ struct response_result {
     GiNaC::ex G;        ///< as given
     core::tf_result tf; ///< normalised, poles, zeros, DC gain
     input_signal input;
-    GiNaC::ex C_s;      ///< G(s) R(s)
+    GiNaC::ex C_s;      ///< G(s) R(s) (normalised)
+    GiNaC::ex C_shown;  ///< G(s) R(s) with G as given (for display)
     GiNaC::ex E_s;      ///< R(s) (1 - G(s))
     laplace::inverse_result output; ///< c(t) (its cases, if any)
     laplace::inverse_result error;  ///< e(t)
