@@ -1,5 +1,6 @@
 #include "response/decide.h"
 
+#include "core/assumptions.h"
 #include "core/expr_util.h"
 #include "core/print.h"
 #include "core/sign.h"
@@ -112,24 +113,76 @@ condition_text sign_condition(const ex& e, int sign, const core::context& ctx) {
 }
 
 GiNaC::exmap sample_point(const ex& e, const core::context& ctx, int seed) {
+    static const int two_sided[][2] = {{2, 5}, {1, 7}, {3, 4}, {1, 2}, {9, 10}, {1, 20}, {5, 8}};
+    static const int one_sided[][2] = {{3, 7}, {1, 10}, {2, 1}, {5, 1}, {1, 3}, {9, 1}, {7, 5}};
+    static const int free_values[][2] = {{53, 35}, {1, 2}, {2, 1}, {-1, 2}, {5, 1}, {-3, 1}, {3, 10}};
     GiNaC::exmap m;
     int k = seed;
     for (const auto& p : ctx.parameters_in(e)) {
         core::bounds b = ctx.bounds_of(p);
-        numeric step(k % 5 + 3, 7);
+        int i = k % 7;
         numeric v;
         if (b.lower && b.upper)
-            v = *b.lower + (*b.upper - *b.lower) * numeric(k % 5 + 2, 2 * (k % 5) + 5);
+            v = *b.lower + (*b.upper - *b.lower) * numeric(two_sided[i][0], two_sided[i][1]);
         else if (b.lower)
-            v = *b.lower + step;
+            v = *b.lower + numeric(one_sided[i][0], one_sided[i][1]);
         else if (b.upper)
-            v = *b.upper - step;
+            v = *b.upper - numeric(one_sided[i][0], one_sided[i][1]);
         else
-            v = numeric(11, 10) + step;
+            v = numeric(free_values[i][0], free_values[i][1]);
         m[p] = v;
-        ++k;
+        k = k / 7 + k % 7 + 1; // the next parameter takes another slot
     }
     return m;
+}
+
+bool sample_satisfying(const ex& e, const core::context& ctx, GiNaC::exmap& out) {
+    ex all = e;
+    for (const auto& a : ctx.assumptions()) all += a.expr;
+    for (int seed = 0; seed < 60; ++seed) {
+        GiNaC::exmap m = sample_point(all, ctx, seed);
+        bool ok = true;
+        for (const auto& a : ctx.assumptions()) {
+            ex v = GiNaC::evalf(a.expr.subs(m));
+            if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
+                ok = false;
+                break;
+            }
+            double x = ex_to<numeric>(v).to_double();
+            bool holds = a.rel == core::relation::lt   ? x < 0
+                         : a.rel == core::relation::le ? x <= 0
+                         : a.rel == core::relation::gt ? x > 0
+                         : a.rel == core::relation::ge ? x >= 0
+                         : a.rel == core::relation::eq ? x == 0
+                                                       : x != 0;
+            if (!holds) {
+                ok = false;
+                break;
+            }
+        }
+        if (ok) {
+            out = m;
+            return true;
+        }
+    }
+    return false;
+}
+
+bool with_condition(const core::context& ctx, const std::string& condition, core::context& out) {
+    out = ctx;
+    size_t at = 0;
+    try {
+        while (at <= condition.size()) {
+            size_t amp = condition.find(" & ", at);
+            std::string part = condition.substr(at, amp == std::string::npos ? amp : amp - at);
+            core::add_assumption(out, part);
+            if (amp == std::string::npos) break;
+            at = amp + 3;
+        }
+    } catch (const std::exception&) {
+        return false;
+    }
+    return true;
 }
 
 } // namespace sdomain::response

@@ -25,7 +25,16 @@ struct condition_text {
 };
 condition_text sign_condition(const GiNaC::ex& e, int sign, const core::context& ctx);
 
-/// e with every parameter replaced by a value allowed by its bounds, for sampling checks.
+/// Values for the parameters of e inside their bounds (`seed` picks among several), for
+/// sampling checks.
 GiNaC::exmap sample_point(const GiNaC::ex& e, const core::context& ctx, int seed = 0);
+
+/// A sample point at which every assumption of ctx holds (tried numerically over up to 60
+/// seeds); false when none was found.
+bool sample_satisfying(const GiNaC::ex& e, const core::context& ctx, GiNaC::exmap& out);
+
+/// ctx plus the assumptions of a case condition ("zeta < 1", "a == b & K > 2"); false when
+/// the condition cannot be read as assumptions.
+bool with_condition(const core::context& ctx, const std::string& condition, core::context& out);
 
 } // namespace sdomain::response

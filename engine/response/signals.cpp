@@ -58,14 +58,11 @@ input_signal read_input(const std::string& text, core::context& ctx, int column_
     opt.on_function = [&](const std::string& n, const std::vector<ex>& args, int, ex& result) {
         return laplace::time_function_hook(n, args, ctx, result);
     };
-    std::vector<std::string> before;
-    for (const auto& p : ctx.parameters()) before.push_back(core::to_text(p));
     ex value = core::parse(text, ctx, opt).value;
     if (!value.has(t)) {
         // a name that is not a signal became a parameter: say which
         for (const auto& p : ctx.parameters_in(value)) {
             std::string pn = core::to_text(p);
-            if (std::find(before.begin(), before.end(), pn) != before.end()) continue;
             size_t at = text.find(pn);
             throw input_error("unknown input '" + pn +
                                   "': use step, impulse, ramp, parabola or an expression in t "

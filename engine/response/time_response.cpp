@@ -292,16 +292,18 @@ core::verification verify_response(const response_result& r, const core::context
              "points, and c + e = r at 3 times (40 digits)";
     const ex &s = ctx.s(), &t = ctx.t();
     struct item {
-        ex c, e, C, E;
+        ex c, e;
+        std::string condition;
     };
     std::vector<item> items;
     if (r.has_result)
-        items.push_back({r.c_t, r.e_t, r.C_s, r.E_s});
+        items.push_back({r.c_t, r.e_t, ""});
     else
         for (size_t i = 0; i < r.cases.size(); ++i) {
             if (r.output.cases.size() > i && r.output.cases[i].restricted) continue;
-            items.push_back({r.cases[i].output, r.cases[i].error, r.C_s, r.E_s});
+            items.push_back({r.cases[i].output, r.cases[i].error, r.cases[i].condition});
         }
+    int skipped = 0;
     long old = GiNaC::Digits;
     GiNaC::Digits = 40;
     auto rel = [](const ex& a, const ex& b) {
@@ -313,9 +315,15 @@ core::verification verify_response(const response_result& r, const core::context
     };
     try {
         for (const auto& it : items) {
-            GiNaC::exmap vals = sample_point(it.C + it.c + it.e, ctx);
+            core::context cc;
+            GiNaC::exmap vals;
+            if (!with_condition(ctx, it.condition, cc) ||
+                !sample_satisfying(r.C_s + r.E_s + it.c + it.e, cc, vals)) {
+                ++skipped;
+                continue;
+            }
             for (int which = 0; which < 2; ++which) {
-                ex f = which == 0 ? it.c : it.e, F = which == 0 ? it.C : it.E;
+                ex f = which == 0 ? it.c : it.e, F = which == 0 ? r.C_s : r.E_s;
                 laplace::forward_result fr =
                     laplace::laplace_transform(f, ctx, laplace::builtin_rules(), false);
                 if (!fr.has_result) {
@@ -349,6 +357,7 @@ core::verification verify_response(const response_result& r, const core::context
         v.what += std::string(" (failed: ") + ex_.what() + ")";
     }
     GiNaC::Digits = old;
+    if (skipped) v.what += "; " + std::to_string(skipped) + " case(s) without a sample point";
     return v;
 }
 
