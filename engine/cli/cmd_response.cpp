@@ -7,8 +7,10 @@
 #include "response/signals.h"
 #include "response/time_response.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <ostream>
 
 namespace sdomain::cli {
 namespace {
@@ -70,9 +72,24 @@ int run_response(invocation& inv) {
     if (sampled) {
         response::compiled_response m = response::compile_response(r);
         if (!inv.has("tmax")) tmax = response::default_tmax(r);
+        if (csv) {
+            // block by block: no series of 10^7 samples (or its text) is held in memory
+            if (inv.verify && r.check.done && !r.check.passed) return emit(inv, "", r.check);
+            const std::size_t block = 8192, total = static_cast<std::size_t>(n);
+            double dt = tmax / static_cast<double>(total - 1);
+            response::sampled_response s;
+            std::string text = "t,c,e\n";
+            text.reserve(block * 72);
+            for (std::size_t first = 0; first < total; first += block) {
+                response::sample_block(m, first, std::min(block, total - first), dt, s);
+                render::append_response_csv(s, text);
+                inv.os->write(text.data(), static_cast<std::streamsize>(text.size()));
+                text.clear();
+            }
+            return 0;
+        }
         response::sampled_response s =
             response::sample_response(m, static_cast<std::size_t>(n), tmax);
-        if (csv) return emit(inv, render::render_response_csv(s), r.check);
         if (inv.out.fmt != render::format::json)
             throw input_error("--samples writes data: use --format csv or --format json");
         return emit(inv, render::render_response(r, inv.out, &s), r.check);

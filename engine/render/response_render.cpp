@@ -298,9 +298,7 @@ std::string render_response(const response::response_result& r, const options& o
     return write(rep, opt);
 }
 
-std::string render_response_csv(const response::sampled_response& s) {
-    std::string out = "t,c,e\n";
-    out.reserve(out.size() + s.t.size() * 64);
+void append_response_csv(const response::sampled_response& s, std::string& out) {
     char buf[96];
     auto put = [&](double v, char end) {
         auto res = std::to_chars(buf, buf + sizeof buf - 1, v);
@@ -312,6 +310,12 @@ std::string render_response_csv(const response::sampled_response& s) {
         put(s.c[i], ',');
         put(s.e[i], '\n');
     }
+}
+
+std::string render_response_csv(const response::sampled_response& s) {
+    std::string out = "t,c,e\n";
+    out.reserve(out.size() + s.t.size() * 64);
+    append_response_csv(s, out);
     return out;
 }
 

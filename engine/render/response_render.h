@@ -14,8 +14,10 @@ namespace sdomain::render {
 /// `samples` (optional) are written into the JSON as {t, c, e}.
 std::string render_response(const response::response_result& r, const options& opt,
                             const response::sampled_response* samples = nullptr);
-/// t,c,e lines (shortest round-trip decimals).
+/// t,c,e lines (shortest round-trip decimals) with the header line.
 std::string render_response_csv(const response::sampled_response& s);
+/// The lines alone, appended to `out` (for writing block by block).
+void append_response_csv(const response::sampled_response& s, std::string& out);
 std::string render_specs(const response::specs_result& r, const options& opt);
 std::string render_sserror(const response::sserror_result& r, const options& opt);
 

@@ -242,6 +242,8 @@ compiled_response compile_response(const response_result& r) {
     compiled_response m;
     m.output = laplace::compile_modes(r.output);
     m.error = laplace::compile_modes(r.error);
+    m.c = mode_sum(m.output);
+    m.e = mode_sum(m.error);
     auto fv = [](const laplace::theorem_value& v, bool& has, double& x) {
         if (!v.applies) return;
         ex f = GiNaC::evalf(v.value);
@@ -254,14 +256,22 @@ compiled_response compile_response(const response_result& r) {
     return m;
 }
 
+void sample_block(const compiled_response& m, std::size_t first, std::size_t count, double dt,
+                  sampled_response& s) {
+    s.t.resize(count);
+    s.c.resize(count);
+    s.e.resize(count);
+    for (std::size_t i = 0; i < count; ++i) s.t[i] = dt * static_cast<double>(first + i);
+    double t0 = dt * static_cast<double>(first);
+    m.c.sample(t0, dt, count, s.c.data());
+    m.e.sample(t0, dt, count, s.e.data());
+}
+
 sampled_response sample_response(const compiled_response& m, std::size_t n, double tmax) {
-    sampled_response s;
-    if (n == 0) return s;
+    if (n == 0) return {};
     double dt = n > 1 ? tmax / static_cast<double>(n - 1) : 0;
-    s.t.resize(n);
-    for (std::size_t i = 0; i < n; ++i) s.t[i] = dt * static_cast<double>(i);
-    s.c = mode_sum(m.output).sample(0, dt, n);
-    s.e = mode_sum(m.error).sample(0, dt, n);
+    sampled_response s;
+    sample_block(m, 0, n, dt, s);
     return s;
 }
 

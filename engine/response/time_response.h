@@ -12,6 +12,7 @@
 #include "laplace/inverse.h"
 #include "laplace/modes.h"
 #include "response/identify.h"
+#include "response/mode_sum.h"
 #include "response/poles.h"
 #include "response/signals.h"
 
@@ -67,6 +68,7 @@ response_result analyze_response(const GiNaC::ex& G, const input_signal& input,
 /// or the answer is split into cases.
 struct compiled_response {
     laplace::compiled_modes output, error;
+    mode_sum c, e; ///< the same, prepared for sampling
     bool has_final_value = false, has_final_error = false;
     double final_value = 0, final_error = 0;
 };
@@ -77,6 +79,10 @@ struct sampled_response {
     std::vector<double> t, c, e;
 };
 sampled_response sample_response(const compiled_response& m, std::size_t n, double tmax);
+/// The samples i = first .. first + count - 1 of the grid t_i = i * dt into `out` (its
+/// storage reused: long series are written block by block without fresh memory).
+void sample_block(const compiled_response& m, std::size_t first, std::size_t count, double dt,
+                  sampled_response& out);
 
 /// A time span that shows the response: 8 time constants of the slowest decaying pole
 /// (10 / |p| for a pole at the origin or on the axis, 10 when nothing decides it).
