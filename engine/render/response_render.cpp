@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 
 namespace sdomain::render {
 
@@ -73,7 +73,8 @@ json identification_json(const response::identification& id) {
         o["class"] = q.cls.empty() ? json(nullptr) : json(q.cls);
         json cc = json::array();
         for (const auto& c : q.cases)
-            cc.push_back({{"condition", c.condition}, {"condition_latex", c.condition_latex},
+            cc.push_back({{"condition", c.condition},
+                          {"condition_latex", c.condition_latex},
                           {"class", c.cls}});
         o["class_cases"] = cc;
         put_expr(o, "discriminant", q.discriminant);
@@ -93,12 +94,11 @@ json poles_json(const std::vector<response::pole_location>& poles) {
         o["value"] = text(p.value);
         o["multiplicity"] = p.multiplicity;
         o["exact"] = p.exact;
-        if (p.numeric)
-            o["value_numeric"] = {p.approx.real(), p.approx.imag()};
-        o["half_plane"] = p.region == -1   ? json("left")
-                          : p.region == 0  ? json("axis")
-                          : p.region == 1  ? json("right")
-                                           : json(nullptr);
+        if (p.numeric) o["value_numeric"] = {p.approx.real(), p.approx.imag()};
+        o["half_plane"] = p.region == -1  ? json("left")
+                          : p.region == 0 ? json("axis")
+                          : p.region == 1 ? json("right")
+                                          : json(nullptr);
         a.push_back(o);
     }
     return a;
@@ -145,7 +145,8 @@ std::vector<field> identification_fields(const response::identification& id) {
         if (!core::has_symbol(id.first.cT)) {
             json n = number_value(id.first.cT);
             if (n.is_number())
-                c.note(" = " + short_number(n.get<double>()), " = " + short_number(n.get<double>()));
+                c.note(" = " + short_number(n.get<double>()),
+                       " = " + short_number(n.get<double>()));
         }
         f.push_back({"c(T)", c});
         f.push_back({"initial slope", expr_line(id.first.slope)});
@@ -165,8 +166,7 @@ std::vector<field> identification_fields(const response::identification& id) {
             for (const auto& c : q.cases) {
                 if (!first) m.note("; ", ";\\ ");
                 first = false;
-                m.note(c.condition + ": " + c.cls,
-                       c.condition_latex + ": \\text{" + c.cls + "}");
+                m.note(c.condition + ": " + c.cls, c.condition_latex + ": \\text{" + c.cls + "}");
             }
             f.push_back({"class", m});
         }
@@ -206,10 +206,18 @@ std::string render_response(const response::response_result& r, const options& o
         } else {
             j["output"] = nullptr;
             j["error"] = nullptr;
-            j["final_value"] = nullptr;
-            j["final_value_note"] = "depends on the case";
-            j["final_error"] = nullptr;
-            j["final_error_note"] = "depends on the case";
+            if (r.final_value.applies) {
+                put_theorem(j, "final_value", r.final_value);
+            } else {
+                j["final_value"] = nullptr;
+                j["final_value_note"] = "depends on the case";
+            }
+            if (r.final_error.applies) {
+                put_theorem(j, "final_error", r.final_error);
+            } else {
+                j["final_error"] = nullptr;
+                j["final_error_note"] = "depends on the case";
+            }
         }
         j["exact"] = r.exact;
         json cs = json::array();
@@ -252,10 +260,10 @@ std::string render_response(const response::response_result& r, const options& o
     in.note("r(t) = ", "r(t) = ") << r.input.r_t;
     in.note(",  R(s) = ", ",\\quad R(s) = ") << r.input.R_s;
     f.push_back({"input", in});
-    if (r.has_result) {
+    if (r.has_result || r.final_value.applies)
         f.push_back({"final value c(oo)", theorem_line(r.final_value)});
+    if (r.has_result || r.final_error.applies)
         f.push_back({"final error e(oo)", theorem_line(r.final_error)});
-    }
     f.push_back({"exact", text_line(r.exact ? "yes" : "no (numeric poles)")});
     if (r.dominant.available) {
         f.push_back({"dominant poles", pole_line(r.dominant.poles)});
@@ -395,11 +403,13 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
         j["class"] = r.cls.empty() ? json(nullptr) : json(r.cls);
         json cc = json::array();
         for (const auto& c : r.class_cases)
-            cc.push_back({{"condition", c.condition}, {"condition_latex", c.condition_latex},
+            cc.push_back({{"condition", c.condition},
+                          {"condition_latex", c.condition_latex},
                           {"class", c.cls}});
         j["class_cases"] = cc;
         j["damping_from"] = r.from_dominant ? json("dominant poles")
-                                            : r.has_damping ? json("system") : json(nullptr);
+                            : r.has_damping ? json("system")
+                                            : json(nullptr);
         put_opt_expr(j, "time_constant", r.has_time_constant, r.time_constant);
         put_expr(j, "final_value", r.final_value);
         j["final_value_value"] = number_value(r.final_value);
@@ -422,7 +432,8 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
         if (r.numeric) {
             put_expr(j, "step_response", r.step_response.result);
             json marks = json::array();
-            for (const auto& m : r.marks) marks.push_back({{"name", m.name}, {"t", m.t}, {"c", m.c}});
+            for (const auto& m : r.marks)
+                marks.push_back({{"name", m.name}, {"t", m.t}, {"c", m.c}});
             j["marks"] = marks;
         }
         j["dominant_poles"] = r.dominant.available ? expr_list(r.dominant.poles) : json(nullptr);
@@ -432,7 +443,8 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
         return dump(j);
     }
     report rep;
-    rep.title = "Transient specifications (unit step, " + std::to_string(r.band_percent) + "% band)";
+    rep.title =
+        "Transient specifications (unit step, " + std::to_string(r.band_percent) + "% band)";
     math_line head;
     head.note("G(s)", "G(s)").eq() << r.tf.expr;
     rep.display({head});
@@ -498,8 +510,7 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
     rep.add_table(t);
     std::vector<std::string> notes = r.notes;
     for (const auto* v : {&r.td, &r.tr, &r.tp, &r.Mp, &r.ts})
-        if (!v->note.empty() &&
-            std::find(notes.begin(), notes.end(), v->note) == notes.end())
+        if (!v->note.empty() && std::find(notes.begin(), notes.end(), v->note) == notes.end())
             notes.push_back(v->note);
     rep.notes = notes;
     rep.steps = &r.steps;
@@ -508,7 +519,9 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
 
 namespace {
 
-json limit_json(const limit_value& v) { return v.infinite ? json("oo") : json(text(v.value)); }
+json limit_json(const limit_value& v) {
+    return v.infinite ? json("oo") : json(text(v.value));
+}
 
 json limit_value_json(const limit_value& v) {
     if (v.infinite) return nullptr;
@@ -592,11 +605,11 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     f.push_back({"Ka", limit_cell(r.loop.Ka)});
     if (!r.unity) {
         f.push_back({"equivalent unity loop", expr_line(r.equivalent.open_loop)});
-        f.push_back({"its type",
-                     text_line(std::to_string(r.equivalent.type), std::to_string(r.equivalent.type))});
+        f.push_back({"its type", text_line(std::to_string(r.equivalent.type),
+                                           std::to_string(r.equivalent.type))});
     }
-    std::string st = r.stable ? (*r.stable ? "stable" : "unstable (" + r.stability_reason + ")")
-                              : "not decided";
+    std::string st =
+        r.stable ? (*r.stable ? "stable" : "unstable (" + r.stability_reason + ")") : "not decided";
     if (!r.stable && !r.conditions.empty()) {
         st = "stable when ";
         for (size_t i = 0; i < r.conditions.size(); ++i) st += (i ? " and " : "") + r.conditions[i];
@@ -609,8 +622,8 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     t.header = {"input", "r(t)", "e_ss"};
     t.rows.push_back({text_line("unit step"), text_line("1"), limit_cell(r.equivalent.step)});
     t.rows.push_back({text_line("unit ramp"), text_line("t"), limit_cell(r.equivalent.ramp)});
-    t.rows.push_back(
-        {text_line("unit parabola"), text_line("t^2/2", "t^2/2"), limit_cell(r.equivalent.parabola)});
+    t.rows.push_back({text_line("unit parabola"), text_line("t^2/2", "t^2/2"),
+                      limit_cell(r.equivalent.parabola)});
     rep.add_table(t);
     rep.notes = r.notes;
     rep.steps = &r.steps;

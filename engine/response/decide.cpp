@@ -107,7 +107,8 @@ condition_text sign_condition(const ex& e, int sign, const core::context& ctx) {
         if (ex_to<numeric>(c1).is_negative()) s = -s;
         const char* r = s < 0 ? " < " : s > 0 ? " > " : " == ";
         const char* rl = s < 0 ? " < " : s > 0 ? " > " : " = ";
-        return {core::to_text(p) + r + core::to_text(v), core::to_latex(p) + rl + core::to_latex(v)};
+        return {core::to_text(p) + r + core::to_text(v),
+                core::to_latex(p) + rl + core::to_latex(v)};
     }
     return {core::to_text(Ex) + rel + "0", core::to_latex(Ex) + rel_latex + "0"};
 }
@@ -115,7 +116,8 @@ condition_text sign_condition(const ex& e, int sign, const core::context& ctx) {
 GiNaC::exmap sample_point(const ex& e, const core::context& ctx, int seed) {
     static const int two_sided[][2] = {{2, 5}, {1, 7}, {3, 4}, {1, 2}, {9, 10}, {1, 20}, {5, 8}};
     static const int one_sided[][2] = {{3, 7}, {1, 10}, {2, 1}, {5, 1}, {1, 3}, {9, 1}, {7, 5}};
-    static const int free_values[][2] = {{53, 35}, {1, 2}, {2, 1}, {-1, 2}, {5, 1}, {-3, 1}, {3, 10}};
+    static const int free_values[][2] = {{53, 35}, {1, 2},  {2, 1}, {-1, 2},
+                                         {5, 1},   {-3, 1}, {3, 10}};
     GiNaC::exmap m;
     int k = seed;
     for (const auto& p : ctx.parameters_in(e)) {

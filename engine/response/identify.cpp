@@ -7,8 +7,8 @@
 
 namespace sdomain::response {
 
-using GiNaC::ex;
 using core::math_line;
+using GiNaC::ex;
 
 namespace {
 
@@ -76,7 +76,8 @@ identification identify(const core::rational_function& g, const core::context& c
     }
     q.wn = core::sqrt_simplified(r0, ctx);
     if (core::has_symbol(r0)) q.wn = shorter(q.wn, GiNaC::sqrt(r0)); // sqrt(K/J)
-    q.zeta = tidy(r1 / (2 * q.wn));
+    q.zeta = shorter(tidy(r1 / (2 * core::sqrt_simplified(r0, ctx))),
+                     tidy(q.a1 / (2 * core::sqrt_simplified(tidy(q.a0 * q.a2), ctx))));
     q.sigma = tidy(r1 / 2);
     if (s0 == 2)
         id.notes.push_back("wn = sqrt(a0/a2) needs a0/a2 > 0: " + core::to_text(r0) +
@@ -107,8 +108,7 @@ identification identify(const core::rational_function& g, const core::context& c
     return id;
 }
 
-void identification_steps(const identification& id, const core::context& ctx,
-                          core::derivation& d) {
+void identification_steps(const identification& id, const core::context& ctx, core::derivation& d) {
     if (id.has_first) {
         const first_order& f = id.first;
         core::step& st = d.add(
@@ -126,7 +126,7 @@ void identification_steps(const identification& id, const core::context& ctx,
             math_line c;
             c.note("c(t) = K (1 - e^(-t/T)),  c(T) = K (1 - e^-1)",
                    "c(t) = K\\left(1 - e^{-t/T}\\right),\\quad c(T) = K\\left(1 - e^{-1}\\right)")
-                .eq()
+                    .eq()
                 << f.cT;
             st.math.push_back(c);
         } else {
@@ -135,13 +135,12 @@ void identification_steps(const identification& id, const core::context& ctx,
             st.math.push_back(c);
             math_line c2;
             c2.note("c(T) = K - (K - c(0+)) e^-1", "c(T) = K - \\left(K - c(0^+)\\right)e^{-1}")
-                .eq()
+                    .eq()
                 << f.cT;
             st.math.push_back(c2);
         }
         math_line s;
-        s.note("dc/dt(0+) = (K - c(0+))/T", "\\dot c(0^+) = \\frac{K - c(0^+)}{T}").eq()
-            << f.slope;
+        s.note("dc/dt(0+) = (K - c(0+))/T", "\\dot c(0^+) = \\frac{K - c(0^+)}{T}").eq() << f.slope;
         st.math.push_back(s);
         math_line h;
         h.note("half-life = T ln 2", "t_{1/2} = T \\ln 2").eq() << f.half_life;
@@ -183,9 +182,9 @@ void identification_steps(const identification& id, const core::context& ctx,
         l.note("zeta = a1/(2 a2 wn)", "\\zeta = \\frac{a_1}{2 a_2 \\omega_n}").eq() << q.zeta;
         st.math.push_back(l);
     }
-    core::step& p = d.add("The poles",
-                          "The poles are s = -sigma ± j wd: sigma = zeta wn is the decay rate, "
-                          "wd = wn sqrt(1 - zeta^2) the damped natural frequency.");
+    core::step& p =
+        d.add("The poles", "The poles are s = -sigma ± j wd: sigma = zeta wn is the decay rate, "
+                           "wd = wn sqrt(1 - zeta^2) the damped natural frequency.");
     {
         math_line l;
         l.note("sigma = zeta wn", "\\sigma = \\zeta\\omega_n").eq() << q.sigma;
@@ -201,10 +200,10 @@ void identification_steps(const identification& id, const core::context& ctx,
         r.note(" ± I*", " \\pm j\\,") << q.wd;
         p.math.push_back(r);
     }
-    core::step& c = d.add("Damping",
-                          "0 < zeta < 1: underdamped (complex poles); zeta = 1: critically "
-                          "damped (equal real poles); zeta > 1: overdamped (two real poles); "
-                          "zeta = 0: undamped. The sign of a1^2 - 4 a0 a2 decides it.");
+    core::step& c =
+        d.add("Damping", "0 < zeta < 1: underdamped (complex poles); zeta = 1: critically "
+                         "damped (equal real poles); zeta > 1: overdamped (two real poles); "
+                         "zeta = 0: undamped. The sign of a1^2 - 4 a0 a2 decides it.");
     math_line l;
     l.note("a1^2 - 4 a0 a2", "a_1^2 - 4a_0a_2").eq() << q.discriminant;
     c.math.push_back(l);
@@ -215,8 +214,7 @@ void identification_steps(const identification& id, const core::context& ctx,
     } else {
         for (const auto& cc : q.cases) {
             math_line k;
-            k.note(cc.condition + ": " + cc.cls,
-                   cc.condition_latex + ":\\ \\text{" + cc.cls + "}");
+            k.note(cc.condition + ": " + cc.cls, cc.condition_latex + ":\\ \\text{" + cc.cls + "}");
             c.math.push_back(k);
         }
     }

@@ -27,30 +27,30 @@ struct class_case {
 };
 
 struct first_order {
-    GiNaC::ex T;          ///< time constant a1/a0
-    GiNaC::ex K;          ///< DC gain b0/a0
-    GiNaC::ex c0;         ///< c(0+) of the unit-step response (b1/a1; 0 when canonical)
-    GiNaC::ex cT;         ///< c(T) = K - (K - c0)/e (1 - e^-1 = 0.632 for K/(Ts+1), K = 1)
-    GiNaC::ex slope;      ///< initial slope (K - c0)/T
-    GiNaC::ex half_life;  ///< T ln 2: the transient halves every T ln 2
+    GiNaC::ex T;           ///< time constant a1/a0
+    GiNaC::ex K;           ///< DC gain b0/a0
+    GiNaC::ex c0;          ///< c(0+) of the unit-step response (b1/a1; 0 when canonical)
+    GiNaC::ex cT;          ///< c(T) = K - (K - c0)/e (1 - e^-1 = 0.632 for K/(Ts+1), K = 1)
+    GiNaC::ex slope;       ///< initial slope (K - c0)/T
+    GiNaC::ex half_life;   ///< T ln 2: the transient halves every T ln 2
     bool canonical = true; ///< the numerator is a constant
-    bool stable = true;   ///< T > 0 known (false: not known or not)
+    bool stable = true;    ///< T > 0 known (false: not known or not)
 };
 
 struct second_order {
-    GiNaC::ex a2, a1, a0;  ///< the denominator
+    GiNaC::ex a2, a1, a0; ///< the denominator
     GiNaC::ex wn, zeta, sigma, wd;
-    bool has_wd = false;   ///< wd is real: underdamped, or open (then valid when underdamped)
-    GiNaC::ex K;           ///< DC gain
+    bool has_wd = false;    ///< wd is real: underdamped, or open (then valid when underdamped)
+    GiNaC::ex K;            ///< DC gain
     GiNaC::ex discriminant; ///< a1^2 - 4 a0 a2: its sign decides the class
-    std::string cls;       ///< "" when open
+    std::string cls;        ///< "" when open
     std::vector<class_case> cases;
     bool canonical = true; ///< the numerator is a constant
     std::vector<GiNaC::ex> zeros;
 };
 
 struct identification {
-    int order = 0;          ///< degree of the denominator (after cancellation)
+    int order = 0; ///< degree of the denominator (after cancellation)
     bool has_first = false, has_second = false;
     first_order first;
     second_order second;
@@ -62,7 +62,6 @@ identification identify(const core::rational_function& g, const core::context& c
 
 /// Append the derivation: the comparison with the standard form, each formula with its
 /// substitution, the class (the course's order: wn, zeta, then the poles -sigma +- j wd).
-void identification_steps(const identification& id, const core::context& ctx,
-                          core::derivation& d);
+void identification_steps(const identification& id, const core::context& ctx, core::derivation& d);
 
 } // namespace sdomain::response

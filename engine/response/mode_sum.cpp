@@ -14,7 +14,9 @@ double ipow(double x, int k) {
     return r;
 }
 
-bool is_constant(const mode_sum::term& m) { return m.k == 0 && m.p == std::complex<double>(0, 0); }
+bool is_constant(const mode_sum::term& m) {
+    return m.k == 0 && m.p == std::complex<double>(0, 0);
+}
 
 constexpr std::size_t anchor_every = 1024;
 constexpr int lanes = 4;

@@ -79,8 +79,7 @@ stability_verdict decide_stability(const core::poly& den, const std::vector<pole
     }
     if (!v.rhp.empty() || !v.jw.empty()) {
         v.stable = false;
-        if (!v.rhp.empty())
-            v.reason = "poles in the right half-plane at " + pole_list_text(v.rhp);
+        if (!v.rhp.empty()) v.reason = "poles in the right half-plane at " + pole_list_text(v.rhp);
         if (!v.jw.empty())
             v.reason += (v.reason.empty() ? "" : "; ") +
                         std::string("poles on the imaginary axis at ") + pole_list_text(v.jw) +
@@ -156,10 +155,12 @@ dominant_result dominant_poles(const core::tf_result& tf, const std::vector<pole
         }
     std::vector<const pole_location*> order;
     for (const auto& p : poles) order.push_back(&p);
-    std::stable_sort(order.begin(), order.end(), [](const pole_location* a, const pole_location* b) {
-        if (a->approx.real() != b->approx.real()) return a->approx.real() > b->approx.real();
-        return a->approx.imag() > b->approx.imag();
-    });
+    std::stable_sort(order.begin(), order.end(),
+                     [](const pole_location* a, const pole_location* b) {
+                         if (a->approx.real() != b->approx.real())
+                             return a->approx.real() > b->approx.real();
+                         return a->approx.imag() > b->approx.imag();
+                     });
     auto same_group = [](double a, double b) {
         return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a));
     };

@@ -32,8 +32,8 @@ struct pole_location {
 std::vector<pole_location> locate_poles(const core::root_set& poles, const core::context& ctx);
 
 struct stability_verdict {
-    std::optional<bool> stable; ///< nullopt: the assumptions leave it open
-    std::vector<GiNaC::ex> rhp, jw; ///< offending poles (distinct)
+    std::optional<bool> stable;          ///< nullopt: the assumptions leave it open
+    std::vector<GiNaC::ex> rhp, jw;      ///< offending poles (distinct)
     std::vector<std::string> conditions; ///< with parameters: what stability needs
     std::vector<std::string> conditions_latex;
     std::string reason; ///< one line: why not stable / why open
@@ -49,14 +49,14 @@ stability_verdict decide_stability(const core::poly& den, const std::vector<pole
 std::string pole_list_text(const std::vector<GiNaC::ex>& poles);
 
 struct dominant_result {
-    bool available = false;           ///< false: `note` says why
-    std::vector<GiNaC::ex> poles;     ///< the dominant group (nearest the axis), repeated
-    std::vector<GiNaC::ex> next;      ///< the next group
-    std::optional<double> ratio;      ///< |Re next| / |Re dominant|
-    GiNaC::ex ratio_exact;            ///< the same exactly, when both are exact
+    bool available = false;       ///< false: `note` says why
+    std::vector<GiNaC::ex> poles; ///< the dominant group (nearest the axis), repeated
+    std::vector<GiNaC::ex> next;  ///< the next group
+    std::optional<double> ratio;  ///< |Re next| / |Re dominant|
+    GiNaC::ex ratio_exact;        ///< the same exactly, when both are exact
     bool has_ratio_exact = false;
-    bool reduced = false;             ///< ratio >= 5: the reduced model is given
-    GiNaC::ex reduced_model;          ///< G(0) prod(-p) / prod(s - p) over the dominant group
+    bool reduced = false;               ///< ratio >= 5: the reduced model is given
+    GiNaC::ex reduced_model;            ///< G(0) prod(-p) / prod(s - p) over the dominant group
     GiNaC::ex reduced_num, reduced_den; ///< its numerator and denominator (as written)
     bool reduced_exact = true;
     std::string note;

@@ -23,11 +23,16 @@ std::string trimmed(const std::string& s) {
 }
 
 bool named_signal(const std::string& name, const ex& t, ex& r) {
-    if (name == "step") r = GiNaC::step(t);
-    else if (name == "impulse") r = core::dirac_delta(t);
-    else if (name == "ramp") r = t;
-    else if (name == "parabola") r = GiNaC::pow(t, 2) / 2;
-    else return false;
+    if (name == "step")
+        r = GiNaC::step(t);
+    else if (name == "impulse")
+        r = core::dirac_delta(t);
+    else if (name == "ramp")
+        r = t;
+    else if (name == "parabola")
+        r = GiNaC::pow(t, 2) / 2;
+    else
+        return false;
     return true;
 }
 
@@ -44,10 +49,10 @@ input_signal read_input(const std::string& text, core::context& ctx, int column_
         in.name = name;
         in.standard = true;
         in.r_t = name == "step" ? ex(1) : r;
-        in.R_s = name == "step"       ? 1 / s
-                 : name == "impulse"  ? ex(1)
-                 : name == "ramp"     ? GiNaC::pow(s, -2)
-                                      : GiNaC::pow(s, -3);
+        in.R_s = name == "step"      ? 1 / s
+                 : name == "impulse" ? ex(1)
+                 : name == "ramp"    ? GiNaC::pow(s, -2)
+                                     : GiNaC::pow(s, -3);
         return in;
     }
     in.name = "expression";
@@ -76,7 +81,8 @@ input_signal read_input(const std::string& text, core::context& ctx, int column_
                           column_offset + 1);
     }
     in.r_t = value;
-    laplace::forward_result f = laplace::laplace_transform(value, ctx, laplace::builtin_rules(), false);
+    laplace::forward_result f =
+        laplace::laplace_transform(value, ctx, laplace::builtin_rules(), false);
     if (!f.has_result)
         throw unsupported_error("the transform of the input " + core::to_text(value) +
                                 " depends on the parameters (" + f.cases.front().condition +

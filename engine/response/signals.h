@@ -11,10 +11,10 @@
 namespace sdomain::response {
 
 struct input_signal {
-    std::string name;  ///< "step", "impulse", "ramp", "parabola" or "expression"
-    std::string text;  ///< as given
-    GiNaC::ex r_t;     ///< r(t) for t >= 0
-    GiNaC::ex R_s;     ///< R(s)
+    std::string name;      ///< "step", "impulse", "ramp", "parabola" or "expression"
+    std::string text;      ///< as given
+    GiNaC::ex r_t;         ///< r(t) for t >= 0
+    GiNaC::ex R_s;         ///< R(s)
     bool standard = false; ///< one of the four test signals
 };
 

@@ -14,11 +14,11 @@
 
 namespace sdomain::response {
 
+using core::math_line;
 using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::is_a;
 using GiNaC::numeric;
-using core::math_line;
 
 namespace {
 
@@ -86,8 +86,7 @@ void second_order_formulas(specs_result& r) {
         approximation(r.ts, plus_delay(3 / sigma), "3/(zeta*wn)", "\\frac{3}{\\zeta\\omega_n}");
     ex td = (1 + numeric(7, 10) * zeta) / wn, tdn = GiNaC::normal(td);
     if (core::to_text(tdn).size() < core::to_text(td).size()) td = tdn;
-    approximation(r.td, plus_delay(td), "(1 + 0.7*zeta)/wn",
-                  "\\frac{1 + 0.7\\zeta}{\\omega_n}");
+    approximation(r.td, plus_delay(td), "(1 + 0.7*zeta)/wn", "\\frac{1 + 0.7\\zeta}{\\omega_n}");
 }
 
 void first_order_formulas(specs_result& r, const ex& T) {
@@ -106,14 +105,13 @@ void first_order_formulas(specs_result& r, const ex& T) {
     r.tr_definition = "10-90%";
 }
 
-math_line formula_line(const std::string& name, const std::string& latex_name,
-                       const spec_value& v, bool approx) {
+math_line formula_line(const std::string& name, const std::string& latex_name, const spec_value& v,
+                       bool approx) {
     math_line l;
     const std::string& g = approx ? v.approx_general : v.formula_general;
     const std::string& gl = approx ? v.approx_general_latex : v.formula_general_latex;
     const ex& f = approx ? v.approx : v.formula;
-    l.note(name + (approx ? " ~ " : " = ") + g,
-           latex_name + (approx ? " \\approx " : " = ") + gl);
+    l.note(name + (approx ? " ~ " : " = ") + g, latex_name + (approx ? " \\approx " : " = ") + gl);
     l.eq() << f;
     if (!core::has_symbol(f)) {
         auto x = number_of(f);
@@ -179,8 +177,8 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         if (p && p->approx.imag() != 0) {
             damping_of_pair(r, *p, ctx);
         } else if (p) {
-            r.time_constant = p->exact ? ex(GiNaC::normal(-1 / p->value))
-                                       : ex(numeric(-1 / p->approx.real()));
+            r.time_constant =
+                p->exact ? ex(GiNaC::normal(-1 / p->value)) : ex(numeric(-1 / p->approx.real()));
             r.has_time_constant = true;
             r.from_dominant = true;
         }
@@ -335,12 +333,12 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         add("ts", "t_s", r.ts);
     }
     if (r.numeric) {
-        core::step& st = d.add(
-            "Exact values on the closed form",
-            "c(t) = L^-1[G(s)/s] (below, without the dead time); each time is bracketed on a "
-            "grid of 1/20 of the fastest time constant still present and refined by Brent's "
-            "method to machine precision; ts is the last exit from the band, searched up to "
-            "where sum |c| t^k e^(Re p t) < 1e-10.");
+        core::step& st =
+            d.add("Exact values on the closed form",
+                  "c(t) = L^-1[G(s)/s] (below, without the dead time); each time is bracketed on a "
+                  "grid of 1/20 of the fastest time constant still present and refined by Brent's "
+                  "method to machine precision; ts is the last exit from the band, searched up to "
+                  "where sum |c| t^k e^(Re p t) < 1e-10.");
         math_line c;
         c.note("c(t)", "c(t)").eq() << r.step_response.result;
         st.math.push_back(c);

@@ -88,9 +88,9 @@ struct specs_result {
     laplace::inverse_result step_response; ///< c(t) without the dead time
     laplace::compiled_modes modes;         ///< c(t) with the dead time
     double final_value_number = 0;
-    transient_times times;                 ///< of c/c(oo), without the dead time
+    transient_times times; ///< of c/c(oo), without the dead time
     std::vector<plot_mark> marks;
-    double t_plot = 0;                     ///< a span that shows the settling
+    double t_plot = 0; ///< a span that shows the settling
     std::vector<std::string> notes;
     core::derivation steps;
     core::verification check;

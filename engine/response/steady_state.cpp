@@ -9,13 +9,17 @@
 
 namespace sdomain::response {
 
-using GiNaC::ex;
 using core::math_line;
+using GiNaC::ex;
 
 namespace {
 
-limit_value finite(const ex& e) { return {false, GiNaC::normal(e)}; }
-limit_value infinite() { return {true, 0}; }
+limit_value finite(const ex& e) {
+    return {false, GiNaC::normal(e)};
+}
+limit_value infinite() {
+    return {true, 0};
+}
 
 // 1/x with 1/oo = 0 and 1/0 = oo
 limit_value reciprocal(const limit_value& x, const core::context& ctx) {
@@ -43,7 +47,12 @@ std::string limit_text(const limit_value& v) {
 error_constants error_constants_of(const core::poly& num, const core::poly& den, const ex& s,
                                    const core::context& ctx) {
     error_constants c;
-    c.open_loop = num.to_expr(s) / den.to_expr(s);
+    ex d = den.to_expr(s);
+    try {
+        d = GiNaC::factor(d);
+    } catch (const std::exception&) {
+    }
+    c.open_loop = num.to_expr(s) / d;
     if (num.is_zero()) {
         c.gain = 0;
         c.Kp = finite(0);
@@ -125,31 +134,31 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
     if (!steps) return r;
     core::derivation& d = r.steps;
     {
-        core::step& st = d.add("Open loop and type",
-                               "The type N is the number of poles of G(s)H(s) at s = 0.");
+        core::step& st =
+            d.add("Open loop and type", "The type N is the number of poles of G(s)H(s) at s = 0.");
         math_line l;
         l.note("G(s)H(s)", "G(s)H(s)").eq() << GiNaC::factor(r.loop.open_loop);
         st.math.push_back(l);
         math_line n;
-        n.note("N = " + std::to_string(r.loop.type),
-               "N = " + std::to_string(r.loop.type));
+        n.note("N = " + std::to_string(r.loop.type), "N = " + std::to_string(r.loop.type));
         st.math.push_back(n);
     }
     {
         core::step& st = d.add("Static error constants",
                                "Kp = lim_{s->0} G(s)H(s), Kv = lim_{s->0} s G(s)H(s), Ka = "
                                "lim_{s->0} s^2 G(s)H(s).");
-        st.math.push_back(limit_line("Kp = lim G(s)H(s)", "K_p = \\lim_{s\\to 0} G(s)H(s)", r.loop.Kp));
+        st.math.push_back(
+            limit_line("Kp = lim G(s)H(s)", "K_p = \\lim_{s\\to 0} G(s)H(s)", r.loop.Kp));
         st.math.push_back(
             limit_line("Kv = lim s G(s)H(s)", "K_v = \\lim_{s\\to 0} sG(s)H(s)", r.loop.Kv));
         st.math.push_back(
             limit_line("Ka = lim s^2 G(s)H(s)", "K_a = \\lim_{s\\to 0} s^2G(s)H(s)", r.loop.Ka));
     }
     {
-        core::step& st = d.add(
-            "Steady-state error table",
-            "e_ss = lim_{s->0} s R(s)/(1 + G(s)H(s)) for the unit step r = 1, ramp r = t and "
-            "parabola r = t^2/2 (R = 1/s, 1/s^2, 1/s^3). Columns: step | ramp | parabola.");
+        core::step& st =
+            d.add("Steady-state error table",
+                  "e_ss = lim_{s->0} s R(s)/(1 + G(s)H(s)) for the unit step r = 1, ramp r = t and "
+                  "parabola r = t^2/2 (R = 1/s, 1/s^2, 1/s^3). Columns: step | ramp | parabola.");
         auto row = [&](int n, const char* a, const char* al, const char* b, const char* bl,
                        const char* c, const char* cl) {
             math_line m;
@@ -157,16 +166,18 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
             std::string markl = n == std::min(r.loop.type, 2) ? "\\quad\\leftarrow" : "";
             m.note("Type " + std::to_string(n) + (n == 2 ? "+" : "") + ":  " + a + "  |  " + b +
                        "  |  " + c + mark,
-                   "\\text{Type " + std::to_string(n) + "}:\\quad " + al + " \\quad " + bl + " \\quad " + cl +
-                       markl);
+                   "\\text{Type " + std::to_string(n) + "}:\\quad " + al + " \\quad " + bl +
+                       " \\quad " + cl + markl);
             st.math.push_back(m);
         };
         row(0, "1/(1 + Kp)", "\\frac{1}{1+K_p}", "oo", "\\infty", "oo", "\\infty");
         row(1, "0", "0", "1/Kv", "\\frac{1}{K_v}", "oo", "\\infty");
         row(2, "0", "0", "0", "0", "1/Ka", "\\frac{1}{K_a}");
         const error_constants& e = r.loop;
-        st.math.push_back(limit_line("e_ss(step) = 1/(1 + Kp)", "e_{ss}^{step} = \\frac{1}{1+K_p}", e.step));
-        st.math.push_back(limit_line("e_ss(ramp) = 1/Kv", "e_{ss}^{ramp} = \\frac{1}{K_v}", e.ramp));
+        st.math.push_back(
+            limit_line("e_ss(step) = 1/(1 + Kp)", "e_{ss}^{step} = \\frac{1}{1+K_p}", e.step));
+        st.math.push_back(
+            limit_line("e_ss(ramp) = 1/Kv", "e_{ss}^{ramp} = \\frac{1}{K_v}", e.ramp));
         st.math.push_back(
             limit_line("e_ss(parabola) = 1/Ka", "e_{ss}^{parabola} = \\frac{1}{K_a}", e.parabola));
     }
@@ -180,10 +191,10 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
         l.note("G_eq(s)", "G_{eq}(s)").eq() << GiNaC::factor(r.equivalent.open_loop);
         st.math.push_back(l);
         math_line n;
-        n.note("type " + std::to_string(r.equivalent.type) +
-                   ", Kp = " + limit_text(r.equivalent.Kp) + ", Kv = " + limit_text(r.equivalent.Kv) +
-                   ", Ka = " + limit_text(r.equivalent.Ka),
-               "\\text{type } " + std::to_string(r.equivalent.type));
+        n.note(
+            "type " + std::to_string(r.equivalent.type) + ", Kp = " + limit_text(r.equivalent.Kp) +
+                ", Kv = " + limit_text(r.equivalent.Kv) + ", Ka = " + limit_text(r.equivalent.Ka),
+            "\\text{type } " + std::to_string(r.equivalent.type));
         st.math.push_back(n);
         st.math.push_back(limit_line("e_ss(step)", "e_{ss}^{step}", r.equivalent.step));
         st.math.push_back(limit_line("e_ss(ramp)", "e_{ss}^{ramp}", r.equivalent.ramp));

@@ -32,19 +32,19 @@ struct error_constants {
     GiNaC::ex open_loop; ///< the loop transfer function (cancelled)
     int type = 0;        ///< poles at s = 0
     int zeros_at_origin = 0;
-    GiNaC::ex gain;      ///< lim s^N L(s) (the K of the course's form)
+    GiNaC::ex gain; ///< lim s^N L(s) (the K of the course's form)
     limit_value Kp, Kv, Ka;
     limit_value step, ramp, parabola; ///< e_ss
 };
 
 /// The constants and errors of a unity loop with open loop L = num/den.
-error_constants error_constants_of(const core::poly& num, const core::poly& den,
-                                   const GiNaC::ex& s, const core::context& ctx);
+error_constants error_constants_of(const core::poly& num, const core::poly& den, const GiNaC::ex& s,
+                                   const core::context& ctx);
 
 struct sserror_result {
     GiNaC::ex G, H;
     bool unity = true;
-    GiNaC::ex delay; ///< of G H (0: none); e^(-T s) -> 1 as s -> 0
+    GiNaC::ex delay;            ///< of G H (0: none); e^(-T s) -> 1 as s -> 0
     error_constants loop;       ///< of G H (the course's Kp, Kv, Ka)
     error_constants equivalent; ///< of G_eq (the same loop when H = 1)
     GiNaC::ex characteristic;   ///< D_G D_H + N_G N_H

@@ -14,15 +14,17 @@
 
 namespace sdomain::response {
 
+using core::math_line;
 using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::is_a;
 using GiNaC::numeric;
-using core::math_line;
 
 namespace {
 
-laplace::theorem_value theorem_from(const laplace::inverse_result& r) { return r.final_value; }
+laplace::theorem_value theorem_from(const laplace::inverse_result& r) {
+    return r.final_value;
+}
 
 const laplace::inverse_case* find_case(const laplace::inverse_result& r, const std::string& cond) {
     for (const auto& c : r.cases)
@@ -36,6 +38,27 @@ void append_steps(core::derivation& d, const core::derivation& from, const std::
         if (!prefix.empty()) c.title = prefix + c.title;
         d.steps.push_back(std::move(c));
     }
+}
+
+// The poles of s F(s) for the final value theorem's check (one pole at 0 cancels).
+math_line fvt_poles(const char* name, const char* latex_name, const laplace::inverse_result& r) {
+    math_line l;
+    l.note(std::string("poles of s ") + name + "(s): ",
+           std::string("\\text{poles of } s") + latex_name + "(s):\\ ");
+    bool any = false;
+    for (const auto& t : r.terms) {
+        int m = t.multiplicity;
+        if (t.pole.is_zero()) --m;
+        if (m <= 0) continue;
+        if (any) l.note(", ", ",\\ ");
+        any = true;
+        l << t.pole;
+        if (t.conjugate) l.note(" (and conjugate)", "\\ (\\text{and conjugate})");
+        if (m > 1)
+            l.note(" (x" + std::to_string(m) + ")", "\\ (\\times " + std::to_string(m) + ")");
+    }
+    if (!any) l.note("none", "\\text{none}");
+    return l;
 }
 
 math_line fvt_line(const char* name, const char* latex_name, const laplace::theorem_value& v) {
@@ -117,6 +140,23 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
                 add(ec.condition, ec.condition_latex, r.output, &ec.result);
         }
     }
+    if (!r.has_result && !r.cases.empty()) {
+        // a final value the cases agree on is the answer whatever the case
+        auto common = [&](laplace::theorem_value response_case::*field,
+                          laplace::theorem_value& out) {
+            for (const auto& c : r.cases)
+                if (!(c.*field).applies) return;
+            ex v = (r.cases.front().*field).value;
+            for (const auto& c : r.cases)
+                if (!GiNaC::normal((c.*field).value - v).is_zero()) return;
+            out.applies = true;
+            out.value = v;
+        };
+        common(&response_case::final_value, r.final_value);
+        common(&response_case::final_error, r.final_error);
+        if (r.final_value.applies || r.final_error.applies)
+            r.notes.push_back("the final value(s) given are the same in every case");
+    }
     r.notes.insert(r.notes.end(), r.tf.notes.begin(), r.tf.notes.end());
     for (const auto& n : r.output.notes) r.notes.push_back(n);
     r.poles = locate_poles(r.tf.poles, ctx);
@@ -128,7 +168,7 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     core::derivation& d = r.steps;
     {
         core::step& st = d.add("Input", input.standard ? "The test signal and its transform."
-                                                        : "The input for t >= 0 and its transform.");
+                                                       : "The input for t >= 0 and its transform.");
         math_line l;
         l.note("r(t)", "r(t)").eq() << input.r_t;
         st.math.push_back(l);
@@ -164,7 +204,7 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
                 math_line m;
                 m.note("Case " + c.condition + ": e(t)",
                        "\\text{Case } " + c.condition_latex + ":\\ e(t)")
-                    .eq()
+                        .eq()
                     << c.error;
                 st.math.push_back(m);
             }
@@ -177,7 +217,9 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
                   "pole of s C(s) (resp. s E(s)) lies in the open left half-plane; otherwise the "
                   "limit of s F(s) exists but says nothing about f(t).");
         if (r.has_result) {
+            st.math.push_back(fvt_poles("C", "C", r.output));
             st.math.push_back(fvt_line("c(oo)", "c(\\infty)", r.final_value));
+            st.math.push_back(fvt_poles("E", "E", r.error));
             st.math.push_back(fvt_line("e(oo)", "e(\\infty)", r.final_error));
         } else {
             for (const auto& c : r.cases) {
@@ -191,11 +233,11 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     }
     identification_steps(r.id, ctx, d);
     if (r.dominant.available && !r.dominant.next.empty()) {
-        core::step& st = d.add(
-            "Dominant poles",
-            "The poles nearest the jw axis decay slowest and dominate the response; when the "
-            "next poles are at least 5 times as far from the axis, the dominant poles alone "
-            "with the same DC gain G(0) approximate G.");
+        core::step& st =
+            d.add("Dominant poles",
+                  "The poles nearest the jw axis decay slowest and dominate the response; when the "
+                  "next poles are at least 5 times as far from the axis, the dominant poles alone "
+                  "with the same DC gain G(0) approximate G.");
         math_line l;
         l.note("dominant: ", "\\text{dominant: }");
         for (size_t i = 0; i < r.dominant.poles.size(); ++i) {
@@ -221,7 +263,8 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
         }
         if (r.dominant.reduced) {
             math_line m;
-            m.note("G(s) ~ ", "G(s) \\approx ").frac(r.dominant.reduced_num, r.dominant.reduced_den);
+            m.note("G(s) ~ ", "G(s) \\approx ")
+                .frac(r.dominant.reduced_num, r.dominant.reduced_den);
             st.math.push_back(m);
         }
     }

@@ -30,10 +30,10 @@ struct response_options {
 /// One parametric case of the answer.
 struct response_case {
     std::string condition, condition_latex;
-    GiNaC::ex output;                     ///< c(t)
-    GiNaC::ex error;                      ///< e(t)
-    laplace::theorem_value final_value;   ///< c(oo)
-    laplace::theorem_value final_error;   ///< e(oo)
+    GiNaC::ex output;                                        ///< c(t)
+    GiNaC::ex error;                                         ///< e(t)
+    laplace::theorem_value final_value;                      ///< c(oo)
+    laplace::theorem_value final_error;                      ///< e(oo)
     const laplace::inverse_result* output_inverse = nullptr; ///< into response_result::output
 };
 
@@ -41,9 +41,9 @@ struct response_result {
     GiNaC::ex G;        ///< as given
     core::tf_result tf; ///< normalised, poles, zeros, DC gain
     input_signal input;
-    GiNaC::ex C_s;      ///< G(s) R(s) (normalised)
-    GiNaC::ex C_shown;  ///< G(s) R(s) with G as given (for display)
-    GiNaC::ex E_s;      ///< R(s) (1 - G(s))
+    GiNaC::ex C_s;                  ///< G(s) R(s) (normalised)
+    GiNaC::ex C_shown;              ///< G(s) R(s) with G as given (for display)
+    GiNaC::ex E_s;                  ///< R(s) (1 - G(s))
     laplace::inverse_result output; ///< c(t) (its cases, if any)
     laplace::inverse_result error;  ///< e(t)
     bool has_result = true;         ///< false: the answer is given by `cases`

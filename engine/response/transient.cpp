@@ -58,9 +58,8 @@ struct scanner {
     void cell(double a, double b, double ya, double ha, double yb, double hb) {
         bool up_down = ha > 0 && hb <= 0, down_up = ha < 0 && hb >= 0;
         if (up_down || down_up) {
-            double te = hb == 0 ? b
-                                : brent_root([&](double t) { return y.derivative(t); }, a, b,
-                                             ha, hb);
+            double te =
+                hb == 0 ? b : brent_root([&](double t) { return y.derivative(t); }, a, b, ha, hb);
             double ye = y.value(te);
             piece(a, te, ya, ye);
             extremum(te, ye, up_down);

@@ -15,17 +15,17 @@
 namespace sdomain::response {
 
 struct transient_times {
-    double band = 0.02;           ///< the settling band, a fraction of the final value
-    double y0 = 0;                ///< y(0+) (non-zero when G is not strictly proper)
-    std::optional<double> td;     ///< first y >= 1/2
+    double band = 0.02;                   ///< the settling band, a fraction of the final value
+    double y0 = 0;                        ///< y(0+) (non-zero when G is not strictly proper)
+    std::optional<double> td;             ///< first y >= 1/2
     std::optional<double> t10, t90, t100; ///< first y >= 0.1, 0.9, 1
-    std::optional<double> tp;     ///< first peak above the final value
-    double y_tp = 0;              ///< y(tp)
-    double overshoot = 0;         ///< largest y - 1 (0 when y never exceeds 1): Mp
-    std::optional<double> t_max;  ///< where the largest overshoot is
-    double ts = 0;                ///< last entry into |y - 1| <= band
-    double t_end = 0;             ///< the scan ended here
-    long cells = 0;               ///< grid cells scanned
+    std::optional<double> tp;             ///< first peak above the final value
+    double y_tp = 0;                      ///< y(tp)
+    double overshoot = 0;                 ///< largest y - 1 (0 when y never exceeds 1): Mp
+    std::optional<double> t_max;          ///< where the largest overshoot is
+    double ts = 0;                        ///< last entry into |y - 1| <= band
+    double t_end = 0;                     ///< the scan ended here
+    long cells = 0;                       ///< grid cells scanned
 };
 
 /// The times of a normalised step response (y.constant() == 1, every mode decaying, no

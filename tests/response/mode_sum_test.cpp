@@ -25,7 +25,8 @@ TEST_CASE("response: mode sums evaluate the closed form") {
     // 3/(s(s^2+2s+5)) -> 3/5 - 3/10 e^-t sin 2t - 3/5 e^-t cos 2t
     auto m = modes_of("3/(s*(s^2+2*s+5))", ctx);
     for (double t : {0.0, 0.4, 1.7, 5.0}) {
-        double want = 0.6 - 0.3 * std::exp(-t) * std::sin(2 * t) - 0.6 * std::exp(-t) * std::cos(2 * t);
+        double want =
+            0.6 - 0.3 * std::exp(-t) * std::sin(2 * t) - 0.6 * std::exp(-t) * std::cos(2 * t);
         CHECK(m.value(t) == doctest::Approx(want).epsilon(1e-13));
         double dwant = 0.3 * std::exp(-t) * std::sin(2 * t) - 0.6 * std::exp(-t) * std::cos(2 * t) +
                        1.2 * std::exp(-t) * std::sin(2 * t) + 0.6 * std::exp(-t) * std::cos(2 * t);
@@ -34,14 +35,14 @@ TEST_CASE("response: mode sums evaluate the closed form") {
     CHECK(m.constant() == doctest::Approx(0.6));
     CHECK(m.decays());
     // the envelope bounds the transient
-    for (double t : {0.0, 0.5, 2.0, 7.0}) CHECK(std::abs(m.value(t) - 0.6) <= m.envelope(t) + 1e-15);
+    for (double t : {0.0, 0.5, 2.0, 7.0})
+        CHECK(std::abs(m.value(t) - 0.6) <= m.envelope(t) + 1e-15);
     double T = m.settled_after(1e-6);
     for (double t = T; t < T + 20; t += 0.01) CHECK(std::abs(m.value(t) - 0.6) < 1e-6);
     // repeated poles: t^k terms
     auto r = modes_of("1/(s*(s+1)^3)", ctx);
     for (double t : {0.3, 2.0, 9.0})
-        CHECK(r.value(t) ==
-              doctest::Approx(1 - std::exp(-t) * (1 + t + t * t / 2)).epsilon(1e-13));
+        CHECK(r.value(t) == doctest::Approx(1 - std::exp(-t) * (1 + t + t * t / 2)).epsilon(1e-13));
 }
 
 TEST_CASE("response: sampling by the recurrence matches direct evaluation") {

@@ -58,8 +58,9 @@ TEST_CASE("response: second-order step responses and the ramp error") {
     ex zeta = *ctx.find("zeta"), wn = *ctx.find("wn");
     const ex& t = ctx.t();
     ex wd = wn * GiNaC::sqrt(1 - zeta * zeta);
-    ex want = 1 - GiNaC::exp(-zeta * wn * t) *
-                      (GiNaC::cos(wd * t) + zeta / GiNaC::sqrt(1 - zeta * zeta) * GiNaC::sin(wd * t));
+    ex want =
+        1 - GiNaC::exp(-zeta * wn * t) *
+                (GiNaC::cos(wd * t) + zeta / GiNaC::sqrt(1 - zeta * zeta) * GiNaC::sin(wd * t));
     REQUIRE(r.has_result);
     CHECK(rt::same_values(r.c_t, want, ctx, {{zeta, ex(3) / 10}, {wn, 2}}));
     CHECK_FALSE(r.c_t.has(GiNaC::I));
@@ -70,7 +71,8 @@ TEST_CASE("response: second-order step responses and the ramp error") {
     core::context c2;
     auto crit = resp("wn^2/(s+wn)^2", "step", c2, {"wn>0"});
     ex w2 = *c2.find("wn");
-    CHECK(rt::same_values(crit.c_t, 1 - GiNaC::exp(-w2 * c2.t()) * (1 + w2 * c2.t()), c2, {{w2, 3}}));
+    CHECK(
+        rt::same_values(crit.c_t, 1 - GiNaC::exp(-w2 * c2.t()) * (1 + w2 * c2.t()), c2, {{w2, 3}}));
     core::context c3;
     auto und = resp("wn^2/(s^2+wn^2)", "step", c3, {"wn>0"});
     ex w3 = *c3.find("wn");
@@ -180,8 +182,9 @@ TEST_CASE("response: bad inputs") {
     }
     // a parameter is fine in a signal of t: an offset or an amplitude
     auto a = response::read_input("A*step + B*t", ctx);
-    CHECK(GiNaC::normal(a.R_s - (*ctx.find("A") / ctx.s() + *ctx.find("B") / GiNaC::pow(ctx.s(), 2)))
-              .is_zero());
+    CHECK(
+        GiNaC::normal(a.R_s - (*ctx.find("A") / ctx.s() + *ctx.find("B") / GiNaC::pow(ctx.s(), 2)))
+            .is_zero());
     auto in = response::read_input(" parabola ", ctx);
     CHECK(in.standard);
     CHECK(GiNaC::normal(in.R_s - GiNaC::pow(ctx.s(), -3)).is_zero());

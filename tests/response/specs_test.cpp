@@ -27,8 +27,8 @@ std::vector<double> coefficients(const core::poly& p) {
 void against_simulation(const std::string& G, double h, double t_end, int band = 2) {
     core::context ctx;
     response::specs_result r = specs(G, ctx, band);
-    rt::simulated_specs s = rt::simulate_step(coefficients(r.tf.g.num), coefficients(r.tf.g.den),
-                                              h, t_end, band / 100.0);
+    rt::simulated_specs s = rt::simulate_step(coefficients(r.tf.g.num), coefficients(r.tf.g.den), h,
+                                              t_end, band / 100.0);
     INFO(G);
     const double tol = 1e-4;
     REQUIRE(r.td.value);
@@ -203,8 +203,8 @@ TEST_CASE("response: the overshoot is the largest one, even when it is not the f
     CHECK(r.times.y_tp == doctest::Approx(1.05));
     REQUIRE(r.times.t_max);
     CHECK(*r.times.t_max > 4);
-    rt::simulated_specs s = rt::simulate_step(coefficients(r.tf.g.num),
-                                              coefficients(r.tf.g.den), 1e-3, 80, 0.02);
+    rt::simulated_specs s =
+        rt::simulate_step(coefficients(r.tf.g.num), coefficients(r.tf.g.den), 1e-3, 80, 0.02);
     CHECK(rt::close(*r.Mp.value, s.Mp, 1e-4));
     CHECK(r.Mp.value > 0.1);
     CHECK(rt::close(*r.ts.value, s.ts, 1e-4));
