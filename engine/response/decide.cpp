@@ -113,6 +113,21 @@ condition_text sign_condition(const ex& e, int sign, const core::context& ctx) {
     return {core::to_text(Ex) + rel + "0", core::to_latex(Ex) + rel_latex + "0"};
 }
 
+namespace {
+bool atomic(const ex& e) {
+    if (is_a<GiNaC::symbol>(e)) return true;
+    return is_a<numeric>(e) && ex_to<numeric>(e).is_nonneg_integer();
+}
+} // namespace
+
+std::string substituted(const ex& e) {
+    return atomic(e) ? core::to_text(e) : "(" + core::to_text(e) + ")";
+}
+
+std::string substituted_latex(const ex& e) {
+    return atomic(e) ? core::to_latex(e) : "\\left(" + core::to_latex(e) + "\\right)";
+}
+
 GiNaC::exmap sample_point(const ex& e, const core::context& ctx, int seed) {
     static const int two_sided[][2] = {{2, 5}, {1, 7}, {3, 4}, {1, 2}, {9, 10}, {1, 20}, {5, 8}};
     static const int one_sided[][2] = {{3, 7}, {1, 10}, {2, 1}, {5, 1}, {1, 3}, {9, 1}, {7, 5}};

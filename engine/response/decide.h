@@ -25,6 +25,10 @@ struct condition_text {
 };
 condition_text sign_condition(const GiNaC::ex& e, int sign, const core::context& ctx);
 
+/// A value as substituted into a formula: parenthesised unless a symbol or a whole number.
+std::string substituted(const GiNaC::ex& e);
+std::string substituted_latex(const GiNaC::ex& e);
+
 /// Values for the parameters of e inside their bounds (`seed` picks among several), for
 /// sampling checks.
 GiNaC::exmap sample_point(const GiNaC::ex& e, const core::context& ctx, int seed = 0);

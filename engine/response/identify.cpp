@@ -22,6 +22,13 @@ ex tidy(const ex& e) {
     return shorter(e, n);
 }
 
+std::string sub(const ex& e) {
+    return substituted(e);
+}
+std::string sub_latex(const ex& e) {
+    return substituted_latex(e);
+}
+
 std::string class_of_discriminant(int sd) {
     return sd < 0 ? "underdamped" : sd == 0 ? "critically damped" : "overdamped";
 }
@@ -166,9 +173,13 @@ void identification_steps(const identification& id, const core::context& ctx, co
         st.math.push_back(l);
     }
     if (q.wn.is_zero()) return;
+    ex r0 = GiNaC::normal(q.a0 / q.a2);
     {
         math_line l;
-        l.note("wn", "\\omega_n").eq() << q.wn;
+        l.note("wn = sqrt(" + core::to_text(r0) + ")",
+               "\\omega_n = \\sqrt{" + core::to_latex(r0) + "}")
+                .eq()
+            << q.wn;
         st.math.push_back(l);
     }
     {
@@ -179,7 +190,11 @@ void identification_steps(const identification& id, const core::context& ctx, co
     }
     {
         math_line l;
-        l.note("zeta = a1/(2 a2 wn)", "\\zeta = \\frac{a_1}{2 a_2 \\omega_n}").eq() << q.zeta;
+        l.note("zeta = a1/(2 a2 wn) = " + sub(q.a1) + "/(2*" + sub(q.a2) + "*" + sub(q.wn) + ")",
+               "\\zeta = \\frac{a_1}{2 a_2 \\omega_n} = \\frac{" + core::to_latex(q.a1) + "}{2 " +
+                   sub_latex(q.a2) + " " + sub_latex(q.wn) + "}")
+                .eq()
+            << q.zeta;
         st.math.push_back(l);
     }
     core::step& p =
@@ -187,14 +202,33 @@ void identification_steps(const identification& id, const core::context& ctx, co
                            "wd = wn sqrt(1 - zeta^2) the damped natural frequency.");
     {
         math_line l;
-        l.note("sigma = zeta wn", "\\sigma = \\zeta\\omega_n").eq() << q.sigma;
+        l.note("sigma = zeta wn = " + sub(q.zeta) + "*" + sub(q.wn),
+               "\\sigma = \\zeta\\omega_n = " + sub_latex(q.zeta) + " " + sub_latex(q.wn))
+                .eq()
+            << q.sigma;
         p.math.push_back(l);
     }
     if (q.has_wd) {
         math_line l;
-        l.note("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}").eq()
+        l.note("wd = wn sqrt(1 - zeta^2) = " + sub(q.wn) + "*sqrt(1 - " + sub(q.zeta) + "^2)",
+               "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2} = " + sub_latex(q.wn) + "\\sqrt{1 - " +
+                   sub_latex(q.zeta) + "^2}")
+                .eq()
             << q.wd;
         p.math.push_back(l);
+        // and back: the poles give wn and zeta (|s| and the cosine of the angle to -real axis)
+        math_line b;
+        b.note("wn = |s| = sqrt(sigma^2 + wd^2) = sqrt(" + sub(q.sigma) + "^2 + " + sub(q.wd) +
+                   "^2)",
+               "\\omega_n = |s| = \\sqrt{\\sigma^2 + \\omega_d^2} = \\sqrt{" + sub_latex(q.sigma) +
+                   "^2 + " + sub_latex(q.wd) + "^2}")
+                .eq()
+            << q.wn;
+        b.note(",  zeta = sigma/wn = cos(theta)",
+               ",\\quad \\zeta = \\sigma/\\omega_n = \\cos\\theta")
+                .eq()
+            << q.zeta;
+        p.math.push_back(b);
         math_line r;
         r.note("s = -sigma ± j wd", "s = -\\sigma \\pm j\\omega_d").eq() << -q.sigma;
         r.note(" ± I*", " \\pm j\\,") << q.wd;

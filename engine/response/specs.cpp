@@ -75,18 +75,34 @@ void second_order_formulas(specs_result& r) {
     const ex &sigma = r.sigma, &wd = r.wd, &wn = r.wn, &zeta = r.zeta;
     ex D = r.delay;
     auto plus_delay = [&](const ex& e) { return D.is_zero() ? e : e + D; };
+    std::string dt = D.is_zero() ? "" : " + " + substituted(D);
+    std::string dl = D.is_zero() ? "" : " + " + substituted_latex(D);
+    const std::string z = substituted(zeta), zl = substituted_latex(zeta);
+    const std::string w = substituted(wd), wl = substituted_latex(wd);
+    const std::string n = substituted(wn), nl = substituted_latex(wn);
     formula(r.tp, plus_delay(GiNaC::Pi / wd), "pi/wd", "\\frac{\\pi}{\\omega_d}");
+    r.tp.formula_substituted = "pi/" + w + dt;
+    r.tp.formula_substituted_latex = "\\frac{\\pi}{" + core::to_latex(wd) + "}" + dl;
     formula(r.Mp, GiNaC::exp(-sigma * GiNaC::Pi / wd), "exp(-zeta*pi/sqrt(1 - zeta^2))",
             "e^{-\\zeta\\pi/\\sqrt{1-\\zeta^2}}");
+    r.Mp.formula_substituted = "exp(-" + z + "*pi/sqrt(1 - " + z + "^2))";
+    r.Mp.formula_substituted_latex = "e^{-" + zl + "\\pi/\\sqrt{1-" + zl + "^2}}";
     formula(r.tr, plus_delay((GiNaC::Pi - GiNaC::acos(zeta)) / wd), "(pi - acos(zeta))/wd",
             "\\frac{\\pi - \\cos^{-1}\\zeta}{\\omega_d}");
-    if (r.band_percent == 2)
-        approximation(r.ts, plus_delay(4 / sigma), "4/(zeta*wn)", "\\frac{4}{\\zeta\\omega_n}");
-    else
-        approximation(r.ts, plus_delay(3 / sigma), "3/(zeta*wn)", "\\frac{3}{\\zeta\\omega_n}");
+    r.tr.formula_substituted = "(pi - acos(" + core::to_text(zeta) + "))/" + w + dt;
+    r.tr.formula_substituted_latex =
+        "\\frac{\\pi - \\cos^{-1}" + zl + "}{" + core::to_latex(wd) + "}" + dl;
+    int k = r.band_percent == 2 ? 4 : 3;
+    std::string ks = std::to_string(k);
+    approximation(r.ts, plus_delay(k / sigma), ks + "/(zeta*wn)",
+                  "\\frac{" + ks + "}{\\zeta\\omega_n}");
+    r.ts.approx_substituted = ks + "/(" + z + "*" + n + ")" + dt;
+    r.ts.approx_substituted_latex = "\\frac{" + ks + "}{" + zl + " " + nl + "}" + dl;
     ex td = (1 + numeric(7, 10) * zeta) / wn, tdn = GiNaC::normal(td);
     if (core::to_text(tdn).size() < core::to_text(td).size()) td = tdn;
     approximation(r.td, plus_delay(td), "(1 + 0.7*zeta)/wn", "\\frac{1 + 0.7\\zeta}{\\omega_n}");
+    r.td.approx_substituted = "(1 + 0.7*" + z + ")/" + n + dt;
+    r.td.approx_substituted_latex = "\\frac{1 + 0.7 " + zl + "}{" + core::to_latex(wn) + "}" + dl;
 }
 
 void first_order_formulas(specs_result& r, const ex& T) {
@@ -106,12 +122,15 @@ void first_order_formulas(specs_result& r, const ex& T) {
 }
 
 math_line formula_line(const std::string& name, const std::string& latex_name, const spec_value& v,
-                       bool approx) {
+                       bool approx, bool numeric) {
     math_line l;
     const std::string& g = approx ? v.approx_general : v.formula_general;
     const std::string& gl = approx ? v.approx_general_latex : v.formula_general_latex;
+    const std::string& su = approx ? v.approx_substituted : v.formula_substituted;
+    const std::string& sl = approx ? v.approx_substituted_latex : v.formula_substituted_latex;
     const ex& f = approx ? v.approx : v.formula;
     l.note(name + (approx ? " ~ " : " = ") + g, latex_name + (approx ? " \\approx " : " = ") + gl);
+    if (numeric && !su.empty()) l.note(" = " + su, " = " + sl);
     l.eq() << f;
     if (!core::has_symbol(f)) {
         auto x = number_of(f);
@@ -323,8 +342,8 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
                   "zeta/sqrt(1 - zeta^2) sin wd t): c = 1 first at tr, c' = 0 first at tp = "
                   "pi/wd, the envelope 1 +- e^(-sigma t)/sqrt(1 - zeta^2) gives ts.");
         auto add = [&](const char* n, const char* nl, const spec_value& v) {
-            if (v.has_formula) st.math.push_back(formula_line(n, nl, v, false));
-            if (v.has_approx) st.math.push_back(formula_line(n, nl, v, true));
+            if (v.has_formula) st.math.push_back(formula_line(n, nl, v, false, r.numeric));
+            if (v.has_approx) st.math.push_back(formula_line(n, nl, v, true, r.numeric));
         };
         add("td", "t_d", r.td);
         add("tr", "t_r", r.tr);

@@ -45,9 +45,11 @@ struct spec_value {
     GiNaC::ex formula;           ///< exact, in the parameters or numbers
     std::string formula_general; ///< in zeta, wn, wd, sigma, T: "pi/wd"
     std::string formula_general_latex;
+    std::string formula_substituted, formula_substituted_latex; ///< the values put in
     bool has_approx = false;
     GiNaC::ex approx;
     std::string approx_general, approx_general_latex;
+    std::string approx_substituted, approx_substituted_latex;
     std::string note; ///< why there is no value / what the formula assumes
 };
 
