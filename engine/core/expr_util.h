@@ -23,4 +23,22 @@ inline bool is_rational_number(const GiNaC::ex& e) {
     return GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
 }
 
+/// GiNaC::factor, or e itself when GiNaC cannot factor it (coefficients such as pi).
+inline GiNaC::ex factor_or_self(const GiNaC::ex& e) {
+    try {
+        return GiNaC::factor(e);
+    } catch (const std::exception&) {
+        return e;
+    }
+}
+
+/// GiNaC::gcd, or 1 when GiNaC cannot compute it (coefficients such as pi).
+inline GiNaC::ex gcd_or_one(const GiNaC::ex& a, const GiNaC::ex& b) {
+    try {
+        return GiNaC::gcd(a, b);
+    } catch (const std::exception&) {
+        return 1;
+    }
+}
+
 } // namespace sdomain::core

@@ -52,6 +52,7 @@ const GiNaC::symbol* find_symbol(const ex& e, const char* name) {
 int term_degree(const ex& term, const GiNaC::symbol* x) {
     if (!x) return 0;
     if (term.is_equal(*x)) return 1;
+    if (term.is_polynomial(*x)) return term.degree(*x); // (s + 3)^2 has degree 2
     if (is_a<GiNaC::power>(term) && term.op(0).is_equal(*x) && is_a<numeric>(term.op(1)) &&
         ex_to<numeric>(term.op(1)).is_integer())
         return ex_to<numeric>(term.op(1)).to_int();
@@ -277,11 +278,15 @@ private:
     }
 
     std::vector<ex> ordered_factors(std::vector<ex> fs) {
-        std::stable_sort(fs.begin(), fs.end(), [&](const ex& a, const ex& b) {
-            int ra = factor_rank(a), rb = factor_rank(b);
-            if (ra != rb) return ra < rb;
-            return natural_less(printer(style::text).run(a), printer(style::text).run(b));
+        if (fs.size() < 2) return fs;
+        // one key per factor (printing is the expensive part)
+        std::vector<std::pair<std::pair<int, std::string>, ex>> keyed;
+        for (const auto& f : fs) keyed.push_back({{factor_rank(f), printer(style::text).run(f)}, f});
+        std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+            if (a.first.first != b.first.first) return a.first.first < b.first.first;
+            return natural_less(a.first.second, b.first.second);
         });
+        for (size_t i = 0; i < fs.size(); ++i) fs[i] = keyed[i].second;
         return fs;
     }
 
@@ -321,7 +326,7 @@ private:
             b = c.denom();
         } else if (c.is_real()) {
             neg = c.is_negative();
-            a = GiNaC::abs(c);
+            a = GiNaC::abs(c); // a float: printed by print_real below
         } else if (c.real().is_zero() && c.imag().is_rational()) {
             neg = c.imag().is_negative();
             a = GiNaC::abs(c.imag().numer());
@@ -337,6 +342,21 @@ private:
             print(c.imag().is_negative() ? ex(-im) : im, os, in_sum);
             if (paren) os << (latex() ? "\\right)" : ")");
             return;
+        }
+        // -(-1 + exp(-a*s))/s reads better as (1 - exp(-a*s))/s: a minus sign in front of
+        // the only sum in the numerator goes into that sum when its first term is negative.
+        if (neg) {
+            int sums = 0;
+            size_t at = 0;
+            for (size_t i = 0; i < num.size(); ++i)
+                if (is_a<GiNaC::add>(num[i])) ++sums, at = i;
+            if (sums == 1) {
+                auto terms = ordered_terms(num[at]);
+                if (!terms.empty() && negative_term(terms.front())) {
+                    num[at] = GiNaC::expand(-num[at]);
+                    neg = false;
+                }
+            }
         }
         bool paren = neg && p > in_sum;
         if (paren) os << (latex() ? "\\left(" : "(");
@@ -363,12 +383,13 @@ private:
         };
         // A rational times radicals or constants reads best as sqrt(3)/3, 2*sqrt(3)/9, pi/2.
         bool constants_only = !numf.empty() && std::all_of(numf.begin(), numf.end(), [](const ex& f) {
-            return is_a<GiNaC::constant>(f) || (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(0)));
+            return is_a<GiNaC::constant>(f) ||
+                   (is_a<GiNaC::power>(f) && (is_a<numeric>(f.op(0)) || f.op(1).is_equal(numeric(1, 2))));
         });
         if (den.empty() && b != 1 && constants_only) {
             if (a != 1) {
                 sep();
-                os << a;
+                print_real(a, os, in_sum);
             }
             if (has_i) {
                 sep();
@@ -384,12 +405,12 @@ private:
         if (den.empty()) {
             if (a != 1 || b != 1) {
                 sep();
-                os << a;
+                print_real(a, os, in_sum);
                 if (b != 1) os << "/" << b;
             }
         } else if (a != 1) {
             sep();
-            os << a;
+            print_real(a, os, in_sum);
         }
         if (has_i) {
             sep();
@@ -425,7 +446,7 @@ private:
         std::ostringstream top, bottom;
         bool wrote = false;
         if (a != 1 || (numf.empty() && !has_i)) {
-            top << a;
+            print_real(a, top, in_sum);
             wrote = true;
         }
         if (has_i) {

@@ -2,6 +2,7 @@
 
 #include "core/context.h"
 #include "core/errors.h"
+#include "core/expr_util.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
 #include "core/qpoly.h"
@@ -9,6 +10,9 @@
 #include "core/sign.h"
 
 #include <algorithm>
+
+#include <cln/rational.h>
+#include <cln/real.h>
 
 namespace sdomain::core {
 
@@ -83,7 +87,7 @@ root_set find_roots(const poly& p, const context& ctx) {
     if (p.is_zero()) throw input_error("the zero polynomial has no isolated roots");
     root_set rs;
     const ex& s = ctx.s();
-    ex f = GiNaC::factor(p.to_expr(s));
+    ex f = factor_or_self(p.to_expr(s));
 
     std::vector<std::pair<ex, int>> parts;
     auto add_part = [&](const ex& x) {
@@ -139,6 +143,30 @@ root_set find_roots(const poly& p, const context& ctx) {
                 exact = false;
                 rs.exact = false;
             }
+        } else if (!std::any_of(gp.coeffs().begin(), gp.coeffs().end(), [](const ex& c) { return has_symbol(c); })) {
+            // Real constants such as pi: numeric roots from 45-digit rational approximations.
+            std::vector<numeric> c;
+            numeric scale = GiNaC::pow(numeric(10), numeric(45));
+            long digits = GiNaC::Digits;
+            GiNaC::Digits = 60;
+            for (int k = 0; k <= deg; ++k) {
+                ex v = GiNaC::evalf(gp.coeff(k) * scale);
+                if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
+                    solved = false;
+                    break;
+                }
+                // the float's exact rational value
+                c.push_back(numeric(cln::rational(cln::the<cln::cl_R>(ex_to<numeric>(v).to_cl_N()))) / scale);
+            }
+            GiNaC::Digits = digits;
+            if (solved) {
+                numeric_roots nr = solve_numeric(squarefree_part(qpoly(c)), 30);
+                for (const auto& z : nr.roots) values.push_back(z);
+                exact = false;
+                rs.exact = false;
+            } else {
+                rs.complete = false;
+            }
         } else {
             solved = false;
             rs.complete = false;
@@ -186,7 +214,7 @@ roots_result analyze_roots(const ex& e, const context& ctx) {
                            "factors are solved numerically.");
     math_line l;
     l << r.p.to_expr(s);
-    l.eq() << GiNaC::factor(r.p.to_expr(s));
+    l.eq() << factor_or_self(r.p.to_expr(s));
     st.math.push_back(l);
     for (const auto& f : r.roots.factors) {
         step& fs = r.steps.add("Roots of " + to_text(f.expr),

@@ -107,8 +107,8 @@ rational_function make_rational_function(const ex& e, const context& ctx) {
     ex rn, rd;
     raw_num_den(e, rn, rd);
     if (rd.has(s) && rn.has(s) && rn.is_polynomial(s) && rd.is_polynomial(s)) {
-        ex g = GiNaC::gcd(GiNaC::expand(rn), GiNaC::expand(rd));
-        if (g.has(s)) rf.cancelled = GiNaC::factor(g);
+        ex g = gcd_or_one(GiNaC::expand(rn), GiNaC::expand(rd));
+        if (g.has(s)) rf.cancelled = factor_or_self(g);
     }
     return rf;
 }
@@ -156,12 +156,12 @@ tf_result analyze_tf(const ex& g, const context& ctx) {
     }
     step& p = r.steps.add("Poles", "The roots of the denominator D(s).");
     math_line lp;
-    lp.note("D(s)", "D(s)").eq() << GiNaC::factor(den.to_expr(s));
+    lp.note("D(s)", "D(s)").eq() << factor_or_self(den.to_expr(s));
     p.math.push_back(lp);
     if (!num.is_zero() && num.degree() > 0) {
         step& z = r.steps.add("Zeros", "The roots of the numerator N(s).");
         math_line lz;
-        lz.note("N(s)", "N(s)").eq() << GiNaC::factor(num.to_expr(s));
+        lz.note("N(s)", "N(s)").eq() << factor_or_self(num.to_expr(s));
         z.math.push_back(lz);
     }
     step& k = r.steps.add("DC gain and type",
