@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # sdomain setup: install what is missing (Debian packages only), build, and then
 #   ./setup.sh         run the tour (the main job)
-#   ./setup.sh test    run the whole test suite
+#   ./setup.sh test    run the whole test suite: the release build's tests, then the same
+#                      suite built with clang under AddressSanitizer + UBSan, then each
+#                      fuzz target for a bounded time (SDOMAIN_FUZZ_SECONDS, default 60;
+#                      SDOMAIN_SANITIZE=0 skips the sanitizer and fuzz stages)
 #   ./setup.sh build   only install and build
 # Idempotent: packages already installed are not touched, and the build is incremental.
 set -euo pipefail
@@ -16,6 +19,7 @@ PACKAGES=(
   python3 python3-dev python3-sympy pybind11-dev
   libginac-dev libcln-dev libeigen3-dev doctest-dev nlohmann-json3-dev
   libbenchmark-dev
+  clang libclang-rt-14-dev llvm
 )
 
 missing_packages() {
@@ -50,11 +54,34 @@ build() {
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
+# The sanitizer build: clang, ASan + UBSan, and the libFuzzer targets. GiNaC/CLN leak a
+# few bytes at start-up and on some exception paths; those are suppressed (tests/fuzz/lsan.supp).
+SAN_DIR=${SDOMAIN_SAN_DIR:-build-asan}
+export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+sanitizer_build() {
+  if [ ! -f "$SAN_DIR/CMakeCache.txt" ]; then
+    CXX=clang++ cmake -S . -B "$SAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
+      -DSDOMAIN_FUZZ=ON -DSDOMAIN_BUILD_PYTHON=OFF -DSDOMAIN_BUILD_BENCH=OFF
+  fi
+  cmake --build "$SAN_DIR" -j "$JOBS"
+}
+
 install_missing
 build
 case "${1:-tour}" in
   tour)  "$BUILD_DIR/sdomain" tour ;;
-  test)  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" ;;
+  test)
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    if [ "${SDOMAIN_SANITIZE:-1}" != 0 ]; then
+      echo "setup: the test suite under AddressSanitizer + UBSan ($SAN_DIR)"
+      sanitizer_build
+      # the installed-package test links a consumer without the sanitizers
+      ctest --test-dir "$SAN_DIR" --output-on-failure -j "$JOBS" -E '^package\.'
+      echo "setup: fuzzing, ${SDOMAIN_FUZZ_SECONDS:-60} s per target"
+      tests/fuzz/run_fuzzers.sh "$SAN_DIR" "${SDOMAIN_FUZZ_SECONDS:-60}"
+    fi
+    ;;
   build) ;;
   *) echo "usage: ./setup.sh [tour|test|build]" >&2; exit 2 ;;
 esac
