@@ -99,7 +99,7 @@ condition_text sign_condition(const ex& e, int sign, const core::context& ctx) {
     ex Ex = GiNaC::expand(E);
     auto params = ctx.parameters_in(Ex);
     for (const auto& p : params) {
-        if (Ex.degree(p) != 1) continue;
+        if (!Ex.is_polynomial(p) || Ex.degree(p) != 1) continue;
         ex c1 = Ex.coeff(p, 1), c0 = Ex.coeff(p, 0);
         if (!is_a<numeric>(c1)) continue;
         ex v = GiNaC::normal(-c0 / c1);

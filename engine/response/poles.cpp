@@ -102,7 +102,9 @@ stability_verdict decide_stability(const core::poly& den, const std::vector<pole
             all = false;
             if (sg == 0 || sg == -1) {
                 fail = true;
-                v.reason = "the coefficient ratio " + core::to_text(r) + " is not positive";
+                v.reason = "the coefficient of s^" + std::to_string(k) +
+                           " over the leading one is " + core::to_text(r) +
+                           ", not positive, so a pole lies on or right of the jw axis";
                 continue;
             }
             condition_text c = sign_condition(r, 1, ctx);

@@ -159,8 +159,8 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
     r.poles = locate_poles(r.tf.poles, ctx);
     r.stability = decide_stability(r.tf.g.den, r.poles, ctx);
     if (r.stability.stable && !*r.stability.stable)
-        throw unsupported_error("specs need a stable system: G has " + r.stability.reason +
-                                "; the step response does not settle");
+        throw unsupported_error("specs need a stable system, and G(s) is not: " +
+                                r.stability.reason + "; the step response does not settle");
     std::vector<ex> params = ctx.parameters_in(r.tf.expr);
     r.numeric = params.empty();
     if (!r.numeric && r.order >= 3)
@@ -355,7 +355,7 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         core::step& st =
             d.add("Exact values on the closed form",
                   "c(t) = L^-1[G(s)/s] (below, without the dead time); each time is bracketed on a "
-                  "grid of 1/20 of the fastest time constant still present and refined by Brent's "
+                  "grid of 1/10 of the fastest time constant still present and refined by Brent's "
                   "method to machine precision; ts is the last exit from the band, searched up to "
                   "where sum |c| t^k e^(Re p t) < 1e-10.");
         math_line c;

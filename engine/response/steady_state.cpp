@@ -162,17 +162,17 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
         auto row = [&](int n, const char* a, const char* al, const char* b, const char* bl,
                        const char* c, const char* cl) {
             math_line m;
-            std::string mark = n == std::min(r.loop.type, 2) ? "  <- this system" : "";
-            std::string markl = n == std::min(r.loop.type, 2) ? "\\quad\\leftarrow" : "";
-            m.note("Type " + std::to_string(n) + (n == 2 ? "+" : "") + ":  " + a + "  |  " + b +
-                       "  |  " + c + mark,
-                   "\\text{Type " + std::to_string(n) + "}:\\quad " + al + " \\quad " + bl +
-                       " \\quad " + cl + markl);
+            bool here = n == std::min(r.loop.type, 3);
+            std::string name = n == 3 ? "Type 3+" : "Type " + std::to_string(n);
+            m.note(name + ":  " + a + "  |  " + b + "  |  " + c + (here ? "  <- this system" : ""),
+                   "\\text{" + name + "}:\\quad " + al + " \\quad " + bl + " \\quad " + cl +
+                       (here ? "\\quad\\leftarrow" : ""));
             st.math.push_back(m);
         };
         row(0, "1/(1 + Kp)", "\\frac{1}{1+K_p}", "oo", "\\infty", "oo", "\\infty");
         row(1, "0", "0", "1/Kv", "\\frac{1}{K_v}", "oo", "\\infty");
         row(2, "0", "0", "0", "0", "1/Ka", "\\frac{1}{K_a}");
+        if (r.loop.type >= 3) row(3, "0", "0", "0", "0", "0", "0");
         const error_constants& e = r.loop;
         st.math.push_back(
             limit_line("e_ss(step) = 1/(1 + Kp)", "e_{ss}^{step} = \\frac{1}{1+K_p}", e.step));

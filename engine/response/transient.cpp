@@ -9,7 +9,7 @@ namespace sdomain::response {
 
 namespace {
 
-constexpr double cell_fraction = 0.05; ///< grid step = this / (fastest |p| still alive)
+constexpr double cell_fraction = 0.1; ///< grid step = this / (fastest |p| still alive)
 constexpr long max_cells = 50000000;
 constexpr double levels[4] = {0.1, 0.5, 0.9, 1.0};
 

@@ -1,6 +1,6 @@
 // The transient specifications of a step response, found on its closed form (DESIGN.md §6
 // "Transient specs"): y(t) = c(t)/c(oo) as compiled modes is scanned on a grid fine
-// relative to the fastest mode still alive (1/20 of its time constant, so each cell holds
+// relative to the fastest mode still alive (1/10 of its time constant, so each cell holds
 // at most one extremum), every level crossing and every extremum is bracketed by a sign
 // change of y - L or of y' and refined by Brent's method (Brent, Algorithms for
 // Minimization without Derivatives, 1973, ch. 4) to machine precision. The scan ends where
