@@ -21,15 +21,14 @@ int run_tf(invocation& inv) {
         if (!inv.args.empty()) throw input_error("tf takes either EXPR or --ode EQ, not both");
         laplace::ode_tf o = laplace::ode_transfer_function(inv.value("ode"), ctx);
         g = o.tf;
-        notes.push_back("from the ODE (zero initial values): " + o.output + "/" + o.input + " = " +
-                        core::to_text(o.tf) + " before common factors cancel");
+        notes.push_back("from the ODE (zero initial values): " + o.output + "(s)/" + o.input + "(s)");
     } else {
         if (inv.args.empty())
             throw input_error("tf needs an argument: sdomain tf EXPR (or tf --ode EQ)");
         g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
     }
     apply_assumptions(inv, ctx);
-    core::tf_result r = core::analyze_tf(g, ctx);
+    core::tf_result r = core::analyze_tf(g, ctx, /*cancel=*/!inv.has("ode"));
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
     if (inv.verify) {
         r.check = core::verify_roots(r.g.den, r.poles);

@@ -72,10 +72,18 @@ void raw_num_den(const ex& e, ex& num, ex& den) {
 
 } // namespace
 
-rational_function make_rational_function(const ex& e, const context& ctx) {
+rational_function make_rational_function(const ex& e, const context& ctx, bool cancel) {
     const ex& s = ctx.s();
-    ex nd = GiNaC::numer_denom(GiNaC::normal(e));
-    ex n = nd.op(0), d = nd.op(1);
+    ex n, d;
+    if (cancel) {
+        ex nd = GiNaC::numer_denom(GiNaC::normal(e));
+        n = nd.op(0);
+        d = nd.op(1);
+    } else {
+        raw_num_den(e, n, d);
+        n = GiNaC::expand(n);
+        d = GiNaC::expand(d);
+    }
     ex nrest, drest;
     ex c = strip_exponentials(n, s, nrest) - strip_exponentials(d, s, drest);
     if (has_exp_of(nrest, s) || has_exp_of(drest, s))
@@ -84,6 +92,7 @@ rational_function make_rational_function(const ex& e, const context& ctx) {
     if (!nrest.is_polynomial(s) || !drest.is_polynomial(s))
         throw input_error("not a rational function of s: " + to_text(e));
     rational_function rf;
+    rf.reduced = cancel;
     rf.num = poly::from_expr(nrest, s);
     rf.den = poly::from_expr(drest, s);
     if (rf.den.is_zero()) throw input_error("division by zero");
@@ -113,11 +122,11 @@ rational_function make_rational_function(const ex& e, const context& ctx) {
     return rf;
 }
 
-tf_result analyze_tf(const ex& g, const context& ctx) {
+tf_result analyze_tf(const ex& g, const context& ctx, bool cancel) {
     tf_result r;
     r.input = g;
     const ex& s = ctx.s();
-    r.g = make_rational_function(g, ctx);
+    r.g = make_rational_function(g, ctx, cancel);
     const poly &num = r.g.num, &den = r.g.den;
     r.numerator = num.to_expr(s);
     r.denominator = den.to_expr(s);
@@ -147,7 +156,12 @@ tf_result analyze_tf(const ex& g, const context& ctx) {
     l.note("G(s)", "G(s)").eq().frac(r.numerator, r.denominator);
     if (!r.g.delay.is_zero()) l.note("*", " ") << r.delay_factor;
     st.math.push_back(l);
-    if (!r.g.cancelled.is_equal(1)) {
+    if (!r.g.cancelled.is_equal(1) && !r.g.reduced) {
+        r.notes.push_back("numerator and denominator share the factor " + to_text(r.g.cancelled) +
+                          " (kept: a pole-zero cancellation hides that mode from the input-output "
+                          "behaviour; the minimal form is " +
+                          to_text(GiNaC::normal(r.numerator / r.denominator)) + ")");
+    } else if (!r.g.cancelled.is_equal(1)) {
         step& c = r.steps.add("Cancel", "Numerator and denominator share a factor; it cancels.");
         math_line lc;
         lc.note("common factor", "\\text{common factor}").eq() << r.g.cancelled;

@@ -18,6 +18,7 @@ struct rational_function {
     poly num, den;       ///< in s; den is never zero
     GiNaC::ex delay = 0; ///< T in exp(-T*s) (0: none)
     GiNaC::ex cancelled = 1; ///< the common factor removed from num and den (1: none)
+    bool reduced = true;     ///< false: num/den kept as written, `cancelled` still shared
 
     GiNaC::ex to_expr(const GiNaC::ex& s) const;
     /// num/den without the delay.
@@ -27,7 +28,11 @@ struct rational_function {
 /// Normalise an expression that is rational in s (times at most one exp(-T*s)).
 /// Throws input_error when it is not rational in s, unsupported_error for sums of
 /// differently delayed terms or a time advance.
-rational_function make_rational_function(const GiNaC::ex& e, const context& ctx);
+///
+/// With `cancel` false the numerator and denominator are taken as written (e.g. from an
+/// ODE, whose characteristic polynomial should stay whole); `cancelled` then holds the
+/// common factor that was *not* removed.
+rational_function make_rational_function(const GiNaC::ex& e, const context& ctx, bool cancel = true);
 
 /// The `tf` command's result.
 struct tf_result {
@@ -47,6 +52,7 @@ struct tf_result {
     verification check; ///< filled by --verify
 };
 
-tf_result analyze_tf(const GiNaC::ex& g, const context& ctx);
+/// `cancel` as for make_rational_function (tf --ode keeps the ODE's polynomials).
+tf_result analyze_tf(const GiNaC::ex& g, const context& ctx, bool cancel = true);
 
 } // namespace sdomain::core

@@ -91,7 +91,7 @@ std::string render_tf(const core::tf_result& r, const options& opt) {
         j["type"] = r.type;
         j["proper"] = r.proper;
         j["strictly_proper"] = r.strictly_proper;
-        if (!g.cancelled.is_equal(1)) j["cancelled"] = text(g.cancelled);
+        if (!g.cancelled.is_equal(1)) j[g.reduced ? "cancelled" : "common_factor"] = text(g.cancelled);
         put_verification(j, r.check, opt.verify);
         j["notes"] = r.notes;
         if (opt.steps) j["steps"] = steps_json(r.steps);

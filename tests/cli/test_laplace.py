@@ -132,7 +132,9 @@ code, out, err = run("ode", "x'' + x = 0", "--ic", "x(0)=1", "--verify")
 check(code == 0 and "verified" in out.lower(), "ode verify")
 j = run_json("tf", "--ode", "y'' + 3*y' + 2*y = u' + u")
 check(same_s(j["transfer_function"], "(s+1)/(s^2+3*s+2)"), f"tf --ode {j['transfer_function']}")
-check(any("(s + 1)/(s^2 + 3*s + 2)" in n for n in j["notes"]), f"tf --ode note {j['notes']}")
+check(j["numerator"] == "s + 1" and j["denominator"] == "s^2 + 3*s + 2", f"tf --ode keeps the ODE's polynomials: {j}")
+check(j.get("common_factor") == "s + 1" and any("minimal form is 1/(s + 2)" in n for n in j["notes"]),
+      f"tf --ode names the shared factor: {j['notes']}")
 
 # --- round trips: the time functions read back by sdomain itself and by SymPy --------------------
 for F in ["(s+3)/((s+1)*(s+2))", "3/(s*(s^2+2*s+5))", "1/(s^2+1)^2", "(s+1)/(s^2+2*s-1)", "exp(-s)/(s*(s+2))"]:
