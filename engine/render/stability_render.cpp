@@ -1,0 +1,396 @@
+#include "render/stability_render.h"
+
+#include "core/print.h"
+#include "render/json_support.h"
+#include "render/report.h"
+
+namespace sdomain::render {
+
+using GiNaC::ex;
+using stability::routh_result;
+
+namespace {
+
+const char* kind_name(stability::row_kind k) {
+    switch (k) {
+    case stability::row_kind::coefficients:
+        return "coefficients";
+    case stability::row_kind::computed:
+        return "computed";
+    case stability::row_kind::epsilon:
+        return "epsilon";
+    case stability::row_kind::derivative:
+        return "derivative";
+    }
+    return "computed";
+}
+
+const char* sign_text(core::sign s) {
+    switch (s) {
+    case core::sign::positive:
+        return "+";
+    case core::sign::negative:
+        return "-";
+    case core::sign::zero:
+        return "0";
+    default:
+        return "?";
+    }
+}
+
+std::string power_text(const ex& var, int k) {
+    std::string v = core::to_text(var);
+    return k == 0 ? v + "^0" : k == 1 ? v : v + "^" + std::to_string(k);
+}
+
+json counts_json(const std::optional<stability::root_counts>& c) {
+    if (!c) return nullptr;
+    json o;
+    o["rhp"] = c->rhp;
+    o["lhp"] = c->lhp;
+    o["jw"] = c->jw;
+    o["origin"] = c->origin;
+    return o;
+}
+
+void put_number(json& o, const std::string& key, const std::optional<stability::number_view>& v) {
+    if (!v) {
+        o[key] = nullptr;
+        o[key + "_latex"] = nullptr;
+        o[key + "_value"] = nullptr;
+        return;
+    }
+    o[key] = v->text;
+    o[key + "_latex"] = v->latex;
+    o[key + "_value"] = v->value;
+    if (v->algebraic) {
+        o[key + "_polynomial"] = v->polynomial;
+        o[key + "_interval"] = {v->interval_lo, v->interval_hi};
+    }
+}
+
+std::string meaning(const stability::special_case& sc) {
+    if (sc.sign_above == 0 || sc.sign_below == 0) return "depends on the parameters";
+    return sc.sign_above == sc.sign_below
+               ? "signs above and below epsilon agree: a pair of imaginary roots"
+               : "signs above and below epsilon differ: roots in the right half-plane";
+}
+
+std::string range_text(const stability::range_view& v, const std::string& k) {
+    std::string lo = v.lower ? v.lower->text + (v.lower_open ? " < " : " <= ") : "";
+    std::string hi = v.upper ? (v.upper_open ? " < " : " <= ") + v.upper->text : "";
+    if (v.lower && v.upper && v.lower->text == v.upper->text && !v.lower_open)
+        return k + " = " + v.lower->text;
+    if (!v.lower && !v.upper) return "every " + k;
+    return lo + k + hi;
+}
+std::string range_latex(const stability::range_view& v, const std::string& k) {
+    std::string lo = v.lower ? v.lower->latex + (v.lower_open ? " < " : " \\leq ") : "";
+    std::string hi = v.upper ? (v.upper_open ? " < " : " \\leq ") + v.upper->latex : "";
+    if (!v.lower && !v.upper) return "\\text{every } " + k;
+    return lo + k + hi;
+}
+
+} // namespace
+
+std::string render_routh(const routh_result& r, const options& opt) {
+    const auto& t = r.table;
+    std::string var = core::to_text(r.variable);
+    std::string param = r.parameters.size() == 1 ? core::to_text(r.parameters[0]) : "";
+
+    if (opt.fmt == format::json) {
+        json j;
+        j["command"] = r.command;
+        if (r.command == "stability") {
+            put_expr(j, "open_loop", r.open_loop);
+            put_expr(j, "characteristic", r.characteristic);
+            j["feedback"] = r.positive_feedback ? "positive" : "negative";
+        }
+        put_expr(j, "polynomial", r.shown);
+        j["variable"] = var;
+        j["degree"] = r.polynomial.degree();
+        if (r.shifted) {
+            put_expr(j, "shift", r.sigma);
+            put_expr(j, "unshifted", r.input);
+        }
+        json nc;
+        nc["holds"] = r.necessary ? json(*r.necessary) : json(nullptr);
+        nc["missing_powers"] = r.missing_powers;
+        nc["sign_change"] =
+            r.coefficient_sign_change ? json(*r.coefficient_sign_change) : json(nullptr);
+        j["necessary_condition"] = nc;
+        json rows = json::array();
+        for (const auto& row : t.rows) {
+            json o;
+            o["power"] = row.power;
+            o["entries"] = expr_list(row.entries);
+            json lt = json::array();
+            for (const auto& e : row.entries) lt.push_back(core::to_latex(e));
+            o["entries_latex"] = lt;
+            o["kind"] = kind_name(row.kind);
+            if (!row.computed.empty()) o["computed"] = expr_list(row.computed);
+            rows.push_back(o);
+        }
+        j["rows"] = rows;
+        json fc = json::array(), fcl = json::array(), lim = json::array(), sg = json::array();
+        for (const auto& f : t.first_column) {
+            fc.push_back(core::to_text(f.value));
+            fcl.push_back(core::to_latex(f.value));
+            lim.push_back(core::to_text(f.limit));
+            sg.push_back(sign_text(f.sign));
+        }
+        j["first_column"] = fc;
+        j["first_column_latex"] = fcl;
+        j["first_column_limits"] = lim;
+        j["first_column_signs"] = sg;
+        json sp = json::array();
+        for (const auto& sc : t.special) {
+            json o;
+            o["power"] = sc.power;
+            if (sc.kind == stability::special_kind::zero_row) {
+                o["kind"] = "zero_row";
+                put_expr(o, "auxiliary", sc.auxiliary);
+                put_expr(o, "auxiliary_derivative", sc.auxiliary_derivative);
+                if (sc.auxiliary_solved) {
+                    o["auxiliary_roots"] = expr_list(sc.auxiliary_roots.values_with_multiplicity());
+                    o["auxiliary_roots_exact"] = sc.auxiliary_roots.exact;
+                }
+            } else {
+                o["kind"] = "zero_first_element";
+                o["sign_above"] = sc.sign_above;
+                o["sign_below"] = sc.sign_below;
+                o["meaning"] = meaning(sc);
+            }
+            sp.push_back(o);
+        }
+        j["special_cases"] = sp;
+        j["sign_changes"] = t.sign_changes ? json(*t.sign_changes) : json(nullptr);
+        j["roots"] = counts_json(r.roots);
+        j["stable"] = r.stable ? json(*r.stable) : json(nullptr);
+        json ps = json::array();
+        for (const auto& p : r.parameters) ps.push_back(core::to_text(p));
+        j["parameters"] = ps;
+        json cs = json::array(), csl = json::array();
+        for (const auto& c : r.conditions.conditions) {
+            cs.push_back(c.text);
+            csl.push_back(c.latex);
+        }
+        j["conditions"] = cs;
+        j["conditions_latex"] = csl;
+        j["conditions_exact"] = r.conditions.exact;
+        j["conditions_minimal"] = r.conditions.minimal;
+        j["conditions_form"] = r.conditions.form;
+        j["candidate_conditions"] = r.candidate_conditions;
+        if (r.one_parameter) {
+            json list = json::array();
+            for (const auto& v : r.ranges) {
+                json o;
+                put_number(o, "lower", v.lower);
+                put_number(o, "upper", v.upper);
+                o["lower_open"] = v.lower_open;
+                o["upper_open"] = v.upper_open;
+                list.push_back(o);
+            }
+            json rg;
+            rg[param] = list;
+            j["ranges"] = rg;
+        } else {
+            j["ranges"] = nullptr;
+        }
+        json bd = json::array();
+        for (const auto& b : r.boundary) {
+            json o;
+            o[param] = b.gain.text;
+            o[param + "_latex"] = b.gain.latex;
+            o[param + "_value"] = b.gain.value;
+            o["omega"] = b.omega.empty() ? json(nullptr) : json(b.omega[0]);
+            o["omega_value"] = b.omega_value.empty() ? json(nullptr) : json(b.omega_value[0]);
+            o["omegas"] = b.omega;
+            o["roots"] = b.roots;
+            o["kind"] = b.kinds.empty() ? "" : b.kinds[0];
+            o["kinds"] = b.kinds;
+            o["exact"] = b.exact;
+            bd.push_back(o);
+        }
+        j["boundary"] = bd;
+        if (r.one_parameter) {
+            json cl = json::array();
+            for (const auto& c : r.cells) {
+                json o;
+                o["point"] = c.point;
+                put_number(o, "lower", c.lower);
+                put_number(o, "upper", c.upper);
+                if (!c.point) o["sample"] = c.sample;
+                o["allowed"] = c.allowed;
+                o["stable"] = c.stable;
+                o["roots"] = counts_json(c.counts);
+                cl.push_back(o);
+            }
+            j["cells"] = cl;
+        }
+        if (r.two_parameters) {
+            json rg = json::array();
+            std::string k1 = core::to_text(r.parameters[0]), k2 = core::to_text(r.parameters[1]);
+            for (const auto& v : r.regions) {
+                json o;
+                json a;
+                put_number(a, "lower", v.k1_lower);
+                put_number(a, "upper", v.k1_upper);
+                o[k1] = a;
+                json b;
+                b["lower_curve"] =
+                    v.k2_lower_curve.empty() ? json(nullptr) : json(v.k2_lower_curve);
+                b["lower_root"] = v.k2_lower_index;
+                b["upper_curve"] =
+                    v.k2_upper_curve.empty() ? json(nullptr) : json(v.k2_upper_curve);
+                b["upper_root"] = v.k2_upper_index;
+                o[k2] = b;
+                o["sample"] = {{k1, v.sample_k1}, {k2, v.sample_k2}};
+                rg.push_back(o);
+            }
+            j["regions"] = rg;
+        }
+        put_verification(j, r.check, opt.verify);
+        j["notes"] = r.notes;
+        if (opt.steps) j["steps"] = steps_json(r.steps);
+        return dump(j);
+    }
+
+    report rep;
+    rep.title = r.command == "stability" ? "Closed-loop stability (Routh-Hurwitz)" : "Routh array";
+    std::vector<math_line> head;
+    if (r.command == "stability") {
+        math_line g;
+        g.note("G(s)H(s) = ", "G(s)H(s) = ") << r.open_loop;
+        head.push_back(g);
+        math_line c;
+        c.note(std::string("characteristic: 1 ") + (r.positive_feedback ? "-" : "+") +
+                   " G(s)H(s) = 0:  ",
+               std::string("1 ") + (r.positive_feedback ? "-" : "+") + " G(s)H(s) = 0:\\quad ")
+            << r.characteristic;
+        c.note(" = 0", " = 0");
+        head.push_back(c);
+    }
+    if (r.shifted) {
+        math_line sh;
+        sh.note("s = " + var + " - (" + core::to_text(r.sigma) + "):  ",
+                "s = " + core::to_latex(r.variable) + " - (" + core::to_latex(r.sigma) +
+                    "):\\quad ")
+            << r.shown;
+        head.push_back(sh);
+    } else if (r.command != "stability") {
+        math_line p;
+        p.note("p(" + var + ") = ", "p(" + var + ") = ") << r.shown;
+        head.push_back(p);
+    }
+    rep.display(head);
+    table tab;
+    size_t cols = 0;
+    for (const auto& row : t.rows) cols = std::max(cols, row.entries.size());
+    for (const auto& row : t.rows) {
+        std::vector<math_line> cells;
+        cells.push_back(
+            text_line(power_text(r.variable, row.power),
+                      core::to_latex(r.variable) + "^{" + std::to_string(row.power) + "}"));
+        for (const auto& e : row.entries) cells.push_back(expr_line(e));
+        std::string mark;
+        if (row.kind == stability::row_kind::epsilon) mark = "(0 -> epsilon)";
+        if (row.kind == stability::row_kind::derivative) mark = "(zero row -> dA/d" + var + ")";
+        while (cells.size() < cols + 1) cells.push_back(text_line(""));
+        cells.push_back(text_line(mark, mark.empty() ? "" : "\\text{" + mark + "}"));
+        tab.rows.push_back(cells);
+    }
+    rep.add_table(tab);
+    std::vector<field> f;
+    {
+        math_line m;
+        for (size_t i = 0; i < t.first_column.size(); ++i) {
+            if (i) m.note(", ", ",\\ ");
+            m << t.first_column[i].value;
+        }
+        f.push_back({"first column", m});
+        math_line sg;
+        for (size_t i = 0; i < t.first_column.size(); ++i)
+            sg.note(std::string(i ? " " : "") + sign_text(t.first_column[i].sign));
+        f.push_back({"signs", sg});
+    }
+    if (t.sign_changes) f.push_back({"sign changes", text_line(std::to_string(*t.sign_changes))});
+    for (const auto& sc : t.special) {
+        math_line m;
+        if (sc.kind == stability::special_kind::zero_row) {
+            m.note("row " + power_text(r.variable, sc.power) + " all zero; A(" + var + ") = ",
+                   "\\text{row } " + core::to_latex(r.variable) + "^{" + std::to_string(sc.power) +
+                       "} = 0;\\ A = ")
+                << sc.auxiliary;
+            if (sc.auxiliary_solved) {
+                m.note(", roots ", ",\\ \\text{roots } ");
+                bool first = true;
+                for (const auto& x : sc.auxiliary_roots.values_with_multiplicity()) {
+                    if (!first) m.note(", ", ",\\ ");
+                    first = false;
+                    m << x;
+                }
+            }
+        } else {
+            m.note("row " + power_text(r.variable, sc.power) + ": zero first element -> epsilon; " +
+                   meaning(sc));
+        }
+        f.push_back({"special case", m});
+    }
+    if (r.roots) {
+        std::string where =
+            r.shifted ? " (right / left of s = -(" + core::to_text(r.sigma) + "), on it)" : "";
+        f.push_back({"roots", text_line(std::to_string(r.roots->rhp) + " right half-plane, " +
+                                        std::to_string(r.roots->lhp) + " left half-plane, " +
+                                        std::to_string(r.roots->jw) + " imaginary axis" + where)});
+    }
+    f.push_back(
+        {"stable", text_line(r.stable ? (*r.stable ? "yes" : "no") : "depends on the parameters")});
+    if (!r.parameters.empty()) {
+        math_line m;
+        if (r.conditions.conditions.empty()) m.note("none (every allowed value)", "\\text{none}");
+        for (size_t i = 0; i < r.conditions.conditions.size(); ++i) {
+            if (i) m.note(" and ", "\\ \\text{and}\\ ");
+            m.note(r.conditions.conditions[i].text, r.conditions.conditions[i].latex);
+        }
+        f.push_back({"stable if", m});
+    }
+    if (r.one_parameter) {
+        math_line m;
+        if (r.ranges.empty()) m.note("none", "\\text{none}");
+        for (size_t i = 0; i < r.ranges.size(); ++i) {
+            if (i) m.note(" or ", "\\ \\text{or}\\ ");
+            m.note(range_text(r.ranges[i], param),
+                   range_latex(r.ranges[i], core::to_latex(r.parameters[0])));
+            for (const auto* e : {&r.ranges[i].lower, &r.ranges[i].upper})
+                if (*e && (*e)->algebraic)
+                    m.note("  [" + (*e)->text + " ~ " + core::format_double((*e)->value) +
+                               ", the root of " + (*e)->polynomial + " in (" + (*e)->interval_lo +
+                               ", " + (*e)->interval_hi + ")]",
+                           "\\ [\\approx " + core::format_double((*e)->value) + "]");
+        }
+        f.push_back({"stable range", m});
+        for (const auto& b : r.boundary) {
+            math_line m2;
+            std::string kinds;
+            for (const auto& k : b.kinds) kinds += (kinds.empty() ? "" : ", ") + k;
+            std::string t2 = param + " = " + b.gain.text + ": " + kinds;
+            for (size_t i = 0; i < b.omega.size(); ++i)
+                t2 += (i ? ", " : ", omega = ") + b.omega[i];
+            if (!b.roots.empty()) {
+                t2 += " (roots";
+                for (const auto& x : b.roots) t2 += " " + x;
+                t2 += ")";
+            }
+            m2.note(t2);
+            f.push_back({"boundary", m2});
+        }
+    }
+    if (opt.verify) f.push_back(verification_field(r.check));
+    rep.fields(f);
+    rep.notes = r.notes;
+    rep.steps = &r.steps;
+    return write(rep, opt);
+}
+
+} // namespace sdomain::render

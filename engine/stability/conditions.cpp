@@ -1,0 +1,271 @@
+#include "stability/conditions.h"
+
+#include "core/print.h"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+
+namespace sdomain::stability {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+const char* relation_text(core::relation r) {
+    switch (r) {
+    case core::relation::gt:
+        return ">";
+    case core::relation::ge:
+        return ">=";
+    case core::relation::lt:
+        return "<";
+    case core::relation::le:
+        return "<=";
+    case core::relation::eq:
+        return "==";
+    case core::relation::ne:
+        return "!=";
+    }
+    return "?";
+}
+
+namespace {
+const char* relation_latex(core::relation r) {
+    switch (r) {
+    case core::relation::gt:
+        return ">";
+    case core::relation::ge:
+        return "\\geq";
+    case core::relation::lt:
+        return "<";
+    case core::relation::le:
+        return "\\leq";
+    case core::relation::eq:
+        return "=";
+    case core::relation::ne:
+        return "\\neq";
+    }
+    return "?";
+}
+
+void finish(condition& c) {
+    c.text = core::to_text(c.lhs) + " " + relation_text(c.rel) + " " + core::to_text(c.rhs);
+    c.latex = core::to_latex(c.lhs) + " " + relation_latex(c.rel) + " " + core::to_latex(c.rhs);
+}
+
+// Integer coefficients without content: f * scale with scale > 0.
+ex primitive(const ex& f0) {
+    ex f = GiNaC::expand(f0);
+    numeric den = 1, num = 0;
+    auto visit = [&](const ex& term) {
+        numeric c = 1;
+        if (GiNaC::is_a<numeric>(term))
+            c = GiNaC::ex_to<numeric>(term);
+        else if (GiNaC::is_a<GiNaC::mul>(term)) {
+            for (const auto& x : term)
+                if (GiNaC::is_a<numeric>(x)) c = c * GiNaC::ex_to<numeric>(x);
+        }
+        if (!c.is_rational()) return;
+        den = GiNaC::lcm(den, c.denom());
+        num = num.is_zero() ? GiNaC::abs(c.numer()) : GiNaC::gcd(num, c.numer());
+    };
+    if (GiNaC::is_a<GiNaC::add>(f))
+        for (const auto& t : f) visit(t);
+    else
+        visit(f);
+    if (num.is_zero()) return f;
+    return GiNaC::expand(f * den / num);
+}
+} // namespace
+
+core::relation flipped(core::relation r) {
+    switch (r) {
+    case core::relation::gt:
+        return core::relation::lt;
+    case core::relation::ge:
+        return core::relation::le;
+    case core::relation::lt:
+        return core::relation::gt;
+    case core::relation::le:
+        return core::relation::ge;
+    default:
+        return r;
+    }
+}
+
+bool holds(int sign, core::relation r) {
+    switch (r) {
+    case core::relation::gt:
+        return sign > 0;
+    case core::relation::ge:
+        return sign >= 0;
+    case core::relation::lt:
+        return sign < 0;
+    case core::relation::le:
+        return sign <= 0;
+    case core::relation::eq:
+        return sign == 0;
+    case core::relation::ne:
+        return sign != 0;
+    }
+    return false;
+}
+
+condition polynomial_condition(const ex& f0, core::relation rel, const std::vector<ex>& params) {
+    condition c;
+    ex f = primitive(f0);
+    // Solve for the last parameter that occurs linearly with a numeric coefficient.
+    for (auto it = params.rbegin(); it != params.rend(); ++it) {
+        const ex& x = *it;
+        if (!f.has(x) || f.degree(x) != 1) continue;
+        ex a = f.coeff(x, 1);
+        if (!GiNaC::is_a<numeric>(a)) continue;
+        numeric an = GiNaC::ex_to<numeric>(a);
+        ex rest = f.coeff(x, 0);
+        c.lhs = x;
+        c.rhs = GiNaC::expand(-rest / an);
+        c.rel = an.is_negative() ? flipped(rel) : rel;
+        finish(c);
+        return c;
+    }
+    // Otherwise a positive leading coefficient (in the parameters' order).
+    ex lc = f;
+    for (const auto& x : params)
+        if (lc.has(x)) lc = lc.lcoeff(x);
+    bool neg = GiNaC::is_a<numeric>(lc) && GiNaC::ex_to<numeric>(lc).is_negative();
+    c.lhs = neg ? GiNaC::expand(-f) : f;
+    c.rhs = 0;
+    c.rel = neg ? flipped(rel) : rel;
+    finish(c);
+    return c;
+}
+
+condition bound_condition(const ex& param, core::relation rel, const std::string& value_text,
+                          const std::string& value_latex) {
+    condition c;
+    c.lhs = param;
+    c.rel = rel;
+    c.text = core::to_text(param) + " " + relation_text(rel) + " " + value_text;
+    c.latex = core::to_latex(param) + " " + relation_latex(rel) + " " + value_latex;
+    return c;
+}
+
+condition false_condition() {
+    condition c;
+    c.lhs = 0;
+    c.rhs = 0;
+    c.rel = core::relation::ne;
+    c.text = "False";
+    c.latex = "\\text{False}";
+    return c;
+}
+
+cover minimal_cover(const std::vector<std::vector<char>>& truth, const std::vector<char>& stable,
+                    const std::vector<char>& care, const std::vector<int>& cost, long node_budget) {
+    cover out;
+    size_t na = truth.size(), ne = stable.size();
+    // Qualifying atoms: true on every stable element.
+    std::vector<int> atoms;
+    for (size_t a = 0; a < na; ++a) {
+        bool ok = true;
+        for (size_t e = 0; e < ne && ok; ++e)
+            if (care[e] && stable[e] && !truth[a][e]) ok = false;
+        if (ok) atoms.push_back(static_cast<int>(a));
+    }
+    std::vector<int> targets; // unstable elements to exclude
+    for (size_t e = 0; e < ne; ++e)
+        if (care[e] && !stable[e]) targets.push_back(static_cast<int>(e));
+    // killers[t]: qualifying atoms false on target t
+    std::vector<std::vector<int>> killers(targets.size());
+    for (size_t t = 0; t < targets.size(); ++t) {
+        for (int a : atoms)
+            if (!truth[a][targets[t]]) killers[t].push_back(a);
+        if (killers[t].empty()) return out; // not expressible as a conjunction
+        std::sort(killers[t].begin(), killers[t].end(),
+                  [&](int x, int y) { return cost[x] < cost[y]; });
+    }
+    out.found = true;
+    if (targets.empty()) return out;
+
+    // Greedy start (an upper bound), then branch and bound on (size, cost).
+    std::vector<char> killed(targets.size(), 0);
+    std::vector<int> best;
+    {
+        std::vector<char> k = killed;
+        size_t left = targets.size();
+        while (left > 0) {
+            int pick = -1;
+            double best_score = -1;
+            for (int a : atoms) {
+                int n = 0;
+                for (size_t t = 0; t < targets.size(); ++t)
+                    if (!k[t] && !truth[a][targets[t]]) ++n;
+                double score = n / (1.0 + cost[a] * 1e-3);
+                if (n > 0 && score > best_score) {
+                    best_score = score;
+                    pick = a;
+                }
+            }
+            best.push_back(pick);
+            for (size_t t = 0; t < targets.size(); ++t)
+                if (!k[t] && !truth[pick][targets[t]]) {
+                    k[t] = 1;
+                    --left;
+                }
+        }
+    }
+    auto total = [&](const std::vector<int>& v) {
+        long c = 0;
+        for (int a : v) c += cost[a];
+        return c;
+    };
+    long best_cost = total(best);
+    std::vector<int> current;
+    long nodes = 0;
+    bool exhausted = false;
+    std::function<void(long)> search = [&](long cur_cost) {
+        if (++nodes > node_budget) {
+            exhausted = true;
+            return;
+        }
+        // the uncovered target with the fewest killers
+        int pick = -1;
+        size_t fewest = std::numeric_limits<size_t>::max();
+        for (size_t t = 0; t < targets.size(); ++t) {
+            if (killed[t]) continue;
+            if (killers[t].size() < fewest) {
+                fewest = killers[t].size();
+                pick = static_cast<int>(t);
+            }
+        }
+        if (pick < 0) {
+            if (current.size() < best.size() ||
+                (current.size() == best.size() && cur_cost < best_cost)) {
+                best = current;
+                best_cost = cur_cost;
+            }
+            return;
+        }
+        if (current.size() + 1 > best.size()) return;
+        for (int a : killers[pick]) {
+            if (current.size() + 1 == best.size() && cur_cost + cost[a] >= best_cost) continue;
+            std::vector<size_t> newly;
+            for (size_t t = 0; t < targets.size(); ++t)
+                if (!killed[t] && !truth[a][targets[t]]) {
+                    killed[t] = 1;
+                    newly.push_back(t);
+                }
+            current.push_back(a);
+            search(cur_cost + cost[a]);
+            current.pop_back();
+            for (size_t t : newly) killed[t] = 0;
+            if (exhausted) return;
+        }
+    };
+    search(0);
+    out.chosen = best;
+    out.minimal = !exhausted;
+    return out;
+}
+
+} // namespace sdomain::stability

@@ -1,0 +1,56 @@
+// Stability conditions on the parameters: inequalities written the way people read them
+// ("K > 0", "K2 < 2*K1 + 2"), and the choice of a minimal conjunction.
+//
+// The choice is a set cover over sign-invariant cells (one_parameter.h, two_parameter.h):
+// an atom (an inequality) qualifies when it holds on every stable cell; a conjunction of
+// qualifying atoms is exact when every unstable cell violates one of them. The cheapest
+// smallest such set is found by branch and bound.
+#pragma once
+
+#include "core/context.h"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace sdomain::stability {
+
+struct condition {
+    GiNaC::ex lhs, rhs; ///< lhs REL rhs as printed
+    core::relation rel = core::relation::gt;
+    std::string text; ///< SymPy-readable, e.g. "K2 < 2*K1 + 2"
+    std::string latex;
+};
+
+const char* relation_text(core::relation r);
+
+/// f REL 0 for a polynomial f in the parameters, normalised: integer coefficients without
+/// content, solved for the last parameter (natural order) that f contains linearly with
+/// a constant coefficient, else with a positive leading coefficient.
+condition polynomial_condition(const GiNaC::ex& f, core::relation rel,
+                               const std::vector<GiNaC::ex>& params);
+/// param REL value (value exact; text/latex of the value given).
+condition bound_condition(const GiNaC::ex& param, core::relation rel, const std::string& value_text,
+                          const std::string& value_latex);
+/// A condition that is never true ("False").
+condition false_condition();
+
+/// Flip a relation for multiplication by a negative number.
+core::relation flipped(core::relation r);
+bool holds(int sign, core::relation r);
+
+struct cover {
+    bool found = false;
+    bool minimal = true; ///< the search finished (otherwise: exact, maybe not smallest)
+    std::vector<int> chosen;
+};
+
+/// truth[a][e]: atom a holds on element e. Elements with !care[e] are ignored. The chosen
+/// atoms hold on every stable element and each unstable element violates one of them;
+/// fewest atoms first, then the least total cost.
+cover minimal_cover(const std::vector<std::vector<char>>& truth, const std::vector<char>& stable,
+                    const std::vector<char>& care, const std::vector<int>& cost,
+                    long node_budget = 2000000);
+
+} // namespace sdomain::stability

@@ -1,0 +1,935 @@
+#include "stability/routh.h"
+
+#include "stability/hurwitz.h"
+#include "stability/one_parameter.h"
+#include "stability/two_parameter.h"
+
+#include "core/context.h"
+#include "core/errors.h"
+#include "core/numeric_roots.h"
+#include "core/print.h"
+#include "core/qpoly.h"
+#include "core/sign.h"
+#include "core/transfer_function.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace sdomain::stability {
+
+using core::math_line;
+using core::qpoly;
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+// Display-only symbols (z after a shift), never mixed with the context's symbols.
+const GiNaC::symbol& display_symbol(const std::string& name) {
+    static std::map<std::string, GiNaC::symbol> made;
+    auto it = made.find(name);
+    if (it == made.end()) it = made.emplace(name, GiNaC::symbol(name)).first;
+    return it->second;
+}
+
+bool has_imaginary(const ex& e) {
+    if (GiNaC::is_a<numeric>(e)) return !GiNaC::ex_to<numeric>(e).is_real();
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_imaginary(e.op(i))) return true;
+    return false;
+}
+
+std::string text(const ex& e) {
+    return core::to_text(e);
+}
+
+bool needs_parens(const ex& e) {
+    if (GiNaC::is_a<GiNaC::add>(e)) return true;
+    if (GiNaC::is_a<numeric>(e)) {
+        const numeric& n = GiNaC::ex_to<numeric>(e);
+        return n.is_negative() || !n.is_integer();
+    }
+    std::string t = core::to_text(e);
+    return !t.empty() && (t[0] == '-' || t.find('/') != std::string::npos);
+}
+std::string par_text(const ex& e) {
+    return needs_parens(e) ? "(" + core::to_text(e) + ")" : core::to_text(e);
+}
+std::string par_latex(const ex& e) {
+    return needs_parens(e) ? "\\left(" + core::to_latex(e) + "\\right)" : core::to_latex(e);
+}
+
+// a0 -> a_{0}, b1 -> b_{1}, r27_1 -> r_{27,1}
+std::string name_latex(const std::string& n) {
+    size_t us = n.find('_');
+    if (us != std::string::npos)
+        return n.substr(0, 1) + "_{" + n.substr(1, us - 1) + "," + n.substr(us + 1) + "}";
+    return n.substr(0, 1) + "_{" + n.substr(1) + "}";
+}
+
+std::string power_text(const ex& var, int k) {
+    std::string v = core::to_text(var);
+    return k == 0 ? v + "^0" : k == 1 ? v : v + "^" + std::to_string(k);
+}
+std::string power_latex(const ex& var, int k) {
+    return core::to_latex(var) + "^{" + std::to_string(k) + "}";
+}
+
+number_view view_of(const real_number& x, const ex& param) {
+    number_view v;
+    v.text = root_text(x, param);
+    v.latex = root_latex(x, param);
+    v.value = x.approx;
+    v.algebraic = !x.has_exact;
+    if (v.algebraic) {
+        qpoly prim = x.root.p;
+        numeric l = 1;
+        for (const auto& c : prim.coeffs()) l = GiNaC::lcm(l, c.denom());
+        v.polynomial = core::to_text((prim * l).to_expr(param));
+        v.interval_lo = core::to_text(x.root.lo);
+        v.interval_hi = core::to_text(x.root.hi);
+    }
+    return v;
+}
+
+std::string counts_text(const root_counts& c) {
+    return std::to_string(c.rhp) + " in the right half-plane, " + std::to_string(c.lhp) +
+           " in the left half-plane, " + std::to_string(c.jw) + " on the imaginary axis";
+}
+
+const char* sign_word(core::sign s) {
+    switch (s) {
+    case core::sign::positive:
+        return "+";
+    case core::sign::negative:
+        return "-";
+    case core::sign::zero:
+        return "0";
+    default:
+        return "?";
+    }
+}
+
+// The condition "ratio > 0" of a first-column entry, factored, with the factors of known
+// sign dropped (for the derivation and `candidate_conditions`).
+std::string first_column_condition(const ex& ratio, const core::context& ctx,
+                                   const std::vector<ex>& params) {
+    ex nd = GiNaC::numer_denom(GiNaC::normal(ratio));
+    int sg = 1;
+    ex kept_num = 1, kept_den = 1;
+    int kept = 0;
+    for (int part = 0; part < 2; ++part) {
+        std::vector<int> mult;
+        numeric unit;
+        auto fs = parameter_factors(nd.op(part), params, &mult, &unit);
+        if (unit.is_negative()) sg = -sg;
+        for (size_t i = 0; i < fs.size(); ++i) {
+            if (mult[i] % 2 == 0) continue;
+            core::sign s = core::sign_of(fs[i], ctx);
+            if (s == core::sign::positive) continue;
+            if (s == core::sign::negative) {
+                sg = -sg;
+                continue;
+            }
+            (part == 0 ? kept_num : kept_den) *= fs[i];
+            ++kept;
+        }
+    }
+    if (kept == 0) return sg > 0 ? "True" : "False";
+    core::relation rel = sg > 0 ? core::relation::gt : core::relation::lt;
+    if (kept == 1) return polynomial_condition(kept_num * kept_den, rel, params).text;
+    ex shown = kept_den.is_equal(1) ? kept_num : kept_num / kept_den;
+    return core::to_text(shown) + " " + relation_text(rel) + " 0";
+}
+
+// --- the derivation --------------------------------------------------------------------
+
+void steps_necessary(routh_result& r, const core::context& ctx) {
+    const core::poly& p = r.polynomial;
+    int n = p.degree();
+    core::step& st = r.steps.add(
+        "Necessary condition",
+        "A stable polynomial has every power present and all coefficients of one sign.");
+    math_line l;
+    for (int i = 0; i <= n; ++i) {
+        if (i) l.note(",  ", ",\\quad ");
+        l.note("a" + std::to_string(i) + " = ", "a_{" + std::to_string(i) + "} = ")
+            << p.coeffs()[i];
+    }
+    st.math.push_back(l);
+    std::string verdict;
+    if (!r.missing_powers.empty()) {
+        verdict = "Missing power(s):";
+        for (int k : r.missing_powers) verdict += " " + power_text(r.variable, k);
+        verdict += ".";
+    }
+    if (r.coefficient_sign_change && *r.coefficient_sign_change)
+        verdict += std::string(verdict.empty() ? "" : " ") + "The coefficients change sign.";
+    if (r.necessary) {
+        if (*r.necessary)
+            verdict = "All coefficients are present and of one sign: the condition holds; the "
+                      "Routh array decides.";
+        else if (r.parameters.empty())
+            verdict += " The necessary condition fails: the polynomial is not stable (the array "
+                       "below counts the roots).";
+        else
+            verdict += " The necessary condition fails for every value of the parameters.";
+    } else {
+        verdict += std::string(verdict.empty() ? "" : " ") +
+                   "The signs depend on the parameters: all coefficients must have the sign of a0.";
+    }
+    (void)ctx;
+    st.text += " " + verdict;
+}
+
+void steps_table(routh_result& r) {
+    const routh_table& t = r.table;
+    const ex& var = r.variable;
+    if (t.rows.empty()) return;
+    {
+        core::step& st = r.steps.add(
+            "Routh array: the first two rows",
+            "Row " + power_text(var, t.rows[0].power) + " holds a0, a2, a4, ...; row " +
+                (t.rows.size() > 1 ? power_text(var, t.rows[1].power) : std::string("-")) +
+                " holds a1, a3, a5, ...");
+        for (size_t r0 = 0; r0 < std::min<size_t>(2, t.rows.size()); ++r0) {
+            math_line l;
+            l.note(power_text(var, t.rows[r0].power) + ":  ",
+                   power_latex(var, t.rows[r0].power) + ":\\quad ");
+            for (size_t j = 0; j < t.rows[r0].entries.size(); ++j) {
+                if (j) l.note("   ", "\\quad ");
+                l << t.rows[r0].entries[j];
+            }
+            st.math.push_back(l);
+        }
+    }
+    if (!t.rows.empty() && t.rows.size() > 1 && t.rows[1].kind != row_kind::coefficients) {
+        // the second row itself was special (p even, or a1 = 0)
+    }
+    for (size_t ri = 1; ri < t.rows.size(); ++ri) {
+        const routh_row& row = t.rows[ri];
+        if (ri >= 2) {
+            const routh_row& A = t.rows[ri - 2];
+            const routh_row& B = t.rows[ri - 1];
+            core::step& st = r.steps.add(
+                "Row " + power_text(var, row.power),
+                "Each entry from the two rows above: " + row.names[0] + " = (" + B.names[0] + "*" +
+                    A.names[std::min<size_t>(1, A.names.size() - 1)] + " - " + A.names[0] + "*" +
+                    (B.names.size() > 1 ? B.names[1] : std::string("0")) + ")/" + B.names[0] + ".");
+            const std::vector<ex>& vals = row.computed.empty() ? row.entries : row.computed;
+            for (size_t j = 0; j < vals.size(); ++j) {
+                ex aj = j + 1 < A.entries.size() ? A.entries[j + 1] : ex(0);
+                ex bj = j + 1 < B.entries.size() ? B.entries[j + 1] : ex(0);
+                if (aj.is_zero() && bj.is_zero() && j > 0) continue;
+                std::string an = j + 1 < A.names.size() ? A.names[j + 1] : "0";
+                std::string bn = j + 1 < B.names.size() ? B.names[j + 1] : "0";
+                std::string an_l = an == "0" ? "0" : name_latex(an),
+                            bn_l = bn == "0" ? "0" : name_latex(bn);
+                math_line l;
+                l.note(row.names[j] + " = (" + B.names[0] + "*" + an + " - " + A.names[0] + "*" +
+                           bn + ")/" + B.names[0] + " = (" + par_text(B.entries[0]) + "*" +
+                           par_text(aj) + " - " + par_text(A.entries[0]) + "*" + par_text(bj) +
+                           ")/" + par_text(B.entries[0]) + " = ",
+                       name_latex(row.names[j]) + " = \\frac{" + name_latex(B.names[0]) + " " +
+                           an_l + " - " + name_latex(A.names[0]) + " " + bn_l + "}{" +
+                           name_latex(B.names[0]) + "} = \\frac{" + par_latex(B.entries[0]) +
+                           " \\cdot " + par_latex(aj) + " - " + par_latex(A.entries[0]) +
+                           " \\cdot " + par_latex(bj) + "}{" + core::to_latex(B.entries[0]) +
+                           "} = ")
+                    << vals[j];
+                st.math.push_back(l);
+            }
+        }
+        // special cases of this row
+        for (const auto& sc : t.special) {
+            if (sc.power != row.power) continue;
+            if (sc.kind == special_kind::zero_first_element) {
+                core::step& st = r.steps.add(
+                    "Special case in row " + power_text(var, row.power) + ": zero first element",
+                    row.entries.size() > 1
+                        ? "The first element is 0 and the rest of the row is not: replace 0 by "
+                          "epsilon (a small positive number) and continue."
+                        : "The only element is 0: replace it by epsilon (a small positive number) "
+                          "and continue.");
+                math_line l;
+                l.note(power_text(var, row.power) + ":  ",
+                       power_latex(var, row.power) + ":\\quad ");
+                for (size_t j = 0; j < row.entries.size(); ++j) {
+                    if (j) l.note("   ", "\\quad ");
+                    l << row.entries[j];
+                }
+                st.math.push_back(l);
+            } else {
+                core::step& st = r.steps.add("Special case in row " + power_text(var, row.power) +
+                                                 ": a row of zeros",
+                                             "The auxiliary polynomial A(" + text(var) +
+                                                 ") comes from the row above; the zero row is "
+                                                 "replaced by the coefficients of dA/d" +
+                                                 text(var) +
+                                                 ". The roots of A are roots of the polynomial, "
+                                                 "symmetric about the origin.");
+                math_line a, d, e;
+                a.note("A(" + text(var) + ") = ", "A(" + core::to_latex(var) + ") = ")
+                    << sc.auxiliary;
+                d.note("dA/d" + text(var) + " = ", "\\frac{dA}{d" + core::to_latex(var) + "} = ")
+                    << sc.auxiliary_derivative;
+                st.math.push_back(a);
+                st.math.push_back(d);
+                e.note(power_text(var, row.power) + ":  ",
+                       power_latex(var, row.power) + ":\\quad ");
+                for (size_t j = 0; j < row.entries.size(); ++j) {
+                    if (j) e.note("   ", "\\quad ");
+                    e << row.entries[j];
+                }
+                st.math.push_back(e);
+                if (sc.auxiliary_solved) {
+                    math_line rl;
+                    rl.note("roots of A: ", "\\text{roots of } A:\\ ");
+                    bool first = true;
+                    for (const auto& rt : sc.auxiliary_roots.roots) {
+                        if (!first) rl.note(", ", ",\\ ");
+                        first = false;
+                        rl << rt.value;
+                        if (rt.multiplicity > 1)
+                            rl.note(" (x" + std::to_string(rt.multiplicity) + ")",
+                                    "\\ (\\times " + std::to_string(rt.multiplicity) + ")");
+                    }
+                    st.math.push_back(rl);
+                }
+            }
+        }
+    }
+}
+
+void steps_first_column(routh_result& r) {
+    const routh_table& t = r.table;
+    core::step& st = r.steps.add(
+        "First column",
+        t.uses_epsilon ? "Each entry with epsilon is judged by its leading term as epsilon -> 0+."
+                       : "Routh: the number of sign changes in the first column is the number "
+                         "of roots in the right half-plane.");
+    math_line l;
+    for (size_t i = 0; i < t.first_column.size(); ++i) {
+        if (i) l.note(",  ", ",\\quad ");
+        l << t.first_column[i].value;
+    }
+    st.math.push_back(l);
+    for (const auto& f : t.first_column) {
+        if (!f.value.has(epsilon_symbol()) || f.value.is_equal(epsilon_symbol())) continue;
+        math_line m;
+        m << f.value;
+        m.note("  ->  ", " \\;\\to\\; ") << f.limit;
+        m.note("  (" + std::string(sign_word(f.sign)) + ")",
+               "\\quad(" + std::string(sign_word(f.sign)) + ")");
+        st.math.push_back(m);
+    }
+    math_line sg;
+    sg.note("signs: ", "\\text{signs: }");
+    for (size_t i = 0; i < t.first_column.size(); ++i)
+        sg.note(std::string(i ? " " : "") + sign_word(t.first_column[i].sign));
+    st.math.push_back(sg);
+    for (const auto& sc : t.special) {
+        if (sc.kind != special_kind::zero_first_element) continue;
+        std::string w;
+        if (sc.sign_above != 0 && sc.sign_below != 0)
+            w = sc.sign_above == sc.sign_below
+                    ? "The signs above and below epsilon (row " + power_text(r.variable, sc.power) +
+                          ") are the same: a pair of imaginary roots."
+                    : "The signs above and below epsilon (row " + power_text(r.variable, sc.power) +
+                          ") differ: roots with positive real parts.";
+        else
+            w = "The signs around epsilon (row " + power_text(r.variable, sc.power) +
+                ") depend on the parameters.";
+        st.text += " " + w;
+    }
+    if (t.sign_changes)
+        st.text += " " + std::to_string(*t.sign_changes) + " sign change" +
+                   (*t.sign_changes == 1 ? "" : "s") + " in the first column.";
+}
+
+void steps_counts(routh_result& r) {
+    if (!r.split) return;
+    const mirror_split& m = *r.split;
+    const ex& v = r.variable;
+    core::step& st = r.steps.add(
+        "Exact root count",
+        "Checked independently of the array (DESIGN.md §6): roots at the origin split off, g = "
+        "gcd(p(" +
+            text(v) + "), p(-" + text(v) + ")) holds the roots symmetric about the origin, g = h(" +
+            text(v) +
+            "^2) and each negative root u of h is a pair +-j*sqrt(-u); the rest q = p/g has no "
+            "roots on the "
+            "axis and its right-half-plane roots are counted by the Cauchy index (a Sturm chain).");
+    if (m.origin) {
+        math_line l;
+        l.note("roots at " + text(v) + " = 0: " + std::to_string(m.origin));
+        st.math.push_back(l);
+    }
+    math_line g;
+    g.note("g = ", "g = ") << m.g.to_expr(v);
+    st.math.push_back(g);
+    if (m.g.degree() > 0) {
+        math_line h;
+        h.note("h(u) = ", "h(u) = ") << m.h.to_expr(display_symbol("u"));
+        h.note(",  negative roots (with multiplicity): " + std::to_string(m.h_negative),
+               ",\\quad \\text{negative roots: } " + std::to_string(m.h_negative));
+        st.math.push_back(h);
+        math_line q;
+        q.note("q = p/g = ", "q = p/g = ") << m.q.to_expr(v);
+        st.math.push_back(q);
+    }
+    math_line c;
+    c.note("right half-plane roots of q: " + std::to_string(m.rhp_q),
+           "\\text{right half-plane roots of } q: " + std::to_string(m.rhp_q));
+    st.math.push_back(c);
+    st.text += " Result: " + counts_text(m.counts) + ".";
+}
+
+// --- parameters ------------------------------------------------------------------------
+
+void fill_one_parameter(routh_result& r, one_parameter_analysis& a, const core::context& ctx) {
+    r.one_parameter = true;
+    const ex& k = a.param;
+    (void)ctx;
+    for (const auto& rg : a.ranges) {
+        range_view v;
+        if (rg.lower) v.lower = view_of(a.critical[*rg.lower].at, k);
+        if (rg.upper) v.upper = view_of(a.critical[*rg.upper].at, k);
+        v.lower_open = rg.lower_open;
+        v.upper_open = rg.upper_open;
+        r.ranges.push_back(v);
+    }
+    for (const auto& b : a.boundary) {
+        boundary_view v;
+        v.gain = view_of(a.critical[b.critical].at, k);
+        v.kinds = b.kinds;
+        v.exact = b.exact;
+        for (size_t i = 0; i < b.omega.size(); ++i) {
+            v.omega.push_back(core::to_text(b.omega[i]));
+            v.omega_latex.push_back(core::to_latex(b.omega[i]));
+            v.omega_value.push_back(b.omega_value[i]);
+            if (b.omega[i].is_zero())
+                v.roots.push_back("0");
+            else {
+                v.roots.push_back(core::to_text(GiNaC::I * b.omega[i]));
+                v.roots.push_back(core::to_text(-GiNaC::I * b.omega[i]));
+            }
+        }
+        r.boundary.push_back(v);
+    }
+    size_t m = a.critical.size();
+    for (size_t e = 0; e < 2 * m + 1; ++e) {
+        cell_view c;
+        if (e % 2 == 0) {
+            size_t i = e / 2;
+            if (i > 0) c.lower = view_of(a.critical[i - 1].at, k);
+            if (i < m) c.upper = view_of(a.critical[i].at, k);
+            c.sample = core::to_text(a.cells[i].sample);
+            c.allowed = a.cells[i].allowed;
+            c.stable = a.cells[i].stable;
+            c.counts = a.cells[i].counts;
+            if (c.allowed) r.samples.push_back({{a.cells[i].sample}, a.cells[i].counts});
+        } else {
+            const critical_value& cv = a.critical[e / 2];
+            c.point = true;
+            c.lower = c.upper = view_of(cv.at, k);
+            c.allowed = cv.allowed;
+            c.stable = cv.stable;
+            c.counts = cv.counts;
+            if (c.allowed && cv.counts && cv.at.is_rational())
+                r.samples.push_back({{cv.at.root.lo}, *cv.counts});
+        }
+        r.cells.push_back(c);
+    }
+    if (a.always)
+        r.stable = true;
+    else if (a.never)
+        r.stable = false;
+    r.roots = a.constant_counts;
+}
+
+void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
+    const ex& k = a.param;
+    std::string K = core::to_text(k);
+    core::step& st =
+        r.steps.add("Critical values of " + K,
+                    "Stability can change only where a root crosses the imaginary axis or goes to "
+                    "infinity: at the real "
+                    "roots of a0(" +
+                        K + "), an(" + K + ") and the Hurwitz determinant D_(n-1)(" + K +
+                        ") (zero exactly when two roots sum to 0), and where a coefficient is "
+                        "undefined. They are isolated "
+                        "exactly (Sturm); the factors of the first-column conditions are added so "
+                        "each keeps one sign per interval.");
+    math_line a0, an, dh;
+    a0.note("a0 = ", "a_0 = ") << a.leading.to_expr(k);
+    an.note("an = ", "a_n = ") << a.constant.to_expr(k);
+    dh.note("D_(n-1) = ", "\\Delta_{n-1} = ") << GiNaC::factor(a.hurwitz.to_expr(k));
+    st.math.push_back(a0);
+    st.math.push_back(an);
+    st.math.push_back(dh);
+    if (!a.denominator.is_zero() && a.denominator.degree() > 0) {
+        math_line d;
+        d.note("denominators: ", "\\text{denominators: }") << a.denominator.to_expr(k);
+        st.math.push_back(d);
+    }
+    math_line cv;
+    cv.note(K + " = ", core::to_latex(k) + " = ");
+    for (size_t i = 0; i < a.critical.size(); ++i) {
+        if (i) cv.note(",  ", ",\\ ");
+        cv.note(root_text(a.critical[i].at, k), root_latex(a.critical[i].at, k));
+        if (!a.critical[i].at.has_exact)
+            cv.note(" (~" + core::format_double(a.critical[i].at.approx) + ")",
+                    "\\ (\\approx " + core::format_double(a.critical[i].at.approx) + ")");
+    }
+    if (a.critical.empty()) cv.note("none", "\\text{none}");
+    st.math.push_back(cv);
+
+    core::step& cs = r.steps.add(
+        "Each interval and each critical value decided exactly",
+        "Root counts (right half-plane / left / imaginary axis) at a rational sample of "
+        "each interval, and at each critical value.");
+    for (const auto& c : r.cells) {
+        math_line l;
+        std::string where, where_l;
+        if (c.point) {
+            where = K + " = " + c.lower->text;
+            where_l = core::to_latex(k) + " = " + c.lower->latex;
+        } else {
+            where = (c.lower ? c.lower->text + " < " : std::string()) + K +
+                    (c.upper ? " < " + c.upper->text : std::string());
+            where_l = (c.lower ? c.lower->latex + " < " : std::string()) + core::to_latex(k) +
+                      (c.upper ? " < " + c.upper->latex : std::string());
+            if (!c.lower && !c.upper) where = where_l = "all " + K;
+            where += " (at " + K + " = " + c.sample + ")";
+            where_l += "\\ (" + core::to_latex(k) + " = " + c.sample + ")";
+        }
+        std::string what;
+        if (!c.allowed)
+            what = "excluded by the assumptions";
+        else if (c.counts)
+            what = std::to_string(c.counts->rhp) + "/" + std::to_string(c.counts->lhp) + "/" +
+                   std::to_string(c.counts->jw) + ": " + (c.stable ? "stable" : "not stable");
+        else
+            what = c.stable ? "stable" : "not stable";
+        l.note(where + ":  " + what, where_l + ":\\quad \\text{" + what + "}");
+        cs.math.push_back(l);
+    }
+    if (!r.boundary.empty()) {
+        core::step& bs = r.steps.add(
+            "At the ends of the ranges",
+            "gcd(p(s), p(-s)) at the critical value gives the roots on the imaginary axis.");
+        for (const auto& b : r.boundary) {
+            math_line l;
+            std::string t = K + " = " + b.gain.text + ":",
+                        tl = core::to_latex(k) + " = " + b.gain.latex + ":";
+            for (const auto& kd : b.kinds) {
+                t += " " + kd;
+                tl += "\\ \\text{" + kd + "}";
+            }
+            for (size_t i = 0; i < b.omega.size(); ++i) {
+                t += (i ? ", " : "  omega = ") + b.omega[i];
+                tl += (i ? ",\\ " : "\\quad \\omega = ") + b.omega_latex[i];
+            }
+            l.note(t, tl);
+            bs.math.push_back(l);
+        }
+    }
+}
+
+void fill_two_parameters(routh_result& r, const two_parameter_analysis& a) {
+    r.two_parameters = true;
+    for (const auto& c : a.cells)
+        if (c.allowed && r.samples.size() < 400) r.samples.push_back({{c.k1, c.k2}, c.counts});
+    for (const auto& c : a.cells) {
+        if (!c.allowed || !c.stable) continue;
+        region_view v;
+        size_t i = static_cast<size_t>(c.k1_cell);
+        if (i > 0) v.k1_lower = view_of(a.k1_critical[i - 1], a.k1);
+        if (i < a.k1_critical.size()) v.k1_upper = view_of(a.k1_critical[i], a.k1);
+        if (c.below_factor >= 0) {
+            v.k2_lower_curve = core::to_text(a.factors[c.below_factor]);
+            v.k2_lower_index = c.below_index;
+        }
+        if (c.above_factor >= 0) {
+            v.k2_upper_curve = core::to_text(a.factors[c.above_factor]);
+            v.k2_upper_index = c.above_index;
+        }
+        v.sample_k1 = core::to_text(c.k1);
+        v.sample_k2 = core::to_text(c.k2);
+        r.regions.push_back(v);
+    }
+    if (a.never)
+        r.stable = false;
+    else if (a.always && a.k1_critical.empty()) {
+        bool curves = false;
+        for (const auto& c : a.cells) curves = curves || c.below_factor >= 0 || c.above_factor >= 0;
+        if (!curves) r.stable = true;
+    }
+    // counts that are the same on every allowed cell (and no curve crosses the region)
+    std::optional<root_counts> same;
+    bool constant = true;
+    for (const auto& c : a.cells) {
+        if (!c.allowed) continue;
+        if (same && *same != c.counts) constant = false;
+        same = c.counts;
+    }
+    if (constant && same && r.stable && *r.stable) r.roots = same;
+}
+
+} // namespace
+
+// --- the analyses ----------------------------------------------------------------------
+
+routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_options& opt) {
+    routh_result r;
+    const ex& s = ctx.s();
+    r.input = e;
+    if (ctx.find("epsilon"))
+        throw input_error(
+            "'epsilon' is reserved for the epsilon of the Routh array; rename the parameter");
+    ex nd = GiNaC::numer_denom(GiNaC::normal(e));
+    if (nd.op(1).has(s))
+        throw input_error("not a polynomial in s: " + core::to_text(e) + " has s in a denominator");
+    if (!GiNaC::expand(nd.op(0)).is_polynomial(s))
+        throw input_error("not a polynomial in s: " + core::to_text(e));
+    core::poly p0 = core::poly::from_expr(nd.op(0), s);
+    if (!nd.op(1).is_equal(1)) {
+        std::vector<ex> c;
+        for (const auto& x : p0.coeffs()) c.push_back(GiNaC::normal(x / nd.op(1)));
+        p0 = core::poly(c);
+    }
+    if (p0.is_zero()) throw input_error("the zero polynomial has no Routh array");
+    for (const auto& c : p0.coeffs())
+        if (has_imaginary(c))
+            throw unsupported_error("complex coefficient " + core::to_text(c) +
+                                    ": the Routh array needs real coefficients");
+    if (p0.degree() > max_degree)
+        throw unsupported_error("degree " + std::to_string(p0.degree()) + " is over the limit of " +
+                                std::to_string(max_degree) + " for the Routh array");
+
+    // s = z - sigma
+    core::poly p = p0;
+    r.variable = s;
+    if (opt.has_shift) {
+        if (opt.shift.has(s)) throw input_error("--shift: SIGMA must not contain s");
+        r.shifted = true;
+        r.sigma = opt.shift;
+        std::vector<ex> c;
+        const core::poly moved = p0.shifted(-opt.shift);
+        for (const auto& x : moved.coeffs()) c.push_back(GiNaC::normal(x));
+        p = core::poly(c);
+        std::string z = !ctx.find("z") ? "z" : !ctx.find("w") ? "w" : "z_";
+        r.variable = display_symbol(z);
+    }
+    r.polynomial = p;
+    r.shown = p.to_expr(s).subs(s == r.variable);
+    int n = p.degree();
+    r.parameters = ctx.parameters_in(p.to_expr(s));
+    if (!r.parameters.empty() && n > max_parametric_degree)
+        throw unsupported_error(
+            "degree " + std::to_string(n) + " with parameters is over the limit of " +
+            std::to_string(max_parametric_degree) + " for the symbolic Routh array");
+    if (r.shifted) {
+        core::step& st = r.steps.add(
+            "Shift", "Substitute s = " + core::to_text(r.variable) + " - (" +
+                         core::to_text(r.sigma) +
+                         "): the roots of the new polynomial right of the imaginary axis are the "
+                         "roots right of s = -(" +
+                         core::to_text(r.sigma) + ").");
+        math_line l;
+        l.note("p(" + core::to_text(r.variable) + " - (" + core::to_text(r.sigma) + ")) = ")
+            << r.shown;
+        st.math.push_back(l);
+    }
+
+    // Necessary condition.
+    {
+        int sa = 0;
+        core::sign s0 = core::sign_of(p.leading(), ctx);
+        sa = s0 == core::sign::positive ? 1 : s0 == core::sign::negative ? -1 : 0;
+        bool change = false, unknown = false;
+        for (int i = 0; i <= n; ++i) {
+            const ex& c = p.coeffs()[i];
+            if (c.is_zero()) {
+                r.missing_powers.push_back(n - i);
+                continue;
+            }
+            core::sign si = core::sign_of(c, ctx);
+            int sg = si == core::sign::positive ? 1 : si == core::sign::negative ? -1 : 0;
+            if (sg == 0 || sa == 0) {
+                // compare with a0 directly: c/a0 may still be decided
+                core::sign q = core::sign_of(GiNaC::normal(c / p.leading()), ctx);
+                if (q == core::sign::negative)
+                    change = true;
+                else if (q != core::sign::positive)
+                    unknown = true;
+            } else if (sg != sa) {
+                change = true;
+            }
+        }
+        if (change)
+            r.coefficient_sign_change = true;
+        else if (!unknown)
+            r.coefficient_sign_change = false;
+        if (!r.missing_powers.empty() || change)
+            r.necessary = false;
+        else if (!unknown)
+            r.necessary = true;
+    }
+    steps_necessary(r, ctx);
+
+    // The array, for p / s^origin (a root at the origin for every parameter value).
+    r.origin = p.zero_root_multiplicity();
+    core::poly p1 = p;
+    if (r.origin) {
+        std::vector<ex> c(p.coeffs().begin(), p.coeffs().end() - r.origin);
+        p1 = core::poly(c);
+        r.notes.push_back(std::to_string(r.origin) + " root" + (r.origin > 1 ? "s" : "") + " at " +
+                          core::to_text(r.variable) +
+                          " = 0 (the constant term vanishes); the array is built for p/" +
+                          power_text(r.variable, r.origin));
+    }
+    r.table = build_routh_table(p1, ctx);
+    for (auto& sc : r.table.special) {
+        sc.auxiliary = sc.auxiliary.subs(s == r.variable);
+        sc.auxiliary_derivative = sc.auxiliary_derivative.subs(s == r.variable);
+    }
+    steps_table(r);
+    steps_first_column(r);
+
+    std::vector<ex> fc;
+    for (const auto& f : r.table.first_column) fc.push_back(f.sign_expr);
+
+    if (r.parameters.empty()) {
+        if (p.is_rational()) {
+            r.split = split_and_count(qpoly::from_poly(p));
+            r.roots = r.split->counts;
+            r.stable = r.roots->stable();
+            if (r.table.sign_changes && *r.table.sign_changes != r.roots->rhp)
+                r.notes.push_back(
+                    "the first column has " + std::to_string(*r.table.sign_changes) +
+                    " sign change(s) but " + std::to_string(r.roots->rhp) +
+                    " root(s) lie in the right half-plane: the epsilon method alone miscounts "
+                    "here; the counts given are the verified ones");
+            steps_counts(r);
+        } else if (r.table.special.empty() && r.table.sign_changes) {
+            root_counts c;
+            c.rhp = *r.table.sign_changes;
+            c.origin = r.origin;
+            c.jw = r.origin;
+            c.lhp = n - c.rhp - c.jw;
+            r.roots = c;
+            r.stable = c.stable();
+            r.notes.push_back(
+                "irrational coefficients: the counts come from the array (regular, so exact); "
+                "signs of the irrational entries were decided numerically at 60 digits");
+        } else {
+            r.notes.push_back(
+                "irrational coefficients with a special case: the root counts are left open");
+        }
+        return r;
+    }
+
+    // Parameters.
+    r.stable = std::nullopt;
+    for (size_t k = 1; k < fc.size(); ++k) {
+        std::string c = first_column_condition(GiNaC::normal(fc[k] / fc[0]), ctx, r.parameters);
+        bool seen = false;
+        for (const auto& x : r.candidate_conditions) seen = seen || x == c;
+        if (!seen && c != "True") r.candidate_conditions.push_back(c);
+    }
+    {
+        core::step& st =
+            r.steps.add("Conditions from the first column",
+                        "Stability needs every first-column entry to have the sign of the first; "
+                        "factored, with factors of known sign dropped:");
+        for (const auto& c : r.candidate_conditions) {
+            math_line l;
+            l.note(c);
+            st.math.push_back(l);
+        }
+    }
+    bool decided = false;
+    if (r.parameters.size() == 1) {
+        auto a = analyze_one_parameter(p, r.parameters[0], ctx, fc);
+        if (a) {
+            r.conditions = conditions_one_parameter(*a);
+            fill_one_parameter(r, *a, ctx);
+            steps_one_parameter(r, *a);
+            decided = true;
+        }
+    } else if (r.parameters.size() == 2) {
+        auto a = analyze_two_parameters(p, r.parameters[0], r.parameters[1], ctx, fc);
+        if (a) {
+            r.conditions = conditions_two_parameters(*a, fc);
+            if (r.conditions.exact) {
+                fill_two_parameters(r, *a);
+                decided = true;
+                core::step& st = r.steps.add("Cells of the (" + core::to_text(a->k1) + ", " +
+                                                 core::to_text(a->k2) + ") plane",
+                                             "Boundary curves: the factors of a0, an, the Hurwitz "
+                                             "determinants, the coefficients and the "
+                                             "first column. Critical " +
+                                                 core::to_text(a->k1) +
+                                                 " values: the real roots of their leading "
+                                                 "coefficients, discriminants and resultants in " +
+                                                 core::to_text(a->k2) +
+                                                 ". One rational "
+                                                 "sample per open cell decides stability exactly.");
+                math_line l;
+                l.note(std::to_string(a->factors.size()) + " boundary factors, " +
+                       std::to_string(a->k1_critical.size()) + " critical " + core::to_text(a->k1) +
+                       " values, " + std::to_string(a->cells.size()) + " cells, " +
+                       std::to_string(r.regions.size()) + " stable");
+                st.math.push_back(l);
+            }
+        }
+    }
+    if (!decided) {
+        r.conditions = conditions_generic(p, r.parameters, ctx);
+        if (r.conditions.conditions.size() == 1 && r.conditions.conditions[0].text == "False")
+            r.stable = false;
+        else if (r.conditions.conditions.empty())
+            r.stable = true;
+        if (r.parameters.size() <= 2)
+            r.notes.push_back(
+                "the exact decomposition was not possible here (non-rational coefficients or size "
+                "limits); the conditions are the Lienard-Chipart ones, exact but not proven "
+                "minimal");
+    }
+    {
+        core::step& st = r.steps.add("Stability conditions", "");
+        for (const auto& why : r.conditions.reasoning)
+            st.text += (st.text.empty() ? "" : " ") + why;
+        for (const auto& c : r.conditions.conditions) {
+            math_line l;
+            l.note(c.text, c.latex);
+            st.math.push_back(l);
+        }
+        if (r.conditions.conditions.empty()) {
+            math_line l;
+            l.note("(none: stable for every allowed value)",
+                   "\\text{(none: stable for every allowed value)}");
+            st.math.push_back(l);
+        }
+    }
+    return r;
+}
+
+routh_result analyze_stability(const ex& g, const ex& h, bool positive, const core::context& ctx,
+                               const routh_options& opt) {
+    const ex& s = ctx.s();
+    core::rational_function G = core::make_rational_function(g, ctx);
+    core::rational_function H = core::make_rational_function(h, ctx);
+    if (!G.delay.is_zero() || !H.delay.is_zero())
+        throw unsupported_error(
+            "a dead time exp(-T*s) makes the characteristic equation transcendental; "
+            "the Routh test needs a polynomial (approximate the delay, e.g. by Pade)");
+    core::poly num = G.num * H.num, den = G.den * H.den;
+    core::poly chi = positive ? den - num : den + num;
+    if (chi.is_zero())
+        throw input_error("1 " + std::string(positive ? "-" : "+") + " G*H is identically zero");
+    ex chi_e = chi.to_expr(s);
+    routh_result r = analyze_routh(chi_e, ctx, opt);
+    r.command = "stability";
+    r.open_loop = GiNaC::normal(g * h);
+    r.characteristic = chi_e;
+    r.positive_feedback = positive;
+    // What the step list shows first.
+    core::derivation d;
+    core::step& st =
+        d.add("Characteristic equation",
+              std::string("The closed loop's poles are the roots of 1 ") + (positive ? "-" : "+") +
+                  " G(s)H(s) = 0, i.e. of D_G D_H " + (positive ? "-" : "+") + " N_G N_H.");
+    math_line l1, l2;
+    l1.note("G(s)H(s) = ", "G(s)H(s) = ") << r.open_loop;
+    l2.note("p(s) = ", "p(s) = ") << chi_e;
+    st.math.push_back(l1);
+    st.math.push_back(l2);
+    for (auto& x : r.steps.steps) d.steps.push_back(x);
+    r.steps = d;
+    ex common = GiNaC::gcd(num.to_expr(s), den.to_expr(s));
+    if (common.has(s))
+        r.notes.push_back(
+            "G*H cancels " + core::to_text(GiNaC::factor(common)) +
+            "; the factor stays in the characteristic polynomial (a closed-loop mode)");
+    if (!G.cancelled.is_equal(1))
+        r.notes.push_back("G itself cancels " + core::to_text(G.cancelled) +
+                          " (not part of the characteristic polynomial)");
+    return r;
+}
+
+core::verification verify_routh(const routh_result& r, const core::context&) {
+    core::verification v;
+    v.done = true;
+    v.what = "root counts against numeric roots (companion matrix + Newton, 30 digits)";
+    auto numeric_counts = [&](const qpoly& p, root_counts& out) {
+        // numeric roots of each square-free factor; jw decided where |Re| is tiny
+        out = root_counts{};
+        qpoly q = p;
+        out.origin = q.strip_zero_roots();
+        out.jw = out.origin;
+        auto parts = core::squarefree_decomposition(q);
+        for (size_t i = 0; i < parts.size(); ++i) {
+            if (parts[i].degree() < 1) continue;
+            auto nr = core::solve_numeric(parts[i], 30);
+            if (nr.status != core::solver_status::ok) return false;
+            for (const auto& z : nr.roots) {
+                std::complex<double> c = core::to_complex(z);
+                double tol = 1e-20 * std::max(1.0, std::abs(c));
+                int m = static_cast<int>(i + 1);
+                if (std::abs(c.real()) <= tol)
+                    out.jw += m;
+                else if (c.real() > 0)
+                    out.rhp += m;
+                else
+                    out.lhp += m;
+            }
+        }
+        return true;
+    };
+    if (r.parameters.empty()) {
+        if (!r.roots || !r.polynomial.is_rational()) {
+            v.done = false;
+            return v;
+        }
+        root_counts c;
+        if (!numeric_counts(qpoly::from_poly(r.polynomial), c)) {
+            v.passed = false;
+            return v;
+        }
+        v.passed = c == *r.roots;
+        return v;
+    }
+    v.what = "the root counts at every cell sample against numeric roots (30 digits)";
+    int checked = 0;
+    for (const auto& sc : r.samples) {
+        GiNaC::exmap at;
+        for (size_t i = 0; i < r.parameters.size(); ++i) at[r.parameters[i]] = sc.values[i];
+        std::vector<numeric> c;
+        bool ok = true;
+        int n = r.polynomial.degree();
+        for (int k = n; k >= 0; --k) {
+            ex x = GiNaC::normal(r.polynomial.coeff(k).subs(at));
+            if (!GiNaC::is_a<numeric>(x) || !GiNaC::ex_to<numeric>(x).is_rational())
+                ok = false;
+            else
+                c.push_back(GiNaC::ex_to<numeric>(x));
+        }
+        if (!ok) continue;
+        root_counts got;
+        qpoly q(c);
+        if (q.is_zero() || !numeric_counts(q, got)) continue;
+        ++checked;
+        if (got != sc.counts) {
+            v.passed = false;
+            v.max_error = 1;
+        }
+    }
+    if (checked == 0) v.done = false;
+    return v;
+}
+
+} // namespace sdomain::stability

@@ -1,0 +1,416 @@
+#include "stability/stable_set.h"
+
+#include "stability/hurwitz.h"
+
+#include "core/assumptions.h"
+#include "core/print.h"
+#include "core/sign.h"
+
+#include <algorithm>
+
+namespace sdomain::stability {
+
+using core::qpoly;
+using core::relation;
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+const relation bound_rels[] = {relation::gt, relation::ge, relation::lt, relation::le,
+                               relation::ne};
+const relation factor_rels[] = {relation::gt, relation::lt, relation::ge, relation::le};
+
+std::string range_text(const one_parameter_analysis& a, const stable_range& r) {
+    std::vector<std::string> parts;
+    std::string k = core::to_text(a.param);
+    if (r.lower && r.upper && *r.lower == *r.upper)
+        return "Eq(" + k + ", " + root_text(a.critical[*r.lower].at, a.param) + ")";
+    if (r.lower)
+        parts.push_back(k + (r.lower_open ? " > " : " >= ") +
+                        root_text(a.critical[*r.lower].at, a.param));
+    if (r.upper)
+        parts.push_back(k + (r.upper_open ? " < " : " <= ") +
+                        root_text(a.critical[*r.upper].at, a.param));
+    if (parts.empty()) return "True";
+    if (parts.size() == 1) return parts[0];
+    return "And(" + parts[0] + ", " + parts[1] + ")";
+}
+
+} // namespace
+
+condition_result conditions_one_parameter(one_parameter_analysis& a) {
+    condition_result out;
+    size_t m = a.critical.size(), ne = 2 * m + 1;
+    std::vector<char> care(ne), stable(ne);
+    for (size_t e = 0; e < ne; ++e) {
+        if (e % 2 == 0) {
+            care[e] = a.cells[e / 2].allowed;
+            stable[e] = a.cells[e / 2].stable;
+        } else {
+            care[e] = a.critical[e / 2].allowed;
+            stable[e] = a.critical[e / 2].stable;
+        }
+    }
+    if (a.never) {
+        out.conditions.push_back(false_condition());
+        out.reasoning.push_back("No allowed value of " + core::to_text(a.param) + " is stable.");
+        return out;
+    }
+    if (a.always) {
+        out.reasoning.push_back("Every allowed value of " + core::to_text(a.param) + " is stable.");
+        return out;
+    }
+    struct atom {
+        bool bound;
+        int index; // critical value or factor
+        relation rel;
+    };
+    std::vector<atom> atoms;
+    std::vector<std::vector<char>> truth;
+    std::vector<int> cost;
+    for (size_t j = 0; j < m; ++j) {
+        if (!a.critical[j].at.has_exact) continue;
+        for (relation r : bound_rels) {
+            std::vector<char> t(ne);
+            long pos = 2 * static_cast<long>(j) + 1;
+            for (size_t e = 0; e < ne; ++e) {
+                long el = static_cast<long>(e);
+                int sg = el > pos ? 1 : (el < pos ? -1 : 0);
+                t[e] = holds(sg, r);
+            }
+            atoms.push_back({true, static_cast<int>(j), r});
+            truth.push_back(t);
+            cost.push_back((a.critical[j].at.is_rational() ? 10 : 14) +
+                           (r == relation::ne ? 2 : 0));
+        }
+    }
+    for (size_t i = 0; i < a.factors.size(); ++i) {
+        std::vector<int> sg(ne);
+        for (size_t e = 0; e < ne; ++e)
+            sg[e] = e % 2 == 0 ? sign_on_cell(a.factors[i], a.cells[e / 2])
+                               : sign_on_critical(a.factors[i], a.critical[e / 2]);
+        for (relation r : factor_rels) {
+            std::vector<char> t(ne);
+            for (size_t e = 0; e < ne; ++e) t[e] = holds(sg[e], r);
+            atoms.push_back({false, static_cast<int>(i), r});
+            truth.push_back(t);
+            cost.push_back(20 + 4 * a.factors[i].degree());
+        }
+    }
+    cover c = minimal_cover(truth, stable, care, cost);
+    if (!c.found) {
+        std::string text;
+        for (const auto& r : a.ranges) text += (text.empty() ? "" : ", ") + range_text(a, r);
+        condition d;
+        d.text = a.ranges.size() == 1 ? text : "Or(" + text + ")";
+        d.latex = d.text;
+        out.conditions.push_back(d);
+        out.form = "disjunction";
+        out.reasoning.push_back(
+            "The stable set is not a conjunction of inequalities in the critical values "
+            "and factors; it is the union of the ranges.");
+        return out;
+    }
+    out.minimal = c.minimal;
+    std::vector<atom> chosen;
+    for (int k : c.chosen) chosen.push_back(atoms[k]);
+    std::sort(chosen.begin(), chosen.end(), [](const atom& x, const atom& y) {
+        if (x.bound != y.bound) return x.bound;
+        return x.index < y.index;
+    });
+    for (const auto& at : chosen) {
+        if (at.bound) {
+            const real_number& v = a.critical[at.index].at;
+            out.conditions.push_back(
+                bound_condition(a.param, at.rel, root_text(v, a.param), root_latex(v, a.param)));
+        } else {
+            out.conditions.push_back(
+                polynomial_condition(a.factors[at.index].to_expr(a.param), at.rel, {a.param}));
+        }
+    }
+    out.reasoning.push_back(
+        "Candidates: a bound at each exact critical value and a sign of each critical "
+        "factor; kept: the fewest that hold on every stable cell and fail on every "
+        "unstable one (" +
+        std::to_string(ne) + " cells and critical values checked).");
+    return out;
+}
+
+condition_result conditions_two_parameters(const two_parameter_analysis& a,
+                                           const std::vector<ex>& first_column) {
+    condition_result out;
+    const std::vector<ex> params{a.k1, a.k2};
+    size_t ne = a.cells.size();
+    std::vector<char> care(ne), stable(ne);
+    for (size_t e = 0; e < ne; ++e) {
+        care[e] = a.cells[e].allowed;
+        stable[e] = a.cells[e].stable;
+    }
+    if (a.never) {
+        out.conditions.push_back(false_condition());
+        out.reasoning.push_back("No cell of the decomposition is stable.");
+        return out;
+    }
+    struct atom {
+        std::vector<int> factors, mult;
+        int unit = 1;
+        relation rel;
+        std::string origin;
+    };
+    std::vector<atom> atoms;
+    std::vector<std::vector<char>> truth;
+    std::vector<int> cost;
+    auto total_degree = [&](const ex& f) {
+        ex x = GiNaC::expand(f);
+        int d = 0;
+        if (GiNaC::is_a<GiNaC::add>(x)) {
+            for (const auto& t : x) d = std::max(d, t.degree(a.k1) + t.degree(a.k2));
+        } else {
+            d = x.degree(a.k1) + x.degree(a.k2);
+        }
+        return d;
+    };
+    auto push = [&](atom at, int c) {
+        std::vector<char> t(ne);
+        for (size_t e = 0; e < ne; ++e) {
+            int sg = at.unit;
+            for (size_t i = 0; i < at.factors.size(); ++i)
+                if (at.mult[i] % 2)
+                    sg *= a.cells[e].signs[at.factors[i]];
+                else if (a.cells[e].signs[at.factors[i]] == 0)
+                    sg = 0;
+            t[e] = holds(sg, at.rel);
+        }
+        // skip duplicates
+        for (const auto& u : truth)
+            if (u == t) return;
+        atoms.push_back(at);
+        truth.push_back(t);
+        cost.push_back(c);
+    };
+    for (size_t i = 0; i < a.factors.size(); ++i)
+        for (relation r : {relation::gt, relation::lt})
+            push({{static_cast<int>(i)}, {1}, 1, r, "factor"}, 10 + 4 * total_degree(a.factors[i]));
+    auto composite = [&](const ex& e, const std::string& origin) {
+        if (e.is_zero()) return;
+        std::vector<int> mult;
+        numeric unit;
+        auto fs = parameter_factors(e, params, &mult, &unit);
+        atom at;
+        at.rel = relation::gt;
+        at.unit = unit.is_negative() ? -1 : 1;
+        at.origin = origin;
+        int c = 30;
+        for (size_t i = 0; i < fs.size(); ++i) {
+            int idx = -1;
+            for (size_t j = 0; j < a.factors.size(); ++j)
+                if (a.factors[j].is_equal(fs[i])) idx = static_cast<int>(j);
+            if (idx < 0) return;
+            at.factors.push_back(idx);
+            at.mult.push_back(mult[i]);
+            c += 4 * total_degree(fs[i]);
+        }
+        if (at.factors.empty()) return;
+        push(at, c);
+    };
+    const ex& a0 = a.coeffs.front();
+    for (size_t i = 1; i < a.coeffs.size(); ++i) composite(a.coeffs[i] * a0, "coefficient");
+    for (size_t k = 0; k < a.minors.size(); ++k)
+        composite((k % 2 == 0 ? a0 : ex(1)) * a.minors[k], "Hurwitz");
+    if (!first_column.empty())
+        for (size_t k = 1; k < first_column.size(); ++k) {
+            ex nd = GiNaC::numer_denom(GiNaC::normal(first_column[k] * first_column[0]));
+            composite(GiNaC::expand(nd.op(0) * nd.op(1)), "first column");
+        }
+    cover c = minimal_cover(truth, stable, care, cost);
+    if (!c.found) {
+        out.exact = false;
+        out.reasoning.push_back(
+            "No conjunction of the candidate inequalities describes the stable cells.");
+        return out;
+    }
+    out.minimal = c.minimal;
+    for (int k : c.chosen) {
+        const atom& at = atoms[k];
+        if (at.factors.size() == 1 && at.mult[0] == 1) {
+            relation r = at.unit < 0 ? flipped(at.rel) : at.rel;
+            out.conditions.push_back(polynomial_condition(a.factors[at.factors[0]], r, params));
+            continue;
+        }
+        ex prod = 1;
+        for (size_t i = 0; i < at.factors.size(); ++i)
+            if (at.mult[i] % 2) prod *= a.factors[at.factors[i]];
+        relation r = at.unit < 0 ? flipped(at.rel) : at.rel;
+        if (!GiNaC::is_a<GiNaC::mul>(prod)) {
+            out.conditions.push_back(polynomial_condition(prod, r, params));
+            continue;
+        }
+        condition cd;
+        cd.lhs = prod;
+        cd.rhs = 0;
+        cd.rel = r;
+        cd.text = core::to_text(prod) + " " + relation_text(r) + " 0";
+        cd.latex = core::to_latex(prod) + " " + relation_text(r) + " 0";
+        out.conditions.push_back(cd);
+    }
+    std::sort(out.conditions.begin(), out.conditions.end(),
+              [](const condition& x, const condition& y) { return x.text.size() < y.text.size(); });
+    out.reasoning.push_back(
+        "Candidates: each boundary factor's sign, the coefficients' signs, the Hurwitz "
+        "determinants and "
+        "the first column, decided on " +
+        std::to_string(ne) +
+        " cells; kept: the fewest that hold on every stable cell and exclude every unstable one.");
+    return out;
+}
+
+condition_result conditions_generic(const core::poly& p, const std::vector<ex>& params,
+                                    const core::context& ctx) {
+    condition_result out;
+    out.minimal = false;
+    int n = p.degree();
+    // D * p with polynomial coefficients.
+    std::vector<ex> nums, dens;
+    ex d = 1;
+    for (const auto& c : p.coeffs()) {
+        ex nd = GiNaC::numer_denom(GiNaC::normal(c));
+        nums.push_back(GiNaC::expand(nd.op(0)));
+        dens.push_back(GiNaC::expand(nd.op(1)));
+        d = GiNaC::lcm(d, dens.back());
+    }
+    std::vector<ex> c;
+    for (int i = 0; i <= n; ++i) {
+        ex q;
+        if (!GiNaC::divide(d, dens[i], q)) q = GiNaC::normal(d / dens[i]);
+        c.push_back(GiNaC::expand(nums[i] * q));
+    }
+    const ex& a0 = c.front();
+    // Lienard-Chipart: a0*a_i > 0 (all i, more than needed but simple) and
+    // D_(n-1), D_(n-3), ... > 0 (with a0's sign on the odd ones).
+    std::vector<ex> raw;
+    for (int i = 1; i <= n; ++i) raw.push_back(c[i] * a0);
+    for (int k = n - 1; k >= 1; k -= 2) {
+        ex dk = hurwitz_determinant(c, k);
+        raw.push_back(k % 2 ? dk * a0 : dk);
+    }
+    // Factor; drop factors of known sign (flipping), keep odd powers.
+    struct cand {
+        std::vector<ex> factors; // odd multiplicity, unknown sign
+        relation rel;
+        bool never = false;
+    };
+    std::vector<cand> cands;
+    std::vector<ex> nonzero; // even multiplicity factors: f != 0
+    for (const auto& e : raw) {
+        if (e.is_zero()) {
+            out.conditions = {false_condition()};
+            out.reasoning.push_back("A Hurwitz determinant vanishes identically: never stable.");
+            return out;
+        }
+        std::vector<int> mult;
+        numeric unit;
+        auto fs = parameter_factors(e, params, &mult, &unit);
+        cand cd;
+        int sg = unit.is_negative() ? -1 : 1;
+        for (size_t i = 0; i < fs.size(); ++i) {
+            core::sign s = core::sign_of(fs[i], ctx);
+            if (mult[i] % 2 == 0) {
+                if (s != core::sign::positive && s != core::sign::negative &&
+                    s != core::sign::nonzero) {
+                    bool seen = false;
+                    for (const auto& z : nonzero) seen = seen || z.is_equal(fs[i]);
+                    if (!seen) nonzero.push_back(fs[i]);
+                }
+                continue;
+            }
+            if (s == core::sign::positive) continue;
+            if (s == core::sign::negative) {
+                sg = -sg;
+                continue;
+            }
+            cd.factors.push_back(fs[i]);
+        }
+        cd.rel = sg > 0 ? relation::gt : relation::lt;
+        if (cd.factors.empty()) {
+            if (sg < 0)
+                cd.never = true;
+            else
+                continue; // always true
+        }
+        cands.push_back(cd);
+    }
+    for (const auto& cd : cands)
+        if (cd.never) {
+            out.conditions = {false_condition()};
+            out.reasoning.push_back("A condition is false under the assumptions: never stable.");
+            return out;
+        }
+    // Single-factor conditions first; then a product is dropped when each of its factors
+    // has a known sign under the kept single-factor conditions (as assumptions).
+    std::sort(cands.begin(), cands.end(),
+              [](const cand& x, const cand& y) { return x.factors.size() < y.factors.size(); });
+    std::vector<cand> kept;
+    core::context scratch = ctx;
+    for (const auto& cd : cands) {
+        // known sign of each factor in the scratch context
+        int sg = cd.rel == relation::gt ? 1 : -1;
+        bool decided = true;
+        for (const auto& f : cd.factors) {
+            core::sign s = core::sign_of(f, scratch);
+            if (s == core::sign::positive) continue;
+            if (s == core::sign::negative) {
+                sg = -sg;
+                continue;
+            }
+            // the same factor already required with a sign
+            bool found = false;
+            for (const auto& k : kept)
+                if (k.factors.size() == 1 && k.factors[0].is_equal(f)) {
+                    found = true;
+                    if (k.rel == relation::lt) sg = -sg;
+                }
+            if (!found) decided = false;
+        }
+        if (decided && sg > 0) continue; // implied
+        bool dup = false;
+        for (const auto& k : kept)
+            dup = dup || (k.factors.size() == cd.factors.size() && k.rel == cd.rel &&
+                          std::equal(k.factors.begin(), k.factors.end(), cd.factors.begin(),
+                                     [](const ex& x, const ex& y) { return x.is_equal(y); }));
+        if (dup) continue;
+        kept.push_back(cd);
+        if (cd.factors.size() == 1) {
+            try {
+                scratch.add_assumption({cd.factors[0], cd.rel, "derived"});
+            } catch (const std::exception&) {
+                out.conditions = {false_condition()};
+                return out;
+            }
+        }
+    }
+    for (const auto& k : kept) {
+        ex prod = 1;
+        for (const auto& f : k.factors) prod *= f;
+        if (k.factors.size() == 1) {
+            out.conditions.push_back(polynomial_condition(prod, k.rel, params));
+        } else {
+            condition cd;
+            cd.lhs = prod;
+            cd.rhs = 0;
+            cd.rel = k.rel;
+            cd.text = core::to_text(prod) + " " + relation_text(k.rel) + " 0";
+            cd.latex = core::to_latex(prod) + " " + relation_text(k.rel) + " 0";
+            out.conditions.push_back(cd);
+        }
+    }
+    for (const auto& z : nonzero)
+        out.conditions.push_back(polynomial_condition(z, relation::ne, params));
+    out.reasoning.push_back(
+        "Lienard-Chipart conditions (coefficients of one sign, every other Hurwitz "
+        "determinant positive), factored; factors of known sign and conditions implied "
+        "by the single-factor ones dropped. Exact; not proven minimal.");
+    return out;
+}
+
+} // namespace sdomain::stability

@@ -1,0 +1,35 @@
+// The stable set of the parameters stated as conditions: a minimal exact conjunction
+// chosen on the cells of a decomposition (one or two parameters), or, for more
+// parameters, the Lienard-Chipart conditions (Gantmacher II, ch. XV §13) factored and
+// pruned by exact implications.
+#pragma once
+
+#include "stability/conditions.h"
+#include "stability/one_parameter.h"
+#include "stability/two_parameter.h"
+
+#include <string>
+#include <vector>
+
+namespace sdomain::stability {
+
+struct condition_result {
+    std::vector<condition> conditions;
+    bool exact = true;                  ///< the conjunction describes the stable set exactly
+    bool minimal = true;                ///< no smaller conjunction of the candidates does
+    std::string form = "conjunction";   ///< or "disjunction" (one Or(...) condition)
+    std::vector<std::string> reasoning; ///< for --steps: how the set was reduced
+};
+
+condition_result conditions_one_parameter(one_parameter_analysis& a);
+
+/// `first_column`: the epsilon-free sign expressions of the Routh first column.
+condition_result conditions_two_parameters(const two_parameter_analysis& a,
+                                           const std::vector<GiNaC::ex>& first_column);
+
+/// Any number of parameters: Lienard-Chipart on D*p (a0 of either sign), each condition
+/// factored; factors of known sign dropped; conditions implied by the others dropped.
+condition_result conditions_generic(const core::poly& p, const std::vector<GiNaC::ex>& params,
+                                    const core::context& ctx);
+
+} // namespace sdomain::stability
