@@ -106,7 +106,8 @@ std::string render_routh(const routh_result& r, const options& opt) {
             put_expr(j, "characteristic", r.characteristic);
             j["feedback"] = r.positive_feedback ? "positive" : "negative";
         }
-        put_expr(j, "polynomial", r.shown);
+        j["polynomial"] = stability::polynomial_text(r.shown, r.variable);
+        j["polynomial_latex"] = stability::polynomial_latex(r.shown, r.variable);
         j["variable"] = var;
         j["degree"] = r.polynomial.degree();
         if (r.shifted) {
@@ -149,8 +150,10 @@ std::string render_routh(const routh_result& r, const options& opt) {
             o["power"] = sc.power;
             if (sc.kind == stability::special_kind::zero_row) {
                 o["kind"] = "zero_row";
-                put_expr(o, "auxiliary", sc.auxiliary);
-                put_expr(o, "auxiliary_derivative", sc.auxiliary_derivative);
+                o["auxiliary"] = stability::polynomial_text(sc.auxiliary, r.variable);
+                o["auxiliary_latex"] = stability::polynomial_latex(sc.auxiliary, r.variable);
+                o["auxiliary_derivative"] = stability::polynomial_text(sc.auxiliary_derivative, r.variable);
+                o["auxiliary_derivative_latex"] = stability::polynomial_latex(sc.auxiliary_derivative, r.variable);
                 if (sc.auxiliary_solved) {
                     o["auxiliary_roots"] = expr_list(sc.auxiliary_roots.values_with_multiplicity());
                     o["auxiliary_roots_exact"] = sc.auxiliary_roots.exact;
@@ -180,6 +183,11 @@ std::string render_routh(const routh_result& r, const options& opt) {
         j["conditions_exact"] = r.conditions.exact;
         j["conditions_minimal"] = r.conditions.minimal;
         j["conditions_form"] = r.conditions.form;
+        if (!r.conditions.polynomial_form.empty()) {
+            json pf = json::array();
+            for (const auto& c : r.conditions.polynomial_form) pf.push_back(c.text);
+            j["conditions_polynomial"] = pf;
+        }
         j["candidate_conditions"] = r.candidate_conditions;
         if (r.one_parameter) {
             json list = json::array();
@@ -273,14 +281,15 @@ std::string render_routh(const routh_result& r, const options& opt) {
     }
     if (r.shifted) {
         math_line sh;
-        sh.note("s = " + var + " - (" + core::to_text(r.sigma) + "):  ",
+        sh.note("s = " + var + " - (" + core::to_text(r.sigma) +
+                    "):  " + stability::polynomial_text(r.shown, r.variable),
                 "s = " + core::to_latex(r.variable) + " - (" + core::to_latex(r.sigma) +
-                    "):\\quad ")
-            << r.shown;
+                    "):\\quad " + stability::polynomial_latex(r.shown, r.variable));
         head.push_back(sh);
     } else if (r.command != "stability") {
         math_line p;
-        p.note("p(" + var + ") = ", "p(" + var + ") = ") << r.shown;
+        p.note("p(" + var + ") = " + stability::polynomial_text(r.shown, r.variable),
+               "p(" + var + ") = " + stability::polynomial_latex(r.shown, r.variable));
         head.push_back(p);
     }
     rep.display(head);
@@ -318,10 +327,10 @@ std::string render_routh(const routh_result& r, const options& opt) {
     for (const auto& sc : t.special) {
         math_line m;
         if (sc.kind == stability::special_kind::zero_row) {
-            m.note("row " + power_text(r.variable, sc.power) + " all zero; A(" + var + ") = ",
+            m.note("row " + power_text(r.variable, sc.power) + " all zero; A(" + var +
+                       ") = " + stability::polynomial_text(sc.auxiliary, r.variable),
                    "\\text{row } " + core::to_latex(r.variable) + "^{" + std::to_string(sc.power) +
-                       "} = 0;\\ A = ")
-                << sc.auxiliary;
+                       "} = 0;\\ A = " + stability::polynomial_latex(sc.auxiliary, r.variable));
             if (sc.auxiliary_solved) {
                 m.note(", roots ", ",\\ \\text{roots } ");
                 bool first = true;

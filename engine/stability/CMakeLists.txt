@@ -3,6 +3,7 @@
 target_sources(sdomain_engine PRIVATE
   algebraic.cpp
   hurwitz.cpp
+  isolation.cpp
   conditions.cpp
   one_parameter.cpp
   routh.cpp
@@ -14,6 +15,7 @@ target_sources(sdomain_engine PRIVATE
 sdomain_public_headers(
   algebraic.h
   hurwitz.h
+  isolation.h
   conditions.h
   one_parameter.h
   routh.h

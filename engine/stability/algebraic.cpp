@@ -1,5 +1,7 @@
 #include "stability/algebraic.h"
 
+#include "stability/isolation.h"
+
 #include "core/print.h"
 
 #include <stdexcept>
@@ -23,7 +25,7 @@ void fill_value(real_number& r) {
         r.exact = r.root.exact(&ok);
         r.has_exact = ok;
     }
-    r.approx = r.root.approx();
+    r.approx = approximate(r.root);
 }
 } // namespace
 
@@ -63,7 +65,7 @@ std::vector<qpoly> irreducible_factors(const qpoly& p) {
 std::vector<real_number> real_roots_of_irreducible(const qpoly& p) {
     std::vector<real_number> out;
     qpoly m = p.monic();
-    auto roots = core::isolate_real_roots(m);
+    auto roots = isolate_roots(m);
     for (size_t i = 0; i < roots.size(); ++i) {
         real_number r;
         r.root = roots[i];
@@ -81,21 +83,27 @@ int sign_at(const qpoly& f, real_number& x) {
     if (x.root.lo == x.root.hi) return f.sign_at(x.root.lo);
     // f(alpha) = 0 iff the irreducible p divides f.
     if (core::rem(f, x.root.p).is_zero()) return 0;
-    auto seq = core::sturm_sequence(core::squarefree_part(f));
-    while (core::count_real_roots(seq, x.root.lo, x.root.hi) > 0)
-        x.root.refine((x.root.hi - x.root.lo) / 2);
+    sturm_chain seq(f);
+    while (seq.count(x.root.lo, x.root.hi) > 0) bisect(x.root);
     return f.sign_at((x.root.lo + x.root.hi) / 2);
 }
 
 int compare(real_number& a, real_number& b) {
     if (a.root.p == b.root.p) return a.index < b.index ? -1 : (a.index > b.index ? 1 : 0);
-    return core::compare(a.root, b.root); // distinct irreducibles: never equal
+    // distinct irreducibles have no common root: separate the intervals
+    while (true) {
+        if (a.root.hi <= b.root.lo) return -1;
+        if (b.root.hi <= a.root.lo) return 1;
+        if (a.root.lo == a.root.hi && b.root.lo == b.root.hi) return a.root.lo < b.root.lo ? -1 : 1;
+        bisect(a.root);
+        bisect(b.root);
+    }
 }
 
 numeric rational_between(real_number& a, real_number& b) {
     while (a.root.hi >= b.root.lo) {
-        a.root.refine((a.root.hi - a.root.lo) / 2);
-        b.root.refine((b.root.hi - b.root.lo) / 2);
+        bisect(a.root);
+        bisect(b.root);
         if (a.root.lo == a.root.hi && b.root.lo == b.root.hi && a.root.hi >= b.root.lo)
             throw std::logic_error("rational_between: not increasing");
     }
@@ -103,29 +111,44 @@ numeric rational_between(real_number& a, real_number& b) {
 }
 
 numeric rational_near(real_number x, const numeric& width) {
-    x.root.refine(width);
+    refine_root(x.root, width);
     return (x.root.lo + x.root.hi) / 2;
 }
 
-std::string root_text(const real_number& x, const ex& var) {
-    if (x.has_exact) return core::to_text(x.exact);
-    qpoly prim = x.root.p;
-    // integer coefficients for readability
+namespace {
+// An integer polynomial in `var`, descending powers.
+std::string integer_poly(const qpoly& p, const ex& var, bool latex) {
+    qpoly prim = p;
     numeric l = 1;
     for (const auto& c : prim.coeffs()) l = GiNaC::lcm(l, c.denom());
     prim = prim * l;
-    return "CRootOf(" + core::to_text(prim.to_expr(var)) + ", " + std::to_string(x.index) + ")";
+    std::string v = latex ? core::to_latex(var) : core::to_text(var), out;
+    for (int k = prim.degree(); k >= 0; --k) {
+        numeric c = prim.coeff(k);
+        if (c.is_zero()) continue;
+        bool neg = c.is_negative();
+        numeric a = GiNaC::abs(c);
+        std::string pw = k == 0 ? "" : k == 1 ? v : v + (latex ? "^{" + std::to_string(k) + "}" : "^" + std::to_string(k));
+        std::string term = k == 0 ? core::to_text(a) : a == 1 ? pw : core::to_text(a) + (latex ? " " : "*") + pw;
+        if (out.empty()) out = neg ? "-" + term : term;
+        else out += (neg ? " - " : " + ") + term;
+    }
+    return out;
+}
+} // namespace
+
+std::string root_text(const real_number& x, const ex& var) {
+    if (x.has_exact) return core::to_text(x.exact);
+    return "CRootOf(" + integer_poly(x.root.p, var, false) + ", " + std::to_string(x.index) + ")";
 }
 
 std::string root_latex(const real_number& x, const ex& var) {
     if (x.has_exact) return core::to_latex(x.exact);
-    qpoly prim = x.root.p;
-    numeric l = 1;
-    for (const auto& c : prim.coeffs()) l = GiNaC::lcm(l, c.denom());
-    prim = prim * l;
-    return "\\operatorname{CRootOf}\\left(" + core::to_latex(prim.to_expr(var)) + ", " +
+    return "\\operatorname{CRootOf}\\left(" + integer_poly(x.root.p, var, true) + ", " +
            std::to_string(x.index) + "\\right)";
 }
+
+std::string polynomial_in(const qpoly& p, const ex& var) { return integer_poly(p, var, false); }
 
 qpoly number_field::reduce(const qpoly& a) const {
     if (a.degree() < f_.degree()) return a;

@@ -47,6 +47,8 @@ GiNaC::numeric rational_near(real_number x, const GiNaC::numeric& width);
 /// notation for the index-th real root of P) with P written in `var`.
 std::string root_text(const real_number& x, const GiNaC::ex& var);
 std::string root_latex(const real_number& x, const GiNaC::ex& var);
+/// p with integer coefficients (a positive multiple), descending powers of var.
+std::string polynomial_in(const core::qpoly& p, const GiNaC::ex& var);
 
 /// The number field Q(alpha) = Q[x]/(F) for an irreducible F; elements are polynomials
 /// of degree < deg F (lowest power first).

@@ -1,6 +1,7 @@
 #include "stability/one_parameter.h"
 
 #include "stability/hurwitz.h"
+#include "stability/isolation.h"
 
 #include "core/context.h"
 #include "core/numeric_roots.h"
@@ -126,6 +127,11 @@ ex field_value(const qpoly& e, const real_number& x, bool& exact, double& approx
 
 } // namespace
 
+const GiNaC::symbol& root_placeholder() {
+    static const GiNaC::symbol alpha("alpha");
+    return alpha;
+}
+
 int sign_on_cell(const qpoly& f, const open_cell& c) {
     return f.sign_at(c.sample);
 }
@@ -160,8 +166,11 @@ void jw_crossing(const one_parameter_analysis& a, critical_value& c, boundary_po
         if (exact) {
             b.omega.push_back(sqrt_of(-uv));
         } else {
-            b.exact = false;
-            b.omega.push_back(GiNaC::numeric(std::sqrt(-approx)));
+            // exact as a polynomial in the critical value alpha (a CRootOf)
+            ex v = 0;
+            for (int i = 0; i <= u.degree(); ++i) v += u.coeff(i) * GiNaC::pow(root_placeholder(), i);
+            b.omega.push_back(GiNaC::sqrt(-v));
+            b.in_root = true;
         }
         b.omega_value.push_back(std::sqrt(-approx));
         return;
@@ -192,8 +201,8 @@ void jw_crossing(const one_parameter_analysis& a, critical_value& c, boundary_po
                                             numeric(1, 1000000000));
     std::vector<numeric> hq;
     for (const auto& e : h) hq.push_back(e.eval(alpha));
-    for (auto& u : core::isolate_real_roots(qpoly(hq))) {
-        double v = u.approx();
+    for (auto& u : isolate_roots(qpoly(hq))) {
+        double v = approximate(u);
         if (v >= 0) continue;
         b.exact = false;
         b.omega.push_back(GiNaC::numeric(std::sqrt(-v)));

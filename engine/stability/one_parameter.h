@@ -67,6 +67,7 @@ struct boundary_point {
     std::vector<GiNaC::ex> omega; ///< frequencies of the imaginary-axis pairs there
     std::vector<double> omega_value;
     bool exact = true; ///< omega exact (false: numeric values only)
+    bool in_root = false; ///< omega is written in root_placeholder() = the critical value
 };
 
 struct one_parameter_analysis {
@@ -90,6 +91,9 @@ struct one_parameter_analysis {
 std::optional<one_parameter_analysis>
 analyze_one_parameter(const core::poly& p, const GiNaC::ex& k, const core::context& ctx,
                       const std::vector<GiNaC::ex>& candidates);
+
+/// The symbol standing for an algebraic critical value inside boundary omegas.
+const GiNaC::symbol& root_placeholder();
 
 /// Exact sign of a rational function num/den of K on an element: a cell (index i of
 /// `cells`) or a critical value.

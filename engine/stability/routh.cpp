@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 namespace sdomain::stability {
@@ -42,6 +43,18 @@ bool has_imaginary(const ex& e) {
 
 std::string text(const ex& e) {
     return core::to_text(e);
+}
+
+bool wrap_sigma(const ex& e) {
+    if (GiNaC::is_a<GiNaC::add>(e)) return true;
+    std::string t = core::to_text(e);
+    return !t.empty() && t[0] == '-';
+}
+std::string sigma_text(const ex& e) {
+    return wrap_sigma(e) ? "(" + core::to_text(e) + ")" : core::to_text(e);
+}
+std::string sigma_latex(const ex& e) {
+    return wrap_sigma(e) ? "\\left(" + core::to_latex(e) + "\\right)" : core::to_latex(e);
 }
 
 bool needs_parens(const ex& e) {
@@ -83,10 +96,7 @@ number_view view_of(const real_number& x, const ex& param) {
     v.value = x.approx;
     v.algebraic = !x.has_exact;
     if (v.algebraic) {
-        qpoly prim = x.root.p;
-        numeric l = 1;
-        for (const auto& c : prim.coeffs()) l = GiNaC::lcm(l, c.denom());
-        v.polynomial = core::to_text((prim * l).to_expr(param));
+        v.polynomial = polynomial_in(x.root.p, param);
         v.interval_lo = core::to_text(x.root.lo);
         v.interval_hi = core::to_text(x.root.hi);
     }
@@ -111,9 +121,42 @@ const char* sign_word(core::sign s) {
     }
 }
 
+// The exact set of signs of e over the allowed values of the one parameter (cells and
+// critical values where e is defined); unknown when e is not rational over Q.
+core::sign sign_over(const ex& e, one_parameter_analysis& a) {
+    qpoly num, den;
+    try {
+        ex nd = GiNaC::numer_denom(GiNaC::normal(e));
+        num = qpoly::from_expr(nd.op(0), a.param);
+        den = qpoly::from_expr(nd.op(1), a.param);
+    } catch (const std::exception&) {
+        return core::sign::unknown;
+    }
+    unsigned mask = 0; // 1 negative, 2 zero, 4 positive
+    auto add = [&](int sn, int sd) {
+        if (sd == 0) return;
+        int sg = sn * sd;
+        mask |= sg < 0 ? 1u : sg == 0 ? 2u : 4u;
+    };
+    for (const auto& c : a.cells)
+        if (c.allowed) add(num.sign_at(c.sample), den.sign_at(c.sample));
+    for (auto& c : a.critical)
+        if (c.allowed) add(sign_at(num, c.at), sign_at(den, c.at));
+    switch (mask) {
+    case 1: return core::sign::negative;
+    case 2: return core::sign::zero;
+    case 3: return core::sign::nonpositive;
+    case 4: return core::sign::positive;
+    case 5: return core::sign::nonzero;
+    case 6: return core::sign::nonnegative;
+    default: return core::sign::unknown;
+    }
+}
+
 // The condition "ratio > 0" of a first-column entry, factored, with the factors of known
 // sign dropped (for the derivation and `candidate_conditions`).
-std::string first_column_condition(const ex& ratio, const core::context& ctx,
+std::string first_column_condition(const ex& ratio,
+                                   const std::function<core::sign(const ex&)>& sign_of,
                                    const std::vector<ex>& params) {
     ex nd = GiNaC::numer_denom(GiNaC::normal(ratio));
     int sg = 1;
@@ -126,7 +169,7 @@ std::string first_column_condition(const ex& ratio, const core::context& ctx,
         if (unit.is_negative()) sg = -sg;
         for (size_t i = 0; i < fs.size(); ++i) {
             if (mult[i] % 2 == 0) continue;
-            core::sign s = core::sign_of(fs[i], ctx);
+            core::sign s = sign_of(fs[i]);
             if (s == core::sign::positive) continue;
             if (s == core::sign::negative) {
                 sg = -sg;
@@ -214,18 +257,17 @@ void steps_table(routh_result& r) {
             const routh_row& B = t.rows[ri - 1];
             core::step& st = r.steps.add(
                 "Row " + power_text(var, row.power),
-                "Each entry from the two rows above: " + row.names[0] + " = (" + B.names[0] + "*" +
-                    A.names[std::min<size_t>(1, A.names.size() - 1)] + " - " + A.names[0] + "*" +
-                    (B.names.size() > 1 ? B.names[1] : std::string("0")) + ")/" + B.names[0] + ".");
+                "Each entry from the two rows above, as " + row.names[0] + " = (" + B.names[0] + "*" +
+                    routh_entry_name(static_cast<int>(ri) - 2, 1) + " - " + A.names[0] + "*" +
+                    routh_entry_name(static_cast<int>(ri) - 1, 1) + ")/" + B.names[0] + ".");
             const std::vector<ex>& vals = row.computed.empty() ? row.entries : row.computed;
             for (size_t j = 0; j < vals.size(); ++j) {
                 ex aj = j + 1 < A.entries.size() ? A.entries[j + 1] : ex(0);
                 ex bj = j + 1 < B.entries.size() ? B.entries[j + 1] : ex(0);
                 if (aj.is_zero() && bj.is_zero() && j > 0) continue;
-                std::string an = j + 1 < A.names.size() ? A.names[j + 1] : "0";
-                std::string bn = j + 1 < B.names.size() ? B.names[j + 1] : "0";
-                std::string an_l = an == "0" ? "0" : name_latex(an),
-                            bn_l = bn == "0" ? "0" : name_latex(bn);
+                std::string an = routh_entry_name(static_cast<int>(ri) - 2, static_cast<int>(j) + 1);
+                std::string bn = routh_entry_name(static_cast<int>(ri) - 1, static_cast<int>(j) + 1);
+                std::string an_l = name_latex(an), bn_l = name_latex(bn);
                 math_line l;
                 l.note(row.names[j] + " = (" + B.names[0] + "*" + an + " - " + A.names[0] + "*" +
                            bn + ")/" + B.names[0] + " = (" + par_text(B.entries[0]) + "*" +
@@ -270,10 +312,11 @@ void steps_table(routh_result& r) {
                                                  ". The roots of A are roots of the polynomial, "
                                                  "symmetric about the origin.");
                 math_line a, d, e;
-                a.note("A(" + text(var) + ") = ", "A(" + core::to_latex(var) + ") = ")
-                    << sc.auxiliary;
-                d.note("dA/d" + text(var) + " = ", "\\frac{dA}{d" + core::to_latex(var) + "} = ")
-                    << sc.auxiliary_derivative;
+                a.note("A(" + text(var) + ") = " + polynomial_text(sc.auxiliary, var),
+                       "A(" + core::to_latex(var) + ") = " + polynomial_latex(sc.auxiliary, var));
+                d.note("dA/d" + text(var) + " = " + polynomial_text(sc.auxiliary_derivative, var),
+                       "\\frac{dA}{d" + core::to_latex(var) +
+                           "} = " + polynomial_latex(sc.auxiliary_derivative, var));
                 st.math.push_back(a);
                 st.math.push_back(d);
                 e.note(power_text(var, row.power) + ":  ",
@@ -367,16 +410,17 @@ void steps_counts(routh_result& r) {
         st.math.push_back(l);
     }
     math_line g;
-    g.note("g = ", "g = ") << m.g.to_expr(v);
+    g.note("g = " + polynomial_text(m.g.to_expr(v), v), "g = " + polynomial_latex(m.g.to_expr(v), v));
     st.math.push_back(g);
     if (m.g.degree() > 0) {
         math_line h;
-        h.note("h(u) = ", "h(u) = ") << m.h.to_expr(display_symbol("u"));
+        const ex& u = display_symbol("u");
+        h.note("h(u) = " + polynomial_text(m.h.to_expr(u), u), "h(u) = " + polynomial_latex(m.h.to_expr(u), u));
         h.note(",  negative roots (with multiplicity): " + std::to_string(m.h_negative),
                ",\\quad \\text{negative roots: } " + std::to_string(m.h_negative));
         st.math.push_back(h);
         math_line q;
-        q.note("q = p/g = ", "q = p/g = ") << m.q.to_expr(v);
+        q.note("q = p/g = " + polynomial_text(m.q.to_expr(v), v), "q = p/g = " + polynomial_latex(m.q.to_expr(v), v));
         st.math.push_back(q);
     }
     math_line c;
@@ -392,28 +436,39 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a, const core::
     r.one_parameter = true;
     const ex& k = a.param;
     (void)ctx;
+    std::vector<number_view> views; // each critical value printed once
+    for (const auto& cv : a.critical) views.push_back(view_of(cv.at, k));
     for (const auto& rg : a.ranges) {
         range_view v;
-        if (rg.lower) v.lower = view_of(a.critical[*rg.lower].at, k);
-        if (rg.upper) v.upper = view_of(a.critical[*rg.upper].at, k);
+        if (rg.lower) v.lower = views[*rg.lower];
+        if (rg.upper) v.upper = views[*rg.upper];
         v.lower_open = rg.lower_open;
         v.upper_open = rg.upper_open;
         r.ranges.push_back(v);
     }
     for (const auto& b : a.boundary) {
         boundary_view v;
-        v.gain = view_of(a.critical[b.critical].at, k);
+        v.gain = views[b.critical];
         v.kinds = b.kinds;
         v.exact = b.exact;
+        auto in_root = [&](std::string t, bool latex) {
+            if (!b.in_root) return t;
+            const std::string ph = latex ? "\\alpha" : "alpha";
+            const std::string rt = latex ? views[b.critical].latex : views[b.critical].text;
+            for (size_t pos = t.find(ph); pos != std::string::npos; pos = t.find(ph, pos + rt.size()))
+                t.replace(pos, ph.size(), rt);
+            return t;
+        };
         for (size_t i = 0; i < b.omega.size(); ++i) {
-            v.omega.push_back(core::to_text(b.omega[i]));
-            v.omega_latex.push_back(core::to_latex(b.omega[i]));
+            v.omega.push_back(in_root(core::to_text(b.omega[i]), false));
+            v.omega_latex.push_back(in_root(core::to_latex(b.omega[i]), true));
             v.omega_value.push_back(b.omega_value[i]);
+            ex base = r.shifted ? ex(-r.sigma) : ex(0); // on s = -sigma after a shift
             if (b.omega[i].is_zero())
-                v.roots.push_back("0");
+                v.roots.push_back(core::to_text(base));
             else {
-                v.roots.push_back(core::to_text(GiNaC::I * b.omega[i]));
-                v.roots.push_back(core::to_text(-GiNaC::I * b.omega[i]));
+                v.roots.push_back(in_root(core::to_text(base + GiNaC::I * b.omega[i]), false));
+                v.roots.push_back(in_root(core::to_text(base - GiNaC::I * b.omega[i]), false));
             }
         }
         r.boundary.push_back(v);
@@ -423,8 +478,8 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a, const core::
         cell_view c;
         if (e % 2 == 0) {
             size_t i = e / 2;
-            if (i > 0) c.lower = view_of(a.critical[i - 1].at, k);
-            if (i < m) c.upper = view_of(a.critical[i].at, k);
+            if (i > 0) c.lower = views[i - 1];
+            if (i < m) c.upper = views[i];
             c.sample = core::to_text(a.cells[i].sample);
             c.allowed = a.cells[i].allowed;
             c.stable = a.cells[i].stable;
@@ -433,7 +488,7 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a, const core::
         } else {
             const critical_value& cv = a.critical[e / 2];
             c.point = true;
-            c.lower = c.upper = view_of(cv.at, k);
+            c.lower = c.upper = views[e / 2];
             c.allowed = cv.allowed;
             c.stable = cv.stable;
             c.counts = cv.counts;
@@ -582,6 +637,50 @@ void fill_two_parameters(routh_result& r, const two_parameter_analysis& a) {
 
 // --- the analyses ----------------------------------------------------------------------
 
+namespace {
+std::string poly_print(const ex& p0, const ex& var, bool latex) {
+    ex p = GiNaC::expand(p0);
+    if (!p.is_polynomial(var)) return latex ? core::to_latex(p) : core::to_text(p);
+    int n = p.degree(var);
+    std::string out;
+    for (int k = n; k >= 0; --k) {
+        ex c = GiNaC::collect_common_factors(p.coeff(var, k));
+        if (c.is_zero()) continue;
+        std::string v = latex ? core::to_latex(var) : core::to_text(var);
+        std::string pw = k == 0 ? "" : k == 1 ? v : latex ? v + "^{" + std::to_string(k) + "}" : v + "^" + std::to_string(k);
+        std::string term;
+        bool negative = false;
+        ex body = c;
+        if (GiNaC::is_a<numeric>(c) && GiNaC::ex_to<numeric>(c).is_negative()) {
+            negative = true;
+            body = -c;
+        } else if (!GiNaC::is_a<GiNaC::add>(c)) {
+            std::string t = core::to_text(c);
+            if (!t.empty() && t[0] == '-') {
+                negative = true;
+                body = -c;
+            }
+        }
+        std::string bt = latex ? core::to_latex(body) : core::to_text(body);
+        if (k > 0 && GiNaC::is_a<GiNaC::add>(body))
+            bt = latex ? "\\left(" + bt + "\\right)" : "(" + bt + ")";
+        if (k == 0 && GiNaC::is_a<GiNaC::add>(body) && !bt.empty() && bt[0] == '-') {
+            negative = true;
+            bt = bt.substr(1);
+        }
+        if (k == 0) term = bt;
+        else if (body.is_equal(1)) term = pw;
+        else term = bt + (latex ? " " : "*") + pw;
+        if (out.empty()) out = negative ? "-" + term : term;
+        else out += (negative ? " - " : " + ") + term;
+    }
+    return out.empty() ? "0" : out;
+}
+} // namespace
+
+std::string polynomial_text(const ex& p, const ex& var) { return poly_print(p, var, false); }
+std::string polynomial_latex(const ex& p, const ex& var) { return poly_print(p, var, true); }
+
 routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_options& opt) {
     routh_result r;
     const ex& s = ctx.s();
@@ -632,15 +731,15 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
             "degree " + std::to_string(n) + " with parameters is over the limit of " +
             std::to_string(max_parametric_degree) + " for the symbolic Routh array");
     if (r.shifted) {
-        core::step& st = r.steps.add(
-            "Shift", "Substitute s = " + core::to_text(r.variable) + " - (" +
-                         core::to_text(r.sigma) +
-                         "): the roots of the new polynomial right of the imaginary axis are the "
-                         "roots right of s = -(" +
-                         core::to_text(r.sigma) + ").");
+        std::string sg = sigma_text(r.sigma), zv = core::to_text(r.variable);
+        core::step& st = r.steps.add("Shift", "Substitute s = " + zv + " - " + sg +
+                                                  ": the roots of the new polynomial right of the "
+                                                  "imaginary axis are the roots right of s = -" +
+                                                  sg + ".");
         math_line l;
-        l.note("p(" + core::to_text(r.variable) + " - (" + core::to_text(r.sigma) + ")) = ")
-            << r.shown;
+        l.note("p(" + zv + " - " + sg + ") = " + polynomial_text(r.shown, r.variable),
+               "p(" + core::to_latex(r.variable) + " - " + sigma_latex(r.sigma) +
+                   ") = " + polynomial_latex(r.shown, r.variable));
         st.math.push_back(l);
     }
 
@@ -691,7 +790,8 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
                           " = 0 (the constant term vanishes); the array is built for p/" +
                           power_text(r.variable, r.origin));
     }
-    r.table = build_routh_table(p1, ctx);
+    // With one parameter the first column's signs are decided later, exactly, on its cells.
+    r.table = build_routh_table(p1, ctx, r.parameters.size() != 1);
     for (auto& sc : r.table.special) {
         sc.auxiliary = sc.auxiliary.subs(s == r.variable);
         sc.auxiliary_derivative = sc.auxiliary_derivative.subs(s == r.variable);
@@ -734,8 +834,20 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
 
     // Parameters.
     r.stable = std::nullopt;
+    bool decided = false;
+    std::function<core::sign(const ex&)> oracle = [&](const ex& e) { return core::sign_of(e, ctx); };
+    std::optional<one_parameter_analysis> one;
+    if (r.parameters.size() == 1) {
+        one = analyze_one_parameter(p, r.parameters[0], ctx, fc);
+        if (one) oracle = [&](const ex& e) { return sign_over(e, *one); };
+        // the first column's signs: exact over the allowed values (or under the assumptions)
+        for (auto& f : r.table.first_column)
+            if (f.sign == core::sign::unknown && !f.value.is_equal(epsilon_symbol()))
+                f.sign = oracle(f.sign_expr);
+        update_signs(r.table);
+    }
     for (size_t k = 1; k < fc.size(); ++k) {
-        std::string c = first_column_condition(GiNaC::normal(fc[k] / fc[0]), ctx, r.parameters);
+        std::string c = first_column_condition(GiNaC::normal(fc[k] / fc[0]), oracle, r.parameters);
         bool seen = false;
         for (const auto& x : r.candidate_conditions) seen = seen || x == c;
         if (!seen && c != "True") r.candidate_conditions.push_back(c);
@@ -751,13 +863,11 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
             st.math.push_back(l);
         }
     }
-    bool decided = false;
     if (r.parameters.size() == 1) {
-        auto a = analyze_one_parameter(p, r.parameters[0], ctx, fc);
-        if (a) {
-            r.conditions = conditions_one_parameter(*a);
-            fill_one_parameter(r, *a, ctx);
-            steps_one_parameter(r, *a);
+        if (one) {
+            r.conditions = conditions_one_parameter(*one);
+            fill_one_parameter(r, *one, ctx);
+            steps_one_parameter(r, *one);
             decided = true;
         }
     } else if (r.parameters.size() == 2) {

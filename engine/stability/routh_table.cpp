@@ -37,13 +37,17 @@ int strict_sign(core::sign s) {
     return 0;
 }
 
-std::string entry_name(int row_index, int j) {
+} // namespace
+
+std::string routh_entry_name(int row_index, int j) {
     if (row_index == 0) return "a" + std::to_string(2 * j);
     if (row_index == 1) return "a" + std::to_string(2 * j + 1);
     int letter = row_index - 2;
     if (letter < 24) return std::string(1, static_cast<char>('b' + letter)) + std::to_string(j + 1);
     return "r" + std::to_string(row_index) + "_" + std::to_string(j + 1);
 }
+
+namespace {
 
 int row_length(int power) {
     return power / 2 + 1;
@@ -93,7 +97,7 @@ void auxiliary_roots(const core::poly& a, const core::context& ctx, special_case
 
 } // namespace
 
-routh_table build_routh_table(const core::poly& p, const core::context& ctx) {
+routh_table build_routh_table(const core::poly& p, const core::context& ctx, bool parametric_signs) {
     if (p.is_zero()) throw input_error("the zero polynomial has no Routh array");
     routh_table t;
     t.p = p;
@@ -109,7 +113,7 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx) {
         for (int j = 0; j < row_length(row.power); ++j) {
             int idx = 2 * j + r; // a_idx
             row.entries.push_back(idx <= n ? p.coeffs()[idx] : ex(0));
-            row.names.push_back(entry_name(r, j));
+            row.names.push_back(routh_entry_name(r, j));
         }
         t.rows.push_back(row);
     }
@@ -167,7 +171,7 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx) {
             ex bj = static_cast<size_t>(j + 1) < B.entries.size() ? B.entries[j + 1] : ex(0);
             // b_j = (a1 a_{2j} - a0 a_{2j+1}) / a1: one normal() per new entry
             row.entries.push_back(GiNaC::normal((b0 * aj - a0 * bj) / b0));
-            row.names.push_back(entry_name(ri, j));
+            row.names.push_back(routh_entry_name(ri, j));
         }
         t.rows.push_back(row);
         special(t.rows.size() - 1);
@@ -182,10 +186,16 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx) {
         f.limit = f.sign_expr * GiNaC::pow(eps, f.epsilon_order);
         if (f.value.is_equal(eps))
             f.sign = core::sign::positive; // epsilon > 0
-        else
+        else if (parametric_signs || !core::has_symbol(f.sign_expr))
             f.sign = core::sign_of(f.sign_expr, ctx);
         t.first_column.push_back(f);
     }
+    update_signs(t);
+    return t;
+}
+
+void update_signs(routh_table& t) {
+    int n = static_cast<int>(t.first_column.size()) - 1;
     for (auto& sc : t.special) {
         if (sc.kind != special_kind::zero_first_element) continue;
         int idx = n - sc.power;
@@ -203,8 +213,8 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx) {
         if (last != 0 && sg != last) ++changes;
         last = sg;
     }
+    t.sign_changes.reset();
     if (known) t.sign_changes = changes;
-    return t;
 }
 
 } // namespace sdomain::stability

@@ -80,8 +80,18 @@ struct routh_table {
 };
 
 /// The array of p (degree >= 0, non-zero). Signs are decided with core::sign_of under the
-/// context's assumptions.
-routh_table build_routh_table(const core::poly& p, const core::context& ctx);
+/// context's assumptions; with !parametric_signs only the parameter-free entries are
+/// (the caller decides the others, e.g. exactly over the cells of one parameter, and calls
+/// update_signs).
+routh_table build_routh_table(const core::poly& p, const core::context& ctx,
+                              bool parametric_signs = true);
+
+/// Recompute the sign changes and the signs around each epsilon from first_column[].sign.
+void update_signs(routh_table& t);
+
+/// The textbook name of entry j (0-based) of row `row_index` (0 = s^n): a0 a2 ...,
+/// a1 a3 ..., b1 b2 ..., c1 ...
+std::string routh_entry_name(int row_index, int j);
 
 /// The leading term of e (rational in epsilon) as epsilon -> 0+: e ~ coeff * epsilon^order.
 void epsilon_limit(const GiNaC::ex& e, GiNaC::ex& coeff, int& order);

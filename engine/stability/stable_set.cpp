@@ -69,8 +69,9 @@ condition_result conditions_one_parameter(one_parameter_analysis& a) {
     std::vector<atom> atoms;
     std::vector<std::vector<char>> truth;
     std::vector<int> cost;
+    std::vector<char> algebraic; // the atom is a bound at a CRootOf value
     for (size_t j = 0; j < m; ++j) {
-        if (!a.critical[j].at.has_exact) continue;
+        bool alg = !a.critical[j].at.has_exact;
         for (relation r : bound_rels) {
             std::vector<char> t(ne);
             long pos = 2 * static_cast<long>(j) + 1;
@@ -81,7 +82,8 @@ condition_result conditions_one_parameter(one_parameter_analysis& a) {
             }
             atoms.push_back({true, static_cast<int>(j), r});
             truth.push_back(t);
-            cost.push_back((a.critical[j].at.is_rational() ? 10 : 14) +
+            algebraic.push_back(alg);
+            cost.push_back((alg ? 30 : a.critical[j].at.is_rational() ? 10 : 14) +
                            (r == relation::ne ? 2 : 0));
         }
     }
@@ -95,9 +97,30 @@ condition_result conditions_one_parameter(one_parameter_analysis& a) {
             for (size_t e = 0; e < ne; ++e) t[e] = holds(sg[e], r);
             atoms.push_back({false, static_cast<int>(i), r});
             truth.push_back(t);
+            algebraic.push_back(0);
             cost.push_back(20 + 4 * a.factors[i].degree());
         }
     }
+    auto render = [&](const cover& c) {
+        std::vector<atom> chosen;
+        for (int k : c.chosen) chosen.push_back(atoms[k]);
+        std::sort(chosen.begin(), chosen.end(), [](const atom& x, const atom& y) {
+            if (x.bound != y.bound) return x.bound;
+            return x.index < y.index;
+        });
+        std::vector<condition> list;
+        for (const auto& at : chosen) {
+            if (at.bound) {
+                const real_number& v = a.critical[at.index].at;
+                list.push_back(
+                    bound_condition(a.param, at.rel, root_text(v, a.param), root_latex(v, a.param)));
+            } else {
+                list.push_back(
+                    polynomial_condition(a.factors[at.index].to_expr(a.param), at.rel, {a.param}));
+            }
+        }
+        return list;
+    };
     cover c = minimal_cover(truth, stable, care, cost);
     if (!c.found) {
         std::string text;
@@ -113,21 +136,17 @@ condition_result conditions_one_parameter(one_parameter_analysis& a) {
         return out;
     }
     out.minimal = c.minimal;
-    std::vector<atom> chosen;
-    for (int k : c.chosen) chosen.push_back(atoms[k]);
-    std::sort(chosen.begin(), chosen.end(), [](const atom& x, const atom& y) {
-        if (x.bound != y.bound) return x.bound;
-        return x.index < y.index;
-    });
-    for (const auto& at : chosen) {
-        if (at.bound) {
-            const real_number& v = a.critical[at.index].at;
-            out.conditions.push_back(
-                bound_condition(a.param, at.rel, root_text(v, a.param), root_latex(v, a.param)));
-        } else {
-            out.conditions.push_back(
-                polynomial_condition(a.factors[at.index].to_expr(a.param), at.rel, {a.param}));
-        }
+    out.conditions = render(c);
+    bool uses_algebraic = false;
+    for (int k : c.chosen) uses_algebraic = uses_algebraic || algebraic[k];
+    if (uses_algebraic) {
+        // The same without CRootOf bounds: polynomial inequalities only.
+        std::vector<char> care2 = care;
+        std::vector<std::vector<char>> truth2 = truth;
+        for (size_t k = 0; k < truth2.size(); ++k)
+            if (algebraic[k]) std::fill(truth2[k].begin(), truth2[k].end(), 0); // never qualifies
+        cover c2 = minimal_cover(truth2, stable, care2, cost);
+        if (c2.found) out.polynomial_form = render(c2);
     }
     out.reasoning.push_back(
         "Candidates: a bound at each exact critical value and a sign of each critical "
@@ -286,66 +305,78 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
         c.push_back(GiNaC::expand(nums[i] * q));
     }
     const ex& a0 = c.front();
-    // Lienard-Chipart: a0*a_i > 0 (all i, more than needed but simple) and
-    // D_(n-1), D_(n-3), ... > 0 (with a0's sign on the odd ones).
-    std::vector<ex> raw;
-    for (int i = 1; i <= n; ++i) raw.push_back(c[i] * a0);
+    // Lienard-Chipart (a0 > 0 after normalising by a0's sign): D_(n-1), D_(n-3), ... > 0
+    // together with either a_n, a_(n-2), ... > 0 or a_n, a_(n-1), a_(n-3), ... > 0.
+    std::vector<ex> dets;
     for (int k = n - 1; k >= 1; k -= 2) {
         ex dk = hurwitz_determinant(c, k);
-        raw.push_back(k % 2 ? dk * a0 : dk);
+        dets.push_back(k % 2 ? dk * a0 : dk);
     }
-    // Factor; drop factors of known sign (flipping), keep odd powers.
+    std::vector<ex> coeffs_a, coeffs_b;
+    for (int i = n; i >= 1; i -= 2) coeffs_a.push_back(c[i] * a0);
+    coeffs_b.push_back(c[n] * a0);
+    for (int i = n - 1; i >= 1; i -= 2) coeffs_b.push_back(c[i] * a0);
     struct cand {
         std::vector<ex> factors; // odd multiplicity, unknown sign
         relation rel;
         bool never = false;
     };
-    std::vector<cand> cands;
-    std::vector<ex> nonzero; // even multiplicity factors: f != 0
-    for (const auto& e : raw) {
-        if (e.is_zero()) {
-            out.conditions = {false_condition()};
-            out.reasoning.push_back("A Hurwitz determinant vanishes identically: never stable.");
-            return out;
-        }
-        std::vector<int> mult;
-        numeric unit;
-        auto fs = parameter_factors(e, params, &mult, &unit);
-        cand cd;
-        int sg = unit.is_negative() ? -1 : 1;
-        for (size_t i = 0; i < fs.size(); ++i) {
-            core::sign s = core::sign_of(fs[i], ctx);
-            if (mult[i] % 2 == 0) {
-                if (s != core::sign::positive && s != core::sign::negative &&
-                    s != core::sign::nonzero) {
-                    bool seen = false;
-                    for (const auto& z : nonzero) seen = seen || z.is_equal(fs[i]);
-                    if (!seen) nonzero.push_back(fs[i]);
+    // Factor; drop factors of known sign (flipping), keep odd powers.
+    auto candidates_of = [&](const std::vector<ex>& raw, std::vector<cand>& cands, std::vector<ex>& nonzero) {
+        for (const auto& e : raw) {
+            if (e.is_zero()) return false;
+            std::vector<int> mult;
+            numeric unit;
+            auto fs = parameter_factors(e, params, &mult, &unit);
+            cand cd;
+            int sg = unit.is_negative() ? -1 : 1;
+            for (size_t i = 0; i < fs.size(); ++i) {
+                core::sign s = core::sign_of(fs[i], ctx);
+                if (mult[i] % 2 == 0) {
+                    if (s != core::sign::positive && s != core::sign::negative && s != core::sign::nonzero) {
+                        bool seen = false;
+                        for (const auto& z : nonzero) seen = seen || z.is_equal(fs[i]);
+                        if (!seen) nonzero.push_back(fs[i]);
+                    }
+                    continue;
                 }
-                continue;
+                if (s == core::sign::positive) continue;
+                if (s == core::sign::negative) {
+                    sg = -sg;
+                    continue;
+                }
+                cd.factors.push_back(fs[i]);
             }
-            if (s == core::sign::positive) continue;
-            if (s == core::sign::negative) {
-                sg = -sg;
-                continue;
+            cd.rel = sg > 0 ? relation::gt : relation::lt;
+            if (cd.factors.empty()) {
+                if (sg < 0) cd.never = true;
+                else continue; // always true
             }
-            cd.factors.push_back(fs[i]);
+            cands.push_back(cd);
         }
-        cd.rel = sg > 0 ? relation::gt : relation::lt;
-        if (cd.factors.empty()) {
-            if (sg < 0)
-                cd.never = true;
-            else
-                continue; // always true
-        }
-        cands.push_back(cd);
+        return true;
+    };
+    std::vector<cand> cands, cands_b;
+    std::vector<ex> nonzero, nonzero_b;
+    std::vector<ex> raw = dets, raw_b = dets;
+    raw.insert(raw.end(), coeffs_a.begin(), coeffs_a.end());
+    raw_b.insert(raw_b.end(), coeffs_b.begin(), coeffs_b.end());
+    bool ok_a = candidates_of(raw, cands, nonzero);
+    bool ok_b = candidates_of(raw_b, cands_b, nonzero_b);
+    if (!ok_a || !ok_b) {
+        out.conditions = {false_condition()};
+        out.reasoning.push_back("A Hurwitz determinant or coefficient vanishes identically: never stable.");
+        return out;
     }
-    for (const auto& cd : cands)
-        if (cd.never) {
-            out.conditions = {false_condition()};
-            out.reasoning.push_back("A condition is false under the assumptions: never stable.");
-            return out;
-        }
+    auto weight = [](const std::vector<cand>& v) {
+        size_t w = 0;
+        for (const auto& x : v) w += 100 + x.factors.size();
+        return w;
+    };
+    if (weight(cands_b) < weight(cands)) {
+        cands = cands_b;
+        nonzero = nonzero_b;
+    }
     // Single-factor conditions first; then a product is dropped when each of its factors
     // has a known sign under the kept single-factor conditions (as assumptions).
     std::sort(cands.begin(), cands.end(),

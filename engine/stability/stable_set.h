@@ -18,6 +18,9 @@ struct condition_result {
     bool exact = true;                  ///< the conjunction describes the stable set exactly
     bool minimal = true;                ///< no smaller conjunction of the candidates does
     std::string form = "conjunction";   ///< or "disjunction" (one Or(...) condition)
+    /// When `conditions` bound a parameter by CRootOf(...): the same set as polynomial
+    /// inequalities only (for tools that cannot evaluate CRootOf).
+    std::vector<condition> polynomial_form;
     std::vector<std::string> reasoning; ///< for --steps: how the set was reduced
 };
 

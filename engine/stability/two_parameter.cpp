@@ -2,6 +2,7 @@
 
 #include "stability/conditions.h"
 #include "stability/hurwitz.h"
+#include "stability/isolation.h"
 
 #include "core/context.h"
 
@@ -261,7 +262,7 @@ std::optional<two_parameter_analysis> analyze_two_parameters(const core::poly& p
         std::vector<k2_root> roots;
         for (size_t f = 0; f < fib.size(); ++f) {
             if (fib[f].degree() < 1) continue;
-            auto rr = core::isolate_real_roots(fib[f]);
+            auto rr = isolate_roots(fib[f]);
             for (size_t k = 0; k < rr.size(); ++k) {
                 k2_root kr;
                 kr.r.root = rr[k];

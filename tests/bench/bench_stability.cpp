@@ -1,0 +1,81 @@
+// Routh-Hurwitz timings (issue #3 targets, measured on this machine):
+//   one parameter, table + exact range, s(s+1)...(s+n-1) + K: n = 10 under 30 ms, n = 12
+//   under 90 ms; two parameters (s+1)^n + K1*s + K2: n = 8 under 1 s.
+// A plain timed program (not run by CTest): build/tests/bench/bench_stability
+#include "core/context.h"
+#include "core/parser.h"
+#include "core/qpoly.h"
+#include "stability/root_count.h"
+#include "stability/routh.h"
+
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <string>
+
+using namespace sdomain;
+
+namespace {
+template <class F>
+double best_of(int reps, F f) {
+    double best = 1e99;
+    for (int r = 0; r < reps; ++r) {
+        auto t0 = std::chrono::steady_clock::now();
+        f();
+        auto t1 = std::chrono::steady_clock::now();
+        best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    }
+    return best;
+}
+
+std::string falling(int n) { // s(s+1)...(s+n-1)
+    std::string e = "s";
+    for (int k = 1; k < n; ++k) e += "*(s+" + std::to_string(k) + ")";
+    return e;
+}
+
+stability::routh_result analyse(const std::string& text) {
+    core::context ctx;
+    core::parse_options o;
+    o.where = core::domain::s_domain;
+    o.rational_in_s = true;
+    GiNaC::ex p = core::parse(text, ctx, o).value;
+    return stability::analyze_routh(p, ctx);
+}
+} // namespace
+
+int main() {
+    std::printf("%-46s %6s %10s  %s\n", "workload", "n", "ms (best)", "result");
+    for (int n = 3; n <= 14; ++n) {
+        std::string text = falling(n) + "+K";
+        stability::routh_result r;
+        double ms = best_of(n <= 10 ? 5 : 3, [&] { r = analyse(text); });
+        std::string res;
+        for (const auto& c : r.conditions.conditions) res += (res.empty() ? "" : " and ") + c.text;
+        if (res.size() > 60) res = res.substr(0, 57) + "...";
+        std::printf("%-46s %6d %10.2f  %s\n", "one parameter: s(s+1)...(s+n-1) + K", n, ms, res.c_str());
+    }
+    for (int n = 3; n <= 10; ++n) {
+        std::string text = "(s+1)^" + std::to_string(n) + "+K1*s+K2";
+        stability::routh_result r;
+        double ms = best_of(n <= 8 ? 3 : 1, [&] { r = analyse(text); });
+        std::printf("%-46s %6d %10.2f  %zu conditions, %zu stable cells%s\n", "two parameters: (s+1)^n + K1*s + K2", n,
+                    ms, r.conditions.conditions.size(), r.regions.size(),
+                    r.two_parameters ? "" : " (fallback: Lienard-Chipart)");
+    }
+    // The exact counter alone: 10,000 random integer polynomials of degree 1..12.
+    std::mt19937 rng(7);
+    std::vector<core::qpoly> polys;
+    for (int i = 0; i < 10000; ++i) {
+        int n = 1 + static_cast<int>(rng() % 12);
+        std::vector<GiNaC::numeric> c;
+        for (int k = 0; k <= n; ++k) c.push_back(GiNaC::numeric(static_cast<int>(rng() % 19) - 9));
+        if (c.back().is_zero()) c.back() = 1;
+        polys.emplace_back(c);
+    }
+    double ms = best_of(1, [&] {
+        for (const auto& p : polys) stability::count_roots(p);
+    });
+    std::printf("%-46s %6s %10.2f\n", "exact counts, 10,000 random polynomials", "1-12", ms);
+    return 0;
+}
