@@ -152,8 +152,10 @@ std::string render_routh(const routh_result& r, const options& opt) {
                 o["kind"] = "zero_row";
                 o["auxiliary"] = stability::polynomial_text(sc.auxiliary, r.variable);
                 o["auxiliary_latex"] = stability::polynomial_latex(sc.auxiliary, r.variable);
-                o["auxiliary_derivative"] = stability::polynomial_text(sc.auxiliary_derivative, r.variable);
-                o["auxiliary_derivative_latex"] = stability::polynomial_latex(sc.auxiliary_derivative, r.variable);
+                o["auxiliary_derivative"] =
+                    stability::polynomial_text(sc.auxiliary_derivative, r.variable);
+                o["auxiliary_derivative_latex"] =
+                    stability::polynomial_latex(sc.auxiliary_derivative, r.variable);
                 if (sc.auxiliary_solved) {
                     o["auxiliary_roots"] = expr_list(sc.auxiliary_roots.values_with_multiplicity());
                     o["auxiliary_roots_exact"] = sc.auxiliary_roots.exact;

@@ -128,10 +128,17 @@ std::string integer_poly(const qpoly& p, const ex& var, bool latex) {
         if (c.is_zero()) continue;
         bool neg = c.is_negative();
         numeric a = GiNaC::abs(c);
-        std::string pw = k == 0 ? "" : k == 1 ? v : v + (latex ? "^{" + std::to_string(k) + "}" : "^" + std::to_string(k));
-        std::string term = k == 0 ? core::to_text(a) : a == 1 ? pw : core::to_text(a) + (latex ? " " : "*") + pw;
-        if (out.empty()) out = neg ? "-" + term : term;
-        else out += (neg ? " - " : " + ") + term;
+        std::string pw =
+            k == 0   ? ""
+            : k == 1 ? v
+                     : v + (latex ? "^{" + std::to_string(k) + "}" : "^" + std::to_string(k));
+        std::string term = k == 0   ? core::to_text(a)
+                           : a == 1 ? pw
+                                    : core::to_text(a) + (latex ? " " : "*") + pw;
+        if (out.empty())
+            out = neg ? "-" + term : term;
+        else
+            out += (neg ? " - " : " + ") + term;
     }
     return out;
 }
@@ -148,7 +155,9 @@ std::string root_latex(const real_number& x, const ex& var) {
            std::to_string(x.index) + "\\right)";
 }
 
-std::string polynomial_in(const qpoly& p, const ex& var) { return integer_poly(p, var, false); }
+std::string polynomial_in(const qpoly& p, const ex& var) {
+    return integer_poly(p, var, false);
+}
 
 qpoly number_field::reduce(const qpoly& a) const {
     if (a.degree() < f_.degree()) return a;

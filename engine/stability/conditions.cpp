@@ -3,6 +3,7 @@
 #include "core/print.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 
@@ -10,6 +11,73 @@ namespace sdomain::stability {
 
 using GiNaC::ex;
 using GiNaC::numeric;
+
+namespace {
+std::string poly_print(const ex& p0, const ex& var, bool latex) {
+    ex p = GiNaC::expand(p0);
+    if (!p.is_polynomial(var)) return latex ? core::to_latex(p) : core::to_text(p);
+    int n = p.degree(var);
+    std::string out;
+    for (int k = n; k >= 0; --k) {
+        ex c = GiNaC::collect_common_factors(p.coeff(var, k));
+        if (c.is_zero()) continue;
+        std::string v = latex ? core::to_latex(var) : core::to_text(var);
+        std::string pw = k == 0   ? ""
+                         : k == 1 ? v
+                         : latex  ? v + "^{" + std::to_string(k) + "}"
+                                  : v + "^" + std::to_string(k);
+        std::string term;
+        bool negative = false;
+        ex body = c;
+        if (GiNaC::is_a<numeric>(c) && GiNaC::ex_to<numeric>(c).is_negative()) {
+            negative = true;
+            body = -c;
+        } else if (!GiNaC::is_a<GiNaC::add>(c)) {
+            std::string t = core::to_text(c);
+            if (!t.empty() && t[0] == '-') {
+                negative = true;
+                body = -c;
+            }
+        }
+        std::string bt = latex ? core::to_latex(body) : core::to_text(body);
+        if (k > 0 && GiNaC::is_a<GiNaC::add>(body))
+            bt = latex ? "\\left(" + bt + "\\right)" : "(" + bt + ")";
+        if (k == 0 && GiNaC::is_a<GiNaC::add>(body) && !bt.empty() && bt[0] == '-') {
+            negative = true;
+            bt = bt.substr(1);
+        }
+        if (k == 0)
+            term = bt;
+        else if (body.is_equal(1))
+            term = pw;
+        else
+            term = bt + (latex ? " " : "*") + pw;
+        if (out.empty())
+            out = negative ? "-" + term : term;
+        else
+            out += (negative ? " - " : " + ") + term;
+    }
+    return out.empty() ? "0" : out;
+}
+} // namespace
+
+std::string polynomial_text(const ex& p, const ex& var) {
+    return poly_print(p, var, false);
+}
+std::string polynomial_latex(const ex& p, const ex& var) {
+    return poly_print(p, var, true);
+}
+
+std::string product_text(const std::vector<ex>& factors, const ex& var, bool latex) {
+    std::string out;
+    for (const auto& f : factors) {
+        std::string t = latex ? polynomial_latex(f, var) : polynomial_text(f, var);
+        bool wrap = GiNaC::is_a<GiNaC::add>(GiNaC::expand(f));
+        if (wrap) t = latex ? "\\left(" + t + "\\right)" : "(" + t + ")";
+        out += out.empty() ? t : (latex ? " " : "*") + t;
+    }
+    return out.empty() ? "1" : out;
+}
 
 const char* relation_text(core::relation r) {
     switch (r) {
@@ -48,9 +116,19 @@ const char* relation_latex(core::relation r) {
     return "?";
 }
 
-void finish(condition& c) {
-    c.text = core::to_text(c.lhs) + " " + relation_text(c.rel) + " " + core::to_text(c.rhs);
-    c.latex = core::to_latex(c.lhs) + " " + relation_latex(c.rel) + " " + core::to_latex(c.rhs);
+// Printed in descending powers of the last parameter it contains.
+std::string side(const ex& e, const std::vector<ex>& params, bool latex) {
+    for (auto it = params.rbegin(); it != params.rend(); ++it)
+        if (e.has(*it) && GiNaC::is_a<GiNaC::add>(GiNaC::expand(e)))
+            return latex ? polynomial_latex(e, *it) : polynomial_text(e, *it);
+    return latex ? core::to_latex(e) : core::to_text(e);
+}
+
+void finish(condition& c, const std::vector<ex>& params) {
+    c.text =
+        side(c.lhs, params, false) + " " + relation_text(c.rel) + " " + side(c.rhs, params, false);
+    c.latex =
+        side(c.lhs, params, true) + " " + relation_latex(c.rel) + " " + side(c.rhs, params, true);
 }
 
 // Integer coefficients without content: f * scale with scale > 0.
@@ -125,7 +203,7 @@ condition polynomial_condition(const ex& f0, core::relation rel, const std::vect
         c.lhs = x;
         c.rhs = GiNaC::expand(-rest / an);
         c.rel = an.is_negative() ? flipped(rel) : rel;
-        finish(c);
+        finish(c, params);
         return c;
     }
     // Otherwise a positive leading coefficient (in the parameters' order).
@@ -136,18 +214,34 @@ condition polynomial_condition(const ex& f0, core::relation rel, const std::vect
     c.lhs = neg ? GiNaC::expand(-f) : f;
     c.rhs = 0;
     c.rel = neg ? flipped(rel) : rel;
-    finish(c);
+    finish(c, params);
     return c;
 }
 
-condition bound_condition(const ex& param, core::relation rel, const std::string& value_text,
+condition bound_condition(const ex& param, core::relation rel, const ex& value, bool exact,
+                          double approx, const std::string& value_text,
                           const std::string& value_latex) {
     condition c;
     c.lhs = param;
+    c.rhs = exact ? value : ex(0);
+    c.rhs_exact = exact;
+    c.rhs_value = approx;
     c.rel = rel;
     c.text = core::to_text(param) + " " + relation_text(rel) + " " + value_text;
     c.latex = core::to_latex(param) + " " + relation_latex(rel) + " " + value_latex;
     return c;
+}
+
+bool holds_at(const condition& c, const GiNaC::exmap& point) {
+    if (c.text == "False") return false;
+    auto value = [&](const ex& e) {
+        ex v = GiNaC::evalf(e.subs(point));
+        return GiNaC::is_a<numeric>(v) ? GiNaC::ex_to<numeric>(v).to_double() : std::nan("");
+    };
+    double l = value(c.lhs), r = c.rhs_exact ? value(c.rhs) : c.rhs_value;
+    double d = l - r;
+    int sg = d > 0 ? 1 : (d < 0 ? -1 : 0);
+    return holds(sg, c.rel);
 }
 
 condition false_condition() {

@@ -17,7 +17,9 @@
 namespace sdomain::stability {
 
 struct condition {
-    GiNaC::ex lhs, rhs; ///< lhs REL rhs as printed
+    GiNaC::ex lhs, rhs;    ///< lhs REL rhs as printed (rhs exact unless !rhs_exact)
+    bool rhs_exact = true; ///< false: rhs is a CRootOf, given by rhs_value (and the text)
+    double rhs_value = 0;
     core::relation rel = core::relation::gt;
     std::string text; ///< SymPy-readable, e.g. "K2 < 2*K1 + 2"
     std::string latex;
@@ -25,14 +27,28 @@ struct condition {
 
 const char* relation_text(core::relation r);
 
+/// A polynomial in `var` printed in descending powers (SymPy-readable / LaTeX), whatever
+/// the variable's name (the core printer orders by s only).
+std::string polynomial_text(const GiNaC::ex& p, const GiNaC::ex& var);
+std::string polynomial_latex(const GiNaC::ex& p, const GiNaC::ex& var);
+
+/// A product of polynomials in `var`, each factor printed by polynomial_text: (K - 1)*(K - 3).
+std::string product_text(const std::vector<GiNaC::ex>& factors, const GiNaC::ex& var,
+                         bool latex = false);
+
 /// f REL 0 for a polynomial f in the parameters, normalised: integer coefficients without
 /// content, solved for the last parameter (natural order) that f contains linearly with
 /// a constant coefficient, else with a positive leading coefficient.
 condition polynomial_condition(const GiNaC::ex& f, core::relation rel,
                                const std::vector<GiNaC::ex>& params);
-/// param REL value (value exact; text/latex of the value given).
-condition bound_condition(const GiNaC::ex& param, core::relation rel, const std::string& value_text,
+/// param REL value (value exact when `exact`, else given by `approx`; text/latex given).
+condition bound_condition(const GiNaC::ex& param, core::relation rel, const GiNaC::ex& value,
+                          bool exact, double approx, const std::string& value_text,
                           const std::string& value_latex);
+
+/// Does c hold at the point (parameters -> numbers)? Evaluated in floating point, for
+/// checks (tests, --verify) away from the boundary; the disjunction form is not handled.
+bool holds_at(const condition& c, const GiNaC::exmap& point);
 /// A condition that is never true ("False").
 condition false_condition();
 

@@ -104,8 +104,10 @@ void isolate(const sturm_chain& s, const numeric& a, const numeric& b, int n,
              std::vector<core::real_root>& out) {
     if (n == 0) return;
     if (n == 1) {
-        if (s.sign_at(b) == 0) out.push_back({s.square_free(), b, b});
-        else out.push_back({s.square_free(), a, b});
+        if (s.sign_at(b) == 0)
+            out.push_back({s.square_free(), b, b});
+        else
+            out.push_back({s.square_free(), a, b});
         return;
     }
     numeric mid = (a + b) / 2;
@@ -129,9 +131,12 @@ std::vector<core::real_root> isolate_roots(const qpoly& p) {
         while (r.lo != r.hi && s.sign_at(r.lo) == 0) {
             numeric mid = (r.lo + r.hi) / 2;
             int sm = s.sign_at(mid);
-            if (sm == 0 && s.count(r.lo, mid) == 1) r.lo = r.hi = mid;
-            else if (s.count(r.lo, mid) == 0) r.lo = mid;
-            else r.hi = mid;
+            if (sm == 0 && s.count(r.lo, mid) == 1)
+                r.lo = r.hi = mid;
+            else if (s.count(r.lo, mid) == 0)
+                r.lo = mid;
+            else
+                r.hi = mid;
         }
     }
     return out;
@@ -143,9 +148,12 @@ void bisect(core::real_root& r) {
     int slo = integer_sign_at(c, r.lo);
     numeric mid = (r.lo + r.hi) / 2;
     int sm = integer_sign_at(c, mid);
-    if (sm == 0) r.lo = r.hi = mid;
-    else if (sm == slo) r.lo = mid;
-    else r.hi = mid;
+    if (sm == 0)
+        r.lo = r.hi = mid;
+    else if (sm == slo)
+        r.lo = mid;
+    else
+        r.hi = mid;
 }
 
 void refine_root(core::real_root& r, const numeric& width) {
@@ -159,8 +167,10 @@ void refine_root(core::real_root& r, const numeric& width) {
             r.lo = r.hi = mid;
             return;
         }
-        if (sm == slo) r.lo = mid;
-        else r.hi = mid;
+        if (sm == slo)
+            r.lo = mid;
+        else
+            r.hi = mid;
     }
 }
 

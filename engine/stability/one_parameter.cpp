@@ -168,7 +168,8 @@ void jw_crossing(const one_parameter_analysis& a, critical_value& c, boundary_po
         } else {
             // exact as a polynomial in the critical value alpha (a CRootOf)
             ex v = 0;
-            for (int i = 0; i <= u.degree(); ++i) v += u.coeff(i) * GiNaC::pow(root_placeholder(), i);
+            for (int i = 0; i <= u.degree(); ++i)
+                v += u.coeff(i) * GiNaC::pow(root_placeholder(), i);
             b.omega.push_back(GiNaC::sqrt(-v));
             b.in_root = true;
         }

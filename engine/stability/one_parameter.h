@@ -66,7 +66,7 @@ struct boundary_point {
         kinds; ///< "imaginary_axis", "origin", "infinity", "undefined", "assumption"
     std::vector<GiNaC::ex> omega; ///< frequencies of the imaginary-axis pairs there
     std::vector<double> omega_value;
-    bool exact = true; ///< omega exact (false: numeric values only)
+    bool exact = true;    ///< omega exact (false: numeric values only)
     bool in_root = false; ///< omega is written in root_placeholder() = the critical value
 };
 

@@ -143,13 +143,20 @@ core::sign sign_over(const ex& e, one_parameter_analysis& a) {
     for (auto& c : a.critical)
         if (c.allowed) add(sign_at(num, c.at), sign_at(den, c.at));
     switch (mask) {
-    case 1: return core::sign::negative;
-    case 2: return core::sign::zero;
-    case 3: return core::sign::nonpositive;
-    case 4: return core::sign::positive;
-    case 5: return core::sign::nonzero;
-    case 6: return core::sign::nonnegative;
-    default: return core::sign::unknown;
+    case 1:
+        return core::sign::negative;
+    case 2:
+        return core::sign::zero;
+    case 3:
+        return core::sign::nonpositive;
+    case 4:
+        return core::sign::positive;
+    case 5:
+        return core::sign::nonzero;
+    case 6:
+        return core::sign::nonnegative;
+    default:
+        return core::sign::unknown;
     }
 }
 
@@ -257,16 +264,18 @@ void steps_table(routh_result& r) {
             const routh_row& B = t.rows[ri - 1];
             core::step& st = r.steps.add(
                 "Row " + power_text(var, row.power),
-                "Each entry from the two rows above, as " + row.names[0] + " = (" + B.names[0] + "*" +
-                    routh_entry_name(static_cast<int>(ri) - 2, 1) + " - " + A.names[0] + "*" +
+                "Each entry from the two rows above, as " + row.names[0] + " = (" + B.names[0] +
+                    "*" + routh_entry_name(static_cast<int>(ri) - 2, 1) + " - " + A.names[0] + "*" +
                     routh_entry_name(static_cast<int>(ri) - 1, 1) + ")/" + B.names[0] + ".");
             const std::vector<ex>& vals = row.computed.empty() ? row.entries : row.computed;
             for (size_t j = 0; j < vals.size(); ++j) {
                 ex aj = j + 1 < A.entries.size() ? A.entries[j + 1] : ex(0);
                 ex bj = j + 1 < B.entries.size() ? B.entries[j + 1] : ex(0);
                 if (aj.is_zero() && bj.is_zero() && j > 0) continue;
-                std::string an = routh_entry_name(static_cast<int>(ri) - 2, static_cast<int>(j) + 1);
-                std::string bn = routh_entry_name(static_cast<int>(ri) - 1, static_cast<int>(j) + 1);
+                std::string an =
+                    routh_entry_name(static_cast<int>(ri) - 2, static_cast<int>(j) + 1);
+                std::string bn =
+                    routh_entry_name(static_cast<int>(ri) - 1, static_cast<int>(j) + 1);
                 std::string an_l = name_latex(an), bn_l = name_latex(bn);
                 math_line l;
                 l.note(row.names[j] + " = (" + B.names[0] + "*" + an + " - " + A.names[0] + "*" +
@@ -410,17 +419,20 @@ void steps_counts(routh_result& r) {
         st.math.push_back(l);
     }
     math_line g;
-    g.note("g = " + polynomial_text(m.g.to_expr(v), v), "g = " + polynomial_latex(m.g.to_expr(v), v));
+    g.note("g = " + polynomial_text(m.g.to_expr(v), v),
+           "g = " + polynomial_latex(m.g.to_expr(v), v));
     st.math.push_back(g);
     if (m.g.degree() > 0) {
         math_line h;
         const ex& u = display_symbol("u");
-        h.note("h(u) = " + polynomial_text(m.h.to_expr(u), u), "h(u) = " + polynomial_latex(m.h.to_expr(u), u));
+        h.note("h(u) = " + polynomial_text(m.h.to_expr(u), u),
+               "h(u) = " + polynomial_latex(m.h.to_expr(u), u));
         h.note(",  negative roots (with multiplicity): " + std::to_string(m.h_negative),
                ",\\quad \\text{negative roots: } " + std::to_string(m.h_negative));
         st.math.push_back(h);
         math_line q;
-        q.note("q = p/g = " + polynomial_text(m.q.to_expr(v), v), "q = p/g = " + polynomial_latex(m.q.to_expr(v), v));
+        q.note("q = p/g = " + polynomial_text(m.q.to_expr(v), v),
+               "q = p/g = " + polynomial_latex(m.q.to_expr(v), v));
         st.math.push_back(q);
     }
     math_line c;
@@ -455,7 +467,8 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a, const core::
             if (!b.in_root) return t;
             const std::string ph = latex ? "\\alpha" : "alpha";
             const std::string rt = latex ? views[b.critical].latex : views[b.critical].text;
-            for (size_t pos = t.find(ph); pos != std::string::npos; pos = t.find(ph, pos + rt.size()))
+            for (size_t pos = t.find(ph); pos != std::string::npos;
+                 pos = t.find(ph, pos + rt.size()))
                 t.replace(pos, ph.size(), rt);
             return t;
         };
@@ -637,50 +650,6 @@ void fill_two_parameters(routh_result& r, const two_parameter_analysis& a) {
 
 // --- the analyses ----------------------------------------------------------------------
 
-namespace {
-std::string poly_print(const ex& p0, const ex& var, bool latex) {
-    ex p = GiNaC::expand(p0);
-    if (!p.is_polynomial(var)) return latex ? core::to_latex(p) : core::to_text(p);
-    int n = p.degree(var);
-    std::string out;
-    for (int k = n; k >= 0; --k) {
-        ex c = GiNaC::collect_common_factors(p.coeff(var, k));
-        if (c.is_zero()) continue;
-        std::string v = latex ? core::to_latex(var) : core::to_text(var);
-        std::string pw = k == 0 ? "" : k == 1 ? v : latex ? v + "^{" + std::to_string(k) + "}" : v + "^" + std::to_string(k);
-        std::string term;
-        bool negative = false;
-        ex body = c;
-        if (GiNaC::is_a<numeric>(c) && GiNaC::ex_to<numeric>(c).is_negative()) {
-            negative = true;
-            body = -c;
-        } else if (!GiNaC::is_a<GiNaC::add>(c)) {
-            std::string t = core::to_text(c);
-            if (!t.empty() && t[0] == '-') {
-                negative = true;
-                body = -c;
-            }
-        }
-        std::string bt = latex ? core::to_latex(body) : core::to_text(body);
-        if (k > 0 && GiNaC::is_a<GiNaC::add>(body))
-            bt = latex ? "\\left(" + bt + "\\right)" : "(" + bt + ")";
-        if (k == 0 && GiNaC::is_a<GiNaC::add>(body) && !bt.empty() && bt[0] == '-') {
-            negative = true;
-            bt = bt.substr(1);
-        }
-        if (k == 0) term = bt;
-        else if (body.is_equal(1)) term = pw;
-        else term = bt + (latex ? " " : "*") + pw;
-        if (out.empty()) out = negative ? "-" + term : term;
-        else out += (negative ? " - " : " + ") + term;
-    }
-    return out.empty() ? "0" : out;
-}
-} // namespace
-
-std::string polynomial_text(const ex& p, const ex& var) { return poly_print(p, var, false); }
-std::string polynomial_latex(const ex& p, const ex& var) { return poly_print(p, var, true); }
-
 routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_options& opt) {
     routh_result r;
     const ex& s = ctx.s();
@@ -835,7 +804,9 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     // Parameters.
     r.stable = std::nullopt;
     bool decided = false;
-    std::function<core::sign(const ex&)> oracle = [&](const ex& e) { return core::sign_of(e, ctx); };
+    std::function<core::sign(const ex&)> oracle = [&](const ex& e) {
+        return core::sign_of(e, ctx);
+    };
     std::optional<one_parameter_analysis> one;
     if (r.parameters.size() == 1) {
         one = analyze_one_parameter(p, r.parameters[0], ctx, fc);
@@ -865,7 +836,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     }
     if (r.parameters.size() == 1) {
         if (one) {
-            r.conditions = conditions_one_parameter(*one);
+            r.conditions = conditions_one_parameter(*one, fc);
             fill_one_parameter(r, *one, ctx);
             steps_one_parameter(r, *one);
             decided = true;
@@ -1021,7 +992,7 @@ core::verification verify_routh(const routh_result& r, const core::context&) {
         std::vector<numeric> c;
         bool ok = true;
         int n = r.polynomial.degree();
-        for (int k = n; k >= 0; --k) {
+        for (int k = 0; k <= n; ++k) { // lowest power first
             ex x = GiNaC::normal(r.polynomial.coeff(k).subs(at));
             if (!GiNaC::is_a<numeric>(x) || !GiNaC::ex_to<numeric>(x).is_rational())
                 ok = false;

@@ -114,11 +114,6 @@ struct routh_result {
     core::verification check;
 };
 
-/// A polynomial in `var` printed in descending powers (SymPy-readable / LaTeX), whatever
-/// the variable's name (the core printer orders by s only).
-std::string polynomial_text(const GiNaC::ex& p, const GiNaC::ex& var);
-std::string polynomial_latex(const GiNaC::ex& p, const GiNaC::ex& var);
-
 /// The Routh analysis of a polynomial in ctx.s(). Throws input_error (not a polynomial,
 /// the zero polynomial, complex coefficients) and unsupported_error (degree limits).
 routh_result analyze_routh(const GiNaC::ex& p, const core::context& ctx,

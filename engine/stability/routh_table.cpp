@@ -97,7 +97,8 @@ void auxiliary_roots(const core::poly& a, const core::context& ctx, special_case
 
 } // namespace
 
-routh_table build_routh_table(const core::poly& p, const core::context& ctx, bool parametric_signs) {
+routh_table build_routh_table(const core::poly& p, const core::context& ctx,
+                              bool parametric_signs) {
     if (p.is_zero()) throw input_error("the zero polynomial has no Routh array");
     routh_table t;
     t.p = p;

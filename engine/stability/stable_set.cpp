@@ -39,7 +39,8 @@ std::string range_text(const one_parameter_analysis& a, const stable_range& r) {
 
 } // namespace
 
-condition_result conditions_one_parameter(one_parameter_analysis& a) {
+condition_result conditions_one_parameter(one_parameter_analysis& a,
+                                          const std::vector<ex>& first_column) {
     condition_result out;
     size_t m = a.critical.size(), ne = 2 * m + 1;
     std::vector<char> care(ne), stable(ne);
@@ -63,8 +64,10 @@ condition_result conditions_one_parameter(one_parameter_analysis& a) {
     }
     struct atom {
         bool bound;
-        int index; // critical value or factor
+        int index; // critical value or factor (-1: a product of factors)
         relation rel;
+        std::vector<int> factors, mult; // a product
+        int unit;
     };
     std::vector<atom> atoms;
     std::vector<std::vector<char>> truth;
@@ -80,26 +83,110 @@ condition_result conditions_one_parameter(one_parameter_analysis& a) {
                 int sg = el > pos ? 1 : (el < pos ? -1 : 0);
                 t[e] = holds(sg, r);
             }
-            atoms.push_back({true, static_cast<int>(j), r});
+            atoms.push_back({true, static_cast<int>(j), r, {}, {}, 1});
             truth.push_back(t);
             algebraic.push_back(alg);
-            cost.push_back((alg ? 30 : a.critical[j].at.is_rational() ? 10 : 14) +
+            cost.push_back((alg                              ? 30
+                            : a.critical[j].at.is_rational() ? 10
+                                                             : 14) +
                            (r == relation::ne ? 2 : 0));
         }
     }
+    std::vector<std::vector<int>> sgn(a.factors.size(), std::vector<int>(ne));
     for (size_t i = 0; i < a.factors.size(); ++i) {
-        std::vector<int> sg(ne);
+        std::vector<int>& sg = sgn[i];
         for (size_t e = 0; e < ne; ++e)
             sg[e] = e % 2 == 0 ? sign_on_cell(a.factors[i], a.cells[e / 2])
                                : sign_on_critical(a.factors[i], a.critical[e / 2]);
         for (relation r : factor_rels) {
             std::vector<char> t(ne);
             for (size_t e = 0; e < ne; ++e) t[e] = holds(sg[e], r);
-            atoms.push_back({false, static_cast<int>(i), r});
+            atoms.push_back({false, static_cast<int>(i), r, {}, {}, 1});
             truth.push_back(t);
             algebraic.push_back(0);
             cost.push_back(20 + 4 * a.factors[i].degree());
         }
+    }
+    // Products: the first-column conditions, and the product of the factors whose roots
+    // end the ranges (a union of intervals is often one product inequality).
+    std::vector<char> is_product(atoms.size(), 0);
+    auto product_atom = [&](std::vector<int> fs, std::vector<int> mult, int unit) {
+        // drop the factors of one sign on every allowed element (flipping for negative)
+        for (size_t i = 0; i < fs.size();) {
+            unsigned seen = 0;
+            for (size_t e = 0; e < ne; ++e)
+                if (care[e]) seen |= sgn[fs[i]][e] > 0 ? 4u : sgn[fs[i]][e] < 0 ? 1u : 2u;
+            if (seen == 4u || (seen == 1u)) {
+                if (seen == 1u && mult[i] % 2) unit = -unit;
+                fs.erase(fs.begin() + static_cast<long>(i));
+                mult.erase(mult.begin() + static_cast<long>(i));
+            } else {
+                ++i;
+            }
+        }
+        if (fs.size() < 2) return; // a single factor is an atom already
+        int deg = 0;
+        for (int f : fs) deg += a.factors[f].degree();
+        for (relation r : factor_rels) {
+            std::vector<char> t(ne);
+            for (size_t e = 0; e < ne; ++e) {
+                int sg = unit;
+                for (size_t i = 0; i < fs.size(); ++i) {
+                    int x = sgn[fs[i]][e];
+                    sg *= mult[i] % 2 ? x : (x == 0 ? 0 : 1);
+                }
+                t[e] = holds(sg, r);
+            }
+            bool dup = false;
+            for (const auto& u : truth) dup = dup || u == t;
+            if (dup) continue;
+            atoms.push_back({false, -1, r, fs, mult, unit});
+            truth.push_back(t);
+            algebraic.push_back(0);
+            is_product.push_back(1);
+            cost.push_back(40 + 4 * deg);
+        }
+    };
+    auto index_of = [&](const qpoly& f) {
+        for (size_t i = 0; i < a.factors.size(); ++i)
+            if (a.factors[i] == f) return static_cast<int>(i);
+        return -1;
+    };
+    {
+        std::vector<int> fs, mult;
+        for (const auto& rg : a.ranges)
+            for (const auto& end : {rg.lower, rg.upper}) {
+                if (!end) continue;
+                int idx = index_of(a.critical[*end].at.root.p);
+                if (idx >= 0 && std::find(fs.begin(), fs.end(), idx) == fs.end()) {
+                    fs.push_back(idx);
+                    mult.push_back(1);
+                }
+            }
+        if (fs.size() >= 2) product_atom(fs, mult, 1);
+    }
+    for (size_t k = 1; k < first_column.size(); ++k) {
+        ex e = GiNaC::numer_denom(GiNaC::normal(first_column[k] / first_column[0]));
+        std::vector<int> fs, mult;
+        int unit = 1;
+        bool ok = true;
+        for (int part = 0; part < 2 && ok; ++part) {
+            std::vector<int> m;
+            numeric u;
+            auto xs = parameter_factors(e.op(part), {a.param}, &m, &u);
+            if (u.is_negative()) unit = -unit;
+            for (size_t i = 0; i < xs.size() && ok; ++i) {
+                int idx = -1;
+                try {
+                    idx = index_of(qpoly::from_expr(xs[i], a.param).monic());
+                } catch (const std::exception&) {
+                }
+                if (idx < 0) ok = false;
+                fs.push_back(idx);
+                mult.push_back(m[i]);
+            }
+        }
+        if (ok) product_atom(fs, mult, unit);
     }
     auto render = [&](const cover& c) {
         std::vector<atom> chosen;
@@ -112,16 +199,38 @@ condition_result conditions_one_parameter(one_parameter_analysis& a) {
         for (const auto& at : chosen) {
             if (at.bound) {
                 const real_number& v = a.critical[at.index].at;
-                list.push_back(
-                    bound_condition(a.param, at.rel, root_text(v, a.param), root_latex(v, a.param)));
-            } else {
+                list.push_back(bound_condition(a.param, at.rel, v.exact, v.has_exact, v.approx,
+                                               root_text(v, a.param), root_latex(v, a.param)));
+            } else if (at.index >= 0) {
                 list.push_back(
                     polynomial_condition(a.factors[at.index].to_expr(a.param), at.rel, {a.param}));
+            } else {
+                ex prod = 1;
+                std::vector<ex> shown;
+                for (size_t i = 0; i < at.factors.size(); ++i)
+                    if (at.mult[i] % 2) {
+                        shown.push_back(a.factors[at.factors[i]].to_expr(a.param));
+                        prod *= shown.back();
+                    }
+                relation r = at.unit < 0 ? flipped(at.rel) : at.rel;
+                condition cd;
+                cd.lhs = prod;
+                cd.rhs = 0;
+                cd.rel = r;
+                cd.text = product_text(shown, a.param) + " " + relation_text(r) + " 0";
+                cd.latex = product_text(shown, a.param, true) + " " + relation_text(r) + " 0";
+                list.push_back(cd);
             }
         }
         return list;
     };
-    cover c = minimal_cover(truth, stable, care, cost);
+    is_product.resize(atoms.size(), 0);
+    // Plain atoms first (bounds and single factors read best); products only when needed.
+    std::vector<std::vector<char>> plain = truth;
+    for (size_t k = 0; k < plain.size(); ++k)
+        if (is_product[k]) std::fill(plain[k].begin(), plain[k].end(), 0);
+    cover c = minimal_cover(plain, stable, care, cost);
+    if (!c.found) c = minimal_cover(truth, stable, care, cost);
     if (!c.found) {
         std::string text;
         for (const auto& r : a.ranges) text += (text.empty() ? "" : ", ") + range_text(a, r);
@@ -322,7 +431,8 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
         bool never = false;
     };
     // Factor; drop factors of known sign (flipping), keep odd powers.
-    auto candidates_of = [&](const std::vector<ex>& raw, std::vector<cand>& cands, std::vector<ex>& nonzero) {
+    auto candidates_of = [&](const std::vector<ex>& raw, std::vector<cand>& cands,
+                             std::vector<ex>& nonzero) {
         for (const auto& e : raw) {
             if (e.is_zero()) return false;
             std::vector<int> mult;
@@ -333,7 +443,8 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
             for (size_t i = 0; i < fs.size(); ++i) {
                 core::sign s = core::sign_of(fs[i], ctx);
                 if (mult[i] % 2 == 0) {
-                    if (s != core::sign::positive && s != core::sign::negative && s != core::sign::nonzero) {
+                    if (s != core::sign::positive && s != core::sign::negative &&
+                        s != core::sign::nonzero) {
                         bool seen = false;
                         for (const auto& z : nonzero) seen = seen || z.is_equal(fs[i]);
                         if (!seen) nonzero.push_back(fs[i]);
@@ -349,8 +460,10 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
             }
             cd.rel = sg > 0 ? relation::gt : relation::lt;
             if (cd.factors.empty()) {
-                if (sg < 0) cd.never = true;
-                else continue; // always true
+                if (sg < 0)
+                    cd.never = true;
+                else
+                    continue; // always true
             }
             cands.push_back(cd);
         }
@@ -365,7 +478,8 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
     bool ok_b = candidates_of(raw_b, cands_b, nonzero_b);
     if (!ok_a || !ok_b) {
         out.conditions = {false_condition()};
-        out.reasoning.push_back("A Hurwitz determinant or coefficient vanishes identically: never stable.");
+        out.reasoning.push_back(
+            "A Hurwitz determinant or coefficient vanishes identically: never stable.");
         return out;
     }
     auto weight = [](const std::vector<cand>& v) {

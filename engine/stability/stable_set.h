@@ -15,16 +15,19 @@ namespace sdomain::stability {
 
 struct condition_result {
     std::vector<condition> conditions;
-    bool exact = true;                  ///< the conjunction describes the stable set exactly
-    bool minimal = true;                ///< no smaller conjunction of the candidates does
-    std::string form = "conjunction";   ///< or "disjunction" (one Or(...) condition)
+    bool exact = true;                ///< the conjunction describes the stable set exactly
+    bool minimal = true;              ///< no smaller conjunction of the candidates does
+    std::string form = "conjunction"; ///< or "disjunction" (one Or(...) condition)
     /// When `conditions` bound a parameter by CRootOf(...): the same set as polynomial
     /// inequalities only (for tools that cannot evaluate CRootOf).
     std::vector<condition> polynomial_form;
     std::vector<std::string> reasoning; ///< for --steps: how the set was reduced
 };
 
-condition_result conditions_one_parameter(one_parameter_analysis& a);
+/// `first_column`: the epsilon-free sign expressions of the Routh first column (their
+/// products are candidates too).
+condition_result conditions_one_parameter(one_parameter_analysis& a,
+                                          const std::vector<GiNaC::ex>& first_column);
 
 /// `first_column`: the epsilon-free sign expressions of the Routh first column.
 condition_result conditions_two_parameters(const two_parameter_analysis& a,

@@ -16,8 +16,7 @@
 using namespace sdomain;
 
 namespace {
-template <class F>
-double best_of(int reps, F f) {
+template <class F> double best_of(int reps, F f) {
     double best = 1e99;
     for (int r = 0; r < reps; ++r) {
         auto t0 = std::chrono::steady_clock::now();
@@ -53,15 +52,16 @@ int main() {
         std::string res;
         for (const auto& c : r.conditions.conditions) res += (res.empty() ? "" : " and ") + c.text;
         if (res.size() > 60) res = res.substr(0, 57) + "...";
-        std::printf("%-46s %6d %10.2f  %s\n", "one parameter: s(s+1)...(s+n-1) + K", n, ms, res.c_str());
+        std::printf("%-46s %6d %10.2f  %s\n", "one parameter: s(s+1)...(s+n-1) + K", n, ms,
+                    res.c_str());
     }
     for (int n = 3; n <= 10; ++n) {
         std::string text = "(s+1)^" + std::to_string(n) + "+K1*s+K2";
         stability::routh_result r;
         double ms = best_of(n <= 8 ? 3 : 1, [&] { r = analyse(text); });
-        std::printf("%-46s %6d %10.2f  %zu conditions, %zu stable cells%s\n", "two parameters: (s+1)^n + K1*s + K2", n,
-                    ms, r.conditions.conditions.size(), r.regions.size(),
-                    r.two_parameters ? "" : " (fallback: Lienard-Chipart)");
+        std::printf("%-46s %6d %10.2f  %zu conditions, %zu stable cells%s\n",
+                    "two parameters: (s+1)^n + K1*s + K2", n, ms, r.conditions.conditions.size(),
+                    r.regions.size(), r.two_parameters ? "" : " (fallback: Lienard-Chipart)");
     }
     // The exact counter alone: 10,000 random integer polynomials of degree 1..12.
     std::mt19937 rng(7);
