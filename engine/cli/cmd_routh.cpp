@@ -27,6 +27,7 @@ int run_routh(invocation& inv) {
     std::vector<std::string> notes;
     GiNaC::ex p = parse_argument(inv.args[0], ctx, polynomial_options(), &notes);
     stability::routh_options ro;
+    ro.steps = inv.out.steps;
     if (inv.has("shift")) {
         core::parse_options so = polynomial_options();
         so.where = core::domain::constants;
@@ -49,7 +50,8 @@ const bool registered = register_command({
     "epsilon -> 0+), a zero row is replaced by the derivative of the auxiliary polynomial.\n"
     "Root counts {rhp, lhp, jw} are verified by gcd(p(s), p(-s)) and a Sturm chain.\n"
     "With one parameter, `ranges` gives the exact stable set; with two, the conditions are\n"
-    "minimal on a cylindrical decomposition. Degree limit: 100 (40 with parameters).\n"
+    "minimal on a cylindrical decomposition. Degree limits: 100 with numeric coefficients;\n"
+    "40 with one parameter, 30 with two, 20 with three, 14 with four, 8 with more.\n"
     "--shift SIGMA substitutes s = z - SIGMA: the counts are then right/left of s = -SIGMA.\n"
     "example: sdomain routh \"s^3 + 3*s^2 + 2*s + K\"",
     {{"shift", "SIGMA",

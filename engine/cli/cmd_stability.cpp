@@ -25,6 +25,7 @@ int run_stability(invocation& inv) {
     GiNaC::ex h = 1;
     if (inv.has("H")) h = parse_argument(inv.value("H"), ctx, tf_options(), &notes, "--H");
     stability::routh_options ro;
+    ro.steps = inv.out.steps;
     if (inv.has("shift")) {
         core::parse_options so = tf_options();
         so.where = core::domain::constants;

@@ -220,6 +220,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
             o["kind"] = b.kinds.empty() ? "" : b.kinds[0];
             o["kinds"] = b.kinds;
             o["exact"] = b.exact;
+            o["description"] = b.description;
             bd.push_back(o);
         }
         j["boundary"] = bd;
@@ -383,17 +384,9 @@ std::string render_routh(const routh_result& r, const options& opt) {
         f.push_back({"stable range", m});
         for (const auto& b : r.boundary) {
             math_line m2;
-            std::string kinds;
-            for (const auto& k : b.kinds) kinds += (kinds.empty() ? "" : ", ") + k;
-            std::string t2 = param + " = " + b.gain.text + ": " + kinds;
-            for (size_t i = 0; i < b.omega.size(); ++i)
-                t2 += (i ? ", " : ", omega = ") + b.omega[i];
-            if (!b.roots.empty()) {
-                t2 += " (roots";
-                for (const auto& x : b.roots) t2 += " " + x;
-                t2 += ")";
-            }
-            m2.note(t2);
+            m2.note(param + " = " + b.gain.text + ": " + b.description,
+                    core::to_latex(r.parameters[0]) + " = " + b.gain.latex + ":\\ \\text{" +
+                        b.description + "}");
             f.push_back({"boundary", m2});
         }
     }

@@ -83,6 +83,23 @@ int sign_at(const qpoly& f, real_number& x) {
     if (x.root.lo == x.root.hi) return f.sign_at(x.root.lo);
     // f(alpha) = 0 iff the irreducible p divides f.
     if (core::rem(f, x.root.p).is_zero()) return 0;
+    // f(alpha) != 0. Cheap proof of its sign: with m the midpoint and r the half-width,
+    // f(m + t) = sum d_k t^k keeps the sign of d_0 on |t| <= r when |d_0| > sum |d_k| r^k.
+    for (int attempt = 0; attempt < 60; ++attempt) {
+        numeric m = (x.root.lo + x.root.hi) / 2, r = (x.root.hi - x.root.lo) / 2;
+        std::vector<numeric> d = f.coeffs(); // Taylor shift to m (repeated Horner)
+        int n = static_cast<int>(d.size()) - 1;
+        for (int i = 0; i < n; ++i)
+            for (int k = n - 1; k >= i; --k) d[k] += m * d[k + 1];
+        numeric tail = 0, rk = 1;
+        for (int k = 1; k <= n; ++k) {
+            rk *= r;
+            tail += GiNaC::abs(d[k]) * rk;
+        }
+        if (GiNaC::abs(d[0]) > tail) return d[0].is_positive() ? 1 : -1;
+        bisect(x.root);
+        if (x.root.lo == x.root.hi) return f.sign_at(x.root.lo);
+    }
     sturm_chain seq(f);
     while (seq.count(x.root.lo, x.root.hi) > 0) bisect(x.root);
     return f.sign_at((x.root.lo + x.root.hi) / 2);

@@ -127,6 +127,31 @@ ex field_value(const qpoly& e, const real_number& x, bool& exact, double& approx
 
 } // namespace
 
+bool factor_over(const one_parameter_analysis& a, const qpoly& q0, std::vector<int>& index,
+                 std::vector<int>& mult, int& unit) {
+    index.clear();
+    mult.clear();
+    if (q0.is_zero()) return false;
+    qpoly q = q0;
+    for (size_t i = 0; i < a.factors.size() && q.degree() > 0; ++i) {
+        int m = 0;
+        while (q.degree() >= a.factors[i].degree()) {
+            qpoly qq, rr;
+            core::divmod(q, a.factors[i], qq, rr);
+            if (!rr.is_zero()) break;
+            q = qq;
+            ++m;
+        }
+        if (m) {
+            index.push_back(static_cast<int>(i));
+            mult.push_back(m);
+        }
+    }
+    if (q.degree() > 0) return false;
+    unit = q.leading().is_negative() ? -1 : 1;
+    return true;
+}
+
 const GiNaC::symbol& root_placeholder() {
     static const GiNaC::symbol alpha("alpha");
     return alpha;
@@ -141,7 +166,38 @@ int sign_on_critical(const qpoly& f, critical_value& c) {
 
 namespace {
 
+// Beyond this size (degree of the critical value times the degree in s) the gcd over
+// Q(alpha) costs seconds; the frequency is then found numerically (and said so).
+constexpr int max_exact_field_work = 80;
+
 void jw_crossing(const one_parameter_analysis& a, critical_value& c, boundary_point& b) {
+    if (c.at.degree() > 2 &&
+        c.at.degree() * (static_cast<int>(a.coeffs.size()) - 1) > max_exact_field_work) {
+        numeric alpha = rational_near(c.at, numeric(1, 1000000000) * numeric(1, 1000000000) *
+                                                numeric(1, 1000000000) * numeric(1, 1000000000));
+        std::vector<numeric> pc;
+        for (auto it = a.coeffs.rbegin(); it != a.coeffs.rend(); ++it)
+            pc.push_back(it->eval(alpha));
+        qpoly pk(pc);
+        pk.strip_zero_roots();
+        if (pk.degree() < 2) return;
+        auto nr = core::solve_numeric(core::squarefree_part(pk), 30);
+        // the pair closest to the axis (alpha is within 1e-36 of the crossing)
+        double best = 1e300, w = 0;
+        for (const auto& z : nr.roots) {
+            std::complex<double> v = core::to_complex(z);
+            if (v.imag() > 0 && std::abs(v.real()) < best) {
+                best = std::abs(v.real());
+                w = v.imag();
+            }
+        }
+        if (w > 0 && best < 1e-9 * std::max(1.0, w)) {
+            b.exact = false;
+            b.omega.push_back(GiNaC::numeric(w));
+            b.omega_value.push_back(w);
+        }
+        return;
+    }
     number_field k(c.at.root.p);
     int n = static_cast<int>(a.coeffs.size()) - 1;
     field_poly p(n + 1);
@@ -151,12 +207,12 @@ void jw_crossing(const one_parameter_analysis& a, critical_value& c, boundary_po
     while (z < p.size() && p[z].is_zero()) ++z;
     p.erase(p.begin(), p.begin() + static_cast<long>(z));
     if (p.size() <= 1) return;
-    field_poly m = p;
-    for (size_t i = 1; i < m.size(); i += 2) m[i] = m[i] * numeric(-1);
-    field_poly g = field_gcd(k, p, m);
-    if (g.size() < 3) return;
-    field_poly h;
-    for (size_t i = 0; i < g.size(); i += 2) h.push_back(g[i]);
+    // gcd(p(s), p(-s)) = h(s^2) with h = gcd(E, O) for p(s) = E(s^2) + s O(s^2), p(0) != 0:
+    // half the degree of working with p(s) and p(-s).
+    field_poly e, o;
+    for (size_t i = 0; i < p.size(); ++i) (i % 2 == 0 ? e : o).push_back(p[i]);
+    field_poly h = field_gcd(k, e, o);
+    if (h.size() < 2) return;
     if (h.size() == 2) {
         qpoly u = h[0] * numeric(-1);      // monic: u* = -h0
         if (sign_at(u, c.at) >= 0) return; // not a pair on the axis
@@ -267,8 +323,22 @@ std::optional<one_parameter_analysis> analyze_one_parameter(const core::poly& p,
     }
 
     // The critical set: irreducible factors with their sources.
-    auto add_factors = [&](const qpoly& q, unsigned src) {
-        if (q.is_zero()) return;
+    auto add_factors = [&](const qpoly& q0, unsigned src) {
+        if (q0.is_zero()) return;
+        // divide out the factors known already (cheap); factor only what is left
+        qpoly q = q0;
+        for (size_t i = 0; i < a.factors.size() && q.degree() > 0; ++i) {
+            bool divides = false;
+            while (q.degree() >= a.factors[i].degree()) {
+                qpoly qq, rr;
+                core::divmod(q, a.factors[i], qq, rr);
+                if (!rr.is_zero()) break;
+                q = qq;
+                divides = true;
+            }
+            if (divides) a.factor_sources[i] |= src;
+        }
+        if (q.degree() < 1) return;
         for (const auto& f : irreducible_factors(q)) {
             bool found = false;
             for (size_t i = 0; i < a.factors.size(); ++i)

@@ -92,6 +92,11 @@ std::optional<one_parameter_analysis>
 analyze_one_parameter(const core::poly& p, const GiNaC::ex& k, const core::context& ctx,
                       const std::vector<GiNaC::ex>& candidates);
 
+/// q = unit * prod factors[index[i]]^mult[i] (unit: the sign of the constant left over);
+/// false when q has a factor outside the critical set.
+bool factor_over(const one_parameter_analysis& a, const core::qpoly& q, std::vector<int>& index,
+                 std::vector<int>& mult, int& unit);
+
 /// The symbol standing for an algebraic critical value inside boundary omegas.
 const GiNaC::symbol& root_placeholder();
 

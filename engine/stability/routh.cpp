@@ -162,9 +162,13 @@ core::sign sign_over(const ex& e, one_parameter_analysis& a) {
 
 // The condition "ratio > 0" of a first-column entry, factored, with the factors of known
 // sign dropped (for the derivation and `candidate_conditions`).
+// The factors of a polynomial in the parameters: by the one-parameter analysis' critical
+// factors when there is one (no new factorisation), else by GiNaC's factor().
+using factorizer = std::function<std::vector<ex>(const ex&, std::vector<int>&, numeric&)>;
+
 std::string first_column_condition(const ex& ratio,
                                    const std::function<core::sign(const ex&)>& sign_of,
-                                   const std::vector<ex>& params) {
+                                   const factorizer& factors_of, const std::vector<ex>& params) {
     ex nd = GiNaC::numer_denom(GiNaC::normal(ratio));
     int sg = 1;
     ex kept_num = 1, kept_den = 1;
@@ -172,7 +176,7 @@ std::string first_column_condition(const ex& ratio,
     for (int part = 0; part < 2; ++part) {
         std::vector<int> mult;
         numeric unit;
-        auto fs = parameter_factors(nd.op(part), params, &mult, &unit);
+        auto fs = factors_of(nd.op(part), mult, unit);
         if (unit.is_negative()) sg = -sg;
         for (size_t i = 0; i < fs.size(); ++i) {
             if (mult[i] % 2 == 0) continue;
@@ -484,6 +488,30 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a, const core::
                 v.roots.push_back(in_root(core::to_text(base - GiNaC::I * b.omega[i]), false));
             }
         }
+        // in words
+        std::string axis =
+            r.shifted ? "the line s = " + core::to_text(-r.sigma) : "the imaginary axis";
+        for (const auto& kd : v.kinds) {
+            std::string w;
+            if (kd == "origin")
+                w = r.shifted ? "a root at s = " + core::to_text(-r.sigma) : "a root at s = 0";
+            else if (kd == "imaginary_axis") {
+                w = "roots";
+                for (size_t i = 0; i < v.roots.size(); ++i)
+                    if (v.roots[i] != core::to_text(r.shifted ? ex(-r.sigma) : ex(0)))
+                        w += " " + v.roots[i];
+                w += " on " + axis + " (oscillation at omega = ";
+                for (size_t i = 0; i < v.omega.size(); ++i)
+                    if (v.omega_value[i] != 0) w += v.omega[i] + (v.exact ? "" : " (numeric)");
+                w += ")";
+            } else if (kd == "infinity")
+                w = "the degree drops: a root goes to infinity";
+            else if (kd == "undefined")
+                w = "a coefficient is undefined";
+            else
+                w = "an end of the range allowed by the assumptions";
+            v.description += (v.description.empty() ? "" : "; ") + w;
+        }
         r.boundary.push_back(v);
     }
     size_t m = a.critical.size();
@@ -590,16 +618,9 @@ void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
             "gcd(p(s), p(-s)) at the critical value gives the roots on the imaginary axis.");
         for (const auto& b : r.boundary) {
             math_line l;
-            std::string t = K + " = " + b.gain.text + ":",
-                        tl = core::to_latex(k) + " = " + b.gain.latex + ":";
-            for (const auto& kd : b.kinds) {
-                t += " " + kd;
-                tl += "\\ \\text{" + kd + "}";
-            }
-            for (size_t i = 0; i < b.omega.size(); ++i) {
-                t += (i ? ", " : "  omega = ") + b.omega[i];
-                tl += (i ? ",\\ " : "\\quad \\omega = ") + b.omega_latex[i];
-            }
+            std::string t = K + " = " + b.gain.text + ": " + b.description,
+                        tl = core::to_latex(k) + " = " + b.gain.latex + ":\\ \\text{" +
+                             b.description + "}";
             l.note(t, tl);
             bs.math.push_back(l);
         }
@@ -650,6 +671,23 @@ void fill_two_parameters(routh_result& r, const two_parameter_analysis& a) {
 
 // --- the analyses ----------------------------------------------------------------------
 
+int max_parametric_degree(int parameters) {
+    switch (parameters) {
+    case 0:
+        return max_degree;
+    case 1:
+        return 40;
+    case 2:
+        return 30;
+    case 3:
+        return 20;
+    case 4:
+        return 14;
+    default:
+        return 8;
+    }
+}
+
 routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_options& opt) {
     routh_result r;
     const ex& s = ctx.s();
@@ -695,10 +733,14 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     r.shown = p.to_expr(s).subs(s == r.variable);
     int n = p.degree();
     r.parameters = ctx.parameters_in(p.to_expr(s));
-    if (!r.parameters.empty() && n > max_parametric_degree)
+    int np = static_cast<int>(r.parameters.size());
+    if (np > 0 && n > max_parametric_degree(np))
         throw unsupported_error(
-            "degree " + std::to_string(n) + " with parameters is over the limit of " +
-            std::to_string(max_parametric_degree) + " for the symbolic Routh array");
+            "degree " + std::to_string(n) + " with " + std::to_string(np) + " parameter" +
+            (np > 1 ? "s" : "") + " is over the limit of " +
+            std::to_string(max_parametric_degree(np)) +
+            " for the symbolic Routh array (40 with one parameter, 30 with two, 20 "
+            "with three, 14 with four, 8 with more)");
     if (r.shifted) {
         std::string sg = sigma_text(r.sigma), zv = core::to_text(r.variable);
         core::step& st = r.steps.add("Shift", "Substitute s = " + zv + " - " + sg +
@@ -765,8 +807,15 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         sc.auxiliary = sc.auxiliary.subs(s == r.variable);
         sc.auxiliary_derivative = sc.auxiliary_derivative.subs(s == r.variable);
     }
-    steps_table(r);
-    steps_first_column(r);
+    if (opt.steps) {
+        steps_table(r);
+        steps_first_column(r);
+    }
+    if (r.table.truncated)
+        r.notes.push_back(
+            "the array stops at row " + power_text(r.variable, r.table.truncated_at) +
+            ": its entries grew too large (the epsilon method makes them explode here); "
+            "the root counts are exact all the same (DESIGN.md §6)");
 
     std::vector<ex> fc;
     for (const auto& f : r.table.first_column) fc.push_back(f.sign_expr);
@@ -782,7 +831,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
                     " sign change(s) but " + std::to_string(r.roots->rhp) +
                     " root(s) lie in the right half-plane: the epsilon method alone miscounts "
                     "here; the counts given are the verified ones");
-            steps_counts(r);
+            if (opt.steps) steps_counts(r);
         } else if (r.table.special.empty() && r.table.sign_changes) {
             root_counts c;
             c.rhp = *r.table.sign_changes;
@@ -817,8 +866,25 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
                 f.sign = oracle(f.sign_expr);
         update_signs(r.table);
     }
+    factorizer factors_of = [&](const ex& e, std::vector<int>& mult, numeric& unit) {
+        if (one) {
+            std::vector<int> ix;
+            int u = 1;
+            try {
+                if (factor_over(*one, qpoly::from_expr(e, one->param), ix, mult, u)) {
+                    unit = u;
+                    std::vector<ex> out;
+                    for (int i : ix) out.push_back(one->factors[i].to_expr(one->param));
+                    return out;
+                }
+            } catch (const std::exception&) {
+            }
+        }
+        return parameter_factors(e, r.parameters, &mult, &unit);
+    };
     for (size_t k = 1; k < fc.size(); ++k) {
-        std::string c = first_column_condition(GiNaC::normal(fc[k] / fc[0]), oracle, r.parameters);
+        std::string c =
+            first_column_condition(GiNaC::normal(fc[k] / fc[0]), oracle, factors_of, r.parameters);
         bool seen = false;
         for (const auto& x : r.candidate_conditions) seen = seen || x == c;
         if (!seen && c != "True") r.candidate_conditions.push_back(c);
@@ -838,7 +904,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         if (one) {
             r.conditions = conditions_one_parameter(*one, fc);
             fill_one_parameter(r, *one, ctx);
-            steps_one_parameter(r, *one);
+            if (opt.steps) steps_one_parameter(r, *one);
             decided = true;
         }
     } else if (r.parameters.size() == 2) {
@@ -889,6 +955,21 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
             l.note(c.text, c.latex);
             st.math.push_back(l);
         }
+        // The first-column conditions that were not kept are implied: each is necessary
+        // for stability, and the kept set describes the stable set exactly.
+        std::vector<std::string> dropped;
+        for (const auto& c : r.candidate_conditions) {
+            bool kept = false;
+            for (const auto& k : r.conditions.conditions) kept = kept || k.text == c;
+            if (!kept && c != "False") dropped.push_back(c);
+        }
+        if (!dropped.empty() && r.conditions.exact && r.conditions.form == "conjunction" &&
+            !(r.stable && !*r.stable)) {
+            std::string list;
+            for (const auto& d : dropped) list += (list.empty() ? "" : ", ") + d;
+            st.text +=
+                " Dropped from the first column as implied by the kept conditions: " + list + ".";
+        }
         if (r.conditions.conditions.empty()) {
             math_line l;
             l.note("(none: stable for every allowed value)",
@@ -896,6 +977,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
             st.math.push_back(l);
         }
     }
+    if (!opt.steps) r.steps.steps.clear();
     return r;
 }
 
@@ -930,7 +1012,7 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
     st.math.push_back(l1);
     st.math.push_back(l2);
     for (auto& x : r.steps.steps) d.steps.push_back(x);
-    r.steps = d;
+    if (opt.steps) r.steps = d;
     ex common = GiNaC::gcd(num.to_expr(s), den.to_expr(s));
     if (common.has(s))
         r.notes.push_back(

@@ -22,11 +22,14 @@ class context;
 
 namespace sdomain::stability {
 
-/// Largest degree accepted (numeric coefficients / with parameters).
+/// Largest degree accepted: 100 with numeric coefficients; with parameters it depends on
+/// how many there are (the symbolic array and the Hurwitz determinants grow quickly):
+/// 40 with one, 30 with two, 20 with three, 14 with four, 8 with five or more.
 constexpr int max_degree = 100;
-constexpr int max_parametric_degree = 40;
+int max_parametric_degree(int parameters);
 
 struct routh_options {
+    bool steps = true; ///< fill the derivation (the CLI asks only with --steps)
     bool has_shift = false;
     GiNaC::ex shift = 0; ///< sigma: s = z - sigma counts the roots right of s = -sigma
 };
@@ -53,6 +56,7 @@ struct boundary_view {
     std::vector<double> omega_value;
     std::vector<std::string> roots; ///< the roots on the imaginary axis there
     bool exact = true;
+    std::string description; ///< what happens there, in words
 };
 
 /// One element of the one-parameter decomposition: an open interval or a critical value.

@@ -5,6 +5,8 @@
 #include "core/expr_util.h"
 #include "core/radicals.h"
 
+#include <chrono>
+
 namespace sdomain::stability {
 
 using GiNaC::ex;
@@ -51,6 +53,13 @@ namespace {
 
 int row_length(int power) {
     return power / 2 + 1;
+}
+
+// Expression nodes of e, counting stops past `limit`.
+long expression_size(const ex& e, long limit) {
+    long n = 1;
+    for (size_t i = 0; i < e.nops() && n <= limit; ++i) n += expression_size(e.op(i), limit - n);
+    return n;
 }
 
 // Roots of an auxiliary polynomial A(s): even (or s times even), so with u = s^2 it is a
@@ -157,6 +166,7 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx,
         }
     };
 
+    const auto started = std::chrono::steady_clock::now();
     if (n >= 1) special(1);
     for (int power = n - 2; power >= 0; --power) {
         const routh_row& A = t.rows[t.rows.size() - 2];
@@ -176,6 +186,16 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx,
         }
         t.rows.push_back(row);
         special(t.rows.size() - 1);
+        bool too_big =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+                .count() > table_time_budget_ms;
+        for (const auto& e : t.rows.back().entries)
+            too_big = too_big || expression_size(e, max_entry_size) > max_entry_size;
+        if (too_big && power > 0) {
+            t.truncated = true;
+            t.truncated_at = power;
+            break;
+        }
     }
 
     // The first column, its epsilon limits and signs.
@@ -196,12 +216,13 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx,
 }
 
 void update_signs(routh_table& t) {
-    int n = static_cast<int>(t.first_column.size()) - 1;
+    int n = t.p.degree();
+    int computed = static_cast<int>(t.first_column.size()) - 1;
     for (auto& sc : t.special) {
         if (sc.kind != special_kind::zero_first_element) continue;
         int idx = n - sc.power;
         if (idx - 1 >= 0) sc.sign_above = strict_sign(t.first_column[idx - 1].sign);
-        if (idx + 1 <= n) sc.sign_below = strict_sign(t.first_column[idx + 1].sign);
+        if (idx + 1 <= computed) sc.sign_below = strict_sign(t.first_column[idx + 1].sign);
     }
     int changes = 0, last = 0;
     bool known = true;
@@ -215,7 +236,7 @@ void update_signs(routh_table& t) {
         last = sg;
     }
     t.sign_changes.reset();
-    if (known) t.sign_changes = changes;
+    if (known && !t.truncated) t.sign_changes = changes;
 }
 
 } // namespace sdomain::stability

@@ -77,7 +77,17 @@ struct routh_table {
     /// Sign changes in the first column, when every sign is known.
     std::optional<int> sign_changes;
     bool uses_epsilon = false;
+    /// The array stopped early because its entries grew too large (the epsilon method can
+    /// make them explode); `rows` ends at row s^truncated_at.
+    bool truncated = false;
+    int truncated_at = 0;
 };
+
+/// Largest entry (in expression nodes) before the array stops (see routh_table::truncated).
+constexpr long max_entry_size = 20000;
+/// Time after which an array still being computed stops (see routh_table::truncated): the
+/// epsilon method can make the entries of a high-degree array explode (e.g. (s^3-3s+2)^30).
+constexpr double table_time_budget_ms = 4000;
 
 /// The array of p (degree >= 0, non-zero). Signs are decided with core::sign_of under the
 /// context's assumptions; with !parametric_signs only the parameter-free entries are

@@ -171,20 +171,16 @@ condition_result conditions_one_parameter(one_parameter_analysis& a,
         int unit = 1;
         bool ok = true;
         for (int part = 0; part < 2 && ok; ++part) {
-            std::vector<int> m;
-            numeric u;
-            auto xs = parameter_factors(e.op(part), {a.param}, &m, &u);
-            if (u.is_negative()) unit = -unit;
-            for (size_t i = 0; i < xs.size() && ok; ++i) {
-                int idx = -1;
-                try {
-                    idx = index_of(qpoly::from_expr(xs[i], a.param).monic());
-                } catch (const std::exception&) {
-                }
-                if (idx < 0) ok = false;
-                fs.push_back(idx);
-                mult.push_back(m[i]);
+            std::vector<int> ix, m;
+            int u = 1;
+            try {
+                ok = factor_over(a, qpoly::from_expr(e.op(part), a.param), ix, m, u);
+            } catch (const std::exception&) {
+                ok = false;
             }
+            unit *= u;
+            fs.insert(fs.end(), ix.begin(), ix.end());
+            mult.insert(mult.end(), m.begin(), m.end());
         }
         if (ok) product_atom(fs, mult, unit);
     }

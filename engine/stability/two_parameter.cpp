@@ -129,7 +129,7 @@ std::optional<two_parameter_analysis> analyze_two_parameters(const core::poly& p
     a.k2 = k2;
     const std::vector<ex> params{k1, k2};
     int n = p.degree();
-    if (n < 1) return std::nullopt;
+    if (n < 1 || n > limits.max_degree) return std::nullopt;
 
     std::vector<ex> nums, dens;
     for (const auto& c : p.coeffs()) {

@@ -33,13 +33,16 @@ std::string falling(int n) { // s(s+1)...(s+n-1)
     return e;
 }
 
-stability::routh_result analyse(const std::string& text) {
+// What `sdomain routh TEXT` computes (without --steps unless `steps`).
+stability::routh_result analyse(const std::string& text, bool steps = false) {
     core::context ctx;
     core::parse_options o;
     o.where = core::domain::s_domain;
     o.rational_in_s = true;
     GiNaC::ex p = core::parse(text, ctx, o).value;
-    return stability::analyze_routh(p, ctx);
+    stability::routh_options ro;
+    ro.steps = steps;
+    return stability::analyze_routh(p, ctx, ro);
 }
 } // namespace
 
@@ -54,6 +57,11 @@ int main() {
         if (res.size() > 60) res = res.substr(0, 57) + "...";
         std::printf("%-46s %6d %10.2f  %s\n", "one parameter: s(s+1)...(s+n-1) + K", n, ms,
                     res.c_str());
+    }
+    for (int n : {10, 12}) {
+        std::string text = falling(n) + "+K";
+        double ms = best_of(3, [&] { analyse(text, true); });
+        std::printf("%-46s %6d %10.2f\n", "  the same with the derivation (--steps)", n, ms);
     }
     for (int n = 3; n <= 10; ++n) {
         std::string text = "(s+1)^" + std::to_string(n) + "+K1*s+K2";
