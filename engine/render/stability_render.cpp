@@ -11,6 +11,20 @@ using stability::routh_result;
 
 namespace {
 
+// Text for \\text{...}: the characters LaTeX treats specially there.
+std::string text_escape(const std::string& t) {
+    std::string out;
+    for (char c : t) {
+        if (c == '^')
+            out += "\\^{}";
+        else if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$')
+            out += std::string("\\") + c;
+        else
+            out += c;
+    }
+    return out;
+}
+
 const char* kind_name(stability::row_kind k) {
     switch (k) {
     case stability::row_kind::coefficients:
@@ -305,11 +319,17 @@ std::string render_routh(const routh_result& r, const options& opt) {
             text_line(power_text(r.variable, row.power),
                       core::to_latex(r.variable) + "^{" + std::to_string(row.power) + "}"));
         for (const auto& e : row.entries) cells.push_back(expr_line(e));
-        std::string mark;
-        if (row.kind == stability::row_kind::epsilon) mark = "(0 -> epsilon)";
-        if (row.kind == stability::row_kind::derivative) mark = "(zero row -> dA/d" + var + ")";
+        std::string mark, mark_latex;
+        if (row.kind == stability::row_kind::epsilon) {
+            mark = "(0 -> epsilon)";
+            mark_latex = "(0 \\to \\epsilon)";
+        }
+        if (row.kind == stability::row_kind::derivative) {
+            mark = "(zero row -> dA/d" + var + ")";
+            mark_latex = "(\\text{zero row} \\to dA/d" + core::to_latex(r.variable) + ")";
+        }
         while (cells.size() < cols + 1) cells.push_back(text_line(""));
-        cells.push_back(text_line(mark, mark.empty() ? "" : "\\text{" + mark + "}"));
+        cells.push_back(text_line(mark, mark_latex));
         tab.rows.push_back(cells);
     }
     rep.add_table(tab);
@@ -345,7 +365,9 @@ std::string render_routh(const routh_result& r, const options& opt) {
             }
         } else {
             m.note("row " + power_text(r.variable, sc.power) + ": zero first element -> epsilon; " +
-                   meaning(sc));
+                       meaning(sc),
+                   "\\text{row } " + core::to_latex(r.variable) + "^{" + std::to_string(sc.power) +
+                       "}\\text{: zero first element} \\to \\epsilon\\text{; " + meaning(sc) + "}");
         }
         f.push_back({"special case", m});
     }
@@ -386,7 +408,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
             math_line m2;
             m2.note(param + " = " + b.gain.text + ": " + b.description,
                     core::to_latex(r.parameters[0]) + " = " + b.gain.latex + ":\\ \\text{" +
-                        b.description + "}");
+                        text_escape(b.description) + "}");
             f.push_back({"boundary", m2});
         }
     }

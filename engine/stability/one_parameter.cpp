@@ -431,7 +431,7 @@ std::optional<one_parameter_analysis> analyze_one_parameter(const core::poly& p,
         if (cv.at.is_rational()) {
             qpoly pk = at_rational(a.coeffs, cv.at.root.lo);
             if (pk.is_zero()) {
-                cv.undefined = true;
+                cv.undefined = cv.vanishes = true;
                 continue;
             }
             cv.degree = pk.degree();
@@ -453,7 +453,7 @@ std::optional<one_parameter_analysis> analyze_one_parameter(const core::poly& p,
         size_t j = 0;
         while (j < a.coeffs.size() && sign_at(a.coeffs[j], cv.at) == 0) ++j;
         if (j == a.coeffs.size()) {
-            cv.undefined = true;
+            cv.undefined = cv.vanishes = true;
             continue;
         }
         std::vector<qpoly> red(a.coeffs.begin() + static_cast<long>(j), a.coeffs.end());
@@ -546,7 +546,9 @@ std::optional<one_parameter_analysis> analyze_one_parameter(const core::poly& p,
         critical_value& cv = a.critical[idx];
         boundary_point b;
         b.critical = idx;
-        if (cv.undefined)
+        if (cv.vanishes)
+            b.kinds.push_back("vanishes");
+        else if (cv.undefined)
             b.kinds.push_back("undefined");
         else {
             if (sign_at(a.leading, cv.at) == 0) b.kinds.push_back("infinity");

@@ -40,7 +40,8 @@ struct critical_value {
     real_number at;
     unsigned sources = 0;
     bool allowed = true;    ///< under the assumptions
-    bool undefined = false; ///< a coefficient's denominator vanishes
+    bool undefined = false; ///< a coefficient's denominator vanishes, or p = 0 there
+    bool vanishes = false;  ///< p is the zero polynomial there
     bool stable = false;
     std::optional<root_counts> counts; ///< exact, when the value is rational and defined
     int degree = -1;                   ///< degree in s there (when known)

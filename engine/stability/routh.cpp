@@ -26,6 +26,20 @@ using GiNaC::numeric;
 
 namespace {
 
+// Text for \\text{...}: the characters LaTeX treats specially there.
+std::string text_escape(const std::string& t) {
+    std::string out;
+    for (char c : t) {
+        if (c == '^')
+            out += "\\^{}";
+        else if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$')
+            out += std::string("\\") + c;
+        else
+            out += c;
+    }
+    return out;
+}
+
 // Display-only symbols (z after a shift), never mixed with the context's symbols.
 const GiNaC::symbol& display_symbol(const std::string& name) {
     static std::map<std::string, GiNaC::symbol> made;
@@ -508,6 +522,8 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a, const core::
                 w = "the degree drops: a root goes to infinity";
             else if (kd == "undefined")
                 w = "a coefficient is undefined";
+            else if (kd == "vanishes")
+                w = "the polynomial vanishes identically";
             else
                 w = "an end of the range allowed by the assumptions";
             v.description += (v.description.empty() ? "" : "; ") + w;
@@ -620,7 +636,7 @@ void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
             math_line l;
             std::string t = K + " = " + b.gain.text + ": " + b.description,
                         tl = core::to_latex(k) + " = " + b.gain.latex + ":\\ \\text{" +
-                             b.description + "}";
+                             text_escape(b.description) + "}";
             l.note(t, tl);
             bs.math.push_back(l);
         }
@@ -902,6 +918,10 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     }
     if (r.parameters.size() == 1) {
         if (one) {
+            if (n >= 2 && one->hurwitz.is_zero())
+                r.notes.push_back("D_(n-1) vanishes for every value: two roots r, -r for every " +
+                                  core::to_text(one->param) +
+                                  ", so never stable; the counts per interval hold at its sample");
             r.conditions = conditions_one_parameter(*one, fc);
             fill_one_parameter(r, *one, ctx);
             if (opt.steps) steps_one_parameter(r, *one);
