@@ -4,7 +4,11 @@
 #include "core/context.h"
 #include "core/parser.h"
 
+#include "stability/root_count.h"
+
 #include <doctest/doctest.h>
+
+#include <random>
 
 using namespace sdomain;
 using GiNaC::ex;
@@ -171,4 +175,32 @@ TEST_CASE("stability: epsilon limits") {
     stability::epsilon_limit(ex(7), coeff, order);
     CHECK(order == 0);
     CHECK(coeff.is_equal(7));
+}
+
+TEST_CASE("stability: the array's sign changes equal the verified count without axis roots") {
+    // Routh's theorem (regular arrays) and the epsilon method when no root lies on the
+    // imaginary axis: checked against the exact counter on random integer polynomials.
+    std::mt19937 rng(31337);
+    int regular = 0, epsilon = 0;
+    for (int t = 0; t < 2500; ++t) {
+        int n = 2 + static_cast<int>(rng() % 7);
+        std::vector<ex> c;
+        for (int k = 0; k <= n; ++k)
+            c.push_back(rng() % 3 == 0 ? 0 : static_cast<int>(rng() % 7) - 3);
+        if (c[0].is_zero()) c[0] = 1;
+        if (c[n].is_zero()) c[n] = -1;
+        core::context ctx;
+        core::poly p(c);
+        auto t0 = stability::build_routh_table(p, ctx);
+        auto counts = stability::count_roots(core::qpoly::from_poly(p));
+        bool zero_row = false, eps = false;
+        for (const auto& sc : t0.special)
+            (sc.kind == stability::special_kind::zero_row ? zero_row : eps) = true;
+        if (zero_row || counts.jw > 0) continue;
+        REQUIRE(t0.sign_changes);
+        CHECK(*t0.sign_changes == counts.rhp);
+        (eps ? epsilon : regular) += 1;
+    }
+    CHECK(regular > 800);
+    CHECK(epsilon > 800);
 }
