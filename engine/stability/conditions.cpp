@@ -13,8 +13,13 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
-std::string poly_print(const ex& p0, const ex& var, bool latex) {
+// Descending powers of the last variable; the coefficients likewise in the others.
+std::string poly_print(const ex& p0, std::vector<ex> vars, bool latex) {
     ex p = GiNaC::expand(p0);
+    while (!vars.empty() && !p.has(vars.back())) vars.pop_back();
+    if (vars.empty()) return latex ? core::to_latex(p) : core::to_text(p);
+    ex var = vars.back();
+    vars.pop_back();
     if (!p.is_polynomial(var)) return latex ? core::to_latex(p) : core::to_text(p);
     int n = p.degree(var);
     std::string out;
@@ -29,20 +34,22 @@ std::string poly_print(const ex& p0, const ex& var, bool latex) {
         std::string term;
         bool negative = false;
         ex body = c;
+        bool sum = GiNaC::is_a<GiNaC::add>(GiNaC::expand(c));
         if (GiNaC::is_a<numeric>(c) && GiNaC::ex_to<numeric>(c).is_negative()) {
             negative = true;
             body = -c;
-        } else if (!GiNaC::is_a<GiNaC::add>(c)) {
+        } else if (!sum) {
             std::string t = core::to_text(c);
             if (!t.empty() && t[0] == '-') {
                 negative = true;
                 body = -c;
             }
         }
-        std::string bt = latex ? core::to_latex(body) : core::to_text(body);
-        if (k > 0 && GiNaC::is_a<GiNaC::add>(body))
-            bt = latex ? "\\left(" + bt + "\\right)" : "(" + bt + ")";
-        if (k == 0 && GiNaC::is_a<GiNaC::add>(body) && !bt.empty() && bt[0] == '-') {
+        std::string bt = sum     ? poly_print(body, vars, latex)
+                         : latex ? core::to_latex(body)
+                                 : core::to_text(body);
+        if (k > 0 && sum) bt = latex ? "\\left(" + bt + "\\right)" : "(" + bt + ")";
+        if (k == 0 && sum && !bt.empty() && bt[0] == '-') {
             negative = true;
             bt = bt.substr(1);
         }
@@ -62,10 +69,10 @@ std::string poly_print(const ex& p0, const ex& var, bool latex) {
 } // namespace
 
 std::string polynomial_text(const ex& p, const ex& var) {
-    return poly_print(p, var, false);
+    return poly_print(p, {var}, false);
 }
 std::string polynomial_latex(const ex& p, const ex& var) {
-    return poly_print(p, var, true);
+    return poly_print(p, {var}, true);
 }
 
 std::string product_text(const std::vector<ex>& factors, const ex& var, bool latex) {
@@ -118,9 +125,7 @@ const char* relation_latex(core::relation r) {
 
 // Printed in descending powers of the last parameter it contains.
 std::string side(const ex& e, const std::vector<ex>& params, bool latex) {
-    for (auto it = params.rbegin(); it != params.rend(); ++it)
-        if (e.has(*it) && GiNaC::is_a<GiNaC::add>(GiNaC::expand(e)))
-            return latex ? polynomial_latex(e, *it) : polynomial_text(e, *it);
+    if (GiNaC::is_a<GiNaC::add>(GiNaC::expand(e))) return poly_print(e, params, latex);
     return latex ? core::to_latex(e) : core::to_text(e);
 }
 
@@ -227,7 +232,9 @@ condition bound_condition(const ex& param, core::relation rel, const ex& value, 
     c.rhs_exact = exact;
     c.rhs_value = approx;
     c.rel = rel;
-    c.text = core::to_text(param) + " " + relation_text(rel) + " " + value_text;
+    c.text = rel == core::relation::eq
+                 ? "Eq(" + core::to_text(param) + ", " + value_text + ")"
+                 : core::to_text(param) + " " + relation_text(rel) + " " + value_text;
     c.latex = core::to_latex(param) + " " + relation_latex(rel) + " " + value_latex;
     return c;
 }

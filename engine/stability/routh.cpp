@@ -213,7 +213,7 @@ std::string first_column_condition(const ex& ratio,
 
 // --- the derivation --------------------------------------------------------------------
 
-void steps_necessary(routh_result& r, const core::context& ctx) {
+void steps_necessary(routh_result& r) {
     const core::poly& p = r.polynomial;
     int n = p.degree();
     core::step& st = r.steps.add(
@@ -242,12 +242,13 @@ void steps_necessary(routh_result& r, const core::context& ctx) {
             verdict += " The necessary condition fails: the polynomial is not stable (the array "
                        "below counts the roots).";
         else
-            verdict += " The necessary condition fails for every value of the parameters.";
+            verdict +=
+                " The necessary condition fails for every value of the parameters that keeps "
+                "the degree (where a0 = 0 the lower-degree polynomial is decided below).";
     } else {
         verdict += std::string(verdict.empty() ? "" : " ") +
                    "The signs depend on the parameters: all coefficients must have the sign of a0.";
     }
-    (void)ctx;
     st.text += " " + verdict;
 }
 
@@ -271,9 +272,6 @@ void steps_table(routh_result& r) {
             }
             st.math.push_back(l);
         }
-    }
-    if (!t.rows.empty() && t.rows.size() > 1 && t.rows[1].kind != row_kind::coefficients) {
-        // the second row itself was special (p even, or a1 = 0)
     }
     for (size_t ri = 1; ri < t.rows.size(); ++ri) {
         const routh_row& row = t.rows[ri];
@@ -462,10 +460,9 @@ void steps_counts(routh_result& r) {
 
 // --- parameters ------------------------------------------------------------------------
 
-void fill_one_parameter(routh_result& r, one_parameter_analysis& a, const core::context& ctx) {
+void fill_one_parameter(routh_result& r, one_parameter_analysis& a) {
     r.one_parameter = true;
     const ex& k = a.param;
-    (void)ctx;
     std::vector<number_view> views; // each critical value printed once
     for (const auto& cv : a.critical) views.push_back(view_of(cv.at, k));
     for (const auto& rg : a.ranges) {
@@ -804,7 +801,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         else if (!unknown)
             r.necessary = true;
     }
-    steps_necessary(r, ctx);
+    steps_necessary(r);
 
     // The array, for p / s^origin (a root at the origin for every parameter value).
     r.origin = p.zero_root_multiplicity();
@@ -923,7 +920,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
                                   core::to_text(one->param) +
                                   ", so never stable; the counts per interval hold at its sample");
             r.conditions = conditions_one_parameter(*one, fc);
-            fill_one_parameter(r, *one, ctx);
+            fill_one_parameter(r, *one);
             if (opt.steps) steps_one_parameter(r, *one);
             decided = true;
         }

@@ -17,8 +17,8 @@ using GiNaC::numeric;
 
 namespace {
 
-const relation bound_rels[] = {relation::gt, relation::ge, relation::lt, relation::le,
-                               relation::ne};
+const relation bound_rels[] = {relation::gt, relation::ge, relation::lt,
+                               relation::le, relation::ne, relation::eq};
 const relation factor_rels[] = {relation::gt, relation::lt, relation::ge, relation::le};
 
 std::string range_text(const one_parameter_analysis& a, const stable_range& r) {
@@ -89,7 +89,9 @@ condition_result conditions_one_parameter(one_parameter_analysis& a,
             cost.push_back((alg                              ? 30
                             : a.critical[j].at.is_rational() ? 10
                                                              : 14) +
-                           (r == relation::ne ? 2 : 0));
+                           (r == relation::ne   ? 2
+                            : r == relation::eq ? 1
+                                                : 0));
         }
     }
     std::vector<std::vector<int>> sgn(a.factors.size(), std::vector<int>(ne));
