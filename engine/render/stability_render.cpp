@@ -227,6 +227,9 @@ std::string render_routh(const routh_result& r, const options& opt) {
             o[param] = b.gain.text;
             o[param + "_latex"] = b.gain.latex;
             o[param + "_value"] = b.gain.value;
+            o["parameter"] = param; // the same under fixed names, whatever the parameter is called
+            o["gain"] = b.gain.text;
+            o["gain_value"] = b.gain.value;
             o["omega"] = b.omega.empty() ? json(nullptr) : json(b.omega[0]);
             o["omega_value"] = b.omega_value.empty() ? json(nullptr) : json(b.omega_value[0]);
             o["omegas"] = b.omega;

@@ -507,14 +507,24 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a) {
             if (kd == "origin")
                 w = r.shifted ? "a root at s = " + core::to_text(-r.sigma) : "a root at s = 0";
             else if (kd == "imaginary_axis") {
-                w = "roots";
-                for (size_t i = 0; i < v.roots.size(); ++i)
-                    if (v.roots[i] != core::to_text(r.shifted ? ex(-r.sigma) : ex(0)))
-                        w += " " + v.roots[i];
-                w += " on " + axis + " (oscillation at omega = ";
-                for (size_t i = 0; i < v.omega.size(); ++i)
-                    if (v.omega_value[i] != 0) w += v.omega[i] + (v.exact ? "" : " (numeric)");
-                w += ")";
+                std::string pairs, freqs;
+                std::string base = r.shifted ? core::to_text(-r.sigma) + " " : "";
+                for (size_t i = 0; i < v.omega.size(); ++i) {
+                    if (v.omega_value[i] == 0) continue;
+                    std::string wt = v.omega[i];
+                    int depth = 0;
+                    bool top_sum = false;
+                    for (size_t q = 1; q < wt.size(); ++q) {
+                        depth += wt[q] == '(' ? 1 : wt[q] == ')' ? -1 : 0;
+                        top_sum = top_sum || (depth == 0 && (wt[q] == '+' || wt[q] == '-'));
+                    }
+                    if (top_sum) wt = "(" + wt + ")";
+                    pairs +=
+                        (pairs.empty() ? "" : ", ") + base + (base.empty() ? "+-I*" : "+- I*") + wt;
+                    freqs += (freqs.empty() ? "" : ", ") + v.omega[i];
+                }
+                w = "roots " + pairs + " on " + axis + " (oscillation at omega = " + freqs +
+                    (v.exact ? "" : ", numeric") + ")";
             } else if (kd == "infinity")
                 w = "the degree drops: a root goes to infinity";
             else if (kd == "undefined")
