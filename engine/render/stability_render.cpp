@@ -138,9 +138,11 @@ std::string render_routh(const routh_result& r, const options& opt) {
         for (const auto& row : t.rows) {
             json o;
             o["power"] = row.power;
-            o["entries"] = expr_list(row.entries);
+            std::vector<ex> shown;
+            for (const auto& e : row.entries) shown.push_back(stability::shown_entry(e));
+            o["entries"] = expr_list(shown);
             json lt = json::array();
-            for (const auto& e : row.entries) lt.push_back(core::to_latex(e));
+            for (const auto& e : shown) lt.push_back(core::to_latex(e));
             o["entries_latex"] = lt;
             o["kind"] = kind_name(row.kind);
             if (!row.computed.empty()) o["computed"] = expr_list(row.computed);
@@ -149,8 +151,8 @@ std::string render_routh(const routh_result& r, const options& opt) {
         j["rows"] = rows;
         json fc = json::array(), fcl = json::array(), lim = json::array(), sg = json::array();
         for (const auto& f : t.first_column) {
-            fc.push_back(core::to_text(f.value));
-            fcl.push_back(core::to_latex(f.value));
+            fc.push_back(core::to_text(stability::shown_entry(f.value)));
+            fcl.push_back(core::to_latex(stability::shown_entry(f.value)));
             lim.push_back(core::to_text(f.limit));
             sg.push_back(sign_text(f.sign));
         }
@@ -321,7 +323,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
         cells.push_back(
             text_line(power_text(r.variable, row.power),
                       core::to_latex(r.variable) + "^{" + std::to_string(row.power) + "}"));
-        for (const auto& e : row.entries) cells.push_back(expr_line(e));
+        for (const auto& e : row.entries) cells.push_back(expr_line(stability::shown_entry(e)));
         std::string mark, mark_latex;
         if (row.kind == stability::row_kind::epsilon) {
             mark = "(0 -> epsilon)";
@@ -341,7 +343,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
         math_line m;
         for (size_t i = 0; i < t.first_column.size(); ++i) {
             if (i) m.note(", ", ",\\ ");
-            m << t.first_column[i].value;
+            m << stability::shown_entry(t.first_column[i].value);
         }
         f.push_back({"first column", m});
         math_line sg;

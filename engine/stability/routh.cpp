@@ -268,7 +268,8 @@ void steps_table(routh_result& r) {
                    power_latex(var, t.rows[r0].power) + ":\\quad ");
             for (size_t j = 0; j < t.rows[r0].entries.size(); ++j) {
                 if (j) l.note("   ", "\\quad ");
-                l << t.rows[r0].entries[j];
+                l << shown_entry(t.rows[r0].computed.empty() ? t.rows[r0].entries[j]
+                                                             : t.rows[r0].computed[j]);
             }
             st.math.push_back(l);
         }
@@ -295,16 +296,19 @@ void steps_table(routh_result& r) {
                 std::string an_l = name_latex(an), bn_l = name_latex(bn);
                 math_line l;
                 l.note(row.names[j] + " = (" + B.names[0] + "*" + an + " - " + A.names[0] + "*" +
-                           bn + ")/" + B.names[0] + " = (" + par_text(B.entries[0]) + "*" +
-                           par_text(aj) + " - " + par_text(A.entries[0]) + "*" + par_text(bj) +
-                           ")/" + par_text(B.entries[0]) + " = ",
+                           bn + ")/" + B.names[0] + " = (" + par_text(shown_entry(B.entries[0])) +
+                           "*" + par_text(shown_entry(aj)) + " - " +
+                           par_text(shown_entry(A.entries[0])) + "*" + par_text(shown_entry(bj)) +
+                           ")/" + par_text(shown_entry(B.entries[0])) + " = ",
                        name_latex(row.names[j]) + " = \\frac{" + name_latex(B.names[0]) + " " +
                            an_l + " - " + name_latex(A.names[0]) + " " + bn_l + "}{" +
-                           name_latex(B.names[0]) + "} = \\frac{" + par_latex(B.entries[0]) +
-                           " \\cdot " + par_latex(aj) + " - " + par_latex(A.entries[0]) +
-                           " \\cdot " + par_latex(bj) + "}{" + core::to_latex(B.entries[0]) +
-                           "} = ")
-                    << vals[j];
+                           name_latex(B.names[0]) + "} = \\frac{" +
+                           par_latex(shown_entry(B.entries[0])) + " \\cdot " +
+                           par_latex(shown_entry(aj)) + " - " +
+                           par_latex(shown_entry(A.entries[0])) + " \\cdot " +
+                           par_latex(shown_entry(bj)) + "}{" +
+                           core::to_latex(shown_entry(B.entries[0])) + "} = ")
+                    << shown_entry(vals[j]);
                 st.math.push_back(l);
             }
         }
@@ -324,7 +328,7 @@ void steps_table(routh_result& r) {
                        power_latex(var, row.power) + ":\\quad ");
                 for (size_t j = 0; j < row.entries.size(); ++j) {
                     if (j) l.note("   ", "\\quad ");
-                    l << row.entries[j];
+                    l << shown_entry(row.entries[j]);
                 }
                 st.math.push_back(l);
             } else {
@@ -348,7 +352,7 @@ void steps_table(routh_result& r) {
                        power_latex(var, row.power) + ":\\quad ");
                 for (size_t j = 0; j < row.entries.size(); ++j) {
                     if (j) e.note("   ", "\\quad ");
-                    e << row.entries[j];
+                    e << shown_entry(row.entries[j]);
                 }
                 st.math.push_back(e);
                 if (sc.auxiliary_solved) {
@@ -380,13 +384,13 @@ void steps_first_column(routh_result& r) {
     math_line l;
     for (size_t i = 0; i < t.first_column.size(); ++i) {
         if (i) l.note(",  ", ",\\quad ");
-        l << t.first_column[i].value;
+        l << shown_entry(t.first_column[i].value);
     }
     st.math.push_back(l);
     for (const auto& f : t.first_column) {
         if (!f.value.has(epsilon_symbol()) || f.value.is_equal(epsilon_symbol())) continue;
         math_line m;
-        m << f.value;
+        m << shown_entry(f.value);
         m.note("  ->  ", " \\;\\to\\; ") << f.limit;
         m.note("  (" + std::string(sign_word(f.sign)) + ")",
                "\\quad(" + std::string(sign_word(f.sign)) + ")");

@@ -17,6 +17,10 @@ const GiNaC::symbol& epsilon_symbol() {
     return eps;
 }
 
+ex shown_entry(const ex& e) {
+    return e.has(epsilon_symbol()) ? GiNaC::expand(e) : e;
+}
+
 void epsilon_limit(const ex& e, ex& coeff, int& order) {
     const ex& eps = epsilon_symbol();
     if (!e.has(eps)) {

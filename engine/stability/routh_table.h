@@ -103,6 +103,10 @@ void update_signs(routh_table& t);
 /// a1 a3 ..., b1 b2 ..., c1 ...
 std::string routh_entry_name(int row_index, int j);
 
+/// An entry as printed: with epsilon it is expanded (-3 - 2/epsilon, as the course writes
+/// it) rather than one fraction; otherwise as computed.
+GiNaC::ex shown_entry(const GiNaC::ex& e);
+
 /// The leading term of e (rational in epsilon) as epsilon -> 0+: e ~ coeff * epsilon^order.
 void epsilon_limit(const GiNaC::ex& e, GiNaC::ex& coeff, int& order);
 
