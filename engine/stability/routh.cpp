@@ -839,10 +839,15 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         steps_first_column(r);
     }
     if (r.table.truncated)
-        r.notes.push_back(
-            "the array stops at row " + power_text(r.variable, r.table.truncated_at) +
-            ": its entries grew too large (the epsilon method makes them explode here); "
-            "the root counts are exact all the same (DESIGN.md §6)");
+        r.notes.push_back("the array stops at row " + power_text(r.variable, r.table.truncated_at) +
+                          (r.table.truncated_by_time
+                               ? ": computing it took longer than " +
+                                     std::to_string(static_cast<int>(table_time_budget_ms / 1000)) +
+                                     " s (the epsilon entries explode here); "
+                               : std::string(": an entry grew over ") +
+                                     std::to_string(max_entry_size) +
+                                     " terms (the epsilon entries explode here); ") +
+                          "the root counts are exact all the same (DESIGN.md §6)");
 
     std::vector<ex> fc;
     for (const auto& f : r.table.first_column) fc.push_back(f.sign_expr);

@@ -190,13 +190,15 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx,
         }
         t.rows.push_back(row);
         special(t.rows.size() - 1);
-        bool too_big =
+        bool too_slow =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
                 .count() > table_time_budget_ms;
+        bool too_big = false;
         for (const auto& e : t.rows.back().entries)
             too_big = too_big || expression_size(e, max_entry_size) > max_entry_size;
-        if (too_big && power > 0) {
+        if ((too_big || too_slow) && power > 0) {
             t.truncated = true;
+            t.truncated_by_time = too_slow && !too_big;
             t.truncated_at = power;
             break;
         }

@@ -81,6 +81,7 @@ struct routh_table {
     /// make them explode); `rows` ends at row s^truncated_at.
     bool truncated = false;
     int truncated_at = 0;
+    bool truncated_by_time = false; ///< by the time budget (else by the size of an entry)
 };
 
 /// Largest entry (in expression nodes) before the array stops (see routh_table::truncated).
