@@ -4,6 +4,7 @@
 #include "core/numeric_roots.h"
 #include "core/print.h"
 #include "response/decide.h"
+#include "stability/routh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -65,9 +66,72 @@ std::string pole_list_text(const std::vector<ex>& poles) {
     return out;
 }
 
+namespace {
+
+// The verdict of the Routh engine (exact root counts for numbers; for parameters the
+// conditions, minimal under the assumptions). False when it could not run.
+bool routh_verdict(const core::poly& den, const core::context& ctx, stability_verdict& v,
+                   bool steps) {
+    stability::routh_result rr;
+    try {
+        stability::routh_options o;
+        o.steps = steps;
+        rr = stability::analyze_routh(den.to_expr(ctx.s()), ctx, o);
+    } catch (const std::exception&) {
+        return false;
+    }
+    v.stable = rr.stable;
+    if (rr.roots) {
+        v.rhp_count = rr.roots->rhp;
+        v.jw_count = rr.roots->jw;
+    }
+    if (!rr.stable)
+        for (const auto& c : rr.conditions.conditions) {
+            v.conditions.push_back(c.text);
+            v.conditions_latex.push_back(c.latex);
+        }
+    v.from_routh = true;
+    if (steps) v.routh_steps = rr.steps;
+    return true;
+}
+
+} // namespace
+
 stability_verdict decide_stability(const core::poly& den, const std::vector<pole_location>& poles,
-                                   const core::context& ctx) {
+                                   const core::context& ctx, bool steps) {
     stability_verdict v;
+    stability_verdict rv;
+    // the Routh engine's answer unless it leaves the question open without conditions (then
+    // the poles themselves, or the coefficient signs of orders 1 and 2, may still decide it)
+    if (den.degree() >= 1 && routh_verdict(den, ctx, rv, steps) &&
+        (rv.stable || !rv.conditions.empty())) {
+        v = rv;
+        for (const auto& p : poles) {
+            if (p.region == 1) v.rhp.push_back(p.value);
+            if (p.region == 0) v.jw.push_back(p.value);
+        }
+        if (v.stable && !*v.stable) {
+            if (!v.rhp.empty())
+                v.reason = "poles in the right half-plane at " + pole_list_text(v.rhp);
+            if (!v.jw.empty())
+                v.reason += (v.reason.empty() ? "" : "; ") +
+                            std::string("poles on the imaginary axis at ") + pole_list_text(v.jw) +
+                            " (marginally stable)";
+            if (v.reason.empty()) {
+                if (v.rhp_count > 0 || v.jw_count > 0)
+                    v.reason = std::to_string(v.rhp_count) +
+                               " pole(s) in the right half-plane and " +
+                               std::to_string(v.jw_count) + " on the imaginary axis (Routh)";
+                else
+                    v.reason = "the Routh array shows poles on or right of the jw axis for every "
+                               "parameter value the assumptions allow";
+            }
+        } else if (!v.stable) {
+            v.reason = v.conditions.empty() ? "the assumptions do not decide where the poles lie"
+                                            : "stable exactly when the Routh conditions hold";
+        }
+        return v;
+    }
     bool open = false;
     int listed = 0;
     for (const auto& p : poles) listed += p.multiplicity;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/context.h"
+#include "core/derivation.h"
 #include "core/roots.h"
 #include "core/transfer_function.h"
 
@@ -36,14 +37,19 @@ struct stability_verdict {
     std::vector<GiNaC::ex> rhp, jw;      ///< offending poles (distinct)
     std::vector<std::string> conditions; ///< with parameters: what stability needs
     std::vector<std::string> conditions_latex;
-    std::string reason; ///< one line: why not stable / why open
+    std::string reason;              ///< one line: why not stable / why open
+    bool from_routh = false;         ///< decided by the Routh engine (exact counts / conditions)
+    int rhp_count = 0, jw_count = 0; ///< exact counts with multiplicity (numeric case)
+    core::derivation routh_steps;    ///< the Routh analysis, when asked for
 };
 
 /// Stability of the system with denominator `den` and these poles: all in the open left
-/// half-plane. With parameters: decided by the coefficients' signs (orders 1 and 2) or the
-/// pole real parts when they are known; otherwise open with the conditions to check.
+/// half-plane, decided by the Routh engine (engine/stability: exact root counts for numeric
+/// coefficients; for parameters the conditions, minimal under the assumptions); the poles
+/// located here name the offenders. Without it (a limit of the Routh engine): the pole real
+/// parts, or the coefficients' signs for orders 1 and 2.
 stability_verdict decide_stability(const core::poly& den, const std::vector<pole_location>& poles,
-                                   const core::context& ctx);
+                                   const core::context& ctx, bool steps = false);
 
 /// "s = 1/2 + sqrt(3)/2*I and s = 1/2 - sqrt(3)/2*I" for a message.
 std::string pole_list_text(const std::vector<GiNaC::ex>& poles);

@@ -107,6 +107,7 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
         r.equivalent = error_constants_of(e.num, e.den, s, ctx);
     }
     core::poly chi = DG * DH + NG * NH;
+    core::derivation routh;
     r.characteristic = GiNaC::expand(chi.to_expr(s));
     if (!r.delay.is_zero()) {
         r.stability_reason = "with a dead time the characteristic equation is not a polynomial: "
@@ -115,7 +116,8 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
         core::poly cp = core::poly::from_expr(r.characteristic, s);
         core::root_set roots = core::find_roots(cp, ctx);
         std::vector<pole_location> poles = locate_poles(roots, ctx);
-        stability_verdict v = decide_stability(cp, poles, ctx);
+        stability_verdict v = decide_stability(cp, poles, ctx, steps);
+        routh = v.routh_steps;
         r.stable = v.stable;
         r.rhp = v.rhp;
         r.jw = v.jw;
@@ -203,7 +205,8 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
     {
         core::step& st = d.add("Closed-loop stability",
                                "The errors above are limits of a stable closed loop only: the "
-                               "roots of 1 + G(s)H(s) = 0 must lie in the left half-plane.");
+                               "roots of 1 + G(s)H(s) = 0 must lie in the left half-plane "
+                               "(the Routh analysis below).");
         math_line l;
         l.note("D_G D_H + N_G N_H", "D_GD_H + N_GN_H").eq() << r.characteristic;
         st.math.push_back(l);
@@ -217,6 +220,11 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
             c.note(r.conditions[i], r.conditions_latex[i]);
             st.math.push_back(c);
         }
+    }
+    for (const auto& x : routh.steps) {
+        core::step c = x;
+        c.title = "Routh: " + c.title;
+        d.steps.push_back(std::move(c));
     }
     return r;
 }

@@ -87,7 +87,19 @@ TEST_CASE("response: the closed-loop stability precondition") {
     CHECK_FALSE(u.rhp.empty());
     core::context c2;
     auto s6 = ss("K/(s*(s+1)*(s+2))", "1", c2);
-    CHECK_FALSE(s6.stable.has_value()); // 0 < K < 6: not decided without a Routh analysis
+    // 0 < K < 6, from the Routh engine
+    CHECK_FALSE(s6.stable.has_value());
+    REQUIRE(s6.conditions.size() == 2);
+    CHECK(s6.conditions[0] == "K > 0");
+    CHECK(s6.conditions[1] == "K < 6");
+    core::context c4;
+    auto s4 = ss("K/(s*(s+1)*(s+2))", "1", c4, {"K>0"});
+    REQUIRE(s4.conditions.size() == 1);
+    CHECK(s4.conditions[0] == "K < 6");
+    core::context c5;
+    CHECK(ss("K/(s*(s+1)*(s+2))", "1", c5, {"0<K<6"}).stable == true);
+    core::context c6;
+    CHECK(ss("K/(s*(s+1)*(s+2))", "1", c6, {"K>6"}).stable == false);
     core::context c3;
     auto s2 = ss("K/(s*(s+2))", "1", c3);
     // s^2 + 2 s + K: stable iff K > 0
