@@ -389,9 +389,7 @@ core::verification verify_specs(const specs_result& r) {
         v.what = "nothing numeric to check (symbolic parameters)";
         return v;
     }
-    mode_sum y(r.modes, 1 / r.final_value_number);
-    double D = r.modes.modes.empty() ? 0 : r.modes.modes.front().delay;
-    y = y.undelayed();
+    mode_sum y = mode_sum(r.modes, 1 / r.final_value_number).undelayed();
     auto check = [&](double got, double want) {
         double e = std::abs(got - want);
         v.max_error = std::max(v.max_error, e);
@@ -408,7 +406,6 @@ core::verification verify_specs(const specs_result& r) {
     double h = (T.t_end - T.ts) / 20000;
     for (int i = 1; i <= 20000 && h > 0; ++i)
         if (std::abs(y.value(T.ts + i * h) - 1) > r.band * (1 + 1e-9)) v.passed = false;
-    (void)D;
     return v;
 }
 

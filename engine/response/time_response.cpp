@@ -76,7 +76,6 @@ math_line fvt_line(const char* name, const char* latex_name, const laplace::theo
 response_result analyze_response(const ex& G, const input_signal& input, const core::context& ctx,
                                  const response_options& opt) {
     response_result r;
-    const ex& s = ctx.s();
     r.G = G;
     r.input = input;
     r.tf = core::analyze_tf(G, ctx);
@@ -268,7 +267,6 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
             st.math.push_back(m);
         }
     }
-    (void)s;
     return r;
 }
 
