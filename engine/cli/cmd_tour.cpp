@@ -40,6 +40,17 @@ const std::vector<stop>& stops() {
         {"Multiplicities",
          "(s+1)^3 (s^2+4): -1 three times and +-2I.",
          {"roots", "(s+1)^3*(s^2+4)"}},
+        {"Routh: a row of zeros",
+         "s^5+2s^4+24s^3+48s^2-25s-50: the auxiliary polynomial 2s^4+48s^2-50, its roots +-1, "
+         "+-5j, and verified counts (1 right, 2 left, 2 on the axis).",
+         {"routh", "s^5+2*s^4+24*s^3+48*s^2-25*s-50"}},
+        {"For which gains is the loop stable?",
+         "K/(s(s+1)(s+2)): exactly 0 < K < 6; at K = 6 the poles cross the axis at +-j*sqrt(2).",
+         {"stability", "K/(s*(s+1)*(s+2))"}},
+        {"Two gains at once",
+         "s^4+2s^2+(K2 s+K1)(s^2+1): the minimal exact conditions K1 > 0 and K2 > 0, from a cell "
+         "decomposition of the gain plane.",
+         {"routh", "s^4 + 2*s^2 + (K2*s + K1)*(s^2+1)"}},
         {"The inverse Laplace transform, exactly",
          "3/(s(s^2+2s+5)): residue 3/5 at s = 0, the complex pair in real form, f(oo) = 3/5.",
          {"ilaplace", "3/(s*(s^2+2*s+5))"}},
