@@ -17,6 +17,7 @@ JOBS=${SDOMAIN_JOBS:-2}
 PACKAGES=(
   g++ make cmake ninja-build pkg-config git ca-certificates
   python3 python3-dev python3-sympy pybind11-dev
+  python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib jupyter-notebook
   libginac-dev libcln-dev libeigen3-dev doctest-dev nlohmann-json3-dev
   libbenchmark-dev
   clang libclang-rt-14-dev llvm

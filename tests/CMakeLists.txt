@@ -58,3 +58,10 @@ if(TARGET _sdomain)
   add_test(NAME python.module COMMAND ${SDOMAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
   set_tests_properties(python.module PROPERTIES ENVIRONMENT "PYTHONPATH=${SDOMAIN_PYTHON_PATH}")
 endif()
+if(TARGET _sdomain)
+  add_test(NAME python.notebooks
+           COMMAND ${SDOMAIN_PYTHON} -Xfrozen_modules=off ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebooks.py
+                   ${PROJECT_SOURCE_DIR}/notebooks)
+  set_tests_properties(python.notebooks PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${SDOMAIN_PYTHON_PATH};PYDEVD_DISABLE_FILE_VALIDATION=1" TIMEOUT 900)
+endif()

@@ -187,8 +187,10 @@ std::string write_markdown(const report& r, const options& opt) {
             os << "\n";
             for (const auto& row : t.rows) {
                 os << "|";
-                for (size_t i = 0; i < cols; ++i)
-                    os << " " << (i < row.size() && !row[i].pieces.empty() ? markdown_escape_cell(md_math(row[i])) : "") << " |";
+                for (size_t i = 0; i < cols; ++i) {
+                    bool blank = i >= row.size() || row[i].pieces.empty() || to_latex(row[i]) == "\\text{}";
+                    os << " " << (blank ? "" : markdown_escape_cell(md_math(row[i]))) << " |";
+                }
                 os << "\n";
             }
             os << "\n";
