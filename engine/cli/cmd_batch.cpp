@@ -10,12 +10,15 @@
 // line reports exit status 3.
 #include "cli/common.h"
 #include "core/errors.h"
+#include "render/hurwitz_render.h"
 #include "render/options.h"
+#include "stability/fast_count.h"
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -103,6 +106,47 @@ std::vector<std::string> argv_of(const std::string& text, double& timeout) {
     return argv;
 }
 
+// The fast lane: a line that is exactly {"command": "hurwitz", "args": ["COEFFS"]} is
+// answered without the JSON parser and the dispatcher (numeric stability checks by the
+// hundred thousand). Anything else, or anything unusual, takes the general path, which
+// writes the same bytes for it.
+bool fast_hurwitz(int line, const std::string& text, std::string& out) {
+    size_t i = 0;
+    auto ws = [&] {
+        while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+    };
+    auto lit = [&](const char* t) {
+        ws();
+        size_t n = std::strlen(t);
+        if (text.compare(i, n, t) != 0) return false;
+        i += n;
+        return true;
+    };
+    if (!lit("{") || !lit("\"command\"") || !lit(":") || !lit("\"hurwitz\"") || !lit(",") || !lit("\"args\"") ||
+        !lit(":") || !lit("[") || !lit("\""))
+        return false;
+    size_t end = text.find('"', i);
+    if (end == std::string::npos || text.find('\\', i) < end) return false;
+    size_t from = i;
+    i = end + 1;
+    if (!lit("]") || !lit("}")) return false;
+    ws();
+    if (i != text.size()) return false;
+    static thread_local std::vector<std::int64_t> c;
+    int column = 0;
+    if (!stability::parse_coefficients(text.data() + from, text.data() + end, c, column) || c.size() > 101)
+        return false;
+    bool nonzero = false;
+    for (auto v : c) nonzero = nonzero || v != 0;
+    if (!nonzero) return false;
+    stability::fast_counts r = stability::count_roots_fast(c);
+    size_t first = 0;
+    while (c[first] == 0) ++first;
+    out = "{\"line\":" + std::to_string(line) + ",\"status\":0,\"result\":" +
+          render::hurwitz_json(static_cast<int>(c.size() - first) - 1, r) + "}";
+    return true;
+}
+
 std::string run_line(int line, const std::string& text, double timeout) {
     if (text.find_first_not_of(" \t") == std::string::npos) return one_line_error(line, 2, "error: empty line");
     std::vector<std::string> argv;
@@ -141,6 +185,7 @@ struct worker {
     pid_t pid = -1;
     int fd = -1;
     std::string buffer;
+    size_t pos = 0;  // start of the unread part of buffer
     size_t next = 0; // index (into lines) of the next line it will answer
 };
 
@@ -157,10 +202,25 @@ worker spawn(const std::vector<std::string>& lines, size_t first, size_t step, s
         // message) would only garble the parent's.
         if (FILE* null = std::fopen("/dev/null", "w")) ::dup2(::fileno(null), 2);
         render::set_compact_json(true);
+        // Output is buffered, but flushed before every line that takes the general path:
+        // if such a line kills the worker (time limit), every earlier answer has arrived,
+        // so the parent knows which line it was.
+        std::string pending;
         for (size_t i = first; i < lines.size(); i += step) {
-            std::string out = run_line(static_cast<int>(skip + i + 1), lines[i], timeout) + "\n";
-            if (!write_all(p[1], out)) ::_exit(0);
+            int line = static_cast<int>(skip + i + 1);
+            std::string fast;
+            if (fast_hurwitz(line, lines[i], fast)) {
+                pending += fast;
+                pending += '\n';
+                if (pending.size() < 60000) continue;
+            } else {
+                if (!write_all(p[1], pending)) ::_exit(0);
+                pending = run_line(line, lines[i], timeout) + "\n";
+            }
+            if (!write_all(p[1], pending)) ::_exit(0);
+            pending.clear();
         }
+        if (!write_all(p[1], pending)) ::_exit(0);
         ::close(p[1]);
         ::_exit(0);
     }
@@ -175,11 +235,15 @@ worker spawn(const std::vector<std::string>& lines, size_t first, size_t step, s
 // The next line from a worker; false at end of file.
 bool read_line(worker& w, std::string& line) {
     while (true) {
-        auto nl = w.buffer.find('\n');
+        auto nl = w.buffer.find('\n', w.pos);
         if (nl != std::string::npos) {
-            line = w.buffer.substr(0, nl);
-            w.buffer.erase(0, nl + 1);
+            line.assign(w.buffer, w.pos, nl - w.pos);
+            w.pos = nl + 1;
             return true;
+        }
+        if (w.pos > 0) { // keep only the unread tail
+            w.buffer.erase(0, w.pos);
+            w.pos = 0;
         }
         char chunk[65536];
         ssize_t n = ::read(w.fd, chunk, sizeof chunk);

@@ -10,7 +10,8 @@ target_sources(sdomain_engine PRIVATE
   stable_set.cpp
   two_parameter.cpp
   root_count.cpp
-  routh_table.cpp)
+  routh_table.cpp
+  fast_count.cpp)
 
 sdomain_public_headers(
   algebraic.h
@@ -22,4 +23,5 @@ sdomain_public_headers(
   stable_set.h
   two_parameter.h
   root_count.h
-  routh_table.h)
+  routh_table.h
+  fast_count.h)
