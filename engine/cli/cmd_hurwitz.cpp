@@ -5,14 +5,25 @@
 #include "render/hurwitz_render.h"
 #include "stability/fast_count.h"
 
+#include <cctype>
+
 namespace sdomain::cli {
 namespace {
 
 int run_hurwitz(invocation& inv) {
     std::vector<std::int64_t> c;
     int column = 0;
-    if (!stability::parse_coefficients(inv.args[0], c, column))
+    if (!stability::parse_coefficients(inv.args[0], c, column)) {
+        const std::string& a = inv.args[0];
+        size_t i = column > 0 ? static_cast<size_t>(column - 1) : 0, n = 0;
+        if (i < a.size() && (a[i] == '-' || a[i] == '+')) ++i;
+        while (i + n < a.size() && std::isdigit(static_cast<unsigned char>(a[i + n]))) ++n;
+        if (n > 18)
+            throw unsupported_error("a coefficient with more than 18 digits; hurwitz works in "
+                                    "64-bit integers (use `routh` for numbers of any size)",
+                                    column);
         throw input_error("expected integer coefficients, highest power first (e.g. \"1 3 3 1\")", column);
+    }
     if (c.size() > 101) throw unsupported_error("degree over the limit of 100 for hurwitz");
     bool nonzero = false;
     for (auto v : c) nonzero = nonzero || v != 0;

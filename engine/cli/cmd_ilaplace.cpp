@@ -11,6 +11,7 @@ int run_ilaplace(invocation& inv) {
     std::vector<std::string> notes;
     core::parse_options opt = transfer_function_options();
     opt.allow_tf_ops = true;
+    opt.rational_parameters = true;
     GiNaC::ex F = parse_argument(inv.args[0], ctx, opt, &notes);
     apply_assumptions(inv, ctx);
     laplace::inverse_options io;

@@ -32,7 +32,11 @@ int run_locus(invocation& inv) {
     core::context ctx;
     std::vector<std::string> notes;
     std::string gain = inv.value("gain", "K");
-    ctx.parameter(gain); // the gain is the first parameter (and a reserved name is an error here)
+    try {
+        ctx.parameter(gain); // the gain is the first parameter (a reserved name is an error)
+    } catch (const input_error& e) {
+        throw input_error(std::string("--gain: ") + e.what());
+    }
     GiNaC::ex g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
     locus::locus_options opt;
     opt.sign = inv.has("negative") ? -1 : 1;

@@ -248,6 +248,9 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
     } catch (const std::bad_alloc&) {
         err << "error: out of memory (the problem is too large)\n";
         return 3;
+    } catch (const std::length_error&) {
+        err << "error: out of memory (the problem is too large)\n";
+        return 3;
     } catch (const std::exception& e) {
         err << "error: internal error: " << e.what() << " (please report this as a bug)\n";
         return 1;

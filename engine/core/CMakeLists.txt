@@ -13,7 +13,8 @@ target_sources(sdomain_engine PRIVATE
   roots.cpp
   sign.cpp
   transfer_function.cpp
-  verify.cpp)
+  verify.cpp
+  zero_test.cpp)
 
 sdomain_public_headers(
   assumptions.h
@@ -33,4 +34,5 @@ sdomain_public_headers(
   sign.h
   transfer_function.h
   verification.h
-  verify.h)
+  verify.h
+  zero_test.h)

@@ -35,6 +35,15 @@ GiNaC::ex context::parameter(const std::string& name, int column) {
     }
     if (is_reserved(name))
         throw input_error("'" + name + "' is reserved and cannot be a parameter", column);
+    static const std::set<std::string> not_numbers = {"nan", "NaN", "NAN", "inf", "Inf",
+                                                      "INF", "infinity", "Infinity"};
+    if (not_numbers.count(name))
+        throw input_error("'" + name + "' is not a value: sdomain computes with exact numbers and "
+                          "parameters", column);
+    bool ident = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_');
+    for (char ch : name)
+        ident = ident && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_');
+    if (!ident) throw input_error("'" + name + "' is not a name (a letter, then letters, digits or _)", column);
     GiNaC::ex sym = GiNaC::realsymbol(name);
     by_name_.emplace(name, sym);
     params_.push_back(sym);

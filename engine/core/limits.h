@@ -10,6 +10,8 @@ namespace sdomain::core {
 constexpr int max_degree = 200;
 /// Largest integer exponent the parser accepts (x^1000).
 constexpr int max_exponent = 1000;
+/// Exact numbers in the input (after powers are computed) have at most this many bits.
+constexpr long max_number_bits = 1000000;
 /// Longest input accepted (characters).
 constexpr std::size_t max_input_length = 100000;
 /// Deepest bracket nesting the parser accepts.

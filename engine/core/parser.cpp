@@ -2,7 +2,9 @@
 
 #include "core/delta.h"
 #include "core/errors.h"
+#include "core/expr_util.h"
 #include "core/radicals.h"
+#include "core/zero_test.h"
 
 #include <cctype>
 #include <map>
@@ -217,6 +219,7 @@ private:
     void check_nonzero_divisor(const ex& d, int column) {
         if (d.is_zero()) throw input_error("division by zero", column);
         if (is_a<numeric>(d)) return;
+        if (provably_nonzero(d)) return; // cheap and certain; normal() can be very costly
         ex n;
         try {
             n = GiNaC::normal(d);
@@ -247,8 +250,21 @@ private:
             node expo = unary(); // right associative: a^b^c = a^(b^c); 2^-1 allowed
             check_power(base.value, expo.value, op.column);
             base.value = safely([&] { return GiNaC::pow(base.value, expo.value); }, op.column);
+            // (x^a)^b becomes x^(a*b): the limit holds for the combined exponent too
+            if (is_a<GiNaC::power>(base.value) && is_a<numeric>(base.value.op(1)) &&
+                GiNaC::abs(ex_to<numeric>(base.value.op(1))) > max_exponent)
+                throw unsupported_error("exponent " + number_text(ex_to<numeric>(base.value.op(1))) +
+                                            " (a power of a power) is over the limit " +
+                                            std::to_string(max_exponent),
+                                        op.column);
         }
         return base;
+    }
+
+    static std::string number_text(const numeric& n) {
+        std::ostringstream o;
+        o << n;
+        return o.str();
     }
 
     void check_power(const ex& b, const ex& x, int column) {
@@ -261,6 +277,17 @@ private:
             if (!n.is_integer() && n.is_rational() && n.denom() > max_exponent)
                 throw unsupported_error("exponent denominator over the limit", column);
         }
+        if (is_rational_number(b) && is_a<numeric>(x) && ex_to<numeric>(x).is_integer()) {
+            // exact powers of numbers: bound the size of the result before computing it
+            const numeric& q = ex_to<numeric>(b);
+            numeric bits = numeric(q.numer().int_length() + q.denom().int_length()) *
+                           GiNaC::abs(ex_to<numeric>(x));
+            if (bits > max_number_bits)
+                throw unsupported_error("the number would have about " + number_text(bits) +
+                                            " bits, over the limit of " +
+                                            std::to_string(max_number_bits),
+                                        column);
+        }
         if (b.is_zero() && is_a<numeric>(x) && ex_to<numeric>(x).is_negative())
             throw input_error("division by zero (0 to a negative power)", column);
         if (b.is_zero() && x.is_zero()) throw input_error("0^0 is undefined", column);
@@ -272,6 +299,17 @@ private:
                 throw input_error("not a rational function of s: non-integer power of an "
                                   "expression in s",
                                   column);
+            // Parameters must enter rationally too: the Routh, partial-fraction and
+            // condition algorithms take degrees and gcds in them.
+            if (opt_.rational_parameters && has_symbol(x))
+                throw unsupported_error("a parameter in an exponent; parameters must enter "
+                                        "rationally (name the power as a new parameter)",
+                                        column);
+            if (opt_.rational_parameters && has_symbol(b) &&
+                !(is_a<numeric>(x) && ex_to<numeric>(x).is_integer()))
+                throw unsupported_error("a non-integer power of a parameter; parameters must "
+                                        "enter rationally (name the power as a new parameter)",
+                                        column);
         }
     }
 
@@ -347,6 +385,10 @@ private:
                                           (f == "exp" ? " (only delays exp(-T*s) are allowed)" : ""),
                                       name.column);
             }
+            if (opt_.rational_in_s && opt_.rational_parameters && !depends_on(x, s) && has_symbol(x))
+                throw unsupported_error(f + "(...) of a parameter; parameters must enter "
+                                        "rationally (name it as a new parameter)",
+                                        name.column);
             if ((f == "log" || f == "ln") && x.is_zero()) throw input_error("log(0) is undefined", name.column);
             return safely([&] { return it->second(x); }, name.column);
         }
@@ -355,6 +397,10 @@ private:
             const ex& x = args[0].value;
             if (opt_.rational_in_s && depends_on(x, s))
                 throw input_error("not a rational function of s: sqrt of an expression in s", name.column);
+            if (opt_.rational_in_s && opt_.rational_parameters && has_symbol(x))
+                throw unsupported_error("sqrt of a parameter; parameters must enter rationally "
+                                        "(name it as a new parameter)",
+                                        name.column);
             if (is_a<numeric>(x)) return sqrt_simplified(ex_to<numeric>(x));
             return GiNaC::sqrt(x);
         }

@@ -28,6 +28,9 @@ struct parse_options {
     /// The result must be a rational function of s: powers of s-dependent bases need
     /// integer exponents, and s may appear in no function (but see allow_delay).
     bool rational_in_s = false;
+    /// With rational_in_s: the parameters must enter rationally too (no sqrt(K), K^a,
+    /// exp(-a)), for algorithms that take degrees and gcds in them (Routh, ilaplace).
+    bool rational_parameters = false;
     /// With rational_in_s: allow exp(c*s) factors (dead time); the caller checks c.
     bool allow_delay = false;
     /// feedback(G, H[, sign]), series(G1, ...), parallel(G1, ...).

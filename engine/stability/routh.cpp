@@ -4,6 +4,7 @@
 #include "stability/one_parameter.h"
 #include "stability/two_parameter.h"
 
+#include "core/expr_util.h"
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/numeric_roots.h"
@@ -588,7 +589,7 @@ void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
     math_line a0, an, dh;
     a0.note("a0 = ", "a_0 = ") << a.leading.to_expr(k);
     an.note("an = ", "a_n = ") << a.constant.to_expr(k);
-    dh.note("D_(n-1) = ", "\\Delta_{n-1} = ") << GiNaC::factor(a.hurwitz.to_expr(k));
+    dh.note("D_(n-1) = ", "\\Delta_{n-1} = ") << core::factor_or_self(a.hurwitz.to_expr(k));
     st.math.push_back(a0);
     st.math.push_back(an);
     st.math.push_back(dh);
@@ -1049,10 +1050,10 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
     st.math.push_back(l2);
     for (auto& x : r.steps.steps) d.steps.push_back(x);
     if (opt.steps) r.steps = d;
-    ex common = GiNaC::gcd(num.to_expr(s), den.to_expr(s));
+    ex common = core::gcd_or_one(num.to_expr(s), den.to_expr(s));
     if (common.has(s))
         r.notes.push_back(
-            "G*H cancels " + core::to_text(GiNaC::factor(common)) +
+            "G*H cancels " + core::to_text(core::factor_or_self(common)) +
             "; the factor stays in the characteristic polynomial (a closed-loop mode)");
     if (!G.cancelled.is_equal(1))
         r.notes.push_back("G itself cancels " + core::to_text(G.cancelled) +

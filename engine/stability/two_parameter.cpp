@@ -4,6 +4,7 @@
 #include "stability/hurwitz.h"
 #include "stability/isolation.h"
 
+#include "core/expr_util.h"
 #include "core/context.h"
 
 #include <algorithm>
@@ -89,7 +90,7 @@ std::vector<ex> parameter_factors(const ex& e, const std::vector<ex>& params,
     std::vector<ex> out;
     if (mult) mult->clear();
     numeric u = 1;
-    ex f = GiNaC::factor(GiNaC::expand(e));
+    ex f = core::factor_or_self(GiNaC::expand(e));
     auto take = [&](const ex& g) {
         ex b = g;
         int m = 1;
