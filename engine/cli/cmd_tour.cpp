@@ -64,6 +64,18 @@ const std::vector<stop>& stops() {
         {"An ODE by Laplace",
          "x''+3x'+2x=0, x(0)=a, x'(0)=b: transform, solve for X(s), partial fractions, invert.",
          {"ode", "x'' + 3*x' + 2*x = 0", "--ic", "x(0)=a", "--ic", "x'(0)=b", "--steps"}},
+        {"A step response and its dominant pole",
+         "c(t) of 6000/((s^2+12s+100)(s+0.6)) in closed form; the pole at -0.6 is 10 times "
+         "nearer the jw axis than the pair, so 60/(s+0.6) has the same DC gain and shape.",
+         {"response", "6000/((s^2+12*s+100)*(s+0.6))"}},
+        {"Transient specifications, exactly",
+         "4/(s^2+2s+4): zeta = 1/2, wn = 2; tp = pi/wd, Mp = exp(-zeta*pi/sqrt(1-zeta^2)) and "
+         "the values td, tr, ts found on the exact c(t), beside the course's approximations.",
+         {"specs", "4/(s^2+2*s+4)"}},
+        {"Steady-state error with a symbolic gain",
+         "Type 1, Kv = K/2, e_ss = 2/K for a ramp -- valid while the loop is stable, 0 < K < 6 "
+         "(from the Routh array).",
+         {"sserror", "K/(s*(s+1)*(s+2))"}},
         {"Root locus, every rule exact",
          "K/(s(s+1)(s+2)): centroid -1, break-away at -1+sqrt(3)/3 with K = 2*sqrt(3)/9, "
          "jw crossing at sqrt(2) with K = 6.",
