@@ -188,7 +188,7 @@ std::string write_markdown(const report& r, const options& opt) {
             for (const auto& row : t.rows) {
                 os << "|";
                 for (size_t i = 0; i < cols; ++i) {
-                    bool blank = i >= row.size() || row[i].pieces.empty() || to_latex(row[i]) == "\\text{}";
+                    bool blank = i >= row.size() || row[i].pieces.empty() || to_latex(row[i]) == "\\text{}" || to_latex(row[i]).empty();
                     os << " " << (blank ? "" : markdown_escape_cell(md_math(row[i]))) << " |";
                 }
                 os << "\n";
