@@ -1,6 +1,7 @@
 #include "cli/command.h"
 
 #include "core/errors.h"
+#include "core/limits.h"
 #include "sdomain_version.h"
 
 #include <csignal>
@@ -40,6 +41,7 @@ const std::vector<option_spec>& global_options() {
         {"assume", "COND", "an assumption such as K>0 or 0<zeta<1 (repeatable)", true},
         {"verify", "", "re-check the answer numerically and report it"},
         {"timeout", "SECONDS", "give up after this long (default 60; 0 = no limit), exit 3"},
+        {"limit", "NAME=N", "raise a size limit: degree (200), exponent (1000), input (100000 characters), nesting (200), number_bits (10^6), parameters (64)", true},
         {"help", "", "show this help"},
     };
     return g;
@@ -188,6 +190,7 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
                 else if (name == "assume") inv.assumptions.push_back(val);
                 else if (name == "verify") inv.verify = inv.out.verify = true;
                 else if (name == "timeout") inv.timeout = parse_timeout(val);
+                else if (name == "limit") core::set_limit(val);
                 continue;
             }
             if (!spec->repeatable && inv.values.count(name))
@@ -237,6 +240,11 @@ bool register_command(command_spec spec) {
 const std::map<std::string, command_spec>& commands() { return registry(); }
 
 int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
+    // --limit holds for this command only (batch lines and Python calls share the process)
+    struct restore_limits {
+        core::engine_limits saved = core::limits();
+        ~restore_limits() { core::limits() = saved; }
+    } restore;
     try {
         return dispatch(argv, out);
     } catch (const input_error& e) {

@@ -4,6 +4,7 @@ target_sources(sdomain_engine PRIVATE
   delta.cpp
   derivation.cpp
   errors.cpp
+  limits.cpp
   numeric_roots.cpp
   parser.cpp
   poly.cpp

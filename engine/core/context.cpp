@@ -1,6 +1,7 @@
 #include "core/context.h"
 
 #include "core/errors.h"
+#include "core/limits.h"
 
 #include <algorithm>
 #include <cctype>
@@ -44,6 +45,10 @@ GiNaC::ex context::parameter(const std::string& name, int column) {
     for (char ch : name)
         ident = ident && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_');
     if (!ident) throw input_error("'" + name + "' is not a name (a letter, then letters, digits or _)", column);
+    if (static_cast<int>(params_.size()) >= limits().parameters)
+        throw unsupported_error("more than " + std::to_string(limits().parameters) + " parameters" +
+                                    raise_hint("parameters"),
+                                column);
     GiNaC::ex sym = GiNaC::realsymbol(name);
     by_name_.emplace(name, sym);
     params_.push_back(sym);

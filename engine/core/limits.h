@@ -1,20 +1,31 @@
 // The documented limits of the engine. Input beyond them is refused with exit status 3
-// and a message naming the limit, instead of running for ever or exhausting memory.
+// and a message naming the limit and how to raise it (`--limit NAME=N` on every command),
+// instead of running for ever or exhausting memory.
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 namespace sdomain::core {
 
-/// Largest degree in s of any polynomial the engine works with.
-constexpr int max_degree = 200;
-/// Largest integer exponent the parser accepts (x^1000).
-constexpr int max_exponent = 1000;
-/// Exact numbers in the input (after powers are computed) have at most this many bits.
-constexpr long max_number_bits = 1000000;
-/// Longest input accepted (characters).
-constexpr std::size_t max_input_length = 100000;
-/// Deepest bracket nesting the parser accepts.
-constexpr int max_nesting = 200;
+/// The process-wide limits (one engine per process: GiNaC is not thread-safe).
+struct engine_limits {
+    int degree = 200;                 ///< largest degree in s of any polynomial
+    int exponent = 1000;              ///< largest integer exponent in the input (x^1000)
+    std::size_t input_length = 100000; ///< longest input, in characters
+    int nesting = 200;                ///< deepest bracket nesting
+    long number_bits = 1000000;       ///< largest exact number computed from the input
+    int parameters = 64;              ///< most distinct parameters in one problem
+};
+
+/// The limits in force (the CLI sets them from --limit for one command and restores them).
+engine_limits& limits();
+
+/// Sets one limit by name (degree, exponent, input, nesting, number_bits, parameters);
+/// throws input_error for an unknown name or a value that is not a positive integer.
+void set_limit(const std::string& assignment);
+
+/// " (raise it with --limit NAME=N)" for the messages that refuse an input.
+std::string raise_hint(const char* name);
 
 } // namespace sdomain::core

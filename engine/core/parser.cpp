@@ -3,6 +3,7 @@
 #include "core/delta.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
+#include "core/limits.h"
 #include "core/radicals.h"
 #include "core/zero_test.h"
 
@@ -170,8 +171,8 @@ private:
     struct depth_guard {
         int& d;
         depth_guard(int& dd, int column) : d(dd) {
-            if (++d > max_nesting)
-                throw unsupported_error("expression nested too deeply (the limit is " + std::to_string(max_nesting) + ")",
+            if (++d > limits().nesting)
+                throw unsupported_error("expression nested too deeply (the limit is " + std::to_string(limits().nesting) + ")" + raise_hint("nesting"),
                                         column);
         }
         ~depth_guard() { --d; }
@@ -252,10 +253,10 @@ private:
             base.value = safely([&] { return GiNaC::pow(base.value, expo.value); }, op.column);
             // (x^a)^b becomes x^(a*b): the limit holds for the combined exponent too
             if (is_a<GiNaC::power>(base.value) && is_a<numeric>(base.value.op(1)) &&
-                GiNaC::abs(ex_to<numeric>(base.value.op(1))) > max_exponent)
+                GiNaC::abs(ex_to<numeric>(base.value.op(1))) > limits().exponent)
                 throw unsupported_error("exponent " + number_text(ex_to<numeric>(base.value.op(1))) +
                                             " (a power of a power) is over the limit " +
-                                            std::to_string(max_exponent),
+                                            std::to_string(limits().exponent) + raise_hint("exponent"),
                                         op.column);
         }
         return base;
@@ -270,22 +271,22 @@ private:
     void check_power(const ex& b, const ex& x, int column) {
         if (is_a<numeric>(x)) {
             const numeric& n = ex_to<numeric>(x);
-            if (n.is_integer() && GiNaC::abs(n) > max_exponent)
+            if (n.is_integer() && GiNaC::abs(n) > limits().exponent)
                 throw unsupported_error("exponent " + std::to_string(n.to_long()) +
-                                            " is over the limit " + std::to_string(max_exponent),
+                                            " is over the limit " + std::to_string(limits().exponent) + raise_hint("exponent"),
                                         column);
-            if (!n.is_integer() && n.is_rational() && n.denom() > max_exponent)
-                throw unsupported_error("exponent denominator over the limit", column);
+            if (!n.is_integer() && n.is_rational() && n.denom() > limits().exponent)
+                throw unsupported_error("exponent denominator over the limit " + std::to_string(limits().exponent) + raise_hint("exponent"), column);
         }
         if (is_rational_number(b) && is_a<numeric>(x) && ex_to<numeric>(x).is_integer()) {
             // exact powers of numbers: bound the size of the result before computing it
             const numeric& q = ex_to<numeric>(b);
             numeric bits = numeric(q.numer().int_length() + q.denom().int_length()) *
                            GiNaC::abs(ex_to<numeric>(x));
-            if (bits > max_number_bits)
+            if (bits > limits().number_bits)
                 throw unsupported_error("the number would have about " + number_text(bits) +
                                             " bits, over the limit of " +
-                                            std::to_string(max_number_bits),
+                                            std::to_string(limits().number_bits) + raise_hint("number_bits"),
                                         column);
         }
         if (b.is_zero() && is_a<numeric>(x) && ex_to<numeric>(x).is_negative())
@@ -538,8 +539,8 @@ private:
 } // namespace
 
 parsed parse(const std::string& text, context& ctx, const parse_options& options) {
-    if (text.size() > max_input_length)
-        throw unsupported_error("input longer than " + std::to_string(max_input_length) + " characters");
+    if (text.size() > limits().input_length)
+        throw unsupported_error("input longer than " + std::to_string(limits().input_length) + " characters" + raise_hint("input"));
     parser p(text, ctx, options);
     return p.run();
 }

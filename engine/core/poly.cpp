@@ -19,9 +19,9 @@ poly poly::from_expr(const ex& e, const ex& x) {
     // product is refused before it is multiplied out.
     if (e.is_polynomial(x)) {
         int d = e.degree(x);
-        if (d > max_degree)
+        if (d > limits().degree)
             throw unsupported_error("degree " + std::to_string(d) + " in " + GiNaC::ex_to<GiNaC::symbol>(x).get_name() +
-                                    " is over the limit of " + std::to_string(max_degree));
+                                    " is over the limit of " + std::to_string(limits().degree) + raise_hint("degree"));
     }
     ex expanded = GiNaC::expand(e);
     if (!expanded.is_polynomial(x)) throw input_error("not a polynomial in " + GiNaC::ex_to<GiNaC::symbol>(x).get_name());

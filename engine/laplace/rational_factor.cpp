@@ -150,9 +150,9 @@ int mult_of(const std::vector<std::pair<qpoly, int>>& fs, const qpoly& f) {
 
 // Polynomials over the degree limit are refused before they are multiplied or factored.
 void check_degree(long d) {
-    if (d > core::max_degree)
+    if (d > core::limits().degree)
         throw unsupported_error("degree " + std::to_string(d) + " in s is over the limit of " +
-                                std::to_string(core::max_degree));
+                                std::to_string(core::limits().degree) + core::raise_hint("degree"));
 }
 
 qfrac add_frac(const qfrac& a, const qfrac& b) {
