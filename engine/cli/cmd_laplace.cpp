@@ -21,7 +21,8 @@ int run_laplace(invocation& inv) {
     laplace::forward_result r =
         laplace::laplace_transform(f, ctx, laplace::builtin_rules(), inv.out.steps);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
-    return emit(inv, render::render_laplace(r, inv.out));
+    if (inv.verify) r.check = laplace::verify_transform(r, ctx);
+    return emit(inv, render::render_laplace(r, inv.out), r.check);
 }
 
 const bool registered = register_command({

@@ -21,7 +21,8 @@ int run_sserror(invocation& inv) {
         throw input_error("sserror has no sampled data: use text, json, latex or markdown");
     response::sserror_result r = response::analyze_sserror(g, h, ctx, inv.out.steps);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
-    return emit(inv, render::render_sserror(r, inv.out));
+    if (inv.verify) r.check = response::verify_sserror(r, ctx);
+    return emit(inv, render::render_sserror(r, inv.out), r.check);
 }
 
 const bool registered = register_command({

@@ -5,6 +5,7 @@ target_sources(sdomain_engine PRIVATE
   derivation.cpp
   errors.cpp
   limits.cpp
+  numeric_eval.cpp
   numeric_roots.cpp
   parser.cpp
   poly.cpp
@@ -25,6 +26,7 @@ sdomain_public_headers(
   errors.h
   expr_util.h
   limits.h
+  numeric_eval.h
   numeric_roots.h
   parser.h
   poly.h

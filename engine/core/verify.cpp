@@ -14,7 +14,7 @@ verification verify_roots(const poly& p, const root_set& roots, double tol) {
         GiNaC::ex z = GiNaC::evalf(r.value);
         GiNaC::ex val = 0, scale = 0, az = GiNaC::abs(z), pw = 1;
         for (const auto& c : p.coeffs()) val = val * z + c;
-        for (int k = 0; k <= p.degree(); ++k) scale += GiNaC::abs(p.coeff(k)) * GiNaC::pow(az, k);
+        for (int k = 0; k <= p.degree(); ++k, pw = pw * az) scale += GiNaC::abs(p.coeff(k)) * pw; // no 0^0
         GiNaC::ex rel = GiNaC::evalf(GiNaC::abs(val) / (scale.is_zero() ? GiNaC::ex(1) : scale));
         if (!GiNaC::is_a<GiNaC::numeric>(rel)) {
             v.passed = false; // symbolic: cannot be checked numerically

@@ -2,6 +2,7 @@
 # inverse by partial fractions, limit theorems, and ODEs.
 target_sources(sdomain_engine PRIVATE
   forward.cpp
+  forward_verify.cpp
   inverse.cpp
   inverse_terms.cpp
   modes.cpp

@@ -7,6 +7,7 @@
 
 #include "core/context.h"
 #include "core/derivation.h"
+#include "core/verification.h"
 #include "laplace/rules.h"
 
 #include <ginac/ginac.h>
@@ -35,6 +36,7 @@ struct forward_result {
     std::vector<std::string> rules_used;
     std::vector<std::string> notes;
     core::derivation steps;
+    core::verification check; ///< --verify
 };
 
 struct forward_case {
@@ -45,6 +47,11 @@ struct forward_case {
 /// L[f(t)]. Throws unsupported_error naming the part of f no rule covers.
 forward_result laplace_transform(const GiNaC::ex& f, const core::context& ctx,
                                  const rule_set& rules = builtin_rules(), bool steps = true);
+
+/// --verify: F(s) against the defining integral of f(t) e^(-st), numerically, at three real
+/// points right of the poles (delta terms exactly); parameters at sample values inside the
+/// assumptions.
+core::verification verify_transform(const forward_result& r, const core::context& ctx);
 
 /// The parse hooks for time functions: diff(EXPR, t[, n]) (diff(DiracDelta(t), t, n) is
 /// DiracDelta(t, n)) and integral(EXPR) (from 0 to t).

@@ -317,6 +317,7 @@ std::string render_laplace(const laplace::forward_result& r, const options& opt)
         }
         j["cases"] = cs;
         j["notes"] = r.notes;
+        put_verification(j, r.check, opt.verify);
         if (opt.steps) j["steps"] = steps_json(r.steps);
         return dump(j);
     }
@@ -346,6 +347,7 @@ std::string render_laplace(const laplace::forward_result& r, const options& opt)
         }
         if (!r.cases.empty()) rep.steps = &r.cases[0].result.steps;
     }
+    if (opt.verify) rep.fields({verification_field(r.check)});
     rep.notes = r.notes;
     return write(rep, opt);
 }

@@ -590,6 +590,7 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
         j["unstable_poles"] = expr_list(r.rhp);
         j["axis_poles"] = expr_list(r.jw);
         j["notes"] = r.notes;
+        put_verification(j, r.check, opt.verify);
         if (opt.steps) j["steps"] = steps_json(r.steps);
         return dump(j);
     }
@@ -625,6 +626,7 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     t.rows.push_back({text_line("unit parabola"), text_line("t^2/2", "t^2/2"),
                       limit_cell(r.equivalent.parabola)});
     rep.add_table(t);
+    if (opt.verify) rep.fields({verification_field(r.check)});
     rep.notes = r.notes;
     rep.steps = &r.steps;
     return write(rep, opt);

@@ -9,6 +9,7 @@ target_sources(sdomain_engine PRIVATE
   signals.cpp
   specs.cpp
   steady_state.cpp
+  steady_state_verify.cpp
   time_response.cpp
   transient.cpp)
 

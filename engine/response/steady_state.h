@@ -13,6 +13,7 @@
 #include "core/context.h"
 #include "core/derivation.h"
 #include "core/poly.h"
+#include "core/verification.h"
 
 #include <ginac/ginac.h>
 
@@ -54,9 +55,14 @@ struct sserror_result {
     std::string stability_reason;
     std::vector<std::string> notes;
     core::derivation steps;
+    core::verification check; ///< --verify
 };
 
 sserror_result analyze_sserror(const GiNaC::ex& G, const GiNaC::ex& H, const core::context& ctx,
                                bool steps = true);
+
+/// --verify: each e_ss as lim s R(s)(1 - T(s)) at 0 from the closed loop itself (exact),
+/// and the stability verdict against numeric roots when there are no parameters.
+core::verification verify_sserror(const sserror_result& r, const core::context& ctx);
 
 } // namespace sdomain::response
