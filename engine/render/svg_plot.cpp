@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <sstream>
@@ -12,6 +13,10 @@ namespace {
 
 const char* palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                          "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+
+// The placeholder for the document's id prefix (replaced by a hash of the document, so
+// that several charts inline in one page - a Jupyter notebook - never share an id).
+const char* const id_mark = "@ID@";
 
 // Plot area inside the canvas.
 struct frame {
@@ -52,6 +57,75 @@ std::string num(double v) {
     return s;
 }
 
+// Full precision for data-* attributes (read back by tests).
+std::string exact_num(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return b;
+}
+
+// Characters of a UTF-8 string (code points).
+double text_length(const std::string& s) {
+    double n = 0;
+    for (unsigned char c : s)
+        if ((c & 0xC0) != 0x80) n += 1;
+    return n;
+}
+
+// A piece of marked-up text: level 0 normal, -1 subscript, +1 superscript.
+struct text_piece {
+    std::string text;
+    int level = 0;
+};
+
+std::vector<text_piece> split_markup(const std::string& s, bool markup) {
+    std::vector<text_piece> out(1);
+    if (!markup) {
+        out[0].text = s;
+        return out;
+    }
+    for (size_t i = 0; i < s.size(); ++i) {
+        if ((s[i] == '_' || s[i] == '^') && i + 1 < s.size() && s[i + 1] == '{') {
+            size_t close = s.find('}', i + 2);
+            if (close != std::string::npos) {
+                out.push_back({s.substr(i + 2, close - i - 2), s[i] == '_' ? -1 : 1});
+                out.push_back({});
+                i = close;
+                continue;
+            }
+        }
+        out.back().text += s[i];
+    }
+    return out;
+}
+
+// Estimated width of text in pixels at font size fs (DejaVu Sans: about 0.6 em a
+// character; sub/superscripts at 80%).
+double text_width(const std::string& s, bool markup, double fs) {
+    double w = 0;
+    for (const auto& p : split_markup(s, markup))
+        w += text_length(p.text) * 0.6 * fs * (p.level == 0 ? 1 : 0.8);
+    return w;
+}
+
+// The SVG content of a text element (escaped, with tspans for the markup).
+std::string text_body(const std::string& s, bool markup, double fs) {
+    auto pieces = split_markup(s, markup);
+    if (pieces.size() == 1) return esc(pieces[0].text);
+    std::string o;
+    double shift = 0; // current baseline offset (pixels, down positive)
+    for (const auto& p : pieces) {
+        if (p.text.empty()) continue;
+        double target = p.level < 0 ? 0.3 * fs : p.level > 0 ? -0.4 * fs : 0;
+        o += "<tspan";
+        if (target != shift) o += " dy=\"" + num(target - shift) + "\"";
+        if (p.level != 0) o += " font-size=\"" + num(0.8 * fs) + "\"";
+        o += ">" + esc(p.text) + "</tspan>";
+        shift = target;
+    }
+    return o;
+}
+
 void data_bounds(const chart& c, double& x0, double& x1, double& y0, double& y1) {
     x0 = y0 = std::numeric_limits<double>::infinity();
     x1 = y1 = -std::numeric_limits<double>::infinity();
@@ -65,8 +139,11 @@ void data_bounds(const chart& c, double& x0, double& x1, double& y0, double& y1)
     for (const auto& cu : c.curves)
         for (auto p : cu.pts) take(p);
     for (const auto& m : c.markers) take(m.at);
-    for (const auto& r : c.regions)
+    for (const auto& r : c.regions) {
         for (auto p : r.outline) take(p);
+        for (const auto& part : r.parts)
+            for (auto p : part) take(p);
+    }
     for (const auto& l : c.lines)
         if (!l.infinite) {
             take(l.a);
@@ -75,12 +152,60 @@ void data_bounds(const chart& c, double& x0, double& x1, double& y0, double& y1)
     if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
 }
 
+// The legend's entries in drawing order, with the colours the elements are drawn in.
+struct legend_entry {
+    std::string label, color, dash;
+    enum { swatch_line, swatch_fill } kind = swatch_line;
+};
+
+struct colours {
+    std::vector<std::string> region, curve;
+};
+
+colours assign_colours(const chart& c) {
+    colours out;
+    size_t k = 0;
+    auto next = [&](const std::string& given) {
+        return given.empty() ? std::string(palette[k++ % 10]) : given;
+    };
+    for (const auto& r : c.regions) out.region.push_back(next(r.color));
+    for (const auto& cu : c.curves) out.curve.push_back(next(cu.color));
+    return out;
+}
+
+std::vector<legend_entry> legend_entries(const chart& c, const colours& col) {
+    std::vector<legend_entry> out;
+    for (size_t i = 0; i < c.regions.size(); ++i)
+        if (!c.regions[i].label.empty())
+            out.push_back({c.regions[i].label, col.region[i], "", legend_entry::swatch_fill});
+    for (const auto& l : c.lines)
+        if (!l.label.empty()) out.push_back({l.label, l.color, l.dash, legend_entry::swatch_line});
+    for (size_t i = 0; i < c.curves.size(); ++i)
+        if (!c.curves[i].label.empty())
+            out.push_back({c.curves[i].label, col.curve[i], c.curves[i].dash, legend_entry::swatch_line});
+    return out;
+}
+
+double legend_width(const chart& c, const std::vector<legend_entry>& entries) {
+    double w = 0;
+    for (const auto& e : entries) w = std::max(w, text_width(e.label, c.markup, 12));
+    return w + 36;
+}
+
+double legend_height(const std::vector<legend_entry>& entries) {
+    return 18.0 * static_cast<double>(entries.size()) + 6;
+}
+
 frame make_frame(const chart& c) {
     frame f;
     f.left = 70;
     f.right = c.width - 20;
     f.top = c.title.empty() ? 20 : 44;
     f.bottom = c.height - 52;
+    if (c.legend == legend_place::outside_right) {
+        auto entries = legend_entries(c, assign_colours(c));
+        if (!entries.empty()) f.right = c.width - 14 - legend_width(c, entries) - 10;
+    }
     resolve_ranges(c, f.xmin, f.xmax, f.ymin, f.ymax);
     if (c.equal_aspect) {
         // widen one range so that one unit is as long on both axes
@@ -114,6 +239,223 @@ bool clip_infinite(const frame& f, point a, point b, point& p, point& q) {
     p = {a.x + t0 * dx, a.y + t0 * dy};
     q = {a.x + t1 * dx, a.y + t1 * dy};
     return true;
+}
+
+struct box {
+    double x0, y0, x1, y1;
+    double overlap(const box& o) const {
+        double w = std::min(x1, o.x1) - std::max(x0, o.x0), h = std::min(y1, o.y1) - std::max(y0, o.y0);
+        return w > 0 && h > 0 ? w * h : 0;
+    }
+    bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+};
+
+// Points of the drawn curves and guide lines in pixels (obstacles for labels and the legend).
+std::vector<point> drawn_points(const chart& c, const frame& f) {
+    std::vector<point> out;
+    auto inside = [&](double x, double y) {
+        return x >= f.left && x <= f.right && y >= f.top && y <= f.bottom;
+    };
+    auto add_segment = [&](point a, point b) {
+        double len = std::hypot(b.x - a.x, b.y - a.y);
+        int n = std::max(1, static_cast<int>(len / 4));
+        for (int k = 0; k <= n; ++k) {
+            double t = static_cast<double>(k) / n;
+            double x = a.x + t * (b.x - a.x), y = a.y + t * (b.y - a.y);
+            if (inside(x, y)) out.push_back({x, y});
+        }
+    };
+    for (const auto& cu : c.curves) {
+        point prev{};
+        bool have = false;
+        for (auto p : cu.pts) {
+            if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+                have = false;
+                continue;
+            }
+            point q{f.px(p.x), f.py(p.y)};
+            if (have && std::abs(q.x) < 1e6 && std::abs(q.y) < 1e6 && std::abs(prev.x) < 1e6 &&
+                std::abs(prev.y) < 1e6)
+                add_segment(prev, q);
+            prev = q;
+            have = true;
+        }
+    }
+    for (const auto& l : c.lines) {
+        point p = l.a, q = l.b;
+        if (l.infinite && !clip_infinite(f, l.a, l.b, p, q)) continue;
+        add_segment({f.px(p.x), f.py(p.y)}, {f.px(q.x), f.py(q.y)});
+    }
+    return out;
+}
+
+// The legend's box in pixels (x0 < 0 when there is no legend).
+box legend_box(const chart& c, const frame& f, const std::vector<legend_entry>& entries,
+               const std::vector<point>& drawn) {
+    if (entries.empty()) return {-1, -1, -1, -1};
+    double w = legend_width(c, entries), h = legend_height(entries);
+    auto corner = [&](legend_place p) -> box {
+        switch (p) {
+        case legend_place::top_left: return {f.left + 8, f.top + 8, f.left + 8 + w, f.top + 8 + h};
+        case legend_place::bottom_right:
+            return {f.right - 8 - w, f.bottom - 8 - h, f.right - 8, f.bottom - 8};
+        case legend_place::bottom_left:
+            return {f.left + 8, f.bottom - 8 - h, f.left + 8 + w, f.bottom - 8};
+        case legend_place::outside_right:
+            return {c.width - 14 - w, f.top, c.width - 14, f.top + h};
+        default: return {f.right - 8 - w, f.top + 8, f.right - 8, f.top + 8 + h};
+        }
+    };
+    if (c.legend != legend_place::automatic) return corner(c.legend);
+    box best = corner(legend_place::top_right);
+    double best_score = std::numeric_limits<double>::infinity();
+    for (legend_place p : {legend_place::top_right, legend_place::top_left, legend_place::bottom_right,
+                           legend_place::bottom_left}) {
+        box b = corner(p);
+        double score = 0;
+        for (const auto& q : drawn) score += b.contains(q.x, q.y) ? 1 : 0;
+        for (const auto& m : c.markers)
+            if (std::isfinite(m.at.x) && std::isfinite(m.at.y) && b.contains(f.px(m.at.x), f.py(m.at.y)))
+                score += 20;
+        if (score < best_score) {
+            best_score = score;
+            best = b;
+        }
+    }
+    return best;
+}
+
+std::string attributes(const meta& m) {
+    std::string o;
+    if (!m.role.empty()) o += " data-role=\"" + esc(m.role) + "\"";
+    if (!m.name.empty()) o += " data-name=\"" + esc(m.name) + "\"";
+    return o;
+}
+
+// Label placement on a frame (shared by place_marker_labels and to_svg).
+std::vector<placed_label> place_labels(const chart& c, const frame& f, const box& legend,
+                                       const std::vector<point>& drawn) {
+    const double fs = 11;
+    std::vector<placed_label> out(c.markers.size());
+    std::vector<box> taken;
+    if (legend.x0 >= 0) taken.push_back(legend);
+    for (const auto& n : c.notes) {
+        if (!std::isfinite(n.at.x) || !std::isfinite(n.at.y)) continue;
+        double x = f.px(n.at.x), y = f.py(n.at.y), w = text_width(n.text, c.markup, n.size);
+        double x0 = n.anchor == "middle" ? x - w / 2 : n.anchor == "end" ? x - w : x;
+        taken.push_back({x0, y - 0.8 * n.size, x0 + w, y + 0.25 * n.size});
+    }
+    std::vector<box> symbols;
+    for (const auto& m : c.markers) {
+        if (!std::isfinite(m.at.x) || !std::isfinite(m.at.y)) continue;
+        double x = f.px(m.at.x), y = f.py(m.at.y), r = m.size + 1;
+        symbols.push_back({x - r, y - r, x + r, y + r});
+    }
+    for (size_t i = 0; i < c.markers.size(); ++i) {
+        const marker& m = c.markers[i];
+        placed_label& pl = out[i];
+        if (m.label.empty() || !std::isfinite(m.at.x) || !std::isfinite(m.at.y)) continue;
+        double x = f.px(m.at.x), y = f.py(m.at.y), r = m.size;
+        double w = text_width(m.label, c.markup, fs), asc = 0.8 * fs, desc = 0.25 * fs;
+        auto make = [&](double dx, double dy, const char* anchor) {
+            placed_label p;
+            p.x = x + dx;
+            p.y = y + dy;
+            p.anchor = anchor;
+            double x0 = p.anchor == "middle" ? p.x - w / 2 : p.anchor == "end" ? p.x - w : p.x;
+            p.box_x0 = x0;
+            p.box_x1 = x0 + w;
+            p.box_y0 = p.y - asc;
+            p.box_y1 = p.y + desc;
+            return p;
+        };
+        if (!c.place_labels) {
+            pl = make(r + 3, -r - 2, "start");
+            continue;
+        }
+        std::vector<placed_label> cand;
+        for (double ring : {1.0, 2.2, 3.6}) {
+            double d = (r + 3) * ring, e = (r + 2) * ring;
+            cand.push_back(make(d, -e, "start"));
+            cand.push_back(make(d, e + asc, "start"));
+            cand.push_back(make(-d, -e, "end"));
+            cand.push_back(make(-d, e + asc, "end"));
+            cand.push_back(make(d + 1, asc / 2 - 1, "start"));
+            cand.push_back(make(-d - 1, asc / 2 - 1, "end"));
+            cand.push_back(make(0, -e - 2, "middle"));
+            cand.push_back(make(0, e + asc + 2, "middle"));
+        }
+        double best = std::numeric_limits<double>::infinity();
+        for (size_t k = 0; k < cand.size(); ++k) {
+            const placed_label& p = cand[k];
+            box b{p.box_x0 - 1, p.box_y0 - 1, p.box_x1 + 1, p.box_y1 + 1};
+            double score = 0.01 * static_cast<double>(k);
+            if (b.x0 < f.left || b.x1 > f.right || b.y0 < f.top || b.y1 > f.bottom) score += 1000;
+            if (b.x0 < 0 || b.x1 > c.width || b.y0 < 0 || b.y1 > c.height) score += 100000;
+            for (const auto& t : taken) score += 10 * t.overlap(b);
+            for (size_t s = 0; s < symbols.size(); ++s) score += 5 * symbols[s].overlap(b);
+            for (const auto& q : drawn) score += b.contains(q.x, q.y) ? 6 : 0;
+            if (score < best) {
+                best = score;
+                pl = p;
+            }
+        }
+        taken.push_back({pl.box_x0, pl.box_y0, pl.box_x1, pl.box_y1});
+    }
+    return out;
+}
+
+// Arrow heads along a curve drawn as runs of pixel points, at fractions of its drawn
+// length (the gaps between runs do not count).
+void draw_arrows(std::ostringstream& o, const std::vector<std::vector<point>>& runs,
+                 const std::vector<double>& at, const std::string& col, double width) {
+    std::vector<double> run_len;
+    double total = 0;
+    for (const auto& r : runs) {
+        double l = 0;
+        for (size_t i = 1; i < r.size(); ++i) l += std::hypot(r[i].x - r[i - 1].x, r[i].y - r[i - 1].y);
+        run_len.push_back(l);
+        total += l;
+    }
+    if (!(total > 0)) return;
+    double len = 6 + 2 * width, half = 2.5 + width;
+    for (double frac : at) {
+        if (!(frac > 0 && frac < 1)) continue;
+        double target = frac * total;
+        size_t k = 0;
+        while (k + 1 < runs.size() && target > run_len[k]) target -= run_len[k++];
+        const auto& px = runs[k];
+        if (px.size() < 2) continue;
+        std::vector<double> cum(px.size(), 0);
+        for (size_t i = 1; i < px.size(); ++i)
+            cum[i] = cum[i - 1] + std::hypot(px[i].x - px[i - 1].x, px[i].y - px[i - 1].y);
+        size_t i = 1;
+        while (i + 1 < px.size() && cum[i] < target) ++i;
+        // direction over a few pixels around the point (robust on fine polylines)
+        size_t a = i - 1, b = i;
+        while (a > 0 && cum[i] - cum[a] < 6) --a;
+        while (b + 1 < px.size() && cum[b] - cum[i - 1] < 6) ++b;
+        double dx = px[b].x - px[a].x, dy = px[b].y - px[a].y, d = std::hypot(dx, dy);
+        if (!(d > 0)) continue;
+        dx /= d;
+        dy /= d;
+        double seg = cum[i] - cum[i - 1], t = seg > 0 ? (target - cum[i - 1]) / seg : 0;
+        t = std::min(1.0, std::max(0.0, t));
+        double x = px[i - 1].x + t * (px[i].x - px[i - 1].x), y = px[i - 1].y + t * (px[i].y - px[i - 1].y);
+        double tx = x + dx * len / 2, ty = y + dy * len / 2, bx = x - dx * len / 2, by = y - dy * len / 2;
+        o << "<path class=\"arrow\" d=\"M" << num(tx) << "," << num(ty) << " L" << num(bx - dy * half) << ","
+          << num(by + dx * half) << " L" << num(bx + dy * half) << "," << num(by - dx * half)
+          << " z\" fill=\"" << col << "\"/>\n";
+    }
+}
+
+uint64_t fnv1a(const std::string& s) {
+    uint64_t h = 1469598103934665603ULL;
+    for (unsigned char ch : s) {
+        h ^= ch;
+        h *= 1099511628211ULL;
+    }
+    return h;
 }
 
 } // namespace
@@ -169,20 +511,38 @@ point to_pixel(const chart& c, point p) {
     return {f.px(p.x), f.py(p.y)};
 }
 
+plot_area area_of(const chart& c) {
+    frame f = make_frame(c);
+    return {f.left, f.top, f.right, f.bottom, f.xmin, f.xmax, f.ymin, f.ymax};
+}
+
+std::string plain_text(const chart& c, const std::string& s) {
+    std::string o;
+    for (const auto& p : split_markup(s, c.markup)) o += p.text;
+    return o;
+}
+
+std::vector<placed_label> place_marker_labels(const chart& c) {
+    frame f = make_frame(c);
+    colours col = assign_colours(c);
+    auto entries = legend_entries(c, col);
+    auto drawn = drawn_points(c, f);
+    return place_labels(c, f, legend_box(c, f, entries, drawn), drawn);
+}
+
 std::string to_svg(const chart& c) {
     frame f = make_frame(c);
+    colours col = assign_colours(c);
+    auto entries = legend_entries(c, col);
+    auto drawn = drawn_points(c, f);
+    box lbox = legend_box(c, f, entries, drawn);
+    auto labels = place_labels(c, f, lbox, drawn);
+    const std::string id = id_mark;
+
     std::ostringstream o;
-    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(c.width) << "\" height=\"" << num(c.height)
-      << "\" viewBox=\"0 0 " << num(c.width) << " " << num(c.height)
-      << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
-    o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    o << "<defs><clipPath id=\"plot\"><rect x=\"" << num(f.left) << "\" y=\"" << num(f.top) << "\" width=\""
-      << num(f.right - f.left) << "\" height=\"" << num(f.bottom - f.top) << "\"/></clipPath>"
-      << "<marker id=\"arrow\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"7\" markerHeight=\"7\" "
-         "orient=\"auto-start-reverse\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"context-stroke\"/></marker></defs>\n";
     if (!c.title.empty())
         o << "<text class=\"title\" x=\"" << num(c.width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
-          << esc(c.title) << "</text>\n";
+          << text_body(c.title, c.markup, 15) << "</text>\n";
 
     // grid and ticks
     auto xt = nice_ticks(f.xmin, f.xmax, 8), yt = nice_ticks(f.ymin, f.ymax, 6);
@@ -197,6 +557,30 @@ std::string to_svg(const chart& c) {
               << num(f.py(y)) << "\"/>\n";
     }
     o << "</g>\n";
+    o << "<g clip-path=\"url(#" << id << "plot)\">\n";
+    for (size_t i = 0; i < c.regions.size(); ++i) {
+        const auto& r = c.regions[i];
+        if (r.parts.empty()) {
+            o << "<polygon class=\"region\"" << attributes(r.info) << " points=\"";
+            for (auto p : r.outline) o << num(f.px(p.x)) << "," << num(f.py(p.y)) << " ";
+            o << "\"";
+        } else {
+            o << "<path class=\"region\"" << attributes(r.info) << " d=\"";
+            auto poly = [&](const std::vector<point>& pts) {
+                for (size_t k = 0; k < pts.size(); ++k)
+                    o << (k == 0 ? "M" : "L") << num(f.px(pts[k].x)) << "," << num(f.py(pts[k].y)) << " ";
+                if (!pts.empty()) o << "Z ";
+            };
+            poly(r.outline);
+            for (const auto& part : r.parts) poly(part);
+            o << "\" fill-rule=\"nonzero\"";
+        }
+        o << " fill=\"" << col.region[i] << "\" fill-opacity=\"" << num(r.opacity) << "\"";
+        if (r.stroke.empty()) o << " stroke=\"none\"";
+        else o << " stroke=\"" << r.stroke << "\" stroke-width=\"1\"";
+        o << "/>\n";
+    }
+    o << "</g>\n";
     // zero axes inside the range
     o << "<g class=\"axes\" stroke=\"#555\" stroke-width=\"1\">\n";
     if (f.ymin < 0 && f.ymax > 0)
@@ -205,8 +589,10 @@ std::string to_svg(const chart& c) {
     if (f.xmin < 0 && f.xmax > 0)
         o << "<line x1=\"" << num(f.px(0)) << "\" y1=\"" << num(f.top) << "\" x2=\"" << num(f.px(0)) << "\" y2=\""
           << num(f.bottom) << "\"/>\n";
-    o << "<rect x=\"" << num(f.left) << "\" y=\"" << num(f.top) << "\" width=\"" << num(f.right - f.left)
-      << "\" height=\"" << num(f.bottom - f.top) << "\" fill=\"none\"/>\n</g>\n";
+    o << "<rect class=\"frame\" x=\"" << num(f.left) << "\" y=\"" << num(f.top) << "\" width=\""
+      << num(f.right - f.left) << "\" height=\"" << num(f.bottom - f.top) << "\" fill=\"none\" data-xmin=\""
+      << exact_num(f.xmin) << "\" data-xmax=\"" << exact_num(f.xmax) << "\" data-ymin=\"" << exact_num(f.ymin)
+      << "\" data-ymax=\"" << exact_num(f.ymax) << "\"/>\n</g>\n";
     o << "<g class=\"ticks\" fill=\"#333\">\n";
     for (double x : xt)
         o << "<text x=\"" << num(f.px(x)) << "\" y=\"" << num(f.bottom + 16) << "\" text-anchor=\"middle\">"
@@ -217,35 +603,23 @@ std::string to_svg(const chart& c) {
     o << "</g>\n";
     if (!c.xlabel.empty())
         o << "<text class=\"xlabel\" x=\"" << num((f.left + f.right) / 2) << "\" y=\"" << num(c.height - 14)
-          << "\" text-anchor=\"middle\">" << esc(c.xlabel) << "</text>\n";
+          << "\" text-anchor=\"middle\">" << text_body(c.xlabel, c.markup, 12) << "</text>\n";
     if (!c.ylabel.empty())
         o << "<text class=\"ylabel\" transform=\"translate(16," << num((f.top + f.bottom) / 2)
-          << ") rotate(-90)\" text-anchor=\"middle\">" << esc(c.ylabel) << "</text>\n";
+          << ") rotate(-90)\" text-anchor=\"middle\">" << text_body(c.ylabel, c.markup, 12) << "</text>\n";
 
-    o << "<g clip-path=\"url(#plot)\">\n";
-    size_t colour = 0;
-    auto next_colour = [&](const std::string& given) {
-        return given.empty() ? std::string(palette[colour++ % 10]) : given;
-    };
-    std::vector<std::pair<std::string, std::string>> legend; // label, colour
-    for (const auto& r : c.regions) {
-        std::string col = next_colour(r.color);
-        o << "<polygon class=\"region\" points=\"";
-        for (auto p : r.outline) o << num(f.px(p.x)) << "," << num(f.py(p.y)) << " ";
-        o << "\" fill=\"" << col << "\" fill-opacity=\"" << num(r.opacity) << "\" stroke=\"none\"/>\n";
-        if (!r.label.empty()) legend.emplace_back(r.label, col);
-    }
+    o << "<g clip-path=\"url(#" << id << "plot)\">\n";
     for (const auto& l : c.lines) {
         point p = l.a, q = l.b;
         if (l.infinite && !clip_infinite(f, l.a, l.b, p, q)) continue;
-        o << "<line class=\"guide\" x1=\"" << num(f.px(p.x)) << "\" y1=\"" << num(f.py(p.y)) << "\" x2=\""
-          << num(f.px(q.x)) << "\" y2=\"" << num(f.py(q.y)) << "\" stroke=\"" << l.color << "\" stroke-width=\"1.2\"";
+        o << "<line class=\"guide\"" << attributes(l.info) << " x1=\"" << num(f.px(p.x)) << "\" y1=\""
+          << num(f.py(p.y)) << "\" x2=\"" << num(f.px(q.x)) << "\" y2=\"" << num(f.py(q.y)) << "\" stroke=\""
+          << l.color << "\" stroke-width=\"" << num(l.width) << "\"";
         if (!l.dash.empty()) o << " stroke-dasharray=\"" << l.dash << "\"";
         o << "/>\n";
-        if (!l.label.empty()) legend.emplace_back(l.label, l.color);
     }
-    for (const auto& cu : c.curves) {
-        std::string col = next_colour(cu.color);
+    for (size_t i = 0; i < c.curves.size(); ++i) {
+        const auto& cu = c.curves[i];
         // split at non-finite points
         std::vector<std::vector<point>> runs(1);
         for (auto p : cu.pts) {
@@ -255,72 +629,128 @@ std::string to_svg(const chart& c) {
             }
             runs.back().push_back(p);
         }
+        std::vector<std::vector<point>> run_px;
         for (size_t k = 0; k < runs.size(); ++k) {
             if (runs[k].size() < 2) continue;
-            o << "<polyline class=\"curve\" fill=\"none\" stroke=\"" << col << "\" stroke-width=\"" << num(cu.width)
-              << "\" stroke-linejoin=\"round\"";
+            o << "<polyline class=\"curve\"" << attributes(cu.info) << " fill=\"none\" stroke=\"" << col.curve[i]
+              << "\" stroke-width=\"" << num(cu.width) << "\" stroke-linejoin=\"round\"";
             if (!cu.dash.empty()) o << " stroke-dasharray=\"" << cu.dash << "\"";
-            if (cu.arrow && k + 1 == runs.size()) o << " marker-end=\"url(#arrow)\"";
+            if (cu.arrow && k + 1 == runs.size()) o << " marker-end=\"url(#" << id << "arrow)\"";
             o << " points=\"";
             for (auto p : runs[k]) o << num(f.px(p.x)) << "," << num(f.py(p.y)) << " ";
             o << "\"/>\n";
+            run_px.emplace_back();
+            for (auto p : runs[k]) run_px.back().push_back({f.px(p.x), f.py(p.y)});
         }
-        if (!cu.label.empty()) legend.emplace_back(cu.label, col);
+        if (!cu.arrows_at.empty()) draw_arrows(o, run_px, cu.arrows_at, col.curve[i], cu.width);
     }
     o << "</g>\n<g class=\"markers\">\n";
-    for (const auto& m : c.markers) {
+    for (size_t i = 0; i < c.markers.size(); ++i) {
+        const marker& m = c.markers[i];
         if (!std::isfinite(m.at.x) || !std::isfinite(m.at.y)) continue;
         double x = f.px(m.at.x), y = f.py(m.at.y), r = m.size;
-        std::string col = m.color.empty() ? "#222" : m.color;
+        std::string mc = m.color.empty() ? "#222" : m.color;
+        std::string data = attributes(m.info) + " data-x=\"" + exact_num(m.at.x) + "\" data-y=\"" + exact_num(m.at.y) + "\"";
         switch (m.shape) {
         case marker::dot:
-            o << "<circle class=\"marker\" cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"" << num(r * 0.7)
-              << "\" fill=\"" << col << "\"/>\n";
+            o << "<circle class=\"marker\"" << data << " cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\""
+              << num(r * 0.7) << "\" fill=\"" << mc << "\"/>\n";
             break;
         case marker::circle:
-            o << "<circle class=\"marker\" cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"" << num(r)
-              << "\" fill=\"white\" stroke=\"" << col << "\" stroke-width=\"1.8\"/>\n";
+            o << "<circle class=\"marker\"" << data << " cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\""
+              << num(r) << "\" fill=\"white\" stroke=\"" << mc << "\" stroke-width=\"1.8\"/>\n";
             break;
         case marker::cross:
-            o << "<path class=\"marker\" d=\"M" << num(x - r) << "," << num(y - r) << " L" << num(x + r) << ","
-              << num(y + r) << " M" << num(x - r) << "," << num(y + r) << " L" << num(x + r) << "," << num(y - r)
-              << "\" stroke=\"" << col << "\" stroke-width=\"2\"/>\n";
+            o << "<path class=\"marker\"" << data << " d=\"M" << num(x - r) << "," << num(y - r) << " L"
+              << num(x + r) << "," << num(y + r) << " M" << num(x - r) << "," << num(y + r) << " L" << num(x + r)
+              << "," << num(y - r) << "\" stroke=\"" << mc << "\" stroke-width=\"2\"/>\n";
             break;
         case marker::square:
-            o << "<rect class=\"marker\" x=\"" << num(x - r) << "\" y=\"" << num(y - r) << "\" width=\""
-              << num(2 * r) << "\" height=\"" << num(2 * r) << "\" fill=\"" << col << "\"/>\n";
+            o << "<rect class=\"marker\"" << data << " x=\"" << num(x - r) << "\" y=\"" << num(y - r)
+              << "\" width=\"" << num(2 * r) << "\" height=\"" << num(2 * r) << "\" fill=\"" << mc << "\"/>\n";
             break;
         case marker::diamond:
-            o << "<path class=\"marker\" d=\"M" << num(x) << "," << num(y - r) << " L" << num(x + r) << "," << num(y)
-              << " L" << num(x) << "," << num(y + r) << " L" << num(x - r) << "," << num(y) << " z\" fill=\"" << col
-              << "\"/>\n";
+            o << "<path class=\"marker\"" << data << " d=\"M" << num(x) << "," << num(y - r) << " L" << num(x + r)
+              << "," << num(y) << " L" << num(x) << "," << num(y + r) << " L" << num(x - r) << "," << num(y)
+              << " z\" fill=\"" << mc << "\"/>\n";
             break;
         }
-        if (!m.label.empty())
-            o << "<text class=\"marker-label\" x=\"" << num(x + r + 3) << "\" y=\"" << num(y - r - 2)
-              << "\" fill=\"" << col << "\" font-size=\"11\">" << esc(m.label) << "</text>\n";
+    }
+    for (size_t i = 0; i < c.markers.size(); ++i) {
+        const marker& m = c.markers[i];
+        if (m.label.empty() || !std::isfinite(m.at.x) || !std::isfinite(m.at.y)) continue;
+        const placed_label& pl = labels[i];
+        std::string mc = m.color.empty() ? "#222" : m.color;
+        std::string pos = " x=\"" + num(pl.x) + "\" y=\"" + num(pl.y) + "\"";
+        if (pl.anchor != "start") pos += " text-anchor=\"" + pl.anchor + "\"";
+        std::string body = text_body(m.label, c.markup, 11);
+        if (c.place_labels)
+            o << "<text" << pos << " fill=\"white\" stroke=\"white\" stroke-width=\"3\" stroke-linejoin=\"round\" "
+                 "font-size=\"11\">"
+              << body << "</text>\n";
+        o << "<text class=\"marker-label\"" << attributes(m.info) << pos << " fill=\"" << mc
+          << "\" font-size=\"11\">" << body << "</text>\n";
     }
     o << "</g>\n";
-    for (const auto& n : c.notes)
-        o << "<text class=\"note\" x=\"" << num(f.px(n.at.x)) << "\" y=\"" << num(f.py(n.at.y)) << "\" text-anchor=\""
-          << n.anchor << "\" fill=\"" << n.color << "\" font-size=\"11\">" << esc(n.text) << "</text>\n";
-    if (!legend.empty()) {
-        double w = 0;
-        for (const auto& [label, col] : legend) w = std::max(w, 7.0 * static_cast<double>(label.size()));
-        double x = f.right - w - 40, y = f.top + 8;
-        o << "<g class=\"legend\"><rect x=\"" << num(x) << "\" y=\"" << num(y) << "\" width=\"" << num(w + 34)
-          << "\" height=\"" << num(18.0 * static_cast<double>(legend.size()) + 6)
+    for (const auto& n : c.notes) {
+        if (!std::isfinite(n.at.x) || !std::isfinite(n.at.y)) continue;
+        std::string pos = " x=\"" + num(f.px(n.at.x)) + "\" y=\"" + num(f.py(n.at.y)) + "\" text-anchor=\"" +
+                          n.anchor + "\" font-size=\"" + num(n.size) + "\"";
+        std::string body = text_body(n.text, c.markup, n.size);
+        if (n.halo)
+            o << "<text" << pos << " fill=\"white\" stroke=\"white\" stroke-width=\"3\" stroke-linejoin=\"round\">"
+              << body << "</text>\n";
+        o << "<text class=\"note\"" << attributes(n.info) << pos << " fill=\"" << n.color << "\">" << body
+          << "</text>\n";
+    }
+    if (!entries.empty()) {
+        double x = lbox.x0, y = lbox.y0;
+        o << "<g class=\"legend\"><rect x=\"" << num(x) << "\" y=\"" << num(y) << "\" width=\""
+          << num(lbox.x1 - lbox.x0) << "\" height=\"" << num(lbox.y1 - lbox.y0)
           << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#ccc\"/>\n";
-        for (size_t i = 0; i < legend.size(); ++i) {
+        for (size_t i = 0; i < entries.size(); ++i) {
             double yy = y + 15 + 18.0 * static_cast<double>(i);
-            o << "<line x1=\"" << num(x + 6) << "\" y1=\"" << num(yy - 4) << "\" x2=\"" << num(x + 24) << "\" y2=\""
-              << num(yy - 4) << "\" stroke=\"" << legend[i].second << "\" stroke-width=\"3\"/>"
-              << "<text x=\"" << num(x + 28) << "\" y=\"" << num(yy) << "\">" << esc(legend[i].first) << "</text>\n";
+            const auto& e = entries[i];
+            if (e.kind == legend_entry::swatch_fill)
+                o << "<rect x=\"" << num(x + 6) << "\" y=\"" << num(yy - 10) << "\" width=\"18\" height=\"11\" fill=\""
+                  << e.color << "\" fill-opacity=\"0.45\" stroke=\"" << e.color << "\"/>";
+            else {
+                o << "<line x1=\"" << num(x + 6) << "\" y1=\"" << num(yy - 4) << "\" x2=\"" << num(x + 24)
+                  << "\" y2=\"" << num(yy - 4) << "\" stroke=\"" << e.color << "\" stroke-width=\"3\"";
+                if (!e.dash.empty()) o << " stroke-dasharray=\"" << e.dash << "\"";
+                o << "/>";
+            }
+            o << "<text x=\"" << num(x + 30) << "\" y=\"" << num(yy) << "\">" << text_body(e.label, c.markup, 12)
+              << "</text>\n";
         }
         o << "</g>\n";
     }
-    o << "</svg>\n";
-    return o.str();
+    std::string body = o.str();
+
+    std::ostringstream head;
+    head << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(c.width) << "\" height=\"" << num(c.height)
+         << "\" viewBox=\"0 0 " << num(c.width) << " " << num(c.height)
+         << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
+    head << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    head << "<defs><clipPath id=\"" << id << "plot\"><rect x=\"" << num(f.left) << "\" y=\"" << num(f.top)
+         << "\" width=\"" << num(f.right - f.left) << "\" height=\"" << num(f.bottom - f.top) << "\"/></clipPath>"
+         << "<marker id=\"" << id
+         << "arrow\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"7\" markerHeight=\"7\" "
+            "orient=\"auto-start-reverse\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"context-stroke\"/></marker></defs>\n";
+    std::string doc = head.str() + body + "</svg>\n";
+    char prefix[24];
+    std::snprintf(prefix, sizeof prefix, "sd%08llx-", static_cast<unsigned long long>(fnv1a(doc) & 0xffffffffULL));
+    std::string out;
+    out.reserve(doc.size() + 64);
+    size_t pos = 0, m;
+    const size_t mark_len = std::char_traits<char>::length(id_mark);
+    while ((m = doc.find(id_mark, pos)) != std::string::npos) {
+        out.append(doc, pos, m - pos);
+        out += prefix;
+        pos = m + mark_len;
+    }
+    out.append(doc, pos, std::string::npos);
+    return out;
 }
 
 } // namespace sdomain::render::svg

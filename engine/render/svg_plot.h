@@ -5,12 +5,23 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sdomain::render::svg {
 
 struct point {
     double x = 0, y = 0;
+};
+
+/// What a drawn element stands for: not drawn itself, but written as data-role /
+/// data-name attributes (so a test can find "the tp marker" in the SVG) and used by the
+/// plot JSON (values such as {"t", 1.81}, exact forms such as {"t", "pi*sqrt(3)/3"}).
+struct meta {
+    std::string role; ///< e.g. "response", "spec", "pole", "boundary"
+    std::string name; ///< e.g. "tp", "K1=0"
+    std::vector<std::pair<std::string, double>> values;
+    std::vector<std::pair<std::string, std::string>> exact;
 };
 
 struct curve {
@@ -20,6 +31,10 @@ struct curve {
     double width = 2;
     std::string dash;         ///< SVG dasharray, e.g. "6 4"
     bool arrow = false;       ///< an arrow head at the last point
+    /// Arrow heads along the curve, at these fractions (0..1) of its length (drawn as
+    /// filled triangles in the curve's colour: direction of increasing parameter).
+    std::vector<double> arrows_at;
+    meta info;
 };
 
 struct marker {
@@ -28,13 +43,19 @@ struct marker {
     std::string label;        ///< text next to the marker
     std::string color;
     double size = 5;
+    meta info;
 };
 
 struct region {
     std::vector<point> outline; ///< closed polygon
+    /// More polygons filled as part of the same element (one path: cells that share an
+    /// edge are composited once, without seams).
+    std::vector<std::vector<point>> parts;
     std::string color;
     double opacity = 0.25;
     std::string label;
+    std::string stroke;        ///< outline colour (empty: none)
+    meta info;
 };
 
 struct line {
@@ -43,6 +64,8 @@ struct line {
     std::string color = "#888";
     std::string dash = "4 4";
     std::string label;
+    double width = 1.2;
+    meta info;
 };
 
 struct text_note {
@@ -50,6 +73,19 @@ struct text_note {
     std::string text;
     std::string anchor = "start"; ///< start | middle | end
     std::string color = "#333";
+    double size = 11;
+    bool halo = false; ///< a white outline behind the text (readable over curves)
+    meta info;
+};
+
+/// Where the legend goes.
+enum class legend_place {
+    top_right,    ///< inside the plot area (the default)
+    top_left,
+    bottom_right,
+    bottom_left,
+    automatic,    ///< the inside corner that covers the fewest drawn points
+    outside_right ///< right of the plot area (the plot area narrows to make room)
 };
 
 struct chart {
@@ -59,6 +95,12 @@ struct chart {
     double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
     bool equal_aspect = false; ///< same scale on both axes (s-plane pictures)
     bool grid = true;
+    legend_place legend = legend_place::top_right;
+    /// Place marker labels where they overlap nothing (other labels, markers, the legend,
+    /// curves) and stay inside the plot area; otherwise they go up and right of the marker.
+    bool place_labels = false;
+    /// Text markup: "t_{r}" is drawn with r as a subscript, "s^{2}" as a superscript.
+    bool markup = false;
     std::vector<region> regions;
     std::vector<line> lines;
     std::vector<curve> curves;
@@ -79,5 +121,25 @@ std::string to_svg(const chart& c);
 
 /// Pixel position of a data point in the drawn chart (for tests of what is drawn).
 point to_pixel(const chart& c, point p);
+
+/// The plot area in pixels and the data ranges it shows (after equal aspect and the room
+/// an outside legend takes).
+struct plot_area {
+    double left = 0, top = 0, right = 0, bottom = 0;
+    double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+};
+plot_area area_of(const chart& c);
+
+/// A placed marker label (pixels; y is the text baseline) - what to_svg draws.
+struct placed_label {
+    double x = 0, y = 0;
+    std::string anchor = "start";
+    double box_x0 = 0, box_y0 = 0, box_x1 = 0, box_y1 = 0; ///< its estimated extent
+};
+/// The positions of the marker labels (one per marker; empty label: zero box).
+std::vector<placed_label> place_marker_labels(const chart& c);
+
+/// Text as shown (markup removed when c.markup): for width estimates and tests.
+std::string plain_text(const chart& c, const std::string& s);
 
 } // namespace sdomain::render::svg
