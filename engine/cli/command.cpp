@@ -155,6 +155,7 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
     bool stdin_used = false;
     for (size_t i = 1; i < argv.size(); ++i) {
         std::string a = argv[i];
+        if (a == "-o" && find_option(cmd.options, "o")) a = "--o"; // the one short option (plot -o FILE)
         if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
             std::string name = a.substr(2), val;
             bool inline_value = false;

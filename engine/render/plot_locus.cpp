@@ -45,7 +45,7 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
     fig.systems.push_back(sf);
 
     // asymptotes: rays from the centroid
-    if (r.asymptotes.count > 0) {
+    if (r.asymptotes.count > 1) { // one asymptote is the negative (or positive) real axis itself
         double far = 8 * std::max(view.width(), view.height());
         double sx = r.asymptotes.centroid_value;
         for (size_t k = 0; k < r.asymptotes.angle_values.size(); ++k) {

@@ -43,7 +43,8 @@ figure pzmap_figure(const std::vector<pzmap_system>& systems, const pzmap_option
     c.equal_aspect = true;
     c.place_labels = true;
     c.markup = true;
-    c.legend = svg::legend_place::automatic;
+    c.legend = systems.size() > 1 ? svg::legend_place::outside_right : svg::legend_place::automatic;
+    if (systems.size() > 1) c.width = 800;
 
     double xmin = 0, xmax = 0, ymax = 0;
     std::vector<std::vector<located>> poles, zeros;

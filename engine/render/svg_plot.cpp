@@ -120,7 +120,11 @@ std::string text_body(const std::string& s, bool markup, double fs) {
         o += "<tspan";
         if (target != shift) o += " dy=\"" + num(target - shift) + "\"";
         if (p.level != 0) o += " font-size=\"" + num(0.8 * fs) + "\"";
-        o += ">" + esc(p.text) + "</tspan>";
+        // spaces at a tspan's ends are dropped by some renderers (librsvg): keep them
+        std::string t = esc(p.text);
+        if (!t.empty() && t.front() == ' ') t = "&#160;" + t.substr(1);
+        if (!t.empty() && t.back() == ' ') t = t.substr(0, t.size() - 1) + "&#160;";
+        o += ">" + t + "</tspan>";
         shift = target;
     }
     return o;
@@ -546,6 +550,7 @@ std::string to_svg(const chart& c) {
 
     // grid and ticks
     auto xt = nice_ticks(f.xmin, f.xmax, 8), yt = nice_ticks(f.ymin, f.ymax, 6);
+    if (!c.y_ticks) yt.clear();
     double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
     o << "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">\n";
     if (c.grid) {

@@ -95,6 +95,7 @@ struct chart {
     double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
     bool equal_aspect = false; ///< same scale on both axes (s-plane pictures)
     bool grid = true;
+    bool y_ticks = true; ///< false: no ticks on the vertical axis (a gain axis has no y)
     legend_place legend = legend_place::top_right;
     /// Place marker labels where they overlap nothing (other labels, markers, the legend,
     /// curves) and stay inside the plot area; otherwise they go up and right of the marker.
