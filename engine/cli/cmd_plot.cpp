@@ -33,10 +33,12 @@ const char* const kinds = "step, impulse, ramp, pzmap, locus, region";
 
 double number_of(const GiNaC::ex& v, const std::string& what) {
     GiNaC::ex f = GiNaC::evalf(v);
-    if (core::has_symbol(v) || !GiNaC::is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real())
+    if (core::has_symbol(v) || !GiNaC::is_a<GiNaC::numeric>(f) ||
+        !GiNaC::ex_to<GiNaC::numeric>(f).is_real())
         throw input_error(what + ": a real number, not " + core::to_text(v));
     double d = GiNaC::ex_to<GiNaC::numeric>(f).to_double();
-    if (!std::isfinite(d)) throw unsupported_error(what + ": " + core::to_text(v) + " is too large");
+    if (!std::isfinite(d))
+        throw unsupported_error(what + ": " + core::to_text(v) + " is too large");
     return d;
 }
 
@@ -87,12 +89,13 @@ std::vector<GiNaC::ex> family_values(const std::string& list, core::context& ctx
             GiNaC::ex last = parse_constant(items[k + 1], ctx, "--family");
             double st = number_of(step, "--family"), end = number_of(last, "--family");
             if (st == 0 || (end - number_of(out.back(), "--family")) / st < 0)
-                throw input_error("--family: the values before '...' do not step towards " + items[k + 1]);
+                throw input_error("--family: the values before '...' do not step towards " +
+                                  items[k + 1]);
             while ((end - number_of(out.back() + step, "--family")) / st > -1e-9) {
                 out.push_back(out.back() + step);
                 if (out.size() > static_cast<size_t>(render::plot::max_systems))
-                    throw unsupported_error("--family: more than " + std::to_string(render::plot::max_systems) +
-                                            " values");
+                    throw unsupported_error("--family: more than " +
+                                            std::to_string(render::plot::max_systems) + " values");
             }
             ++k;
             if (number_of(out.back(), "--family") != end) out.push_back(last);
@@ -102,7 +105,8 @@ std::vector<GiNaC::ex> family_values(const std::string& list, core::context& ctx
         out.push_back(parse_constant(it, ctx, "--family"));
     }
     if (out.size() > static_cast<size_t>(render::plot::max_systems))
-        throw unsupported_error("--family: more than " + std::to_string(render::plot::max_systems) + " values");
+        throw unsupported_error("--family: more than " + std::to_string(render::plot::max_systems) +
+                                " values");
     return out;
 }
 
@@ -116,7 +120,8 @@ std::string greek(const std::string& name) {
     return name;
 }
 
-std::vector<double> parse_number_list(const std::string& text, core::context& ctx, const std::string& what) {
+std::vector<double> parse_number_list(const std::string& text, core::context& ctx,
+                                      const std::string& what) {
     std::vector<double> out;
     for (const auto& it : split(text, ',')) {
         if (it.empty()) throw input_error(what + ": an empty value in '" + text + "'");
@@ -131,11 +136,13 @@ struct system_in {
     GiNaC::ex g;
 };
 
-std::vector<system_in> read_systems(invocation& inv, size_t first, core::context& ctx, const core::parse_options& po,
-                                    std::vector<std::string>& notes, std::string& family_title) {
+std::vector<system_in> read_systems(invocation& inv, size_t first, core::context& ctx,
+                                    const core::parse_options& po, std::vector<std::string>& notes,
+                                    std::string& family_title) {
     std::vector<system_in> out;
     for (size_t k = first; k < inv.args.size(); ++k) {
-        GiNaC::ex g = parse_argument(inv.args[k], ctx, po, &notes, k == first ? "" : "argument " + std::to_string(k + 1));
+        GiNaC::ex g = parse_argument(inv.args[k], ctx, po, &notes,
+                                     k == first ? "" : "argument " + std::to_string(k + 1));
         out.push_back({"", g});
     }
     GiNaC::exmap subs;
@@ -145,31 +152,38 @@ std::vector<system_in> read_systems(invocation& inv, size_t first, core::context
         bool occurs = false;
         if (sym)
             for (const auto& s : out) occurs = occurs || s.g.has(*sym);
-        if (!sym || !occurs) throw input_error("--subs: the parameter '" + name + "' does not occur in the system");
+        if (!sym || !occurs)
+            throw input_error("--subs: the parameter '" + name + "' does not occur in the system");
         subs[*sym] = parse_constant(value, ctx, "--subs");
     }
     for (auto& s : out) s.g = s.g.subs(subs);
     if (inv.has("family")) {
         auto [name, list] = name_value(inv.value("family"), "--family");
         auto sym = ctx.find(name);
-        if (out.size() != 1) throw input_error("--family takes one system G (with the parameter " + name + ")");
+        if (out.size() != 1)
+            throw input_error("--family takes one system G (with the parameter " + name + ")");
         if (!sym || !out[0].g.has(*sym))
-            throw input_error("--family: the parameter '" + name + "' does not occur in " + core::to_text(out[0].g));
+            throw input_error("--family: the parameter '" + name + "' does not occur in " +
+                              core::to_text(out[0].g));
         std::vector<GiNaC::ex> values = family_values(list, ctx);
         GiNaC::ex base = out[0].g;
         std::vector<system_in> fam;
         for (const auto& v : values) {
             GiNaC::ex g = out[0].g.subs(GiNaC::exmap{{*sym, v}});
-            fam.push_back({greek(name) + " = " + render::plot::short_number(number_of(v, "--family")), g});
+            fam.push_back(
+                {greek(name) + " = " + render::plot::short_number(number_of(v, "--family")), g});
         }
         out = fam;
-        family_title = core::to_text(base) + " for " + greek(name) + " = " +
-                       (values.size() > 3 ? out.front().label.substr(out.front().label.find("= ") + 2) + ", ..., " +
-                                                out.back().label.substr(out.back().label.find("= ") + 2)
-                                          : list);
+        family_title =
+            core::to_text(base) + " for " + greek(name) + " = " +
+            (values.size() > 3
+                 ? out.front().label.substr(out.front().label.find("= ") + 2) + ", ..., " +
+                       out.back().label.substr(out.back().label.find("= ") + 2)
+                 : list);
     }
     if (out.size() > static_cast<size_t>(render::plot::max_systems))
-        throw unsupported_error("plot: more than " + std::to_string(render::plot::max_systems) + " systems in one figure");
+        throw unsupported_error("plot: more than " + std::to_string(render::plot::max_systems) +
+                                " systems in one figure");
     for (auto& s : out)
         if (s.label.empty()) s.label = out.size() == 1 ? "G(s)" : core::to_text(s.g);
     return out;
@@ -178,14 +192,16 @@ std::vector<system_in> read_systems(invocation& inv, size_t first, core::context
 void require_numeric(const system_in& s, const core::context& ctx) {
     auto ps = ctx.parameters_in(s.g);
     if (!ps.empty())
-        throw input_error("plot: " + core::to_text(s.g) + " has the parameter " + core::to_text(ps[0]) +
-                          ": give it a value with --subs " + core::to_text(ps[0]) + "=VALUE (or --family)");
+        throw input_error("plot: " + core::to_text(s.g) + " has the parameter " +
+                          core::to_text(ps[0]) + ": give it a value with --subs " +
+                          core::to_text(ps[0]) + "=VALUE (or --family)");
 }
 
 render::plot::figure response_plot(invocation& inv, const std::string& kind, core::context& ctx,
                                    std::vector<std::string>& notes) {
     std::string family_title;
-    std::vector<system_in> systems = read_systems(inv, 1, ctx, transfer_function_options(), notes, family_title);
+    std::vector<system_in> systems =
+        read_systems(inv, 1, ctx, transfer_function_options(), notes, family_title);
     apply_assumptions(inv, ctx);
     render::plot::response_plot_options opt;
     opt.input = kind;
@@ -202,8 +218,10 @@ render::plot::figure response_plot(invocation& inv, const std::string& kind, cor
     }
     opt.title = inv.value("title");
     if (opt.title.empty() && !family_title.empty())
-        opt.title = std::string(kind == "step" ? "Step" : kind == "impulse" ? "Impulse" : "Ramp") + " responses of " +
-                    family_title;
+        opt.title = std::string(kind == "step"      ? "Step"
+                                : kind == "impulse" ? "Impulse"
+                                                    : "Ramp") +
+                    " responses of " + family_title;
     response::input_signal in = response::read_input(kind, ctx);
     std::list<response::specs_result> specs; // stable addresses
     std::vector<render::plot::response_system> drawn;
@@ -248,9 +266,11 @@ render::plot::figure response_plot(invocation& inv, const std::string& kind, cor
     return f;
 }
 
-render::plot::figure pzmap_plot(invocation& inv, core::context& ctx, std::vector<std::string>& notes) {
+render::plot::figure pzmap_plot(invocation& inv, core::context& ctx,
+                                std::vector<std::string>& notes) {
     std::string family_title;
-    std::vector<system_in> systems = read_systems(inv, 1, ctx, transfer_function_options(), notes, family_title);
+    std::vector<system_in> systems =
+        read_systems(inv, 1, ctx, transfer_function_options(), notes, family_title);
     apply_assumptions(inv, ctx);
     std::vector<core::tf_result> tfs;
     tfs.reserve(systems.size());
@@ -259,29 +279,34 @@ render::plot::figure pzmap_plot(invocation& inv, core::context& ctx, std::vector
         tfs.push_back(core::analyze_tf(s.g, ctx));
     }
     std::vector<render::plot::pzmap_system> in;
-    for (size_t k = 0; k < systems.size(); ++k) in.push_back({systems.size() == 1 ? "" : systems[k].label, &tfs[k]});
+    for (size_t k = 0; k < systems.size(); ++k)
+        in.push_back({systems.size() == 1 ? "" : systems[k].label, &tfs[k]});
     render::plot::pzmap_options opt;
     if (inv.has("zeta-lines")) {
         if (inv.value("zeta-lines") != "auto")
             opt.zeta = parse_number_list(inv.value("zeta-lines"), ctx, "--zeta-lines");
-        else opt.grid = true;
+        else
+            opt.grid = true;
         for (double z : opt.zeta)
             if (z < 0 || z > 1) throw input_error("--zeta-lines: each zeta between 0 and 1");
     }
     if (inv.has("wn-circles")) {
         if (inv.value("wn-circles") != "auto")
             opt.wn = parse_number_list(inv.value("wn-circles"), ctx, "--wn-circles");
-        else opt.grid = true;
+        else
+            opt.grid = true;
         for (double w : opt.wn)
             if (!(w > 0)) throw input_error("--wn-circles: each wn positive");
     }
     if (inv.has("grid")) opt.grid = true;
     opt.title = inv.value("title");
-    if (opt.title.empty() && !family_title.empty()) opt.title = "Poles and zeros of " + family_title;
+    if (opt.title.empty() && !family_title.empty())
+        opt.title = "Poles and zeros of " + family_title;
     return render::plot::pzmap_figure(in, opt);
 }
 
-render::plot::figure locus_plot(invocation& inv, core::context& ctx, std::vector<std::string>& notes) {
+render::plot::figure locus_plot(invocation& inv, core::context& ctx,
+                                std::vector<std::string>& notes) {
     if (inv.args.size() != 2) throw input_error("plot locus takes one open loop GH");
     std::string gain = inv.value("gain", "K");
     try {
@@ -295,7 +320,8 @@ render::plot::figure locus_plot(invocation& inv, core::context& ctx, std::vector
     lo.sign = inv.has("negative") ? -1 : 1;
     if (inv.has("kmax")) {
         lo.gain_end = number_of(parse_constant(inv.value("kmax"), ctx, "--kmax"), "--kmax");
-        if (!(lo.gain_end > 0) || lo.gain_end > 1e100) throw input_error("--kmax: a positive number up to 1e100");
+        if (!(lo.gain_end > 0) || lo.gain_end > 1e100)
+            throw input_error("--kmax: a positive number up to 1e100");
     }
     locus::loop_form loop = locus::make_loop(g, ctx, gain);
     locus::root_locus r = locus::analyze_locus(loop, ctx, lo);
@@ -306,8 +332,10 @@ render::plot::figure locus_plot(invocation& inv, core::context& ctx, std::vector
     return f;
 }
 
-render::plot::figure region_plot(invocation& inv, core::context& ctx, std::vector<std::string>& notes) {
-    if (inv.args.size() != 2) throw input_error("plot region takes one polynomial or loop transfer function");
+render::plot::figure region_plot(invocation& inv, core::context& ctx,
+                                 std::vector<std::string>& notes) {
+    if (inv.args.size() != 2)
+        throw input_error("plot region takes one polynomial or loop transfer function");
     core::parse_options po = transfer_function_options();
     po.rational_parameters = true;
     po.allow_delay = false;
@@ -317,7 +345,9 @@ render::plot::figure region_plot(invocation& inv, core::context& ctx, std::vecto
     for (const auto& text : inv.all("subs")) {
         auto [name, value] = name_value(text, "--subs");
         auto sym = ctx.find(name);
-        if (!sym || !g.has(*sym)) throw input_error("--subs: the parameter '" + name + "' does not occur in " + core::to_text(g));
+        if (!sym || !g.has(*sym))
+            throw input_error("--subs: the parameter '" + name + "' does not occur in " +
+                              core::to_text(g));
         subs[*sym] = parse_constant(value, ctx, "--subs");
     }
     g = g.subs(subs);
@@ -327,10 +357,13 @@ render::plot::figure region_plot(invocation& inv, core::context& ctx, std::vecto
             std::string name = inv.value(opt);
             auto sym = ctx.find(name);
             if (!sym || !g.has(*sym))
-                throw input_error(std::string("--") + opt + ": the parameter '" + name + "' does not occur in " +
-                                  core::to_text(g) +
-                                  (params.empty() ? std::string() : " (its parameters: " + core::to_text(params[0]) +
-                                                                        (params.size() > 1 ? ", " + core::to_text(params[1]) : "") + ")"));
+                throw input_error(
+                    std::string("--") + opt + ": the parameter '" + name + "' does not occur in " +
+                    core::to_text(g) +
+                    (params.empty()
+                         ? std::string()
+                         : " (its parameters: " + core::to_text(params[0]) +
+                               (params.size() > 1 ? ", " + core::to_text(params[1]) : "") + ")"));
             return *sym;
         }
         if (static_cast<int>(params.size()) <= index) return GiNaC::ex(0);
@@ -338,13 +371,15 @@ render::plot::figure region_plot(invocation& inv, core::context& ctx, std::vecto
     };
     GiNaC::ex x = axis("x", 0);
     GiNaC::ex y = axis("y", params.size() > 1 && params[0] == x ? 1 : 0);
-    if (x.is_zero()) throw input_error("plot region: " + core::to_text(g) + " has no parameter to draw against");
+    if (x.is_zero())
+        throw input_error("plot region: " + core::to_text(g) + " has no parameter to draw against");
     bool two = !y.is_zero() && !(y == x) && (inv.has("y") || params.size() >= 2);
     if (inv.has("y") && y == x) throw input_error("--x and --y name the same parameter");
     for (const auto& p : params)
         if (!(p == x) && !(two && p == y))
             throw input_error("plot region: the parameter " + core::to_text(p) +
-                              " is not an axis: give it a value with --subs " + core::to_text(p) + "=VALUE");
+                              " is not an axis: give it a value with --subs " + core::to_text(p) +
+                              "=VALUE");
     apply_assumptions(inv, ctx);
     render::plot::region_plot_options opt;
     opt.title = inv.value("title");
@@ -353,7 +388,8 @@ render::plot::figure region_plot(invocation& inv, core::context& ctx, std::vecto
         if (b.size() != (two ? 4u : 2u))
             throw input_error(std::string("--box: ") + (two ? "x0,x1,y0,y1" : "x0,x1") + " (" +
                               std::to_string(two ? 4 : 2) + " numbers)");
-        if (!(b[0] < b[1]) || (two && !(b[2] < b[3]))) throw input_error("--box: each range increasing (x0 < x1)");
+        if (!(b[0] < b[1]) || (two && !(b[2] < b[3])))
+            throw input_error("--box: each range increasing (x0 < x1)");
         opt.box = b;
     }
     stability::routh_options ro;
@@ -381,10 +417,12 @@ void write_picture(const std::string& file, const std::string& svg, double width
         if (!o) throw input_error("-o: cannot write " + file);
         return;
     }
-    if (!ends(".png")) throw input_error("-o: the file name ends in .svg or .png, not '" + file + "'");
+    if (!ends(".png"))
+        throw input_error("-o: the file name ends in .svg or .png, not '" + file + "'");
     if (std::system("command -v rsvg-convert >/dev/null 2>&1") != 0)
-        throw unsupported_error("PNG output needs rsvg-convert (Debian package librsvg2-bin), which is not "
-                                "installed; write FILE.svg instead");
+        throw unsupported_error(
+            "PNG output needs rsvg-convert (Debian package librsvg2-bin), which is not "
+            "installed; write FILE.svg instead");
     char tmpl[] = "/tmp/sdomain-plot-XXXXXX";
     int fd = mkstemp(tmpl);
     if (fd < 0) throw unsupported_error("PNG output: cannot create a temporary file");
@@ -400,8 +438,8 @@ void write_picture(const std::string& file, const std::string& svg, double width
         return q + "'";
     };
     std::ostringstream cmd;
-    cmd << "rsvg-convert -b white -w " << static_cast<int>(width) << " -o " << quote(file) << " " << quote(tmp)
-        << " 2>/dev/null";
+    cmd << "rsvg-convert -b white -w " << static_cast<int>(width) << " -o " << quote(file) << " "
+        << quote(tmp) << " 2>/dev/null";
     int rc = std::system(cmd.str().c_str());
     std::remove(tmp.c_str());
     if (rc != 0) throw input_error("-o: rsvg-convert could not write " + file);
@@ -409,13 +447,16 @@ void write_picture(const std::string& file, const std::string& svg, double width
 
 int run_plot(invocation& inv) {
     const std::string kind = inv.args[0];
-    if (kind != "step" && kind != "impulse" && kind != "ramp" && kind != "pzmap" && kind != "locus" &&
-        kind != "region")
-        throw input_error("plot: unknown kind '" + kind + "' (one of " + kinds + ")");
-    if (inv.args.size() < 2) throw input_error("plot " + kind + " needs a system: sdomain plot " + kind + " G -o FILE.svg");
+    if (kind != "step" && kind != "impulse" && kind != "ramp" && kind != "pzmap" &&
+        kind != "locus" && kind != "region")
+        throw input_error("plot: unknown plot kind '" + kind + "' (one of " + kinds + ")");
+    if (inv.args.size() < 2)
+        throw input_error("plot " + kind + " needs a system: sdomain plot " + kind +
+                          " G -o FILE.svg");
     bool response_kind = kind == "step" || kind == "impulse" || kind == "ramp";
     auto only = [&](const char* opt, bool ok, const char* where) {
-        if (inv.has(opt) && !ok) throw input_error(std::string("--") + opt + " applies to " + where + " plots only");
+        if (inv.has(opt) && !ok)
+            throw input_error(std::string("--") + opt + " applies to " + where + " plots only");
     };
     only("band", kind == "step", "step");
     only("envelope", kind == "step", "step");
@@ -431,17 +472,23 @@ int run_plot(invocation& inv) {
     only("x", kind == "region", "region");
     only("y", kind == "region", "region");
     only("box", kind == "region", "region");
-    if (inv.has("o") && inv.has("output")) throw input_error("-o and --output name the same file: give one");
+    if (inv.has("o") && inv.has("output"))
+        throw input_error("-o and --output name the same file: give one");
     std::string file = inv.has("o") ? inv.value("o") : inv.value("output");
     core::context ctx;
     std::vector<std::string> notes;
     render::plot::figure f;
-    if (response_kind) f = response_plot(inv, kind, ctx, notes);
-    else if (kind == "pzmap") f = pzmap_plot(inv, ctx, notes);
-    else if (kind == "locus") f = locus_plot(inv, ctx, notes);
-    else f = region_plot(inv, ctx, notes);
+    if (response_kind)
+        f = response_plot(inv, kind, ctx, notes);
+    else if (kind == "pzmap")
+        f = pzmap_plot(inv, ctx, notes);
+    else if (kind == "locus")
+        f = locus_plot(inv, ctx, notes);
+    else
+        f = region_plot(inv, ctx, notes);
     f.notes.insert(f.notes.begin(), notes.begin(), notes.end());
-    if (!file.empty()) write_picture(file, render::svg::to_svg(f.chart), f.chart.width);
+    if (!file.empty())
+        write_picture(file, render::svg::to_svg(f.chart), f.chart.width);
     else if (inv.out.fmt == render::format::text || inv.out.fmt == render::format::markdown ||
              inv.out.fmt == render::format::latex) {
         // no file: the SVG itself on stdout is what a pipeline wants
@@ -452,7 +499,8 @@ int run_plot(invocation& inv) {
 
 const bool registered = register_command({
     "plot",
-    "pictures: step/impulse/ramp responses with specs, pole-zero maps, root loci, stability regions",
+    "pictures: step/impulse/ramp responses with specs, pole-zero maps, root loci, stability "
+    "regions",
     "plot step|impulse|ramp|pzmap|locus|region ARG... [-o FILE.svg|FILE.png]",
     "plot step G [G2 ...]       unit-step responses from the closed form; one system shows c(oo),\n"
     "                           the +-2% band (--band 5), td, tr, tp with Mp and ts\n"
@@ -465,18 +513,21 @@ const bool registered = register_command({
     "                           D-decomposition: real-, complex- and infinite-root boundaries,\n"
     "                           the stable set shaded, each region labelled with its RHP roots;\n"
     "                           one parameter: the gain axis with the stable intervals\n"
-    "G with a parameter: --subs NAME=VALUE, or --family \"zeta=0.1,0.2,...,1\" (one curve per value).\n"
+    "G with a parameter: --subs NAME=VALUE, or --family \"zeta=0.1,0.2,...,1\" (one curve per "
+    "value).\n"
     "-o FILE.svg writes SVG; FILE.png goes through rsvg-convert (librsvg2-bin). Without -o the\n"
     "SVG goes to stdout (text format); --format json|csv gives the figure's data.\n"
     "examples: sdomain plot step \"4/(s^2+2*s+4)\" -o step.svg\n"
-    "          sdomain plot step \"1/(s^2+2*zeta*s+1)\" --family \"zeta=0.1,0.2,...,1\" -o family.svg\n"
+    "          sdomain plot step \"1/(s^2+2*zeta*s+1)\" --family \"zeta=0.1,0.2,...,1\" -o "
+    "family.svg\n"
     "          sdomain plot region \"s^4+K2*s^3+(2+K1)*s^2+K2*s+K1\" --x K1 --y K2 -o region.png",
     {
         {"o", "FILE", "the picture: FILE.svg or FILE.png"},
         {"output", "FILE", "the same as -o"},
         {"title", "TEXT", "the title (default: from the system)"},
         {"subs", "NAME=VALUE", "give a parameter a value", true},
-        {"family", "NAME=V1,V2,...", "one curve per value of the parameter ('...' continues a progression)"},
+        {"family", "NAME=V1,V2,...",
+         "one curve per value of the parameter ('...' continues a progression)"},
         {"band", "2|5", "step: the settling band in percent (default 2)"},
         {"envelope", "", "step: the envelope 1 +- e^(-zeta wn t)/sqrt(1-zeta^2) (second order)"},
         {"no-marks", "", "step: no td, tr, tp, ts markers"},

@@ -11,7 +11,9 @@ namespace sdomain::render::plot {
 
 namespace {
 
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json number_or_null(double v) {
+    return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
 void put_meta(json& o, const svg::meta& m) {
     if (!m.role.empty()) o["role"] = m.role;
@@ -28,24 +30,33 @@ void put_facts(json& o, const std::vector<fact>& facts) {
     }
 }
 
-json point_json(svg::point p) { return json::array({number_or_null(p.x), number_or_null(p.y)}); }
+json point_json(svg::point p) {
+    return json::array({number_or_null(p.x), number_or_null(p.y)});
+}
 
 json points_json(const std::vector<svg::point>& pts) {
     json a = json::array();
     for (auto p : pts) {
-        if (!std::isfinite(p.x) || !std::isfinite(p.y)) a.push_back(nullptr); // a break
-        else a.push_back(point_json(p));
+        if (!std::isfinite(p.x) || !std::isfinite(p.y))
+            a.push_back(nullptr); // a break
+        else
+            a.push_back(point_json(p));
     }
     return a;
 }
 
 const char* shape_name(svg::marker::shape_t s) {
     switch (s) {
-    case svg::marker::dot: return "dot";
-    case svg::marker::cross: return "cross";
-    case svg::marker::circle: return "circle";
-    case svg::marker::square: return "square";
-    case svg::marker::diamond: return "diamond";
+    case svg::marker::dot:
+        return "dot";
+    case svg::marker::cross:
+        return "cross";
+    case svg::marker::circle:
+        return "circle";
+    case svg::marker::square:
+        return "square";
+    case svg::marker::diamond:
+        return "diamond";
     }
     return "dot";
 }
@@ -150,8 +161,9 @@ std::string to_csv(const figure& f) {
     o << "element,index,segment,role,name,label,x,y\n";
     auto row = [&](const char* el, size_t i, int seg, const svg::meta& m, const std::string& label,
                    svg::point p) {
-        o << el << "," << i << "," << seg << "," << csv_field(m.role) << "," << csv_field(m.name) << ","
-          << csv_field(svg::plain_text(c, label)) << "," << csv_num(p.x) << "," << csv_num(p.y) << "\n";
+        o << el << "," << i << "," << seg << "," << csv_field(m.role) << "," << csv_field(m.name)
+          << "," << csv_field(svg::plain_text(c, label)) << "," << csv_num(p.x) << ","
+          << csv_num(p.y) << "\n";
     };
     for (size_t i = 0; i < c.curves.size(); ++i) {
         int seg = 0;
@@ -171,7 +183,8 @@ std::string to_csv(const figure& f) {
     }
     for (size_t i = 0; i < c.regions.size(); ++i) {
         int seg = 0;
-        for (auto p : c.regions[i].outline) row("region", i, seg, c.regions[i].info, c.regions[i].label, p);
+        for (auto p : c.regions[i].outline)
+            row("region", i, seg, c.regions[i].info, c.regions[i].label, p);
         for (const auto& part : c.regions[i].parts) {
             ++seg;
             for (auto p : part) row("region", i, seg, c.regions[i].info, c.regions[i].label, p);
@@ -192,7 +205,9 @@ std::string to_report(const figure& f, const options& opt, const std::string& fi
     report r;
     r.title = "plot " + f.kind + (c.title.empty() ? "" : ": " + svg::plain_text(c, c.title));
     std::vector<field> head;
-    head.push_back({"picture", text_line(file.empty() ? "(not written: give -o FILE.svg or FILE.png)" : file)});
+    head.push_back(
+        {"picture",
+         text_line(file.empty() ? "(not written: give -o FILE.svg or FILE.png)" : file)});
     for (const auto& x : f.facts) head.push_back({x.key, fact_line(x)});
     r.fields(head);
     for (const auto& s : f.systems) {
@@ -205,7 +220,8 @@ std::string to_report(const figure& f, const options& opt, const std::string& fi
     std::vector<field> marks;
     for (const auto& m : c.markers)
         if (!m.label.empty())
-            marks.push_back({m.info.name.empty() ? m.info.role : m.info.name, text_line(svg::plain_text(c, m.label))});
+            marks.push_back({m.info.name.empty() ? m.info.role : m.info.name,
+                             text_line(svg::plain_text(c, m.label))});
     if (!marks.empty()) {
         r.paragraph("Marked:");
         r.fields(marks);

@@ -12,7 +12,9 @@ namespace {
 
 const char* const branch_colour = "#1f77b4";
 
-std::string gain_label(const std::string& gain, double k) { return gain + " = " + short_number(k, 4); }
+std::string gain_label(const std::string& gain, double k) {
+    return gain + " = " + short_number(k, 4);
+}
 
 } // namespace
 
@@ -22,7 +24,8 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
     svg::chart& c = fig.chart;
     const std::string& kn = r.loop.gain_name;
     bool pos = r.sign > 0;
-    c.title = opt.title.empty() ? "Root locus of " + core::to_text(r.loop.loop_expr(r.s)) : opt.title;
+    c.title =
+        opt.title.empty() ? "Root locus of " + core::to_text(r.loop.loop_expr(r.s)) : opt.title;
     c.xlabel = "Re s  (σ, 1/s)";
     c.ylabel = "Im s  (jω, rad/s)";
     c.equal_aspect = true;
@@ -110,7 +113,8 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
     // open-loop poles and zeros, with departure / arrival angles at complex ones
     auto angle_at = [](const std::vector<locus::angle_rule>& rules, std::complex<double> z) {
         for (const auto& a : rules)
-            if (std::abs(a.at.approx - z) <= 1e-9 * std::max(1.0, std::abs(z)) && a.branch == 0) return &a;
+            if (std::abs(a.at.approx - z) <= 1e-9 * std::max(1.0, std::abs(z)) && a.branch == 0)
+                return &a;
         return static_cast<const locus::angle_rule*>(nullptr);
     };
     auto add_point = [&](const locus::algebraic_point& p, bool is_pole) {
@@ -121,11 +125,13 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
         m.color = "#111";
         m.info.role = is_pole ? "pole" : "zero";
         m.info.exact = {{"s", core::to_text(p.value)}};
-        m.info.values = {{"re", p.approx.real()}, {"im", p.approx.imag()},
+        m.info.values = {{"re", p.approx.real()},
+                         {"im", p.approx.imag()},
                          {"multiplicity", static_cast<double>(p.multiplicity)}};
         if (p.multiplicity > 1) m.label = "×" + std::to_string(p.multiplicity);
         if (const auto* a = angle_at(is_pole ? r.departures : r.arrivals, p.approx)) {
-            m.label = std::string(is_pole ? "θ_{d}" : "θ_{a}") + " = " + short_number(a->angle_value, 4) + "°";
+            m.label = std::string(is_pole ? "θ_{d}" : "θ_{a}") + " = " +
+                      short_number(a->angle_value, 4) + "°";
             m.info.values.push_back({"angle", a->angle_value});
             m.info.exact.push_back({"angle", core::to_text(a->angle)});
         }
@@ -168,8 +174,10 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
     }
     for (const auto& x : r.jw.crossings)
         if (x.on_locus)
-            fig.facts.push_back({"jw_crossing", kn + " = " + core::to_text(x.K) + ", omega = " + core::to_text(x.omega),
-                                 x.K_value});
+            fig.facts.push_back(
+                {"jw_crossing",
+                 kn + " = " + core::to_text(x.K) + ", omega = " + core::to_text(x.omega),
+                 x.K_value});
     for (const auto& n : r.notes) fig.notes.push_back(n);
     if (r.traced && !r.trace.complete)
         fig.notes.push_back("the traced gain range does not reach every branch's end");

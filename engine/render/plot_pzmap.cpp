@@ -24,8 +24,9 @@ std::vector<located> locate(const core::root_set& rs, const std::string& what) {
     for (const auto& r : rs.roots) {
         std::complex<double> z = r.has_approx ? r.approx : complex_value(r.value);
         if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
-            throw input_error("pzmap: the " + what + " " + core::to_text(r.value) +
-                              " is not a number (give the parameters values with --subs NAME=VALUE)");
+            throw input_error(
+                "pzmap: the " + what + " " + core::to_text(r.value) +
+                " is not a number (give the parameters values with --subs NAME=VALUE)");
         out.push_back({z, &r});
     }
     return out;
@@ -165,7 +166,8 @@ figure pzmap_figure(const std::vector<pzmap_system>& systems, const pzmap_option
                 m.label = p.z.imag() > 0 ? short_number(p.z.real(), 4) + " ± " +
                                                short_number(p.z.imag(), 4) + "j"
                                          : short_number(p.z.real(), 4);
-                if (p.r->multiplicity > 1) m.label += " (×" + std::to_string(p.r->multiplicity) + ")";
+                if (p.r->multiplicity > 1)
+                    m.label += " (×" + std::to_string(p.r->multiplicity) + ")";
             }
             c.markers.push_back(m);
         };

@@ -12,8 +12,8 @@
 namespace sdomain::render::plot {
 
 struct pzmap_system {
-    std::string label;          ///< legend entry ("" when only one system is drawn)
-    const core::tf_result* tf;  ///< analysed with numeric coefficients
+    std::string label;         ///< legend entry ("" when only one system is drawn)
+    const core::tf_result* tf; ///< analysed with numeric coefficients
 };
 
 struct pzmap_options {

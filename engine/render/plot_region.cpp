@@ -53,9 +53,10 @@ bivariate to_bivariate(const GiNaC::ex& e, const GiNaC::ex& x, const GiNaC::ex& 
             GiNaC::ex v = cx.coeff(y, j);
             if (v.is_zero()) continue;
             if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_rational())
-                throw input_error("region: the coefficient " + core::to_text(e) +
-                                  " is not a polynomial in the two parameters with rational numbers "
-                                  "(give other parameters values with --subs NAME=VALUE)");
+                throw input_error(
+                    "region: the coefficient " + core::to_text(e) +
+                    " is not a polynomial in the two parameters with rational numbers "
+                    "(give other parameters values with --subs NAME=VALUE)");
             b.terms.push_back({GiNaC::ex_to<GiNaC::numeric>(v).to_double(), i, j});
         }
     }
@@ -95,8 +96,10 @@ count_result count_numeric(std::vector<double> a) {
     for (int k = 0; k < n; ++k) {
         std::complex<double> z = es.eigenvalues()[k];
         double tol = 1e-9 * (1 + std::abs(z));
-        if (z.real() > tol) ++out.rhp;
-        else if (z.real() >= -tol) out.axis = true;
+        if (z.real() > tol)
+            ++out.rhp;
+        else if (z.real() >= -tol)
+            out.axis = true;
     }
     return out;
 }
@@ -143,7 +146,8 @@ std::vector<svg::point> implicit_curve(F f, const view_box& box, int n, Keep kee
         long k = id / 2;
         int i = static_cast<int>(k % np), j = static_cast<int>(k / np);
         bool horizontal = id % 2 == 0;
-        svg::point a{X(i), Y(j)}, b = horizontal ? svg::point{X(i + 1), Y(j)} : svg::point{X(i), Y(j + 1)};
+        svg::point a{X(i), Y(j)},
+            b = horizontal ? svg::point{X(i + 1), Y(j)} : svg::point{X(i), Y(j + 1)};
         double fa = val(i, j);
         for (int it2 = 0; it2 < 48; ++it2) {
             svg::point m{(a.x + b.x) / 2, (a.y + b.y) / 2};
@@ -162,8 +166,8 @@ std::vector<svg::point> implicit_curve(F f, const view_box& box, int n, Keep kee
     std::vector<std::pair<long, long>> segs;
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
-            long e0 = 2L * (j * np + i), e1 = 2L * (j * np + i + 1) + 1, e2 = 2L * ((j + 1) * np + i),
-                 e3 = 2L * (j * np + i) + 1;
+            long e0 = 2L * (j * np + i), e1 = 2L * (j * np + i + 1) + 1,
+                 e2 = 2L * ((j + 1) * np + i), e3 = 2L * (j * np + i) + 1;
             bool s0 = pos(i, j), s1 = pos(i + 1, j), s2 = pos(i + 1, j + 1), s3 = pos(i, j + 1);
             std::vector<long> ed;
             if (s0 != s1) ed.push_back(e0);
@@ -201,8 +205,10 @@ std::vector<svg::point> implicit_curve(F f, const view_box& box, int n, Keep kee
             if (next == segs.size()) break;
             used[next] = true;
             edge = segs[next].first == edge ? segs[next].second : segs[next].first;
-            if (front) chain.push_front(edge);
-            else chain.push_back(edge);
+            if (front)
+                chain.push_front(edge);
+            else
+                chain.push_back(edge);
             cur = next;
         }
     };
@@ -245,8 +251,10 @@ struct affine_jw {
             const bivariate& a = pr.coeffs[static_cast<size_t>(k)];
             double parts[3] = {a.part(0, 0), a.part(1, 0), a.part(0, 1)};
             for (int c = 0; c < 3; ++c) {
-                if (m % 2 == 0) r[c][static_cast<size_t>(m)] += (m / 2 % 2 == 0 ? 1 : -1) * parts[c];
-                else i[c][static_cast<size_t>(m - 1)] += ((m - 1) / 2 % 2 == 0 ? 1 : -1) * parts[c];
+                if (m % 2 == 0)
+                    r[c][static_cast<size_t>(m)] += (m / 2 % 2 == 0 ? 1 : -1) * parts[c];
+                else
+                    i[c][static_cast<size_t>(m - 1)] += ((m - 1) / 2 % 2 == 0 ? 1 : -1) * parts[c];
             }
         }
     }
@@ -288,8 +296,8 @@ std::vector<svg::point> trace_jw(const affine_jw& a, const view_box& box, bool& 
     }
     degenerate = finite_count == 0;
     auto joined = [&](const sample& u, const sample& v) {
-        return std::isfinite(u.p.x) && std::isfinite(v.p.x) && big.contains(u.p) && big.contains(v.p) &&
-               (u.det > 0) == (v.det > 0);
+        return std::isfinite(u.p.x) && std::isfinite(v.p.x) && big.contains(u.p) &&
+               big.contains(v.p) && (u.det > 0) == (v.det > 0);
     };
     // refine where neighbouring points are far apart in the picture
     for (int pass = 0; pass < 10; ++pass) {
@@ -299,9 +307,10 @@ std::vector<svg::point> trace_jw(const affine_jw& a, const view_box& box, bool& 
             next.push_back(pts[k]);
             const sample &u = pts[k], &v = pts[k + 1];
             bool near_box = box.grown(0.2).contains(u.p) || box.grown(0.2).contains(v.p);
-            double d = std::isfinite(u.p.x) && std::isfinite(v.p.x)
-                           ? std::hypot((u.p.x - v.p.x) / box.width(), (u.p.y - v.p.y) / box.height())
-                           : 1;
+            double d =
+                std::isfinite(u.p.x) && std::isfinite(v.p.x)
+                    ? std::hypot((u.p.x - v.p.x) / box.width(), (u.p.y - v.p.y) / box.height())
+                    : 1;
             if (near_box && d > 0.004 && v.theta - u.theta > 1e-12) {
                 next.push_back(at((u.theta + v.theta) / 2));
                 changed = true;
@@ -328,7 +337,8 @@ GiNaC::ex hurwitz_last(const std::vector<GiNaC::ex>& a) {
     for (int r = 0; r < m; ++r)
         for (int c = 0; c < m; ++c) {
             int k = 2 * (c + 1) - (r + 1); // a_k with a_0 the leading coefficient
-            H(static_cast<unsigned>(r), static_cast<unsigned>(c)) = (k >= 0 && k <= n) ? a[static_cast<size_t>(k)] : 0;
+            H(static_cast<unsigned>(r), static_cast<unsigned>(c)) =
+                (k >= 0 && k <= n) ? a[static_cast<size_t>(k)] : 0;
         }
     return GiNaC::expand(H.determinant());
 }
@@ -371,7 +381,8 @@ view_box default_box(const problem& pr) {
 GiNaC::numeric rational_of(double v, double resolution) {
     long long den = 1;
     while (den < 1000000000LL && 1.0 / den > resolution) den *= 10;
-    return GiNaC::numeric(static_cast<long>(std::llround(v * den))) / GiNaC::numeric(static_cast<long>(den));
+    return GiNaC::numeric(static_cast<long>(std::llround(v * den))) /
+           GiNaC::numeric(static_cast<long>(den));
 }
 
 std::string rhp_label(int rhp) {
@@ -390,7 +401,9 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
     std::string xn = core::to_text(x), yn = core::to_text(y);
     ch.xlabel = xn;
     ch.ylabel = yn;
-    ch.title = opt.title.empty() ? "Stability region of " + core::to_text(GiNaC::collect(GiNaC::expand(p), s)) : opt.title;
+    ch.title = opt.title.empty()
+                   ? "Stability region of " + core::to_text(GiNaC::collect(GiNaC::expand(p), s))
+                   : opt.title;
     ch.legend = svg::legend_place::outside_right;
     ch.width = 780;
     ch.height = 480;
@@ -405,8 +418,10 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
         pr.coeffs.push_back(to_bivariate(exact.back(), x, y));
     }
     view_box box;
-    if (opt.box) box = {(*opt.box)[0], (*opt.box)[1], (*opt.box)[2], (*opt.box)[3]};
-    else box = default_box(pr);
+    if (opt.box)
+        box = {(*opt.box)[0], (*opt.box)[1], (*opt.box)[2], (*opt.box)[3]};
+    else
+        box = default_box(pr);
     ch.xmin = box.xmin;
     ch.xmax = box.xmax;
     ch.ymin = box.ymin;
@@ -420,7 +435,8 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
     sf.facts.push_back({"y", yn, std::nullopt});
     if (routh) {
         std::string conds;
-        for (const auto& c : routh->conditions.conditions) conds += (conds.empty() ? "" : ", ") + c.text;
+        for (const auto& c : routh->conditions.conditions)
+            conds += (conds.empty() ? "" : ", ") + c.text;
         if (!routh->conditions.conditions.empty()) {
             sf.facts.push_back({"conditions", conds, std::nullopt});
             if (conds.size() < 60) stable_label = "stable region: " + conds;
@@ -447,8 +463,10 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
             bool sa = pr.stable(x0, ya);
             for (int it = 0; it < 40; ++it) {
                 double m = (ya + yb) / 2;
-                if (pr.stable(x0, m) == sa) ya = m;
-                else yb = m;
+                if (pr.stable(x0, m) == sa)
+                    ya = m;
+                else
+                    yb = m;
             }
             return (ya + yb) / 2;
         };
@@ -458,8 +476,10 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
             bool st = C(i, j) == 0;
             if (st == in) continue;
             double e = edge(Y(j - 1), Y(j));
-            if (in) out.push_back({start, e});
-            else start = e;
+            if (in)
+                out.push_back({start, e});
+            else
+                start = e;
             in = st;
         }
         if (in) out.push_back({start, box.ymax});
@@ -491,17 +511,24 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
                     lo_r = ((*R)[k].first + a[k].first) / 2;
                     hi_r = ((*R)[k].second + a[k].second) / 2;
                 }
-                shade.parts.push_back({{xl, lo_l}, {X(i), a[k].first}, {xr, lo_r}, {xr, hi_r},
-                                       {X(i), a[k].second}, {xl, hi_l}});
+                shade.parts.push_back({{xl, lo_l},
+                                       {X(i), a[k].first},
+                                       {xr, lo_r},
+                                       {xr, hi_r},
+                                       {X(i), a[k].second},
+                                       {xl, hi_l}});
             }
         }
     }
-    if (!shade.parts.empty()) ch.regions.push_back(shade);
-    else fig.notes.push_back("no stable point in the box");
+    if (!shade.parts.empty())
+        ch.regions.push_back(shade);
+    else
+        fig.notes.push_back("no stable point in the box");
 
     // boundaries
-    auto add_boundary = [&](std::vector<svg::point> pts, const std::string& name, const std::string& label,
-                            const std::string& colour, const std::string& equation, const std::string& dash) {
+    auto add_boundary = [&](std::vector<svg::point> pts, const std::string& name,
+                            const std::string& label, const std::string& colour,
+                            const std::string& equation, const std::string& dash) {
         if (pts.empty()) return;
         svg::curve cu;
         cu.pts = std::move(pts);
@@ -519,8 +546,9 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
     const bivariate& an = pr.coeffs.back();
     const bivariate& a0 = pr.coeffs.front();
     if (an.degree() > 0)
-        add_boundary(implicit_curve(an, box, grid, always), "real_root", "real-root boundary a(0) = 0", "#d62728",
-                     core::to_text(an.exact) + " = 0", "");
+        add_boundary(implicit_curve(an, box, grid, always), "real_root",
+                     "real-root boundary a(0) = 0", "#d62728", core::to_text(an.exact) + " = 0",
+                     "");
     if (n >= 2) {
         bool done = false;
         if (pr.affine()) {
@@ -554,7 +582,8 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
                 Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
                 for (int k = 0; k < m; ++k) {
                     std::complex<double> z = es.eigenvalues()[k];
-                    if (std::abs(z.real()) <= 1e-6 * (1 + std::abs(z)) && std::abs(z.imag()) > 1e-9) return true;
+                    if (std::abs(z.real()) <= 1e-6 * (1 + std::abs(z)) && std::abs(z.imag()) > 1e-9)
+                        return true;
                 }
                 return false;
             };
@@ -564,12 +593,14 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
                              "re(a(I*omega)) = 0, im(a(I*omega)) = 0", "");
             fig.notes.push_back("the coefficients are not affine in " + xn + ", " + yn +
                                 ": the complex-root boundary is drawn as the part of D_(n-1) = " +
-                                core::to_text(d.exact) + " = 0 where a(s) has roots on the imaginary axis");
+                                core::to_text(d.exact) +
+                                " = 0 where a(s) has roots on the imaginary axis");
         }
     }
     if (a0.degree() > 0)
-        add_boundary(implicit_curve(a0, box, grid, always), "infinite_root", "infinite-root boundary a_{0} = 0",
-                     "#ff7f0e", core::to_text(a0.exact) + " = 0", "7 4");
+        add_boundary(implicit_curve(a0, box, grid, always), "infinite_root",
+                     "infinite-root boundary a_{0} = 0", "#ff7f0e",
+                     core::to_text(a0.exact) + " = 0", "7 4");
 
     // the regions: connected sets of grid points with the same count, each labelled with
     // the count decided exactly at one rational point inside it
@@ -623,8 +654,11 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
                 const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
                 for (int k = 0; k < 4; ++k) {
                     std::pair<int, int> nb{i + di[k], j + dj[k]};
-                    if (nb.first < 0 || nb.second < 0 || nb.first >= NX || nb.second >= NY) continue;
-                    if (comp[static_cast<size_t>(nb.first * NY + nb.second)] != id || dist.count(nb)) continue;
+                    if (nb.first < 0 || nb.second < 0 || nb.first >= NX || nb.second >= NY)
+                        continue;
+                    if (comp[static_cast<size_t>(nb.first * NY + nb.second)] != id ||
+                        dist.count(nb))
+                        continue;
                     dist[nb] = d + 1;
                     bfs.push_back(nb);
                 }
@@ -670,7 +704,8 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
             t.color = rhp == 0 ? "#145a32" : "#333";
             t.info.role = "region_label";
             t.info.name = std::to_string(rhp);
-            t.info.values = {{"rhp", static_cast<double>(rhp)}, {"x", qx.to_double()}, {"y", qy.to_double()}};
+            t.info.values = {
+                {"rhp", static_cast<double>(rhp)}, {"x", qx.to_double()}, {"y", qy.to_double()}};
             if (exact_count) {
                 t.info.values.push_back({"lhp", static_cast<double>(rc.lhp)});
                 t.info.values.push_back({"jw", static_cast<double>(rc.jw)});
@@ -679,14 +714,16 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
             ch.notes.push_back(t);
         }
     if (unlabelled > 0)
-        fig.notes.push_back(std::to_string(unlabelled) + " small region(s) on the sampling grid are not labelled");
+        fig.notes.push_back(std::to_string(unlabelled) +
+                            " small region(s) on the sampling grid are not labelled");
     if (disagreements > 0)
-        fig.notes.push_back(std::to_string(disagreements) +
-                            " region label(s): the numeric count on the grid differed from the exact count at the "
-                            "label point (the exact one is shown)");
+        fig.notes.push_back(
+            std::to_string(disagreements) +
+            " region label(s): the numeric count on the grid differed from the exact count at the "
+            "label point (the exact one is shown)");
     fig.facts.push_back({"box", "", std::nullopt});
-    fig.facts.back().text = short_number(box.xmin) + "," + short_number(box.xmax) + "," + short_number(box.ymin) +
-                            "," + short_number(box.ymax);
+    fig.facts.back().text = short_number(box.xmin) + "," + short_number(box.xmax) + "," +
+                            short_number(box.ymin) + "," + short_number(box.ymax);
     fig.systems.push_back(sf);
     return fig;
 }
@@ -702,7 +739,8 @@ figure gain_axis_figure(const stability::routh_result& r, const region_plot_opti
     std::string kn = r.parameters.empty() ? "K" : core::to_text(r.parameters[0]);
     ch.xlabel = kn;
     ch.ylabel = "";
-    ch.title = opt.title.empty() ? "Stable values of " + kn + " for " + core::to_text(r.polynomial.to_expr(r.variable))
+    ch.title = opt.title.empty() ? "Stable values of " + kn + " for " +
+                                       core::to_text(r.polynomial.to_expr(r.variable))
                                  : opt.title;
     ch.height = 260;
     ch.legend = svg::legend_place::top_right;
@@ -717,7 +755,8 @@ figure gain_axis_figure(const stability::routh_result& r, const region_plot_opti
         lo = -10;
         hi = 10;
     } else {
-        double a = *std::min_element(crit.begin(), crit.end()), b = *std::max_element(crit.begin(), crit.end());
+        double a = *std::min_element(crit.begin(), crit.end()),
+               b = *std::max_element(crit.begin(), crit.end());
         double m = std::max({1.0, 0.35 * (b - a), 0.35 * std::max(std::abs(a), std::abs(b))});
         lo = a - m;
         hi = b + m;
@@ -746,8 +785,8 @@ figure gain_axis_figure(const stability::routh_result& r, const region_plot_opti
         if (a < b) shade.parts.push_back({{a, -0.25}, {b, -0.25}, {b, 0.25}, {a, 0.25}});
         fact f;
         f.key = "stable_range";
-        f.text = std::string(rg.lower_open ? "(" : "[") + (rg.lower ? rg.lower->text : "-oo") + ", " +
-                 (rg.upper ? rg.upper->text : "oo") + (rg.upper_open ? ")" : "]");
+        f.text = std::string(rg.lower_open ? "(" : "[") + (rg.lower ? rg.lower->text : "-oo") +
+                 ", " + (rg.upper ? rg.upper->text : "oo") + (rg.upper_open ? ")" : "]");
         fig.facts.push_back(f);
     }
     if (!shade.parts.empty()) ch.regions.push_back(shade);
@@ -774,7 +813,8 @@ figure gain_axis_figure(const stability::routh_result& r, const region_plot_opti
         if (!(a < b)) continue;
         svg::text_note t;
         t.at = {(a + b) / 2, 0.55};
-        t.text = c.counts->rhp == 0 && c.counts->jw == 0 ? "stable" : std::to_string(c.counts->rhp) + " RHP";
+        t.text = c.counts->rhp == 0 && c.counts->jw == 0 ? "stable"
+                                                         : std::to_string(c.counts->rhp) + " RHP";
         t.anchor = "middle";
         t.size = 12;
         t.halo = true;

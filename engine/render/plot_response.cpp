@@ -18,7 +18,8 @@ const char* ylabel_of(const std::string& input) {
     return "c(t)  (unit-step response)";
 }
 
-std::optional<double> mark_time(const response::specs_result& r, const std::string& name, double& c) {
+std::optional<double> mark_time(const response::specs_result& r, const std::string& name,
+                                double& c) {
     for (const auto& m : r.marks)
         if (m.name == name) {
             c = m.c;
@@ -109,14 +110,15 @@ void add_facts(system_facts& sf, const response_system& s) {
     put("tp", r.tp);
     put("Mp", r.Mp);
     put("ts", r.ts);
-    if (!r.tr_definition.empty()) sf.facts.push_back({"tr_definition", r.tr_definition, std::nullopt});
+    if (!r.tr_definition.empty())
+        sf.facts.push_back({"tr_definition", r.tr_definition, std::nullopt});
     sf.facts.push_back({"band_percent", "", static_cast<double>(r.band_percent)});
 }
 
 } // namespace
 
-figure response_figure(const std::vector<response_system>& systems, const response_plot_options& opt,
-                       double tmax_hint) {
+figure response_figure(const std::vector<response_system>& systems,
+                       const response_plot_options& opt, double tmax_hint) {
     figure fig;
     fig.kind = opt.input;
     svg::chart& ch = fig.chart;
@@ -125,12 +127,20 @@ figure response_figure(const std::vector<response_system>& systems, const respon
     ch.xlabel = "t  (s)";
     ch.ylabel = ylabel_of(opt.input);
     bool single = systems.size() == 1;
-    if (!opt.title.empty()) ch.title = opt.title;
-    else if (single) ch.title = (opt.input == "step" ? "Step" : opt.input == "impulse" ? "Impulse" : "Ramp") +
-                                std::string(" response of G(s) = ") + systems[0].expression;
-    else ch.title = (opt.input == "step" ? "Step" : opt.input == "impulse" ? "Impulse" : "Ramp") +
-                    std::string(" responses");
-    ch.legend = systems.size() > 6 ? svg::legend_place::outside_right : svg::legend_place::automatic;
+    if (!opt.title.empty())
+        ch.title = opt.title;
+    else if (single)
+        ch.title = (opt.input == "step"      ? "Step"
+                    : opt.input == "impulse" ? "Impulse"
+                                             : "Ramp") +
+                   std::string(" response of G(s) = ") + systems[0].expression;
+    else
+        ch.title = (opt.input == "step"      ? "Step"
+                    : opt.input == "impulse" ? "Impulse"
+                                             : "Ramp") +
+                   std::string(" responses");
+    ch.legend =
+        systems.size() > 6 ? svg::legend_place::outside_right : svg::legend_place::automatic;
     if (systems.size() > 6) ch.width = 760;
 
     double tmax = opt.tmax;
@@ -206,7 +216,8 @@ figure response_figure(const std::vector<response_system>& systems, const respon
     // final value, band and envelope of a single step response
     if (single && opt.input == "step") {
         const auto& s = systems[0];
-        std::optional<double> fv = s.specs ? std::optional<double>(s.specs->final_value_number) : s.final_value;
+        std::optional<double> fv =
+            s.specs ? std::optional<double>(s.specs->final_value_number) : s.final_value;
         if (fv) {
             svg::line l;
             l.a = {0, *fv};
@@ -222,7 +233,10 @@ figure response_figure(const std::vector<response_system>& systems, const respon
             if (opt.band && s.specs) {
                 double b = s.specs->band;
                 svg::region band;
-                band.outline = {{0, *fv * (1 - b)}, {tmax, *fv * (1 - b)}, {tmax, *fv * (1 + b)}, {0, *fv * (1 + b)}};
+                band.outline = {{0, *fv * (1 - b)},
+                                {tmax, *fv * (1 - b)},
+                                {tmax, *fv * (1 + b)},
+                                {0, *fv * (1 + b)}};
                 band.color = "#2ca02c";
                 band.opacity = 0.16;
                 band.label = "±" + std::to_string(s.specs->band_percent) + "% band";

@@ -33,8 +33,8 @@ struct response_system {
 struct response_plot_options {
     std::string input = "step"; ///< step, impulse, ramp
     int band_percent = 2;
-    bool band = true;     ///< the settling band (one step response)
-    bool marks = true;    ///< td, tr, tp, ts (one step response)
+    bool band = true;  ///< the settling band (one step response)
+    bool marks = true; ///< td, tr, tp, ts (one step response)
     bool envelope = false;
     double tmax = 0; ///< 0: from the systems (specs' span, or the slowest pole)
     std::string title;
@@ -42,7 +42,7 @@ struct response_plot_options {
 };
 
 /// `tmax_hint`: a span from the engine (default_tmax) used when no specs give one.
-figure response_figure(const std::vector<response_system>& systems, const response_plot_options& opt,
-                       double tmax_hint);
+figure response_figure(const std::vector<response_system>& systems,
+                       const response_plot_options& opt, double tmax_hint);
 
 } // namespace sdomain::render::plot

@@ -44,7 +44,9 @@ bool clip_segment(svg::point a, svg::point b, const view_box& box, double& t0, d
            edge(dy, box.ymax - a.y);
 }
 
-bool finite(svg::point p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool finite(svg::point p) {
+    return std::isfinite(p.x) && std::isfinite(p.y);
+}
 
 } // namespace
 

@@ -28,8 +28,10 @@ struct frame {
 
 double nice_number(double x, bool round) {
     double e = std::floor(std::log10(x)), f = x / std::pow(10.0, e), n;
-    if (round) n = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
-    else n = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
+    if (round)
+        n = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
+    else
+        n = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
     return n * std::pow(10.0, e);
 }
 
@@ -37,11 +39,20 @@ std::string esc(const std::string& s) {
     std::string o;
     for (char c : s) {
         switch (c) {
-        case '&': o += "&amp;"; break;
-        case '<': o += "&lt;"; break;
-        case '>': o += "&gt;"; break;
-        case '"': o += "&quot;"; break;
-        default: o += c;
+        case '&':
+            o += "&amp;";
+            break;
+        case '<':
+            o += "&lt;";
+            break;
+        case '>':
+            o += "&gt;";
+            break;
+        case '"':
+            o += "&quot;";
+            break;
+        default:
+            o += c;
         }
     }
     return o;
@@ -113,18 +124,31 @@ std::string text_body(const std::string& s, bool markup, double fs) {
     auto pieces = split_markup(s, markup);
     if (pieces.size() == 1) return esc(pieces[0].text);
     std::string o;
-    double shift = 0; // current baseline offset (pixels, down positive)
-    for (const auto& p : pieces) {
-        if (p.text.empty()) continue;
+    double shift = 0;   // current baseline offset (pixels, down positive)
+    double pending = 0; // spaces at the ends of pieces, as an offset (librsvg drops them)
+    for (const auto& piece : pieces) {
+        text_piece p = piece;
+        double piece_fs = p.level == 0 ? fs : 0.8 * fs;
+        while (!p.text.empty() && p.text.front() == ' ') {
+            pending += 0.32 * piece_fs;
+            p.text.erase(0, 1);
+        }
+        double trailing = 0;
+        while (!p.text.empty() && p.text.back() == ' ') {
+            trailing += 0.32 * piece_fs;
+            p.text.pop_back();
+        }
+        if (p.text.empty()) {
+            pending += trailing;
+            continue;
+        }
         double target = p.level < 0 ? 0.3 * fs : p.level > 0 ? -0.4 * fs : 0;
         o += "<tspan";
+        if (pending > 0) o += " dx=\"" + num(pending) + "\"";
+        pending = trailing;
         if (target != shift) o += " dy=\"" + num(target - shift) + "\"";
         if (p.level != 0) o += " font-size=\"" + num(0.8 * fs) + "\"";
-        // spaces at a tspan's ends are dropped by some renderers (librsvg): keep them
-        std::string t = esc(p.text);
-        if (!t.empty() && t.front() == ' ') t = "&#160;" + t.substr(1);
-        if (!t.empty() && t.back() == ' ') t = t.substr(0, t.size() - 1) + "&#160;";
-        o += ">" + t + "</tspan>";
+        o += ">" + esc(p.text) + "</tspan>";
         shift = target;
     }
     return o;
@@ -186,7 +210,8 @@ std::vector<legend_entry> legend_entries(const chart& c, const colours& col) {
         if (!l.label.empty()) out.push_back({l.label, l.color, l.dash, legend_entry::swatch_line});
     for (size_t i = 0; i < c.curves.size(); ++i)
         if (!c.curves[i].label.empty())
-            out.push_back({c.curves[i].label, col.curve[i], c.curves[i].dash, legend_entry::swatch_line});
+            out.push_back(
+                {c.curves[i].label, col.curve[i], c.curves[i].dash, legend_entry::swatch_line});
     return out;
 }
 
@@ -213,7 +238,8 @@ frame make_frame(const chart& c) {
     resolve_ranges(c, f.xmin, f.xmax, f.ymin, f.ymax);
     if (c.equal_aspect) {
         // widen one range so that one unit is as long on both axes
-        double sx = (f.right - f.left) / (f.xmax - f.xmin), sy = (f.bottom - f.top) / (f.ymax - f.ymin);
+        double sx = (f.right - f.left) / (f.xmax - f.xmin),
+               sy = (f.bottom - f.top) / (f.ymax - f.ymin);
         if (sx > sy) {
             double w = (f.right - f.left) / sy, mid = (f.xmin + f.xmax) / 2;
             f.xmin = mid - w / 2;
@@ -248,7 +274,8 @@ bool clip_infinite(const frame& f, point a, point b, point& p, point& q) {
 struct box {
     double x0, y0, x1, y1;
     double overlap(const box& o) const {
-        double w = std::min(x1, o.x1) - std::max(x0, o.x0), h = std::min(y1, o.y1) - std::max(y0, o.y0);
+        double w = std::min(x1, o.x1) - std::max(x0, o.x0),
+               h = std::min(y1, o.y1) - std::max(y0, o.y0);
         return w > 0 && h > 0 ? w * h : 0;
     }
     bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
@@ -300,26 +327,29 @@ box legend_box(const chart& c, const frame& f, const std::vector<legend_entry>& 
     double w = legend_width(c, entries), h = legend_height(entries);
     auto corner = [&](legend_place p) -> box {
         switch (p) {
-        case legend_place::top_left: return {f.left + 8, f.top + 8, f.left + 8 + w, f.top + 8 + h};
+        case legend_place::top_left:
+            return {f.left + 8, f.top + 8, f.left + 8 + w, f.top + 8 + h};
         case legend_place::bottom_right:
             return {f.right - 8 - w, f.bottom - 8 - h, f.right - 8, f.bottom - 8};
         case legend_place::bottom_left:
             return {f.left + 8, f.bottom - 8 - h, f.left + 8 + w, f.bottom - 8};
         case legend_place::outside_right:
             return {c.width - 14 - w, f.top, c.width - 14, f.top + h};
-        default: return {f.right - 8 - w, f.top + 8, f.right - 8, f.top + 8 + h};
+        default:
+            return {f.right - 8 - w, f.top + 8, f.right - 8, f.top + 8 + h};
         }
     };
     if (c.legend != legend_place::automatic) return corner(c.legend);
     box best = corner(legend_place::top_right);
     double best_score = std::numeric_limits<double>::infinity();
-    for (legend_place p : {legend_place::top_right, legend_place::top_left, legend_place::bottom_right,
-                           legend_place::bottom_left}) {
+    for (legend_place p : {legend_place::top_right, legend_place::top_left,
+                           legend_place::bottom_right, legend_place::bottom_left}) {
         box b = corner(p);
         double score = 0;
         for (const auto& q : drawn) score += b.contains(q.x, q.y) ? 1 : 0;
         for (const auto& m : c.markers)
-            if (std::isfinite(m.at.x) && std::isfinite(m.at.y) && b.contains(f.px(m.at.x), f.py(m.at.y)))
+            if (std::isfinite(m.at.x) && std::isfinite(m.at.y) &&
+                b.contains(f.px(m.at.x), f.py(m.at.y)))
                 score += 20;
         if (score < best_score) {
             best_score = score;
@@ -417,7 +447,8 @@ void draw_arrows(std::ostringstream& o, const std::vector<std::vector<point>>& r
     double total = 0;
     for (const auto& r : runs) {
         double l = 0;
-        for (size_t i = 1; i < r.size(); ++i) l += std::hypot(r[i].x - r[i - 1].x, r[i].y - r[i - 1].y);
+        for (size_t i = 1; i < r.size(); ++i)
+            l += std::hypot(r[i].x - r[i - 1].x, r[i].y - r[i - 1].y);
         run_len.push_back(l);
         total += l;
     }
@@ -445,11 +476,13 @@ void draw_arrows(std::ostringstream& o, const std::vector<std::vector<point>>& r
         dy /= d;
         double seg = cum[i] - cum[i - 1], t = seg > 0 ? (target - cum[i - 1]) / seg : 0;
         t = std::min(1.0, std::max(0.0, t));
-        double x = px[i - 1].x + t * (px[i].x - px[i - 1].x), y = px[i - 1].y + t * (px[i].y - px[i - 1].y);
-        double tx = x + dx * len / 2, ty = y + dy * len / 2, bx = x - dx * len / 2, by = y - dy * len / 2;
-        o << "<path class=\"arrow\" d=\"M" << num(tx) << "," << num(ty) << " L" << num(bx - dy * half) << ","
-          << num(by + dx * half) << " L" << num(bx + dy * half) << "," << num(by - dx * half)
-          << " z\" fill=\"" << col << "\"/>\n";
+        double x = px[i - 1].x + t * (px[i].x - px[i - 1].x),
+               y = px[i - 1].y + t * (px[i].y - px[i - 1].y);
+        double tx = x + dx * len / 2, ty = y + dy * len / 2, bx = x - dx * len / 2,
+               by = y - dy * len / 2;
+        o << "<path class=\"arrow\" d=\"M" << num(tx) << "," << num(ty) << " L"
+          << num(bx - dy * half) << "," << num(by + dx * half) << " L" << num(bx + dy * half) << ","
+          << num(by - dx * half) << " z\" fill=\"" << col << "\"/>\n";
     }
 }
 
@@ -470,15 +503,18 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     double range = nice_number(hi - lo, false);
     double step = nice_number(range / std::max(1, target - 1), true);
     double first = std::ceil(lo / step - 1e-9) * step;
-    for (double v = first; v <= hi + step * 1e-9; v += step) out.push_back(std::abs(v) < step * 1e-9 ? 0 : v);
+    for (double v = first; v <= hi + step * 1e-9; v += step)
+        out.push_back(std::abs(v) < step * 1e-9 ? 0 : v);
     return out;
 }
 
 std::string tick_label(double v, double step) {
     int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
     char b[40];
-    if (std::abs(v) >= 1e6 || (std::abs(v) < 1e-4 && v != 0)) std::snprintf(b, sizeof b, "%.3g", v);
-    else std::snprintf(b, sizeof b, "%.*f", decimals, v);
+    if (std::abs(v) >= 1e6 || (std::abs(v) < 1e-4 && v != 0))
+        std::snprintf(b, sizeof b, "%.3g", v);
+    else
+        std::snprintf(b, sizeof b, "%.*f", decimals, v);
     std::string s = b;
     if (s == "-0" || s == "-0.0" || s == "-0.00") s = "0";
     return s;
@@ -498,12 +534,14 @@ void resolve_ranges(const chart& c, double& xmin, double& xmax, double& ymin, do
         a -= d;
         b += d;
     };
-    if (c.xmin < c.xmax) xmin = c.xmin, xmax = c.xmax;
+    if (c.xmin < c.xmax)
+        xmin = c.xmin, xmax = c.xmax;
     else {
         xmin = x0, xmax = x1;
         pad(xmin, xmax, 0.0);
     }
-    if (c.ymin < c.ymax) ymin = c.ymin, ymax = c.ymax;
+    if (c.ymin < c.ymax)
+        ymin = c.ymin, ymax = c.ymax;
     else {
         ymin = y0, ymax = y1;
         pad(ymin, ymax, 0.06);
@@ -545,7 +583,8 @@ std::string to_svg(const chart& c) {
 
     std::ostringstream o;
     if (!c.title.empty())
-        o << "<text class=\"title\" x=\"" << num(c.width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
+        o << "<text class=\"title\" x=\"" << num(c.width / 2)
+          << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
           << text_body(c.title, c.markup, 15) << "</text>\n";
 
     // grid and ticks
@@ -555,11 +594,11 @@ std::string to_svg(const chart& c) {
     o << "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">\n";
     if (c.grid) {
         for (double x : xt)
-            o << "<line x1=\"" << num(f.px(x)) << "\" y1=\"" << num(f.top) << "\" x2=\"" << num(f.px(x)) << "\" y2=\""
-              << num(f.bottom) << "\"/>\n";
+            o << "<line x1=\"" << num(f.px(x)) << "\" y1=\"" << num(f.top) << "\" x2=\""
+              << num(f.px(x)) << "\" y2=\"" << num(f.bottom) << "\"/>\n";
         for (double y : yt)
-            o << "<line x1=\"" << num(f.left) << "\" y1=\"" << num(f.py(y)) << "\" x2=\"" << num(f.right) << "\" y2=\""
-              << num(f.py(y)) << "\"/>\n";
+            o << "<line x1=\"" << num(f.left) << "\" y1=\"" << num(f.py(y)) << "\" x2=\""
+              << num(f.right) << "\" y2=\"" << num(f.py(y)) << "\"/>\n";
     }
     o << "</g>\n";
     o << "<g clip-path=\"url(#" << id << "plot)\">\n";
@@ -573,7 +612,8 @@ std::string to_svg(const chart& c) {
             o << "<path class=\"region\"" << attributes(r.info) << " d=\"";
             auto poly = [&](const std::vector<point>& pts) {
                 for (size_t k = 0; k < pts.size(); ++k)
-                    o << (k == 0 ? "M" : "L") << num(f.px(pts[k].x)) << "," << num(f.py(pts[k].y)) << " ";
+                    o << (k == 0 ? "M" : "L") << num(f.px(pts[k].x)) << "," << num(f.py(pts[k].y))
+                      << " ";
                 if (!pts.empty()) o << "Z ";
             };
             poly(r.outline);
@@ -581,45 +621,51 @@ std::string to_svg(const chart& c) {
             o << "\" fill-rule=\"nonzero\"";
         }
         o << " fill=\"" << col.region[i] << "\" fill-opacity=\"" << num(r.opacity) << "\"";
-        if (r.stroke.empty()) o << " stroke=\"none\"";
-        else o << " stroke=\"" << r.stroke << "\" stroke-width=\"1\"";
+        if (r.stroke.empty())
+            o << " stroke=\"none\"";
+        else
+            o << " stroke=\"" << r.stroke << "\" stroke-width=\"1\"";
         o << "/>\n";
     }
     o << "</g>\n";
     // zero axes inside the range
     o << "<g class=\"axes\" stroke=\"#555\" stroke-width=\"1\">\n";
     if (f.ymin < 0 && f.ymax > 0)
-        o << "<line x1=\"" << num(f.left) << "\" y1=\"" << num(f.py(0)) << "\" x2=\"" << num(f.right) << "\" y2=\""
-          << num(f.py(0)) << "\"/>\n";
+        o << "<line x1=\"" << num(f.left) << "\" y1=\"" << num(f.py(0)) << "\" x2=\""
+          << num(f.right) << "\" y2=\"" << num(f.py(0)) << "\"/>\n";
     if (f.xmin < 0 && f.xmax > 0)
-        o << "<line x1=\"" << num(f.px(0)) << "\" y1=\"" << num(f.top) << "\" x2=\"" << num(f.px(0)) << "\" y2=\""
-          << num(f.bottom) << "\"/>\n";
+        o << "<line x1=\"" << num(f.px(0)) << "\" y1=\"" << num(f.top) << "\" x2=\"" << num(f.px(0))
+          << "\" y2=\"" << num(f.bottom) << "\"/>\n";
     o << "<rect class=\"frame\" x=\"" << num(f.left) << "\" y=\"" << num(f.top) << "\" width=\""
-      << num(f.right - f.left) << "\" height=\"" << num(f.bottom - f.top) << "\" fill=\"none\" data-xmin=\""
-      << exact_num(f.xmin) << "\" data-xmax=\"" << exact_num(f.xmax) << "\" data-ymin=\"" << exact_num(f.ymin)
-      << "\" data-ymax=\"" << exact_num(f.ymax) << "\"/>\n</g>\n";
+      << num(f.right - f.left) << "\" height=\"" << num(f.bottom - f.top)
+      << "\" fill=\"none\" data-xmin=\"" << exact_num(f.xmin) << "\" data-xmax=\""
+      << exact_num(f.xmax) << "\" data-ymin=\"" << exact_num(f.ymin) << "\" data-ymax=\""
+      << exact_num(f.ymax) << "\"/>\n</g>\n";
     o << "<g class=\"ticks\" fill=\"#333\">\n";
     for (double x : xt)
-        o << "<text x=\"" << num(f.px(x)) << "\" y=\"" << num(f.bottom + 16) << "\" text-anchor=\"middle\">"
-          << tick_label(x, xstep) << "</text>\n";
+        o << "<text x=\"" << num(f.px(x)) << "\" y=\"" << num(f.bottom + 16)
+          << "\" text-anchor=\"middle\">" << tick_label(x, xstep) << "</text>\n";
     for (double y : yt)
-        o << "<text x=\"" << num(f.left - 6) << "\" y=\"" << num(f.py(y) + 4) << "\" text-anchor=\"end\">"
-          << tick_label(y, ystep) << "</text>\n";
+        o << "<text x=\"" << num(f.left - 6) << "\" y=\"" << num(f.py(y) + 4)
+          << "\" text-anchor=\"end\">" << tick_label(y, ystep) << "</text>\n";
     o << "</g>\n";
     if (!c.xlabel.empty())
-        o << "<text class=\"xlabel\" x=\"" << num((f.left + f.right) / 2) << "\" y=\"" << num(c.height - 14)
-          << "\" text-anchor=\"middle\">" << text_body(c.xlabel, c.markup, 12) << "</text>\n";
+        o << "<text class=\"xlabel\" x=\"" << num((f.left + f.right) / 2) << "\" y=\""
+          << num(c.height - 14) << "\" text-anchor=\"middle\">" << text_body(c.xlabel, c.markup, 12)
+          << "</text>\n";
     if (!c.ylabel.empty())
         o << "<text class=\"ylabel\" transform=\"translate(16," << num((f.top + f.bottom) / 2)
-          << ") rotate(-90)\" text-anchor=\"middle\">" << text_body(c.ylabel, c.markup, 12) << "</text>\n";
+          << ") rotate(-90)\" text-anchor=\"middle\">" << text_body(c.ylabel, c.markup, 12)
+          << "</text>\n";
 
     o << "<g clip-path=\"url(#" << id << "plot)\">\n";
     for (const auto& l : c.lines) {
         point p = l.a, q = l.b;
         if (l.infinite && !clip_infinite(f, l.a, l.b, p, q)) continue;
-        o << "<line class=\"guide\"" << attributes(l.info) << " x1=\"" << num(f.px(p.x)) << "\" y1=\""
-          << num(f.py(p.y)) << "\" x2=\"" << num(f.px(q.x)) << "\" y2=\"" << num(f.py(q.y)) << "\" stroke=\""
-          << l.color << "\" stroke-width=\"" << num(l.width) << "\"";
+        o << "<line class=\"guide\"" << attributes(l.info) << " x1=\"" << num(f.px(p.x))
+          << "\" y1=\"" << num(f.py(p.y)) << "\" x2=\"" << num(f.px(q.x)) << "\" y2=\""
+          << num(f.py(q.y)) << "\" stroke=\"" << l.color << "\" stroke-width=\"" << num(l.width)
+          << "\"";
         if (!l.dash.empty()) o << " stroke-dasharray=\"" << l.dash << "\"";
         o << "/>\n";
     }
@@ -637,8 +683,9 @@ std::string to_svg(const chart& c) {
         std::vector<std::vector<point>> run_px;
         for (size_t k = 0; k < runs.size(); ++k) {
             if (runs[k].size() < 2) continue;
-            o << "<polyline class=\"curve\"" << attributes(cu.info) << " fill=\"none\" stroke=\"" << col.curve[i]
-              << "\" stroke-width=\"" << num(cu.width) << "\" stroke-linejoin=\"round\"";
+            o << "<polyline class=\"curve\"" << attributes(cu.info) << " fill=\"none\" stroke=\""
+              << col.curve[i] << "\" stroke-width=\"" << num(cu.width)
+              << "\" stroke-linejoin=\"round\"";
             if (!cu.dash.empty()) o << " stroke-dasharray=\"" << cu.dash << "\"";
             if (cu.arrow && k + 1 == runs.size()) o << " marker-end=\"url(#" << id << "arrow)\"";
             o << " points=\"";
@@ -655,29 +702,33 @@ std::string to_svg(const chart& c) {
         if (!std::isfinite(m.at.x) || !std::isfinite(m.at.y)) continue;
         double x = f.px(m.at.x), y = f.py(m.at.y), r = m.size;
         std::string mc = m.color.empty() ? "#222" : m.color;
-        std::string data = attributes(m.info) + " data-x=\"" + exact_num(m.at.x) + "\" data-y=\"" + exact_num(m.at.y) + "\"";
+        std::string data = attributes(m.info) + " data-x=\"" + exact_num(m.at.x) + "\" data-y=\"" +
+                           exact_num(m.at.y) + "\"";
         switch (m.shape) {
         case marker::dot:
-            o << "<circle class=\"marker\"" << data << " cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\""
-              << num(r * 0.7) << "\" fill=\"" << mc << "\"/>\n";
+            o << "<circle class=\"marker\"" << data << " cx=\"" << num(x) << "\" cy=\"" << num(y)
+              << "\" r=\"" << num(r * 0.7) << "\" fill=\"" << mc << "\"/>\n";
             break;
         case marker::circle:
-            o << "<circle class=\"marker\"" << data << " cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\""
-              << num(r) << "\" fill=\"white\" stroke=\"" << mc << "\" stroke-width=\"1.8\"/>\n";
+            o << "<circle class=\"marker\"" << data << " cx=\"" << num(x) << "\" cy=\"" << num(y)
+              << "\" r=\"" << num(r) << "\" fill=\"white\" stroke=\"" << mc
+              << "\" stroke-width=\"1.8\"/>\n";
             break;
         case marker::cross:
-            o << "<path class=\"marker\"" << data << " d=\"M" << num(x - r) << "," << num(y - r) << " L"
-              << num(x + r) << "," << num(y + r) << " M" << num(x - r) << "," << num(y + r) << " L" << num(x + r)
-              << "," << num(y - r) << "\" stroke=\"" << mc << "\" stroke-width=\"2\"/>\n";
+            o << "<path class=\"marker\"" << data << " d=\"M" << num(x - r) << "," << num(y - r)
+              << " L" << num(x + r) << "," << num(y + r) << " M" << num(x - r) << "," << num(y + r)
+              << " L" << num(x + r) << "," << num(y - r) << "\" stroke=\"" << mc
+              << "\" stroke-width=\"2\"/>\n";
             break;
         case marker::square:
-            o << "<rect class=\"marker\"" << data << " x=\"" << num(x - r) << "\" y=\"" << num(y - r)
-              << "\" width=\"" << num(2 * r) << "\" height=\"" << num(2 * r) << "\" fill=\"" << mc << "\"/>\n";
+            o << "<rect class=\"marker\"" << data << " x=\"" << num(x - r) << "\" y=\""
+              << num(y - r) << "\" width=\"" << num(2 * r) << "\" height=\"" << num(2 * r)
+              << "\" fill=\"" << mc << "\"/>\n";
             break;
         case marker::diamond:
-            o << "<path class=\"marker\"" << data << " d=\"M" << num(x) << "," << num(y - r) << " L" << num(x + r)
-              << "," << num(y) << " L" << num(x) << "," << num(y + r) << " L" << num(x - r) << "," << num(y)
-              << " z\" fill=\"" << mc << "\"/>\n";
+            o << "<path class=\"marker\"" << data << " d=\"M" << num(x) << "," << num(y - r) << " L"
+              << num(x + r) << "," << num(y) << " L" << num(x) << "," << num(y + r) << " L"
+              << num(x - r) << "," << num(y) << " z\" fill=\"" << mc << "\"/>\n";
             break;
         }
     }
@@ -690,7 +741,8 @@ std::string to_svg(const chart& c) {
         if (pl.anchor != "start") pos += " text-anchor=\"" + pl.anchor + "\"";
         std::string body = text_body(m.label, c.markup, 11);
         if (c.place_labels)
-            o << "<text" << pos << " fill=\"white\" stroke=\"white\" stroke-width=\"3\" stroke-linejoin=\"round\" "
+            o << "<text" << pos
+              << " fill=\"white\" stroke=\"white\" stroke-width=\"3\" stroke-linejoin=\"round\" "
                  "font-size=\"11\">"
               << body << "</text>\n";
         o << "<text class=\"marker-label\"" << attributes(m.info) << pos << " fill=\"" << mc
@@ -699,14 +751,21 @@ std::string to_svg(const chart& c) {
     o << "</g>\n";
     for (const auto& n : c.notes) {
         if (!std::isfinite(n.at.x) || !std::isfinite(n.at.y)) continue;
-        std::string pos = " x=\"" + num(f.px(n.at.x)) + "\" y=\"" + num(f.py(n.at.y)) + "\" text-anchor=\"" +
-                          n.anchor + "\" font-size=\"" + num(n.size) + "\"";
+        std::string pos = " x=\"" + num(f.px(n.at.x)) + "\" y=\"" + num(f.py(n.at.y)) +
+                          "\" text-anchor=\"" + n.anchor + "\" font-size=\"" + num(n.size) + "\"";
         std::string body = text_body(n.text, c.markup, n.size);
-        if (n.halo)
-            o << "<text" << pos << " fill=\"white\" stroke=\"white\" stroke-width=\"3\" stroke-linejoin=\"round\">"
-              << body << "</text>\n";
-        o << "<text class=\"note\"" << attributes(n.info) << pos << " fill=\"" << n.color << "\">" << body
-          << "</text>\n";
+        if (n.halo) {
+            // a pale box behind the text, so that lines under it do not strike it through
+            double w = text_width(n.text, c.markup, n.size) + 6, h = 1.25 * n.size;
+            double x0 = f.px(n.at.x) - (n.anchor == "middle" ? w / 2
+                                        : n.anchor == "end"  ? w - 3
+                                                             : 3);
+            o << "<rect x=\"" << num(x0) << "\" y=\"" << num(f.py(n.at.y) - 0.95 * n.size)
+              << "\" width=\"" << num(w) << "\" height=\"" << num(h)
+              << "\" rx=\"3\" fill=\"white\" fill-opacity=\"0.8\"/>\n";
+        }
+        o << "<text class=\"note\"" << attributes(n.info) << pos << " fill=\"" << n.color << "\">"
+          << body << "</text>\n";
     }
     if (!entries.empty()) {
         double x = lbox.x0, y = lbox.y0;
@@ -717,34 +776,40 @@ std::string to_svg(const chart& c) {
             double yy = y + 15 + 18.0 * static_cast<double>(i);
             const auto& e = entries[i];
             if (e.kind == legend_entry::swatch_fill)
-                o << "<rect x=\"" << num(x + 6) << "\" y=\"" << num(yy - 10) << "\" width=\"18\" height=\"11\" fill=\""
-                  << e.color << "\" fill-opacity=\"0.45\" stroke=\"" << e.color << "\"/>";
+                o << "<rect x=\"" << num(x + 6) << "\" y=\"" << num(yy - 10)
+                  << "\" width=\"18\" height=\"11\" fill=\"" << e.color
+                  << "\" fill-opacity=\"0.45\" stroke=\"" << e.color << "\"/>";
             else {
-                o << "<line x1=\"" << num(x + 6) << "\" y1=\"" << num(yy - 4) << "\" x2=\"" << num(x + 24)
-                  << "\" y2=\"" << num(yy - 4) << "\" stroke=\"" << e.color << "\" stroke-width=\"3\"";
+                o << "<line x1=\"" << num(x + 6) << "\" y1=\"" << num(yy - 4) << "\" x2=\""
+                  << num(x + 24) << "\" y2=\"" << num(yy - 4) << "\" stroke=\"" << e.color
+                  << "\" stroke-width=\"3\"";
                 if (!e.dash.empty()) o << " stroke-dasharray=\"" << e.dash << "\"";
                 o << "/>";
             }
-            o << "<text x=\"" << num(x + 30) << "\" y=\"" << num(yy) << "\">" << text_body(e.label, c.markup, 12)
-              << "</text>\n";
+            o << "<text x=\"" << num(x + 30) << "\" y=\"" << num(yy) << "\">"
+              << text_body(e.label, c.markup, 12) << "</text>\n";
         }
         o << "</g>\n";
     }
     std::string body = o.str();
 
     std::ostringstream head;
-    head << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(c.width) << "\" height=\"" << num(c.height)
-         << "\" viewBox=\"0 0 " << num(c.width) << " " << num(c.height)
+    head << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(c.width) << "\" height=\""
+         << num(c.height) << "\" viewBox=\"0 0 " << num(c.width) << " " << num(c.height)
          << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
     head << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    head << "<defs><clipPath id=\"" << id << "plot\"><rect x=\"" << num(f.left) << "\" y=\"" << num(f.top)
-         << "\" width=\"" << num(f.right - f.left) << "\" height=\"" << num(f.bottom - f.top) << "\"/></clipPath>"
+    head << "<defs><clipPath id=\"" << id << "plot\"><rect x=\"" << num(f.left) << "\" y=\""
+         << num(f.top) << "\" width=\"" << num(f.right - f.left) << "\" height=\""
+         << num(f.bottom - f.top) << "\"/></clipPath>"
          << "<marker id=\"" << id
-         << "arrow\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"7\" markerHeight=\"7\" "
-            "orient=\"auto-start-reverse\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"context-stroke\"/></marker></defs>\n";
+         << "arrow\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"7\" "
+            "markerHeight=\"7\" "
+            "orient=\"auto-start-reverse\"><path d=\"M0,0 L10,5 L0,10 z\" "
+            "fill=\"context-stroke\"/></marker></defs>\n";
     std::string doc = head.str() + body + "</svg>\n";
     char prefix[24];
-    std::snprintf(prefix, sizeof prefix, "sd%08llx-", static_cast<unsigned long long>(fnv1a(doc) & 0xffffffffULL));
+    std::snprintf(prefix, sizeof prefix, "sd%08llx-",
+                  static_cast<unsigned long long>(fnv1a(doc) & 0xffffffffULL));
     std::string out;
     out.reserve(doc.size() + 64);
     size_t pos = 0, m;

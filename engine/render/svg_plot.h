@@ -26,11 +26,11 @@ struct meta {
 
 struct curve {
     std::vector<point> pts;
-    std::string label;        ///< legend entry (empty: none)
-    std::string color;        ///< empty: next palette colour
+    std::string label; ///< legend entry (empty: none)
+    std::string color; ///< empty: next palette colour
     double width = 2;
-    std::string dash;         ///< SVG dasharray, e.g. "6 4"
-    bool arrow = false;       ///< an arrow head at the last point
+    std::string dash;   ///< SVG dasharray, e.g. "6 4"
+    bool arrow = false; ///< an arrow head at the last point
     /// Arrow heads along the curve, at these fractions (0..1) of its length (drawn as
     /// filled triangles in the curve's colour: direction of increasing parameter).
     std::vector<double> arrows_at;
@@ -40,7 +40,7 @@ struct curve {
 struct marker {
     point at;
     enum shape_t { dot, cross, circle, square, diamond } shape = dot;
-    std::string label;        ///< text next to the marker
+    std::string label; ///< text next to the marker
     std::string color;
     double size = 5;
     meta info;
@@ -54,12 +54,12 @@ struct region {
     std::string color;
     double opacity = 0.25;
     std::string label;
-    std::string stroke;        ///< outline colour (empty: none)
+    std::string stroke; ///< outline colour (empty: none)
     meta info;
 };
 
 struct line {
-    point a, b;               ///< an infinite line through a and b is clipped to the axes
+    point a, b; ///< an infinite line through a and b is clipped to the axes
     bool infinite = false;
     std::string color = "#888";
     std::string dash = "4 4";
@@ -80,7 +80,7 @@ struct text_note {
 
 /// Where the legend goes.
 enum class legend_place {
-    top_right,    ///< inside the plot area (the default)
+    top_right, ///< inside the plot area (the default)
     top_left,
     bottom_right,
     bottom_left,

@@ -53,6 +53,20 @@ except AttributeError as e:
 
 check("tf" in sdomain.commands() and "roots" in sdomain.commands(), "commands()")
 
+# plots: an object with _repr_svg_ for Jupyter, and the figure's data beside it
+p = sdomain.plot("step", "4/(s^2+2*s+4)")
+svg = p._repr_svg_()
+check(svg.startswith("<svg") and 'data-name="tp"' in svg, "plot step: SVG with the tp marker")
+tp = [m for m in p.data["markers"] if m.get("name") == "tp"]
+check(len(tp) == 1 and abs(tp[0]["t_value"] - 3.141592653589793 / 3 ** 0.5) < 1e-9, "plot data: tp = pi/sqrt(3)")
+q = sdomain.plot("region", "s^4 + K2*s^3 + (2+K1)*s^2 + K2*s + K1", x="K1", y="K2")
+check("stable region" in q._repr_svg_() and q.data["kind"] == "region", "plot region")
+try:
+    sdomain.plot("bode", "1/(s+1)")
+    check(False, "unknown plot kind raises")
+except Exception as e:
+    check("unknown plot kind" in str(e), f"unknown plot kind: {e}")
+
 if failures:
     print(f"{len(failures)} failed")
     sys.exit(1)

@@ -1,0 +1,304 @@
+"""CLI tests of `sdomain plot`: what is drawn, checked against the mathematics.
+
+Step marks sit at the course's closed-form values (tp = pi/wd, Mp = e^(-zeta pi/sqrt(1-zeta^2)),
+c(td) = 1/2, c(ts) on the band edge) both in the JSON and as SVG pixels; pole-zero markers sit
+at the roots; locus marks carry the exact gains; region boundary points satisfy their
+equations, and random points inside / outside the shaded set agree with an independent exact
+Routh test in Python fractions; the bad-input cases exit 2 (or 3) with one error line."""
+import cmath
+import math
+import os
+import random
+import re
+import struct
+import subprocess
+import tempfile
+from fractions import Fraction
+
+from clitest import BIN, check, finish, run, run_json
+
+tmp = tempfile.mkdtemp(prefix="sdomain-plot-test-")
+
+
+def close(a, b, tol=1e-9):
+    return abs(a - b) <= tol * max(1.0, abs(b))
+
+
+def markers(j, name):
+    return [m for m in j["markers"] if m.get("name") == name]
+
+
+# --- step response of 4/(s^2+2s+4): wn = 2, zeta = 1/2 ---------------------------------------
+svg_path = os.path.join(tmp, "step.svg")
+j = run_json("plot", "step", "4/(s^2+2*s+4)", "-o", svg_path)
+zeta, wn = 0.5, 2.0
+wd = wn * math.sqrt(1 - zeta ** 2)
+sig = zeta * wn
+
+
+def c_step(t):  # the course's closed form
+    return 1 - math.exp(-sig * t) * (math.cos(wd * t) + sig / wd * math.sin(wd * t))
+
+
+tp = markers(j, "tp")
+check(len(tp) == 1 and close(tp[0]["t_value"], math.pi / wd), f"tp marker at pi/wd: {tp}")
+check(close(tp[0]["c_value"], 1 + math.exp(-zeta * math.pi / math.sqrt(1 - zeta ** 2))), "tp marker height 1 + Mp")
+check(close(tp[0]["Mp_value"], math.exp(-math.pi / math.sqrt(3))), "Mp value")
+check(tp[0].get("formula") == "pi*sqrt(3)/3", f"tp formula {tp[0].get('formula')}")
+tr = markers(j, "tr")
+check(len(tr) == 1 and close(tr[0]["value_value"], (math.pi - math.acos(zeta)) / wd), "tr = (pi - acos zeta)/wd")
+check(close(tr[0]["t_value"], tr[0]["value_value"]) and close(tr[0]["c_value"], 1.0), "tr marker at c = 1 (0-100%)")
+td = markers(j, "td")
+check(len(td) == 1 and close(c_step(td[0]["t_value"]), 0.5, 1e-9), "c(td) = 1/2")
+ts = markers(j, "ts")
+check(len(ts) == 1 and close(abs(c_step(ts[0]["t_value"]) - 1), 0.02, 1e-7), "c(ts) on the 2% band edge")
+after = [ts[0]["t_value"] + k * 0.01 for k in range(1, 2000)]
+check(all(abs(c_step(t) - 1) <= 0.02 + 1e-12 for t in after), "inside the band after ts")
+before = [ts[0]["t_value"] - k * 1e-3 for k in range(1, 30)]
+check(any(abs(c_step(t) - 1) > 0.02 for t in before), "outside the band just before ts")
+curve = [c for c in j["curves"] if c.get("role") == "response"][0]
+check(max(abs(y - c_step(t)) for t, y in curve["points"]) < 1e-12, "the curve is the closed form")
+band = [r for r in j["regions"] if r.get("role") == "band"][0]
+check(close(band["lower_value"], 0.98) and close(band["upper_value"], 1.02), "band 0.98..1.02")
+fv = [l for l in j["lines"] if l.get("role") == "final_value"][0]
+check(fv["c"] == "1" and fv["from"][1] == 1 and fv["to"][1] == 1, "final value line at 1")
+
+# the same marks as pixels in the SVG
+svg = open(svg_path).read()
+frame = re.search(r'<rect class="frame" x="([-\d.]+)" y="([-\d.]+)" width="([-\d.]+)" height="([-\d.]+)"[^>]*'
+                  r'data-xmin="([-\deE.+]+)" data-xmax="([-\deE.+]+)" data-ymin="([-\deE.+]+)" data-ymax="([-\deE.+]+)"', svg)
+check(frame is not None, "frame with its data range")
+fx, fy, fw, fh, x0, x1, y0, y1 = map(float, frame.groups())
+
+
+def pixel(x, y):
+    return fx + (x - x0) / (x1 - x0) * fw, fy + fh - (y - y0) / (y1 - y0) * fh
+
+
+for name, shape in (("tp", "circle"), ("ts", "circle")):
+    m = re.search(r'<circle class="marker" data-role="spec" data-name="%s"[^>]*cx="([-\d.]+)" cy="([-\d.]+)"' % name, svg)
+    mk = markers(j, name)[0]
+    px, py = pixel(mk["t_value"], mk["c_value"])
+    check(m is not None and abs(float(m.group(1)) - px) < 0.02 and abs(float(m.group(2)) - py) < 0.02,
+          f"{name} drawn at ({px:.2f}, {py:.2f})")
+label = re.search(r'data-name="tp" x="[-\d.]+" y="[-\d.]+"[^>]*>(.*?)</text>', svg, re.S)
+check(label is not None and "1.814" in label.group(1) and "16.3%" in label.group(1), "tp label with value and Mp")
+
+# --band 5 moves ts to the 5% edge; --envelope draws 1 +- e^(-sigma t)/sqrt(1 - zeta^2)
+j5 = run_json("plot", "step", "4/(s^2+2*s+4)", "--band", "5", "--envelope")
+ts5 = markers(j5, "ts")[0]
+check(close(abs(c_step(ts5["t_value"]) - 1), 0.05, 1e-7), "c(ts) on the 5% band edge")
+env = [c for c in j5["curves"] if c.get("role") == "envelope"]
+check(len(env) == 2, "two envelope curves")
+for e in env:
+    sign = 1 if e["name"] == "upper" else -1
+    check(max(abs(y - (1 + sign * math.exp(-sig * t) / math.sqrt(1 - zeta ** 2))) for t, y in e["points"]) < 1e-12,
+          f"envelope {e['name']}")
+    check(all(abs(c_step(t) - 1) <= abs(y - 1) + 1e-12 for t, y in e["points"]), "c(t) inside its envelope")
+
+# --- the zeta family: one curve per value, peaks at pi/sqrt(1 - zeta^2) --------------------------
+jf = run_json("plot", "step", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--subs", "wn=1", "--family", "zeta=0.1,0.2,...,1")
+curves = [c for c in jf["curves"] if c.get("role") == "response"]
+check([c["label"] for c in curves] == [f"ζ = {z}" for z in ("0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9", "1")],
+      f"family labels {[c['label'] for c in curves]}")
+peaks = markers(jf, "tp")
+check(len(peaks) == 9, f"a peak for each zeta < 1: {len(peaks)}")
+for k, p in enumerate(peaks):
+    z = (k + 1) / 10
+    check(close(p["t_value"], math.pi / math.sqrt(1 - z * z)), f"tp for zeta = {z}")
+    check(close(p["Mp_value"], math.exp(-z * math.pi / math.sqrt(1 - z * z))), f"Mp for zeta = {z}")
+
+# zero and third-pole comparisons: final value 1 for every member
+for g, fam in (("(s/a+1)/(s^2+s+1)", "a=0.5,1,2,5"), ("1/((s^2+s+1)*(s/p+1))", "p=0.5,1,2,5")):
+    jc = run_json("plot", "step", g, "--family", fam)
+    check(len(jc["systems"]) == 4 and all(close(s["final_value_value"], 1) for s in jc["systems"]), f"{g}: 4 systems, c(oo)=1")
+jz = run_json("plot", "step", "(s/a+1)/(s^2+s+1)", "--family", "a=1,100")
+check(jz["systems"][0]["Mp_value"] > jz["systems"][1]["Mp_value"] > 0.16, "a zero near the poles adds overshoot")
+
+# impulse and ramp: the curves are the closed forms
+ji = run_json("plot", "impulse", "4/(s^2+2*s+4)")
+ci = [c for c in ji["curves"] if c.get("role") == "response"][0]
+check(max(abs(y - wn / math.sqrt(1 - zeta ** 2) * math.exp(-sig * t) * math.sin(wd * t)) for t, y in ci["points"]) < 1e-12,
+      "impulse response closed form")
+jr = run_json("plot", "ramp", "1/(s+1)")
+cr = [c for c in jr["curves"] if c.get("role") == "response"][0]
+check(max(abs(y - (t - 1 + math.exp(-t))) for t, y in cr["points"]) < 1e-12, "ramp response t - 1 + e^-t")
+
+# --- pole-zero map ---------------------------------------------------------------------------
+jp = run_json("plot", "pzmap", "(s+3)/((s+1)*(s^2+4*s+8))", "--zeta-lines", "0.5,0.7", "--wn-circles", "2")
+poles = sorted((m["re_value"], m["im_value"]) for m in jp["markers"] if m["role"] == "pole")
+check(all(close(a[0], b[0]) and close(a[1], b[1]) for a, b in zip(poles, [(-2, -2), (-2, 2), (-1, 0)])) and len(poles) == 3,
+      f"pole markers {poles}")
+zeros = [(m["x"], m["y"]) for m in jp["markers"] if m["role"] == "zero"]
+check(zeros == [(-3, 0)], f"zero marker {zeros}")
+zl = [l for l in jp["lines"] if l.get("role") == "zeta_line"]
+check(len(zl) == 4 and all(close(-l["to"][0] / math.hypot(*l["to"]), l["zeta_value"]) for l in zl), "zeta lines at acos(zeta)")
+wc = [c for c in jp["curves"] if c.get("role") == "wn_circle"]
+check(len(wc) == 1 and all(close(math.hypot(x, y), 2) for x, y in wc[0]["points"]), "wn circle of radius 2")
+
+# --- root loci -------------------------------------------------------------------------------
+jl = run_json("plot", "locus", "K/(s*(s+1)*(s+2))")
+jw = [m for m in jl["markers"] if m["role"] == "jw_crossing" and m["omega_value"] > 0]
+check(len(jw) == 1 and jw[0]["K"] == "6" and close(jw[0]["omega_value"], math.sqrt(2)), f"jw crossing K=6 at sqrt(2): {jw}")
+check(jw[0]["x"] == 0 and close(jw[0]["y"], math.sqrt(2)), "crossing drawn on the axis")
+bp = [m for m in jl["markers"] if m["role"] == "break_point"]
+check(len(bp) == 1 and close(bp[0]["re_value"], -1 + math.sqrt(3) / 3) and close(bp[0]["K_value"], 2 * math.sqrt(3) / 9),
+      f"break point -1 + sqrt(3)/3 with K = 2 sqrt(3)/9: {bp}")
+check(sorted(m["x"] for m in jl["markers"] if m["role"] == "pole") == [-2, -1, 0], "open-loop poles")
+asym = [l for l in jl["lines"] if l.get("role") == "asymptote"]
+check(sorted(round(l["angle_value"]) for l in asym) == [-60, 60, 180] and all(l["from"] == [-1, 0] for l in asym),
+      "asymptotes from the centroid -1")
+for br in [c for c in jl["curves"] if c.get("role") == "branch"]:
+    # every drawn point is a closed-loop pole for some K >= 0: K = -A(s)/B(s) real and >= 0
+    for p in br["points"][::7]:
+        if p is None:
+            continue
+        s = complex(*p)
+        k = -(s * (s + 1) * (s + 2))
+        check(abs(k.imag) <= 1e-6 * max(1, abs(k)) and k.real >= -1e-9, f"branch point {p} on the locus (K = {k})")
+jl2 = run_json("plot", "locus", "K*(s+2)/(s^2+2*s+3)")
+bp2 = [m for m in jl2["markers"] if m["role"] == "break_point"]
+check(len(bp2) == 1 and close(bp2[0]["re_value"], -2 - math.sqrt(3)) and close(bp2[0]["K_value"], 2 + 2 * math.sqrt(3)),
+      f"break point -2 - sqrt(3), K = 2 + 2 sqrt(3): {bp2}")
+dep = [m for m in jl2["markers"] if m["role"] == "pole" and m["im_value"] > 0]
+# 180 - 90 (from the other pole) + atan(sqrt(2)) (from the zero)
+check(len(dep) == 1 and close(dep[0]["angle_value"], 90 + math.degrees(math.atan(math.sqrt(2)))), f"departure angle {dep}")
+
+
+# --- stability regions -----------------------------------------------------------------------
+def routh_rhp(coeffs):
+    """RHP roots by Routh's array in exact fractions; None when a first-column entry is 0."""
+    a = [Fraction(c) for c in coeffs]
+    while a and a[0] == 0:
+        a = a[1:]
+    if len(a) <= 1:
+        return 0
+    rows = [a[0::2], a[1::2]]
+    n = len(a) - 1
+    while len(rows) < n + 1:
+        r0, r1 = rows[-2], rows[-1]
+        if r1[0] == 0:
+            return None
+        r1e = r1 + [Fraction(0)] * (len(r0) - len(r1) + 1)
+        nxt = [(r1e[0] * r0[k + 1] - r0[0] * r1e[k + 1]) / r1e[0] for k in range(len(r0) - 1)]
+        rows.append(nxt if nxt else [Fraction(0)])
+    first = [r[0] for r in rows]
+    if any(f == 0 for f in first):
+        return None
+    return sum(1 for u, v in zip(first, first[1:]) if (u > 0) != (v > 0))
+
+
+def inside(polys, x, y):
+    hit = False
+    for poly in polys:
+        pts = [p for p in poly if p is not None]
+        for (ax, ay), (bx, by) in zip(pts, pts[1:] + pts[:1]):
+            if (ay > y) != (by > y) and x < ax + (y - ay) * (bx - ax) / (by - ay):
+                hit = not hit
+    return hit
+
+
+def region_case(poly_text, coeffs, box, boundaries, extra=()):
+    jr = run_json("plot", "region", poly_text, "--x", "K1", "--y", "K2", "--box", ",".join(map(str, box)), *extra)
+    shade = [r for r in jr["regions"] if r.get("role") == "stable_region"]
+    polys = shade[0]["polygons"] if shade else []
+    rng = random.Random(8)
+    agree = tested = 0
+    h = 0.01 * (box[1] - box[0])
+    while tested < 300:
+        x = Fraction(rng.randint(0, 10 ** 6), 10 ** 6) * (box[1] - box[0]) + box[0]
+        y = Fraction(rng.randint(0, 10 ** 6), 10 ** 6) * (box[3] - box[2]) + box[2]
+        near = [routh_rhp(coeffs(x + dx, y + dy)) for dx, dy in ((0, 0), (h, 0), (-h, 0), (0, h), (0, -h))]
+        if None in near or len(set(n == 0 for n in near)) > 1:
+            continue  # on or next to a boundary
+        tested += 1
+        agree += (near[0] == 0) == inside(polys, float(x), float(y))
+    check(agree == tested, f"{poly_text}: shading agrees with Routh at {agree}/{tested} points")
+    for name, residual in boundaries.items():
+        cu = [c for c in jr["curves"] if c.get("name") == name]
+        check(len(cu) == 1, f"{poly_text}: a {name} boundary")
+        pts = [p for p in cu[0]["points"] if p is not None] if cu else []
+        check(len(pts) > 20 and max(residual(x, y) for x, y in pts) < 1e-7, f"{poly_text}: {name} points satisfy the equation")
+    for t in jr["texts"]:
+        if t.get("role") != "region_label":
+            continue
+        x, y = Fraction(t["x"]), Fraction(t["y"])
+        n = routh_rhp(coeffs(x, y))
+        if n is None:  # a zero in Routh's first column: count the numeric roots
+            n = sum(1 for z in roots(coeffs(x, y)) if z.real > 1e-9)
+        check(n == t["rhp_value"], f"{poly_text}: label {t['text']} at ({x}, {y})")
+    return jr
+
+
+def roots(coeffs):
+    """Numeric roots (Durand-Kerner) of a polynomial, highest coefficient first."""
+    a = [float(c) for c in coeffs]
+    while abs(a[0]) < 1e-12:
+        a = a[1:]
+    n = len(a) - 1
+    a = [c / a[0] for c in a]
+    z = [(0.4 + 0.9j) ** k for k in range(n)]
+    for _ in range(500):
+        z = [zi - sum(c * zi ** (n - k) for k, c in enumerate(a)) /
+             math.prod(zi - zj for j, zj in enumerate(z) if j != i) for i, zi in enumerate(z)]
+    return z
+
+
+def jw_residual(coeffs):
+    """Distance of the nearest complex root to the imaginary axis."""
+    def f(x, y):
+        z = roots(coeffs(x, y))
+        return min(abs(zi.real) for zi in z if abs(zi.imag) > 1e-9) / max(1, max(abs(zi) for zi in z))
+    return f
+
+
+course = lambda k1, k2: [1, k2, 2 + k1, k2, k1]
+jr = region_case("s^4 + K2*s^3 + (2+K1)*s^2 + K2*s + K1", course, [-5, 15, -5, 15],
+                 {"real_root": lambda x, y: abs(x), "complex_root": lambda x, y: abs(y)})
+check(jr["systems"][0]["conditions"] == "K1 > 0, K2 > 0", "course example: K1 > 0, K2 > 0")
+labels = sorted(t["rhp_value"] for t in jr["texts"] if t.get("role") == "region_label")
+check(labels == [0, 1, 3, 4], f"course example: four regions with 0, 1, 3, 4 RHP roots: {labels}")
+pid = lambda k1, k2: [1, 3, 2 + k2, k1]
+region_case("s^3 + 3*s^2 + (2+K2)*s + K1", pid, [-2, 12, -3, 4],
+            {"real_root": lambda x, y: abs(x), "complex_root": jw_residual(pid)})
+curved = lambda k1, k2: [1, k1, k1 * k2, 1]
+region_case("s^3 + K1*s^2 + K1*K2*s + 1", curved, [-3, 3, -3, 3],
+            {"complex_root": lambda x, y: abs(x * x * y - 1) / max(1, abs(x * x * y))})
+lead = lambda k1, k2: [k1 - 1, k2, 1]
+region_case("(K1-1)*s^2 + K2*s + 1", lead, [-3, 4, -3, 3],
+            {"infinite_root": lambda x, y: abs(x - 1), "complex_root": lambda x, y: abs(y)})
+
+# one parameter: the gain axis
+jg = run_json("plot", "region", "K/(s*(s+1)*(s+2))")
+check(jg.get("stable_range") == "(0, 6)", f"stable range {jg.get('stable_range')}")
+crit = sorted(m["K_value"] for m in jg["markers"] if m.get("role") == "critical")
+check(crit == [0, 6], f"critical gains {crit}")
+
+# --- PNG --------------------------------------------------------------------------------------
+png = os.path.join(tmp, "step.png")
+code, out, err = run("plot", "step", "4/(s^2+2*s+4)", "-o", png)
+data = open(png, "rb").read() if os.path.exists(png) else b""
+check(code == 0 and data[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">I", data[16:20])[0] == 640, "PNG 640 px wide")
+p = subprocess.run([os.path.abspath(BIN), "plot", "step", "1/(s+1)", "-o", os.path.join(tmp, "x.png")],
+                   capture_output=True, text=True, env={"PATH": "/nonexistent"})
+check(p.returncode == 3 and "rsvg-convert" in p.stderr and "librsvg2-bin" in p.stderr, f"no rsvg-convert: {p.returncode} {p.stderr}")
+
+# --- bad input --------------------------------------------------------------------------------
+for args, what in (
+    (("plot", "bode", "1/(s+1)"), "unknown plot kind"),
+    (("plot", "region", "s^2 + K1*s + K2", "--x", "K1", "--y", "K3"), "does not occur"),
+    (("plot", "step", "1/(s^2+2*zeta*s+1)", "--family", "wn=1,2"), "does not occur"),
+    (("plot", "step", "1/(s^2+2*zeta*s+1)"), "give it a value"),
+    (("plot", "step", "1/(s+1)", "-o", os.path.join(tmp, "x.pdf")), ".svg or .png"),
+    (("plot", "step", "1/(s+1", "-o", os.path.join(tmp, "x.svg")), "column"),
+    (("plot", "pzmap", "1/(s+1)", "--band", "5"), "step plots only"),
+    (("plot", "region", "s^2 + K1*s + K2", "--box", "1,0,0,1"), "increasing"),
+    (("plot", "step", "1/(s+1)", "--band", "3"), "2 or 5"),
+):
+    code, out, err = run(*args)
+    lines = err.strip().splitlines()
+    check(code == 2 and len(lines) == 1 and lines[0].startswith("error: ") and what in lines[0], f"{what}: {code} {err!r}")
+code, out, err = run("plot", "step", "1/(s-1)")
+check(code == 0, "an unstable step response is drawn (without specs)")
+
+finish()
