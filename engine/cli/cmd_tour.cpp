@@ -120,6 +120,8 @@ int run_tour(invocation& inv) {
         }
     }
     os << "\nEvery command also takes --format json|latex|markdown and --steps (the derivation).\n"
+       << "Pictures: sdomain plot step \"4/(s^2+2*s+4)\" -o step.svg (specs marked), plot locus,\n"
+       << "plot pzmap, plot region \"s^4 + K2*s^3 + (2+K1)*s^2 + K2*s + K1\" --x K1 --y K2 -o region.png.\n"
           "See sdomain --help for all commands.\n";
     return failures == 0 ? 0 : 1;
 }

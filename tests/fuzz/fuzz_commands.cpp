@@ -16,12 +16,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size < 2 || size > 2048) return 0;
     std::vector<std::string> names;
     for (const auto& [name, spec] : commands())
-        if (name != "tour" && name != "batch" && name != "plot") names.push_back(name);
+        if (name != "tour" && name != "batch") names.push_back(name);
     std::vector<std::string> argv{names[data[0] % names.size()]};
     std::string rest(reinterpret_cast<const char*>(data) + 1, size - 1);
     std::stringstream ss(rest);
     std::string word;
-    while (std::getline(ss, word, '\n')) argv.push_back(word);
+    while (std::getline(ss, word, '\n')) {
+        // plot writes files: never let the fuzzer name one (the figure goes to stdout)
+        if (argv[0] == "plot" && (word.rfind("-o", 0) == 0 || word.rfind("--o", 0) == 0)) return 0;
+        argv.push_back(word);
+    }
     argv.push_back("--timeout");
     argv.push_back("0"); // libFuzzer's own -timeout catches hangs
     std::ostringstream out, err;

@@ -55,7 +55,7 @@ def _raise(status, err):
 def _argv(command, args, options):
     argv = [command] + [str(a) for a in args]
     for key, value in options.items():
-        name = "--" + key
+        name = "--" + key.replace("_", "-")  # zeta_lines= is --zeta-lines
         if value is None or value is False:
             continue
         if value is True:
