@@ -23,8 +23,23 @@ inline bool is_rational_number(const GiNaC::ex& e) {
     return GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
 }
 
-/// GiNaC::factor, or e itself when GiNaC cannot factor it (coefficients such as pi).
+/// Multivariate factoring is costly at high degree (a^322*b + 1 takes minutes in GiNaC):
+/// true for one symbol, or up to 8 symbols each of degree at most 40.
+inline bool factoring_is_cheap(const GiNaC::ex& p) {
+    GiNaC::exset syms;
+    for (GiNaC::const_preorder_iterator it = p.preorder_begin(); it != p.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it)) syms.insert(*it);
+    if (syms.size() <= 1) return true;
+    if (syms.size() > 8) return false;
+    for (const auto& x : syms)
+        if (!p.is_polynomial(x) || p.degree(x) > 40 || p.ldegree(x) < -40) return false;
+    return true;
+}
+
+/// GiNaC::factor, or e itself when GiNaC cannot factor it (coefficients such as pi) or
+/// factoring would be too costly (see factoring_is_cheap).
 inline GiNaC::ex factor_or_self(const GiNaC::ex& e) {
+    if (!factoring_is_cheap(e)) return e;
     try {
         return GiNaC::factor(e);
     } catch (const std::exception&) {

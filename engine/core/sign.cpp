@@ -404,7 +404,12 @@ sign sign_of(const ex& e, const context& ctx) {
     ex nd = GiNaC::numer_denom(GiNaC::normal(e));
     ex f;
     try {
-        f = GiNaC::factor(nd.op(0)) / GiNaC::factor(nd.op(1));
+        // multivariate factoring is costly at high degree (a^322*b + 1 takes minutes):
+        // only cheap cases, the decision below does not need the factors
+        if (core::factoring_is_cheap(nd.op(0)) && core::factoring_is_cheap(nd.op(1)))
+            f = GiNaC::factor(nd.op(0)) / GiNaC::factor(nd.op(1));
+        else
+            f = e;
     } catch (const std::exception&) {
         f = e; // GiNaC factors over Q only: coefficients such as pi stay unfactored
     }

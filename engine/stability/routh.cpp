@@ -762,6 +762,11 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     int n = p.degree();
     r.parameters = ctx.parameters_in(p.to_expr(s));
     int np = static_cast<int>(r.parameters.size());
+    if (np > 0 && n == 0)
+        // no roots to count; "stable" would hide that p vanishes for some parameter values
+        throw unsupported_error("p(s) = " + core::to_text(p.to_expr(s)) +
+                                " does not depend on s: there are no roots to count, and for "
+                                "parameters where it is 0 the equation holds for every s");
     if (np > 0 && n > max_parametric_degree(np))
         throw unsupported_error(
             "degree " + std::to_string(n) + " with " + std::to_string(np) + " parameter" +
