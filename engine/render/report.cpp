@@ -69,6 +69,16 @@ std::string latex_escape(const std::string& s) {
     return out;
 }
 
+// Plain text in Markdown: * _ ` [ ] < are literal (a1*a2 - a0*a3 is not emphasis).
+std::string markdown_escape_text(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '*' || c == '_' || c == '`' || c == '[' || c == ']' || c == '<' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out;
+}
+
 std::string markdown_escape_cell(const std::string& s) {
     std::string out;
     for (char c : s) {
@@ -200,7 +210,7 @@ std::string write_markdown(const report& r, const options& opt) {
     }
     if (!r.notes.empty()) {
         os << "**Notes**\n\n";
-        for (const auto& n : r.notes) os << "- " << n << "\n";
+        for (const auto& n : r.notes) os << "- " << markdown_escape_text(n) << "\n";
         os << "\n";
     }
     if (opt.steps && r.steps && !r.steps->empty()) {
@@ -208,7 +218,7 @@ std::string write_markdown(const report& r, const options& opt) {
         int k = 1;
         for (const auto& st : r.steps->steps) {
             os << k++ << ". **" << st.title << "**";
-            if (!st.text.empty()) os << " " << st.text;
+            if (!st.text.empty()) os << " " << markdown_escape_text(st.text);
             os << "\n";
             for (const auto& m : st.math) os << "   $$" << to_latex(m) << "$$\n";
             os << "\n";

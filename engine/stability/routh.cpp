@@ -281,7 +281,7 @@ void steps_table(routh_result& r) {
             const routh_row& A = t.rows[ri - 2];
             const routh_row& B = t.rows[ri - 1];
             core::step& st = r.steps.add(
-                "Row " + power_text(var, row.power),
+                "Row " + (row.power == 1 ? core::to_text(var) + "^1" : power_text(var, row.power)),
                 "Each entry from the two rows above, as " + row.names[0] + " = (" + B.names[0] +
                     "*" + routh_entry_name(static_cast<int>(ri) - 2, 1) + " - " + A.names[0] + "*" +
                     routh_entry_name(static_cast<int>(ri) - 1, 1) + ")/" + B.names[0] + ".");
