@@ -77,7 +77,7 @@ code, out, _ = run("routh", "s^3+2*s^2+s+2", "--format", "markdown")
 check(code == 0 and out.startswith("## Routh array") and "$\\epsilon$" in out, "markdown table")
 j = run_json("routh", "s^3+3*s^2+2*s+K", "--steps")
 titles = [s["title"] for s in j["steps"]]
-check(titles[:3] == ["Necessary condition", "Routh array: the first two rows", "Row s"], f"steps {titles}")
+check(titles[:3] == ["Necessary condition", "Routh array: the first two rows", "Row s^1"], f"steps {titles}")
 check("Critical values of K" in titles and titles[-1] == "Stability conditions", f"steps {titles}")
 check("steps" not in run_json("routh", "s^3+3*s^2+2*s+K"), "no steps unless asked")
 code, out, _ = run("routh", "-", "--format", "json", stdin="s^2+2*s+1\n")
