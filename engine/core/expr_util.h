@@ -3,6 +3,9 @@
 
 #include <ginac/ginac.h>
 
+#include <utility>
+#include <vector>
+
 namespace sdomain::core {
 
 /// e is a call of the GiNaC function `name` ("exp", "sin", "step", "DiracDelta", ...).
@@ -16,6 +19,19 @@ inline bool has_symbol(const GiNaC::ex& e) {
     for (size_t i = 0; i < e.nops(); ++i)
         if (has_symbol(e.op(i))) return true;
     return false;
+}
+
+/// The factors of a product with their exponents: e = prod g^k over `out` (integer powers
+/// split, everything else a factor of its own), each exponent times k.
+inline void product_parts(const GiNaC::ex& e, int k, std::vector<std::pair<GiNaC::ex, int>>& out) {
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+        for (const auto& f : e) product_parts(f, k, out);
+    } else if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+               GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer()) {
+        product_parts(e.op(0), k * GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_int(), out);
+    } else {
+        out.emplace_back(e, k);
+    }
 }
 
 /// e is a rational number.

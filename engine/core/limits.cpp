@@ -17,7 +17,8 @@ void set_limit(const std::string& assignment) {
     std::string name = assignment.substr(0, eq);
     if (eq == std::string::npos)
         throw input_error("--limit needs NAME=N (degree, exponent, input, nesting, number_bits, "
-                          "parameters), not '" + assignment + "'");
+                          "parameters), not '" +
+                          assignment + "'");
     std::string v = assignment.substr(eq + 1);
     errno = 0;
     char* end = nullptr;
@@ -25,12 +26,18 @@ void set_limit(const std::string& assignment) {
     if (v.empty() || *end != '\0' || errno != 0 || n < 1 || n > 1000000000LL)
         throw input_error("--limit " + name + ": a whole number from 1 to 10^9, not '" + v + "'");
     engine_limits& l = limits();
-    if (name == "degree") l.degree = static_cast<int>(n);
-    else if (name == "exponent") l.exponent = static_cast<int>(n);
-    else if (name == "input") l.input_length = static_cast<std::size_t>(n);
-    else if (name == "nesting") l.nesting = static_cast<int>(n);
-    else if (name == "number_bits") l.number_bits = static_cast<long>(n);
-    else if (name == "parameters") l.parameters = static_cast<int>(n);
+    if (name == "degree")
+        l.degree = static_cast<int>(n);
+    else if (name == "exponent")
+        l.exponent = static_cast<int>(n);
+    else if (name == "input")
+        l.input_length = static_cast<std::size_t>(n);
+    else if (name == "nesting")
+        l.nesting = static_cast<int>(n);
+    else if (name == "number_bits")
+        l.number_bits = static_cast<long>(n);
+    else if (name == "parameters")
+        l.parameters = static_cast<int>(n);
     else
         throw input_error("--limit: unknown limit '" + name +
                           "' (degree, exponent, input, nesting, number_bits, parameters)");

@@ -10,12 +10,12 @@ namespace sdomain::core {
 
 /// The process-wide limits (one engine per process: GiNaC is not thread-safe).
 struct engine_limits {
-    int degree = 200;                 ///< largest degree in s of any polynomial
-    int exponent = 1000;              ///< largest integer exponent in the input (x^1000)
+    int degree = 200;                  ///< largest degree in s of any polynomial
+    int exponent = 1000;               ///< largest integer exponent in the input (x^1000)
     std::size_t input_length = 100000; ///< longest input, in characters
-    int nesting = 200;                ///< deepest bracket nesting
-    long number_bits = 1000000;       ///< largest exact number computed from the input
-    int parameters = 64;              ///< most distinct parameters in one problem
+    int nesting = 200;                 ///< deepest bracket nesting
+    long number_bits = 1000000;        ///< largest exact number computed from the input
+    int parameters = 64;               ///< most distinct parameters in one problem
 };
 
 /// The limits in force (the CLI sets them from --limit for one command and restores them).

@@ -19,7 +19,9 @@ namespace {
 using GiNaC::ex;
 using node = compiled_function::node;
 
-double heaviside(double x) { return x > 0 ? 1.0 : (x < 0 ? 0.0 : 0.5); }
+double heaviside(double x) {
+    return x > 0 ? 1.0 : (x < 0 ? 0.0 : 0.5);
+}
 
 double (*unary_fn(const std::string& name))(double) {
     if (name == "exp") return [](double x) { return std::exp(x); };
@@ -40,7 +42,8 @@ int build(const ex& e, const ex& var, std::vector<node>& out) {
     if (!e.has(var)) {
         if (has_symbol(e)) return -1;
         ex v = GiNaC::evalf(e);
-        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return -1;
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+            return -1;
         out.push_back({node::constant, GiNaC::ex_to<GiNaC::numeric>(v).to_double(), nullptr, {}});
         return static_cast<int>(out.size()) - 1;
     }
@@ -80,8 +83,10 @@ int build(const ex& e, const ex& var, std::vector<node>& out) {
 double eval(const std::vector<node>& nodes, int i, double x) {
     const node& n = nodes[static_cast<size_t>(i)];
     switch (n.k) {
-    case node::constant: return n.value;
-    case node::variable: return x;
+    case node::constant:
+        return n.value;
+    case node::variable:
+        return x;
     case node::sum: {
         double r = 0;
         for (int a : n.args) r += eval(nodes, a, x);
@@ -106,7 +111,8 @@ double eval(const std::vector<node>& nodes, int i, double x) {
         }
         return std::pow(b, p);
     }
-    case node::unary: return n.fn(eval(nodes, n.args[0], x));
+    case node::unary:
+        return n.fn(eval(nodes, n.args[0], x));
     }
     return 0;
 }

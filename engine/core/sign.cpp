@@ -439,4 +439,64 @@ const char* to_string(sign s) {
     }
 }
 
+int sign_code(sign s) {
+    switch (s) {
+    case sign::negative: return -1;
+    case sign::zero: return 0;
+    case sign::positive: return 1;
+    default: return 2;
+    }
+}
+
+sign_decision decide_sign(const ex& e, const context& ctx) {
+    using GiNaC::ex_to;
+    using GiNaC::is_a;
+    using GiNaC::numeric;
+    sign_decision d;
+    ex n = GiNaC::normal(e);
+    int direct = sign_code(sign_of(n, ctx));
+    if (direct != 2) {
+        d.sign = direct;
+        d.reduced = n;
+        return d;
+    }
+    ex nd = GiNaC::numer_denom(n);
+    std::vector<std::pair<ex, int>> parts;
+    product_parts(factor_or_self(nd.op(0)), 1, parts);
+    product_parts(factor_or_self(nd.op(1)), 1, parts); // the sign of 1/g is the sign of g
+    ex E = 1;
+    for (const auto& [g, k0] : parts) {
+        int k = std::abs(k0);
+        if (is_a<numeric>(g)) {
+            const numeric& v = ex_to<numeric>(g);
+            if (v.is_real() && v.is_negative() && k % 2) d.mu = -d.mu;
+            continue;
+        }
+        int sg = sign_code(sign_of(g, ctx));
+        if (sg == 0) {
+            d.sign = 0;
+            d.reduced = g;
+            return d;
+        }
+        if (sg == 1) continue;
+        if (sg == -1) {
+            if (k % 2) d.mu = -d.mu;
+            continue;
+        }
+        if (k % 2 == 0) {
+            if (!known_nonzero(g, ctx)) d.nonzero.push_back(g);
+            continue;
+        }
+        E *= g;
+    }
+    d.reduced = E;
+    if (E.is_equal(1)) {
+        d.sign = d.mu;
+        return d;
+    }
+    int se = sign_code(sign_of(E, ctx));
+    if (se != 2) d.sign = se == 0 ? 0 : d.mu * se;
+    return d;
+}
+
 } // namespace sdomain::core

@@ -5,6 +5,8 @@
 
 #include <ginac/ginac.h>
 
+#include <vector>
+
 namespace sdomain::core {
 
 class context;
@@ -12,6 +14,20 @@ class context;
 enum class sign { negative, nonpositive, zero, nonnegative, positive, nonzero, unknown };
 
 sign sign_of(const GiNaC::ex& e, const context& ctx);
+
+/// -1, 0, 1 for a decided sign, 2 when it is open.
+int sign_code(sign s);
+
+/// The sign of an expression under the assumptions, with the part that decides it:
+/// e = mu * E * (factors of known sign) * (even powers assumed non-zero). Tries e's normal
+/// form, then its factors (where factoring is cheap).
+struct sign_decision {
+    int sign = 2;          ///< -1, 0, 1, or 2 when undecided
+    GiNaC::ex reduced = 1; ///< E: the product of the odd factors of unknown sign
+    int mu = 1;
+    std::vector<GiNaC::ex> nonzero; ///< even-power factors of unknown sign (assumed != 0)
+};
+sign_decision decide_sign(const GiNaC::ex& e, const context& ctx);
 
 inline bool is_positive(sign s) { return s == sign::positive; }
 inline bool is_negative(sign s) { return s == sign::negative; }

@@ -31,7 +31,9 @@ u64 pow_mod(u64 a, u64 n) {
     return r;
 }
 
-u64 inverse(u64 a) { return pow_mod(a, prime - 2); } // a != 0
+u64 inverse(u64 a) {
+    return pow_mod(a, prime - 2);
+} // a != 0
 
 // An integer's residue, from its decimal digits (CLN integers of any size).
 u64 residue(const GiNaC::numeric& n) {

@@ -133,7 +133,8 @@ core::verification verify_transform(const forward_result& r, const core::context
             }
         }
         ex a = -arg.subs(t == 0);
-        if (order < 0 || coeff.has(t) || !GiNaC::expand(arg - (t - a)).is_zero() || core::has_symbol(a)) {
+        if (order < 0 || coeff.has(t) || !GiNaC::expand(arg - (t - a)).is_zero() ||
+            core::has_symbol(a)) {
             v.what = "nothing checked (a delta term this check does not take)";
             return v;
         }
@@ -146,7 +147,8 @@ core::verification verify_transform(const forward_result& r, const core::context
     }
     // the steps of f split the panels
     std::vector<double> breaks;
-    for (GiNaC::const_preorder_iterator it = regular.preorder_begin(); it != regular.preorder_end(); ++it)
+    for (GiNaC::const_preorder_iterator it = regular.preorder_begin(); it != regular.preorder_end();
+         ++it)
         if (core::is_heaviside(*it)) {
             ex a = GiNaC::evalf(-it->op(0).subs(t == 0) / it->op(0).coeff(t, 1));
             if (GiNaC::is_a<numeric>(a) && ex_to<numeric>(a).is_real() && ex_to<numeric>(a) > 0)

@@ -14,80 +14,14 @@ using GiNaC::ex_to;
 using GiNaC::is_a;
 using GiNaC::numeric;
 
-namespace {
-
-int to_int(core::sign s) {
-    switch (s) {
-    case core::sign::negative:
-        return -1;
-    case core::sign::zero:
-        return 0;
-    case core::sign::positive:
-        return 1;
-    default:
-        return 2;
-    }
-}
-
-ex factored(const ex& e) {
-    try {
-        return GiNaC::factor(GiNaC::normal(e));
-    } catch (const std::exception&) {
-        return e;
-    }
-}
-
-void factors_of(const ex& e, int k, std::vector<std::pair<ex, int>>& out) {
-    if (is_a<GiNaC::mul>(e)) {
-        for (const auto& f : e) factors_of(f, k, out);
-    } else if (is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) &&
-               ex_to<numeric>(e.op(1)).is_integer()) {
-        factors_of(e.op(0), k * ex_to<numeric>(e.op(1)).to_int(), out);
-    } else {
-        out.emplace_back(e, k);
-    }
-}
-
-} // namespace
-
-int decided_sign(const ex& e, const core::context& ctx) {
-    ex n = GiNaC::normal(e);
-    int s = to_int(core::sign_of(n, ctx));
-    if (s != 2) return s;
-    bool flip = false;
-    ex E = open_factor(n, ctx, flip);
-    if (E.is_equal(1)) return flip ? -1 : 1;
-    if (E.is_zero()) return 0;
-    int se = to_int(core::sign_of(E, ctx));
-    if (se == 2 || se == 0) return se;
-    return flip ? -se : se;
-}
+int decided_sign(const ex& e, const core::context& ctx) { return core::decide_sign(e, ctx).sign; }
 
 ex open_factor(const ex& e, const core::context& ctx, bool& flip) {
-    flip = false;
-    ex f = factored(e);
-    std::vector<std::pair<ex, int>> parts;
-    factors_of(f, 1, parts);
-    ex E = 1;
-    for (const auto& [g, k0] : parts) {
-        int k = k0 < 0 ? -k0 : k0;
-        if (is_a<numeric>(g)) {
-            const numeric& v = ex_to<numeric>(g);
-            if (v.is_zero()) return 0;
-            if (v.is_real() && v.is_negative() && k % 2) flip = !flip;
-            continue;
-        }
-        int sg = to_int(core::sign_of(g, ctx));
-        if (sg == 0) return 0;
-        if (sg == 1) continue;
-        if (sg == -1) {
-            if (k % 2) flip = !flip;
-            continue;
-        }
-        if (k % 2 == 0) continue; // an even power: positive where it is non-zero
-        E *= g;
-    }
-    return E;
+    core::sign_decision d = core::decide_sign(e, ctx);
+    flip = d.sign == 2 ? d.mu < 0 : d.sign < 0;
+    if (d.sign == 0) return 0;
+    if (d.sign != 2) return 1;
+    return d.reduced;
 }
 
 condition_text sign_condition(const ex& e, int sign, const core::context& ctx) {

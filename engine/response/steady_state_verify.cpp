@@ -42,8 +42,7 @@ core::verification verify_sserror(const sserror_result& r, const core::context& 
     v.what = "e_ss as lim s R(s)(1 - T(s)) at s = 0 from the closed loop T = G/(1 + GH) "
              "(exact)";
     ex T = GiNaC::normal(r.G / (1 + r.G * r.H));
-    const limit_value* claimed[] = {&r.equivalent.step, &r.equivalent.ramp,
-                                    &r.equivalent.parabola};
+    const limit_value* claimed[] = {&r.equivalent.step, &r.equivalent.ramp, &r.equivalent.parabola};
     for (int k = 1; k <= 3; ++k) {
         limit_value got = limit_at_zero(s * GiNaC::pow(s, -k) * (1 - T), s);
         const limit_value& want = *claimed[k - 1];

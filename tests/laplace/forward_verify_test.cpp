@@ -7,8 +7,8 @@ using namespace sdomain;
 
 TEST_CASE("laplace --verify: the transforms pass the integral check, a wrong one fails") {
     core::context ctx;
-    for (const char* f : {"sin(3*t)", "t^4*exp(-t)", "Heaviside(t-2)*cos(t)", "DiracDelta(t-1, 1) + t",
-                          "exp(2*t)*sinh(t)"}) {
+    for (const char* f : {"sin(3*t)", "t^4*exp(-t)", "Heaviside(t-2)*cos(t)",
+                          "DiracDelta(t-1, 1) + t", "exp(2*t)*sinh(t)"}) {
         laplace::forward_result r = laplace::laplace_transform(lt::t_expr(f, ctx), ctx);
         core::verification v = laplace::verify_transform(r, ctx);
         CAPTURE(f);
@@ -22,7 +22,8 @@ TEST_CASE("laplace --verify: the transforms pass the integral check, a wrong one
     CHECK(v.done);
     CHECK_FALSE(v.passed);
     // a delay the wrong way round
-    laplace::forward_result late = laplace::laplace_transform(lt::t_expr("Heaviside(t-1)", ctx), ctx);
+    laplace::forward_result late =
+        laplace::laplace_transform(lt::t_expr("Heaviside(t-1)", ctx), ctx);
     late.result = lt::s_expr("exp(-2*s)/s", ctx);
     CHECK_FALSE(laplace::verify_transform(late, ctx).passed);
 }

@@ -4,6 +4,7 @@
 #include "core/assumptions.h"
 #include "core/context.h"
 #include "core/parser.h"
+#include "support/expr.h"
 #include "core/print.h"
 #include "laplace/forward.h"
 
@@ -13,13 +14,7 @@
 
 namespace lt {
 
-inline GiNaC::ex s_expr(const std::string& text, sdomain::core::context& ctx) {
-    sdomain::core::parse_options o;
-    o.where = sdomain::core::domain::s_domain;
-    o.rational_in_s = true;
-    o.allow_delay = true;
-    return sdomain::core::parse(text, ctx, o).value;
-}
+using test_support::s_expr;
 
 inline GiNaC::ex t_expr(const std::string& text, sdomain::core::context& ctx) {
     sdomain::core::parse_options o;
@@ -31,9 +26,7 @@ inline GiNaC::ex t_expr(const std::string& text, sdomain::core::context& ctx) {
     return sdomain::core::parse(text, ctx, o).value;
 }
 
-inline GiNaC::ex any_expr(const std::string& text, sdomain::core::context& ctx) {
-    return sdomain::core::parse(text, ctx).value;
-}
+using test_support::any_expr;
 
 /// a - b normalises to 0
 inline bool same(const GiNaC::ex& a, const GiNaC::ex& b) {
