@@ -280,7 +280,7 @@ code, out, err = run("plot", "step", "4/(s^2+2*s+4)", "-o", png)
 data = open(png, "rb").read() if os.path.exists(png) else b""
 check(code == 0 and data[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">I", data[16:20])[0] == 640, "PNG 640 px wide")
 p = subprocess.run([os.path.abspath(BIN), "plot", "step", "1/(s+1)", "-o", os.path.join(tmp, "x.png")],
-                   capture_output=True, text=True, env={"PATH": "/nonexistent"})
+                   capture_output=True, text=True, env=dict(os.environ, PATH="/nonexistent"))  # keep LSAN_OPTIONS etc.
 check(p.returncode == 3 and "rsvg-convert" in p.stderr and "librsvg2-bin" in p.stderr, f"no rsvg-convert: {p.returncode} {p.stderr}")
 
 # --- bad input --------------------------------------------------------------------------------
