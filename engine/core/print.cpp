@@ -382,9 +382,15 @@ private:
             wrote = true;
         };
         // A rational times radicals or constants reads best as sqrt(3)/3, 2*sqrt(3)/9, pi/2.
+        // ... and so does a rational times a monomial in the parameters: K/2, 3*K^2/4.
         bool constants_only = !numf.empty() && std::all_of(numf.begin(), numf.end(), [](const ex& f) {
-            return is_a<GiNaC::constant>(f) ||
-                   (is_a<GiNaC::power>(f) && (is_a<numeric>(f.op(0)) || f.op(1).is_equal(numeric(1, 2))));
+            // (not s or t: 2/3*s and 3/5*t stay as the coefficient of a power)
+            auto parameter = [](const ex& x) {
+                return is_a<GiNaC::symbol>(x) && !is_named(x, "s") && !is_named(x, "t");
+            };
+            return is_a<GiNaC::constant>(f) || parameter(f) ||
+                   (is_a<GiNaC::power>(f) && (is_a<numeric>(f.op(0)) || f.op(1).is_equal(numeric(1, 2)) ||
+                                              (parameter(f.op(0)) && is_a<numeric>(f.op(1)))));
         });
         if (den.empty() && b != 1 && constants_only) {
             if (a != 1) {
