@@ -41,8 +41,29 @@ void horner(const qpoly& p, const numeric& x, numeric& v, numeric& d) {
     }
 }
 
+// Fujiwara's bound: every root has |z| <= 2 max_k |a_(n-k) / a_n|^(1/k) (in doubles of
+// the logarithms, so that huge coefficients do not overflow).
+numeric cauchy_bound(const qpoly& p) {
+    int n = p.degree();
+    double lc = std::log(GiNaC::abs(p.leading()).to_double() > 0 ? GiNaC::abs(p.leading()).to_double() : 1);
+    double best = -1e300;
+    for (int k = 1; k <= n; ++k) {
+        numeric a = GiNaC::abs(p.coeff(n - k));
+        if (a.is_zero()) continue;
+        // log|a| from the digits for numbers beyond double range
+        double la = a.to_double();
+        la = std::isfinite(la) && la > 0 ? std::log(la)
+                                         : std::log(10.0) * (GiNaC::numeric(a.numer()).int_length() -
+                                                             GiNaC::numeric(a.denom()).int_length()) / std::log2(10.0);
+        best = std::max(best, (la - lc) / k);
+    }
+    double b = 2 * std::exp(std::min(best, 700.0));
+    return numeric(std::max(b, 1.0));
+}
+
 bool newton(const qpoly& p, numeric& x, int digits) {
     numeric tol = GiNaC::pow(numeric(10), numeric(-digits));
+    numeric far = 4 * cauchy_bound(p); // an iterate beyond every root has diverged
     for (int it = 0; it < 80; ++it) {
         numeric v, d;
         horner(p, x, v, d);
@@ -50,6 +71,7 @@ bool newton(const qpoly& p, numeric& x, int digits) {
         if (d.is_zero()) return false;
         numeric step = v / d;
         x -= step;
+        if (GiNaC::abs(x) > far) return false;
         numeric scale = GiNaC::abs(x);
         if (scale < 1) scale = 1;
         if (GiNaC::abs(step) <= tol * scale) return true;
@@ -61,6 +83,7 @@ bool newton(const qpoly& p, numeric& x, int digits) {
 bool durand_kerner(const qpoly& p, std::vector<numeric>& z, int digits) {
     qpoly m = p.monic();
     numeric tol = GiNaC::pow(numeric(10), numeric(-digits));
+    numeric far = 4 * cauchy_bound(p);
     size_t n = z.size();
     for (int it = 0; it < 500; ++it) {
         numeric worst = 0;
@@ -73,6 +96,7 @@ bool durand_kerner(const qpoly& p, std::vector<numeric>& z, int digits) {
             if (den.is_zero()) den = tol;
             numeric step = v / den;
             z[i] -= step;
+            if (GiNaC::abs(z[i]) > far) return false; // diverged
             numeric scale = std::max(numeric(1), GiNaC::abs(z[i]));
             worst = std::max(worst, GiNaC::abs(step) / scale);
         }
@@ -117,12 +141,20 @@ numeric_roots solve_numeric(const qpoly& p, int digits) {
             result.push_back(r.lo);
             continue;
         }
-        numeric w = std::max(GiNaC::abs(r.lo), GiNaC::abs(r.hi));
-        if (w < 1) w = 1;
-        r.refine(w * numeric(1, 1 << 20));
+        // Refine to a width relative to the root itself (a root near 0, e.g. -451/48^24,
+        // needs far more bisections than one near its interval's ends suggest).
+        auto refine_relative = [&](const numeric& rel) {
+            for (int round = 0; round < 80; ++round) {
+                numeric m = (r.lo <= 0 && r.hi >= 0) ? numeric(0)
+                                                     : std::min(GiNaC::abs(r.lo), GiNaC::abs(r.hi));
+                if (m > 0 && r.hi - r.lo <= m * rel) return;
+                r.refine((r.hi - r.lo) / (1 << 30));
+            }
+        };
+        refine_relative(numeric(1, 1 << 20));
         numeric x = ex_to<numeric>(GiNaC::evalf(ex((r.lo + r.hi) / 2)));
         if (!newton(p, x, out.digits) || x < r.lo || x > r.hi) {
-            r.refine(w * GiNaC::pow(numeric(10), numeric(-out.digits)));
+            refine_relative(GiNaC::pow(numeric(10), numeric(-out.digits)));
             x = ex_to<numeric>(GiNaC::evalf(ex((r.lo + r.hi) / 2)));
         }
         result.push_back(x);
@@ -153,10 +185,17 @@ numeric_roots solve_numeric(const qpoly& p, int digits) {
             if (GiNaC::abs(upper[i] - upper[j]) < numeric(1e-12) * std::max(numeric(1), GiNaC::abs(upper[i])))
                 clash = true;
     }
-    if (clash && ncomplex > 0) {
+    if ((clash || !ok) && ncomplex > 0) {
         std::vector<numeric> all;
         for (auto z : start) all.push_back(from_complex(z) + numeric(1e-7) * GiNaC::I);
         ok = durand_kerner(p, all, out.digits);
+        if (!ok) {
+            // the classic start on a circle inside the root bound, (0.4 + 0.9 I)^k scaled
+            all.clear();
+            numeric r = cauchy_bound(p) / 2, w = numeric(2, 5) + numeric(9, 10) * GiNaC::I, z = 1;
+            for (int k = 0; k < n; ++k) all.push_back(r * (z = z * w) / GiNaC::abs(z));
+            ok = durand_kerner(p, all, out.digits);
+        }
         upper.clear();
         std::sort(all.begin(), all.end(),
                   [](const numeric& a, const numeric& b) { return a.imag() > b.imag(); });

@@ -4,6 +4,7 @@
 #include "core/parser.h"
 #include "core/print.h"
 #include "core/roots.h"
+#include "core/verify.h"
 
 #include <doctest/doctest.h>
 
@@ -108,4 +109,32 @@ TEST_CASE("core: property: numeric roots of random integer polynomials") {
             if (!v.is_zero()) CHECK(GiNaC::abs(v / scale).to_double() < 1e-25);
         }
     }
+}
+
+TEST_CASE("roots: regression fuzz a99f4877 -- huge and tiny roots together (no overflow)") {
+    // s^25 + 484 s^3 + 48^24 s + 451: 24 roots of modulus about 48 and one real root
+    // -451/48^24 (about -2.0155e-38); Newton from the double eigenvalues diverged into a CLN
+    // floating-point overflow, and the tiny real root needed a relative refinement.
+    sdomain::core::context ctx;
+    sdomain::core::parse_options o;
+    o.where = sdomain::core::domain::s_domain;
+    o.rational_in_s = true;
+    GiNaC::ex p = sdomain::core::parse("s^25+48^24*s+484*s^3+451", ctx, o).value;
+    sdomain::core::poly q = sdomain::core::poly::from_expr(p, ctx.s());
+    sdomain::core::root_set r = sdomain::core::find_roots(q, ctx);
+    sdomain::core::verification v = sdomain::core::verify_roots(q, r);
+    CHECK(v.passed);
+    CHECK(v.max_error < 1e-30);
+    int real = 0;
+    for (const auto& x : r.roots) {
+        REQUIRE(x.has_approx);
+        std::complex<double> z = x.approx;
+        if (z.imag() == 0) {
+            ++real;
+            CHECK(z.real() == doctest::Approx(-2.0155187601838413e-38).epsilon(1e-12));
+        } else {
+            CHECK(std::abs(z) == doctest::Approx(48).epsilon(0.05));
+        }
+    }
+    CHECK(real == 1);
 }
