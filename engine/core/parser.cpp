@@ -271,14 +271,15 @@ private:
     void check_power(const ex& b, const ex& x, int column) {
         if (is_a<numeric>(x)) {
             const numeric& n = ex_to<numeric>(x);
-            if (n.is_integer() && GiNaC::abs(n) > limits().exponent)
-                throw unsupported_error("exponent " + std::to_string(n.to_long()) +
+            if (n.is_rational() && GiNaC::abs(n) > limits().exponent)
+                throw unsupported_error("exponent " + number_text(n) +
                                             " is over the limit " + std::to_string(limits().exponent) + raise_hint("exponent"),
                                         column);
             if (!n.is_integer() && n.is_rational() && n.denom() > limits().exponent)
                 throw unsupported_error("exponent denominator over the limit " + std::to_string(limits().exponent) + raise_hint("exponent"), column);
         }
-        if (is_rational_number(b) && is_a<numeric>(x) && ex_to<numeric>(x).is_integer()) {
+        if (is_rational_number(b) && is_a<numeric>(x) && ex_to<numeric>(x).is_rational()) {
+            // (also rational exponents: GiNaC computes the integer part of the power exactly)
             // exact powers of numbers: bound the size of the result before computing it
             const numeric& q = ex_to<numeric>(b);
             numeric bits = numeric(q.numer().int_length() + q.denom().int_length()) *

@@ -138,3 +138,11 @@ TEST_CASE("core: the column offset shifts every column") {
     o.column_offset = 10;
     CHECK(error_column("1/0", o) == 12);
 }
+
+TEST_CASE("parser: regression fuzz 1bd7d51d -- a huge rational exponent is refused before GiNaC computes it") {
+    // 55.55^266366555.5 made GiNaC compute (1111/20)^266366555 exactly (out of memory)
+    sdomain::core::context ctx;
+    CHECK_THROWS_AS(sdomain::core::parse("(000**t^55.55^266366555.5)", ctx), sdomain::unsupported_error);
+    CHECK_THROWS_AS(sdomain::core::parse("(5/3)^(2001/2)", ctx), sdomain::unsupported_error);
+    CHECK(sdomain::core::parse("4^(3/2)", ctx).value == 8);
+}

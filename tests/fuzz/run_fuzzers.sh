@@ -14,6 +14,7 @@ mkdir -p "$findings"
 status=0
 for target in fuzz_parser fuzz_commands; do
   name=${target#fuzz_}
+  rm -f "$findings/$name"-* # this run's findings only
   work=$(mktemp -d)
   cp "$here/corpus/$name"/* "$work"/ 2>/dev/null || true
   echo "fuzz: $target for ${seconds}s"
