@@ -138,6 +138,10 @@ std::optional<two_parameter_analysis> analyze_two_parameters(const core::poly& p
         if (!is_rational_polynomial(nd.op(0), params) || !is_rational_polynomial(nd.op(1), params))
             return std::nullopt;
         nums.push_back(GiNaC::expand(nd.op(0)));
+        for (const auto& k : params)
+            if (nums.back().degree(k) > limits.max_parameter_degree ||
+                GiNaC::expand(nd.op(1)).degree(k) > limits.max_parameter_degree)
+                return std::nullopt;
         dens.push_back(GiNaC::expand(nd.op(1)));
     }
     a.denominator = 1;

@@ -53,6 +53,7 @@ struct two_parameter_analysis {
 /// Size limits of the decomposition (beyond them: nullopt, and the caller falls back).
 struct two_parameter_limits {
     int max_degree = 12; ///< beyond: the projection polynomials grow too large to be quick
+    int max_parameter_degree = 16; ///< in K1 or K2 of any coefficient (fuzz: ris^65 took minutes)
     int max_factors = 40;
     int max_projection_degree = 400;
     long max_cells = 20000;
