@@ -9,9 +9,14 @@
 #include "laplace/modes.h"
 #include "laplace/ode.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <fcntl.h>
+#include <spawn.h>
 #include <string>
+#include <sys/wait.h>
 
 using namespace sdomain;
 
@@ -104,6 +109,30 @@ int main() {
             laplace::solve_ode("x'' + 2*x' + 5*x = 3", {"x(0)=0", "x'(0)=0"}, ctx, false);
         });
         std::printf("%-58s %6d %10.3f\n", "ode x'' + 2x' + 5x = 3", 2, ms);
+    }
+    // The whole command, process start included (target: degree 16 under 10 ms).
+    for (int n : {16, 32}) {
+        // spawned directly (no shell), stdout to /dev/null
+        std::string bin = SDOMAIN_BIN_PATH, F = workload(n);
+        char* argv[] = {bin.data(), const_cast<char*>("ilaplace"), F.data(), nullptr};
+        posix_spawn_file_actions_t fa;
+        posix_spawn_file_actions_init(&fa);
+        posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+        double best = 1e9;
+        for (int rep = 0; rep < 30; ++rep) {
+            auto t0 = std::chrono::steady_clock::now();
+            pid_t pid;
+            int status = 0;
+            if (posix_spawn(&pid, bin.c_str(), &fa, nullptr, argv, environ) != 0 ||
+                waitpid(pid, &status, 0) < 0 || status != 0)
+                std::fprintf(stderr, "sdomain ilaplace failed\n");
+            best = std::min(best, std::chrono::duration<double, std::milli>(
+                                      std::chrono::steady_clock::now() - t0)
+                                      .count());
+        }
+        std::printf("%-58s %6d %10.3f\n", "whole `sdomain ilaplace` command (target: 16: 10 ms)", n,
+                    best);
+        posix_spawn_file_actions_destroy(&fa);
     }
     return 0;
 }
