@@ -26,7 +26,7 @@ for target in fuzz_parser fuzz_commands; do
     tail -n 40 "$findings/$name.log"
     status=1
   else
-    grep -E "cov:" "$findings/$name.log" | tail -n 1
+    grep -E "^#[0-9]+: *cov:" "$findings/$name.log" | tail -n 1
     slow=$(ls "$findings"/"$name"-timeout-* "$findings"/"$name"-oom-* 2>/dev/null | wc -l)
     [ "$slow" -gt 0 ] && echo "fuzz: $target: $slow slow or large input(s), ended by the limits (listed in $findings)"
   fi
