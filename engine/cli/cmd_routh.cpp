@@ -15,11 +15,7 @@ core::parse_options polynomial_options() {
     opt.rational_in_s = true;
     opt.allow_tf_ops = false;
     opt.rational_parameters = true;
-    opt.on_name = [](const std::string& name, int column, GiNaC::ex&) -> bool {
-        if (name == "epsilon")
-            throw input_error("'epsilon' is reserved for the epsilon of the Routh array", column);
-        return false;
-    };
+    reserve_routh_epsilon(opt);
     return opt;
 }
 

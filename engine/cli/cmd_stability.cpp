@@ -11,11 +11,7 @@ namespace {
 core::parse_options tf_options() {
     core::parse_options opt = transfer_function_options();
     opt.rational_parameters = true;
-    opt.on_name = [](const std::string& name, int column, GiNaC::ex&) -> bool {
-        if (name == "epsilon")
-            throw input_error("'epsilon' is reserved for the epsilon of the Routh array", column);
-        return false;
-    };
+    reserve_routh_epsilon(opt);
     return opt;
 }
 

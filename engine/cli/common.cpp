@@ -41,6 +41,14 @@ core::parse_options transfer_function_options() {
     return opt;
 }
 
+void reserve_routh_epsilon(core::parse_options& opt) {
+    opt.on_name = [](const std::string& name, int column, GiNaC::ex&) -> bool {
+        if (name == "epsilon")
+            throw input_error("'epsilon' is reserved for the epsilon of the Routh array", column);
+        return false;
+    };
+}
+
 int emit(const invocation& inv, const std::string& text, const core::verification& check) {
     *inv.os << text;
     if (inv.verify && check.done && !check.passed)

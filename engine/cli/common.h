@@ -23,6 +23,9 @@ void apply_assumptions(const invocation& inv, core::context& ctx);
 /// Parse options for a transfer function G(s): rational in s, delays allowed.
 core::parse_options transfer_function_options();
 
+/// 'epsilon' names the Routh array's epsilon: a parameter called so is an input error.
+void reserve_routh_epsilon(core::parse_options& opt);
+
 /// Write a rendered result and return the exit status: 0, or 1 when --verify found the
 /// answer wrong (then the error line says so: it is a bug).
 int emit(const invocation& inv, const std::string& text, const core::verification& check = {});

@@ -706,4 +706,17 @@ std::string latex_name(const std::string& name) {
     return h + "_{" + sub + "}";
 }
 
+std::string latex_text_escape(const std::string& t) {
+    std::string out;
+    for (char c : t) {
+        if (c == '^')
+            out += "\\^{}";
+        else if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$')
+            out += std::string("\\") + c;
+        else
+            out += c;
+    }
+    return out;
+}
+
 } // namespace sdomain::core

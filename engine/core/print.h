@@ -11,6 +11,9 @@
 
 namespace sdomain::core {
 
+/// Plain text for LaTeX's \\text{...}: ^ _ & % # $ escaped.
+std::string latex_text_escape(const std::string& t);
+
 std::string to_text(const GiNaC::ex& e);
 std::string to_latex(const GiNaC::ex& e);
 

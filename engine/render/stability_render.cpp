@@ -11,20 +11,6 @@ using stability::routh_result;
 
 namespace {
 
-// Text for \\text{...}: the characters LaTeX treats specially there.
-std::string text_escape(const std::string& t) {
-    std::string out;
-    for (char c : t) {
-        if (c == '^')
-            out += "\\^{}";
-        else if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$')
-            out += std::string("\\") + c;
-        else
-            out += c;
-    }
-    return out;
-}
-
 const char* kind_name(stability::row_kind k) {
     switch (k) {
     case stability::row_kind::coefficients:
@@ -413,7 +399,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
             math_line m2;
             m2.note(param + " = " + b.gain.text + ": " + b.description,
                     core::to_latex(r.parameters[0]) + " = " + b.gain.latex + ":\\ \\text{" +
-                        text_escape(b.description) + "}");
+                        core::latex_text_escape(b.description) + "}");
             f.push_back({"boundary", m2});
         }
     }

@@ -1,5 +1,6 @@
 #include "stability/one_parameter.h"
 
+#include "stability/conditions.h"
 #include "stability/hurwitz.h"
 #include "stability/isolation.h"
 
@@ -46,23 +47,6 @@ struct k_assumption {
     core::relation rel;
 };
 
-bool holds(int sign, core::relation rel) {
-    switch (rel) {
-    case core::relation::gt:
-        return sign > 0;
-    case core::relation::ge:
-        return sign >= 0;
-    case core::relation::lt:
-        return sign < 0;
-    case core::relation::le:
-        return sign <= 0;
-    case core::relation::eq:
-        return sign == 0;
-    case core::relation::ne:
-        return sign != 0;
-    }
-    return true;
-}
 
 qpoly at_rational(const std::vector<qpoly>& coeffs, const numeric& k) {
     // highest power first -> qpoly lowest first

@@ -27,20 +27,6 @@ using GiNaC::numeric;
 
 namespace {
 
-// Text for \\text{...}: the characters LaTeX treats specially there.
-std::string text_escape(const std::string& t) {
-    std::string out;
-    for (char c : t) {
-        if (c == '^')
-            out += "\\^{}";
-        else if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$')
-            out += std::string("\\") + c;
-        else
-            out += c;
-    }
-    return out;
-}
-
 // Display-only symbols (z after a shift), never mixed with the context's symbols.
 const GiNaC::symbol& display_symbol(const std::string& name) {
     static std::map<std::string, GiNaC::symbol> made;
@@ -648,7 +634,7 @@ void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
             math_line l;
             std::string t = K + " = " + b.gain.text + ": " + b.description,
                         tl = core::to_latex(k) + " = " + b.gain.latex + ":\\ \\text{" +
-                             text_escape(b.description) + "}";
+                             core::latex_text_escape(b.description) + "}";
             l.note(t, tl);
             bs.math.push_back(l);
         }
