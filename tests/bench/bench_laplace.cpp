@@ -2,6 +2,7 @@
 // complex pairs, (s+1)...(s+r) * prod_j (s^2+2s+1+j^2), numerator sum_c (c+1) s^c, in-process
 // (parse + inverse, and the inverse alone on the parsed F), plus the forward transform and an
 // ODE. A plain timed program (not run by CTest): build/tests/bench/bench_laplace
+#include "bench_util.h"
 #include "core/context.h"
 #include "core/parser.h"
 #include "laplace/forward.h"
@@ -21,17 +22,6 @@
 using namespace sdomain;
 
 namespace {
-
-template <class F> double best_of(int reps, F f) {
-    double best = 1e99;
-    for (int r = 0; r < reps; ++r) {
-        auto t0 = std::chrono::steady_clock::now();
-        f();
-        auto t1 = std::chrono::steady_clock::now();
-        best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
-    }
-    return best;
-}
 
 // degree 4: (s+1)(s+2)(s^2+2s+2); 8: 4 real + 2 pairs; 12: 6 + 3; 16: 8 + 4; 24: 8 + 8; 32: 8 + 12
 std::string workload(int degree) {

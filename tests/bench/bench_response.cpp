@@ -4,6 +4,7 @@
 // whole `sdomain response ... --samples 1000000 --format csv` command (the binary next to
 // this one, output to /dev/null). A plain timed program (not run by CTest):
 //   build/tests/bench/bench_response
+#include "bench_util.h"
 #include "core/context.h"
 #include "core/parser.h"
 #include "laplace/inverse.h"
@@ -22,17 +23,6 @@
 using namespace sdomain;
 
 namespace {
-
-template <class F> double best_of(int reps, F f) {
-    double best = 1e99;
-    for (int r = 0; r < reps; ++r) {
-        auto t0 = std::chrono::steady_clock::now();
-        f();
-        auto t1 = std::chrono::steady_clock::now();
-        best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
-    }
-    return best;
-}
 
 const char* system8 = "(s+5)*10080/((s+1)*(s+2)*(s+3)*(s+4)*(s^2+s+4)*(s^2+4*s+13))/5";
 

@@ -2,6 +2,7 @@
 //   one parameter, table + exact range, s(s+1)...(s+n-1) + K: n = 10 under 30 ms, n = 12
 //   under 90 ms; two parameters (s+1)^n + K1*s + K2: n = 8 under 1 s.
 // A plain timed program (not run by CTest): build/tests/bench/bench_stability
+#include "bench_util.h"
 #include "core/context.h"
 #include "core/parser.h"
 #include "core/qpoly.h"
@@ -16,17 +17,6 @@
 using namespace sdomain;
 
 namespace {
-template <class F> double best_of(int reps, F f) {
-    double best = 1e99;
-    for (int r = 0; r < reps; ++r) {
-        auto t0 = std::chrono::steady_clock::now();
-        f();
-        auto t1 = std::chrono::steady_clock::now();
-        best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
-    }
-    return best;
-}
-
 std::string falling(int n) { // s(s+1)...(s+n-1)
     std::string e = "s";
     for (int k = 1; k < n; ++k) e += "*(s+" + std::to_string(k) + ")";
