@@ -43,6 +43,12 @@ void set_limit(const std::string& assignment) {
                           "' (degree, exponent, input, nesting, number_bits, parameters)");
 }
 
+void check_degree_limit(long d, const std::string& var) {
+    if (d > limits().degree)
+        throw unsupported_error("degree " + std::to_string(d) + " in " + var + " is over the limit of " +
+                                std::to_string(limits().degree) + raise_hint("degree"));
+}
+
 std::string raise_hint(const char* name) {
     return std::string(" (raise it with --limit ") + name + "=N)";
 }

@@ -25,6 +25,9 @@ engine_limits& limits();
 /// throws input_error for an unknown name or a value that is not a positive integer.
 void set_limit(const std::string& assignment);
 
+/// Throws unsupported_error when degree d (in the variable named `var`) is over the limit.
+void check_degree_limit(long d, const std::string& var = "s");
+
 /// " (raise it with --limit NAME=N)" for the messages that refuse an input.
 std::string raise_hint(const char* name);
 

@@ -18,10 +18,7 @@ poly poly::from_expr(const ex& e, const ex& x) {
     // The degree is known before expanding (GiNaC computes it structurally), so a huge
     // product is refused before it is multiplied out.
     if (e.is_polynomial(x)) {
-        int d = e.degree(x);
-        if (d > limits().degree)
-            throw unsupported_error("degree " + std::to_string(d) + " in " + GiNaC::ex_to<GiNaC::symbol>(x).get_name() +
-                                    " is over the limit of " + std::to_string(limits().degree) + raise_hint("degree"));
+        check_degree_limit(e.degree(x), GiNaC::ex_to<GiNaC::symbol>(x).get_name());
     }
     ex expanded = GiNaC::expand(e);
     if (!expanded.is_polynomial(x)) throw input_error("not a polynomial in " + GiNaC::ex_to<GiNaC::symbol>(x).get_name());

@@ -148,13 +148,6 @@ int mult_of(const std::vector<std::pair<qpoly, int>>& fs, const qpoly& f) {
     return 0;
 }
 
-// Polynomials over the degree limit are refused before they are multiplied or factored.
-void check_degree(long d) {
-    if (d > core::limits().degree)
-        throw unsupported_error("degree " + std::to_string(d) + " in s is over the limit of " +
-                                std::to_string(core::limits().degree) + core::raise_hint("degree"));
-}
-
 qfrac add_frac(const qfrac& a, const qfrac& b) {
     if (a.num.is_zero()) return b;
     if (b.num.is_zero()) return a;
@@ -171,7 +164,7 @@ qfrac add_frac(const qfrac& a, const qfrac& b) {
     }
     long dd = 0;
     for (const auto& [f, m] : r.den) dd += static_cast<long>(f.degree()) * m;
-    check_degree(dd);
+    core::check_degree_limit(dd);
     qpoly na = a.num, nb = b.num;
     for (const auto& [f, m] : r.den) {
         for (int k = mult_of(a.den, f); k < m; ++k) na = na * f;
@@ -184,20 +177,20 @@ qfrac add_frac(const qfrac& a, const qfrac& b) {
 
 qfrac mul_frac(const qfrac& a, const qfrac& b) {
     qfrac r;
-    check_degree(static_cast<long>(a.num.degree()) + b.num.degree());
+    core::check_degree_limit(static_cast<long>(a.num.degree()) + b.num.degree());
     r.num = a.num * b.num;
     if (r.num.is_zero()) return r;
     r.den = a.den;
     for (const auto& [f, m] : b.den) add_factor(r.den, f, m);
     long dd = 0;
     for (const auto& [f, m] : r.den) dd += static_cast<long>(f.degree()) * m;
-    check_degree(dd);
+    core::check_degree_limit(dd);
     return r;
 }
 
 qfrac invert(const qfrac& a) {
     if (a.num.is_zero()) throw input_error("division by zero");
-    check_degree(a.num.degree());
+    core::check_degree_limit(a.num.degree());
     qfrac r;
     numeric content;
     r.den = factor_over_q(a.num, content);
@@ -213,7 +206,7 @@ qfrac pow_frac(qfrac a, long n) {
     qfrac r;
     r.num = qpoly({1});
     if (n == 0) return r;
-    check_degree(static_cast<long>(std::max(a.num.degree(), 0)) * n);
+    core::check_degree_limit(static_cast<long>(std::max(a.num.degree(), 0)) * n);
     qpoly p({1});
     qpoly base = a.num;
     long k = n;
