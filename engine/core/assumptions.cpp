@@ -1,8 +1,10 @@
 #include "core/assumptions.h"
 
 #include "core/context.h"
+#include "core/digits.h"
 #include "core/errors.h"
 #include "core/parser.h"
+#include "core/print.h"
 
 #include <vector>
 
@@ -13,6 +15,39 @@ struct piece {
     std::string text;
     int offset; // characters before it in the whole text
 };
+bool has_parameter(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_parameter(e.op(i))) return true;
+    return false;
+}
+
+// The truth of `c REL 0` for a real constant c (a number, or made of pi, sqrt(2), ...),
+// decided on its value to 60 digits.
+bool constant_holds(const GiNaC::ex& c, relation rel) {
+    GiNaC::numeric n;
+    if (GiNaC::is_a<GiNaC::numeric>(c)) {
+        n = GiNaC::ex_to<GiNaC::numeric>(c);
+    } else {
+        digits_guard digits(60);
+        GiNaC::ex v = GiNaC::evalf(c);
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+            throw input_error("the assumption compares a value that is not a real number: " +
+                              to_text(c));
+        n = GiNaC::ex_to<GiNaC::numeric>(v);
+    }
+    int sg = n.is_zero() ? 0 : n.is_positive() ? 1 : -1;
+    switch (rel) {
+    case relation::lt: return sg < 0;
+    case relation::le: return sg <= 0;
+    case relation::gt: return sg > 0;
+    case relation::ge: return sg >= 0;
+    case relation::eq: return sg == 0;
+    case relation::ne: return sg != 0;
+    }
+    return false;
+}
+
 } // namespace
 
 void add_assumption(context& ctx, const std::string& text) {
@@ -64,18 +99,16 @@ void add_assumption(context& ctx, const std::string& text) {
     }
     for (size_t k = 0; k < ops.size(); ++k) {
         GiNaC::ex e = GiNaC::expand(sides[k] - sides[k + 1]);
-        if (GiNaC::is_a<GiNaC::numeric>(e)) {
-            const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
-            bool holds = false;
-            switch (ops[k]) {
-            case relation::lt: holds = n < 0; break;
-            case relation::le: holds = n <= 0; break;
-            case relation::gt: holds = n > 0; break;
-            case relation::ge: holds = n >= 0; break;
-            case relation::eq: holds = n.is_zero(); break;
-            case relation::ne: holds = !n.is_zero(); break;
-            }
-            if (!holds) throw input_error("the assumption '" + text + "' is false", op_columns[k]);
+        // An assumption is about real parameter values: I (or anything made with it)
+        // cannot be ordered, and a real parameter never equals a non-real value.
+        if (e.has(GiNaC::I))
+            throw input_error("the assumption '" + text +
+                                  "' is not about real values (parameters are real; I is not)",
+                              op_columns[k]);
+        // A statement without parameters (3>0, pi<0) is true or false: check it, keep nothing.
+        if (!has_parameter(e)) {
+            if (!constant_holds(e, ops[k]))
+                throw input_error("the assumption '" + text + "' is false", op_columns[k]);
             continue;
         }
         ctx.add_assumption({e, ops[k], text});
