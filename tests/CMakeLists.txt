@@ -5,9 +5,11 @@ include(doctest)
 file(GLOB_RECURSE SDOMAIN_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER SDOMAIN_TEST_SOURCES EXCLUDE REGEX "/(bench|fuzz)/")
-add_executable(sdomain_tests main.cpp ${SDOMAIN_TEST_SOURCES})
-target_link_libraries(sdomain_tests PRIVATE sdomain::engine doctest::doctest Eigen3::Eigen)
-target_include_directories(sdomain_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The CLI's commands are linked in too (tests/cli/command_test.cpp runs cli::run in-process).
+add_executable(sdomain_tests main.cpp ${SDOMAIN_TEST_SOURCES} $<TARGET_OBJECTS:sdomain_cli>)
+target_link_libraries(sdomain_tests PRIVATE sdomain::engine doctest::doctest Eigen3::Eigen
+                      nlohmann_json::nlohmann_json)
+target_include_directories(sdomain_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/engine)
 target_compile_definitions(sdomain_tests PRIVATE
   SDOMAIN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}"
   SDOMAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -57,6 +59,9 @@ set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)
 if(TARGET _sdomain)
   add_test(NAME python.module COMMAND ${SDOMAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
   set_tests_properties(python.module PROPERTIES ENVIRONMENT "PYTHONPATH=${SDOMAIN_PYTHON_PATH}")
+  add_test(NAME python.determinism COMMAND ${SDOMAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_determinism.py)
+  set_tests_properties(python.determinism PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${SDOMAIN_PYTHON_PATH};SDOMAIN_BIN=$<TARGET_FILE:sdomain>")
 endif()
 if(TARGET _sdomain)
   add_test(NAME python.notebooks

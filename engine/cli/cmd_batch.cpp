@@ -9,6 +9,7 @@
 // --timeout applies to each line: a worker that runs out of time is replaced and that
 // line reports exit status 3.
 #include "cli/common.h"
+#include "core/deadline.h"
 #include "core/errors.h"
 #include "render/hurwitz_render.h"
 #include "render/options.h"
@@ -156,9 +157,13 @@ std::string run_line(int line, const std::string& text, double timeout) {
         return one_line_error(line, 2, std::string("error: ") + e.what());
     }
     std::ostringstream out, err;
-    arm_timeout(timeout);
-    int status = run(argv, out, err);
-    arm_timeout(0);
+    int status;
+    {
+        core::deadline_scope deadline(timeout);
+        arm_timeout(timeout);
+        status = run(argv, out, err);
+        arm_timeout(0);
+    }
     if (status == 0) {
         std::string r = out.str();
         while (!r.empty() && (r.back() == '\n' || r.back() == '\r')) r.pop_back();

@@ -1,5 +1,6 @@
 #include "cli/command.h"
 
+#include "core/deadline.h"
 #include "core/errors.h"
 #include "core/limits.h"
 #include "sdomain_version.h"
@@ -99,8 +100,8 @@ double parse_timeout(const std::string& v) {
     return t;
 }
 
-// The time limit: SIGALRM ends the process with exit status 3 and one error line. Only
-// async-signal-safe calls in the handler.
+// The hard time limit of the CLI executable: SIGALRM ends the process with exit status 3
+// and one error line. Only async-signal-safe calls in the handler.
 void on_alarm(int) {
     static const char msg[] = "error: time limit exceeded (raise it with --timeout SECONDS, 0 for none)\n";
     ssize_t n = ::write(2, msg, sizeof msg - 1);
@@ -108,15 +109,22 @@ void on_alarm(int) {
     ::_exit(3);
 }
 
+bool hard_time_limit = false;
+
 } // namespace
 
+void enable_hard_time_limit() { hard_time_limit = true; }
+
 void arm_timeout(double seconds) {
+    if (!hard_time_limit) return;
     struct itimerval it {};
     if (seconds > 0) {
+        // The cooperative deadline (core::check_deadline) ends the command at `seconds`;
+        // the alarm is the backstop for a single long GiNaC operation, a little later.
+        seconds += hard_limit_grace;
         std::signal(SIGALRM, on_alarm);
         it.it_value.tv_sec = static_cast<long>(seconds);
         it.it_value.tv_usec = static_cast<long>((seconds - static_cast<long>(seconds)) * 1e6);
-        if (it.it_value.tv_sec == 0 && it.it_value.tv_usec == 0) it.it_value.tv_usec = 1;
     }
     ::setitimer(ITIMER_REAL, &it, nullptr);
 }
@@ -215,18 +223,21 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
                           " argument" + (cmd.max_args == 1 ? "" : "s") + ", not " + std::to_string(n) +
                           " (quote an expression that contains spaces)");
     }
-    // Nested runs (the tour, batch lines) live inside the outer command's time limit.
+    // The time limit: a cooperative deadline for this command (nested runs -- the tour,
+    // batch lines -- live inside the outer one), and in the CLI executable the hard
+    // backstop. Only a timer we set is cleared again (an embedding program, e.g. a fuzzer,
+    // may have its own).
     static int depth = 0;
-    // Only a limit we set is cleared again (an embedding program, e.g. a fuzzer, may have
-    // its own timer).
+    double seconds = cmd.own_timeout ? 0 : inv.timeout;
+    core::deadline_scope deadline(depth == 0 ? seconds : 0);
     struct scope {
         bool armed;
-        scope(double t) : armed(depth++ == 0 && t > 0) { if (armed) arm_timeout(t); }
+        explicit scope(double t) : armed(depth++ == 0 && t > 0) { if (armed) arm_timeout(t); }
         ~scope() {
             --depth;
             if (armed) arm_timeout(0);
         }
-    } limit(cmd.own_timeout ? 0 : inv.timeout);
+    } alarm(seconds);
     return cmd.run(inv);
 }
 
@@ -253,6 +264,9 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
         return 2;
     } catch (const unsupported_error& e) {
         err << "error: " << describe(e) << "\n";
+        return 3;
+    } catch (const core::time_limit_error& e) {
+        err << "error: " << e.what() << "\n";
         return 3;
     } catch (const std::bad_alloc&) {
         err << "error: out of memory (the problem is too large)\n";

@@ -54,9 +54,14 @@ struct invocation {
     const std::vector<std::string>& all(const std::string& opt) const;
 };
 
-/// Start (seconds > 0) or stop (0) the time limit: when it runs out the process writes
-/// one error line and exits with status 3.
+/// The CLI executable's hard time limit, on top of the cooperative deadline that every
+/// caller has (core::deadline_scope, an exception): once enabled, arm_timeout starts
+/// (seconds > 0) or stops (0) a timer that, `hard_limit_grace` seconds after the deadline,
+/// writes one error line and ends the process with status 3. In-process callers (Python,
+/// the fuzzers) never enable it: a deadline there raises in the caller.
+void enable_hard_time_limit();
 void arm_timeout(double seconds);
+constexpr double hard_limit_grace = 2;
 
 /// Register a command (called from a static initialiser in each cmd_*.cpp).
 bool register_command(command_spec spec);

@@ -33,6 +33,7 @@ void limit_memory() {
 int main(int argc, char** argv) {
     std::ios::sync_with_stdio(false);
     limit_memory();
+    sdomain::cli::enable_hard_time_limit();
     std::vector<std::string> args(argv + 1, argv + argc);
     int status = sdomain::cli::run(args, std::cout, std::cerr);
     std::cout.flush();

@@ -1,6 +1,7 @@
 target_sources(sdomain_engine PRIVATE
   assumptions.cpp
   context.cpp
+  deadline.cpp
   delta.cpp
   derivation.cpp
   errors.cpp
@@ -21,7 +22,9 @@ target_sources(sdomain_engine PRIVATE
 sdomain_public_headers(
   assumptions.h
   context.h
+  deadline.h
   delta.h
+  digits.h
   derivation.h
   errors.h
   expr_util.h

@@ -1,8 +1,11 @@
 // Small structural questions about GiNaC expressions, asked all over the engine.
 #pragma once
 
+#include "core/deadline.h"
+
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -34,13 +37,45 @@ inline void product_parts(const GiNaC::ex& e, int k, std::vector<std::pair<GiNaC
     }
 }
 
+/// e is a polynomial with rational coefficients in its symbols (no sqrt(2), pi, floats,
+/// functions or non-integer powers): what GiNaC's gcd, content and factor accept (some of
+/// them crash rather than throw on anything else: content of sqrt(2)*x^2 + sqrt(2)*y).
+inline bool is_rational_polynomial(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) return true;
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+        for (const auto& x : e)
+            if (!is_rational_polynomial(x)) return false;
+        return true;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e))
+        return GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+               GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_nonneg_integer() &&
+               is_rational_polynomial(e.op(0));
+    return false;
+}
+
 /// e is a rational number.
 inline bool is_rational_number(const GiNaC::ex& e) {
     return GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
 }
 
-/// Multivariate factoring is costly at high degree (a^322*b + 1 takes minutes in GiNaC):
-/// true for one symbol, or up to 8 symbols each of degree at most 40.
+/// The total degree of an expanded polynomial in `vars` (largest sum of exponents of a term).
+inline int total_degree(const GiNaC::ex& expanded, const GiNaC::lst& vars) {
+    auto term_degree = [&](const GiNaC::ex& t) {
+        int d = 0;
+        for (const auto& v : vars) d += t.degree(v);
+        return d;
+    };
+    if (!GiNaC::is_a<GiNaC::add>(expanded)) return term_degree(expanded);
+    int best = 0;
+    for (const auto& t : expanded) best = std::max(best, term_degree(t));
+    return best;
+}
+
+/// Multivariate factoring is costly and its cost is erratic (GiNaC: a^322*b + 1 takes
+/// minutes, (a+b+...+f)^6 with 924 terms more than 6 s, a^40 - b^40 more than 6 s): true for
+/// one symbol, or up to 8 symbols with total degree at most 24 and at most 400 terms.
 inline bool factoring_is_cheap(const GiNaC::ex& p) {
     GiNaC::exset syms;
     for (GiNaC::const_preorder_iterator it = p.preorder_begin(); it != p.preorder_end(); ++it)
@@ -48,13 +83,19 @@ inline bool factoring_is_cheap(const GiNaC::ex& p) {
     if (syms.size() <= 1) return true;
     if (syms.size() > 8) return false;
     for (const auto& x : syms)
-        if (!p.is_polynomial(x) || p.degree(x) > 40 || p.ldegree(x) < -40) return false;
-    return true;
+        if (!p.is_polynomial(x)) return false;
+    GiNaC::ex x = GiNaC::expand(p);
+    size_t terms = GiNaC::is_a<GiNaC::add>(x) ? x.nops() : 1;
+    if (terms > 400) return false;
+    GiNaC::lst vars;
+    for (const auto& v : syms) vars.append(v);
+    return total_degree(x, vars) <= 24;
 }
 
 /// GiNaC::factor, or e itself when GiNaC cannot factor it (coefficients such as pi) or
 /// factoring would be too costly (see factoring_is_cheap).
 inline GiNaC::ex factor_or_self(const GiNaC::ex& e) {
+    check_deadline();
     if (!factoring_is_cheap(e)) return e;
     try {
         return GiNaC::factor(e);

@@ -1,5 +1,8 @@
 #include "core/numeric_roots.h"
 
+#include "core/deadline.h"
+#include "core/digits.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -17,12 +20,6 @@ std::complex<double> to_complex(const numeric& z) {
 
 namespace {
 
-// Keeps GiNaC::Digits raised for the lifetime of the guard.
-struct digits_guard {
-    long old;
-    explicit digits_guard(long d) : old(GiNaC::Digits) { GiNaC::Digits = std::max<long>(d, old); }
-    ~digits_guard() { GiNaC::Digits = old; }
-};
 
 numeric to_float(double x) { return numeric(x); }
 
@@ -86,6 +83,7 @@ bool durand_kerner(const qpoly& p, std::vector<numeric>& z, int digits) {
     numeric far = 4 * cauchy_bound(p);
     size_t n = z.size();
     for (int it = 0; it < 500; ++it) {
+        check_deadline();
         numeric worst = 0;
         for (size_t i = 0; i < n; ++i) {
             numeric v, d;

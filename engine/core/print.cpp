@@ -1,6 +1,7 @@
 #include "core/print.h"
 
 #include "core/context.h"
+#include "core/deadline.h"
 #include "core/delta.h"
 #include "core/expr_util.h"
 
@@ -193,6 +194,7 @@ private:
 
     // --- sums ----------------------------------------------------------------------
     std::vector<ex> ordered_terms(const ex& e) {
+        check_deadline(); // printing a huge result can take long
         std::vector<ex> terms(e.begin(), e.end());
         const GiNaC::symbol* s = find_symbol(e, "s");
         const GiNaC::symbol* t = find_symbol(e, "t");
@@ -369,6 +371,7 @@ private:
             else numf.push_back(f);
         }
         numf = ordered_factors(numf);
+        den = ordered_factors(den); // GiNaC's own order depends on symbol creation order
         if (latex()) print_mul_latex(a, b, has_i, numf, den, os);
         else print_mul_text(a, b, has_i, numf, den, os);
         if (paren) os << (latex() ? "\\right)" : ")");

@@ -1,6 +1,8 @@
 #include "core/roots.h"
 
 #include "core/context.h"
+#include "core/deadline.h"
+#include "core/digits.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/numeric_roots.h"
@@ -10,6 +12,7 @@
 #include "core/sign.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <cln/rational.h>
 #include <cln/real.h>
@@ -81,13 +84,30 @@ std::vector<ex> biquadratic_roots(const numeric& a, const numeric& b, const nume
     return out;
 }
 
+// e = content * (the returned primitive part): the content is the gcd of e's coefficients
+// in s, a constant in s (factored when that is cheap).
+ex split_s_content(const ex& e, const ex& s, ex& content) {
+    ex x = GiNaC::expand(e);
+    if (!x.has(s)) {
+        content *= factor_or_self(x);
+        return 1;
+    }
+    if (!is_rational_polynomial(x)) return x; // GiNaC's content needs rational coefficients
+    ex c = x.content(s);
+    if (c.is_equal(1) || is_a<numeric>(c)) return x;
+    content *= factor_or_self(c);
+    return GiNaC::normal(x / c);
+}
+
 } // namespace
 
 root_set find_roots(const poly& p, const context& ctx) {
     if (p.is_zero()) throw input_error("the zero polynomial has no isolated roots");
     root_set rs;
     const ex& s = ctx.s();
-    ex f = factor_or_self(p.to_expr(s));
+    // Only the part that depends on s has roots: split off the content free of s first, so
+    // that a large parametric constant ((a+b+...+h)^6) is never factored.
+    ex f = factor_or_self(split_s_content(p.to_expr(s), s, rs.content));
 
     std::vector<std::pair<ex, int>> parts;
     auto add_part = [&](const ex& x) {
@@ -109,6 +129,7 @@ root_set find_roots(const poly& p, const context& ctx) {
     });
 
     for (auto& [g0, m] : parts) {
+        check_deadline();
         ex g = GiNaC::expand(g0);
         int deg = g.degree(s);
         if (deg == 0) {
@@ -147,8 +168,7 @@ root_set find_roots(const poly& p, const context& ctx) {
             // Real constants such as pi: numeric roots from 45-digit rational approximations.
             std::vector<numeric> c;
             numeric scale = GiNaC::pow(numeric(10), numeric(45));
-            long digits = GiNaC::Digits;
-            GiNaC::Digits = 60;
+            std::optional<digits_guard> digits(std::in_place, 60);
             for (int k = 0; k <= deg; ++k) {
                 ex v = GiNaC::evalf(gp.coeff(k) * scale);
                 if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
@@ -158,7 +178,7 @@ root_set find_roots(const poly& p, const context& ctx) {
                 // the float's exact rational value
                 c.push_back(numeric(cln::rational(cln::the<cln::cl_R>(ex_to<numeric>(v).to_cl_N()))) / scale);
             }
-            GiNaC::Digits = digits;
+            digits.reset();
             if (solved) {
                 numeric_roots nr = solve_numeric(squarefree_part(qpoly(c)), 30);
                 for (const auto& z : nr.roots) values.push_back(z);

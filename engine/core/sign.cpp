@@ -1,6 +1,8 @@
 #include "core/sign.h"
 
 #include "core/context.h"
+#include "core/deadline.h"
+#include "core/digits.h"
 #include "core/expr_util.h"
 #include "core/qpoly.h"
 
@@ -68,10 +70,8 @@ unsigned constant_mask(const ex& e) {
     // A real constant such as sqrt(2) - 1 or pi: evaluate with many digits.
     ex v;
     try {
-        long old = GiNaC::Digits;
-        GiNaC::Digits = 60;
+        digits_guard digits(60);
         v = GiNaC::evalf(e);
-        GiNaC::Digits = old;
     } catch (const std::exception&) {
         return ALL;
     }
@@ -452,6 +452,7 @@ sign_decision decide_sign(const ex& e, const context& ctx) {
     using GiNaC::ex_to;
     using GiNaC::is_a;
     using GiNaC::numeric;
+    check_deadline();
     sign_decision d;
     ex n = GiNaC::normal(e);
     int direct = sign_code(sign_of(n, ctx));

@@ -1,5 +1,7 @@
 #include "core/verify.h"
 
+#include "core/digits.h"
+
 #include <algorithm>
 
 namespace sdomain::core {
@@ -8,8 +10,7 @@ verification verify_roots(const poly& p, const root_set& roots, double tol) {
     verification v;
     v.done = true;
     v.what = "each root substituted into the polynomial (40 digits)";
-    long old = GiNaC::Digits;
-    GiNaC::Digits = 40;
+    digits_guard digits(40);
     for (const auto& r : roots.roots) {
         GiNaC::ex z = GiNaC::evalf(r.value);
         GiNaC::ex val = 0, scale = 0, az = GiNaC::abs(z), pw = 1;
@@ -26,7 +27,6 @@ verification verify_roots(const poly& p, const root_set& roots, double tol) {
         v.max_error = std::max(v.max_error, e);
         if (e > tol) v.passed = false;
     }
-    GiNaC::Digits = old;
     if (!v.done) v.passed = true;
     return v;
 }

@@ -2,6 +2,7 @@
 // the assumptions, and the parametric case split.
 #include "laplace/inverse.h"
 
+#include "core/digits.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/numeric_roots.h"
@@ -546,8 +547,7 @@ void verify_one(const inverse_result& r, const core::context& ctx, core::verific
     GiNaC::exmap vals;
     int k = 0;
     for (const auto& p : ctx.parameters_in(both)) vals[p] = sample_value(ctx.bounds_of(p), k++);
-    long old = GiNaC::Digits;
-    GiNaC::Digits = 40;
+    core::digits_guard digits(40);
     for (int i = 0; i < 4; ++i) {
         ex z = numeric(7 + 3 * i, 10) + GiNaC::I * numeric(4 + 2 * i, 10);
         GiNaC::exmap m = vals;
@@ -563,7 +563,6 @@ void verify_one(const inverse_result& r, const core::context& ctx, core::verific
         v.max_error = std::max(v.max_error, rel);
         if (!(rel <= 1e-25)) v.passed = false;
     }
-    GiNaC::Digits = old;
 }
 
 } // namespace

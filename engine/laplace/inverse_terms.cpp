@@ -1,5 +1,6 @@
 // The per-factor work of the inverse transform: real-form time functions, poles and
 // residues, the limit theorems, and the derivation as the course writes it.
+#include "core/digits.h"
 #include "core/delta.h"
 #include "core/errors.h"
 #include "core/numeric_roots.h"
@@ -24,11 +25,7 @@ using GiNaC::numeric;
 
 namespace {
 
-struct digits_guard {
-    long old;
-    explicit digits_guard(long d) : old(GiNaC::Digits) { GiNaC::Digits = std::max<long>(d, old); }
-    ~digits_guard() { GiNaC::Digits = old; }
-};
+using core::digits_guard;
 
 ex norm(const ex& e) {
     return is_a<numeric>(e) ? e : GiNaC::normal(e);

@@ -1,5 +1,6 @@
 #include "laplace/ode.h"
 
+#include "core/digits.h"
 #include "core/delta.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
@@ -536,8 +537,7 @@ core::verification verify_ode(const ode_result& r, const core::context& ctx) {
             vals[p] = val;
             ++idx;
         }
-        long old = GiNaC::Digits;
-        GiNaC::Digits = 40;
+        core::digits_guard digits(40);
         for (numeric t0 : {numeric(37, 100), numeric(113, 100), numeric(271, 100)}) {
             ex xf = freeze_switches(x.result.subs(vals), t, t0);
             ex g = freeze_switches(x.forcing.subs(vals), t, t0);
@@ -558,7 +558,6 @@ core::verification verify_ode(const ode_result& r, const core::context& ctx) {
             v.max_error = std::max(v.max_error, err);
             if (!(err <= 1e-12)) v.passed = false;
         }
-        GiNaC::Digits = old;
     };
     if (r.has_result) check(r);
     for (const auto& c : r.cases) check(c.result);

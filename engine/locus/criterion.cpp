@@ -1,5 +1,6 @@
 #include "locus/criterion.h"
 
+#include "core/digits.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/numeric_roots.h"
@@ -17,13 +18,7 @@ using GiNaC::numeric;
 
 namespace {
 
-struct digits_guard {
-    long old;
-    explicit digits_guard(long d) : old(GiNaC::Digits) { GiNaC::Digits = std::max<long>(d, old); }
-    ~digits_guard() { GiNaC::Digits = old; }
-    digits_guard(const digits_guard&) = delete;
-    digits_guard& operator=(const digits_guard&) = delete;
-};
+using core::digits_guard;
 
 numeric eval_numeric(const core::qpoly& p, const numeric& x) {
     numeric v = 0;

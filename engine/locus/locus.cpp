@@ -1,5 +1,6 @@
 #include "locus/locus.h"
 
+#include "core/digits.h"
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/numeric_roots.h"
@@ -645,8 +646,7 @@ core::verification verify_locus(const root_locus& r) {
     v.what = "break points: B*A' - B'*A = 0 and K = -A/B; jw crossings: A(jw) + K*B(jw) = 0 (40 "
              "digits); "
              "traced points: |A + K*B| relative residual <= 1e-9";
-    long old = GiNaC::Digits;
-    GiNaC::Digits = 40;
+    core::digits_guard digits(40);
     auto rel = [](const core::qpoly& p, const numeric& x) { // |p(x)| / sum |c_i| |x|^i
         numeric val = 0, size = 0, ax = GiNaC::abs(x);
         const auto& c = p.coeffs();
@@ -688,7 +688,6 @@ core::verification verify_locus(const root_locus& r) {
     } catch (const std::exception&) {
         v.passed = false;
     }
-    GiNaC::Digits = old;
     if (v.max_error > 1e-20) v.passed = false;
     if (r.traced && r.trace.max_residual > 1e-9) v.passed = false;
     if (r.traced) v.max_error = std::max(v.max_error, r.trace.max_residual);

@@ -1,5 +1,6 @@
 #include "locus/rules.h"
 
+#include "core/digits.h"
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/numeric_roots.h"
@@ -22,14 +23,7 @@ namespace {
 
 constexpr int work_digits = 30;
 
-// Keeps GiNaC::Digits at least `d` for the lifetime of the guard.
-struct digits_guard {
-    long old;
-    explicit digits_guard(long d) : old(GiNaC::Digits) { GiNaC::Digits = std::max<long>(d, old); }
-    ~digits_guard() { GiNaC::Digits = old; }
-    digits_guard(const digits_guard&) = delete;
-    digits_guard& operator=(const digits_guard&) = delete;
-};
+using core::digits_guard;
 
 numeric to_numeric(const ex& e) {
     ex f = GiNaC::evalf(e);

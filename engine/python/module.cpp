@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -15,11 +16,21 @@ namespace py = pybind11;
 
 namespace {
 
+// GiNaC is not thread-safe (reference counts, the symbol table, global flags such as
+// Digits): every call into the engine holds this process-wide lock. The GIL is released
+// while a thread waits for the lock and while it computes, so Python threads that do not
+// call the engine keep running; two engine calls never overlap.
+std::mutex& engine_mutex() {
+    static std::mutex m;
+    return m;
+}
+
 std::tuple<int, std::string, std::string> run(const std::vector<std::string>& argv) {
     std::ostringstream out, err;
     int status;
     {
-        py::gil_scoped_release release; // GiNaC is not thread-safe: callers serialise
+        py::gil_scoped_release release;
+        std::lock_guard<std::mutex> lock(engine_mutex());
         status = sdomain::cli::run(argv, out, err);
     }
     return {status, out.str(), err.str()};

@@ -1,5 +1,6 @@
 #include "response/time_response.h"
 
+#include "core/digits.h"
 #include "core/delta.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
@@ -355,8 +356,7 @@ core::verification verify_response(const response_result& r, const core::context
             items.push_back({r.cases[i].output, r.cases[i].error, r.cases[i].condition});
         }
     int skipped = 0;
-    long old = GiNaC::Digits;
-    GiNaC::Digits = 40;
+    core::digits_guard digits(40);
     auto rel = [](const ex& a, const ex& b) {
         ex x = GiNaC::evalf(a), y = GiNaC::evalf(b);
         if (!is_a<numeric>(x) || !is_a<numeric>(y)) return 1.0;
@@ -407,7 +407,6 @@ core::verification verify_response(const response_result& r, const core::context
         v.passed = false;
         v.what += std::string(" (failed: ") + ex_.what() + ")";
     }
-    GiNaC::Digits = old;
     if (skipped) v.what += "; " + std::to_string(skipped) + " case(s) without a sample point";
     return v;
 }

@@ -27,6 +27,18 @@ check(j["denominator"] == "s^2 + 2*s + 10", f"feedback {j['denominator']}")
 j = run_json("tf", "(s^3+1)/(s+2)")
 check(j["proper"] is False and j["relative_degree"] == -2, "improper")
 
+# Regression (issue 14, item 15): the numerator (a+...+h)^6 has no s at all, yet it went to
+# GiNaC's multivariate factor (1716 terms: more than 50 s). Its s-free content is split
+# off first, and factoring is bounded by total degree and number of terms.
+code, out, err = run("tf", "(a+b+c+d+e+f+g+h)^6/(s+1)", "--format", "json", "--timeout", "20")
+check(code == 0, f"tf of a large s-free numerator: exit {code} {err.strip()[:80]}")
+if code == 0:
+    import json as _json
+    j = _json.loads(out)
+    check(j["poles"] == ["-1"] and j["zeros"] == [] and j["order"] == 1, f"tf large content: {j['poles']} {j['zeros']}")
+code, out, err = run("roots", "(a^40 - b^40)*(s^2 - a^2)", "--format", "json", "--timeout", "20")
+check(code == 0 and '"a"' in out and '"-a"' in out, f"roots with a costly s-free factor: exit {code}")
+
 # --- roots ----------------------------------------------------------------------------
 j = run_json("roots", "s^3+2*s^2+s+2")
 check(sorted(j["roots"]) == sorted(["-2", "I", "-I"]) and j["exact"] is True, f"roots {j['roots']}")

@@ -1,4 +1,5 @@
 #include "core/context.h"
+#include "core/expr_util.h"
 #include "core/assumptions.h"
 #include "core/numeric_roots.h"
 #include "core/parser.h"
@@ -137,4 +138,16 @@ TEST_CASE("roots: regression fuzz a99f4877 -- huge and tiny roots together (no o
         }
     }
     CHECK(real == 1);
+}
+
+TEST_CASE("regression: factoring_is_cheap bounds total degree and terms, not per-variable degree") {
+    // issue 14, item 15: (a+...+h)^6 (8 symbols, degree 6 in each) passed the old
+    // per-variable bound and took GiNaC's factor more than 50 s; a^40 - b^40 too.
+    GiNaC::symbol a("a"), b("b"), c("c"), d("d"), e("e"), f("f"), g("g"), h("h");
+    CHECK_FALSE(sdomain::core::factoring_is_cheap(GiNaC::pow(a + b + c + d + e + f + g + h, 6)));
+    CHECK_FALSE(sdomain::core::factoring_is_cheap(GiNaC::pow(a, 40) - GiNaC::pow(b, 40)));
+    CHECK_FALSE(sdomain::core::factoring_is_cheap(GiNaC::pow(a, 322) * b + 1));
+    CHECK(sdomain::core::factoring_is_cheap(a * d - b * c + a * b * c * d));
+    CHECK(sdomain::core::factoring_is_cheap(GiNaC::pow(a + b + c, 4)));
+    CHECK(sdomain::core::factoring_is_cheap(GiNaC::pow(a, 100) + 1)); // one symbol
 }

@@ -67,6 +67,48 @@ try:
 except Exception as e:
     check("unknown plot kind" in str(e), f"unknown plot kind: {e}")
 
+# Regression (issue 14, item 13): four threads calling the engine at once crashed the
+# interpreter (the GIL was released around GiNaC with nothing else serialising the calls).
+# 4 threads x 50 mixed calls must give exactly the serial results.
+import threading
+
+calls = [("routh", "s^3+2*s^2+3*s+K"), ("tf", "feedback(K/(s*(s+2)), 1)"),
+         ("ilaplace", "1/((s+1)*(s^2+2*s+5))"), ("stability", "K/(s*(s+1)*(s+3))"),
+         ("roots", "s^5+s+1"), ("locus", "K/(s*(s+1)*(s+2))")]
+work = [calls[i % len(calls)] for i in range(50)]
+serial = {c: sdomain.run(*c) for c in calls}
+results = [[] for _ in range(4)]
+errors = []
+
+
+def worker(k):
+    try:
+        for c in work[k:] + work[:k]:
+            results[k].append((c, sdomain.run(*c)))
+    except Exception as e:  # noqa: BLE001 - any failure is a test failure
+        errors.append(repr(e))
+
+
+threads = [threading.Thread(target=worker, args=(k,)) for k in range(4)]
+for th in threads:
+    th.start()
+for th in threads:
+    th.join()
+check(not errors, f"threads: {errors[:2]}")
+check(all(len(r) == 50 for r in results), "threads: every call answered")
+check(all(out == serial[c] for r in results for c, out in r), "threads: results equal the serial ones")
+
+# Regression (issue 14, item 16): timeout= ended python3 with status 3 (the CLI's SIGALRM
+# handler called _exit in-process). A deadline raises Unsupported in the caller; the
+# interpreter and the engine go on.
+slow = "s^8 + 2*s^2 + (K4*s + K1)*(s^2+1^4 + 2*s^2 + (K2*s + K1)*(s^2+1))"
+try:
+    sdomain.run("stability", slow, timeout=0.2)
+    check(False, "timeout: no exception")
+except sdomain.Unsupported as e:
+    check("time limit exceeded" in e.message and e.status == 3, f"timeout message {e.message!r}")
+check(sdomain.tf("1/(s+1)").poles == ["-1"], "the engine works after a timeout")
+
 if failures:
     print(f"{len(failures)} failed")
     sys.exit(1)

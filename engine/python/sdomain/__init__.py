@@ -66,7 +66,7 @@ def _argv(command, args, options):
         else:
             argv += [name, str(value)]
     if "timeout" not in options:
-        argv += ["--timeout", "0"]  # a SIGALRM would end the Python process
+        argv += ["--timeout", "0"]  # no limit unless asked; a deadline raises Unsupported
     return argv
 
 
