@@ -3,8 +3,10 @@
 #   ./setup.sh         run the tour (the main job)
 #   ./setup.sh test    run the whole test suite: the release build's tests, then the same
 #                      suite built with clang under AddressSanitizer + UBSan, then each
-#                      fuzz target for a bounded time (SDOMAIN_FUZZ_SECONDS, default 60;
-#                      SDOMAIN_SANITIZE=0 skips the sanitizer and fuzz stages)
+#                      fuzz target deterministically: the committed corpus replayed and a
+#                      fixed-seed run of SDOMAIN_FUZZ_RUNS mutations (default 4000);
+#                      SDOMAIN_SANITIZE=0 skips the sanitizer and fuzz stages. Exploratory
+#                      fuzzing (random seeds, long runs) is tests/fuzz/campaign.sh, not CI.
 #   ./setup.sh build   only install and build
 # Idempotent: packages already installed are not touched, and the build is incremental.
 set -euo pipefail
@@ -79,8 +81,8 @@ case "${1:-tour}" in
       sanitizer_build
       # the installed-package test links a consumer without the sanitizers
       ctest --test-dir "$SAN_DIR" --output-on-failure -j "$JOBS" -E '^package\.'
-      echo "setup: fuzzing, ${SDOMAIN_FUZZ_SECONDS:-60} s per target"
-      tests/fuzz/run_fuzzers.sh "$SAN_DIR" "${SDOMAIN_FUZZ_SECONDS:-60}"
+      echo "setup: fuzzing (deterministic: the committed corpus, then ${SDOMAIN_FUZZ_RUNS:-4000} fixed-seed mutations per target)"
+      tests/fuzz/run_fuzzers.sh "$SAN_DIR" "${SDOMAIN_FUZZ_RUNS:-4000}"
     fi
     ;;
   build) ;;

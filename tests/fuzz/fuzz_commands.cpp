@@ -26,8 +26,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         if (argv[0] == "plot" && (word.rfind("-o", 0) == 0 || word.rfind("--o", 0) == 0)) return 0;
         argv.push_back(word);
     }
+    // The command's own cooperative deadline ends a merely expensive input with exit 3;
+    // libFuzzer's -timeout (far longer) catches real hangs.
     argv.push_back("--timeout");
-    argv.push_back("0"); // libFuzzer's own -timeout catches hangs
+    argv.push_back("5");
     std::ostringstream out, err;
     int status = run(argv, out, err);
     if (status == 1) {
