@@ -76,11 +76,20 @@ std::vector<std::string> argv_of(const std::string& text, double& timeout) {
             const json& v = item.value();
             if (k == "format") continue; // batch output is always JSON
             if (k == "timeout") {        // applied by the worker to this line
-                try {
-                    timeout = v.is_number() ? v.get<double>() : std::stod(v.get<std::string>());
-                } catch (const std::exception&) {
-                    throw input_error("option \"timeout\" must be a number of seconds");
+                // a number, or a string that holds one (std::stod: invalid_argument or
+                // out_of_range)
+                bool ok = v.is_number() || v.is_string();
+                if (ok && v.is_number()) timeout = v.get<double>();
+                if (ok && v.is_string()) {
+                    try {
+                        timeout = std::stod(v.get<std::string>());
+                    } catch (const std::invalid_argument&) {
+                        ok = false;
+                    } catch (const std::out_of_range&) {
+                        ok = false;
+                    }
                 }
+                if (!ok) throw input_error("option \"timeout\" must be a number of seconds");
                 continue;
             }
             auto add = [&](const json& x) {
@@ -277,7 +286,9 @@ int run_batch(invocation& inv) {
     try {
         skip = inv.has("skip") ? std::stol(inv.value("skip")) : 0;
         jobs = inv.has("jobs") ? std::stol(inv.value("jobs")) : 1;
-    } catch (const std::exception&) {
+    } catch (const std::invalid_argument&) {
+        throw input_error("--skip and --jobs take whole numbers");
+    } catch (const std::out_of_range&) {
         throw input_error("--skip and --jobs take whole numbers");
     }
     if (skip < 0 || jobs < 1 || jobs > 256) throw input_error("--skip must be >= 0 and --jobs 1..256");

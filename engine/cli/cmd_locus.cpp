@@ -16,7 +16,9 @@ int parse_steps(const std::string& text) {
     long v = 0;
     try {
         v = std::stol(text, &used);
-    } catch (const std::exception&) {
+    } catch (const std::invalid_argument&) {
+        used = 0;
+    } catch (const std::out_of_range&) {
         used = 0;
     }
     if (used != text.size() || text.empty())

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/deadline.h"
+#include "core/refusals.h"
 
 #include <ginac/ginac.h>
 
@@ -97,20 +98,12 @@ inline bool factoring_is_cheap(const GiNaC::ex& p) {
 inline GiNaC::ex factor_or_self(const GiNaC::ex& e) {
     check_deadline();
     if (!factoring_is_cheap(e)) return e;
-    try {
-        return GiNaC::factor(e);
-    } catch (const std::exception&) {
-        return e;
-    }
+    return over_rationals_or([&] { return GiNaC::factor(e); }, [&] { return e; });
 }
 
 /// GiNaC::gcd, or 1 when GiNaC cannot compute it (coefficients such as pi).
 inline GiNaC::ex gcd_or_one(const GiNaC::ex& a, const GiNaC::ex& b) {
-    try {
-        return GiNaC::gcd(a, b);
-    } catch (const std::exception&) {
-        return 1;
-    }
+    return over_rationals_or([&] { return GiNaC::gcd(a, b); }, [] { return GiNaC::ex(1); });
 }
 
 } // namespace sdomain::core

@@ -1,6 +1,7 @@
 #include "core/radicals.h"
 
 #include "core/context.h"
+#include "core/refusals.h"
 #include "core/sign.h"
 
 #include <cln/integer.h>
@@ -51,12 +52,9 @@ ex sqrt_simplified(const ex& e, const context& ctx, bool up_to_sign) {
     if (GiNaC::is_a<numeric>(e)) return sqrt_simplified(GiNaC::ex_to<numeric>(e));
     ex nd = GiNaC::numer_denom(GiNaC::normal(e));
     ex num = nd.op(0), den = nd.op(1);
-    try {
-        num = GiNaC::factor(num);
-        den = GiNaC::factor(den);
-    } catch (const std::exception&) {
-        // GiNaC factors over Q only: coefficients such as pi stay unfactored
-    }
+    // GiNaC factors over Q only: coefficients such as pi stay unfactored
+    num = over_rationals_or([&] { return GiNaC::factor(num); }, [&] { return num; });
+    den = over_rationals_or([&] { return GiNaC::factor(den); }, [&] { return den; });
     // sqrt(num/den) = sqrt(num*den)/den pulls everything into one radicand.
     ex rad = num * den;
     ex outside = 1 / den;

@@ -5,6 +5,7 @@
 #include "core/digits.h"
 #include "core/expr_util.h"
 #include "core/qpoly.h"
+#include "core/refusals.h"
 
 namespace sdomain::core {
 
@@ -68,15 +69,10 @@ bool has_symbol(const ex& e) {
 
 unsigned constant_mask(const ex& e) {
     // A real constant such as sqrt(2) - 1 or pi: evaluate with many digits.
-    ex v;
-    try {
-        digits_guard digits(60);
-        v = GiNaC::evalf(e);
-    } catch (const std::exception&) {
-        return ALL;
-    }
-    if (!is_a<numeric>(v)) return ALL;
-    numeric n = ex_to<numeric>(v);
+    digits_guard digits(60);
+    std::optional<numeric> v = numeric_value(e);
+    if (!v) return ALL;
+    numeric n = *v;
     if (!n.is_real()) {
         if (GiNaC::abs(n.imag()) > numeric(1, 1000000) * std::max(numeric(1), GiNaC::abs(n.real())))
             return ALL;
@@ -300,12 +296,12 @@ unsigned univariate_mask(const ex& e, const context& ctx) {
     bounds b = ctx.bounds_of(p);
     unsigned result = POS;
     for (int part = 0; part < 2; ++part) {
-        qpoly q;
-        try {
-            q = qpoly::from_expr(nd.op(part), p);
-        } catch (const std::exception&) {
-            return ALL;
-        }
+        // a polynomial in p alone with rational coefficients (not pi*K + 1, not J*s)
+        const ex& x = nd.op(part);
+        if (!is_rational_polynomial(x)) return ALL;
+        for (auto it = x.preorder_begin(); it != x.preorder_end(); ++it)
+            if (is_a<GiNaC::symbol>(*it) && !it->is_equal(p)) return ALL;
+        qpoly q = qpoly::from_expr(x, p);
         unsigned m = poly_mask_on(q, b);
         if (part == 1 && (m & ZERO)) return ALL; // a pole in the range
         result = mul_masks(result, m);
@@ -402,17 +398,10 @@ sign sign_of(const ex& e, const context& ctx) {
     if (m == NEG || m == ZERO || m == POS) return from_mask(m);
     // Factor and try again: (zeta-1)*(zeta+1) is decided where zeta^2-1 is not.
     ex nd = GiNaC::numer_denom(GiNaC::normal(e));
-    ex f;
-    try {
-        // multivariate factoring is costly at high degree (a^322*b + 1 takes minutes):
-        // only cheap cases, the decision below does not need the factors
-        if (core::factoring_is_cheap(nd.op(0)) && core::factoring_is_cheap(nd.op(1)))
-            f = GiNaC::factor(nd.op(0)) / GiNaC::factor(nd.op(1));
-        else
-            f = e;
-    } catch (const std::exception&) {
-        f = e; // GiNaC factors over Q only: coefficients such as pi stay unfactored
-    }
+    // (factor_or_self: only where factoring is cheap, and over Q only -- coefficients such
+    // as pi stay unfactored; the decision below does not need the factors)
+    ex f = factor_or_self(nd.op(0)) / factor_or_self(nd.op(1));
+    if (f.is_equal(nd.op(0) / nd.op(1))) f = e;
     if (!f.is_equal(e)) m &= structural(f, ctx);
     if (m == NEG || m == ZERO || m == POS) return from_mask(m);
     m &= univariate_mask(e, ctx);

@@ -5,6 +5,7 @@
 #include "core/errors.h"
 #include "core/numeric_roots.h"
 #include "core/poly.h"
+#include "core/refusals.h"
 #include "core/print.h"
 
 #include <algorithm>
@@ -656,7 +657,12 @@ core::verification verify_locus(const root_locus& r) {
         }
         return size.is_zero() ? 0.0 : (GiNaC::abs(val) / size).to_double();
     };
-    auto value = [](const ex& e) { return ex_to<numeric>(GiNaC::evalf(e)); };
+    // a value that does not evaluate to a number fails the check (caught below)
+    auto value = [](const ex& e) {
+        std::optional<numeric> v = core::numeric_value(e);
+        if (!v) throw std::domain_error("not a number: " + core::to_text(e));
+        return *v;
+    };
     auto closed = [](const core::qpoly& A, const core::qpoly& B, const numeric& K,
                      const numeric& x) {
         // |A(x) + K*B(x)| / (sum |a_i| |x|^i + |K| sum |b_i| |x|^i)
@@ -685,7 +691,7 @@ core::verification verify_locus(const root_locus& r) {
             numeric s = GiNaC::I * value(c.omega), K = value(c.K);
             v.max_error = std::max(v.max_error, closed(A, B, K, s));
         }
-    } catch (const std::exception&) {
+    } catch (const std::domain_error&) { // a value that is not a number
         v.passed = false;
     }
     if (v.max_error > 1e-20) v.passed = false;

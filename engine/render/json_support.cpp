@@ -1,6 +1,7 @@
 #include "render/json_support.h"
 
 #include "core/print.h"
+#include "core/refusals.h"
 #include "render/report.h"
 
 #include <cmath>
@@ -21,17 +22,11 @@ json expr_list(const std::vector<GiNaC::ex>& v) {
 }
 
 json number_value(const GiNaC::ex& e) {
-    try {
-        GiNaC::ex f = GiNaC::evalf(e);
-        if (!GiNaC::is_a<GiNaC::numeric>(f)) return nullptr;
-        const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(f);
-        if (!n.is_real()) return nullptr;
-        double d = n.to_double();
-        if (!std::isfinite(d)) return nullptr;
-        return d;
-    } catch (const std::exception&) {
-        return nullptr;
-    }
+    std::optional<GiNaC::numeric> n = core::numeric_value(e);
+    if (!n || !n->is_real()) return nullptr;
+    double d = n->to_double();
+    if (!std::isfinite(d)) return nullptr;
+    return d;
 }
 
 json steps_json(const core::derivation& d) {

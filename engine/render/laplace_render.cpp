@@ -1,6 +1,7 @@
 #include "render/laplace_render.h"
 
 #include "core/numeric_roots.h"
+#include "core/refusals.h"
 #include "core/print.h"
 #include "render/json_support.h"
 #include "render/report.h"
@@ -17,14 +18,10 @@ using laplace::pole_term;
 namespace {
 
 json complex_value(const ex& e) {
-    try {
-        ex f = GiNaC::evalf(e);
-        if (!GiNaC::is_a<GiNaC::numeric>(f)) return nullptr;
-        std::complex<double> z = core::to_complex(GiNaC::ex_to<GiNaC::numeric>(f));
-        return json::array({z.real(), z.imag()});
-    } catch (const std::exception&) {
-        return nullptr;
-    }
+    std::optional<GiNaC::numeric> n = core::numeric_value(e);
+    if (!n) return nullptr;
+    std::complex<double> z = core::to_complex(*n);
+    return json::array({z.real(), z.imag()});
 }
 
 const char* kind_name(factor_term::kind_t k) {

@@ -1,19 +1,16 @@
 #include "render/plot_util.h"
 
+#include "core/refusals.h"
+
 #include <cmath>
 
 namespace sdomain::render::plot {
 
 std::complex<double> complex_value(const GiNaC::ex& e) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    try {
-        GiNaC::ex v = GiNaC::evalf(e);
-        if (!GiNaC::is_a<GiNaC::numeric>(v)) return {nan, nan};
-        const GiNaC::numeric& z = GiNaC::ex_to<GiNaC::numeric>(v);
-        return {GiNaC::real(z).to_double(), GiNaC::imag(z).to_double()};
-    } catch (const std::exception&) {
-        return {nan, nan};
-    }
+    std::optional<GiNaC::numeric> z = core::numeric_value(e);
+    if (!z) return {nan, nan};
+    return {GiNaC::real(*z).to_double(), GiNaC::imag(*z).to_double()};
 }
 
 view_box view_box::grown(double frac) const {

@@ -1,6 +1,7 @@
 #include "response/decide.h"
 
 #include "core/assumptions.h"
+#include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/print.h"
 #include "core/sign.h"
@@ -130,7 +131,7 @@ bool with_condition(const core::context& ctx, const std::string& condition, core
             if (amp == std::string::npos) break;
             at = amp + 3;
         }
-    } catch (const std::exception&) {
+    } catch (const input_error&) { // the condition cannot be assumed (e.g. contradictory)
         return false;
     }
     return true;

@@ -1,5 +1,6 @@
 #include "response/poles.h"
 
+#include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
@@ -77,7 +78,9 @@ bool routh_verdict(const core::poly& den, const core::context& ctx, stability_ve
         stability::routh_options o;
         o.steps = steps;
         rr = stability::analyze_routh(den.to_expr(ctx.s()), ctx, o);
-    } catch (const std::exception&) {
+    } catch (const unsupported_error&) { // beyond the Routh engine (degree, non-rational)
+        return false;
+    } catch (const input_error&) {
         return false;
     }
     v.stable = rr.stable;

@@ -403,7 +403,10 @@ core::verification verify_response(const response_result& r, const core::context
                 if (!(e <= 1e-12)) v.passed = false;
             }
         }
-    } catch (const std::exception& ex_) {
+    } catch (const unsupported_error& ex_) { // no transform of the answer: not verified
+        v.passed = false;
+        v.what += std::string(" (failed: ") + ex_.what() + ")";
+    } catch (const std::domain_error& ex_) { // a sample value undefined
         v.passed = false;
         v.what += std::string(" (failed: ") + ex_.what() + ")";
     }
