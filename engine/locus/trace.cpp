@@ -181,6 +181,12 @@ std::vector<cd> eigen_roots(const std::vector<double>& c) {
     for (int i = 0; i < n; ++i) m(i, n - 1) = -c[i] / c[n] * std::pow(alpha, i - n);
     balance(m);
     Eigen::EigenSolver<Eigen::MatrixXd> es(m, false);
+    if (es.info() != Eigen::Success) {
+        // QR did not converge: start the polishing from points on the circle |s| = alpha
+        // (the scale of the roots), off the real axis (Aberth/Durand-Kerner's usual start)
+        for (int i = 0; i < n; ++i) out.push_back(alpha * std::polar(1.0, (2 * M_PI * i + 0.4) / n));
+        return out;
+    }
     for (int i = 0; i < n; ++i) out.push_back(alpha * cd(es.eigenvalues()[i]));
     return out;
 }

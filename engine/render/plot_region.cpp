@@ -93,6 +93,10 @@ count_result count_numeric(std::vector<double> a) {
     for (int k = 0; k < n; ++k) C(0, k) = -a[static_cast<size_t>(k + 1)] / a[0];
     for (int k = 1; k < n; ++k) C(k, k - 1) = 1;
     Eigen::EigenSolver<Eigen::MatrixXd> es(C, false);
+    if (es.info() != Eigen::Success) { // no eigenvalues: the point is left undecided
+        out.axis = true;
+        return out;
+    }
     for (int k = 0; k < n; ++k) {
         std::complex<double> z = es.eigenvalues()[k];
         double tol = 1e-9 * (1 + std::abs(z));
@@ -580,6 +584,7 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
                 for (int k = 0; k < m; ++k) M(0, k) = -c[static_cast<size_t>(k + 1)] / c[0];
                 for (int k = 1; k < m; ++k) M(k, k - 1) = 1;
                 Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
+                if (es.info() != Eigen::Success) return false; // undecided: not drawn
                 for (int k = 0; k < m; ++k) {
                     std::complex<double> z = es.eigenvalues()[k];
                     if (std::abs(z.real()) <= 1e-6 * (1 + std::abs(z)) && std::abs(z.imag()) > 1e-9)
