@@ -19,13 +19,18 @@ export LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0"
 # The same options for both steps: the per-input limit is far above the commands' own
 # deadline (fuzz_commands gives each input --timeout 5), so only a real hang reaches it.
 common=(-timeout=120 -rss_limit_mb=3072 -max_len=512 -print_final_stats=1)
+# GiNaC seeds its hashes (and so the order of terms it keeps) with the addresses of type
+# names: with address-space randomisation every run would order expressions differently,
+# reach different code and mutate differently. Without it the run is reproducible.
+norand=()
+if setarch "$(uname -m)" -R true 2>/dev/null; then norand=(setarch "$(uname -m)" -R); fi
 status=0
 for target in fuzz_parser fuzz_commands; do
   name=${target#fuzz_}
   bin="$build/tests/fuzz/$target"
   rm -f "$findings/$name"-* # this run's findings only
   echo "fuzz: $target: replaying the committed corpus ($(ls "$here/corpus/$name" | wc -l) inputs)"
-  if ! "$bin" "${common[@]}" -runs=0 -artifact_prefix="$findings/$name-replay-" \
+  if ! "${norand[@]}" "$bin" "${common[@]}" -runs=0 -artifact_prefix="$findings/$name-replay-" \
         "$here/corpus/$name" > "$findings/$name-replay.log" 2>&1; then
     echo "fuzz: $target: a committed corpus input fails:"
     tail -n 40 "$findings/$name-replay.log"
@@ -35,7 +40,7 @@ for target in fuzz_parser fuzz_commands; do
   work=$(mktemp -d)
   cp "$here/corpus/$name"/* "$work"/
   echo "fuzz: $target: $runs mutations, seed 1"
-  if ! "$bin" "${common[@]}" -seed=1 -runs="$runs" -reload=0 -artifact_prefix="$findings/$name-" \
+  if ! "${norand[@]}" "$bin" "${common[@]}" -seed=1 -runs="$runs" -reload=0 -artifact_prefix="$findings/$name-" \
         "$work" > "$findings/$name.log" 2>&1; then
     echo "fuzz: $target found a problem:"
     tail -n 40 "$findings/$name.log"
