@@ -31,6 +31,11 @@ foreach(script ${SDOMAIN_CLI_TESTS})
   add_test(NAME cli.${name} COMMAND ${SDOMAIN_PYTHON} ${script} ${SDOMAIN_BIN})
 endforeach()
 add_test(NAME cli.tour COMMAND ${SDOMAIN_BIN} tour)
+# The SymPy half of the printing property test: the texts printed by
+# tests/core/print_round_trip_test.cpp must be read by sympify as the same functions.
+add_test(NAME core.print_round_trip_sympy
+         COMMAND ${SDOMAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/core/print_round_trip_sympy.py
+                 $<TARGET_FILE:sdomain_tests>)
 file(GLOB SDOMAIN_CASE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.json)
 foreach(cases ${SDOMAIN_CASE_FILES})
   get_filename_component(name ${cases} NAME_WE)

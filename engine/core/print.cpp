@@ -3,6 +3,7 @@
 #include "core/context.h"
 #include "core/delta.h"
 #include "core/expr_util.h"
+#include "core/radicals.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,8 +35,10 @@ namespace {
 
 enum class style { text, latex };
 
-// Precedence of the context a sub-expression is printed in.
-enum prec { in_sum = 0, in_product = 1, in_power = 2 };
+// Precedence of the context a sub-expression is printed in: a term of a sum, a factor of a
+// product, the divisor after '/' (sums, products and signs need parentheses), the base of a
+// power (everything but a symbol, a positive integer or a function call needs them).
+enum prec { in_sum = 0, in_product = 1, in_quotient = 2, in_power = 3 };
 
 bool is_named(const ex& e, const char* name) {
     return is_a<GiNaC::symbol>(e) && ex_to<GiNaC::symbol>(e).get_name() == name;
@@ -101,23 +104,48 @@ int delta_order(const ex& e) {
     return n;
 }
 
+// n as a real number when its imaginary part is an exact 0: GiNaC's exact powers of
+// complex numbers ((2*I)^2) can leave -4 stored as a complex number, printed -4 + 0*I.
+numeric canonical(const numeric& n) {
+    if (n.is_real() || !n.imag().is_zero() || !n.imag().is_rational()) return n;
+    return n.real();
+}
+
 // A numeric coefficient and the rest of a product.
 void split_coefficient(const ex& e, numeric& coeff, ex& rest) {
     if (is_a<numeric>(e)) {
-        coeff = ex_to<numeric>(e);
+        coeff = canonical(ex_to<numeric>(e));
         rest = 1;
         return;
     }
     if (is_a<GiNaC::mul>(e)) {
         const ex& last = e.op(e.nops() - 1); // GiNaC keeps the overall coefficient last
         if (is_a<numeric>(last)) {
-            coeff = ex_to<numeric>(last);
+            coeff = canonical(ex_to<numeric>(last));
             rest = e / last;
             return;
         }
     }
     coeff = 1;
     rest = e;
+}
+
+// A power with a negative exponent, which the printers write as 1/x^r.
+bool is_reciprocal(const ex& f) {
+    if (!is_a<GiNaC::power>(f) || !is_a<numeric>(f.op(1)) || !ex_to<numeric>(f.op(1)).is_negative())
+        return false;
+    // ... but not (x^(-1))^(-4/5): written 1/(1/x)^(4/5) it would be read back (GiNaC's
+    // (x^(-1))^(4/5) = x^(-4/5)) as x^(4/5), another number for a negative x; it is
+    // written as it is, (1/x)^(-4/5)
+    const ex& b = f.op(0);
+    return !(is_a<GiNaC::power>(b) && is_a<numeric>(b.op(1)) && ex_to<numeric>(b.op(1)).is_negative());
+}
+
+// 1/f for a reciprocal f = x^(-r): x^r as written (GiNaC not asked to evaluate it).
+ex reciprocal(const ex& f) {
+    ex r = -f.op(1);
+    if (r.is_equal(1)) return f.op(0);
+    return GiNaC::power(f.op(0), r).hold();
 }
 
 class printer {
@@ -127,6 +155,12 @@ public:
     std::string run(const ex& e) {
         std::ostringstream os;
         print(e, os, in_sum);
+        return os.str();
+    }
+
+    std::string run_power(const ex& base, const ex& expo) {
+        std::ostringstream os;
+        print_power(base, expo, os, in_sum);
         return os.str();
     }
 
@@ -143,10 +177,12 @@ private:
             bool neg = n.is_negative();
             numeric a = GiNaC::abs(n.numer()), b = n.denom();
             if (latex()) {
-                if (neg && p > in_sum) os << "\\left(-\\frac{" << a << "}{" << b << "}\\right)";
+                // (1/2)^t: a fraction as a base is wrapped too
+                if ((neg && p > in_sum) || p >= in_power)
+                    os << "\\left(" << (neg ? "-" : "") << "\\frac{" << a << "}{" << b << "}\\right)";
                 else os << (neg ? "-" : "") << "\\frac{" << a << "}{" << b << "}";
             } else {
-                bool paren = p >= in_product && (neg || p >= in_power);
+                bool paren = p >= in_product && (neg || p >= in_quotient);
                 if (paren) os << "(";
                 os << (neg ? "-" : "") << a << "/" << b;
                 if (paren) os << ")";
@@ -160,7 +196,8 @@ private:
         }
     }
 
-    void print_numeric(const numeric& n, std::ostream& os, int p) {
+    void print_numeric(const numeric& z, std::ostream& os, int p) {
+        numeric n = canonical(z);
         if (n.is_real()) {
             print_real(n, os, p);
             return;
@@ -176,7 +213,7 @@ private:
             }
         };
         if (re.is_zero()) {
-            bool paren = p >= in_power || (im.is_negative() && p > in_sum);
+            bool paren = p >= in_quotient || (im.is_negative() && p > in_sum);
             if (paren) os << (latex() ? "\\left(" : "(");
             if (im.is_negative()) os << "-";
             imag_part(GiNaC::abs(im), os);
@@ -270,6 +307,7 @@ private:
     // --- products ------------------------------------------------------------------
     static int factor_rank(const ex& f) {
         ex b = is_a<GiNaC::power>(f) ? f.op(0) : f;
+        if (is_function(b, "abs")) b = b.op(0); // |K| sits where K would
         if (is_a<numeric>(b) || is_a<GiNaC::constant>(b)) return 0; // sqrt(2), pi
         if (is_a<GiNaC::symbol>(b)) return 1;
         if (is_a<GiNaC::add>(b)) return 2;
@@ -305,17 +343,21 @@ private:
         split_coefficient(e, c, rest);
         std::vector<ex> num, den;
         auto classify = [&](const ex& f) {
-            if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) &&
-                ex_to<numeric>(f.op(1)).is_negative()) {
-                den.push_back(GiNaC::pow(f.op(0), -f.op(1)));
-            } else {
-                num.push_back(f);
-            }
+            if (is_reciprocal(f)) den.push_back(reciprocal(f));
+            else num.push_back(f);
+        };
+        auto take = [&](const ex& f) {
+            // sqrt(a^2*b) is |a|*sqrt(b): its factors join this product
+            ex g = even_root_simplified(f);
+            if (is_a<GiNaC::mul>(g) && !g.is_equal(f))
+                for (const auto& h : g) classify(h);
+            else
+                classify(g);
         };
         if (is_a<GiNaC::mul>(rest))
-            for (const auto& f : rest) classify(f);
+            for (const auto& f : rest) take(f);
         else
-            classify(rest);
+            take(rest);
 
         // Complex or float coefficients stay a factor of their own.
         bool neg = false;
@@ -358,7 +400,8 @@ private:
                 }
             }
         }
-        bool paren = neg && p > in_sum;
+        // a product as a divisor or as the base of a power is wrapped whole: 1/(2*b), (a*b)^(1/3)
+        bool paren = (neg && p > in_sum) || p >= in_quotient;
         if (paren) os << (latex() ? "\\left(" : "(");
         if (neg) os << "-";
         // Put I first among the factors.
@@ -432,7 +475,7 @@ private:
             if (b != 1) d.insert(d.begin(), b);
             os << "/";
             if (d.size() == 1) {
-                print(d[0], os, in_power);
+                print(d[0], os, in_quotient);
             } else {
                 os << "(";
                 bool first = true;
@@ -481,25 +524,21 @@ private:
     }
 
     // --- powers --------------------------------------------------------------------
-    void print_power(const ex& e, std::ostream& os) {
-        const ex &base = e.op(0), &expo = e.op(1);
-        if (is_a<numeric>(expo)) {
-            numeric n = ex_to<numeric>(expo);
-            if (n == numeric(1, 2)) {
-                if (latex()) {
-                    os << "\\sqrt{";
-                    print(base, os, in_sum);
-                    os << "}";
-                } else {
-                    os << "sqrt(";
-                    print(base, os, in_sum);
-                    os << ")";
-                }
-                return;
-            }
+    // base^expo as written (GiNaC is not asked to evaluate it). The base is printed in the
+    // power-base context, so a power, a product, a sum, a negative number or a fraction as a
+    // base is wrapped: (b^2)^(3/2), never b^2^(3/2), which reads back as b^(2^(3/2)); in
+    // LaTeX \left(b^{2}\right)^{\frac{3}{2}}, never the double superscript b^{2}^{...}.
+    void print_power(const ex& base, const ex& expo, std::ostream& os, int p) {
+        if (expo.is_equal(numeric(1, 2))) {
+            os << (latex() ? "\\sqrt{" : "sqrt(");
+            print(base, os, in_sum);
+            os << (latex() ? "}" : ")");
+            return;
         }
+        bool paren = p >= in_power; // a power as the base of a power
+        if (paren) os << (latex() ? "\\left(" : "(");
         if (is_function(base, "exp") && latex()) {
-            // (e^x)^n is rare; print with braces
+            // e^{x} as a base: (e^x)^n
             os << "\\left(";
             print(base, os, in_sum);
             os << "\\right)";
@@ -512,8 +551,7 @@ private:
             os << "}";
         } else {
             os << "^";
-            bool simple = (is_a<numeric>(expo) && ex_to<numeric>(expo).is_integer() &&
-                           !ex_to<numeric>(expo).is_negative()) ||
+            bool simple = (is_a<numeric>(expo) && ex_to<numeric>(expo).is_nonneg_integer()) ||
                           is_a<GiNaC::symbol>(expo);
             if (simple) print(expo, os, in_power);
             else {
@@ -522,6 +560,35 @@ private:
                 os << ")";
             }
         }
+        if (paren) os << (latex() ? "\\right)" : ")");
+    }
+
+    void print_power(const ex& e, std::ostream& os, int p) {
+        // The last guard for roots of even powers: (b^2)^(3/2) of a real b is |b|^3
+        // (core::even_root_simplified; the engine should not have built it).
+        ex g = even_root_simplified(e);
+        if (!g.is_equal(e)) {
+            print(g, os, p);
+            return;
+        }
+        const ex& expo = e.op(1);
+        if (!is_reciprocal(e)) {
+            print_power(e.op(0), expo, os, p);
+            return;
+        }
+        // 1/x^n: print as a one-factor product with a denominator.
+        ex d = reciprocal(e);
+        bool paren = p >= in_quotient;
+        if (paren) os << (latex() ? "\\left(" : "(");
+        if (latex()) {
+            os << "\\frac{1}{";
+            print(d, os, in_sum);
+            os << "}";
+        } else {
+            os << "1/";
+            print(d, os, in_quotient);
+        }
+        if (paren) os << (latex() ? "\\right)" : ")");
     }
 
     // --- functions -----------------------------------------------------------------
@@ -546,22 +613,28 @@ private:
             }
             return;
         }
+        std::vector<ex> args(e.begin(), e.end());
+        if (name == "abs" && is_a<GiNaC::add>(args[0])) {
+            // |b - a|, not |-a + b|: the sign inside that reads first
+            auto terms = ordered_terms(args[0]);
+            if (!terms.empty() && negative_term(terms.front())) args[0] = GiNaC::expand(-args[0]);
+        }
         if (latex()) {
             if (name == "exp") {
                 os << "e^{";
-                print(e.op(0), os, in_sum);
+                print(args[0], os, in_sum);
                 os << "}";
                 return;
             }
             if (name == "step") {
                 os << "u\\left(";
-                print(e.op(0), os, in_sum);
+                print(args[0], os, in_sum);
                 os << "\\right)";
                 return;
             }
             if (name == "abs") {
                 os << "\\left|";
-                print(e.op(0), os, in_sum);
+                print(args[0], os, in_sum);
                 os << "\\right|";
                 return;
             }
@@ -576,9 +649,9 @@ private:
             else if (name == "abs") name = "Abs";
             os << name << "(";
         }
-        for (size_t i = 0; i < e.nops(); ++i) {
+        for (size_t i = 0; i < args.size(); ++i) {
             if (i) os << ", ";
-            print(e.op(i), os, in_sum);
+            print(args[i], os, in_sum);
         }
         os << (latex() ? "\\right)" : ")");
     }
@@ -598,31 +671,7 @@ private:
         } else if (is_a<GiNaC::mul>(e)) {
             print_mul(e, os, p);
         } else if (is_a<GiNaC::power>(e)) {
-            const ex& expo = e.op(1);
-            if (is_a<numeric>(expo) && ex_to<numeric>(expo).is_negative()) {
-                // 1/x^n: print as a one-factor product with a denominator.
-                numeric n = -ex_to<numeric>(expo);
-                bool paren = p >= in_power;
-                if (paren) os << (latex() ? "\\left(" : "(");
-                if (latex()) {
-                    os << "\\frac{1}{";
-                    print(GiNaC::pow(e.op(0), n), os, in_sum);
-                    os << "}";
-                } else {
-                    os << "1/";
-                    ex d = GiNaC::pow(e.op(0), n);
-                    if (is_a<GiNaC::add>(d)) {
-                        os << "(";
-                        print(d, os, in_sum);
-                        os << ")";
-                    } else {
-                        print(d, os, in_power);
-                    }
-                }
-                if (paren) os << (latex() ? "\\right)" : ")");
-            } else {
-                print_power(e, os);
-            }
+            print_power(e, os, p);
         } else if (is_a<GiNaC::function>(e)) {
             print_function(e, os);
         } else if (is_a<GiNaC::relational>(e)) {
@@ -649,6 +698,8 @@ private:
 
 std::string to_text(const ex& e) { return printer(style::text).run(e); }
 std::string to_latex(const ex& e) { return printer(style::latex).run(e); }
+std::string power_text(const ex& base, const ex& expo) { return printer(style::text).run_power(base, expo); }
+std::string power_latex(const ex& base, const ex& expo) { return printer(style::latex).run_power(base, expo); }
 
 std::string fraction_text(const ex& num, const ex& den) {
     if (den.is_equal(1)) return to_text(num);

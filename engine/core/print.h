@@ -2,7 +2,10 @@
 // parser and by SymPy's sympify (^ for powers, pi, I, Heaviside, DiracDelta(t, n)), with
 // terms in the order a textbook writes them (descending powers of s; constants first in
 // time functions). `to_latex` gives the same structure in LaTeX with the course's
-// notation (omega_n, zeta, K_1, e^{-t}, u(t), delta(t)).
+// notation (omega_n, zeta, K_1, e^{-t}, u(t), delta(t)). Both wrap the base of a power
+// whenever it is not a symbol, a positive integer or a function call, and print the root
+// of an even power of a real expression as an absolute value: (b^2)^(1/2) is Abs(b)
+// (SymPy's spelling; sdomain's parser reads abs and Abs).
 #pragma once
 
 #include <ginac/ginac.h>
@@ -16,6 +19,13 @@ std::string latex_text_escape(const std::string& t);
 
 std::string to_text(const GiNaC::ex& e);
 std::string to_latex(const GiNaC::ex& e);
+
+/// base^expo as written, GiNaC not asked to evaluate it (s^0, 2^2, (s + 1)^2 in a
+/// derivation), the base wrapped by the printers' rule: a power, product, sum, negative
+/// number or fraction as a base is parenthesised ((b^2)^(3/2); LaTeX
+/// \left(b^{2}\right)^{\frac{3}{2}}, never a double superscript).
+std::string power_text(const GiNaC::ex& base, const GiNaC::ex& expo);
+std::string power_latex(const GiNaC::ex& base, const GiNaC::ex& expo);
 
 /// num/den as written, without GiNaC's re-normalisation of the denominator
 /// ((s + 3)/(s^2 + 3*s + 2), never 5/(5*s + 3) for 1/(s + 3/5)).

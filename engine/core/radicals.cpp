@@ -32,7 +32,81 @@ void split_square(const numeric& n, numeric& a, numeric& c) {
     }
 }
 
+bool nonnegative_sign(sign sg) { return sg == sign::positive || sg == sign::nonnegative || sg == sign::zero; }
+bool nonpositive_sign(sign sg) { return sg == sign::negative || sg == sign::nonpositive; }
+
+// The sign of x as far as GiNaC's flags or the assumptions of ctx tell it.
+sign known_sign(const ex& x, const context* ctx) {
+    if (x.info(GiNaC::info_flags::nonnegative)) return sign::nonnegative;
+    if ((-x).info(GiNaC::info_flags::nonnegative)) return sign::nonpositive;
+    return ctx ? sign_of(x, *ctx) : sign::unknown;
+}
+
+// |x| for a real x whose sign is sg: x, -x, or abs(x) with the numeric factor outside.
+std::optional<ex> abs_with_sign(const ex& x, sign sg) {
+    if (nonnegative_sign(sg)) return x;
+    if (nonpositive_sign(sg)) return -x;
+    if (!x.info(GiNaC::info_flags::real)) return std::nullopt;
+    if (GiNaC::is_a<GiNaC::mul>(x) && GiNaC::is_a<numeric>(x.op(x.nops() - 1))) {
+        const numeric& c = GiNaC::ex_to<numeric>(x.op(x.nops() - 1)); // GiNaC keeps it last
+        return GiNaC::abs(c) * GiNaC::abs(x / c);
+    }
+    return GiNaC::abs(x);
+}
+
+// f^q with f's even power (or a power of a non-negative f) out of the root, if it applies.
+std::optional<ex> power_out_of_root(const ex& f, const numeric& q, const context* ctx) {
+    if (!GiNaC::is_a<GiNaC::power>(f) || !GiNaC::is_a<numeric>(f.op(1))) return std::nullopt;
+    const ex& x = f.op(0);
+    const numeric& m = GiNaC::ex_to<numeric>(f.op(1));
+    if (!m.is_real()) return std::nullopt;
+    sign sg = known_sign(x, ctx);
+    if (nonnegative_sign(sg)) return GiNaC::pow(x, m * q); // (x^m)^q = x^(m q) for x >= 0
+    if (!m.is_even()) return std::nullopt;
+    if (auto a = abs_with_sign(x, sg)) return GiNaC::pow(*a, m * q); // x^m = |x|^m
+    return std::nullopt;
+}
+
 } // namespace
+
+std::optional<ex> real_abs(const ex& x, const context* ctx) {
+    if (!x.info(GiNaC::info_flags::real)) return std::nullopt;
+    return abs_with_sign(x, known_sign(x, ctx));
+}
+
+ex even_root_simplified(const ex& pw, const context* ctx) {
+    if (!GiNaC::is_a<GiNaC::power>(pw) || !GiNaC::is_a<numeric>(pw.op(1))) return pw;
+    const numeric& q = GiNaC::ex_to<numeric>(pw.op(1));
+    if (!q.is_rational() || q.is_integer()) return pw;
+    const ex& base = pw.op(0);
+    if (!GiNaC::is_a<GiNaC::mul>(base)) return power_out_of_root(base, q, ctx).value_or(pw);
+    // (A*B)^q = A^q * B^q for A >= 0: each even power comes out on its own
+    ex outside = 1, inside = 1;
+    bool any = false;
+    for (const auto& f : base) {
+        if (auto o = power_out_of_root(f, q, ctx)) {
+            outside *= *o;
+            any = true;
+        } else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<numeric>(f.op(1)) &&
+                   GiNaC::ex_to<numeric>(f.op(1)).is_negative()) {
+            // GiNaC would turn the rest (x^(-1))^q into x^(-q), which is another number for
+            // a negative x (arg(1/x) = pi, not -pi): leave such a root whole
+            return pw;
+        } else {
+            inside *= f;
+        }
+    }
+    return any ? outside * GiNaC::pow(inside, q) : pw;
+}
+
+ex even_roots_simplified(const ex& e, const context* ctx) {
+    struct bottom_up : GiNaC::map_function {
+        const context* ctx;
+        explicit bottom_up(const context* c) : ctx(c) {}
+        ex operator()(const ex& x) override { return even_root_simplified(x.map(*this), ctx); }
+    } f(ctx);
+    return f(e);
+}
 
 ex sqrt_simplified(const numeric& q) {
     if (!q.is_rational()) return GiNaC::sqrt(ex(q));
@@ -70,9 +144,9 @@ ex sqrt_simplified(const ex& e, const context& ctx, bool up_to_sign) {
         }
         long half = k / 2;
         if (half > 0) {
+            // sqrt(f^2) = |f|: f or -f when the sign is known, abs(f) for a real f
             sign sg = up_to_sign ? sign::positive : sign_of(f, ctx);
-            if (sg == sign::positive || sg == sign::nonnegative) outside *= GiNaC::pow(f, half);
-            else if (sg == sign::negative || sg == sign::nonpositive) outside *= GiNaC::pow(-f, half);
+            if (auto a = abs_with_sign(f, sg)) outside *= GiNaC::pow(*a, half);
             else inside *= GiNaC::pow(f, 2 * half);
         }
         if (k % 2) inside *= f;

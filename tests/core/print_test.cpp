@@ -82,3 +82,89 @@ TEST_CASE("core: fractions print as written") {
     CHECK(core::fraction_text(ex(10), s * s + 2 * s + 10) == "10/(s^2 + 2*s + 10)");
     CHECK(core::fraction_text(ex(4), ex(1)) == "4");
 }
+
+// Issue 14, item 1: (b^2)^(3/2) was printed b^2^(3/2), which every parser (sdomain's, SymPy's,
+// Python's) reads as b^(2^(3/2)), and b^{2}^{\frac{3}{2}} in LaTeX (a double superscript).
+TEST_CASE("core: nested powers print with the base of a power parenthesised") {
+    core::context ctx;
+    ex a = ctx.parameter("a"), b = ctx.parameter("b");
+    const ex& s = ctx.s();
+    const ex& t = ctx.t();
+    auto half = [](int p, int q) { return ex(GiNaC::numeric(p, q)); };
+    struct golden {
+        ex e;
+        const char *text, *latex;
+    };
+    const golden cases[] = {
+        // a power as the base (s is complex: sqrt(s^2) is no |s|)
+        {GiNaC::pow(GiNaC::pow(s, 2), half(3, 2)), "(s^2)^(3/2)", "\\left(s^{2}\\right)^{\\frac{3}{2}}"},
+        {GiNaC::pow(GiNaC::pow(b, 3), half(2, 3)), "(b^3)^(2/3)", "\\left(b^{3}\\right)^{\\frac{2}{3}}"},
+        {GiNaC::pow(GiNaC::pow(b, 3), a), "(b^3)^a", "\\left(b^{3}\\right)^{a}"},
+        {GiNaC::pow(GiNaC::pow(s, 2), half(-3, 2)), "1/(s^2)^(3/2)", "\\frac{1}{\\left(s^{2}\\right)^{\\frac{3}{2}}}"},
+        // a product, a quotient, a sum as the base
+        {GiNaC::pow(a * b, half(1, 3)), "(a*b)^(1/3)", "\\left(a b\\right)^{\\frac{1}{3}}"},
+        {GiNaC::pow(a / b, half(1, 3)), "(a/b)^(1/3)", "\\left(\\frac{a}{b}\\right)^{\\frac{1}{3}}"},
+        {GiNaC::pow(a + b, half(1, 3)), "(a + b)^(1/3)", "\\left(a + b\\right)^{\\frac{1}{3}}"},
+        // a negative number, a negative product, a fraction as the base
+        {GiNaC::pow(ex(-2), half(1, 3)), "(-2)^(1/3)", "\\left(-2\\right)^{\\frac{1}{3}}"},
+        {GiNaC::pow(-b, half(1, 3)), "(-b)^(1/3)", "\\left(-b\\right)^{\\frac{1}{3}}"},
+        {GiNaC::pow(half(1, 2), t), "(1/2)^t", "\\left(\\frac{1}{2}\\right)^{t}"},
+        {GiNaC::pow(half(-1, 2), half(1, 3)), "(-1/2)^(1/3)", "\\left(-\\frac{1}{2}\\right)^{\\frac{1}{3}}"},
+        {GiNaC::pow(2 * GiNaC::I, t), "(2*I)^t", "\\left(2 i\\right)^{t}"},
+        // e^{a} as a base, exponents that are not atoms
+        {GiNaC::pow(GiNaC::exp(a), b), "exp(a)^b", "\\left(e^{a}\\right)^{b}"},
+        {GiNaC::pow(b, half(3, 2)), "b^(3/2)", "b^{\\frac{3}{2}}"},
+        {GiNaC::pow(b, 2 * a), "b^(2*a)", "b^{2 a}"},
+        {GiNaC::pow(b, -t), "b^(-t)", "b^{-t}"},
+        // what needed no parentheses still has none
+        {GiNaC::pow(GiNaC::sin(b), 2), "sin(b)^2", "\\sin\\left(b\\right)^{2}"},
+        {a / GiNaC::pow(b, 2), "a/b^2", "\\frac{a}{b^{2}}"},
+        {GiNaC::pow(s + 1, -2), "1/(s + 1)^2", "\\frac{1}{\\left(s + 1\\right)^{2}}"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.e);
+        CHECK(core::to_text(c.e) == c.text);
+        CHECK(core::to_latex(c.e) == c.latex);
+        // and the text reads back as the same expression
+        CHECK(GiNaC::normal(core::parse(c.text, ctx).value - c.e).is_zero());
+    }
+    // base^expo as written, for derivations (Routh row labels, completing the square)
+    CHECK(core::power_text(s, 0) == "s^0");
+    CHECK(core::power_text(s + 1, 2) == "(s + 1)^2");
+    CHECK(core::power_text(ex(GiNaC::numeric(3, 2)), 2) == "(3/2)^2");
+    CHECK(core::power_text(2 * b, 2) == "(2*b)^2");
+    CHECK(core::power_latex(GiNaC::pow(b, 2), 3) == "\\left(b^{2}\\right)^{3}");
+    CHECK(core::power_latex(s, 4) == "s^{4}");
+}
+
+// Issue 14, item 1: sqrt(b^2) of a real b is |b|, which the parser reads back.
+TEST_CASE("core: roots of even powers of real expressions print as absolute values") {
+    core::context ctx;
+    ex a = ctx.parameter("a"), b = ctx.parameter("b");
+    const ex& s = ctx.s();
+    auto q = [](int p, int r) { return ex(GiNaC::numeric(p, r)); };
+    struct golden {
+        ex e;
+        const char *text, *latex;
+    };
+    const golden cases[] = {
+        {GiNaC::sqrt(GiNaC::pow(b, 2)), "Abs(b)", "\\left|b\\right|"},
+        {GiNaC::pow(GiNaC::pow(b, 2), q(3, 2)), "Abs(b)^3", "\\left|b\\right|^{3}"},
+        {GiNaC::pow(GiNaC::pow(b, 2), q(-3, 2)), "1/Abs(b)^3", "\\frac{1}{\\left|b\\right|^{3}}"},
+        {GiNaC::pow(GiNaC::pow(b, 2), q(1, 3)), "Abs(b)^(2/3)", "\\left|b\\right|^{\\frac{2}{3}}"},
+        {GiNaC::sqrt(GiNaC::pow(b, 4)), "b^2", "b^{2}"},
+        {GiNaC::sqrt(GiNaC::pow(a, 2) * b), "Abs(a)*sqrt(b)", "\\left|a\\right| \\sqrt{b}"},
+        {GiNaC::sqrt(GiNaC::pow(a - b, 2)), "Abs(a - b)", "\\left|a - b\\right|"},
+        {GiNaC::sqrt(GiNaC::pow(b - a, 2)), "Abs(a - b)", "\\left|a - b\\right|"},
+        {GiNaC::sin(GiNaC::sqrt(GiNaC::pow(b, 2)) * ctx.t()), "sin(Abs(b)*t)", "\\sin\\left(\\left|b\\right| t\\right)"},
+        // s is complex: sqrt(s^2) is not |s|
+        {GiNaC::sqrt(GiNaC::pow(s, 2)), "sqrt(s^2)", "\\sqrt{s^{2}}"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.e);
+        CHECK(core::to_text(c.e) == c.text);
+        CHECK(core::to_latex(c.e) == c.latex);
+    }
+    CHECK(core::parse("Abs(b)", ctx).value == GiNaC::abs(b));
+    CHECK(core::parse("abs(b)^3", ctx).value == GiNaC::pow(GiNaC::abs(b), 3));
+}

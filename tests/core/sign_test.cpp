@@ -86,6 +86,39 @@ TEST_CASE("core: simplified square roots") {
     CHECK(to_text(sqrt_simplified(e, ctx)) == "2*I*wn*sqrt(1 - zeta^2)");
     context c2;
     ex f = parse("K^2*x", c2).value;
-    CHECK(to_text(sqrt_simplified(f, c2)) == "sqrt(K^2*x)");
+    // sqrt(K^2) is |K| for the real K (issue 14, item 1: was sqrt(K^2*x), printed as nested powers)
+    CHECK(to_text(sqrt_simplified(f, c2)) == "Abs(K)*sqrt(x)");
     CHECK(to_text(sqrt_simplified(f, c2, true)) == "K*sqrt(x)");
+}
+
+// Issue 14, item 1: sqrt(b^2) stayed sqrt(b^2) for a real b of unknown sign, and its powers
+// (b^2)^(3/2) were printed b^2^(3/2). The root of an even power of a real expression is |x|,
+// or x, -x when the assumptions give its sign.
+TEST_CASE("core: roots of even powers are absolute values (real_abs, even_root_simplified)") {
+    context ctx;
+    ex b = parse("b", ctx).value, s = ctx.s();
+    auto q = [](int p, int r) { return ex(GiNaC::numeric(p, r)); };
+    CHECK(sqrt_simplified(parse("b^2", ctx).value, ctx) == GiNaC::abs(b));
+    CHECK(to_text(sqrt_simplified(parse("4*b^2*c", ctx).value, ctx)) == "2*Abs(b)*sqrt(c)");
+    CHECK(to_text(sqrt_simplified(parse("(a - b)^2", ctx).value, ctx)) == "Abs(a - b)");
+    CHECK(real_abs(-2 * b) == 2 * GiNaC::abs(b));
+    CHECK(!real_abs(s)); // sqrt(s^2) is no |s| for the complex s
+    CHECK(even_root_simplified(GiNaC::pow(GiNaC::pow(b, 2), q(3, 2))) == GiNaC::pow(GiNaC::abs(b), 3));
+    CHECK(even_root_simplified(GiNaC::pow(GiNaC::pow(b, 4), q(1, 2))) == GiNaC::pow(b, 2));
+    CHECK(even_root_simplified(GiNaC::pow(GiNaC::pow(s, 2), q(1, 2))) == GiNaC::sqrt(GiNaC::pow(s, 2)));
+    CHECK(even_root_simplified(GiNaC::pow(GiNaC::pow(b, 3), q(1, 3))) == GiNaC::pow(GiNaC::pow(b, 3), q(1, 3)));
+    CHECK(to_text(even_roots_simplified(parse("sin(t*sqrt(b^2))/(2*(b^2)^(3/2))", ctx).value)) ==
+          "sin(Abs(b)*t)/(2*Abs(b)^3)");
+    // under b > 0 it is b itself, under b < 0 it is -b
+    context pos;
+    add_assumption(pos, "b > 0");
+    ex bp = parse("b", pos).value;
+    CHECK(sqrt_simplified(parse("b^2", pos).value, pos) == bp);
+    CHECK(even_root_simplified(parse("(b^2)^(3/2)", pos).value, &pos) == GiNaC::pow(bp, 3));
+    CHECK(even_root_simplified(parse("(b^3)^(2/3)", pos).value, &pos) == GiNaC::pow(bp, 2));
+    context neg;
+    add_assumption(neg, "b < 0");
+    ex bn = parse("b", neg).value;
+    CHECK(sqrt_simplified(parse("b^2", neg).value, neg) == -bn);
+    CHECK(even_root_simplified(parse("(b^2)^(3/2)", neg).value, &neg) == -GiNaC::pow(bn, 3));
 }
