@@ -39,8 +39,7 @@ const char* sign_text(core::sign s) {
 }
 
 std::string power_text(const ex& var, int k) {
-    std::string v = core::to_text(var);
-    return k == 0 ? v + "^0" : k == 1 ? v : v + "^" + std::to_string(k);
+    return k == 1 ? core::to_text(var) : core::power_text(var, k);
 }
 
 json counts_json(const std::optional<stability::root_counts>& c) {
@@ -308,7 +307,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
         std::vector<math_line> cells;
         cells.push_back(
             text_line(power_text(r.variable, row.power),
-                      core::to_latex(r.variable) + "^{" + std::to_string(row.power) + "}"));
+                      core::power_latex(r.variable, row.power)));
         for (const auto& e : row.entries) cells.push_back(expr_line(stability::shown_entry(e)));
         std::string mark, mark_latex;
         if (row.kind == stability::row_kind::epsilon) {
@@ -343,8 +342,8 @@ std::string render_routh(const routh_result& r, const options& opt) {
         if (sc.kind == stability::special_kind::zero_row) {
             m.note("row " + power_text(r.variable, sc.power) + " all zero; A(" + var +
                        ") = " + stability::polynomial_text(sc.auxiliary, r.variable),
-                   "\\text{row } " + core::to_latex(r.variable) + "^{" + std::to_string(sc.power) +
-                       "} = 0;\\ A = " + stability::polynomial_latex(sc.auxiliary, r.variable));
+                   "\\text{row } " + core::power_latex(r.variable, sc.power) +
+                       " = 0;\\ A = " + stability::polynomial_latex(sc.auxiliary, r.variable));
             if (sc.auxiliary_solved) {
                 m.note(", roots ", ",\\ \\text{roots } ");
                 bool first = true;
@@ -357,8 +356,8 @@ std::string render_routh(const routh_result& r, const options& opt) {
         } else {
             m.note("row " + power_text(r.variable, sc.power) + ": zero first element -> epsilon; " +
                        meaning(sc),
-                   "\\text{row } " + core::to_latex(r.variable) + "^{" + std::to_string(sc.power) +
-                       "}\\text{: zero first element} \\to \\epsilon\\text{; " + meaning(sc) + "}");
+                   "\\text{row } " + core::power_latex(r.variable, sc.power) +
+                       "\\text{: zero first element} \\to \\epsilon\\text{; " + meaning(sc) + "}");
         }
         f.push_back({"special case", m});
     }

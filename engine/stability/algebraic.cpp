@@ -145,10 +145,10 @@ std::string integer_poly(const qpoly& p, const ex& var, bool latex) {
         if (c.is_zero()) continue;
         bool neg = c.is_negative();
         numeric a = GiNaC::abs(c);
-        std::string pw =
-            k == 0   ? ""
-            : k == 1 ? v
-                     : v + (latex ? "^{" + std::to_string(k) + "}" : "^" + std::to_string(k));
+        std::string pw = k == 0   ? ""
+                         : k == 1 ? v
+                         : latex  ? core::power_latex(var, k)
+                                  : core::power_text(var, k);
         std::string term = k == 0   ? core::to_text(a)
                            : a == 1 ? pw
                                     : core::to_text(a) + (latex ? " " : "*") + pw;

@@ -26,11 +26,10 @@ std::string poly_print(const ex& p0, std::vector<ex> vars, bool latex) {
     for (int k = n; k >= 0; --k) {
         ex c = GiNaC::collect_common_factors(p.coeff(var, k));
         if (c.is_zero()) continue;
-        std::string v = latex ? core::to_latex(var) : core::to_text(var);
         std::string pw = k == 0   ? ""
-                         : k == 1 ? v
-                         : latex  ? v + "^{" + std::to_string(k) + "}"
-                                  : v + "^" + std::to_string(k);
+                         : k == 1 ? (latex ? core::to_latex(var) : core::to_text(var))
+                         : latex  ? core::power_latex(var, k)
+                                  : core::power_text(var, k);
         std::string term;
         bool negative = false;
         ex body = c;

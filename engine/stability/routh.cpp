@@ -83,12 +83,9 @@ std::string name_latex(const std::string& n) {
 }
 
 std::string power_text(const ex& var, int k) {
-    std::string v = core::to_text(var);
-    return k == 0 ? v + "^0" : k == 1 ? v : v + "^" + std::to_string(k);
+    return k == 1 ? core::to_text(var) : core::power_text(var, k);
 }
-std::string power_latex(const ex& var, int k) {
-    return core::to_latex(var) + "^{" + std::to_string(k) + "}";
-}
+std::string power_latex(const ex& var, int k) { return core::power_latex(var, k); }
 
 number_view view_of(const real_number& x, const ex& param) {
     number_view v;
