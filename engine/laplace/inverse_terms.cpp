@@ -168,7 +168,9 @@ struct leaf_builder {
         }
         bool complex = disc_sign < 0;
         ft.kind = complex ? factor_term::complex_pair : factor_term::real_pair;
-        ex beta = core::sqrt_simplified(complex ? sigma : ex(norm(-sigma)), ctx);
+        // f(t) is even in beta (cos(beta t) and sin(beta t)/beta; the pair -alpha +- beta), so
+        // the sign of the root does not matter: sqrt(b^2) is b, not |b|
+        ex beta = core::sqrt_simplified(complex ? sigma : ex(norm(-sigma)), ctx, /*up_to_sign=*/true);
         ft.beta = beta;
         std::vector<tseries> I, J;
         quadratic_series(m, sigma, beta, I, J);
@@ -462,19 +464,13 @@ struct leaf_builder {
             core::math_line l;
             std::string u = core::to_text(s + ft.alpha), ul = core::to_latex(s + ft.alpha);
             std::string b = core::to_text(ft.beta), bl = core::to_latex(ft.beta);
-            bool ub = !ft.alpha.is_zero();
-            std::string bt = is_a<numeric>(ft.beta) && ex_to<numeric>(ft.beta).is_pos_integer()
-                                 ? b
-                                 : "(" + b + ")";
-            std::string btl =
-                (is_a<numeric>(ft.beta) && ex_to<numeric>(ft.beta).is_pos_integer()) ||
-                        is_a<GiNaC::symbol>(ft.beta)
-                    ? bl
-                    : "\\left(" + bl + "\\right)";
+            // (s + alpha)^2 +- beta^2, each square printed as written
+            std::string square = core::power_text(s + ft.alpha, 2) + (complex ? " + " : " - ") +
+                                 core::power_text(ft.beta, 2);
+            std::string square_latex = core::power_latex(s + ft.alpha, 2) + (complex ? " + " : " - ") +
+                                       core::power_latex(ft.beta, 2);
             l << f;
-            l.note(" = " + (ub ? "(" + u + ")" : u) + "^2 " + (complex ? "+ " : "- ") + bt + "^2",
-                   " = " + (ub ? "\\left(" + ul + "\\right)" : ul) + "^2 " +
-                       (complex ? "+ " : "- ") + btl + "^2");
+            l.note(" = " + square, " = " + square_latex);
             st.text += complex
                            ? " Complete the square: the roots are " + pm_text(-ft.alpha, ft.beta) +
                                  "; L[e^(-at) cos(bt)] = (s+a)/((s+a)^2+b^2), L[e^(-at) sin(bt)] = "
@@ -489,10 +485,7 @@ struct leaf_builder {
                 const ex& R = ft.numerators[0];
                 ex A = R.coeff(s, 1), B = R.coeff(s, 0);
                 ex k2 = GiNaC::normal((B - A * ft.alpha) / ft.beta);
-                std::string q =
-                    "(" + (ub ? "(" + u + ")" : u) + "^2 " + (complex ? "+ " : "- ") + bt + "^2)";
-                std::string ql = (ub ? "\\left(" + ul + "\\right)" : ul) + "^2 " +
-                                 (complex ? "+ " : "- ") + btl + "^2";
+                std::string q = "(" + square + ")", ql = square_latex;
                 core::math_line l2;
                 l2.note("(", "\\frac{") << R;
                 l2.note(")/" + q + " = ", "}{" + ql + "} = ");
