@@ -429,7 +429,8 @@ private:
         bool constants_only = !numf.empty() && std::all_of(numf.begin(), numf.end(), [](const ex& f) {
             // (not s or t: 2/3*s and 3/5*t stay as the coefficient of a power)
             auto parameter = [](const ex& x) {
-                return is_a<GiNaC::symbol>(x) && !is_named(x, "s") && !is_named(x, "t");
+                const ex& y = is_function(x, "abs") ? x.op(0) : x; // Abs(K)/2 like K/2
+                return is_a<GiNaC::symbol>(y) && !is_named(y, "s") && !is_named(y, "t");
             };
             return is_a<GiNaC::constant>(f) || parameter(f) ||
                    (is_a<GiNaC::power>(f) && (is_a<numeric>(f.op(0)) || f.op(1).is_equal(numeric(1, 2)) ||

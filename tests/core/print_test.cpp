@@ -153,6 +153,8 @@ TEST_CASE("core: roots of even powers of real expressions print as absolute valu
         {GiNaC::pow(GiNaC::pow(b, 2), q(-3, 2)), "1/Abs(b)^3", "\\frac{1}{\\left|b\\right|^{3}}"},
         {GiNaC::pow(GiNaC::pow(b, 2), q(1, 3)), "Abs(b)^(2/3)", "\\left|b\\right|^{\\frac{2}{3}}"},
         {GiNaC::sqrt(GiNaC::pow(b, 4)), "b^2", "b^{2}"},
+        {GiNaC::sqrt(GiNaC::pow(b, 2)) / 2, "Abs(b)/2", "\\frac{\\left|b\\right|}{2}"},
+        {3 * GiNaC::pow(GiNaC::pow(b, 2), q(3, 2)) / 4, "3*Abs(b)^3/4", "\\frac{3 \\left|b\\right|^{3}}{4}"},
         {GiNaC::sqrt(GiNaC::pow(a, 2) * b), "Abs(a)*sqrt(b)", "\\left|a\\right| \\sqrt{b}"},
         {GiNaC::sqrt(GiNaC::pow(a - b, 2)), "Abs(a - b)", "\\left|a - b\\right|"},
         {GiNaC::sqrt(GiNaC::pow(b - a, 2)), "Abs(a - b)", "\\left|a - b\\right|"},
