@@ -12,9 +12,9 @@ bool prints_negative(const ex& c) {
         const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(c);
         return n.is_real() && n.is_negative();
     }
-    if (is_a<GiNaC::mul>(c))
-        for (const auto& f : c)
-            if (is_a<GiNaC::numeric>(f) && prints_negative(f)) return true;
+    // a product's sign is the printer's: it gathers the signs of the sums inside it
+    // (-G/(-1 - G*H) prints as G/(1 + G*H))
+    if (is_a<GiNaC::mul>(c)) return core::to_text(c).rfind('-', 0) == 0;
     if (is_a<GiNaC::add>(c)) {
         for (const auto& t : c)
             if (!prints_negative(t)) return false;

@@ -315,7 +315,9 @@ int run_batch(invocation& inv) {
             ::waitpid(w.pid, &st, 0);
             ::close(w.fd);
             int code = WIFEXITED(st) ? WEXITSTATUS(st) : 1;
-            std::string why = code == 3 ? "error: time limit exceeded (raise it with --timeout SECONDS)"
+            // the same words as a line the deadline ended in the worker: which of the two
+            // stops a line depends on where it spends its time
+            std::string why = code == 3 ? std::string("error: ") + core::time_limit_error().what()
                               : WIFSIGNALED(st) ? "error: internal error: the worker crashed (signal " +
                                                       std::to_string(WTERMSIG(st)) + ")"
                                                 : "error: internal error: the worker stopped";

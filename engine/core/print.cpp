@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -149,9 +150,17 @@ ex reciprocal(const ex& f) {
     return GiNaC::power(f.op(0), r).hold();
 }
 
+// What one top-level print has worked out about its sums, shared by the nested printers
+// that compute sort keys (each sum's term order, each sub-expression's key text).
+struct print_memo {
+    std::map<ex, std::vector<ex>, GiNaC::ex_is_less> terms;
+    std::map<ex, std::string, GiNaC::ex_is_less> key_text;
+};
+
 class printer {
 public:
-    explicit printer(style st) : st_(st) {}
+    explicit printer(style st, std::shared_ptr<print_memo> memo = nullptr)
+        : st_(st), memo_(memo ? std::move(memo) : std::make_shared<print_memo>()) {}
 
     std::string run(const ex& e) {
         std::ostringstream os;
@@ -167,7 +176,16 @@ public:
 
 private:
     style st_;
+    std::shared_ptr<print_memo> memo_;
     bool latex() const { return st_ == style::latex; }
+
+    // The text form of e, as a sort key (memoised: keys are asked for again and again).
+    const std::string& key_text(const ex& e) {
+        auto it = memo_->key_text.find(e);
+        if (it == memo_->key_text.end())
+            it = memo_->key_text.emplace(e, printer(style::text, memo_).run(e)).first;
+        return it->second;
+    }
 
     // --- numbers -------------------------------------------------------------------
     void print_real(const numeric& n, std::ostream& os, int p) {
@@ -230,7 +248,9 @@ private:
     }
 
     // --- sums ----------------------------------------------------------------------
-    std::vector<ex> ordered_terms(const ex& e) {
+    const std::vector<ex>& ordered_terms(const ex& e) {
+        auto memo = memo_->terms.find(e);
+        if (memo != memo_->terms.end()) return memo->second;
         check_deadline(); // printing a huge result can take long
         std::vector<ex> terms(e.begin(), e.end());
         const GiNaC::symbol* s = find_symbol(e, "s");
@@ -253,7 +273,8 @@ private:
             numeric c;
             ex rest;
             split_coefficient(term, c, rest);
-            k.text = printer(style::text).run(rest);
+            // the key is the term without its sign, whichever sign GiNaC keeps inside it
+            k.text = key_text(negative_term(rest) ? ex(-rest) : rest);
             keyed.emplace_back(k, term);
         }
         // Polynomials in s or t list their constant last (s^2 + 3*s + 2, t - 2); other
@@ -273,16 +294,64 @@ private:
         });
         std::vector<ex> out;
         for (auto& kv : keyed) out.push_back(kv.second);
-        return out;
+        return memo_->terms.emplace(e, std::move(out)).first->second;
     }
 
-    // Is the term printed with a leading minus sign?
-    static bool negative_term(const ex& term) {
+    // --- canonical signs -------------------------------------------------------------
+    // GiNaC keeps either sign of a sum -- s/(s^2 - w^2) or -s/(-s^2 + w^2) -- by a hash
+    // order that follows symbol creation and the address-space layout, so the same value
+    // could print differently from run to run. Every sum in a product is printed leading
+    // with a positive term and the signs are gathered in front: equal values print alike.
+
+    // The sum with every term negated (no expansion of the terms themselves).
+    static ex negated_sum(const ex& sum) {
+        GiNaC::exvector v;
+        for (const auto& t : sum) v.push_back(-t);
+        return GiNaC::add(v);
+    }
+
+    // Does the sum read with a minus sign first (its first term in print order negative)?
+    bool leads_negative(const ex& sum) {
+        const auto& terms = ordered_terms(sum);
+        return !terms.empty() && negative_term(terms.front());
+    }
+
+    // A factor that is a sum, or a sum to an integer power, turned to lead positive;
+    // returns whether that changed the sign of the factor.
+    bool make_leading_positive(ex& f) {
+        ex base = f, k = 1;
+        if (is_a<GiNaC::power>(f)) {
+            if (!is_a<numeric>(f.op(1)) || !ex_to<numeric>(f.op(1)).is_integer()) return false;
+            base = f.op(0);
+            k = f.op(1);
+        }
+        if (!is_a<GiNaC::add>(base) || !leads_negative(base)) return false;
+        f = k.is_equal(1) ? negated_sum(base) : held_power(negated_sum(base), k);
+        return ex_to<numeric>(k).is_odd();
+    }
+
+    // b^k as it stands: GiNaC's own evaluation would move the sign of an odd power of a
+    // sum back out by its hash order ((1 - pi)^3 -> -(-1 + pi)^3).
+    static ex held_power(const ex& b, const ex& k) {
+        return GiNaC::dynallocate<GiNaC::power>(b, k).setflag(GiNaC::status_flags::evaluated);
+    }
+
+    // Is the term printed with a leading minus sign (its coefficient's sign, flipped once
+    // for each sum factor of odd power that leads negative)?
+    bool negative_term(const ex& term) {
         numeric c;
         ex rest;
         split_coefficient(term, c, rest);
-        if (c.is_real()) return c.is_negative();
-        return c.real().is_zero() && c.imag().is_negative();
+        bool neg = c.is_real() ? c.is_negative() : c.real().is_zero() && c.imag().is_negative();
+        auto flip = [&](const ex& f) {
+            ex g = f;
+            if (make_leading_positive(g)) neg = !neg;
+        };
+        if (is_a<GiNaC::mul>(rest))
+            for (const auto& f : rest) flip(f);
+        else
+            flip(rest);
+        return neg;
     }
 
     void print_add(const ex& e, std::ostream& os, int p) {
@@ -321,7 +390,7 @@ private:
         if (fs.size() < 2) return fs;
         // one key per factor (printing is the expensive part)
         std::vector<std::pair<std::pair<int, std::string>, ex>> keyed;
-        for (const auto& f : fs) keyed.push_back({{factor_rank(f), printer(style::text).run(f)}, f});
+        for (const auto& f : fs) keyed.push_back({{factor_rank(f), key_text(f)}, f});
         std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
             if (a.first.first != b.first.first) return a.first.first < b.first.first;
             return natural_less(a.first.second, b.first.second);
@@ -387,19 +456,21 @@ private:
             if (paren) os << (latex() ? "\\right)" : ")");
             return;
         }
-        // -(-1 + exp(-a*s))/s reads better as (1 - exp(-a*s))/s: a minus sign in front of
-        // the only sum in the numerator goes into that sum when its first term is negative.
+        // Canonical signs (see make_leading_positive), then a minus sign in front of the
+        // only sum of the numerator goes into it: -(1 - exp(-a*s))/s reads (-1 + exp(-a*s))/s,
+        // and -(-1 + exp(-a*s))/s reads (1 - exp(-a*s))/s.
+        for (auto& f : num)
+            if (make_leading_positive(f)) neg = !neg;
+        for (auto& f : den)
+            if (make_leading_positive(f)) neg = !neg;
         if (neg) {
             int sums = 0;
             size_t at = 0;
             for (size_t i = 0; i < num.size(); ++i)
                 if (is_a<GiNaC::add>(num[i])) ++sums, at = i;
             if (sums == 1) {
-                auto terms = ordered_terms(num[at]);
-                if (!terms.empty() && negative_term(terms.front())) {
-                    num[at] = GiNaC::expand(-num[at]);
-                    neg = false;
-                }
+                num[at] = negated_sum(num[at]);
+                neg = false;
             }
         }
         // a product as a divisor or as the base of a power is wrapped whole: 1/(2*b), (a*b)^(1/3)
@@ -620,8 +691,7 @@ private:
         std::vector<ex> args(e.begin(), e.end());
         if (name == "abs" && is_a<GiNaC::add>(args[0])) {
             // |b - a|, not |-a + b|: the sign inside that reads first
-            auto terms = ordered_terms(args[0]);
-            if (!terms.empty() && negative_term(terms.front())) args[0] = GiNaC::expand(-args[0]);
+            if (leads_negative(args[0])) args[0] = negated_sum(args[0]);
         }
         if (latex()) {
             if (name == "exp") {
