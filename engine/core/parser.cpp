@@ -7,6 +7,8 @@
 #include "core/radicals.h"
 #include "core/zero_test.h"
 
+#include <cln/exception.h>
+
 #include <cctype>
 #include <map>
 #include <sstream>
@@ -212,6 +214,8 @@ private:
             throw input_error("division by zero", column);
         } catch (const std::overflow_error&) {
             throw input_error("division by zero", column);
+        } catch (const cln::division_by_0_exception&) {
+            throw input_error("division by zero", column);
         } catch (const std::domain_error& e) {
             throw input_error(std::string("undefined: ") + e.what(), column);
         }
@@ -221,12 +225,9 @@ private:
         if (d.is_zero()) throw input_error("division by zero", column);
         if (is_a<numeric>(d)) return;
         if (provably_nonzero(d)) return; // cheap and certain; normal() can be very costly
-        ex n;
-        try {
-            n = GiNaC::normal(d);
-        } catch (const std::exception&) {
-            throw input_error("division by zero", column);
-        }
+        // normal() meets a division by zero inside the divisor as a pole_error (a
+        // domain_error) or, from CLN, as an arithmetic exception
+        ex n = safely([&] { return GiNaC::normal(d); }, column);
         if (n.is_zero()) throw input_error("division by zero (the divisor simplifies to 0)", column);
     }
 
