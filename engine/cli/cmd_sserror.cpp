@@ -32,9 +32,11 @@ const bool registered = register_command({
     "G is the forward path of a negative feedback loop, H the feedback path (default 1).\n"
     "The type N is the number of poles of G(s)H(s) at s = 0; Kp = lim G H, Kv = lim s G H,\n"
     "Ka = lim s^2 G H as s -> 0 (oo for infinity); e_ss for the unit step 1/(1 + Kp), ramp 1/Kv\n"
-    "and parabola t^2/2 1/Ka. With H != 1, e_ss is the output error r - c, from the equivalent\n"
-    "unity loop G/(1 + G(H - 1)). The closed loop must be stable for the table to hold: it is\n"
-    "checked (with parameters, the condition is given).\n"
+    "and parabola t^2/2 1/Ka: the course's actuating error E = R - H*C (JSON: type, Kp, Kv,\n"
+    "Ka, ess). With H != 1 the output error r - c differs: it is given beside it with the type\n"
+    "and constants of the equivalent unity loop G/(1 + G(H - 1)) (JSON: output_error). The\n"
+    "closed loop must be stable for the table to hold: it is checked (with parameters, the\n"
+    "condition is given).\n"
     "example: sdomain sserror \"K/(s*(T1*s+1))\" --assume K>0 --assume T1>0",
     {{"H", "H", "the feedback path H(s) (default 1)"}},
     1,

@@ -545,6 +545,22 @@ void constants_json(json& j, const response::error_constants& c) {
     j["Ka_value"] = limit_value_json(c.Ka);
 }
 
+// `ess` and `ess_value` of one error (null, with the errors kept beside, when the closed
+// loop is unstable).
+void errors_json(json& j, const response::error_constants& c, bool holds) {
+    if (holds) {
+        j["ess"] = ess_json(c);
+    } else {
+        j["ess"] = {{"step", nullptr}, {"ramp", nullptr}, {"parabola", nullptr}};
+        j["ess_note"] = "the closed loop is unstable: the error grows without bound";
+        j["ess_if_stable"] = ess_json(c);
+    }
+    json values = {{"step", limit_value_json(c.step)},
+                   {"ramp", limit_value_json(c.ramp)},
+                   {"parabola", limit_value_json(c.parabola)}};
+    j["ess_value"] = holds ? values : json(nullptr);
+}
+
 math_line limit_cell(const limit_value& v) {
     math_line m;
     if (v.infinite)
@@ -554,35 +570,59 @@ math_line limit_cell(const limit_value& v) {
     return m;
 }
 
+math_line type_cell(int type) {
+    return text_line(std::to_string(type), std::to_string(type));
+}
+
+// Non-unity feedback: the actuating error E = R - HC (the course's, from G H) and the
+// output error r - c (from the equivalent unity loop) side by side, each column with the
+// loop, type and constants its errors come from.
+table two_errors_table(const response::sserror_result& r, bool holds) {
+    const response::error_constants &a = r.loop, &o = r.equivalent;
+    table t;
+    t.caption = holds ? "Steady-state errors e_ss = lim e(t) for unit inputs"
+                      : "Steady-state errors if the loop were stable (it is not)";
+    t.header = {"", "actuating error E = R - H*C (course)", "output error r - c"};
+    math_line lg, le;
+    lg.note("G(s)H(s) = ", "G(s)H(s) = ") << a.open_loop;
+    le.note("G_eq(s) = ", "G_{eq}(s) = ") << o.open_loop;
+    t.rows.push_back({text_line("from the loop"), lg, le});
+    t.rows.push_back(
+        {text_line("type N", "\\text{type } N"), type_cell(a.type), type_cell(o.type)});
+    t.rows.push_back({text_line("Kp", "K_p"), limit_cell(a.Kp), limit_cell(o.Kp)});
+    t.rows.push_back({text_line("Kv", "K_v"), limit_cell(a.Kv), limit_cell(o.Kv)});
+    t.rows.push_back({text_line("Ka", "K_a"), limit_cell(a.Ka), limit_cell(o.Ka)});
+    t.rows.push_back({text_line("e_ss, unit step r = 1", "e_{ss},\\ \\text{unit step } r = 1"),
+                      limit_cell(a.step), limit_cell(o.step)});
+    t.rows.push_back({text_line("e_ss, unit ramp r = t", "e_{ss},\\ \\text{unit ramp } r = t"),
+                      limit_cell(a.ramp), limit_cell(o.ramp)});
+    t.rows.push_back(
+        {text_line("e_ss, unit parabola r = t^2/2", "e_{ss},\\ \\text{unit parabola } r = t^2/2"),
+         limit_cell(a.parabola), limit_cell(o.parabola)});
+    return t;
+}
+
 } // namespace
 
 std::string render_sserror(const response::sserror_result& r, const options& opt) {
     bool holds = !(r.stable && !*r.stable);
     if (opt.fmt == format::json) {
+        // the contract fields (type, Kp, Kv, Ka, ess) are the course's actuating error
+        // E = R - HC; output_error holds r - c with the type and constants of G_eq
         json j;
         j["command"] = "sserror";
         put_expr(j, "G", r.G);
         put_expr(j, "H", r.H);
         j["unity_feedback"] = r.unity;
+        j["error"] = "E = R - H*C";
         constants_json(j, r.loop);
         put_expr(j, "gain", r.loop.gain);
-        if (holds) {
-            j["ess"] = ess_json(r.equivalent);
-        } else {
-            j["ess"] = {{"step", nullptr}, {"ramp", nullptr}, {"parabola", nullptr}};
-            j["ess_note"] = "the closed loop is unstable: the error grows without bound";
-            j["ess_if_stable"] = ess_json(r.equivalent);
-        }
-        json values = {{"step", limit_value_json(r.equivalent.step)},
-                       {"ramp", limit_value_json(r.equivalent.ramp)},
-                       {"parabola", limit_value_json(r.equivalent.parabola)}};
-        j["ess_value"] = holds ? values : json(nullptr);
-        if (!r.unity) {
-            json e;
-            constants_json(e, r.equivalent);
-            j["equivalent_unity"] = e;
-            j["ess_actuating"] = ess_json(r.loop);
-        }
+        errors_json(j, r.loop, holds);
+        json o;
+        o["error"] = "r - c";
+        constants_json(o, r.equivalent);
+        errors_json(o, r.equivalent, holds);
+        j["output_error"] = o;
         put_expr(j, "characteristic", r.characteristic);
         j["closed_loop_stable"] = r.stable ? json(*r.stable) : json(nullptr);
         j["stability_conditions"] = r.conditions;
@@ -600,14 +640,15 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     head.note("G(s)H(s)", "G(s)H(s)").eq() << r.loop.open_loop;
     rep.display({head});
     std::vector<field> f;
-    f.push_back({"type N", text_line(std::to_string(r.loop.type), std::to_string(r.loop.type))});
-    f.push_back({"Kp", limit_cell(r.loop.Kp)});
-    f.push_back({"Kv", limit_cell(r.loop.Kv)});
-    f.push_back({"Ka", limit_cell(r.loop.Ka)});
-    if (!r.unity) {
-        f.push_back({"equivalent unity loop", expr_line(r.equivalent.open_loop)});
-        f.push_back({"its type", text_line(std::to_string(r.equivalent.type),
-                                           std::to_string(r.equivalent.type))});
+    if (r.unity) {
+        f.push_back({"type N", type_cell(r.loop.type)});
+        f.push_back({"Kp", limit_cell(r.loop.Kp)});
+        f.push_back({"Kv", limit_cell(r.loop.Kv)});
+        f.push_back({"Ka", limit_cell(r.loop.Ka)});
+    } else {
+        math_line h;
+        h.note("non-unity, H(s) = ", "\\text{non-unity, } H(s) = ") << r.H;
+        f.push_back({"feedback", h});
     }
     std::string st =
         r.stable ? (*r.stable ? "stable" : "unstable (" + r.stability_reason + ")") : "not decided";
@@ -617,15 +658,23 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     }
     f.push_back({"closed loop", text_line(st)});
     rep.fields(f);
-    table t;
-    t.caption = holds ? "Steady-state error e_ss = lim (r - c)"
-                      : "Steady-state error if the loop were stable (it is not)";
-    t.header = {"input", "r(t)", "e_ss"};
-    t.rows.push_back({text_line("unit step"), text_line("1"), limit_cell(r.equivalent.step)});
-    t.rows.push_back({text_line("unit ramp"), text_line("t"), limit_cell(r.equivalent.ramp)});
-    t.rows.push_back({text_line("unit parabola"), text_line("t^2/2", "t^2/2"),
-                      limit_cell(r.equivalent.parabola)});
-    rep.add_table(t);
+    if (r.unity) {
+        table t;
+        t.caption = holds ? "Steady-state error e_ss = lim (r - c) (unity feedback: E = R - C)"
+                          : "Steady-state error if the loop were stable (it is not)";
+        t.header = {"input", "r(t)", "e_ss"};
+        t.rows.push_back({text_line("unit step"), text_line("1"), limit_cell(r.loop.step)});
+        t.rows.push_back({text_line("unit ramp"), text_line("t"), limit_cell(r.loop.ramp)});
+        t.rows.push_back(
+            {text_line("unit parabola"), text_line("t^2/2", "t^2/2"), limit_cell(r.loop.parabola)});
+        rep.add_table(t);
+    } else {
+        rep.add_table(two_errors_table(r, holds));
+        rep.paragraph("E = R - H*C is the course's actuating error, e_ss = lim s R/(1 + GH) with "
+                      "the type and constants of G(s)H(s). The output error r - c is the "
+                      "actuating error of the equivalent unity loop G_eq = G/(1 + G(H - 1)), with "
+                      "the type and constants of G_eq.");
+    }
     if (opt.verify) rep.fields({verification_field(r.check)});
     rep.notes = r.notes;
     rep.steps = &r.steps;

@@ -38,10 +38,6 @@ math_line limit_line(const std::string& lhs, const std::string& lhs_latex, const
     return l;
 }
 
-std::string limit_text(const limit_value& v) {
-    return v.infinite ? "oo" : core::to_text(v.value);
-}
-
 } // namespace
 
 error_constants error_constants_of(const core::poly& num, const core::poly& den, const ex& s,
@@ -159,8 +155,9 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
     {
         core::step& st =
             d.add("Steady-state error table",
-                  "e_ss = lim_{s->0} s R(s)/(1 + G(s)H(s)) for the unit step r = 1, ramp r = t and "
-                  "parabola r = t^2/2 (R = 1/s, 1/s^2, 1/s^3). Columns: step | ramp | parabola.");
+                  "The actuating error E(s) = R(s) - H(s)C(s) = R(s)/(1 + G(s)H(s)) has "
+                  "e_ss = lim_{s->0} s E(s) for the unit step r = 1, ramp r = t and parabola "
+                  "r = t^2/2 (R = 1/s, 1/s^2, 1/s^3). Columns: step | ramp | parabola.");
         auto row = [&](int n, const char* a, const char* al, const char* b, const char* bl,
                        const char* c, const char* cl) {
             math_line m;
@@ -186,21 +183,29 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
     if (!r.unity) {
         core::step& st = d.add(
             "Non-unity feedback",
-            "The table above is for the actuating error R/(1 + GH). The output error r - c is "
-            "that of the equivalent unity loop G_eq = G/(1 + G(H - 1)), since G_eq/(1 + G_eq) "
-            "= G/(1 + GH).");
+            "The table above is for the actuating error E = R - HC (H != 1: not r - c). The "
+            "output error r - c is the actuating error of the equivalent unity loop G_eq = "
+            "G/(1 + G(H - 1)), since G_eq/(1 + G_eq) = G/(1 + GH); its type and constants are "
+            "those of G_eq.");
         math_line l;
         l.note("G_eq(s)", "G_{eq}(s)").eq() << GiNaC::factor(r.equivalent.open_loop);
         st.math.push_back(l);
         math_line n;
-        n.note(
-            "type " + std::to_string(r.equivalent.type) + ", Kp = " + limit_text(r.equivalent.Kp) +
-                ", Kv = " + limit_text(r.equivalent.Kv) + ", Ka = " + limit_text(r.equivalent.Ka),
-            "\\text{type } " + std::to_string(r.equivalent.type));
+        n.note("N = " + std::to_string(r.equivalent.type) + " (type of G_eq)",
+               "N = " + std::to_string(r.equivalent.type) + "\\ (\\text{type of } G_{eq})");
         st.math.push_back(n);
-        st.math.push_back(limit_line("e_ss(step)", "e_{ss}^{step}", r.equivalent.step));
-        st.math.push_back(limit_line("e_ss(ramp)", "e_{ss}^{ramp}", r.equivalent.ramp));
-        st.math.push_back(limit_line("e_ss(parabola)", "e_{ss}^{parabola}", r.equivalent.parabola));
+        const error_constants& e = r.equivalent;
+        st.math.push_back(limit_line("Kp = lim G_eq(s)", "K_p = \\lim_{s\\to 0} G_{eq}(s)", e.Kp));
+        st.math.push_back(
+            limit_line("Kv = lim s G_eq(s)", "K_v = \\lim_{s\\to 0} sG_{eq}(s)", e.Kv));
+        st.math.push_back(
+            limit_line("Ka = lim s^2 G_eq(s)", "K_a = \\lim_{s\\to 0} s^2G_{eq}(s)", e.Ka));
+        st.math.push_back(limit_line("e_ss(step) of r - c = 1/(1 + Kp)",
+                                     "e_{ss}^{step}(r - c) = \\frac{1}{1+K_p}", e.step));
+        st.math.push_back(limit_line("e_ss(ramp) of r - c = 1/Kv",
+                                     "e_{ss}^{ramp}(r - c) = \\frac{1}{K_v}", e.ramp));
+        st.math.push_back(limit_line("e_ss(parabola) of r - c = 1/Ka",
+                                     "e_{ss}^{parabola}(r - c) = \\frac{1}{K_a}", e.parabola));
     }
     {
         core::step& st = d.add("Closed-loop stability",

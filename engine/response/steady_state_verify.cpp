@@ -1,7 +1,8 @@
-// --verify for `sserror`: every e_ss recomputed by another route -- the limit of
-// s R(s) (1 - T(s)) at s = 0 from the closed loop T = G/(1 + G H) itself (one normal form,
-// no type or error constants) -- compared exactly; and, without parameters, the stability
-// verdict against the numeric roots of the characteristic polynomial.
+// --verify for `sserror`: every e_ss recomputed by another route -- limits at s = 0 from the
+// closed loop T = G/(1 + G H) itself (one normal form, no type or error constants): the
+// actuating error E = R - HC as lim s R(s)(1 - H(s)T(s)), the output error r - c as
+// lim s R(s)(1 - T(s)) -- compared exactly; and, without parameters, the stability verdict
+// against the numeric roots of the characteristic polynomial.
 #include "response/steady_state.h"
 
 #include "core/expr_util.h"
@@ -39,17 +40,21 @@ core::verification verify_sserror(const sserror_result& r, const core::context& 
         return v;
     }
     v.done = true;
-    v.what = "e_ss as lim s R(s)(1 - T(s)) at s = 0 from the closed loop T = G/(1 + GH) "
-             "(exact)";
+    v.what = "e_ss of E = R - HC as lim s R(s)(1 - H(s)T(s)) and of r - c as lim s R(s)(1 - T(s)) "
+             "at s = 0 from the closed loop T = G/(1 + GH) (exact)";
     ex T = GiNaC::normal(r.G / (1 + r.G * r.H));
-    const limit_value* claimed[] = {&r.equivalent.step, &r.equivalent.ramp, &r.equivalent.parabola};
-    for (int k = 1; k <= 3; ++k) {
-        limit_value got = limit_at_zero(s * GiNaC::pow(s, -k) * (1 - T), s);
-        const limit_value& want = *claimed[k - 1];
-        if (got.infinite != want.infinite ||
-            (!got.infinite && !GiNaC::normal(got.value - want.value).is_zero()))
-            v.passed = false;
-    }
+    auto agrees = [&](const ex& error_over_R, const error_constants& c) {
+        const limit_value* claimed[] = {&c.step, &c.ramp, &c.parabola};
+        for (int k = 1; k <= 3; ++k) {
+            limit_value got = limit_at_zero(s * GiNaC::pow(s, -k) * error_over_R, s);
+            const limit_value& want = *claimed[k - 1];
+            if (got.infinite != want.infinite ||
+                (!got.infinite && !GiNaC::normal(got.value - want.value).is_zero()))
+                return false;
+        }
+        return true;
+    };
+    if (!agrees(1 - r.H * T, r.loop) || !agrees(1 - T, r.equivalent)) v.passed = false;
     // the stability verdict, where it is a plain yes/no for numbers
     if (r.stable && ctx.parameters_in(r.characteristic).empty()) {
         try {

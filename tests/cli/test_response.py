@@ -12,7 +12,7 @@ S = sp.Symbol("s")
 
 
 def sym(text):
-    names = {n: sp.Symbol(n, positive=True) for n in ("T", "zeta", "wn", "K", "J", "F", "Kp", "Kd", "T1", "T2")}
+    names = {n: sp.Symbol(n, positive=True) for n in ("T", "zeta", "wn", "K", "J", "F", "Kp", "Kd", "Kh", "T1", "T2")}
     names.update({"t": T, "s": S, "Heaviside": sp.Heaviside, "DiracDelta": sp.DiracDelta, "I": sp.I, "pi": sp.pi})
     return sp.sympify(text.replace("^", "**"), locals=names)
 
@@ -145,12 +145,57 @@ check(j["type"] == 1 and j["Kp"] == "oo" and j["Kv"] == "K" and j["Ka"] == "0", 
 check(j["ess"] == {"step": "0", "ramp": "1/K", "parabola": "oo"}, f"type 1 errors {j['ess']}")
 check(j["closed_loop_stable"] is True, "stable under the assumptions")
 j = run_json("sserror", "10/(s*(s+1))", "--H", "10/(s+10)")
-check(j["unity_feedback"] is False and j["type"] == 1 and j["equivalent_unity"]["type"] == 2, "non-unity")
-check(j["ess"]["ramp"] == "0" and j["ess"]["parabola"] == "11/100" and j["ess_actuating"]["ramp"] == "1/10",
-      f"non-unity errors {j['ess']} {j['ess_actuating']}")
+check(j["unity_feedback"] is False and j["type"] == 1 and j["output_error"]["type"] == 2, "non-unity")
+check(j["ess"]["ramp"] == "1/10" and j["output_error"]["ess"]["ramp"] == "0"
+      and j["output_error"]["ess"]["parabola"] == "11/100", f"non-unity errors {j['ess']} {j['output_error']}")
 j = run_json("sserror", "10/(s*(s-1))")
 check(j["closed_loop_stable"] is False and j["ess"]["ramp"] is None and j["ess_if_stable"]["ramp"] == "-1/10",
       f"unstable loop {j}")
+
+
+def error_row(L, what):
+    """type, Kp, Kv, Ka and e_ss (step, ramp, parabola) of the actuating error of a unity loop
+    with open loop L, by exact SymPy limits at s = 0 (what: 'oo' for infinity)."""
+    num, den = sp.fraction(sp.cancel(sp.together(L)))
+    N = 0
+    while sp.Poly(den, S).eval(0) == 0:
+        den = sp.cancel(den / S)
+        N += 1
+    lim = lambda e: sp.limit(e, S, 0, "+")
+    consts = [lim(S**k * L) for k in range(3)]
+    ess = [lim(S * S**-k / (1 + L)) for k in (1, 2, 3)]
+    return N, consts, ess
+
+
+def same_limit(got, want):
+    if want in (sp.oo, -sp.oo, sp.zoo):
+        return got == "oo"
+    return got != "oo" and got is not None and sp.simplify(sym(got) - want) == 0
+
+
+# issue 14.3: with H != 1 the contract fields are the course's actuating error E = R - HC
+# (type and constants of G H), output_error is r - c (type and constants of the equivalent
+# unity loop G_eq = G/(1 + G(H - 1))); each row's e_ss is also the limit taken directly from
+# the closed loop T = G/(1 + GH): E = R(1 - H T), r - c = R(1 - T).
+for G, H in [("10/(s*(s+2))", "1/(s+5)"), ("10/(s*(s+1))", "10/(s+10)"), ("4/(s+1)", "2"),
+             ("K/(s*(J*s+F))", "1+Kh*s"), ("K/(s*(s+1)*(s+2))", "1")]:
+    j = run_json("sserror", G, "--H", H, "--assume", "K>0", "--assume", "J>0", "--assume", "F>0", "--assume", "Kh>0", "--verify")
+    g, h = sym(G), sym(H)
+    T = g / (1 + g * h)
+    for row, L, direct in [(j, g * h, 1 - h * T), (j["output_error"], sp.cancel(g / (1 + g * (h - 1))), 1 - T)]:
+        N, consts, ess = error_row(L, row.get("error"))
+        check(row["type"] == N, f"sserror {G} --H {H}: {row.get('error')} type {row['type']}, want {N}")
+        for name, want in zip(("Kp", "Kv", "Ka"), consts):
+            check(same_limit(row[name], want), f"sserror {G} --H {H}: {row.get('error')} {name} {row[name]}, want {want}")
+        for k, (name, want) in enumerate(zip(("step", "ramp", "parabola"), ess)):
+            straight = sp.limit(S * S**-(k + 1) * direct, S, 0, "+")
+            check(same_limit(row["ess"][name], want) and same_limit(row["ess"][name], straight),
+                  f"sserror {G} --H {H}: {row.get('error')} e_ss({name}) {row['ess'][name]}, want {want} = {straight}")
+    check(j["error"] == "E = R - H*C" and j["output_error"]["error"] == "r - c", f"sserror labels {j['error']}")
+    check(j["verified"] is True, f"sserror {G} --H {H} --verify: {j.get('verify_method')}")
+code, out, err = run("sserror", "10/(s*(s+2))", "--H", "1/(s+5)")
+check(code == 0 and "actuating error E = R - H*C (course)" in out and "output error r - c" in out
+      and "G_eq(s) = 10*(s + 5)/(s^3 + 7*s^2 - 40)" in out, f"sserror non-unity text {out}")
 code, out, err = run("sserror", "K/(s*(s+2))", "--steps")
 check(code == 0 and "Type 1:  0  |  1/Kv  |  oo  <- this system" in out and "K > 0" in out, f"sserror table {out}")
 
