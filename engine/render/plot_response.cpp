@@ -87,6 +87,16 @@ void add_spec_marks(svg::chart& ch, const response_system& s, const response::sp
             if (r.Mp.has_formula) m.info.exact.push_back({"Mp_formula", formula_text(r.Mp)});
         }
     }
+    if (auto t = mark_time(r, "tmax", c); t && r.Mp_max && r.t_max) {
+        // a later peak overshoots more than the first: the largest one, labelled as such
+        add("tmax", *t, c,
+            "t_{max} = " + short_number(*r.t_max) +
+                ", M_{p,max} = " + short_number(100 * *r.Mp_max, 4) + "%",
+            nullptr, svg::marker::dot);
+        auto& m = ch.markers.back();
+        m.info.values.push_back({"value", *r.t_max});
+        m.info.values.push_back({"Mp_max", *r.Mp_max});
+    }
     if (auto t = mark_time(r, "ts", c); t && r.ts.value)
         add("ts", *t, c,
             "t_{s} = " + short_number(*r.ts.value) + " (" + std::to_string(r.band_percent) + "%)",
@@ -110,6 +120,10 @@ void add_facts(system_facts& sf, const response_system& s) {
     put("tp", r.tp);
     put("Mp", r.Mp);
     put("ts", r.ts);
+    if (r.Mp_max && r.t_max) {
+        sf.facts.push_back({"Mp_max", "", *r.Mp_max});
+        sf.facts.push_back({"t_max", "", *r.t_max});
+    }
     if (!r.tr_definition.empty())
         sf.facts.push_back({"tr_definition", r.tr_definition, std::nullopt});
     sf.facts.push_back({"band_percent", "", static_cast<double>(r.band_percent)});

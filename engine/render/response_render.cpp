@@ -426,6 +426,10 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
         json mp = spec_json(r.Mp);
         mp["percent"] = r.Mp.value ? json(100 * *r.Mp.value) : json(nullptr);
         j["Mp"] = mp;
+        // the largest overshoot when it is at a later peak than tp (null: Mp is the largest)
+        j["Mp_max"] =
+            r.Mp_max ? json{{"value", *r.Mp_max}, {"percent", 100 * *r.Mp_max}} : json(nullptr);
+        j["t_max"] = r.t_max ? json{{"value", *r.t_max}} : json(nullptr);
         json ts = spec_json(r.ts);
         ts["band"] = r.band_percent;
         j["ts"] = ts;
@@ -504,7 +508,19 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
     if (r.Mp.value)
         mp.note(" (" + short_number(100 * *r.Mp.value) + "%)",
                 "\\ (" + short_number(100 * *r.Mp.value) + "\\%)");
-    t.rows.push_back({text_line("Mp"), mp, formula_cell(r.Mp, false), formula_cell(r.Mp, true)});
+    t.rows.push_back(
+        {text_line(r.Mp_max ? "Mp (at tp)" : "Mp", r.Mp_max ? "M_p\\ (\\text{at } t_p)" : "M_p"),
+         mp, formula_cell(r.Mp, false), formula_cell(r.Mp, true)});
+    if (r.Mp_max && r.t_max) {
+        // a later peak overshoots more: the largest one beside the course's tp and Mp
+        t.rows.push_back({text_line("t_max (largest peak)", "t_{max}\\ (\\text{largest peak})"),
+                          value_cell(r.t_max), text_line(""), text_line("")});
+        math_line mx = value_cell(r.Mp_max);
+        mx.note(" (" + short_number(100 * *r.Mp_max) + "%)",
+                "\\ (" + short_number(100 * *r.Mp_max) + "\\%)");
+        t.rows.push_back({text_line("Mp_max (at t_max)", "M_{p,max}\\ (\\text{at } t_{max})"), mx,
+                          text_line(""), text_line("")});
+    }
     t.rows.push_back({text_line("ts (" + std::to_string(r.band_percent) + "%)"),
                       value_cell(r.ts.value), formula_cell(r.ts, false), formula_cell(r.ts, true)});
     rep.add_table(t);

@@ -263,9 +263,15 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         }
         r.Mp.value = T.overshoot;
         r.ts.value = T.ts + D;
-        if (T.t_max && T.tp && std::abs(*T.t_max - *T.tp) > 1e-9 * std::max(1.0, *T.tp))
-            r.notes.push_back("the largest overshoot is not at the first peak but at t = " +
-                              core::format_double(*T.t_max + D) + "; Mp is the largest");
+        bool later_max = T.t_max && T.tp && T.overshoot_max > T.overshoot &&
+                         std::abs(*T.t_max - *T.tp) > 1e-9 * std::max(1.0, *T.tp);
+        if (later_max) {
+            r.Mp_max = T.overshoot_max;
+            r.t_max = *T.t_max + D;
+            r.notes.push_back("the largest overshoot is at a later peak: Mp_max = " +
+                              short_number(100 * T.overshoot_max) + "% at t_max = " +
+                              short_number(*r.t_max) + " (tp and Mp are the first peak's)");
+        }
         // for a plot: the modes with the dead time, the marks and a span
         r.modes = m;
         for (auto& x : r.modes.modes) x.delay = D;
@@ -278,8 +284,10 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         mark("t90", T.t90);
         mark("t100", T.t100);
         mark("tp", T.tp);
+        if (later_max) mark("tmax", T.t_max);
         mark("ts", T.ts);
-        r.t_plot = std::max(1.5 * (T.ts + D), T.tp ? 2 * (*T.tp + D) : 0.0);
+        r.t_plot = std::max(
+            {1.5 * (T.ts + D), T.tp ? 2 * (*T.tp + D) : 0.0, later_max ? 1.2 * *r.t_max : 0.0});
         if (!(r.t_plot > 0)) r.t_plot = 1;
     } else {
         for (auto* v : {&r.td, &r.tr, &r.tp, &r.Mp, &r.ts})
@@ -372,7 +380,9 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         val("tr (0-100%)", "t_r\\ (0\\text{--}100\\%)", r.tr_0_100);
         val("tr (10-90%)", "t_r\\ (10\\text{--}90\\%)", r.tr_10_90);
         val("tp", "t_p", r.tp.value);
-        val("Mp", "M_p", r.Mp.value);
+        val("Mp = c(tp)/c(oo) - 1", "M_p = c(t_p)/c(\\infty) - 1", r.Mp.value);
+        val("t_max (the largest peak)", "t_{max}\\ (\\text{the largest peak})", r.t_max);
+        val("Mp_max", "M_{p,max}", r.Mp_max);
         val(r.band_percent == 2 ? "ts (2%)" : "ts (5%)",
             r.band_percent == 2 ? "t_s\\ (2\\%)" : "t_s\\ (5\\%)", r.ts.value);
     }
@@ -382,8 +392,8 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
 core::verification verify_specs(const specs_result& r) {
     core::verification v;
     v.done = true;
-    v.what = "each time re-evaluated on the closed form (levels, c' = 0 at tp, band after ts on "
-             "a fine grid)";
+    v.what = "each time re-evaluated on the closed form (levels, c' = 0 at tp and t_max, Mp = "
+             "c(tp)/c(oo) - 1, no larger overshoot and the band after ts on a fine grid)";
     if (!r.numeric) {
         v.done = false;
         v.what = "nothing numeric to check (symbolic parameters)";
@@ -401,6 +411,14 @@ core::verification verify_specs(const specs_result& r) {
     if (T.t90 && *T.t90 > 0) check(y.value(*T.t90), 0.9);
     if (T.t100 && *T.t100 > 0) check(y.value(*T.t100), 1.0);
     if (T.tp && *T.tp > 0) check(y.derivative(*T.tp) / std::max(1.0, y.fastest_rate(0, 1)), 0);
+    if (T.tp && r.Mp.value) check(y.value(*T.tp) - 1, *r.Mp.value); // Mp is the first peak's
+    if (T.t_max && *T.t_max > 0)
+        check(y.derivative(*T.t_max) / std::max(1.0, y.fastest_rate(0, 1)), 0);
+    // no sample of the response overshoots more than the largest peak reported
+    double largest = r.Mp_max ? *r.Mp_max : r.Mp.value.value_or(0);
+    double g = T.t_end / 20000;
+    for (int i = 0; i <= 20000 && g > 0; ++i)
+        if (y.value(i * g) - 1 > largest + 1e-9) v.passed = false;
     if (T.ts > 0) check(std::abs(y.value(T.ts) - 1), r.band);
     // inside the band after ts (fine grid up to the end of the scan)
     double h = (T.t_end - T.ts) / 20000;

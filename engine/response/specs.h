@@ -3,7 +3,9 @@
 //   td  delay time, first reach of 50% of the final value
 //   tr  rise time, 0-100% when the response overshoots, 10-90% otherwise (both reported)
 //   tp  peak time, the first peak above the final value
-//   Mp  maximum overshoot (c_max - c(oo))/c(oo), a fraction (and in %)
+//   Mp  maximum overshoot (c(tp) - c(oo))/c(oo) at that peak, a fraction (and in %); when
+//       a later peak overshoots more (higher-order systems, zeros), Mp_max and t_max give
+//       the largest overshoot and its time beside the course's tp and Mp
 //   ts  settling time, the last entry into the +-2% (or 5%) band
 // Values come from the exact closed form c(t) = L^-1[G(s)/s] (laplace::inverse_laplace,
 // compiled modes) by bracketing and Brent refinement (transient.h), never from a sampled
@@ -55,7 +57,7 @@ struct spec_value {
 
 /// A point of the step response worth marking on a plot (times include the dead time).
 struct plot_mark {
-    std::string name; ///< "td", "t10", "t90", "t100", "tp", "ts"
+    std::string name; ///< "td", "t10", "t90", "t100", "tp", "tmax" (the largest peak), "ts"
     double t = 0;
     double c = 0; ///< c(t) there (the level for crossings)
 };
@@ -83,7 +85,10 @@ struct specs_result {
     GiNaC::ex delay;       ///< dead time (0: none)
     bool numeric = false;  ///< values were computed (no parameters)
     bool exact = true;     ///< the closed form is exact (false: numeric poles)
-    spec_value td, tr, tp, Mp, ts;
+    spec_value td, tr, tp, Mp, ts; ///< Mp at tp (the first peak)
+    /// The largest overshoot and its time, set only when it is at a later peak than tp and
+    /// larger than Mp (otherwise Mp is the largest).
+    std::optional<double> Mp_max, t_max;
     std::string tr_definition; ///< "0-100%" or "10-90%"
     std::optional<double> tr_0_100, tr_10_90;
     // What a plot needs: the closed form, its modes, the marks, the band.

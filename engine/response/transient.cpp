@@ -48,9 +48,10 @@ struct scanner {
         if (!r.tp) {
             r.tp = t;
             r.y_tp = v;
-        }
-        if (v - 1 > r.overshoot) {
             r.overshoot = v - 1;
+        }
+        if (v - 1 > r.overshoot_max) {
+            r.overshoot_max = v - 1;
             r.t_max = t;
         }
     }

@@ -21,7 +21,8 @@ struct transient_times {
     std::optional<double> t10, t90, t100; ///< first y >= 0.1, 0.9, 1
     std::optional<double> tp;             ///< first peak above the final value
     double y_tp = 0;                      ///< y(tp)
-    double overshoot = 0;                 ///< largest y - 1 (0 when y never exceeds 1): Mp
+    double overshoot = 0;                 ///< y(tp) - 1, the course's Mp (0 without a peak)
+    double overshoot_max = 0;             ///< the largest y - 1 over all peaks (>= overshoot)
     std::optional<double> t_max;          ///< where the largest overshoot is
     double ts = 0;                        ///< last entry into |y - 1| <= band
     double t_end = 0;                     ///< the scan ended here

@@ -96,6 +96,18 @@ for e in env:
           f"envelope {e['name']}")
     check(all(abs(c_step(t) - 1) <= abs(y - 1) + 1e-12 for t, y in e["points"]), "c(t) inside its envelope")
 
+# --- issue 14.4: tp with Mp of the first peak; the largest, later peak marked as Mp_max -------------
+jm = run_json("plot", "step", "(s^2+5*s+5)/(s^4+33/20*s^3+5*s^2+13/2*s+2)", "-o", os.path.join(tmp, "peaks.svg"))
+fv = 5 / 2
+tp4, tmax4 = markers(jm, "tp"), markers(jm, "tmax")
+check(len(tp4) == 1 and len(tmax4) == 1, f"both peaks marked: {tp4} {tmax4}")
+if tp4 and tmax4:
+    check(close(tp4[0]["Mp_value"], tp4[0]["c_value"] / fv - 1, 1e-12) and tp4[0]["t_value"] < 5.2,
+          f"Mp on the tp marker is the first peak's: {tp4[0]}")
+    check(close(tmax4[0]["Mp_max_value"], tmax4[0]["c_value"] / fv - 1, 1e-12) and tmax4[0]["t_value"] > 8
+          and tmax4[0]["Mp_max_value"] > tp4[0]["Mp_value"], f"the largest peak: {tmax4[0]}")
+    check("Mp,max = 7.513%" in tmax4[0]["label"] and "Mp = 2.479%" in tp4[0]["label"], f"labels {tp4[0]['label']} {tmax4[0]['label']}")
+
 # --- the zeta family: one curve per value, peaks at pi/sqrt(1 - zeta^2) --------------------------
 jf = run_json("plot", "step", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--subs", "wn=1", "--family", "zeta=0.1,0.2,...,1")
 curves = [c for c in jf["curves"] if c.get("role") == "response"]

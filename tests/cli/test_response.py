@@ -1,6 +1,7 @@
 """CLI tests of response, specs and sserror: JSON fields with the right mathematics (checked
 with SymPy), the sampled CSV against the closed form, exit statuses and error lines, round
 trips of the time functions through SymPy and sdomain's own parser, and the derivation."""
+import cmath
 import math
 
 import sympy as sp
@@ -138,6 +139,46 @@ check(code == 0 and out.index("Compare with the standard form") < out.index("The
 for fmt in ("latex", "markdown"):
     code, out, err = run("specs", "4/(s^2+2*s+4)", "--format", fmt, "--steps")
     check(code == 0 and "\\omega_d" in out, f"specs as {fmt}")
+
+# --- issue 14.4: tp and Mp describe the same peak ------------------------------------------
+# The step response computed independently: poles by SymPy's nroots, residues of G(s)/s,
+# every local maximum above the final value refined by Newton on c'(t) = 0.
+def step_peaks(num, den, t_end, dt=1e-3):
+    n, d = sp.Poly(sym(num), S), sp.Poly(sym(den), S)
+    final = float(n.eval(0) / d.eval(0))
+    dd = d.diff(S)
+    modes = [(complex(n.eval(p) / (p * dd.eval(p))), complex(p)) for p in d.nroots(n=30)]
+    c = lambda t: final + sum(r * cmath.exp(p * t) for r, p in modes).real
+    dc = lambda t: sum(r * p * cmath.exp(p * t) for r, p in modes).real
+    ddc = lambda t: sum(r * p * p * cmath.exp(p * t) for r, p in modes).real
+    peaks = []
+    k = 1
+    while k * dt < t_end:
+        if dc((k - 1) * dt) > 0 >= dc(k * dt):
+            t = k * dt
+            for _ in range(30):
+                t -= dc(t) / ddc(t)
+            if c(t) > final:
+                peaks.append((t, c(t) / final - 1))
+        k += 1
+    return peaks
+
+
+G_NUM, G_DEN = "s^2+5*s+5", "s^4+1.65*s^3+5*s^2+6.5*s+2"
+peaks = step_peaks(G_NUM, G_DEN.replace("1.65", "33/20").replace("6.5", "13/2"), 40)
+first, largest = peaks[0], max(peaks, key=lambda p: p[1])
+j = run_json("specs", f"({G_NUM})/({G_DEN})", "--verify")
+check(abs(j["tp"]["value"] - first[0]) < 1e-8 and abs(j["Mp"]["value"] - first[1]) < 1e-10,
+      f"specs: tp {j['tp']} and Mp {j['Mp']} of the first peak {first}")
+check(j["Mp_max"] is not None and abs(j["Mp_max"]["value"] - largest[1]) < 1e-10
+      and abs(j["t_max"]["value"] - largest[0]) < 1e-8 and largest[0] > first[0] + 1,
+      f"specs: Mp_max {j['Mp_max']} at t_max {j['t_max']}, want the largest peak {largest}")
+check(abs(j["Mp"]["percent"] - 100 * first[1]) < 1e-8 and j["verified"] is True, f"specs Mp percent {j['Mp']}")
+code, out, err = run("specs", f"({G_NUM})/({G_DEN})")
+check(code == 0 and "Mp (at tp)" in out and "Mp_max (at t_max)" in out and "t_max (largest peak)" in out,
+      f"specs text, both peaks {out}")
+j = run_json("specs", "4/(s^2+2*s+4)")
+check(j["Mp_max"] is None and j["t_max"] is None, f"second order: the first peak is the largest {j['Mp_max']}")
 
 # --- sserror ------------------------------------------------------------------------------
 j = run_json("sserror", "K/(s*(T1*s+1))", "--assume", "K>0", "--assume", "T1>0")

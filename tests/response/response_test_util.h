@@ -55,11 +55,12 @@ inline double to_double(const GiNaC::ex& e) {
 /// The specs read off an independent simulation: the step response of N(s)/D(s) (numeric
 /// coefficients, highest power first, D monic after scaling) in controllable canonical
 /// form, integrated by classical Runge-Kutta with a fixed fine step; levels by linear
-/// interpolation between samples, the peak by a parabola through three samples.
+/// interpolation between samples, the peak by a parabola through three samples. Mp is the
+/// overshoot at the first peak tp, Mp_max the largest one (at t_max).
 struct simulated_specs {
     double final_value = 0;
-    std::optional<double> td, t10, t90, t100, tp;
-    double Mp = 0, ts = 0;
+    std::optional<double> td, t10, t90, t100, tp, t_max;
+    double Mp = 0, Mp_max = 0, ts = 0;
 };
 
 inline simulated_specs simulate_step(std::vector<double> num, std::vector<double> den, double h,
@@ -109,16 +110,22 @@ inline simulated_specs simulate_step(std::vector<double> num, std::vector<double
         t = h * (k + d);
         v = y0 - 0.25 * (ym - yp) * d;
     };
-    if (y[0] > 1 && y[1] <= y[0]) {
-        s.tp = 0.0;
-        s.Mp = y[0] - 1;
-    }
+    auto peak = [&](double t, double v) {
+        if (!s.tp) {
+            s.tp = t;
+            s.Mp = v - 1;
+        }
+        if (v - 1 > s.Mp_max) {
+            s.Mp_max = v - 1;
+            s.t_max = t;
+        }
+    };
+    if (y[0] > 1 && y[1] <= y[0]) peak(0.0, y[0]);
     for (long k = 1; k < steps; ++k)
         if (y[k] > y[k - 1] && y[k] >= y[k + 1] && y[k] > 1) {
             double t, v;
             vertex(k, t, v);
-            if (!s.tp) s.tp = t;
-            s.Mp = std::max(s.Mp, v - 1);
+            peak(t, v);
         }
     long last = -1;
     for (long k = 0; k <= steps; ++k)

@@ -41,7 +41,13 @@ void against_simulation(const std::string& G, double h, double t_end, int band =
     CHECK(r.tp.value.has_value() == s.tp.has_value());
     if (r.tp.value && s.tp) CHECK(rt::close(*r.tp.value, *s.tp, tol));
     REQUIRE(r.Mp.value);
-    CHECK(rt::close(*r.Mp.value, s.Mp, tol));
+    CHECK(rt::close(*r.Mp.value, s.Mp, tol)); // at the first peak
+    // the largest overshoot is reported apart exactly when a later peak is higher
+    CHECK(r.Mp_max.has_value() == (s.t_max && s.tp && *s.t_max > *s.tp + 1e-2));
+    if (r.Mp_max && s.t_max) {
+        CHECK(rt::close(*r.Mp_max, s.Mp_max, tol));
+        CHECK(rt::close(*r.t_max, *s.t_max, tol));
+    }
     REQUIRE(r.ts.value);
     CHECK(rt::close(*r.ts.value, s.ts, tol));
     CHECK(rt::close(r.final_value_number, s.final_value, 1e-12));
@@ -193,7 +199,7 @@ TEST_CASE("response: specs refuse unstable, marginal, improper and zero-gain sys
     CHECK_THROWS_AS(specs("K/(s^3+2*s^2+3*s+K)", ctx), unsupported_error); // order 3, symbolic
 }
 
-TEST_CASE("response: the overshoot is the largest one, even when it is not the first peak") {
+TEST_CASE("response: Mp is the overshoot at the first peak tp; a later, larger one is Mp_max") {
     // c(0+) = 1.05 falling (the first peak is at t = 0), then a slow oscillation that goes
     // higher
     core::context ctx;
@@ -201,11 +207,58 @@ TEST_CASE("response: the overshoot is the largest one, even when it is not the f
     REQUIRE(r.tp.value);
     CHECK(*r.tp.value == 0);
     CHECK(r.times.y_tp == doctest::Approx(1.05));
-    REQUIRE(r.times.t_max);
-    CHECK(*r.times.t_max > 4);
+    REQUIRE(r.Mp.value);
+    CHECK(*r.Mp.value == doctest::Approx(0.05)); // Mp at tp = 0
+    REQUIRE(r.Mp_max);
+    REQUIRE(r.t_max);
+    CHECK(*r.t_max > 4);
     rt::simulated_specs s =
         rt::simulate_step(coefficients(r.tf.g.num), coefficients(r.tf.g.den), 1e-3, 80, 0.02);
     CHECK(rt::close(*r.Mp.value, s.Mp, 1e-4));
-    CHECK(r.Mp.value > 0.1);
+    CHECK(rt::close(*r.Mp_max, s.Mp_max, 1e-4));
+    CHECK(rt::close(*r.t_max, *s.t_max, 1e-4));
+    CHECK(*r.Mp_max > 0.1);
     CHECK(rt::close(*r.ts.value, s.ts, 1e-4));
+    CHECK(response::verify_specs(r).passed);
+}
+
+TEST_CASE("response: tp and Mp describe the same peak (issue 14.4)") {
+    // (s^2+5s+5)/(s^4+1.65s^3+5s^2+6.5s+2): first peak at 5.107 s, the largest overshoot
+    // (7.51 %) at the second, 8.084 s. tp and Mp are the first peak's, Mp_max/t_max the other.
+    core::context ctx;
+    auto r = specs("(s^2+5*s+5)/(s^4+33/20*s^3+5*s^2+13/2*s+2)", ctx);
+    rt::simulated_specs s =
+        rt::simulate_step(coefficients(r.tf.g.num), coefficients(r.tf.g.den), 1e-3, 120, 0.02);
+    REQUIRE(r.tp.value);
+    REQUIRE(s.tp);
+    CHECK(rt::close(*r.tp.value, *s.tp, 1e-4));
+    CHECK(*r.tp.value == doctest::Approx(5.107).epsilon(1e-3));
+    REQUIRE(r.Mp.value);
+    CHECK(rt::close(*r.Mp.value, s.Mp, 1e-4));
+    // the response at tp is 1 + Mp of the final value
+    {
+        response::mode_sum y = response::mode_sum(r.modes, 1 / r.final_value_number).undelayed();
+        CHECK(y.value(*r.tp.value) - 1 == doctest::Approx(*r.Mp.value).epsilon(1e-12));
+    }
+    CHECK(*r.Mp.value < 0.0751);
+    REQUIRE(r.Mp_max);
+    REQUIRE(r.t_max);
+    CHECK(rt::close(*r.Mp_max, s.Mp_max, 1e-4));
+    CHECK(rt::close(*r.t_max, *s.t_max, 1e-4));
+    CHECK(*r.Mp_max == doctest::Approx(0.0751298917).epsilon(1e-8));
+    CHECK(*r.t_max == doctest::Approx(8.0839238012).epsilon(1e-8));
+    // the plot marks both peaks
+    bool tp_mark = false, tmax_mark = false;
+    for (const auto& m : r.marks) {
+        if (m.name == "tp") tp_mark = m.t == doctest::Approx(*r.tp.value);
+        if (m.name == "tmax") tmax_mark = m.t == doctest::Approx(*r.t_max);
+    }
+    CHECK(tp_mark);
+    CHECK(tmax_mark);
+    CHECK(response::verify_specs(r).passed);
+    // a second-order system: the first peak is the largest, no Mp_max
+    core::context c2;
+    auto q = specs("4/(s^2+2*s+4)", c2);
+    CHECK_FALSE(q.Mp_max);
+    CHECK_FALSE(q.t_max);
 }
