@@ -25,9 +25,11 @@ const bool registered = register_command({
     "roots",
     "roots of a polynomial in s with multiplicities (exact where possible)",
     "roots POLY",
-    "Factors over the rationals: linear and quadratic factors (and biquadratics) give\n"
-    "exact roots in radicals; other irreducible factors are solved numerically\n"
-    "(companion-matrix eigenvalues polished to 30 digits) and marked exact: false.\n"
+    "Factors over the rationals: linear and quadratic factors, binomials a*s^n + c and\n"
+    "biquadratics a*s^4 + b*s^2 + c (also with parameters) give exact roots in radicals; when\n"
+    "the sign of -c/a is open, the principal roots and the real form for each sign (cases).\n"
+    "Other irreducible factors are solved numerically (companion-matrix eigenvalues polished\n"
+    "to 30 digits, exact: false), or, with parameters, kept as the factor (no closed form).\n"
     "example: sdomain roots \"s^5+s+1\"",
     {},
     1,

@@ -12,7 +12,6 @@
 #include "core/sign.h"
 
 #include <algorithm>
-#include <optional>
 
 #include <cln/rational.h>
 #include <cln/real.h>
@@ -99,7 +98,155 @@ ex split_s_content(const ex& e, const ex& s, ex& content) {
     return GiNaC::normal(x / c);
 }
 
+// A parametric biquadratic a*s^4 + b*s^2 + c: s^2 = u from the quadratic in u = s^2, then
+// s = +-sqrt(u) (the sign of each square root does not matter in a +- pair).
+std::vector<ex> parametric_biquadratic_roots(const ex& a, const ex& b, const ex& c,
+                                             const context& ctx) {
+    std::vector<ex> out;
+    for (const ex& u : quadratic_roots(a, b, c, ctx)) {
+        ex r = sqrt_simplified(u, ctx, /*up_to_sign=*/true);
+        out.push_back(r);
+        out.push_back(GiNaC::expand(-r));
+    }
+    return out;
+}
+
+// The n-th roots rho*e^(j pi m/n) of rho^n (even m) or of -rho^n (odd m), for m = 2k + odd,
+// k = 0..n-1, with the angle taken in (-pi, pi]: the real roots first, then conjugate
+// pairs by increasing angle (upper one first).
+std::vector<ex> nth_roots(const ex& rho, int n, bool odd) {
+    std::vector<int> ms;
+    for (int k = 0; k < n; ++k) {
+        int m = 2 * k + (odd ? 1 : 0);
+        ms.push_back(m > n ? m - 2 * n : m);
+    }
+    auto real = [&](int m) { return m == 0 || m == n; };
+    std::stable_sort(ms.begin(), ms.end(), [&](int x, int y) {
+        if (real(x) != real(y)) return real(x);
+        if (std::abs(x) != std::abs(y)) return std::abs(x) < std::abs(y);
+        return x > y;
+    });
+    std::vector<ex> out;
+    for (int m : ms) {
+        ex angle = GiNaC::Pi * numeric(m, n);
+        // rho e^(j angle) in real and imaginary parts, as the other roots are written
+        out.push_back(GiNaC::expand(rho * (GiNaC::cos(angle) + GiNaC::I * GiNaC::sin(angle))));
+    }
+    return out;
+}
+
+// "E > 0" / "E < 0" for the open part E of w (w = mu*E*(factors of known sign)), solved for
+// a parameter when E is linear in it with a numeric coefficient ("k > 0", "q < 2").
+root_case sign_case(const ex& w, int sign, const context& ctx) {
+    sign_decision d = decide_sign(w, ctx);
+    ex E = GiNaC::expand(d.reduced);
+    int sg = sign * d.mu;
+    for (const auto& p : ctx.parameters_in(E)) {
+        if (!E.is_polynomial(p) || E.degree(p) != 1 || !is_a<numeric>(E.coeff(p, 1))) continue;
+        ex c1 = E.coeff(p, 1), v = GiNaC::normal(-E.coeff(p, 0) / c1);
+        int sp = ex_to<numeric>(c1).is_negative() ? -sg : sg;
+        const char* rel = sp > 0 ? " > " : " < ";
+        return {to_text(p) + rel + to_text(v), to_latex(p) + rel + to_latex(v), {}};
+    }
+    const char* rel = sg > 0 ? " > " : " < ";
+    return {to_text(E) + rel + "0", to_latex(E) + rel + "0", {}};
+}
+
+// A binomial factor: every coefficient between the leading and the constant one is zero.
+bool is_binomial(const poly& g) {
+    for (int k = 1; k < g.degree(); ++k)
+        if (!g.coeff(k).is_zero()) return false;
+    return !g.coeff(0).is_zero();
+}
+
+// Numeric roots of a factor whose coefficients are real constants such as pi: from
+// 45-digit rational approximations of the coefficients (false: a coefficient is not real).
+bool constant_coefficient_roots(const poly& gp, std::vector<ex>& values) {
+    int deg = gp.degree();
+    std::vector<numeric> c;
+    numeric scale = GiNaC::pow(numeric(10), numeric(45));
+    {
+        digits_guard digits(60);
+        for (int k = 0; k <= deg; ++k) {
+            ex v = GiNaC::evalf(gp.coeff(k) * scale);
+            if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) return false;
+            // the float's exact rational value
+            c.push_back(numeric(cln::rational(cln::the<cln::cl_R>(ex_to<numeric>(v).to_cl_N()))) /
+                        scale);
+        }
+    }
+    numeric_roots nr = solve_numeric(squarefree_part(qpoly(c)), 30);
+    for (const auto& z : nr.roots) values.push_back(z);
+    return true;
+}
+
+// The roots of one irreducible factor, by the first method that applies: linear,
+// quadratic, biquadratic over Q, binomial (any coefficients), parametric biquadratic;
+// numeric for numeric coefficients; otherwise unsolved (pf.solved false).
+std::vector<ex> solve_factor(const poly& gp, poly_factor& pf, const context& ctx) {
+    int deg = gp.degree();
+    bool biquad = deg == 4 && gp.coeff(1).is_zero() && gp.coeff(3).is_zero();
+    if (deg == 1) {
+        pf.method = "linear";
+        return {GiNaC::normal(-gp.coeff(0) / gp.coeff(1))};
+    }
+    if (deg == 2) {
+        pf.method = "quadratic";
+        return quadratic_roots(gp.coeff(2), gp.coeff(1), gp.coeff(0), ctx);
+    }
+    if (biquad && gp.is_rational()) {
+        pf.method = "biquadratic";
+        qpoly q = qpoly::from_poly(gp);
+        return biquadratic_roots(q.coeff(4), q.coeff(2), q.coeff(0), ctx);
+    }
+    if (is_binomial(gp)) {
+        pf.method = "binomial";
+        return binomial_roots(gp.coeff(deg), gp.coeff(0), deg, ctx, &pf.cases);
+    }
+    if (biquad) {
+        pf.method = "biquadratic";
+        return parametric_biquadratic_roots(gp.coeff(4), gp.coeff(2), gp.coeff(0), ctx);
+    }
+    std::vector<ex> values;
+    pf.method = "numeric";
+    pf.exact = false;
+    if (gp.is_rational()) {
+        numeric_roots nr = solve_numeric(qpoly::from_poly(gp), 30);
+        for (const auto& z : nr.roots) values.push_back(z);
+        return values;
+    }
+    bool constants = std::none_of(gp.coeffs().begin(), gp.coeffs().end(),
+                                  [](const ex& c) { return has_symbol(c); });
+    if (constants && constant_coefficient_roots(gp, values)) return values;
+    pf.method = "none";
+    pf.exact = true;
+    pf.solved = false;
+    return {};
+}
+
 } // namespace
+
+std::vector<ex> binomial_roots(const ex& a, const ex& c, int n, const context& ctx,
+                               std::vector<root_case>* cases) {
+    ex w = GiNaC::normal(-c / a);
+    sign sg = sign_of(w, ctx);
+    ex inv = numeric(1, n);
+    if (sg == sign::positive || sg == sign::nonnegative || sg == sign::zero)
+        return nth_roots(GiNaC::pow(w, inv), n, false);
+    if (sg == sign::negative || sg == sign::nonpositive)
+        return nth_roots(GiNaC::pow(GiNaC::normal(-w), inv), n, true);
+    // open sign (or a complex w): the principal n-th root times the n-th roots of unity
+    // holds for every w; the real forms by sign only make sense for a real w
+    bool real = GiNaC::normal(w.imag_part()).is_zero();
+    if (cases && real) {
+        root_case pos = sign_case(w, 1, ctx), neg = sign_case(w, -1, ctx);
+        pos.values = nth_roots(GiNaC::pow(w, inv), n, false);
+        neg.values = nth_roots(GiNaC::pow(GiNaC::normal(-w), inv), n, true);
+        cases->push_back(pos);
+        cases->push_back(neg);
+    }
+    return nth_roots(GiNaC::pow(w, inv), n, false);
+}
 
 root_set find_roots(const poly& p, const context& ctx) {
     if (p.is_zero()) throw input_error("the zero polynomial has no isolated roots");
@@ -146,59 +293,15 @@ root_set find_roots(const poly& p, const context& ctx) {
         pf.multiplicity = m;
         pf.degree = deg;
         int idx = static_cast<int>(rs.factors.size());
-        std::vector<ex> values;
-        bool exact = true, solved = true;
-        poly gp = poly::from_expr(g, s);
-        if (deg == 1) {
-            values.push_back(GiNaC::normal(-gp.coeff(0) / gp.coeff(1)));
-        } else if (deg == 2) {
-            values = quadratic_roots(gp.coeff(2), gp.coeff(1), gp.coeff(0), ctx);
-        } else if (gp.is_rational()) {
-            qpoly q = qpoly::from_poly(gp);
-            bool biquad = deg == 4 && q.coeff(1).is_zero() && q.coeff(3).is_zero();
-            if (biquad) {
-                values = biquadratic_roots(q.coeff(4), q.coeff(2), q.coeff(0), ctx);
-            } else {
-                numeric_roots nr = solve_numeric(q, 30);
-                for (const auto& z : nr.roots) values.push_back(z);
-                exact = false;
-                rs.exact = false;
-            }
-        } else if (!std::any_of(gp.coeffs().begin(), gp.coeffs().end(), [](const ex& c) { return has_symbol(c); })) {
-            // Real constants such as pi: numeric roots from 45-digit rational approximations.
-            std::vector<numeric> c;
-            numeric scale = GiNaC::pow(numeric(10), numeric(45));
-            std::optional<digits_guard> digits(std::in_place, 60);
-            for (int k = 0; k <= deg; ++k) {
-                ex v = GiNaC::evalf(gp.coeff(k) * scale);
-                if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
-                    solved = false;
-                    break;
-                }
-                // the float's exact rational value
-                c.push_back(numeric(cln::rational(cln::the<cln::cl_R>(ex_to<numeric>(v).to_cl_N()))) / scale);
-            }
-            digits.reset();
-            if (solved) {
-                numeric_roots nr = solve_numeric(squarefree_part(qpoly(c)), 30);
-                for (const auto& z : nr.roots) values.push_back(z);
-                exact = false;
-                rs.exact = false;
-            } else {
-                rs.complete = false;
-            }
-        } else {
-            solved = false;
-            rs.complete = false;
-        }
-        pf.solved = solved;
-        pf.exact = exact;
+        std::vector<ex> values = solve_factor(poly::from_expr(g, s), pf, ctx);
+        if (!pf.exact) rs.exact = false;
+        if (!pf.solved) rs.complete = false;
         rs.factors.push_back(pf);
         for (const auto& v : values) {
             root r;
             r.value = v;
             r.multiplicity = m;
-            r.exact = exact;
+            r.exact = pf.exact;
             r.factor = idx;
             r.has_approx = approx_of(v, r.approx);
             rs.roots.push_back(r);
@@ -217,6 +320,51 @@ root_set find_roots(const poly& p, const context& ctx) {
     return rs;
 }
 
+namespace {
+
+const char* method_prose(const poly_factor& f) {
+    if (f.method == "linear") return "Linear factor.";
+    if (f.method == "quadratic") return "Quadratic formula.";
+    if (f.method == "biquadratic")
+        return "Biquadratic: a quadratic in u = s^2, then s = +-sqrt(u).";
+    if (f.method == "binomial")
+        return f.cases.empty()
+                   ? "Binomial a s^n + c: s^n = -c/a, so s = (-c/a)^(1/n) e^(j 2 pi m/n) "
+                     "(or (c/a)^(1/n) e^(j pi (2m + 1)/n) when -c/a < 0), m = 0..n-1."
+                   : "Binomial a s^n + c: s = (-c/a)^(1/n) e^(j 2 pi m/n), m = 0..n-1, "
+                     "with the principal n-th root (right for either sign of -c/a); "
+                     "the real forms depend on the sign of -c/a.";
+    if (f.method == "numeric")
+        return "Companion-matrix eigenvalues, polished by Newton's method to 30 digits.";
+    return "No closed form for this factor with symbolic coefficients: its roots are kept as "
+           "the roots of the factor.";
+}
+
+math_line root_line(const ex& v, int multiplicity) {
+    math_line lr;
+    lr.note("s", "s").eq() << v;
+    if (multiplicity > 1)
+        lr.note("  (multiplicity " + std::to_string(multiplicity) + ")",
+                "\\quad(\\text{multiplicity } " + std::to_string(multiplicity) + ")");
+    return lr;
+}
+
+// The derivation step of factor i: its method, roots and sign cases.
+void factor_step(roots_result& r, int i) {
+    const poly_factor& f = r.roots.factors[static_cast<size_t>(i)];
+    step& fs = r.steps.add("Roots of " + to_text(f.expr), method_prose(f));
+    for (const auto& rt : r.roots.roots)
+        if (rt.factor == i) fs.math.push_back(root_line(rt.value, rt.multiplicity));
+    for (const auto& c : f.cases) {
+        math_line h;
+        h.note("if " + c.condition + ":", "\\text{if } " + c.condition_latex + ":");
+        fs.math.push_back(h);
+        for (const auto& v : c.values) fs.math.push_back(root_line(v, f.multiplicity));
+    }
+}
+
+} // namespace
+
 roots_result analyze_roots(const ex& e, const context& ctx) {
     roots_result r;
     const ex& s = ctx.s();
@@ -230,28 +378,20 @@ roots_result analyze_roots(const ex& e, const context& ctx) {
     if (r.p.degree() == 0) r.notes.push_back("a non-zero constant has no roots");
     r.roots = find_roots(r.p, ctx);
     step& st = r.steps.add("Factor over the rationals",
-                           "Linear and quadratic factors give exact roots; higher irreducible "
-                           "factors are solved numerically.");
+                           "Linear and quadratic factors, binomials a s^n + c and biquadratics "
+                           "a s^4 + b s^2 + c give exact roots; higher irreducible factors are "
+                           "solved numerically.");
     math_line l;
     l << r.p.to_expr(s);
     l.eq() << factor_or_self(r.p.to_expr(s));
     st.math.push_back(l);
-    for (const auto& f : r.roots.factors) {
-        step& fs = r.steps.add("Roots of " + to_text(f.expr),
-                               !f.solved ? "No closed form for this factor with symbolic coefficients."
-                               : f.exact ? (f.degree == 2 ? "Quadratic formula." : f.degree == 1 ? "Linear factor." : "Biquadratic: a quadratic in s^2.")
-                                         : "Companion-matrix eigenvalues, polished by Newton's method to 30 digits.");
-        for (const auto& rt : r.roots.roots) {
-            if (&r.roots.factors[rt.factor] != &f) continue;
-            math_line lr;
-            lr.note("s", "s").eq() << rt.value;
-            if (rt.multiplicity > 1) lr.note("  (multiplicity " + std::to_string(rt.multiplicity) + ")",
-                                             "\\quad(\\text{multiplicity } " + std::to_string(rt.multiplicity) + ")");
-            fs.math.push_back(lr);
-        }
-    }
+    for (size_t i = 0; i < r.roots.factors.size(); ++i) factor_step(r, static_cast<int>(i));
     if (!r.roots.exact) r.notes.push_back("some roots are numeric (exact: false); their factor is kept exactly");
-    if (!r.roots.complete) r.notes.push_back("some factors of degree >= 3 with symbolic coefficients have no closed-form roots");
+    for (const auto& f : r.roots.factors)
+        if (!f.solved)
+            r.notes.push_back("no closed form: the roots of " + to_text(f.expr) + " (degree " +
+                              std::to_string(f.degree) +
+                              ", symbolic coefficients) are kept as that factor");
     return r;
 }
 

@@ -151,3 +151,131 @@ TEST_CASE("regression: factoring_is_cheap bounds total degree and terms, not per
     CHECK(sdomain::core::factoring_is_cheap(GiNaC::pow(a + b + c, 4)));
     CHECK(sdomain::core::factoring_is_cheap(GiNaC::pow(a, 100) + 1)); // one symbol
 }
+
+namespace {
+
+// The roots of p (an expression in s and the parameters) at numeric parameter values, by
+// the engine's independent numeric solver (companion matrix, polished).
+std::vector<std::complex<double>> numeric_roots_at(const ex& p, const GiNaC::exmap& at,
+                                                   const context& ctx) {
+    ex q = GiNaC::expand(p.subs(at));
+    std::vector<std::complex<double>> out;
+    for (const auto& z : solve_numeric(qpoly::from_expr(q, ctx.s()), 30).roots)
+        out.push_back(to_complex(GiNaC::ex_to<GiNaC::numeric>(z)));
+    return out;
+}
+
+// Each value (evaluated at `at`) matches a distinct numeric root (a multiset comparison).
+bool same_roots(const std::vector<ex>& values, int multiplicity, const ex& p,
+                const GiNaC::exmap& at, const context& ctx) {
+    std::vector<std::complex<double>> want = numeric_roots_at(p, at, ctx);
+    std::vector<std::complex<double>> got;
+    for (const auto& v : values) {
+        ex z = GiNaC::evalf(v.subs(at));
+        if (!GiNaC::is_a<GiNaC::numeric>(z)) return false;
+        for (int k = 0; k < multiplicity; ++k)
+            got.push_back(to_complex(GiNaC::ex_to<GiNaC::numeric>(z)));
+    }
+    if (got.size() != want.size()) return false;
+    for (const auto& g : got) {
+        auto it = std::min_element(want.begin(), want.end(), [&](const auto& a, const auto& b) {
+            return std::abs(a - g) < std::abs(b - g);
+        });
+        if (it == want.end() || std::abs(*it - g) > 1e-9 * std::max(1.0, std::abs(g))) return false;
+        want.erase(it);
+    }
+    return true;
+}
+
+// "LHS > RHS" or "LHS < RHS" at numeric parameter values.
+bool condition_holds(const std::string& cond, const GiNaC::exmap& at, context& ctx) {
+    bool greater = cond.find(" > ") != std::string::npos;
+    size_t k = cond.find(greater ? " > " : " < ");
+    REQUIRE(k != std::string::npos);
+    ex lhs = parse(cond.substr(0, k), ctx).value, rhs = parse(cond.substr(k + 3), ctx).value;
+    double d = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf((lhs - rhs).subs(at))).to_double();
+    return greater ? d > 0 : d < 0;
+}
+
+} // namespace
+
+TEST_CASE("regression: binomials with parametric coefficients have their roots (issue 14.5)") {
+    // s^4 - k, s^3 - k, 7 s^3 + q, r - a1 s^3 gave no roots at all ("poles": [])
+    for (const char* text : {"s^4-k", "s^3-k", "7*s^3+q", "r-a1*s^3", "2*k*s^5+3"}) {
+        context ctx;
+        ex p = parse(text, ctx).value;
+        root_set rs = find_roots(poly::from_expr(p, ctx.s()), ctx);
+        INFO(text);
+        CHECK(rs.complete);
+        CHECK(rs.exact);
+        REQUIRE(rs.factors.size() == 1);
+        const poly_factor& f = rs.factors[0];
+        CHECK(f.method == "binomial");
+        CHECK(rs.count() == f.degree);
+        // the sign of -c/a is open: the principal form, and the real forms for each sign
+        REQUIRE(f.cases.size() == 2);
+        std::vector<ex> params = ctx.parameters_in(p);
+        const int samples[4][2] = {{17, 3}, {-6, 5}, {23, -7}, {-31, -2}};
+        for (const auto& sample : samples) {
+            GiNaC::exmap at;
+            for (size_t i = 0; i < params.size(); ++i)
+                at[params[i]] = GiNaC::numeric(sample[i], 10);
+            CHECK(same_roots(rs.values_with_multiplicity(), 1, p, at, ctx));
+            // the case whose condition holds at this point gives the same roots
+            int held = 0;
+            for (const auto& c : f.cases)
+                if (condition_holds(c.condition, at, ctx)) {
+                    ++held;
+                    CHECK(same_roots(c.values, f.multiplicity, p, at, ctx));
+                }
+            CHECK(held == 1);
+        }
+    }
+}
+
+TEST_CASE("regression: a binomial whose sign is assumed has the real form and no cases") {
+    context ctx;
+    add_assumption(ctx, "k>0");
+    auto r = roots_of("s^4-k", ctx);
+    REQUIRE(r.factors.size() == 1);
+    CHECK(r.factors[0].cases.empty());
+    CHECK(texts(r) == std::vector<std::string>{"k^(1/4)", "-k^(1/4)", "I*k^(1/4)", "-I*k^(1/4)"});
+    context c2;
+    add_assumption(c2, "k>0");
+    auto n = roots_of("s^3+k", c2); // s^3 = -k < 0: the real root -k^(1/3)
+    CHECK(n.factors[0].cases.empty());
+    CHECK(texts(n)[0] == "-k^(1/3)");
+    // rational binomials are exact too (were numeric): s^3 - 2
+    context c3;
+    auto q = roots_of("s^3-2", c3);
+    CHECK(q.exact);
+    CHECK(q.factors[0].method == "binomial");
+    ex p = parse("s^3-2", c3).value;
+    CHECK(same_roots(q.values_with_multiplicity(), 1, p, {}, c3));
+}
+
+TEST_CASE("regression: parametric biquadratics by the quadratic in s^2 (issue 14.5)") {
+    context ctx;
+    ex p = parse("s^4+a*s^2+b", ctx).value;
+    root_set rs = find_roots(poly::from_expr(p, ctx.s()), ctx);
+    REQUIRE(rs.factors.size() == 1);
+    CHECK(rs.factors[0].method == "biquadratic");
+    CHECK(rs.complete);
+    CHECK(rs.count() == 4);
+    ex a = *ctx.find("a"), b = *ctx.find("b");
+    // real and complex u = s^2 (a^2 - 4b of both signs), b of both signs
+    for (auto [av, bv] :
+         std::vector<std::pair<int, int>>{{3, 1}, {1, 3}, {-3, 1}, {2, -5}, {-1, -2}})
+        CHECK(same_roots(rs.values_with_multiplicity(), 1, p, {{a, av}, {b, bv}}, ctx));
+}
+
+TEST_CASE("regression: a factor without a closed form is kept, never dropped (issue 14.5)") {
+    context ctx;
+    auto r = roots_of("(s+1)*(s^3+a*s+1)", ctx);
+    CHECK_FALSE(r.complete);
+    REQUIRE(r.factors.size() == 2);
+    CHECK(r.factors[1].method == "none");
+    CHECK_FALSE(r.factors[1].solved);
+    CHECK(to_text(r.factors[1].expr) == "s^3 + a*s + 1");
+    CHECK(texts(r) == std::vector<std::string>{"-1"});
+}
