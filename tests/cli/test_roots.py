@@ -45,12 +45,6 @@ def holds(condition, point):
     return d > 0 if rel == ">" else d < 0
 
 
-# The printer wraps a fraction base of a power ((a/b)^(1/3)) since issue 14 item 1; where it
-# does not yet, a root such as (r/a1)^(1/3) cannot be read back and that check waits for it.
-probe = run_json("tf", "(a/b)^(1/3)")["numerator"]
-a_, b_ = sp.Symbol("a", real=True), sp.Symbol("b", real=True)
-wraps_fractions = sp.simplify(sym(probe) - (a_ / b_) ** sp.Rational(1, 3)) == 0
-
 POINTS = [(17, 3), (-6, 5), (23, -7), (-31, -2)]  # tenths, for up to two parameters
 
 # (command, expression, which list, the polynomial it solves)
@@ -69,10 +63,6 @@ for expr, key, poly in QUOTED:
     cases = j[f"{key}_cases"]
     check(len(cases) == 2, f"tf {expr}: two sign cases {cases}")
     params = sorted(str(x) for x in sym(poly).free_symbols if x != S)
-    # the root's radicand -c/a: a product or quotient of parameters needs the wrapped base
-    if not wraps_fractions and len(params) > 1:
-        print(f"SKIP tf {expr}: {roots[0]} needs the printer of issue 14 item 1 to read back")
-        continue
     for pt in POINTS:
         point = {sp.Symbol(n, real=True): sp.Rational(v, 10) for n, v in zip(params, pt)}
         want = numeric_roots(poly, point)
