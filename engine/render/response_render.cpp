@@ -551,7 +551,8 @@ json ess_json(const response::error_constants& c) {
 }
 
 void constants_json(json& j, const response::error_constants& c) {
-    put_expr(j, "open_loop", c.open_loop);
+    j["open_loop"] = core::fraction_text(c.open_loop_num, c.open_loop_den);
+    j["open_loop_latex"] = core::fraction_latex(c.open_loop_num, c.open_loop_den);
     j["type"] = c.type;
     j["Kp"] = limit_json(c.Kp);
     j["Kv"] = limit_json(c.Kv);
@@ -600,8 +601,8 @@ table two_errors_table(const response::sserror_result& r, bool holds) {
                       : "Steady-state errors if the loop were stable (it is not)";
     t.header = {"", "actuating error E = R - H*C (course)", "output error r - c"};
     math_line lg, le;
-    lg.note("G(s)H(s) = ", "G(s)H(s) = ") << a.open_loop;
-    le.note("G_eq(s) = ", "G_{eq}(s) = ") << o.open_loop;
+    lg.note("G(s)H(s) = ", "G(s)H(s) = ").frac(a.open_loop_num, a.open_loop_den);
+    le.note("G_eq(s) = ", "G_{eq}(s) = ").frac(o.open_loop_num, o.open_loop_den);
     t.rows.push_back({text_line("from the loop"), lg, le});
     t.rows.push_back(
         {text_line("type N", "\\text{type } N"), type_cell(a.type), type_cell(o.type)});
@@ -653,7 +654,7 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     report rep;
     rep.title = "Steady-state error";
     math_line head;
-    head.note("G(s)H(s)", "G(s)H(s)").eq() << r.loop.open_loop;
+    head.note("G(s)H(s)", "G(s)H(s)").eq().frac(r.loop.open_loop_num, r.loop.open_loop_den);
     rep.display({head});
     std::vector<field> f;
     if (r.unity) {

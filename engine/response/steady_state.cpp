@@ -1,6 +1,7 @@
 #include "response/steady_state.h"
 
 #include "core/errors.h"
+#include "core/expr_util.h"
 #include "core/print.h"
 #include "core/roots.h"
 #include "core/transfer_function.h"
@@ -49,6 +50,8 @@ error_constants error_constants_of(const core::poly& num, const core::poly& den,
     } catch (const std::exception&) {
     }
     c.open_loop = num.to_expr(s) / d;
+    c.open_loop_num = core::factor_or_self(num.to_expr(s));
+    c.open_loop_den = d;
     if (num.is_zero()) {
         c.gain = 0;
         c.Kp = finite(0);
@@ -135,7 +138,7 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
         core::step& st =
             d.add("Open loop and type", "The type N is the number of poles of G(s)H(s) at s = 0.");
         math_line l;
-        l.note("G(s)H(s)", "G(s)H(s)").eq() << GiNaC::factor(r.loop.open_loop);
+        l.note("G(s)H(s)", "G(s)H(s)").eq().frac(r.loop.open_loop_num, r.loop.open_loop_den);
         st.math.push_back(l);
         math_line n;
         n.note("N = " + std::to_string(r.loop.type), "N = " + std::to_string(r.loop.type));
@@ -188,7 +191,9 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
             "G/(1 + G(H - 1)), since G_eq/(1 + G_eq) = G/(1 + GH); its type and constants are "
             "those of G_eq.");
         math_line l;
-        l.note("G_eq(s)", "G_{eq}(s)").eq() << GiNaC::factor(r.equivalent.open_loop);
+        l.note("G_eq(s)", "G_{eq}(s)")
+            .eq()
+            .frac(r.equivalent.open_loop_num, r.equivalent.open_loop_den);
         st.math.push_back(l);
         math_line n;
         n.note("N = " + std::to_string(r.equivalent.type) + " (type of G_eq)",

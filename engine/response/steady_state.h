@@ -33,6 +33,9 @@ struct limit_value {
 
 struct error_constants {
     GiNaC::ex open_loop; ///< the loop transfer function (cancelled)
+    /// open_loop as written: numerator over the factored denominator (GiNaC would turn
+    /// 10/(s^2 - s + 10) into -10/(-s^2 + s - 10); print these through fraction_text)
+    GiNaC::ex open_loop_num = 0, open_loop_den = 1;
     int type = 0;        ///< poles at s = 0
     int zeros_at_origin = 0;
     GiNaC::ex gain; ///< lim s^N L(s) (the K of the course's form)

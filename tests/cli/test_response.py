@@ -234,9 +234,13 @@ for G, H in [("10/(s*(s+2))", "1/(s+5)"), ("10/(s*(s+1))", "10/(s+10)"), ("4/(s+
                   f"sserror {G} --H {H}: {row.get('error')} e_ss({name}) {row['ess'][name]}, want {want} = {straight}")
     check(j["error"] == "E = R - H*C" and j["output_error"]["error"] == "r - c", f"sserror labels {j['error']}")
     check(j["verified"] is True, f"sserror {G} --H {H} --verify: {j.get('verify_method')}")
+# the equivalent loop as written: 10/(s^2 - s + 10), not GiNaC's -10/(-s^2 + s - 10)
+j = run_json("sserror", "10/(s*(s-1))", "--H", "2")
+check(j["output_error"]["open_loop"] == "10/(s^2 - s + 10)" and j["open_loop"] == "20/(s*(s - 1))",
+      f"sserror open loops as written: {j['open_loop']} {j['output_error']['open_loop']}")
 code, out, err = run("sserror", "10/(s*(s+2))", "--H", "1/(s+5)")
 check(code == 0 and "actuating error E = R - H*C (course)" in out and "output error r - c" in out
-      and "G_eq(s) = 10*(s + 5)/(s^3 + 7*s^2 - 40)" in out, f"sserror non-unity text {out}")
+      and "G_eq(s) = (10*s + 50)/(s^3 + 7*s^2 - 40)" in out and "G(s)H(s) = 10/(s*(s + 2)*(s + 5))" in out, f"sserror non-unity text {out}")
 code, out, err = run("sserror", "K/(s*(s+2))", "--steps")
 check(code == 0 and "Type 1:  0  |  1/Kv  |  oo  <- this system" in out and "K > 0" in out, f"sserror table {out}")
 
