@@ -241,16 +241,43 @@ bool solve_linear(const ex& g, const core::context& ctx, ex& p, ex& sol) {
     return false;
 }
 
-// Options for "g == 0 or not" (factor g of a difference of poles or a resultant).
-std::vector<branch_option> coincidence_options(const ex& g, const core::context& ctx) {
+// True when every group is unchanged by p -> -p: the answer depends on p only through p^2.
+bool even_in(const std::vector<work_group>& groups, const ex& p) {
+    for (const auto& g : groups) {
+        GiNaC::exmap m{{p, -p}};
+        if (!GiNaC::normal(g.R.subs(m) - g.R).is_zero()) return false;
+        if (!GiNaC::normal(g.T.subs(m) - g.T).is_zero()) return false;
+    }
+    return true;
+}
+
+// Options for "g == 0 or not" (factor g of a difference of poles, a resultant, or of a
+// discriminant that vanishes when the roots coincide). When F depends on the solved
+// parameter p only through p^2 and g(-p) is another factor (a - b and a + b of a^2 - b^2),
+// the two coincidences are one: the condition is p^2 == sol^2, and p = sol represents it.
+std::vector<branch_option> coincidence_options(const ex& g, const core::context& ctx,
+                                               const std::vector<work_group>& groups) {
     ex p, sol;
     std::vector<branch_option> out;
     if (solve_linear(g, ctx, p, sol)) {
-        branch_option ne = make_option(p, core::relation::ne, sol);
-        ne.assume = {{GiNaC::expand(g), core::relation::ne, ne.cond}};
-        branch_option eq;
-        eq.cond = core::to_text(p) + " == " + core::to_text(sol);
-        eq.cond_latex = core::to_latex(p) + " = " + core::to_latex(sol);
+        ex mirror = GiNaC::expand(g.subs(GiNaC::exmap{{p, -p}}));
+        bool paired = !sol.is_zero() && !GiNaC::normal(mirror - GiNaC::expand(g)).is_zero() &&
+                      !GiNaC::normal(mirror + GiNaC::expand(g)).is_zero() && even_in(groups, p) &&
+                      !core::known_nonzero(mirror, ctx);
+        branch_option ne, eq;
+        if (paired) {
+            ex p2 = GiNaC::pow(p, 2), sol2 = GiNaC::normal(GiNaC::pow(sol, 2));
+            ne = make_option(p2, core::relation::ne, sol2);
+            ne.assume = {{GiNaC::expand(g), core::relation::ne, ne.cond},
+                         {mirror, core::relation::ne, ne.cond}};
+            eq.cond = core::to_text(p2) + " == " + core::to_text(sol2);
+            eq.cond_latex = core::to_latex(p2) + " = " + core::to_latex(sol2);
+        } else {
+            ne = make_option(p, core::relation::ne, sol);
+            ne.assume = {{GiNaC::expand(g), core::relation::ne, ne.cond}};
+            eq.cond = core::to_text(p) + " == " + core::to_text(sol);
+            eq.cond_latex = core::to_latex(p) + " = " + core::to_latex(sol);
+        }
         eq.subs[p] = sol;
         out.push_back(ne);
         out.push_back(eq);
@@ -369,6 +396,11 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
             if (den[i].degree() != 2) continue;
             detail::sign_decision d = detail::decide_sign(quad_disc(den[i]), ctx);
             dsign[i] = d.sign;
+            // A sign decided only by taking an even factor as non-zero (-4 b^2 < 0 for
+            // b != 0): where that factor vanishes the two roots coincide (s^2 + b^2 -> s^2,
+            // a pole pair hitting the origin), so that value is a case of its own.
+            for (const auto& z : d.nonzero)
+                if (!core::known_nonzero(z, ctx)) return coincidence_options(z, ctx, groups);
             if (d.sign == 2 && opt.time_domain) return sign_options(d.reduced, ctx);
         }
         auto first_open_factor = [&](const ex& v) -> std::optional<ex> {
@@ -404,7 +436,7 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
                     }
                     open = first_open_factor(res);
                 }
-                if (open) return coincidence_options(*open, ctx);
+                if (open) return coincidence_options(*open, ctx, groups);
             }
     }
     return std::nullopt;

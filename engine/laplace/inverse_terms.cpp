@@ -168,7 +168,10 @@ struct leaf_builder {
         }
         bool complex = disc_sign < 0;
         ft.kind = complex ? factor_term::complex_pair : factor_term::real_pair;
-        ex beta = core::sqrt_simplified(complex ? sigma : ex(norm(-sigma)), ctx);
+        // Any square root serves: the real form (cos, sin/beta; cosh, sinh/beta) and the
+        // pair of poles -alpha +- j beta (-alpha +- beta) are even in beta, so sqrt(b^2)
+        // is b whatever the sign of b.
+        ex beta = core::sqrt_simplified(complex ? sigma : ex(norm(-sigma)), ctx, true);
         ft.beta = beta;
         std::vector<tseries> I, J;
         quadratic_series(m, sigma, beta, I, J);

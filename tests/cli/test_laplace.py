@@ -82,6 +82,100 @@ j = run_json("ilaplace", "(s^3+5*s^2+9*s+7)/((s+1)*(s+2))")
 check(j["result"] == "DiracDelta(t, 1) + 2*DiracDelta(t) + 2*exp(-t) - exp(-2*t)", f"impulses {j['result']}")
 check(j["initial_value"] is None and "strictly proper" in j["initial_value_note"], "IVT does not apply")
 
+# --- every parametric case is right, the degenerate ones included (issue 14 item 9) -------
+import mpmath as mp
+import re as _re
+
+
+def case_valuations(cond, params, rng):
+    """Parameter values that satisfy a case condition "x & y & ...": each equality, in order,
+    substitutes its first parameter (a == b: a -> b; b^2 == a^2 gives both roots); the others
+    are random and the inequalities are checked."""
+    parts = []
+    for c in (cond.split("&") if cond else []):
+        c = c.strip()
+        if c.count("<") == 2:
+            x, y, z = c.split("<")
+            parts += [x + "<" + y, y + "<" + z]
+        else:
+            parts.append(c)
+    base = {p: sp.Rational(rng.randint(3, 17), 7) * rng.choice([1, -1]) for p in params.values()}
+
+    def solve(subs, eqs):
+        if not eqs:
+            vals = {}
+            for p in params.values():
+                e = p
+                for _ in range(4):
+                    e = e.subs(subs)
+                vals[p] = e.subs(base)
+            return [vals]
+        lhs, rhs = (sym(x, **params).subs(subs) for x in eqs[0].split("=="))
+        var = sorted((lhs - rhs).free_symbols, key=str)[0]
+        out = []
+        for sol in sp.solve(sp.Eq(lhs, rhs), var):
+            s2 = {k: v.subs(var, sol) for k, v in subs.items()}
+            s2[var] = sol
+            out += solve(s2, eqs[1:])
+        return out
+
+    good = []
+    for vals in solve({}, [c for c in parts if "==" in c]):
+        ok = True
+        for c in parts:
+            if "==" in c:
+                continue
+            if "!=" in c:
+                l, r = c.split("!=")
+                ok = ok and sp.simplify((sym(l, **params) - sym(r, **params)).subs(vals)) != 0
+            else:
+                ok = ok and bool(sym(c, **params).subs(vals))
+        if ok:
+            good.append(vals)
+    return good
+
+
+def cases_are_right(F, *extra):
+    """Each case of ilaplace F, at parameter values inside its condition, has the Laplace
+    transform F (the defining integral, numerically, at two real s right of the poles)."""
+    j = run_json("ilaplace", F, *extra)
+    cases = j["cases"] or [{"condition": "", "result": j["result"]}]
+    words = set(_re.findall(r"[A-Za-z_][A-Za-z0-9_]*", F + " " + " ".join(c["condition"] for c in cases)))
+    params = {n: sp.Symbol(n, real=True) for n in words - {"s", "t", "exp", "sin", "cos", "sinh", "cosh", "sqrt", "I"}}
+    Fs = sym(F, **params)
+    rng = random.Random(1)
+    checked = 0
+    for c in cases:
+        f = sym(c["result"], **params)
+        for _ in range(4):
+            for vals in case_valuations(c["condition"], params, rng):
+                Fv = sp.together(Fs.subs(vals))
+                den = sp.Poly(sp.denom(Fv), S)
+                bound = 1 + max([abs(complex(x)) / abs(complex(den.LC())) for x in den.all_coeffs()[1:]] + [0])
+                for sv in (bound + 0.5, bound + 1.7):
+                    g = sp.lambdify(T, f.subs(vals) * sp.exp(-sv * T), "mpmath")
+                    got, want = complex(mp.quad(g, [0, 1, 5, mp.inf])), complex(Fv.subs(S, sv))
+                    if abs(got - want) > 1e-8 * max(1, abs(want)):
+                        return f"case {c['condition']} at {vals}, s = {sv}: {got} != {want}"
+                    checked += 1
+    return checked
+
+
+for F in ["1/((s+a)*(s^2+b^2))", "1/((s^2+a^2)*(s^2+b^2))", "1/((s+a)*(s^2-b^2))", "k/(s*(s+a))",
+          "s/((s^2+a^2)*(s^2-b^2))", "1/((s+a)^2*(s^2+b^2))", "1/(s^2*(s^2+b^2)^2)"]:
+    r = cases_are_right(F)
+    check(isinstance(r, int) and r > 0, f"ilaplace {F}: {r}")
+j = run_json("ilaplace", "1/((s+a)*(s^2+b^2))")
+check([c["condition"] for c in j["cases"]] == ["b != 0", "b == 0 & a != 0", "b == 0 & a == 0"],
+      f"b = 0 is a case: {[c['condition'] for c in j['cases']]}")
+check(same_t(j["cases"][1]["result"], "t/a - 1/a^2 + exp(-a*t)/a^2", {sym("a"): 0.7}), "b = 0: t/a - 1/a^2 + e^(-at)/a^2")
+check(all(c["conditions"] == [] for c in j["cases"]), "no case relies on an unstated b != 0")
+j = run_json("ilaplace", "1/((s^2+a^2)*(s^2+b^2))")
+check([c["condition"] for c in j["cases"]] == ["a != 0 & b != 0 & a^2 != b^2", "a != 0 & b != 0 & a^2 == b^2",
+                                               "a != 0 & b == 0", "a == 0 & b != 0", "a == 0 & b == 0"],
+      f"two quadratics: {[c['condition'] for c in j['cases']]}")
+check(same_t(j["cases"][4]["result"], "t^3/6"), "a = b = 0: t^3/6")
+
 # the derivation as the course writes it
 code, out, err = run("ilaplace", "(s+3)/((s+1)*(s+2))", "--steps")
 check("a1 = [(s + 1)*F(s)] at s = -1 = [(s + 3)/(s + 2)] at s = -1 = 2" in out, "residue line")

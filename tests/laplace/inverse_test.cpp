@@ -151,6 +151,54 @@ TEST_CASE("laplace: symbolic coefficients") {
     CHECK(r.conditions == std::vector<std::string>{"T != 0"});
 }
 
+// Issue 14 item 9: a parameter value that turns s^2 + b^2 into s^2 (the pair +-jb meets at
+// the origin) or makes two quadratics equal is a case of its own; the generic answer is
+// 0/0 there.
+TEST_CASE("laplace: a parameter that puts a pole at the origin is a case of its own") {
+    core::context ctx;
+    auto r = inv("1/((s+a)*(s^2+b^2))", ctx);
+    REQUIRE_FALSE(r.has_result);
+    REQUIRE(r.cases.size() == 3);
+    CHECK(r.cases[0].condition == "b != 0");
+    CHECK(lt::same(r.cases[0].result.result,
+                   lt::t_expr("(exp(-a*t) - cos(b*t) + a*sin(b*t)/b)/(a^2+b^2)", ctx)));
+    CHECK(r.cases[1].condition == "b == 0 & a != 0");
+    CHECK(lt::same(r.cases[1].result.result, lt::t_expr("t/a - 1/a^2 + exp(-a*t)/a^2", ctx)));
+    CHECK(r.cases[2].condition == "b == 0 & a == 0");
+    CHECK(lt::same(r.cases[2].result.result, lt::t_expr("t^2/2", ctx)));
+    for (const auto& c : r.cases) CHECK(c.result.conditions.empty());
+
+    // two quadratics: a^2 == b^2 is one coincidence (F depends on a only through a^2)
+    r = inv("1/((s^2+a^2)*(s^2+b^2))", ctx);
+    REQUIRE_FALSE(r.has_result);
+    std::vector<std::string> conds;
+    for (const auto& c : r.cases) conds.push_back(c.condition);
+    CHECK(conds == std::vector<std::string>{"a != 0 & b != 0 & a^2 != b^2",
+                                            "a != 0 & b != 0 & a^2 == b^2", "a != 0 & b == 0",
+                                            "a == 0 & b != 0", "a == 0 & b == 0"});
+    REQUIRE(r.cases.size() == 5);
+    CHECK(lt::same(r.cases[0].result.result,
+                   lt::t_expr("(sin(b*t)/b - sin(a*t)/a)/(a^2-b^2)", ctx)));
+    CHECK(lt::same(r.cases[1].result.result,
+                   lt::t_expr("(sin(b*t) - b*t*cos(b*t))/(2*b^3)", ctx)));
+    CHECK(lt::same(r.cases[2].result.result, lt::t_expr("t/a^2 - sin(a*t)/a^3", ctx)));
+    CHECK(lt::same(r.cases[3].result.result, lt::t_expr("t/b^2 - sin(b*t)/b^3", ctx)));
+    CHECK(lt::same(r.cases[4].result.result, lt::t_expr("t^3/6", ctx)));
+
+    // the real pair s^2 - b^2 meets at the origin too
+    r = inv("1/(s^2-b^2)", ctx);
+    REQUIRE(r.cases.size() == 2);
+    CHECK(r.cases[1].condition == "b == 0");
+    CHECK(lt::same(r.cases[1].result.result, lt::t_expr("t", ctx)));
+    // assumptions that keep b away from 0 leave one answer, sin(b t)/b with no sqrt(b^2)
+    core::context c2;
+    ex F = lt::s_expr("1/(s^2+b^2)", c2);
+    core::add_assumption(c2, "b!=0");
+    auto r2 = laplace::inverse_laplace(F, c2);
+    REQUIRE(r2.has_result);
+    CHECK(core::to_text(r2.result) == "sin(b*t)/b");
+}
+
 TEST_CASE("laplace: a parameter-dependent discriminant is decided by the assumptions, else split") {
     {
         core::context ctx;
