@@ -32,8 +32,9 @@ const bool registered = register_command({
     "f(t) is a function of t >= 0 built from constants, t^n, exp, sin, cos, sinh, cosh,\n"
     "Heaviside(t - a), DiracDelta(t - a[, n]), diff(EXPR, t[, n]) and integral(EXPR) (from 0 to "
     "t).\n"
-    "The pairs and properties are data (rules/laplace.txt); --steps shows which rule gave each "
-    "term.\n"
+    "The pairs, properties and identities are data (rules/laplace.txt): powers and products of\n"
+    "sin, cos, sinh, cosh go by power reduction and product to sum; --steps shows which rule\n"
+    "gave each term.\n"
     "example: sdomain laplace \"exp(-3*t)*sin(5*t)\"",
     {},
     1,

@@ -58,12 +58,34 @@ std::string binding_text(const compiled_rule& r, const GiNaC::exmap& b) {
     return out;
 }
 
+// sin, cos, sinh, cosh of an argument whose t coefficient is a negative number, by parity:
+// cos(-t) = cos(t), sin(-t) = -sin(t) (the identities give x - y with either sign).
+struct parity_map : GiNaC::map_function {
+    ex t;
+    explicit parity_map(const ex& tt) : t(tt) {}
+    ex operator()(const ex& e) override {
+        ex x = e.map(*this);
+        if (!is_a<GiNaC::function>(x) || x.nops() != 1) return x;
+        bool odd = core::is_function(x, "sin") || core::is_function(x, "sinh");
+        bool even = core::is_function(x, "cos") || core::is_function(x, "cosh");
+        if (!odd && !even) return x;
+        ex a = GiNaC::expand(x.op(0)), k = a.coeff(t, 1);
+        if (!is_a<numeric>(k) || !ex_to<numeric>(k).is_negative()) return x;
+        ex f = core::is_function(x, "sin")    ? GiNaC::sin(-a)
+               : core::is_function(x, "sinh") ? GiNaC::sinh(-a)
+               : core::is_function(x, "cos")  ? GiNaC::cos(-a)
+                                              : GiNaC::cosh(-a);
+        return odd ? ex(-f) : f;
+    }
+};
+
 struct engine {
     const core::context& ctx;
     compiled_rules rules;
     bool steps;
     core::derivation der;
     std::vector<std::string> used;
+    std::vector<std::string> shown; ///< identity instances already in the derivation
     ex t, s;
 
     engine(const core::context& c, const rule_set& rs, bool st)
@@ -88,6 +110,80 @@ struct engine {
         l.note("L[", "\\mathcal{L}\\left[") << time;
         l.note("]", "\\right]").eq() << result;
         st.math.push_back(l);
+    }
+
+    void note_identity(const compiled_rule& r, const GiNaC::exmap& b, const ex& before,
+                       const ex& after) {
+        if (std::find(used.begin(), used.end(), r.record->name) == used.end())
+            used.push_back(r.record->name);
+        if (!steps) return;
+        // the same rewriting met again (from another term) is shown once
+        std::string instance = r.record->name + ": " + core::to_text(before);
+        if (std::find(shown.begin(), shown.end(), instance) != shown.end()) return;
+        shown.push_back(instance);
+        core::step& st = der.add("Identity: " + r.record->name,
+                                 "The identity " + r.record->time + " = " + r.record->equals +
+                                     (b.empty() ? "" : ", with " + binding_text(r, b)) +
+                                     ", turns the product into a sum the pairs cover.");
+        core::math_line rule;
+        rule.note(r.record->time + " = " + r.record->equals,
+                  r.record->latex.empty() ? r.record->time : r.record->latex);
+        st.math.push_back(rule);
+        core::math_line l;
+        l << before;
+        l.eq() << after;
+        st.math.push_back(l);
+    }
+
+    // The first identity of the rules (power reduction, product to sum, ...) whose pattern
+    // is part of the bare term: the term rewritten (the other factors kept), or false.
+    bool identity_rewrite(const tterm& bare, ex& out, std::vector<std::string>* names) {
+        for (const auto& r : rules.identities) {
+            GiNaC::exmap b;
+            std::vector<tfactor> rest;
+            if (!match_term(r, r.pattern[0], bare, ctx, b, &rest)) continue;
+            if (!conditions_hold(r, b, ctx)) continue;
+            tterm other;
+            other.factors = rest;
+            ex before = bare.expr(t);
+            parity_map parity(t);
+            out = GiNaC::expand(parity(r.equals.subs(b)) * other.expr(t));
+            note_identity(r, b, before, out);
+            if (names && std::find(names->begin(), names->end(), r.record->name) == names->end())
+                names->push_back(r.record->name);
+            return true;
+        }
+        return false;
+    }
+
+    // Apply the identities until none applies, collecting like terms after every round, so
+    // that sin(t)^n becomes O(n) terms rather than 2^n. Each identity lowers the total power
+    // of the sin, cos, sinh, cosh factors, so the rounds end.
+    ex reduce_by_identities(const ex& e, std::vector<std::string>* names) {
+        ex cur = GiNaC::expand(e);
+        for (int round = 0;; ++round) {
+            std::vector<ex> terms = terms_of(cur);
+            if (round > 256 || terms.size() > 4096)
+                throw unsupported_error(
+                    "the identities of rules/laplace.txt (power reduction, product to sum) "
+                    "give too many terms here (more than 4096 or 256 rounds)");
+            ex next = 0;
+            bool changed = false;
+            for (const auto& term : terms) {
+                canon_outcome co = canonicalise(term, ctx);
+                ex rw;
+                tterm bare = co.term;
+                bare.coeff = 1;
+                if (co.status == canon_outcome::ok && identity_rewrite(bare, rw, names)) {
+                    next += co.term.coeff * rw;
+                    changed = true;
+                } else {
+                    next += term;
+                }
+            }
+            cur = GiNaC::expand(next);
+            if (!changed) return cur;
+        }
     }
 
     std::vector<ex> terms_of(const ex& e) {
@@ -224,6 +320,17 @@ struct engine {
             if (chain) chain->push_back(r.record->name);
             return c * F;
         }
+        // identities: a product of sin, cos, sinh, cosh (and powers) as a sum of single ones
+        {
+            ex rw;
+            if (identity_rewrite(bare, rw, chain)) {
+                ex sum = reduce_by_identities(rw, chain);
+                std::vector<std::string> sub;
+                ex F = transform_sum_named(sum, depth + 1, &sub);
+                if (chain) chain->insert(chain->end(), sub.begin(), sub.end());
+                return c * F;
+            }
+        }
         // integral(g): G(s)/s
         if (bare.factors.size() == 1 && bare.factors[0].kind == tfactor::integral) {
             const compiled_rule* r = rules.property("integral");
@@ -311,6 +418,18 @@ struct engine {
         }
         if (have_deepest) throw deepest;
         throw no_rule_error{bare_expr, term};
+    }
+
+    // A sum transformed term by term; `chain` collects the rules of every term, once each.
+    ex transform_sum_named(const ex& e, int depth, std::vector<std::string>* chain) {
+        std::vector<forward_term> parts;
+        ex F = transform_sum(e, depth, &parts);
+        if (chain)
+            for (const auto& p : parts)
+                for (const auto& n : p.rules)
+                    if (std::find(chain->begin(), chain->end(), n) == chain->end())
+                        chain->push_back(n);
+        return F;
     }
 
     ex transform_sum_chain(const ex& e, int depth, std::vector<std::string>* chain) {

@@ -52,8 +52,55 @@ bool has_exp_of(const ex& e, const ex& s) {
     return false;
 }
 
-// One term of a sum: its exp(a*s + b) factors give the delay -a; the rest is returned.
-ex strip_exps(const ex& term, const ex& s, ex& a) {
+// A rational function of s and the parameters: numbers, symbols, sums, products and integer
+// powers (and, with delays_ok, exp(...) of an expression in s: the delays).
+bool rational_expr(const ex& e, const ex& s, bool delays_ok) {
+    if (is_a<numeric>(e) || is_a<GiNaC::symbol>(e)) return true; // (floats: as before)
+    if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
+        for (const auto& x : e)
+            if (!rational_expr(x, s, delays_ok)) return false;
+        return true;
+    }
+    if (is_a<GiNaC::power>(e))
+        return is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer() &&
+               rational_expr(e.op(0), s, delays_ok);
+    return delays_ok && core::is_function(e, "exp") && e.has(s);
+}
+
+// Rational in s, whatever the parts free of s are.
+bool rational_in_s(const ex& e, const ex& s) {
+    if (!e.has(s) || is_a<GiNaC::symbol>(e)) return true;
+    if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
+        for (const auto& x : e)
+            if (!rational_in_s(x, s)) return false;
+        return true;
+    }
+    return is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) &&
+           ex_to<numeric>(e.op(1)).is_integer() && rational_in_s(e.op(0), s);
+}
+
+// A factor of a term that is a constant of the transform: free of s, not rational.
+bool constant_factor(const ex& f, const ex& s) {
+    return !f.has(s) && !rational_expr(f, s, false);
+}
+
+// The first subexpression free of s that is not rational and holds a parameter, if any
+// (exp(-b) in 1/(s + exp(-b))).
+std::optional<ex> irrational_parameter_part(const ex& e, const core::context& ctx) {
+    const ex& s = ctx.s();
+    if (!e.has(s) && !rational_expr(e, s, false)) {
+        if (!ctx.parameters_in(e).empty()) return e;
+        return std::nullopt;
+    }
+    if (is_a<numeric>(e) || is_a<GiNaC::symbol>(e)) return std::nullopt;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (auto x = irrational_parameter_part(e.op(i), ctx)) return x;
+    return std::nullopt;
+}
+
+// One term of a sum: its exp(a*s + b) factors give the delay -a, its constant factors the
+// constant c; the rest is returned.
+ex strip_exps(const ex& term, const ex& s, ex& a, ex& c) {
     ex rest = 1;
     auto take = [&](const ex& f) {
         ex base = f, k = 1;
@@ -69,14 +116,17 @@ ex strip_exps(const ex& term, const ex& s, ex& a) {
                                         "delays are supported");
             a += k * arg.coeff(s, 1);
             ex b = arg.coeff(s, 0);
-            if (!b.is_zero()) rest *= GiNaC::exp(k * b);
+            if (!b.is_zero()) c *= GiNaC::exp(k * b);
             return;
         }
         if (has_exp_of(f, s))
             throw unsupported_error(
                 "F(s) is not a sum of delayed rational functions (exp(...s...) inside " +
                 core::to_text(f) + "); periodic or other transcendental forms are not supported");
-        rest *= f;
+        if (constant_factor(f, s))
+            c *= f;
+        else
+            rest *= f;
     };
     if (is_a<GiNaC::mul>(term))
         for (const auto& f : term) take(f);
@@ -85,33 +135,62 @@ ex strip_exps(const ex& term, const ex& s, ex& a) {
     return rest;
 }
 
-std::vector<work_group> split_delays(const ex& F, const ex& s) {
-    if (!has_exp_of(F, s)) return {{0, F, {}}};
-    ex e = GiNaC::expand(F);
-    std::vector<ex> terms;
-    if (is_a<GiNaC::add>(e))
-        terms.assign(e.begin(), e.end());
-    else
-        terms.push_back(e);
+// F as a sum of groups c * exp(-T*s) * R(s), one per delay T and constant c.
+std::vector<work_group> split_groups(const ex& F, const core::context& ctx) {
+    const ex& s = ctx.s();
     std::vector<work_group> groups;
-    for (const auto& term : terms) {
-        ex a = 0;
-        ex rest = strip_exps(term, s, a);
-        ex T = GiNaC::normal(-a);
-        bool found = false;
-        for (auto& g : groups)
-            if (GiNaC::normal(g.T - T).is_zero()) {
-                g.R += rest;
-                found = true;
-                break;
-            }
-        if (!found) groups.push_back({T, rest, {}});
+    if (rational_expr(F, s, false)) {
+        groups.push_back({0, F, {}});
+    } else {
+        ex e = GiNaC::expand(F);
+        std::vector<ex> terms;
+        if (is_a<GiNaC::add>(e))
+            terms.assign(e.begin(), e.end());
+        else
+            terms.push_back(e);
+        for (const auto& term : terms) {
+            ex a = 0, c = 1;
+            ex rest = strip_exps(term, s, a, c);
+            ex T = GiNaC::normal(-a);
+            bool found = false;
+            for (auto& g : groups)
+                if (GiNaC::normal(g.T - T).is_zero() && GiNaC::normal(g.c - c).is_zero()) {
+                    g.R += rest;
+                    found = true;
+                    break;
+                }
+            if (!found) groups.push_back({T, rest, {}, c});
+        }
+        std::stable_sort(groups.begin(), groups.end(),
+                         [](const work_group& x, const work_group& y) {
+                             return x.T.is_zero() && !y.T.is_zero();
+                         });
     }
-    std::stable_sort(groups.begin(), groups.end(), [](const work_group& x, const work_group& y) {
-        return x.T.is_zero() && !y.T.is_zero();
-    });
+    // what is left must be rational in s and in the parameters
+    for (const auto& g : groups) {
+        if (!rational_in_s(g.R, s))
+            throw unsupported_error("F(s) is not a sum of rational functions of s times delays "
+                                    "exp(-T*s) and constants");
+        if (auto bad = irrational_parameter_part(g.R, ctx))
+            throw unsupported_error(core::to_text(*bad) +
+                                    " enters F(s) other than as a constant factor; parameters "
+                                    "must enter rationally (name it as a new parameter)");
+    }
     return groups;
 }
+
+} // namespace
+
+bool constant_factors_split(const ex& F, const core::context& ctx) {
+    try {
+        split_groups(F, ctx);
+    } catch (const unsupported_error&) {
+        return false;
+    }
+    return !F.has(ctx.t());
+}
+
+namespace {
 
 // --- normalising the factors under the assumptions -------------------------------------
 
@@ -247,6 +326,7 @@ bool even_in(const std::vector<work_group>& groups, const ex& p) {
         GiNaC::exmap m{{p, -p}};
         if (!GiNaC::normal(g.R.subs(m) - g.R).is_zero()) return false;
         if (!GiNaC::normal(g.T.subs(m) - g.T).is_zero()) return false;
+        if (!GiNaC::normal(g.c.subs(m) - g.c).is_zero()) return false;
     }
     return true;
 }
@@ -496,6 +576,7 @@ struct solver {
                 for (auto& g : gs) {
                     g.R = g.R.subs(o.subs);
                     g.T = g.T.subs(o.subs);
+                    g.c = g.c.subs(o.subs);
                 }
             inverse_result c = solve(gs, sub, depth + 1);
             bool restricted =
@@ -528,7 +609,7 @@ struct solver {
 inverse_result inverse_laplace(const ex& F, const core::context& ctx, const inverse_options& opt) {
     const ex& s = ctx.s();
     if (F.has(ctx.t())) throw input_error("F(s) cannot contain t");
-    std::vector<work_group> groups = split_delays(F, s);
+    std::vector<work_group> groups = split_groups(F, ctx);
     std::vector<std::string> conditions;
     std::vector<std::string> notes;
     for (auto& g : groups) {

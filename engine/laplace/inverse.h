@@ -1,8 +1,9 @@
 // The inverse Laplace transform of rational functions (and sums of delayed ones):
 // exact over Q(parameters), in real form, with parametric answers split into cases.
 //
-//   F(s) = sum_T exp(-T*s) * R_T(s),  R_T = N/D rational, T >= 0
-//   f(t) = sum_T g_T(t - T) * Heaviside(t - T),  g_T = L^-1[R_T]
+//   F(s) = sum_(T,c) c exp(-T*s) * R(s),  R = N/D rational, T >= 0, c free of s
+//   f(t) = sum_(T,c) c g(t - T) * Heaviside(t - T),  g = L^-1[R]
+// (a factor free of s is a constant, however it depends on the parameters: exp(-b)/(s+a)).
 //
 // R_T is split into partial fractions over the irreducible factors of D (see
 // partial_fractions.h); each factor inverts in closed form:
@@ -116,6 +117,11 @@ struct inverse_options {
 /// cases.
 inverse_result inverse_laplace(const GiNaC::ex& F, const core::context& ctx,
                                const inverse_options& opt = {});
+
+/// True when F is a sum of terms c * exp(-T*s) * R(s) with R rational in s and the
+/// parameters and c free of s (a constant such as exp(-b) or sqrt(K), however it depends on
+/// the parameters): the form inverse_laplace accepts.
+bool constant_factors_split(const GiNaC::ex& F, const core::context& ctx);
 
 /// --verify: the expansion recombined against F at complex sample points (40 digits),
 /// parameters at sample values inside their assumed bounds.

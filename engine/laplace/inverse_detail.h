@@ -21,11 +21,14 @@ using core::sign_decision;
 bool known_zero_reduced(const GiNaC::ex& e, const core::context& ctx);
 bool known_nonzero_reduced(const GiNaC::ex& e, const core::context& ctx);
 
-/// A delay group of F: exp(-T*s) * R(s), R factored.
+/// A group of F: c * exp(-T*s) * R(s), R rational in s and the parameters and factored,
+/// c a constant free of s that is not rational in the parameters (exp(-b), sqrt(2)): kept
+/// aside, since L^-1[c R] = c L^-1[R].
 struct work_group {
     GiNaC::ex T;
     GiNaC::ex R;
     factored_rational fr;
+    GiNaC::ex c = 1;
 };
 
 /// Compute the answer for groups whose every branch question is decided.

@@ -34,6 +34,28 @@ ex norm(const ex& e) {
     return is_a<numeric>(e) ? e : GiNaC::normal(e);
 }
 
+// c * f with the exponentials of each product merged: exp(-b)*exp(-a*t) = exp(-a*t - b),
+// exp(-2)*exp(2 - t) = exp(-t) (the constant kept aside joins the modes it multiplies).
+ex scaled(const ex& c, const ex& f) {
+    struct merge : GiNaC::map_function {
+        ex operator()(const ex& e) override {
+            if (is_a<GiNaC::add>(e)) return e.map(*this);
+            if (!is_a<GiNaC::mul>(e)) return e;
+            ex arg = 0, rest = 1;
+            int exps = 0;
+            for (const auto& x : e)
+                if (core::is_function(x, "exp")) {
+                    arg += x.op(0);
+                    ++exps;
+                } else {
+                    rest *= x;
+                }
+            return exps > 1 ? rest * GiNaC::exp(GiNaC::expand(arg)) : e;
+        }
+    } m;
+    return m(GiNaC::expand(c * f));
+}
+
 ex shifted(const ex& f, const ex& T, const ex& t) {
     if (T.is_zero()) return f;
     return f.subs(t == t - T) * GiNaC::step(t - T);
@@ -320,13 +342,20 @@ struct leaf_builder {
     // --- the derivation ---------------------------------------------------------------
 
     void step_decomposition(const work_group& g, const pf_result& pf, size_t first_factor) {
-        core::step& st = r.steps.add(
-            g.T.is_zero() ? "Partial fractions"
-                          : "Partial fractions of the part delayed by " + core::to_text(g.T),
-            "Factor the denominator; " + opt.name +
-                "(s) is a sum of fractions over the factors, a_k the coefficients to find.");
+        bool constant = !g.c.is_equal(1);
+        std::string title = g.T.is_zero()
+                                ? "Partial fractions"
+                                : "Partial fractions of the part delayed by " + core::to_text(g.T);
+        if (constant) title += " of the part with the constant factor " + core::to_text(g.c);
+        std::string prose = "Factor the denominator; " + opt.name +
+                            "(s) is a sum of fractions over the factors, a_k the coefficients to "
+                            "find.";
+        if (constant)
+            prose += " The factor " + core::to_text(g.c) +
+                     " is free of s: a constant, kept aside (L^-1[c R(s)] = c L^-1[R(s)]).";
+        core::step& st = r.steps.add(title, prose);
         core::math_line ml;
-        std::string fname = g.T.is_zero() ? opt.name + "(s)" : "R(s)";
+        std::string fname = g.T.is_zero() && !constant ? opt.name + "(s)" : "R(s)";
         ml.note(fname, fname).eq();
         ml.frac(g.fr.num_expr(s), g.fr.den_expr(s));
         ml.eq();
@@ -543,7 +572,7 @@ struct leaf_builder {
                           "has no finite limit as s -> oo";
                 break;
             }
-            if (dn >= 0 && dn == dd - 1) iv.value = g.fr.num.back();
+            if (dn >= 0 && dn == dd - 1) iv.value += g.c * g.fr.num.back();
         }
         if (!iv.applies) iv.value = ex();
         r.initial_value = iv;
@@ -651,7 +680,7 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
     r.result = 0;
     r.expansion = 0;
     for (auto& g : groups) {
-        r.input += (g.T.is_zero() ? ex(1) : GiNaC::exp(-g.T * s)) * g.R;
+        r.input += g.c * (g.T.is_zero() ? ex(1) : GiNaC::exp(-g.T * s)) * g.R;
         for (const auto& z : g.fr.nonzero) {
             std::string c = core::to_text(z) + " != 0";
             if (std::find(r.conditions.begin(), r.conditions.end(), c) == r.conditions.end())
@@ -683,7 +712,8 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
                                  return x.factor.degree() < y.factor.degree();
                              });
         }
-        size_t first_factor = r.factors.size();
+        size_t first_factor = r.factors.size(), first_term = r.terms.size(),
+               first_impulse = r.impulses.size();
         if (opt.steps) b.step_decomposition(g, pf, first_factor);
         ex part_t = 0, impulses_t = 0;
         for (size_t k = 0; k < pf.polynomial.size(); ++k) {
@@ -742,6 +772,22 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
                             GiNaC::pow(pf.terms[j].factor.expr(s), pf.terms[j].factor.multiplicity);
                 b.step_factor(g, term, r.factors[fi], C);
             }
+        }
+        if (!g.c.is_equal(1)) {
+            // the constant kept aside multiplies everything this group gave
+            for (size_t k = first_term; k < r.terms.size(); ++k) {
+                for (auto& x : r.terms[k].coefficients) x = g.c * x;
+                r.terms[k].time_function = scaled(g.c, r.terms[k].time_function);
+            }
+            for (size_t k = first_factor; k < r.factors.size(); ++k) {
+                for (auto& x : r.factors[k].numerators) x = g.c * x;
+                r.factors[k].time_function = scaled(g.c, r.factors[k].time_function);
+            }
+            for (size_t k = first_impulse; k < r.impulses.size(); ++k)
+                r.impulses[k].coefficient = g.c * r.impulses[k].coefficient;
+            impulses_t = g.c * impulses_t;
+            part_t = scaled(g.c, part_t);
+            part_s = g.c * part_s;
         }
         r.result += impulses_t + shifted(part_t, g.T, t);
         r.expansion += (g.T.is_zero() ? ex(1) : GiNaC::exp(-g.T * s)) * part_s;

@@ -159,7 +159,9 @@ struct canoniser {
             bool pos_int = is_a<numeric>(e) && ex_to<numeric>(e).is_pos_integer();
             if (is_trig(base)) {
                 ex k, c;
-                if (!pos_int || !linear_in(base.op(0), t, k, c)) return no_rule(f);
+                // a pattern may leave the power open (sin(w*t + p)^n in an identity)
+                bool power_ok = pos_int || (!ctx && !is_a<numeric>(e));
+                if (!power_ok || !linear_in(base.op(0), t, k, c)) return no_rule(f);
                 bool merged = false;
                 for (auto& o : other)
                     if (o.kind == tfactor::function && o.head == head_of(base) &&
@@ -416,6 +418,10 @@ bool match_term(const compiled_rule& rule, const tterm& pattern, const tterm& su
             for (size_t k = 0; k < pf.size(); ++k)
                 factor_equations(*pf[k], subject.factors[assign[k]], eq);
             if (!solve(rule.vars, eq, pattern, binding)) return false;
+            // a condition the binding already decides, and that fails, rejects this pairing
+            // of the factors (another one may hold: cos(t)*cos(4*t)^2 against cos(w*t)^n
+            // with n >= 2)
+            if (!decidable_conditions_hold(rule, binding, ctx)) return false;
             if (rest) {
                 rest->clear();
                 for (size_t j = 0; j < subject.factors.size(); ++j)
@@ -435,42 +441,52 @@ bool match_term(const compiled_rule& rule, const tterm& pattern, const tterm& su
     return search(0);
 }
 
+namespace {
+
+// One condition under a binding: 1 holds, 0 fails, -1 not decidable yet (a variable unbound).
+int condition_state(const compiled_rule& rule, const compiled_condition& c,
+                    const GiNaC::exmap& binding, const core::context& ctx) {
+    ex e = c.e.subs(binding);
+    if (mentions(e, rule.vars)) return -1;
+    if (c.integer) return is_a<numeric>(e) && ex_to<numeric>(e).is_integer() ? 1 : 0;
+    core::sign sg = core::sign_of(e, ctx);
+    bool ok = false;
+    switch (c.rel) {
+    case core::relation::lt:
+        ok = sg == core::sign::negative;
+        break;
+    case core::relation::le:
+        ok = sg == core::sign::negative || sg == core::sign::nonpositive || sg == core::sign::zero;
+        break;
+    case core::relation::gt:
+        ok = sg == core::sign::positive;
+        break;
+    case core::relation::ge:
+        ok = sg == core::sign::positive || sg == core::sign::nonnegative || sg == core::sign::zero;
+        break;
+    case core::relation::eq:
+        ok = sg == core::sign::zero;
+        break;
+    case core::relation::ne:
+        ok = sg == core::sign::positive || sg == core::sign::negative || sg == core::sign::nonzero;
+        break;
+    }
+    return ok ? 1 : 0;
+}
+
+} // namespace
+
+bool decidable_conditions_hold(const compiled_rule& rule, const GiNaC::exmap& binding,
+                               const core::context& ctx) {
+    for (const auto& c : rule.conditions)
+        if (condition_state(rule, c, binding, ctx) == 0) return false;
+    return true;
+}
+
 bool conditions_hold(const compiled_rule& rule, const GiNaC::exmap& binding,
                      const core::context& ctx) {
-    for (const auto& c : rule.conditions) {
-        ex e = c.e.subs(binding);
-        if (mentions(e, rule.vars)) return false;
-        if (c.integer) {
-            if (!is_a<numeric>(e) || !ex_to<numeric>(e).is_integer()) return false;
-            continue;
-        }
-        core::sign sg = core::sign_of(e, ctx);
-        bool ok = false;
-        switch (c.rel) {
-        case core::relation::lt:
-            ok = sg == core::sign::negative;
-            break;
-        case core::relation::le:
-            ok = sg == core::sign::negative || sg == core::sign::nonpositive ||
-                 sg == core::sign::zero;
-            break;
-        case core::relation::gt:
-            ok = sg == core::sign::positive;
-            break;
-        case core::relation::ge:
-            ok = sg == core::sign::positive || sg == core::sign::nonnegative ||
-                 sg == core::sign::zero;
-            break;
-        case core::relation::eq:
-            ok = sg == core::sign::zero;
-            break;
-        case core::relation::ne:
-            ok = sg == core::sign::positive || sg == core::sign::negative ||
-                 sg == core::sign::nonzero;
-            break;
-        }
-        if (!ok) return false;
-    }
+    for (const auto& c : rule.conditions)
+        if (condition_state(rule, c, binding, ctx) != 1) return false;
     return true;
 }
 
@@ -566,8 +582,13 @@ compiled_rules compile_rules(const rule_set& rules, core::context& ctx) {
         };
         current = "time";
         cr.time = core::parse(rec.time, ctx, po).value;
-        current = "s";
-        cr.s_form = core::parse(rec.s, ctx, po).value;
+        if (rec.kind == rule_record::identity) {
+            current = "equals";
+            cr.equals = core::parse(rec.equals, ctx, po).value;
+        } else {
+            current = "s";
+            cr.s_form = core::parse(rec.s, ctx, po).value;
+        }
         for (const auto& ctext : rec.conditions) {
             current = "condition '" + ctext + "'";
             compiled_condition cc;
@@ -598,7 +619,18 @@ compiled_rules compile_rules(const rule_set& rules, core::context& ctx) {
             cr.conditions.push_back(cc);
         }
         canoniser canon{nullptr, ctx.t(), &cr.f_sym};
-        if (rec.kind == rule_record::pair) {
+        if (rec.kind == rule_record::identity) {
+            canon_outcome co = canon.run(cr.time);
+            if (co.status != canon_outcome::ok || cr.has_f || !co.term.coeff.is_equal(1) ||
+                co.term.factors.empty())
+                throw input_error(where("time") +
+                                  "an identity's pattern is one product of sin, cos, sinh, cosh, "
+                                  "exp and t^n factors");
+            if (cr.equals.has(cr.f_sym) || cr.equals.has(cr.F_sym))
+                throw input_error(where("equals") + "an identity is an equality of time functions");
+            cr.pattern.push_back(co.term);
+            out.identities.push_back(cr);
+        } else if (rec.kind == rule_record::pair) {
             ex e = GiNaC::expand(cr.time);
             std::vector<ex> terms;
             if (is_a<GiNaC::add>(e))

@@ -63,6 +63,7 @@ struct compiled_rule {
     std::vector<tterm> pattern;  ///< one canonical term, or several for a sum pattern
     GiNaC::ex time;              ///< the pattern as parsed
     GiNaC::ex s_form;
+    GiNaC::ex equals; ///< identities: the equal time function
     // properties
     bool has_f = false;
     GiNaC::ex f_sym;                 ///< the placeholder f(...) in the time pattern
@@ -73,7 +74,7 @@ struct compiled_rule {
 };
 
 struct compiled_rules {
-    std::vector<compiled_rule> pairs, properties;
+    std::vector<compiled_rule> pairs, properties, identities;
     const compiled_rule* property(const std::string& kind) const;
 };
 
@@ -82,11 +83,18 @@ struct compiled_rules {
 compiled_rules compile_rules(const rule_set& rules, core::context& ctx);
 
 /// The variable values that make `pattern` (with leftover subject factors allowed when
-/// `rest` is given: they are returned there) equal to `subject`; false when no assignment
-/// works or a condition fails under ctx.
+/// `rest` is given: they are returned there) equal to `subject`; false when no pairing of
+/// the factors works. A pairing whose binding decides a condition that fails under ctx is
+/// skipped (the next one is tried); conditions on variables still unbound are left to the
+/// caller (conditions_hold).
 bool match_term(const compiled_rule& rule, const tterm& pattern, const tterm& subject,
                 const core::context& ctx, GiNaC::exmap& binding,
                 std::vector<tfactor>* rest = nullptr);
+
+/// The conditions a binding already decides (every variable in them bound) all hold; those
+/// that still need a variable are skipped.
+bool decidable_conditions_hold(const compiled_rule& rule, const GiNaC::exmap& binding,
+                               const core::context& ctx);
 
 /// Check the rule's conditions for a binding.
 bool conditions_hold(const compiled_rule& rule, const GiNaC::exmap& binding,

@@ -53,7 +53,17 @@ rule_set parse_rules(const std::string& text, const std::string& source) {
     auto close = [&]() {
         if (!open) return;
         if (cur.time.empty()) fail("the record '" + cur.name + "' has no time: line", cur.line);
-        if (cur.s.empty()) fail("the record '" + cur.name + "' has no s: line", cur.line);
+        if (cur.kind == rule_record::identity) {
+            if (cur.equals.empty())
+                fail("the identity '" + cur.name + "' has no equals: line", cur.line);
+            if (!cur.s.empty())
+                fail("the identity '" + cur.name + "' is an equality in t: it has no s: line",
+                     cur.line);
+        } else if (cur.s.empty()) {
+            fail("the record '" + cur.name + "' has no s: line", cur.line);
+        } else if (!cur.equals.empty()) {
+            fail("only an identity has an equals: line ('" + cur.name + "')", cur.line);
+        }
         if (cur.kind == rule_record::property && cur.property_kind.empty())
             fail("the property '" + cur.name + "' has no kind: line", cur.line);
         rs.records.push_back(cur);
@@ -71,20 +81,28 @@ rule_set parse_rules(const std::string& text, const std::string& source) {
         size_t colon = t.find(':');
         if (colon == std::string::npos) fail("expected 'key: value'", n);
         std::string key = trim(t.substr(0, colon)), value = trim(t.substr(colon + 1));
-        if (key == "pair" || key == "property") {
+        if (key == "pair" || key == "property" || key == "identity") {
             close();
             open = true;
-            cur.kind = key == "pair" ? rule_record::pair : rule_record::property;
+            cur.kind = key == "pair"       ? rule_record::pair
+                       : key == "property" ? rule_record::property
+                                           : rule_record::identity;
             cur.name = value;
             cur.line = n;
             if (value.empty()) fail("a " + key + " needs a name", n);
             continue;
         }
-        if (!open) fail("'" + key + ":' outside a record (start one with 'pair: NAME')", n);
+        if (!open)
+            fail("'" + key +
+                     ":' outside a record (start one with 'pair: NAME', 'property: NAME' or "
+                     "'identity: NAME')",
+                 n);
         if (key == "time")
             cur.time = value;
         else if (key == "s")
             cur.s = value;
+        else if (key == "equals")
+            cur.equals = value;
         else if (key == "vars")
             cur.vars = split(value, ',');
         else if (key == "conditions")

@@ -9,15 +9,19 @@
 namespace sdomain::laplace {
 
 struct rule_record {
-    enum kind_t { pair, property };
+    /// pair: f(t) <-> F(s); property: a theorem; identity: a time-domain equality that
+    /// rewrites a product the pairs do not cover into a sum of simpler terms (power
+    /// reduction, product to sum).
+    enum kind_t { pair, property, identity };
     kind_t kind = pair;
     std::string name;
     /// Properties: the operation the engine performs: "linearity", "factor" (a factor of
     /// the time function shifts or scales it: frequency shift, multiplication by t^n,
     /// time delay, time scaling), "derivative", "integral".
     std::string property_kind;
-    std::string time; ///< time-domain pattern (text)
-    std::string s;    ///< s-domain form (text)
+    std::string time;   ///< time-domain pattern (text)
+    std::string s;      ///< s-domain form (text); pairs and properties
+    std::string equals; ///< identities: the equal time function (text)
     std::vector<std::string> vars;
     std::vector<std::string> conditions;
     std::string latex;

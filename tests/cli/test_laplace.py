@@ -193,8 +193,8 @@ code, out, err = run("ilaplace", "exp(2*s)/(s+1)")
 check(code == 3 and "time advance" in err, f"exp(2s): {code} {err}")
 code, out, err = run("ilaplace", "1/(s*(1-exp(-s)))")
 check(code in (2, 3) and err.startswith("error:"), f"periodic: {code} {err}")
-code, out, err = run("laplace", "t*sin(t)^2")
-check(code == 3 and "no transform rule covers sin(t)^2" in err, f"no rule: {code} {err}")
+code, out, err = run("laplace", "t*tan(t)")
+check(code == 3 and "no transform rule covers tan(t)" in err, f"no rule: {code} {err}")
 code, out, err = run("laplace", "s*t")
 check(code == 2, f"s in laplace: {code}")
 code, out, err = run("ode", "x'' + x = 0", "--ic", "x(1)=0")
@@ -209,6 +209,50 @@ j = run_json("laplace", "Heaviside(t-c)")
 check(j["result"] is None and [c["condition"] for c in j["cases"]] == ["c >= 0", "c < 0"], "shift cases")
 code, out, err = run("laplace", "t*sin(w*t)", "--steps")
 check("Property: multiplication by a power of t" in out and "Pair: sine" in out, "laplace steps")
+
+# --- powers and products of sin, cos, sinh, cosh (issue 14 item 10): against SymPy's own
+# laplace_transform, with --verify (the defining integral) and the rule named in --steps ------
+C = sp.Symbol("c", real=True)
+W = {sym("a"): sp.Rational(-3, 4), sym("b"): sp.Rational(5, 3), C: sp.Rational(2, 7), sym("w"): sp.Rational(3, 2)}
+for f, rule in [("sin(t)^2", "power reduction of the sine"), ("cos(w*t)^2", "power reduction of the cosine"),
+                ("sin(t)^4", "power reduction of the sine"), ("sinh(2*t)^2", "power reduction of the hyperbolic sine"),
+                ("cosh(t)^2", "power reduction of the hyperbolic cosine"), ("sin(t)*sin(3*t)", "product of two sines"),
+                ("cos(2*t)*sin(t)", "product of a sine and a cosine"),
+                ("sinh(t)*cosh(2*t)", "product of a hyperbolic sine and a hyperbolic cosine"),
+                ("sin(t)^3*cosh(t)", "hyperbolic cosine beside a sine"),
+                ("exp(a*t)*sin(b*t)^2", "power reduction of the sine"),
+                ("sinh(t+c)", "hyperbolic sine with a phase"), ("cosh(t+c)", "hyperbolic cosine with a phase")]:
+    j = run_json("laplace", f, "--verify", "--steps")
+    check(j["result"] is not None and j.get("verified") is True, f"laplace {f} --verify: {j.get('verified')}")
+    check(rule in j["rules_used"], f"laplace {f} uses {rule}: {j['rules_used']}")
+    check(any(st["title"] == "Identity: " + rule or st["title"] == "Pair: " + rule for st in j["steps"]),
+          f"--steps names {rule}")
+    # the defining integral of f e^(-st) by mpmath, the parameters at values (SymPy 1.11's own
+    # laplace_transform is wrong for sinh(2*t)^2 and cosh(t)^2: s^3 - 16*s^2)
+    g = sym(f, c=C).subs(W)
+    got = sym(j["result"], c=C).subs(W)
+    for sv in (6.3, 7.9):
+        want = mp.quad(sp.lambdify(T, g * sp.exp(-sv * T), "mpmath"), [0, 1, 4, mp.inf])
+        check(abs(complex(got.subs(S, sv)) - complex(want)) < 1e-10 * max(1, abs(want)),
+              f"laplace {f} = {j['result']} at s = {sv}: the integral gives {want}")
+    back = run_json("ilaplace", j["combined"], "--assume", "b>0", "--assume", "w>0") if "c" not in f else None
+    if back is not None:
+        res = back["result"] if back["result"] is not None else back["cases"][0]["result"]
+        check(same_t(res, f, {sym("a"): -0.75, sym("b"): 5 / 3, sym("w"): 1.5}), f"ilaplace(laplace({f})) = {res}")
+code, out, err = run("laplace", "sin(t)*sin(3*t)", "--steps")
+check("sin(3*t)*sin(t) = 1/2*cos(2*t) - 1/2*cos(4*t)" in out, f"the identity's instance in --steps: {out}")
+code, out, err = run("laplace", "sin(t)^2", "--format", "latex", "--steps")
+check(r"\sin^{2} x = \frac{1 - \cos 2x}{2}" in out, "the identity in LaTeX")
+
+# a factor free of s is a constant: the round trip of exp(-a*t - b)
+j = run_json("laplace", "exp(-a*t-b)")
+back = run_json("ilaplace", j["result"])
+check(back["result"] == "exp(-a*t - b)" and back["cases"] == [], f"ilaplace(laplace(exp(-a*t-b))) = {back['result']}")
+check(same_t(back["result"], "exp(-a*t-b)", {sym("a"): 0.3, sym("b"): 1.2}), "constant factor round trip")
+j = run_json("ilaplace", "exp(-2*s-2)/(s+1)")
+check(j["result"] == "exp(-t)*Heaviside(t - 2)", f"exp(-2)*exp(-2*s)/(s+1): {j['result']}")
+code, out, err = run("ilaplace", "K/(s^2+s+sqrt(K))")
+check(code == 3 and "sqrt of a parameter" in err and "column 10" in err, f"a parameter in a pole: {code} {err}")
 
 # --- parfrac --------------------------------------------------------------------------------
 j = run_json("parfrac", "(s^2+2*s+3)/(s+1)^3")

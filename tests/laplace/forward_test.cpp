@@ -115,9 +115,62 @@ TEST_CASE("laplace: no rule -> unsupported, naming the part") {
         }
         return std::string("no error");
     };
-    CHECK(message("sin(t)^2").find("no transform rule covers sin(t)^2") == 0);
+    CHECK(message("tan(t)").find("no transform rule covers tan(t)") == 0);
+    CHECK(message("sin(t)^2*log(t)").find("log(t)") != std::string::npos);
     CHECK(message("1/t").find("no transform rule covers 1/t") == 0);
     std::string m = message("exp(-t) + t*log(t)");
     CHECK(m.find("no transform rule covers log(t) (in the term t*log(t))") == 0);
     CHECK(message("sin(t^2)").find("sin(t^2)") != std::string::npos);
+}
+
+// Issue 14 item 10: powers and products of sin, cos, sinh, cosh by the identities of
+// rules/laplace.txt (power reduction, product to sum), then the pairs; sinh and cosh with a
+// phase by their pairs.
+TEST_CASE("laplace: powers and products of sin, cos, sinh, cosh by the identities") {
+    struct row {
+        const char* f;
+        const char* F;
+        const char* rule;
+    };
+    const row rows[] = {
+        {"sin(t)^2", "2/(s*(s^2+4))", "power reduction of the sine"},
+        {"cos(w*t)^2", "(s^2+2*w^2)/(s*(s^2+4*w^2))", "power reduction of the cosine"},
+        {"sin(t)^4", "24/(s*(s^2+4)*(s^2+16))", "power reduction of the sine"},
+        {"sinh(2*t)^2", "8/(s*(s^2-16))", "power reduction of the hyperbolic sine"},
+        {"cosh(t)^2", "(s^2-2)/(s*(s^2-4))", "power reduction of the hyperbolic cosine"},
+        {"sin(t)*sin(3*t)", "6*s/((s^2+4)*(s^2+16))", "product of two sines"},
+        {"cos(2*t)*sin(t)", "(s^2-3)/((s^2+1)*(s^2+9))", "product of a sine and a cosine"},
+        {"cos(a*t)*cos(b*t)", "(s/(s^2+(a-b)^2) + s/(s^2+(a+b)^2))/2", "product of two cosines"},
+        {"sinh(t)*cosh(2*t)", "(s^2+3)/((s^2-1)*(s^2-9))",
+         "product of a hyperbolic sine and a hyperbolic cosine"},
+        {"sin(t)^3*cosh(t)",
+         "6*(s^4+16*s^2+20)/((s^2+2*s+2)*(s^2+2*s+10)*(s^2-2*s+2)*(s^2-2*s+10))",
+         "hyperbolic cosine beside a sine"},
+        {"exp(a*t)*sin(b*t)^2", "2*b^2/((s-a)*((s-a)^2+4*b^2))", "power reduction of the sine"},
+        {"t*cos(t)^2", "1/(2*s^2) + (s^2-4)/(2*(s^2+4)^2)", "power reduction of the cosine"},
+        {"sin(2*t)*sinh(3*t)", "12*s/((s^2+6*s+13)*(s^2-6*s+13))", "hyperbolic sine beside a sine"},
+        {"sin(t)*cos(t)", "1/(s^2+4)", "product of a sine and a cosine"},
+        {"sinh(t+c)", "(s*sinh(c)+cosh(c))/(s^2-1)", "hyperbolic sine with a phase"},
+        {"cosh(2*t+c)", "(s*cosh(c)+2*sinh(c))/(s^2-4)", "hyperbolic cosine with a phase"},
+    };
+    for (const auto& r : rows) {
+        core::context ctx;
+        auto x = L(r.f, ctx);
+        INFO(r.f << " -> " << core::to_text(x.result));
+        REQUIRE(x.has_result);
+        CHECK(lt::same(x.result, lt::s_expr(r.F, ctx)));
+        CHECK(used(x, r.rule));
+        x.check = laplace::verify_transform(x, ctx);
+        CHECK(x.check.passed);
+    }
+    // high powers stay small: like terms are collected after every round of rewriting
+    core::context ctx;
+    auto big = L("sin(t)^20", ctx);
+    REQUIRE(big.has_result);
+    CHECK(
+        GiNaC::normal(big.combined - lt::s_expr("2432902008176640000/(s*(s^2+4)*(s^2+16)*(s^2+36)*"
+                                                "(s^2+64)*(s^2+100)*(s^2+144)*(s^2+196)*"
+                                                "(s^2+256)*(s^2+324)*(s^2+400))",
+                                                ctx))
+            .is_zero());
 }

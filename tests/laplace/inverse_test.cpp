@@ -5,6 +5,8 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 using namespace sdomain;
 using GiNaC::ex;
 
@@ -168,22 +170,38 @@ TEST_CASE("laplace: a parameter that puts a pole at the origin is a case of its 
     CHECK(lt::same(r.cases[2].result.result, lt::t_expr("t^2/2", ctx)));
     for (const auto& c : r.cases) CHECK(c.result.conditions.empty());
 
-    // two quadratics: a^2 == b^2 is one coincidence (F depends on a only through a^2)
+    // two quadratics: a^2 == b^2 is one coincidence (F depends on a only through a^2). The
+    // order of the questions follows GiNaC's term order (symbol history), so the cases are
+    // looked up by their conditions, each a set of conjuncts.
     r = inv("1/((s^2+a^2)*(s^2+b^2))", ctx);
     REQUIRE_FALSE(r.has_result);
-    std::vector<std::string> conds;
-    for (const auto& c : r.cases) conds.push_back(c.condition);
-    CHECK(conds == std::vector<std::string>{"a != 0 & b != 0 & a^2 != b^2",
-                                            "a != 0 & b != 0 & a^2 == b^2", "a != 0 & b == 0",
-                                            "a == 0 & b != 0", "a == 0 & b == 0"});
+    auto conjuncts = [](const std::string& c) {
+        std::vector<std::string> out;
+        size_t at = 0;
+        while (true) {
+            size_t amp = c.find(" & ", at);
+            out.push_back(c.substr(at, amp - at));
+            if (amp == std::string::npos) break;
+            at = amp + 3;
+        }
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    auto result_for = [&](std::vector<std::string> want) -> ex {
+        std::sort(want.begin(), want.end());
+        for (const auto& c : r.cases)
+            if (conjuncts(c.condition) == want) return c.result.result;
+        FAIL("no case " << want.size());
+        return 0;
+    };
     REQUIRE(r.cases.size() == 5);
-    CHECK(lt::same(r.cases[0].result.result,
+    CHECK(lt::same(result_for({"a != 0", "b != 0", "a^2 != b^2"}),
                    lt::t_expr("(sin(b*t)/b - sin(a*t)/a)/(a^2-b^2)", ctx)));
-    CHECK(lt::same(r.cases[1].result.result,
+    CHECK(lt::same(result_for({"a != 0", "b != 0", "a^2 == b^2"}),
                    lt::t_expr("(sin(b*t) - b*t*cos(b*t))/(2*b^3)", ctx)));
-    CHECK(lt::same(r.cases[2].result.result, lt::t_expr("t/a^2 - sin(a*t)/a^3", ctx)));
-    CHECK(lt::same(r.cases[3].result.result, lt::t_expr("t/b^2 - sin(b*t)/b^3", ctx)));
-    CHECK(lt::same(r.cases[4].result.result, lt::t_expr("t^3/6", ctx)));
+    CHECK(lt::same(result_for({"a != 0", "b == 0"}), lt::t_expr("t/a^2 - sin(a*t)/a^3", ctx)));
+    CHECK(lt::same(result_for({"a == 0", "b != 0"}), lt::t_expr("t/b^2 - sin(b*t)/b^3", ctx)));
+    CHECK(lt::same(result_for({"a == 0", "b == 0"}), lt::t_expr("t^3/6", ctx)));
 
     // the real pair s^2 - b^2 meets at the origin too
     r = inv("1/(s^2-b^2)", ctx);
@@ -350,4 +368,38 @@ TEST_CASE("laplace: --verify recombines the partial fractions") {
     CHECK(v.passed);
     r.expansion += 1 / (ctx.s() + 7); // a wrong answer is caught
     CHECK_FALSE(laplace::verify_expansion(r, ctx).passed);
+}
+
+// Issue 14 item 10: a factor free of s is a constant, however the parameters enter it; the
+// round trip of L[exp(-a*t - b)] = exp(-b)/(s + a) comes back.
+TEST_CASE("laplace: a factor free of s is a constant of the inverse transform") {
+    core::context ctx;
+    ex F = lt::any_expr("exp(-b)/(s+a)", ctx);
+    CHECK(laplace::constant_factors_split(F, ctx));
+    auto r = laplace::inverse_laplace(F, ctx);
+    REQUIRE(r.has_result);
+    CHECK(core::to_text(r.result) == "exp(-a*t - b)");
+    REQUIRE(r.terms.size() == 1);
+    CHECK(lt::same(r.terms[0].coefficients[0], GiNaC::exp(-lt::any_expr("b", ctx))));
+    CHECK(lt::same(r.initial_value.value, GiNaC::exp(-lt::any_expr("b", ctx))));
+    r.check = laplace::verify_expansion(r, ctx);
+    CHECK(r.check.passed);
+    // the forward transform and back
+    auto fw = laplace::laplace_transform(lt::t_expr("exp(-a*t-b)", ctx), ctx);
+    auto back = laplace::inverse_laplace(fw.result, ctx);
+    REQUIRE(back.has_result);
+    CHECK(lt::same(back.result, lt::t_expr("exp(-a*t-b)", ctx)));
+    // constants beside a delay and several constants: each part keeps its own
+    r = laplace::inverse_laplace(lt::any_expr("(sqrt(K)*s + exp(-b))/((s+1)*(s+2))", ctx), ctx);
+    REQUIRE(r.has_result);
+    CHECK(lt::same_values(
+        r.result,
+        lt::t_expr("sqrt(K)*(2*exp(-2*t) - exp(-t)) + exp(-b)*(exp(-t) - exp(-2*t))", ctx), ctx,
+        {{lt::any_expr("K", ctx), 2}, {lt::any_expr("b", ctx), GiNaC::numeric(1, 3)}}));
+    r = laplace::inverse_laplace(lt::any_expr("exp(-2*s-2)/(s+1)", ctx), ctx);
+    CHECK(core::to_text(r.result) == "exp(-t)*Heaviside(t - 2)");
+    // a parameter inside a pole is not a constant factor
+    ex bad = lt::any_expr("1/(s+exp(-b))", ctx);
+    CHECK_FALSE(laplace::constant_factors_split(bad, ctx));
+    CHECK_THROWS_AS(laplace::inverse_laplace(bad, ctx), unsupported_error);
 }

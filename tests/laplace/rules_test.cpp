@@ -60,14 +60,24 @@ TEST_CASE("laplace: the embedded rules are rules/laplace.txt and hold every pair
                              "integral",
                              "time scaling"})
         CHECK_MESSAGE(has_rule(rs, name), name);
+    for (const char* name :
+         {"power reduction of the sine", "power reduction of the cosine",
+          "power reduction of the hyperbolic sine", "power reduction of the hyperbolic cosine",
+          "product of two sines", "product of two cosines", "product of a sine and a cosine",
+          "product of a hyperbolic sine and a hyperbolic cosine"})
+        CHECK_MESSAGE(has_rule(rs, name), name);
     for (const auto& r : rs.records) {
         CHECK_MESSAGE(!r.latex.empty(), r.name);
         CHECK_MESSAGE(!r.time.empty(), r.name);
-        CHECK_MESSAGE(!r.s.empty(), r.name);
+        if (r.kind == laplace::rule_record::identity)
+            CHECK_MESSAGE(!r.equals.empty(), r.name);
+        else
+            CHECK_MESSAGE(!r.s.empty(), r.name);
     }
     core::context ctx;
     laplace::compiled_rules c = laplace::compile_rules(rs, ctx);
-    CHECK(c.pairs.size() + c.properties.size() == rs.records.size());
+    CHECK(c.pairs.size() + c.properties.size() + c.identities.size() == rs.records.size());
+    CHECK(c.identities.size() >= 8);
     CHECK(c.property("derivative") != nullptr);
 }
 
@@ -83,10 +93,10 @@ TEST_CASE("laplace: a pair added to a copy of the rules file is used, no C++ cha
                "s: sqrt(pi/s)\n"
                "latex: \\mathcal{L}\\left[t^{-1/2}\\right] = \\sqrt{\\pi/s}\n"
                "\n"
-               "pair: sine squared\n"
-               "time: sin(t)^2\n"
-               "s: 2/(s*(s^2 + 4))\n"
-               "latex: \\mathcal{L}\\left[\\sin^2 t\\right] = \\frac{2}{s(s^2+4)}\n";
+               "pair: sinc\n"
+               "time: sin(t)/t\n"
+               "s: atan(1/s)\n"
+               "latex: \\mathcal{L}\\left[\\frac{\\sin t}{t}\\right] = \\arctan\\frac{1}{s}\n";
     }
     laplace::rule_set extended = laplace::parse_rules(read_file(path), path);
     CHECK(extended.records.size() == laplace::builtin_rules().records.size() + 2);
@@ -106,13 +116,13 @@ TEST_CASE("laplace: a pair added to a copy of the rules file is used, no C++ cha
     CHECK(lt::same(shifted.result, GiNaC::sqrt(GiNaC::Pi / (ctx.s() + 2))));
     CHECK(used(shifted, "frequency shift"));
     laplace::forward_result scaled =
-        laplace::laplace_transform(lt::t_expr("sin(3*t)^2", ctx), ctx, extended);
-    CHECK(lt::same(scaled.result, lt::s_expr("18/(s*(s^2+36))", ctx)));
+        laplace::laplace_transform(lt::t_expr("sin(3*t)/t", ctx), ctx, extended);
+    CHECK(lt::same_values(GiNaC::atan(3 / ctx.s()), scaled.result, ctx, {{ctx.s(), 2}}));
     CHECK(used(scaled, "time scaling"));
-    CHECK(used(scaled, "sine squared"));
+    CHECK(used(scaled, "sinc"));
     laplace::forward_result both =
-        laplace::laplace_transform(lt::t_expr("exp(-t)*sin(t)^2", ctx), ctx, extended);
-    CHECK(lt::same(both.result, lt::s_expr("2/((s+1)*((s+1)^2+4))", ctx)));
+        laplace::laplace_transform(lt::t_expr("exp(-t)*sin(t)/t", ctx), ctx, extended);
+    CHECK(lt::same(both.result, GiNaC::atan(1 / (ctx.s() + 1))));
     std::remove(path.c_str());
 }
 
@@ -131,6 +141,15 @@ TEST_CASE("laplace: a bad rules file names the line") {
               .find("line 6: unknown key 'colour'") != std::string::npos);
     CHECK(message("time: t\n").find("line 1: 'time:' outside a record") != std::string::npos);
     CHECK(message("property: p\nkind: magic\n").find("line 2: unknown property kind") !=
+          std::string::npos);
+    CHECK(
+        message("identity: i\ntime: sin(t)^2\n").find("line 1: the identity 'i' has no equals:") !=
+        std::string::npos);
+    CHECK(message("identity: i\ntime: sin(t)^2\nequals: 1\ns: 1/s\n").find("it has no s: line") !=
+          std::string::npos);
+    CHECK(message("pair: a\ntime: t\ns: 1/s^2\nequals: t\n").find("only an identity") !=
+          std::string::npos);
+    CHECK(message("identity: i\ntime: sin(t) + cos(t)\nequals: 1\n").find("one product") !=
           std::string::npos);
     std::string undeclared = message("pair: a\ntime: exp(-b*t)\ns: 1/(s+b)\n");
     CHECK(undeclared.find("line 1") != std::string::npos);
@@ -163,8 +182,22 @@ TEST_CASE("laplace: the matcher solves the pattern variables from the canonical 
     co = laplace::canonicalise(lt::t_expr("sqrt(t)", ctx), ctx);
     REQUIRE(co.status == laplace::canon_outcome::ok);
     b.clear();
-    REQUIRE(laplace::match_term(pw, pw.pattern[0], co.term, ctx, b));
-    CHECK_FALSE(laplace::conditions_hold(pw, b, ctx));
+    CHECK_FALSE(laplace::match_term(pw, pw.pattern[0], co.term, ctx, b));
+    // a pairing whose conditions fail gives way to the next one: cos(t)*cos(4*t)^2 against
+    // the power reduction cos(w*t + p)^n, n >= 2, binds the squared factor
+    const laplace::compiled_rule* red = nullptr;
+    for (const auto& r : c.identities)
+        if (r.record->name == "power reduction of the cosine") red = &r;
+    REQUIRE(red);
+    co = laplace::canonicalise(lt::t_expr("cos(t)*cos(4*t)^2", ctx), ctx);
+    REQUIRE(co.status == laplace::canon_outcome::ok);
+    b.clear();
+    std::vector<laplace::tfactor> rest;
+    REQUIRE(laplace::match_term(*red, red->pattern[0], co.term, ctx, b, &rest));
+    CHECK(b[red->vars[0]] == 4);
+    CHECK(b[red->vars[2]] == 2);
+    REQUIRE(rest.size() == 1);
+    CHECK(rest[0].k == 1);
     // a shift of unknown sign asks for cases
     co = laplace::canonicalise(lt::t_expr("Heaviside(t-c)", ctx), ctx);
     CHECK(co.status == laplace::canon_outcome::branch);
