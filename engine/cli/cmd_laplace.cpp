@@ -11,10 +11,7 @@ int run_laplace(invocation& inv) {
     core::parse_options opt;
     opt.where = core::domain::t_domain;
     opt.allow_tf_ops = false;
-    opt.on_function = [&ctx](const std::string& name, const std::vector<GiNaC::ex>& args, int,
-                             GiNaC::ex& result) {
-        return laplace::time_function_hook(name, args, ctx, result);
-    };
+    laplace::add_time_function_hooks(opt, ctx);
     std::vector<std::string> notes;
     GiNaC::ex f = parse_argument(inv.args[0], ctx, opt, &notes);
     apply_assumptions(inv, ctx);
@@ -35,6 +32,11 @@ const bool registered = register_command({
     "The pairs, properties and identities are data (rules/laplace.txt): powers and products of\n"
     "sin, cos, sinh, cosh go by power reduction and product to sum; --steps shows which rule\n"
     "gave each term.\n"
+    "A single small letter called with one argument, f(t), g(t - T), is an abstract function;\n"
+    "its transform is the capital letter, F(s), and the theorems apply to it:\n"
+    "diff(f(t), t, 2) -> s^2*F(s) - s*f(0) - Subs(Derivative(f(t), t), t, 0) (f'(0), as SymPy\n"
+    "writes it; LaTeX writes f'(0)). Not s, t, u (the unit step), e, i, n, o, q; the letter and\n"
+    "its capital cannot also be parameters.\n"
     "example: sdomain laplace \"exp(-3*t)*sin(5*t)\"",
     {},
     1,

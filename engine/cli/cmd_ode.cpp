@@ -24,6 +24,8 @@ const bool registered = register_command({
     "or diff(x(t), t, n); the right side may be any transformable function of t (constants, t^n,\n"
     "exp, sin, cos, DiracDelta, Heaviside(t - c), ...). Initial values may be symbolic; missing\n"
     "ones are 0. The answer gives x(t), its transform X(s) and (--steps) the derivation.\n"
+    "A single small letter on the right, g(t), is an abstract input: the answer is then X(s)\n"
+    "in terms of G(s) (x(t) would need g; the note names the impulse response).\n"
     "example: sdomain ode \"x'' + 3*x' + 2*x = 0\" --ic \"x(0)=a\" --ic \"x'(0)=b\"",
     {{"ic", "X(0)=V", "an initial value x(0)=a, x'(0)=b, ... (repeatable)", true}},
     1,

@@ -1,4 +1,5 @@
 target_sources(sdomain_engine PRIVATE
+  abstract_function.cpp
   assumptions.cpp
   context.cpp
   delta.cpp
@@ -19,6 +20,7 @@ target_sources(sdomain_engine PRIVATE
   zero_test.cpp)
 
 sdomain_public_headers(
+  abstract_function.h
   assumptions.h
   context.h
   delta.h

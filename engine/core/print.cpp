@@ -1,10 +1,12 @@
 #include "core/print.h"
 
+#include "core/abstract_function.h"
 #include "core/context.h"
 #include "core/delta.h"
 #include "core/expr_util.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -524,11 +526,59 @@ private:
         }
     }
 
+    // An abstract function (core/abstract_function.h): f(t), F(s + a); its derivatives
+    // as SymPy spells them (Derivative(F(s), s), Subs(Derivative(f(t), t), t, 0)) in text,
+    // as the course does in LaTeX (dF(s)/ds, f'(0), f^{(4)}(t)).
+    void print_abstract(char letter, int order, const ex& at, std::ostream& os) {
+        std::string L(1, letter),
+            var = std::islower(static_cast<unsigned char>(letter)) ? "t" : "s";
+        bool at_var = is_a<GiNaC::symbol>(at) && ex_to<GiNaC::symbol>(at).get_name() == var;
+        auto argument = [&] {
+            os << (latex() ? "\\left(" : "(");
+            print(at, os, in_sum);
+            os << (latex() ? "\\right)" : ")");
+        };
+        if (order == 0) {
+            os << L;
+            argument();
+            return;
+        }
+        if (!latex()) {
+            if (!at_var) os << "Subs(";
+            os << "Derivative(" << L << "(" << var << "), " << var;
+            if (order > 1) os << ", " << order;
+            os << ")";
+            if (!at_var) {
+                os << ", " << var << ", ";
+                print(at, os, in_sum);
+                os << ")";
+            }
+            return;
+        }
+        if (var == "s" && at_var) {
+            std::string d = order == 1 ? "d" : "d^{" + std::to_string(order) + "}";
+            std::string ds = order == 1 ? "ds" : "ds^{" + std::to_string(order) + "}";
+            os << "\\frac{" << d << L << "(s)}{" << ds << "}";
+            return;
+        }
+        os << L;
+        if (order <= 3)
+            os << std::string(order, '\'');
+        else
+            os << "^{(" << order << ")}";
+        argument();
+    }
+
     // --- functions -----------------------------------------------------------------
     void print_function(const ex& e, std::ostream& os) {
         const auto& f = ex_to<GiNaC::function>(e);
         std::string name = f.get_name();
         int order = 0;
+        char letter = 0;
+        if (is_abstract_function(e, &letter, &order)) {
+            print_abstract(letter, order, e.op(2), os);
+            return;
+        }
         if (is_dirac_delta(e, &order)) {
             if (latex()) {
                 os << "\\delta";

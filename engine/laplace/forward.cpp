@@ -1,5 +1,6 @@
 #include "laplace/forward.h"
 
+#include "core/abstract_function.h"
 #include "core/delta.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
@@ -8,6 +9,9 @@
 #include "laplace/rule_match.h"
 
 #include <algorithm>
+#include <cctype>
+#include <memory>
+#include <optional>
 
 namespace sdomain::laplace {
 
@@ -36,6 +40,20 @@ bool time_function_hook(const std::string& name, const std::vector<ex>& args,
         return true;
     }
     return false;
+}
+
+void add_time_function_hooks(core::parse_options& o, const core::context& ctx, bool time_only) {
+    auto reader = std::make_shared<core::abstract_function_reader>(time_only);
+    auto previous_name = o.on_name;
+    o.on_function = [reader, &ctx](const std::string& name, const std::vector<ex>& args, int column,
+                                   ex& result) {
+        return time_function_hook(name, args, ctx, result) ||
+               reader->on_function(name, args, column, ctx, result);
+    };
+    o.on_name = [reader, previous_name](const std::string& name, int column, ex& result) {
+        reader->on_name(name, column);
+        return previous_name && previous_name(name, column, result);
+    };
 }
 
 namespace {
@@ -331,6 +349,10 @@ struct engine {
                 return c * F;
             }
         }
+        // an abstract function f^(n)(t): F(s), and the derivative theorem n times
+        if (bare.factors.size() == 1 && bare.factors[0].kind == tfactor::abstract &&
+            bare.factors[0].k.is_equal(1) && bare.factors[0].c.is_zero())
+            return c * abstract_transform(bare.factors[0], bare_expr, chain);
         // integral(g): G(s)/s
         if (bare.factors.size() == 1 && bare.factors[0].kind == tfactor::integral) {
             const compiled_rule* r = rules.property("integral");
@@ -364,7 +386,8 @@ struct engine {
                 // time scaling: the scale of the first function argument
                 ex scale;
                 for (const auto& f : rest)
-                    if (f.kind == tfactor::function || f.kind == tfactor::exponential) {
+                    if (f.kind == tfactor::function || f.kind == tfactor::exponential ||
+                        f.kind == tfactor::abstract) {
                         scale = f.k;
                         break;
                     }
@@ -432,6 +455,30 @@ struct engine {
         return F;
     }
 
+    // L[f^(n)(t)] of an abstract f: F(s) by definition, then s F - f(0) n times (the
+    // derivative property of the rules), as the ODE solver does it.
+    ex abstract_transform(const tfactor& f, const ex& time, std::vector<std::string>* chain) {
+        const compiled_rule* def = rules.property("definition");
+        const compiled_rule* der_rule = rules.property("derivative");
+        int n = ex_to<numeric>(f.order).to_int();
+        if (!def || (n > 0 && !der_rule)) throw no_rule_error{time, time};
+        char lower = f.head[0];
+        char upper = static_cast<char>(std::toupper(static_cast<unsigned char>(lower)));
+        ex F = core::abstract_function(upper, 0, s);
+        note_rule(*def, {}, core::abstract_function(lower, 0, t), F);
+        if (chain) chain->push_back(def->record->name);
+        if (n == 0) return F;
+        ex L = F;
+        for (int j = 0; j < n; ++j)
+            L = der_rule->s_form.subs(GiNaC::exmap{
+                {der_rule->F_sym, L}, {der_rule->f0_sym, core::abstract_function(lower, j, 0)}});
+        L = GiNaC::expand(L);
+        note_rule(*der_rule, {}, time, L,
+                  n > 1 ? ", applied " + std::to_string(n) + " times" : std::string());
+        if (chain) chain->push_back(der_rule->record->name);
+        return L;
+    }
+
     ex transform_sum_chain(const ex& e, int depth, std::vector<std::string>* chain) {
         std::vector<ex> terms = terms_of(e);
         if (terms.size() == 1) return transform_term(terms[0], depth, chain);
@@ -463,14 +510,25 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
     } catch (const branch_error& b) {
         if (depth > 6) throw unsupported_error("too many shift cases; add assumptions (--assume)");
         r.has_result = false;
+        std::vector<std::string> left_out;
+        std::optional<unsupported_error> first_error;
         for (int k = 0; k < 2; ++k) {
             core::context sub = ctx;
             core::assumption a{b.shift, k == 0 ? core::relation::ge : core::relation::lt,
                                core::to_text(b.shift) + (k == 0 ? " >= 0" : " < 0")};
             sub.add_assumption(a);
-            forward_result c = run(f, sub, rules, steps, depth + 1);
             std::string cond = a.text,
                         latex = core::to_latex(b.shift) + (k == 0 ? " \\geq 0" : " < 0");
+            forward_result c;
+            try {
+                c = run(f, sub, rules, steps, depth + 1);
+            } catch (const unsupported_error& e) {
+                // f(t - T) u(t - T) of an abstract f with T < 0 is f advanced in time: no rule
+                // gives it in terms of F(s). The other case stands, with its condition.
+                if (!first_error) first_error = e;
+                left_out.push_back("the case " + cond + " is left out: " + e.what());
+                continue;
+            }
             if (c.has_result) {
                 r.cases.push_back({cond, latex, std::move(c)});
             } else {
@@ -481,21 +539,36 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
                 }
             }
         }
-        r.notes.push_back("the answer depends on the sign of " + core::to_text(b.shift) +
-                          ": both cases are listed");
-        return r;
+        if (r.cases.empty()) throw *first_error;
+        if (left_out.empty()) {
+            r.notes.push_back("the answer depends on the sign of " + core::to_text(b.shift) +
+                              ": both cases are listed");
+            return r;
+        }
+        r.notes.insert(r.notes.end(), left_out.begin(), left_out.end());
+        if (r.cases.size() > 1) return r;
+        forward_result one = std::move(r.cases[0].result);
+        one.conditions.insert(one.conditions.begin(), r.cases[0].condition);
+        one.notes.insert(one.notes.end(), r.notes.begin(), r.notes.end());
+        return one;
     }
     r.combined = GiNaC::normal(r.result);
     r.rules_used = eng.used;
     r.steps = std::move(eng.der);
     if (steps) {
         core::step& st = r.steps.add("Result", "Add the transforms of the terms.");
+        // beside an abstract F(s), the answer is named L[f(t)]
+        std::string lt = "F(s)", ll = "F(s)";
+        if (core::has_abstract_function(f)) {
+            lt = "L[" + core::to_text(f) + "]";
+            ll = "\\mathcal{L}\\left[" + core::to_latex(f) + "\\right]";
+        }
         core::math_line l;
-        l.note("F(s)", "F(s)").eq() << r.result;
+        l.note(lt, ll).eq() << r.result;
         st.math.push_back(l);
         if (!r.combined.is_equal(r.result)) {
             core::math_line l2;
-            l2.note("F(s)", "F(s)").eq() << r.combined;
+            l2.note(lt, ll).eq() << r.combined;
             st.math.push_back(l2);
         }
     }

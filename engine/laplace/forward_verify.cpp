@@ -3,22 +3,34 @@
 // points right of the poles of F; delta terms DiracDelta(t - a, k) contribute s^k e^(-a s).
 #include "laplace/forward.h"
 
+#include "core/abstract_function.h"
 #include "core/delta.h"
 #include "core/expr_util.h"
 #include "core/numeric_eval.h"
 #include "core/numeric_roots.h"
+#include "core/print.h"
 #include "core/qpoly.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace sdomain::laplace {
 
-namespace {
-
 using GiNaC::ex;
 using GiNaC::ex_to;
 using GiNaC::numeric;
+
+ex test_function(int i, const ex& t) {
+    return (1 + (i + 2) * t) * GiNaC::exp(-(i + 1) * t) + GiNaC::cos((i + 2) * t);
+}
+
+ex test_transform(int i, const ex& s) {
+    return 1 / (s + i + 1) + (i + 2) / GiNaC::pow(s + i + 1, 2) +
+           s / (GiNaC::pow(s, 2) + (i + 2) * (i + 2));
+}
+
+namespace {
 
 std::vector<ex> operands(const ex& e, bool split) {
     std::vector<ex> v;
@@ -96,9 +108,58 @@ double laplace_integral(const core::compiled_function& f, double s0, std::vector
     return total;
 }
 
+// An abstract function is checked through a test function: the letter number i of the
+// alphabet stands for phi_i(t) = (1 + (i+2) t) e^(-(i+1) t) + cos((i+2) t), its capital for
+// the exact transform Phi_i(s); derivatives and shifted arguments follow (f'(0) = phi_i'(0),
+// F(s+a) = Phi_i(s+a)), so the theorems used are checked, not assumed.
+struct instantiate : GiNaC::map_function {
+    const core::context& ctx;
+    explicit instantiate(const core::context& c) : ctx(c) {}
+    ex operator()(const ex& e) override {
+        char letter = 0;
+        int order = 0;
+        if (!core::is_abstract_function(e, &letter, &order)) return e.map(*this);
+        int i = std::tolower(static_cast<unsigned char>(letter)) - 'a';
+        ex at = e.op(2).map(*this);
+        bool time = std::islower(static_cast<unsigned char>(letter));
+        const GiNaC::symbol& v = time ? static_cast<const GiNaC::symbol&>(ctx.t()) : ctx.s();
+        ex g = GiNaC::diff(time ? test_function(i, ctx.t()) : test_transform(i, ctx.s()), v, order);
+        return g.subs(v == at);
+    }
+};
+
 } // namespace
 
+ex with_test_functions(const ex& e, const core::context& ctx) {
+    instantiate with(ctx);
+    return with(e);
+}
+
+std::string test_functions_text(const std::string& letters, const core::context& ctx) {
+    std::string out, seen;
+    for (char c : letters) {
+        char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (seen.find(l) != std::string::npos) continue;
+        seen += l;
+        if (!out.empty()) out += ", ";
+        out += std::string(1, l) + "(t) = " + core::to_text(test_function(l - 'a', ctx.t()));
+    }
+    return out;
+}
+
 core::verification verify_transform(const forward_result& r, const core::context& ctx) {
+    if (r.has_result &&
+        (core::has_abstract_function(r.input) || core::has_abstract_function(r.result))) {
+        forward_result x = r;
+        x.input = with_test_functions(r.input, ctx);
+        x.result = with_test_functions(r.result, ctx);
+        core::verification v = verify_transform(x, ctx);
+        if (v.done)
+            v.what += "; the abstract functions taken as " +
+                      test_functions_text(core::abstract_letters(r.input + r.result), ctx) +
+                      " (their transforms exact), so the theorems are checked on them";
+        return v;
+    }
     core::verification v;
     v.what = "F(s) against the integral of f(t) e^(-st) at three real s (Gauss-Legendre)";
     if (!r.has_result) {

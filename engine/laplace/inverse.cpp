@@ -471,16 +471,41 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
                     "the factor " + core::to_text(f.expr(ctx.s())) + " of degree " +
                     std::to_string(f.degree()) +
                     " has symbolic coefficients: its roots have no closed form");
-        std::vector<int> dsign(den.size(), 2);
+        // The questions are asked in an order fixed by the printed factors, not by GiNaC's
+        // term order (which follows the history of symbol creation), so that the cases read
+        // the same in every run: a before b.
+        auto least = [](const std::vector<ex>& xs) -> std::optional<ex> {
+            std::optional<ex> best;
+            std::string bt;
+            for (const auto& x : xs) {
+                std::string t = core::to_text(x);
+                if (!best || t < bt) {
+                    best = x;
+                    bt = t;
+                }
+            }
+            return best;
+        };
+        std::vector<size_t> order(den.size());
+        std::vector<std::string> texts(den.size());
         for (size_t i = 0; i < den.size(); ++i) {
+            order[i] = i;
+            texts[i] = core::to_text(den[i].expr(ctx.s()));
+        }
+        std::stable_sort(order.begin(), order.end(),
+                         [&](size_t x, size_t y) { return texts[x] < texts[y]; });
+        std::vector<int> dsign(den.size(), 2);
+        for (size_t i : order) {
             if (den[i].degree() != 2) continue;
             detail::sign_decision d = detail::decide_sign(quad_disc(den[i]), ctx);
             dsign[i] = d.sign;
             // A sign decided only by taking an even factor as non-zero (-4 b^2 < 0 for
             // b != 0): where that factor vanishes the two roots coincide (s^2 + b^2 -> s^2,
             // a pole pair hitting the origin), so that value is a case of its own.
+            std::vector<ex> open;
             for (const auto& z : d.nonzero)
-                if (!core::known_nonzero(z, ctx)) return coincidence_options(z, ctx, groups);
+                if (!core::known_nonzero(z, ctx)) open.push_back(z);
+            if (auto z = least(open)) return coincidence_options(*z, ctx, groups);
             if (d.sign == 2 && opt.time_domain) return sign_options(d.reduced, ctx);
         }
         auto first_open_factor = [&](const ex& v) -> std::optional<ex> {
@@ -488,12 +513,15 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
             ex nd = GiNaC::numer_denom(GiNaC::normal(v));
             std::vector<std::pair<ex, int>> parts;
             detail::product_parts(detail::factor_or_self(nd.op(0)), 1, parts);
+            std::vector<ex> open;
             for (const auto& [h, k] : parts)
-                if (!is_a<numeric>(h) && !core::known_nonzero(h, ctx)) return h;
+                if (!is_a<numeric>(h) && !core::known_nonzero(h, ctx)) open.push_back(h);
+            if (auto h = least(open)) return h;
             return GiNaC::normal(v);
         };
-        for (size_t i = 0; i < den.size(); ++i)
-            for (size_t j = i + 1; j < den.size(); ++j) {
+        for (size_t oi = 0; oi < order.size(); ++oi)
+            for (size_t oj = oi + 1; oj < order.size(); ++oj) {
+                size_t i = order[oi], j = order[oj];
                 const den_factor &a = den[i], &b = den[j];
                 std::optional<ex> open;
                 if (a.degree() == 1 && b.degree() == 1) {

@@ -108,7 +108,9 @@ struct inverse_options {
     bool time_domain = true; ///< false: partial fractions only (parfrac)
     bool steps = true;       ///< fill the derivation
     int max_cases = 32;      ///< more parametric branches than this: exit 3
-    std::string name = "F";  ///< the transform's name in the derivation (X for ODEs)
+    /// The transform's name in the derivation (X or Y for ODEs); its lower case names the
+    /// time function.
+    std::string name = "F";
 };
 
 /// Inverse transform (or, with time_domain false, partial fractions) of F(s).

@@ -11,6 +11,7 @@
 #include "laplace/upoly.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <complex>
 #include <map>
@@ -397,7 +398,8 @@ struct leaf_builder {
 
     void step_factor(const work_group& g, const pf_factor_term& term, const factor_term& ft,
                      const ex& C) {
-        const char* F = opt.name == "X" ? "X(s)" : "F(s)";
+        std::string Fs = opt.name + "(s)";
+        const char* F = Fs.c_str();
         int m = term.factor.multiplicity;
         ex f = term.factor.expr(s);
         ex fm = GiNaC::pow(f, m);
@@ -551,7 +553,11 @@ struct leaf_builder {
             "L^-1[1/(s-p)^n] = t^(n-1)/(n-1)! e^(pt); complex pairs in real form; a delay "
             "exp(-T*s) shifts the part to t - T and switches it on with Heaviside(t - T).");
         core::math_line l;
-        std::string lhs = opt.name == "X" ? "x(t)" : "f(t)";
+        // the transform's letter in lower case: f(t) for F, x(t) for X, y(t) for Y
+        std::string lhs =
+            std::string(1,
+                        static_cast<char>(std::tolower(static_cast<unsigned char>(opt.name[0])))) +
+            "(t)";
         l.note(lhs, lhs).eq() << r.result;
         st.math.push_back(l);
     }

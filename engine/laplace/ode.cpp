@@ -1,5 +1,6 @@
 #include "laplace/ode.h"
 
+#include "core/abstract_function.h"
 #include "core/delta.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
@@ -62,6 +63,68 @@ std::vector<std::string> function_names(const std::string& text) {
         i = j;
     }
     return out;
+}
+
+// Names written differentiated: x', x''(t), diff(x(t), t, n); in order of appearance.
+std::vector<std::string> differentiated_names(const std::string& text) {
+    std::vector<std::string> out;
+    auto add = [&](const std::string& n) {
+        if (core::context::is_reserved(n) || n == "diff" || n == "integral") return;
+        if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    };
+    auto skip = [&](size_t k) {
+        while (k < text.size() && text[k] == ' ') ++k;
+        return k;
+    };
+    for (size_t i = 0; i < text.size();) {
+        if (!ident_start(text[i]) || (i > 0 && ident_char(text[i - 1]))) {
+            ++i;
+            continue;
+        }
+        size_t j = i;
+        while (j < text.size() && ident_char(text[j])) ++j;
+        std::string name = text.substr(i, j - i);
+        size_t k = skip(j);
+        if (k < text.size() && text[k] == '\'') add(name);
+        if (name == "diff" && k < text.size() && text[k] == '(') {
+            size_t a = skip(k + 1), b = a;
+            while (b < text.size() && ident_char(text[b])) ++b;
+            if (b > a && ident_start(text[a]) && skip(b) < text.size() && text[skip(b)] == '(')
+                add(text.substr(a, b - a));
+        }
+        i = j;
+    }
+    return out;
+}
+
+// The unknown of an ODE: the function written differentiated (the one on the left when
+// several are); the other functions of t must be abstract (a single small letter: g(t)).
+std::string choose_unknown(const std::string& equation, const std::vector<std::string>& names) {
+    std::vector<std::string> diffed = differentiated_names(equation);
+    size_t eq = equation.find('=');
+    std::vector<std::string> left =
+        differentiated_names(eq == std::string::npos ? equation : equation.substr(0, eq));
+    std::string u;
+    if (diffed.empty())
+        u = names[0];
+    else if (diffed.size() == 1)
+        u = diffed[0];
+    else if (left.size() == 1)
+        u = left[0];
+    for (const auto& n : names) {
+        if (n == u) continue;
+        // a small letter is an abstract input g(t), g' (or refused as one when reading it)
+        if (!u.empty() && n.size() == 1 && std::islower(static_cast<unsigned char>(n[0]))) continue;
+        std::string a = u.empty() ? diffed[0] : u, b = u.empty() ? diffed[1] : n;
+        throw unsupported_error("the equation has " + std::to_string(names.size()) +
+                                " unknown functions (" + a + ", " + b +
+                                "): only one is supported (systems are not); a single small "
+                                "letter on the right, g(t), is an abstract input");
+    }
+    if (u.empty())
+        throw unsupported_error("the equation has " + std::to_string(names.size()) +
+                                " unknown functions: only one is supported (systems are not)");
+    return u;
 }
 
 // x'(t) -> x'    (same length, so columns stay right)
@@ -133,15 +196,22 @@ parsed_ode parse_equation(const std::string& text0, const std::vector<std::strin
     core::parse_options po;
     po.where = core::domain::t_domain;
     po.allow_tf_ops = false;
+    core::abstract_function_reader abstract(true);
     po.on_primes = [&](const std::string& name, int primes, int column) -> ex {
+        if (primes > 100) throw unsupported_error("derivative order over 100", column);
+        ex g;
+        if (!is_unknown(name) && abstract.on_function(name, {ctx.t()}, column, ctx, g))
+            return GiNaC::diff(g, ex_to<GiNaC::symbol>(ctx.t()), primes); // g', an input
         if (!is_unknown(name))
             throw parse_error("'" + name + "' has a derivative but is not the unknown function",
                               column);
-        if (primes > 100) throw unsupported_error("derivative order over 100", column);
         return sym(name, primes);
     };
-    po.on_name = [&](const std::string& name, int, ex& result) {
-        if (!is_unknown(name)) return false;
+    po.on_name = [&](const std::string& name, int column, ex& result) {
+        if (!is_unknown(name)) {
+            abstract.on_name(name, column);
+            return false;
+        }
         result = sym(name, 0);
         return true;
     };
@@ -169,7 +239,8 @@ parsed_ode parse_equation(const std::string& text0, const std::vector<std::strin
                         return true;
                     }
         }
-        return time_function_hook(name, args, ctx, result);
+        return time_function_hook(name, args, ctx, result) ||
+               abstract.on_function(name, args, column, ctx, result);
     };
     po.column_offset = 0;
     p.lhs = core::parse(text.substr(0, eq), ctx, po).value;
@@ -226,17 +297,46 @@ ex transform_of_derivative(const compiled_rule& rule, const ex& X, const std::ve
     return L;
 }
 
+// A right side with an abstract input g(t): X(s) is known in terms of G(s), x(t) is not
+// (it is the convolution of g with the impulse response, plus the free response).
+ode_result abstract_input(ode_result r, const core::context& ctx, bool steps) {
+    r.has_result = false;
+    std::string letters = core::abstract_letters(r.forcing), inputs;
+    for (char c : letters) inputs += (inputs.empty() ? "" : ", ") + std::string(1, c) + "(t)";
+    std::string x = r.unknown + "(t)";
+    inverse_options opt;
+    opt.steps = false;
+    std::string h;
+    try {
+        inverse_result ir = inverse_laplace(1 / r.characteristic, ctx, opt);
+        if (ir.has_result) h = " = " + core::to_text(ir.result);
+    } catch (const unsupported_error&) {
+        // no closed-form impulse response: the note names it only
+    }
+    r.result_note = "the answer is the transform " + r.transform_name + "(s); " + x + " needs " +
+                    inputs + ": it is the convolution of the right side " +
+                    core::to_text(r.forcing) + " with the impulse response h(t) = L^-1[1/(" +
+                    core::to_text(r.characteristic) + ")]" + h +
+                    (r.initial_terms.is_zero() ? "" : ", plus the response to the initial values");
+    if (steps)
+        r.steps.add("The time function", r.transform_name + "(s) holds the transform of " + inputs +
+                                             ", so " + x + " has no closed form: " + r.result_note +
+                                             ".");
+    return r;
+}
+
 ode_result finish(ode_result r, const ex& G, const core::context& ctx, bool steps) {
     const ex& s = ctx.s();
+    const std::string Xs = r.transform_name + "(s)";
     r.forcing_transform = G;
     ex X = (r.initial_terms + G) / r.characteristic;
     r.transform = GiNaC::normal(X);
     if (steps) {
-        core::step& st =
-            r.steps.add("Solve for X(s)", "Collect X(s) on the left: A(s) X(s) = P(s) + G(s).");
+        core::step& st = r.steps.add("Solve for " + Xs, "Collect " + Xs + " on the left: A(s) " +
+                                                            Xs + " = P(s) + G(s).");
         core::math_line l;
         l.note("(", "\\left(") << r.characteristic;
-        l.note(")*X(s) = ", "\\right) X(s) = ");
+        l.note(")*" + Xs + " = ", "\\right) " + Xs + " = ");
         ex P = GiNaC::collect(GiNaC::expand(r.initial_terms), s);
         if (!P.is_zero() || G.is_zero()) l << P;
         if (!G.is_zero()) {
@@ -245,12 +345,13 @@ ode_result finish(ode_result r, const ex& G, const core::context& ctx, bool step
         }
         st.math.push_back(l);
         core::math_line l2;
-        l2.note("X(s)", "X(s)").eq() << r.transform;
+        l2.note(Xs, Xs).eq() << r.transform;
         st.math.push_back(l2);
     }
+    if (core::has_abstract_function(G)) return abstract_input(r, ctx, steps);
     inverse_options opt;
     opt.steps = steps;
-    opt.name = "X";
+    opt.name = r.transform_name;
     r.inverse = inverse_laplace(r.transform, ctx, opt);
     auto take = [&](ode_result& x, const inverse_result& inv) {
         x.result = inv.result;
@@ -287,14 +388,14 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
     if (names.empty())
         throw input_error(
             "no unknown function: write its derivatives with primes (x'') or as diff(x(t), t, n)");
-    if (names.size() > 1)
-        throw unsupported_error("the equation has " + std::to_string(names.size()) +
-                                " unknown functions (" + names[0] + ", " + names[1] +
-                                "): only one is supported (systems are not)");
-    const std::string& u = names[0];
-    parsed_ode p = parse_equation(equation, names, ctx);
+    const std::string u = choose_unknown(equation, names);
+    parsed_ode p = parse_equation(equation, {u}, ctx);
     ode_result r;
     r.unknown = u;
+    r.transform_name =
+        core::is_time_function_letter(u)
+            ? std::string(1, static_cast<char>(std::toupper(static_cast<unsigned char>(u[0]))))
+            : "X";
     int n = 0;
     for (const auto& [k, c] : p.coeff[u])
         if (!GiNaC::normal(c).is_zero()) n = std::max(n, k);
@@ -361,7 +462,7 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
     compiled_rules rules = compile_rules(builtin_rules(), ctx);
     const compiled_rule* drule = rules.property("derivative");
     if (!drule) throw std::logic_error("rules/laplace.txt has no derivative property");
-    GiNaC::symbol X("X(s)");
+    GiNaC::symbol X(r.transform_name + "(s)");
     ex lhs_s = 0;
     std::vector<ex> Lk;
     for (int k = 0; k <= n; ++k) {
@@ -401,9 +502,9 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
             st.math.push_back(ic);
         }
         core::step& tr =
-            r.steps.add("Transform both sides", "X(s) = L[" + u + "(t)]; the derivative rule " +
-                                                    drule->record->s + " applied k times gives L[" +
-                                                    u + "^(k)].");
+            r.steps.add("Transform both sides",
+                        r.transform_name + "(s) = L[" + u + "(t)]; the derivative rule " +
+                            drule->record->s + " applied k times gives L[" + u + "^(k)].");
         core::math_line rule;
         rule.note("L[f'] = " + drule->record->s, drule->record->latex);
         tr.math.push_back(rule);
@@ -413,7 +514,7 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
                     "\\mathcal{L}\\left[" + derivative_name(u, k) + "\\right]")
                 .eq();
             l2 << GiNaC::pow(s, k);
-            l2.note("*X(s)", " X(s)");
+            l2.note("*" + r.transform_name + "(s)", " " + r.transform_name + "(s)");
             ex rest = GiNaC::collect(GiNaC::expand(GiNaC::pow(s, k) * X - Lk[k]), s);
             if (is_a<GiNaC::add>(rest)) {
                 l2.note(" - (", " - \\left(") << rest;
@@ -562,6 +663,26 @@ core::verification verify_ode(const ode_result& r, const core::context& ctx) {
     };
     if (r.has_result) check(r);
     for (const auto& c : r.cases) check(c.result);
+    if (!r.has_result && r.cases.empty()) {
+        // an abstract input: put a test function in for it (its transform exact), invert the
+        // transform that gives and check that solution in the equation
+        ode_result x = r;
+        x.forcing = with_test_functions(r.forcing, ctx);
+        inverse_options opt;
+        opt.steps = false;
+        inverse_result ir = inverse_laplace(with_test_functions(r.transform, ctx), ctx, opt);
+        if (!ir.has_result) {
+            v.done = false;
+            v.what = "nothing checked (the transform with a test input splits into cases)";
+            return v;
+        }
+        x.result = ir.result;
+        x.has_result = true;
+        check(x);
+        v.what += " with the abstract input taken as " +
+                  test_functions_text(core::abstract_letters(r.forcing), ctx) +
+                  " (and its transform exact)";
+    }
     return v;
 }
 

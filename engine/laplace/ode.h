@@ -20,7 +20,8 @@ namespace sdomain::laplace {
 struct ode_case;
 
 struct ode_result {
-    std::string unknown; ///< the name of the unknown function (x)
+    std::string unknown;              ///< the name of the unknown function (x)
+    std::string transform_name = "X"; ///< its transform's letter: X, Y (the capital)
     int order = 0;
     std::vector<GiNaC::ex> coefficients; ///< a_k of x^(k), k = 0..order
     std::vector<GiNaC::ex> initial;      ///< x^(k)(0), k = 0..order-1
@@ -29,8 +30,11 @@ struct ode_result {
     GiNaC::ex characteristic;            ///< A(s) = sum a_k s^k
     GiNaC::ex initial_terms;             ///< P(s): A(s) X(s) - P(s) = G(s)
     GiNaC::ex transform;                 ///< X(s)
+    /// false: the answer is `cases`, or (result_note) there is no time function because the
+    /// right side holds an abstract input g(t); X(s) is then the answer, in terms of G(s)
     bool has_result = true;
-    GiNaC::ex result;       ///< x(t)
+    GiNaC::ex result; ///< x(t)
+    std::string result_note;
     inverse_result inverse; ///< the inversion of X(s): terms, cases, theorems
     std::vector<ode_case> cases;
     std::vector<std::string> notes;

@@ -1,5 +1,6 @@
 #include "laplace/rule_match.h"
 
+#include "core/abstract_function.h"
 #include "core/delta.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
@@ -7,6 +8,7 @@
 #include "core/print.h"
 #include "core/sign.h"
 
+#include <cctype>
 #include <functional>
 #include <map>
 
@@ -51,6 +53,8 @@ ex factor_expr(const tfactor& f, const ex& t) {
         return GiNaC::DiracDelta(t + f.c, f.order);
     case tfactor::integral:
         return time_integral(f.inner);
+    case tfactor::abstract:
+        return core::abstract_function(f.head[0], ex_to<numeric>(f.order).to_int(), f.k * t + f.c);
     case tfactor::placeholder:
         return 1;
     }
@@ -157,6 +161,23 @@ struct canoniser {
                 continue;
             }
             bool pos_int = is_a<numeric>(e) && ex_to<numeric>(e).is_pos_integer();
+            char letter = 0;
+            int order = 0;
+            if (core::is_abstract_function(base, &letter, &order)) {
+                // f^(n)(k*t + c) of an abstract f (a transform F(s) has no place in f(t))
+                ex k, c;
+                if (!e.is_equal(1) || !std::islower(static_cast<unsigned char>(letter)) ||
+                    !linear_in(base.op(2), t, k, c) || k.is_zero())
+                    return no_rule(f);
+                tfactor p;
+                p.kind = tfactor::abstract;
+                p.head = std::string(1, letter);
+                p.order = order;
+                p.k = k;
+                p.c = c;
+                other.push_back(p);
+                continue;
+            }
             if (is_trig(base)) {
                 ex k, c;
                 // a pattern may leave the power open (sin(w*t + p)^n in an identity)

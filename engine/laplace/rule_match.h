@@ -20,13 +20,22 @@
 namespace sdomain::laplace {
 
 struct tfactor {
-    enum kind_t { power_of_t, exponential, function, heaviside, impulse, placeholder, integral };
+    enum kind_t {
+        power_of_t,
+        exponential,
+        function,
+        heaviside,
+        impulse,
+        placeholder,
+        integral,
+        abstract ///< an abstract function f^(n)(k*t + c) (core/abstract_function.h)
+    };
     kind_t kind = power_of_t;
-    std::string head; ///< function: sin, cos, sinh, cosh
+    std::string head; ///< function: sin, cos, sinh, cosh; abstract: its letter
     GiNaC::ex k = 1;  ///< argument k*t + c (exponential: exp(k*t); heaviside, impulse: k = 1)
     GiNaC::ex c = 0;
     GiNaC::ex power = 1; ///< power_of_t: the exponent of t; function: its power
-    GiNaC::ex order = 0; ///< impulse: the derivative order
+    GiNaC::ex order = 0; ///< impulse, abstract: the derivative order
     GiNaC::ex inner;     ///< integral: the integrand
 };
 

@@ -111,9 +111,9 @@ rule_set parse_rules(const std::string& text, const std::string& source) {
             cur.latex = value;
         else if (key == "kind") {
             if (value != "linearity" && value != "factor" && value != "derivative" &&
-                value != "integral")
+                value != "integral" && value != "definition")
                 fail("unknown property kind '" + value +
-                         "' (linearity, factor, derivative, integral)",
+                         "' (linearity, factor, derivative, integral, definition)",
                      n);
             cur.property_kind = value;
         } else {

@@ -17,7 +17,8 @@ struct rule_record {
     std::string name;
     /// Properties: the operation the engine performs: "linearity", "factor" (a factor of
     /// the time function shifts or scales it: frequency shift, multiplication by t^n,
-    /// time delay, time scaling), "derivative", "integral".
+    /// time delay, time scaling), "derivative", "integral", "definition" (L[f(t)] = F(s) of
+    /// an abstract function, core/abstract_function.h).
     std::string property_kind;
     std::string time;   ///< time-domain pattern (text)
     std::string s;      ///< s-domain form (text); pairs and properties

@@ -1,5 +1,6 @@
 #include "render/laplace_render.h"
 
+#include "core/abstract_function.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
 #include "render/json_support.h"
@@ -295,6 +296,7 @@ std::string render_laplace(const laplace::forward_result& r, const options& opt)
         }
         j["terms"] = ts;
         j["rules_used"] = x.rules_used;
+        j["conditions"] = x.conditions;
     };
     if (opt.fmt == format::json) {
         json j;
@@ -323,24 +325,43 @@ std::string render_laplace(const laplace::forward_result& r, const options& opt)
     }
     report rep;
     rep.title = "Laplace transform";
+    // With an abstract function the answer holds F(s) itself: write L[f''(t)] = s^2 F(s) - ...
+    // rather than F(s) = ... F(s) ...
+    bool abstract = core::has_abstract_function(r.input);
+    auto label = [&](const ex& e) {
+        math_line m;
+        if (abstract)
+            m.note("L[" + core::to_text(r.input) + "]",
+                   "\\mathcal{L}\\left[" + core::to_latex(r.input) + "\\right]");
+        else
+            m.note("F(s)", "F(s)");
+        m.eq() << e;
+        return m;
+    };
     auto blocks = [&](const laplace::forward_result& x) {
-        std::vector<math_line> lines = {headline("F(s)", "F(s)", x.result)};
-        if (!x.combined.is_equal(x.result)) lines.push_back(headline("F(s)", "F(s)", x.combined));
+        std::vector<math_line> lines = {label(x.result)};
+        if (!x.combined.is_equal(x.result)) lines.push_back(label(x.combined));
         rep.display(lines);
         std::string names;
         for (const auto& u : x.rules_used) names += (names.empty() ? "" : ", ") + u;
-        rep.fields({{"rules", text_line(names)}});
+        std::vector<field> f = {{"rules", text_line(names)}};
+        if (!x.conditions.empty()) {
+            std::string c;
+            for (const auto& y : x.conditions) c += (c.empty() ? "" : ", ") + y;
+            f.push_back({"valid for", text_line(c)});
+        }
+        rep.fields(f);
     };
     if (r.has_result) {
         math_line in;
         in.note("f(t)", "f(t)").eq() << r.input;
-        rep.display({in});
+        if (!abstract) rep.display({in});
         blocks(r);
         rep.steps = &r.steps;
     } else {
         math_line in;
         in.note("f(t)", "f(t)").eq() << r.input;
-        rep.display({in});
+        if (!abstract) rep.display({in});
         for (const auto& c : r.cases) {
             rep.display({case_line(c.condition, c.condition_latex)});
             blocks(c.result);
@@ -371,10 +392,12 @@ std::string render_ode(const laplace::ode_result& r, const std::string& equation
         j["initial_values"] = iv;
         put_expr(j, "characteristic", r.characteristic);
         put_expr(j, "forcing", r.forcing);
+        j["transform_name"] = r.transform_name;
         if (r.has_result) {
             fields_of(j, r);
         } else {
             j["result"] = nullptr;
+            if (!r.result_note.empty()) j["result_note"] = r.result_note;
             // X(s) is one function when only its inversion splits (a case with a parameter
             // substituted carries its own); cases of the right side each have their own
             if (!r.transform.is_zero())
@@ -402,12 +425,17 @@ std::string render_ode(const laplace::ode_result& r, const std::string& equation
     report rep;
     rep.title = "Differential equation";
     rep.paragraph(equation);
+    std::string Xs = r.transform_name + "(s)";
     auto blocks = [&](const laplace::ode_result& x) {
         rep.display({headline((r.unknown + "(t)").c_str(), (r.unknown + "(t)").c_str(), x.result),
-                     headline("X(s)", "X(s)", x.transform)});
+                     headline(Xs.c_str(), Xs.c_str(), x.transform)});
     };
     if (r.has_result) {
         blocks(r);
+    } else if (!r.result_note.empty()) {
+        // an abstract input: the transform is the answer
+        rep.display({headline(Xs.c_str(), Xs.c_str(), r.transform)});
+        rep.paragraph(r.result_note + ".");
     } else {
         for (const auto& c : r.cases) {
             rep.display({case_line(c.condition, c.condition_latex)});

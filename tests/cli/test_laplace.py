@@ -254,6 +254,70 @@ check(j["result"] == "exp(-t)*Heaviside(t - 2)", f"exp(-2)*exp(-2*s)/(s+1): {j['
 code, out, err = run("ilaplace", "K/(s^2+s+sqrt(K))")
 check(code == 3 and "sqrt of a parameter" in err and "column 10" in err, f"a parameter in a pole: {code} {err}")
 
+# --- theorems on an abstract function (issue 14 item 11): the JSON as SymPy reads it equals
+# SymPy's own laplace_transform (LaplaceTransform(f(t), t, s) is F(s)); LaTeX as the course ---
+from sympy.parsing.sympy_parser import parse_expr, standard_transformations, convert_xor
+
+FN, GN, FC, GC = sp.Function("f"), sp.Function("g"), sp.Function("F"), sp.Function("G")
+TT = sp.Symbol("T", positive=True)
+
+
+def sym_abstract(text):
+    names = {"t": T, "s": S, "f": FN, "g": GN, "F": FC, "G": GC, "T": TT, "a": sym("a"), "Heaviside": sp.Heaviside}
+    return parse_expr(text, local_dict=names, transformations=standard_transformations + (convert_xor,))
+
+
+def sympy_transform(f):
+    # SymPy's laplace_transform with F(s) for LaplaceTransform(f(t), t, s), f'(0) as it writes it
+    L = sp.laplace_transform(f, T, S)
+    return L.replace(lambda e: isinstance(e, sp.LaplaceTransform),
+                     lambda e: {FN(T): FC(S), GN(T): GC(S)}[e.args[0]].subs(S, e.args[2]))
+
+
+for f, want_latex in [("diff(f(t), t, 2)", "s^{2} F\\left(s\\right) - s f\\left(0\\right) - f'\\left(0\\right)"),
+                      ("t*f(t)", "-\\frac{dF(s)}{ds}"), ("exp(-a*t)*f(t)", "F\\left(s + a\\right)"),
+                      ("integral(f(t))", None), ("f(t-T)*Heaviside(t-T)", None), ("diff(g(t), t) + 3*g(t)", None)]:
+    j = run_json("laplace", f, "--steps")
+    check(j["result"] is not None, f"laplace {f}: {j['result']}")
+    got = sym_abstract(j["result"])
+    ref = {"diff(f(t), t, 2)": sp.diff(FN(T), T, 2), "t*f(t)": T * FN(T), "exp(-a*t)*f(t)": sp.exp(-sym("a") * T) * FN(T),
+           "integral(f(t))": sp.Integral(FN(sp.Symbol("tau")), (sp.Symbol("tau"), 0, T)),
+           "f(t-T)*Heaviside(t-T)": FN(T - TT) * sp.Heaviside(T - TT), "diff(g(t), t) + 3*g(t)": sp.diff(GN(T), T) + 3 * GN(T)}[f]
+    if f == "integral(f(t))":
+        want = FC(S) / S
+    elif f == "t*f(t)":
+        want = -sp.Derivative(FC(S), S)  # SymPy 1.11 leaves L[t f(t)] unevaluated
+    else:
+        want = sympy_transform(ref)
+    check(sp.simplify(got - want) == 0, f"laplace {f} = {j['result']}, SymPy says {want}")
+    if want_latex:
+        check(j["result_latex"] == want_latex, f"LaTeX of L[{f}]: {j['result_latex']}")
+    check("transform of an abstract function" in j["rules_used"], f"{f}: rules {j['rules_used']}")
+j = run_json("laplace", "f(t-T)*Heaviside(t-T)")
+check(j["conditions"] == ["T >= 0"] and any("T < 0 is left out" in n for n in j["notes"]), f"delay of unknown sign: {j}")
+j = run_json("laplace", "f(t-T)*Heaviside(t-T)", "--assume", "T>0", "--verify")
+check(j["result"] == "exp(-T*s)*F(s)" and j["conditions"] == [] and j["verified"] is True, f"delay T > 0: {j}")
+j = run_json("laplace", "diff(f(t), t, 2)", "--verify")
+check(j["verified"] is True and "abstract functions taken as" in j["verify_method"], f"verify with a test function: {j.get('verify_method')}")
+code, out, err = run("laplace", "diff(f(t), t, 2)")
+check("L[Derivative(f(t), t, 2)] = s^2*F(s) - s*f(0) - Subs(Derivative(f(t), t), t, 0)" in out, f"text form: {out}")
+code, out, err = run("laplace", "diff(f(t), t, 2)", "--format", "markdown")
+check(r"\mathcal{L}\left[f''\left(t\right)\right] = s^{2} F\left(s\right) - s f\left(0\right) - f'\left(0\right)" in out,
+      f"markdown as the course writes it: {out}")
+for bad, status, msg in [("F(t)", 2, "'F' is a capital letter"), ("f*f(t)", 2, "'f' is used both"), ("u(t)", 2, "u(t) is the unit step"),
+                         ("f(t)^2", 3, "no transform rule covers f(t)^2")]:
+    code, out, err = run("laplace", bad)
+    check(code == status and err.startswith("error: " + msg), f"laplace {bad}: {code} {err}")
+
+# ode with the right side left abstract: Y(s) in terms of G(s), no y(t)
+j = run_json("ode", "y'' + 3*y' + 2*y = g(t)")
+check(j["result"] is None and j["transform_name"] == "Y" and "y(t) needs g(t)" in j["result_note"], f"ode abstract: {j}")
+check(sp.simplify(sym_abstract(j["transform"]) - GC(S) / (S**2 + 3 * S + 2)) == 0, f"Y(s) = {j['transform']}")
+j = run_json("ode", "y'' + 3*y' + 2*y = g(t)", "--ic", "y(0)=1", "--ic", "y'(0)=2")
+check(sp.simplify(sym_abstract(j["transform"]) - (S + 5 + GC(S)) / (S**2 + 3 * S + 2)) == 0, f"Y(s) with ICs = {j['transform']}")
+code, out, err = run("ode", "y'' + 3*y' + 2*y = g(t)", "--format", "latex")
+check(r"Y(s) = \frac{G\left(s\right)}{s^{2} + 3 s + 2}" in out, f"ode LaTeX: {out}")
+
 # --- parfrac --------------------------------------------------------------------------------
 j = run_json("parfrac", "(s^2+2*s+3)/(s+1)^3")
 check(j["result"] == "1/(s + 1) + 2/(s + 1)^3", f"parfrac {j['result']}")

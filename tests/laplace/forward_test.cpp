@@ -1,3 +1,4 @@
+#include "core/abstract_function.h"
 #include "core/errors.h"
 #include "laplace/forward.h"
 #include "laplace_test_util.h"
@@ -173,4 +174,98 @@ TEST_CASE("laplace: powers and products of sin, cos, sinh, cosh by the identitie
                                                 "(s^2+256)*(s^2+324)*(s^2+400))",
                                                 ctx))
             .is_zero());
+}
+
+// Issue 14 item 11: the theorems of rules/laplace.txt on an abstract function f(t) whose
+// transform is F(s); the forms print for SymPy (and back into sdomain) and for the course.
+TEST_CASE("laplace: theorems on an abstract function") {
+    using core::abstract_function;
+    core::context ctx;
+    const ex& s = ctx.s();
+    ex F = abstract_function('F', 0, s), dF = abstract_function('F', 1, s);
+    ex f0 = abstract_function('f', 0, 0), df0 = abstract_function('f', 1, 0);
+    struct row {
+        const char* f;
+        ex want;
+        const char* rule;
+        const char* text;
+        const char* latex;
+    };
+    ex T = lt::any_expr("T", ctx), a = lt::any_expr("a", ctx);
+    const row rows[] = {
+        {"diff(f(t), t, 2)", s * s * F - s * f0 - df0, "derivative",
+         "s^2*F(s) - s*f(0) - Subs(Derivative(f(t), t), t, 0)",
+         "s^{2} F\\left(s\\right) - s f\\left(0\\right) - f'\\left(0\\right)"},
+        {"t*f(t)", -dF, "multiplication by a power of t", "-Derivative(F(s), s)",
+         "-\\frac{dF(s)}{ds}"},
+        {"exp(-a*t)*f(t)", abstract_function('F', 0, s + a), "frequency shift", "F(s + a)",
+         "F\\left(s + a\\right)"},
+        {"integral(f(t))", F / s, "integral", "F(s)/s", nullptr},
+        {"f(t-T)*Heaviside(t-T)", GiNaC::exp(-T * s) * F, "time delay", "exp(-T*s)*F(s)", nullptr},
+        {"f(3*t)", abstract_function('F', 0, s / 3) / 3, "time scaling", nullptr, nullptr},
+        {"diff(g(t), t) + 2*g(t)",
+         s * abstract_function('G', 0, s) - abstract_function('g', 0, 0) +
+             2 * abstract_function('G', 0, s),
+         "derivative", nullptr, nullptr},
+        {"t^2*f(t)", abstract_function('F', 2, s), "multiplication by a power of t",
+         "Derivative(F(s), s, 2)", "\\frac{d^{2}F(s)}{ds^{2}}"},
+    };
+    for (const auto& r : rows) {
+        auto x = L(r.f, ctx);
+        INFO(r.f << " -> " << core::to_text(x.result));
+        REQUIRE(x.has_result);
+        CHECK(lt::same(x.result, r.want));
+        CHECK(used(x, r.rule));
+        CHECK(used(x, "transform of an abstract function"));
+        if (r.text) CHECK(core::to_text(x.result) == r.text);
+        if (r.latex) CHECK(core::to_latex(x.result) == r.latex);
+        // the text reads back into sdomain as the same expression
+        core::parse_options po;
+        core::context back = ctx;
+        laplace::add_time_function_hooks(po, back, false);
+        CHECK(lt::same(core::parse(core::to_text(x.result), back, po).value, x.result));
+        // --verify puts test functions in for f and checks the theorems on them
+        if (std::string(r.f) != "integral(f(t))") {
+            x.check = laplace::verify_transform(x, ctx);
+            CHECK(x.check.done);
+            CHECK(x.check.passed);
+        }
+    }
+    // a delay of unknown sign: the case T < 0 (f advanced in time) has no rule, so the answer
+    // holds for T >= 0 and says so; with T > 0 assumed it is plain
+    auto d = L("f(t-T)*Heaviside(t-T)", ctx);
+    CHECK(d.conditions == std::vector<std::string>{"T >= 0"});
+    core::context c2;
+    ex e2 = lt::t_expr("f(t-T)*Heaviside(t-T)", c2);
+    core::add_assumption(c2, "T>0");
+    CHECK(laplace::laplace_transform(e2, c2).conditions.empty());
+    // derivatives at 0 in LaTeX as the course writes them
+    CHECK(core::to_latex(abstract_function('f', 2, 0)) == "f''\\left(0\\right)");
+    CHECK(core::to_latex(abstract_function('f', 4, 0)) == "f^{(4)}\\left(0\\right)");
+    CHECK(core::to_text(abstract_function('f', 2, 0)) == "Subs(Derivative(f(t), t, 2), t, 0)");
+}
+
+TEST_CASE("laplace: abstract functions: the letters and their misuse") {
+    auto status = [](const std::string& f) {
+        core::context ctx;
+        try {
+            L(f, ctx);
+        } catch (const input_error& e) {
+            return std::string("input: ") + e.what();
+        } catch (const unsupported_error& e) {
+            return std::string("unsupported: ") + e.what();
+        }
+        return std::string("ok");
+    };
+    CHECK(status("F(t)").find("input: 'F' is a capital letter") == 0);
+    CHECK(status("f*f(t)").find("input: 'f' is used both") == 0);
+    CHECK(status("f(t)*f").find("input: 'f' is used both") == 0);
+    CHECK(status("F*f(t)").find("input: 'F' names the transform of f(t)") == 0);
+    CHECK(status("i(t)").find("input: 'i' cannot name an abstract function") == 0);
+    CHECK(status("u(t-1)").find("input: u(t) is the unit step") == 0);
+    CHECK(status("f(t, 2)").find("input: the abstract function f takes one argument") == 0);
+    CHECK(status("f(t)^2").find("unsupported: no transform rule covers f(t)^2") == 0);
+    CHECK(status("f(-t)").find("unsupported: no transform rule covers f(-t)") == 0);
+    CHECK(status("f(t)*g(t)").find("unsupported") == 0);
+    CHECK(status("x(t) + 2*y(t)") == "ok");
 }

@@ -19,10 +19,7 @@ using test_support::s_expr;
 inline GiNaC::ex t_expr(const std::string& text, sdomain::core::context& ctx) {
     sdomain::core::parse_options o;
     o.where = sdomain::core::domain::t_domain;
-    o.on_function = [&ctx](const std::string& n, const std::vector<GiNaC::ex>& a, int,
-                           GiNaC::ex& r) {
-        return sdomain::laplace::time_function_hook(n, a, ctx, r);
-    };
+    sdomain::laplace::add_time_function_hooks(o, ctx);
     return sdomain::core::parse(text, ctx, o).value;
 }
 

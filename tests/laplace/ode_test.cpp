@@ -1,3 +1,4 @@
+#include "core/abstract_function.h"
 #include "core/errors.h"
 #include "laplace/ode.h"
 #include "laplace_test_util.h"
@@ -91,4 +92,36 @@ TEST_CASE("laplace: transfer function of an ODE") {
     g = laplace::ode_transfer_function("diff(y(t),t,2) + 2*y(t) = 5*u", ctx);
     CHECK(lt::same(g.tf, lt::s_expr("5/(s^2+2)", ctx)));
     CHECK_THROWS_AS(laplace::ode_transfer_function("y'' + y = 1", ctx), input_error);
+}
+
+// Issue 14 item 11: a right side left abstract, g(t): Y(s) in terms of G(s), no time function.
+TEST_CASE("laplace: an ODE with an abstract input gives the transform in terms of G(s)") {
+    core::context ctx;
+    auto r = ode("y'' + 3*y' + 2*y = g(t)", {"y(0)=a"}, ctx);
+    CHECK(r.unknown == "y");
+    CHECK(r.transform_name == "Y");
+    CHECK_FALSE(r.has_result);
+    CHECK(r.cases.empty());
+    ex G = core::abstract_function('G', 0, ctx.s());
+    CHECK(lt::same(r.transform, (lt::s_expr("a*(s+3)", ctx) + G) / lt::s_expr("s^2+3*s+2", ctx)));
+    CHECK(r.result_note.find("y(t) needs g(t)") != std::string::npos);
+    CHECK(r.result_note.find("exp(-t) - exp(-2*t)") != std::string::npos); // h(t)
+    // --verify puts a test function in for g and checks the solution that gives
+    core::verification v = laplace::verify_ode(r, ctx);
+    CHECK(v.done);
+    CHECK(v.passed);
+    CHECK(v.what.find("abstract input taken as g(t)") != std::string::npos);
+    core::context c4;
+    auto r4 = ode("y'' + 3*y' + 2*y = g(t) + f'(t)", {"y(0)=1"}, c4);
+    CHECK(laplace::verify_ode(r4, c4).passed);
+    // an input written differentiated: x'' = y' has the unknown x on the left
+    core::context c2;
+    auto r2 = ode("x'' = y'", {}, c2);
+    CHECK(r2.unknown == "x");
+    ex Y = core::abstract_function('Y', 0, c2.s());
+    CHECK(lt::same(r2.transform,
+                   (c2.s() * Y - core::abstract_function('y', 0, 0)) / GiNaC::pow(c2.s(), 2)));
+    // two differentiated unknowns on the left are still a system
+    core::context c3;
+    CHECK_THROWS_AS(ode("x'' + y' = 0", {}, c3), unsupported_error);
 }

@@ -33,6 +33,12 @@ try:
     check(set(s["roots"]) == {sympy.Integer(-2), sympy.I, -sympy.I}, f"sympy roots {s['roots']}")
     k = sdomain.tf("K/(s+1)").sympy()
     check(sympy.simplify(k["numerator"] - sympy.Symbol("K", real=True)) == 0, "sympy keeps parameters real")
+    # abstract functions: F(s) and f'(0) as SymPy's own objects (issue 14 item 11)
+    a = sdomain.laplace("diff(f(t), t, 2)").sympy()
+    S, T = sympy.Symbol("s"), sympy.Symbol("t", real=True)
+    F, f = sympy.Function("F"), sympy.Function("f")
+    want = S**2 * F(S) - S * f(0) - sympy.Subs(sympy.Derivative(f(T), T), T, 0)
+    check(sympy.simplify(a["result"] - want) == 0, f"sympy of an abstract transform: {a['result']!r}")
 except ImportError:
     pass
 
