@@ -497,7 +497,11 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
             core::step& st = eng.der.add(
                 "Linearity", "Expand f(t) and transform term by term: L[a f + b g] = a F + b G.");
             core::math_line l;
-            l.note("f(t)", "f(t)").eq() << GiNaC::expand(f);
+            // beside an abstract f(t) the input is not called f(t)
+            if (core::has_abstract_function(f))
+                l.note("the input", "\\text{the input}").eq() << GiNaC::expand(f);
+            else
+                l.note("f(t)", "f(t)").eq() << GiNaC::expand(f);
             st.math.push_back(l);
         }
         r.result = eng.transform_sum(f, 0, &r.terms);
