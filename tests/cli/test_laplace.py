@@ -293,6 +293,10 @@ for f, want_latex in [("diff(f(t), t, 2)", "s^{2} F\\left(s\\right) - s f\\left(
     if want_latex:
         check(j["result_latex"] == want_latex, f"LaTeX of L[{f}]: {j['result_latex']}")
     check("transform of an abstract function" in j["rules_used"], f"{f}: rules {j['rules_used']}")
+    titles = [st["title"] for st in j["steps"]]
+    check("Property: transform of an abstract function" in titles and
+          any(t.startswith("Property: ") and t != "Property: transform of an abstract function" for t in titles),
+          f"--steps names the theorem used for {f}: {titles}")
 j = run_json("laplace", "f(t-T)*Heaviside(t-T)")
 check(j["conditions"] == ["T >= 0"] and any("T < 0 is left out" in n for n in j["notes"]), f"delay of unknown sign: {j}")
 j = run_json("laplace", "f(t-T)*Heaviside(t-T)", "--assume", "T>0", "--verify")
