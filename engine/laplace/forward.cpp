@@ -26,7 +26,10 @@ bool time_function_hook(const std::string& name, const std::vector<ex>& args,
         result = time_integral(args[0]);
         return true;
     }
-    if (name == "diff" && (args.size() == 2 || args.size() == 3)) {
+    // Derivative(E, t[, n]) (SymPy's spelling, as sdomain prints it) is diff(E, t[, n])
+    bool sympy_form =
+        name == "Derivative" && (args.size() == 2 || args.size() == 3) && args[1].is_equal(ctx.t());
+    if ((name == "diff" || sympy_form) && (args.size() == 2 || args.size() == 3)) {
         if (!args[1].is_equal(ctx.t())) throw input_error("diff(EXPR, t, n): the variable is t");
         ex n = args.size() == 3 ? args[2] : ex(1);
         if (!is_a<numeric>(n) || !ex_to<numeric>(n).is_nonneg_integer() || ex_to<numeric>(n) > 100)
@@ -36,7 +39,7 @@ bool time_function_hook(const std::string& name, const std::vector<ex>& args,
             result = core::dirac_delta(args[0].op(0), ex_to<numeric>(args[0].op(1)).to_int() + k);
             return true;
         }
-        result = GiNaC::diff(args[0], ex_to<GiNaC::symbol>(ctx.t()), k);
+        result = diff_in_time(args[0], ctx.t(), k);
         return true;
     }
     return false;
@@ -533,6 +536,8 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
                 left_out.push_back("the case " + cond + " is left out: " + e.what());
                 continue;
             }
+            c.assumed.insert(c.assumed.begin(), a);
+            for (auto& cc : c.cases) cc.result.assumed.insert(cc.result.assumed.begin(), a);
             if (c.has_result) {
                 r.cases.push_back({cond, latex, std::move(c)});
             } else {

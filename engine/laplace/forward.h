@@ -38,6 +38,7 @@ struct forward_result {
     /// Conditions the answer holds under that are not the user's assumptions ("T >= 0" when
     /// the case T < 0 has no rule).
     std::vector<std::string> conditions;
+    std::vector<core::assumption> assumed; ///< the same as assumptions (for --verify)
     std::vector<std::string> notes;
     core::derivation steps;
     core::verification check; ///< --verify

@@ -168,7 +168,10 @@ core::verification verify_transform(const forward_result& r, const core::context
     }
     const ex& s = ctx.s();
     const ex& t = ctx.t();
-    auto params = sample_parameters(r.input + r.result, ctx);
+    // sample inside the conditions the answer holds under (T >= 0 of a delay) too
+    core::context within = ctx;
+    for (const auto& a : r.assumed) within.add_assumption(a);
+    auto params = sample_parameters(r.input + r.result, within);
     if (!params) {
         v.what = "nothing checked (no sample values inside the assumptions)";
         return v;

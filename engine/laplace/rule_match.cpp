@@ -8,6 +8,7 @@
 #include "core/print.h"
 #include "core/sign.h"
 
+#include <algorithm>
 #include <cctype>
 #include <functional>
 #include <map>
@@ -27,6 +28,46 @@ ex time_integral(const ex& f) {
 }
 bool is_time_integral(const ex& e) {
     return core::is_function(e, "integral");
+}
+
+ex diff_in_time(const ex& e, const ex& t, int k) {
+    if (k == 0) return e;
+    // the outermost integrals in e, each replaced by a placeholder P_i(t) whose derivative is
+    // known (an integral inside one is met again when its integrand is differentiated)
+    std::vector<ex> found;
+    std::function<void(const ex&)> collect = [&](const ex& x) {
+        if (is_time_integral(x)) {
+            if (std::none_of(found.begin(), found.end(),
+                             [&](const ex& y) { return y.is_equal(x); }))
+                found.push_back(x);
+            return;
+        }
+        for (size_t i = 0; i < x.nops(); ++i) collect(x.op(i));
+    };
+    collect(e);
+    const GiNaC::symbol& ts = ex_to<GiNaC::symbol>(t);
+    if (found.empty()) return GiNaC::diff(e, ts, k);
+    if (found.size() > 30) throw unsupported_error("too many integrals to differentiate");
+    GiNaC::exmap to, back;
+    for (size_t i = 0; i < found.size(); ++i)
+        to[found[i]] = core::abstract_function(static_cast<char>(1 + i), 0, t);
+    ex d = GiNaC::diff(e.subs(to), ts, k);
+    // P_i^(n)(t) = d^(n-1)/dt^(n-1) of the integrand (n >= 1), P_i(t) = the integral
+    struct restore : GiNaC::map_function {
+        const std::vector<ex>& found;
+        const ex& t;
+        restore(const std::vector<ex>& f, const ex& tt) : found(f), t(tt) {}
+        ex operator()(const ex& x) override {
+            char code = 0;
+            int n = 0;
+            if (!core::is_abstract_function(x, &code, &n) || code < 1 ||
+                code > static_cast<char>(found.size()))
+                return x.map(*this);
+            const ex& I = found[static_cast<size_t>(code - 1)];
+            return n == 0 ? I : diff_in_time(I.op(0), t, n - 1);
+        }
+    } r(found, t);
+    return r(d);
 }
 
 ex factor_expr(const tfactor& f, const ex& t) {

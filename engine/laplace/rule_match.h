@@ -112,6 +112,9 @@ bool conditions_hold(const compiled_rule& rule, const GiNaC::exmap& binding,
 /// integral(f): the integral of f from 0 to t (the input syntax `integral(EXPR)`).
 GiNaC::ex time_integral(const GiNaC::ex& f);
 bool is_time_integral(const GiNaC::ex& e);
+/// d^k e/dt^k where e may hold integral(g) (from 0 to t): d/dt integral(g) = g. (GiNaC's
+/// chain rule does not know the operator.)
+GiNaC::ex diff_in_time(const GiNaC::ex& e, const GiNaC::ex& t, int k);
 
 /// The expression of one canonical factor.
 GiNaC::ex factor_expr(const tfactor& f, const GiNaC::ex& t);

@@ -269,3 +269,23 @@ TEST_CASE("laplace: abstract functions: the letters and their misuse") {
     CHECK(status("f(t)*g(t)").find("unsupported") == 0);
     CHECK(status("x(t) + 2*y(t)") == "ok");
 }
+
+// d/dt integral(g) = g: GiNaC's chain rule knows no integral operator (it gave
+// cos(t)*integral(sin(t)) for diff(integral(sin(t)), t)); a kept condition is sampled by --verify.
+TEST_CASE("laplace: the derivative of an integral, and --verify inside a derived condition") {
+    core::context ctx;
+    CHECK(lt::same(L("diff(integral(sin(t)), t)", ctx).result, lt::s_expr("1/(s^2+1)", ctx)));
+    CHECK(lt::same(L("diff(integral(integral(cos(t))), t)", ctx).result,
+                   lt::s_expr("1/(s^2+1)", ctx)));
+    CHECK(lt::same(L("diff(exp(-t)*integral(sin(t)), t)", ctx).result,
+                   lt::s_expr("s/((s+1)*(s^2+2*s+2))", ctx)));
+    CHECK(lt::same(L("Derivative(integral(f(t)), t)", ctx).result,
+                   core::abstract_function('F', 0, ctx.s())));
+    // f(t) u(t - T): for T >= 0 f(t + T) would be needed (no rule), for T < 0 it is F(s)
+    auto r = L("f(t)*Heaviside(t-T)", ctx);
+    REQUIRE(r.has_result);
+    CHECK(r.conditions == std::vector<std::string>{"T < 0"});
+    r.check = laplace::verify_transform(r, ctx);
+    CHECK(r.check.done);
+    CHECK(r.check.passed);
+}
