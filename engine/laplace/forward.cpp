@@ -30,10 +30,10 @@ bool time_function_hook(const std::string& name, const std::vector<ex>& args,
     bool sympy_form =
         name == "Derivative" && (args.size() == 2 || args.size() == 3) && args[1].is_equal(ctx.t());
     if ((name == "diff" || sympy_form) && (args.size() == 2 || args.size() == 3)) {
-        if (!args[1].is_equal(ctx.t())) throw input_error("diff(EXPR, t, n): the variable is t");
+        if (!args[1].is_equal(ctx.t())) throw input_error(name + "(EXPR, t, n): the variable is t");
         ex n = args.size() == 3 ? args[2] : ex(1);
         if (!is_a<numeric>(n) || !ex_to<numeric>(n).is_nonneg_integer() || ex_to<numeric>(n) > 100)
-            throw input_error("diff(EXPR, t, n): n must be an integer 0..100");
+            throw input_error(name + "(EXPR, t, n): n must be an integer 0..100");
         int k = ex_to<numeric>(n).to_int();
         if (core::is_function(args[0], "DiracDelta")) {
             result = core::dirac_delta(args[0].op(0), ex_to<numeric>(args[0].op(1)).to_int() + k);
@@ -50,8 +50,13 @@ void add_time_function_hooks(core::parse_options& o, const core::context& ctx, b
     auto previous_name = o.on_name;
     o.on_function = [reader, &ctx](const std::string& name, const std::vector<ex>& args, int column,
                                    ex& result) {
-        return time_function_hook(name, args, ctx, result) ||
-               reader->on_function(name, args, column, ctx, result);
+        try {
+            if (time_function_hook(name, args, ctx, result)) return true;
+        } catch (const input_error& e) {
+            if (e.column() != 0) throw;
+            throw input_error(e.what(), column); // the call's column
+        }
+        return reader->on_function(name, args, column, ctx, result);
     };
     o.on_name = [reader, previous_name](const std::string& name, int column, ex& result) {
         reader->on_name(name, column);

@@ -239,8 +239,13 @@ parsed_ode parse_equation(const std::string& text0, const std::vector<std::strin
                         return true;
                     }
         }
-        return time_function_hook(name, args, ctx, result) ||
-               abstract.on_function(name, args, column, ctx, result);
+        try {
+            if (time_function_hook(name, args, ctx, result)) return true;
+        } catch (const input_error& e) {
+            if (e.column() != 0) throw;
+            throw input_error(e.what(), column); // the call's column
+        }
+        return abstract.on_function(name, args, column, ctx, result);
     };
     po.column_offset = 0;
     p.lhs = core::parse(text.substr(0, eq), ctx, po).value;
