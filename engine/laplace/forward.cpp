@@ -1,5 +1,6 @@
 #include "laplace/forward.h"
 
+#include "core/abstract_function.h"
 #include "core/delta.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
@@ -8,6 +9,9 @@
 #include "laplace/rule_match.h"
 
 #include <algorithm>
+#include <cctype>
+#include <memory>
+#include <optional>
 
 namespace sdomain::laplace {
 
@@ -22,20 +26,42 @@ bool time_function_hook(const std::string& name, const std::vector<ex>& args,
         result = time_integral(args[0]);
         return true;
     }
-    if (name == "diff" && (args.size() == 2 || args.size() == 3)) {
-        if (!args[1].is_equal(ctx.t())) throw input_error("diff(EXPR, t, n): the variable is t");
+    // Derivative(E, t[, n]) (SymPy's spelling, as sdomain prints it) is diff(E, t[, n])
+    bool sympy_form =
+        name == "Derivative" && (args.size() == 2 || args.size() == 3) && args[1].is_equal(ctx.t());
+    if ((name == "diff" || sympy_form) && (args.size() == 2 || args.size() == 3)) {
+        if (!args[1].is_equal(ctx.t())) throw input_error(name + "(EXPR, t, n): the variable is t");
         ex n = args.size() == 3 ? args[2] : ex(1);
         if (!is_a<numeric>(n) || !ex_to<numeric>(n).is_nonneg_integer() || ex_to<numeric>(n) > 100)
-            throw input_error("diff(EXPR, t, n): n must be an integer 0..100");
+            throw input_error(name + "(EXPR, t, n): n must be an integer 0..100");
         int k = ex_to<numeric>(n).to_int();
         if (core::is_function(args[0], "DiracDelta")) {
             result = core::dirac_delta(args[0].op(0), ex_to<numeric>(args[0].op(1)).to_int() + k);
             return true;
         }
-        result = GiNaC::diff(args[0], ex_to<GiNaC::symbol>(ctx.t()), k);
+        result = diff_in_time(args[0], ctx.t(), k);
         return true;
     }
     return false;
+}
+
+void add_time_function_hooks(core::parse_options& o, const core::context& ctx, bool time_only) {
+    auto reader = std::make_shared<core::abstract_function_reader>(time_only);
+    auto previous_name = o.on_name;
+    o.on_function = [reader, &ctx](const std::string& name, const std::vector<ex>& args, int column,
+                                   ex& result) {
+        try {
+            if (time_function_hook(name, args, ctx, result)) return true;
+        } catch (const input_error& e) {
+            if (e.column() != 0) throw;
+            throw input_error(e.what(), column); // the call's column
+        }
+        return reader->on_function(name, args, column, ctx, result);
+    };
+    o.on_name = [reader, previous_name](const std::string& name, int column, ex& result) {
+        reader->on_name(name, column);
+        return previous_name && previous_name(name, column, result);
+    };
 }
 
 namespace {
@@ -58,12 +84,34 @@ std::string binding_text(const compiled_rule& r, const GiNaC::exmap& b) {
     return out;
 }
 
+// sin, cos, sinh, cosh of an argument whose t coefficient is a negative number, by parity:
+// cos(-t) = cos(t), sin(-t) = -sin(t) (the identities give x - y with either sign).
+struct parity_map : GiNaC::map_function {
+    ex t;
+    explicit parity_map(const ex& tt) : t(tt) {}
+    ex operator()(const ex& e) override {
+        ex x = e.map(*this);
+        if (!is_a<GiNaC::function>(x) || x.nops() != 1) return x;
+        bool odd = core::is_function(x, "sin") || core::is_function(x, "sinh");
+        bool even = core::is_function(x, "cos") || core::is_function(x, "cosh");
+        if (!odd && !even) return x;
+        ex a = GiNaC::expand(x.op(0)), k = a.coeff(t, 1);
+        if (!is_a<numeric>(k) || !ex_to<numeric>(k).is_negative()) return x;
+        ex f = core::is_function(x, "sin")    ? GiNaC::sin(-a)
+               : core::is_function(x, "sinh") ? GiNaC::sinh(-a)
+               : core::is_function(x, "cos")  ? GiNaC::cos(-a)
+                                              : GiNaC::cosh(-a);
+        return odd ? ex(-f) : f;
+    }
+};
+
 struct engine {
     const core::context& ctx;
     compiled_rules rules;
     bool steps;
     core::derivation der;
     std::vector<std::string> used;
+    std::vector<std::string> shown; ///< identity instances already in the derivation
     ex t, s;
 
     engine(const core::context& c, const rule_set& rs, bool st)
@@ -88,6 +136,80 @@ struct engine {
         l.note("L[", "\\mathcal{L}\\left[") << time;
         l.note("]", "\\right]").eq() << result;
         st.math.push_back(l);
+    }
+
+    void note_identity(const compiled_rule& r, const GiNaC::exmap& b, const ex& before,
+                       const ex& after) {
+        if (std::find(used.begin(), used.end(), r.record->name) == used.end())
+            used.push_back(r.record->name);
+        if (!steps) return;
+        // the same rewriting met again (from another term) is shown once
+        std::string instance = r.record->name + ": " + core::to_text(before);
+        if (std::find(shown.begin(), shown.end(), instance) != shown.end()) return;
+        shown.push_back(instance);
+        core::step& st = der.add("Identity: " + r.record->name,
+                                 "The identity " + r.record->time + " = " + r.record->equals +
+                                     (b.empty() ? "" : ", with " + binding_text(r, b)) +
+                                     ", turns the product into a sum the pairs cover.");
+        core::math_line rule;
+        rule.note(r.record->time + " = " + r.record->equals,
+                  r.record->latex.empty() ? r.record->time : r.record->latex);
+        st.math.push_back(rule);
+        core::math_line l;
+        l << before;
+        l.eq() << after;
+        st.math.push_back(l);
+    }
+
+    // The first identity of the rules (power reduction, product to sum, ...) whose pattern
+    // is part of the bare term: the term rewritten (the other factors kept), or false.
+    bool identity_rewrite(const tterm& bare, ex& out, std::vector<std::string>* names) {
+        for (const auto& r : rules.identities) {
+            GiNaC::exmap b;
+            std::vector<tfactor> rest;
+            if (!match_term(r, r.pattern[0], bare, ctx, b, &rest)) continue;
+            if (!conditions_hold(r, b, ctx)) continue;
+            tterm other;
+            other.factors = rest;
+            ex before = bare.expr(t);
+            parity_map parity(t);
+            out = GiNaC::expand(parity(r.equals.subs(b)) * other.expr(t));
+            note_identity(r, b, before, out);
+            if (names && std::find(names->begin(), names->end(), r.record->name) == names->end())
+                names->push_back(r.record->name);
+            return true;
+        }
+        return false;
+    }
+
+    // Apply the identities until none applies, collecting like terms after every round, so
+    // that sin(t)^n becomes O(n) terms rather than 2^n. Each identity lowers the total power
+    // of the sin, cos, sinh, cosh factors, so the rounds end.
+    ex reduce_by_identities(const ex& e, std::vector<std::string>* names) {
+        ex cur = GiNaC::expand(e);
+        for (int round = 0;; ++round) {
+            std::vector<ex> terms = terms_of(cur);
+            if (round > 256 || terms.size() > 4096)
+                throw unsupported_error(
+                    "the identities of rules/laplace.txt (power reduction, product to sum) "
+                    "give too many terms here (more than 4096 or 256 rounds)");
+            ex next = 0;
+            bool changed = false;
+            for (const auto& term : terms) {
+                canon_outcome co = canonicalise(term, ctx);
+                ex rw;
+                tterm bare = co.term;
+                bare.coeff = 1;
+                if (co.status == canon_outcome::ok && identity_rewrite(bare, rw, names)) {
+                    next += co.term.coeff * rw;
+                    changed = true;
+                } else {
+                    next += term;
+                }
+            }
+            cur = GiNaC::expand(next);
+            if (!changed) return cur;
+        }
     }
 
     std::vector<ex> terms_of(const ex& e) {
@@ -224,6 +346,21 @@ struct engine {
             if (chain) chain->push_back(r.record->name);
             return c * F;
         }
+        // identities: a product of sin, cos, sinh, cosh (and powers) as a sum of single ones
+        {
+            ex rw;
+            if (identity_rewrite(bare, rw, chain)) {
+                ex sum = reduce_by_identities(rw, chain);
+                std::vector<std::string> sub;
+                ex F = transform_sum_named(sum, depth + 1, &sub);
+                if (chain) chain->insert(chain->end(), sub.begin(), sub.end());
+                return c * F;
+            }
+        }
+        // an abstract function f^(n)(t): F(s), and the derivative theorem n times
+        if (bare.factors.size() == 1 && bare.factors[0].kind == tfactor::abstract &&
+            bare.factors[0].k.is_equal(1) && bare.factors[0].c.is_zero())
+            return c * abstract_transform(bare.factors[0], bare_expr, chain);
         // integral(g): G(s)/s
         if (bare.factors.size() == 1 && bare.factors[0].kind == tfactor::integral) {
             const compiled_rule* r = rules.property("integral");
@@ -257,7 +394,8 @@ struct engine {
                 // time scaling: the scale of the first function argument
                 ex scale;
                 for (const auto& f : rest)
-                    if (f.kind == tfactor::function || f.kind == tfactor::exponential) {
+                    if (f.kind == tfactor::function || f.kind == tfactor::exponential ||
+                        f.kind == tfactor::abstract) {
                         scale = f.k;
                         break;
                     }
@@ -313,6 +451,42 @@ struct engine {
         throw no_rule_error{bare_expr, term};
     }
 
+    // A sum transformed term by term; `chain` collects the rules of every term, once each.
+    ex transform_sum_named(const ex& e, int depth, std::vector<std::string>* chain) {
+        std::vector<forward_term> parts;
+        ex F = transform_sum(e, depth, &parts);
+        if (chain)
+            for (const auto& p : parts)
+                for (const auto& n : p.rules)
+                    if (std::find(chain->begin(), chain->end(), n) == chain->end())
+                        chain->push_back(n);
+        return F;
+    }
+
+    // L[f^(n)(t)] of an abstract f: F(s) by definition, then s F - f(0) n times (the
+    // derivative property of the rules), as the ODE solver does it.
+    ex abstract_transform(const tfactor& f, const ex& time, std::vector<std::string>* chain) {
+        const compiled_rule* def = rules.property("definition");
+        const compiled_rule* der_rule = rules.property("derivative");
+        int n = ex_to<numeric>(f.order).to_int();
+        if (!def || (n > 0 && !der_rule)) throw no_rule_error{time, time};
+        char lower = f.head[0];
+        char upper = static_cast<char>(std::toupper(static_cast<unsigned char>(lower)));
+        ex F = core::abstract_function(upper, 0, s);
+        note_rule(*def, {}, core::abstract_function(lower, 0, t), F);
+        if (chain) chain->push_back(def->record->name);
+        if (n == 0) return F;
+        ex L = F;
+        for (int j = 0; j < n; ++j)
+            L = der_rule->s_form.subs(GiNaC::exmap{
+                {der_rule->F_sym, L}, {der_rule->f0_sym, core::abstract_function(lower, j, 0)}});
+        L = GiNaC::expand(L);
+        note_rule(*der_rule, {}, time, L,
+                  n > 1 ? ", applied " + std::to_string(n) + " times" : std::string());
+        if (chain) chain->push_back(der_rule->record->name);
+        return L;
+    }
+
     ex transform_sum_chain(const ex& e, int depth, std::vector<std::string>* chain) {
         std::vector<ex> terms = terms_of(e);
         if (terms.size() == 1) return transform_term(terms[0], depth, chain);
@@ -331,7 +505,11 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
             core::step& st = eng.der.add(
                 "Linearity", "Expand f(t) and transform term by term: L[a f + b g] = a F + b G.");
             core::math_line l;
-            l.note("f(t)", "f(t)").eq() << GiNaC::expand(f);
+            // beside an abstract f(t) the input is not called f(t)
+            if (core::has_abstract_function(f))
+                l.note("the input", "\\text{the input}").eq() << GiNaC::expand(f);
+            else
+                l.note("f(t)", "f(t)").eq() << GiNaC::expand(f);
             st.math.push_back(l);
         }
         r.result = eng.transform_sum(f, 0, &r.terms);
@@ -344,14 +522,27 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
     } catch (const branch_error& b) {
         if (depth > 6) throw unsupported_error("too many shift cases; add assumptions (--assume)");
         r.has_result = false;
+        std::vector<std::string> left_out;
+        std::optional<unsupported_error> first_error;
         for (int k = 0; k < 2; ++k) {
             core::context sub = ctx;
             core::assumption a{b.shift, k == 0 ? core::relation::ge : core::relation::lt,
                                core::to_text(b.shift) + (k == 0 ? " >= 0" : " < 0")};
             sub.add_assumption(a);
-            forward_result c = run(f, sub, rules, steps, depth + 1);
             std::string cond = a.text,
                         latex = core::to_latex(b.shift) + (k == 0 ? " \\geq 0" : " < 0");
+            forward_result c;
+            try {
+                c = run(f, sub, rules, steps, depth + 1);
+            } catch (const unsupported_error& e) {
+                // f(t - T) u(t - T) of an abstract f with T < 0 is f advanced in time: no rule
+                // gives it in terms of F(s). The other case stands, with its condition.
+                if (!first_error) first_error = e;
+                left_out.push_back("the case " + cond + " is left out: " + e.what());
+                continue;
+            }
+            c.assumed.insert(c.assumed.begin(), a);
+            for (auto& cc : c.cases) cc.result.assumed.insert(cc.result.assumed.begin(), a);
             if (c.has_result) {
                 r.cases.push_back({cond, latex, std::move(c)});
             } else {
@@ -362,21 +553,36 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
                 }
             }
         }
-        r.notes.push_back("the answer depends on the sign of " + core::to_text(b.shift) +
-                          ": both cases are listed");
-        return r;
+        if (r.cases.empty()) throw *first_error;
+        if (left_out.empty()) {
+            r.notes.push_back("the answer depends on the sign of " + core::to_text(b.shift) +
+                              ": both cases are listed");
+            return r;
+        }
+        r.notes.insert(r.notes.end(), left_out.begin(), left_out.end());
+        if (r.cases.size() > 1) return r;
+        forward_result one = std::move(r.cases[0].result);
+        one.conditions.insert(one.conditions.begin(), r.cases[0].condition);
+        one.notes.insert(one.notes.end(), r.notes.begin(), r.notes.end());
+        return one;
     }
     r.combined = GiNaC::normal(r.result);
     r.rules_used = eng.used;
     r.steps = std::move(eng.der);
     if (steps) {
         core::step& st = r.steps.add("Result", "Add the transforms of the terms.");
+        // beside an abstract F(s), the answer is named L[f(t)]
+        std::string lt = "F(s)", ll = "F(s)";
+        if (core::has_abstract_function(f)) {
+            lt = "L[" + core::to_text(f) + "]";
+            ll = "\\mathcal{L}\\left[" + core::to_latex(f) + "\\right]";
+        }
         core::math_line l;
-        l.note("F(s)", "F(s)").eq() << r.result;
+        l.note(lt, ll).eq() << r.result;
         st.math.push_back(l);
         if (!r.combined.is_equal(r.result)) {
             core::math_line l2;
-            l2.note("F(s)", "F(s)").eq() << r.combined;
+            l2.note(lt, ll).eq() << r.combined;
             st.math.push_back(l2);
         }
     }

@@ -53,8 +53,55 @@ bool has_exp_of(const ex& e, const ex& s) {
     return false;
 }
 
-// One term of a sum: its exp(a*s + b) factors give the delay -a; the rest is returned.
-ex strip_exps(const ex& term, const ex& s, ex& a) {
+// A rational function of s and the parameters: numbers, symbols, sums, products and integer
+// powers (and, with delays_ok, exp(...) of an expression in s: the delays).
+bool rational_expr(const ex& e, const ex& s, bool delays_ok) {
+    if (is_a<numeric>(e) || is_a<GiNaC::symbol>(e)) return true; // (floats: as before)
+    if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
+        for (const auto& x : e)
+            if (!rational_expr(x, s, delays_ok)) return false;
+        return true;
+    }
+    if (is_a<GiNaC::power>(e))
+        return is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_integer() &&
+               rational_expr(e.op(0), s, delays_ok);
+    return delays_ok && core::is_function(e, "exp") && e.has(s);
+}
+
+// Rational in s, whatever the parts free of s are.
+bool rational_in_s(const ex& e, const ex& s) {
+    if (!e.has(s) || is_a<GiNaC::symbol>(e)) return true;
+    if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
+        for (const auto& x : e)
+            if (!rational_in_s(x, s)) return false;
+        return true;
+    }
+    return is_a<GiNaC::power>(e) && is_a<numeric>(e.op(1)) &&
+           ex_to<numeric>(e.op(1)).is_integer() && rational_in_s(e.op(0), s);
+}
+
+// A factor of a term that is a constant of the transform: free of s, not rational.
+bool constant_factor(const ex& f, const ex& s) {
+    return !f.has(s) && !rational_expr(f, s, false);
+}
+
+// The first subexpression free of s that is not rational and holds a parameter, if any
+// (exp(-b) in 1/(s + exp(-b))).
+std::optional<ex> irrational_parameter_part(const ex& e, const core::context& ctx) {
+    const ex& s = ctx.s();
+    if (!e.has(s) && !rational_expr(e, s, false)) {
+        if (!ctx.parameters_in(e).empty()) return e;
+        return std::nullopt;
+    }
+    if (is_a<numeric>(e) || is_a<GiNaC::symbol>(e)) return std::nullopt;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (auto x = irrational_parameter_part(e.op(i), ctx)) return x;
+    return std::nullopt;
+}
+
+// One term of a sum: its exp(a*s + b) factors give the delay -a, its constant factors the
+// constant c; the rest is returned.
+ex strip_exps(const ex& term, const ex& s, ex& a, ex& c) {
     ex rest = 1;
     auto take = [&](const ex& f) {
         ex base = f, k = 1;
@@ -70,14 +117,17 @@ ex strip_exps(const ex& term, const ex& s, ex& a) {
                                         "delays are supported");
             a += k * arg.coeff(s, 1);
             ex b = arg.coeff(s, 0);
-            if (!b.is_zero()) rest *= GiNaC::exp(k * b);
+            if (!b.is_zero()) c *= GiNaC::exp(k * b);
             return;
         }
         if (has_exp_of(f, s))
             throw unsupported_error(
                 "F(s) is not a sum of delayed rational functions (exp(...s...) inside " +
                 core::to_text(f) + "); periodic or other transcendental forms are not supported");
-        rest *= f;
+        if (constant_factor(f, s))
+            c *= f;
+        else
+            rest *= f;
     };
     if (is_a<GiNaC::mul>(term))
         for (const auto& f : term) take(f);
@@ -86,33 +136,62 @@ ex strip_exps(const ex& term, const ex& s, ex& a) {
     return rest;
 }
 
-std::vector<work_group> split_delays(const ex& F, const ex& s) {
-    if (!has_exp_of(F, s)) return {{0, F, {}}};
-    ex e = GiNaC::expand(F);
-    std::vector<ex> terms;
-    if (is_a<GiNaC::add>(e))
-        terms.assign(e.begin(), e.end());
-    else
-        terms.push_back(e);
+// F as a sum of groups c * exp(-T*s) * R(s), one per delay T and constant c.
+std::vector<work_group> split_groups(const ex& F, const core::context& ctx) {
+    const ex& s = ctx.s();
     std::vector<work_group> groups;
-    for (const auto& term : terms) {
-        ex a = 0;
-        ex rest = strip_exps(term, s, a);
-        ex T = GiNaC::normal(-a);
-        bool found = false;
-        for (auto& g : groups)
-            if (GiNaC::normal(g.T - T).is_zero()) {
-                g.R += rest;
-                found = true;
-                break;
-            }
-        if (!found) groups.push_back({T, rest, {}});
+    if (rational_expr(F, s, false)) {
+        groups.push_back({0, F, {}});
+    } else {
+        ex e = GiNaC::expand(F);
+        std::vector<ex> terms;
+        if (is_a<GiNaC::add>(e))
+            terms.assign(e.begin(), e.end());
+        else
+            terms.push_back(e);
+        for (const auto& term : terms) {
+            ex a = 0, c = 1;
+            ex rest = strip_exps(term, s, a, c);
+            ex T = GiNaC::normal(-a);
+            bool found = false;
+            for (auto& g : groups)
+                if (GiNaC::normal(g.T - T).is_zero() && GiNaC::normal(g.c - c).is_zero()) {
+                    g.R += rest;
+                    found = true;
+                    break;
+                }
+            if (!found) groups.push_back({T, rest, {}, c});
+        }
+        std::stable_sort(groups.begin(), groups.end(),
+                         [](const work_group& x, const work_group& y) {
+                             return x.T.is_zero() && !y.T.is_zero();
+                         });
     }
-    std::stable_sort(groups.begin(), groups.end(), [](const work_group& x, const work_group& y) {
-        return x.T.is_zero() && !y.T.is_zero();
-    });
+    // what is left must be rational in s and in the parameters
+    for (const auto& g : groups) {
+        if (!rational_in_s(g.R, s))
+            throw unsupported_error("F(s) is not a sum of rational functions of s times delays "
+                                    "exp(-T*s) and constants");
+        if (auto bad = irrational_parameter_part(g.R, ctx))
+            throw unsupported_error(core::to_text(*bad) +
+                                    " enters F(s) other than as a constant factor; parameters "
+                                    "must enter rationally (name it as a new parameter)");
+    }
     return groups;
 }
+
+} // namespace
+
+bool constant_factors_split(const ex& F, const core::context& ctx) {
+    try {
+        split_groups(F, ctx);
+    } catch (const unsupported_error&) {
+        return false;
+    }
+    return !F.has(ctx.t());
+}
+
+namespace {
 
 // --- normalising the factors under the assumptions -------------------------------------
 
@@ -242,16 +321,44 @@ bool solve_linear(const ex& g, const core::context& ctx, ex& p, ex& sol) {
     return false;
 }
 
-// Options for "g == 0 or not" (factor g of a difference of poles or a resultant).
-std::vector<branch_option> coincidence_options(const ex& g, const core::context& ctx) {
+// True when every group is unchanged by p -> -p: the answer depends on p only through p^2.
+bool even_in(const std::vector<work_group>& groups, const ex& p) {
+    for (const auto& g : groups) {
+        GiNaC::exmap m{{p, -p}};
+        if (!GiNaC::normal(g.R.subs(m) - g.R).is_zero()) return false;
+        if (!GiNaC::normal(g.T.subs(m) - g.T).is_zero()) return false;
+        if (!GiNaC::normal(g.c.subs(m) - g.c).is_zero()) return false;
+    }
+    return true;
+}
+
+// Options for "g == 0 or not" (factor g of a difference of poles, a resultant, or of a
+// discriminant that vanishes when the roots coincide). When F depends on the solved
+// parameter p only through p^2 and g(-p) is another factor (a - b and a + b of a^2 - b^2),
+// the two coincidences are one: the condition is p^2 == sol^2, and p = sol represents it.
+std::vector<branch_option> coincidence_options(const ex& g, const core::context& ctx,
+                                               const std::vector<work_group>& groups) {
     ex p, sol;
     std::vector<branch_option> out;
     if (solve_linear(g, ctx, p, sol)) {
-        branch_option ne = make_option(p, core::relation::ne, sol);
-        ne.assume = {{GiNaC::expand(g), core::relation::ne, ne.cond}};
-        branch_option eq;
-        eq.cond = core::to_text(p) + " == " + core::to_text(sol);
-        eq.cond_latex = core::to_latex(p) + " = " + core::to_latex(sol);
+        ex mirror = GiNaC::expand(g.subs(GiNaC::exmap{{p, -p}}));
+        bool paired = !sol.is_zero() && !GiNaC::normal(mirror - GiNaC::expand(g)).is_zero() &&
+                      !GiNaC::normal(mirror + GiNaC::expand(g)).is_zero() && even_in(groups, p) &&
+                      !core::known_nonzero(mirror, ctx);
+        branch_option ne, eq;
+        if (paired) {
+            ex p2 = GiNaC::pow(p, 2), sol2 = GiNaC::normal(GiNaC::pow(sol, 2));
+            ne = make_option(p2, core::relation::ne, sol2);
+            ne.assume = {{GiNaC::expand(g), core::relation::ne, ne.cond},
+                         {mirror, core::relation::ne, ne.cond}};
+            eq.cond = core::to_text(p2) + " == " + core::to_text(sol2);
+            eq.cond_latex = core::to_latex(p2) + " = " + core::to_latex(sol2);
+        } else {
+            ne = make_option(p, core::relation::ne, sol);
+            ne.assume = {{GiNaC::expand(g), core::relation::ne, ne.cond}};
+            eq.cond = core::to_text(p) + " == " + core::to_text(sol);
+            eq.cond_latex = core::to_latex(p) + " = " + core::to_latex(sol);
+        }
         eq.subs[p] = sol;
         out.push_back(ne);
         out.push_back(eq);
@@ -365,11 +472,41 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
                     "the factor " + core::to_text(f.expr(ctx.s())) + " of degree " +
                     std::to_string(f.degree()) +
                     " has symbolic coefficients: its roots have no closed form");
-        std::vector<int> dsign(den.size(), 2);
+        // The questions are asked in an order fixed by the printed factors, not by GiNaC's
+        // term order (which follows the history of symbol creation), so that the cases read
+        // the same in every run: a before b.
+        auto least = [](const std::vector<ex>& xs) -> std::optional<ex> {
+            std::optional<ex> best;
+            std::string bt;
+            for (const auto& x : xs) {
+                std::string t = core::to_text(x);
+                if (!best || t < bt) {
+                    best = x;
+                    bt = t;
+                }
+            }
+            return best;
+        };
+        std::vector<size_t> order(den.size());
+        std::vector<std::string> texts(den.size());
         for (size_t i = 0; i < den.size(); ++i) {
+            order[i] = i;
+            texts[i] = core::to_text(den[i].expr(ctx.s()));
+        }
+        std::stable_sort(order.begin(), order.end(),
+                         [&](size_t x, size_t y) { return texts[x] < texts[y]; });
+        std::vector<int> dsign(den.size(), 2);
+        for (size_t i : order) {
             if (den[i].degree() != 2) continue;
             detail::sign_decision d = detail::decide_sign(quad_disc(den[i]), ctx);
             dsign[i] = d.sign;
+            // A sign decided only by taking an even factor as non-zero (-4 b^2 < 0 for
+            // b != 0): where that factor vanishes the two roots coincide (s^2 + b^2 -> s^2,
+            // a pole pair hitting the origin), so that value is a case of its own.
+            std::vector<ex> open;
+            for (const auto& z : d.nonzero)
+                if (!core::known_nonzero(z, ctx)) open.push_back(z);
+            if (auto z = least(open)) return coincidence_options(*z, ctx, groups);
             if (d.sign == 2 && opt.time_domain) return sign_options(d.reduced, ctx);
         }
         auto first_open_factor = [&](const ex& v) -> std::optional<ex> {
@@ -377,12 +514,15 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
             ex nd = GiNaC::numer_denom(GiNaC::normal(v));
             std::vector<std::pair<ex, int>> parts;
             detail::product_parts(detail::factor_or_self(nd.op(0)), 1, parts);
+            std::vector<ex> open;
             for (const auto& [h, k] : parts)
-                if (!is_a<numeric>(h) && !core::known_nonzero(h, ctx)) return h;
+                if (!is_a<numeric>(h) && !core::known_nonzero(h, ctx)) open.push_back(h);
+            if (auto h = least(open)) return h;
             return GiNaC::normal(v);
         };
-        for (size_t i = 0; i < den.size(); ++i)
-            for (size_t j = i + 1; j < den.size(); ++j) {
+        for (size_t oi = 0; oi < order.size(); ++oi)
+            for (size_t oj = oi + 1; oj < order.size(); ++oj) {
+                size_t i = order[oi], j = order[oj];
                 const den_factor &a = den[i], &b = den[j];
                 std::optional<ex> open;
                 if (a.degree() == 1 && b.degree() == 1) {
@@ -405,7 +545,7 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
                     }
                     open = first_open_factor(res);
                 }
-                if (open) return coincidence_options(*open, ctx);
+                if (open) return coincidence_options(*open, ctx, groups);
             }
     }
     return std::nullopt;
@@ -465,6 +605,7 @@ struct solver {
                 for (auto& g : gs) {
                     g.R = g.R.subs(o.subs);
                     g.T = g.T.subs(o.subs);
+                    g.c = g.c.subs(o.subs);
                 }
             inverse_result c = solve(gs, sub, depth + 1);
             bool restricted =
@@ -497,7 +638,7 @@ struct solver {
 inverse_result inverse_laplace(const ex& F, const core::context& ctx, const inverse_options& opt) {
     const ex& s = ctx.s();
     if (F.has(ctx.t())) throw input_error("F(s) cannot contain t");
-    std::vector<work_group> groups = split_delays(F, s);
+    std::vector<work_group> groups = split_groups(F, ctx);
     std::vector<std::string> conditions;
     std::vector<std::string> notes;
     for (auto& g : groups) {

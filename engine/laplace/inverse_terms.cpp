@@ -12,6 +12,7 @@
 #include "laplace/upoly.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <complex>
 #include <map>
@@ -29,6 +30,28 @@ using core::digits_guard;
 
 ex norm(const ex& e) {
     return is_a<numeric>(e) ? e : GiNaC::normal(e);
+}
+
+// c * f with the exponentials of each product merged: exp(-b)*exp(-a*t) = exp(-a*t - b),
+// exp(-2)*exp(2 - t) = exp(-t) (the constant kept aside joins the modes it multiplies).
+ex scaled(const ex& c, const ex& f) {
+    struct merge : GiNaC::map_function {
+        ex operator()(const ex& e) override {
+            if (is_a<GiNaC::add>(e)) return e.map(*this);
+            if (!is_a<GiNaC::mul>(e)) return e;
+            ex arg = 0, rest = 1;
+            int exps = 0;
+            for (const auto& x : e)
+                if (core::is_function(x, "exp")) {
+                    arg += x.op(0);
+                    ++exps;
+                } else {
+                    rest *= x;
+                }
+            return exps > 1 ? rest * GiNaC::exp(GiNaC::expand(arg)) : e;
+        }
+    } m;
+    return m(GiNaC::expand(c * f));
 }
 
 ex shifted(const ex& f, const ex& T, const ex& t) {
@@ -165,9 +188,10 @@ struct leaf_builder {
         }
         bool complex = disc_sign < 0;
         ft.kind = complex ? factor_term::complex_pair : factor_term::real_pair;
-        // f(t) is even in beta (cos(beta t) and sin(beta t)/beta; the pair -alpha +- beta), so
-        // the sign of the root does not matter: sqrt(b^2) is b, not |b|
-        ex beta = core::sqrt_simplified(complex ? sigma : ex(norm(-sigma)), ctx, /*up_to_sign=*/true);
+        // Any square root serves: the real form (cos, sin/beta; cosh, sinh/beta) and the
+        // pair of poles -alpha +- j beta (-alpha +- beta) are even in beta, so sqrt(b^2)
+        // is b whatever the sign of b.
+        ex beta = core::sqrt_simplified(complex ? sigma : ex(norm(-sigma)), ctx, true);
         ft.beta = beta;
         std::vector<tseries> I, J;
         quadratic_series(m, sigma, beta, I, J);
@@ -316,13 +340,20 @@ struct leaf_builder {
     // --- the derivation ---------------------------------------------------------------
 
     void step_decomposition(const work_group& g, const pf_result& pf, size_t first_factor) {
-        core::step& st = r.steps.add(
-            g.T.is_zero() ? "Partial fractions"
-                          : "Partial fractions of the part delayed by " + core::to_text(g.T),
-            "Factor the denominator; " + opt.name +
-                "(s) is a sum of fractions over the factors, a_k the coefficients to find.");
+        bool constant = !g.c.is_equal(1);
+        std::string title = g.T.is_zero()
+                                ? "Partial fractions"
+                                : "Partial fractions of the part delayed by " + core::to_text(g.T);
+        if (constant) title += " of the part with the constant factor " + core::to_text(g.c);
+        std::string prose = "Factor the denominator; " + opt.name +
+                            "(s) is a sum of fractions over the factors, a_k the coefficients to "
+                            "find.";
+        if (constant)
+            prose += " The factor " + core::to_text(g.c) +
+                     " is free of s: a constant, kept aside (L^-1[c R(s)] = c L^-1[R(s)]).";
+        core::step& st = r.steps.add(title, prose);
         core::math_line ml;
-        std::string fname = g.T.is_zero() ? opt.name + "(s)" : "R(s)";
+        std::string fname = g.T.is_zero() && !constant ? opt.name + "(s)" : "R(s)";
         ml.note(fname, fname).eq();
         ml.frac(g.fr.num_expr(s), g.fr.den_expr(s));
         ml.eq();
@@ -364,7 +395,8 @@ struct leaf_builder {
 
     void step_factor(const work_group& g, const pf_factor_term& term, const factor_term& ft,
                      const ex& C) {
-        const char* F = opt.name == "X" ? "X(s)" : "F(s)";
+        std::string Fs = opt.name + "(s)";
+        const char* F = Fs.c_str();
         int m = term.factor.multiplicity;
         ex f = term.factor.expr(s);
         ex fm = GiNaC::pow(f, m);
@@ -509,7 +541,11 @@ struct leaf_builder {
             "L^-1[1/(s-p)^n] = t^(n-1)/(n-1)! e^(pt); complex pairs in real form; a delay "
             "exp(-T*s) shifts the part to t - T and switches it on with Heaviside(t - T).");
         core::math_line l;
-        std::string lhs = opt.name == "X" ? "x(t)" : "f(t)";
+        // the transform's letter in lower case: f(t) for F, x(t) for X, y(t) for Y
+        std::string lhs =
+            std::string(1,
+                        static_cast<char>(std::tolower(static_cast<unsigned char>(opt.name[0])))) +
+            "(t)";
         l.note(lhs, lhs).eq() << r.result;
         st.math.push_back(l);
     }
@@ -530,7 +566,7 @@ struct leaf_builder {
                           "has no finite limit as s -> oo";
                 break;
             }
-            if (dn >= 0 && dn == dd - 1) iv.value = g.fr.num.back();
+            if (dn >= 0 && dn == dd - 1) iv.value += g.c * g.fr.num.back();
         }
         if (!iv.applies) iv.value = ex();
         r.initial_value = iv;
@@ -638,7 +674,7 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
     r.result = 0;
     r.expansion = 0;
     for (auto& g : groups) {
-        r.input += (g.T.is_zero() ? ex(1) : GiNaC::exp(-g.T * s)) * g.R;
+        r.input += g.c * (g.T.is_zero() ? ex(1) : GiNaC::exp(-g.T * s)) * g.R;
         for (const auto& z : g.fr.nonzero) {
             std::string c = core::to_text(z) + " != 0";
             if (std::find(r.conditions.begin(), r.conditions.end(), c) == r.conditions.end())
@@ -670,7 +706,8 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
                                  return x.factor.degree() < y.factor.degree();
                              });
         }
-        size_t first_factor = r.factors.size();
+        size_t first_factor = r.factors.size(), first_term = r.terms.size(),
+               first_impulse = r.impulses.size();
         if (opt.steps) b.step_decomposition(g, pf, first_factor);
         ex part_t = 0, impulses_t = 0;
         for (size_t k = 0; k < pf.polynomial.size(); ++k) {
@@ -729,6 +766,22 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
                             GiNaC::pow(pf.terms[j].factor.expr(s), pf.terms[j].factor.multiplicity);
                 b.step_factor(g, term, r.factors[fi], C);
             }
+        }
+        if (!g.c.is_equal(1)) {
+            // the constant kept aside multiplies everything this group gave
+            for (size_t k = first_term; k < r.terms.size(); ++k) {
+                for (auto& x : r.terms[k].coefficients) x = g.c * x;
+                r.terms[k].time_function = scaled(g.c, r.terms[k].time_function);
+            }
+            for (size_t k = first_factor; k < r.factors.size(); ++k) {
+                for (auto& x : r.factors[k].numerators) x = g.c * x;
+                r.factors[k].time_function = scaled(g.c, r.factors[k].time_function);
+            }
+            for (size_t k = first_impulse; k < r.impulses.size(); ++k)
+                r.impulses[k].coefficient = g.c * r.impulses[k].coefficient;
+            impulses_t = g.c * impulses_t;
+            part_t = scaled(g.c, part_t);
+            part_s = g.c * part_s;
         }
         r.result += impulses_t + shifted(part_t, g.T, t);
         r.expansion += (g.T.is_zero() ? ex(1) : GiNaC::exp(-g.T * s)) * part_s;

@@ -20,13 +20,22 @@
 namespace sdomain::laplace {
 
 struct tfactor {
-    enum kind_t { power_of_t, exponential, function, heaviside, impulse, placeholder, integral };
+    enum kind_t {
+        power_of_t,
+        exponential,
+        function,
+        heaviside,
+        impulse,
+        placeholder,
+        integral,
+        abstract ///< an abstract function f^(n)(k*t + c) (core/abstract_function.h)
+    };
     kind_t kind = power_of_t;
-    std::string head; ///< function: sin, cos, sinh, cosh
+    std::string head; ///< function: sin, cos, sinh, cosh; abstract: its letter
     GiNaC::ex k = 1;  ///< argument k*t + c (exponential: exp(k*t); heaviside, impulse: k = 1)
     GiNaC::ex c = 0;
     GiNaC::ex power = 1; ///< power_of_t: the exponent of t; function: its power
-    GiNaC::ex order = 0; ///< impulse: the derivative order
+    GiNaC::ex order = 0; ///< impulse, abstract: the derivative order
     GiNaC::ex inner;     ///< integral: the integrand
 };
 
@@ -63,6 +72,7 @@ struct compiled_rule {
     std::vector<tterm> pattern;  ///< one canonical term, or several for a sum pattern
     GiNaC::ex time;              ///< the pattern as parsed
     GiNaC::ex s_form;
+    GiNaC::ex equals; ///< identities: the equal time function
     // properties
     bool has_f = false;
     GiNaC::ex f_sym;                 ///< the placeholder f(...) in the time pattern
@@ -73,7 +83,7 @@ struct compiled_rule {
 };
 
 struct compiled_rules {
-    std::vector<compiled_rule> pairs, properties;
+    std::vector<compiled_rule> pairs, properties, identities;
     const compiled_rule* property(const std::string& kind) const;
 };
 
@@ -82,11 +92,18 @@ struct compiled_rules {
 compiled_rules compile_rules(const rule_set& rules, core::context& ctx);
 
 /// The variable values that make `pattern` (with leftover subject factors allowed when
-/// `rest` is given: they are returned there) equal to `subject`; false when no assignment
-/// works or a condition fails under ctx.
+/// `rest` is given: they are returned there) equal to `subject`; false when no pairing of
+/// the factors works. A pairing whose binding decides a condition that fails under ctx is
+/// skipped (the next one is tried); conditions on variables still unbound are left to the
+/// caller (conditions_hold).
 bool match_term(const compiled_rule& rule, const tterm& pattern, const tterm& subject,
                 const core::context& ctx, GiNaC::exmap& binding,
                 std::vector<tfactor>* rest = nullptr);
+
+/// The conditions a binding already decides (every variable in them bound) all hold; those
+/// that still need a variable are skipped.
+bool decidable_conditions_hold(const compiled_rule& rule, const GiNaC::exmap& binding,
+                               const core::context& ctx);
 
 /// Check the rule's conditions for a binding.
 bool conditions_hold(const compiled_rule& rule, const GiNaC::exmap& binding,
@@ -95,6 +112,9 @@ bool conditions_hold(const compiled_rule& rule, const GiNaC::exmap& binding,
 /// integral(f): the integral of f from 0 to t (the input syntax `integral(EXPR)`).
 GiNaC::ex time_integral(const GiNaC::ex& f);
 bool is_time_integral(const GiNaC::ex& e);
+/// d^k e/dt^k where e may hold integral(g) (from 0 to t): d/dt integral(g) = g. (GiNaC's
+/// chain rule does not know the operator.)
+GiNaC::ex diff_in_time(const GiNaC::ex& e, const GiNaC::ex& t, int k);
 
 /// The expression of one canonical factor.
 GiNaC::ex factor_expr(const tfactor& f, const GiNaC::ex& t);
