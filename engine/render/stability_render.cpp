@@ -135,6 +135,8 @@ std::string render_routh(const routh_result& r, const options& opt) {
             rows.push_back(o);
         }
         j["rows"] = rows;
+        // the array stopped early at this row (its entries grew over the size budgets)
+        j["truncated_at"] = t.truncated ? json(t.truncated_at) : json(nullptr);
         json fc = json::array(), fcl = json::array(), lim = json::array(), sg = json::array();
         for (const auto& f : t.first_column) {
             fc.push_back(core::to_text(stability::shown_entry(f.value)));
@@ -337,7 +339,14 @@ std::string render_routh(const routh_result& r, const options& opt) {
             sg.note(std::string(i ? " " : "") + sign_text(t.first_column[i].sign));
         f.push_back({"signs", sg});
     }
-    if (t.sign_changes) f.push_back({"sign changes", text_line(std::to_string(*t.sign_changes))});
+    if (t.sign_changes) {
+        std::string n = std::to_string(*t.sign_changes);
+        if (r.roots && *t.sign_changes != r.roots->rhp)
+            n += " (the epsilon method miscounts here: " + std::to_string(r.roots->rhp) +
+                 " root" + (r.roots->rhp == 1 ? "" : "s") +
+                 " in the right half-plane, verified below)";
+        f.push_back({"sign changes", text_line(n)});
+    }
     for (const auto& sc : t.special) {
         math_line m;
         if (sc.kind == stability::special_kind::zero_row) {

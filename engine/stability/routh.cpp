@@ -832,14 +832,13 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     }
     if (r.table.truncated)
         r.notes.push_back("the array stops at row " + power_text(r.variable, r.table.truncated_at) +
-                          (r.table.truncated_by_time
-                               ? ": computing it took longer than " +
-                                     std::to_string(static_cast<int>(table_time_budget_ms / 1000)) +
-                                     " s (the epsilon entries explode here); "
-                               : std::string(": an entry grew over ") +
-                                     std::to_string(max_entry_size) +
-                                     " terms (the epsilon entries explode here); ") +
-                          "the root counts are exact all the same (DESIGN.md §6)");
+                          (r.table.truncated_by_total
+                               ? ": its entries together grew over " +
+                                     std::to_string(max_table_size) + " nodes"
+                               : ": an entry grew over " + std::to_string(max_entry_size) +
+                                     " nodes") +
+                          " (the epsilon entries explode here); the root counts are exact all the "
+                          "same (DESIGN.md §6)");
 
     std::vector<ex> fc;
     for (const auto& f : r.table.first_column) fc.push_back(f.sign_expr);
@@ -849,12 +848,21 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
             r.split = split_and_count(qpoly::from_poly(p));
             r.roots = r.split->counts;
             r.stable = r.roots->stable();
-            if (r.table.sign_changes && *r.table.sign_changes != r.roots->rhp)
-                r.notes.push_back(
+            if (r.table.sign_changes && *r.table.sign_changes != r.roots->rhp) {
+                std::string caveat =
                     "the first column has " + std::to_string(*r.table.sign_changes) +
                     " sign change(s) but " + std::to_string(r.roots->rhp) +
                     " root(s) lie in the right half-plane: the epsilon method alone miscounts "
-                    "here; the counts given are the verified ones");
+                    "here (roots on the imaginary axis); the counts given are the verified ones";
+                r.notes.push_back(caveat);
+                for (auto& st : r.steps.steps) // the count in the derivation carries it too
+                    if (st.title == "First column")
+                        st.text += " The epsilon method miscounts here (roots on the imaginary "
+                                   "axis): " +
+                                   std::to_string(r.roots->rhp) +
+                                   " root(s) lie in the right half-plane, as the exact count "
+                                   "below shows.";
+            }
             if (opt.steps) steps_counts(r);
         } else if (r.table.special.empty() && r.table.sign_changes) {
             root_counts c;

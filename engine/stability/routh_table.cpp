@@ -5,7 +5,6 @@
 #include "core/expr_util.h"
 #include "core/radicals.h"
 
-#include <chrono>
 
 namespace sdomain::stability {
 
@@ -35,6 +34,17 @@ void epsilon_limit(const ex& e, ex& coeff, int& order) {
     order = ln - ld;
 }
 
+long entry_size(const ex& e, long limit) {
+    if (GiNaC::is_a<numeric>(e)) {
+        const numeric& x = GiNaC::ex_to<numeric>(e);
+        if (!x.is_rational()) return 1;
+        return 1 + (x.numer().int_length() + x.denom().int_length()) / 64;
+    }
+    long n = 1;
+    for (size_t i = 0; i < e.nops() && n <= limit; ++i) n += entry_size(e.op(i), limit - n);
+    return n;
+}
+
 namespace {
 
 int strict_sign(core::sign s) {
@@ -57,13 +67,6 @@ namespace {
 
 int row_length(int power) {
     return power / 2 + 1;
-}
-
-// Expression nodes of e, counting stops past `limit`.
-long expression_size(const ex& e, long limit) {
-    long n = 1;
-    for (size_t i = 0; i < e.nops() && n <= limit; ++i) n += expression_size(e.op(i), limit - n);
-    return n;
 }
 
 // Roots of an auxiliary polynomial A(s): even (or s times even), so with u = s^2 it is a
@@ -111,7 +114,7 @@ void auxiliary_roots(const core::poly& a, const core::context& ctx, special_case
 } // namespace
 
 routh_table build_routh_table(const core::poly& p, const core::context& ctx,
-                              bool parametric_signs) {
+                              bool parametric_signs, const routh_table_limits& limits) {
     if (p.is_zero()) throw input_error("the zero polynomial has no Routh array");
     routh_table t;
     t.p = p;
@@ -137,7 +140,11 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx,
         routh_row& row = t.rows[r];
         bool all_zero = true;
         for (const auto& e : row.entries) all_zero = all_zero && e.is_zero();
-        if (all_zero && row.power != 1) {
+        // A computed row of one entry (s^1) that is 0 is a zero first element (the course:
+        // s^3 + 2s^2 + s + 2, "0 -> epsilon"); the polynomial's own second row all zero
+        // (an even polynomial, p(s) = p(-s), e.g. 2s^2 - 24) is a zero row: p is its own
+        // auxiliary polynomial.
+        if (all_zero && (row.power != 1 || r == 1)) {
             // The auxiliary polynomial from the row above, A(s), and dA/ds.
             const routh_row& above = t.rows[r - 1];
             int m = above.power;
@@ -170,7 +177,7 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx,
         }
     };
 
-    const auto started = std::chrono::steady_clock::now();
+    long total = 0; // the size of the entries computed so far (limits.table)
     if (n >= 1) special(1);
     for (int power = n - 2; power >= 0; --power) {
         const routh_row& A = t.rows[t.rows.size() - 2];
@@ -190,15 +197,16 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx,
         }
         t.rows.push_back(row);
         special(t.rows.size() - 1);
-        bool too_slow =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-                .count() > table_time_budget_ms;
         bool too_big = false;
-        for (const auto& e : t.rows.back().entries)
-            too_big = too_big || expression_size(e, max_entry_size) > max_entry_size;
-        if ((too_big || too_slow) && power > 0) {
+        for (const auto& e : t.rows.back().entries) {
+            long size = entry_size(e, limits.entry);
+            too_big = too_big || size > limits.entry;
+            total += size;
+        }
+        bool too_large = total > limits.table;
+        if ((too_big || too_large) && power > 0) {
             t.truncated = true;
-            t.truncated_by_time = too_slow && !too_big;
+            t.truncated_by_total = too_large && !too_big;
             t.truncated_at = power;
             break;
         }

@@ -3,12 +3,17 @@
 // course notes): rows s^n ... s^0, each new entry
 //     b_j = (a_1 a_{2j} - a_0 a_{2j+1}) / a_1
 // kept simplified (one normal() per entry), with the two special cases done exactly:
-//   - a zero first element (the rest of the row not all zero, or no rest at s^1) is
-//     replaced by epsilon and the array continued; each later first-column entry is
-//     judged by its leading term as epsilon -> 0+;
+//   - a zero first element (the rest of the row not all zero, or a computed s^1 row of
+//     one entry, as the course does for s^3 + 2s^2 + s + 2) is replaced by epsilon and
+//     the array continued; each later first-column entry is judged by its leading term as
+//     epsilon -> 0+;
 //   - an all-zero row is replaced by the coefficients of dA/ds, where A(s) (the
 //     auxiliary polynomial) is formed from the row above; its roots are the roots of the
-//     polynomial that are symmetric about the origin.
+//     polynomial that are symmetric about the origin. The polynomial's own second row all
+//     zero (an even polynomial, also 2s^2 - 24 with its one-entry s^1 row) is such a row:
+//     p is its own auxiliary polynomial.
+// Where epsilon miscounts (roots on the imaginary axis that no zero row shows), the
+// caller compares the sign changes with the exact counts (root_count.h) and says so.
 // Both may occur several times in one array, also with parameters.
 #pragma once
 
@@ -81,21 +86,35 @@ struct routh_table {
     /// make them explode); `rows` ends at row s^truncated_at.
     bool truncated = false;
     int truncated_at = 0;
-    bool truncated_by_time = false; ///< by the time budget (else by the size of an entry)
+    bool truncated_by_total = false; ///< by the size of the whole array (else of one entry)
 };
 
-/// Largest entry (in expression nodes) before the array stops (see routh_table::truncated).
+// The array's budgets are sizes, not times, so that the same input gives the same array on
+// every machine (under load, sanitizers or in a batch). The size of an entry (entry_size)
+// counts its expression nodes plus one per 64 bits of each number in it: normal() costs
+// grow with both (a numeric array with epsilon has few nodes but huge rationals).
+
+/// Largest entry before the array stops (see routh_table::truncated).
 constexpr long max_entry_size = 20000;
-/// Time after which an array still being computed stops (see routh_table::truncated): the
-/// epsilon method can make the entries of a high-degree array explode (e.g. (s^3-3s+2)^30).
-constexpr double table_time_budget_ms = 4000;
+/// Largest total size of the entries computed so far before the array stops: the epsilon
+/// method can make every entry of a high-degree array grow (e.g. (s^3-3s+2)^30, which
+/// stops at s^60) while each stays under max_entry_size.
+constexpr long max_table_size = 150000;
+
+struct routh_table_limits {
+    long entry = max_entry_size;
+    long table = max_table_size;
+};
+
+/// The size of e as the budgets count it; counting stops past `limit`.
+long entry_size(const GiNaC::ex& e, long limit);
 
 /// The array of p (degree >= 0, non-zero). Signs are decided with core::sign_of under the
 /// context's assumptions; with !parametric_signs only the parameter-free entries are
 /// (the caller decides the others, e.g. exactly over the cells of one parameter, and calls
 /// update_signs).
 routh_table build_routh_table(const core::poly& p, const core::context& ctx,
-                              bool parametric_signs = true);
+                              bool parametric_signs = true, const routh_table_limits& limits = {});
 
 /// Recompute the sign changes and the signs around each epsilon from first_column[].sign.
 void update_signs(routh_table& t);
