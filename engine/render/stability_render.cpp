@@ -91,6 +91,19 @@ std::string range_latex(const stability::range_view& v, const std::string& k) {
     return lo + k + hi;
 }
 
+// No value of the parameters is stable (conditions == {False}).
+bool never_stable(const routh_result& r) {
+    return !r.parameters.empty() && r.stable && !*r.stable &&
+           r.conditions.conditions.size() == 1 && r.conditions.conditions[0].text == "False";
+}
+
+std::string parameter_names(const routh_result& r) {
+    std::string out;
+    for (size_t i = 0; i < r.parameters.size(); ++i)
+        out += (i ? ", " : "") + core::to_text(r.parameters[i]);
+    return out;
+}
+
 } // namespace
 
 std::string render_routh(const routh_result& r, const options& opt) {
@@ -174,8 +187,13 @@ std::string render_routh(const routh_result& r, const options& opt) {
         }
         j["special_cases"] = sp;
         j["sign_changes"] = t.sign_changes ? json(*t.sign_changes) : json(nullptr);
+        // false: the epsilon method miscounts here; `roots` holds the verified counts
+        j["sign_changes_agree"] =
+            t.sign_changes && r.roots ? json(*t.sign_changes == r.roots->rhp) : json(nullptr);
         j["roots"] = counts_json(r.roots);
         j["stable"] = r.stable ? json(*r.stable) : json(nullptr);
+        j["never_stable_reason"] =
+            never_stable(r) ? json(r.conditions.empty_reason) : json(nullptr);
         json ps = json::array();
         for (const auto& p : r.parameters) ps.push_back(core::to_text(p));
         j["parameters"] = ps;
@@ -378,9 +396,15 @@ std::string render_routh(const routh_result& r, const options& opt) {
                                         std::to_string(r.roots->lhp) + " left half-plane, " +
                                         std::to_string(r.roots->jw) + " imaginary axis" + where)});
     }
-    f.push_back(
-        {"stable", text_line(r.stable ? (*r.stable ? "yes" : "no") : "depends on the parameters")});
-    if (!r.parameters.empty()) {
+    if (never_stable(r))
+        f.push_back({"stable", text_line("no: never stable (for any value of " +
+                                         parameter_names(r) +
+                                         (r.assumed ? " allowed by the assumptions" : "") +
+                                         "): " + r.conditions.empty_reason)});
+    else
+        f.push_back({"stable", text_line(r.stable ? (*r.stable ? "yes" : "no")
+                                                  : "depends on the parameters")});
+    if (!r.parameters.empty() && !never_stable(r)) {
         math_line m;
         if (r.conditions.conditions.empty()) m.note("none (every allowed value)", "\\text{none}");
         for (size_t i = 0; i < r.conditions.conditions.size(); ++i) {

@@ -130,8 +130,12 @@ std::string side(const ex& e, const std::vector<ex>& params, bool latex) {
 }
 
 void finish(condition& c, const std::vector<ex>& params) {
-    c.text =
-        side(c.lhs, params, false) + " " + relation_text(c.rel) + " " + side(c.rhs, params, false);
+    // SymPy reads "x == 0" as a Python comparison (False): equations are Eq(x, 0).
+    if (c.rel == core::relation::eq)
+        c.text = "Eq(" + side(c.lhs, params, false) + ", " + side(c.rhs, params, false) + ")";
+    else
+        c.text = side(c.lhs, params, false) + " " + relation_text(c.rel) + " " +
+                 side(c.rhs, params, false);
     c.latex =
         side(c.lhs, params, true) + " " + relation_latex(c.rel) + " " + side(c.rhs, params, true);
 }

@@ -681,6 +681,130 @@ void fill_two_parameters(routh_result& r, const two_parameter_analysis& a) {
     if (constant && same && r.stable && *r.stable) r.roots = same;
 }
 
+bool is_never(const condition_result& c) {
+    return c.conditions.size() == 1 && c.conditions[0].text == "False";
+}
+
+std::string parameter_list(const std::vector<ex>& params) {
+    std::string out;
+    for (size_t i = 0; i < params.size(); ++i) out += (i ? ", " : "") + core::to_text(params[i]);
+    return out;
+}
+
+// Two parameters: the cells decide the open two-dimensional regions, not the curves
+// between them. The Lienard-Chipart conditions decided under the assumptions cover every
+// point: all implied -> stable; one failing, or a contradiction -> never. When every open
+// cell is stable but the curves are open, those conditions are the exact answer.
+// Why no value is stable, when the analysis that found it gave no reason of its own.
+std::string never_reason(const routh_result& r) {
+    if (r.necessary && !*r.necessary && r.origin == 0)
+        return std::string(r.missing_powers.empty() ? "the coefficients change sign"
+                                                    : "a power of s is missing") +
+               " (the necessary condition fails)";
+    if (r.origin > 0) return "p(0) = 0: a root at s = 0";
+    if (r.one_parameter)
+        return "each interval between the critical values of " + parameter_list(r.parameters) +
+               ", and each critical value, is decided exactly: none is stable";
+    if (r.two_parameters)
+        return "each cell of the (" + parameter_list(r.parameters) +
+               ") plane is decided exactly at a sample: none is stable";
+    return "no cell or condition allows a stable polynomial";
+}
+
+// Called when every allowed cell is stable and the verdict is still open.
+void decide_every_point(routh_result& r, const core::poly& p, const core::context& ctx) {
+    condition_result lc = conditions_generic(p, r.parameters, ctx);
+    if (is_never(lc)) {
+        r.stable = false;
+        r.conditions = lc;
+    } else if (lc.conditions.empty()) {
+        r.stable = true;
+        r.conditions = lc;
+    } else {
+        r.conditions = lc;
+    }
+}
+
+// The assumptions allow `q = value` (no assumption on q is decided false there).
+bool allowed_at(const ex& q, const ex& value, const core::context& ctx) {
+    for (const auto& as : ctx.assumptions()) {
+        if (!as.expr.has(q)) continue;
+        ex v = GiNaC::normal(as.expr.subs(q == value));
+        int sg = core::sign_code(core::sign_of(v, ctx));
+        if (sg != 2 && !holds(sg, as.rel)) return false;
+    }
+    return true;
+}
+
+// No polynomial of full degree is stable. Where a0 vanishes the degree drops and the lower-
+// degree polynomial may be stable (as the one-parameter analysis decides its critical
+// values): when a0 = 0 solves for a parameter, analyse p there; the stable set is then
+// "a0 = 0 and the conditions of the reduced polynomial".
+void degree_drop(routh_result& r, const core::poly& p, const core::context& ctx) {
+    core::sign s0 = core::sign_of(p.leading(), ctx);
+    if (s0 == core::sign::positive || s0 == core::sign::negative || s0 == core::sign::nonzero)
+        return;
+    ex a0 = GiNaC::numer_denom(GiNaC::normal(p.leading())).op(0);
+    condition drop = polynomial_condition(a0, core::relation::eq, r.parameters);
+    std::string why_full = r.conditions.empty_reason;
+    if (!GiNaC::is_a<GiNaC::symbol>(drop.lhs) || drop.rhs.has(drop.lhs) ||
+        !allowed_at(drop.lhs, drop.rhs, ctx)) {
+        if (!GiNaC::is_a<GiNaC::symbol>(drop.lhs)) {
+            r.stable = std::nullopt;
+            r.conditions.exact = false;
+            r.conditions.empty_reason.clear();
+            r.conditions.conditions = {drop};
+            r.notes.push_back("of full degree never stable: " + why_full + "; where " + drop.text +
+                              " the degree drops, and that case is not analysed here");
+        }
+        return;
+    }
+    const ex& q = drop.lhs;
+    ex reduced = GiNaC::normal(p.to_expr(ctx.s()).subs(q == drop.rhs));
+    if (reduced.is_zero()) {
+        r.conditions.empty_reason += "; where " + core::to_text(drop.lhs) + " = " +
+                                     core::to_text(drop.rhs) + " p vanishes identically";
+        return;
+    }
+    routh_result sub;
+    if (reduced.has(ctx.s())) {
+        sub = analyze_routh(reduced, ctx, routh_options{false});
+    } else {
+        // no root left: stable (as a one-parameter degree drop to a constant is) where p != 0
+        sub.polynomial = core::poly::from_expr(reduced, ctx.s());
+        sub.parameters = ctx.parameters_in(reduced);
+        if (sub.parameters.empty())
+            sub.stable = true;
+        else
+            sub.conditions.conditions.push_back(polynomial_condition(
+                GiNaC::numer_denom(reduced).op(0), core::relation::ne, sub.parameters));
+    }
+    std::string at = core::to_text(drop.lhs) + " = " + core::to_text(drop.rhs);
+    std::string where = "where " + at + " the degree drops to " +
+                        std::to_string(sub.polynomial.degree()) + ": p = " +
+                        polynomial_text(reduced, ctx.s());
+    if (sub.stable && !*sub.stable) {
+        std::string why_sub = sub.parameters.empty() || sub.conditions.empty_reason.empty()
+                                  ? "not stable"
+                                  : "never stable (" + sub.conditions.empty_reason + ")";
+        r.conditions.empty_reason = why_full + "; " + where + ", " + why_sub;
+        return;
+    }
+    condition_result out;
+    out.minimal = false;
+    out.exact = sub.parameters.empty() || sub.conditions.exact;
+    out.conditions.push_back(drop);
+    if (sub.stable == std::nullopt)
+        out.conditions.insert(out.conditions.end(), sub.conditions.conditions.begin(),
+                              sub.conditions.conditions.end());
+    out.reasoning.push_back("Of full degree never stable: " + why_full + ". Stable only " +
+                            where + ".");
+    r.conditions = out;
+    r.stable = std::nullopt;
+    r.notes.push_back("of full degree never stable (" + why_full + "); stable only " + where +
+                      (sub.stable ? ", which is stable" : ", under the conditions given"));
+}
+
 } // namespace
 
 // --- the analyses ----------------------------------------------------------------------
@@ -747,6 +871,8 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     r.shown = p.to_expr(s).subs(s == r.variable);
     int n = p.degree();
     r.parameters = ctx.parameters_in(p.to_expr(s));
+    for (const auto& as : ctx.assumptions())
+        for (const auto& q : r.parameters) r.assumed = r.assumed || as.expr.has(q);
     int np = static_cast<int>(r.parameters.size());
     if (np > 0 && n == 0)
         // no roots to count; "stable" would hide that p vanishes for some parameter values
@@ -972,7 +1098,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     }
     if (!decided) {
         r.conditions = conditions_generic(p, r.parameters, ctx);
-        if (r.conditions.conditions.size() == 1 && r.conditions.conditions[0].text == "False")
+        if (is_never(r.conditions))
             r.stable = false;
         else if (r.conditions.conditions.empty())
             r.stable = true;
@@ -981,7 +1107,13 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
                 "the exact decomposition was not possible here (non-rational coefficients or size "
                 "limits); the conditions are the Lienard-Chipart ones, exact but not proven "
                 "minimal");
+    } else if (r.two_parameters && !r.stable && r.conditions.conditions.empty()) {
+        decide_every_point(r, p, ctx);
     }
+    // The two-parameter cells and Lienard-Chipart describe the polynomials of full degree.
+    if (r.parameters.size() >= 2 && r.stable && !*r.stable) degree_drop(r, p, ctx);
+    if (r.stable && !*r.stable && r.conditions.empty_reason.empty())
+        r.conditions.empty_reason = never_reason(r);
     {
         core::step& st = r.steps.add("Stability conditions", "");
         for (const auto& why : r.conditions.reasoning)

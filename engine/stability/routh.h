@@ -98,6 +98,7 @@ struct routh_result {
     std::optional<bool> coefficient_sign_change; ///< nullopt: depends on the parameters
     std::optional<bool> necessary;               ///< the condition holds
     std::vector<GiNaC::ex> parameters;
+    bool assumed = false; ///< some --assume restricts the parameters
     std::optional<root_counts> roots;  ///< verified counts (nullopt: open)
     std::optional<mirror_split> split; ///< the §6 decomposition (numeric case)
     std::optional<bool> stable;

@@ -3,6 +3,7 @@
 #include "stability/hurwitz.h"
 
 #include "core/assumptions.h"
+#include "core/errors.h"
 #include "core/print.h"
 #include "core/sign.h"
 
@@ -391,12 +392,10 @@ condition_result conditions_two_parameters(const two_parameter_analysis& a,
     return out;
 }
 
-condition_result conditions_generic(const core::poly& p, const std::vector<ex>& params,
-                                    const core::context& ctx) {
-    condition_result out;
-    out.minimal = false;
-    int n = p.degree();
-    // D * p with polynomial coefficients.
+namespace {
+
+// D * p with polynomial coefficients (D the lcm of the coefficients' denominators).
+std::vector<ex> cleared_coefficients(const core::poly& p) {
     std::vector<ex> nums, dens;
     ex d = 1;
     for (const auto& c : p.coeffs()) {
@@ -406,81 +405,202 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
         d = GiNaC::lcm(d, dens.back());
     }
     std::vector<ex> c;
-    for (int i = 0; i <= n; ++i) {
+    for (size_t i = 0; i < nums.size(); ++i) {
         ex q;
         if (!GiNaC::divide(d, dens[i], q)) q = GiNaC::normal(d / dens[i]);
         c.push_back(GiNaC::expand(nums[i] * q));
     }
+    return c;
+}
+
+// A condition prod(factors) REL 0 (REL > or <) with the factors of known sign dropped.
+struct lc_candidate {
+    std::vector<ex> factors; // odd multiplicity, unknown sign
+    relation rel = relation::gt;
+    bool never = false; // no factor left and the sign is wrong: fails everywhere
+    std::string text;   // as printed
+};
+
+std::string candidate_text(const lc_candidate& cd, const std::vector<ex>& params) {
+    ex prod = 1;
+    for (const auto& f : cd.factors) prod *= f;
+    if (cd.factors.size() == 1) return polynomial_condition(prod, cd.rel, params).text;
+    return core::to_text(prod) + " " + relation_text(cd.rel) + " 0";
+}
+
+// The conditions raw[i] > 0, factored; factors of known sign under the assumptions
+// dropped (flipping the relation for a negative one), even powers of unknown sign kept as
+// "!= 0" in `nonzero`. False when some raw[i] vanishes identically.
+bool factored_candidates(const std::vector<ex>& raw, const std::vector<ex>& params,
+                         const core::context& ctx, std::vector<lc_candidate>& cands,
+                         std::vector<ex>& nonzero) {
+    for (const auto& e : raw) {
+        if (e.is_zero()) return false;
+        std::vector<int> mult;
+        numeric unit;
+        auto fs = parameter_factors(e, params, &mult, &unit);
+        lc_candidate cd;
+        int sg = unit.is_negative() ? -1 : 1;
+        for (size_t i = 0; i < fs.size(); ++i) {
+            core::sign s = core::sign_of(fs[i], ctx);
+            if (mult[i] % 2 == 0) {
+                if (s != core::sign::positive && s != core::sign::negative &&
+                    s != core::sign::nonzero) {
+                    bool seen = false;
+                    for (const auto& z : nonzero) seen = seen || z.is_equal(fs[i]);
+                    if (!seen) nonzero.push_back(fs[i]);
+                }
+                continue;
+            }
+            if (s == core::sign::positive) continue;
+            if (s == core::sign::negative) {
+                sg = -sg;
+                continue;
+            }
+            cd.factors.push_back(fs[i]);
+        }
+        cd.rel = sg > 0 ? relation::gt : relation::lt;
+        if (cd.factors.empty()) {
+            if (sg > 0) continue; // always true
+            cd.never = true;
+            cd.text = core::to_text(e) + " > 0";
+        } else {
+            cd.text = candidate_text(cd, params);
+        }
+        cands.push_back(cd);
+    }
+    return true;
+}
+
+// Conditions that cannot hold together by the signs alone: each strict condition
+// prod f_i REL 0 fixes the parity of the number of negative factors among its f_i, a
+// linear equation over GF(2) in "f_i < 0". Gaussian elimination finds an inconsistent
+// combination; multiplied, those conditions say that a product of squares is negative.
+// Returns the indices of such a combination (empty: consistent).
+std::vector<size_t> sign_contradiction(const std::vector<lc_candidate>& cands) {
+    std::vector<ex> vars;
+    auto var_of = [&](const ex& f) {
+        for (size_t i = 0; i < vars.size(); ++i)
+            if (vars[i].is_equal(f)) return i;
+        vars.push_back(f);
+        return vars.size() - 1;
+    };
+    struct equation {
+        std::vector<char> coeff; // over vars
+        char rhs = 0;
+        std::vector<char> used; // which candidates were added up
+    };
+    std::vector<equation> rows;
+    for (size_t k = 0; k < cands.size(); ++k)
+        for (const auto& f : cands[k].factors) var_of(f);
+    for (size_t k = 0; k < cands.size(); ++k) {
+        equation e;
+        e.coeff.assign(vars.size(), 0);
+        for (const auto& f : cands[k].factors) e.coeff[var_of(f)] ^= 1;
+        e.rhs = cands[k].rel == relation::lt ? 1 : 0;
+        e.used.assign(cands.size(), 0);
+        e.used[k] = 1;
+        rows.push_back(e);
+    }
+    size_t rank = 0;
+    for (size_t v = 0; v < vars.size() && rank < rows.size(); ++v) {
+        size_t piv = rank;
+        while (piv < rows.size() && !rows[piv].coeff[v]) ++piv;
+        if (piv == rows.size()) continue;
+        std::swap(rows[rank], rows[piv]);
+        for (size_t r = 0; r < rows.size(); ++r) {
+            if (r == rank || !rows[r].coeff[v]) continue;
+            for (size_t j = 0; j < vars.size(); ++j) rows[r].coeff[j] ^= rows[rank].coeff[j];
+            rows[r].rhs ^= rows[rank].rhs;
+            for (size_t j = 0; j < cands.size(); ++j) rows[r].used[j] ^= rows[rank].used[j];
+        }
+        ++rank;
+    }
+    for (size_t r = rank; r < rows.size(); ++r)
+        if (rows[r].rhs) {
+            std::vector<size_t> out;
+            for (size_t j = 0; j < cands.size(); ++j)
+                if (rows[r].used[j]) out.push_back(j);
+            return out;
+        }
+    return {};
+}
+
+std::string list_text(const std::vector<std::string>& items) {
+    std::string out;
+    for (size_t i = 0; i < items.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+    return out;
+}
+
+std::string names_text(const std::vector<ex>& params) {
+    std::vector<std::string> v;
+    for (const auto& p : params) v.push_back(core::to_text(p));
+    std::string out;
+    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+    return out;
+}
+
+condition_result never(const std::string& why) {
+    condition_result out;
+    out.minimal = true;
+    out.conditions = {false_condition()};
+    out.empty_reason = why;
+    out.reasoning.push_back(why);
+    return out;
+}
+
+// A Hurwitz determinant D_k (k <= n) that vanishes identically: for a0 != 0 the
+// polynomial is never stable (Hurwitz: every D_k > 0). The why, or "".
+std::string vanishing_minor(const std::vector<ex>& c, const std::vector<ex>& minors,
+                            const std::vector<ex>& params) {
+    if (minors.empty() || !minors.back().is_zero()) return "";
+    int k = static_cast<int>(minors.size());
+    std::string why = "the Hurwitz determinant D_" + std::to_string(k);
+    if (k == 2 && c.size() >= 4)
+        why += " = a1*a2 - a0*a3 = (" + core::to_text(c[1]) + ")*(" + core::to_text(c[2]) +
+               ") - (" + core::to_text(c[0]) + ")*(" + core::to_text(c[3]) + ")";
+    return why + " vanishes identically, and a stable polynomial has every Hurwitz "
+                 "determinant positive";
+}
+
+} // namespace
+
+condition_result conditions_generic(const core::poly& p, const std::vector<ex>& params,
+                                    const core::context& ctx) {
+    condition_result out;
+    out.minimal = false;
+    int n = p.degree();
+    const std::vector<ex> c = cleared_coefficients(p);
     const ex& a0 = c.front();
+
+    // The Hurwitz determinants D_1 ... D_n in one fraction-free pass; the list stops at
+    // one that vanishes identically.
+    std::vector<ex> minors = hurwitz_minors(c);
+    std::string why = vanishing_minor(c, minors, params);
+    if (!why.empty()) return never(why);
+
     // Lienard-Chipart (a0 > 0 after normalising by a0's sign): D_(n-1), D_(n-3), ... > 0
     // together with either a_n, a_(n-2), ... > 0 or a_n, a_(n-1), a_(n-3), ... > 0.
     std::vector<ex> dets;
     for (int k = n - 1; k >= 1; k -= 2) {
-        ex dk = hurwitz_determinant(c, k);
+        const ex& dk = minors[k - 1];
         dets.push_back(k % 2 ? dk * a0 : dk);
     }
     std::vector<ex> coeffs_a, coeffs_b;
     for (int i = n; i >= 1; i -= 2) coeffs_a.push_back(c[i] * a0);
     coeffs_b.push_back(c[n] * a0);
     for (int i = n - 1; i >= 1; i -= 2) coeffs_b.push_back(c[i] * a0);
-    struct cand {
-        std::vector<ex> factors; // odd multiplicity, unknown sign
-        relation rel;
-        bool never = false;
-    };
-    // Factor; drop factors of known sign (flipping), keep odd powers.
-    auto candidates_of = [&](const std::vector<ex>& raw, std::vector<cand>& cands,
-                             std::vector<ex>& nonzero) {
-        for (const auto& e : raw) {
-            if (e.is_zero()) return false;
-            std::vector<int> mult;
-            numeric unit;
-            auto fs = parameter_factors(e, params, &mult, &unit);
-            cand cd;
-            int sg = unit.is_negative() ? -1 : 1;
-            for (size_t i = 0; i < fs.size(); ++i) {
-                core::sign s = core::sign_of(fs[i], ctx);
-                if (mult[i] % 2 == 0) {
-                    if (s != core::sign::positive && s != core::sign::negative &&
-                        s != core::sign::nonzero) {
-                        bool seen = false;
-                        for (const auto& z : nonzero) seen = seen || z.is_equal(fs[i]);
-                        if (!seen) nonzero.push_back(fs[i]);
-                    }
-                    continue;
-                }
-                if (s == core::sign::positive) continue;
-                if (s == core::sign::negative) {
-                    sg = -sg;
-                    continue;
-                }
-                cd.factors.push_back(fs[i]);
-            }
-            cd.rel = sg > 0 ? relation::gt : relation::lt;
-            if (cd.factors.empty()) {
-                if (sg < 0)
-                    cd.never = true;
-                else
-                    continue; // always true
-            }
-            cands.push_back(cd);
-        }
-        return true;
-    };
-    std::vector<cand> cands, cands_b;
+    std::vector<lc_candidate> cands, cands_b;
     std::vector<ex> nonzero, nonzero_b;
     std::vector<ex> raw = dets, raw_b = dets;
     raw.insert(raw.end(), coeffs_a.begin(), coeffs_a.end());
     raw_b.insert(raw_b.end(), coeffs_b.begin(), coeffs_b.end());
-    bool ok_a = candidates_of(raw, cands, nonzero);
-    bool ok_b = candidates_of(raw_b, cands_b, nonzero_b);
-    if (!ok_a || !ok_b) {
-        out.conditions = {false_condition()};
-        out.reasoning.push_back(
-            "A Hurwitz determinant or coefficient vanishes identically: never stable.");
-        return out;
-    }
-    auto weight = [](const std::vector<cand>& v) {
+    bool ok_a = factored_candidates(raw, params, ctx, cands, nonzero);
+    bool ok_b = factored_candidates(raw_b, params, ctx, cands_b, nonzero_b);
+    if (!ok_a || !ok_b)
+        return never("a coefficient vanishes identically: a root at s = 0");
+    auto weight = [](const std::vector<lc_candidate>& v) {
         size_t w = 0;
         for (const auto& x : v) w += 100 + x.factors.size();
         return w;
@@ -489,11 +609,30 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
         cands = cands_b;
         nonzero = nonzero_b;
     }
+
+    // Conditions that fail everywhere, or cannot hold together.
+    for (const auto& cd : cands)
+        if (cd.never)
+            return never("the necessary condition " + cd.text +
+                         " fails");
+    std::vector<size_t> clash = sign_contradiction(cands);
+    if (!clash.empty()) {
+        std::vector<std::string> shown;
+        for (size_t k : clash) shown.push_back(cands[k].text);
+        return never(
+            "the Lienard-Chipart conditions " + list_text(shown) +
+            " cannot hold together: multiplied, they say that a product of squares is " +
+            "negative");
+    }
+    if (cands.empty() && nonzero.empty())
+        out.reasoning.push_back("The assumptions imply every Lienard-Chipart condition.");
+
     // Single-factor conditions first; then a product is dropped when each of its factors
     // has a known sign under the kept single-factor conditions (as assumptions).
-    std::sort(cands.begin(), cands.end(),
-              [](const cand& x, const cand& y) { return x.factors.size() < y.factors.size(); });
-    std::vector<cand> kept;
+    std::sort(cands.begin(), cands.end(), [](const lc_candidate& x, const lc_candidate& y) {
+        return x.factors.size() < y.factors.size();
+    });
+    std::vector<lc_candidate> kept;
     core::context scratch = ctx;
     for (const auto& cd : cands) {
         // known sign of each factor in the scratch context
@@ -516,6 +655,9 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
             if (!found) decided = false;
         }
         if (decided && sg > 0) continue; // implied
+        if (decided)
+            return never("the condition " + cd.text + " contradicts the others: " +
+                         "its factors' signs are fixed by them");
         bool dup = false;
         for (const auto& k : kept)
             dup = dup || (k.factors.size() == cd.factors.size() && k.rel == cd.rel &&
@@ -526,9 +668,8 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
         if (cd.factors.size() == 1) {
             try {
                 scratch.add_assumption({cd.factors[0], cd.rel, "derived"});
-            } catch (const std::exception&) {
-                out.conditions = {false_condition()};
-                return out;
+            } catch (const input_error&) {
+                return never("the condition " + cd.text + " contradicts the assumptions");
             }
         }
     }
