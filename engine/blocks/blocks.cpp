@@ -1,7 +1,13 @@
 #include "blocks/blocks.h"
 
 #include "core/context.h"
+#include "core/expr_util.h"
+#include "core/print.h"
+#include "core/qpoly.h"
+#include "stability/hidden_modes.h"
+#include "stability/root_count.h"
 
+#include <algorithm>
 #include <random>
 
 namespace sdomain::blocks {
@@ -79,6 +85,110 @@ core::verification check(const blocks_result& r, const core::context& ctx) {
     return v;
 }
 
+bool has_exp_of_s(const ex& e, const ex& s) {
+    if (core::is_function(e, "exp") && e.has(s)) return true;
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (has_exp_of_s(e.op(i), s)) return true;
+    return false;
+}
+
+std::string gain_list(const std::vector<std::string>& v) {
+    std::string out;
+    for (size_t i = 0; i < v.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == v.size() ? " and " : ", ") + v[i];
+    return out;
+}
+
+// Where the factor f hides in output/input: the blocks with f in a denominator and the
+// blocks with f in a numerator; a closed-loop pole when no block has it.
+std::string hidden_where(const diagram& d, const transfer& t, const ex& f) {
+    std::vector<std::string> poles, zeros;
+    for (const auto& b : d.branches) {
+        ex nd = GiNaC::numer_denom(b.gain), q;
+        std::string g = core::to_text(b.gain);
+        if (GiNaC::divide(GiNaC::expand(nd.op(1)), f, q)) {
+            if (std::find(poles.begin(), poles.end(), g) == poles.end()) poles.push_back(g);
+        } else if (GiNaC::divide(GiNaC::expand(nd.op(0)), f, q)) {
+            if (std::find(zeros.begin(), zeros.end(), g) == zeros.end()) zeros.push_back(g);
+        }
+    }
+    std::string tf = d.signals[t.output].name + "/" + d.signals[t.input].name;
+    if (poles.empty()) return "in " + tf + " (a closed-loop pole cancelled by a zero)";
+    std::vector<std::string> all = poles;
+    all.insert(all.end(), zeros.begin(), zeros.end());
+    return "in " + tf + ", between the block" + (all.size() > 1 ? "s " : " ") + gain_list(all);
+}
+
+// The characteristic polynomial of the diagram and the modes each transfer function hides
+// (Doyle-Francis-Tannenbaum, Feedback Control Theory, §3.2 internal stability). Each
+// signal equation x_i = sum g_ij x_j is realised with the least common denominator L_i of
+// its coefficients (V = 1/s*I1 - 1/s*I2 is one integrator, not two); every root of
+// det(I - A) * prod L_i, times the factors cancelled inside the gains, is a mode.
+void find_hidden_modes(blocks_result& r, const core::context& ctx) {
+    const diagram& d = r.d;
+    const ex& s = ctx.s();
+    bool any_s = !d.cancellations.empty();
+    for (const auto& b : d.branches) any_s = any_s || b.gain.has(s);
+    if (!any_s) return; // gains free of s: no modes to hide
+    for (const auto& b : d.branches)
+        if (has_exp_of_s(b.gain, s)) return; // a dead time: no polynomial
+    ex denominators = 1;
+    int degree = 0;
+    for (int i : d.order) {
+        ex L = 1;
+        for (const auto& t : d.equation(i)) {
+            if (!t.coeff.has(s)) continue;
+            ex den = GiNaC::expand(GiNaC::numer_denom(GiNaC::normal(t.coeff)).op(1));
+            if (!den.is_polynomial(s)) return;
+            L = GiNaC::lcm(L, den);
+        }
+        L = GiNaC::expand(L);
+        degree += L.degree(s);
+        denominators *= L;
+    }
+    if (degree > max_characteristic_degree) {
+        r.notes.push_back("the signal equations' denominators have degree " +
+                          std::to_string(degree) + " together, over " +
+                          std::to_string(max_characteristic_degree) +
+                          ": the characteristic polynomial is not formed and hidden modes are "
+                          "not looked for");
+        return;
+    }
+    ex nd = GiNaC::numer_denom(GiNaC::normal(r.sol.determinant * denominators));
+    if (nd.op(1).has(s) || !nd.op(0).is_polynomial(s)) return;
+    ex chi = GiNaC::expand(nd.op(0));
+    r.characteristic = GiNaC::expand(chi * core::cancelled_product(d.cancellations));
+    for (auto& t : r.sol.tfs) {
+        ex q;
+        if (t.num.is_zero() || !GiNaC::divide(chi, GiNaC::expand(t.den), q)) continue;
+        std::vector<core::cancellation> cs;
+        std::vector<std::pair<ex, int>> parts;
+        core::product_parts(core::factor_or_self(q), 1, parts);
+        for (auto& [f0, k] : parts) {
+            if (!f0.has(s) || k <= 0) continue;
+            ex f = GiNaC::expand(f0);
+            if (GiNaC::is_a<GiNaC::numeric>(f.lcoeff(s))) f = GiNaC::expand(f / f.lcoeff(s));
+            cs.push_back({f, k, hidden_where(d, t, f), 0});
+        }
+        t.hidden_modes = stability::classify_hidden_modes(cs, ctx);
+        std::string tf = d.signals[t.output].name + "/" + d.signals[t.input].name;
+        for (const auto& m : t.hidden_modes)
+            if (!m.stable || !*m.stable)
+                r.notes.push_back(tf + " = " + core::to_text(t.tf) + " hides a mode: " +
+                                  core::hidden_mode_note(
+                                      m, "a root of the diagram's characteristic polynomial, so "
+                                         "the diagram is not internally stable"));
+    }
+    r.hidden_in_blocks = stability::classify_hidden_modes(d.cancellations, ctx);
+    for (const auto& m : r.hidden_in_blocks)
+        if (!m.stable || !*m.stable)
+            r.notes.push_back(core::hidden_mode_note(
+                m, "a mode of that block, so the diagram is not internally stable"));
+    core::poly p = core::poly::from_expr(r.characteristic, s);
+    if (p.is_rational() && !p.is_zero())
+        r.internally_stable = stability::count_roots(core::qpoly::from_poly(p)).stable();
+}
+
 } // namespace
 
 blocks_result analyze_blocks(const std::string& text, core::context& ctx,
@@ -124,6 +234,7 @@ blocks_result analyze_blocks(const std::string& text, core::context& ctx,
         append(mason_terms);
     }
     append(reduction);
+    find_hidden_modes(r, ctx);
     if (opt.verify) r.check = check(r, ctx);
     return r;
 }

@@ -37,6 +37,14 @@ struct blocks_result {
     bool loops_complete = true; ///< false when there were too many to list
     std::optional<mason_result> mason;
     std::vector<reduction_result> reductions; ///< one per output (with steps)
+    /// The diagram's characteristic polynomial: det(I - A) times the least common
+    /// denominator of each signal equation times the factors cancelled inside the gains
+    /// (0: not formed, e.g. a dead time or over max_characteristic_degree). Its roots are every mode of the diagram;
+    /// a transfer function N/D hides the factors of characteristic / D (sol.tfs[i].hidden_modes).
+    GiNaC::ex characteristic = 0;
+    std::optional<bool> internally_stable; ///< every root of `characteristic` in Re s < 0
+    /// Cancelled inside the gains as written: hidden from every transfer function.
+    std::vector<core::hidden_mode> hidden_in_blocks;
     core::derivation steps;
     core::verification check;
     std::vector<std::string> notes;
@@ -44,6 +52,10 @@ struct blocks_result {
 
 blocks_result analyze_blocks(const std::string& text, core::context& ctx,
                              const blocks_options& opt);
+
+/// The characteristic polynomial is formed up to this degree in s (the product of the
+/// equations' denominators); beyond, hidden modes are not looked for (and a note says so).
+constexpr int max_characteristic_degree = 60;
 
 /// Diagrams up to this many signals get the course-style derivation in full.
 constexpr int max_steps_signals = 40;

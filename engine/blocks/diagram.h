@@ -4,6 +4,8 @@
 // a signal X is the sum of the branches into X, X = sum gain * from (a linear form).
 #pragma once
 
+#include "core/cancellation.h"
+
 #include <ginac/ginac.h>
 
 #include <string>
@@ -48,6 +50,9 @@ struct diagram {
     std::vector<int> order;           ///< defined signals in the order of their equations
     bool from_graph = false;          ///< given as `A -> B : gain` lines
     std::vector<std::string> notes;
+    /// Pole-zero cancellations inside the gains as written ((s+1)/s*s/(s+2)): modes of the
+    /// blocks that no transfer function shows.
+    std::vector<core::cancellation> cancellations;
 
     int find(const std::string& name) const; ///< -1 when there is no such signal
     /// The equation of signal i: the branches into i merged per source, in order.

@@ -217,8 +217,20 @@ private:
             result = ctx_.parameter(name, column);
             return true;
         };
+        po.track_cancellations = true;
         try {
-            return core::parse(text, ctx_, po).value;
+            core::parsed p = core::parse(text, ctx_, po);
+            for (const auto& c : p.cancellations) { // a text may be read more than once
+                bool seen = false;
+                for (const auto& x : d_.cancellations)
+                    seen = seen || (x.column == c.column && x.where == c.where &&
+                                    x.factor.is_equal(c.factor));
+                if (!seen) d_.cancellations.push_back(c);
+            }
+            if (!p.cancellations_complete)
+                d_.notes.push_back(where(s.line) + "too large to check every product for "
+                                                   "pole-zero cancellations (hidden modes)");
+            return p.value;
         } catch (const parse_error& e) {
             throw parse_error(where(s.line) + e.what(), e.column());
         } catch (const input_error& e) {

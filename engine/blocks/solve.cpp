@@ -311,6 +311,7 @@ public:
             display_ = show_;
             if (steps_) equations_step();
             solve_cut(sol.cut);
+            sol.determinant = determinant_; // not simplified (only blocks' hidden modes need it)
             back_substitute(sol);
             for (int o : d_.outputs)
                 for (int u : d_.inputs) {
@@ -337,6 +338,7 @@ private:
     std::vector<linear_form> eq_, red_, cut_sol_;
     std::vector<bool> defined_, is_cut_;
     std::vector<int> topo_, topo_index_;
+    ex determinant_ = 1; ///< solve_cut: the product of its pivots (det of the cut system)
 
     bool eliminable(int j) const { return defined_[j] && !is_cut_[j]; }
 
@@ -373,6 +375,7 @@ private:
         std::vector<std::vector<ex>> N(k, std::vector<ex>(m, 0));
         ex D = 1;
         std::vector<ex> cleared; // the factors of the denominators cleared from the rows
+        ex row_scales = 1;       // the product of the rows' denominators L
         if (k > 0) {
             std::vector<std::vector<ex>> P(k, std::vector<ex>(k + m, 0));
             for (size_t r = 0; r < k; ++r) {
@@ -392,6 +395,7 @@ private:
                 for (size_t j = 0; j < k + m; ++j)
                     P[r][j] = GiNaC::expand(num[j] * exact_div(L, den[j]));
                 add_factors(L, cleared);
+                row_scales *= L;
             }
             ex prev = 1;
             for (size_t c = 0; c < k; ++c) {
@@ -410,6 +414,7 @@ private:
                 prev = P[c][c];
             }
             D = P[k - 1][k - 1];
+            sol.determinant = D / row_scales; // Bareiss: det P = D (up to sign); not simplified
             for (size_t u = 0; u < m; ++u)
                 for (size_t r = k; r-- > 0;) {
                     ex acc = P[r][k + u] * D;
@@ -553,6 +558,7 @@ private:
     void solve_cut(const std::vector<int>& cut) {
         const size_t k = cut.size();
         cut_sol_.assign(n_, {});
+        determinant_ = 1;
         if (k == 0) return;
         std::vector<linear_form> row(k);
         for (size_t r = 0; r < k; ++r) row[r] = reduced(eq_[cut[r]]);
@@ -604,6 +610,7 @@ private:
                 general_pivot(cut, row, solved, st);
                 break;
             }
+            determinant_ *= pivot;
             const int x = cut[r];
             linear_form rest;
             for (const auto& t : row[r])
@@ -646,7 +653,9 @@ private:
                 M(i, j) = (i == j ? ex(1) : ex(0)) - coefficient(row[open[i]], cut[open[j]]);
         std::vector<int> open_signals;
         for (size_t q : open) open_signals.push_back(cut[q]);
-        if (GiNaC::normal(M.determinant()).is_zero()) throw_singular(d_, open_signals);
+        ex det = GiNaC::normal(M.determinant());
+        if (det.is_zero()) throw_singular(d_, open_signals);
+        determinant_ *= det;
         GiNaC::matrix Minv = M.inverse();
         // x_open = Minv * (input part of each open row)
         std::vector<linear_form> sol(m);

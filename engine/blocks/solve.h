@@ -15,6 +15,7 @@
 
 #include "blocks/diagram.h"
 #include "core/derivation.h"
+#include "core/transfer_function.h"
 
 #include <vector>
 
@@ -29,12 +30,19 @@ struct transfer {
     int output = 0, input = 0;
     GiNaC::ex tf, num, den;
     GiNaC::ex delay_factor = 1;
+    /// Modes of the diagram this transfer function does not show (blocks.h: the factors of
+    /// the characteristic polynomial missing from `den`).
+    std::vector<core::hidden_mode> hidden_modes;
 };
 
 struct solution {
     std::vector<linear_form> of; ///< every signal in terms of the inputs (an input: itself)
     std::vector<int> cut;        ///< the signals the loops were broken at
     std::vector<transfer> tfs;   ///< every output, every input (outputs in order)
+    /// det(I - A) of the signal equations x = A x + B u, up to its sign: the determinant of
+    /// the cut signals' system (the other signals form an acyclic, unit-triangular part),
+    /// Mason's Delta for a signal-flow graph. Not simplified.
+    GiNaC::ex determinant = 1;
 };
 
 /// Solve; with `steps`, write the elimination into it.

@@ -18,9 +18,11 @@ core::parse_options tf_options() {
 int run_stability(invocation& inv) {
     core::context ctx;
     std::vector<std::string> notes;
-    GiNaC::ex g = parse_argument(inv.args[0], ctx, tf_options(), &notes);
+    std::vector<core::cancellation> cancelled; // hidden modes of G and H
+    GiNaC::ex g = parse_argument(inv.args[0], ctx, tf_options(), &notes, {}, &cancelled);
     GiNaC::ex h = 1;
-    if (inv.has("H")) h = parse_argument(inv.value("H"), ctx, tf_options(), &notes, "--H");
+    if (inv.has("H"))
+        h = parse_argument(inv.value("H"), ctx, tf_options(), &notes, "--H", &cancelled);
     stability::routh_options ro;
     ro.steps = inv.out.steps;
     if (inv.has("shift")) {
@@ -32,7 +34,8 @@ int run_stability(invocation& inv) {
         ro.shift = parse_argument(inv.value("shift"), ctx, so, &notes, "--shift");
     }
     apply_assumptions(inv, ctx);
-    stability::routh_result r = stability::analyze_stability(g, h, inv.has("positive"), ctx, ro);
+    stability::routh_result r =
+        stability::analyze_stability(g, h, inv.has("positive"), ctx, ro, cancelled);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
     if (inv.verify) r.check = stability::verify_routh(r, ctx);
     return emit(inv, render::render_routh(r, inv.out), r.check);

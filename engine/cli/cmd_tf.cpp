@@ -6,6 +6,7 @@
 #include "core/verify.h"
 #include "laplace/ode.h"
 #include "render/tf_render.h"
+#include "stability/hidden_modes.h"
 
 #include <algorithm>
 
@@ -15,6 +16,7 @@ namespace {
 int run_tf(invocation& inv) {
     core::context ctx;
     std::vector<std::string> notes;
+    std::vector<core::cancellation> cancelled; // hidden modes (products, feedback, parallel)
     GiNaC::ex g;
     if (inv.has("ode")) {
         // --ode EQ: Y(s)/U(s) of a differential equation, zero initial values
@@ -25,10 +27,11 @@ int run_tf(invocation& inv) {
     } else {
         if (inv.args.empty())
             throw input_error("tf needs an argument: sdomain tf EXPR (or tf --ode EQ)");
-        g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
+        g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes, {}, &cancelled);
     }
     apply_assumptions(inv, ctx);
-    core::tf_result r = core::analyze_tf(g, ctx, /*cancel=*/!inv.has("ode"));
+    core::tf_result r = core::analyze_tf(g, ctx, /*cancel=*/!inv.has("ode"),
+                                         stability::classify_hidden_modes(cancelled, ctx));
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
     if (inv.verify) {
         r.check = core::verify_roots(r.g.den, r.poles);

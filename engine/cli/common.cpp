@@ -9,10 +9,21 @@
 namespace sdomain::cli {
 
 GiNaC::ex parse_argument(const std::string& text, core::context& ctx, const core::parse_options& opt,
-                         std::vector<std::string>* notes, const std::string& what) {
+                         std::vector<std::string>* notes, const std::string& what,
+                         std::vector<core::cancellation>* cancellations) {
     try {
-        core::parsed p = core::parse(text, ctx, opt);
+        core::parse_options o = opt;
+        o.track_cancellations = cancellations != nullptr;
+        core::parsed p = core::parse(text, ctx, o);
         if (notes) notes->insert(notes->end(), p.notes.begin(), p.notes.end());
+        if (cancellations) {
+            cancellations->insert(cancellations->end(), p.cancellations.begin(),
+                                  p.cancellations.end());
+            if (!p.cancellations_complete && notes)
+                notes->push_back((what.empty() ? std::string() : what + ": ") +
+                                 "the expression is too large to check every product for "
+                                 "pole-zero cancellations (hidden modes)");
+        }
         return p.value;
     } catch (const parse_error& e) {
         if (what.empty()) throw;

@@ -13,8 +13,12 @@ namespace sdomain::cli {
 
 /// Parse argument `text` (with `what` naming it in errors other than the main argument).
 /// Notes from the parser (decimals read as rationals) are appended to `notes`.
+/// With `cancellations`, the pole-zero cancellations met while building the expression are
+/// appended to it (a transfer function built from parts: hidden modes); when some were not
+/// checked (size budget), a note says so.
 GiNaC::ex parse_argument(const std::string& text, core::context& ctx, const core::parse_options& opt,
-                         std::vector<std::string>* notes = nullptr, const std::string& what = {});
+                         std::vector<std::string>* notes = nullptr, const std::string& what = {},
+                         std::vector<core::cancellation>* cancellations = nullptr);
 
 /// Add the --assume conditions to the context (after the expressions were read, so the
 /// parameters keep the order of the expression).

@@ -1,5 +1,6 @@
 target_sources(sdomain_engine PRIVATE
   assumptions.cpp
+  cancellation.cpp
   context.cpp
   delta.cpp
   derivation.cpp
@@ -20,6 +21,7 @@ target_sources(sdomain_engine PRIVATE
 
 sdomain_public_headers(
   assumptions.h
+  cancellation.h
   context.h
   delta.h
   derivation.h

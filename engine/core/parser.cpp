@@ -147,7 +147,12 @@ public:
                 throw parse_error("missing operator before " + show(t), t.column);
             throw parse_error("unexpected " + show(t), t.column);
         }
-        return {n.value, notes_};
+        parsed out;
+        out.value = n.value;
+        out.notes = notes_;
+        out.cancellations = cancellations_;
+        out.cancellations_complete = cancellations_complete_;
+        return out;
     }
 
 private:
@@ -156,7 +161,39 @@ private:
     context& ctx_;
     const parse_options& opt_;
     std::vector<std::string> notes_;
+    std::vector<cancellation> cancellations_;
+    bool cancellations_complete_ = true;
+    int cancellation_checks_ = 0;
     int depth_ = 0;
+
+    // With track_cancellations: run `find` (one of the cancelled_in_* of cancellation.h)
+    // for an operation whose operands contain s (every one, or with `any` at least one),
+    // within the size budget.
+    template <class F> void track(const std::vector<ex>& operands, bool any, F find) {
+        if (!opt_.track_cancellations) return;
+        const ex& s = ctx_.s();
+        bool all = true, some = false;
+        for (const auto& e : operands) {
+            all = all && e.has(s);
+            some = some || e.has(s);
+        }
+        if (any ? !some : !all) return;
+        bool small = ++cancellation_checks_ <= max_cancellation_checks;
+        for (const auto& e : operands)
+            small = small && node_count(e, max_cancellation_operand) <= max_cancellation_operand;
+        if (!small) {
+            cancellations_complete_ = false;
+            return;
+        }
+        auto found = find();
+        cancellations_.insert(cancellations_.end(), found.begin(), found.end());
+    }
+
+    static long node_count(const ex& e, long limit) {
+        long n = 1;
+        for (size_t i = 0; i < e.nops() && n <= limit; ++i) n += node_count(e.op(i), limit - n);
+        return n;
+    }
 
     const token& peek() const { return toks_[pos_]; }
     const token& next() { return toks_[pos_++]; }
@@ -194,10 +231,14 @@ private:
         while (peek().kind == tok::op && (peek().text == "*" || peek().text == "/")) {
             const token& op = next();
             node right = unary();
-            if (op.text == "*") {
+            bool divide = op.text == "/";
+            if (divide) check_nonzero_divisor(right.value, op.column);
+            track({left.value, right.value}, false, [&] {
+                return cancelled_in_product(left.value, right.value, divide, ctx_.s(), op.column);
+            });
+            if (!divide) {
                 left.value = left.value * right.value;
             } else {
-                check_nonzero_divisor(right.value, op.column);
                 left.value = safely([&] { return left.value / right.value; }, op.column);
             }
         }
@@ -435,11 +476,22 @@ private:
                 }
                 ex den = GiNaC::normal(1 - sgn * G * H);
                 if (den.is_zero()) throw input_error("feedback loop with 1 - sign*G*H = 0", name.column);
+                track({G, H}, true, [&] { return cancelled_in_feedback(G, H, sgn, ctx_.s(), name.column); });
                 return GiNaC::normal(G / den);
             }
             arity(name, args, 1, 1000);
             ex r = f == "series" ? ex(1) : ex(0);
-            for (const auto& a : args) r = f == "series" ? r * a.value : r + a.value;
+            std::vector<ex> parts;
+            for (const auto& a : args) {
+                if (f == "series")
+                    track({r, a.value}, false, [&] {
+                        return cancelled_in_product(r, a.value, false, ctx_.s(), name.column);
+                    });
+                r = f == "series" ? r * a.value : r + a.value;
+                parts.push_back(a.value);
+            }
+            if (f == "parallel" && parts.size() > 1)
+                track(parts, true, [&] { return cancelled_in_sum(parts, ctx_.s(), name.column); });
             return GiNaC::normal(r);
         }
         std::vector<ex> vals;

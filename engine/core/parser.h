@@ -6,6 +6,7 @@
 // Errors carry the 1-based column where the input went wrong.
 #pragma once
 
+#include "core/cancellation.h"
 #include "core/context.h"
 #include "core/limits.h"
 
@@ -52,11 +53,22 @@ struct parse_options {
     /// Ask on_name about I and pi too (before they become the constants), e.g. for a
     /// block-diagram signal called I (a current).
     bool on_name_sees_constants = false;
+    /// Record the pole-zero cancellations of products, quotients, feedback(...) and
+    /// parallel(...) in `parsed::cancellations` (transfer functions built from parts).
+    bool track_cancellations = false;
 };
+
+/// At most this many operations (with s on both sides) are checked for cancellations, and
+/// only on operands of at most max_cancellation_operand nodes: a size budget, the same on
+/// every machine. Past it `parsed::cancellations_complete` is false.
+constexpr int max_cancellation_checks = 64;
+constexpr long max_cancellation_operand = 4000;
 
 struct parsed {
     GiNaC::ex value;
     std::vector<std::string> notes; ///< e.g. "0.6 read as 3/5"
+    std::vector<cancellation> cancellations; ///< with track_cancellations
+    bool cancellations_complete = true;      ///< every operation was checked
 };
 
 /// Parse `text`. Throws parse_error (syntax), input_error (meaning: division by zero,

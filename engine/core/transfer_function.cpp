@@ -122,9 +122,34 @@ rational_function make_rational_function(const ex& e, const context& ctx, bool c
     return rf;
 }
 
-tf_result analyze_tf(const ex& g, const context& ctx, bool cancel) {
+std::string hidden_mode_note(const hidden_mode& m, const std::string& consequence) {
+    std::string roots;
+    for (const auto& rt : m.roots.roots)
+        roots += (roots.empty() ? "" : ", ") + to_text(rt.value) +
+                 (rt.multiplicity > 1 ? " (x" + std::to_string(rt.multiplicity) + ")" : "");
+    std::string what = "the factor " + to_text(m.c.factor) +
+                       (m.c.multiplicity > 1 ? "^" + std::to_string(m.c.multiplicity) : "") +
+                       ", cancelled " + m.c.where;
+    std::string at = roots.empty() ? "" : " s = " + roots;
+    if (m.stable && !*m.stable)
+        return "hidden unstable mode" + at + " (" + what + "): " +
+               (consequence.empty() ? "it stays in every loop built from these parts, which is "
+                                      "therefore never internally stable"
+                                    : consequence);
+    if (m.stable)
+        return "hidden mode" + at + " (" + what +
+               "): stable, so it does not change stability, but it is a mode of the system";
+    std::string cond;
+    for (const auto& c : m.stable_if) cond += (cond.empty() ? "" : " and ") + c;
+    return "hidden mode" + at + " (" + what + "): stable only if " +
+           (cond.empty() ? "the parameters make it so" : cond);
+}
+
+tf_result analyze_tf(const ex& g, const context& ctx, bool cancel, std::vector<hidden_mode> hidden) {
     tf_result r;
     r.input = g;
+    r.hidden_modes = std::move(hidden);
+    for (const auto& m : r.hidden_modes) r.notes.push_back(hidden_mode_note(m));
     const ex& s = ctx.s();
     r.g = make_rational_function(g, ctx, cancel);
     const poly &num = r.g.num, &den = r.g.den;
@@ -161,7 +186,7 @@ tf_result analyze_tf(const ex& g, const context& ctx, bool cancel) {
                           " (kept: a pole-zero cancellation hides that mode from the input-output "
                           "behaviour; the minimal form is " +
                           to_text(GiNaC::normal(r.numerator / r.denominator)) + ")");
-    } else if (!r.g.cancelled.is_equal(1)) {
+    } else if (!r.g.cancelled.is_equal(1) && r.hidden_modes.empty()) {
         step& c = r.steps.add("Cancel", "Numerator and denominator share a factor; it cancels.");
         math_line lc;
         lc.note("common factor", "\\text{common factor}").eq() << r.g.cancelled;

@@ -3,10 +3,12 @@
 // dead time exp(-T*s); and the `tf` analysis (order, poles, zeros, DC gain, type).
 #pragma once
 
+#include "core/cancellation.h"
 #include "core/derivation.h"
 #include "core/poly.h"
 #include "core/roots.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,19 @@ struct rational_function {
 /// common factor that was *not* removed.
 rational_function make_rational_function(const GiNaC::ex& e, const context& ctx, bool cancel = true);
 
+/// A cancelled factor (cancellation.h) with its roots and whether the mode it stands for
+/// is stable: it stays in every loop built from the parts.
+struct hidden_mode {
+    cancellation c;
+    root_set roots;             ///< of c.factor
+    std::optional<bool> stable; ///< every root in Re s < 0; nullopt: depends on parameters
+    std::vector<std::string> stable_if; ///< with parameters: the conditions for a stable mode
+};
+
+/// The note for a hidden mode: where it was cancelled, its roots, what it means
+/// (`consequence` for an unstable one; default: no loop built from the parts is stable).
+std::string hidden_mode_note(const hidden_mode& m, const std::string& consequence = {});
+
 /// The `tf` command's result.
 struct tf_result {
     GiNaC::ex input;              ///< the expression as parsed
@@ -47,12 +62,15 @@ struct tf_result {
     bool dc_gain_infinite = false;///< a pole at the origin
     int type = 0;                 ///< number of poles at s = 0
     bool proper = true, strictly_proper = true;
+    std::vector<hidden_mode> hidden_modes; ///< cancelled while G was built (given by the caller)
     std::vector<std::string> notes;
     derivation steps;
     verification check; ///< filled by --verify
 };
 
 /// `cancel` as for make_rational_function (tf --ode keeps the ODE's polynomials).
-tf_result analyze_tf(const GiNaC::ex& g, const context& ctx, bool cancel = true);
+/// `hidden`: the modes cancelled while G was built (stability::classify_hidden_modes).
+tf_result analyze_tf(const GiNaC::ex& g, const context& ctx, bool cancel = true,
+                     std::vector<hidden_mode> hidden = {});
 
 } // namespace sdomain::core

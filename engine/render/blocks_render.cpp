@@ -1,6 +1,7 @@
 #include "render/blocks_render.h"
 
 #include "blocks/show.h"
+#include "core/expr_util.h"
 #include "core/print.h"
 #include "render/json_support.h"
 #include "render/report.h"
@@ -114,9 +115,17 @@ std::string render_blocks(const blocks_result& r, const options& opt) {
             put_expr(e, "numerator", t.num);
             put_expr(e, "denominator", t.den);
             if (!t.delay_factor.is_equal(1)) put_expr(e, "delay_factor", t.delay_factor);
+            e["hidden_modes"] = hidden_modes_json(t.hidden_modes);
             tfs.push_back(e);
         }
         j["transfer_functions"] = tfs;
+        if (r.characteristic.is_zero())
+            j["characteristic"] = nullptr;
+        else
+            put_expr(j, "characteristic", r.characteristic);
+        j["internally_stable"] =
+            r.internally_stable ? json(*r.internally_stable) : json(nullptr);
+        j["hidden_in_blocks"] = hidden_modes_json(r.hidden_in_blocks);
         json sup = json::array();
         for (int o : d.outputs) {
             json e;
@@ -207,6 +216,16 @@ std::string render_blocks(const blocks_result& r, const options& opt) {
     f.push_back({"outputs", list(d.outputs)});
     if (!r.sol.cut.empty()) f.push_back({"loops broken at", list(r.sol.cut)});
     if (r.mason) f.push_back({"Delta", expr_line(r.mason->delta)});
+    if (!r.characteristic.is_zero()) {
+        math_line c;
+        c << core::factor_or_self(r.characteristic);
+        f.push_back({"characteristic", c});
+        if (r.internally_stable)
+            f.push_back({"internally stable",
+                         text_line(*r.internally_stable
+                                       ? "yes"
+                                       : "no (a root of the characteristic polynomial in Re s >= 0)")});
+    }
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     if (d.inputs.size() > 1) {

@@ -67,4 +67,20 @@ void set_compact_json(bool on) { compact_json = on; }
 
 std::string dump(const json& j) { return (compact_json ? j.dump() : j.dump(2)) + "\n"; }
 
+json hidden_modes_json(const std::vector<core::hidden_mode>& modes) {
+    json list = json::array();
+    for (const auto& m : modes) {
+        json o;
+        put_expr(o, "factor", m.c.factor);
+        o["multiplicity"] = m.c.multiplicity;
+        o["roots"] = expr_list(m.roots.values_with_multiplicity());
+        o["where"] = m.c.where;
+        o["column"] = m.c.column;
+        o["stable"] = m.stable ? json(*m.stable) : json(nullptr);
+        o["stable_if"] = m.stable_if;
+        list.push_back(o);
+    }
+    return list;
+}
+
 } // namespace sdomain::render

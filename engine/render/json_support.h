@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/derivation.h"
+#include "core/transfer_function.h"
 #include "core/verification.h"
 
 #include <ginac/ginac.h>
@@ -26,6 +27,9 @@ json steps_json(const core::derivation& d);
 /// `verified` (true/false, null when nothing could be checked) and `verify_max_error`,
 /// only when a check was requested.
 void put_verification(json& obj, const core::verification& v, bool requested);
+/// The modes hidden by pole-zero cancellations: [{factor, multiplicity, roots, where,
+/// stable, stable_if}] (stable null when it depends on the parameters).
+json hidden_modes_json(const std::vector<core::hidden_mode>& modes);
 /// The final text: one JSON object and a newline (indented, or on one line when
 /// set_compact_json(true) was called, as batch does).
 std::string dump(const json& j);

@@ -314,6 +314,26 @@ field verification_field(const core::verification& v) {
     return {"verified", text_line(t)};
 }
 
+field hidden_modes_field(const std::vector<core::hidden_mode>& modes) {
+    math_line m;
+    for (size_t i = 0; i < modes.size(); ++i) {
+        const core::hidden_mode& h = modes[i];
+        if (i) m.note(", ", ",\\ ");
+        const auto& rs = h.roots.roots;
+        if (rs.empty())
+            m.note("roots of ", "\\text{roots of } ") << h.c.factor;
+        else
+            m.note("s = ", "s = ");
+        for (size_t k = 0; k < rs.size(); ++k) {
+            if (k) m.note(", ", ",\\ ");
+            m << rs[k].value;
+        }
+        std::string what = !h.stable ? "depends on the parameters" : *h.stable ? "stable" : "unstable";
+        m.note(" (" + what + ")", "\\ (\\text{" + what + "})");
+    }
+    return {"hidden modes", m};
+}
+
 math_line expr_line(const GiNaC::ex& e) {
     math_line m;
     m << e;

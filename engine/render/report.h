@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/derivation.h"
+#include "core/transfer_function.h"
 #include "core/verification.h"
 #include "render/options.h"
 
@@ -54,6 +55,10 @@ std::string to_latex(const math_line& m);
 
 /// The field line of a --verify check.
 field verification_field(const core::verification& v);
+
+/// The field line listing the modes hidden by pole-zero cancellations (s = 1 (unstable),
+/// ...); the notes say where each was cancelled.
+field hidden_modes_field(const std::vector<core::hidden_mode>& modes);
 
 /// Shorthands for fields.
 math_line expr_line(const GiNaC::ex& e);

@@ -117,6 +117,9 @@ std::string render_routh(const routh_result& r, const options& opt) {
         if (r.command == "stability") {
             put_expr(j, "open_loop", r.open_loop);
             put_expr(j, "characteristic", r.characteristic);
+            if (!r.reduced_characteristic.is_zero())
+                put_expr(j, "reduced_characteristic", r.reduced_characteristic);
+            j["hidden_modes"] = hidden_modes_json(r.hidden_modes);
             j["feedback"] = r.positive_feedback ? "positive" : "negative";
         }
         j["polynomial"] = stability::polynomial_text(r.shown, r.variable);
@@ -302,8 +305,14 @@ std::string render_routh(const routh_result& r, const options& opt) {
         math_line c;
         c.note(std::string("characteristic: 1 ") + (r.positive_feedback ? "-" : "+") +
                    " G(s)H(s) = 0:  ",
-               std::string("1 ") + (r.positive_feedback ? "-" : "+") + " G(s)H(s) = 0:\\quad ")
-            << r.characteristic;
+               std::string("1 ") + (r.positive_feedback ? "-" : "+") + " G(s)H(s) = 0:\\quad ");
+        if (!r.reduced_characteristic.is_zero()) {
+            // the hidden modes' factor is kept (they are closed-loop poles)
+            c.note("(", "\\left(") << r.reduced_characteristic;
+            c.note(")*(", "\\right)\\left(") << r.hidden_factor;
+            c.note(") = ", "\\right) = ");
+        }
+        c << r.characteristic;
         c.note(" = 0", " = 0");
         head.push_back(c);
     }
@@ -436,6 +445,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
             f.push_back({"boundary", m2});
         }
     }
+    if (!r.hidden_modes.empty()) f.push_back(hidden_modes_field(r.hidden_modes));
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     rep.notes = r.notes;

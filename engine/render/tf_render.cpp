@@ -93,6 +93,7 @@ std::string render_tf(const core::tf_result& r, const options& opt) {
         j["strictly_proper"] = r.strictly_proper;
         if (!g.cancelled.is_equal(1)) j[g.reduced ? "cancelled" : "common_factor"] = text(g.cancelled);
         put_verification(j, r.check, opt.verify);
+        j["hidden_modes"] = hidden_modes_json(r.hidden_modes);
         j["notes"] = r.notes;
         if (opt.steps) j["steps"] = steps_json(r.steps);
         return dump(j);
@@ -119,6 +120,7 @@ std::string render_tf(const core::tf_result& r, const options& opt) {
     std::string prop = r.strictly_proper ? "strictly proper" : r.proper ? "proper (not strictly)" : "improper";
     prop += " (relative degree " + std::to_string(r.relative_degree) + ")";
     f.push_back({"properness", text_line(prop)});
+    if (!r.hidden_modes.empty()) f.push_back(hidden_modes_field(r.hidden_modes));
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     rep.notes = r.notes;

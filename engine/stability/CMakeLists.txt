@@ -2,6 +2,7 @@
 # conditions and gain ranges (DESIGN.md §3 routh/stability, §6).
 target_sources(sdomain_engine PRIVATE
   algebraic.cpp
+  hidden_modes.cpp
   hurwitz.cpp
   isolation.cpp
   conditions.cpp
@@ -15,6 +16,7 @@ target_sources(sdomain_engine PRIVATE
 
 sdomain_public_headers(
   algebraic.h
+  hidden_modes.h
   hurwitz.h
   isolation.h
   conditions.h

@@ -1,5 +1,6 @@
 #include "stability/routh.h"
 
+#include "stability/hidden_modes.h"
 #include "stability/hurwitz.h"
 #include "stability/one_parameter.h"
 #include "stability/two_parameter.h"
@@ -1149,8 +1150,37 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     return r;
 }
 
+namespace {
+
+// A hidden mode unstable for every parameter value decides the verdict: never stable.
+void hidden_verdict(routh_result& r) {
+    for (const auto& m : r.hidden_modes) {
+        if (!m.stable || *m.stable) continue;
+        r.stable = false;
+        std::string roots;
+        for (const auto& rt : m.roots.roots)
+            roots += (roots.empty() ? "" : ", ") + core::to_text(rt.value);
+        std::string why = "the hidden mode " + (roots.empty() ? "" : "s = " + roots + " ") +
+                          "(the factor " + core::to_text(m.c.factor) + ", cancelled " + m.c.where +
+                          ") is a closed-loop pole in the closed right half-plane";
+        if (r.parameters.empty()) return;
+        condition_result never;
+        never.conditions = {false_condition()};
+        never.empty_reason = why;
+        never.reasoning.push_back(never.empty_reason + ".");
+        r.conditions = never;
+        r.ranges.clear();
+        r.regions.clear();
+        r.boundary.clear();
+        return;
+    }
+}
+
+} // namespace
+
 routh_result analyze_stability(const ex& g, const ex& h, bool positive, const core::context& ctx,
-                               const routh_options& opt) {
+                               const routh_options& opt,
+                               const std::vector<core::cancellation>& cancelled) {
     const ex& s = ctx.s();
     core::rational_function G = core::make_rational_function(g, ctx);
     core::rational_function H = core::make_rational_function(h, ctx);
@@ -1162,12 +1192,22 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
     core::poly chi = positive ? den - num : den + num;
     if (chi.is_zero())
         throw input_error("1 " + std::string(positive ? "-" : "+") + " G*H is identically zero");
-    ex chi_e = chi.to_expr(s);
+    // The hidden modes not known to be stable are closed-loop poles: they stay in p(s).
+    std::vector<core::hidden_mode> modes = classify_hidden_modes(cancelled, ctx);
+    // With --shift the question is "left of s = -sigma": every hidden mode takes part.
+    ex hidden = opt.has_shift ? core::cancelled_product(cancelled) : unstable_part(modes);
+    ex reduced_e = chi.to_expr(s);
+    ex chi_e = hidden.is_equal(1) ? reduced_e : GiNaC::expand(reduced_e * hidden);
     routh_result r = analyze_routh(chi_e, ctx, opt);
     r.command = "stability";
     r.open_loop = GiNaC::normal(g * h);
     r.characteristic = chi_e;
     r.positive_feedback = positive;
+    r.hidden_modes = modes;
+    if (!hidden.is_equal(1)) {
+        r.reduced_characteristic = reduced_e;
+        r.hidden_factor = hidden;
+    }
     // What the step list shows first.
     core::derivation d;
     core::step& st =
@@ -1176,19 +1216,33 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
                   " G(s)H(s) = 0, i.e. of D_G D_H " + (positive ? "-" : "+") + " N_G N_H.");
     math_line l1, l2;
     l1.note("G(s)H(s) = ", "G(s)H(s) = ") << r.open_loop;
-    l2.note("p(s) = ", "p(s) = ") << chi_e;
+    if (!hidden.is_equal(1)) {
+        st.text += " A factor cancelled while G and H were built is a mode of the loop all the "
+                   "same: it stays in the characteristic polynomial.";
+        l2.note("p(s) = (", "p(s) = \\left(") << reduced_e;
+        l2.note(")*(", "\\right)\\left(") << hidden;
+        l2.note(") = ", "\\right) = ") << chi_e;
+    } else {
+        l2.note("p(s) = ", "p(s) = ") << chi_e;
+    }
     st.math.push_back(l1);
     st.math.push_back(l2);
     for (auto& x : r.steps.steps) d.steps.push_back(x);
     if (opt.steps) r.steps = d;
+    std::vector<std::string> notes;
+    for (const auto& m : modes)
+        notes.push_back(core::hidden_mode_note(
+            m, "a closed-loop pole for every gain, so the loop is never internally stable"));
+    if (!hidden.is_equal(1))
+        notes.push_back("the characteristic polynomial keeps the cancelled factor: p(s) = (" +
+                        core::to_text(reduced_e) + ")*(" + core::to_text(hidden) + ")");
     ex common = core::gcd_or_one(num.to_expr(s), den.to_expr(s));
     if (common.has(s))
-        r.notes.push_back(
+        notes.push_back(
             "G*H cancels " + core::to_text(core::factor_or_self(common)) +
             "; the factor stays in the characteristic polynomial (a closed-loop mode)");
-    if (!G.cancelled.is_equal(1))
-        r.notes.push_back("G itself cancels " + core::to_text(G.cancelled) +
-                          " (not part of the characteristic polynomial)");
+    r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
+    if (!opt.has_shift) hidden_verdict(r);
     return r;
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/derivation.h"
 #include "core/poly.h"
+#include "core/transfer_function.h"
 #include "core/verification.h"
 
 #include <optional>
@@ -113,6 +114,11 @@ struct routh_result {
     // stability
     GiNaC::ex open_loop = 0; ///< G*H
     GiNaC::ex characteristic = 0;
+    /// The modes cancelled while G and H were built (hidden from G*H, but closed-loop
+    /// poles all the same); those not known to be stable are factors of `characteristic`.
+    std::vector<core::hidden_mode> hidden_modes;
+    GiNaC::ex reduced_characteristic = 0; ///< D_G D_H +- N_G N_H of the reduced G, H (when it differs)
+    GiNaC::ex hidden_factor = 1;          ///< characteristic = reduced_characteristic * hidden_factor
     bool positive_feedback = false;
     std::vector<std::string> notes;
     core::derivation steps;
@@ -125,9 +131,14 @@ routh_result analyze_routh(const GiNaC::ex& p, const core::context& ctx,
                            const routh_options& opt = {});
 
 /// The closed loop of G with feedback H (negative, or positive with `positive`): the
-/// characteristic polynomial D_G D_H +- N_G N_H, then analyze_routh.
+/// characteristic polynomial D_G D_H +- N_G N_H, then analyze_routh. `cancelled`: the
+/// pole-zero cancellations met while G and H were built (core::parse with
+/// track_cancellations); a cancelled factor not known to be stable is a closed-loop mode
+/// and stays in the characteristic polynomial, one with a root in Re s >= 0 for every
+/// parameter value makes the loop never internally stable.
 routh_result analyze_stability(const GiNaC::ex& g, const GiNaC::ex& h, bool positive,
-                               const core::context& ctx, const routh_options& opt = {});
+                               const core::context& ctx, const routh_options& opt = {},
+                               const std::vector<core::cancellation>& cancelled = {});
 
 /// --verify: the counts against numeric roots (30 digits), and for parameters the verdict
 /// at every cell sample against numeric roots.
