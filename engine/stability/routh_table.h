@@ -98,8 +98,8 @@ struct routh_table {
 constexpr long max_entry_size = 20000;
 /// Largest total size of the entries computed so far before the array stops: the epsilon
 /// method can make every entry of a high-degree array grow (e.g. (s^3-3s+2)^30, which
-/// stops at s^60) while each stays under max_entry_size.
-constexpr long max_table_size = 150000;
+/// stops at s^62) while each stays under max_entry_size.
+constexpr long max_table_size = 120000;
 
 struct routh_table_limits {
     long entry = max_entry_size;
