@@ -15,15 +15,50 @@ std::string short_text(const ex& e) {
     return t.size() <= 40 ? t : t.substr(0, 37) + "...";
 }
 
-// The irreducible factors of g (a polynomial) that contain s, each with its multiplicity.
-void add_factors(const ex& g, const ex& s, const std::string& where, int column,
-                 std::vector<cancellation>& out) {
+// GiNaC's gcd works in Q[symbols]: the other atoms (sqrt(2), exp(-T*s), a function of a
+// parameter) stand in as symbols, the same atom as the same symbol. A factor common in
+// Q[s, stand-ins] stays common when they are substituted back, so nothing false is found.
+class stand_ins {
+public:
+    ex freeze(const ex& e) {
+        if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e)) return e;
+        if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e) ||
+            (GiNaC::is_a<GiNaC::power>(e) && is_integer_power(e))) {
+            struct each : GiNaC::map_function {
+                stand_ins& st;
+                explicit each(stand_ins& t) : st(t) {}
+                ex operator()(const ex& x) override { return st.freeze(x); }
+            } f(*this);
+            return e.map(f);
+        }
+        for (const auto& [atom, sym] : atoms_)
+            if (atom.is_equal(e)) return sym;
+        GiNaC::symbol sym;
+        atoms_.emplace_back(e, sym);
+        back_[sym] = e;
+        return sym;
+    }
+    ex thaw(const ex& e) const { return back_.empty() ? e : e.subs(back_); }
+
+private:
+    static bool is_integer_power(const ex& e) {
+        return GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+               GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer();
+    }
+    std::vector<std::pair<ex, ex>> atoms_;
+    GiNaC::exmap back_;
+};
+
+// The irreducible factors of g (a polynomial in s and stand-ins) that contain s, each
+// with its multiplicity, the stand-ins substituted back.
+void add_factors(const ex& g, const stand_ins& st, const ex& s, const std::string& where,
+                 int column, std::vector<cancellation>& out) {
     if (!g.has(s)) return;
     std::vector<std::pair<ex, int>> parts;
     product_parts(factor_or_self(GiNaC::expand(g)), 1, parts);
     for (auto& [f0, k] : parts) {
         if (!f0.has(s) || k <= 0) continue;
-        ex f = GiNaC::expand(f0);
+        ex f = GiNaC::expand(st.thaw(f0));
         ex lc = f.lcoeff(s);
         if (GiNaC::is_a<GiNaC::numeric>(lc)) f = GiNaC::expand(f / lc); // monic: s - 1
         cancellation c;
@@ -35,9 +70,10 @@ void add_factors(const ex& g, const ex& s, const std::string& where, int column,
     }
 }
 
-ex gcd_in(const ex& a, const ex& b, const ex& s) {
+// gcd of a and b (polynomials) with their atoms frozen by st.
+ex gcd_in(const ex& a, const ex& b, const ex& s, stand_ins& st) {
     if (!a.has(s) || !b.has(s)) return 1;
-    return gcd_or_one(GiNaC::expand(a), GiNaC::expand(b));
+    return gcd_or_one(GiNaC::expand(st.freeze(a)), GiNaC::expand(st.freeze(b)));
 }
 
 } // namespace
@@ -49,12 +85,13 @@ std::vector<cancellation> cancelled_in_product(const ex& a, const ex& b, bool di
     ex nda = GiNaC::numer_denom(a), ndb = GiNaC::numer_denom(b);
     const ex &na = nda.op(0), &da = nda.op(1), &nb = ndb.op(0), &db = ndb.op(1);
     std::string where = "between " + short_text(a) + " and " + short_text(b);
+    stand_ins st;
     if (divide) {
-        add_factors(gcd_in(na, nb, s), s, where, column, out);
-        add_factors(gcd_in(da, db, s), s, where, column, out);
+        add_factors(gcd_in(na, nb, s, st), st, s, where, column, out);
+        add_factors(gcd_in(da, db, s, st), st, s, where, column, out);
     } else {
-        add_factors(gcd_in(na, db, s), s, where, column, out);
-        add_factors(gcd_in(da, nb, s), s, where, column, out);
+        add_factors(gcd_in(na, db, s, st), st, s, where, column, out);
+        add_factors(gcd_in(da, nb, s, st), st, s, where, column, out);
     }
     return out;
 }
@@ -66,7 +103,8 @@ std::vector<cancellation> cancelled_in_feedback(const ex& g, const ex& h, int si
     const ex &ng = ndg.op(0), &dg = ndg.op(1), &nh = ndh.op(0), &dh = ndh.op(1);
     ex chi = GiNaC::expand(dg * dh - sign * ng * nh);
     ex forward = GiNaC::expand(ng * dh);
-    add_factors(gcd_in(forward, chi, s), s,
+    stand_ins st;
+    add_factors(gcd_in(forward, chi, s, st), st, s,
                 "closing feedback(" + short_text(g) + ", " + short_text(h) + ")", column, out);
     return out;
 }
@@ -80,10 +118,13 @@ std::vector<cancellation> cancelled_in_sum(const std::vector<ex>& terms, const e
     }
     ex den = GiNaC::numer_denom(sum).op(1);
     ex q;
-    if (!all.has(s) || !GiNaC::divide(GiNaC::expand(all), GiNaC::expand(den), q)) return out;
+    stand_ins st;
+    if (!all.has(s) ||
+        !GiNaC::divide(GiNaC::expand(st.freeze(all)), GiNaC::expand(st.freeze(den)), q))
+        return out;
     std::string where = "adding the parts of parallel(";
     for (size_t i = 0; i < terms.size(); ++i) where += (i ? ", " : "") + short_text(terms[i]);
-    add_factors(q, s, where + ")", column, out);
+    add_factors(q, st, s, where + ")", column, out);
     return out;
 }
 

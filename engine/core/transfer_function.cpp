@@ -127,8 +127,7 @@ std::string hidden_mode_note(const hidden_mode& m, const std::string& consequenc
     for (const auto& rt : m.roots.roots)
         roots += (roots.empty() ? "" : ", ") + to_text(rt.value) +
                  (rt.multiplicity > 1 ? " (x" + std::to_string(rt.multiplicity) + ")" : "");
-    std::string what = "the factor " + to_text(m.c.factor) +
-                       (m.c.multiplicity > 1 ? "^" + std::to_string(m.c.multiplicity) : "") +
+    std::string what = "the factor " + to_text(GiNaC::pow(m.c.factor, m.c.multiplicity)) +
                        ", cancelled " + m.c.where;
     std::string at = roots.empty() ? "" : " s = " + roots;
     if (m.stable && !*m.stable)

@@ -68,6 +68,18 @@ TEST_CASE("cancelled_unstable_pole: the parser records what a quotient, product 
         CHECK(parse_tracked("1/s + 1/s^2", ctx).cancellations.empty()); // a sum as written
         CHECK(parse_tracked("K*(s-1)/((s-1)*(s+2))", ctx, false).cancellations.empty());
     }
+    SUBCASE("irrational coefficients and a delay (GiNaC's gcd works over Q: stand-ins)") {
+        core::context ctx;
+        CHECK(factors(parse_tracked("sqrt(2)*(s-sqrt(2))/((s-sqrt(2))*(s+1))", ctx)) ==
+              std::vector<std::string>{"s - sqrt(2)"});
+        core::parse_options o;
+        o.where = core::domain::s_domain;
+        o.rational_in_s = true;
+        o.allow_delay = true;
+        o.track_cancellations = true;
+        CHECK(factors(core::parse("exp(-s)*(s+1)/(s+1)", ctx, o)) ==
+              std::vector<std::string>{"s + 1"});
+    }
     SUBCASE("a factor with a parameter") {
         core::context ctx;
         CHECK(factors(parse_tracked("(s+a)/((s+a)*(s+2))", ctx)) ==
