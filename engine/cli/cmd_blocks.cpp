@@ -58,6 +58,9 @@ const bool registered = register_command({
     "equation defines it or --inputs/--outputs lists it; every other name is a block.\n"
     "Instead of equations, a signal-flow graph: one branch per line, \"A -> B : gain\"\n"
     "(Mason's gain formula is then applied). '#' starts a comment; - reads stdin.\n"
+    "The diagram's characteristic polynomial (det(I - A) times the equations' denominators)\n"
+    "holds every mode; a transfer function that lacks one lists it in hidden_modes, and\n"
+    "internally_stable says whether every mode is stable.\n"
     "example: sdomain blocks \"E = R - H*Y; U = C*E; F = D + U; Y = G*F\" --inputs R,D --steps",
     {
         {"inputs", "R,D", "the input signals (default: the signals used but never defined)"},

@@ -50,6 +50,9 @@ const bool registered = register_command({
     "Then as `routh`: verified root counts, conditions, and for one gain the exact stable\n"
     "ranges with what happens at each end (`boundary`: the gain, the frequency omega of the\n"
     "imaginary-axis roots, 0 for a root through the origin).\n"
+    "A factor cancelled inside G or H (K*(s-1)/((s-1)*(s+2))) is a closed-loop mode all\n"
+    "the same: unless it is stable it stays in the characteristic polynomial, and one with a\n"
+    "root in Re s >= 0 makes the loop never internally stable (hidden_modes).\n"
     "--shift SIGMA asks for every pole left of s = -SIGMA (relative stability).\n"
     "example: sdomain stability \"K/(s*(s+1)*(s+2))\"",
     {{"H", "H", "the feedback path H(s) (default 1)"},

@@ -49,7 +49,9 @@ const bool registered = register_command({
     "tf EXPR",
     "EXPR is rational in s, optionally times a delay exp(-T*s). Inside it,\n"
     "feedback(G, H) closes a negative loop (feedback(G, H, +1) a positive one),\n"
-    "series(G1, G2, ...) and parallel(G1, G2, ...) combine blocks.\n"
+    "series(G1, G2, ...) and parallel(G1, G2, ...) combine blocks. A factor that cancels\n"
+    "while G is built (K*(s-1)/((s-1)*(s+2)), a loop) is a hidden mode: listed with its\n"
+    "roots and whether it is stable (hidden_modes); it stays in every loop built from G.\n"
     "example: sdomain tf \"feedback(10/(s*(s+2)), 1)\"\n"
     "With --ode EQ, the transfer function of a linear ODE relating an output and an input,\n"
     "e.g. sdomain tf --ode \"y'' + 3*y' + 2*y = u' + u\" (zero initial values).",

@@ -3,6 +3,8 @@
 #include "core/expr_util.h"
 #include "core/print.h"
 
+#include <random>
+
 namespace sdomain::core {
 
 using GiNaC::ex;
@@ -70,10 +72,34 @@ void add_factors(const ex& g, const stand_ins& st, const ex& s, const std::strin
     }
 }
 
+// True when a and b (expanded polynomials in s and other symbols) surely have no common
+// factor containing s: the other symbols at integers where lc_s(a) does not vanish, the
+// univariate gcd constant. (A common factor G keeps its degree in s there, as lc_s(G)
+// divides lc_s(a), and divides both.) A gcd of big multivariate polynomials costs seconds;
+// this costs one univariate gcd, and it is the usual case. Fixed seed: the same on every run.
+bool surely_coprime_in_s(const ex& a, const ex& b, const ex& s) {
+    GiNaC::exset syms;
+    for (const ex* e : {&a, &b})
+        for (GiNaC::const_preorder_iterator it = e->preorder_begin(); it != e->preorder_end(); ++it)
+            if (GiNaC::is_a<GiNaC::symbol>(*it) && !it->is_equal(s)) syms.insert(*it);
+    std::mt19937 rng(1729);
+    std::uniform_int_distribution<int> pick(-97, 97);
+    for (int attempt = 0; attempt < 4; ++attempt) {
+        GiNaC::exmap pt;
+        for (const auto& x : syms) pt[x] = pick(rng);
+        if (GiNaC::expand(a.lcoeff(s).subs(pt)).is_zero()) continue;
+        ex g = gcd_or_one(GiNaC::expand(a.subs(pt)), GiNaC::expand(b.subs(pt)));
+        return !g.has(s);
+    }
+    return false;
+}
+
 // gcd of a and b (polynomials) with their atoms frozen by st.
 ex gcd_in(const ex& a, const ex& b, const ex& s, stand_ins& st) {
     if (!a.has(s) || !b.has(s)) return 1;
-    return gcd_or_one(GiNaC::expand(st.freeze(a)), GiNaC::expand(st.freeze(b)));
+    ex fa = GiNaC::expand(st.freeze(a)), fb = GiNaC::expand(st.freeze(b));
+    if (!fa.is_polynomial(s) || !fb.is_polynomial(s) || surely_coprime_in_s(fa, fb, s)) return 1;
+    return gcd_or_one(fa, fb);
 }
 
 } // namespace

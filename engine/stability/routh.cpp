@@ -1119,10 +1119,16 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         core::step& st = r.steps.add("Stability conditions", "");
         for (const auto& why : r.conditions.reasoning)
             st.text += (st.text.empty() ? "" : " ") + why;
-        for (const auto& c : r.conditions.conditions) {
+        if (is_never(r.conditions)) {
             math_line l;
-            l.note(c.text, c.latex);
+            l.note("none: never stable", "\\text{none: never stable}");
             st.math.push_back(l);
+        } else {
+            for (const auto& c : r.conditions.conditions) {
+                math_line l;
+                l.note(c.text, c.latex);
+                st.math.push_back(l);
+            }
         }
         // The first-column conditions that were not kept are implied: each is necessary
         // for stability, and the kept set describes the stable set exactly.
