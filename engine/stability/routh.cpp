@@ -1200,8 +1200,10 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
         throw input_error("1 " + std::string(positive ? "-" : "+") + " G*H is identically zero");
     // The hidden modes not known to be stable are closed-loop poles: they stay in p(s).
     std::vector<core::hidden_mode> modes = classify_hidden_modes(cancelled, ctx);
-    // With --shift the question is "left of s = -sigma": every hidden mode takes part.
-    ex hidden = opt.has_shift ? core::cancelled_product(cancelled) : unstable_part(modes);
+    // With --shift the question is "left of s = -sigma": every hidden mode takes part; so it
+    // does when the reduced loop has no pole at all (G = K*(s+1)/(s+1): p(s) = 1 + K).
+    ex hidden = opt.has_shift || chi.degree() == 0 ? core::cancelled_product(cancelled)
+                                                   : unstable_part(modes);
     ex reduced_e = chi.to_expr(s);
     ex chi_e = hidden.is_equal(1) ? reduced_e : GiNaC::expand(reduced_e * hidden);
     routh_result r = analyze_routh(chi_e, ctx, opt);

@@ -58,6 +58,14 @@ check(j["characteristic"] == "s + K + 2" and j["conditions"] == ["K > -2"], f"st
 check(j["hidden_modes"][0]["stable"] is True and j["hidden_modes"][0]["roots"] == ["-1"], f"{j['hidden_modes']}")
 check(any("hidden mode s = -1" in n for n in j["notes"]), "a note names the stable hidden mode")
 
+# the reduced loop has no pole left (G = K*(s+1)/(s+1), 1 + K): the hidden mode is the loop
+j = run_json("stability", "K*(s+1)/(s+1)")
+check(j["characteristic"] == "s + K*s + K + 1" and j["conditions"] == ["K != -1"], f"K*(s+1)/(s+1): {j['conditions']}")
+for _ in range(30):
+    K = sample(-20, 20)
+    if K != -1:
+        check(hurwitz([1 + K, 1 + K]), f"(s+1)(1+K) at K = {K}")
+
 # a cancellation in H counts too; and one with a parameter decides by the parameter
 j = run_json("stability", "1/(s+2)", "--H", "(s-3)/(s-3)")
 check(j["stable"] is False and j["hidden_modes"][0]["roots"] == ["3"], f"hidden in H: {j['stable']}")
