@@ -18,9 +18,11 @@ core::parse_options tf_options() {
 int run_stability(invocation& inv) {
     core::context ctx;
     std::vector<std::string> notes;
-    GiNaC::ex g = parse_argument(inv.args[0], ctx, tf_options(), &notes);
+    std::vector<core::cancellation> cancelled; // hidden modes of G and H
+    GiNaC::ex g = parse_argument(inv.args[0], ctx, tf_options(), &notes, {}, &cancelled);
     GiNaC::ex h = 1;
-    if (inv.has("H")) h = parse_argument(inv.value("H"), ctx, tf_options(), &notes, "--H");
+    if (inv.has("H"))
+        h = parse_argument(inv.value("H"), ctx, tf_options(), &notes, "--H", &cancelled);
     stability::routh_options ro;
     ro.steps = inv.out.steps;
     if (inv.has("shift")) {
@@ -32,7 +34,8 @@ int run_stability(invocation& inv) {
         ro.shift = parse_argument(inv.value("shift"), ctx, so, &notes, "--shift");
     }
     apply_assumptions(inv, ctx);
-    stability::routh_result r = stability::analyze_stability(g, h, inv.has("positive"), ctx, ro);
+    stability::routh_result r =
+        stability::analyze_stability(g, h, inv.has("positive"), ctx, ro, cancelled);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
     if (inv.verify) r.check = stability::verify_routh(r, ctx);
     return emit(inv, render::render_routh(r, inv.out), r.check);
@@ -47,6 +50,9 @@ const bool registered = register_command({
     "Then as `routh`: verified root counts, conditions, and for one gain the exact stable\n"
     "ranges with what happens at each end (`boundary`: the gain, the frequency omega of the\n"
     "imaginary-axis roots, 0 for a root through the origin).\n"
+    "A factor cancelled inside G or H (K*(s-1)/((s-1)*(s+2))) is a closed-loop mode all\n"
+    "the same: unless it is stable it stays in the characteristic polynomial, and one with a\n"
+    "root in Re s >= 0 makes the loop never internally stable (hidden_modes).\n"
     "--shift SIGMA asks for every pole left of s = -SIGMA (relative stability).\n"
     "example: sdomain stability \"K/(s*(s+1)*(s+2))\"",
     {{"H", "H", "the feedback path H(s) (default 1)"},

@@ -6,6 +6,7 @@
 #include "core/verify.h"
 #include "laplace/ode.h"
 #include "render/tf_render.h"
+#include "stability/hidden_modes.h"
 
 #include <algorithm>
 
@@ -15,6 +16,7 @@ namespace {
 int run_tf(invocation& inv) {
     core::context ctx;
     std::vector<std::string> notes;
+    std::vector<core::cancellation> cancelled; // hidden modes (products, feedback, parallel)
     GiNaC::ex g;
     if (inv.has("ode")) {
         // --ode EQ: Y(s)/U(s) of a differential equation, zero initial values
@@ -25,10 +27,11 @@ int run_tf(invocation& inv) {
     } else {
         if (inv.args.empty())
             throw input_error("tf needs an argument: sdomain tf EXPR (or tf --ode EQ)");
-        g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
+        g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes, {}, &cancelled);
     }
     apply_assumptions(inv, ctx);
-    core::tf_result r = core::analyze_tf(g, ctx, /*cancel=*/!inv.has("ode"));
+    core::tf_result r = core::analyze_tf(g, ctx, /*cancel=*/!inv.has("ode"),
+                                         stability::classify_hidden_modes(cancelled, ctx));
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
     if (inv.verify) {
         r.check = core::verify_roots(r.g.den, r.poles);
@@ -46,7 +49,9 @@ const bool registered = register_command({
     "tf EXPR",
     "EXPR is rational in s, optionally times a delay exp(-T*s). Inside it,\n"
     "feedback(G, H) closes a negative loop (feedback(G, H, +1) a positive one),\n"
-    "series(G1, G2, ...) and parallel(G1, G2, ...) combine blocks.\n"
+    "series(G1, G2, ...) and parallel(G1, G2, ...) combine blocks. A factor that cancels\n"
+    "while G is built (K*(s-1)/((s-1)*(s+2)), a loop) is a hidden mode: listed with its\n"
+    "roots and whether it is stable (hidden_modes); it stays in every loop built from G.\n"
     "example: sdomain tf \"feedback(10/(s*(s+2)), 1)\"\n"
     "With --ode EQ, the transfer function of a linear ODE relating an output and an input,\n"
     "e.g. sdomain tf --ode \"y'' + 3*y' + 2*y = u' + u\" (zero initial values).",

@@ -1,6 +1,7 @@
 target_sources(sdomain_engine PRIVATE
   abstract_function.cpp
   assumptions.cpp
+  cancellation.cpp
   context.cpp
   deadline.cpp
   delta.cpp
@@ -23,6 +24,7 @@ target_sources(sdomain_engine PRIVATE
 sdomain_public_headers(
   abstract_function.h
   assumptions.h
+  cancellation.h
   context.h
   deadline.h
   delta.h

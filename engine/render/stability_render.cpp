@@ -90,6 +90,19 @@ std::string range_latex(const stability::range_view& v, const std::string& k) {
     return lo + k + hi;
 }
 
+// No value of the parameters is stable (conditions == {False}).
+bool never_stable(const routh_result& r) {
+    return !r.parameters.empty() && r.stable && !*r.stable &&
+           r.conditions.conditions.size() == 1 && r.conditions.conditions[0].text == "False";
+}
+
+std::string parameter_names(const routh_result& r) {
+    std::string out;
+    for (size_t i = 0; i < r.parameters.size(); ++i)
+        out += (i ? ", " : "") + core::to_text(r.parameters[i]);
+    return out;
+}
+
 } // namespace
 
 std::string render_routh(const routh_result& r, const options& opt) {
@@ -103,6 +116,9 @@ std::string render_routh(const routh_result& r, const options& opt) {
         if (r.command == "stability") {
             put_expr(j, "open_loop", r.open_loop);
             put_expr(j, "characteristic", r.characteristic);
+            if (!r.reduced_characteristic.is_zero())
+                put_expr(j, "reduced_characteristic", r.reduced_characteristic);
+            j["hidden_modes"] = hidden_modes_json(r.hidden_modes);
             j["feedback"] = r.positive_feedback ? "positive" : "negative";
         }
         j["polynomial"] = stability::polynomial_text(r.shown, r.variable);
@@ -134,6 +150,8 @@ std::string render_routh(const routh_result& r, const options& opt) {
             rows.push_back(o);
         }
         j["rows"] = rows;
+        // the array stopped early at this row (its entries grew over the size budgets)
+        j["truncated_at"] = t.truncated ? json(t.truncated_at) : json(nullptr);
         json fc = json::array(), fcl = json::array(), lim = json::array(), sg = json::array();
         for (const auto& f : t.first_column) {
             fc.push_back(core::to_text(stability::shown_entry(f.value)));
@@ -171,8 +189,13 @@ std::string render_routh(const routh_result& r, const options& opt) {
         }
         j["special_cases"] = sp;
         j["sign_changes"] = t.sign_changes ? json(*t.sign_changes) : json(nullptr);
+        // false: the epsilon method miscounts here; `roots` holds the verified counts
+        j["sign_changes_agree"] =
+            t.sign_changes && r.roots ? json(*t.sign_changes == r.roots->rhp) : json(nullptr);
         j["roots"] = counts_json(r.roots);
         j["stable"] = r.stable ? json(*r.stable) : json(nullptr);
+        j["never_stable_reason"] =
+            never_stable(r) ? json(r.conditions.empty_reason) : json(nullptr);
         json ps = json::array();
         for (const auto& p : r.parameters) ps.push_back(core::to_text(p));
         j["parameters"] = ps;
@@ -281,8 +304,14 @@ std::string render_routh(const routh_result& r, const options& opt) {
         math_line c;
         c.note(std::string("characteristic: 1 ") + (r.positive_feedback ? "-" : "+") +
                    " G(s)H(s) = 0:  ",
-               std::string("1 ") + (r.positive_feedback ? "-" : "+") + " G(s)H(s) = 0:\\quad ")
-            << r.characteristic;
+               std::string("1 ") + (r.positive_feedback ? "-" : "+") + " G(s)H(s) = 0:\\quad ");
+        if (!r.reduced_characteristic.is_zero()) {
+            // the hidden modes' factor is kept (they are closed-loop poles)
+            c.note("(", "\\left(") << r.reduced_characteristic;
+            c.note(")*(", "\\right)\\left(") << r.hidden_factor;
+            c.note(") = ", "\\right) = ");
+        }
+        c << r.characteristic;
         c.note(" = 0", " = 0");
         head.push_back(c);
     }
@@ -336,7 +365,14 @@ std::string render_routh(const routh_result& r, const options& opt) {
             sg.note(std::string(i ? " " : "") + sign_text(t.first_column[i].sign));
         f.push_back({"signs", sg});
     }
-    if (t.sign_changes) f.push_back({"sign changes", text_line(std::to_string(*t.sign_changes))});
+    if (t.sign_changes) {
+        std::string n = std::to_string(*t.sign_changes);
+        if (r.roots && *t.sign_changes != r.roots->rhp)
+            n += " (the epsilon method miscounts here: " + std::to_string(r.roots->rhp) +
+                 " root" + (r.roots->rhp == 1 ? "" : "s") +
+                 " in the right half-plane, verified below)";
+        f.push_back({"sign changes", text_line(n)});
+    }
     for (const auto& sc : t.special) {
         math_line m;
         if (sc.kind == stability::special_kind::zero_row) {
@@ -368,9 +404,15 @@ std::string render_routh(const routh_result& r, const options& opt) {
                                         std::to_string(r.roots->lhp) + " left half-plane, " +
                                         std::to_string(r.roots->jw) + " imaginary axis" + where)});
     }
-    f.push_back(
-        {"stable", text_line(r.stable ? (*r.stable ? "yes" : "no") : "depends on the parameters")});
-    if (!r.parameters.empty()) {
+    if (never_stable(r))
+        f.push_back({"stable", text_line("no: never stable (for any value of " +
+                                         parameter_names(r) +
+                                         (r.assumed ? " allowed by the assumptions" : "") +
+                                         "): " + r.conditions.empty_reason)});
+    else
+        f.push_back({"stable", text_line(r.stable ? (*r.stable ? "yes" : "no")
+                                                  : "depends on the parameters")});
+    if (!r.parameters.empty() && !never_stable(r)) {
         math_line m;
         if (r.conditions.conditions.empty()) m.note("none (every allowed value)", "\\text{none}");
         for (size_t i = 0; i < r.conditions.conditions.size(); ++i) {
@@ -402,6 +444,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
             f.push_back({"boundary", m2});
         }
     }
+    if (!r.hidden_modes.empty()) f.push_back(hidden_modes_field(r.hidden_modes));
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     rep.notes = r.notes;

@@ -1,5 +1,6 @@
 #include "stability/routh.h"
 
+#include "stability/hidden_modes.h"
 #include "stability/hurwitz.h"
 #include "stability/one_parameter.h"
 #include "stability/two_parameter.h"
@@ -678,6 +679,130 @@ void fill_two_parameters(routh_result& r, const two_parameter_analysis& a) {
     if (constant && same && r.stable && *r.stable) r.roots = same;
 }
 
+bool is_never(const condition_result& c) {
+    return c.conditions.size() == 1 && c.conditions[0].text == "False";
+}
+
+std::string parameter_list(const std::vector<ex>& params) {
+    std::string out;
+    for (size_t i = 0; i < params.size(); ++i) out += (i ? ", " : "") + core::to_text(params[i]);
+    return out;
+}
+
+// Two parameters: the cells decide the open two-dimensional regions, not the curves
+// between them. The Lienard-Chipart conditions decided under the assumptions cover every
+// point: all implied -> stable; one failing, or a contradiction -> never. When every open
+// cell is stable but the curves are open, those conditions are the exact answer.
+// Why no value is stable, when the analysis that found it gave no reason of its own.
+std::string never_reason(const routh_result& r) {
+    if (r.necessary && !*r.necessary && r.origin == 0)
+        return std::string(r.missing_powers.empty() ? "the coefficients change sign"
+                                                    : "a power of s is missing") +
+               " (the necessary condition fails)";
+    if (r.origin > 0) return "p(0) = 0: a root at s = 0";
+    if (r.one_parameter)
+        return "each interval between the critical values of " + parameter_list(r.parameters) +
+               ", and each critical value, is decided exactly: none is stable";
+    if (r.two_parameters)
+        return "each cell of the (" + parameter_list(r.parameters) +
+               ") plane is decided exactly at a sample: none is stable";
+    return "no cell or condition allows a stable polynomial";
+}
+
+// Called when every allowed cell is stable and the verdict is still open.
+void decide_every_point(routh_result& r, const core::poly& p, const core::context& ctx) {
+    condition_result lc = conditions_generic(p, r.parameters, ctx);
+    if (is_never(lc)) {
+        r.stable = false;
+        r.conditions = lc;
+    } else if (lc.conditions.empty()) {
+        r.stable = true;
+        r.conditions = lc;
+    } else {
+        r.conditions = lc;
+    }
+}
+
+// The assumptions allow `q = value` (no assumption on q is decided false there).
+bool allowed_at(const ex& q, const ex& value, const core::context& ctx) {
+    for (const auto& as : ctx.assumptions()) {
+        if (!as.expr.has(q)) continue;
+        ex v = GiNaC::normal(as.expr.subs(q == value));
+        int sg = core::sign_code(core::sign_of(v, ctx));
+        if (sg != 2 && !holds(sg, as.rel)) return false;
+    }
+    return true;
+}
+
+// No polynomial of full degree is stable. Where a0 vanishes the degree drops and the lower-
+// degree polynomial may be stable (as the one-parameter analysis decides its critical
+// values): when a0 = 0 solves for a parameter, analyse p there; the stable set is then
+// "a0 = 0 and the conditions of the reduced polynomial".
+void degree_drop(routh_result& r, const core::poly& p, const core::context& ctx) {
+    core::sign s0 = core::sign_of(p.leading(), ctx);
+    if (s0 == core::sign::positive || s0 == core::sign::negative || s0 == core::sign::nonzero)
+        return;
+    ex a0 = GiNaC::numer_denom(GiNaC::normal(p.leading())).op(0);
+    condition drop = polynomial_condition(a0, core::relation::eq, r.parameters);
+    std::string why_full = r.conditions.empty_reason;
+    if (!GiNaC::is_a<GiNaC::symbol>(drop.lhs) || drop.rhs.has(drop.lhs) ||
+        !allowed_at(drop.lhs, drop.rhs, ctx)) {
+        if (!GiNaC::is_a<GiNaC::symbol>(drop.lhs)) {
+            r.stable = std::nullopt;
+            r.conditions.exact = false;
+            r.conditions.empty_reason.clear();
+            r.conditions.conditions = {drop};
+            r.notes.push_back("of full degree never stable: " + why_full + "; where " + drop.text +
+                              " the degree drops, and that case is not analysed here");
+        }
+        return;
+    }
+    const ex& q = drop.lhs;
+    ex reduced = GiNaC::normal(p.to_expr(ctx.s()).subs(q == drop.rhs));
+    if (reduced.is_zero()) {
+        r.conditions.empty_reason += "; where " + core::to_text(drop.lhs) + " = " +
+                                     core::to_text(drop.rhs) + " p vanishes identically";
+        return;
+    }
+    routh_result sub;
+    if (reduced.has(ctx.s())) {
+        sub = analyze_routh(reduced, ctx, routh_options{false});
+    } else {
+        // no root left: stable (as a one-parameter degree drop to a constant is) where p != 0
+        sub.polynomial = core::poly::from_expr(reduced, ctx.s());
+        sub.parameters = ctx.parameters_in(reduced);
+        if (sub.parameters.empty())
+            sub.stable = true;
+        else
+            sub.conditions.conditions.push_back(polynomial_condition(
+                GiNaC::numer_denom(reduced).op(0), core::relation::ne, sub.parameters));
+    }
+    std::string at = core::to_text(drop.lhs) + " = " + core::to_text(drop.rhs);
+    std::string where = "where " + at + " the degree drops to " +
+                        std::to_string(sub.polynomial.degree()) + ": p = " +
+                        polynomial_text(reduced, ctx.s());
+    if (sub.stable && !*sub.stable) {
+        std::string why_sub = sub.parameters.empty() || sub.conditions.empty_reason.empty()
+                                  ? "not stable"
+                                  : "never stable (" + sub.conditions.empty_reason + ")";
+        r.conditions.empty_reason = why_full + "; " + where + ", " + why_sub;
+        return;
+    }
+    condition_result out;
+    out.minimal = false;
+    out.exact = sub.parameters.empty() || sub.conditions.exact;
+    out.conditions.push_back(drop);
+    if (sub.stable == std::nullopt)
+        out.conditions.insert(out.conditions.end(), sub.conditions.conditions.begin(),
+                              sub.conditions.conditions.end());
+    out.reasoning.push_back("Of full degree never stable: " + why_full + ". Stable only " +
+                            where + ".");
+    r.conditions = out;
+    r.stable = std::nullopt;
+    r.notes.push_back("of full degree never stable (" + why_full + "); stable only " + where +
+                      (sub.stable ? ", which is stable" : ", under the conditions given"));
+}
+
 } // namespace
 
 // --- the analyses ----------------------------------------------------------------------
@@ -744,6 +869,8 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     r.shown = p.to_expr(s).subs(s == r.variable);
     int n = p.degree();
     r.parameters = ctx.parameters_in(p.to_expr(s));
+    for (const auto& as : ctx.assumptions())
+        for (const auto& q : r.parameters) r.assumed = r.assumed || as.expr.has(q);
     int np = static_cast<int>(r.parameters.size());
     if (np > 0 && n == 0)
         // no roots to count; "stable" would hide that p vanishes for some parameter values
@@ -829,14 +956,13 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     }
     if (r.table.truncated)
         r.notes.push_back("the array stops at row " + power_text(r.variable, r.table.truncated_at) +
-                          (r.table.truncated_by_time
-                               ? ": computing it took longer than " +
-                                     std::to_string(static_cast<int>(table_time_budget_ms / 1000)) +
-                                     " s (the epsilon entries explode here); "
-                               : std::string(": an entry grew over ") +
-                                     std::to_string(max_entry_size) +
-                                     " terms (the epsilon entries explode here); ") +
-                          "the root counts are exact all the same (DESIGN.md §6)");
+                          (r.table.truncated_by_total
+                               ? ": its entries together grew over " +
+                                     std::to_string(max_table_size) + " nodes"
+                               : ": an entry grew over " + std::to_string(max_entry_size) +
+                                     " nodes") +
+                          " (the epsilon entries explode here); the root counts are exact all the "
+                          "same (DESIGN.md §6)");
 
     std::vector<ex> fc;
     for (const auto& f : r.table.first_column) fc.push_back(f.sign_expr);
@@ -846,12 +972,21 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
             r.split = split_and_count(qpoly::from_poly(p));
             r.roots = r.split->counts;
             r.stable = r.roots->stable();
-            if (r.table.sign_changes && *r.table.sign_changes != r.roots->rhp)
-                r.notes.push_back(
+            if (r.table.sign_changes && *r.table.sign_changes != r.roots->rhp) {
+                std::string caveat =
                     "the first column has " + std::to_string(*r.table.sign_changes) +
                     " sign change(s) but " + std::to_string(r.roots->rhp) +
                     " root(s) lie in the right half-plane: the epsilon method alone miscounts "
-                    "here; the counts given are the verified ones");
+                    "here (roots on the imaginary axis); the counts given are the verified ones";
+                r.notes.push_back(caveat);
+                for (auto& st : r.steps.steps) // the count in the derivation carries it too
+                    if (st.title == "First column")
+                        st.text += " The epsilon method miscounts here (roots on the imaginary "
+                                   "axis): " +
+                                   std::to_string(r.roots->rhp) +
+                                   " root(s) lie in the right half-plane, as the exact count "
+                                   "below shows.";
+            }
             if (opt.steps) steps_counts(r);
         } else if (r.table.special.empty() && r.table.sign_changes) {
             root_counts c;
@@ -961,7 +1096,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     }
     if (!decided) {
         r.conditions = conditions_generic(p, r.parameters, ctx);
-        if (r.conditions.conditions.size() == 1 && r.conditions.conditions[0].text == "False")
+        if (is_never(r.conditions))
             r.stable = false;
         else if (r.conditions.conditions.empty())
             r.stable = true;
@@ -970,15 +1105,27 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
                 "the exact decomposition was not possible here (non-rational coefficients or size "
                 "limits); the conditions are the Lienard-Chipart ones, exact but not proven "
                 "minimal");
+    } else if (r.two_parameters && !r.stable && r.conditions.conditions.empty()) {
+        decide_every_point(r, p, ctx);
     }
+    // The two-parameter cells and Lienard-Chipart describe the polynomials of full degree.
+    if (r.parameters.size() >= 2 && r.stable && !*r.stable) degree_drop(r, p, ctx);
+    if (r.stable && !*r.stable && r.conditions.empty_reason.empty())
+        r.conditions.empty_reason = never_reason(r);
     {
         core::step& st = r.steps.add("Stability conditions", "");
         for (const auto& why : r.conditions.reasoning)
             st.text += (st.text.empty() ? "" : " ") + why;
-        for (const auto& c : r.conditions.conditions) {
+        if (is_never(r.conditions)) {
             math_line l;
-            l.note(c.text, c.latex);
+            l.note("none: never stable", "\\text{none: never stable}");
             st.math.push_back(l);
+        } else {
+            for (const auto& c : r.conditions.conditions) {
+                math_line l;
+                l.note(c.text, c.latex);
+                st.math.push_back(l);
+            }
         }
         // The first-column conditions that were not kept are implied: each is necessary
         // for stability, and the kept set describes the stable set exactly.
@@ -1006,8 +1153,37 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     return r;
 }
 
+namespace {
+
+// A hidden mode unstable for every parameter value decides the verdict: never stable.
+void hidden_verdict(routh_result& r) {
+    for (const auto& m : r.hidden_modes) {
+        if (!m.stable || *m.stable) continue;
+        r.stable = false;
+        std::string roots;
+        for (const auto& rt : m.roots.roots)
+            roots += (roots.empty() ? "" : ", ") + core::to_text(rt.value);
+        std::string why = "the hidden mode " + (roots.empty() ? "" : "s = " + roots + " ") +
+                          "(the factor " + core::to_text(m.c.factor) + ", cancelled " + m.c.where +
+                          ") is a closed-loop pole in the closed right half-plane";
+        if (r.parameters.empty()) return;
+        condition_result never;
+        never.conditions = {false_condition()};
+        never.empty_reason = why;
+        never.reasoning.push_back(never.empty_reason + ".");
+        r.conditions = never;
+        r.ranges.clear();
+        r.regions.clear();
+        r.boundary.clear();
+        return;
+    }
+}
+
+} // namespace
+
 routh_result analyze_stability(const ex& g, const ex& h, bool positive, const core::context& ctx,
-                               const routh_options& opt) {
+                               const routh_options& opt,
+                               const std::vector<core::cancellation>& cancelled) {
     const ex& s = ctx.s();
     core::rational_function G = core::make_rational_function(g, ctx);
     core::rational_function H = core::make_rational_function(h, ctx);
@@ -1019,12 +1195,24 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
     core::poly chi = positive ? den - num : den + num;
     if (chi.is_zero())
         throw input_error("1 " + std::string(positive ? "-" : "+") + " G*H is identically zero");
-    ex chi_e = chi.to_expr(s);
+    // The hidden modes not known to be stable are closed-loop poles: they stay in p(s).
+    std::vector<core::hidden_mode> modes = classify_hidden_modes(cancelled, ctx);
+    // With --shift the question is "left of s = -sigma": every hidden mode takes part; so it
+    // does when the reduced loop has no pole at all (G = K*(s+1)/(s+1): p(s) = 1 + K).
+    ex hidden = opt.has_shift || chi.degree() == 0 ? core::cancelled_product(cancelled)
+                                                   : unstable_part(modes);
+    ex reduced_e = chi.to_expr(s);
+    ex chi_e = hidden.is_equal(1) ? reduced_e : GiNaC::expand(reduced_e * hidden);
     routh_result r = analyze_routh(chi_e, ctx, opt);
     r.command = "stability";
     r.open_loop = GiNaC::normal(g * h);
     r.characteristic = chi_e;
     r.positive_feedback = positive;
+    r.hidden_modes = modes;
+    if (!hidden.is_equal(1)) {
+        r.reduced_characteristic = reduced_e;
+        r.hidden_factor = hidden;
+    }
     // What the step list shows first.
     core::derivation d;
     core::step& st =
@@ -1033,19 +1221,33 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
                   " G(s)H(s) = 0, i.e. of D_G D_H " + (positive ? "-" : "+") + " N_G N_H.");
     math_line l1, l2;
     l1.note("G(s)H(s) = ", "G(s)H(s) = ") << r.open_loop;
-    l2.note("p(s) = ", "p(s) = ") << chi_e;
+    if (!hidden.is_equal(1)) {
+        st.text += " A factor cancelled while G and H were built is a mode of the loop all the "
+                   "same: it stays in the characteristic polynomial.";
+        l2.note("p(s) = (", "p(s) = \\left(") << reduced_e;
+        l2.note(")*(", "\\right)\\left(") << hidden;
+        l2.note(") = ", "\\right) = ") << chi_e;
+    } else {
+        l2.note("p(s) = ", "p(s) = ") << chi_e;
+    }
     st.math.push_back(l1);
     st.math.push_back(l2);
     for (auto& x : r.steps.steps) d.steps.push_back(x);
     if (opt.steps) r.steps = d;
+    std::vector<std::string> notes;
+    for (const auto& m : modes)
+        notes.push_back(core::hidden_mode_note(
+            m, "a closed-loop pole for every gain, so the loop is never internally stable"));
+    if (!hidden.is_equal(1))
+        notes.push_back("the characteristic polynomial keeps the cancelled factor: p(s) = (" +
+                        core::to_text(reduced_e) + ")*(" + core::to_text(hidden) + ")");
     ex common = core::gcd_or_one(num.to_expr(s), den.to_expr(s));
     if (common.has(s))
-        r.notes.push_back(
+        notes.push_back(
             "G*H cancels " + core::to_text(core::factor_or_self(common)) +
             "; the factor stays in the characteristic polynomial (a closed-loop mode)");
-    if (!G.cancelled.is_equal(1))
-        r.notes.push_back("G itself cancels " + core::to_text(G.cancelled) +
-                          " (not part of the characteristic polynomial)");
+    r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
+    if (!opt.has_shift) hidden_verdict(r);
     return r;
 }
 
