@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -48,15 +49,18 @@ bool is_named(const ex& e, const char* name) {
     return is_a<GiNaC::symbol>(e) && ex_to<GiNaC::symbol>(e).get_name() == name;
 }
 
-const GiNaC::symbol* find_symbol(const ex& e, const char* name) {
-    if (is_named(e, name)) return &ex_to<GiNaC::symbol>(e);
+// The symbol of that name in e, held as an ex: e.op(i) of a sum or a product can be a
+// temporary (GiNaC recombines coefficient pairs), so a pointer into it could dangle, and a
+// copy as GiNaC::symbol would slice the parser's realsymbol (which then equals nothing).
+std::optional<ex> find_symbol(const ex& e, const char* name) {
+    if (is_named(e, name)) return e;
     for (size_t i = 0; i < e.nops(); ++i)
-        if (auto* p = find_symbol(e.op(i), name)) return p;
-    return nullptr;
+        if (auto p = find_symbol(e.op(i), name)) return p;
+    return std::nullopt;
 }
 
 // Degree of a term in the symbol, counting only integer powers in products.
-int term_degree(const ex& term, const GiNaC::symbol* x) {
+int term_degree(const ex& term, const std::optional<ex>& x) {
     if (!x) return 0;
     if (term.is_equal(*x)) return 1;
     if (term.is_polynomial(*x)) return term.degree(*x); // (s + 3)^2 has degree 2
@@ -86,7 +90,7 @@ bool has_imaginary(const ex& e) {
 }
 
 // The numeric c of a factor exp(c*t) in a term (0 when there is none or c is symbolic).
-double decay_rate(const ex& term, const GiNaC::symbol* t) {
+double decay_rate(const ex& term, const std::optional<ex>& t) {
     if (!t) return 0;
     if (is_function(term, "exp")) {
         ex c = term.op(0).coeff(*t, 1);
@@ -168,6 +172,11 @@ public:
         std::ostringstream os;
         print(e, os, in_sum);
         return os.str();
+    }
+
+    std::vector<ex> terms_of(const ex& sum) {
+        if (!is_a<GiNaC::add>(sum)) return {sum};
+        return ordered_terms(sum);
     }
 
     std::string run_power(const ex& base, const ex& expo) {
@@ -255,8 +264,7 @@ private:
         if (memo != memo_->terms.end()) return memo->second;
         check_deadline(); // printing a huge result can take long
         std::vector<ex> terms(e.begin(), e.end());
-        const GiNaC::symbol* s = find_symbol(e, "s");
-        const GiNaC::symbol* t = find_symbol(e, "t");
+        const std::optional<ex> s = find_symbol(e, "s"), t = find_symbol(e, "t");
         struct key {
             int sdeg, tdeg, number, nsym, imag, delta;
             double rate;
@@ -649,6 +657,26 @@ private:
             return;
         }
         const ex& expo = e.op(1);
+        // A sum to an integer power alone (a term of a sum, a whole result) leads positive
+        // too: (s - a)^2 + 4*b^2 and -1/(a - b), whichever sign GiNaC kept in the sum.
+        if (is_a<GiNaC::add>(e.op(0)) && is_a<numeric>(expo) && ex_to<numeric>(expo).is_integer()) {
+            ex f = e;
+            bool flipped = make_leading_positive(f);
+            if (!f.is_equal(e) || flipped) {
+                bool paren = flipped && p > in_sum;
+                if (paren) os << (latex() ? "\\left(" : "(");
+                if (flipped) os << "-";
+                print_signless_power(f, os, flipped ? in_product : p);
+                if (paren) os << (latex() ? "\\right)" : ")");
+                return;
+            }
+        }
+        print_signless_power(e, os, p);
+    }
+
+    // A power whose base needs no sign change: b^k, or 1/x^n as a one-factor quotient.
+    void print_signless_power(const ex& e, std::ostream& os, int p) {
+        const ex& expo = e.op(1);
         if (!is_reciprocal(e)) {
             print_power(e.op(0), expo, os, p);
             return;
@@ -822,6 +850,7 @@ private:
 
 std::string to_text(const ex& e) { return printer(style::text).run(e); }
 std::string to_latex(const ex& e) { return printer(style::latex).run(e); }
+std::vector<ex> terms_in_print_order(const ex& e) { return printer(style::text).terms_of(e); }
 std::string power_text(const ex& base, const ex& expo) { return printer(style::text).run_power(base, expo); }
 std::string power_latex(const ex& base, const ex& expo) { return printer(style::latex).run_power(base, expo); }
 

@@ -11,6 +11,7 @@
 #include <ginac/ginac.h>
 
 #include <string>
+#include <vector>
 
 namespace sdomain::core {
 
@@ -19,6 +20,11 @@ std::string latex_text_escape(const std::string& t);
 
 std::string to_text(const GiNaC::ex& e);
 std::string to_latex(const GiNaC::ex& e);
+
+/// The terms of a sum in the order to_text prints them (a non-sum is its one term): for
+/// lists that follow a sum term by term (laplace's linearity table), which GiNaC's own
+/// order would make vary with its hashes from run to run.
+std::vector<GiNaC::ex> terms_in_print_order(const GiNaC::ex& e);
 
 /// base^expo as written, GiNaC not asked to evaluate it (s^0, 2^2, (s + 1)^2 in a
 /// derivation), the base wrapped by the printers' rule: a power, product, sum, negative

@@ -170,3 +170,14 @@ TEST_CASE("core: roots of even powers of real expressions print as absolute valu
     CHECK(core::parse("Abs(b)", ctx).value == GiNaC::abs(b));
     CHECK(core::parse("abs(b)^3", ctx).value == GiNaC::pow(GiNaC::abs(b), 3));
 }
+
+// Regression (issue 14): the printer's term order looked t and s up by copying the found
+// symbol as a GiNaC::symbol, which sliced the context's realsymbol: the copy equalled no
+// term, so t - 2 printed as -2 + t whenever the pointer it replaced was not used.
+TEST_CASE("regression: term order finds the context's real symbols s and t") {
+    core::context ctx;
+    ex t = ctx.t(), s = ctx.s();
+    CHECK(core::to_text(t - 2) == "t - 2");
+    CHECK(core::to_text(GiNaC::exp(-t) * 2 - GiNaC::exp(-2 * t)) == "2*exp(-t) - exp(-2*t)");
+    CHECK(core::to_text(3 + s * s + 2 * s) == "s^2 + 2*s + 3");
+}
