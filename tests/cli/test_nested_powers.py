@@ -66,34 +66,42 @@ double_points = [{B: 0.7, T: 0.4}, {B: -1.3, T: 1.7}, {B: 2.1, T: 3.2}]
 # --- JSON: each case is the true inverse, as SymPy reads it ---------------------------------
 j = run_json("ilaplace", F)
 cases = j["cases"]
-check(len(cases) == 3, f"three cases (a^2 != b^2, a == b, a == -b): {[c['condition'] for c in cases]}")
-double_cases = 0
+# the cases: a^2 != b^2 (both nonzero), a^2 == b^2 (a double pole pair), and where a pole pair
+# meets the origin: b == 0, a == 0, both
+EXPECTED = {
+    "a != 0 & b != 0 & a^2 != b^2": (GENERIC, generic_points),
+    "a != 0 & b != 0 & a^2 == b^2": (DOUBLE, double_points),
+    "a != 0 & b == 0": (T / A**2 - sp.sin(A * T) / A**3, [{A: 0.7, T: 0.4}, {A: -1.9, T: 1.7}]),
+    "a == 0 & b != 0": (T / B**2 - sp.sin(B * T) / B**3, [{B: 0.7, T: 0.4}, {B: -1.9, T: 1.7}]),
+    "a == 0 & b == 0": (T**3 / 6, [{T: 0.4}, {T: 1.7}]),
+}
+check(sorted(c["condition"] for c in cases) == sorted(EXPECTED),
+      f"the cases {[c['condition'] for c in cases]}")
 for c in cases:
     cond, res = c["condition"], c["result"]
     check("sqrt(b^2)" not in json.dumps(c) and "sqrt(a^2)" not in json.dumps(c),
           f"{cond}: no sqrt(b^2) in {json.dumps(c)[:300]}")
     check(not NESTED_TEXT.search(json.dumps(c)), f"{cond}: a power of a power without parentheses in {res}")
     check(not double_superscript(c["result_latex"]), f"{cond}: double superscript in {c['result_latex']}")
-    if "==" in cond:
-        double_cases += 1
-        check(same(res, DOUBLE, double_points), f"{cond}: {res} is not (sin(bt) - bt cos(bt))/(2 b^3)")
+    if cond not in EXPECTED:
+        continue
+    want, points = EXPECTED[cond]
+    check(same(res, want, points), f"{cond}: {res} is not the inverse transform {want}")
+    if want is DOUBLE:
         # the terms: the pole pair +-I*b of multiplicity 2, its time function the same
         for term in c["terms"]:
             check(same(term["time_function"], DOUBLE, double_points), f"{cond}: term {term['time_function']}")
             check(read(term["pole"]) ** 2 + B**2 == 0, f"{cond}: pole {term['pole']} is a root of s^2 + b^2")
-    else:
-        check(same(res, GENERIC, generic_points), f"{cond}: {res} is not the inverse transform")
-check(double_cases == 2, "the cases a == b and a == -b")
 
 # the a == b case as a student reads it (was sin(t*sqrt(b^2))/(2*b^2^(3/2)) - ...)
-eq = [c for c in cases if c["condition"].endswith("a == b")][0]
+eq = [c for c in cases if c["condition"].endswith("a^2 == b^2")][0]
 check(eq["result"] == "-t*cos(b*t)/(2*b^2) + sin(b*t)/(2*b^3)", f"a == b: {eq['result']}")
 check(eq["result_latex"] == "-\\frac{t \\cos\\left(b t\\right)}{2 b^{2}} + \\frac{\\sin\\left(b t\\right)}{2 b^{3}}",
       f"a == b LaTeX: {eq['result_latex']}")
 
 # --- sdomain's own parser reads the printed result back: laplace of it is F with a = b -----
 for c in cases:
-    if "==" not in c["condition"]:
+    if not c["condition"].endswith("a^2 == b^2"):
         continue
     back = run_json("laplace", c["result"])
     got = sp.sympify(back["result"], locals=NAMES)
