@@ -214,12 +214,8 @@ struct engine {
 
     std::vector<ex> terms_of(const ex& e) {
         ex x = GiNaC::expand(e);
-        std::vector<ex> out;
-        if (is_a<GiNaC::add>(x))
-            out.assign(x.begin(), x.end());
-        else if (!x.is_zero())
-            out.push_back(x);
-        return out;
+        if (x.is_zero()) return {};
+        return core::terms_in_print_order(x); // the order the input's sum prints in
     }
 
     tterm canonical(const ex& term, ex& rewritten, bool& rewrite) {
@@ -401,12 +397,9 @@ struct engine {
                     }
                 if (scale.is_zero() || !fk.has(v)) break;
                 GiNaC::lst eq{fk == scale}, un{v};
-                ex sol;
-                try {
-                    sol = GiNaC::lsolve(eq, un);
-                } catch (const std::exception&) {
-                    break;
-                }
+                // lsolve refuses a non-linear equation with std::invalid_argument
+                ex sol = core::over_rationals_or([&] { return GiNaC::lsolve(eq, un); },
+                                                 [] { return ex(GiNaC::lst{}); });
                 if (sol.nops() == 1) b[v] = sol.op(0).rhs();
             }
             fk = GiNaC::normal(fk.subs(b));

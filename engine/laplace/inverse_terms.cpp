@@ -7,6 +7,7 @@
 #include "core/print.h"
 #include "core/qpoly.h"
 #include "core/radicals.h"
+#include "core/refusals.h"
 #include "core/sign.h"
 #include "laplace/inverse_detail.h"
 #include "laplace/upoly.h"
@@ -583,7 +584,9 @@ struct leaf_builder {
         for (const auto& pt : r.terms) {
             const factor_term& ft = r.factors[pt.factor];
             if (ft.kind == factor_term::numeric_roots) {
-                std::complex<double> z = core::to_complex(ex_to<numeric>(GiNaC::evalf(pt.pole)));
+                auto value = core::numeric_value(pt.pole); // a numeric root: a number
+                if (!value) throw std::logic_error("final value: pole " + core::to_text(pt.pole));
+                std::complex<double> z = core::to_complex(*value);
                 double tol = 1e-20 * std::max(1.0, std::abs(z));
                 std::string where =
                     "s = " + core::to_text(pt.pole) + (pt.conjugate ? " (and its conjugate)" : "");
@@ -703,7 +706,12 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
                              [&](const pf_factor_term& x, const pf_factor_term& y) {
                                  double kx = key(x), ky = key(y);
                                  if (kx != ky) return kx > ky;
-                                 return x.factor.degree() < y.factor.degree();
+                                 if (x.factor.degree() != y.factor.degree())
+                                     return x.factor.degree() < y.factor.degree();
+                                 // symbolic factors by their printed form: GiNaC's factor
+                                 // order follows its hashes, which vary from run to run
+                                 return core::natural_less(core::to_text(x.factor.expr(s)),
+                                                           core::to_text(y.factor.expr(s)));
                              });
         }
         size_t first_factor = r.factors.size(), first_term = r.terms.size(),
