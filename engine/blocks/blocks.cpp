@@ -1,5 +1,6 @@
 #include "blocks/blocks.h"
 
+#include "core/refusals.h"
 #include "core/context.h"
 #include "core/expr_util.h"
 #include "core/print.h"
@@ -38,7 +39,8 @@ core::verification check(const blocks_result& r, const core::context& ctx) {
         GiNaC::exmap point;
         point[ctx.s()] = GiNaC::numeric(num(rng), den(rng));
         for (const auto& p : ctx.parameters()) point[p] = GiNaC::numeric(num(rng), den(rng));
-        try {
+        // a pole of some block at this point: try another one
+        core::defined_or([&] {
             bool ok = true;
             for (int u : d.inputs) {
                 std::vector<ex> x(d.signals.size(), 0);
@@ -54,9 +56,7 @@ core::verification check(const blocks_result& r, const core::context& ctx) {
             evaluated = true;
             v.passed = ok;
             if (!ok) v.max_error = 1;
-        } catch (const std::exception&) {
-            // a pole of some block at this point: try another one
-        }
+        }, [] {});
     }
     if (!evaluated) {
         v.done = false;

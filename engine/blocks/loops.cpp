@@ -1,5 +1,6 @@
 #include "blocks/loops.h"
 
+#include "core/deadline.h"
 #include "core/errors.h"
 
 #include <algorithm>
@@ -85,7 +86,8 @@ std::vector<chain> find_loops(const diagram& d, bool strict, bool* complete,
         std::function<void(int)> dfs = [&](int v) {
             for (int k : out[v]) {
                 if (stop) return;
-                if (++visits > max_visits) {
+                if ((++visits & 4095) == 0) core::check_deadline();
+                if (visits > max_visits) {
                     over("a searchable number of loops");
                     return;
                 }

@@ -2,6 +2,7 @@
 
 #include "blocks/show.h"
 #include "blocks/solve.h"
+#include "core/deadline.h"
 #include "core/print.h"
 
 namespace sdomain::blocks {
@@ -23,6 +24,7 @@ ex determinant(const mason_result& m, const std::vector<bool>& keep) {
     for (size_t k = 0; k < m.sets.size(); ++k) {
         int sign = k % 2 == 0 ? -1 : 1;
         for (const auto& set : m.sets[k]) {
+            core::check_deadline(); // the sets of touching loops can be many
             bool ok = true;
             for (int l : set)
                 if (!keep[l]) {

@@ -1,6 +1,7 @@
 #include "blocks/reduction.h"
 
 #include "blocks/show.h"
+#include "core/refusals.h"
 #include "core/errors.h"
 #include "core/print.h"
 
@@ -238,7 +239,7 @@ private:
                 if (edges_[k].from == edges_[k].to) before.push_back(equation_of(edges_[k].to));
         }
         std::vector<edge> added;
-        try {
+        bool defined = core::defined_or([&] {
             for (const auto& c : combos)
                 for (const auto& g : r.give) {
                     GiNaC::exmap sub;
@@ -248,9 +249,9 @@ private:
                     if (!gain.is_zero())
                         added.push_back({c.node.at(g.from), c.node.at(g.to), gain, true});
                 }
-        } catch (const std::exception&) {
-            return false; // a division by zero: the rule does not apply here
-        }
+            return true;
+        }, [] { return false; });
+        if (!defined) return false; // a division by zero: the rule does not apply here
         for (int k : consumed) edges_[k].alive = false;
         edges_.insert(edges_.end(), added.begin(), added.end());
         for (const auto& v : r.remove) {

@@ -1,6 +1,7 @@
 #include "blocks/rules.h"
 
 #include "blocks_rules_data.h" // generated from rules/block_algebra.txt (engine/blocks/CMakeLists.txt)
+#include "core/errors.h"
 #include "core/context.h"
 #include "core/parser.h"
 
@@ -148,7 +149,7 @@ private:
                 };
                 try {
                     p.gain_expr = core::parse(p.gain, scratch_, po).value;
-                } catch (const std::exception& x) {
+                } catch (const input_error& x) {
                     bad("cannot read the gain '" + p.gain + "': " + x.what());
                 }
             } else if (!set_.placeholders.count(p.gain)) {
@@ -234,7 +235,7 @@ private:
                 if (b == std::string::npos) bad("rule " + cur_.id + ": '{=' without '}'");
                 try {
                     rule_expression(set_, t->substr(a + 2, b - a - 2));
-                } catch (const std::exception& x) {
+                } catch (const input_error& x) {
                     bad("rule " + cur_.id + ": " + x.what());
                 }
             }

@@ -2,6 +2,7 @@
 
 #include "blocks/loops.h"
 #include "blocks/show.h"
+#include "core/refusals.h"
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/print.h"
@@ -800,17 +801,19 @@ transfer make_transfer(const ex& coeff, const core::context& ctx, bool simplifie
     const ex& s = ctx.s();
     ex e = simplified ? coeff : GiNaC::normal(coeff);
     if (has_exp_of_s(e, s)) {
-        try {
-            core::rational_function rf = core::make_rational_function(e, ctx);
-            t.num = rf.num.to_expr(s);
-            t.den = rf.den.to_expr(s);
-            if (!rf.delay.is_zero()) t.delay_factor = GiNaC::exp(-rf.delay * s);
-        } catch (const std::exception&) {
-            // a loop around a dead time: not one delay times a rational function
-            ex nd = GiNaC::numer_denom(e);
-            t.num = nd.op(0);
-            t.den = nd.op(1);
-        }
+        core::rational_or(
+            [&] {
+                core::rational_function rf = core::make_rational_function(e, ctx);
+                t.num = rf.num.to_expr(s);
+                t.den = rf.den.to_expr(s);
+                if (!rf.delay.is_zero()) t.delay_factor = GiNaC::exp(-rf.delay * s);
+            },
+            [&] {
+                // a loop around a dead time: not one delay times a rational function
+                ex nd = GiNaC::numer_denom(e);
+                t.num = nd.op(0);
+                t.den = nd.op(1);
+            });
         t.tf = t.num / t.den * t.delay_factor;
         return t;
     }

@@ -32,6 +32,16 @@ qpoly qpoly::from_poly(const poly& p) {
 
 qpoly qpoly::from_expr(const ex& e, const ex& x) { return from_poly(poly::from_expr(e, x)); }
 
+std::optional<qpoly> qpoly::rational_from_expr(const ex& e, const ex& x) {
+    if (!e.is_polynomial(x)) return std::nullopt;
+    poly p = poly::from_expr(e, x);
+    for (int k = 0; k <= p.degree(); ++k) {
+        ex a = p.coeff(k);
+        if (!GiNaC::is_a<numeric>(a) || !GiNaC::ex_to<numeric>(a).is_rational()) return std::nullopt;
+    }
+    return from_poly(p);
+}
+
 numeric qpoly::coeff(int i) const {
     if (i < 0 || i > degree()) return 0;
     return c_[i];

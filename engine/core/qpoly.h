@@ -5,6 +5,7 @@
 
 #include <ginac/ginac.h>
 
+#include <optional>
 #include <vector>
 
 namespace sdomain::core {
@@ -19,6 +20,10 @@ public:
     static qpoly from_poly(const poly& p);
     /// From an expression polynomial in x with rational coefficients (throws otherwise).
     static qpoly from_expr(const GiNaC::ex& e, const GiNaC::ex& x);
+    /// The same, or nothing when e is not a polynomial in x with rational coefficients
+    /// (pi, sqrt(2), another symbol, a negative power): for the checks that only apply to
+    /// polynomials over Q. The degree limit still throws.
+    static std::optional<qpoly> rational_from_expr(const GiNaC::ex& e, const GiNaC::ex& x);
 
     int degree() const { return static_cast<int>(c_.size()) - 1; }
     bool is_zero() const { return c_.empty(); }

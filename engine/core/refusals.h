@@ -30,13 +30,36 @@ auto over_rationals_or(F&& f, G&& otherwise) -> decltype(f()) {
 }
 
 /// f(), or otherwise() when a value is undefined: evaluation at a pole (GiNaC::pole_error,
-/// a std::domain_error: log(0), 1/0), or a floating-point overflow, underflow or NaN in
+/// a std::domain_error: log(0), 1/0), GiNaC's exact division by zero (std::overflow_error
+/// from numeric::div, e.g. in normal()), or a floating-point overflow, underflow or NaN in
 /// CLN (cln::runtime_exception, division by zero included).
 template <class F, class G>
 auto defined_or(F&& f, G&& otherwise) -> decltype(f()) {
     try {
         return f();
     } catch (const std::domain_error&) {
+        return otherwise();
+    } catch (const std::overflow_error&) {
+        return otherwise();
+    } catch (const cln::runtime_exception&) {
+        return otherwise();
+    }
+}
+
+/// f(), or otherwise() when f's conversion to polynomials over Q refuses: qpoly::from_expr
+/// and poly::from_expr throw input_error for a coefficient beyond Q or a negative power,
+/// GiNaC std::invalid_argument, and normal() a division by zero (see defined_or). For code
+/// that parses nothing, so an input_error here can only mean "not over Q"; the time limit,
+/// the size limits (unsupported_error) and bad_alloc pass through.
+template <class F, class G>
+auto rational_or(F&& f, G&& otherwise) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const std::invalid_argument&) {
+        return otherwise();
+    } catch (const std::domain_error&) {
+        return otherwise();
+    } catch (const std::overflow_error&) {
         return otherwise();
     } catch (const cln::runtime_exception&) {
         return otherwise();

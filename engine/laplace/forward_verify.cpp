@@ -9,6 +9,7 @@
 #include "core/numeric_eval.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
+#include "core/refusals.h"
 #include "core/qpoly.h"
 
 #include <algorithm>
@@ -63,18 +64,19 @@ std::optional<GiNaC::exmap> sample_parameters(const ex& e, const core::context& 
 
 // The abscissa: the largest real part of a pole of F (0 when F is not rational in s).
 double abscissa(const ex& F, const ex& s) {
-    try {
-        ex nd = GiNaC::numer_denom(GiNaC::normal(F.subs(GiNaC::exp(GiNaC::wild()) == 1)));
-        ex den = GiNaC::expand(nd.op(1));
-        if (!den.is_polynomial(s) || den.degree(s) < 1) return 0;
-        core::qpoly q = core::qpoly::from_expr(den, s);
-        core::numeric_roots r = core::solve_numeric(q, 20);
-        double a = -1e300;
-        for (const auto& z : r.roots) a = std::max(a, GiNaC::real(z).to_double());
-        return r.roots.empty() ? 0 : a;
-    } catch (const std::exception&) {
-        return 0;
-    }
+    return core::defined_or(
+        [&]() -> double {
+            ex nd = GiNaC::numer_denom(GiNaC::normal(F.subs(GiNaC::exp(GiNaC::wild()) == 1)));
+            ex den = GiNaC::expand(nd.op(1));
+            if (!den.is_polynomial(s) || den.degree(s) < 1) return 0;
+            auto q = core::qpoly::rational_from_expr(den, s);
+            if (!q) return 0; // coefficients beyond Q: no numeric abscissa
+            core::numeric_roots r = core::solve_numeric(*q, 20);
+            double a = -1e300;
+            for (const auto& z : r.roots) a = std::max(a, GiNaC::real(z).to_double());
+            return r.roots.empty() ? 0 : a;
+        },
+        [] { return 0.0; });
 }
 
 // int_0^T f(t) e^(-s t) dt with 16-point Gauss-Legendre panels, split at the breaks.

@@ -375,8 +375,9 @@ std::vector<branch_option> sign_options(const ex& E, const core::context& ctx) {
     auto params = ctx.parameters_in(E);
     if (params.size() == 1) {
         const ex& p = params[0];
-        try {
-            core::qpoly q = core::qpoly::from_expr(GiNaC::expand(E), p);
+        // coefficients beyond Q (pi, radicals): no sign cases from root isolation
+        if (auto rational = core::qpoly::rational_from_expr(GiNaC::expand(E), p)) {
+            const core::qpoly& q = *rational;
             core::bounds b = ctx.bounds_of(p);
             const numeric* lo = b.lower ? &*b.lower : nullptr;
             const numeric* hi = b.upper ? &*b.upper : nullptr;
@@ -440,8 +441,6 @@ std::vector<branch_option> sign_options(const ex& E, const core::context& ctx) {
                 // order: as the parameter increases
                 return out;
             }
-        } catch (const std::exception&) {
-            out.clear();
         }
     }
     out.push_back(make_option(E, core::relation::lt, 0));
@@ -538,7 +537,9 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
                     ex res;
                     try {
                         res = GiNaC::resultant(a.expr(ctx.s()), b.expr(ctx.s()), ctx.s());
-                    } catch (const std::exception&) {
+                    } catch (const input_error&) {
+                        throw;
+                    } catch (const std::invalid_argument&) {
                         throw unsupported_error("cannot decide whether " +
                                                 core::to_text(a.expr(ctx.s())) + " and " +
                                                 core::to_text(b.expr(ctx.s())) + " share a root");

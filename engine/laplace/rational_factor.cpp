@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "core/poly.h"
 #include "core/print.h"
+#include "core/refusals.h"
 #include "core/sign.h"
 
 #include <algorithm>
@@ -307,12 +308,10 @@ factored_rational general(const ex& F, const core::context& ctx) {
             parts.emplace_back(g, k);
             continue;
         }
-        ex fg;
-        try {
-            fg = GiNaC::factor(GiNaC::expand(g));
-        } catch (const std::exception&) {
-            fg = g; // coefficients beyond Q(parameters), e.g. pi: kept as typed
-        }
+        // coefficients beyond Q(parameters), e.g. pi: kept as typed
+        const ex& typed_factor = g; // a structured binding cannot be captured (C++17)
+        ex fg = core::over_rationals_or([&] { return GiNaC::factor(GiNaC::expand(typed_factor)); },
+                                        [&] { return typed_factor; });
         product_parts(fg, k, parts);
     }
     ex content = 1;

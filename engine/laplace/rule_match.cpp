@@ -425,12 +425,9 @@ bool solve(const std::vector<ex>& vars, const equations& eq, const tterm& patter
     if (eq.eqs.nops() > 0) {
         GiNaC::lst unknowns;
         for (const auto& v : vars) unknowns.append(v);
-        ex sol;
-        try {
-            sol = GiNaC::lsolve(eq.eqs, unknowns);
-        } catch (const std::exception&) {
-            return false;
-        }
+        // lsolve refuses a non-linear system with std::invalid_argument
+        ex sol = core::over_rationals_or([&] { return GiNaC::lsolve(eq.eqs, unknowns); },
+                                         [] { return ex(GiNaC::lst{}); });
         if (!is_a<GiNaC::lst>(sol) || sol.nops() == 0) return false;
         for (const auto& r : sol) {
             ex v = r.rhs();

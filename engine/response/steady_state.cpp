@@ -44,11 +44,7 @@ math_line limit_line(const std::string& lhs, const std::string& lhs_latex, const
 error_constants error_constants_of(const core::poly& num, const core::poly& den, const ex& s,
                                    const core::context& ctx) {
     error_constants c;
-    ex d = den.to_expr(s);
-    try {
-        d = GiNaC::factor(d);
-    } catch (const std::exception&) {
-    }
+    ex d = core::factor_or_self(den.to_expr(s));
     c.open_loop = num.to_expr(s) / d;
     c.open_loop_num = core::factor_or_self(num.to_expr(s));
     c.open_loop_den = d;

@@ -57,16 +57,14 @@ core::verification verify_sserror(const sserror_result& r, const core::context& 
     if (!agrees(1 - r.H * T, r.loop) || !agrees(1 - T, r.equivalent)) v.passed = false;
     // the stability verdict, where it is a plain yes/no for numbers
     if (r.stable && ctx.parameters_in(r.characteristic).empty()) {
-        try {
-            core::qpoly q = core::qpoly::from_expr(GiNaC::expand(r.characteristic), s);
-            core::numeric_roots nr = core::solve_numeric(q, 30);
+        // coefficients beyond Q (e.g. pi): the exact verdict stands unchecked
+        if (auto q = core::qpoly::rational_from_expr(GiNaC::expand(r.characteristic), s)) {
+            core::numeric_roots nr = core::solve_numeric(*q, 30);
             bool stable = true;
             for (const auto& z : nr.roots)
                 if (!(GiNaC::real(z).to_double() < -1e-12)) stable = false;
             if (stable != *r.stable) v.passed = false;
             v.what += "; stability against the numeric roots of the characteristic polynomial";
-        } catch (const std::exception&) {
-            // coefficients beyond Q (e.g. pi): the exact verdict stands unchecked
         }
     }
     return v;

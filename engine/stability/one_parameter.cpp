@@ -4,6 +4,8 @@
 #include "stability/hurwitz.h"
 #include "stability/isolation.h"
 
+#include "core/print.h"
+#include "core/refusals.h"
 #include "core/context.h"
 #include "core/numeric_roots.h"
 #include "core/radicals.h"
@@ -99,7 +101,9 @@ ex field_value(const qpoly& e, const real_number& x, bool& exact, double& approx
         ex v = 0;
         for (int i = 0; i <= e.degree(); ++i) v += e.coeff(i) * GiNaC::pow(x.exact, i);
         v = GiNaC::expand(v);
-        approx = GiNaC::ex_to<numeric>(GiNaC::evalf(v)).to_double();
+        auto value = core::numeric_value(v); // a constant: x.exact is a radical
+        if (!value) throw std::logic_error("field_value: no numeric value of " + core::to_text(v));
+        approx = value->to_double();
         return v;
     }
     exact = false;
@@ -268,16 +272,18 @@ std::optional<one_parameter_analysis> analyze_one_parameter(const core::poly& p,
         num = qpoly::from_expr(nd.op(0), kx);
         den = qpoly::from_expr(nd.op(1), kx);
     };
-    try {
-        for (const auto& c : p.coeffs()) {
-            qpoly num, den;
-            to_fraction(c, num, den);
-            nums.push_back(num);
-            dens.push_back(den);
-        }
-    } catch (const std::exception&) {
-        return std::nullopt;
-    }
+    bool over_q = core::rational_or(
+        [&] {
+            for (const auto& c : p.coeffs()) {
+                qpoly num, den;
+                to_fraction(c, num, den);
+                nums.push_back(num);
+                dens.push_back(den);
+            }
+            return true;
+        },
+        [] { return false; });
+    if (!over_q) return std::nullopt;
     a.denominator = one();
     for (const auto& d : dens) a.denominator = lcm(a.denominator, d);
     for (int i = 0; i <= n; ++i) a.coeffs.push_back(nums[i] * core::quo(a.denominator, dens[i]));
@@ -297,11 +303,9 @@ std::optional<one_parameter_analysis> analyze_one_parameter(const core::poly& p,
         if (ps.size() != 1 || !ps[0].is_equal(kx)) continue;
         if (as.expr.has(ctx.s()) || as.expr.has(ctx.t())) continue;
         k_assumption ka;
-        try {
-            to_fraction(as.expr, ka.num, ka.den);
-        } catch (const std::exception&) {
+        if (!core::rational_or([&] { return to_fraction(as.expr, ka.num, ka.den), true; },
+                               [] { return false; }))
             continue;
-        }
         ka.rel = as.rel;
         assume.push_back(ka);
     }
@@ -346,11 +350,8 @@ std::optional<one_parameter_analysis> analyze_one_parameter(const core::poly& p,
     }
     for (const auto& c : candidates) {
         qpoly num, den;
-        try {
-            to_fraction(c, num, den);
-        } catch (const std::exception&) {
+        if (!core::rational_or([&] { return to_fraction(c, num, den), true; }, [] { return false; }))
             continue;
-        }
         add_factors(num, src_candidate);
         add_factors(den, src_candidate);
     }

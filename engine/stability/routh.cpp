@@ -5,6 +5,7 @@
 #include "stability/one_parameter.h"
 #include "stability/two_parameter.h"
 
+#include "core/refusals.h"
 #include "core/expr_util.h"
 #include "core/context.h"
 #include "core/errors.h"
@@ -124,13 +125,15 @@ const char* sign_word(core::sign s) {
 // critical values where e is defined); unknown when e is not rational over Q.
 core::sign sign_over(const ex& e, one_parameter_analysis& a) {
     qpoly num, den;
-    try {
-        ex nd = GiNaC::numer_denom(GiNaC::normal(e));
-        num = qpoly::from_expr(nd.op(0), a.param);
-        den = qpoly::from_expr(nd.op(1), a.param);
-    } catch (const std::exception&) {
-        return core::sign::unknown;
-    }
+    bool over_q = core::rational_or(
+        [&] {
+            ex nd = GiNaC::numer_denom(GiNaC::normal(e));
+            num = qpoly::from_expr(nd.op(0), a.param);
+            den = qpoly::from_expr(nd.op(1), a.param);
+            return true;
+        },
+        [] { return false; });
+    if (!over_q) return core::sign::unknown;
     unsigned mask = 0; // 1 negative, 2 zero, 4 positive
     auto add = [&](int sn, int sd) {
         if (sd == 0) return;
@@ -1026,14 +1029,14 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         if (one) {
             std::vector<int> ix;
             int u = 1;
-            try {
-                if (factor_over(*one, qpoly::from_expr(e, one->param), ix, mult, u)) {
-                    unit = u;
-                    std::vector<ex> out;
-                    for (int i : ix) out.push_back(one->factors[i].to_expr(one->param));
-                    return out;
-                }
-            } catch (const std::exception&) {
+            bool factored = core::rational_or(
+                [&] { return factor_over(*one, qpoly::from_expr(e, one->param), ix, mult, u); },
+                [] { return false; });
+            if (factored) {
+                unit = u;
+                std::vector<ex> out;
+                for (int i : ix) out.push_back(one->factors[i].to_expr(one->param));
+                return out;
             }
         }
         return parameter_factors(e, r.parameters, &mult, &unit);

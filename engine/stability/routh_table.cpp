@@ -1,5 +1,6 @@
 #include "stability/routh_table.h"
 
+#include "core/deadline.h"
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
@@ -180,6 +181,7 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx,
     long total = 0; // the size of the entries computed so far (limits.table)
     if (n >= 1) special(1);
     for (int power = n - 2; power >= 0; --power) {
+        core::check_deadline(); // one row of symbolic entries can take long
         const routh_row& A = t.rows[t.rows.size() - 2];
         const routh_row& B = t.rows.back();
         routh_row row;

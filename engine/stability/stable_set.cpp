@@ -2,6 +2,7 @@
 
 #include "stability/hurwitz.h"
 
+#include "core/refusals.h"
 #include "core/assumptions.h"
 #include "core/errors.h"
 #include "core/print.h"
@@ -176,11 +177,9 @@ condition_result conditions_one_parameter(one_parameter_analysis& a,
         for (int part = 0; part < 2 && ok; ++part) {
             std::vector<int> ix, m;
             int u = 1;
-            try {
-                ok = factor_over(a, qpoly::from_expr(e.op(part), a.param), ix, m, u);
-            } catch (const std::exception&) {
-                ok = false;
-            }
+            ok = core::rational_or(
+                [&] { return factor_over(a, qpoly::from_expr(e.op(part), a.param), ix, m, u); },
+                [] { return false; });
             unit *= u;
             fs.insert(fs.end(), ix.begin(), ix.end());
             mult.insert(mult.end(), m.begin(), m.end());

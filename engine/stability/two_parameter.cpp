@@ -4,6 +4,7 @@
 #include "stability/hurwitz.h"
 #include "stability/isolation.h"
 
+#include "core/deadline.h"
 #include "core/expr_util.h"
 #include "core/context.h"
 
@@ -252,6 +253,7 @@ std::optional<two_parameter_analysis> analyze_two_parameters(const core::poly& p
     }
 
     for (size_t i = 0; i <= m1; ++i) {
+        core::check_deadline();
         const numeric& x = a.k1_samples[i];
         GiNaC::exmap at{{k1, x}};
         // Fibres over K1 = x: the factors and the polynomial's coefficients in K2.
