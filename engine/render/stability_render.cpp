@@ -11,6 +11,21 @@ using stability::routh_result;
 
 namespace {
 
+// A condition as a reader writes it: the JSON's SymPy form Eq(b3, 0) reads b3 = 0.
+std::string reading_text(const std::string& text) {
+    if (text.rfind("Eq(", 0) != 0 || text.back() != ')') return text;
+    int depth = 0;
+    for (size_t i = 3; i + 1 < text.size(); ++i) {
+        char c = text[i];
+        if (c == '(') ++depth;
+        else if (c == ')') {
+            if (--depth < 0) return text; // Eq(a, b)*(...) is not one equation
+        } else if (c == ',' && depth == 0)
+            return text.substr(3, i - 3) + " = " + text.substr(i + 2, text.size() - i - 3);
+    }
+    return text;
+}
+
 const char* kind_name(stability::row_kind k) {
     switch (k) {
     case stability::row_kind::coefficients:
@@ -417,7 +432,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
         if (r.conditions.conditions.empty()) m.note("none (every allowed value)", "\\text{none}");
         for (size_t i = 0; i < r.conditions.conditions.size(); ++i) {
             if (i) m.note(" and ", "\\ \\text{and}\\ ");
-            m.note(r.conditions.conditions[i].text, r.conditions.conditions[i].latex);
+            m.note(reading_text(r.conditions.conditions[i].text), r.conditions.conditions[i].latex);
         }
         f.push_back({"stable if", m});
     }

@@ -68,6 +68,9 @@ for _ in range(100):
     if b1 == 0:
         continue
     check(hurwitz([b1, b1, b0]) == (b0 * b1 > 0), f"b3 = 0: stable iff b0*b1 > 0 at {b0}, {b1}")
+# the text reads the equation as a student writes it (the JSON keeps SymPy's Eq(b3, 0))
+code, out, _ = run("routh", "b0 + b1*s^2 + b1*s + b3*s^4 + b3*s^3")
+check("stable if     b3 = 0 and b0*b1 > 0" in out, f"text conditions: {out}")
 
 # never_stable_family: s^4 + a s^3 + b s^2 + a b s + c, D_2 = a*b - a*b = 0.
 j = run_json("routh", "s^4 + a*s^3 + b*s^2 + a*b*s + c")
