@@ -23,7 +23,14 @@ std::string short_text(const ex& e) {
 class stand_ins {
 public:
     ex freeze(const ex& e) {
-        if (GiNaC::is_a<GiNaC::numeric>(e) || GiNaC::is_a<GiNaC::symbol>(e)) return e;
+        if (GiNaC::is_a<GiNaC::numeric>(e)) {
+            // a complex number x + y*I: I stands in as a symbol too ((s - I)/(s - I) is a
+            // cancellation); a factor common with I free stays common for I^2 = -1
+            const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+            if (n.is_real()) return e;
+            return n.real() + n.imag() * atom(GiNaC::I);
+        }
+        if (GiNaC::is_a<GiNaC::symbol>(e)) return e;
         if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e) ||
             (GiNaC::is_a<GiNaC::power>(e) && is_integer_power(e))) {
             struct each : GiNaC::map_function {
@@ -33,16 +40,20 @@ public:
             } f(*this);
             return e.map(f);
         }
-        for (const auto& [atom, sym] : atoms_)
-            if (atom.is_equal(e)) return sym;
+        return atom(e);
+    }
+    ex thaw(const ex& e) const { return back_.empty() ? e : e.subs(back_); }
+
+private:
+    // The stand-in symbol of an atom (the same atom, the same symbol).
+    ex atom(const ex& e) {
+        for (const auto& [a, sym] : atoms_)
+            if (a.is_equal(e)) return sym;
         GiNaC::symbol sym;
         atoms_.emplace_back(e, sym);
         back_[sym] = e;
         return sym;
     }
-    ex thaw(const ex& e) const { return back_.empty() ? e : e.subs(back_); }
-
-private:
     static bool is_integer_power(const ex& e) {
         return GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
                GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer();

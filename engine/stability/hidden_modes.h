@@ -20,4 +20,8 @@ std::vector<core::hidden_mode> classify_hidden_modes(const std::vector<core::can
 /// The product of the factors of the modes not known to be stable (1: none).
 GiNaC::ex unstable_part(const std::vector<core::hidden_mode>& modes);
 
+/// A factor with a non-real coefficient (s - I): no Routh array holds it, but its modes
+/// are decided from their exact roots (classify_hidden_modes) and counted beside one.
+bool has_complex_coefficients(const core::hidden_mode& m, const GiNaC::ex& s);
+
 } // namespace sdomain::stability

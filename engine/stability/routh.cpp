@@ -1158,6 +1158,22 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
 
 namespace {
 
+// The exact roots of hidden modes kept beside the array, added to its counts.
+void add_known_roots(root_counts& c, const std::vector<core::hidden_mode>& modes,
+                     const core::context& ctx) {
+    for (const auto& m : modes)
+        for (const auto& rt : m.roots.roots) {
+            int k = rt.multiplicity * m.c.multiplicity;
+            core::sign re = core::sign_of(GiNaC::real_part(rt.value), ctx);
+            if (re == core::sign::negative) c.lhp += k;
+            else if (re == core::sign::positive) c.rhp += k;
+            else {
+                c.jw += k; // decided unstable with a real part neither < 0 nor > 0: zero
+                if (rt.value.is_zero()) c.origin += k;
+            }
+        }
+}
+
 // A hidden mode unstable for every parameter value decides the verdict: never stable.
 void hidden_verdict(routh_result& r) {
     for (const auto& m : r.hidden_modes) {
@@ -1202,11 +1218,17 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
     std::vector<core::hidden_mode> modes = classify_hidden_modes(cancelled, ctx);
     // With --shift the question is "left of s = -sigma": every hidden mode takes part; so it
     // does when the reduced loop has no pole at all (G = K*(s+1)/(s+1): p(s) = 1 + K).
+    // A mode with a complex factor (s - I) is decided from its exact root and counted
+    // beside the array, which needs real coefficients (hidden_verdict then says never).
+    std::vector<core::hidden_mode> in_array, beside;
+    for (const auto& m : modes)
+        (!opt.has_shift && m.stable && has_complex_coefficients(m, s) ? beside : in_array).push_back(m);
     ex hidden = opt.has_shift || chi.degree() == 0 ? core::cancelled_product(cancelled)
-                                                   : unstable_part(modes);
+                                                   : unstable_part(in_array);
     ex reduced_e = chi.to_expr(s);
     ex chi_e = hidden.is_equal(1) ? reduced_e : GiNaC::expand(reduced_e * hidden);
     routh_result r = analyze_routh(chi_e, ctx, opt);
+    if (r.roots) add_known_roots(*r.roots, beside, ctx);
     r.command = "stability";
     r.open_loop = GiNaC::normal(g * h);
     r.characteristic = chi_e;
@@ -1241,6 +1263,11 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
     for (const auto& m : modes)
         notes.push_back(core::hidden_mode_note(
             m, "a closed-loop pole for every gain, so the loop is never internally stable"));
+    for (const auto& m : beside)
+        if (!*m.stable)
+            notes.push_back("the cancelled factor " + core::to_text(m.c.factor) +
+                            " has a complex coefficient, which no Routh array holds: its modes "
+                            "are counted from their exact roots beside the array");
     if (!hidden.is_equal(1))
         notes.push_back("the characteristic polynomial keeps the cancelled factor: p(s) = (" +
                         core::to_text(reduced_e) + ")*(" + core::to_text(hidden) + ")");

@@ -109,4 +109,18 @@ j = run_json("blocks", "E = R - Y; Y = (s+1)/s*s/(s+2)*E")
 check(len(j["hidden_in_blocks"]) == 1 and j["hidden_in_blocks"][0]["roots"] == ["0"], f"cancelled inside a gain: {j['hidden_in_blocks']}")
 check(j["internally_stable"] is False, "an integrator cancelled inside a block: not internally stable")
 
+# cancelled_complex_factor: (s - I)/(s - I) was not found (the gcd works over Q; I now stands
+# in as a symbol), so K*(s-I)/((s-I)*(s+2)) read "stable if K > -2" while the mode s = I (on
+# the imaginary axis) stays in the loop for every K. Its root is counted beside the array.
+j = run_json("stability", "K*(s-I)/((s-I)*(s+2))")
+check(j["stable"] is False and j["conditions"] == ["False"], f"complex hidden mode: {j['stable']} {j['conditions']}")
+check([m["roots"] for m in j["hidden_modes"]] == [["I"]] and j["hidden_modes"][0]["stable"] is False,
+      f"hidden s = I: {j['hidden_modes']}")
+j = run_json("stability", "(s-I)/((s-I)*(s+2))")
+check(j["stable"] is False and j["roots"] == {"rhp": 0, "lhp": 1, "jw": 1, "origin": 0}, f"counts {j.get('roots')}")
+j = run_json("tf", "(s+1-I)/((s+1-I)*(s+2))")
+check([(m["roots"], m["stable"]) for m in j["hidden_modes"]] == [(["-1 + I"], True)], f"stable complex mode {j['hidden_modes']}")
+j = run_json("stability", "K*(s+1-I)/((s+1-I)*(s+2))")
+check(j["stable"] is None and j["conditions"] == ["K > -2"], f"a stable complex mode changes nothing: {j['conditions']}")
+
 finish()

@@ -95,3 +95,15 @@ TEST_CASE("cancellations: the checks are bounded by a size budget, not a clock")
     CHECK(!p.cancellations_complete);
     CHECK(static_cast<int>(p.cancellations.size()) <= core::max_cancellation_checks);
 }
+
+// Regression: the gcd works over Q, so a factor with a complex coefficient was never found;
+// I stands in as a symbol now.
+TEST_CASE("regression: cancellations with complex coefficients (s - I)/(s - I)") {
+    core::context ctx;
+    CHECK(factors(parse_tracked("K*(s-I)/((s-I)*(s+2))", ctx)) == std::vector<std::string>{"s - I"});
+    core::context ctx2;
+    CHECK(factors(parse_tracked("(s+1+2*I)*(s+3)/((s+1+2*I)*(s+5))", ctx2)) ==
+          std::vector<std::string>{"s + 1 + 2*I"});
+    core::context ctx3; // s^2 + 1 and s - I share a root only through I^2 = -1: not claimed
+    CHECK(factors(parse_tracked("(s-I)/(s^2+1)", ctx3)).empty());
+}
