@@ -75,13 +75,20 @@ inline int total_degree(const GiNaC::ex& expanded, const GiNaC::lst& vars) {
 }
 
 /// Multivariate factoring is costly and its cost is erratic (GiNaC: a^322*b + 1 takes
-/// minutes, (a+b+...+f)^6 with 924 terms more than 6 s, a^40 - b^40 more than 6 s): true for
-/// one symbol, or up to 8 symbols with total degree at most 24 and at most 400 terms.
+/// minutes, (a+b+...+f)^6 with 924 terms more than 6 s, a^40 - b^40 more than 6 s), and so is
+/// univariate factoring beyond the degree limit (96*x^300 - 50: 4.6 s, Hensel lifting; a
+/// parameter's power is not held to that limit): true for one symbol up to degree 200 (the
+/// default degree limit, 0.6 s at worst), or up to 8 symbols with total degree at most 24 and
+/// at most 400 terms.
 inline bool factoring_is_cheap(const GiNaC::ex& p) {
     GiNaC::exset syms;
     for (GiNaC::const_preorder_iterator it = p.preorder_begin(); it != p.preorder_end(); ++it)
         if (GiNaC::is_a<GiNaC::symbol>(*it)) syms.insert(*it);
-    if (syms.size() <= 1) return true;
+    if (syms.empty()) return true;
+    if (syms.size() == 1) {
+        const GiNaC::ex& x = *syms.begin();
+        return !p.is_polynomial(x) || GiNaC::expand(p).degree(x) <= 200;
+    }
     if (syms.size() > 8) return false;
     for (const auto& x : syms)
         if (!p.is_polynomial(x)) return false;

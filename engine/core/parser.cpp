@@ -310,7 +310,22 @@ private:
         return o.str();
     }
 
+    // How deeply powers with non-numeric exponents nest in e: a^b is 1, a^(b^c) 2.
+    static int exponent_tower(const ex& e) {
+        int below = 0;
+        for (size_t i = 0; i < e.nops(); ++i) below = std::max(below, exponent_tower(e.op(i)));
+        bool symbolic = is_a<GiNaC::power>(e) && !is_a<numeric>(e.op(1));
+        return below + (symbolic ? 1 : 0);
+    }
+
     void check_power(const ex& b, const ex& x, int column) {
+        // GiNaC's normal() (the divisor check, every rational simplification) takes time
+        // exponential in the height of a tower s^(-s^(-s^...)): 25 s at height 10. No
+        // course expression has more than two levels; beyond six is refused.
+        if (!is_a<numeric>(x) && std::max(exponent_tower(b), exponent_tower(x)) + 1 > max_exponent_tower)
+            throw unsupported_error("powers with symbolic exponents nested more than " +
+                                        std::to_string(max_exponent_tower) + " deep (a^(b^(c^...)))",
+                                    column);
         if (is_a<numeric>(x)) {
             const numeric& n = ex_to<numeric>(x);
             if (n.is_rational() && GiNaC::abs(n) > limits().exponent)

@@ -64,6 +64,10 @@ struct parse_options {
 constexpr int max_cancellation_checks = 64;
 constexpr long max_cancellation_operand = 4000;
 
+/// The highest tower of powers with symbolic exponents the parser reads (a^(b^c) is 2):
+/// GiNaC's normal() is exponential in it (exit 3 beyond).
+constexpr int max_exponent_tower = 6;
+
 struct parsed {
     GiNaC::ex value;
     std::vector<std::string> notes; ///< e.g. "0.6 read as 3/5"

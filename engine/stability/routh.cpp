@@ -16,6 +16,7 @@
 #include "core/transfer_function.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -35,6 +36,33 @@ const GiNaC::symbol& display_symbol(const std::string& name) {
     auto it = made.find(name);
     if (it == made.end()) it = made.emplace(name, GiNaC::symbol(name)).first;
     return it->second;
+}
+
+// The first sub-expression where a parameter enters non-rationally (a^b, sqrt(a), exp(a),
+// abs(a)), or nothing: commands that read G without the parser's rational_parameters check
+// (sserror, specs) reach the Routh engine too.
+std::optional<ex> non_rational_part(const ex& e) {
+    if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) ||
+        GiNaC::is_a<GiNaC::constant>(e))
+        return std::nullopt;
+    auto has_symbol = [](const ex& x) {
+        for (auto it = x.preorder_begin(); it != x.preorder_end(); ++it)
+            if (GiNaC::is_a<GiNaC::symbol>(*it)) return true;
+        return false;
+    };
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+        const ex &b = e.op(0), &x = e.op(1);
+        bool integer = GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer();
+        if (has_symbol(x) || (!integer && has_symbol(b))) return e;
+        return non_rational_part(b);
+    }
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+        for (size_t i = 0; i < e.nops(); ++i)
+            if (auto p = non_rational_part(e.op(i))) return p;
+        return std::nullopt;
+    }
+    if (has_symbol(e)) return e; // a function of a parameter
+    return std::nullopt;
 }
 
 bool has_imaginary(const ex& e) {
@@ -846,10 +874,15 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         p0 = core::poly(c);
     }
     if (p0.is_zero()) throw input_error("the zero polynomial has no Routh array");
-    for (const auto& c : p0.coeffs())
+    for (const auto& c : p0.coeffs()) {
         if (has_imaginary(c))
             throw unsupported_error("complex coefficient " + core::to_text(c) +
                                     ": the Routh array needs real coefficients");
+        if (auto bad = non_rational_part(c))
+            throw unsupported_error("the parameters enter " + core::to_text(*bad) +
+                                    " non-rationally; the Routh analysis takes degrees and gcds in "
+                                    "them (name it as a new parameter)");
+    }
     if (p0.degree() > max_degree)
         throw unsupported_error("degree " + std::to_string(p0.degree()) + " is over the limit of " +
                                 std::to_string(max_degree) + " for the Routh array");

@@ -41,7 +41,7 @@ bool rational_poly_walk(const ex& e, const std::vector<ex>& params) {
 ex leading_coefficient(const ex& f, const std::vector<ex>& params) {
     ex lc = GiNaC::expand(f);
     for (const auto& x : params)
-        if (lc.has(x)) lc = lc.lcoeff(x);
+        if (lc.has(x) && lc.is_polynomial(x)) lc = lc.lcoeff(x); // not for a^b or sqrt(a)
     return lc;
 }
 
@@ -95,7 +95,8 @@ std::vector<ex> parameter_factors(const ex& e, const std::vector<ex>& params,
     auto take = [&](const ex& g) {
         ex b = g;
         int m = 1;
-        if (GiNaC::is_a<GiNaC::power>(g) && GiNaC::is_a<numeric>(g.op(1))) {
+        if (GiNaC::is_a<GiNaC::power>(g) && GiNaC::is_a<numeric>(g.op(1)) &&
+            GiNaC::ex_to<numeric>(g.op(1)).is_pos_integer()) { // sqrt(a) is a factor of its own
             b = g.op(0);
             m = GiNaC::ex_to<numeric>(g.op(1)).to_int();
         }

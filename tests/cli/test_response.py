@@ -244,4 +244,14 @@ check(code == 0 and "actuating error E = R - H*C (course)" in out and "output er
 code, out, err = run("sserror", "K/(s*(s+2))", "--steps")
 check(code == 0 and "Type 1:  0  |  1/Kv  |  oo  <- this system" in out and "K > 0" in out, f"sserror table {out}")
 
+# regression (fuzz campaign 2026-12-22): a parameter entering non-rationally (a^b, sqrt(a))
+# reached the Routh engine through sserror, whose fallback no longer swallowed GiNaC's
+# "undefined degree" error: exit 1. The Routh engine refuses it (unsupported), and the
+# stability of the quadratic is decided from its coefficients: stable iff a^b > 0.
+for g, cond in (("1/(s^2+s*a^b+1)", "a^b > 0"), ("1/(s^2+s*sqrt(a)+1)", "sqrt(a) > 0")):
+    code, out, err = run("sserror", g)
+    check(code == 0 and cond in out, f"sserror {g}: exit {code} {err.strip()} {out[-300:]}")
+code, out, err = run("routh", "s^2+s*a^b+1")
+check(code == 3 and "parameters must enter rationally" in err, f"routh refuses a^b: {code} {err}")
+
 finish()

@@ -150,6 +150,10 @@ TEST_CASE("regression: factoring_is_cheap bounds total degree and terms, not per
     CHECK(sdomain::core::factoring_is_cheap(a * d - b * c + a * b * c * d));
     CHECK(sdomain::core::factoring_is_cheap(GiNaC::pow(a + b + c, 4)));
     CHECK(sdomain::core::factoring_is_cheap(GiNaC::pow(a, 100) + 1)); // one symbol
+    CHECK(sdomain::core::factoring_is_cheap(GiNaC::pow(a, 200) + a + 1)); // up to the degree limit
+    // fuzz campaign 2026-12-22: roots "s^53+96*Is^535-50" factored 96*Is^535 - 50 to decide a
+    // sign (seconds; a parameter's power is not held to the degree limit)
+    CHECK_FALSE(sdomain::core::factoring_is_cheap(96 * GiNaC::pow(a, 535) - 50));
 }
 
 namespace {
