@@ -102,10 +102,25 @@ inline bool factoring_is_cheap(const GiNaC::ex& p) {
 
 /// GiNaC::factor, or e itself when GiNaC cannot factor it (coefficients such as pi) or
 /// factoring would be too costly (see factoring_is_cheap).
+/// Each factor of a product expanded: GiNaC's factor() may return an irreducible factor
+/// unexpanded (C*(L*s^2 + R*s) + 1 or C*L*s^2 + C*R*s + 1, by its hash order, which varies
+/// from run to run); expanded, equal factorisations print alike.
+inline GiNaC::ex expand_each_factor(const GiNaC::ex& f) {
+    if (GiNaC::is_a<GiNaC::mul>(f)) {
+        GiNaC::exvector v;
+        for (const auto& x : f) v.push_back(expand_each_factor(x));
+        return GiNaC::mul(v);
+    }
+    if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)))
+        return GiNaC::pow(GiNaC::expand(f.op(0)), f.op(1));
+    return GiNaC::expand(f);
+}
+
 inline GiNaC::ex factor_or_self(const GiNaC::ex& e) {
     check_deadline();
     if (!factoring_is_cheap(e)) return e;
-    return over_rationals_or([&] { return GiNaC::factor(e); }, [&] { return e; });
+    return over_rationals_or([&] { return expand_each_factor(GiNaC::factor(e)); },
+                             [&] { return e; });
 }
 
 /// GiNaC::gcd, or 1 when GiNaC cannot compute it (coefficients such as pi).

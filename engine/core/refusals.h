@@ -54,14 +54,8 @@ auto defined_or(F&& f, G&& otherwise) -> decltype(f()) {
 template <class F, class G>
 auto rational_or(F&& f, G&& otherwise) -> decltype(f()) {
     try {
-        return f();
+        return defined_or(f, otherwise);
     } catch (const std::invalid_argument&) {
-        return otherwise();
-    } catch (const std::domain_error&) {
-        return otherwise();
-    } catch (const std::overflow_error&) {
-        return otherwise();
-    } catch (const cln::runtime_exception&) {
         return otherwise();
     }
 }
