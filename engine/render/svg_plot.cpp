@@ -582,10 +582,14 @@ std::string to_svg(const chart& c) {
     const std::string id = id_mark;
 
     std::ostringstream o;
-    if (!c.title.empty())
+    if (!c.title.empty()) {
+        // a long G(s) in the title is set smaller rather than cut off at the edges
+        double fs = 15, w = text_width(c.title, c.markup, fs), room = c.width - 16;
+        if (w > room) fs = std::max(7.0, fs * room / w);
         o << "<text class=\"title\" x=\"" << num(c.width / 2)
-          << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
-          << text_body(c.title, c.markup, 15) << "</text>\n";
+          << "\" y=\"24\" text-anchor=\"middle\" font-size=\"" << num(fs) << "\">"
+          << text_body(c.title, c.markup, fs) << "</text>\n";
+    }
 
     // grid and ticks
     auto xt = nice_ticks(f.xmin, f.xmax, 8), yt = nice_ticks(f.ymin, f.ymax, 6);

@@ -61,3 +61,25 @@ TEST_CASE("render: equal aspect keeps one unit the same length on both axes") {
     point o = to_pixel(c, {0, 0}), x1 = to_pixel(c, {1, 0}), y1 = to_pixel(c, {0, 1});
     CHECK(x1.x - o.x == doctest::Approx(o.y - y1.y));
 }
+
+// Regression (issue 14 review of the plots): a long G(s) in the title ran off both edges
+// (Step response of G(s) = 20*(s^2 + 5*s + 5)/(20*s^4 + ...)); it is set smaller to fit.
+TEST_CASE("render: a long title is set smaller to fit the width") {
+    chart c;
+    c.xmin = 0;
+    c.xmax = 1;
+    c.ymin = 0;
+    c.ymax = 1;
+    c.title = "Step response of G(s) = 20*(s^2 + 5*s + 5)/(20*s^4 + 33*s^3 + 100*s^2 + 130*s + 40)";
+    std::string s = to_svg(c);
+    size_t at = s.find("class=\"title\"");
+    REQUIRE(at != std::string::npos);
+    size_t fs = s.find("font-size=\"", at) + 11;
+    double size = std::stod(s.substr(fs, s.find('"', fs) - fs));
+    CHECK(size < 15);
+    CHECK(size >= 7);
+    c.title = "Step response";
+    s = to_svg(c);
+    at = s.find("class=\"title\"");
+    CHECK(s.find("font-size=\"15\"", at) == s.find("font-size=", at));
+}
