@@ -2,9 +2,12 @@
 #pragma once
 
 #include "core/deadline.h"
+#include "core/limits.h"
 #include "core/refusals.h"
 
 #include <ginac/ginac.h>
+
+#include <optional>
 
 #include <algorithm>
 #include <utility>
@@ -77,8 +80,8 @@ inline int total_degree(const GiNaC::ex& expanded, const GiNaC::lst& vars) {
 /// Multivariate factoring is costly and its cost is erratic (GiNaC: a^322*b + 1 takes
 /// minutes, (a+b+...+f)^6 with 924 terms more than 6 s, a^40 - b^40 more than 6 s), and so is
 /// univariate factoring beyond the degree limit (96*x^300 - 50: 4.6 s, Hensel lifting; a
-/// parameter's power is not held to that limit): true for one symbol up to degree 200 (the
-/// default degree limit, 0.6 s at worst), or up to 8 symbols with total degree at most 24 and
+/// parameter's power is not held to that limit): true for one symbol up to the degree limit
+/// (200 unless raised: 0.6 s at worst), or up to 8 symbols with total degree at most 24 and
 /// at most 400 terms.
 inline bool factoring_is_cheap(const GiNaC::ex& p) {
     GiNaC::exset syms;
@@ -87,7 +90,7 @@ inline bool factoring_is_cheap(const GiNaC::ex& p) {
     if (syms.empty()) return true;
     if (syms.size() == 1) {
         const GiNaC::ex& x = *syms.begin();
-        return !p.is_polynomial(x) || GiNaC::expand(p).degree(x) <= 200;
+        return !p.is_polynomial(x) || GiNaC::expand(p).degree(x) <= limits().degree;
     }
     if (syms.size() > 8) return false;
     for (const auto& x : syms)
@@ -116,10 +119,42 @@ inline GiNaC::ex expand_each_factor(const GiNaC::ex& f) {
     return GiNaC::expand(f);
 }
 
+/// The one symbol of e, if it has exactly one.
+inline std::optional<GiNaC::ex> single_symbol(const GiNaC::ex& e) {
+    std::optional<GiNaC::ex> x;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it)) {
+            if (x && !x->is_equal(*it)) return std::nullopt;
+            x = *it;
+        }
+    return x;
+}
+
+/// A univariate polynomial of high degree: its square-free decomposition (Yun, one gcd:
+/// cheap), each part factored where factoring is cheap. (s + 1)^250 is (s + 1)^250, not a
+/// degree-250 polynomial handed to a numeric root finder.
+inline GiNaC::ex factor_square_free_parts(const GiNaC::ex& e, const GiNaC::ex& x) {
+    GiNaC::ex q = GiNaC::sqrfree(GiNaC::expand(e), GiNaC::lst{x});
+    auto part = [](const GiNaC::ex& f) -> GiNaC::ex {
+        bool power = GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1));
+        GiNaC::ex b = power ? f.op(0) : f;
+        if (factoring_is_cheap(b)) b = GiNaC::factor(b);
+        return power ? GiNaC::pow(b, f.op(1)) : b;
+    };
+    if (!GiNaC::is_a<GiNaC::mul>(q)) return part(q);
+    GiNaC::exvector v;
+    for (const auto& f : q) v.push_back(part(f));
+    return GiNaC::mul(v);
+}
+
 inline GiNaC::ex factor_or_self(const GiNaC::ex& e) {
     check_deadline();
-    if (!factoring_is_cheap(e)) return e;
-    return over_rationals_or([&] { return expand_each_factor(GiNaC::factor(e)); },
+    if (factoring_is_cheap(e))
+        return over_rationals_or([&] { return expand_each_factor(GiNaC::factor(e)); },
+                                 [&] { return e; });
+    auto x = single_symbol(e);
+    if (!x || !e.is_polynomial(*x)) return e;
+    return over_rationals_or([&] { return expand_each_factor(factor_square_free_parts(e, *x)); },
                              [&] { return e; });
 }
 

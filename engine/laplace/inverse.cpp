@@ -470,7 +470,9 @@ std::optional<std::vector<branch_option>> find_branch(const std::vector<work_gro
                 throw unsupported_error(
                     "the factor " + core::to_text(f.expr(ctx.s())) + " of degree " +
                     std::to_string(f.degree()) +
-                    " has symbolic coefficients: its roots have no closed form");
+                    " has symbolic coefficients: partial fractions need its roots, and the "
+                    "inverse transform takes factors of degree 1 and 2 only when the "
+                    "coefficients are symbolic (give the parameters values, or factor it)");
         // The questions are asked in an order fixed by the printed factors, not by GiNaC's
         // term order (which follows the history of symbol creation), so that the cases read
         // the same in every run: a before b.

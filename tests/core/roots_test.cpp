@@ -154,6 +154,10 @@ TEST_CASE("regression: factoring_is_cheap bounds total degree and terms, not per
     // fuzz campaign 2026-12-22: roots "s^53+96*Is^535-50" factored 96*Is^535 - 50 to decide a
     // sign (seconds; a parameter's power is not held to the degree limit)
     CHECK_FALSE(sdomain::core::factoring_is_cheap(96 * GiNaC::pow(a, 535) - 50));
+    // ... but a high power keeps its structure: the square-free parts first ((s + 1)^250
+    // went to the numeric root finder as a degree-250 polynomial: 34 s, a CI timeout)
+    GiNaC::ex high = sdomain::core::factor_or_self(GiNaC::expand(GiNaC::pow(a + 1, 250) * (a - 2)));
+    CHECK(high.is_equal(GiNaC::pow(a + 1, 250) * (a - 2)));
 }
 
 namespace {
