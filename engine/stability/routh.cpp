@@ -1191,8 +1191,9 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
 
 namespace {
 
-// The exact roots of hidden modes kept beside the array, added to its counts.
-void add_known_roots(root_counts& c, const std::vector<core::hidden_mode>& modes,
+// The exact roots of hidden modes kept beside the array, added to its counts; false (the
+// counts then unknown) where the sign of a real part is not decided exactly.
+bool add_known_roots(root_counts& c, const std::vector<core::hidden_mode>& modes,
                      const core::context& ctx) {
     for (const auto& m : modes)
         for (const auto& rt : m.roots.roots) {
@@ -1200,11 +1201,13 @@ void add_known_roots(root_counts& c, const std::vector<core::hidden_mode>& modes
             core::sign re = core::sign_of(GiNaC::real_part(rt.value), ctx);
             if (re == core::sign::negative) c.lhp += k;
             else if (re == core::sign::positive) c.rhp += k;
-            else {
-                c.jw += k; // decided unstable with a real part neither < 0 nor > 0: zero
+            else if (re == core::sign::zero) {
+                c.jw += k;
                 if (rt.value.is_zero()) c.origin += k;
-            }
+            } else
+                return false;
         }
+    return true;
 }
 
 // A hidden mode unstable for every parameter value decides the verdict: never stable.
@@ -1261,7 +1264,7 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
     ex reduced_e = chi.to_expr(s);
     ex chi_e = hidden.is_equal(1) ? reduced_e : GiNaC::expand(reduced_e * hidden);
     routh_result r = analyze_routh(chi_e, ctx, opt);
-    if (r.roots) add_known_roots(*r.roots, beside, ctx);
+    if (r.roots && !add_known_roots(*r.roots, beside, ctx)) r.roots.reset();
     r.command = "stability";
     r.open_loop = GiNaC::normal(g * h);
     r.characteristic = chi_e;
