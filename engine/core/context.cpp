@@ -145,6 +145,27 @@ bounds context::bounds_of(const GiNaC::ex& param) const {
     return b;
 }
 
+std::optional<GiNaC::ex> irrational_parameter_part(const GiNaC::ex& e, const context& ctx) {
+    if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) ||
+        GiNaC::is_a<GiNaC::constant>(e))
+        return std::nullopt;
+    auto has_parameter = [&](const GiNaC::ex& x) { return !ctx.parameters_in(x).empty(); };
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+        const GiNaC::ex &b = e.op(0), &x = e.op(1);
+        bool integer =
+            GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer();
+        if (has_parameter(x) || (!integer && has_parameter(b))) return e;
+        return irrational_parameter_part(b, ctx);
+    }
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+        for (size_t i = 0; i < e.nops(); ++i)
+            if (auto p = irrational_parameter_part(e.op(i), ctx)) return p;
+        return std::nullopt;
+    }
+    if (has_parameter(e)) return e; // a function of a parameter
+    return std::nullopt;
+}
+
 bool natural_less(const std::string& a, const std::string& b) {
     size_t i = 0, j = 0;
     while (i < a.size() && j < b.size()) {

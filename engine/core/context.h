@@ -68,6 +68,12 @@ private:
     std::map<std::string, bounds> bounds_;
 };
 
+/// The first sub-expression where a parameter of ctx enters non-rationally -- a power with
+/// a parameter in its exponent, a non-integer power of an expression with a parameter, a
+/// function of a parameter (a^b, sqrt(a), exp(-b), abs(a)) -- or nothing. The Routh,
+/// partial-fraction and condition algorithms take degrees and gcds in the parameters.
+std::optional<GiNaC::ex> irrational_parameter_part(const GiNaC::ex& e, const context& ctx);
+
 /// Order names the way people count: K1 < K2 < K10, alphabetical otherwise.
 bool natural_less(const std::string& a, const std::string& b);
 

@@ -85,20 +85,6 @@ bool constant_factor(const ex& f, const ex& s) {
     return !f.has(s) && !rational_expr(f, s, false);
 }
 
-// The first subexpression free of s that is not rational and holds a parameter, if any
-// (exp(-b) in 1/(s + exp(-b))).
-std::optional<ex> irrational_parameter_part(const ex& e, const core::context& ctx) {
-    const ex& s = ctx.s();
-    if (!e.has(s) && !rational_expr(e, s, false)) {
-        if (!ctx.parameters_in(e).empty()) return e;
-        return std::nullopt;
-    }
-    if (is_a<numeric>(e) || is_a<GiNaC::symbol>(e)) return std::nullopt;
-    for (size_t i = 0; i < e.nops(); ++i)
-        if (auto x = irrational_parameter_part(e.op(i), ctx)) return x;
-    return std::nullopt;
-}
-
 // One term of a sum: its exp(a*s + b) factors give the delay -a, its constant factors the
 // constant c; the rest is returned.
 ex strip_exps(const ex& term, const ex& s, ex& a, ex& c) {
@@ -143,13 +129,8 @@ std::vector<work_group> split_groups(const ex& F, const core::context& ctx) {
     if (rational_expr(F, s, false)) {
         groups.push_back({0, F, {}});
     } else {
-        ex e = GiNaC::expand(F);
-        std::vector<ex> terms;
-        if (is_a<GiNaC::add>(e))
-            terms.assign(e.begin(), e.end());
-        else
-            terms.push_back(e);
-        for (const auto& term : terms) {
+        // the groups of several delays in the order the sum prints, not GiNaC's hash order
+        for (const auto& term : core::terms_in_print_order(GiNaC::expand(F))) {
             ex a = 0, c = 1;
             ex rest = strip_exps(term, s, a, c);
             ex T = GiNaC::normal(-a);
@@ -172,7 +153,7 @@ std::vector<work_group> split_groups(const ex& F, const core::context& ctx) {
         if (!rational_in_s(g.R, s))
             throw unsupported_error("F(s) is not a sum of rational functions of s times delays "
                                     "exp(-T*s) and constants");
-        if (auto bad = irrational_parameter_part(g.R, ctx))
+        if (auto bad = core::irrational_parameter_part(g.R, ctx))
             throw unsupported_error(core::to_text(*bad) +
                                     " enters F(s) other than as a constant factor; parameters "
                                     "must enter rationally (name it as a new parameter)");

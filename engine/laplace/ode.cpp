@@ -32,15 +32,13 @@ bool ident_char(char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
 }
 
-// Names written as functions of time: x', x(t), diff(x(t), ...); in order of appearance.
-std::vector<std::string> function_names(const std::string& text) {
-    std::vector<std::string> out;
-    auto add = [&](const std::string& n) {
-        if (core::context::is_reserved(n) || n == "diff" || n == "integral") return;
-        for (const auto& o : out)
-            if (o == n) return;
-        out.push_back(n);
-    };
+size_t skip_spaces(const std::string& text, size_t k) {
+    while (k < text.size() && text[k] == ' ') ++k;
+    return k;
+}
+
+// f(name, next) for each identifier of text, next the index of the first non-space after it.
+template <class F> void for_each_name(const std::string& text, F f) {
     for (size_t i = 0; i < text.size();) {
         if (!ident_start(text[i]) || (i > 0 && ident_char(text[i - 1]))) {
             ++i;
@@ -48,53 +46,46 @@ std::vector<std::string> function_names(const std::string& text) {
         }
         size_t j = i;
         while (j < text.size() && ident_char(text[j])) ++j;
-        std::string name = text.substr(i, j - i);
-        size_t k = j;
-        while (k < text.size() && text[k] == ' ') ++k;
-        if (k < text.size() && text[k] == '\'') add(name);
-        if (k < text.size() && text[k] == '(') {
-            size_t m = k + 1;
-            while (m < text.size() && text[m] == ' ') ++m;
-            if (m < text.size() && text[m] == 't') {
-                size_t q = m + 1;
-                while (q < text.size() && text[q] == ' ') ++q;
-                if (q < text.size() && text[q] == ')') add(name);
-            }
-        }
+        f(text.substr(i, j - i), skip_spaces(text, j));
         i = j;
     }
+}
+
+// n appended to the names found so far, once, unless reserved or diff/integral.
+void add_function_name(std::vector<std::string>& out, const std::string& n) {
+    if (core::context::is_reserved(n) || n == "diff" || n == "integral") return;
+    if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+}
+
+// Names written as functions of time: x', x(t), diff(x(t), ...); in order of appearance.
+std::vector<std::string> function_names(const std::string& text) {
+    std::vector<std::string> out;
+    for_each_name(text, [&](const std::string& name, size_t k) {
+        if (k < text.size() && text[k] == '\'') add_function_name(out, name);
+        if (k < text.size() && text[k] == '(') {
+            size_t m = skip_spaces(text, k + 1);
+            if (m < text.size() && text[m] == 't') {
+                size_t q = skip_spaces(text, m + 1);
+                if (q < text.size() && text[q] == ')') add_function_name(out, name);
+            }
+        }
+    });
     return out;
 }
 
 // Names written differentiated: x', x''(t), diff(x(t), t, n); in order of appearance.
 std::vector<std::string> differentiated_names(const std::string& text) {
     std::vector<std::string> out;
-    auto add = [&](const std::string& n) {
-        if (core::context::is_reserved(n) || n == "diff" || n == "integral") return;
-        if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
-    };
-    auto skip = [&](size_t k) {
-        while (k < text.size() && text[k] == ' ') ++k;
-        return k;
-    };
-    for (size_t i = 0; i < text.size();) {
-        if (!ident_start(text[i]) || (i > 0 && ident_char(text[i - 1]))) {
-            ++i;
-            continue;
-        }
-        size_t j = i;
-        while (j < text.size() && ident_char(text[j])) ++j;
-        std::string name = text.substr(i, j - i);
-        size_t k = skip(j);
-        if (k < text.size() && text[k] == '\'') add(name);
+    for_each_name(text, [&](const std::string& name, size_t k) {
+        if (k < text.size() && text[k] == '\'') add_function_name(out, name);
         if (name == "diff" && k < text.size() && text[k] == '(') {
-            size_t a = skip(k + 1), b = a;
+            size_t a = skip_spaces(text, k + 1), b = a;
             while (b < text.size() && ident_char(text[b])) ++b;
-            if (b > a && ident_start(text[a]) && skip(b) < text.size() && text[skip(b)] == '(')
-                add(text.substr(a, b - a));
+            size_t after = skip_spaces(text, b);
+            if (b > a && ident_start(text[a]) && after < text.size() && text[after] == '(')
+                add_function_name(out, text.substr(a, b - a));
         }
-        i = j;
-    }
+    });
     return out;
 }
 

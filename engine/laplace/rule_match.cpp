@@ -690,13 +690,7 @@ compiled_rules compile_rules(const rule_set& rules, core::context& ctx) {
             cr.pattern.push_back(co.term);
             out.identities.push_back(cr);
         } else if (rec.kind == rule_record::pair) {
-            ex e = GiNaC::expand(cr.time);
-            std::vector<ex> terms;
-            if (is_a<GiNaC::add>(e))
-                terms.assign(e.begin(), e.end());
-            else
-                terms.push_back(e);
-            for (const auto& term : terms) {
+            for (const auto& term : core::terms_in_print_order(GiNaC::expand(cr.time))) {
                 canon_outcome co = canon.run(term);
                 if (co.status != canon_outcome::ok)
                     throw input_error(

@@ -38,33 +38,6 @@ const GiNaC::symbol& display_symbol(const std::string& name) {
     return it->second;
 }
 
-// The first sub-expression where a parameter enters non-rationally (a^b, sqrt(a), exp(a),
-// abs(a)), or nothing: commands that read G without the parser's rational_parameters check
-// (sserror, specs) reach the Routh engine too.
-std::optional<ex> non_rational_part(const ex& e) {
-    if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e) ||
-        GiNaC::is_a<GiNaC::constant>(e))
-        return std::nullopt;
-    auto has_symbol = [](const ex& x) {
-        for (auto it = x.preorder_begin(); it != x.preorder_end(); ++it)
-            if (GiNaC::is_a<GiNaC::symbol>(*it)) return true;
-        return false;
-    };
-    if (GiNaC::is_a<GiNaC::power>(e)) {
-        const ex &b = e.op(0), &x = e.op(1);
-        bool integer = GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer();
-        if (has_symbol(x) || (!integer && has_symbol(b))) return e;
-        return non_rational_part(b);
-    }
-    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-        for (size_t i = 0; i < e.nops(); ++i)
-            if (auto p = non_rational_part(e.op(i))) return p;
-        return std::nullopt;
-    }
-    if (has_symbol(e)) return e; // a function of a parameter
-    return std::nullopt;
-}
-
 bool has_imaginary(const ex& e) {
     if (GiNaC::is_a<numeric>(e)) return !GiNaC::ex_to<numeric>(e).is_real();
     for (size_t i = 0; i < e.nops(); ++i)
@@ -878,7 +851,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         if (has_imaginary(c))
             throw unsupported_error("complex coefficient " + core::to_text(c) +
                                     ": the Routh array needs real coefficients");
-        if (auto bad = non_rational_part(c))
+        if (auto bad = core::irrational_parameter_part(c, ctx))
             throw unsupported_error("the parameters enter " + core::to_text(*bad) +
                                     " non-rationally; the Routh analysis takes degrees and gcds in "
                                     "them (name it as a new parameter)");
