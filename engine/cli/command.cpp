@@ -38,7 +38,8 @@ std::map<std::string, command_spec>& registry() {
 const std::vector<option_spec>& global_options() {
     static const std::vector<option_spec> g = {
         {"format", "FMT", "output format: text (default), json, latex, markdown (csv for sampled data)"},
-        {"steps", "", "include the derivation"},
+        {"steps", "", "include the derivation the way the course teaches it (--steps=proof adds the engine's certificates: Sturm chains, gcds, cell decompositions)"},
+        {"standalone", "", "with --format latex: a whole document that compiles with pdflatex (article, T1 fontenc, lmodern, amsmath, amssymb, longtable, geometry)"},
         {"assume", "COND", "an assumption such as K>0 or 0<zeta<1 (repeatable)", true},
         {"verify", "", "re-check the answer numerically and report it"},
         {"timeout", "SECONDS", "give up after this long (default 60; 0 = no limit), exit 3"},
@@ -185,8 +186,8 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
             if (!spec->metavar.empty() && !inline_value) {
                 if (i + 1 >= argv.size()) throw input_error("--" + name + " needs a value (" + spec->metavar + ")");
                 val = argv[++i];
-            } else if (spec->metavar.empty() && inline_value) {
-                throw input_error("--" + name + " takes no value");
+            } else if (spec->metavar.empty() && inline_value && !(name == "steps" && (val == "proof" || val == "course"))) {
+                throw input_error("--" + name + (name == "steps" ? " takes no value or =proof" : " takes no value"));
             }
             if (val == "-" && !spec->metavar.empty()) {
                 if (stdin_used) throw input_error("only one argument can be read from stdin");
@@ -195,7 +196,8 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
             }
             if (global) {
                 if (name == "format") inv.out.fmt = render::parse_format(val);
-                else if (name == "steps") inv.out.steps = true;
+                else if (name == "steps") inv.out.steps = true, inv.out.proof = inv.out.proof || val == "proof";
+                else if (name == "standalone") inv.out.standalone = true;
                 else if (name == "assume") inv.assumptions.push_back(val);
                 else if (name == "verify") inv.verify = inv.out.verify = true;
                 else if (name == "timeout") inv.timeout = parse_timeout(val);

@@ -13,6 +13,7 @@ target_sources(sdomain_engine PRIVATE
   parser.cpp
   poly.cpp
   print.cpp
+  prose.cpp
   qpoly.cpp
   radicals.cpp
   roots.cpp
@@ -38,6 +39,7 @@ sdomain_public_headers(
   parser.h
   poly.h
   print.h
+  prose.h
   qpoly.h
   radicals.h
   roots.h

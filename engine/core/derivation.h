@@ -16,6 +16,10 @@ struct math_piece {
     GiNaC::ex expr;
     std::string plain; ///< text form (when !is_expr)
     std::string latex; ///< LaTeX form (when !is_expr)
+    /// Words rather than notation (render::text_line): `plain` is prose (core/prose.h),
+    /// set as text where the writer can (a table cell that wraps), `latex` the \text{}
+    /// form for inside a formula.
+    bool words = false;
 };
 
 /// One displayed formula, e.g. b_1 = (a_1 a_2 - a_0 a_3)/a_1 = 3.
@@ -23,12 +27,12 @@ struct math_line {
     std::vector<math_piece> pieces;
 
     math_line& operator<<(const GiNaC::ex& e) {
-        pieces.push_back({true, e, {}, {}});
+        pieces.push_back({true, e, {}, {}, false});
         return *this;
     }
     /// Notation: `plain` in text, `latex` in LaTeX (defaults to plain).
     math_line& note(const std::string& plain, const std::string& latex = {}) {
-        pieces.push_back({false, 0, plain, latex.empty() ? plain : latex});
+        pieces.push_back({false, 0, plain, latex.empty() ? plain : latex, false});
         return *this;
     }
     math_line& eq() { return note(" = ", " = "); }
@@ -37,16 +41,24 @@ struct math_line {
 };
 
 struct step {
-    std::string title;
-    std::string text; ///< prose, plain text
+    std::string title; ///< prose (core/prose.h: inline math marked)
+    std::string text;  ///< prose
     std::vector<math_line> math;
+    /// What the engine did to be sure (a Sturm chain, gcd(p(s), p(-s)), a cell
+    /// decomposition, Euclid, Brent): shown with --steps=proof, not in the course's method.
+    bool proof = false;
 };
 
 struct derivation {
     std::vector<step> steps;
 
     step& add(std::string title, std::string text = {}) {
-        steps.push_back({std::move(title), std::move(text), {}});
+        steps.push_back({std::move(title), std::move(text), {}, false});
+        return steps.back();
+    }
+    /// A step of the engine's own certificate (--steps=proof).
+    step& add_proof(std::string title, std::string text = {}) {
+        steps.push_back({std::move(title), std::move(text), {}, true});
         return steps.back();
     }
     bool empty() const { return steps.empty(); }

@@ -38,7 +38,9 @@ std::string format_double(double x) {
 
 namespace {
 
-enum class style { text, latex };
+// text: the canonical form (I, read back by SymPy); display: the same for people to read
+// (the course's j for the imaginary unit, 2j); latex: typeset.
+enum class style { text, display, latex };
 
 // Precedence of the context a sub-expression is printed in: a term of a sum, a factor of a
 // product, the divisor after '/' (sums, products and signs need parentheses), the base of a
@@ -189,6 +191,7 @@ private:
     style st_;
     std::shared_ptr<print_memo> memo_;
     bool latex() const { return st_ == style::latex; }
+    const char* unit() const { return st_ == style::text ? "I" : "j"; }
 
     // The text form of e, as a sort key (memoised: keys are asked for again and again).
     const std::string& key_text(const ex& e) {
@@ -233,13 +236,13 @@ private:
             return;
         }
         numeric re = n.real(), im = n.imag();
-        const char* i_name = latex() ? "i" : "I";
+        const char* i_name = unit();
         auto imag_part = [&](const numeric& v, std::ostream& o) {
-            // v*I with v > 0
+            // v*I with v > 0 (2j in display and LaTeX, as engineers write it)
             if (v == 1) o << i_name;
             else {
                 print_real(v, o, in_product);
-                o << (latex() ? " " : "*") << i_name;
+                o << (st_ == style::text ? "*" : v.is_integer() ? "" : " ") << i_name;
             }
         };
         if (re.is_zero()) {
@@ -527,7 +530,7 @@ private:
             }
             if (has_i) {
                 sep();
-                os << "I";
+                os << unit();
             }
             for (const auto& f : numf) {
                 sep();
@@ -548,7 +551,7 @@ private:
         }
         if (has_i) {
             sep();
-            os << "I";
+            os << unit();
         }
         for (const auto& f : numf) {
             sep();
@@ -584,7 +587,7 @@ private:
             wrote = true;
         }
         if (has_i) {
-            top << (wrote ? " " : "") << "i";
+            top << (wrote ? " " : "") << "j";
             wrote = true;
         }
         bool lone = !den.empty() && numf.size() == 1 && !wrote;
@@ -849,6 +852,7 @@ private:
 } // namespace
 
 std::string to_text(const ex& e) { return printer(style::text).run(e); }
+std::string to_display(const ex& e) { return printer(style::display).run(e); }
 std::string to_latex(const ex& e) { return printer(style::latex).run(e); }
 std::vector<ex> terms_in_print_order(const ex& e) { return printer(style::text).terms_of(e); }
 std::string power_text(const ex& base, const ex& expo) { return printer(style::text).run_power(base, expo); }

@@ -19,6 +19,9 @@ namespace sdomain::core {
 std::string latex_text_escape(const std::string& t);
 
 std::string to_text(const GiNaC::ex& e);
+/// to_text for people to read (text reports, derivations): the imaginary unit is the
+/// course's j (-1 + 2j, j*sqrt(3)); sdomain's parser reads it back, SymPy does not.
+std::string to_display(const GiNaC::ex& e);
 std::string to_latex(const GiNaC::ex& e);
 
 /// The terms of a sum in the order to_text prints them (a non-sum is its one term): for

@@ -188,8 +188,8 @@ std::string render_blocks(const blocks_result& r, const options& opt) {
             j["mason"] = mt;
         }
         put_verification(j, r.check, opt.verify);
-        j["notes"] = r.notes;
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
 

@@ -1,6 +1,7 @@
 #include "render/json_support.h"
 
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/refusals.h"
 #include "render/report.h"
 
@@ -29,21 +30,46 @@ json number_value(const GiNaC::ex& e) {
     return d;
 }
 
-json steps_json(const core::derivation& d) {
-    json a = json::array();
-    for (const auto& st : d.steps) {
-        json s;
-        s["title"] = st.title;
-        s["text"] = st.text;
-        json m = json::array(), ml = json::array();
-        for (const auto& line : st.math) {
-            m.push_back(to_plain(line));
-            ml.push_back(to_latex(line));
-        }
-        s["math"] = m;
-        s["math_latex"] = ml;
-        a.push_back(s);
+namespace {
+
+json step_json(const core::step& st) {
+    json s;
+    s["title"] = core::prose_text(st.title);
+    s["text"] = core::prose_text(st.text);
+    json m = json::array(), ml = json::array();
+    for (const auto& line : st.math) {
+        m.push_back(to_plain(line));
+        ml.push_back(to_latex(line));
     }
+    s["math"] = m;
+    s["math_latex"] = ml;
+    return s;
+}
+
+// Every string of a JSON value with its prose marks resolved to plain text: no mark can
+// leave the engine in a field that a writer forgot.
+void resolve_prose(json& j) {
+    if (j.is_string()) {
+        const std::string& s = j.get_ref<const std::string&>();
+        if (core::has_math(s)) j = core::prose_text(s);
+    } else if (j.is_structured()) {
+        for (auto& v : j) resolve_prose(v);
+    }
+}
+
+} // namespace
+
+void put_steps(json& obj, const core::derivation& d, const options& opt) {
+    if (!opt.steps) return;
+    json course = json::array(), proof = json::array();
+    for (const auto& st : d.steps) (st.proof ? proof : course).push_back(step_json(st));
+    obj["steps"] = course;
+    if (opt.proof) obj["proof_steps"] = proof;
+}
+
+json prose_list(const std::vector<std::string>& v) {
+    json a = json::array();
+    for (const auto& s : v) a.push_back(core::prose_text(s));
     return a;
 }
 
@@ -60,7 +86,11 @@ bool compact_json = false;
 
 void set_compact_json(bool on) { compact_json = on; }
 
-std::string dump(const json& j) { return (compact_json ? j.dump() : j.dump(2)) + "\n"; }
+std::string dump(const json& j) {
+    json out = j;
+    resolve_prose(out);
+    return (compact_json ? out.dump() : out.dump(2)) + "\n";
+}
 
 json hidden_modes_json(const std::vector<core::hidden_mode>& modes) {
     json list = json::array();

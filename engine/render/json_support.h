@@ -6,6 +6,7 @@
 #include "core/derivation.h"
 #include "core/transfer_function.h"
 #include "core/verification.h"
+#include "render/options.h"
 
 #include <ginac/ginac.h>
 #include <nlohmann/json.hpp>
@@ -23,7 +24,11 @@ void put_expr(json& obj, const std::string& key, const GiNaC::ex& e);
 json expr_list(const std::vector<GiNaC::ex>& v);
 /// A float for `*_value` fields (null when not a finite real number).
 json number_value(const GiNaC::ex& e);
-json steps_json(const core::derivation& d);
+/// obj["steps"] (the course's steps) and, with --steps=proof, obj["proof_steps"] (the
+/// engine's certificates), when steps were asked for.
+void put_steps(json& obj, const core::derivation& d, const options& opt);
+/// Prose strings (notes) as plain text, their inline math as written.
+json prose_list(const std::vector<std::string>& v);
 /// `verified` (true/false, null when nothing could be checked) and `verify_max_error`,
 /// only when a check was requested.
 void put_verification(json& obj, const core::verification& v, bool requested);

@@ -221,8 +221,8 @@ std::string render_ilaplace(const inverse_result& r, const options& opt) {
         }
         j["cases"] = cases_json(r, td);
         put_verification(j, r.check, opt.verify);
-        j["notes"] = r.notes;
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
     report rep;
@@ -257,8 +257,8 @@ std::string render_parfrac(const inverse_result& r, const options& opt) {
         }
         j["cases"] = cases_json(r, td);
         put_verification(j, r.check, opt.verify);
-        j["notes"] = r.notes;
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
     report rep;
@@ -315,9 +315,9 @@ std::string render_laplace(const laplace::forward_result& r, const options& opt)
             cs.push_back(o);
         }
         j["cases"] = cs;
-        j["notes"] = r.notes;
+        j["notes"] = prose_list(r.notes);
         put_verification(j, r.check, opt.verify);
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
     report rep;
@@ -415,8 +415,8 @@ std::string render_ode(const laplace::ode_result& r, const std::string& equation
         }
         j["cases"] = cs;
         put_verification(j, r.check, opt.verify);
-        j["notes"] = r.notes;
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
     report rep;

@@ -287,8 +287,8 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
             j["at"] = o;
         }
         put_verification(j, r.check, opt.verify);
-        j["notes"] = r.notes;
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
 

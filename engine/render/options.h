@@ -9,7 +9,9 @@ enum class format { text, json, latex, markdown, csv };
 
 struct options {
     format fmt = format::text;
-    bool steps = false;  ///< include the derivation
+    bool steps = false;  ///< include the derivation (the course's method)
+    bool proof = false;  ///< --steps=proof: also the engine's certificates (step::proof)
+    bool standalone = false; ///< --standalone: LaTeX as a whole document
     bool verify = false; ///< show the outcome of the --verify self-check
 };
 

@@ -49,6 +49,11 @@ struct report {
 /// Text, Markdown or LaTeX (format::json and csv are written by each result itself).
 std::string write(const report& r, const options& opt);
 
+/// The preamble of --standalone LaTeX, which the fragments (without --standalone) also
+/// need: article, T1 fontenc and lmodern (< and > as glyphs), amsmath and amssymb, array
+/// and longtable (tables that wrap and break across pages), geometry (A4, 2 cm margins).
+const char* latex_preamble();
+
 /// A math line printed in one style.
 std::string to_plain(const math_line& m);
 std::string to_latex(const math_line& m);
@@ -60,7 +65,8 @@ field verification_field(const core::verification& v);
 /// ...); the notes say where each was cancelled.
 field hidden_modes_field(const std::vector<core::hidden_mode>& modes);
 
-/// Shorthands for fields.
+/// Shorthands for fields. A text_line is words (prose, core/prose.h): set as text in
+/// table cells, as \text{} inside a formula.
 math_line expr_line(const GiNaC::ex& e);
 math_line text_line(const std::string& plain, const std::string& latex = {});
 

@@ -238,8 +238,8 @@ std::string render_response(const response::response_result& r, const options& o
         j["identification"] = identification_json(r.id);
         if (samples) j["samples"] = {{"t", samples->t}, {"c", samples->c}, {"e", samples->e}};
         put_verification(j, r.check, opt.verify);
-        j["notes"] = r.notes;
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
     report rep;
@@ -442,8 +442,8 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
         }
         j["dominant_poles"] = r.dominant.available ? expr_list(r.dominant.poles) : json(nullptr);
         put_verification(j, r.check, opt.verify);
-        j["notes"] = r.notes;
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
     report rep;
@@ -646,9 +646,9 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
         if (!r.stability_reason.empty()) j["stability_note"] = r.stability_reason;
         j["unstable_poles"] = expr_list(r.rhp);
         j["axis_poles"] = expr_list(r.jw);
-        j["notes"] = r.notes;
+        j["notes"] = prose_list(r.notes);
         put_verification(j, r.check, opt.verify);
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
     report rep;

@@ -169,8 +169,8 @@ std::string render_tf(const core::tf_result& r, const options& opt) {
         if (!g.cancelled.is_equal(1)) j[g.reduced ? "cancelled" : "common_factor"] = text(g.cancelled);
         put_verification(j, r.check, opt.verify);
         j["hidden_modes"] = hidden_modes_json(r.hidden_modes);
-        j["notes"] = r.notes;
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
 
@@ -219,8 +219,8 @@ std::string render_roots(const core::roots_result& r, const options& opt) {
         j["exact"] = r.roots.exact;
         j["complete"] = r.roots.complete;
         put_verification(j, r.check, opt.verify);
-        j["notes"] = r.notes;
-        if (opt.steps) j["steps"] = steps_json(r.steps);
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
         return dump(j);
     }
     report rep;

@@ -242,7 +242,7 @@ for f, rule in [("sin(t)^2", "power reduction of the sine"), ("cos(w*t)^2", "pow
 code, out, err = run("laplace", "sin(t)*sin(3*t)", "--steps")
 check("sin(3*t)*sin(t) = 1/2*cos(2*t) - 1/2*cos(4*t)" in out, f"the identity's instance in --steps: {out}")
 code, out, err = run("laplace", "sin(t)^2", "--format", "latex", "--steps")
-check(r"\sin^{2} x = \frac{1 - \cos 2x}{2}" in out, "the identity in LaTeX")
+check(r"\sin^{2} x &= \frac{1 - \cos 2x}{2}" in out, "the identity in LaTeX")
 
 # a factor free of s is a constant: the round trip of exp(-a*t - b)
 j = run_json("laplace", "exp(-a*t-b)")
@@ -320,7 +320,7 @@ check(sp.simplify(sym_abstract(j["transform"]) - GC(S) / (S**2 + 3 * S + 2)) == 
 j = run_json("ode", "y'' + 3*y' + 2*y = g(t)", "--ic", "y(0)=1", "--ic", "y'(0)=2")
 check(sp.simplify(sym_abstract(j["transform"]) - (S + 5 + GC(S)) / (S**2 + 3 * S + 2)) == 0, f"Y(s) with ICs = {j['transform']}")
 code, out, err = run("ode", "y'' + 3*y' + 2*y = g(t)", "--format", "latex")
-check(r"Y(s) = \frac{G\left(s\right)}{s^{2} + 3 s + 2}" in out, f"ode LaTeX: {out}")
+check(r"Y(s) &= \frac{G\left(s\right)}{s^{2} + 3 s + 2}" in out, f"ode LaTeX: {out}")
 
 # --- parfrac --------------------------------------------------------------------------------
 j = run_json("parfrac", "(s^2+2*s+3)/(s+1)^3")

@@ -72,7 +72,7 @@ except ImportError:
 
 # --- formats, steps, stdin ----------------------------------------------------------------
 code, out, _ = run("routh", "s^3+2*s^2+s+2", "--format", "latex")
-check(code == 0 and "\\begin{array}" in out and "\\epsilon" in out, "latex table")
+check(code == 0 and "\\begin{longtable}" in out and "\\epsilon" in out, "latex table")
 code, out, _ = run("routh", "s^3+2*s^2+s+2", "--format", "markdown")
 check(code == 0 and out.startswith("## Routh array") and "$\\epsilon$" in out, "markdown table")
 j = run_json("routh", "s^3+3*s^2+2*s+K", "--steps")

@@ -110,7 +110,7 @@ TEST_CASE("core: nested powers print with the base of a power parenthesised") {
         {GiNaC::pow(-b, half(1, 3)), "(-b)^(1/3)", "\\left(-b\\right)^{\\frac{1}{3}}"},
         {GiNaC::pow(half(1, 2), t), "(1/2)^t", "\\left(\\frac{1}{2}\\right)^{t}"},
         {GiNaC::pow(half(-1, 2), half(1, 3)), "(-1/2)^(1/3)", "\\left(-\\frac{1}{2}\\right)^{\\frac{1}{3}}"},
-        {GiNaC::pow(2 * GiNaC::I, t), "(2*I)^t", "\\left(2 i\\right)^{t}"},
+        {GiNaC::pow(2 * GiNaC::I, t), "(2*I)^t", "\\left(2j\\right)^{t}"},
         // e^{a} as a base, exponents that are not atoms
         {GiNaC::pow(GiNaC::exp(a), b), "exp(a)^b", "\\left(e^{a}\\right)^{b}"},
         {GiNaC::pow(b, half(3, 2)), "b^(3/2)", "b^{\\frac{3}{2}}"},

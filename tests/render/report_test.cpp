@@ -1,5 +1,6 @@
 #include "core/context.h"
 #include "core/parser.h"
+#include "core/prose.h"
 #include "core/transfer_function.h"
 #include "render/report.h"
 #include "render/tf_render.h"
@@ -22,11 +23,13 @@ render::report sample(const core::context& ctx, core::derivation& d) {
     t.header = {"a", "b"};
     t.rows.push_back({render::expr_line(s), render::expr_line(ex(GiNaC::numeric(1, 2)))});
     r.add_table(t);
-    r.notes = {"a note"};
-    auto& st = d.add("First", "Prose.");
+    r.notes = {"a note: " + core::math("K < 0", "K < 0") + " & 5% -- a*b"};
+    auto& st = d.add("First at " + core::math(GiNaC::pow(s, 3)), "Prose with " + core::math_name("zeta") + ".");
     core::math_line m;
     m.note("x", "x").eq() << ex(3);
     st.math.push_back(m);
+    auto& pr = d.add_proof("Sturm chain", "A certificate.");
+    pr.math.push_back(m);
     r.steps = &d;
     return r;
 }
@@ -43,21 +46,25 @@ TEST_CASE("render: text writer (golden)") {
                        "  G(s) = (s + 1)/(s^2 + 2)\n"
                        "\n"
                        "order  2\n"
-                       "poles  I*sqrt(2)\n"
+                       "poles  j*sqrt(2)\n"
                        "\n"
                        "  a  b\n"
                        "  ------\n"
                        "  s  1/2\n"
                        "\n"
                        "Notes\n"
-                       "  - a note\n"
+                       "  - a note: K < 0 & 5% -- a*b\n"
                        "\n"
                        "Derivation\n"
                        "----------\n"
-                       "1. First\n"
-                       "   Prose.\n"
+                       "1. First at s^3\n"
+                       "   Prose with zeta.\n"
                        "     x = 3\n";
     CHECK(render::write(r, o) == want);
+    o.proof = true; // --steps=proof adds the engine's certificate, marked as a check
+    CHECK(render::write(r, o) == want + "2. [check] Sturm chain\n"
+                                        "   A certificate.\n"
+                                        "     x = 3\n");
 }
 
 TEST_CASE("render: markdown writer (golden)") {
@@ -71,7 +78,7 @@ TEST_CASE("render: markdown writer (golden)") {
                        "$$G(s) = \\frac{s + 1}{s^{2} + 2}$$\n"
                        "\n"
                        "- **order:** $2$\n"
-                       "- **poles:** $i \\sqrt{2}$\n"
+                       "- **poles:** $j \\sqrt{2}$\n"
                        "\n"
                        "| a | b |\n"
                        "| --- | --- |\n"
@@ -79,8 +86,13 @@ TEST_CASE("render: markdown writer (golden)") {
                        "\n"
                        "**Notes**\n"
                        "\n"
-                       "- a note\n";
+                       "- a note: $K < 0$ & 5% -- a\\*b\n";
     CHECK(render::write(r, o) == want);
+    o.steps = true;
+    CHECK(render::write(r, o) == want + "\n### Derivation\n"
+                                        "\n"
+                                        "1. **First at $s^{3}$** Prose with $\\zeta$.\n"
+                                        "   $$x = 3$$\n");
 }
 
 TEST_CASE("render: LaTeX writer (golden)") {
@@ -92,30 +104,49 @@ TEST_CASE("render: LaTeX writer (golden)") {
     o.steps = true;
     std::string want = "\\subsection*{Sample}\n"
                        "\\begin{align*}\n"
-                       "  G(s) = \\frac{s + 1}{s^{2} + 2}\n"
+                       "  G(s) &= \\frac{s + 1}{s^{2} + 2}\n"
                        "\\end{align*}\n"
-                       "\\begin{tabular}{ll}\n"
+                       "\\begin{longtable}{@{}>{\\raggedright\\arraybackslash}p{0.3\\linewidth}>{\\raggedright\\arraybackslash}p{0.66\\linewidth}@{}}\n"
                        "  order & $2$ \\\\\n"
-                       "  poles & $i \\sqrt{2}$ \\\\\n"
-                       "\\end{tabular}\n"
+                       "  poles & $j \\sqrt{2}$ \\\\\n"
+                       "\\end{longtable}\n"
                        "\n"
-                       "\\[\n"
-                       "\\begin{array}{ll}\n"
-                       "  \\text{a} & \\text{b} \\\\ \\hline\n"
-                       "  s & \\frac{1}{2} \\\\\n"
-                       "\\end{array}\n"
-                       "\\]\n"
+                       "\\begin{longtable}{@{}ll@{}}\n"
+                       "  \\textbf{a} & \\textbf{b} \\\\ \\hline\n"
+                       "  $s$ & $\\frac{1}{2}$ \\\\\n"
+                       "\\end{longtable}\n"
+                       "\n"
                        "\\begin{itemize}\n"
-                       "  \\item a note\n"
+                       "  \\item a note: $K < 0$ \\& 5\\% -{}- a*b\n"
                        "\\end{itemize}\n"
                        "\\paragraph{Derivation}\n"
                        "\\begin{enumerate}\n"
-                       "  \\item \\textbf{First} Prose.\n"
+                       "  \\item \\textbf{First at $s^{3}$} Prose with $\\zeta$.\n"
                        "  \\begin{align*}\n"
-                       "    x = 3\n"
+                       "    x &= 3\n"
                        "  \\end{align*}\n"
                        "\\end{enumerate}\n";
     CHECK(render::write(r, o) == want);
+    o.standalone = true; // a whole document: the preamble, then the same body
+    CHECK(render::write(r, o) == std::string(render::latex_preamble()) + "\\begin{document}\n" + want + "\\end{document}\n");
+}
+
+TEST_CASE("render: a long chain of equalities is aligned on = and broken where it would run off the page") {
+    core::context ctx;
+    const ex& s = ctx.s();
+    render::report r;
+    ex big = 0;
+    for (int k = 0; k < 30; ++k) big += GiNaC::pow(s, k) * (k + 1);
+    core::math_line m;
+    m.note("F(s)", "F(s)").eq() << big;
+    m.eq() << ex(7);
+    r.display({m});
+    render::options o;
+    o.fmt = render::format::latex;
+    std::string out = render::write(r, o);
+    CHECK(out.find("F(s) &= 30 s^{29}") != std::string::npos);
+    CHECK(out.find("\\\\\n  &\\quad + ") != std::string::npos); // a sum broken between terms
+    CHECK(out.find("&= 7") != std::string::npos);               // the next = on its own row
 }
 
 TEST_CASE("render: tf JSON fields") {
