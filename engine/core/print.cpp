@@ -84,6 +84,28 @@ int symbol_count(const ex& e) {
     return n;
 }
 
+// The one symbol of a sum in which every term is a number times an integer power of it
+// (K^2 - 4*K + 4), if the sum is such a polynomial.
+std::optional<ex> sole_parameter_of_polynomial(const ex& e) {
+    std::optional<ex> sym;
+    for (const auto& term : e) {
+        ex rest = term;
+        if (is_a<GiNaC::mul>(term)) {
+            rest = 1;
+            for (const auto& f : term)
+                if (!is_a<numeric>(f)) rest *= f;
+        }
+        if (is_a<numeric>(rest)) continue;
+        ex b = is_a<GiNaC::power>(rest) ? rest.op(0) : rest;
+        if (is_a<GiNaC::power>(rest) && !(is_a<numeric>(rest.op(1)) && ex_to<numeric>(rest.op(1)).is_pos_integer()))
+            return std::nullopt;
+        if (!is_a<GiNaC::symbol>(b)) return std::nullopt;
+        if (sym && !sym->is_equal(b)) return std::nullopt;
+        sym = b;
+    }
+    return sym;
+}
+
 bool has_imaginary(const ex& e) {
     if (is_a<numeric>(e)) return !ex_to<numeric>(e).is_real();
     for (size_t i = 0; i < e.nops(); ++i)
@@ -268,6 +290,9 @@ private:
         check_deadline(); // printing a huge result can take long
         std::vector<ex> terms(e.begin(), e.end());
         const std::optional<ex> s = find_symbol(e, "s"), t = find_symbol(e, "t");
+        // a polynomial in one parameter and numbers only (no s, no t) is written in
+        // descending powers of it too: K^2 - 4*K + 4
+        const std::optional<ex> p = (s || t) ? std::nullopt : sole_parameter_of_polynomial(e);
         struct key {
             int sdeg, tdeg, number, nsym, imag, delta;
             double rate;
@@ -276,7 +301,7 @@ private:
         std::vector<std::pair<key, ex>> keyed;
         for (const auto& term : terms) {
             key k;
-            k.sdeg = term_degree(term, s);
+            k.sdeg = p ? term_degree(term, p) : term_degree(term, s);
             k.tdeg = term_degree(term, t);
             k.number = is_a<numeric>(term) ? 1 : 0;
             k.nsym = symbol_count(term);
@@ -294,6 +319,14 @@ private:
         // sums list it first (1 - exp(-t)).
         bool numbers_last = false;
         for (const auto& kv : keyed) numbers_last = numbers_last || kv.first.sdeg != 0 || kv.first.tdeg != 0;
+        // A negative constant does not lead a sum that has a positive term in a parameter:
+        // zeta^2 - 1 and K - 1, as the course writes them, not -1 + zeta^2 (but -1 + sqrt(3)/3).
+        bool negative_number = false, positive_other = false;
+        for (const auto& kv : keyed) {
+            if (kv.first.number) negative_number = negative_number || negative_term(kv.second);
+            else positive_other = positive_other || (kv.first.nsym > 0 && !negative_term(kv.second));
+        }
+        if (negative_number && positive_other) numbers_last = true;
         std::stable_sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
             const key &x = a.first, &y = b.first;
             if (x.sdeg != y.sdeg) return x.sdeg > y.sdeg;
@@ -305,6 +338,11 @@ private:
             if (x.nsym != y.nsym) return x.nsym < y.nsym;
             return natural_less(x.text, y.text);
         });
+        // 1 - zeta^2, 4 - K: a positive constant leads a one-parameter polynomial whose
+        // highest term is negative
+        if (p && keyed.size() > 1 && keyed.back().first.number && !negative_term(keyed.back().second) &&
+            negative_term(keyed.front().second))
+            std::rotate(keyed.begin(), keyed.end() - 1, keyed.end());
         std::vector<ex> out;
         for (auto& kv : keyed) out.push_back(kv.second);
         return memo_->terms.emplace(e, std::move(out)).first->second;
@@ -324,8 +362,13 @@ private:
     }
 
     // Does the sum read with a minus sign first (its first term in print order negative)?
+    // Does the sum read with a minus sign first? Judged on its first term that is not a
+    // plain number (the number is placed by its sign: zeta^2 - 1 but 1 - zeta^2), so that
+    // a sum and its negation never both count as leading positive.
     bool leads_negative(const ex& sum) {
         const auto& terms = ordered_terms(sum);
+        for (const auto& term : terms)
+            if (!is_a<numeric>(term)) return negative_term(term);
         return !terms.empty() && negative_term(terms.front());
     }
 
@@ -389,24 +432,66 @@ private:
     }
 
     // --- products ------------------------------------------------------------------
-    static int factor_rank(const ex& f) {
+    // The symbol a factor is a power (or |.|) of, if any.
+    static std::optional<ex> factor_symbol(const ex& f) {
         ex b = is_a<GiNaC::power>(f) ? f.op(0) : f;
         if (is_function(b, "abs")) b = b.op(0); // |K| sits where K would
-        if (is_a<numeric>(b) || is_a<GiNaC::constant>(b)) return 0; // sqrt(2), pi
-        if (is_a<GiNaC::symbol>(b)) return 1;
-        if (is_a<GiNaC::add>(b)) return 2;
-        if (is_function(b, "exp")) return 3;
-        return 4;
+        if (is_a<GiNaC::symbol>(b)) return b;
+        return std::nullopt;
     }
+
+    // Numbers first, then the parameters, then the variable s or t, then sums, exponentials
+    // and the rest: 2 zeta wn s, K (s + 1), L C s^2 -- the course's coefficient before the
+    // power of s.
+    static int factor_rank(const ex& f) {
+        ex b = is_a<GiNaC::power>(f) ? f.op(0) : f;
+        if (is_function(b, "abs")) b = b.op(0);
+        if (is_a<numeric>(b) || is_a<GiNaC::constant>(b)) return 0; // sqrt(2), pi
+        if (is_a<GiNaC::symbol>(b)) {
+            const std::string& n = ex_to<GiNaC::symbol>(b).get_name();
+            return n == "s" || n == "t" ? 2 : 1;
+        }
+        if (is_a<GiNaC::add>(b)) return 3;
+        if (is_function(b, "exp")) return 4;
+        return 5;
+    }
+
+    // Among parameters: zeta before the frequencies (2 zeta wn), then the others in the
+    // order the user wrote them (L C s^2 + R C s + 1 for 1/(L s + R + 1/(C s))): the
+    // parser creates parameters on first use, and GiNaC orders symbols by creation.
+    static int parameter_group(const ex& sym) {
+        const std::string& n = ex_to<GiNaC::symbol>(sym).get_name();
+        if (n == "zeta") return 0;
+        if (n == "wn" || n == "wd" || n == "w" || n == "omega" || n.rfind("omega_", 0) == 0) return 1;
+        return 2;
+    }
+
+    static bool parameter_before(const ex& a, const ex& b) {
+        int ga = parameter_group(a), gb = parameter_group(b);
+        if (ga != gb) return ga < gb;
+        if (ga == 1) return natural_less(ex_to<GiNaC::symbol>(a).get_name(), ex_to<GiNaC::symbol>(b).get_name());
+        int ra = parameter_creation_rank(a), rb = parameter_creation_rank(b);
+        if (ra >= 0 && rb >= 0) return ra < rb;
+        if ((ra >= 0) != (rb >= 0)) return ra >= 0;
+        return natural_less(ex_to<GiNaC::symbol>(a).get_name(), ex_to<GiNaC::symbol>(b).get_name());
+    }
+
+    struct factor_key {
+        int rank;
+        std::optional<ex> sym;
+        std::string text;
+    };
 
     std::vector<ex> ordered_factors(std::vector<ex> fs) {
         if (fs.size() < 2) return fs;
         // one key per factor (printing is the expensive part)
-        std::vector<std::pair<std::pair<int, std::string>, ex>> keyed;
-        for (const auto& f : fs) keyed.push_back({{factor_rank(f), key_text(f)}, f});
+        std::vector<std::pair<factor_key, ex>> keyed;
+        for (const auto& f : fs) keyed.push_back({{factor_rank(f), factor_symbol(f), key_text(f)}, f});
         std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
-            if (a.first.first != b.first.first) return a.first.first < b.first.first;
-            return natural_less(a.first.second, b.first.second);
+            const factor_key &x = a.first, &y = b.first;
+            if (x.rank != y.rank) return x.rank < y.rank;
+            if (x.rank == 1 && x.sym && y.sym && !x.sym->is_equal(*y.sym)) return parameter_before(*x.sym, *y.sym);
+            return natural_less(x.text, y.text);
         });
         for (size_t i = 0; i < fs.size(); ++i) fs[i] = keyed[i].second;
         return fs;

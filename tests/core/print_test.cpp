@@ -36,6 +36,22 @@ TEST_CASE("core: text printer, textbook order") {
     CHECK(round("1/sqrt(1-zeta^2)") == "1/sqrt(1 - zeta^2)");
 }
 
+// Review defect 9: the course writes coefficients before the power of s and its parameters
+// in the order it introduces them.
+TEST_CASE("core: the course's factor and term order (teaching review, defect 9)") {
+    CHECK(round("2*s*wn*zeta") == "2*zeta*wn*s");                       // 2 zeta wn s
+    CHECK(round("C*L*s^2 + C*R*s + 1") == "C*L*s^2 + C*R*s + 1");       // written C first
+    CHECK(round("sqrt(zeta^2-1)") == "sqrt(zeta^2 - 1)");               // not sqrt(-1 + zeta^2)
+    CHECK(round("sqrt(1-zeta^2)") == "sqrt(1 - zeta^2)");
+    CHECK(round("K^2-4*K+4 + K^0") == "K^2 - 4*K + 5");                 // descending powers of K
+    CHECK(round("-1 + K") == "K - 1");
+    CHECK(round("1 - exp(-t)") == "1 - exp(-t)");
+    // a sum and its negation print alike up to the sign in front (GiNaC may hold either)
+    core::context ctx;
+    ex k = core::parse("(K^4 - 8*K^3 + 24*K^2 - 32*K + 15)*s", ctx).value;
+    CHECK(core::to_text(k) == core::to_text(-(-k)));
+}
+
 TEST_CASE("core: text form reads back to the same expression") {
     const char* cases[] = {"(s+3)/((s+1)*(s+2))", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "-3/10*exp(-t)*sin(2*t)",
                            "exp(-a*t)*(cos(w*t) - 2*sin(w*t))", "(1+2*I)*x", "-(s+1)^(-2)",

@@ -76,7 +76,7 @@ TEST_CASE("core: symbolic roots use the assumptions") {
     add_assumption(ctx, "0<zeta<1");
     add_assumption(ctx, "wn>0");
     auto r = find_roots(poly::from_expr(e, ctx.s()), ctx);
-    CHECK(texts(r) == std::vector<std::string>{"-wn*zeta + I*wn*sqrt(1 - zeta^2)", "-wn*zeta - I*wn*sqrt(1 - zeta^2)"});
+    CHECK(texts(r) == std::vector<std::string>{"-zeta*wn + I*wn*sqrt(1 - zeta^2)", "-zeta*wn - I*wn*sqrt(1 - zeta^2)"});
     context c2;
     auto t = roots_of("T1*s^2 + s", c2);
     auto tt = texts(t);

@@ -24,7 +24,7 @@ check("denominator  s^2 + 3*s + 2" in repr(r), "repr is the text form")
 check("\\frac" in r.latex(), "latex()")
 
 r = sdomain.tf("wn^2/(s^2+2*zeta*wn*s+wn^2)", assume=["0<zeta<1", "wn>0"], steps=True)
-check(r.poles[0] == "-wn*zeta + I*wn*sqrt(1 - zeta^2)", f"assume keyword: {r.poles}")
+check(r.poles[0] == "-zeta*wn + I*wn*sqrt(1 - zeta^2)", f"assume keyword: {r.poles}")
 check(isinstance(r.steps, list) and r.steps, "steps keyword")
 
 try:
