@@ -1,6 +1,8 @@
 // sdomain tour: a guided run through bundled worked examples of what the engine does.
 #include "cli/common.h"
 
+#include <nlohmann/json.hpp>
+
 #include <ostream>
 #include <sstream>
 
@@ -101,8 +103,16 @@ const std::vector<stop>& stops() {
     return s;
 }
 
+// --list: each stop's command line as a JSON array, one per line (for scripts and for the
+// tests that typeset every tour example).
+int list_tour(std::ostream& os) {
+    for (const auto& st : stops()) os << nlohmann::json(st.argv).dump() << "\n";
+    return 0;
+}
+
 int run_tour(invocation& inv) {
     std::ostream& os = *inv.os;
+    if (inv.has("list")) return list_tour(os);
     os << "sdomain tour: exact s-domain analysis, one worked example at a time.\n";
     int k = 1;
     int failures = 0;
@@ -129,9 +139,9 @@ int run_tour(invocation& inv) {
 const bool registered = register_command({
     "tour",
     "a guided run through worked examples of what sdomain does",
-    "tour",
+    "tour [--list]",
     "",
-    {},
+    {{"list", "", "print each example's command line as a JSON array, one per line"}},
     0,
     0,
     run_tour,

@@ -263,20 +263,25 @@ std::string write_markdown(const report& r, const options& opt) {
 // ---- LaTeX ---------------------------------------------------------------------------
 
 // The points of a LaTeX formula at brace depth 0 and outside \left...\right, where a line
-// may be aligned (=) or broken (between the terms of a sum).
+// may be aligned or broken: each " = ", each clause separator (\quad, as in
+// "s = -1:\quad K = 2"), each " + " / " - " between the terms of a sum.
 struct top_level_marks {
-    std::vector<size_t> equals; ///< each " = "
-    std::vector<size_t> terms;  ///< each " + " / " - " between terms
+    std::vector<size_t> equals, clauses, terms;
 };
 
 top_level_marks scan_top_level(const std::string& s) {
     top_level_marks m;
     int depth = 0;
+    auto word_at = [&](size_t i, const char* w) {
+        size_t n = std::char_traits<char>::length(w);
+        return s.compare(i, n, w) == 0 && (i + n >= s.size() || !std::isalpha(static_cast<unsigned char>(s[i + n])));
+    };
     for (size_t i = 0; i < s.size(); ++i) {
         char c = s[i];
         if (c == '\\') {
-            if (s.compare(i, 5, "\\left") == 0 && (i + 5 >= s.size() || !std::isalpha(static_cast<unsigned char>(s[i + 5])))) ++depth, i += 4;
-            else if (s.compare(i, 6, "\\right") == 0 && (i + 6 >= s.size() || !std::isalpha(static_cast<unsigned char>(s[i + 6])))) --depth, i += 5;
+            if (word_at(i, "\\left")) ++depth, i += 4;
+            else if (word_at(i, "\\right")) --depth, i += 5;
+            else if (depth == 0 && (word_at(i, "\\quad") || word_at(i, "\\qquad"))) m.clauses.push_back(i), ++i;
             else ++i; // \{ \} \, and the first letter of a command
             continue;
         }
@@ -300,14 +305,16 @@ double latex_width(const std::string& s) {
             size_t j = i + 1;
             while (j < s.size() && std::isalpha(static_cast<unsigned char>(s[j]))) ++j;
             std::string name = s.substr(i + 1, j - i - 1);
-            static const char* silent[] = {"frac", "left", "right", "text", "mathrm", "operatorname", "begin", "end", "quad", "qquad"};
+            static const char* silent[] = {"frac", "left", "right", "text", "mathrm", "operatorname", "begin", "end"};
             bool quiet = false;
             for (const char* q : silent) quiet = quiet || name == q;
-            w += quiet ? (name == "quad" ? 1.5 : name == "qquad" ? 3 : 0) : 1;
+            w += name == "quad" ? 2 : name == "qquad" ? 4 : quiet ? 0 : 1;
             i = (j == i + 1) ? i + 1 : j - 1;
         } else if (c == '{' || c == '}' || c == '^' || c == '_' || c == '&') {
         } else if (c == ' ') {
             w += 0.3;
+        } else if (c == '=' || c == '<' || c == '>' || c == '+') {
+            w += 1.6; // a relation or an operator with its spaces
         } else {
             w += 1;
         }
@@ -317,61 +324,67 @@ double latex_width(const std::string& s) {
 
 // How wide a line of display mathematics may be on an A4 page with 2 cm margins, in the
 // characters of latex_width.
-constexpr double latex_line_width = 62;
+constexpr double latex_line_width = 60;
 
-// One formula as the rows of an align* block: aligned on its first top-level "=", broken
-// at later "=" and then between terms where it would run off the page.
-std::vector<std::string> aligned_rows(const std::string& f) {
-    top_level_marks m = scan_top_level(f);
-    if (m.equals.empty()) {
-        std::string row = "&" + f;
-        return {row};
+// Cut `f` at the given positions: the pieces, each but the first starting at its cut.
+std::vector<std::string> cut_at(const std::string& f, std::vector<size_t> cuts) {
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<std::string> out;
+    size_t from = 0;
+    for (size_t c : cuts) {
+        out.push_back(f.substr(from, c - from));
+        from = c;
     }
+    out.push_back(f.substr(from));
+    return out;
+}
+
+// Pieces packed greedily into rows no wider than `room`; each row after the first starts
+// with `lead` (\quad before a continued sum).
+std::vector<std::string> pack(const std::vector<std::string>& pieces, double room, const std::string& lead) {
     std::vector<std::string> rows;
-    std::string lhs = f.substr(0, m.equals[0]);
-    // the pieces after each "=" (each starts with "= ")
-    std::vector<std::string> rhs;
-    for (size_t k = 0; k < m.equals.size(); ++k) {
-        size_t from = m.equals[k], to = k + 1 < m.equals.size() ? m.equals[k + 1] - 1 : f.size();
-        rhs.push_back(f.substr(from, to - from));
-    }
-    double room = latex_line_width - latex_width(lhs);
     std::string cur;
-    for (const auto& piece : rhs) {
+    for (const auto& piece : pieces) {
         if (!cur.empty() && latex_width(cur) + latex_width(piece) > room) {
             rows.push_back(cur);
-            cur.clear();
+            cur = lead;
         }
-        cur += (cur.empty() ? "" : " ") + piece;
+        cur += piece;
     }
     if (!cur.empty()) rows.push_back(cur);
-    // a piece still too wide is broken between the terms of its sum
+    return rows;
+}
+
+// One formula as the rows of an align* block: aligned on its first top-level "=", broken
+// where it would run off the page -- first at a later "=" or a clause separator (an "="
+// inside a clause belongs to it), then between the terms of a sum.
+std::vector<std::string> aligned_rows(const std::string& f) {
+    top_level_marks m = scan_top_level(f);
+    if (m.equals.empty()) return {"&" + f};
+    const size_t first = m.equals[0];
+    const std::string lhs = f.substr(0, first), rhs = f.substr(first);
+    const double room = latex_line_width - latex_width(lhs);
+    std::vector<size_t> cuts;
+    size_t first_clause = m.clauses.empty() ? f.size() : m.clauses[0];
+    for (size_t k = 1; k < m.equals.size(); ++k)
+        if (m.equals[k] < first_clause) cuts.push_back(m.equals[k] - first);
+    for (size_t c : m.clauses)
+        if (c > first) cuts.push_back(c - first);
     std::vector<std::string> out;
-    for (auto& row : rows) {
+    for (auto& row : pack(cut_at(rhs, cuts), room, "")) {
         if (latex_width(row) <= room) {
             out.push_back(row);
             continue;
         }
-        top_level_marks t = scan_top_level(row);
-        size_t start = 0;
-        double used = 0;
-        std::string part;
-        for (size_t k = 0; k <= t.terms.size(); ++k) {
-            size_t end = k < t.terms.size() ? t.terms[k] : row.size();
-            std::string chunk = row.substr(start, end - start);
-            if (!part.empty() && used + latex_width(chunk) > room) {
-                out.push_back(part);
-                part = "\\quad " + chunk;
-                used = latex_width(part);
-            } else {
-                part += chunk;
-                used += latex_width(chunk);
-            }
-            start = end;
-        }
-        if (!part.empty()) out.push_back(part);
+        std::vector<size_t> terms = scan_top_level(row).terms;
+        for (auto& part : pack(cut_at(row, terms), room, "\\quad ")) out.push_back(part);
     }
-    for (size_t k = 0; k < out.size(); ++k) out[k] = (k == 0 ? lhs : std::string()) + "&" + out[k];
+    for (size_t k = 0; k < out.size(); ++k) {
+        // a clause continued on its own row is indented past the "="
+        std::string body = out[k];
+        if (k > 0 && body.compare(0, 5, "\\quad") == 0 && body.compare(0, 6, "\\quad ") != 0) body = "\\qquad" + body.substr(5);
+        out[k] = (k == 0 ? lhs : std::string()) + "&" + body;
+    }
     return out;
 }
 
@@ -398,33 +411,90 @@ void latex_fields(const std::vector<field>& items, std::ostream& os) {
     os << "\\end{longtable}\n\n";
 }
 
-// Each column as wide as its widest cell, as a share of the line: narrow tables keep their
-// natural width, wide ones get p columns that wrap.
+// The widest piece of a cell that TeX cannot break: a word of text, or the mathematics
+// between two top-level relations or operators (inline math breaks only there).
+double unbreakable_width(const math_line& m) {
+    double widest = 0;
+    if (words_only(m)) {
+        std::istringstream words(prose_text(words_plain(m)));
+        std::string w;
+        while (words >> w) widest = std::max(widest, double(display_width(w)));
+        return widest;
+    }
+    std::string f = to_latex(m);
+    top_level_marks marks = scan_top_level(f);
+    std::vector<size_t> cuts = marks.terms;
+    cuts.insert(cuts.end(), marks.equals.begin(), marks.equals.end());
+    for (const auto& piece : cut_at(f, cuts)) widest = std::max(widest, latex_width(piece));
+    return widest;
+}
+
+double natural_width(const math_line& m) {
+    return words_only(m) ? double(display_width(prose_text(words_plain(m)))) : latex_width(to_latex(m));
+}
+
+// The column specification of a table: natural width (l) when the table fits the line;
+// otherwise p columns, each at least as wide as its widest unbreakable piece, the rest of
+// the line shared in proportion to what each column holds. Empty when even the unbreakable
+// pieces do not fit side by side: the rows are then set one below the other.
+std::string latex_column_spec(const table& t, size_t cols) {
+    std::vector<double> want(cols, 1), least(cols, 1);
+    for (size_t i = 0; i < t.header.size(); ++i) {
+        std::istringstream words(prose_text(t.header[i]));
+        std::string w;
+        double total = 0;
+        while (words >> w) least[i] = std::max(least[i], 1.1 * display_width(w)), total += display_width(w) + 1;
+        want[i] = std::max(want[i], total);
+    }
+    for (const auto& row : t.rows)
+        for (size_t i = 0; i < row.size(); ++i) {
+            want[i] = std::max(want[i], natural_width(row[i]));
+            least[i] = std::max(least[i], unbreakable_width(row[i]));
+        }
+    const double page = 80; // characters of a line of text
+    double sum_want = 0, sum_least = 0;
+    for (size_t i = 0; i < cols; ++i) sum_want += want[i], sum_least += least[i];
+    if (sum_want > page && sum_least > page) return {};
+    std::string spec = "@{}";
+    for (size_t i = 0; i < cols; ++i) {
+        if (sum_want <= page) {
+            spec += "l";
+            continue;
+        }
+        double width = least[i] + (want[i] - least[i]) * (page - sum_least) / std::max(1e-9, sum_want - sum_least);
+        char buf[80];
+        std::snprintf(buf, sizeof buf, ">{\\raggedright\\arraybackslash}p{%.3f\\linewidth}", std::max(0.04, 0.97 * width / page - 0.02));
+        spec += buf;
+    }
+    return spec + "@{}";
+}
+
+// A table too wide for the page, one row per item: "pole: ...; multiplicity: 1; ...".
+void latex_table_as_list(const table& t, size_t cols, std::ostream& os) {
+    os << "\\begin{itemize}\\raggedright\n";
+    for (const auto& row : t.rows) {
+        os << "  \\item ";
+        bool first = true;
+        for (size_t i = 0; i < cols && i < row.size(); ++i) {
+            if (blank(row[i])) continue;
+            os << (first ? "" : "; ") << (i < t.header.size() ? "\\textbf{" + prose_latex(t.header[i]) + "}: " : "") << latex_value(row[i]);
+            first = false;
+        }
+        os << "\n";
+    }
+    os << "\\end{itemize}\n\n";
+}
+
 void latex_table(const table& t, std::ostream& os) {
     size_t cols = t.header.size();
     for (const auto& row : t.rows) cols = std::max(cols, row.size());
     if (cols == 0) return;
-    std::vector<double> w(cols, 1);
-    for (size_t i = 0; i < t.header.size(); ++i) w[i] = std::max(w[i], double(display_width(prose_text(t.header[i]))));
-    for (const auto& row : t.rows)
-        for (size_t i = 0; i < row.size(); ++i)
-            w[i] = std::max(w[i], words_only(row[i]) ? double(display_width(prose_text(words_plain(row[i])))) : latex_width(to_latex(row[i])));
-    double total = 0;
-    for (double x : w) total += x;
-    const double page = 80; // characters of a line of text
-    std::string spec = "@{}";
-    for (size_t i = 0; i < cols; ++i) {
-        if (total <= page) {
-            spec += "l";
-        } else {
-            double share = std::max(0.08, 0.96 * w[i] / total);
-            char buf[80];
-            std::snprintf(buf, sizeof buf, ">{\\raggedright\\arraybackslash}p{%.2f\\linewidth}", share - 0.02);
-            spec += buf;
-        }
-    }
-    spec += "@{}";
     if (!t.caption.empty()) os << "\\paragraph{" << prose_latex(t.caption) << "}\n";
+    const std::string spec = latex_column_spec(t, cols);
+    if (spec.empty()) {
+        latex_table_as_list(t, cols, os);
+        return;
+    }
     os << "\\begin{longtable}{" << spec << "}\n";
     if (!t.header.empty()) {
         for (size_t i = 0; i < cols; ++i) os << (i ? " & " : "  ") << (i < t.header.size() ? "\\textbf{" + prose_latex(t.header[i]) + "}" : "");
@@ -535,6 +605,7 @@ const char* latex_preamble() {
            "\\usepackage{array,longtable}\n"
            "\\usepackage[a4paper,margin=2cm]{geometry}\n"
            "\\allowdisplaybreaks\n"
+           "\\setlength{\\emergencystretch}{3em}\n"
            "\\setlength{\\parindent}{0pt}\n";
 }
 
