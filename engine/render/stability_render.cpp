@@ -1,6 +1,7 @@
 #include "render/stability_render.h"
 
 #include "core/print.h"
+#include "core/prose.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
@@ -10,21 +11,6 @@ using GiNaC::ex;
 using stability::routh_result;
 
 namespace {
-
-// A condition as a reader writes it: the JSON's SymPy form Eq(b3, 0) reads b3 = 0.
-std::string reading_text(const std::string& text) {
-    if (text.rfind("Eq(", 0) != 0 || text.back() != ')') return text;
-    int depth = 0;
-    for (size_t i = 3; i + 1 < text.size(); ++i) {
-        char c = text[i];
-        if (c == '(') ++depth;
-        else if (c == ')') {
-            if (--depth < 0) return text; // Eq(a, b)*(...) is not one equation
-        } else if (c == ',' && depth == 0)
-            return text.substr(3, i - 3) + " = " + text.substr(i + 2, text.size() - i - 3);
-    }
-    return text;
-}
 
 const char* kind_name(stability::row_kind k) {
     switch (k) {
@@ -53,8 +39,9 @@ const char* sign_text(core::sign s) {
     }
 }
 
+// A row label as its step writes it: s^3, s^1, s^0.
 std::string power_text(const ex& var, int k) {
-    return k == 1 ? core::to_text(var) : core::power_text(var, k);
+    return core::to_text(var) + "^" + std::to_string(k);
 }
 
 json counts_json(const std::optional<stability::root_counts>& c) {
@@ -83,13 +70,6 @@ void put_number(json& o, const std::string& key, const std::optional<stability::
     }
 }
 
-std::string meaning(const stability::special_case& sc) {
-    if (sc.sign_above == 0 || sc.sign_below == 0) return "depends on the parameters";
-    return sc.sign_above == sc.sign_below
-               ? "signs above and below epsilon agree: a pair of imaginary roots"
-               : "signs above and below epsilon differ: roots in the right half-plane";
-}
-
 std::string range_text(const stability::range_view& v, const std::string& k) {
     std::string lo = v.lower ? v.lower->text + (v.lower_open ? " < " : " <= ") : "";
     std::string hi = v.upper ? (v.upper_open ? " < " : " <= ") + v.upper->text : "";
@@ -114,7 +94,8 @@ bool never_stable(const routh_result& r) {
 std::string parameter_names(const routh_result& r) {
     std::string out;
     for (size_t i = 0; i < r.parameters.size(); ++i)
-        out += (i ? ", " : "") + core::to_text(r.parameters[i]);
+        out += (i == 0 ? "" : i + 1 == r.parameters.size() ? " and " : ", ") +
+               core::math(r.parameters[i]);
     return out;
 }
 
@@ -198,7 +179,13 @@ std::string render_routh(const routh_result& r, const options& opt) {
                 o["kind"] = "zero_first_element";
                 o["sign_above"] = sc.sign_above;
                 o["sign_below"] = sc.sign_below;
-                o["meaning"] = meaning(sc);
+                o["meaning"] = core::prose_text(stability::epsilon_meaning(r, sc));
+                o["whole_row"] = sc.whole_row;
+                if (sc.whole_row) {
+                    o["auxiliary"] = stability::polynomial_text(sc.auxiliary, r.variable);
+                    o["auxiliary_latex"] = stability::polynomial_latex(sc.auxiliary, r.variable);
+                    o["repeated_roots"] = sc.repeats_earlier;
+                }
             }
             sp.push_back(o);
         }
@@ -210,7 +197,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
         j["roots"] = counts_json(r.roots);
         j["stable"] = r.stable ? json(*r.stable) : json(nullptr);
         j["never_stable_reason"] =
-            never_stable(r) ? json(r.conditions.empty_reason) : json(nullptr);
+            never_stable(r) ? json(core::prose_text(r.conditions.empty_reason)) : json(nullptr);
         json ps = json::array();
         for (const auto& p : r.parameters) ps.push_back(core::to_text(p));
         j["parameters"] = ps;
@@ -230,6 +217,7 @@ std::string render_routh(const routh_result& r, const options& opt) {
             j["conditions_polynomial"] = pf;
         }
         j["candidate_conditions"] = r.candidate_conditions;
+        j["candidate_conditions_latex"] = r.candidate_conditions_latex;
         if (r.one_parameter) {
             json list = json::array();
             for (const auto& v : r.ranges) {
@@ -262,7 +250,14 @@ std::string render_routh(const routh_result& r, const options& opt) {
             o["kind"] = b.kinds.empty() ? "" : b.kinds[0];
             o["kinds"] = b.kinds;
             o["exact"] = b.exact;
-            o["description"] = b.description;
+            o["description"] = core::prose_text(b.description);
+            if (b.auxiliary_solved) {
+                // the course's way: the auxiliary polynomial of the zero row at this gain
+                o["auxiliary"] = stability::polynomial_text(b.auxiliary, r.variable);
+                o["auxiliary_latex"] = stability::polynomial_latex(b.auxiliary, r.variable);
+                o["auxiliary_row"] = b.auxiliary_power;
+                o["zero_row"] = b.zero_power;
+            }
             bd.push_back(o);
         }
         j["boundary"] = bd;
@@ -331,16 +326,19 @@ std::string render_routh(const routh_result& r, const options& opt) {
         head.push_back(c);
     }
     if (r.shifted) {
+        std::string sub, sub_l;
+        stability::shift_forms(r, sub, sub_l);
         math_line sh;
-        sh.note("s = " + var + " - (" + core::to_text(r.sigma) +
-                    "):  " + stability::polynomial_text(r.shown, r.variable),
-                "s = " + core::to_latex(r.variable) + " - (" + core::to_latex(r.sigma) +
-                    "):\\quad " + stability::polynomial_latex(r.shown, r.variable));
+        sh.note("s = " + sub + ":  A(" + sub + ") = " +
+                    stability::polynomial_text(r.shown, r.variable),
+                "s = " + sub_l + ":\\quad A(" + sub_l + ") = " +
+                    stability::polynomial_latex(r.shown, r.variable));
         head.push_back(sh);
     } else if (r.command != "stability") {
         math_line p;
-        p.note("p(" + var + ") = " + stability::polynomial_text(r.shown, r.variable),
-               "p(" + var + ") = " + stability::polynomial_latex(r.shown, r.variable));
+        p.note("A(" + var + ") = " + stability::polynomial_text(r.shown, r.variable),
+               "A(" + core::to_latex(r.variable) + ") = " +
+                   stability::polynomial_latex(r.shown, r.variable));
         head.push_back(p);
     }
     rep.display(head);
@@ -356,11 +354,11 @@ std::string render_routh(const routh_result& r, const options& opt) {
         std::string mark, mark_latex;
         if (row.kind == stability::row_kind::epsilon) {
             mark = "(0 -> epsilon)";
-            mark_latex = "(0 \\to \\epsilon)";
+            mark_latex = "(0 \\to \\varepsilon)";
         }
         if (row.kind == stability::row_kind::derivative) {
-            mark = "(zero row -> dA/d" + var + ")";
-            mark_latex = "(\\text{zero row} \\to dA/d" + core::to_latex(r.variable) + ")";
+            mark = "(zero row -> dp/d" + var + ")";
+            mark_latex = "(\\text{zero row} \\to dp/d" + core::to_latex(r.variable) + ")";
         }
         while (cells.size() < cols + 1) cells.push_back(text_line(""));
         cells.push_back(text_line(mark, mark_latex));
@@ -375,10 +373,22 @@ std::string render_routh(const routh_result& r, const options& opt) {
             m << stability::shown_entry(t.first_column[i].value);
         }
         f.push_back({"first column", m});
-        math_line sg;
-        for (size_t i = 0; i < t.first_column.size(); ++i)
-            sg.note(std::string(i ? " " : "") + sign_text(t.first_column[i].sign));
-        f.push_back({"signs", sg});
+        std::string sg, sg_l;
+        bool open = false;
+        for (size_t i = 0; i < t.first_column.size(); ++i) {
+            sg += std::string(i ? " " : "") + sign_text(t.first_column[i].sign);
+            sg_l += std::string(i ? "\\ " : "") + sign_text(t.first_column[i].sign);
+            open = open || std::string(sign_text(t.first_column[i].sign)) == "?";
+        }
+        std::string words = core::math(sg, sg_l);
+        if (open) {
+            std::string names;
+            for (size_t i = 0; i < r.parameters.size(); ++i)
+                names += (i == 0 ? "" : i + 1 == r.parameters.size() ? " and " : ", ") +
+                         core::math(r.parameters[i]);
+            words += ", where ? is a sign that depends on " + names;
+        }
+        f.push_back({"signs", text_line(words)});
     }
     if (t.sign_changes) {
         std::string n = std::to_string(*t.sign_changes);
@@ -389,28 +399,29 @@ std::string render_routh(const routh_result& r, const options& opt) {
         f.push_back({"sign changes", text_line(n)});
     }
     for (const auto& sc : t.special) {
-        math_line m;
+        const std::string row = "row " + core::math(power_text(r.variable, sc.power),
+                                                    core::power_latex(r.variable, sc.power));
+        std::string w;
         if (sc.kind == stability::special_kind::zero_row) {
-            m.note("row " + power_text(r.variable, sc.power) + " all zero; A(" + var +
-                       ") = " + stability::polynomial_text(sc.auxiliary, r.variable),
-                   "\\text{row } " + core::power_latex(r.variable, sc.power) +
-                       " = 0;\\ A = " + stability::polynomial_latex(sc.auxiliary, r.variable));
+            const std::string vl = core::to_latex(r.variable);
+            w = row + " all zero; the auxiliary polynomial is " +
+                core::math("p(" + var + ") = " + stability::polynomial_text(sc.auxiliary, r.variable),
+                           "p(" + vl + ") = " + stability::polynomial_latex(sc.auxiliary, r.variable));
             if (sc.auxiliary_solved) {
-                m.note(", roots ", ",\\ \\text{roots } ");
-                bool first = true;
+                std::string roots, roots_l;
                 for (const auto& x : sc.auxiliary_roots.values_with_multiplicity()) {
-                    if (!first) m.note(", ", ",\\ ");
-                    first = false;
-                    m << x;
+                    roots += (roots.empty() ? "" : ", ") + core::to_display(x);
+                    roots_l += (roots_l.empty() ? "" : ",\\ ") + core::to_latex(x);
                 }
+                w += ", with the roots " + core::math(roots, roots_l);
             }
         } else {
-            m.note("row " + power_text(r.variable, sc.power) + ": zero first element -> epsilon; " +
-                       meaning(sc),
-                   "\\text{row } " + core::power_latex(r.variable, sc.power) +
-                       "\\text{: zero first element} \\to \\epsilon\\text{; " + meaning(sc) + "}");
+            std::string m = stability::epsilon_meaning(r, sc);
+            if (!m.empty()) m[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(m[0])));
+            w = row + ": zero first element, replaced by " + core::math("epsilon", "\\varepsilon") +
+                "; " + m;
         }
-        f.push_back({"special case", m});
+        f.push_back({"special case", text_line(w)});
     }
     if (r.roots) {
         std::string where =
@@ -420,23 +431,25 @@ std::string render_routh(const routh_result& r, const options& opt) {
                                         std::to_string(r.roots->jw) + " imaginary axis" + where)});
     }
     if (never_stable(r))
-        f.push_back({"stable", text_line("no: never stable (for any value of " +
-                                         parameter_names(r) +
+        f.push_back({"stable", text_line("never stable (for any value of " + parameter_names(r) +
                                          (r.assumed ? " allowed by the assumptions" : "") +
                                          "): " + r.conditions.empty_reason)});
     else
         f.push_back({"stable", text_line(r.stable ? (*r.stable ? "yes" : "no")
                                                   : "depends on the parameters")});
+    std::string stable_for = stability::stable_set_prose(r);
     if (!r.parameters.empty() && !never_stable(r)) {
-        math_line m;
-        if (r.conditions.conditions.empty()) m.note("none (every allowed value)", "\\text{none}");
-        for (size_t i = 0; i < r.conditions.conditions.size(); ++i) {
-            if (i) m.note(" and ", "\\ \\text{and}\\ ");
-            m.note(reading_text(r.conditions.conditions[i].text), r.conditions.conditions[i].latex);
-        }
-        f.push_back({"stable if", m});
+        if (r.conditions.conditions.empty())
+            f.push_back({"stable for", text_line("every allowed value of " + parameter_names(r))});
+        else if (!stable_for.empty())
+            f.push_back({"stable for", text_line(stable_for)});
     }
-    if (r.one_parameter) {
+    // The ranges, where "stable for" has not already given the one range as a chain.
+    bool one_chain = r.one_parameter && r.ranges.size() == 1 &&
+                     r.conditions.form == "conjunction" && !r.conditions.conditions.empty();
+    for (const auto& v : r.ranges)
+        one_chain = one_chain && !(v.lower && v.lower->algebraic) && !(v.upper && v.upper->algebraic);
+    if (r.one_parameter && !one_chain && !never_stable(r)) {
         math_line m;
         if (r.ranges.empty()) m.note("none", "\\text{none}");
         for (size_t i = 0; i < r.ranges.size(); ++i) {
@@ -451,12 +464,24 @@ std::string render_routh(const routh_result& r, const options& opt) {
                            "\\ [\\approx " + core::format_double((*e)->value) + "]");
         }
         f.push_back({"stable range", m});
+    }
+    if (r.one_parameter) {
         for (const auto& b : r.boundary) {
-            math_line m2;
-            m2.note(param + " = " + b.gain.text + ": " + b.description,
-                    core::to_latex(r.parameters[0]) + " = " + b.gain.latex + ":\\ \\text{" +
-                        core::latex_text_escape(b.description) + "}");
-            f.push_back({"boundary", m2});
+            const std::string pl = core::to_latex(r.parameters[0]);
+            std::string w = core::math(param + " = " + b.gain.text, pl + " = " + b.gain.latex) +
+                            ": " + b.description;
+            if (b.auxiliary_solved) {
+                const std::string v = core::to_text(r.variable), vl = core::to_latex(r.variable);
+                w += "; from row " +
+                     core::math(power_text(r.variable, b.auxiliary_power),
+                                core::power_latex(r.variable, b.auxiliary_power)) +
+                     ", " +
+                     core::math("p(" + v + ") = " +
+                                    stability::polynomial_text(b.auxiliary, r.variable) + " = 0",
+                                "p(" + vl + ") = " +
+                                    stability::polynomial_latex(b.auxiliary, r.variable) + " = 0");
+            }
+            f.push_back({"boundary", text_line(w)});
         }
     }
     if (!r.hidden_modes.empty()) f.push_back(hidden_modes_field(r.hidden_modes));

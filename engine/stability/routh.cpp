@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/qpoly.h"
 #include "core/sign.h"
 #include "core/transfer_function.h"
@@ -169,7 +170,7 @@ core::sign sign_over(const ex& e, one_parameter_analysis& a) {
 // factors when there is one (no new factorisation), else by GiNaC's factor().
 using factorizer = std::function<std::vector<ex>(const ex&, std::vector<int>&, numeric&)>;
 
-std::string first_column_condition(const ex& ratio,
+condition first_column_condition(const ex& ratio,
                                    const std::function<core::sign(const ex&)>& sign_of,
                                    const factorizer& factors_of, const std::vector<ex>& params) {
     ex nd = GiNaC::numer_denom(GiNaC::normal(ratio));
@@ -193,14 +194,77 @@ std::string first_column_condition(const ex& ratio,
             ++kept;
         }
     }
-    if (kept == 0) return sg > 0 ? "True" : "False";
+    if (kept == 0) {
+        condition c;
+        c.text = c.latex = sg > 0 ? "True" : "False";
+        return c;
+    }
     core::relation rel = sg > 0 ? core::relation::gt : core::relation::lt;
-    if (kept == 1) return polynomial_condition(kept_num * kept_den, rel, params).text;
+    if (kept == 1) return polynomial_condition(kept_num * kept_den, rel, params);
     ex shown = kept_den.is_equal(1) ? kept_num : kept_num / kept_den;
-    return core::to_text(shown) + " " + relation_text(rel) + " 0";
+    condition c;
+    c.lhs = shown;
+    c.rhs = 0;
+    c.rel = rel;
+    c.text = core::to_text(shown) + " " + relation_text(rel) + " 0";
+    c.latex = core::to_latex(shown) + " " + relation_text(rel) + " 0";
+    return c;
 }
 
 // --- the derivation --------------------------------------------------------------------
+
+// Row labels and entry names as inline mathematics: s^3, s^1 (never a bare s), a_0, b_1.
+std::string row_math(const ex& var, int k) {
+    return core::math(core::to_text(var) + "^" + std::to_string(k), core::power_latex(var, k));
+}
+
+// The rule of an entry, e.g. b1 = (a1*a2 - a0*a3)/a1, in both spellings.
+struct entry_rule {
+    std::string plain, latex;
+};
+entry_rule rule_of(const std::string& name, const std::string& b0, const std::string& aj,
+                   const std::string& a0, const std::string& bj) {
+    return {name + " = (" + b0 + "*" + aj + " - " + a0 + "*" + bj + ")/" + b0,
+            name_latex(name) + " = \\frac{" + name_latex(b0) + " " + name_latex(aj) + " - " +
+                name_latex(a0) + " " + name_latex(bj) + "}{" + name_latex(b0) + "}"};
+}
+
+// The roots of an auxiliary polynomial in the course's form: s = ±j, s = ±1, s = ±5j.
+entry_rule pairs_of(const core::root_set& rs, const ex& var) {
+    std::vector<std::string> plain, latex;
+    for (const auto& rt : rs.roots) {
+        ex v = GiNaC::evalf(rt.value);
+        double re = 0, im = 0;
+        if (GiNaC::is_a<numeric>(v)) {
+            re = GiNaC::ex_to<numeric>(v).real().to_double();
+            im = GiNaC::ex_to<numeric>(v).imag().to_double();
+        }
+        bool zero = rt.value.is_zero();
+        if (!zero && !(im > 0 || (im == 0 && re > 0))) continue; // its partner -r is shown
+        std::string mult = rt.multiplicity > 1 ? " (x" + std::to_string(rt.multiplicity) + ")" : "";
+        std::string mult_l =
+            rt.multiplicity > 1 ? "\\ (\\times " + std::to_string(rt.multiplicity) + ")" : "";
+        plain.push_back((zero ? "0" : "±" + core::to_display(rt.value)) + mult);
+        latex.push_back((zero ? "0" : "\\pm " + core::to_latex(rt.value)) + mult_l);
+    }
+    std::string p = core::to_text(var) + " = ", l = core::to_latex(var) + " = ";
+    for (size_t i = 0; i < plain.size(); ++i) {
+        p += (i ? ", " : "") + plain[i];
+        l += (i ? ",\\ " : "") + latex[i];
+    }
+    return {p, l};
+}
+std::string pairs_math(const core::root_set& rs, const ex& var) {
+    entry_rule x = pairs_of(rs, var);
+    return core::math(x.plain, x.latex);
+}
+
+// "p(s) = 2*s^2 + 2" as inline mathematics.
+std::string auxiliary_math(const ex& aux, const ex& var, const std::string& tail = "") {
+    std::string v = core::to_text(var);
+    return core::math("p(" + v + ") = " + polynomial_text(aux, var) + tail,
+                      "p(" + core::to_latex(var) + ") = " + polynomial_latex(aux, var) + tail);
+}
 
 void steps_necessary(routh_result& r) {
     const core::poly& p = r.polynomial;
@@ -217,12 +281,14 @@ void steps_necessary(routh_result& r) {
     st.math.push_back(l);
     std::string verdict;
     if (!r.missing_powers.empty()) {
-        verdict = "Missing power(s):";
-        for (int k : r.missing_powers) verdict += " " + power_text(r.variable, k);
+        verdict = r.missing_powers.size() == 1 ? "Missing power:" : "Missing powers:";
+        for (size_t i = 0; i < r.missing_powers.size(); ++i)
+            verdict += (i ? ", " : " ") + row_math(r.variable, r.missing_powers[i]);
         verdict += ".";
     }
     if (r.coefficient_sign_change && *r.coefficient_sign_change)
         verdict += std::string(verdict.empty() ? "" : " ") + "The coefficients change sign.";
+    const std::string a0 = core::math("a0", "a_0");
     if (r.necessary) {
         if (*r.necessary)
             verdict = "All coefficients are present and of one sign: the condition holds; the "
@@ -231,145 +297,201 @@ void steps_necessary(routh_result& r) {
             verdict += " The necessary condition fails: the polynomial is not stable (the array "
                        "below counts the roots).";
         else
-            verdict +=
-                " The necessary condition fails for every value of the parameters that keeps "
-                "the degree (where a0 = 0 the lower-degree polynomial is decided below).";
+            verdict += " The necessary condition fails for every value of the parameters that "
+                       "keeps the degree (where " +
+                       core::math("a0 = 0", "a_0 = 0") +
+                       " the polynomial of lower degree is decided below).";
     } else {
         verdict += std::string(verdict.empty() ? "" : " ") +
-                   "The signs depend on the parameters: all coefficients must have the sign of a0.";
+                   "The signs depend on the parameters: all coefficients must have the sign of " +
+                   a0 + ".";
     }
     st.text += " " + verdict;
 }
 
-void steps_table(routh_result& r) {
+// A row of the array as one formula line: "s^3:  1   24   -25".
+math_line row_line(const ex& var, int power, const std::vector<ex>& entries) {
+    math_line l;
+    l.note(core::to_text(var) + "^" + std::to_string(power) + ":  ",
+           core::power_latex(var, power) + ":\\quad ");
+    for (size_t j = 0; j < entries.size(); ++j) {
+        if (j) l.note("   ", "\\quad ");
+        l << shown_entry(entries[j]);
+    }
+    return l;
+}
+
+void step_first_rows(routh_result& r) {
     const routh_table& t = r.table;
     const ex& var = r.variable;
-    if (t.rows.empty()) return;
-    {
-        core::step& st = r.steps.add(
-            "Routh array: the first two rows",
-            "Row " + power_text(var, t.rows[0].power) + " holds a0, a2, a4, ...; row " +
-                (t.rows.size() > 1 ? power_text(var, t.rows[1].power) : std::string("-")) +
-                " holds a1, a3, a5, ...");
-        for (size_t r0 = 0; r0 < std::min<size_t>(2, t.rows.size()); ++r0) {
-            math_line l;
-            l.note(power_text(var, t.rows[r0].power) + ":  ",
-                   power_latex(var, t.rows[r0].power) + ":\\quad ");
-            for (size_t j = 0; j < t.rows[r0].entries.size(); ++j) {
-                if (j) l.note("   ", "\\quad ");
-                l << shown_entry(t.rows[r0].computed.empty() ? t.rows[r0].entries[j]
-                                                             : t.rows[r0].computed[j]);
-            }
-            st.math.push_back(l);
-        }
+    std::string text = "Row " + row_math(var, t.rows[0].power) + " holds " +
+                       core::math("a0, a2, a4, ...", "a_0, a_2, a_4, \\ldots");
+    if (t.rows.size() > 1)
+        text += "; row " + row_math(var, t.rows[1].power) + " holds " +
+                core::math("a1, a3, a5, ...", "a_1, a_3, a_5, \\ldots");
+    std::string title = t.rows.size() > 1 ? "Rows " + row_math(var, t.rows[0].power) + " and " +
+                                                row_math(var, t.rows[1].power)
+                                          : "Row " + row_math(var, t.rows[0].power);
+    core::step& st = r.steps.add(title, text);
+    for (size_t r0 = 0; r0 < std::min<size_t>(2, t.rows.size()); ++r0)
+        st.math.push_back(row_line(var, t.rows[r0].power,
+                                   t.rows[r0].computed.empty() ? t.rows[r0].entries
+                                                               : t.rows[r0].computed));
+}
+
+void step_computed_row(routh_result& r, size_t ri) {
+    const routh_table& t = r.table;
+    const routh_row& row = t.rows[ri];
+    const routh_row& A = t.rows[ri - 2];
+    const routh_row& B = t.rows[ri - 1];
+    int ia = static_cast<int>(ri) - 2, ib = static_cast<int>(ri) - 1;
+    entry_rule rule = rule_of(row.names[0], B.names[0], routh_entry_name(ia, 1), A.names[0],
+                              routh_entry_name(ib, 1));
+    core::step& st = r.steps.add("Row " + row_math(r.variable, row.power),
+                                 "Each entry from the two rows above, as " +
+                                     core::math(rule.plain, rule.latex) + ".");
+    const std::vector<ex>& vals = row.computed.empty() ? row.entries : row.computed;
+    for (size_t j = 0; j < vals.size(); ++j) {
+        ex aj = j + 1 < A.entries.size() ? A.entries[j + 1] : ex(0);
+        ex bj = j + 1 < B.entries.size() ? B.entries[j + 1] : ex(0);
+        if (aj.is_zero() && bj.is_zero() && j > 0) continue;
+        std::string an = routh_entry_name(ia, static_cast<int>(j) + 1);
+        std::string bn = routh_entry_name(ib, static_cast<int>(j) + 1);
+        entry_rule e = rule_of(row.names[j], B.names[0], an, A.names[0], bn);
+        const ex b0 = shown_entry(B.entries[0]), a0 = shown_entry(A.entries[0]);
+        math_line l;
+        l.note(e.plain + " = (" + par_text(b0) + "*" + par_text(shown_entry(aj)) + " - " +
+                   par_text(a0) + "*" + par_text(shown_entry(bj)) + ")/" + par_text(b0) + " = ",
+               e.latex + " = \\frac{" + par_latex(b0) + " \\cdot " + par_latex(shown_entry(aj)) +
+                   " - " + par_latex(a0) + " \\cdot " + par_latex(shown_entry(bj)) + "}{" +
+                   core::to_latex(b0) + "} = ")
+            << shown_entry(vals[j]);
+        st.math.push_back(l);
     }
+}
+
+// An earlier zero row (before power `power`) of the array.
+bool zero_row_before(const routh_table& t, int power) {
+    for (const auto& sc : t.special)
+        if (sc.kind == special_kind::zero_row && sc.power > power) return true;
+    return false;
+}
+
+void step_zero_first_element(routh_result& r, const routh_row& row, const special_case& sc) {
+    const ex& var = r.variable;
+    std::string text;
+    if (row.entries.size() > 1)
+        text = "The first element is 0 and the rest of the row is not: replace 0 by " +
+               core::math("epsilon", "\\varepsilon") + " (a small positive number) and continue.";
+    else if (sc.whole_row && zero_row_before(r.table, sc.power))
+        text = "The only element is 0: a second row of zeros, with the auxiliary polynomial " +
+               auxiliary_math(sc.auxiliary, var) + " from row " + row_math(var, sc.power + 1) +
+               ". As for a one-element row, replace 0 by " + core::math("epsilon", "\\varepsilon") +
+               " (a small positive number) and continue.";
+    else
+        text = "The only element is 0: replace it by " + core::math("epsilon", "\\varepsilon") +
+               " (a small positive number) and continue.";
+    core::step& st = r.steps.add("Row " + row_math(var, row.power) + ": a zero first element", text);
+    st.math.push_back(row_line(var, row.power, row.entries));
+}
+
+void step_zero_row(routh_result& r, const routh_row& row, const special_case& sc) {
+    const ex& var = r.variable;
+    std::string v = core::to_text(var), vl = core::to_latex(var);
+    core::step& st = r.steps.add(
+        "Row " + row_math(var, row.power) + ": a row of zeros",
+        "The auxiliary polynomial " + core::math("p(" + v + ")", "p(" + vl + ")") +
+            " comes from the row above; the zero row is replaced by the coefficients of " +
+            core::math("dp/d" + v, "\\frac{dp}{d" + vl + "}") + ". The roots of " +
+            core::math("p(" + v + ")", "p(" + vl + ")") + " are roots of " +
+            core::math("A(" + v + ")", "A(" + vl + ")") + ", symmetric about the origin.");
+    math_line a, d;
+    a.note("p(" + v + ") = " + polynomial_text(sc.auxiliary, var),
+           "p(" + vl + ") = " + polynomial_latex(sc.auxiliary, var));
+    d.note("dp/d" + v + " = " + polynomial_text(sc.auxiliary_derivative, var),
+           "\\frac{dp}{d" + vl + "} = " + polynomial_latex(sc.auxiliary_derivative, var));
+    st.math.push_back(a);
+    st.math.push_back(d);
+    st.math.push_back(row_line(var, row.power, row.entries));
+    if (sc.auxiliary_solved) {
+        math_line rl;
+        rl.note("p(" + v + ") = 0:  ", "p(" + vl + ") = 0:\\quad ");
+        entry_rule pm = pairs_of(sc.auxiliary_roots, var);
+        rl.note(pm.plain, pm.latex);
+        st.math.push_back(rl);
+    }
+}
+
+void steps_table(routh_result& r) {
+    const routh_table& t = r.table;
+    if (t.rows.empty()) return;
+    step_first_rows(r);
     for (size_t ri = 1; ri < t.rows.size(); ++ri) {
         const routh_row& row = t.rows[ri];
-        if (ri >= 2) {
-            const routh_row& A = t.rows[ri - 2];
-            const routh_row& B = t.rows[ri - 1];
-            core::step& st = r.steps.add(
-                "Row " + (row.power == 1 ? core::to_text(var) + "^1" : power_text(var, row.power)),
-                "Each entry from the two rows above, as " + row.names[0] + " = (" + B.names[0] +
-                    "*" + routh_entry_name(static_cast<int>(ri) - 2, 1) + " - " + A.names[0] + "*" +
-                    routh_entry_name(static_cast<int>(ri) - 1, 1) + ")/" + B.names[0] + ".");
-            const std::vector<ex>& vals = row.computed.empty() ? row.entries : row.computed;
-            for (size_t j = 0; j < vals.size(); ++j) {
-                ex aj = j + 1 < A.entries.size() ? A.entries[j + 1] : ex(0);
-                ex bj = j + 1 < B.entries.size() ? B.entries[j + 1] : ex(0);
-                if (aj.is_zero() && bj.is_zero() && j > 0) continue;
-                std::string an =
-                    routh_entry_name(static_cast<int>(ri) - 2, static_cast<int>(j) + 1);
-                std::string bn =
-                    routh_entry_name(static_cast<int>(ri) - 1, static_cast<int>(j) + 1);
-                std::string an_l = name_latex(an), bn_l = name_latex(bn);
-                math_line l;
-                l.note(row.names[j] + " = (" + B.names[0] + "*" + an + " - " + A.names[0] + "*" +
-                           bn + ")/" + B.names[0] + " = (" + par_text(shown_entry(B.entries[0])) +
-                           "*" + par_text(shown_entry(aj)) + " - " +
-                           par_text(shown_entry(A.entries[0])) + "*" + par_text(shown_entry(bj)) +
-                           ")/" + par_text(shown_entry(B.entries[0])) + " = ",
-                       name_latex(row.names[j]) + " = \\frac{" + name_latex(B.names[0]) + " " +
-                           an_l + " - " + name_latex(A.names[0]) + " " + bn_l + "}{" +
-                           name_latex(B.names[0]) + "} = \\frac{" +
-                           par_latex(shown_entry(B.entries[0])) + " \\cdot " +
-                           par_latex(shown_entry(aj)) + " - " +
-                           par_latex(shown_entry(A.entries[0])) + " \\cdot " +
-                           par_latex(shown_entry(bj)) + "}{" +
-                           core::to_latex(shown_entry(B.entries[0])) + "} = ")
-                    << shown_entry(vals[j]);
-                st.math.push_back(l);
-            }
-        }
-        // special cases of this row
+        if (ri >= 2) step_computed_row(r, ri);
         for (const auto& sc : t.special) {
             if (sc.power != row.power) continue;
-            if (sc.kind == special_kind::zero_first_element) {
-                core::step& st = r.steps.add(
-                    "Special case in row " + power_text(var, row.power) + ": zero first element",
-                    row.entries.size() > 1
-                        ? "The first element is 0 and the rest of the row is not: replace 0 by "
-                          "epsilon (a small positive number) and continue."
-                        : "The only element is 0: replace it by epsilon (a small positive number) "
-                          "and continue.");
-                math_line l;
-                l.note(power_text(var, row.power) + ":  ",
-                       power_latex(var, row.power) + ":\\quad ");
-                for (size_t j = 0; j < row.entries.size(); ++j) {
-                    if (j) l.note("   ", "\\quad ");
-                    l << shown_entry(row.entries[j]);
-                }
-                st.math.push_back(l);
-            } else {
-                core::step& st = r.steps.add("Special case in row " + power_text(var, row.power) +
-                                                 ": a row of zeros",
-                                             "The auxiliary polynomial A(" + text(var) +
-                                                 ") comes from the row above; the zero row is "
-                                                 "replaced by the coefficients of dA/d" +
-                                                 text(var) +
-                                                 ". The roots of A are roots of the polynomial, "
-                                                 "symmetric about the origin.");
-                math_line a, d, e;
-                a.note("A(" + text(var) + ") = " + polynomial_text(sc.auxiliary, var),
-                       "A(" + core::to_latex(var) + ") = " + polynomial_latex(sc.auxiliary, var));
-                d.note("dA/d" + text(var) + " = " + polynomial_text(sc.auxiliary_derivative, var),
-                       "\\frac{dA}{d" + core::to_latex(var) +
-                           "} = " + polynomial_latex(sc.auxiliary_derivative, var));
-                st.math.push_back(a);
-                st.math.push_back(d);
-                e.note(power_text(var, row.power) + ":  ",
-                       power_latex(var, row.power) + ":\\quad ");
-                for (size_t j = 0; j < row.entries.size(); ++j) {
-                    if (j) e.note("   ", "\\quad ");
-                    e << shown_entry(row.entries[j]);
-                }
-                st.math.push_back(e);
-                if (sc.auxiliary_solved) {
-                    math_line rl;
-                    rl.note("roots of A: ", "\\text{roots of } A:\\ ");
-                    bool first = true;
-                    for (const auto& rt : sc.auxiliary_roots.roots) {
-                        if (!first) rl.note(", ", ",\\ ");
-                        first = false;
-                        rl << rt.value;
-                        if (rt.multiplicity > 1)
-                            rl.note(" (x" + std::to_string(rt.multiplicity) + ")",
-                                    "\\ (\\times " + std::to_string(rt.multiplicity) + ")");
-                    }
-                    st.math.push_back(rl);
-                }
-            }
+            if (sc.kind == special_kind::zero_first_element)
+                step_zero_first_element(r, row, sc);
+            else
+                step_zero_row(r, row, sc);
         }
     }
+}
+
+// What the signs around an epsilon say, with the pair of roots from the row above when the
+// epsilon stands for a whole row of zeros (the course: "a pair of roots s = ±j").
+std::string epsilon_verdict(const routh_result& r, const special_case& sc) {
+    const ex& var = r.variable;
+    std::string where = " (row " + row_math(var, sc.power) + ")";
+    std::string eps = core::math("epsilon", "\\varepsilon");
+    if (sc.sign_above == 0 || sc.sign_below == 0)
+        return "The signs around " + eps + where + " depend on the parameters.";
+    if (sc.sign_above != sc.sign_below)
+        return "The signs above and below " + eps + where + " differ: roots with positive real parts.";
+    std::string w = "The signs above and below " + eps + where + " agree: a pair of imaginary roots";
+    if (!sc.whole_row || !sc.auxiliary_solved) return w + ".";
+    w += ", from the row above: " + auxiliary_math(sc.auxiliary, var, " = 0") + ", " +
+         pairs_math(sc.auxiliary_roots, var) + ".";
+    if (sc.repeats_earlier)
+        w += " They are roots of the first auxiliary polynomial as well: repeated roots on the "
+             "imaginary axis, so the response grows without bound (not marginally stable).";
+    return w;
+}
+
+// The signs of the first column as a formula: "+ ? ? ? ?".
+math_line signs_line(const routh_table& t) {
+    math_line sg;
+    sg.note("signs: ", "\\text{signs: }");
+    for (size_t i = 0; i < t.first_column.size(); ++i)
+        sg.note(std::string(i ? " " : "") + sign_word(t.first_column[i].sign),
+                std::string(i ? "\\ " : "") + sign_word(t.first_column[i].sign));
+    return sg;
+}
+
+bool has_open_sign(const routh_table& t) {
+    for (const auto& f : t.first_column)
+        if (std::string(sign_word(f.sign)) == "?") return true;
+    return false;
+}
+
+std::string names_math(const std::vector<ex>& params) {
+    std::string out;
+    for (size_t i = 0; i < params.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == params.size() ? " and " : ", ") + core::math(params[i]);
+    return out;
 }
 
 void steps_first_column(routh_result& r) {
     const routh_table& t = r.table;
     core::step& st = r.steps.add(
         "First column",
-        t.uses_epsilon ? "Each entry with epsilon is judged by its leading term as epsilon -> 0+."
-                       : "Routh: the number of sign changes in the first column is the number "
-                         "of roots in the right half-plane.");
+        t.uses_epsilon
+            ? "Each entry with " + core::math("epsilon", "\\varepsilon") +
+                  " is judged by its leading term as " +
+                  core::math("epsilon -> 0+", "\\varepsilon \\to 0^+") + "."
+            : "The number of sign changes in the first column is the number of roots in the "
+              "right half-plane.");
     math_line l;
     for (size_t i = 0; i < t.first_column.size(); ++i) {
         if (i) l.note(",  ", ",\\quad ");
@@ -385,46 +507,38 @@ void steps_first_column(routh_result& r) {
                "\\quad(" + std::string(sign_word(f.sign)) + ")");
         st.math.push_back(m);
     }
-    math_line sg;
-    sg.note("signs: ", "\\text{signs: }");
-    for (size_t i = 0; i < t.first_column.size(); ++i)
-        sg.note(std::string(i ? " " : "") + sign_word(t.first_column[i].sign));
-    st.math.push_back(sg);
-    for (const auto& sc : t.special) {
-        if (sc.kind != special_kind::zero_first_element) continue;
-        std::string w;
-        if (sc.sign_above != 0 && sc.sign_below != 0)
-            w = sc.sign_above == sc.sign_below
-                    ? "The signs above and below epsilon (row " + power_text(r.variable, sc.power) +
-                          ") are the same: a pair of imaginary roots."
-                    : "The signs above and below epsilon (row " + power_text(r.variable, sc.power) +
-                          ") differ: roots with positive real parts.";
-        else
-            w = "The signs around epsilon (row " + power_text(r.variable, sc.power) +
-                ") depend on the parameters.";
-        st.text += " " + w;
-    }
+    st.math.push_back(signs_line(t));
+    if (has_open_sign(t))
+        st.text += " A ? is a sign that depends on " + names_math(r.parameters) + ".";
+    for (const auto& sc : t.special)
+        if (sc.kind == special_kind::zero_first_element) st.text += " " + epsilon_verdict(r, sc);
     if (t.sign_changes)
         st.text += " " + std::to_string(*t.sign_changes) + " sign change" +
                    (*t.sign_changes == 1 ? "" : "s") + " in the first column.";
 }
 
+// The engine's own count (a proof step): gcd(A(s), A(-s)) and a Sturm chain.
 void steps_counts(routh_result& r) {
     if (!r.split) return;
     const mirror_split& m = *r.split;
     const ex& v = r.variable;
-    core::step& st = r.steps.add(
+    std::string vt = text(v), vl = core::to_latex(v);
+    core::step& st = r.steps.add_proof(
         "Exact root count",
-        "Checked independently of the array (DESIGN.md §6): roots at the origin split off, g = "
-        "gcd(p(" +
-            text(v) + "), p(-" + text(v) + ")) holds the roots symmetric about the origin, g = h(" +
-            text(v) +
-            "^2) and each negative root u of h is a pair +-j*sqrt(-u); the rest q = p/g has no "
-            "roots on the "
-            "axis and its right-half-plane roots are counted by the Cauchy index (a Sturm chain).");
+        "Counted apart from the array: the roots at the origin split off; " +
+            core::math("g = gcd(A(" + vt + "), A(-" + vt + "))",
+                       "g = \\gcd(A(" + vl + "), A(-" + vl + "))") +
+            " holds the roots symmetric about the origin, " +
+            core::math("g = h(" + vt + "^2)", "g = h(" + vl + "^2)") + " and each negative root " +
+            core::math("u", "u") + " of " + core::math("h", "h") + " is a pair " +
+            core::math("±j*sqrt(-u)", "\\pm j\\sqrt{-u}") + "; the rest " +
+            core::math("q = A/g", "q = A/g") +
+            " has no roots on the axis, and its right-half-plane roots are counted by the Cauchy "
+            "index (a Sturm chain).");
     if (m.origin) {
         math_line l;
-        l.note("roots at " + text(v) + " = 0: " + std::to_string(m.origin));
+        l.note("roots at " + vt + " = 0: " + std::to_string(m.origin),
+               "\\text{roots at } " + vl + " = 0:\\ " + std::to_string(m.origin));
         st.math.push_back(l);
     }
     math_line g;
@@ -440,8 +554,8 @@ void steps_counts(routh_result& r) {
                ",\\quad \\text{negative roots: } " + std::to_string(m.h_negative));
         st.math.push_back(h);
         math_line q;
-        q.note("q = p/g = " + polynomial_text(m.q.to_expr(v), v),
-               "q = p/g = " + polynomial_latex(m.q.to_expr(v), v));
+        q.note("q = A/g = " + polynomial_text(m.q.to_expr(v), v),
+               "q = A/g = " + polynomial_latex(m.q.to_expr(v), v));
         st.math.push_back(q);
     }
     math_line c;
@@ -453,7 +567,76 @@ void steps_counts(routh_result& r) {
 
 // --- parameters ------------------------------------------------------------------------
 
-void fill_one_parameter(routh_result& r, one_parameter_analysis& a) {
+// "roots s = ±j*sqrt(2) (oscillation at omega = sqrt(2))" for a boundary on the axis.
+std::string axis_roots_words(const routh_result& r, const boundary_view& v,
+                             const std::string& axis) {
+    std::string pairs, pairs_l, freqs, freqs_l;
+    std::string base = r.shifted ? core::to_text(-r.sigma) + " " : "";
+    std::string base_l = r.shifted ? core::to_latex(-r.sigma) + " " : "";
+    for (size_t i = 0; i < v.omega.size(); ++i) {
+        if (v.omega_value[i] == 0) continue;
+        std::string wt = v.omega[i];
+        int depth = 0;
+        bool top_sum = false;
+        for (size_t q = 1; q < wt.size(); ++q) {
+            depth += wt[q] == '(' ? 1 : wt[q] == ')' ? -1 : 0;
+            top_sum = top_sum || (depth == 0 && (wt[q] == '+' || wt[q] == '-'));
+        }
+        if (top_sum) wt = "(" + wt + ")";
+        bool one = v.omega[i] == "1";
+        pairs += (pairs.empty() ? "" : ", ") + base + (one ? "±j" : "±j*" + wt);
+        pairs_l += (pairs_l.empty() ? "" : ",\\ ") + base_l + "\\pm j" +
+                   (one ? "" : (top_sum ? " \\left(" + v.omega_latex[i] + "\\right)"
+                                        : " " + v.omega_latex[i]));
+        freqs += (freqs.empty() ? "" : ", ") + v.omega[i];
+        freqs_l += (freqs_l.empty() ? "" : ", ") + v.omega_latex[i];
+    }
+    return "roots " + core::math("s = " + pairs, "s = " + pairs_l) + " on " + axis +
+           " (oscillation at " +
+           core::math("omega = " + freqs, "\\omega = " + freqs_l) +
+           (v.exact ? "" : ", numeric") + ")";
+}
+
+// The course's way at a critical gain: put k = value into the array; the first row that
+// vanishes there is a row of zeros, and the row above gives the auxiliary polynomial
+// (K/(s(s+1)(s+2)) at K = 6: row s^1 vanishes, 3s^2 + 6 = 0 from row s^2, s = ±j*sqrt(2)).
+void auxiliary_at(const routh_result& r, const ex& k, const numeric& value,
+                  const core::context& ctx, boundary_view& v) {
+    const routh_table& t = r.table;
+    std::vector<std::vector<ex>> rows;
+    for (const auto& row : t.rows) {
+        std::vector<ex> at;
+        for (const auto& e : row.entries) {
+            if (e.has(epsilon_symbol())) return;
+            ex nd = GiNaC::numer_denom(GiNaC::normal(e));
+            ex den = GiNaC::normal(nd.op(1).subs(k == value));
+            if (den.is_zero()) return; // the array itself is undefined here
+            at.push_back(GiNaC::normal(nd.op(0).subs(k == value) / den));
+        }
+        rows.push_back(at);
+    }
+    for (size_t ri = 2; ri < rows.size(); ++ri) {
+        bool zero = true;
+        for (const auto& e : rows[ri]) zero = zero && e.is_zero();
+        if (!zero) continue;
+        const routh_row& above = t.rows[ri - 1];
+        if (above.power < 2) return;
+        std::vector<ex> c(above.power + 1, ex(0));
+        for (size_t j = 0; j < rows[ri - 1].size(); ++j) c[2 * j] = rows[ri - 1][j];
+        core::poly A(c);
+        if (A.is_zero() || !A.is_rational()) return;
+        core::root_set rs = core::find_roots(A, ctx);
+        if (!rs.complete) return;
+        v.auxiliary = A.to_expr(ctx.s()).subs(ctx.s() == r.variable);
+        v.auxiliary_power = above.power;
+        v.zero_power = t.rows[ri].power;
+        v.auxiliary_roots = rs;
+        v.auxiliary_solved = true;
+        return;
+    }
+}
+
+void fill_one_parameter(routh_result& r, one_parameter_analysis& a, const core::context& ctx) {
     r.one_parameter = true;
     const ex& k = a.param;
     std::vector<number_view> views; // each critical value printed once
@@ -492,33 +675,19 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a) {
                 v.roots.push_back(in_root(core::to_text(base - GiNaC::I * b.omega[i]), false));
             }
         }
-        // in words
-        std::string axis =
-            r.shifted ? "the line s = " + core::to_text(-r.sigma) : "the imaginary axis";
+        // in words (prose: core/prose.h)
+        std::string axis = r.shifted ? "the line " + core::math("s = " + core::to_text(-r.sigma),
+                                                                "s = " + core::to_latex(-r.sigma))
+                                     : std::string("the imaginary axis");
         for (const auto& kd : v.kinds) {
             std::string w;
             if (kd == "origin")
-                w = r.shifted ? "a root at s = " + core::to_text(-r.sigma) : "a root at s = 0";
-            else if (kd == "imaginary_axis") {
-                std::string pairs, freqs;
-                std::string base = r.shifted ? core::to_text(-r.sigma) + " " : "";
-                for (size_t i = 0; i < v.omega.size(); ++i) {
-                    if (v.omega_value[i] == 0) continue;
-                    std::string wt = v.omega[i];
-                    int depth = 0;
-                    bool top_sum = false;
-                    for (size_t q = 1; q < wt.size(); ++q) {
-                        depth += wt[q] == '(' ? 1 : wt[q] == ')' ? -1 : 0;
-                        top_sum = top_sum || (depth == 0 && (wt[q] == '+' || wt[q] == '-'));
-                    }
-                    if (top_sum) wt = "(" + wt + ")";
-                    pairs +=
-                        (pairs.empty() ? "" : ", ") + base + (base.empty() ? "+-I*" : "+- I*") + wt;
-                    freqs += (freqs.empty() ? "" : ", ") + v.omega[i];
-                }
-                w = "roots " + pairs + " on " + axis + " (oscillation at omega = " + freqs +
-                    (v.exact ? "" : ", numeric") + ")";
-            } else if (kd == "infinity")
+                w = "a root at " + (r.shifted ? core::math("s = " + core::to_text(-r.sigma),
+                                                           "s = " + core::to_latex(-r.sigma))
+                                              : core::math("s = 0", "s = 0"));
+            else if (kd == "imaginary_axis")
+                w = axis_roots_words(r, v, axis);
+            else if (kd == "infinity")
                 w = "the degree drops: a root goes to infinity";
             else if (kd == "undefined")
                 w = "a coefficient is undefined";
@@ -528,6 +697,8 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a) {
                 w = "an end of the range allowed by the assumptions";
             v.description += (v.description.empty() ? "" : "; ") + w;
         }
+        if (static_cast<size_t>(b.critical) < a.critical.size() && a.critical[b.critical].at.is_rational())
+            auxiliary_at(r, a.param, a.critical[b.critical].at.root.lo, ctx, v);
         r.boundary.push_back(v);
     }
     size_t m = a.critical.size();
@@ -561,19 +732,68 @@ void fill_one_parameter(routh_result& r, one_parameter_analysis& a) {
     r.roots = a.constant_counts;
 }
 
+// The course's line at a critical gain: "K = 6: p(s) = 3*s^2 + 6 = 0, s = ±j*sqrt(2)".
+math_line auxiliary_line(const routh_result& r, const ex& k, const boundary_view& b) {
+    std::string v = core::to_text(r.variable), vl = core::to_latex(r.variable);
+    entry_rule pm = pairs_of(b.auxiliary_roots, r.variable);
+    math_line l;
+    l.note(core::to_text(k) + " = " + b.gain.text + ":  p(" + v + ") = " +
+               polynomial_text(b.auxiliary, r.variable) + " = 0,  " + pm.plain,
+           core::to_latex(k) + " = " + b.gain.latex + ":\\quad p(" + vl + ") = " +
+               polynomial_latex(b.auxiliary, r.variable) + " = 0,\\quad " + pm.latex);
+    return l;
+}
+
+// "K = 6" as inline mathematics.
+std::string at_math(const ex& k, const number_view& g) {
+    return core::math(core::to_text(k) + " = " + g.text, core::to_latex(k) + " = " + g.latex);
+}
+
+// The ends of the stable range as the course finds them: at a gain where a first-column
+// entry vanishes the array has a row of zeros, and its auxiliary polynomial gives the roots
+// on the imaginary axis. The engine's own check (gcd(A(s), A(-s))) is a proof step.
+void steps_range_ends(routh_result& r, const ex& k) {
+    if (r.boundary.empty()) return;
+    std::string text;
+    std::vector<math_line> lines;
+    for (const auto& b : r.boundary) {
+        std::string at = at_math(k, b.gain);
+        if (b.auxiliary_solved) {
+            text += (text.empty() ? "" : " ") + std::string("At ") + at + " row " +
+                    row_math(r.variable, b.zero_power) +
+                    " is a row of zeros: the auxiliary polynomial from row " +
+                    row_math(r.variable, b.auxiliary_power) + " at " + at + " gives the " +
+                    b.description + ".";
+            lines.push_back(auxiliary_line(r, k, b));
+        } else {
+            text += (text.empty() ? "" : " ") + std::string("At ") + at + ": " + b.description + ".";
+        }
+    }
+    core::step& st = r.steps.add("At the ends of the range", text);
+    st.math = lines;
+    std::string check;
+    for (const auto& b : r.boundary)
+        check += (check.empty() ? "" : "; ") + at_math(k, b.gain) + ": " + b.description;
+    r.steps.add_proof("The ends of the range, checked",
+                      core::math("gcd(A(s), A(-s))", "\\gcd(A(s), A(-s))") +
+                          " at each critical value gives its roots on the imaginary axis: " +
+                          check + ".");
+}
+
 void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
     const ex& k = a.param;
-    std::string K = core::to_text(k);
-    core::step& st =
-        r.steps.add("Critical values of " + K,
-                    "Stability can change only where a root crosses the imaginary axis or goes to "
-                    "infinity: at the real "
-                    "roots of a0(" +
-                        K + "), an(" + K + ") and the Hurwitz determinant D_(n-1)(" + K +
-                        ") (zero exactly when two roots sum to 0), and where a coefficient is "
-                        "undefined. They are isolated "
-                        "exactly (Sturm); the factors of the first-column conditions are added so "
-                        "each keeps one sign per interval.");
+    std::string K = core::to_text(k), Kl = core::to_latex(k);
+    std::string Km = core::math(k);
+    core::step& st = r.steps.add_proof(
+        "Critical values of " + Km,
+        "Stability can change only where a root crosses the imaginary axis or goes to "
+        "infinity: at the real roots of " +
+            core::math("a0(" + K + ")", "a_0(" + Kl + ")") + ", " +
+            core::math("an(" + K + ")", "a_n(" + Kl + ")") + " and the Hurwitz determinant " +
+            core::math("D_(n-1)(" + K + ")", "\\Delta_{n-1}(" + Kl + ")") +
+            " (zero exactly when two roots sum to 0), and where a coefficient is undefined. "
+            "They are isolated exactly (Sturm); the factors of the first-column conditions are "
+            "added so each keeps one sign per interval.");
     math_line a0, an, dh;
     a0.note("a0 = ", "a_0 = ") << a.leading.to_expr(k);
     an.note("an = ", "a_n = ") << a.constant.to_expr(k);
@@ -587,7 +807,7 @@ void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
         st.math.push_back(d);
     }
     math_line cv;
-    cv.note(K + " = ", core::to_latex(k) + " = ");
+    cv.note(K + " = ", Kl + " = ");
     for (size_t i = 0; i < a.critical.size(); ++i) {
         if (i) cv.note(",  ", ",\\ ");
         cv.note(root_text(a.critical[i].at, k), root_latex(a.critical[i].at, k));
@@ -598,7 +818,7 @@ void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
     if (a.critical.empty()) cv.note("none", "\\text{none}");
     st.math.push_back(cv);
 
-    core::step& cs = r.steps.add(
+    core::step& cs = r.steps.add_proof(
         "Each interval and each critical value decided exactly",
         "Root counts (right half-plane / left / imaginary axis) at a rational sample of "
         "each interval, and at each critical value.");
@@ -607,15 +827,18 @@ void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
         std::string where, where_l;
         if (c.point) {
             where = K + " = " + c.lower->text;
-            where_l = core::to_latex(k) + " = " + c.lower->latex;
+            where_l = Kl + " = " + c.lower->latex;
         } else {
             where = (c.lower ? c.lower->text + " < " : std::string()) + K +
                     (c.upper ? " < " + c.upper->text : std::string());
-            where_l = (c.lower ? c.lower->latex + " < " : std::string()) + core::to_latex(k) +
+            where_l = (c.lower ? c.lower->latex + " < " : std::string()) + Kl +
                       (c.upper ? " < " + c.upper->latex : std::string());
-            if (!c.lower && !c.upper) where = where_l = "all " + K;
+            if (!c.lower && !c.upper) {
+                where = "all " + K;
+                where_l = "\\text{all } " + Kl;
+            }
             where += " (at " + K + " = " + c.sample + ")";
-            where_l += "\\ (" + core::to_latex(k) + " = " + c.sample + ")";
+            where_l += "\\ (" + Kl + " = " + c.sample + ")";
         }
         std::string what;
         if (!c.allowed)
@@ -627,19 +850,6 @@ void steps_one_parameter(routh_result& r, const one_parameter_analysis& a) {
             what = c.stable ? "stable" : "not stable";
         l.note(where + ":  " + what, where_l + ":\\quad \\text{" + what + "}");
         cs.math.push_back(l);
-    }
-    if (!r.boundary.empty()) {
-        core::step& bs = r.steps.add(
-            "At the ends of the ranges",
-            "gcd(p(s), p(-s)) at the critical value gives the roots on the imaginary axis.");
-        for (const auto& b : r.boundary) {
-            math_line l;
-            std::string t = K + " = " + b.gain.text + ": " + b.description,
-                        tl = core::to_latex(k) + " = " + b.gain.latex + ":\\ \\text{" +
-                             core::latex_text_escape(b.description) + "}";
-            l.note(t, tl);
-            bs.math.push_back(l);
-        }
     }
 }
 
@@ -809,6 +1019,78 @@ void degree_drop(routh_result& r, const core::poly& p, const core::context& ctx)
 
 } // namespace
 
+// --- the stable set in words ------------------------------------------------------------
+
+namespace {
+
+// A condition as a reader writes it: the JSON's SymPy form Eq(b3, 0) reads b3 = 0.
+std::string reading_text(const std::string& text) {
+    if (text.rfind("Eq(", 0) != 0 || text.back() != ')') return text;
+    int depth = 0;
+    for (size_t i = 3; i + 1 < text.size(); ++i) {
+        char c = text[i];
+        if (c == '(') ++depth;
+        else if (c == ')') {
+            if (--depth < 0) return text; // Eq(a, b)*(...) is not one equation
+        } else if (c == ',' && depth == 0)
+            return text.substr(3, i - 3) + " = " + text.substr(i + 2, text.size() - i - 3);
+    }
+    return text;
+}
+
+// One range of one parameter as a chain: 0 < K < 6, K > 0, K = 2.
+std::string range_math(const range_view& v, const ex& k) {
+    std::string K = core::to_text(k), Kl = core::to_latex(k);
+    if (v.lower && v.upper && v.lower->text == v.upper->text && !v.lower_open)
+        return core::math(K + " = " + v.lower->text, Kl + " = " + v.lower->latex);
+    if (!v.lower && !v.upper) return "every " + core::math(k);
+    if (!v.lower)
+        return core::math(K + (v.upper_open ? " < " : " <= ") + v.upper->text,
+                          Kl + (v.upper_open ? " < " : " \\le ") + v.upper->latex);
+    if (!v.upper)
+        return core::math(K + (v.lower_open ? " > " : " >= ") + v.lower->text,
+                          Kl + (v.lower_open ? " > " : " \\ge ") + v.lower->latex);
+    return core::math(v.lower->text + (v.lower_open ? " < " : " <= ") + K +
+                          (v.upper_open ? " < " : " <= ") + v.upper->text,
+                      v.lower->latex + (v.lower_open ? " < " : " \\le ") + Kl +
+                          (v.upper_open ? " < " : " \\le ") + v.upper->latex);
+}
+
+} // namespace
+
+std::string epsilon_meaning(const routh_result& r, const special_case& sc) {
+    return epsilon_verdict(r, sc);
+}
+
+void shift_forms(const routh_result& r, std::string& plain, std::string& latex) {
+    const std::string v = core::to_text(r.variable), vl = core::to_latex(r.variable);
+    ex sg = r.sigma;
+    bool minus = true;
+    if (GiNaC::is_a<numeric>(sg) && GiNaC::ex_to<numeric>(sg).is_negative()) {
+        sg = -sg;
+        minus = false;
+    }
+    plain = v + (minus ? " - " : " + ") + (minus ? sigma_text(sg) : core::to_text(sg));
+    latex = vl + (minus ? " - " : " + ") + (minus ? sigma_latex(sg) : core::to_latex(sg));
+}
+
+std::string stable_set_prose(const routh_result& r) {
+    if (r.parameters.empty()) return "";
+    if (is_never(r.conditions)) return "";
+    bool algebraic = false;
+    for (const auto& v : r.ranges)
+        algebraic = algebraic || (v.lower && v.lower->algebraic) || (v.upper && v.upper->algebraic);
+    if (r.one_parameter && r.ranges.size() == 1 && !algebraic &&
+        r.conditions.form == "conjunction")
+        return range_math(r.ranges[0], r.parameters[0]);
+    std::string out;
+    const auto& cs = r.conditions.conditions;
+    for (size_t i = 0; i < cs.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == cs.size() ? " and " : ", ") +
+               core::math(reading_text(cs[i].text), cs[i].latex);
+    return out;
+}
+
 // --- the analyses ----------------------------------------------------------------------
 
 int max_parametric_degree(int parameters) {
@@ -894,15 +1176,17 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
             " for the symbolic Routh array (40 with one parameter, 30 with two, 20 "
             "with three, 14 with four, 8 with more)");
     if (r.shifted) {
-        std::string sg = sigma_text(r.sigma), zv = core::to_text(r.variable);
-        core::step& st = r.steps.add("Shift", "Substitute s = " + zv + " - " + sg +
-                                                  ": the roots of the new polynomial right of the "
-                                                  "imaginary axis are the roots right of s = -" +
-                                                  sg + ".");
+        std::string sub, sub_l;
+        shift_forms(r, sub, sub_l);
+        ex at = GiNaC::normal(-r.sigma);
+        core::step& st = r.steps.add(
+            "Shift", "Substitute " + core::math("s = " + sub, "s = " + sub_l) +
+                         ": the roots of the new polynomial right of the imaginary axis are the "
+                         "roots right of " +
+                         core::math("s = " + core::to_text(at), "s = " + core::to_latex(at)) + ".");
         math_line l;
-        l.note("p(" + zv + " - " + sg + ") = " + polynomial_text(r.shown, r.variable),
-               "p(" + core::to_latex(r.variable) + " - " + sigma_latex(r.sigma) +
-                   ") = " + polynomial_latex(r.shown, r.variable));
+        l.note("A(" + sub + ") = " + polynomial_text(r.shown, r.variable),
+               "A(" + sub_l + ") = " + polynomial_latex(r.shown, r.variable));
         st.math.push_back(l);
     }
 
@@ -948,10 +1232,12 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     if (r.origin) {
         std::vector<ex> c(p.coeffs().begin(), p.coeffs().end() - r.origin);
         p1 = core::poly(c);
+        std::string v = core::to_text(r.variable), vl = core::to_latex(r.variable);
         r.notes.push_back(std::to_string(r.origin) + " root" + (r.origin > 1 ? "s" : "") + " at " +
-                          core::to_text(r.variable) +
-                          " = 0 (the constant term vanishes); the array is built for p/" +
-                          power_text(r.variable, r.origin));
+                          core::math(v + " = 0", vl + " = 0") +
+                          " (the constant term vanishes); the array is built for " +
+                          core::math("A(" + v + ")/" + power_text(r.variable, r.origin),
+                                     "A(" + vl + ")/" + power_latex(r.variable, r.origin)));
     }
     // With one parameter the first column's signs are decided later, exactly, on its cells.
     r.table = build_routh_table(p1, ctx, r.parameters.size() != 1);
@@ -971,7 +1257,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
                                : ": an entry grew over " + std::to_string(max_entry_size) +
                                      " nodes") +
                           " (the epsilon entries explode here); the root counts are exact all the "
-                          "same (DESIGN.md §6)");
+                          "same (counted apart from the array)");
 
     std::vector<ex> fc;
     for (const auto& f : r.table.first_column) fc.push_back(f.sign_expr);
@@ -1048,20 +1334,27 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         return parameter_factors(e, r.parameters, &mult, &unit);
     };
     for (size_t k = 1; k < fc.size(); ++k) {
-        std::string c =
+        condition c =
             first_column_condition(GiNaC::normal(fc[k] / fc[0]), oracle, factors_of, r.parameters);
         bool seen = false;
-        for (const auto& x : r.candidate_conditions) seen = seen || x == c;
-        if (!seen && c != "True") r.candidate_conditions.push_back(c);
+        for (const auto& x : r.candidate_conditions) seen = seen || x == c.text;
+        if (!seen && c.text != "True") {
+            r.candidate_conditions.push_back(c.text);
+            r.candidate_conditions_latex.push_back(c.latex);
+        }
     }
-    {
-        core::step& st =
-            r.steps.add("Conditions from the first column",
-                        "Stability needs every first-column entry to have the sign of the first; "
-                        "factored, with factors of known sign dropped:");
-        for (const auto& c : r.candidate_conditions) {
+    if (!r.candidate_conditions.empty()) {
+        core::step& st = r.steps.add(
+            "Conditions from the first column",
+            "Stability needs every first-column entry to have the sign of the first (each "
+            "factored, with the factors of known sign dropped):");
+        for (size_t i = 0; i < r.candidate_conditions.size(); ++i) {
             math_line l;
-            l.note(c);
+            if (r.candidate_conditions[i] == "False")
+                l.note("never (an entry has the wrong sign for every value)",
+                       "\text{never (an entry has the wrong sign for every value)}");
+            else
+                l.note(r.candidate_conditions[i], r.candidate_conditions_latex[i]);
             st.math.push_back(l);
         }
     }
@@ -1072,7 +1365,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
                                   core::to_text(one->param) +
                                   ", so never stable; the counts per interval hold at its sample");
             r.conditions = conditions_one_parameter(*one, fc);
-            fill_one_parameter(r, *one);
+            fill_one_parameter(r, *one, ctx);
             if (opt.steps) steps_one_parameter(r, *one);
             decided = true;
         }
@@ -1083,23 +1376,22 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
             if (r.conditions.exact) {
                 fill_two_parameters(r, *a);
                 decided = true;
-                core::step& st = r.steps.add("Cells of the (" + core::to_text(a->k1) + ", " +
-                                                 core::to_text(a->k2) + ") plane",
-                                             "Boundary curves: the factors of a0, an, the Hurwitz "
-                                             "determinants, the coefficients and the "
-                                             "first column. Critical " +
-                                                 core::to_text(a->k1) +
-                                                 " values: the real roots of their leading "
-                                                 "coefficients, discriminants and resultants in " +
-                                                 core::to_text(a->k2) +
-                                                 ". One rational "
-                                                 "sample per open cell decides stability exactly.");
-                math_line l;
-                l.note(std::to_string(a->factors.size()) + " boundary factors, " +
-                       std::to_string(a->k1_critical.size()) + " critical " + core::to_text(a->k1) +
-                       " values, " + std::to_string(a->cells.size()) + " cells, " +
-                       std::to_string(r.regions.size()) + " stable");
-                st.math.push_back(l);
+                const std::string k1 = core::math(a->k1), k2 = core::math(a->k2);
+                r.steps.add_proof(
+                    "Cells of the (" + k1 + ", " + k2 + ") plane",
+                    "Boundary curves: the factors of " + core::math("a0", "a_0") + ", " +
+                        core::math("an", "a_n") +
+                        ", the Hurwitz determinants, the coefficients and the first column. "
+                        "Critical values of " +
+                        k1 +
+                        ": the real roots of their leading coefficients, discriminants and "
+                        "resultants in " +
+                        k2 +
+                        ". One rational sample per open cell decides stability exactly: " +
+                        std::to_string(a->factors.size()) + " boundary factors, " +
+                        std::to_string(a->k1_critical.size()) + " critical values of " + k1 +
+                        ", " + std::to_string(a->cells.size()) + " cells, " +
+                        std::to_string(r.regions.size()) + " of them stable.");
             }
         }
     }
@@ -1112,8 +1404,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         if (r.parameters.size() <= 2)
             r.notes.push_back(
                 "the exact decomposition was not possible here (non-rational coefficients or size "
-                "limits); the conditions are the Lienard-Chipart ones, exact but not proven "
-                "minimal");
+                "limits): the conditions are necessary and sufficient, but may not be the fewest");
     } else if (r.two_parameters && !r.stable && r.conditions.conditions.empty()) {
         decide_every_point(r, p, ctx);
     }
@@ -1123,41 +1414,38 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         r.conditions.empty_reason = never_reason(r);
     {
         core::step& st = r.steps.add("Stability conditions", "");
-        for (const auto& why : r.conditions.reasoning)
-            st.text += (st.text.empty() ? "" : " ") + why;
         if (is_never(r.conditions)) {
-            math_line l;
-            l.note("none: never stable", "\\text{none: never stable}");
-            st.math.push_back(l);
+            st.title = "Never stable";
+            st.text = std::string(r.parameters.size() == 1 ? "No value of " : "No values of ") +
+                      names_math(r.parameters) + (r.assumed ? " allowed by the assumptions" : "") +
+                      " makes the polynomial stable: " + r.conditions.empty_reason + ".";
+        } else if (r.conditions.conditions.empty()) {
+            st.text = "Stable for every allowed value of " + names_math(r.parameters) + ".";
         } else {
-            for (const auto& c : r.conditions.conditions) {
-                math_line l;
-                l.note(c.text, c.latex);
-                st.math.push_back(l);
-            }
+            st.text = "Stable for " + stable_set_prose(r) + ".";
         }
         // The first-column conditions that were not kept are implied: each is necessary
         // for stability, and the kept set describes the stable set exactly.
-        std::vector<std::string> dropped;
-        for (const auto& c : r.candidate_conditions) {
+        std::string list;
+        for (size_t i = 0; i < r.candidate_conditions.size(); ++i) {
+            const std::string& c = r.candidate_conditions[i];
             bool kept = false;
             for (const auto& k : r.conditions.conditions) kept = kept || k.text == c;
-            if (!kept && c != "False") dropped.push_back(c);
+            if (!kept && c != "False")
+                list += (list.empty() ? "" : ", ") +
+                        core::math(c, r.candidate_conditions_latex[i]);
         }
-        if (!dropped.empty() && r.conditions.exact && r.conditions.form == "conjunction" &&
-            !(r.stable && !*r.stable)) {
-            std::string list;
-            for (const auto& d : dropped) list += (list.empty() ? "" : ", ") + d;
-            st.text +=
-                " Dropped from the first column as implied by the kept conditions: " + list + ".";
-        }
-        if (r.conditions.conditions.empty()) {
-            math_line l;
-            l.note("(none: stable for every allowed value)",
-                   "\\text{(none: stable for every allowed value)}");
-            st.math.push_back(l);
+        if (!list.empty() && r.conditions.exact && r.conditions.form == "conjunction" &&
+            !(r.stable && !*r.stable))
+            st.text += " The other conditions from the first column, " + list +
+                       ", hold wherever these do.";
+        if (!is_never(r.conditions) && !r.conditions.reasoning.empty()) {
+            std::string why;
+            for (const auto& w : r.conditions.reasoning) why += (why.empty() ? "" : " ") + w;
+            r.steps.add_proof("How the conditions were chosen", why);
         }
     }
+    if (r.one_parameter && !is_never(r.conditions)) steps_range_ends(r, r.parameters[0]);
     if (!opt.steps) r.steps.steps.clear();
     return r;
 }
@@ -1188,11 +1476,14 @@ void hidden_verdict(routh_result& r) {
     for (const auto& m : r.hidden_modes) {
         if (!m.stable || *m.stable) continue;
         r.stable = false;
-        std::string roots;
-        for (const auto& rt : m.roots.roots)
-            roots += (roots.empty() ? "" : ", ") + core::to_text(rt.value);
-        std::string why = "the hidden mode " + (roots.empty() ? "" : "s = " + roots + " ") +
-                          "(the factor " + core::to_text(m.c.factor) + ", cancelled " + m.c.where +
+        std::string roots, roots_l;
+        for (const auto& rt : m.roots.roots) {
+            roots += (roots.empty() ? "" : ", ") + core::to_display(rt.value);
+            roots_l += (roots_l.empty() ? "" : ",\\ ") + core::to_latex(rt.value);
+        }
+        std::string why = "the hidden mode " +
+                          (roots.empty() ? "" : core::math("s = " + roots, "s = " + roots_l) + " ") +
+                          "(the cancelled factor " + core::math(m.c.factor) +
                           ") is a closed-loop pole in the closed right half-plane";
         if (r.parameters.empty()) return;
         condition_result never;
@@ -1251,18 +1542,24 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
     core::derivation d;
     core::step& st =
         d.add("Characteristic equation",
-              std::string("The closed loop's poles are the roots of 1 ") + (positive ? "-" : "+") +
-                  " G(s)H(s) = 0, i.e. of D_G D_H " + (positive ? "-" : "+") + " N_G N_H.");
+              "The closed loop's poles are the roots of " +
+                  core::math(std::string("1 ") + (positive ? "-" : "+") + " G(s)H(s) = 0",
+                             std::string("1 ") + (positive ? "-" : "+") + " G(s)H(s) = 0") +
+                  ", i.e. of " +
+                  core::math(std::string("A(s) = D_G D_H ") + (positive ? "-" : "+") + " N_G N_H",
+                             std::string("A(s) = D_G D_H ") + (positive ? "-" : "+") +
+                                 " N_G N_H") +
+                  ", the polynomial the Routh array tests.");
     math_line l1, l2;
     l1.note("G(s)H(s) = ", "G(s)H(s) = ") << r.open_loop;
     if (!hidden.is_equal(1)) {
         st.text += " A factor cancelled while G and H were built is a mode of the loop all the "
                    "same: it stays in the characteristic polynomial.";
-        l2.note("p(s) = (", "p(s) = \\left(") << reduced_e;
+        l2.note("A(s) = (", "A(s) = \\left(") << reduced_e;
         l2.note(")*(", "\\right)\\left(") << hidden;
         l2.note(") = ", "\\right) = ") << chi_e;
     } else {
-        l2.note("p(s) = ", "p(s) = ") << chi_e;
+        l2.note("A(s) = ", "A(s) = ") << chi_e;
     }
     st.math.push_back(l1);
     st.math.push_back(l2);
@@ -1278,8 +1575,11 @@ routh_result analyze_stability(const ex& g, const ex& h, bool positive, const co
                             " has a complex coefficient, which no Routh array holds: its modes "
                             "are counted from their exact roots beside the array");
     if (!hidden.is_equal(1))
-        notes.push_back("the characteristic polynomial keeps the cancelled factor: p(s) = (" +
-                        core::to_text(reduced_e) + ")*(" + core::to_text(hidden) + ")");
+        notes.push_back("the characteristic polynomial keeps the cancelled factor: " +
+                        core::math("A(s) = (" + core::to_display(reduced_e) + ")*(" +
+                                       core::to_display(hidden) + ")",
+                                   "A(s) = \\left(" + core::to_latex(reduced_e) + "\\right)\\left(" +
+                                       core::to_latex(hidden) + "\\right)"));
     ex common = core::gcd_or_one(num.to_expr(s), den.to_expr(s));
     if (common.has(s))
         notes.push_back(

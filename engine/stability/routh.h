@@ -57,7 +57,14 @@ struct boundary_view {
     std::vector<double> omega_value;
     std::vector<std::string> roots; ///< the roots on the imaginary axis there
     bool exact = true;
-    std::string description; ///< what happens there, in words
+    std::string description; ///< what happens there, in words (prose: core/prose.h)
+    /// The course's way at a rational critical gain on the imaginary axis: the array at that
+    /// gain has a row of zeros (row s^zero_power) and the row above gives the auxiliary
+    /// polynomial (3s^2 + 6 for K/(s(s+1)(s+2)) at K = 6), whose roots are on the axis.
+    GiNaC::ex auxiliary = 0; ///< in `variable`; 0 when not found
+    int auxiliary_power = -1, zero_power = -1;
+    core::root_set auxiliary_roots;
+    bool auxiliary_solved = false;
 };
 
 /// One element of the one-parameter decomposition: an open interval or a critical value.
@@ -105,6 +112,7 @@ struct routh_result {
     std::optional<bool> stable;
     condition_result conditions;
     std::vector<std::string> candidate_conditions; ///< the first column's conditions, factored
+    std::vector<std::string> candidate_conditions_latex; ///< the same in LaTeX
     bool one_parameter = false, two_parameters = false;
     std::vector<range_view> ranges;
     std::vector<boundary_view> boundary;
@@ -139,6 +147,19 @@ routh_result analyze_routh(const GiNaC::ex& p, const core::context& ctx,
 routh_result analyze_stability(const GiNaC::ex& g, const GiNaC::ex& h, bool positive,
                                const core::context& ctx, const routh_options& opt = {},
                                const std::vector<core::cancellation>& cancelled = {});
+
+/// What the signs around an epsilon say (prose), with the pair of roots from the row above
+/// where the epsilon stands for a row of zeros: "... agree: a pair of imaginary roots, from
+/// the row above: p(s) = 2*s^2 + 2 = 0, s = ±j."
+std::string epsilon_meaning(const routh_result& r, const special_case& sc);
+
+/// After a shift: the substitution's right-hand side, z - 1/2 (z + 2 for sigma = -2).
+void shift_forms(const routh_result& r, std::string& plain, std::string& latex);
+
+/// The stable set in words (prose with inline mathematics, core/prose.h), as the course
+/// writes it: "0 < K < 6" (one parameter, one range), "K1 > 0 and K2 > 0"; "" when no
+/// parameter or never stable.
+std::string stable_set_prose(const routh_result& r);
 
 /// --verify: the counts against numeric roots (30 digits), and for parameters the verdict
 /// at every cell sample against numeric roots.

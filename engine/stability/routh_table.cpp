@@ -112,6 +112,30 @@ void auxiliary_roots(const core::poly& a, const core::context& ctx, special_case
     sc.auxiliary_solved = true;
 }
 
+// A one-entry row s^1 that is 0 is a whole row of zeros: its auxiliary polynomial from the
+// row above (e2 s^2 + e3), solved, and whether it repeats an earlier zero row's roots.
+void whole_zero_row(const routh_table& t, size_t r, const core::context& ctx, special_case& sc) {
+    const ex& s = ctx.s();
+    const routh_row& above = t.rows[r - 1];
+    std::vector<ex> a(above.power + 1, ex(0));
+    for (size_t j = 0; j < above.entries.size(); ++j) a[2 * j] = above.entries[j];
+    core::poly A(a);
+    if (A.to_expr(s).has(epsilon_symbol())) return;
+    sc.whole_row = true;
+    sc.auxiliary = A.to_expr(s);
+    sc.auxiliary_derivative = A.derivative().to_expr(s);
+    auxiliary_roots(A, ctx, sc);
+    for (const auto& before : t.special) {
+        if (before.kind != special_kind::zero_row) continue;
+        ex q;
+        try {
+            if (GiNaC::divide(GiNaC::expand(before.auxiliary), GiNaC::expand(sc.auxiliary), q))
+                sc.repeats_earlier = true;
+        } catch (const std::exception&) {
+        }
+    }
+}
+
 } // namespace
 
 routh_table build_routh_table(const core::poly& p, const core::context& ctx,
@@ -170,6 +194,7 @@ routh_table build_routh_table(const core::poly& p, const core::context& ctx,
             special_case sc;
             sc.power = row.power;
             sc.kind = special_kind::zero_first_element;
+            if (all_zero) whole_zero_row(t, r, ctx, sc);
             row.computed = row.entries;
             row.entries[0] = eps;
             row.kind = row_kind::epsilon;

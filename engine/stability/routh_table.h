@@ -62,6 +62,13 @@ struct special_case {
     // zero_first_element: the first-column signs just above and just below epsilon
     // (as epsilon -> 0+); +1, -1, or 0 when the parameters leave it open.
     int sign_above = 0, sign_below = 0;
+    /// zero_first_element in a row of one entry (s^1): the row is all zero, so `auxiliary`
+    /// (from the row above, e.g. 2s^2 + 2 for s^3 + 2s^2 + s + 2) and its roots are set too;
+    /// epsilon continues the array, as the course does.
+    bool whole_row = false;
+    /// whole_row, and `auxiliary` divides the auxiliary polynomial of an earlier zero row:
+    /// its roots are repeated roots of the polynomial (s^5 + s^4 + 2s^3 + 2s^2 + s + 1).
+    bool repeats_earlier = false;
 };
 
 /// One entry of the first column with its behaviour as epsilon -> 0+.
