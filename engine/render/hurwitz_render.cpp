@@ -2,6 +2,8 @@
 
 #include "render/report.h"
 
+#include "core/prose.h"
+
 #include <charconv>
 
 namespace sdomain::render {
@@ -43,14 +45,17 @@ std::string render_hurwitz(const std::vector<std::int64_t>& coeffs, const stabil
     std::string list;
     for (size_t i = first; i < coeffs.size(); ++i) list += (i > first ? " " : "") + std::to_string(coeffs[i]);
     const auto& c = r.counts;
-    rep.fields({{"coefficients", text_line(list, list)},
-                {"degree", text_line(std::to_string(degree), std::to_string(degree))},
+    // Words and counts are text; the one piece of mathematics is marked (core/prose.h).
+    const std::string split = "exact split " +
+                              core::math("gcd(A(s), A(-s))", "\\gcd(A(s), A(-s))") +
+                              " and a Sturm chain";
+    rep.fields({{"coefficients", text_line(list)},
+                {"degree", text_line(std::to_string(degree))},
                 {"stable", text_line(c.stable() ? "yes (every root in the open left half-plane)" : "no")},
-                {"right half-plane", text_line(std::to_string(c.rhp), std::to_string(c.rhp))},
-                {"left half-plane", text_line(std::to_string(c.lhp), std::to_string(c.lhp))},
+                {"right half-plane", text_line(std::to_string(c.rhp))},
+                {"left half-plane", text_line(std::to_string(c.lhp))},
                 {"imaginary axis", text_line(std::to_string(c.jw) + (c.origin ? " (" + std::to_string(c.origin) + " at 0)" : ""))},
-                {"method", text_line(r.regular ? "Routh array in integers (no special case)"
-                                               : "exact split gcd(p(s), p(-s)) and a Sturm chain")}});
+                {"method", text_line(r.regular ? "Routh array in integers (no special case)" : split)}});
     return write(rep, opt);
 }
 

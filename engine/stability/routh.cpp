@@ -913,14 +913,23 @@ std::string never_reason(const routh_result& r) {
         return std::string(r.missing_powers.empty() ? "the coefficients change sign"
                                                     : "a power of s is missing") +
                " (the necessary condition fails)";
-    if (r.origin > 0) return "p(0) = 0: a root at s = 0";
+    if (r.origin > 0) return core::math("A(0) = 0", "A(0) = 0") + ": a root at " + core::math("s = 0", "s = 0");
     if (r.one_parameter)
-        return "each interval between the critical values of " + parameter_list(r.parameters) +
+        return "each interval between the critical values of " + names_math(r.parameters) +
                ", and each critical value, is decided exactly: none is stable";
     if (r.two_parameters)
         return "each cell of the (" + parameter_list(r.parameters) +
                ") plane is decided exactly at a sample: none is stable";
     return "no cell or condition allows a stable polynomial";
+}
+
+// The "Never stable" step's words.
+std::string never_text(const routh_result& r) {
+    bool one = r.parameters.size() == 1;
+    return std::string(one ? "No value of " : "No values of ") + names_math(r.parameters) +
+           (r.assumed ? " allowed by the assumptions" : "") +
+           (one ? " makes" : " make") + " the polynomial stable: " + r.conditions.empty_reason +
+           ".";
 }
 
 // Called when every allowed cell is stable and the verdict is still open.
@@ -991,10 +1000,12 @@ void degree_drop(routh_result& r, const core::poly& p, const core::context& ctx)
             sub.conditions.conditions.push_back(polynomial_condition(
                 GiNaC::numer_denom(reduced).op(0), core::relation::ne, sub.parameters));
     }
-    std::string at = core::to_text(drop.lhs) + " = " + core::to_text(drop.rhs);
+    std::string at = core::math(core::to_text(drop.lhs) + " = " + core::to_text(drop.rhs),
+                                core::to_latex(drop.lhs) + " = " + core::to_latex(drop.rhs));
     std::string where = "where " + at + " the degree drops to " +
-                        std::to_string(sub.polynomial.degree()) + ": p = " +
-                        polynomial_text(reduced, ctx.s());
+                        std::to_string(sub.polynomial.degree()) + ": " +
+                        core::math("A(s) = " + polynomial_text(reduced, ctx.s()),
+                                   "A(s) = " + polynomial_latex(reduced, ctx.s()));
     if (sub.stable && !*sub.stable) {
         std::string why_sub = sub.parameters.empty() || sub.conditions.empty_reason.empty()
                                   ? "not stable"
@@ -1250,13 +1261,13 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         steps_first_column(r);
     }
     if (r.table.truncated)
-        r.notes.push_back("the array stops at row " + power_text(r.variable, r.table.truncated_at) +
+        r.notes.push_back("the array stops at row " + row_math(r.variable, r.table.truncated_at) +
                           (r.table.truncated_by_total
                                ? ": its entries together grew over " +
                                      std::to_string(max_table_size) + " nodes"
                                : ": an entry grew over " + std::to_string(max_entry_size) +
                                      " nodes") +
-                          " (the epsilon entries explode here); the root counts are exact all the "
+                          " (the " + core::math("epsilon", "\\varepsilon") + " entries explode here); the root counts are exact all the "
                           "same (counted apart from the array)");
 
     std::vector<ex> fc;
@@ -1271,16 +1282,17 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
                 std::string caveat =
                     "the first column has " + std::to_string(*r.table.sign_changes) +
                     " sign change(s) but " + std::to_string(r.roots->rhp) +
-                    " root(s) lie in the right half-plane: the epsilon method alone miscounts "
-                    "here (roots on the imaginary axis); the counts given are the verified ones";
+                    " root(s) lie in the right half-plane: the " + core::math("epsilon", "\\varepsilon") +
+                    " method alone miscounts here (roots on the imaginary axis); the counts given "
+                    "are the verified ones";
                 r.notes.push_back(caveat);
                 for (auto& st : r.steps.steps) // the count in the derivation carries it too
                     if (st.title == "First column")
-                        st.text += " The epsilon method miscounts here (roots on the imaginary "
-                                   "axis): " +
+                        st.text += " The " + core::math("epsilon", "\\varepsilon") +
+                                   " method miscounts here (roots on the imaginary axis): " +
                                    std::to_string(r.roots->rhp) +
-                                   " root(s) lie in the right half-plane, as the exact count "
-                                   "below shows.";
+                                   " root(s) lie in the right half-plane (counted apart from "
+                                   "the array).";
             }
             if (opt.steps) steps_counts(r);
         } else if (r.table.special.empty() && r.table.sign_changes) {
@@ -1361,8 +1373,10 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
     if (r.parameters.size() == 1) {
         if (one) {
             if (n >= 2 && one->hurwitz.is_zero())
-                r.notes.push_back("D_(n-1) vanishes for every value: two roots r, -r for every " +
-                                  core::to_text(one->param) +
+                r.notes.push_back(core::math("D_(n-1)", "\\Delta_{n-1}") +
+                                  " vanishes for every value: two roots " +
+                                  core::math("r, -r", "r, -r") + " for every " +
+                                  core::math(one->param) +
                                   ", so never stable; the counts per interval hold at its sample");
             r.conditions = conditions_one_parameter(*one, fc);
             fill_one_parameter(r, *one, ctx);
@@ -1416,9 +1430,7 @@ routh_result analyze_routh(const ex& e, const core::context& ctx, const routh_op
         core::step& st = r.steps.add("Stability conditions", "");
         if (is_never(r.conditions)) {
             st.title = "Never stable";
-            st.text = std::string(r.parameters.size() == 1 ? "No value of " : "No values of ") +
-                      names_math(r.parameters) + (r.assumed ? " allowed by the assumptions" : "") +
-                      " makes the polynomial stable: " + r.conditions.empty_reason + ".";
+            st.text = never_text(r);
         } else if (r.conditions.conditions.empty()) {
             st.text = "Stable for every allowed value of " + names_math(r.parameters) + ".";
         } else {
@@ -1494,6 +1506,20 @@ void hidden_verdict(routh_result& r) {
         r.ranges.clear();
         r.regions.clear();
         r.boundary.clear();
+        // the derivation ends with this verdict (not with the array's own ranges)
+        std::vector<core::step> kept;
+        for (auto& st : r.steps.steps) {
+            if (st.title == "Stability conditions" || st.title == "Never stable") {
+                st.title = "Never stable";
+                st.text = never_text(r);
+                st.math.clear();
+            } else if (st.title == "At the ends of the range" ||
+                       st.title == "The ends of the range, checked" ||
+                       st.title == "How the conditions were chosen")
+                continue;
+            kept.push_back(st);
+        }
+        r.steps.steps = kept;
         return;
     }
 }

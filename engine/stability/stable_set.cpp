@@ -1,5 +1,7 @@
 #include "stability/stable_set.h"
 
+#include "core/prose.h"
+
 #include "stability/hurwitz.h"
 
 #include "core/refusals.h"
@@ -555,12 +557,17 @@ std::string vanishing_minor(const std::vector<ex>& c, const std::vector<ex>& min
                             const std::vector<ex>& params) {
     if (minors.empty() || !minors.back().is_zero()) return "";
     int k = static_cast<int>(minors.size());
-    std::string why = "the Hurwitz determinant D_" + std::to_string(k);
-    if (k == 2 && c.size() >= 4)
-        why += " = a1*a2 - a0*a3 = (" + core::to_text(c[1]) + ")*(" + core::to_text(c[2]) +
-               ") - (" + core::to_text(c[0]) + ")*(" + core::to_text(c[3]) + ")";
-    return why + " vanishes identically, and a stable polynomial has every Hurwitz "
-                 "determinant positive";
+    // prose (core/prose.h): the determinant as inline mathematics
+    std::string plain = "D_" + std::to_string(k), latex = "\\Delta_{" + std::to_string(k) + "}";
+    if (k == 2 && c.size() >= 4) {
+        plain += " = a1*a2 - a0*a3 = (" + core::to_text(c[1]) + ")*(" + core::to_text(c[2]) +
+                 ") - (" + core::to_text(c[0]) + ")*(" + core::to_text(c[3]) + ")";
+        latex += " = a_1 a_2 - a_0 a_3 = \\left(" + core::to_latex(c[1]) + "\\right)\\left(" +
+                 core::to_latex(c[2]) + "\\right) - \\left(" + core::to_latex(c[0]) +
+                 "\\right)\\left(" + core::to_latex(c[3]) + "\\right)";
+    }
+    return "the Hurwitz determinant " + core::math(plain, latex) +
+           " vanishes identically, and a stable polynomial has every Hurwitz determinant positive";
 }
 
 } // namespace

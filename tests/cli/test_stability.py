@@ -77,8 +77,9 @@ code, out, _ = run("routh", "s^3+2*s^2+s+2", "--format", "markdown")
 check(code == 0 and out.startswith("## Routh array") and "$\\epsilon$" in out, "markdown table")
 j = run_json("routh", "s^3+3*s^2+2*s+K", "--steps")
 titles = [s["title"] for s in j["steps"]]
-check(titles[:3] == ["Necessary condition", "Routh array: the first two rows", "Row s^1"], f"steps {titles}")
-check("Critical values of K" in titles and titles[-1] == "Stability conditions", f"steps {titles}")
+check(titles[:3] == ["Necessary condition", "Rows s^3 and s^2", "Row s^1"], f"steps {titles}")
+check(titles[-2:] == ["Stability conditions", "At the ends of the range"], f"steps {titles}")
+check("Critical values of K" not in titles, f"the critical values are a proof step: {titles}")
 check("steps" not in run_json("routh", "s^3+3*s^2+2*s+K"), "no steps unless asked")
 code, out, _ = run("routh", "-", "--format", "json", stdin="s^2+2*s+1\n")
 check(code == 0 and json.loads(out)["stable"] is True, "stdin")
@@ -100,17 +101,17 @@ check("(column 5)" in err, f"column of the reserved name: {err!r}")
 code, out, _ = run("routh", "s^3+2*s^2+s+2")
 want = """Routh array
 ===========
-  p(s) = s^3 + 2*s^2 + s + 2
+  A(s) = s^3 + 2*s^2 + s + 2
 
   s^3  1        1  
   s^2  2        2  
-  s    epsilon     (0 -> epsilon)
+  s^1  epsilon     (0 -> epsilon)
   s^0  2           
 
 first column  1, 2, epsilon, 2
 signs         + + + +
 sign changes  0
-special case  row s: zero first element -> epsilon; signs above and below epsilon agree: a pair of imaginary roots
+special case  row s^1: zero first element, replaced by epsilon; the signs above and below epsilon (row s^1) agree: a pair of imaginary roots, from the row above: p(s) = 2*s^2 + 2 = 0, s = ±j.
 roots         0 right half-plane, 1 left half-plane, 2 imaginary axis
 stable        no
 """

@@ -54,7 +54,7 @@ for _ in range(100):
     check(hurwitz([b1, b1, b0]) == (b0 * b1 > 0), f"b3 = 0: stable iff b0*b1 > 0 at {b0}, {b1}")
 # the text reads the equation as a student writes it (the JSON keeps SymPy's Eq(b3, 0))
 code, out, _ = run("routh", "b0 + b1*s^2 + b1*s + b3*s^4 + b3*s^3")
-check("stable if     b3 = 0 and b0*b1 > 0" in out, f"text conditions: {out}")
+check("stable for    b3 = 0 and b0*b1 > 0" in out, f"text conditions: {out}")
 
 # never_stable_family: s^4 + a s^3 + b s^2 + a b s + c, D_2 = a*b - a*b = 0.
 j = run_json("routh", "s^4 + a*s^3 + b*s^2 + a*b*s + c")
@@ -64,8 +64,8 @@ for _ in range(200):
     a, b, c = sample(), sample(), sample()
     check(not hurwitz([1, a, b, a * b, c]), f"never stable at {a}, {b}, {c}")
 code, out, _ = run("routh", "s^4 + a*s^3 + b*s^2 + a*b*s + c")
-check("never stable (for any value of a, b, c): the Hurwitz determinant D_2" in out, "text: never stable with the reason")
-check("stable if" not in out and "False" not in out, "text: no Python literal False")
+check("never stable (for any value of a, b and c): the Hurwitz determinant D_2" in out, "text: never stable with the reason")
+check("stable for" not in out and "False" not in out, "text: no Python literal False")
 code, out, _ = run("routh", "s^4 + a*s^3 + b*s^2 + a*b*s + c", "--format", "latex")
 check("never stable" in out and "\\text{False}" not in out, "latex: never stable")
 # two parameters (the cell decomposition) and a sign contradiction among the conditions
