@@ -5,6 +5,7 @@
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/parser.h"
+#include "core/prose.h"
 
 #include <doctest/doctest.h>
 
@@ -28,7 +29,7 @@ ex parse_c(const std::string& text, core::context& ctx) {
 
 bool has_step(const stability::routh_result& r, const std::string& title_start) {
     for (const auto& st : r.steps.steps)
-        if (st.title.rfind(title_start, 0) == 0) return true;
+        if (core::prose_text(st.title).rfind(title_start, 0) == 0) return true;
     return false;
 }
 
@@ -167,8 +168,8 @@ TEST_CASE("stability: --verify re-counts with numeric roots") {
 TEST_CASE("stability: the derivation follows the course") {
     core::context ctx;
     auto r = stability::analyze_routh(parse_s("s^5+2*s^4+24*s^3+48*s^2-25*s-50", ctx), ctx);
-    CHECK(has_step(r, "Routh array: the first two rows"));
-    CHECK(has_step(r, "Special case in row s^3: a row of zeros"));
+    CHECK(has_step(r, "Rows s^5 and s^4"));
+    CHECK(has_step(r, "Row s^3: a row of zeros"));
     CHECK(has_step(r, "First column"));
     bool formula = false;
     for (const auto& st : r.steps.steps)
@@ -180,5 +181,5 @@ TEST_CASE("stability: the derivation follows the course") {
     CHECK(formula);
     core::context c2;
     auto e = stability::analyze_routh(parse_s("s^3-3*s+2", c2), c2);
-    CHECK(has_step(e, "Special case in row s^2: zero first element"));
+    CHECK(has_step(e, "Row s^2: a zero first element"));
 }
