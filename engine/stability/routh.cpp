@@ -347,9 +347,14 @@ void step_computed_row(routh_result& r, size_t ri) {
     int ia = static_cast<int>(ri) - 2, ib = static_cast<int>(ri) - 1;
     entry_rule rule = rule_of(row.names[0], B.names[0], routh_entry_name(ia, 1), A.names[0],
                               routh_entry_name(ib, 1));
+    // inline, the rule is written on one line: b_1 = (a_1 a_2 - a_0 a_3)/a_1
+    const std::string inline_latex =
+        name_latex(row.names[0]) + " = (" + name_latex(B.names[0]) + " " +
+        name_latex(routh_entry_name(ia, 1)) + " - " + name_latex(A.names[0]) + " " +
+        name_latex(routh_entry_name(ib, 1)) + ")/" + name_latex(B.names[0]);
     core::step& st = r.steps.add("Row " + row_math(r.variable, row.power),
                                  "Each entry from the two rows above, as " +
-                                     core::math(rule.plain, rule.latex) + ".");
+                                     core::math(rule.plain, inline_latex) + ".");
     const std::vector<ex>& vals = row.computed.empty() ? row.entries : row.computed;
     for (size_t j = 0; j < vals.size(); ++j) {
         ex aj = j + 1 < A.entries.size() ? A.entries[j + 1] : ex(0);

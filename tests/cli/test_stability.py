@@ -142,7 +142,7 @@ has(out, "judged by its leading term as $\\varepsilon \\to 0^+$.", "epsilon limi
 # defect 2: the prose of s^3 - 3s + 2 in LaTeX has its maths in $...$
 code, out, _ = run("routh", "s^3-3*s+2", "--steps", "--format", "latex")
 has(out, "Row $s^{3}$ holds $a_0, a_2, a_4, \\ldots$; row $s^{2}$ holds $a_1, a_3, a_5, \\ldots$", "rows typeset")
-has(out, "as $b_{1} = \\frac{a_{1} a_{2} - a_{0} a_{3}}{a_{1}}$.", "b1 rule typeset")
+has(out, "as $b_{1} = (a_{1} a_{2} - a_{0} a_{3})/a_{1}$.", "b1 rule typeset")
 has(out, "\\item \\textbf{Row $s^{1}$}", "row title typeset")
 for bad in ("\\textasciicircum", "\\textgreater", "-\\textgreater", "epsilon -", "DESIGN", "Sturm", "gcd"):
     lacks(out, bad, f"routh s^3-3s+2 latex (--steps): {bad}")

@@ -124,7 +124,7 @@ TEST_CASE("defect 2: the prose of the array typesets its mathematics") {
     const core::step* row = find_step(r, "Row s^1");
     REQUIRE(row);
     CHECK(core::prose_text(row->text) == "Each entry from the two rows above, as b1 = (a1*a2 - a0*a3)/a1.");
-    CHECK(contains(core::prose_latex(row->text), "$b_{1} = \\frac{a_{1} a_{2} - a_{0} a_{3}}{a_{1}}$"));
+    CHECK(contains(core::prose_latex(row->text), "$b_{1} = (a_{1} a_{2} - a_{0} a_{3})/a_{1}$"));
     CHECK(core::prose_latex(row->title) == "Row $s^{1}$");
     const core::step* nec = find_step(r, "Necessary condition");
     REQUIRE(nec);
