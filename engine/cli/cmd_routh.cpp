@@ -42,10 +42,12 @@ const bool registered = register_command({
     "routh",
     "Routh array, special cases, verified root counts, conditions and gain ranges",
     "routh POLY",
-    "POLY is a polynomial in s; coefficients may contain parameters (K, K1, K2, ...).\n"
-    "Special cases are done exactly: a zero first element becomes epsilon (judged as\n"
-    "epsilon -> 0+), a zero row is replaced by the derivative of the auxiliary polynomial.\n"
-    "Root counts {rhp, lhp, jw} are verified by gcd(p(s), p(-s)) and a Sturm chain.\n"
+    "POLY is the polynomial A(s) to test; coefficients may contain parameters (K, K1, K2,\n"
+    "...). Special cases are done exactly: a zero first element becomes epsilon (judged as\n"
+    "epsilon -> 0+), a zero row is replaced by the derivative of the auxiliary polynomial\n"
+    "p(s) formed from the row above. Root counts {rhp, lhp, jw} are verified by\n"
+    "gcd(A(s), A(-s)) and a Sturm chain (shown with --steps=proof; --steps shows the\n"
+    "course's method).\n"
     "With one parameter, `ranges` gives the exact stable set; with two, the conditions are\n"
     "minimal on a cylindrical decomposition. Degree limits: 100 with numeric coefficients;\n"
     "40 with one parameter, 30 with two, 20 with three, 14 with four, 8 with more.\n"

@@ -589,7 +589,8 @@ std::string axis_roots_words(const routh_result& r, const boundary_view& v,
         }
         if (top_sum) wt = "(" + wt + ")";
         bool one = v.omega[i] == "1";
-        pairs += (pairs.empty() ? "" : ", ") + base + (one ? "±j" : "±j*" + wt);
+        const std::string pm = base.empty() ? "±" : "± "; // -1/4 ± j*sqrt(11)/4
+        pairs += (pairs.empty() ? "" : ", ") + base + pm + (one ? "j" : "j*" + wt);
         pairs_l += (pairs_l.empty() ? "" : ",\\ ") + base_l + "\\pm j" +
                    (one ? "" : (top_sum ? " \\left(" + v.omega_latex[i] + "\\right)"
                                         : " " + v.omega_latex[i]));
