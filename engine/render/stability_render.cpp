@@ -407,14 +407,9 @@ std::string render_routh(const routh_result& r, const options& opt) {
             w = row + " all zero; the auxiliary polynomial is " +
                 core::math("p(" + var + ") = " + stability::polynomial_text(sc.auxiliary, r.variable),
                            "p(" + vl + ") = " + stability::polynomial_latex(sc.auxiliary, r.variable));
-            if (sc.auxiliary_solved) {
-                std::string roots, roots_l;
-                for (const auto& x : sc.auxiliary_roots.values_with_multiplicity()) {
-                    roots += (roots.empty() ? "" : ", ") + core::to_display(x);
-                    roots_l += (roots_l.empty() ? "" : ",\\ ") + core::to_latex(x);
-                }
-                w += ", with the roots " + core::math(roots, roots_l);
-            }
+            if (sc.auxiliary_solved)
+                w += ", with the roots " +
+                     stability::auxiliary_roots_prose(sc.auxiliary_roots, r.variable);
         } else {
             std::string m = stability::epsilon_meaning(r, sc);
             if (!m.empty()) m[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(m[0])));

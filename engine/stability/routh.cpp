@@ -1079,6 +1079,10 @@ std::string epsilon_meaning(const routh_result& r, const special_case& sc) {
     return epsilon_verdict(r, sc);
 }
 
+std::string auxiliary_roots_prose(const core::root_set& rs, const ex& var) {
+    return pairs_math(rs, var);
+}
+
 void shift_forms(const routh_result& r, std::string& plain, std::string& latex) {
     const std::string v = core::to_text(r.variable), vl = core::to_latex(r.variable);
     ex sg = r.sigma;

@@ -153,6 +153,9 @@ routh_result analyze_stability(const GiNaC::ex& g, const GiNaC::ex& h, bool posi
 /// the row above: p(s) = 2*s^2 + 2 = 0, s = ±j."
 std::string epsilon_meaning(const routh_result& r, const special_case& sc);
 
+/// The roots of an auxiliary polynomial as the course writes them (prose): s = ±1, ±5j.
+std::string auxiliary_roots_prose(const core::root_set& rs, const GiNaC::ex& var);
+
 /// After a shift: the substitution's right-hand side, z - 1/2 (z + 2 for sigma = -2).
 void shift_forms(const routh_result& r, std::string& plain, std::string& latex);
 
