@@ -98,7 +98,7 @@ void check_signal_name(const std::string& name,
     if (name == "s" || name == "t")
         bad("'" + name + "' is the " + (name == "s" ? "Laplace variable" : "time variable") +
             " and cannot be a signal");
-    if (name == "pi" || name == "oo" || (core::context::is_reserved(name) && name != "I"))
+    if (name == "pi" || name == "oo" || (core::context::is_reserved(name) && name != "I" && name != "j"))
         bad("'" + name + "' is reserved and cannot be a signal");
 }
 
@@ -373,7 +373,7 @@ private:
         for (const auto& q : eqs) {
             std::map<std::string, int> columns;
             auto name_of = [&](const std::string& n, int column, ex& r) {
-                if (n != "I" && n != "pi" && core::context::is_reserved(n)) return false;
+                if (n != "I" && n != "j" && n != "pi" && core::context::is_reserved(n)) return false;
                 auto it = scratch.find(n);
                 if (it == scratch.end()) it = scratch.emplace(n, GiNaC::symbol(n)).first;
                 if (!columns.count(n)) columns[n] = column;

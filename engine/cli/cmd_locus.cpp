@@ -63,7 +63,7 @@ int run_locus(invocation& inv) {
         po.where = core::domain::constants;
         GiNaC::ex s0 = parse_argument(inv.value("at"), ctx, po, &notes, "--at");
         if (core::has_symbol(s0))
-            throw input_error("--at: the test point must be a number such as -1+2*I, not " +
+            throw input_error("--at: the test point must be a number such as -1+2j, not " +
                               core::to_text(s0));
         opt.at = s0;
     }

@@ -110,16 +110,6 @@ std::vector<GiNaC::ex> family_values(const std::string& list, core::context& ctx
     return out;
 }
 
-std::string greek(const std::string& name) {
-    if (name == "zeta") return "ζ";
-    if (name == "wn" || name == "omega_n") return "ω_{n}";
-    if (name == "omega") return "ω";
-    if (name == "tau") return "τ";
-    if (name == "alpha") return "α";
-    if (name == "beta") return "β";
-    return name;
-}
-
 std::vector<double> parse_number_list(const std::string& text, core::context& ctx,
                                       const std::string& what) {
     std::vector<double> out;
@@ -171,21 +161,21 @@ std::vector<system_in> read_systems(invocation& inv, size_t first, core::context
         for (const auto& v : values) {
             GiNaC::ex g = out[0].g.subs(GiNaC::exmap{{*sym, v}});
             fam.push_back(
-                {greek(name) + " = " + render::plot::short_number(number_of(v, "--family")), g});
+                {render::plot::name_markup(name) + " = " + render::plot::short_number(number_of(v, "--family")), g});
         }
         out = fam;
-        family_title =
-            core::to_text(base) + " for " + greek(name) + " = " +
-            (values.size() > 3
-                 ? out.front().label.substr(out.front().label.find("= ") + 2) + ", ..., " +
-                       out.back().label.substr(out.back().label.find("= ") + 2)
-                 : list);
+        // the values as given: a list stays a list (0.5, 1, 2, 5, 10), a progression keeps
+        // its "..." (0.1, 0.2, ..., 1)
+        std::string given;
+        for (const auto& it : split(list, ',')) given += (given.empty() ? "" : ", ") + it;
+        family_title = render::plot::math_markup(base) + " for " +
+                       render::plot::name_markup(name) + " = " + given;
     }
     if (out.size() > static_cast<size_t>(render::plot::max_systems))
         throw unsupported_error("plot: more than " + std::to_string(render::plot::max_systems) +
                                 " systems in one figure");
     for (auto& s : out)
-        if (s.label.empty()) s.label = out.size() == 1 ? "G(s)" : core::to_text(s.g);
+        if (s.label.empty()) s.label = out.size() == 1 ? "G(s)" : render::plot::math_markup(s.g);
     return out;
 }
 
@@ -327,7 +317,7 @@ render::plot::figure locus_plot(invocation& inv, core::context& ctx,
     locus::root_locus r = locus::analyze_locus(loop, ctx, lo);
     render::plot::locus_plot_options opt;
     opt.title = inv.value("title");
-    if (opt.title.empty()) opt.title = "Root locus of " + core::to_text(g);
+    if (opt.title.empty()) opt.title = "Root locus of " + render::plot::math_markup(g);
     render::plot::figure f = render::plot::locus_figure(r, opt);
     return f;
 }
@@ -405,27 +395,30 @@ render::plot::figure region_plot(invocation& inv, core::context& ctx,
     return render::plot::region_figure(pn, ctx.s(), x, y, &r, opt);
 }
 
-// Write the SVG (or a PNG through rsvg-convert) to `file`.
+bool ends_with(const std::string& file, const std::string& e) {
+    return file.size() >= e.size() && file.compare(file.size() - e.size(), e.size(), e) == 0;
+}
+
+// Write the SVG to `file`, or a PNG or PDF made from it by rsvg-convert (librsvg).
 void write_picture(const std::string& file, const std::string& svg, double width) {
-    auto ends = [&](const std::string& e) {
-        return file.size() >= e.size() && file.compare(file.size() - e.size(), e.size(), e) == 0;
-    };
-    if (ends(".svg")) {
+    if (ends_with(file, ".svg")) {
         std::ofstream o(file, std::ios::binary);
         if (!o) throw input_error("-o: cannot write " + file);
         o << svg;
         if (!o) throw input_error("-o: cannot write " + file);
         return;
     }
-    if (!ends(".png"))
-        throw input_error("-o: the file name ends in .svg or .png, not '" + file + "'");
+    bool pdf = ends_with(file, ".pdf");
+    if (!pdf && !ends_with(file, ".png"))
+        throw input_error("-o: the file name ends in .svg, .png or .pdf, not '" + file + "'");
+    const std::string what = pdf ? "PDF" : "PNG";
     if (std::system("command -v rsvg-convert >/dev/null 2>&1") != 0)
         throw unsupported_error(
-            "PNG output needs rsvg-convert (Debian package librsvg2-bin), which is not "
+            what + " output needs rsvg-convert (Debian package librsvg2-bin), which is not "
             "installed; write FILE.svg instead");
     char tmpl[] = "/tmp/sdomain-plot-XXXXXX";
     int fd = mkstemp(tmpl);
-    if (fd < 0) throw unsupported_error("PNG output: cannot create a temporary file");
+    if (fd < 0) throw unsupported_error(what + " output: cannot create a temporary file");
     close(fd);
     std::string tmp = tmpl;
     {
@@ -438,11 +431,27 @@ void write_picture(const std::string& file, const std::string& svg, double width
         return q + "'";
     };
     std::ostringstream cmd;
-    cmd << "rsvg-convert -b white -w " << static_cast<int>(width) << " -o " << quote(file) << " "
-        << quote(tmp) << " 2>/dev/null";
+    // PNG: the chart's width in pixels on white; PDF: vector, the page the chart's size
+    if (pdf)
+        cmd << "rsvg-convert -f pdf -o " << quote(file) << " " << quote(tmp) << " 2>/dev/null";
+    else
+        cmd << "rsvg-convert -b white -w " << static_cast<int>(width) << " -o " << quote(file)
+            << " " << quote(tmp) << " 2>/dev/null";
     int rc = std::system(cmd.str().c_str());
     std::remove(tmp.c_str());
     if (rc != 0) throw input_error("-o: rsvg-convert could not write " + file);
+}
+
+// What `plot -o FILE` says it did: one line ("wrote l.svg: root locus of K/(s(s+1)(s+2))"),
+// then the notes, one a line; --steps gives the whole report of the figure instead.
+std::string written_line(const render::plot::figure& f, const std::string& file) {
+    std::string title = render::svg::plain_text(f.chart, f.chart.title);
+    if (!title.empty() && title[0] >= 'A' && title[0] <= 'Z' &&
+        !(title.size() > 1 && title[1] >= 'A' && title[1] <= 'Z'))
+        title[0] = static_cast<char>(title[0] - 'A' + 'a');
+    std::string out = "wrote " + file + (title.empty() ? "" : ": " + title) + "\n";
+    for (const auto& n : f.notes) out += "note: " + n + "\n";
+    return out;
 }
 
 int run_plot(invocation& inv) {
@@ -487,10 +496,12 @@ int run_plot(invocation& inv) {
     else
         f = region_plot(inv, ctx, notes);
     f.notes.insert(f.notes.begin(), notes.begin(), notes.end());
-    if (!file.empty())
+    bool words = inv.out.fmt == render::format::text || inv.out.fmt == render::format::markdown ||
+                 inv.out.fmt == render::format::latex;
+    if (!file.empty()) {
         write_picture(file, render::svg::to_svg(f.chart), f.chart.width);
-    else if (inv.out.fmt == render::format::text || inv.out.fmt == render::format::markdown ||
-             inv.out.fmt == render::format::latex) {
+        if (words && !inv.out.steps) return emit(inv, written_line(f, file));
+    } else if (words) {
         // no file: the SVG itself on stdout is what a pipeline wants
         return emit(inv, render::svg::to_svg(f.chart));
     }
@@ -501,7 +512,7 @@ const bool registered = register_command({
     "plot",
     "pictures: step/impulse/ramp responses with specs, pole-zero maps, root loci, stability "
     "regions",
-    "plot step|impulse|ramp|pzmap|locus|region ARG... [-o FILE.svg|FILE.png]",
+    "plot step|impulse|ramp|pzmap|locus|region ARG... [-o FILE.svg|FILE.png|FILE.pdf]",
     "plot step G [G2 ...]       unit-step responses from the closed form; one system shows c(oo),\n"
     "                           the +-2% band (--band 5), td, tr, tp with Mp and ts\n"
     "plot impulse|ramp G ...    impulse / ramp responses\n"
@@ -515,14 +526,15 @@ const bool registered = register_command({
     "                           one parameter: the gain axis with the stable intervals\n"
     "G with a parameter: --subs NAME=VALUE, or --family \"zeta=0.1,0.2,...,1\" (one curve per "
     "value).\n"
-    "-o FILE.svg writes SVG; FILE.png goes through rsvg-convert (librsvg2-bin). Without -o the\n"
-    "SVG goes to stdout (text format); --format json|csv gives the figure's data.\n"
+    "-o FILE.svg writes SVG; FILE.png and FILE.pdf go through rsvg-convert (librsvg2-bin), and\n"
+    "one line says what was written (--steps: the figure's facts and marks as a report).\n"
+    "Without -o the SVG goes to stdout (text format); --format json|csv gives the figure's data.\n"
     "examples: sdomain plot step \"4/(s^2+2*s+4)\" -o step.svg\n"
     "          sdomain plot step \"1/(s^2+2*zeta*s+1)\" --family \"zeta=0.1,0.2,...,1\" -o "
     "family.svg\n"
     "          sdomain plot region \"s^4+K2*s^3+(2+K1)*s^2+K2*s+K1\" --x K1 --y K2 -o region.png",
     {
-        {"o", "FILE", "the picture: FILE.svg or FILE.png"},
+        {"o", "FILE", "the picture: FILE.svg, FILE.png or FILE.pdf"},
         {"output", "FILE", "the same as -o"},
         {"title", "TEXT", "the title (default: from the system)"},
         {"subs", "NAME=VALUE", "give a parameter a value", true},

@@ -37,7 +37,7 @@ const bool registered = register_command({
     "and constants of the equivalent unity loop G/(1 + G(H - 1)) (JSON: output_error). The\n"
     "closed loop must be stable for the table to hold: it is checked (with parameters, the\n"
     "condition is given).\n"
-    "example: sdomain sserror \"K/(s*(T1*s+1))\" --assume K>0 --assume T1>0",
+    "example: sdomain sserror \"K/(s*(T1*s+1))\" --assume \"K>0\" --assume \"T1>0\"",
     {{"H", "H", "the feedback path H(s) (default 1)"}},
     1,
     1,

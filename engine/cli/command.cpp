@@ -40,7 +40,7 @@ const std::vector<option_spec>& global_options() {
         {"format", "FMT", "output format: text (default), json, latex, markdown (csv for sampled data)"},
         {"steps", "", "include the derivation the way the course teaches it (--steps=proof adds the engine's certificates: Sturm chains, gcds, cell decompositions)"},
         {"standalone", "", "with --format latex: a whole document that compiles with pdflatex (article, T1 fontenc, lmodern, amsmath, amssymb, longtable, geometry)"},
-        {"assume", "COND", "an assumption such as K>0 or 0<zeta<1 (repeatable)", true},
+        {"assume", "COND", "an assumption such as \"K>0\" or \"0<zeta<1\", quoted (unquoted, the shell reads > as a redirect); repeatable", true},
         {"verify", "", "re-check the answer numerically and report it"},
         {"timeout", "SECONDS", "give up after this long (default 60; 0 = no limit), exit 3"},
         {"limit", "NAME=N", "raise a size limit: degree (200), exponent (1000), input (100000 characters), nesting (200), number_bits (10^6), parameters (64)", true},
@@ -49,8 +49,13 @@ const std::vector<option_spec>& global_options() {
     return g;
 }
 
+/// The one option with a short form, -o FILE (plot's output file); --o is accepted too.
+const char* const short_option = "o";
+
 std::string option_line(const option_spec& o) {
-    std::string left = "  --" + o.name + (o.metavar.empty() ? "" : " " + o.metavar);
+    // the one short option is listed as it is typed: -o FILE (plot)
+    std::string dashes = o.name == short_option ? "-" : "--";
+    std::string left = "  " + dashes + o.name + (o.metavar.empty() ? "" : " " + o.metavar);
     if (left.size() < 24) left += std::string(24 - left.size(), ' ');
     else left += "  ";
     return left + o.help + "\n";
@@ -166,7 +171,8 @@ int dispatch(const std::vector<std::string>& argv, std::ostream& out) {
     bool stdin_used = false;
     for (size_t i = 1; i < argv.size(); ++i) {
         std::string a = argv[i];
-        if (a == "-o" && find_option(cmd.options, "o")) a = "--o"; // the one short option (plot -o FILE)
+        if (a == std::string("-") + short_option && find_option(cmd.options, short_option))
+            a = std::string("--") + short_option; // the one short option (plot -o FILE)
         if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
             std::string name = a.substr(2), val;
             bool inline_value = false;

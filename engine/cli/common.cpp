@@ -3,6 +3,8 @@
 #include "core/assumptions.h"
 #include "core/errors.h"
 
+#include <cctype>
+
 #include <ostream>
 #include <stdexcept>
 
@@ -34,12 +36,25 @@ GiNaC::ex parse_argument(const std::string& text, core::context& ctx, const core
     }
 }
 
+namespace {
+// An assumption that is a bare name (or ends in one, "0<K" is whole but "K" is not) is
+// what the shell leaves of an unquoted --assume K>0: it took "> 0" as a redirect into a
+// file named 0.
+std::string redirect_hint(const std::string& a) {
+    bool bare = !a.empty() && a.find_first_of("<>=!") == std::string::npos;
+    for (char c : a) bare = bare && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+    if (!bare) return "";
+    return " (did the shell take > as a redirect? quote it: --assume \"" + a + ">0\")";
+}
+} // namespace
+
 void apply_assumptions(const invocation& inv, core::context& ctx) {
     for (const auto& a : inv.assumptions) {
         try {
             core::add_assumption(ctx, a);
         } catch (const input_error& e) {
-            throw input_error(std::string("--assume ") + a + ": " + e.what(), e.column());
+            throw input_error(std::string("--assume ") + a + ": " + e.what() + redirect_hint(a),
+                              e.column());
         }
     }
 }

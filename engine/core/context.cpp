@@ -12,7 +12,7 @@ namespace sdomain::core {
 namespace {
 const std::set<std::string>& reserved_names() {
     static const std::set<std::string> names = {
-        "s",    "t",    "I",     "pi",   "oo",    "exp",       "sin",        "cos",
+        "s",    "t",    "I",     "j",    "pi",   "oo",    "exp",       "sin",        "cos",
         "tan",  "sinh", "cosh",  "tanh", "sqrt",  "acos",      "asin",       "atan",
         "log",  "ln",   "abs",   "Abs",  "Heaviside", "DiracDelta", "feedback", "series",
         "parallel", "diff"};

@@ -27,7 +27,8 @@ enum class tok { number, name, op, end };
 struct token {
     tok kind;
     std::string text;
-    int column; // 1-based, in characters
+    int column;      // 1-based, in characters
+    size_t byte = 0; // where it starts in the text (for quoting the input back)
 };
 
 std::string show(const token& t) {
@@ -69,24 +70,30 @@ std::vector<token> lex(const std::string& s, int offset) {
                     j = k;
                 }
             }
-            out.push_back({tok::number, s.substr(i, j - i), start});
+            // engineering notation for imaginary numbers: 2j, 0.5j, 1e-3j (a j that ends the
+            // number, not the start of a name such as 2jw)
+            if (j < s.size() && s[j] == 'j' &&
+                !(j + 1 < s.size() &&
+                  (std::isalnum(static_cast<unsigned char>(s[j + 1])) || s[j + 1] == '_')))
+                ++j;
+            out.push_back({tok::number, s.substr(i, j - i), start, i});
             advance(j - i);
             continue;
         }
         if (std::isalpha(c) || c == '_') {
             size_t j = i;
             while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_')) ++j;
-            out.push_back({tok::name, s.substr(i, j - i), start});
+            out.push_back({tok::name, s.substr(i, j - i), start, i});
             advance(j - i);
             continue;
         }
         if (c == '*' && i + 1 < s.size() && s[i + 1] == '*') {
-            out.push_back({tok::op, "^", start});
+            out.push_back({tok::op, "^", start, i});
             advance(2);
             continue;
         }
         if (std::string("+-*/^(),'").find(static_cast<char>(c)) != std::string::npos) {
-            out.push_back({tok::op, std::string(1, static_cast<char>(c)), start});
+            out.push_back({tok::op, std::string(1, static_cast<char>(c)), start, i});
             advance(1);
             continue;
         }
@@ -97,7 +104,7 @@ std::vector<token> lex(const std::string& s, int offset) {
         if (c < 0x20 || c == 0x7f) throw parse_error("unexpected control character", start);
         throw parse_error(std::string("unexpected character '") + static_cast<char>(c) + "'", start);
     }
-    out.push_back({tok::end, "", col});
+    out.push_back({tok::end, "", col, s.size()});
     return out;
 }
 
@@ -137,7 +144,7 @@ struct node {
 class parser {
 public:
     parser(const std::string& text, context& ctx, const parse_options& opt)
-        : toks_(lex(text, opt.column_offset)), ctx_(ctx), opt_(opt) {}
+        : text_(text), toks_(lex(text, opt.column_offset)), ctx_(ctx), opt_(opt) {}
 
     parsed run() {
         if (toks_.front().kind == tok::end) throw parse_error("empty expression", opt_.column_offset + 1);
@@ -158,6 +165,7 @@ public:
     }
 
 private:
+    const std::string& text_;
     std::vector<token> toks_;
     size_t pos_ = 0;
     context& ctx_;
@@ -412,7 +420,9 @@ private:
         }
     }
 
-    ex call(const token& name, std::vector<node> args) {
+    // `parens` is the argument list as typed, "(s+1)": quoted back when the name is not a
+    // function (s(s+1) is meant as s*(s+1)).
+    ex call(const token& name, std::vector<node> args, const std::string& parens) {
         const std::string& f = name.text;
         static const std::map<std::string, ex (*)(const ex&)> unary_fns = {
             {"exp", [](const ex& x) -> ex { return GiNaC::exp(x); }},
@@ -514,16 +524,31 @@ private:
         for (const auto& a : args) vals.push_back(a.value);
         ex result;
         if (opt_.on_function && opt_.on_function(f, vals, name.column, result)) return result;
-        throw parse_error("unknown function '" + f + "'", name.column);
+        throw parse_error(unknown_function_message(f, parens), name.column);
+    }
+
+    // "unknown function 'foo'", with the product spelled out where the name is a variable
+    // or a parameter written before a parenthesis: s(s+1) -> s*(s+1).
+    std::string unknown_function_message(const std::string& f, const std::string& parens) const {
+        std::string product = f + "*" + (parens.size() <= 40 ? parens : std::string("(...)"));
+        bool variable = f == "s" || f == "t" || f == "j" || f == "I" || f == "pi";
+        if (variable) return "'" + f + "' is not a function: for a product write " + product;
+        // a parameter's name: one letter, perhaps with an index (K, T1, K_2), or one in use
+        bool short_name = std::isalpha(static_cast<unsigned char>(f[0])) &&
+                          f.find_first_not_of("0123456789_", 1) == std::string::npos;
+        if (!context::is_reserved(f) && (short_name || ctx_.find(f)))
+            return "unknown function '" + f + "' (for a product write " + product + ")";
+        return "unknown function '" + f + "'";
     }
 
     ex identifier(const token& t) {
         const std::string& n = t.text;
-        if (opt_.on_name_sees_constants && opt_.on_name && (n == "I" || n == "pi")) {
+        if (opt_.on_name_sees_constants && opt_.on_name && (n == "I" || n == "j" || n == "pi")) {
             ex named;
             if (opt_.on_name(n, t.column, named)) return named;
         }
-        if (n == "I") return GiNaC::I;
+        // the imaginary unit: I (SymPy's spelling) or j (the course's)
+        if (n == "I" || n == "j") return GiNaC::I;
         if (n == "pi") return GiNaC::Pi;
         if (n == "oo") throw input_error("infinity (oo) is not a value", t.column);
         if (n == "s") {
@@ -551,25 +576,29 @@ private:
         const token& t = next();
         switch (t.kind) {
         case tok::number: {
+            bool imaginary = t.text.back() == 'j'; // 2j, 0.5j: the imaginary unit j
+            std::string digits = imaginary ? t.text.substr(0, t.text.size() - 1) : t.text;
             bool inexact = false;
-            numeric v = decimal_value(t.text, t.column, inexact);
-            if (inexact && !(v.is_integer() && t.text.find('.') == std::string::npos)) {
+            numeric v = decimal_value(digits, t.column, inexact);
+            if (inexact && !(v.is_integer() && digits.find('.') == std::string::npos)) {
                 std::ostringstream os;
                 os << v;
-                if (os.str() != t.text) notes_.push_back(t.text + " read as the exact " + os.str());
+                if (os.str() != digits) notes_.push_back(digits + " read as the exact " + os.str());
             }
             if (peek().kind == tok::name)
                 throw parse_error("missing operator between " + t.text + " and " + peek().text +
                                       " (write " + t.text + "*" + peek().text + ")",
                                   peek().column);
+            if (imaginary) return {ex(v) * GiNaC::I, t.column};
             return {v, t.column};
         }
         case tok::name: {
             if (peek().kind == tok::op && peek().text == "(") {
                 const token& open = next();
-                (void)open;
                 std::vector<node> args = arguments(t);
-                return {call(t, std::move(args)), t.column};
+                const token& close = toks_[pos_ - 1];
+                std::string inside = text_.substr(open.byte, close.byte + 1 - open.byte);
+                return {call(t, std::move(args), inside), t.column};
             }
             if (peek().kind == tok::op && peek().text == "'") {
                 int primes = 0, col = peek().column;

@@ -195,8 +195,9 @@ std::string to_csv(const figure& f) {
 
 math_line fact_line(const fact& f) {
     std::string t = f.text;
-    if (f.value && (t.empty() || t != short_number(*f.value, 6)))
-        t += (t.empty() ? "" : "  (~ ") + short_number(*f.value, 6) + (t.empty() ? "" : ")");
+    // the approximation as on the picture's labels: 4 significant digits (~ 1.414)
+    if (f.value && (t.empty() || t != short_number(*f.value, 4)))
+        t += (t.empty() ? "" : "  (~ ") + short_number(*f.value, 4) + (t.empty() ? "" : ")");
     return text_line(t);
 }
 

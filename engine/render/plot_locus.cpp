@@ -25,7 +25,7 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
     const std::string& kn = r.loop.gain_name;
     bool pos = r.sign > 0;
     c.title =
-        opt.title.empty() ? "Root locus of " + core::to_text(r.loop.loop_expr(r.s)) : opt.title;
+        opt.title.empty() ? "Root locus of " + math_markup(r.loop.loop_expr(r.s)) : opt.title;
     c.xlabel = "Re s  (σ, 1/s)";
     c.ylabel = "Im s  (jω, rad/s)";
     c.equal_aspect = true;
@@ -176,8 +176,8 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
         if (x.on_locus)
             fig.facts.push_back(
                 {"jw_crossing",
-                 kn + " = " + core::to_text(x.K) + ", omega = " + core::to_text(x.omega),
-                 x.K_value});
+                 kn + " = " + core::to_display(x.K) + ", omega = " + core::to_display(x.omega),
+                 x.omega_value}); // the approximation is omega's: K's is in the text or exact
     for (const auto& n : r.notes) fig.notes.push_back(n);
     if (r.traced && !r.trace.complete)
         fig.notes.push_back("the traced gain range does not reach every branch's end");

@@ -403,10 +403,10 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
     svg::chart& ch = fig.chart;
     ch.markup = true;
     std::string xn = core::to_text(x), yn = core::to_text(y);
-    ch.xlabel = xn;
-    ch.ylabel = yn;
+    ch.xlabel = name_markup(xn);
+    ch.ylabel = name_markup(yn);
     ch.title = opt.title.empty()
-                   ? "Stability region of " + core::to_text(GiNaC::collect(GiNaC::expand(p), s))
+                   ? "Stability region of " + math_markup(GiNaC::collect(GiNaC::expand(p), s))
                    : opt.title;
     ch.legend = svg::legend_place::outside_right;
     ch.width = 780;
@@ -742,10 +742,10 @@ figure gain_axis_figure(const stability::routh_result& r, const region_plot_opti
     ch.y_ticks = false;
     ch.place_labels = true;
     std::string kn = r.parameters.empty() ? "K" : core::to_text(r.parameters[0]);
-    ch.xlabel = kn;
+    ch.xlabel = name_markup(kn);
     ch.ylabel = "";
-    ch.title = opt.title.empty() ? "Stable values of " + kn + " for " +
-                                       core::to_text(r.polynomial.to_expr(r.variable))
+    ch.title = opt.title.empty() ? "Stable values of " + name_markup(kn) + " for " +
+                                       math_markup(r.polynomial.to_expr(r.variable))
                                  : opt.title;
     ch.height = 260;
     ch.legend = svg::legend_place::top_right;

@@ -1,4 +1,5 @@
 #include "render/plot_response.h"
+#include "render/plot_util.h"
 
 #include "core/print.h"
 
@@ -147,7 +148,7 @@ figure response_figure(const std::vector<response_system>& systems,
         ch.title = (opt.input == "step"      ? "Step"
                     : opt.input == "impulse" ? "Impulse"
                                              : "Ramp") +
-                   std::string(" response of G(s) = ") + systems[0].expression;
+                   std::string(" response of G(s) = ") + math_markup(systems[0].expression);
     else
         ch.title = (opt.input == "step"      ? "Step"
                     : opt.input == "impulse" ? "Impulse"

@@ -1,6 +1,11 @@
 #include "render/plot_util.h"
 
+#include "core/print.h"
 #include "core/refusals.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
 
 #include <cmath>
 
@@ -79,5 +84,198 @@ std::vector<svg::point> clip_polyline(const std::vector<svg::point>& pts, const 
     while (!out.empty() && !finite(out.back())) out.pop_back();
     return out;
 }
+
+} // namespace sdomain::render::plot
+
+namespace sdomain::render::plot {
+
+std::string name_markup(const std::string& name) {
+    static const std::map<std::string, std::string> greek = {
+        {"zeta", "ζ"},     {"wn", "ω_{n}"},   {"omega_n", "ω_{n}"}, {"wd", "ω_{d}"},
+        {"omega_d", "ω_{d}"}, {"omega", "ω"}, {"w", "ω"},           {"sigma", "σ"},
+        {"tau", "τ"},      {"alpha", "α"},    {"beta", "β"},        {"gamma", "γ"},
+        {"delta", "δ"},    {"theta", "θ"},    {"phi", "φ"},         {"lambda", "λ"},
+        {"mu", "μ"},       {"pi", "π"},       {"I", "j"},           {"epsilon", "ε"}};
+    auto it = greek.find(name);
+    if (it != greek.end()) return it->second;
+    // K1 -> K_{1}, T_2 -> T_{2}, Kp stays Kp
+    size_t u = name.find('_');
+    if (u != std::string::npos && u > 0 && u + 1 < name.size())
+        return name_markup(name.substr(0, u)) + "_{" + name.substr(u + 1) + "}";
+    size_t d = name.find_first_of("0123456789");
+    if (d != std::string::npos && d > 0 && name.find_first_not_of("0123456789", d) == std::string::npos)
+        return name_markup(name.substr(0, d)) + "_{" + name.substr(d) + "}";
+    return name;
+}
+
+namespace {
+
+struct title_token {
+    enum kind_t { number, name, op, space } kind;
+    std::string text;
+};
+
+std::vector<title_token> title_tokens(const std::string& s) {
+    std::vector<title_token> out;
+    size_t i = 0;
+    while (i < s.size()) {
+        unsigned char c = static_cast<unsigned char>(s[i]);
+        size_t j = i + 1;
+        title_token::kind_t k = title_token::op;
+        if (c == ' ') {
+            while (j < s.size() && s[j] == ' ') ++j;
+            k = title_token::space;
+        } else if (std::isdigit(c) || c == '.') {
+            while (j < s.size() && (std::isdigit(static_cast<unsigned char>(s[j])) || s[j] == '.')) ++j;
+            k = title_token::number;
+        } else if (std::isalpha(c) || c == '_') {
+            while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_')) ++j;
+            k = title_token::name;
+        } else if (c >= 0x80) {
+            while (j < s.size() && (static_cast<unsigned char>(s[j]) & 0xC0) == 0x80) ++j;
+            k = title_token::name;
+        }
+        out.push_back({k, s.substr(i, j - i)});
+        i = j;
+    }
+    return out;
+}
+
+// The text of a superscript: a token, or a parenthesised group without its parentheses.
+std::string exponent_at(const std::vector<title_token>& t, size_t& i) {
+    if (i >= t.size()) return "";
+    if (t[i].text != "(") {
+        std::string e = t[i].kind == title_token::name ? name_markup(t[i].text) : t[i].text;
+        // a subscript cannot sit inside a superscript: ω_{n} -> ωn there
+        std::string plain;
+        for (size_t k = 0; k < e.size(); ++k) {
+            if (e[k] == '_' && k + 1 < e.size() && e[k + 1] == '{') {
+                ++k;
+                continue;
+            }
+            if (e[k] == '}') continue;
+            plain += e[k];
+        }
+        ++i;
+        return plain;
+    }
+    int depth = 0;
+    std::string e;
+    for (++i; i < t.size(); ++i) {
+        if (t[i].text == "(") ++depth;
+        if (t[i].text == ")" && depth-- == 0) {
+            ++i;
+            break;
+        }
+        if (t[i].text == "*") continue;
+        e += t[i].kind == title_token::name ? name_markup(t[i].text) : t[i].text;
+    }
+    std::string plain;
+    for (size_t k = 0; k < e.size(); ++k) {
+        if (e[k] == '_' && k + 1 < e.size() && e[k + 1] == '{') {
+            ++k;
+            continue;
+        }
+        if (e[k] == '}') continue;
+        plain += e[k];
+    }
+    return plain;
+}
+
+// The course's order in a product of simple factors: numbers, then parameters (ζ before
+// ω_n: 2ζω_n s), then s and t: 2*s*wn*zeta -> 2*zeta*wn*s. A factor is a name or number
+// with perhaps ^ and a name or number; a product with anything else is left as it is.
+int factor_rank(const std::string& atom, title_token::kind_t kind) {
+    if (kind == title_token::number) return 0;
+    if (atom == "zeta") return 1;
+    if (atom == "wn" || atom == "omega_n" || atom == "omega" || atom == "w") return 3;
+    if (atom == "s" || atom == "t") return 4;
+    return 2;
+}
+
+void course_order_products(std::vector<title_token>& t) {
+    auto simple = [&](size_t i, size_t& end) {
+        if (i >= t.size() || (t[i].kind != title_token::name && t[i].kind != title_token::number))
+            return false;
+        if (i + 1 < t.size() && t[i + 1].text == "(") return false; // a function call
+        end = i + 1;
+        if (end + 1 < t.size() && t[end].text == "^" &&
+            (t[end + 1].kind == title_token::name || t[end + 1].kind == title_token::number))
+            end += 2;
+        return true;
+    };
+    for (size_t i = 0; i < t.size(); ++i) {
+        // a product starts after an operator, a space or the beginning (not after ^ or /)
+        if (i > 0 && (t[i - 1].text == "^" || t[i - 1].text == "/" ||
+                      t[i - 1].kind == title_token::name || t[i - 1].kind == title_token::number))
+            continue;
+        std::vector<std::pair<size_t, size_t>> factors;
+        size_t at = i, end = 0;
+        while (simple(at, end)) {
+            factors.push_back({at, end});
+            if (end < t.size() && t[end].text == "*") {
+                at = end + 1;
+                continue;
+            }
+            break;
+        }
+        if (factors.size() < 2) continue;
+        size_t last = factors.back().second;
+        // the product must end there (not continue as *(...) or /x)
+        if (last < t.size() && (t[last].text == "*" || t[last].text == "(")) continue;
+        std::vector<std::vector<title_token>> parts;
+        for (auto [a, b] : factors) parts.emplace_back(t.begin() + a, t.begin() + b);
+        std::stable_sort(parts.begin(), parts.end(), [](const auto& x, const auto& y) {
+            return factor_rank(x[0].text, x[0].kind) < factor_rank(y[0].text, y[0].kind);
+        });
+        std::vector<title_token> joined;
+        for (size_t k = 0; k < parts.size(); ++k) {
+            if (k) joined.push_back({title_token::op, "*"});
+            joined.insert(joined.end(), parts[k].begin(), parts[k].end());
+        }
+        t.erase(t.begin() + i, t.begin() + last);
+        t.insert(t.begin() + i, joined.begin(), joined.end());
+        i += joined.size() - 1;
+    }
+}
+
+} // namespace
+
+std::string math_markup(const std::string& text) {
+    std::vector<title_token> t = title_tokens(text);
+    course_order_products(t);
+    std::string out;
+    for (size_t i = 0; i < t.size();) {
+        const title_token& k = t[i];
+        if (k.kind == title_token::name) {
+            if (k.text == "sqrt" && i + 1 < t.size() && t[i + 1].text == "(") {
+                out += "√";
+                ++i;
+                continue;
+            }
+            out += name_markup(k.text);
+            ++i;
+            continue;
+        }
+        if (k.text == "^") {
+            ++i;
+            out += "^{" + exponent_at(t, i) + "}";
+            continue;
+        }
+        if (k.text == "*") {
+            // juxtaposition, except between two numbers (2·3) and before a number (s·2)
+            const title_token* next = i + 1 < t.size() ? &t[i + 1] : nullptr;
+            bool number_next = next && next->kind == title_token::number;
+            out += number_next ? "·" : "";
+            ++i;
+            continue;
+        }
+        out += k.text;
+        ++i;
+    }
+    return out;
+}
+
+std::string math_markup(const GiNaC::ex& e) { return math_markup(core::to_display(e)); }
 
 } // namespace sdomain::render::plot

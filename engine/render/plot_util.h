@@ -7,6 +7,7 @@
 #include <ginac/ginac.h>
 
 #include <complex>
+#include <string>
 #include <limits>
 #include <vector>
 
@@ -35,5 +36,20 @@ std::vector<svg::point> clip_polyline(const std::vector<svg::point>& pts, const 
 inline svg::point gap() {
     return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
 }
+
+} // namespace sdomain::render::plot
+
+namespace sdomain::render::plot {
+
+/// An expression for a plot title or legend in the SVG markup (svg::chart::markup): the
+/// course's symbols (zeta -> ζ, wn -> ω_{n}, sigma -> σ, K1 -> K_{1}, sqrt -> √),
+/// powers as superscripts (s^{2}), products by juxtaposition (2ζω_{n}s, s(s+1)(s+2)) with
+/// a middle dot between numbers, j for the imaginary unit.
+std::string math_markup(const GiNaC::ex& e);
+/// The same from an expression's text (core::to_text or core::to_display).
+std::string math_markup(const std::string& text);
+
+/// A parameter's name in the markup: zeta -> ζ, wn -> ω_{n}, K1 -> K_{1}, T -> T.
+std::string name_markup(const std::string& name);
 
 } // namespace sdomain::render::plot

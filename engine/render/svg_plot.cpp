@@ -559,8 +559,18 @@ plot_area area_of(const chart& c) {
 }
 
 std::string plain_text(const chart& c, const std::string& s) {
+    // subscripts run on (t_{r} -> tr, ω_{n} -> ωn); superscripts keep their ^ (s^{2} -> s^2,
+    // e^{-σt} -> e^(-σt)) so that a power does not read as a product
     std::string o;
-    for (const auto& p : split_markup(s, c.markup)) o += p.text;
+    for (const auto& p : split_markup(s, c.markup)) {
+        if (p.level <= 0) {
+            o += p.text;
+            continue;
+        }
+        bool one = text_length(p.text) == 1 ||
+                   p.text.find_first_not_of("0123456789") == std::string::npos;
+        o += one ? "^" + p.text : "^(" + p.text + ")";
+    }
     return o;
 }
 
