@@ -228,7 +228,19 @@ render::plot::figure response_plot(invocation& inv, const std::string& kind, cor
         rs.c = m.c;
         rs.impulses = static_cast<int>(m.output.impulses.size());
         if (m.has_final_value) rs.final_value = m.final_value;
+        if (m.has_final_error) rs.final_error = m.final_error;
+        if (r.final_error.applies) rs.final_error_exact = core::to_text(r.final_error.value);
         hint = std::max(hint, response::default_tmax(r));
+        rs.span = response::default_tmax(r);
+        if (kind != "step" && systems.size() > 1) {
+            // a family's time axis comes from the members' step responses (as for step)
+            try {
+                response::specs_options so;
+                so.steps = false;
+                rs.span = response::analyze_specs(s.g, ctx, so).t_plot;
+            } catch (const unsupported_error&) {
+            }
+        }
         if (kind == "step") {
             try {
                 response::specs_options so;

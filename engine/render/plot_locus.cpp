@@ -16,6 +16,32 @@ std::string gain_label(const std::string& gain, double k) {
     return gain + " = " + short_number(k, 4);
 }
 
+// The departure (arrival) angle drawn where it is measured: a short ray from the pole in
+// the direction the branch leaves it (for a zero: the direction the branch arrives from, so
+// the arrow points into the zero), with a dotted horizontal reference the angle is taken from.
+void add_angle_ray(svg::chart& c, const view_box& view, std::complex<double> at, double degrees,
+                   bool departure) {
+    double len = 0.13 * std::min(view.width(), view.height());
+    double a = degrees * M_PI / 180;
+    svg::point p{at.real(), at.imag()}, q{at.real() + len * std::cos(a), at.imag() + len * std::sin(a)};
+    svg::curve ray;
+    ray.pts = departure ? std::vector<svg::point>{p, q} : std::vector<svg::point>{q, p};
+    ray.color = "#e67e22";
+    ray.width = 1.6;
+    ray.arrow = true;
+    ray.info.role = departure ? "departure_ray" : "arrival_ray";
+    ray.info.values = {{"angle", degrees}, {"re", at.real()}, {"im", at.imag()}};
+    c.curves.push_back(ray);
+    svg::line ref;
+    ref.a = p;
+    ref.b = {at.real() + len, at.imag()};
+    ref.color = "#e67e22";
+    ref.dash = "2 2";
+    ref.width = 1;
+    ref.info.role = "angle_reference";
+    c.lines.push_back(ref);
+}
+
 } // namespace
 
 figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
@@ -134,6 +160,7 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
                       short_number(a->angle_value, 4) + "°";
             m.info.values.push_back({"angle", a->angle_value});
             m.info.exact.push_back({"angle", core::to_text(a->angle)});
+            add_angle_ray(c, view, p.approx, a->angle_value, is_pole);
         }
         c.markers.push_back(m);
     };

@@ -32,6 +32,101 @@ std::vector<located> locate(const core::root_set& rs, const std::string& what) {
     return out;
 }
 
+// A label's extent in pixels (anchor middle, y the baseline), with the text_width estimate
+// of the SVG writer (0.6 em a character).
+struct pixel_box {
+    double x0, y0, x1, y1;
+    bool meets(const pixel_box& o, double pad) const {
+        return x0 - pad < o.x1 && o.x0 < x1 + pad && y0 - pad < o.y1 && o.y0 < y1 + pad;
+    }
+};
+
+pixel_box label_box(const svg::chart& c, svg::point at, const std::string& text, double fs) {
+    svg::point p = svg::to_pixel(c, at);
+    double w = 0.6 * fs * static_cast<double>(svg::plain_text(c, text).size() -
+                                              (text.find("ζ") != std::string::npos ||
+                                                       text.find("ω") != std::string::npos
+                                                   ? 1
+                                                   : 0));
+    return {p.x - w / 2, p.y - 0.8 * fs, p.x + w / 2, p.y + 0.25 * fs};
+}
+
+// The zeta-line and wn-circle labels, placed once the view is known: each on its own line
+// or circle, inside the plot box, clear of the other labels and of the poles and zeros (a
+// label slides inwards along its ray, or round its circle, until it fits).
+void grid_labels(svg::chart& c, const std::vector<double>& zetas, const std::vector<double>& wns) {
+    const double fs = 10;
+    svg::plot_area a = svg::area_of(c);
+    std::vector<pixel_box> taken;
+    for (const auto& m : c.markers) {
+        svg::point p = svg::to_pixel(c, m.at);
+        taken.push_back({p.x - 9, p.y - 9, p.x + 9, p.y + 9});
+        if (!m.label.empty()) // its label goes up and right of the marker, as a rule
+            taken.push_back({p.x + 4, p.y - 18, p.x + 4 + 6.6 * static_cast<double>(m.label.size()), p.y - 4});
+    }
+    auto inside = [&](const pixel_box& b) {
+        return b.x0 >= a.left + 3 && b.x1 <= a.right - 3 && b.y0 >= a.top + 3 && b.y1 <= a.bottom - 3;
+    };
+    auto place = [&](const std::vector<svg::point>& candidates, const std::string& text,
+                     const std::string& role, double value) {
+        if (candidates.empty()) return;
+        svg::point best = candidates.front();
+        bool found = false;
+        for (int pad : {4, 1}) { // first with room to spare, then touching
+            for (const auto& q : candidates) {
+                pixel_box b = label_box(c, q, text, fs);
+                if (!inside(b)) continue;
+                bool clear = true;
+                for (const auto& t : taken) clear = clear && !b.meets(t, pad);
+                if (clear) {
+                    best = q;
+                    found = true;
+                    break;
+                }
+            }
+            if (found) break;
+        }
+        if (!found) return; // no room: the line is still drawn, unlabelled
+        taken.push_back(label_box(c, best, text, fs));
+        svg::text_note n;
+        n.at = best;
+        n.text = text;
+        n.anchor = "middle";
+        n.color = "#666";
+        n.size = fs;
+        n.halo = true;
+        n.info.role = role;
+        n.info.values = {{role == "zeta_label" ? "zeta" : "wn", value}};
+        c.notes.push_back(n);
+    };
+    for (double z : zetas) {
+        // the upper ray s = r(-zeta + j sqrt(1 - zeta^2)) from where it leaves the box inwards
+        double im = std::sqrt(std::max(0.0, 1 - z * z));
+        double t = 1e300;
+        if (z > 0) t = std::min(t, -a.xmin / z);
+        if (im > 0) t = std::min(t, a.ymax / im);
+        if (!(t < 1e300)) continue;
+        std::vector<svg::point> along;
+        for (int k = 0; k < 40; ++k) {
+            double r = t * (0.97 - 0.02 * k);
+            along.push_back({-z * r, im * r});
+        }
+        place(along, "ζ = " + short_number(z), "zeta_label", z);
+    }
+    for (double w : wns) {
+        std::vector<svg::point> round;
+        for (int k = 0; k <= 30; ++k) {
+            double ang = M_PI * (0.6 + 0.012 * k);
+            round.push_back({w * std::cos(ang), w * std::sin(ang)});
+        }
+        for (int k = 1; k <= 10; ++k) { // then below the axis
+            double ang = M_PI * (1.05 + 0.03 * k);
+            round.push_back({w * std::cos(ang), w * std::sin(ang)});
+        }
+        place(round, "ω_{n} = " + short_number(w), "wn_label", w);
+    }
+}
+
 } // namespace
 
 figure pzmap_figure(const std::vector<pzmap_system>& systems, const pzmap_options& opt) {
@@ -88,21 +183,6 @@ figure pzmap_figure(const std::vector<pzmap_system>& systems, const pzmap_option
             l.info.values = {{"zeta", z}};
             c.lines.push_back(l);
         }
-        // the label where the upper ray leaves the view (a little inside)
-        double t = 1e300;
-        if (z > 0) t = std::min(t, -view.xmin / z);
-        if (im > 0) t = std::min(t, view.ymax / im);
-        if (t < 1e300) {
-            svg::text_note n;
-            n.at = {-z * t * 0.9, im * t * 0.9};
-            n.text = "ζ = " + short_number(z);
-            n.anchor = "middle";
-            n.color = "#666";
-            n.size = 10;
-            n.halo = true;
-            n.info.role = "zeta_label";
-            c.notes.push_back(n);
-        }
     }
     // constant-wn circles (the left half)
     for (double w : wns) {
@@ -118,16 +198,6 @@ figure pzmap_figure(const std::vector<pzmap_system>& systems, const pzmap_option
         cu.info.name = "wn=" + short_number(w);
         cu.info.values = {{"wn", w}};
         c.curves.push_back(cu);
-        svg::text_note n;
-        double a = M_PI * 0.62;
-        n.at = {w * std::cos(a), w * std::sin(a)};
-        n.text = "ω_{n} = " + short_number(w);
-        n.anchor = "end";
-        n.color = "#666";
-        n.size = 10;
-        n.halo = true;
-        n.info.role = "wn_label";
-        c.notes.push_back(n);
     }
 
     for (size_t i = 0; i < systems.size(); ++i) {
@@ -178,6 +248,7 @@ figure pzmap_figure(const std::vector<pzmap_system>& systems, const pzmap_option
     c.xmax = view.xmax;
     c.ymin = view.ymin;
     c.ymax = view.ymax;
+    grid_labels(c, zetas, wns);
     return fig;
 }
 

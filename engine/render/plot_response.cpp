@@ -130,6 +130,53 @@ void add_facts(system_facts& sf, const response_system& s) {
     sf.facts.push_back({"band_percent", "", static_cast<double>(r.band_percent)});
 }
 
+// The time axis: one system's own span (its specs' t_plot); a family's from its members,
+// the same for step, impulse and ramp: the typical member's span (1.3 x the median), not
+// the most lightly damped one's (zeta = 0.1 would stretch the picture to 80 s).
+double time_span(const std::vector<response_system>& systems, double hint) {
+    std::vector<double> spans;
+    for (const auto& s : systems) {
+        double sp = s.specs && s.specs->t_plot > 0 ? s.specs->t_plot : s.span;
+        if (sp > 0 && std::isfinite(sp)) spans.push_back(sp);
+    }
+    if (spans.empty()) return hint > 0 ? hint : 10;
+    std::sort(spans.begin(), spans.end());
+    if (systems.size() == 1 || spans.size() <= 2) return spans.back();
+    return std::min(spans.back(), 1.3 * spans[spans.size() / 2]);
+}
+
+// The ramp response's steady-state error e_ss = lim (t - c(t)): a double arrow from c up to
+// r(t) = t late in the picture, labelled with its value, as in the course's figure.
+void mark_ramp_lag(svg::chart& ch, const response_system& s, double tmax) {
+    if (!s.final_error || !std::isfinite(*s.final_error) || !(std::abs(*s.final_error) > 0))
+        return;
+    double e = *s.final_error, t = 0.78 * tmax;
+    if (!(std::abs(e) < 0.9 * t)) return; // the lag is not visible at this span
+    double lo = t - e, mid = t - e / 2;
+    for (double end : {t, lo}) {
+        svg::curve a;
+        a.pts = {{t, mid}, {t, end}};
+        a.color = "#c0392b";
+        a.width = 1.4;
+        a.arrow = true;
+        a.info.role = "steady_state_error";
+        a.info.name = end == t ? "to_r" : "to_c";
+        a.info.values = {{"t", t}, {"from", mid}, {"to", end}};
+        ch.curves.push_back(a);
+    }
+    std::string exact = s.final_error_exact.empty() ? short_number(e) : s.final_error_exact;
+    svg::text_note n;
+    n.at = {t, mid};
+    n.text = "  e_{ss} = " + math_markup(exact) +
+             (exact == short_number(e) ? "" : " ≈ " + short_number(e));
+    n.color = "#c0392b";
+    n.halo = true;
+    n.info.role = "steady_state_error";
+    n.info.values = {{"e_ss", e}, {"t", t}, {"r", t}, {"c", lo}};
+    if (!s.final_error_exact.empty()) n.info.exact = {{"e_ss", s.final_error_exact}};
+    ch.notes.push_back(n);
+}
+
 } // namespace
 
 figure response_figure(const std::vector<response_system>& systems,
@@ -159,21 +206,7 @@ figure response_figure(const std::vector<response_system>& systems,
     if (systems.size() > 6) ch.width = 760;
 
     double tmax = opt.tmax;
-    if (!(tmax > 0)) {
-        for (const auto& s : systems)
-            if (s.specs && s.specs->t_plot > 0) tmax = std::max(tmax, s.specs->t_plot);
-        if (!single) {
-            // a family: the typical span (a lightly damped member would stretch the picture)
-            std::vector<double> spans;
-            for (const auto& s : systems)
-                if (s.specs && s.specs->t_plot > 0) spans.push_back(s.specs->t_plot);
-            if (spans.size() > 2) {
-                std::sort(spans.begin(), spans.end());
-                tmax = std::min(tmax, 1.3 * spans[spans.size() / 2]);
-            }
-        }
-        if (!(tmax > 0)) tmax = tmax_hint > 0 ? tmax_hint : 10;
-    }
+    if (!(tmax > 0)) tmax = time_span(systems, tmax_hint);
     ch.xmin = 0;
     ch.xmax = tmax;
 
@@ -295,6 +328,7 @@ figure response_figure(const std::vector<response_system>& systems,
         r.info.role = "input";
         ch.lines.push_back(r);
         ymax = std::max(ymax, tmax);
+        if (single) mark_ramp_lag(ch, systems[0], tmax);
     }
     // the vertical range: the curves (an envelope may start far above)
     double span = ymax - ymin;

@@ -28,6 +28,12 @@ struct response_system {
     std::string specs_note;                        ///< why there are no specs
     /// zeta, wn of an underdamped canonical second-order system (for --envelope)
     std::optional<double> zeta, wn;
+    /// The time this system needs to settle (its step response's span, specs t_plot, or the
+    /// slowest pole's 8 time constants): a family's time axis is chosen from these.
+    double span = 0;
+    /// e(oo) = lim (r - c), when finite (a ramp response's steady-state lag), and its exact text
+    std::optional<double> final_error;
+    std::string final_error_exact;
 };
 
 struct response_plot_options {

@@ -67,6 +67,28 @@ tp = [m for m in p.data["markers"] if m.get("name") == "tp"]
 check(len(tp) == 1 and abs(tp[0]["t_value"] - 3.141592653589793 / 3 ** 0.5) < 1e-9, "plot data: tp = pi/sqrt(3)")
 q = sdomain.plot("region", "s^4 + K2*s^3 + (2+K1)*s^2 + K2*s + K1", x="K1", y="K2")
 check("stable region" in q._repr_svg_() and q.data["kind"] == "region", "plot region")
+
+# teaching review defect 23: nbconvert's HTML export strips SVG markup, so a plot also comes
+# as an <img> with the SVG as a data URI and as PNG (rsvg-convert)
+import base64
+import shutil
+import tempfile
+
+html = p._repr_html_()
+prefix = '<img src="data:image/svg+xml;base64,'
+check(html.startswith(prefix), f"_repr_html_ is an img with an SVG data URI: {html[:60]!r}")
+b64 = html[len(prefix):html.index('"', len(prefix))]
+check(base64.b64decode(b64).decode("utf-8") == svg, "the data URI holds the plot's SVG")
+if shutil.which("rsvg-convert"):
+    png = p._repr_png_()
+    check(png is not None and png[:8] == b"\x89PNG\r\n\x1a\n", "_repr_png_ is a PNG")
+    check(int.from_bytes(png[16:20], "big") == int(p.data["width"]), "the PNG is the chart's width")
+    d = tempfile.mkdtemp()
+    p.save(d + "/step.pdf")
+    check(open(d + "/step.pdf", "rb").read(5) == b"%PDF-", "save('x.pdf') writes a PDF")
+    p.save(d + "/step.png")
+    check(open(d + "/step.png", "rb").read(4) == b"\x89PNG", "save('x.png') writes a PNG")
+    shutil.rmtree(d)
 try:
     sdomain.plot("bode", "1/(s+1)")
     check(False, "unknown plot kind raises")

@@ -174,7 +174,10 @@ def _relation(text, convert):
 
 
 class Plot:
-    """A picture: ``_repr_svg_`` shows it in Jupyter; ``.svg`` is the text, ``.save(path)``."""
+    """A picture (SVG). Jupyter shows it through ``_repr_svg_``; ``_repr_html_`` (an ``<img>``
+    with the SVG as a data URI) and ``_repr_png_`` (through rsvg-convert, when installed) keep
+    it visible where SVG markup is stripped, as in nbconvert's HTML export. ``.svg`` is the
+    text, ``.png()`` the PNG bytes, ``.save(path)`` writes .svg, .png or .pdf."""
 
     def __init__(self, svg, data=None):
         self.svg = svg
@@ -183,7 +186,47 @@ class Plot:
     def _repr_svg_(self):
         return self.svg
 
+    def _repr_html_(self):
+        import base64
+
+        b64 = base64.b64encode(self.svg.encode("utf-8")).decode("ascii")
+        title = ""
+        if isinstance(self.data, dict) and self.data.get("title"):
+            import html
+
+            title = html.escape(self.data["title"], quote=True)
+        return f'<img src="data:image/svg+xml;base64,{b64}" alt="{title}"/>'
+
+    def _repr_png_(self):
+        try:
+            return self.png()
+        except (OSError, RuntimeError):
+            return None  # no rsvg-convert: the SVG and HTML forms remain
+
+    def _convert(self, fmt, width=None):
+        import subprocess
+
+        argv = ["rsvg-convert", "-f", fmt]
+        if fmt == "png":
+            argv += ["-b", "white"] + (["-w", str(int(width))] if width else [])
+        p = subprocess.run(argv, input=self.svg.encode("utf-8"), capture_output=True)
+        if p.returncode != 0 or not p.stdout:
+            raise RuntimeError(f"rsvg-convert could not convert the plot: {p.stderr.decode()[:200]}")
+        return p.stdout
+
+    def png(self, width=None):
+        """The picture as PNG bytes (needs rsvg-convert, Debian package librsvg2-bin)."""
+        if width is None and isinstance(self.data, dict):
+            width = self.data.get("width")
+        return self._convert("png", width)
+
     def save(self, path):
+        """Write the picture: ``path`` ending in .png or .pdf converts it (rsvg-convert)."""
+        if path.endswith(".png") or path.endswith(".pdf"):
+            data = self.png() if path.endswith(".png") else self._convert("pdf")
+            with open(path, "wb") as f:
+                f.write(data)
+            return
         with open(path, "w") as f:
             f.write(self.svg)
 
