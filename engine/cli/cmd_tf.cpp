@@ -54,7 +54,7 @@ const bool registered = register_command({
     "roots and whether it is stable (hidden_modes); it stays in every loop built from G.\n"
     "example: sdomain tf \"feedback(10/(s*(s+2)), 1)\"\n"
     "With --ode EQ, the transfer function of a linear ODE relating an output and an input,\n"
-    "e.g. sdomain tf --ode \"y'' + 3*y' + 2*y = u' + u\" (zero initial values).",
+    "with zero initial values, e.g. sdomain tf --ode \"y'' + 3*y' + 2*y = u' + u\"",
     {{"ode", "EQ",
       "the transfer function Y(s)/U(s) of a differential equation (zero initial values)"}},
     0,

@@ -134,4 +134,70 @@ properness   strictly proper (relative degree 1)
 """
 check(out == want, f"tf text layout:\n{out}")
 
+# --- teaching review defect 20: help examples a shell runs as written ------------------------
+def unquoted_shell_syntax(line):
+    """The characters of `line` a POSIX shell would take as syntax (redirects, pipes, globs,
+    subshells, variables) outside quotes."""
+    bad, quote = [], None
+    for ch in line:
+        if quote:
+            if ch == quote:
+                quote = None
+        elif ch in "\"'":
+            quote = ch
+        elif ch in "<>|;&()*?[]$`":
+            bad.append(ch)
+    return bad
+
+
+_, main_help, _ = run("--help")
+names = [l.split()[0] for l in main_help.split("commands:\n")[1].split("\n\n")[0].splitlines() if l.strip()]
+check("sserror" in names and "plot" in names, f"commands listed: {names}")
+examples = 0
+for name in names:
+    code, text, _ = run(name, "--help")
+    for line in text.splitlines():
+        if line.startswith("usage:") or "sdomain " not in line:
+            continue
+        cmd = line[line.index("sdomain "):].strip()
+        examples += 1
+        check(not unquoted_shell_syntax(cmd), f"{name} --help: an example the shell would mangle: {cmd}")
+        check("--assume" not in cmd or re.search(r'--assume "[^"]+"', cmd), f"{name} --help: --assume quoted: {cmd}")
+check(examples >= 15, f"help examples found: {examples}")
+code, text, _ = run("sserror", "--help")
+check('--assume "K>0" --assume "T1>0"' in text, "sserror --help quotes its assumptions")
+check('"K>0"' in text and "redirect" in text, "--assume's help says to quote it")
+# what the shell leaves of an unquoted --assume K>0: the hint to quote it
+code, out, err = run("sserror", "K/(s*(T1*s+1))", "--assume", "K")
+check(code == 2 and len(err.strip().splitlines()) == 1 and
+      'did the shell take > as a redirect? quote it: --assume "K>0"' in err, f"bare --assume K: {err!r}")
+code, out, err = run("sserror", "K/(s*(T1*s+1))", "--assume", "K+1")
+check(code == 2 and "redirect" not in err, f"no redirect hint for a non-name: {err!r}")
+
+# --- teaching review defects 21, 22: j for the imaginary unit, s(s+1) -------------------------
+for text, want in (("2j", "2*I"), ("1j", "I"), ("j", "I"), ("-1+j", "-1 + I"), ("0.5j", "1/2*I"),
+                   ("-1+1j", "-1 + I"), ("3-2.5j", "3 - 5/2*I"), ("1e-3j", "1/1000*I")):
+    j = run_json("tf", f"1/(s - ({text}))")
+    check(j["poles"] == [want], f"{text} is the number {want}: {j['poles']}")
+j = run_json("roots", "(s - 2j)*(s + 2j)")
+check(sorted(j["roots"]) == ["-2*I", "2*I"], f"(s - 2j)(s + 2j): roots ±2j {j['roots']}")
+j = run_json("locus", "K/(s*(s+1))", "--at", "-1+j")
+check(j["at"]["s"] == "-1 + I" and j["at"]["angle"] == "135", f"--at -1+j: the test point -1 + j {j['at']}")
+code, out, err = run("locus", "K/(s*(s+1))", "--at", "-1+j")
+check(code == 0 and "-1 + j" in out, f"locus --at \"-1+j\": {code} {err!r}")
+code, out, err = run("locus", "K/(s*(s+1))", "--at", "-1+1j")
+check(code == 0 and "-1 + j" in out, f"locus --at \"-1+1j\": {code} {err!r}")
+code, out, err = run("tf", "2*j")
+check(code == 0, "j is a value, not a parameter")
+code, out, err = run("tf", "s(s+1)")
+check(code == 2 and err.strip() == "error: 's' is not a function: for a product write s*(s+1) (column 1)",
+      f"s(s+1) suggests s*(s+1) with the column: {err!r}")
+code, out, err = run("tf", "1/(s+1)/s(s+2)")
+check(code == 2 and "write s*(s+2)" in err and "(column 9)" in err, f"s(s+2) inside: {err!r}")
+code, out, err = run("tf", "10/(K(s+2))")
+check(code == 2 and "for a product write K*(s+2)" in err, f"K(s+2): {err!r}")
+code, out, err = run("tf", "Sin(s)")
+check(code == 2 and err.strip() == "error: unknown function 'Sin' (column 1)", f"Sin(s) stays unknown: {err!r}")
+
+
 finish()

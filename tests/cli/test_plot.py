@@ -177,6 +177,115 @@ dep = [m for m in jl2["markers"] if m["role"] == "pole" and m["im_value"] > 0]
 check(len(dep) == 1 and close(dep[0]["angle_value"], 90 + math.degrees(math.atan(math.sqrt(2)))), f"departure angle {dep}")
 
 
+# --- teaching review defect 8 / issue 15.5: the jw crossing's approximation is omega's -------------
+lsvg = os.path.join(tmp, "l.svg")
+code, out, err = run("plot", "locus", "K/(s*(s+1)*(s+2))", "-o", lsvg, "--steps")
+row = [l for l in out.splitlines() if l.startswith("jw_crossing")]
+check(code == 0 and len(row) >= 1 and row[0].split(None, 1)[1] == "K = 6, omega = sqrt(2)  (~ 1.414)",
+      f"locus summary: K = 6, omega = sqrt(2) (~ 1.414): {row}")
+jx = run_json("plot", "locus", "K/(s*(s+1)*(s+2))")
+check(jx["jw_crossing"] == "K = 6, omega = sqrt(2)" and close(jx["jw_crossing_value"], math.sqrt(2)),
+      f"jw_crossing_value is omega = sqrt(2): {jx.get('jw_crossing_value')}")
+
+# --- defect 22 / issue 15.6: -o in the help, PDF, one line for what was written ---------------------
+code, out, _ = run("plot", "--help")
+check(re.search(r"^  -o FILE ", out, re.M) is not None and "--o " not in out, "plot --help lists -o FILE")
+check("FILE.pdf" in out, "plot --help names PDF")
+code, out, err = run("plot", "locus", "K/(s*(s+1)*(s+2))", "-o", lsvg)
+lines = out.splitlines()
+check(code == 0 and len(lines) == 1 and lines[0].startswith(f"wrote {lsvg}: root locus of K/(")
+      and "*" not in lines[0] and "s(s + " in lines[0], f"plot -o: one line: {out!r}")
+pdf = os.path.join(tmp, "l.pdf")
+code, out, err = run("plot", "locus", "K/(s*(s+1)*(s+2))", "-o", pdf)
+check(code == 0 and open(pdf, "rb").read(5) == b"%PDF-" and out.startswith(f"wrote {pdf}: "),
+      f"-o f.pdf writes a PDF: {code} {err!r}")
+code, out, err = run("plot", "step", "2.5/(s+1)", "-o", os.path.join(tmp, "n.svg"))
+check(out.splitlines()[1:] == ["note: 2.5 read as the exact 5/2"], f"notes follow the line: {out!r}")
+# family titles list the values as given; a progression keeps its "..."
+jt = run_json("plot", "step", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--subs", "wn=1", "--family", "zeta=0.5,1,2,5,10")
+check(jt["title"].endswith("for ζ = 0.5, 1, 2, 5, 10"), f"non-progression listed: {jt['title']}")
+jt2 = run_json("plot", "step", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--subs", "wn=1", "--family", "zeta=0.1,0.2,...,1")
+check(jt2["title"].endswith("for ζ = 0.1, 0.2, ..., 1"), f"progression: {jt2['title']}")
+
+# --- issue 15.6: titles typeset the names as the legends do ----------------------------------------
+check(jt["title"] == "Step responses of 1/(s^2 + 2ζs + 1) for ζ = 0.5, 1, 2, 5, 10", f"title {jt['title']}")
+jw2 = run_json("plot", "step", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--subs", "zeta=0.5", "--family", "wn=1,2")
+check(jw2["title"] == "Step responses of ωn^2/(s^2 + ωns + ωn^2) for ωn = 1, 2", f"title {jw2['title']}")
+code, svgt, _ = run("plot", "step", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--subs", "wn=2", "--family", "zeta=0.5,1")
+title = re.search(r'<text class="title"[^>]*>(.*?)</text>', svgt, re.S).group(1)
+check("4ζs" in title and "zeta" not in title and "*" not in title and "<tspan" in title,
+      f"the SVG title: ζ, juxtaposed products, s² as a superscript: {title[:200]}")
+jsg = run_json("plot", "step", "4/(s^2+2*s+4)")
+check(jsg["title"] == "Step response of G(s) = 4/(s^2 + 2s + 4)", f"single title {jsg['title']}")
+
+# --- defect 26: e_ss marked on the ramp plot, e_ss = T between r = t and c ---------------------
+for T in (1, 2):
+    jr = run_json("plot", "ramp", "1/(T*s+1)", "--subs", f"T={T}")
+    ess = [t for t in jr["texts"] if t.get("role") == "steady_state_error"]
+    arrows = [c for c in jr["curves"] if c.get("role") == "steady_state_error"]
+    check(len(ess) == 1 and ess[0]["e_ss"] == str(T) and close(ess[0]["e_ss_value"], T), f"T={T}: e_ss = T {ess}")
+    if ess and len(arrows) == 2:
+        t = ess[0]["t_value"]
+        ends = sorted(a["points"][1][1] for a in arrows)
+        c_t = t - T + T * math.exp(-t / T)  # the ramp response c(t) = t - T + T e^(-t/T)
+        check(close(ends[1], t) and close(ends[0], t - T) and abs(ends[0] - c_t) < 0.01 * T,
+              f"T={T}: the arrow spans r(t) = t down to c(t) ~ t - T: {ends} at t = {t}")
+        check(all(close(a["points"][0][0], t) and close(a["points"][1][0], t) for a in arrows), "a vertical arrow")
+    else:
+        check(False, f"T={T}: two arrow halves {arrows}")
+
+# --- defect 26: departure angles drawn as rays at the poles ---------------------------------------
+rays = [c for c in jl2["curves"] if c.get("role") == "departure_ray"]
+dep_angle = 90 + math.degrees(math.atan(math.sqrt(2)))  # 144.7356 deg at -1 + j sqrt(2)
+check(len(rays) == 2, f"a ray at each complex pole: {len(rays)}")
+for r in rays:
+    (x0, y0), (x1, y1) = r["points"]
+    want = dep_angle if y0 > 0 else -dep_angle
+    check(close(x0, -1) and close(abs(y0), math.sqrt(2)) and close(math.degrees(math.atan2(y1 - y0, x1 - x0)), want, 1e-9),
+          f"ray from the pole at {want:.4f} deg: {r['points']}")
+jz2 = run_json("plot", "locus", "K*(s^2+2*s+2)/(s*(s+3))")
+arr = [c for c in jz2["curves"] if c.get("role") == "arrival_ray"]
+check(len(arr) == 2 and all(close(abs(c["points"][1][1]), 1) and close(c["points"][1][0], -1) for c in arr),
+      f"arrival rays end at the zeros -1 ± j: {[c['points'] for c in arr]}")
+
+# --- defect 26: a family's time span from its members, the same for impulse and step ---------------
+fam = ("wn^2/(s^2+2*zeta*wn*s+wn^2)", "--subs", "wn=1", "--family", "zeta=0.1,0.3,0.5,0.7,1,2")
+ji6 = run_json("plot", "impulse", *fam)
+js6 = run_json("plot", "step", *fam)
+tm = ji6["x_range"][1]
+period = 2 * math.pi / math.sqrt(1 - 0.1 ** 2)
+check(tm == js6["x_range"][1], f"impulse and step families share the span: {tm} vs {js6['x_range'][1]}")
+check(3 * period <= tm <= 30, f"impulse family span {tm}: not 80 s, but 3 periods of zeta = 0.1 ({3 * period:.1f} s)")
+for z in (0.3, 0.5, 0.7, 1):  # every member but the lightest two settled (2% of its peak) by then
+    cu = [c for c in ji6["curves"] if c.get("role") == "response" and c["label"] == f"ζ = {z}"][0]
+    peak = max(abs(y) for _, y in cu["points"])
+    check(all(abs(y) < 0.05 * peak for t, y in cu["points"] if t > 0.9 * tm), f"zeta = {z} settled inside the span")
+
+# --- defect 26: pole-zero grid labels that neither overlap nor clip ---------------------------------
+pzs = os.path.join(tmp, "pz.svg")
+code, _, _ = run("plot", "pzmap", "(s+3)/((s+1)*(s^2+4*s+8))", "--grid", "-o", pzs)
+svgp = open(pzs).read()
+frame = re.search(r'<rect class="frame" x="([-\d.]+)" y="([-\d.]+)" width="([-\d.]+)" height="([-\d.]+)"', svgp)
+fx, fy, fw, fh = map(float, frame.groups())
+boxes = []
+for m in re.finditer(r'<text[^>]*data-role="(zeta_label|wn_label)"[^>]*x="([-\d.]+)" y="([-\d.]+)"[^>]*>(.*?)</text>', svgp, re.S):
+    role, x, y, body = m.group(1), float(m.group(2)), float(m.group(3)), re.sub(r"<[^>]+>", "", m.group(4))
+    w = 0.6 * 10 * len(body)
+    boxes.append((body, x - w / 2, y - 8, x + w / 2, y + 2.5))
+check(sum(1 for b in boxes if b[0].startswith("ζ")) == 4 and sum(1 for b in boxes if b[0].startswith("ω")) >= 2,
+      f"the zeta and wn labels: {[b[0] for b in boxes]}")
+for b in boxes:
+    check(b[1] >= fx and b[3] <= fx + fw and b[2] >= fy and b[4] <= fy + fh, f"label {b[0]} inside the plot box")
+for i in range(len(boxes)):
+    for k in range(i + 1, len(boxes)):
+        a, b = boxes[i], boxes[k]
+        check(a[3] <= b[1] or b[3] <= a[1] or a[4] <= b[2] or b[4] <= a[2], f"labels {a[0]} and {b[0]} apart")
+jpz = run_json("plot", "pzmap", "(s+3)/((s+1)*(s^2+4*s+8))", "--grid")
+for t in jpz["texts"]:
+    if t.get("role") == "zeta_label":  # on its own line: the angle from the negative real axis is acos(zeta)
+        x, y = t["at"]
+        check(close(-x / math.hypot(x, y), t["zeta_value"]), f"{t['text']} on its line")
+
 # --- stability regions -----------------------------------------------------------------------
 def routh_rhp(coeffs):
     """RHP roots by Routh's array in exact fractions; None when a first-column entry is 0."""
@@ -301,7 +410,7 @@ for args, what in (
     (("plot", "region", "s^2 + K1*s + K2", "--x", "K1", "--y", "K3"), "does not occur"),
     (("plot", "step", "1/(s^2+2*zeta*s+1)", "--family", "wn=1,2"), "does not occur"),
     (("plot", "step", "1/(s^2+2*zeta*s+1)"), "give it a value"),
-    (("plot", "step", "1/(s+1)", "-o", os.path.join(tmp, "x.pdf")), ".svg or .png"),
+    (("plot", "step", "1/(s+1)", "-o", os.path.join(tmp, "x.jpg")), ".svg, .png or .pdf"),
     (("plot", "step", "1/(s+1", "-o", os.path.join(tmp, "x.svg")), "column"),
     (("plot", "pzmap", "1/(s+1)", "--band", "5"), "step plots only"),
     (("plot", "region", "s^2 + K1*s + K2", "--box", "1,0,0,1"), "increasing"),

@@ -146,3 +146,39 @@ TEST_CASE("parser: regression fuzz 1bd7d51d -- a huge rational exponent is refus
     CHECK_THROWS_AS(sdomain::core::parse("(5/3)^(2001/2)", ctx), sdomain::unsupported_error);
     CHECK(sdomain::core::parse("4^(3/2)", ctx).value == 8);
 }
+
+// teaching review defect 21: the course writes j for the imaginary unit, and engineers 2j
+TEST_CASE("core: parser reads j and 2j, 0.5j, -1+j as imaginary numbers (review defect 21)") {
+    core::context ctx;
+    const ex I = GiNaC::I;
+    CHECK(value_of("j", ctx).is_equal(I));
+    CHECK(value_of("2j", ctx).is_equal(2 * I));
+    CHECK(value_of("1j", ctx).is_equal(I));
+    CHECK(value_of("-1+j", ctx).is_equal(-1 + I));
+    CHECK(value_of("-1+1j", ctx).is_equal(-1 + I));
+    CHECK(value_of("0.5j", ctx).is_equal(I / 2));
+    CHECK(value_of("1e-3j", ctx).is_equal(I / 1000));
+    CHECK(value_of("3*j*2", ctx).is_equal(6 * I));
+    CHECK(ctx.parameters().empty()); // j is no parameter
+    CHECK(core::context::is_reserved("j"));
+    // 2jw is not 2j*w: a number directly before a name
+    CHECK(error_column("2jw") == 2);
+}
+
+// teaching review defect 22: s(s+1) is meant as s*(s+1)
+TEST_CASE("core: a variable or parameter before ( suggests the product (review defect 22)") {
+    auto message = [](const std::string& text) {
+        core::context ctx;
+        try {
+            core::parse(text, ctx, tf_options());
+        } catch (const input_error& e) {
+            return std::string(e.what()) + " @" + std::to_string(e.column());
+        }
+        return std::string("no error");
+    };
+    CHECK(message("s(s+1)") == "'s' is not a function: for a product write s*(s+1) @1");
+    CHECK(message("1/(s*(s+1)*s(s+2))") == "'s' is not a function: for a product write s*(s+2) @13");
+    CHECK(message("K(s+1)/s") == "unknown function 'K' (for a product write K*(s+1)) @1");
+    CHECK(message("T1(s+1)") == "unknown function 'T1' (for a product write T1*(s+1)) @1");
+    CHECK(message("foo(s)") == "unknown function 'foo' @1");
+}

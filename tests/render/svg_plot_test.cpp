@@ -83,3 +83,13 @@ TEST_CASE("render: a long title is set smaller to fit the width") {
     at = s.find("class=\"title\"");
     CHECK(s.find("font-size=\"15\"", at) == s.find("font-size=", at));
 }
+
+TEST_CASE("render: plain text keeps powers as ^ and runs subscripts on") {
+    chart c;
+    c.markup = true;
+    CHECK(plain_text(c, "t_{r} = 1") == "tr = 1");
+    CHECK(plain_text(c, "ω_{n}^{2}/(s^{2} + 2ζω_{n}s)") == "ωn^2/(s^2 + 2ζωns)");
+    CHECK(plain_text(c, "e^{-σt}") == "e^(-σt)");
+    c.markup = false;
+    CHECK(plain_text(c, "s^{2}") == "s^{2}");
+}
