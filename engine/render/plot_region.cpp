@@ -443,7 +443,7 @@ figure region_figure(const GiNaC::ex& p, const GiNaC::ex& s, const GiNaC::ex& x,
             conds += (conds.empty() ? "" : ", ") + c.text;
         if (!routh->conditions.conditions.empty()) {
             sf.facts.push_back({"conditions", conds, std::nullopt});
-            if (conds.size() < 60) stable_label = "stable region: " + conds;
+            if (conds.size() < 60) stable_label = "stable region: " + math_markup(conds);
         }
     }
 

@@ -166,8 +166,8 @@ void mark_ramp_lag(svg::chart& ch, const response_system& s, double tmax) {
     }
     std::string exact = s.final_error_exact.empty() ? short_number(e) : s.final_error_exact;
     svg::text_note n;
-    n.at = {t, mid};
-    n.text = "  e_{ss} = " + math_markup(exact) +
+    n.at = {t + 0.012 * tmax, mid};
+    n.text = "e_{ss} = " + math_markup(exact) +
              (exact == short_number(e) ? "" : " ≈ " + short_number(e));
     n.color = "#c0392b";
     n.halo = true;

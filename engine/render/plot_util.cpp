@@ -193,8 +193,30 @@ int factor_rank(const std::string& atom, title_token::kind_t kind) {
     return 2;
 }
 
+// A parenthesised factor: after the parameters when it is free of s ((2 + K1)s^2), after s
+// when it holds s (s(s + 1)(s + 2), K(s + 2)).
+int group_rank(const std::vector<title_token>& t, size_t open, size_t close) {
+    for (size_t k = open; k < close; ++k)
+        if (t[k].kind == title_token::name && (t[k].text == "s" || t[k].text == "t")) return 5;
+    return 3;
+}
+
 void course_order_products(std::vector<title_token>& t) {
     auto simple = [&](size_t i, size_t& end) {
+        if (i < t.size() && t[i].text == "(") { // a group, perhaps to a power
+            int depth = 0;
+            size_t k = i;
+            for (; k < t.size(); ++k) {
+                if (t[k].text == "(") ++depth;
+                if (t[k].text == ")" && --depth == 0) break;
+            }
+            if (k >= t.size()) return false;
+            end = k + 1;
+            if (end + 1 < t.size() && t[end].text == "^" &&
+                (t[end + 1].kind == title_token::name || t[end + 1].kind == title_token::number))
+                end += 2;
+            return true;
+        }
         if (i >= t.size() || (t[i].kind != title_token::name && t[i].kind != title_token::number))
             return false;
         if (i + 1 < t.size() && t[i + 1].text == "(") return false; // a function call
@@ -223,15 +245,17 @@ void course_order_products(std::vector<title_token>& t) {
         size_t last = factors.back().second;
         // the product must end there (not continue as *(...) or /x)
         if (last < t.size() && (t[last].text == "*" || t[last].text == "(")) continue;
-        std::vector<std::vector<title_token>> parts;
-        for (auto [a, b] : factors) parts.emplace_back(t.begin() + a, t.begin() + b);
-        std::stable_sort(parts.begin(), parts.end(), [](const auto& x, const auto& y) {
-            return factor_rank(x[0].text, x[0].kind) < factor_rank(y[0].text, y[0].kind);
-        });
+        std::vector<std::pair<int, std::vector<title_token>>> parts;
+        for (auto [a, b] : factors) {
+            int rank = t[a].text == "(" ? group_rank(t, a, b) : factor_rank(t[a].text, t[a].kind);
+            parts.push_back({rank, std::vector<title_token>(t.begin() + a, t.begin() + b)});
+        }
+        std::stable_sort(parts.begin(), parts.end(),
+                         [](const auto& x, const auto& y) { return x.first < y.first; });
         std::vector<title_token> joined;
         for (size_t k = 0; k < parts.size(); ++k) {
             if (k) joined.push_back({title_token::op, "*"});
-            joined.insert(joined.end(), parts[k].begin(), parts[k].end());
+            joined.insert(joined.end(), parts[k].second.begin(), parts[k].second.end());
         }
         t.erase(t.begin() + i, t.begin() + last);
         t.insert(t.begin() + i, joined.begin(), joined.end());
@@ -264,9 +288,11 @@ std::string math_markup(const std::string& text) {
         }
         if (k.text == "*") {
             // juxtaposition, except between two numbers (2·3) and before a number (s·2)
+            // and after a fraction 1/2*s (1/2·s: juxtaposed it would read 1/(2s))
             const title_token* next = i + 1 < t.size() ? &t[i + 1] : nullptr;
             bool number_next = next && next->kind == title_token::number;
-            out += number_next ? "·" : "";
+            bool after_fraction = i >= 2 && t[i - 1].kind == title_token::number && t[i - 2].text == "/";
+            out += number_next || after_fraction ? "·" : "";
             ++i;
             continue;
         }

@@ -1,6 +1,7 @@
 #include "render/svg_plot.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -562,7 +563,12 @@ std::string plain_text(const chart& c, const std::string& s) {
     // subscripts run on (t_{r} -> tr, ω_{n} -> ωn); superscripts keep their ^ (s^{2} -> s^2,
     // e^{-σt} -> e^(-σt)) so that a power does not read as a product
     std::string o;
+    bool after_subscript = false;
     for (const auto& p : split_markup(s, c.markup)) {
+        // ω_{n}s -> "ωn s", K_{2}s^{3} -> "K2 s^3": a subscript does not run into a name
+        unsigned char first = p.text.empty() ? 0 : static_cast<unsigned char>(p.text[0]);
+        if (after_subscript && p.level == 0 && (std::isalpha(first) || first >= 0x80)) o += ' ';
+        after_subscript = p.level < 0;
         if (p.level <= 0) {
             o += p.text;
             continue;

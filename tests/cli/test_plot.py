@@ -210,7 +210,7 @@ check(jt2["title"].endswith("for ζ = 0.1, 0.2, ..., 1"), f"progression: {jt2['t
 # --- issue 15.6: titles typeset the names as the legends do ----------------------------------------
 check(jt["title"] == "Step responses of 1/(s^2 + 2ζs + 1) for ζ = 0.5, 1, 2, 5, 10", f"title {jt['title']}")
 jw2 = run_json("plot", "step", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--subs", "zeta=0.5", "--family", "wn=1,2")
-check(jw2["title"] == "Step responses of ωn^2/(s^2 + ωns + ωn^2) for ωn = 1, 2", f"title {jw2['title']}")
+check(jw2["title"] == "Step responses of ωn^2/(s^2 + ωn s + ωn^2) for ωn = 1, 2", f"title {jw2['title']}")
 code, svgt, _ = run("plot", "step", "wn^2/(s^2+2*zeta*wn*s+wn^2)", "--subs", "wn=2", "--family", "zeta=0.5,1")
 title = re.search(r'<text class="title"[^>]*>(.*?)</text>', svgt, re.S).group(1)
 check("4ζs" in title and "zeta" not in title and "*" not in title and "<tspan" in title,

@@ -177,7 +177,7 @@ TEST_CASE("core: a variable or parameter before ( suggests the product (review d
         return std::string("no error");
     };
     CHECK(message("s(s+1)") == "'s' is not a function: for a product write s*(s+1) @1");
-    CHECK(message("1/(s*(s+1)*s(s+2))") == "'s' is not a function: for a product write s*(s+2) @13");
+    CHECK(message("1/(s*(s+1)*s(s+2))") == "'s' is not a function: for a product write s*(s+2) @12");
     CHECK(message("K(s+1)/s") == "unknown function 'K' (for a product write K*(s+1)) @1");
     CHECK(message("T1(s+1)") == "unknown function 'T1' (for a product write T1*(s+1)) @1");
     CHECK(message("foo(s)") == "unknown function 'foo' @1");

@@ -24,6 +24,11 @@ TEST_CASE("render: plot titles in the course's notation (issue 15.6)") {
     CHECK(render::plot::math_markup("sqrt(1 - zeta^2)") == "√(1 - ζ^{2})");
     CHECK(render::plot::math_markup("2*3*s") == "2·3s");
     CHECK(render::plot::math_markup("exp(-2*s)/(s^(-2) + I)") == "exp(-2s)/(s^{-2} + j)");
+    // factors free of s before s, factors in s after it (the course's s(s + 1)(s + 2))
+    CHECK(render::plot::math_markup("s^2*(2 + K1) + K1") == "(2 + K_{1})s^{2} + K_{1}");
+    CHECK(render::plot::math_markup("K/(s*(s + 1)*(s + 2))") == "K/(s(s + 1)(s + 2))");
+    CHECK(render::plot::math_markup("(s + 2)*K") == "K(s + 2)");
+    CHECK(render::plot::math_markup("1/2*s + 1") == "1/2·s + 1");
     CHECK(render::plot::name_markup("zeta") == "ζ");
     CHECK(render::plot::name_markup("wn") == "ω_{n}");
     CHECK(render::plot::name_markup("sigma") == "σ");

@@ -88,7 +88,8 @@ TEST_CASE("render: plain text keeps powers as ^ and runs subscripts on") {
     chart c;
     c.markup = true;
     CHECK(plain_text(c, "t_{r} = 1") == "tr = 1");
-    CHECK(plain_text(c, "ω_{n}^{2}/(s^{2} + 2ζω_{n}s)") == "ωn^2/(s^2 + 2ζωns)");
+    CHECK(plain_text(c, "ω_{n}^{2}/(s^{2} + 2ζω_{n}s)") == "ωn^2/(s^2 + 2ζωn s)");
+    CHECK(plain_text(c, "K_{2}s^{3} + K_{1}") == "K2 s^3 + K1");
     CHECK(plain_text(c, "e^{-σt}") == "e^(-σt)");
     c.markup = false;
     CHECK(plain_text(c, "s^{2}") == "s^{2}");
