@@ -230,6 +230,11 @@ private:
             if (!p.cancellations_complete)
                 d_.notes.push_back(where(s.line) + "too large to check every product for "
                                                    "pole-zero cancellations (hidden modes)");
+            // the imaginary unit (I or j that names no signal) has no place in a real block
+            if (p.value.has(GiNaC::I))
+                throw input_error("a complex coefficient (the imaginary unit j): blocks are "
+                                  "real transfer functions",
+                                  s.offset_of(at) + 1);
             return p.value;
         } catch (const parse_error& e) {
             throw parse_error(where(s.line) + e.what(), e.column());
