@@ -2,6 +2,7 @@
 // (step/impulse/ramp responses with their specs, pole-zero maps, root loci, stability
 // regions). The figure data also comes as --format json (curves and markers) or csv.
 #include "cli/common.h"
+#include "core/assumptions.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/print.h"
@@ -124,6 +125,8 @@ std::vector<double> parse_number_list(const std::string& text, core::context& ct
 struct system_in {
     std::string label;
     GiNaC::ex g;
+    GiNaC::ex given;                       ///< before --subs (the parameters' names)
+    std::vector<std::string> subs_signs;   ///< "T>0" for --subs T=1: the values' signs
 };
 
 std::vector<system_in> read_systems(invocation& inv, size_t first, core::context& ctx,
@@ -146,7 +149,19 @@ std::vector<system_in> read_systems(invocation& inv, size_t first, core::context
             throw input_error("--subs: the parameter '" + name + "' does not occur in the system");
         subs[*sym] = parse_constant(value, ctx, "--subs");
     }
-    for (auto& s : out) s.g = s.g.subs(subs);
+    std::vector<std::string> signs;
+    for (const auto& [sym, value] : subs) {
+        GiNaC::ex v = GiNaC::evalf(value);
+        if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real() &&
+            !v.is_zero())
+            signs.push_back(core::to_text(sym) +
+                            (GiNaC::ex_to<GiNaC::numeric>(v).is_positive() ? ">0" : "<0"));
+    }
+    for (auto& s : out) {
+        s.given = s.g;
+        s.subs_signs = signs;
+        s.g = s.g.subs(subs);
+    }
     if (inv.has("family")) {
         auto [name, list] = name_value(inv.value("family"), "--family");
         auto sym = ctx.find(name);
@@ -185,6 +200,24 @@ void require_numeric(const system_in& s, const core::context& ctx) {
         throw input_error("plot: " + core::to_text(s.g) + " has the parameter " +
                           core::to_text(ps[0]) + ": give it a value with --subs " +
                           core::to_text(ps[0]) + "=VALUE (or --family)");
+}
+
+// e(oo) of the system as given, before --subs (the ramp's lag T of 1/(T*s+1) with T=2), with
+// the substituted parameters of the signs of their values; "" when it does not apply or has
+// no parameter.
+std::string symbolic_final_error(const system_in& s, const response::input_signal& in,
+                                 core::context& ctx) {
+    if (s.given.is_equal(s.g)) return "";
+    try {
+        for (const auto& a : s.subs_signs) core::add_assumption(ctx, a);
+        response::response_options ro;
+        ro.steps = false;
+        response::response_result r = response::analyze_response(s.given, in, ctx, ro);
+        if (!r.final_error.applies || !core::has_symbol(r.final_error.value)) return "";
+        return core::to_text(r.final_error.value);
+    } catch (const std::exception&) {
+        return ""; // the numeric value stands alone
+    }
 }
 
 render::plot::figure response_plot(invocation& inv, const std::string& kind, core::context& ctx,
@@ -230,6 +263,8 @@ render::plot::figure response_plot(invocation& inv, const std::string& kind, cor
         if (m.has_final_value) rs.final_value = m.final_value;
         if (m.has_final_error) rs.final_error = m.final_error;
         if (r.final_error.applies) rs.final_error_exact = core::to_text(r.final_error.value);
+        if (kind == "ramp" && systems.size() == 1 && rs.final_error)
+            rs.final_error_symbolic = symbolic_final_error(s, in, ctx);
         hint = std::max(hint, response::default_tmax(r));
         rs.span = response::default_tmax(r);
         if (kind != "step" && systems.size() > 1) {

@@ -167,13 +167,15 @@ void mark_ramp_lag(svg::chart& ch, const response_system& s, double tmax) {
     std::string exact = s.final_error_exact.empty() ? short_number(e) : s.final_error_exact;
     svg::text_note n;
     n.at = {t + 0.012 * tmax, mid};
-    n.text = "e_{ss} = " + math_markup(exact) +
-             (exact == short_number(e) ? "" : " ≈ " + short_number(e));
+    n.text = "e_{ss} = " +
+             (s.final_error_symbolic.empty() ? "" : math_markup(s.final_error_symbolic) + " = ") +
+             math_markup(exact) + (exact == short_number(e) ? "" : " ≈ " + short_number(e));
     n.color = "#c0392b";
     n.halo = true;
     n.info.role = "steady_state_error";
     n.info.values = {{"e_ss", e}, {"t", t}, {"r", t}, {"c", lo}};
     if (!s.final_error_exact.empty()) n.info.exact = {{"e_ss", s.final_error_exact}};
+    if (!s.final_error_symbolic.empty()) n.info.exact.push_back({"e_ss_symbolic", s.final_error_symbolic});
     ch.notes.push_back(n);
 }
 

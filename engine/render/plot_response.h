@@ -34,6 +34,7 @@ struct response_system {
     /// e(oo) = lim (r - c), when finite (a ramp response's steady-state lag), and its exact text
     std::optional<double> final_error;
     std::string final_error_exact;
+    std::string final_error_symbolic; ///< before --subs: "T" (the label reads e_ss = T = 2)
 };
 
 struct response_plot_options {

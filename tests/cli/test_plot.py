@@ -224,6 +224,8 @@ for T in (1, 2):
     ess = [t for t in jr["texts"] if t.get("role") == "steady_state_error"]
     arrows = [c for c in jr["curves"] if c.get("role") == "steady_state_error"]
     check(len(ess) == 1 and ess[0]["e_ss"] == str(T) and close(ess[0]["e_ss_value"], T), f"T={T}: e_ss = T {ess}")
+    check(len(ess) == 1 and ess[0].get("e_ss_symbolic") == "T" and ess[0]["text"] == f"ess = T = {T}",
+          f"T={T}: the label names the lag T: {ess}")
     if ess and len(arrows) == 2:
         t = ess[0]["t_value"]
         ends = sorted(a["points"][1][1] for a in arrows)
