@@ -98,7 +98,7 @@ void check_signal_name(const std::string& name,
     if (name == "s" || name == "t")
         bad("'" + name + "' is the " + (name == "s" ? "Laplace variable" : "time variable") +
             " and cannot be a signal");
-    if (name == "pi" || name == "oo" || (core::context::is_reserved(name) && name != "I"))
+    if (name == "pi" || name == "oo" || (core::context::is_reserved(name) && name != "I" && name != "j"))
         bad("'" + name + "' is reserved and cannot be a signal");
 }
 
@@ -230,6 +230,11 @@ private:
             if (!p.cancellations_complete)
                 d_.notes.push_back(where(s.line) + "too large to check every product for "
                                                    "pole-zero cancellations (hidden modes)");
+            // the imaginary unit (I or j that names no signal) has no place in a real block
+            if (p.value.has(GiNaC::I))
+                throw input_error("a complex coefficient (the imaginary unit j): blocks are "
+                                  "real transfer functions",
+                                  s.offset_of(at) + 1);
             return p.value;
         } catch (const parse_error& e) {
             throw parse_error(where(s.line) + e.what(), e.column());
@@ -373,7 +378,7 @@ private:
         for (const auto& q : eqs) {
             std::map<std::string, int> columns;
             auto name_of = [&](const std::string& n, int column, ex& r) {
-                if (n != "I" && n != "pi" && core::context::is_reserved(n)) return false;
+                if (n != "I" && n != "j" && n != "pi" && core::context::is_reserved(n)) return false;
                 auto it = scratch.find(n);
                 if (it == scratch.end()) it = scratch.emplace(n, GiNaC::symbol(n)).first;
                 if (!columns.count(n)) columns[n] = column;
