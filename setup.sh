@@ -22,6 +22,7 @@ PACKAGES=(
   python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib jupyter-notebook
   libginac-dev libcln-dev libgmp-dev libeigen3-dev doctest-dev nlohmann-json3-dev
   libbenchmark-dev librsvg2-bin
+  texlive-latex-base texlive-latex-recommended lmodern nodejs libjs-katex
   clang libclang-rt-14-dev llvm
 )
 

@@ -2,6 +2,7 @@
 
 #include "core/expr_util.h"
 #include "core/print.h"
+#include "core/prose.h"
 
 #include <random>
 
@@ -11,10 +12,11 @@ using GiNaC::ex;
 
 namespace {
 
-// An operand as the note shows it: the printed form, shortened past 40 characters.
+// An operand as the note shows it (inline mathematics): the printed form, shortened past
+// 40 characters in text.
 std::string short_text(const ex& e) {
-    std::string t = to_text(e);
-    return t.size() <= 40 ? t : t.substr(0, 37) + "...";
+    std::string t = to_display(e);
+    return math(t.size() <= 40 ? t : t.substr(0, 37) + "...", to_latex(e));
 }
 
 // GiNaC's gcd works in Q[symbols]: the other atoms (sqrt(2), exp(-T*s), a function of a

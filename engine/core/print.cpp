@@ -968,6 +968,7 @@ std::string latex_name(const std::string& name) {
                                   "Theta", "Lambda", "Xi",     "Sigma", "Phi",     "Psi",
                                   "Omega", "varepsilon"};
     auto greek_of = [&](const std::string& n) -> std::string {
+        if (n == "epsilon") return "\\varepsilon"; // the course's epsilon, as in its prose
         for (const char* g : greek)
             if (n == g) return std::string("\\") + g;
         return "";

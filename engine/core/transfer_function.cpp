@@ -4,6 +4,7 @@
 #include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/sign.h"
 
 namespace sdomain::core {
@@ -125,11 +126,10 @@ rational_function make_rational_function(const ex& e, const context& ctx, bool c
 std::string hidden_mode_note(const hidden_mode& m, const std::string& consequence) {
     std::string roots;
     for (const auto& rt : m.roots.roots)
-        roots += (roots.empty() ? "" : ", ") + to_text(rt.value) +
+        roots += (roots.empty() ? "" : ", ") + math(rt.value) +
                  (rt.multiplicity > 1 ? " (x" + std::to_string(rt.multiplicity) + ")" : "");
-    std::string what = "the factor " + to_text(GiNaC::pow(m.c.factor, m.c.multiplicity)) +
-                       ", cancelled " + m.c.where;
-    std::string at = roots.empty() ? "" : " s = " + roots;
+    std::string what = "the factor " + math(GiNaC::pow(m.c.factor, m.c.multiplicity)) + ", cancelled " + m.c.where;
+    std::string at = roots.empty() ? "" : " " + math("s", "s") + " = " + roots;
     if (m.stable && !*m.stable)
         return "hidden unstable mode" + at + " (" + what + "): " +
                (consequence.empty() ? "it stays in every loop built from these parts, which is "
