@@ -2,6 +2,7 @@
 
 #include "core/expr_util.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
@@ -15,6 +16,7 @@ namespace sdomain::render {
 using GiNaC::ex;
 using response::limit_value;
 using response::spec_value;
+using core::math_name;
 
 namespace {
 
@@ -127,48 +129,72 @@ void put_dominant(json& j, const response::dominant_result& d) {
     if (!d.note.empty()) j["dominant_poles_note"] = d.note;
 }
 
-math_line theorem_line(const laplace::theorem_value& v) {
+// A final value, or why the theorem does not apply (with the assumption that would let it).
+math_line theorem_line(const laplace::theorem_value& v, const std::vector<std::string>& hints = {}) {
     math_line m;
-    if (v.applies)
+    if (v.applies) {
         m << v.value;
-    else
-        m.note("does not apply: " + v.note, "\\text{does not apply}");
-    return m;
+        return m;
+    }
+    std::string why = "does not apply: " + v.note;
+    if (!hints.empty() && v.note.find("not decided") != std::string::npos) {
+        std::string add;
+        for (const auto& h : hints) add += (add.empty() ? "" : " ") + ("--assume \"" + h + "\"");
+        why += "; add " + add;
+    }
+    return text_line(why);
 }
 
-std::vector<field> identification_fields(const response::identification& id) {
+// The first-order facts of the input (the step's c(T) and slope, the ramp's lag, the
+// impulse's c(0+)), and the second-order names, typeset (zeta, wn, wd only where it is real).
+std::vector<field> identification_fields(const response::identification& id,
+                                         const std::string& input) {
+    using core::math;
     std::vector<field> f;
     if (id.has_first) {
-        f.push_back({"time constant T", expr_line(id.first.T)});
-        math_line c;
-        c << id.first.cT;
-        if (!core::has_symbol(id.first.cT)) {
-            json n = number_value(id.first.cT);
-            if (n.is_number())
-                c.note(" = " + short_number(n.get<double>()),
-                       " = " + short_number(n.get<double>()));
+        const auto& o = id.first;
+        f.push_back({"time constant " + math("T", "T"), expr_line(o.T)});
+        if (input == "step") {
+            math_line c;
+            c << o.cT;
+            if (!core::has_symbol(o.cT)) {
+                json n = number_value(o.cT);
+                if (n.is_number())
+                    c.note(" = " + short_number(n.get<double>()),
+                           " = " + short_number(n.get<double>()));
+            }
+            f.push_back({math("c(T)", "c(T)"), c});
+            f.push_back({"initial slope " + math("dc/dt(0+)", "\\dot c(0^+)"), expr_line(o.slope)});
+            f.push_back({"half-life " + math("T ln 2", "T\\ln 2"), expr_line(o.half_life)});
+        } else if (input == "ramp" && o.canonical) {
+            f.push_back({"steady-state lag", expr_line(o.T)});
+        } else if (input == "impulse" && o.canonical) {
+            f.push_back({math("c(0+) = K/T", "c(0^+) = K/T") + " (the peak)",
+                         expr_line(o.impulse_c0)});
         }
-        f.push_back({"c(T)", c});
-        f.push_back({"initial slope", expr_line(id.first.slope)});
-        f.push_back({"half-life T ln 2", expr_line(id.first.half_life)});
     }
     if (id.has_second && !id.second.wn.is_zero()) {
         const auto& q = id.second;
-        f.push_back({"wn", expr_line(q.wn)});
-        f.push_back({"zeta", expr_line(q.zeta)});
-        f.push_back({"sigma = zeta wn", expr_line(q.sigma)});
-        if (q.has_wd) f.push_back({"wd = wn sqrt(1 - zeta^2)", expr_line(q.wd)});
+        f.push_back({math_name("wn"), expr_line(q.wn)});
+        f.push_back({math_name("zeta"), expr_line(q.zeta)});
+        f.push_back({math("sigma = zeta wn", "\\sigma = \\zeta\\omega_n"), expr_line(q.sigma)});
+        if (q.has_wd) {
+            std::string when;
+            if (q.cls.empty())
+                for (const auto& c : q.cases)
+                    if (c.cls == "underdamped")
+                        when = " (" + math(c.condition, c.condition_latex) + ")";
+            f.push_back({math("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}") +
+                             when,
+                         expr_line(q.wd)});
+        }
         if (!q.cls.empty()) {
             f.push_back({"class", text_line(q.cls)});
         } else {
-            math_line m;
-            bool first = true;
-            for (const auto& c : q.cases) {
-                if (!first) m.note("; ", ";\\ ");
-                first = false;
-                m.note(c.condition + ": " + c.cls, c.condition_latex + ": \\text{" + c.cls + "}");
-            }
-            f.push_back({"class", m});
+            std::string m;
+            for (const auto& c : q.cases)
+                m += (m.empty() ? "" : "; ") + math(c.condition, c.condition_latex) + ": " + c.cls;
+            f.push_back({"class", text_line(m)});
         }
     }
     return f;
@@ -260,12 +286,17 @@ std::string render_response(const response::response_result& r, const options& o
     in.note("r(t) = ", "r(t) = ") << r.input.r_t;
     in.note(",  R(s) = ", ",\\quad R(s) = ") << r.input.R_s;
     f.push_back({"input", in});
+    const std::string cinf = core::math("c(oo)", "c(\\infty)"), einf = core::math("e(oo)", "e(\\infty)");
     if (r.has_result || r.final_value.applies)
-        f.push_back({"final value c(oo)", theorem_line(r.final_value)});
+        f.push_back({"final value " + cinf, theorem_line(r.final_value, r.fvt_hints)});
     if (r.has_result || r.final_error.applies)
-        f.push_back({"final error e(oo)", theorem_line(r.final_error)});
+        f.push_back({"final error " + einf, theorem_line(r.final_error, r.fvt_hints)});
     f.push_back({"exact", text_line(r.exact ? "yes" : "no (numeric poles)")});
-    if (r.dominant.available) {
+    // a second-order system split into cases: its poles are the cases' (s1, s2 or
+    // -sigma +- j wd), not one list for all
+    bool second_cases = r.id.has_second && !r.cases.empty();
+    if (second_cases) {
+    } else if (r.dominant.available) {
         f.push_back({"dominant poles", pole_line(r.dominant.poles)});
         if (r.dominant.ratio) {
             math_line q;
@@ -287,19 +318,26 @@ std::string render_response(const response::response_result& r, const options& o
     } else {
         f.push_back({"dominant poles", text_line(r.dominant.note)});
     }
-    auto idf = identification_fields(r.id);
+    auto idf = identification_fields(r.id, r.input.name);
     f.insert(f.end(), idf.begin(), idf.end());
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
+    if (!r.course_form.empty()) rep.display(r.course_form);
     for (const auto& c : r.cases) {
         math_line h;
-        h.note("Case " + c.condition + ":", "\\text{Case } " + c.condition_latex + ":");
+        std::string cls = c.cls.empty() ? "" : " (" + c.cls + ")";
+        h.note("Case " + c.label + cls + ":",
+               "\\text{Case } " + c.label_latex + (cls.empty() ? "" : "\\ \\text{" + cls + "}") + ":");
         math_line co, e;
         co.note("c(t)", "c(t)").eq() << c.output;
         e.note("e(t)", "e(t)").eq() << c.error;
-        rep.display({h, co, e});
-        rep.fields({{"final value c(oo)", theorem_line(c.final_value)},
-                    {"final error e(oo)", theorem_line(c.final_error)}});
+        std::vector<math_line> lines{h};
+        lines.insert(lines.end(), c.course_form.begin(), c.course_form.end());
+        lines.push_back(co);
+        lines.push_back(e);
+        rep.display(lines);
+        rep.fields({{"final value " + cinf, theorem_line(c.final_value, r.fvt_hints)},
+                    {"final error " + einf, theorem_line(c.final_error, r.fvt_hints)}});
     }
     rep.notes = r.notes;
     rep.steps = &r.steps;

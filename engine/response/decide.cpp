@@ -48,6 +48,20 @@ condition_text sign_condition(const ex& e, int sign, const core::context& ctx) {
     return {core::to_text(Ex) + rel + "0", core::to_latex(Ex) + rel_latex + "0"};
 }
 
+bool linear_root(const ex& e, const core::context& ctx, ex& p, ex& v) {
+    bool flip = false;
+    ex Ex = GiNaC::expand(open_factor(e, ctx, flip));
+    for (const auto& q : ctx.parameters_in(Ex)) {
+        if (!Ex.is_polynomial(q) || Ex.degree(q) != 1) continue;
+        ex c1 = Ex.coeff(q, 1), c0 = Ex.coeff(q, 0);
+        if (!is_a<numeric>(c1) || core::has_symbol(c0)) continue;
+        p = q;
+        v = GiNaC::normal(-c0 / c1);
+        return true;
+    }
+    return false;
+}
+
 namespace {
 bool atomic(const ex& e) {
     if (is_a<GiNaC::symbol>(e)) return true;

@@ -25,6 +25,10 @@ struct condition_text {
 };
 condition_text sign_condition(const GiNaC::ex& e, int sign, const core::context& ctx);
 
+/// e = c (p - v) times factors of known sign, for a parameter p with a numeric c: sets p
+/// and v (zeta and 0 for 2 wn zeta). False when e is not of that form.
+bool linear_root(const GiNaC::ex& e, const core::context& ctx, GiNaC::ex& p, GiNaC::ex& v);
+
 /// A value as substituted into a formula: parenthesised unless a symbol or a whole number.
 std::string substituted(const GiNaC::ex& e);
 std::string substituted_latex(const GiNaC::ex& e);

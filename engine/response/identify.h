@@ -2,8 +2,9 @@
 // equivalent form: K/(T s + 1), wn^2/(s^2 + 2 zeta wn s + wn^2), K/(J s^2 + F s + K), the
 // PD form (Kp + Kd s)/(J s^2 + (F + Kd) s + Kp), velocity feedback K/(J s^2 + (F + K Kh) s
 // + K) ... The denominator is compared with the standard one (Ogata, Modern Control
-// Engineering, 5th ed., §5-3): a2 s^2 + a1 s + a0 gives wn^2 = a0/a2, 2 zeta wn = a1/a2,
-// so wn = sqrt(a0/a2), zeta = a1/(2 sqrt(a0 a2)), sigma = zeta wn, wd = wn sqrt(1 - zeta^2).
+// Engineering, 5th ed., §5-3) in the course's convention, a0 the LEADING coefficient:
+// a0 s^2 + a1 s + a2 gives wn^2 = a2/a0, 2 zeta wn = a1/a0, so wn = sqrt(a2/a0),
+// zeta = a1/(2 sqrt(a0 a2)), sigma = zeta wn, wd = wn sqrt(1 - zeta^2).
 // Symbolic where the coefficients are; the damping class is decided under the assumptions
 // or split into cases.
 #pragma once
@@ -33,18 +34,27 @@ struct first_order {
     GiNaC::ex cT;          ///< c(T) = K - (K - c0)/e (1 - e^-1 = 0.632 for K/(Ts+1), K = 1)
     GiNaC::ex slope;       ///< initial slope (K - c0)/T
     GiNaC::ex half_life;   ///< T ln 2: the transient halves every T ln 2
+    GiNaC::ex impulse_c0;  ///< K/T: c(0+) of the unit-impulse response, its peak
     bool canonical = true; ///< the numerator is a constant
     bool stable = true;    ///< T > 0 known (false: not known or not)
 };
 
 struct second_order {
-    GiNaC::ex a2, a1, a0; ///< the denominator
+    GiNaC::ex a0, a1, a2; ///< the denominator a0 s^2 + a1 s + a2 (a0 leading, as the course)
     GiNaC::ex wn, zeta, sigma, wd;
     bool has_wd = false;    ///< wd is real: underdamped, or open (then valid when underdamped)
     GiNaC::ex K;            ///< DC gain
     GiNaC::ex discriminant; ///< a1^2 - 4 a0 a2: its sign decides the class
+    GiNaC::ex damping;      ///< 2 zeta wn = a1/a0 (its sign: the damping's)
+    int damping_sign = 1;   ///< decided_sign of `damping` (2: open)
     std::string cls;        ///< "" when open
     std::vector<class_case> cases;
+    /// The damping is open but known >= 0: zeta = 0 (undamped) is a case of its own, the
+    /// others hold under positive damping (0 < zeta < 1, zeta = 1, zeta > 1).
+    bool undamped_split = false;
+    GiNaC::ex damping_param, damping_zero; ///< the damping is 0 at damping_param = damping_zero
+    std::string zero_condition, zero_condition_latex;         ///< "zeta == 0"
+    std::string positive_condition, positive_condition_latex; ///< "zeta > 0"
     bool canonical = true; ///< the numerator is a constant
     std::vector<GiNaC::ex> zeros;
 };
@@ -62,6 +72,8 @@ identification identify(const core::rational_function& g, const core::context& c
 
 /// Append the derivation: the comparison with the standard form, each formula with its
 /// substitution, the class (the course's order: wn, zeta, then the poles -sigma +- j wd).
-void identification_steps(const identification& id, const core::context& ctx, core::derivation& d);
+/// `input` ("step", "ramp", "impulse", ...) picks the first-order facts that belong to it.
+void identification_steps(const identification& id, const core::context& ctx, core::derivation& d,
+                          const std::string& input = "step");
 
 } // namespace sdomain::response

@@ -6,6 +6,8 @@
 #include "core/expr_util.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
+#include "core/prose.h"
+#include "core/radicals.h"
 #include "laplace/forward.h"
 #include "response/decide.h"
 #include "response/mode_sum.h"
@@ -72,6 +74,152 @@ math_line fvt_line(const char* name, const char* latex_name, const laplace::theo
     return l;
 }
 
+// The course's four cases of a second-order system whose damping is open but >= 0
+// (identify: undamped_split): zeta = 0 transformed with the value put in, the others under
+// positive damping, so that each case's final value is decided. False when not split.
+bool split_inverse(const second_order& q, const ex& F, const core::context& ctx,
+                   const laplace::inverse_options& io, laplace::inverse_result& out) {
+    if (!q.undamped_split) return false;
+    core::context cp;
+    if (!with_condition(ctx, q.positive_condition, cp)) return false;
+    GiNaC::exmap at_zero{{q.damping_param, q.damping_zero}};
+    laplace::inverse_result zero = laplace::inverse_laplace(GiNaC::normal(F.subs(at_zero)), ctx, io);
+    if (!zero.has_result) return false;
+    laplace::inverse_result pos = laplace::inverse_laplace(F, cp, io);
+    out = laplace::inverse_result{};
+    out.input = F;
+    out.has_result = false;
+    out.exact = zero.exact && pos.exact;
+    for (const auto& n : pos.notes) // the count of cases is this split's
+        if (n.rfind("the answer depends on the parameters", 0) != 0) out.notes.push_back(n);
+    out.cases.push_back({q.zero_condition, q.zero_condition_latex, zero, false});
+    if (pos.has_result) {
+        out.cases.push_back({q.positive_condition, q.positive_condition_latex, pos, false});
+    } else {
+        for (auto& c : pos.cases) {
+            // "zeta < 1" holds together with the positive damping it was found under
+            std::string cond = c.condition, cond_latex = c.condition_latex;
+            core::context cc;
+            if (!(with_condition(ctx, cond, cc) && decided_sign(q.damping, cc) == 1)) {
+                cond = q.positive_condition + " & " + cond;
+                cond_latex = q.positive_condition_latex + ",\\ " + cond_latex;
+            }
+            out.cases.push_back({cond, cond_latex, c.result, c.restricted});
+        }
+    }
+    out.notes.insert(out.notes.begin(),
+                     "the answer depends on the parameters: " + std::to_string(out.cases.size()) +
+                         " cases, the course's (add --assume to select one)");
+    return true;
+}
+
+// The damping class of a second-order system on a case's condition: the discriminant's
+// sign there (decided, an equation: 0, or at a sample point of the condition).
+std::string case_class(const second_order& q, const std::string& cond, const core::context& ctx) {
+    if (cond == q.zero_condition && q.undamped_split) return "undamped";
+    core::context cc;
+    if (!with_condition(ctx, cond, cc)) return "";
+    int sd = decided_sign(q.discriminant, cc);
+    if (sd == 2 && cond.find("==") != std::string::npos) sd = 0;
+    if (sd == 2) {
+        GiNaC::exmap vals;
+        if (sample_satisfying(q.discriminant, cc, vals)) {
+            ex v = GiNaC::evalf(q.discriminant.subs(vals));
+            if (is_a<numeric>(v) && ex_to<numeric>(v).is_real())
+                sd = ex_to<numeric>(v).is_zero() ? 0 : ex_to<numeric>(v).is_positive() ? 1 : -1;
+        }
+    }
+    if (sd == 2) return "";
+    return sd < 0 ? "underdamped" : sd == 0 ? "critically damped" : "overdamped";
+}
+
+// c(t) of the standard second-order system C/R = wn^2/(s^2 + 2 zeta wn s + wn^2) in the
+// course's notation for the unit step or impulse, with the names' values.
+std::vector<math_line> course_form(const second_order& q, const std::string& cls,
+                                   const std::string& input, const core::context& ctx) {
+    std::vector<math_line> out;
+    if (!q.canonical || q.wn.is_zero() || !GiNaC::normal(q.K - 1).is_zero()) return out;
+    if (input != "step" && input != "impulse") return out;
+    bool step = input == "step";
+    math_line c;
+    if (cls == "undamped") {
+        if (step)
+            c.note("c(t) = 1 - cos(wn t)", "c(t) = 1 - \\cos\\omega_n t");
+        else
+            c.note("c(t) = wn sin(wn t)", "c(t) = \\omega_n\\sin\\omega_n t");
+    } else if (cls == "underdamped") {
+        if (step)
+            c.note("c(t) = 1 - e^(-sigma t) (cos(wd t) + (sigma/wd) sin(wd t))",
+                   "c(t) = 1 - e^{-\\sigma t}\\left(\\cos\\omega_d t + "
+                   "\\frac{\\sigma}{\\omega_d}\\sin\\omega_d t\\right)");
+        else
+            c.note("c(t) = (wn/sqrt(1 - zeta^2)) e^(-sigma t) sin(wd t)",
+                   "c(t) = \\frac{\\omega_n}{\\sqrt{1 - \\zeta^2}}\\,e^{-\\sigma t}\\sin\\omega_d t");
+    } else if (cls == "critically damped") {
+        if (step)
+            c.note("c(t) = 1 - e^(-wn t) (1 + wn t)",
+                   "c(t) = 1 - e^{-\\omega_n t}\\left(1 + \\omega_n t\\right)");
+        else
+            c.note("c(t) = wn^2 t e^(-wn t)", "c(t) = \\omega_n^2\\, t\\, e^{-\\omega_n t}");
+    } else if (cls == "overdamped") {
+        if (step)
+            c.note("c(t) = 1 + wn/(2 sqrt(zeta^2 - 1)) (e^(-s1 t)/s1 - e^(-s2 t)/s2)",
+                   "c(t) = 1 + \\frac{\\omega_n}{2\\sqrt{\\zeta^2 - 1}}\\left(\\frac{e^{-s_1 "
+                   "t}}{s_1} - \\frac{e^{-s_2 t}}{s_2}\\right)");
+        else
+            c.note("c(t) = wn/(2 sqrt(zeta^2 - 1)) (e^(-s2 t) - e^(-s1 t))",
+                   "c(t) = \\frac{\\omega_n}{2\\sqrt{\\zeta^2 - 1}}\\left(e^{-s_2 t} - e^{-s_1 "
+                   "t}\\right)");
+    } else {
+        return out;
+    }
+    out.push_back(c);
+    // the names' values (none for wn and zeta themselves: no "wn = wn")
+    bool named = is_a<GiNaC::symbol>(q.wn) && is_a<GiNaC::symbol>(q.zeta);
+    auto value = [&](const char* plain, const char* latex, const ex& v) {
+        math_line l;
+        l.note(plain, latex);
+        if (!named) l.eq() << v;
+        out.push_back(l);
+    };
+    if (cls == "underdamped") {
+        value("sigma = zeta wn", "\\sigma = \\zeta\\omega_n", q.sigma);
+        value("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}", q.wd);
+    } else if (cls == "overdamped") {
+        ex root = core::sqrt_simplified(GiNaC::normal(q.zeta * q.zeta - 1), ctx);
+        auto simple = [](const ex& e) {
+            ex a = GiNaC::normal(GiNaC::expand(e));
+            return core::to_text(a).size() < core::to_text(e).size() ? a : e;
+        };
+        value("s1 = (zeta + sqrt(zeta^2 - 1)) wn",
+              "s_1 = \\left(\\zeta + \\sqrt{\\zeta^2 - 1}\\right)\\omega_n",
+              simple((q.zeta + root) * q.wn));
+        value("s2 = (zeta - sqrt(zeta^2 - 1)) wn",
+              "s_2 = \\left(\\zeta - \\sqrt{\\zeta^2 - 1}\\right)\\omega_n",
+              simple((q.zeta - root) * q.wn));
+    } else if (!named) {
+        value("wn", "\\omega_n", q.wn);
+    }
+    return out;
+}
+
+// The assumption that would let the final value theorem decide: a pole whose real part's
+// sign is open, made negative ("T>0" for s = -1/T).
+std::vector<std::string> fvt_hints(const std::vector<pole_location>& poles,
+                                   const core::context& ctx) {
+    std::vector<std::string> out;
+    for (const auto& p : poles) {
+        if (p.region != 2) continue;
+        ex re = GiNaC::normal(p.value.real_part());
+        if (decided_sign(re, ctx) != 2) continue;
+        std::string c = sign_condition(re, -1, ctx).text;
+        if (c.find("==") != std::string::npos) continue;
+        c.erase(std::remove(c.begin(), c.end(), ' '), c.end());
+        if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+    }
+    return out;
+}
+
 } // namespace
 
 response_result analyze_response(const ex& G, const input_signal& input, const core::context& ctx,
@@ -90,13 +238,17 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
         r.C_s = GiNaC::normal(Gn * input.R_s);
         r.E_s = GiNaC::normal(input.R_s * (1 - Gn));
     }
+    r.id = identify(r.tf.g, ctx);
     laplace::inverse_options io;
     io.steps = opt.steps;
     io.name = "C";
-    r.output = laplace::inverse_laplace(r.C_s, ctx, io);
+    const second_order& q = r.id.second;
+    bool split = !delayed && r.id.has_second && split_inverse(q, r.C_s, ctx, io, r.output);
+    if (!split) r.output = laplace::inverse_laplace(r.C_s, ctx, io);
     io.name = "E";
     io.steps = false;
-    r.error = laplace::inverse_laplace(r.E_s, ctx, io);
+    if (!(split && split_inverse(q, r.E_s, ctx, io, r.error)))
+        r.error = laplace::inverse_laplace(r.E_s, ctx, io);
     r.exact = r.output.exact && r.error.exact;
     r.parameters = ctx.parameters_in(r.C_s + r.E_s);
     r.has_result = r.output.has_result && r.error.has_result;
@@ -161,8 +313,26 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     for (const auto& n : r.output.notes) r.notes.push_back(n);
     r.poles = locate_poles(r.tf.poles, ctx);
     r.dominant = dominant_poles(r.tf, r.poles, ctx);
-    r.id = identify(r.tf.g, ctx);
     r.notes.insert(r.notes.end(), r.id.notes.begin(), r.id.notes.end());
+    // each case as the course states it, with c(t) in the course's notation
+    for (auto& c : r.cases) {
+        c.label = c.condition;
+        c.label_latex = c.condition_latex;
+        if (!r.id.has_second) continue;
+        c.cls = case_class(q, c.condition, ctx);
+        for (const auto& k : q.cases)
+            if (!c.cls.empty() && k.cls == c.cls) {
+                c.label = k.condition;
+                c.label_latex = k.condition_latex;
+            }
+        c.course_form = course_form(q, c.cls, input.name, ctx);
+    }
+    if (r.has_result && r.id.has_second && !q.cls.empty())
+        r.course_form = course_form(q, q.cls, input.name, ctx);
+    if ((r.has_result && (!r.final_value.applies || !r.final_error.applies)) ||
+        std::any_of(r.cases.begin(), r.cases.end(),
+                    [](const response_case& c) { return !c.final_value.applies; }))
+        r.fvt_hints = fvt_hints(r.poles, ctx);
 
     if (!opt.steps) return r;
     core::derivation& d = r.steps;
@@ -186,8 +356,15 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     if (r.output.has_result) {
         append_steps(d, r.output.steps, "");
     } else {
-        for (const auto& c : r.output.cases)
-            append_steps(d, c.result.steps, "Case " + c.condition + ": ");
+        for (size_t i = 0; i < r.output.cases.size(); ++i) {
+            const auto& c = r.output.cases[i];
+            bool paired = i < r.cases.size();
+            append_steps(d, c.result.steps,
+                         "Case " +
+                             core::math(paired ? r.cases[i].label : c.condition,
+                                        paired ? r.cases[i].label_latex : c.condition_latex) +
+                             ": ");
+        }
     }
     {
         core::step& st = d.add("Error", "e(t) = r(t) - c(t); its transform is E(s) = R(s) - C(s) "
@@ -202,8 +379,7 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
         } else {
             for (const auto& c : r.cases) {
                 math_line m;
-                m.note("Case " + c.condition + ": e(t)",
-                       "\\text{Case } " + c.condition_latex + ":\\ e(t)")
+                m.note("Case " + c.label + ": e(t)", "\\text{Case } " + c.label_latex + ":\\ e(t)")
                         .eq()
                     << c.error;
                 st.math.push_back(m);
@@ -224,14 +400,14 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
         } else {
             for (const auto& c : r.cases) {
                 math_line h;
-                h.note("Case " + c.condition + ":", "\\text{Case } " + c.condition_latex + ":");
+                h.note("Case " + c.label + ":", "\\text{Case } " + c.label_latex + ":");
                 st.math.push_back(h);
                 st.math.push_back(fvt_line("c(oo)", "c(\\infty)", c.final_value));
                 st.math.push_back(fvt_line("e(oo)", "e(\\infty)", c.final_error));
             }
         }
     }
-    identification_steps(r.id, ctx, d);
+    identification_steps(r.id, ctx, d, r.input.name);
     if (r.dominant.available && !r.dominant.next.empty()) {
         core::step& st =
             d.add("Dominant poles",

@@ -29,7 +29,13 @@ struct response_options {
 
 /// One parametric case of the answer.
 struct response_case {
-    std::string condition, condition_latex;
+    std::string condition, condition_latex; ///< as assumed (the transform's own split)
+    /// As the course states it: the identification's case ("0 < zeta < 1",
+    /// "(F + Kd)^2 - 4*J*Kp == 0"), or the condition itself
+    std::string label, label_latex;
+    std::string cls; ///< "underdamped", ... of a second-order system ("" otherwise)
+    /// c(t) in the course's notation (sigma, wd, s1, s2) and the values of those names
+    std::vector<core::math_line> course_form;
     GiNaC::ex output;                                        ///< c(t)
     GiNaC::ex error;                                         ///< e(t)
     laplace::theorem_value final_value;                      ///< c(oo)
@@ -53,6 +59,9 @@ struct response_result {
     std::vector<pole_location> poles;
     dominant_result dominant;
     identification id;
+    std::vector<core::math_line> course_form; ///< of the single result (second order)
+    /// "T > 0" when the final value theorem is refused only for want of an assumption
+    std::vector<std::string> fvt_hints;
     bool exact = true;
     std::vector<GiNaC::ex> parameters; ///< the parameters the answer depends on
     std::vector<std::string> notes;
