@@ -5,6 +5,7 @@
 #include "core/prose.h"
 #include "render/json_support.h"
 #include "render/report.h"
+#include "response/decide.h"
 
 #include <algorithm>
 #include <charconv>
@@ -200,6 +201,16 @@ std::vector<field> identification_fields(const response::identification& id,
     return f;
 }
 
+// The user's form kept (the factor (s + 3/5), not (5 s + 3) with a rescaled gain).
+void written(math_line& m, const ex& e) {
+    ex num, den;
+    response::as_written(e, num, den);
+    if (den.is_equal(1))
+        m << e;
+    else
+        m.frac(num, den);
+}
+
 math_line pole_line(const std::vector<ex>& v) {
     math_line m;
     for (size_t i = 0; i < v.size(); ++i) {
@@ -271,7 +282,8 @@ std::string render_response(const response::response_result& r, const options& o
     report rep;
     rep.title = "Time response (" + r.input.name + " input)";
     math_line head;
-    head.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq() << r.C_shown;
+    head.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq();
+    written(head, r.C_shown);
     std::vector<math_line> lines{head};
     if (r.has_result) {
         math_line c, e;
@@ -488,7 +500,8 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
     rep.title =
         "Transient specifications (unit step, " + std::to_string(r.band_percent) + "% band)";
     math_line head;
-    head.note("G(s)", "G(s)").eq() << r.tf.expr;
+    head.note("G(s)", "G(s)").eq();
+    written(head, r.G);
     rep.display({head});
     std::vector<field> f;
     f.push_back({"order", text_line(std::to_string(r.order), std::to_string(r.order))});

@@ -62,6 +62,21 @@ bool linear_root(const ex& e, const core::context& ctx, ex& p, ex& v) {
     return false;
 }
 
+void as_written(const ex& e, ex& num, ex& den) {
+    num = 1;
+    den = 1;
+    auto take = [&](const ex& f) {
+        if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_negative())
+            den *= GiNaC::pow(f.op(0), -f.op(1));
+        else
+            num *= f;
+    };
+    if (is_a<GiNaC::mul>(e))
+        for (size_t i = 0; i < e.nops(); ++i) take(e.op(i));
+    else
+        take(e);
+}
+
 namespace {
 bool atomic(const ex& e) {
     if (is_a<GiNaC::symbol>(e)) return true;

@@ -29,6 +29,11 @@ condition_text sign_condition(const GiNaC::ex& e, int sign, const core::context&
 /// and v (zeta and 0 for 2 wn zeta). False when e is not of that form.
 bool linear_root(const GiNaC::ex& e, const core::context& ctx, GiNaC::ex& p, GiNaC::ex& v);
 
+/// A product as the user wrote it, split into the factors with negative exponents (den)
+/// and the rest (num), so that 6000/((s^2 + 12 s + 100)(s + 3/5)) is printed through
+/// math_line::frac as written, not as 30000/((5 s + 3)...). den = 1 when there is none.
+void as_written(const GiNaC::ex& e, GiNaC::ex& num, GiNaC::ex& den);
+
 /// A value as substituted into a formula: parenthesised unless a symbol or a whole number.
 std::string substituted(const GiNaC::ex& e);
 std::string substituted_latex(const GiNaC::ex& e);

@@ -10,6 +10,7 @@ namespace sdomain::response {
 
 using core::math_line;
 using GiNaC::ex;
+using GiNaC::is_a;
 
 namespace {
 
@@ -32,6 +33,30 @@ std::string sub_latex(const ex& e) {
 
 std::string class_of_discriminant(int sd) {
     return sd < 0 ? "underdamped" : sd == 0 ? "critically damped" : "overdamped";
+}
+
+// The class condition on the discriminant: solved for a parameter where it is linear
+// ("zeta < 1"), else the course's a1^2 - 4 a0 a2 unexpanded, so (F + Kd)^2 stays a square
+// ("(F + Kd)^2 - 4*J*Kp < 0", the critical case "== 0" in the same form).
+condition_text discriminant_condition(const second_order& q, const ex& dn, int sg,
+                                      const core::context& ctx) {
+    condition_text c = sign_condition(dn, sg, ctx);
+    bool flip = false;
+    ex E = GiNaC::expand(open_factor(dn, ctx, flip));
+    auto solved_for_parameter = [&] {
+        for (const auto& p : ctx.parameters_in(E))
+            if (E.is_polynomial(p) && E.degree(p) == 1 && is_a<GiNaC::numeric>(E.coeff(p, 1)))
+                return true;
+        return false;
+    };
+    if (E.is_zero() || solved_for_parameter()) return c;
+    ex D = GiNaC::pow(q.a1, 2) - 4 * q.a0 * q.a2;
+    ex ratio = GiNaC::normal(E / GiNaC::expand(D));
+    if (!is_a<GiNaC::numeric>(ratio) || ratio.is_zero()) return c;
+    int rel = sg * (flip ? -1 : 1) * (GiNaC::ex_to<GiNaC::numeric>(ratio).is_negative() ? -1 : 1);
+    const char* r = rel < 0 ? " < " : rel > 0 ? " > " : " == ";
+    const char* rl = rel < 0 ? " < " : rel > 0 ? " > " : " = ";
+    return {core::to_text(D) + r + "0", core::to_latex(D) + rl + "0"};
 }
 
 // Is the damping known to be >= 0 (a negative one contradicts the assumptions)?
@@ -77,7 +102,7 @@ bool split_undamped(second_order& q, const ex& damping, const ex& dn, const core
     }
     for (int sg : {-1, 0, 1})
         q.cases.push_back(
-            joined(q, sign_condition(dn, sg, cp), class_of_discriminant(sg), damping, ctx));
+            joined(q, discriminant_condition(q, dn, sg, cp), class_of_discriminant(sg), damping, ctx));
     return true;
 }
 
@@ -157,7 +182,7 @@ identification identify(const core::rational_function& g, const core::context& c
         q.cls = class_of_discriminant(sd);
     } else {
         for (int sg : {-1, 0, 1}) {
-            condition_text c = sign_condition(dn, sg, ctx);
+            condition_text c = discriminant_condition(q, dn, sg, ctx);
             q.cases.push_back({c.text, c.latex, class_of_discriminant(sg)});
         }
         if (s1 == 2)

@@ -3,6 +3,7 @@
 #include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/roots.h"
 #include "core/transfer_function.h"
 #include "response/decide.h"
@@ -10,6 +11,7 @@
 
 namespace sdomain::response {
 
+using core::math;
 using core::math_line;
 using GiNaC::ex;
 
@@ -89,8 +91,11 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
     core::rational_function l = core::make_rational_function(L, ctx);
     r.loop = error_constants_of(l.num, l.den, s, ctx);
     if (!r.delay.is_zero())
-        r.notes.push_back("the dead time e^(-" + core::to_text(r.delay) +
-                          " s) tends to 1 as s -> 0: it does not change the constants");
+        r.notes.push_back("the dead time " +
+                          math("e^(-" + core::to_text(r.delay) + " s)",
+                               "e^{-" + core::to_latex(r.delay) + " s}") +
+                          " tends to 1 as " + math("s -> 0", "s \\to 0") +
+                          ": it does not change the constants");
     // the equivalent unity loop: G_eq = N_G D_H / (D_G D_H + N_G N_H - N_G D_H)
     core::poly NG = g.num, DG = g.den, NH = h.num, DH = h.den;
     if (r.unity) {
@@ -132,7 +137,9 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
     core::derivation& d = r.steps;
     {
         core::step& st =
-            d.add("Open loop and type", "The type N is the number of poles of G(s)H(s) at s = 0.");
+            d.add("Open loop and type", "The type " + math("N", "N") + " is the number of poles of " +
+                                            math("G(s)H(s)", "G(s)H(s)") + " at " +
+                                            math("s = 0", "s = 0") + ".");
         math_line l;
         l.note("G(s)H(s)", "G(s)H(s)").eq().frac(r.loop.open_loop_num, r.loop.open_loop_den);
         st.math.push_back(l);
@@ -141,9 +148,12 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
         st.math.push_back(n);
     }
     {
-        core::step& st = d.add("Static error constants",
-                               "Kp = lim_{s->0} G(s)H(s), Kv = lim_{s->0} s G(s)H(s), Ka = "
-                               "lim_{s->0} s^2 G(s)H(s).");
+        core::step& st = d.add(
+            "Static error constants",
+            "The limits of the open loop at " + math("s = 0", "s = 0") + ": " +
+                math("Kp = lim_{s->0} G(s)H(s)", "K_p = \\lim_{s\\to 0} G(s)H(s)") + ", " +
+                math("Kv = lim_{s->0} s G(s)H(s)", "K_v = \\lim_{s\\to 0} sG(s)H(s)") + ", " +
+                math("Ka = lim_{s->0} s^2 G(s)H(s)", "K_a = \\lim_{s\\to 0} s^2G(s)H(s)") + ".");
         st.math.push_back(
             limit_line("Kp = lim G(s)H(s)", "K_p = \\lim_{s\\to 0} G(s)H(s)", r.loop.Kp));
         st.math.push_back(
@@ -152,11 +162,16 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
             limit_line("Ka = lim s^2 G(s)H(s)", "K_a = \\lim_{s\\to 0} s^2G(s)H(s)", r.loop.Ka));
     }
     {
-        core::step& st =
-            d.add("Steady-state error table",
-                  "The actuating error E(s) = R(s) - H(s)C(s) = R(s)/(1 + G(s)H(s)) has "
-                  "e_ss = lim_{s->0} s E(s) for the unit step r = 1, ramp r = t and parabola "
-                  "r = t^2/2 (R = 1/s, 1/s^2, 1/s^3). Columns: step | ramp | parabola.");
+        core::step& st = d.add(
+            "Steady-state error table",
+            "The actuating error " +
+                math("E(s) = R(s) - H(s)C(s) = R(s)/(1 + G(s)H(s))",
+                     "E(s) = R(s) - H(s)C(s) = \\frac{R(s)}{1 + G(s)H(s)}") +
+                " has " + math("e_ss = lim_{s->0} s E(s)", "e_{ss} = \\lim_{s\\to 0} sE(s)") +
+                " for the unit step " + math("r = 1", "r = 1") + ", ramp " + math("r = t", "r = t") +
+                " and parabola " + math("r = t^2/2", "r = t^2/2") + " (" +
+                math("R = 1/s, 1/s^2, 1/s^3", "R = 1/s,\\ 1/s^2,\\ 1/s^3") +
+                "). Columns: step, ramp, parabola.");
         auto row = [&](int n, const char* a, const char* al, const char* b, const char* bl,
                        const char* c, const char* cl) {
             math_line m;
@@ -182,10 +197,14 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
     if (!r.unity) {
         core::step& st = d.add(
             "Non-unity feedback",
-            "The table above is for the actuating error E = R - HC (H != 1: not r - c). The "
-            "output error r - c is the actuating error of the equivalent unity loop G_eq = "
-            "G/(1 + G(H - 1)), since G_eq/(1 + G_eq) = G/(1 + GH); its type and constants are "
-            "those of G_eq.");
+            "The table above is for the actuating error " + math("E = R - HC", "E = R - HC") +
+                " (" + math("H != 1", "H \\ne 1") + ": not " + math("r - c", "r - c") +
+                "). The output error " + math("r - c", "r - c") +
+                " is the actuating error of the equivalent unity loop " +
+                math("G_eq = G/(1 + G(H - 1))", "G_{eq} = \\frac{G}{1 + G(H - 1)}") + ", since " +
+                math("G_eq/(1 + G_eq) = G/(1 + GH)",
+                     "\\frac{G_{eq}}{1 + G_{eq}} = \\frac{G}{1 + GH}") +
+                "; its type and constants are those of " + math("G_eq", "G_{eq}") + ".");
         math_line l;
         l.note("G_eq(s)", "G_{eq}(s)")
             .eq()
@@ -211,8 +230,8 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
     {
         core::step& st = d.add("Closed-loop stability",
                                "The errors above are limits of a stable closed loop only: the "
-                               "roots of 1 + G(s)H(s) = 0 must lie in the left half-plane "
-                               "(the Routh analysis below).");
+                               "roots of " + math("1 + G(s)H(s) = 0", "1 + G(s)H(s) = 0") +
+                                   " must lie in the left half-plane (the Routh analysis below).");
         math_line l;
         l.note("D_G D_H + N_G N_H", "D_GD_H + N_GN_H").eq() << r.characteristic;
         st.math.push_back(l);
@@ -227,9 +246,13 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
             st.math.push_back(c);
         }
     }
+    // the Routh analysis of the characteristic polynomial: its steps under one prefix (not
+    // "Routh: Routh array"), none that is a heading with nothing under it
     for (const auto& x : routh.steps) {
         core::step c = x;
-        c.title = "Routh: " + c.title;
+        bool empty_heading = c.math.empty() && !c.text.empty() && c.text.back() == ':';
+        if (empty_heading || (c.math.empty() && c.text.empty())) continue;
+        if (c.title.rfind("Routh", 0) != 0) c.title = "Routh: " + c.title;
         d.steps.push_back(std::move(c));
     }
     return r;

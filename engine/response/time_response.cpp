@@ -349,7 +349,9 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     {
         core::step& st = d.add("Output transform", "C(s) = G(s) R(s).");
         math_line l;
-        l.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq() << r.C_shown;
+        ex num, den;
+        as_written(r.C_shown, num, den);
+        l.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq().frac(num, den);
         if (!r.C_shown.is_equal(r.C_s)) l.eq() << r.C_s;
         st.math.push_back(l);
     }
