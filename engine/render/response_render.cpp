@@ -516,15 +516,16 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
         for (const auto& x : r.stability.conditions) c += (c.empty() ? "" : " and ") + x;
         f.push_back({"stable", text_line(c.empty() ? "open" : "when " + c)});
     }
-    f.push_back({"final value c(oo)", expr_line(r.final_value)});
+    f.push_back({"final value " + core::math("c(oo)", "c(\\infty)"), expr_line(r.final_value)});
     std::string from = r.from_dominant ? " (dominant poles)" : "";
     if (r.has_damping) {
-        f.push_back({"zeta" + from, expr_line(r.zeta)});
-        f.push_back({"wn", expr_line(r.wn)});
-        if (r.has_wd) f.push_back({"wd", expr_line(r.wd)});
-        f.push_back({"sigma", expr_line(r.sigma)});
+        f.push_back({math_name("zeta") + from, expr_line(r.zeta)});
+        f.push_back({math_name("wn"), expr_line(r.wn)});
+        if (r.has_wd) f.push_back({math_name("wd"), expr_line(r.wd)});
+        f.push_back({math_name("sigma"), expr_line(r.sigma)});
     }
-    if (r.has_time_constant) f.push_back({"time constant T" + from, expr_line(r.time_constant)});
+    if (r.has_time_constant)
+        f.push_back({"time constant " + core::math("T", "T") + from, expr_line(r.time_constant)});
     if (!r.cls.empty())
         f.push_back({"class", text_line(r.cls)});
     else if (!r.class_cases.empty()) {
@@ -542,37 +543,44 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
     rep.fields(f);
     table t;
     t.header = {"spec", "value", "formula", "approximation"};
-    std::string trn = "tr" + (r.tr_definition.empty() ? "" : " (" + r.tr_definition + ")");
-    t.rows.push_back({text_line("td"), value_cell(r.td.value), formula_cell(r.td, false),
+    // the names typeset, the % of a band outside the maths (MathJax 2 shows \\% literally
+    // inside \\text)
+    using core::math;
+    auto name = [](const char* plain, const char* latex, const std::string& words = "") {
+        return text_line(math(plain, latex) + (words.empty() ? "" : " " + words));
+    };
+    auto tr_words = [](const std::string& def) { return def.empty() ? "" : "(" + def + ")"; };
+    t.rows.push_back({name("td", "t_d"), value_cell(r.td.value), formula_cell(r.td, false),
                       formula_cell(r.td, true)});
-    t.rows.push_back({text_line(trn), value_cell(r.tr.value), formula_cell(r.tr, false),
-                      formula_cell(r.tr, true)});
+    t.rows.push_back({name("tr", "t_r", tr_words(r.tr_definition)), value_cell(r.tr.value),
+                      formula_cell(r.tr, false), formula_cell(r.tr, true)});
     if (r.tr_0_100 && r.tr_10_90) {
-        std::string other = r.tr_definition == "0-100%" ? "tr (10-90%)" : "tr (0-100%)";
-        t.rows.push_back({text_line(other),
-                          value_cell(r.tr_definition == "0-100%" ? r.tr_10_90 : r.tr_0_100),
-                          text_line(""), text_line("")});
+        bool first = r.tr_definition == "0-100%";
+        t.rows.push_back({name("tr", "t_r", first ? "(10-90%)" : "(0-100%)"),
+                          value_cell(first ? r.tr_10_90 : r.tr_0_100), text_line(""),
+                          text_line("")});
     }
-    t.rows.push_back({text_line("tp"), value_cell(r.tp.value), formula_cell(r.tp, false),
+    t.rows.push_back({name("tp", "t_p"), value_cell(r.tp.value), formula_cell(r.tp, false),
                       formula_cell(r.tp, true)});
     math_line mp = value_cell(r.Mp.value);
     if (r.Mp.value)
         mp.note(" (" + short_number(100 * *r.Mp.value) + "%)",
                 "\\ (" + short_number(100 * *r.Mp.value) + "\\%)");
-    t.rows.push_back(
-        {text_line(r.Mp_max ? "Mp (at tp)" : "Mp", r.Mp_max ? "M_p\\ (\\text{at } t_p)" : "M_p"),
-         mp, formula_cell(r.Mp, false), formula_cell(r.Mp, true)});
+    t.rows.push_back({r.Mp_max ? text_line(math("Mp", "M_p") + " (at " + math("tp", "t_p") + ")")
+                               : name("Mp", "M_p"),
+                      mp, formula_cell(r.Mp, false), formula_cell(r.Mp, true)});
     if (r.Mp_max && r.t_max) {
         // a later peak overshoots more: the largest one beside the course's tp and Mp
-        t.rows.push_back({text_line("t_max (largest peak)", "t_{max}\\ (\\text{largest peak})"),
-                          value_cell(r.t_max), text_line(""), text_line("")});
+        t.rows.push_back({name("t_max", "t_{max}", "(largest peak)"), value_cell(r.t_max),
+                          text_line(""), text_line("")});
         math_line mx = value_cell(r.Mp_max);
         mx.note(" (" + short_number(100 * *r.Mp_max) + "%)",
                 "\\ (" + short_number(100 * *r.Mp_max) + "\\%)");
-        t.rows.push_back({text_line("Mp_max (at t_max)", "M_{p,max}\\ (\\text{at } t_{max})"), mx,
-                          text_line(""), text_line("")});
+        t.rows.push_back({text_line(math("Mp_max", "M_{p,max}") + " (at " +
+                                    math("t_max", "t_{max}") + ")"),
+                          mx, text_line(""), text_line("")});
     }
-    t.rows.push_back({text_line("ts (" + std::to_string(r.band_percent) + "%)"),
+    t.rows.push_back({name("ts", "t_s", "(" + std::to_string(r.band_percent) + "%)"),
                       value_cell(r.ts.value), formula_cell(r.ts, false), formula_cell(r.ts, true)});
     rep.add_table(t);
     std::vector<std::string> notes = r.notes;

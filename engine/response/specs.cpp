@@ -4,6 +4,7 @@
 #include "core/expr_util.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/radicals.h"
 #include "response/decide.h"
 #include "response/mode_sum.h"
@@ -14,6 +15,8 @@
 
 namespace sdomain::response {
 
+using core::math;
+using core::math_name;
 using core::math_line;
 using GiNaC::ex;
 using GiNaC::ex_to;
@@ -97,12 +100,13 @@ void second_order_formulas(specs_result& r) {
     approximation(r.ts, plus_delay(k / sigma), ks + "/(zeta*wn)",
                   "\\frac{" + ks + "}{\\zeta\\omega_n}");
     r.ts.approx_substituted = ks + "/(" + z + "*" + n + ")" + dt;
-    r.ts.approx_substituted_latex = "\\frac{" + ks + "}{" + zl + " " + nl + "}" + dl;
+    r.ts.approx_substituted_latex = "\\frac{" + ks + "}{" + zl + "\\cdot " + nl + "}" + dl;
     ex td = (1 + numeric(7, 10) * zeta) / wn, tdn = GiNaC::normal(td);
     if (core::to_text(tdn).size() < core::to_text(td).size()) td = tdn;
     approximation(r.td, plus_delay(td), "(1 + 0.7*zeta)/wn", "\\frac{1 + 0.7\\zeta}{\\omega_n}");
     r.td.approx_substituted = "(1 + 0.7*" + z + ")/" + n + dt;
-    r.td.approx_substituted_latex = "\\frac{1 + 0.7 " + zl + "}{" + core::to_latex(wn) + "}" + dl;
+    r.td.approx_substituted_latex =
+        "\\frac{1 + 0.7\\cdot " + zl + "}{" + core::to_latex(wn) + "}" + dl;
 }
 
 void first_order_formulas(specs_result& r, const ex& T) {
@@ -119,6 +123,41 @@ void first_order_formulas(specs_result& r, const ex& T) {
     formula(r.Mp, 0, "0", "0");
     r.tp.note = "a first-order system does not overshoot: no peak";
     r.tr_definition = "10-90%";
+}
+
+// A dominant-pole model: the course's approximations from the dominant poles alone,
+// beside the exact values (ts ~ 4T for a real pole, ts ~ 4/sigma for a pair; 3 for 5%).
+void dominant_approximations(specs_result& r) {
+    int k = r.band_percent == 2 ? 4 : 3;
+    std::string ks = std::to_string(k);
+    if (r.has_time_constant) {
+        approximation(r.ts, k * r.time_constant, ks + "*T", ks + "T");
+        r.ts.approx_substituted = ks + "*" + substituted(r.time_constant);
+        r.ts.approx_substituted_latex = ks + "\\cdot " + substituted_latex(r.time_constant);
+        r.ts.note = "the approximation is the dominant pole's alone (" +
+                    math("s = -1/T", "s = -1/T") + ", the others far to the left)";
+    } else if (r.has_damping && !r.sigma.is_zero()) {
+        approximation(r.ts, k / r.sigma, ks + "/sigma", "\\frac{" + ks + "}{\\sigma}");
+        r.ts.approx_substituted = ks + "/" + substituted(r.sigma);
+        r.ts.approx_substituted_latex = "\\frac{" + ks + "}{" + substituted_latex(r.sigma) + "}";
+        r.ts.note = "the approximation is the dominant pair's alone (" +
+                    math("s = -sigma ± j wd", "s = -\\sigma \\pm j\\omega_d") + ")";
+    }
+}
+
+// Why the formula column is empty for a system with a zero.
+std::string zero_note(const specs_result& r) {
+    std::string zs;
+    for (const auto& z : r.tf.zeros.values_with_multiplicity())
+        zs += (zs.empty() ? "" : ", ") + math("s = " + core::to_display(z), "s = " + core::to_latex(z));
+    std::string which = r.id.has_second ? "second-order" : "first-order";
+    return "G(s) has a zero (" + zs + "): the standard formulas (" +
+           (r.id.has_second ? math("tp = pi/wd", "t_p = \\pi/\\omega_d") + ", " +
+                                  math("Mp = e^(-zeta pi/sqrt(1 - zeta^2))",
+                                       "M_p = e^{-\\zeta\\pi/\\sqrt{1-\\zeta^2}}")
+                            : math("tr = T ln 9", "t_r = T\\ln 9")) +
+           ", ...) hold for the zero-free " + which +
+           " system only, so the formula column is empty; the values are the exact response's";
 }
 
 math_line formula_line(const std::string& name, const std::string& latex_name, const spec_value& v,
@@ -219,7 +258,11 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         r.tr_definition = "10-90%";
     } else if (canonical_first) {
         first_order_formulas(r, r.id.first.T);
+    } else if (r.from_dominant) {
+        dominant_approximations(r);
     }
+    if ((r.id.has_second && !r.id.second.canonical) || (r.id.has_first && !r.id.first.canonical))
+        r.notes.push_back(zero_note(r));
     if (!r.stability.stable) {
         r.notes.push_back("stable only when " +
                           (r.stability.conditions.empty()
@@ -300,10 +343,13 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
     if (!opt.steps) return r;
     core::derivation& d = r.steps;
     {
-        core::step& st = d.add("The system", "Poles of G(s): all must lie in the open left "
-                                             "half-plane for the step response to settle.");
+        core::step& st = d.add("The system", "The poles of " + math("G(s)", "G(s)") +
+                                                 ": all must lie in the open left half-plane "
+                                                 "for the step response to settle.");
         math_line l;
-        l.note("G(s)", "G(s)").eq() << r.tf.expr;
+        ex num, den;
+        as_written(r.G, num, den);
+        l.note("G(s)", "G(s)").eq().frac(num, den);
         st.math.push_back(l);
         math_line p;
         p.note("poles: ", "\\text{poles: }");
@@ -320,9 +366,14 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
     }
     identification_steps(r.id, ctx, d);
     if (r.from_dominant) {
-        core::step& st = d.add("Dominant poles",
-                               "The specifications of a higher-order system are governed by "
-                               "the poles nearest the jw axis; their zeta and wn describe it.");
+        core::step& st = d.add(
+            "Dominant poles",
+            "The specifications of a higher-order system are governed by the poles nearest the " +
+                math("jw", "j\\omega") + " axis" +
+                (r.has_damping ? "; their " + math_name("zeta") + " and " + math_name("wn") +
+                                     " describe it."
+                               : "; a real one alone is a first-order system with " +
+                                     math("T = -1/p", "T = -1/p") + "."));
         math_line l;
         l.note("dominant: ", "\\text{dominant: }");
         for (size_t i = 0; i < r.dominant.poles.size(); ++i) {
@@ -335,20 +386,36 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
             z.note("wn = |p|", "\\omega_n = |p|").eq() << r.wn;
             z.note(",  zeta = -Re(p)/|p|", ",\\quad \\zeta = -\\mathrm{Re}(p)/|p|").eq() << r.zeta;
             st.math.push_back(z);
+        } else if (r.has_time_constant) {
+            math_line t;
+            t.note("T = -1/p", "T = -1/p").eq() << r.time_constant;
+            st.math.push_back(t);
         }
     }
     bool any_formula = false;
     for (const auto* v : {&r.td, &r.tr, &r.tp, &r.Mp, &r.ts})
         any_formula = any_formula || v->has_formula || v->has_approx;
     if (any_formula) {
-        core::step& st = d.add(
-            "Formulas",
+        std::string why =
             canonical_first
-                ? "For C/R = K/(T s + 1) the unit-step response is K (1 - e^(-t/T)), so a level "
-                  "L of the final value is reached at T ln(1/(1 - L))."
-                : "For the standard second-order system c(t) = 1 - e^(-sigma t)(cos wd t + "
-                  "zeta/sqrt(1 - zeta^2) sin wd t): c = 1 first at tr, c' = 0 first at tp = "
-                  "pi/wd, the envelope 1 +- e^(-sigma t)/sqrt(1 - zeta^2) gives ts.");
+                ? "For " + math("C/R = K/(T s + 1)", "C/R = \\frac{K}{Ts + 1}") +
+                      " the unit-step response is " +
+                      math("K (1 - e^(-t/T))", "K\\left(1 - e^{-t/T}\\right)") +
+                      ", so a level " + math("L", "L") + " of the final value is reached at " +
+                      math("T ln(1/(1 - L))", "T\\ln\\frac{1}{1 - L}") + "."
+            : r.from_dominant
+                ? "The dominant poles alone, as the course approximates a higher-order system."
+                : "For the standard second-order system " +
+                      math("c(t) = 1 - e^(-sigma t)(cos wd t + zeta/sqrt(1 - zeta^2) sin wd t)",
+                           "c(t) = 1 - e^{-\\sigma t}\\left(\\cos\\omega_d t + "
+                           "\\frac{\\zeta}{\\sqrt{1 - \\zeta^2}}\\sin\\omega_d t\\right)") +
+                      ": " + math("c = 1", "c = 1") + " first at " + math("tr", "t_r") + ", " +
+                      math("c' = 0", "\\dot c = 0") + " first at " +
+                      math("tp = pi/wd", "t_p = \\pi/\\omega_d") + ", the envelope " +
+                      math("1 ± e^(-sigma t)/sqrt(1 - zeta^2)",
+                           "1 \\pm e^{-\\sigma t}/\\sqrt{1 - \\zeta^2}") +
+                      " gives " + math("ts", "t_s") + ".";
+        core::step& st = d.add("Formulas", why);
         auto add = [&](const char* n, const char* nl, const spec_value& v) {
             if (v.has_formula) st.math.push_back(formula_line(n, nl, v, false, r.numeric));
             if (v.has_approx) st.math.push_back(formula_line(n, nl, v, true, r.numeric));
@@ -360,12 +427,12 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         add("ts", "t_s", r.ts);
     }
     if (r.numeric) {
-        core::step& st =
-            d.add("Exact values on the closed form",
-                  "c(t) = L^-1[G(s)/s] (below, without the dead time); each time is bracketed on a "
-                  "grid of 1/10 of the fastest time constant still present and refined by Brent's "
-                  "method to machine precision; ts is the last exit from the band, searched up to "
-                  "where sum |c| t^k e^(Re p t) < 1e-10.");
+        core::step& st = d.add(
+            "Exact values on the closed form",
+            "The unit-step response " + math("c(t) = L^-1[G(s)/s]", "c(t) = \\mathcal{L}^{-1}[G(s)/s]") +
+                (r.delay.is_zero() ? "" : " (below, without the dead time)") +
+                "; each time is where it reaches its level, its first peak or its last exit "
+                "from the band.");
         math_line c;
         c.note("c(t)", "c(t)").eq() << r.step_response.result;
         st.math.push_back(c);
@@ -385,6 +452,14 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         val("Mp_max", "M_{p,max}", r.Mp_max);
         val(r.band_percent == 2 ? "ts (2%)" : "ts (5%)",
             r.band_percent == 2 ? "t_s\\ (2\\%)" : "t_s\\ (5\\%)", r.ts.value);
+        d.add_proof("Root finding on the closed form",
+                    "Each time is bracketed on a grid of 1/10 of the fastest time constant still "
+                    "present and refined by Brent's method to machine precision; " +
+                        math("ts", "t_s") +
+                        " is the last exit from the band, searched up to where " +
+                        math("sum |c| t^k e^(Re p t) < 1e-10",
+                             "\\sum |c|\\, t^k e^{\\mathrm{Re}(p)\\, t} < 10^{-10}") +
+                        ".");
     }
     return r;
 }
