@@ -146,6 +146,12 @@ math_line theorem_line(const laplace::theorem_value& v, const std::vector<std::s
     return text_line(why);
 }
 
+// A condition for reading: "zeta = 0", not the assumption syntax "zeta == 0".
+std::string readable(std::string c) {
+    for (size_t at; (at = c.find(" == ")) != std::string::npos;) c.replace(at, 4, " = ");
+    return c;
+}
+
 // The first-order facts of the input (the step's c(T) and slope, the ramp's lag, the
 // impulse's c(0+)), and the second-order names, typeset (zeta, wn, wd only where it is real).
 std::vector<field> identification_fields(const response::identification& id,
@@ -184,7 +190,7 @@ std::vector<field> identification_fields(const response::identification& id,
             if (q.cls.empty())
                 for (const auto& c : q.cases)
                     if (c.cls == "underdamped")
-                        when = " (" + math(c.condition, c.condition_latex) + ")";
+                        when = " (" + math(readable(c.condition), c.condition_latex) + ")";
             f.push_back({math("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}") +
                              when,
                          expr_line(q.wd)});
@@ -194,7 +200,8 @@ std::vector<field> identification_fields(const response::identification& id,
         } else {
             std::string m;
             for (const auto& c : q.cases)
-                m += (m.empty() ? "" : "; ") + math(c.condition, c.condition_latex) + ": " + c.cls;
+                m += (m.empty() ? "" : "; ") + math(readable(c.condition), c.condition_latex) + ": " +
+                     c.cls;
             f.push_back({"class", text_line(m)});
         }
     }
@@ -262,6 +269,9 @@ std::string render_response(const response::response_result& r, const options& o
             json o;
             o["condition"] = c.condition;
             o["condition_latex"] = c.condition_latex;
+            o["label"] = c.label; // as the course states the case ("0 < zeta < 1")
+            o["label_latex"] = c.label_latex;
+            o["class"] = c.cls.empty() ? json(nullptr) : json(c.cls);
             put_expr(o, "output", c.output);
             put_expr(o, "error", c.error);
             put_theorem(o, "final_value", c.final_value);
@@ -336,14 +346,12 @@ std::string render_response(const response::response_result& r, const options& o
     rep.fields(f);
     if (!r.course_form.empty()) rep.display(r.course_form);
     for (const auto& c : r.cases) {
-        math_line h;
-        std::string cls = c.cls.empty() ? "" : " (" + c.cls + ")";
-        h.note("Case " + c.label + cls + ":",
-               "\\text{Case } " + c.label_latex + (cls.empty() ? "" : "\\ \\text{" + cls + "}") + ":");
+        rep.paragraph("Case " + core::math(c.label, c.label_latex) +
+                      (c.cls.empty() ? "" : " (" + c.cls + ")") + ":");
         math_line co, e;
         co.note("c(t)", "c(t)").eq() << c.output;
         e.note("e(t)", "e(t)").eq() << c.error;
-        std::vector<math_line> lines{h};
+        std::vector<math_line> lines;
         lines.insert(lines.end(), c.course_form.begin(), c.course_form.end());
         lines.push_back(co);
         lines.push_back(e);

@@ -386,7 +386,9 @@ void damping_step(const second_order& q, core::derivation& d) {
     } else {
         for (const auto& cc : q.cases) {
             math_line k;
-            k.note(cc.condition + ": " + cc.cls, cc.condition_latex + ":\\ \\text{" + cc.cls + "}");
+            std::string cond = cc.condition; // "zeta = 0" for reading, not "zeta == 0"
+            for (size_t at; (at = cond.find(" == ")) != std::string::npos;) cond.replace(at, 4, " = ");
+            k.note(cond + ": " + cc.cls, cc.condition_latex + ":\\ \\text{" + cc.cls + "}");
             c.math.push_back(k);
         }
     }

@@ -343,9 +343,9 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
     if (!opt.steps) return r;
     core::derivation& d = r.steps;
     {
-        core::step& st = d.add("The system", "The poles of " + math("G(s)", "G(s)") +
-                                                 ": all must lie in the open left half-plane "
-                                                 "for the step response to settle.");
+        core::step& st = d.add("The system", "Every pole of " + math("G(s)", "G(s)") +
+                                                 " must lie in the open left half-plane for "
+                                                 "the step response to settle.");
         math_line l;
         ex num, den;
         as_written(r.G, num, den);

@@ -113,6 +113,12 @@ bool split_inverse(const second_order& q, const ex& F, const core::context& ctx,
     return true;
 }
 
+// A condition for reading: "zeta = 0", not the assumption syntax "zeta == 0".
+std::string readable_condition(std::string c) {
+    for (size_t at; (at = c.find(" == ")) != std::string::npos;) c.replace(at, 4, " = ");
+    return c;
+}
+
 // The damping class of a second-order system on a case's condition: the discriminant's
 // sign there (decided, an equation: 0, or at a sample point of the condition).
 std::string case_class(const second_order& q, const std::string& cond, const core::context& ctx) {
@@ -327,6 +333,7 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
             }
         c.course_form = course_form(q, c.cls, input.name, ctx);
     }
+    for (auto& c : r.cases) c.label = readable_condition(c.label);
     if (r.has_result && r.id.has_second && !q.cls.empty())
         r.course_form = course_form(q, q.cls, input.name, ctx);
     if ((r.has_result && (!r.final_value.applies || !r.final_error.applies)) ||

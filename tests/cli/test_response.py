@@ -135,7 +135,7 @@ check(code == 2 and "--band" in err, f"band 7: {code} {err}")
 
 code, out, err = run("specs", "4/(s^2+2*s+4)", "--steps")
 check(code == 0 and out.index("Compare with the standard form") < out.index("The poles") < out.index("Formulas")
-      and "wn^2 = a0/a2" in out and "tp = pi/wd = pi/(sqrt(3)) = pi*sqrt(3)/3" in out, "specs derivation order")
+      and "wn^2 = a2/a0" in out and "tp = pi/wd = pi/(sqrt(3)) = pi*sqrt(3)/3" in out, "specs derivation order")
 for fmt in ("latex", "markdown"):
     code, out, err = run("specs", "4/(s^2+2*s+4)", "--format", fmt, "--steps")
     check(code == 0 and "\\omega_d" in out, f"specs as {fmt}")
