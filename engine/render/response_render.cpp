@@ -664,25 +664,28 @@ math_line type_cell(int type) {
 table two_errors_table(const response::sserror_result& r, bool holds) {
     const response::error_constants &a = r.loop, &o = r.equivalent;
     table t;
-    t.caption = holds ? "Steady-state errors e_ss = lim e(t) for unit inputs"
+    using core::math;
+    t.caption = holds ? "Steady-state errors " +
+                            math("e_ss = lim e(t)", "e_{ss} = \\lim_{t\\to\\infty} e(t)") +
+                            " for unit inputs"
                       : "Steady-state errors if the loop were stable (it is not)";
-    t.header = {"", "actuating error E = R - H*C (course)", "output error r - c"};
+    t.header = {"", "actuating error " + math("E = R - H C", "E = R - HC") + " (course)",
+                "output error " + math("r - c", "r - c")};
     math_line lg, le;
     lg.note("G(s)H(s) = ", "G(s)H(s) = ").frac(a.open_loop_num, a.open_loop_den);
     le.note("G_eq(s) = ", "G_{eq}(s) = ").frac(o.open_loop_num, o.open_loop_den);
     t.rows.push_back({text_line("from the loop"), lg, le});
-    t.rows.push_back(
-        {text_line("type N", "\\text{type } N"), type_cell(a.type), type_cell(o.type)});
-    t.rows.push_back({text_line("Kp", "K_p"), limit_cell(a.Kp), limit_cell(o.Kp)});
-    t.rows.push_back({text_line("Kv", "K_v"), limit_cell(a.Kv), limit_cell(o.Kv)});
-    t.rows.push_back({text_line("Ka", "K_a"), limit_cell(a.Ka), limit_cell(o.Ka)});
-    t.rows.push_back({text_line("e_ss, unit step r = 1", "e_{ss},\\ \\text{unit step } r = 1"),
-                      limit_cell(a.step), limit_cell(o.step)});
-    t.rows.push_back({text_line("e_ss, unit ramp r = t", "e_{ss},\\ \\text{unit ramp } r = t"),
-                      limit_cell(a.ramp), limit_cell(o.ramp)});
-    t.rows.push_back(
-        {text_line("e_ss, unit parabola r = t^2/2", "e_{ss},\\ \\text{unit parabola } r = t^2/2"),
-         limit_cell(a.parabola), limit_cell(o.parabola)});
+    t.rows.push_back({text_line("type " + math("N", "N")), type_cell(a.type), type_cell(o.type)});
+    t.rows.push_back({text_line(math("Kp", "K_p")), limit_cell(a.Kp), limit_cell(o.Kp)});
+    t.rows.push_back({text_line(math("Kv", "K_v")), limit_cell(a.Kv), limit_cell(o.Kv)});
+    t.rows.push_back({text_line(math("Ka", "K_a")), limit_cell(a.Ka), limit_cell(o.Ka)});
+    const std::string ess = math("e_ss", "e_{ss}");
+    t.rows.push_back({text_line(ess + ", unit step " + math("r = 1", "r = 1")), limit_cell(a.step),
+                      limit_cell(o.step)});
+    t.rows.push_back({text_line(ess + ", unit ramp " + math("r = t", "r = t")), limit_cell(a.ramp),
+                      limit_cell(o.ramp)});
+    t.rows.push_back({text_line(ess + ", unit parabola " + math("r = t^2/2", "r = t^2/2")),
+                      limit_cell(a.parabola), limit_cell(o.parabola)});
     return t;
 }
 
@@ -725,10 +728,10 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     rep.display({head});
     std::vector<field> f;
     if (r.unity) {
-        f.push_back({"type N", type_cell(r.loop.type)});
-        f.push_back({"Kp", limit_cell(r.loop.Kp)});
-        f.push_back({"Kv", limit_cell(r.loop.Kv)});
-        f.push_back({"Ka", limit_cell(r.loop.Ka)});
+        f.push_back({"type " + core::math("N", "N"), type_cell(r.loop.type)});
+        f.push_back({core::math("Kp", "K_p"), limit_cell(r.loop.Kp)});
+        f.push_back({core::math("Kv", "K_v"), limit_cell(r.loop.Kv)});
+        f.push_back({core::math("Ka", "K_a"), limit_cell(r.loop.Ka)});
     } else {
         math_line h;
         h.note("non-unity, H(s) = ", "\\text{non-unity, } H(s) = ") << r.H;
@@ -744,9 +747,12 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     rep.fields(f);
     if (r.unity) {
         table t;
-        t.caption = holds ? "Steady-state error e_ss = lim (r - c) (unity feedback: E = R - C)"
+        t.caption = holds ? "Steady-state error " +
+                                core::math("e_ss = lim (r - c)",
+                                           "e_{ss} = \\lim_{t\\to\\infty}\\left(r - c\\right)") +
+                                " (unity feedback: " + core::math("E = R - C", "E = R - C") + ")"
                           : "Steady-state error if the loop were stable (it is not)";
-        t.header = {"input", "r(t)", "e_ss"};
+        t.header = {"input", core::math("r(t)", "r(t)"), core::math("e_ss", "e_{ss}")};
         t.rows.push_back({text_line("unit step"), text_line("1"), limit_cell(r.loop.step)});
         t.rows.push_back({text_line("unit ramp"), text_line("t"), limit_cell(r.loop.ramp)});
         t.rows.push_back(
@@ -754,10 +760,14 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
         rep.add_table(t);
     } else {
         rep.add_table(two_errors_table(r, holds));
-        rep.paragraph("E = R - H*C is the course's actuating error, e_ss = lim s R/(1 + GH) with "
-                      "the type and constants of G(s)H(s). The output error r - c is the "
-                      "actuating error of the equivalent unity loop G_eq = G/(1 + G(H - 1)), with "
-                      "the type and constants of G_eq.");
+        using core::math;
+        rep.paragraph(math("E = R - H C", "E = R - HC") + " is the course's actuating error, " +
+                      math("e_ss = lim s R/(1 + GH)", "e_{ss} = \\lim_{s\\to 0} sR/(1 + GH)") +
+                      " with the type and constants of " + math("G(s)H(s)", "G(s)H(s)") +
+                      ". The output error " + math("r - c", "r - c") +
+                      " is the actuating error of the equivalent unity loop " +
+                      math("G_eq = G/(1 + G(H - 1))", "G_{eq} = \\frac{G}{1 + G(H - 1)}") +
+                      ", with the type and constants of " + math("G_eq", "G_{eq}") + ".");
     }
     if (opt.verify) rep.fields({verification_field(r.check)});
     rep.notes = r.notes;

@@ -209,9 +209,11 @@ void first_order_steps(const first_order& f, const std::string& input, core::der
         "Compare with " + math("C(s)/R(s) = K/(T s + 1)", "C(s)/R(s) = \\frac{K}{Ts + 1}") +
             ": the time constant " + math("T", "T") +
             " is the denominator's s coefficient over its constant.");
-    math_line l;
-    l.note("T", "T").eq() << f.T;
-    st.math.push_back(l);
+    if (core::to_text(f.T) != "T") { // no "T = T"
+        math_line l;
+        l.note("T", "T").eq() << f.T;
+        st.math.push_back(l);
+    }
     math_line k;
     k.note("K = C(0)/R(0)", "K = G(0)").eq() << f.K;
     st.math.push_back(k);

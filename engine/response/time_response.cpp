@@ -345,7 +345,9 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     core::derivation& d = r.steps;
     {
         core::step& st = d.add("Input", input.standard ? "The test signal and its transform."
-                                                       : "The input for t >= 0 and its transform.");
+                                                       : "The input for " +
+                                                             core::math("t >= 0", "t \\ge 0") +
+                                                             " and its transform.");
         math_line l;
         l.note("r(t)", "r(t)").eq() << input.r_t;
         st.math.push_back(l);
@@ -354,7 +356,8 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
         st.math.push_back(m);
     }
     {
-        core::step& st = d.add("Output transform", "C(s) = G(s) R(s).");
+        core::step& st = d.add("Output transform",
+                               "The output is " + core::math("C(s) = G(s) R(s)", "C(s) = G(s)R(s)") + ".");
         math_line l;
         ex num, den;
         as_written(r.C_shown, num, den);
@@ -376,8 +379,12 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
         }
     }
     {
-        core::step& st = d.add("Error", "e(t) = r(t) - c(t); its transform is E(s) = R(s) - C(s) "
-                                        "= R(s) (1 - G(s)).");
+        core::step& st = d.add(
+            "Error", "The error is " + core::math("e(t) = r(t) - c(t)", "e(t) = r(t) - c(t)") +
+                         "; its transform is " +
+                         core::math("E(s) = R(s) - C(s) = R(s) (1 - G(s))",
+                                    "E(s) = R(s) - C(s) = R(s)\\left(1 - G(s)\\right)") +
+                         ".");
         math_line l;
         l.note("E(s)", "E(s)").eq() << r.E_s;
         st.math.push_back(l);
@@ -388,7 +395,7 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
         } else {
             for (const auto& c : r.cases) {
                 math_line m;
-                m.note("Case " + c.label + ": e(t)", "\\text{Case } " + c.label_latex + ":\\ e(t)")
+                m.note("Case " + c.label + ": e(t)", "\\text{Case } {" + c.label_latex + "}:\\ e(t)")
                         .eq()
                     << c.error;
                 st.math.push_back(m);
@@ -398,9 +405,13 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     {
         core::step& st =
             d.add("Final value theorem",
-                  "c(oo) = lim_{s->0} s C(s) and e(oo) = lim_{s->0} s E(s) hold only when every "
-                  "pole of s C(s) (resp. s E(s)) lies in the open left half-plane; otherwise the "
-                  "limit of s F(s) exists but says nothing about f(t).");
+                  core::math("c(oo) = lim_{s->0} s C(s)", "c(\\infty) = \\lim_{s\\to 0} sC(s)") +
+                      " and " +
+                      core::math("e(oo) = lim_{s->0} s E(s)", "e(\\infty) = \\lim_{s\\to 0} sE(s)") +
+                      " hold only when every pole of " + core::math("s C(s)", "sC(s)") + " (resp. " +
+                      core::math("s E(s)", "sE(s)") +
+                      ") lies in the open left half-plane; otherwise the limit exists but says "
+                      "nothing about the response.");
         if (r.has_result) {
             st.math.push_back(fvt_poles("C", "C", r.output));
             st.math.push_back(fvt_line("c(oo)", "c(\\infty)", r.final_value));
@@ -409,7 +420,7 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
         } else {
             for (const auto& c : r.cases) {
                 math_line h;
-                h.note("Case " + c.label + ":", "\\text{Case } " + c.label_latex + ":");
+                h.note("Case " + c.label + ":", "\\text{Case } {" + c.label_latex + "}:");
                 st.math.push_back(h);
                 st.math.push_back(fvt_line("c(oo)", "c(\\infty)", c.final_value));
                 st.math.push_back(fvt_line("e(oo)", "e(\\infty)", c.final_error));
@@ -420,9 +431,11 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     if (r.dominant.available && !r.dominant.next.empty()) {
         core::step& st =
             d.add("Dominant poles",
-                  "The poles nearest the jw axis decay slowest and dominate the response; when the "
-                  "next poles are at least 5 times as far from the axis, the dominant poles alone "
-                  "with the same DC gain G(0) approximate G.");
+                  "The poles nearest the " + core::math("jw", "j\\omega") +
+                      " axis decay slowest and dominate the response; when the next poles are at "
+                      "least 5 times as far from the axis, the dominant poles alone with the same "
+                      "DC gain " + core::math("G(0)", "G(0)") + " approximate " +
+                      core::math("G", "G") + ".");
         math_line l;
         l.note("dominant: ", "\\text{dominant: }");
         for (size_t i = 0; i < r.dominant.poles.size(); ++i) {
