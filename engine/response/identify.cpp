@@ -300,12 +300,13 @@ void standard_form_step(const second_order& q, const core::context& ctx, core::d
         st.math.push_back(l);
     }
     if (q.wn.is_zero()) return;
-    if (!r0.is_equal(GiNaC::pow(q.wn, 2))) { // no "wn = sqrt(wn^2) = wn"
+    // no "wn = sqrt(wn^2) = wn" or "wn = sqrt(K/J) = sqrt(K/J)"
+    if (!is_a<GiNaC::symbol>(q.wn)) {
         math_line l;
-        l.note("wn = sqrt(" + core::to_text(r0) + ")",
-               "\\omega_n = \\sqrt{" + core::to_latex(r0) + "}")
-                .eq()
-            << q.wn;
+        l.note("wn", "\\omega_n");
+        if (core::to_text(q.wn) != "sqrt(" + core::to_text(r0) + ")")
+            l.note(" = sqrt(" + core::to_text(r0) + ")", " = \\sqrt{" + core::to_latex(r0) + "}");
+        l.eq() << q.wn;
         st.math.push_back(l);
     }
     {
