@@ -669,7 +669,7 @@ table two_errors_table(const response::sserror_result& r, bool holds) {
                             math("e_ss = lim e(t)", "e_{ss} = \\lim_{t\\to\\infty} e(t)") +
                             " for unit inputs"
                       : "Steady-state errors if the loop were stable (it is not)";
-    t.header = {"", "actuating error " + math("E = R - H C", "E = R - HC") + " (course)",
+    t.header = {"", "actuating error " + math("E = R - H*C", "E = R - HC") + " (course)",
                 "output error " + math("r - c", "r - c")};
     math_line lg, le;
     lg.note("G(s)H(s) = ", "G(s)H(s) = ").frac(a.open_loop_num, a.open_loop_den);
@@ -761,7 +761,7 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     } else {
         rep.add_table(two_errors_table(r, holds));
         using core::math;
-        rep.paragraph(math("E = R - H C", "E = R - HC") + " is the course's actuating error, " +
+        rep.paragraph(math("E = R - H*C", "E = R - HC") + " is the course's actuating error, " +
                       math("e_ss = lim s R/(1 + GH)", "e_{ss} = \\lim_{s\\to 0} sR/(1 + GH)") +
                       " with the type and constants of " + math("G(s)H(s)", "G(s)H(s)") +
                       ". The output error " + math("r - c", "r - c") +

@@ -14,7 +14,7 @@ o = j["output_error"]
 check(o["error"] == "r - c" and o["type"] == 0 and o["ess"]["step"] == "-4" and o["ess"]["ramp"] == "oo",
       f"output error beside it: {o}")
 code, out, err = run(*NU)
-check("actuating error E = R - H C (course)" in out and "output error r - c" in out, f"two columns: {out}")
+check("actuating error E = R - H*C (course)" in out and "output error r - c" in out, f"two columns: {out}")
 check(re.search(r"e_ss, unit step r = 1\s+0\s+-4", out) is not None, "step row: 0 | -4")
 check(re.search(r"e_ss, unit ramp r = t\s+1\s+oo", out) is not None, "ramp row: 1 | oo")
 code, out, err = run(*NU, "--format", "latex")

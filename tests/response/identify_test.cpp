@@ -1,3 +1,4 @@
+#include "core/prose.h"
 #include "core/transfer_function.h"
 #include "response/identify.h"
 #include "response_test_util.h"
@@ -108,4 +109,37 @@ TEST_CASE("response: first-order identification") {
     CHECK(core::to_text(z.first.c0) == "1/2");
     CHECK(rt::to_double(z.first.cT) == doctest::Approx(4 - 3.5 / std::exp(1.0)));
     CHECK(core::to_text(z.first.slope) == "7/4");
+}
+
+TEST_CASE("response: a0 is the leading coefficient (teaching review defect 5)") {
+    core::context ctx;
+    auto id = id_of("4/(s^2+3*s+4)", ctx);
+    REQUIRE(id.has_second);
+    CHECK(core::to_text(id.second.a0) == "1"); // a0 s^2 + a1 s + a2, as the course's Routh
+    CHECK(core::to_text(id.second.a1) == "3");
+    CHECK(core::to_text(id.second.a2) == "4");
+    CHECK(core::to_text(id.second.wn) == "2"); // wn^2 = a2/a0
+    CHECK(core::to_text(id.second.discriminant) == "-7"); // a1^2 - 4 a0 a2
+    core::derivation d;
+    response::identification_steps(id, ctx, d);
+    REQUIRE(!d.steps.empty());
+    CHECK(core::prose_text(d.steps[0].text).find("a0 s^2 + a1 s + a2") != std::string::npos);
+}
+
+TEST_CASE("response: zeta = 0 is a case of its own under zeta >= 0 (teaching review defect 17)") {
+    core::context ctx;
+    auto id = id_of("wn^2/(s^2+2*zeta*wn*s+wn^2)", ctx, {"zeta>=0", "wn>0"});
+    REQUIRE(id.has_second);
+    CHECK(id.second.undamped_split);
+    REQUIRE(id.second.cases.size() == 4);
+    CHECK(id.second.cases[0].condition == "zeta == 0");
+    CHECK(id.second.cases[0].cls == "undamped");
+    CHECK(id.second.cases[1].condition == "0 < zeta < 1");
+    CHECK(id.second.cases[1].cls == "underdamped");
+    CHECK(id.second.cases[2].condition == "zeta == 1");
+    CHECK(id.second.cases[3].condition == "zeta > 1");
+    // without the assumption the damping may be negative: no split
+    core::context ctx2;
+    auto id2 = id_of("wn^2/(s^2+2*zeta*wn*s+wn^2)", ctx2, {"wn>0"});
+    CHECK(!id2.second.undamped_split);
 }
