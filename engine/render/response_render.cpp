@@ -182,8 +182,9 @@ std::vector<field> identification_fields(const response::identification& id,
     }
     if (id.has_second && !id.second.wn.is_zero()) {
         const auto& q = id.second;
-        f.push_back({math_name("wn"), expr_line(q.wn)});
-        f.push_back({math_name("zeta"), expr_line(q.zeta)});
+        // no "wn  wn" when G is written in wn and zeta themselves
+        if (core::to_text(q.wn) != "wn") f.push_back({math_name("wn"), expr_line(q.wn)});
+        if (core::to_text(q.zeta) != "zeta") f.push_back({math_name("zeta"), expr_line(q.zeta)});
         f.push_back({math("sigma = zeta wn", "\\sigma = \\zeta\\omega_n"), expr_line(q.sigma)});
         if (q.has_wd) {
             std::string when;
@@ -295,6 +296,8 @@ std::string render_response(const response::response_result& r, const options& o
     head.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq();
     written(head, r.C_shown);
     std::vector<math_line> lines{head};
+    // a second-order system: c(t) in the course's notation first, then with the numbers
+    lines.insert(lines.end(), r.course_form.begin(), r.course_form.end());
     if (r.has_result) {
         math_line c, e;
         c.note("c(t)", "c(t)").eq() << r.c_t;
@@ -344,7 +347,6 @@ std::string render_response(const response::response_result& r, const options& o
     f.insert(f.end(), idf.begin(), idf.end());
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
-    if (!r.course_form.empty()) rep.display(r.course_form);
     for (const auto& c : r.cases) {
         rep.paragraph("Case " + core::math(c.label, c.label_latex) +
                       (c.cls.empty() ? "" : " (" + c.cls + ")") + ":");
