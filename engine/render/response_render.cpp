@@ -523,7 +523,11 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
         f.push_back({"stable", text_line("yes")});
     else {
         std::string c;
-        for (const auto& x : r.stability.conditions) c += (c.empty() ? "" : " and ") + x;
+        for (size_t i = 0; i < r.stability.conditions.size(); ++i)
+            c += (c.empty() ? "" : " and ") +
+                 core::math(r.stability.conditions[i], i < r.stability.conditions_latex.size()
+                                                           ? r.stability.conditions_latex[i]
+                                                           : r.stability.conditions[i]);
         f.push_back({"stable", text_line(c.empty() ? "open" : "when " + c)});
     }
     f.push_back({"final value " + core::math("c(oo)", "c(\\infty)"), expr_line(r.final_value)});
@@ -743,7 +747,10 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
         r.stable ? (*r.stable ? "stable" : "unstable (" + r.stability_reason + ")") : "not decided";
     if (!r.stable && !r.conditions.empty()) {
         st = "stable when ";
-        for (size_t i = 0; i < r.conditions.size(); ++i) st += (i ? " and " : "") + r.conditions[i];
+        for (size_t i = 0; i < r.conditions.size(); ++i)
+            st += (i ? " and " : "") +
+                  core::math(r.conditions[i],
+                             i < r.conditions_latex.size() ? r.conditions_latex[i] : r.conditions[i]);
     }
     f.push_back({"closed loop", text_line(st)});
     rep.fields(f);

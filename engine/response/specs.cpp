@@ -251,7 +251,9 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         if (r.cls.empty())
             for (auto* v : {&r.tp, &r.Mp, &r.tr, &r.ts, &r.td})
                 v->note = "the formula holds when the system is underdamped (" +
-                          r.class_cases.front().condition + ")";
+                          math(r.class_cases.front().condition,
+                               r.class_cases.front().condition_latex) +
+                          ")";
     } else if (canonical_second && (r.cls == "critically damped" || r.cls == "overdamped")) {
         formula(r.Mp, 0, "0", "0");
         r.tp.note = "no overshoot (" + r.cls + "): no peak";
@@ -264,15 +266,14 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
     if ((r.id.has_second && !r.id.second.canonical) || (r.id.has_first && !r.id.first.canonical))
         r.notes.push_back(zero_note(r));
     if (!r.stability.stable) {
+        std::string c;
+        const auto& sc = r.stability.conditions;
+        for (size_t i = 0; i < sc.size(); ++i)
+            c += (c.empty() ? "" : " and ") +
+                 math(sc[i], i < r.stability.conditions_latex.size() ? r.stability.conditions_latex[i]
+                                                                      : sc[i]);
         r.notes.push_back("stable only when " +
-                          (r.stability.conditions.empty()
-                               ? std::string("the poles are in the left half-plane")
-                               : [&] {
-                                     std::string c;
-                                     for (const auto& x : r.stability.conditions)
-                                         c += (c.empty() ? "" : " and ") + x;
-                                     return c;
-                                 }()) +
+                          (c.empty() ? std::string("the poles are in the left half-plane") : c) +
                           ": the specifications assume it");
     }
 
@@ -311,9 +312,14 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         if (later_max) {
             r.Mp_max = T.overshoot_max;
             r.t_max = *T.t_max + D;
-            r.notes.push_back("the largest overshoot is at a later peak: Mp_max = " +
-                              short_number(100 * T.overshoot_max) + "% at t_max = " +
-                              short_number(*r.t_max) + " (tp and Mp are the first peak's)");
+            r.notes.push_back("the largest overshoot is at a later peak: " +
+                              math("Mp_max = " + short_number(100 * T.overshoot_max),
+                                   "M_{p,max} = " + short_number(100 * T.overshoot_max)) +
+                              "% at " +
+                              math("t_max = " + short_number(*r.t_max),
+                                   "t_{max} = " + short_number(*r.t_max)) +
+                              " (" + math("tp", "t_p") + " and " + math("Mp", "M_p") +
+                              " are the first peak's)");
         }
         // for a plot: the modes with the dead time, the marks and a span
         r.modes = m;

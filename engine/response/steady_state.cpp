@@ -130,7 +130,10 @@ sserror_result analyze_sserror(const ex& G, const ex& H, const core::context& ct
                           "): the error grows and the table does not apply");
     else if (!r.stable && !r.conditions.empty()) {
         std::string c;
-        for (const auto& x : r.conditions) c += (c.empty() ? "" : " and ") + x;
+        for (size_t i = 0; i < r.conditions.size(); ++i)
+            c += (c.empty() ? "" : " and ") +
+                 math(r.conditions[i],
+                      i < r.conditions_latex.size() ? r.conditions_latex[i] : r.conditions[i]);
         r.notes.push_back("the table holds when the closed loop is stable: " + c);
     }
     if (!steps) return r;
