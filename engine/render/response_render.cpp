@@ -533,9 +533,16 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
     f.push_back({"final value " + core::math("c(oo)", "c(\\infty)"), expr_line(r.final_value)});
     std::string from = r.from_dominant ? " (dominant poles)" : "";
     if (r.has_damping) {
-        f.push_back({math_name("zeta") + from, expr_line(r.zeta)});
-        f.push_back({math_name("wn"), expr_line(r.wn)});
-        if (r.has_wd) f.push_back({math_name("wd"), expr_line(r.wd)});
+        if (core::to_text(r.zeta) != "zeta") f.push_back({math_name("zeta") + from, expr_line(r.zeta)});
+        if (core::to_text(r.wn) != "wn") f.push_back({math_name("wn"), expr_line(r.wn)});
+        if (r.has_wd) {
+            std::string when; // wd is real in the underdamped case only
+            if (r.cls.empty())
+                for (const auto& c : r.class_cases)
+                    if (c.cls == "underdamped")
+                        when = " (" + core::math(readable(c.condition), c.condition_latex) + ")";
+            f.push_back({math_name("wd") + when, expr_line(r.wd)});
+        }
         f.push_back({math_name("sigma"), expr_line(r.sigma)});
     }
     if (r.has_time_constant)
@@ -543,14 +550,11 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
     if (!r.cls.empty())
         f.push_back({"class", text_line(r.cls)});
     else if (!r.class_cases.empty()) {
-        math_line m;
-        bool first = true;
-        for (const auto& c : r.class_cases) {
-            if (!first) m.note("; ", ";\\ ");
-            first = false;
-            m.note(c.condition + ": " + c.cls, c.condition_latex + ": \\text{" + c.cls + "}");
-        }
-        f.push_back({"class", m});
+        std::string m;
+        for (const auto& c : r.class_cases)
+            m += (m.empty() ? "" : "; ") + core::math(readable(c.condition), c.condition_latex) +
+                 ": " + c.cls;
+        f.push_back({"class", text_line(m)});
     }
     if (!r.delay.is_zero()) f.push_back({"dead time", expr_line(r.delay)});
     if (opt.verify) f.push_back(verification_field(r.check));

@@ -248,12 +248,13 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
     if (canonical_second && (r.cls == "underdamped" || (r.cls.empty() && r.has_wd))) {
         second_order_formulas(r);
         r.tr_definition = "0-100%";
-        if (r.cls.empty())
+        const class_case* under = nullptr; // the case the formulas hold in
+        for (const auto& c : r.class_cases)
+            if (c.cls == "underdamped") under = &c;
+        if (r.cls.empty() && under)
             for (auto* v : {&r.tp, &r.Mp, &r.tr, &r.ts, &r.td})
                 v->note = "the formula holds when the system is underdamped (" +
-                          math(r.class_cases.front().condition,
-                               r.class_cases.front().condition_latex) +
-                          ")";
+                          math(under->condition, under->condition_latex) + ")";
     } else if (canonical_second && (r.cls == "critically damped" || r.cls == "overdamped")) {
         formula(r.Mp, 0, "0", "0");
         r.tp.note = "no overshoot (" + r.cls + "): no peak";
