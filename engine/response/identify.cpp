@@ -337,33 +337,45 @@ void poles_step(const second_order& q, core::derivation& d) {
             math("sigma = zeta wn", "\\sigma = \\zeta\\omega_n") + " is the decay rate, " +
             math("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}") +
             " the damped natural frequency" + wd_words + ".");
+    // G written in wn and zeta themselves: the definitions without "= zeta*wn = wn*zeta"
+    bool named = is_a<GiNaC::symbol>(q.wn) && is_a<GiNaC::symbol>(q.zeta);
     {
         math_line l;
-        l.note("sigma = zeta wn = " + sub(q.zeta) + "*" + sub(q.wn),
-               "\\sigma = \\zeta\\omega_n = " + cdot({sub_latex(q.zeta), sub_latex(q.wn)}))
-                .eq()
-            << q.sigma;
+        if (named)
+            l.note("sigma = zeta wn", "\\sigma = \\zeta\\omega_n");
+        else
+            l.note("sigma = zeta wn = " + sub(q.zeta) + "*" + sub(q.wn),
+                   "\\sigma = \\zeta\\omega_n = " + cdot({sub_latex(q.zeta), sub_latex(q.wn)}))
+                    .eq()
+                << q.sigma;
         p.math.push_back(l);
     }
     if (!q.has_wd) return;
     math_line l;
-    l.note("wd = wn sqrt(1 - zeta^2) = " + sub(q.wn) + "*sqrt(1 - " + sub(q.zeta) + "^2)",
-           "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2} = " + sub_latex(q.wn) + "\\sqrt{1 - " +
-               sub_latex(q.zeta) + "^2}")
-            .eq()
-        << q.wd;
+    if (named)
+        l.note("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}");
+    else
+        l.note("wd = wn sqrt(1 - zeta^2) = " + sub(q.wn) + "*sqrt(1 - " + sub(q.zeta) + "^2)",
+               "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2} = " + sub_latex(q.wn) + "\\sqrt{1 - " +
+                   sub_latex(q.zeta) + "^2}")
+                .eq()
+            << q.wd;
     p.math.push_back(l);
-    // and back: the poles give wn and zeta (|s| and the cosine of the angle to -real axis)
-    math_line b;
-    b.note("wn = |s| = sqrt(sigma^2 + wd^2) = sqrt(" + sub(q.sigma) + "^2 + " + sub(q.wd) + "^2)",
-           "\\omega_n = |s| = \\sqrt{\\sigma^2 + \\omega_d^2} = \\sqrt{" + sub_latex(q.sigma) +
-               "^2 + " + sub_latex(q.wd) + "^2}")
-            .eq()
-        << q.wn;
-    b.note(",  zeta = sigma/wn = cos(theta)", ",\\quad \\zeta = \\sigma/\\omega_n = \\cos\\theta")
-            .eq()
-        << q.zeta;
-    p.math.push_back(b);
+    if (!named) {
+        // and back: the poles give wn and zeta (|s| and the cosine of the angle to -real axis)
+        math_line b;
+        b.note("wn = |s| = sqrt(sigma^2 + wd^2) = sqrt(" + sub(q.sigma) + "^2 + " + sub(q.wd) +
+                   "^2)",
+               "\\omega_n = |s| = \\sqrt{\\sigma^2 + \\omega_d^2} = \\sqrt{" + sub_latex(q.sigma) +
+                   "^2 + " + sub_latex(q.wd) + "^2}")
+                .eq()
+            << q.wn;
+        b.note(",  zeta = sigma/wn = cos(theta)",
+               ",\\quad \\zeta = \\sigma/\\omega_n = \\cos\\theta")
+                .eq()
+            << q.zeta;
+        p.math.push_back(b);
+    }
     math_line r;
     r.note("s = -sigma ± j wd", "s = -\\sigma \\pm j\\omega_d").eq() << -q.sigma;
     r.note(" ± j ", " \\pm j\\,") << q.wd;
