@@ -140,8 +140,13 @@ void dominant_approximations(specs_result& r) {
         approximation(r.ts, k / r.sigma, ks + "/sigma", "\\frac{" + ks + "}{\\sigma}");
         r.ts.approx_substituted = ks + "/" + substituted(r.sigma);
         r.ts.approx_substituted_latex = "\\frac{" + ks + "}{" + substituted_latex(r.sigma) + "}";
-        r.ts.note = "the approximation is the dominant pair's alone (" +
+        r.ts.note = "the approximations are the dominant pair's alone (" +
                     math("s = -sigma ± j wd", "s = -\\sigma \\pm j\\omega_d") + ")";
+        if (r.has_wd && !r.wd.is_zero()) {
+            approximation(r.tp, GiNaC::Pi / r.wd, "pi/wd", "\\frac{\\pi}{\\omega_d}");
+            approximation(r.Mp, GiNaC::exp(-r.sigma * GiNaC::Pi / r.wd), "exp(-sigma*pi/wd)",
+                          "e^{-\\sigma\\pi/\\omega_d}");
+        }
     }
 }
 

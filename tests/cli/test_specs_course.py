@@ -51,4 +51,11 @@ check("4*T = 20/3 = 6.666666667" in out, f"ts row shows 4T: {out}")
 code, out, err = run("specs", "6000/((s^2+12*s+100)*(s+0.6))", "--band", "5")
 check("3*T = 5 " in out + " " or "3*T = 5" in out, f"5% band: 3T: {out}")
 
+# a dominant complex pair: ts ~ 4/sigma, tp ~ pi/wd, Mp ~ e^(-sigma pi/wd) beside the exact values
+j = run_json("specs", "6/((s+3)*(s^2+s+2))")
+check(j["ts"]["approx_general"] == "4/sigma" and j["ts"]["approx"] == "8", f"pair ts ~ 4/sigma: {j['ts']}")
+check(j["tp"]["approx_general"] == "pi/wd" and abs(j["tp"]["approx_value"] - 2.374820823) < 1e-8,
+      f"pair tp ~ pi/wd: {j['tp']}")
+check(abs(j["tp"]["value"] - 2.743099311) < 1e-8, "exact tp kept beside")
+
 finish()
