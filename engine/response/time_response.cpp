@@ -226,100 +226,10 @@ std::vector<std::string> fvt_hints(const std::vector<pole_location>& poles,
     return out;
 }
 
-} // namespace
-
-response_result analyze_response(const ex& G, const input_signal& input, const core::context& ctx,
-                                 const response_options& opt) {
-    response_result r;
-    r.G = G;
-    r.input = input;
-    r.tf = core::analyze_tf(G, ctx);
-    ex Gn = r.tf.expr;
-    r.C_shown = G * input.R_s;
-    bool delayed = !r.tf.g.delay.is_zero() || input.R_s.has(GiNaC::exp(GiNaC::wild()));
-    if (delayed) {
-        r.C_s = Gn * input.R_s;
-        r.E_s = input.R_s - r.C_s;
-    } else {
-        r.C_s = GiNaC::normal(Gn * input.R_s);
-        r.E_s = GiNaC::normal(input.R_s * (1 - Gn));
-    }
-    r.id = identify(r.tf.g, ctx);
-    laplace::inverse_options io;
-    io.steps = opt.steps;
-    io.name = "C";
+// Each case as the course states it (the identification's condition, its class) with c(t)
+// in the course's notation, and the assumption the final value theorem lacks.
+void describe_for_course(response_result& r, const core::context& ctx) {
     const second_order& q = r.id.second;
-    bool split = !delayed && r.id.has_second && split_inverse(q, r.C_s, ctx, io, r.output);
-    if (!split) r.output = laplace::inverse_laplace(r.C_s, ctx, io);
-    io.name = "E";
-    io.steps = false;
-    if (!(split && split_inverse(q, r.E_s, ctx, io, r.error)))
-        r.error = laplace::inverse_laplace(r.E_s, ctx, io);
-    r.exact = r.output.exact && r.error.exact;
-    r.parameters = ctx.parameters_in(r.C_s + r.E_s);
-    r.has_result = r.output.has_result && r.error.has_result;
-    if (r.has_result) {
-        r.c_t = r.output.result;
-        r.e_t = r.error.result;
-        r.final_value = theorem_from(r.output);
-        r.final_error = theorem_from(r.error);
-    } else {
-        // pair the cases of c(t) with those of e(t) (the same questions are asked of the
-        // same denominators, so the conditions agree); e = r - c where they do not
-        auto add = [&](const std::string& cond, const std::string& cond_latex,
-                       const laplace::inverse_result& c, const laplace::inverse_result* e) {
-            response_case rc;
-            rc.condition = cond;
-            rc.condition_latex = cond_latex;
-            rc.output = c.result;
-            rc.final_value = c.final_value;
-            rc.output_inverse = &c;
-            if (e) {
-                rc.error = e->result;
-                rc.final_error = e->final_value;
-            } else {
-                rc.error = input.r_t - c.result;
-                rc.final_error.applies = false;
-                rc.final_error.note = "not paired with a case of E(s)";
-            }
-            r.cases.push_back(rc);
-        };
-        if (!r.output.has_result) {
-            for (const auto& oc : r.output.cases) {
-                const laplace::inverse_result* e = nullptr;
-                if (r.error.has_result)
-                    e = &r.error;
-                else if (const auto* ec = find_case(r.error, oc.condition))
-                    e = &ec->result;
-                add(oc.condition, oc.condition_latex, oc.result, e);
-            }
-        } else {
-            for (const auto& ec : r.error.cases)
-                add(ec.condition, ec.condition_latex, r.output, &ec.result);
-        }
-    }
-    if (!r.has_result && !r.cases.empty()) {
-        // a final value the cases agree on is the answer whatever the case
-        auto common = [&](laplace::theorem_value response_case::*field,
-                          laplace::theorem_value& out) {
-            for (const auto& c : r.cases)
-                if (!(c.*field).applies) return;
-            ex v = (r.cases.front().*field).value;
-            for (const auto& c : r.cases)
-                if (!GiNaC::normal((c.*field).value - v).is_zero()) return;
-            out.applies = true;
-            out.value = v;
-        };
-        common(&response_case::final_value, r.final_value);
-        common(&response_case::final_error, r.final_error);
-        if (r.final_value.applies || r.final_error.applies)
-            r.notes.push_back("the final value(s) given are the same in every case");
-    }
-    r.notes.insert(r.notes.end(), r.tf.notes.begin(), r.tf.notes.end());
-    for (const auto& n : r.output.notes) r.notes.push_back(n);
-    r.poles = locate_poles(r.tf.poles, ctx);
-    r.dominant = dominant_poles(r.tf, r.poles, ctx);
-    r.notes.insert(r.notes.end(), r.id.notes.begin(), r.id.notes.end());
     // each case as the course states it, with c(t) in the course's notation
     for (auto& c : r.cases) {
         c.label = c.condition;
@@ -331,17 +241,22 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
                 c.label = k.condition;
                 c.label_latex = k.condition_latex;
             }
-        c.course_form = course_form(q, c.cls, input.name, ctx);
+        c.course_form = course_form(q, c.cls, r.input.name, ctx);
     }
     for (auto& c : r.cases) c.label = readable_condition(c.label);
     if (r.has_result && r.id.has_second && !q.cls.empty())
-        r.course_form = course_form(q, q.cls, input.name, ctx);
+        r.course_form = course_form(q, q.cls, r.input.name, ctx);
     if ((r.has_result && (!r.final_value.applies || !r.final_error.applies)) ||
         std::any_of(r.cases.begin(), r.cases.end(),
                     [](const response_case& c) { return !c.final_value.applies; }))
         r.fvt_hints = fvt_hints(r.poles, ctx);
 
-    if (!opt.steps) return r;
+}
+
+// The derivation: the input, C(s), the inverse transform (per case), e(t), the final value
+// theorem, the identification and the dominant poles.
+void response_steps(response_result& r, const core::context& ctx) {
+    const input_signal& input = r.input;
     core::derivation& d = r.steps;
     {
         core::step& st = d.add("Input", input.standard ? "The test signal and its transform."
@@ -466,6 +381,104 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
             st.math.push_back(m);
         }
     }
+}
+
+} // namespace
+
+response_result analyze_response(const ex& G, const input_signal& input, const core::context& ctx,
+                                 const response_options& opt) {
+    response_result r;
+    r.G = G;
+    r.input = input;
+    r.tf = core::analyze_tf(G, ctx);
+    ex Gn = r.tf.expr;
+    r.C_shown = G * input.R_s;
+    bool delayed = !r.tf.g.delay.is_zero() || input.R_s.has(GiNaC::exp(GiNaC::wild()));
+    if (delayed) {
+        r.C_s = Gn * input.R_s;
+        r.E_s = input.R_s - r.C_s;
+    } else {
+        r.C_s = GiNaC::normal(Gn * input.R_s);
+        r.E_s = GiNaC::normal(input.R_s * (1 - Gn));
+    }
+    r.id = identify(r.tf.g, ctx);
+    laplace::inverse_options io;
+    io.steps = opt.steps;
+    io.name = "C";
+    const second_order& q = r.id.second;
+    bool split = !delayed && r.id.has_second && split_inverse(q, r.C_s, ctx, io, r.output);
+    if (!split) r.output = laplace::inverse_laplace(r.C_s, ctx, io);
+    io.name = "E";
+    io.steps = false;
+    if (!(split && split_inverse(q, r.E_s, ctx, io, r.error)))
+        r.error = laplace::inverse_laplace(r.E_s, ctx, io);
+    r.exact = r.output.exact && r.error.exact;
+    r.parameters = ctx.parameters_in(r.C_s + r.E_s);
+    r.has_result = r.output.has_result && r.error.has_result;
+    if (r.has_result) {
+        r.c_t = r.output.result;
+        r.e_t = r.error.result;
+        r.final_value = theorem_from(r.output);
+        r.final_error = theorem_from(r.error);
+    } else {
+        // pair the cases of c(t) with those of e(t) (the same questions are asked of the
+        // same denominators, so the conditions agree); e = r - c where they do not
+        auto add = [&](const std::string& cond, const std::string& cond_latex,
+                       const laplace::inverse_result& c, const laplace::inverse_result* e) {
+            response_case rc;
+            rc.condition = cond;
+            rc.condition_latex = cond_latex;
+            rc.output = c.result;
+            rc.final_value = c.final_value;
+            rc.output_inverse = &c;
+            if (e) {
+                rc.error = e->result;
+                rc.final_error = e->final_value;
+            } else {
+                rc.error = input.r_t - c.result;
+                rc.final_error.applies = false;
+                rc.final_error.note = "not paired with a case of E(s)";
+            }
+            r.cases.push_back(rc);
+        };
+        if (!r.output.has_result) {
+            for (const auto& oc : r.output.cases) {
+                const laplace::inverse_result* e = nullptr;
+                if (r.error.has_result)
+                    e = &r.error;
+                else if (const auto* ec = find_case(r.error, oc.condition))
+                    e = &ec->result;
+                add(oc.condition, oc.condition_latex, oc.result, e);
+            }
+        } else {
+            for (const auto& ec : r.error.cases)
+                add(ec.condition, ec.condition_latex, r.output, &ec.result);
+        }
+    }
+    if (!r.has_result && !r.cases.empty()) {
+        // a final value the cases agree on is the answer whatever the case
+        auto common = [&](laplace::theorem_value response_case::*field,
+                          laplace::theorem_value& out) {
+            for (const auto& c : r.cases)
+                if (!(c.*field).applies) return;
+            ex v = (r.cases.front().*field).value;
+            for (const auto& c : r.cases)
+                if (!GiNaC::normal((c.*field).value - v).is_zero()) return;
+            out.applies = true;
+            out.value = v;
+        };
+        common(&response_case::final_value, r.final_value);
+        common(&response_case::final_error, r.final_error);
+        if (r.final_value.applies || r.final_error.applies)
+            r.notes.push_back("the final value(s) given are the same in every case");
+    }
+    r.notes.insert(r.notes.end(), r.tf.notes.begin(), r.tf.notes.end());
+    for (const auto& n : r.output.notes) r.notes.push_back(n);
+    r.poles = locate_poles(r.tf.poles, ctx);
+    r.dominant = dominant_poles(r.tf, r.poles, ctx);
+    r.notes.insert(r.notes.end(), r.id.notes.begin(), r.id.notes.end());
+    describe_for_course(r, ctx);
+    if (opt.steps) response_steps(r, ctx);
     return r;
 }
 
