@@ -327,6 +327,12 @@ void response_steps(response_result& r, const core::context& ctx) {
                       core::math("s E(s)", "sE(s)") +
                       ") lies in the open left half-plane; otherwise the limit exists but says "
                       "nothing about the response.");
+        if (!r.fvt_hints.empty()) {
+            std::string add;
+            for (const auto& h : r.fvt_hints) add += (add.empty() ? "" : " ") + ("--assume \"" + h + "\"");
+            st.text += " Where the assumptions leave the sign of a pole open, " + add +
+                       " decides it.";
+        }
         if (r.has_result) {
             st.math.push_back(fvt_poles("C", "C", r.output));
             st.math.push_back(fvt_line("c(oo)", "c(\\infty)", r.final_value));
