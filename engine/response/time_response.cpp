@@ -125,6 +125,7 @@ std::string case_class(const second_order& q, const std::string& cond, const cor
     if (cond == q.zero_condition && q.undamped_split) return "undamped";
     core::context cc;
     if (!with_condition(ctx, cond, cc)) return "";
+    if (decided_sign(q.a2, cc) == 0) return ""; // wn = 0 there (G = 0 or a pole at 0)
     int sd = decided_sign(q.discriminant, cc);
     if (sd == 2 && cond.find("==") != std::string::npos) sd = 0;
     if (sd == 2) {
@@ -234,14 +235,21 @@ void describe_for_course(response_result& r, const core::context& ctx) {
     for (auto& c : r.cases) {
         c.label = c.condition;
         c.label_latex = c.condition_latex;
-        if (!r.id.has_second) continue;
-        c.cls = case_class(q, c.condition, ctx);
+        if (r.id.has_second) c.cls = case_class(q, c.condition, ctx);
+        c.course_form = course_form(q, c.cls, r.input.name, ctx);
+    }
+    // the identification's statement of a class, where the cases are the identification's
+    // (the transform's extra ones, "K < 1 & K != 0" beside "K < 1 & K == 0", keep their own)
+    for (auto& c : r.cases) {
+        if (c.cls.empty() || r.cases.size() != q.cases.size()) continue;
+        auto same = std::count_if(r.cases.begin(), r.cases.end(),
+                                  [&](const response_case& o) { return o.cls == c.cls; });
+        if (same != 1) continue;
         for (const auto& k : q.cases)
-            if (!c.cls.empty() && k.cls == c.cls) {
+            if (k.cls == c.cls) {
                 c.label = k.condition;
                 c.label_latex = k.condition_latex;
             }
-        c.course_form = course_form(q, c.cls, r.input.name, ctx);
     }
     for (auto& c : r.cases) c.label = readable_condition(c.label);
     if (r.has_result && r.id.has_second && !q.cls.empty())

@@ -78,6 +78,12 @@ check(len(labels) == 3 and all("(F + Kd)^2" in l and "J*Kp" in l for l in labels
 check([c["class"] for c in j["cases"]] == ["underdamped", "critically damped", "overdamped"],
       "PD cases' classes")
 
+# the transform's own extra case (K = 0: G = 0) keeps its condition; no course form for it
+j = run_json("response", "K/(s^2+2*s+K)", "--assume", "K>=0")
+check([c["label"] for c in j["cases"]] == ["K < 1 & K != 0", "K < 1 & K = 0", "K = 1", "K > 1"]
+      and [c["class"] for c in j["cases"]] == ["overdamped", None, "critically damped", "underdamped"],
+      f"K >= 0: cases kept: {[(c['label'], c['class']) for c in j['cases']]}")
+
 # --- defect 17: the FVT refusal names the assumption that would decide it -----------------
 code, out, err = run("response", "1/(T*s+1)")
 check('add --assume "T>0"' in out, f"FVT hint: {out}")
