@@ -100,9 +100,12 @@ bool split_undamped(second_order& q, const ex& damping, const ex& dn, const core
         q.cases.push_back({pos.text, pos.latex, class_of_discriminant(sd)});
         return true;
     }
-    for (int sg : {-1, 0, 1})
-        q.cases.push_back(
-            joined(q, discriminant_condition(q, dn, sg, cp), class_of_discriminant(sg), damping, ctx));
+    for (int sg : {-1, 0, 1}) {
+        condition_text c = discriminant_condition(q, dn, sg, cp);
+        core::context cc; // "zeta > 1" under 0 <= zeta <= 1: no such case
+        if (!with_condition(cp, c.text, cc)) continue;
+        q.cases.push_back(joined(q, c, class_of_discriminant(sg), damping, ctx));
+    }
     return true;
 }
 
