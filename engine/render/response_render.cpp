@@ -2,8 +2,10 @@
 
 #include "core/expr_util.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "render/json_support.h"
 #include "render/report.h"
+#include "response/decide.h"
 
 #include <algorithm>
 #include <charconv>
@@ -15,6 +17,7 @@ namespace sdomain::render {
 using GiNaC::ex;
 using response::limit_value;
 using response::spec_value;
+using core::math_name;
 
 namespace {
 
@@ -127,51 +130,93 @@ void put_dominant(json& j, const response::dominant_result& d) {
     if (!d.note.empty()) j["dominant_poles_note"] = d.note;
 }
 
-math_line theorem_line(const laplace::theorem_value& v) {
+// A final value, or why the theorem does not apply (with the assumption that would let it).
+math_line theorem_line(const laplace::theorem_value& v, const std::vector<std::string>& hints = {}) {
     math_line m;
-    if (v.applies)
+    if (v.applies) {
         m << v.value;
-    else
-        m.note("does not apply: " + v.note, "\\text{does not apply}");
-    return m;
+        return m;
+    }
+    std::string why = "does not apply: " + v.note;
+    if (!hints.empty() && v.note.find("not decided") != std::string::npos) {
+        std::string add;
+        for (const auto& h : hints) add += (add.empty() ? "" : " ") + ("--assume \"" + h + "\"");
+        why += "; add " + add;
+    }
+    return text_line(why);
 }
 
-std::vector<field> identification_fields(const response::identification& id) {
+// A condition for reading: "zeta = 0", not the assumption syntax "zeta == 0".
+std::string readable(std::string c) {
+    for (size_t at; (at = c.find(" == ")) != std::string::npos;) c.replace(at, 4, " = ");
+    return c;
+}
+
+// The first-order facts of the input (the step's c(T) and slope, the ramp's lag, the
+// impulse's c(0+)), and the second-order names, typeset (zeta, wn, wd only where it is real).
+std::vector<field> identification_fields(const response::identification& id,
+                                         const std::string& input) {
+    using core::math;
     std::vector<field> f;
     if (id.has_first) {
-        f.push_back({"time constant T", expr_line(id.first.T)});
-        math_line c;
-        c << id.first.cT;
-        if (!core::has_symbol(id.first.cT)) {
-            json n = number_value(id.first.cT);
-            if (n.is_number())
-                c.note(" = " + short_number(n.get<double>()),
-                       " = " + short_number(n.get<double>()));
+        const auto& o = id.first;
+        f.push_back({"time constant " + math("T", "T"), expr_line(o.T)});
+        if (input == "step") {
+            math_line c;
+            c << o.cT;
+            if (!core::has_symbol(o.cT)) {
+                json n = number_value(o.cT);
+                if (n.is_number())
+                    c.note(" = " + short_number(n.get<double>()),
+                           " = " + short_number(n.get<double>()));
+            }
+            f.push_back({math("c(T)", "c(T)"), c});
+            f.push_back({"initial slope " + math("dc/dt(0+)", "\\dot c(0^+)"), expr_line(o.slope)});
+            f.push_back({"half-life " + math("T ln 2", "T\\ln 2"), expr_line(o.half_life)});
+        } else if (input == "ramp" && o.canonical) {
+            f.push_back({"steady-state lag", expr_line(o.T)});
+        } else if (input == "impulse" && o.canonical) {
+            f.push_back({math("c(0+) = K/T", "c(0^+) = K/T") + " (the peak)",
+                         expr_line(o.impulse_c0)});
         }
-        f.push_back({"c(T)", c});
-        f.push_back({"initial slope", expr_line(id.first.slope)});
-        f.push_back({"half-life T ln 2", expr_line(id.first.half_life)});
     }
     if (id.has_second && !id.second.wn.is_zero()) {
         const auto& q = id.second;
-        f.push_back({"wn", expr_line(q.wn)});
-        f.push_back({"zeta", expr_line(q.zeta)});
-        f.push_back({"sigma = zeta wn", expr_line(q.sigma)});
-        if (q.has_wd) f.push_back({"wd = wn sqrt(1 - zeta^2)", expr_line(q.wd)});
+        // no "wn  wn" when G is written in wn and zeta themselves
+        if (core::to_text(q.wn) != "wn") f.push_back({math_name("wn"), expr_line(q.wn)});
+        if (core::to_text(q.zeta) != "zeta") f.push_back({math_name("zeta"), expr_line(q.zeta)});
+        f.push_back({math("sigma = zeta wn", "\\sigma = \\zeta\\omega_n"), expr_line(q.sigma)});
+        if (q.has_wd) {
+            std::string when;
+            if (q.cls.empty())
+                for (const auto& c : q.cases)
+                    if (c.cls == "underdamped")
+                        when = " (" + math(readable(c.condition), c.condition_latex) + ")";
+            f.push_back({math("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}") +
+                             when,
+                         expr_line(q.wd)});
+        }
         if (!q.cls.empty()) {
             f.push_back({"class", text_line(q.cls)});
         } else {
-            math_line m;
-            bool first = true;
-            for (const auto& c : q.cases) {
-                if (!first) m.note("; ", ";\\ ");
-                first = false;
-                m.note(c.condition + ": " + c.cls, c.condition_latex + ": \\text{" + c.cls + "}");
-            }
-            f.push_back({"class", m});
+            std::string m;
+            for (const auto& c : q.cases)
+                m += (m.empty() ? "" : "; ") + math(readable(c.condition), c.condition_latex) + ": " +
+                     c.cls;
+            f.push_back({"class", text_line(m)});
         }
     }
     return f;
+}
+
+// The user's form kept (the factor (s + 3/5), not (5 s + 3) with a rescaled gain).
+void written(math_line& m, const ex& e) {
+    ex num, den;
+    response::as_written(e, num, den);
+    if (den.is_equal(1))
+        m << e;
+    else
+        m.frac(num, den);
 }
 
 math_line pole_line(const std::vector<ex>& v) {
@@ -225,6 +270,9 @@ std::string render_response(const response::response_result& r, const options& o
             json o;
             o["condition"] = c.condition;
             o["condition_latex"] = c.condition_latex;
+            o["label"] = c.label; // as the course states the case ("0 < zeta < 1")
+            o["label_latex"] = c.label_latex;
+            o["class"] = c.cls.empty() ? json(nullptr) : json(c.cls);
             put_expr(o, "output", c.output);
             put_expr(o, "error", c.error);
             put_theorem(o, "final_value", c.final_value);
@@ -245,8 +293,11 @@ std::string render_response(const response::response_result& r, const options& o
     report rep;
     rep.title = "Time response (" + r.input.name + " input)";
     math_line head;
-    head.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq() << r.C_shown;
+    head.note("C(s) = G(s) R(s)", "C(s) = G(s)R(s)").eq();
+    written(head, r.C_shown);
     std::vector<math_line> lines{head};
+    // a second-order system: c(t) in the course's notation first, then with the numbers
+    lines.insert(lines.end(), r.course_form.begin(), r.course_form.end());
     if (r.has_result) {
         math_line c, e;
         c.note("c(t)", "c(t)").eq() << r.c_t;
@@ -260,12 +311,17 @@ std::string render_response(const response::response_result& r, const options& o
     in.note("r(t) = ", "r(t) = ") << r.input.r_t;
     in.note(",  R(s) = ", ",\\quad R(s) = ") << r.input.R_s;
     f.push_back({"input", in});
+    const std::string cinf = core::math("c(oo)", "c(\\infty)"), einf = core::math("e(oo)", "e(\\infty)");
     if (r.has_result || r.final_value.applies)
-        f.push_back({"final value c(oo)", theorem_line(r.final_value)});
+        f.push_back({"final value " + cinf, theorem_line(r.final_value, r.fvt_hints)});
     if (r.has_result || r.final_error.applies)
-        f.push_back({"final error e(oo)", theorem_line(r.final_error)});
+        f.push_back({"final error " + einf, theorem_line(r.final_error, r.fvt_hints)});
     f.push_back({"exact", text_line(r.exact ? "yes" : "no (numeric poles)")});
-    if (r.dominant.available) {
+    // a second-order system split into cases: its poles are the cases' (s1, s2 or
+    // -sigma +- j wd), not one list for all
+    bool second_cases = r.id.has_second && !r.cases.empty();
+    if (second_cases) {
+    } else if (r.dominant.available) {
         f.push_back({"dominant poles", pole_line(r.dominant.poles)});
         if (r.dominant.ratio) {
             math_line q;
@@ -287,19 +343,23 @@ std::string render_response(const response::response_result& r, const options& o
     } else {
         f.push_back({"dominant poles", text_line(r.dominant.note)});
     }
-    auto idf = identification_fields(r.id);
+    auto idf = identification_fields(r.id, r.input.name);
     f.insert(f.end(), idf.begin(), idf.end());
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     for (const auto& c : r.cases) {
-        math_line h;
-        h.note("Case " + c.condition + ":", "\\text{Case } " + c.condition_latex + ":");
+        rep.paragraph("Case " + core::math(c.label, c.label_latex) +
+                      (c.cls.empty() ? "" : " (" + c.cls + ")") + ":");
         math_line co, e;
         co.note("c(t)", "c(t)").eq() << c.output;
         e.note("e(t)", "e(t)").eq() << c.error;
-        rep.display({h, co, e});
-        rep.fields({{"final value c(oo)", theorem_line(c.final_value)},
-                    {"final error e(oo)", theorem_line(c.final_error)}});
+        std::vector<math_line> lines;
+        lines.insert(lines.end(), c.course_form.begin(), c.course_form.end());
+        lines.push_back(co);
+        lines.push_back(e);
+        rep.display(lines);
+        rep.fields({{"final value " + cinf, theorem_line(c.final_value, r.fvt_hints)},
+                    {"final error " + einf, theorem_line(c.final_error, r.fvt_hints)}});
     }
     rep.notes = r.notes;
     rep.steps = &r.steps;
@@ -450,7 +510,8 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
     rep.title =
         "Transient specifications (unit step, " + std::to_string(r.band_percent) + "% band)";
     math_line head;
-    head.note("G(s)", "G(s)").eq() << r.tf.expr;
+    head.note("G(s)", "G(s)").eq();
+    written(head, r.G);
     rep.display({head});
     std::vector<field> f;
     f.push_back({"order", text_line(std::to_string(r.order), std::to_string(r.order))});
@@ -462,66 +523,82 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
         f.push_back({"stable", text_line("yes")});
     else {
         std::string c;
-        for (const auto& x : r.stability.conditions) c += (c.empty() ? "" : " and ") + x;
+        for (size_t i = 0; i < r.stability.conditions.size(); ++i)
+            c += (c.empty() ? "" : " and ") +
+                 core::math(r.stability.conditions[i], i < r.stability.conditions_latex.size()
+                                                           ? r.stability.conditions_latex[i]
+                                                           : r.stability.conditions[i]);
         f.push_back({"stable", text_line(c.empty() ? "open" : "when " + c)});
     }
-    f.push_back({"final value c(oo)", expr_line(r.final_value)});
+    f.push_back({"final value " + core::math("c(oo)", "c(\\infty)"), expr_line(r.final_value)});
     std::string from = r.from_dominant ? " (dominant poles)" : "";
     if (r.has_damping) {
-        f.push_back({"zeta" + from, expr_line(r.zeta)});
-        f.push_back({"wn", expr_line(r.wn)});
-        if (r.has_wd) f.push_back({"wd", expr_line(r.wd)});
-        f.push_back({"sigma", expr_line(r.sigma)});
+        if (core::to_text(r.zeta) != "zeta") f.push_back({math_name("zeta") + from, expr_line(r.zeta)});
+        if (core::to_text(r.wn) != "wn") f.push_back({math_name("wn"), expr_line(r.wn)});
+        if (r.has_wd) {
+            std::string when; // wd is real in the underdamped case only
+            if (r.cls.empty())
+                for (const auto& c : r.class_cases)
+                    if (c.cls == "underdamped")
+                        when = " (" + core::math(readable(c.condition), c.condition_latex) + ")";
+            f.push_back({math_name("wd") + when, expr_line(r.wd)});
+        }
+        f.push_back({math_name("sigma"), expr_line(r.sigma)});
     }
-    if (r.has_time_constant) f.push_back({"time constant T" + from, expr_line(r.time_constant)});
+    if (r.has_time_constant)
+        f.push_back({"time constant " + core::math("T", "T") + from, expr_line(r.time_constant)});
     if (!r.cls.empty())
         f.push_back({"class", text_line(r.cls)});
     else if (!r.class_cases.empty()) {
-        math_line m;
-        bool first = true;
-        for (const auto& c : r.class_cases) {
-            if (!first) m.note("; ", ";\\ ");
-            first = false;
-            m.note(c.condition + ": " + c.cls, c.condition_latex + ": \\text{" + c.cls + "}");
-        }
-        f.push_back({"class", m});
+        std::string m;
+        for (const auto& c : r.class_cases)
+            m += (m.empty() ? "" : "; ") + core::math(readable(c.condition), c.condition_latex) +
+                 ": " + c.cls;
+        f.push_back({"class", text_line(m)});
     }
     if (!r.delay.is_zero()) f.push_back({"dead time", expr_line(r.delay)});
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     table t;
     t.header = {"spec", "value", "formula", "approximation"};
-    std::string trn = "tr" + (r.tr_definition.empty() ? "" : " (" + r.tr_definition + ")");
-    t.rows.push_back({text_line("td"), value_cell(r.td.value), formula_cell(r.td, false),
+    // the names typeset, the % of a band outside the maths (MathJax 2 shows \\% literally
+    // inside \\text)
+    using core::math;
+    auto name = [](const char* plain, const char* latex, const std::string& words = "") {
+        return text_line(math(plain, latex) + (words.empty() ? "" : " " + words));
+    };
+    auto tr_words = [](const std::string& def) { return def.empty() ? "" : "(" + def + ")"; };
+    t.rows.push_back({name("td", "t_d"), value_cell(r.td.value), formula_cell(r.td, false),
                       formula_cell(r.td, true)});
-    t.rows.push_back({text_line(trn), value_cell(r.tr.value), formula_cell(r.tr, false),
-                      formula_cell(r.tr, true)});
+    t.rows.push_back({name("tr", "t_r", tr_words(r.tr_definition)), value_cell(r.tr.value),
+                      formula_cell(r.tr, false), formula_cell(r.tr, true)});
     if (r.tr_0_100 && r.tr_10_90) {
-        std::string other = r.tr_definition == "0-100%" ? "tr (10-90%)" : "tr (0-100%)";
-        t.rows.push_back({text_line(other),
-                          value_cell(r.tr_definition == "0-100%" ? r.tr_10_90 : r.tr_0_100),
-                          text_line(""), text_line("")});
+        bool first = r.tr_definition == "0-100%";
+        t.rows.push_back({name("tr", "t_r", first ? "(10-90%)" : "(0-100%)"),
+                          value_cell(first ? r.tr_10_90 : r.tr_0_100), text_line(""),
+                          text_line("")});
     }
-    t.rows.push_back({text_line("tp"), value_cell(r.tp.value), formula_cell(r.tp, false),
+    t.rows.push_back({name("tp", "t_p"), value_cell(r.tp.value), formula_cell(r.tp, false),
                       formula_cell(r.tp, true)});
     math_line mp = value_cell(r.Mp.value);
     if (r.Mp.value)
         mp.note(" (" + short_number(100 * *r.Mp.value) + "%)",
                 "\\ (" + short_number(100 * *r.Mp.value) + "\\%)");
-    t.rows.push_back(
-        {text_line(r.Mp_max ? "Mp (at tp)" : "Mp", r.Mp_max ? "M_p\\ (\\text{at } t_p)" : "M_p"),
-         mp, formula_cell(r.Mp, false), formula_cell(r.Mp, true)});
+    t.rows.push_back({r.Mp_max ? text_line(math("Mp", "M_p") + " (at " + math("tp", "t_p") + ")")
+                               : name("Mp", "M_p"),
+                      mp, formula_cell(r.Mp, false), formula_cell(r.Mp, true)});
     if (r.Mp_max && r.t_max) {
         // a later peak overshoots more: the largest one beside the course's tp and Mp
-        t.rows.push_back({text_line("t_max (largest peak)", "t_{max}\\ (\\text{largest peak})"),
-                          value_cell(r.t_max), text_line(""), text_line("")});
+        t.rows.push_back({name("t_max", "t_{max}", "(largest peak)"), value_cell(r.t_max),
+                          text_line(""), text_line("")});
         math_line mx = value_cell(r.Mp_max);
         mx.note(" (" + short_number(100 * *r.Mp_max) + "%)",
                 "\\ (" + short_number(100 * *r.Mp_max) + "\\%)");
-        t.rows.push_back({text_line("Mp_max (at t_max)", "M_{p,max}\\ (\\text{at } t_{max})"), mx,
-                          text_line(""), text_line("")});
+        t.rows.push_back({text_line(math("Mp_max", "M_{p,max}") + " (at " +
+                                    math("t_max", "t_{max}") + ")"),
+                          mx, text_line(""), text_line("")});
     }
-    t.rows.push_back({text_line("ts (" + std::to_string(r.band_percent) + "%)"),
+    t.rows.push_back({name("ts", "t_s", "(" + std::to_string(r.band_percent) + "%)"),
                       value_cell(r.ts.value), formula_cell(r.ts, false), formula_cell(r.ts, true)});
     rep.add_table(t);
     std::vector<std::string> notes = r.notes;
@@ -597,25 +674,28 @@ math_line type_cell(int type) {
 table two_errors_table(const response::sserror_result& r, bool holds) {
     const response::error_constants &a = r.loop, &o = r.equivalent;
     table t;
-    t.caption = holds ? "Steady-state errors e_ss = lim e(t) for unit inputs"
+    using core::math;
+    t.caption = holds ? "Steady-state errors " +
+                            math("e_ss = lim e(t)", "e_{ss} = \\lim_{t\\to\\infty} e(t)") +
+                            " for unit inputs"
                       : "Steady-state errors if the loop were stable (it is not)";
-    t.header = {"", "actuating error E = R - H*C (course)", "output error r - c"};
+    t.header = {"", "actuating error " + math("E = R - H*C", "E = R - HC") + " (course)",
+                "output error " + math("r - c", "r - c")};
     math_line lg, le;
     lg.note("G(s)H(s) = ", "G(s)H(s) = ").frac(a.open_loop_num, a.open_loop_den);
     le.note("G_eq(s) = ", "G_{eq}(s) = ").frac(o.open_loop_num, o.open_loop_den);
     t.rows.push_back({text_line("from the loop"), lg, le});
-    t.rows.push_back(
-        {text_line("type N", "\\text{type } N"), type_cell(a.type), type_cell(o.type)});
-    t.rows.push_back({text_line("Kp", "K_p"), limit_cell(a.Kp), limit_cell(o.Kp)});
-    t.rows.push_back({text_line("Kv", "K_v"), limit_cell(a.Kv), limit_cell(o.Kv)});
-    t.rows.push_back({text_line("Ka", "K_a"), limit_cell(a.Ka), limit_cell(o.Ka)});
-    t.rows.push_back({text_line("e_ss, unit step r = 1", "e_{ss},\\ \\text{unit step } r = 1"),
-                      limit_cell(a.step), limit_cell(o.step)});
-    t.rows.push_back({text_line("e_ss, unit ramp r = t", "e_{ss},\\ \\text{unit ramp } r = t"),
-                      limit_cell(a.ramp), limit_cell(o.ramp)});
-    t.rows.push_back(
-        {text_line("e_ss, unit parabola r = t^2/2", "e_{ss},\\ \\text{unit parabola } r = t^2/2"),
-         limit_cell(a.parabola), limit_cell(o.parabola)});
+    t.rows.push_back({text_line("type " + math("N", "N")), type_cell(a.type), type_cell(o.type)});
+    t.rows.push_back({text_line(math("Kp", "K_p")), limit_cell(a.Kp), limit_cell(o.Kp)});
+    t.rows.push_back({text_line(math("Kv", "K_v")), limit_cell(a.Kv), limit_cell(o.Kv)});
+    t.rows.push_back({text_line(math("Ka", "K_a")), limit_cell(a.Ka), limit_cell(o.Ka)});
+    const std::string ess = math("e_ss", "e_{ss}");
+    t.rows.push_back({text_line(ess + ", unit step " + math("r = 1", "r = 1")), limit_cell(a.step),
+                      limit_cell(o.step)});
+    t.rows.push_back({text_line(ess + ", unit ramp " + math("r = t", "r = t")), limit_cell(a.ramp),
+                      limit_cell(o.ramp)});
+    t.rows.push_back({text_line(ess + ", unit parabola " + math("r = t^2/2", "r = t^2/2")),
+                      limit_cell(a.parabola), limit_cell(o.parabola)});
     return t;
 }
 
@@ -658,10 +738,10 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     rep.display({head});
     std::vector<field> f;
     if (r.unity) {
-        f.push_back({"type N", type_cell(r.loop.type)});
-        f.push_back({"Kp", limit_cell(r.loop.Kp)});
-        f.push_back({"Kv", limit_cell(r.loop.Kv)});
-        f.push_back({"Ka", limit_cell(r.loop.Ka)});
+        f.push_back({"type " + core::math("N", "N"), type_cell(r.loop.type)});
+        f.push_back({core::math("Kp", "K_p"), limit_cell(r.loop.Kp)});
+        f.push_back({core::math("Kv", "K_v"), limit_cell(r.loop.Kv)});
+        f.push_back({core::math("Ka", "K_a"), limit_cell(r.loop.Ka)});
     } else {
         math_line h;
         h.note("non-unity, H(s) = ", "\\text{non-unity, } H(s) = ") << r.H;
@@ -671,15 +751,21 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
         r.stable ? (*r.stable ? "stable" : "unstable (" + r.stability_reason + ")") : "not decided";
     if (!r.stable && !r.conditions.empty()) {
         st = "stable when ";
-        for (size_t i = 0; i < r.conditions.size(); ++i) st += (i ? " and " : "") + r.conditions[i];
+        for (size_t i = 0; i < r.conditions.size(); ++i)
+            st += (i ? " and " : "") +
+                  core::math(r.conditions[i],
+                             i < r.conditions_latex.size() ? r.conditions_latex[i] : r.conditions[i]);
     }
     f.push_back({"closed loop", text_line(st)});
     rep.fields(f);
     if (r.unity) {
         table t;
-        t.caption = holds ? "Steady-state error e_ss = lim (r - c) (unity feedback: E = R - C)"
+        t.caption = holds ? "Steady-state error " +
+                                core::math("e_ss = lim (r - c)",
+                                           "e_{ss} = \\lim_{t\\to\\infty}\\left(r - c\\right)") +
+                                " (unity feedback: " + core::math("E = R - C", "E = R - C") + ")"
                           : "Steady-state error if the loop were stable (it is not)";
-        t.header = {"input", "r(t)", "e_ss"};
+        t.header = {"input", core::math("r(t)", "r(t)"), core::math("e_ss", "e_{ss}")};
         t.rows.push_back({text_line("unit step"), text_line("1"), limit_cell(r.loop.step)});
         t.rows.push_back({text_line("unit ramp"), text_line("t"), limit_cell(r.loop.ramp)});
         t.rows.push_back(
@@ -687,10 +773,14 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
         rep.add_table(t);
     } else {
         rep.add_table(two_errors_table(r, holds));
-        rep.paragraph("E = R - H*C is the course's actuating error, e_ss = lim s R/(1 + GH) with "
-                      "the type and constants of G(s)H(s). The output error r - c is the "
-                      "actuating error of the equivalent unity loop G_eq = G/(1 + G(H - 1)), with "
-                      "the type and constants of G_eq.");
+        using core::math;
+        rep.paragraph(math("E = R - H*C", "E = R - HC") + " is the course's actuating error, " +
+                      math("e_ss = lim s R/(1 + GH)", "e_{ss} = \\lim_{s\\to 0} sR/(1 + GH)") +
+                      " with the type and constants of " + math("G(s)H(s)", "G(s)H(s)") +
+                      ". The output error " + math("r - c", "r - c") +
+                      " is the actuating error of the equivalent unity loop " +
+                      math("G_eq = G/(1 + G(H - 1))", "G_{eq} = \\frac{G}{1 + G(H - 1)}") +
+                      ", with the type and constants of " + math("G_eq", "G_{eq}") + ".");
     }
     if (opt.verify) rep.fields({verification_field(r.check)});
     rep.notes = r.notes;
