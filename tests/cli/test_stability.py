@@ -72,9 +72,9 @@ except ImportError:
 
 # --- formats, steps, stdin ----------------------------------------------------------------
 code, out, _ = run("routh", "s^3+2*s^2+s+2", "--format", "latex")
-check(code == 0 and "\\begin{longtable}" in out and "\\epsilon" in out, "latex table")
+check(code == 0 and "\\begin{longtable}" in out and "\\varepsilon" in out, "latex table")
 code, out, _ = run("routh", "s^3+2*s^2+s+2", "--format", "markdown")
-check(code == 0 and out.startswith("## Routh array") and "$\\epsilon$" in out, "markdown table")
+check(code == 0 and out.startswith("## Routh array") and "$\\varepsilon$" in out, "markdown table")
 j = run_json("routh", "s^3+3*s^2+2*s+K", "--steps")
 titles = [s["title"] for s in j["steps"]]
 check(titles[:3] == ["Necessary condition", "Rows s^3 and s^2", "Row s^1"], f"steps {titles}")
