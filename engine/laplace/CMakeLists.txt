@@ -4,6 +4,7 @@ target_sources(sdomain_engine PRIVATE
   forward.cpp
   forward_verify.cpp
   inverse.cpp
+  inverse_steps.cpp
   inverse_terms.cpp
   modes.cpp
   ode.cpp

@@ -81,6 +81,12 @@ struct inverse_result {
     bool has_result = true;
     GiNaC::ex result;    ///< f(t), real form
     GiNaC::ex expansion; ///< F(s) in partial fractions
+    /// The expansion as the course writes it: the polynomial part first, then the
+    /// fractions in the order of the derivation (empty with delays or kept constants:
+    /// `expansion` is shown then).
+    core::math_line expansion_line;
+    /// The names the result was computed with: "F(s)", "f(t)".
+    std::string transform_label = "F(s)", time_label = "f(t)";
     std::vector<impulse_term> impulses;
     std::vector<factor_term> factors;
     std::vector<pole_term> terms;
@@ -108,9 +114,15 @@ struct inverse_options {
     bool time_domain = true; ///< false: partial fractions only (parfrac)
     bool steps = true;       ///< fill the derivation
     int max_cases = 32;      ///< more parametric branches than this: exit 3
-    /// The transform's name in the derivation (X or Y for ODEs); its lower case names the
-    /// time function.
+    /// The transform's name in the derivation and the headline: F by default, X or Y for
+    /// ODEs, C for a response.
     std::string name = "F";
+    /// The time function's name (f, x, c); empty: `name` in lower case.
+    std::string time_name;
+
+    /// "F(s)", "f(t)" (the names above, with their argument).
+    std::string transform_label() const { return name + "(s)"; }
+    std::string time_label() const;
 };
 
 /// Inverse transform (or, with time_domain false, partial fractions) of F(s).

@@ -31,6 +31,48 @@ struct work_group {
     GiNaC::ex c = 1;
 };
 
+/// The derivation of the partial fractions as the course writes it (inverse_steps.cpp):
+/// long division, the decomposition with unknown coefficients a_k, cover-up residues,
+/// the derivative formula at a repeated pole, comparing coefficients and completing the
+/// square for a quadratic factor. The engine's own way (truncated series, extended Euclid)
+/// goes to --steps=proof.
+struct step_writer {
+    core::derivation& steps;
+    const inverse_options& opt;
+    GiNaC::ex s;
+    int next_label = 1; ///< the index of the next a_k
+    /// The current group: the numerator of its proper part, the values of its a_k, and
+    /// N(s) = sum (numerator in the a_k) * (cofactor) for comparing coefficients.
+    GiNaC::ex proper_num;
+    GiNaC::exmap label_values;
+    std::vector<std::pair<GiNaC::ex, GiNaC::ex>> label_terms;
+    int group_degree = 0;
+    bool compared = false; ///< the coefficient equations already shown for this group
+
+    step_writer(core::derivation& d, const inverse_options& o, const GiNaC::ex& ss)
+        : steps(d), opt(o), s(ss) {}
+
+    /// Long division (an improper group) and the decomposition with its unknowns.
+    void group(const work_group& g, const pf_result& pf);
+    /// The coefficients over one factor; C is the rest of the denominator.
+    void factor(const work_group& g, const pf_factor_term& term, const factor_term& ft,
+                const GiNaC::ex& C);
+    /// The closing step: f(t) = the result.
+    void inverse(const inverse_result& r, bool delays);
+
+  private:
+    void division(const work_group& g, const pf_result& pf);
+    void simple_pole(const pf_factor_term& term, const GiNaC::ex& C);
+    void repeated_pole(const pf_factor_term& term, const GiNaC::ex& C);
+    void quadratic(const pf_factor_term& term, const factor_term& ft);
+    void complete_square(const factor_term& ft, core::step& st);
+    void numeric_factor(const pf_factor_term& term, const factor_term& ft);
+};
+
+/// The expansion as the course writes it: the polynomial part first (descending powers),
+/// then each fraction in the order of the factors, a negative numerator as " - ".
+core::math_line course_expansion(const pf_result& pf, const GiNaC::ex& s);
+
 /// Compute the answer for groups whose every branch question is decided.
 inverse_result leaf_result(std::vector<work_group>& groups, const core::context& ctx,
                            const inverse_options& opt);

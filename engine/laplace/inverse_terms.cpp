@@ -5,6 +5,7 @@
 #include "core/errors.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/qpoly.h"
 #include "core/radicals.h"
 #include "core/refusals.h"
@@ -109,38 +110,16 @@ void quadratic_series(int m, const ex& sigma, const ex& beta, std::vector<tserie
     }
 }
 
-std::string label(int k) {
-    return "a" + std::to_string(k);
-}
-
-GiNaC::symbol& label_symbol(int k) {
-    static std::map<int, GiNaC::symbol> syms;
-    auto it = syms.find(k);
-    if (it == syms.end()) it = syms.emplace(k, GiNaC::symbol(label(k))).first;
-    return it->second;
-}
-
-// "[(s + 1)^3*F(s)]" at s = p, in both spellings.
-core::math_line& bracket(core::math_line& m, const ex& fpow, const char* what = "F(s)") {
-    std::string f = core::to_text(fpow), fl = core::to_latex(fpow);
-    bool simple = is_a<GiNaC::symbol>(fpow);
-    std::string ft = simple ? f : "(" + f + ")";
-    if (is_a<GiNaC::power>(fpow)) ft = f;
-    m.note("[" + ft + "*" + what + "]",
-           "\\left[" + (simple || is_a<GiNaC::power>(fpow) ? fl : "\\left(" + fl + "\\right)") +
-               " " + std::string(what) + "\\right]");
-    return m;
-}
-
-core::math_line& at_point(core::math_line& m, const ex& p) {
-    m.note(" at s = " + core::to_text(p), "_{s = " + core::to_latex(p) + "}");
-    return m;
-}
-
+// -alpha +- j beta, as people read it (j) and typeset.
 std::string pm_text(const ex& re, const ex& im) {
-    std::string i = core::to_text(im * GiNaC::I);
+    std::string i = core::to_display(im * GiNaC::I);
     if (re.is_zero()) return "±" + i;
-    return core::to_text(re) + " ± " + i;
+    return core::to_display(re) + " ± " + i;
+}
+std::string pm_latex(const ex& re, const ex& im) {
+    std::string i = core::to_latex(im * GiNaC::I);
+    if (re.is_zero()) return "\\pm " + i;
+    return core::to_latex(re) + " \\pm " + i;
 }
 
 struct leaf_builder {
@@ -148,7 +127,6 @@ struct leaf_builder {
     const inverse_options& opt;
     inverse_result r;
     ex s, t;
-    int next_label = 1;
 
     leaf_builder(const core::context& c, const inverse_options& o)
         : ctx(c), opt(o), s(c.s()), t(c.t()) {}
@@ -338,222 +316,16 @@ struct leaf_builder {
         ft.time_function = tf;
     }
 
-    // --- the derivation ---------------------------------------------------------------
-
-    void step_decomposition(const work_group& g, const pf_result& pf, size_t first_factor) {
-        bool constant = !g.c.is_equal(1);
-        std::string title = g.T.is_zero()
-                                ? "Partial fractions"
-                                : "Partial fractions of the part delayed by " + core::to_text(g.T);
-        if (constant) title += " of the part with the constant factor " + core::to_text(g.c);
-        std::string prose = "Factor the denominator; " + opt.name +
-                            "(s) is a sum of fractions over the factors, a_k the coefficients to "
-                            "find.";
-        if (constant)
-            prose += " The factor " + core::to_text(g.c) +
-                     " is free of s: a constant, kept aside (L^-1[c R(s)] = c L^-1[R(s)]).";
-        core::step& st = r.steps.add(title, prose);
-        core::math_line ml;
-        std::string fname = g.T.is_zero() && !constant ? opt.name + "(s)" : "R(s)";
-        ml.note(fname, fname).eq();
-        ml.frac(g.fr.num_expr(s), g.fr.den_expr(s));
-        ml.eq();
-        bool first = true;
-        int lbl = next_label;
-        if (!pf.polynomial.empty()) {
-            ml << numerator_expr(pf.polynomial, s);
-            first = false;
-        }
-        for (size_t i = 0; i < pf.terms.size(); ++i) {
-            const auto& term = pf.terms[i];
-            ex f = term.factor.expr(s);
-            int d = term.factor.degree();
-            for (int j = 1; j <= term.factor.multiplicity; ++j) {
-                ex numer;
-                if (d == 1)
-                    numer = label_symbol(lbl++);
-                else {
-                    numer = 0;
-                    for (int k = d - 1; k >= 0; --k)
-                        numer += label_symbol(lbl++) * GiNaC::pow(s, k);
-                }
-                if (!first) ml.note(" + ", " + ");
-                first = false;
-                ml.frac(numer, GiNaC::pow(f, j));
-            }
-        }
-        st.math.push_back(ml);
-        (void)first_factor;
-        if (!pf.polynomial.empty()) {
-            core::step& dv = r.steps.add(
-                "Divide", "F(s) is not strictly proper: long division gives the polynomial part, "
-                          "whose inverse is a sum of impulses (L^-1[s^k] = DiracDelta(t, k)).");
-            core::math_line l;
-            l.note("Q(s)", "Q(s)").eq() << numerator_expr(pf.polynomial, s);
-            dv.math.push_back(l);
-        }
-    }
-
-    void step_factor(const work_group& g, const pf_factor_term& term, const factor_term& ft,
-                     const ex& C) {
-        std::string Fs = opt.name + "(s)";
-        const char* F = Fs.c_str();
-        int m = term.factor.multiplicity;
-        ex f = term.factor.expr(s);
-        ex fm = GiNaC::pow(f, m);
-        ex N = g.fr.num_expr(s);
-        if (ft.kind == factor_term::real_pole) {
-            ex p = norm(-term.factor.coeffs[0]);
-            if (m == 1) {
-                core::step& st =
-                    r.steps.add("Residue at s = " + core::to_text(p),
-                                "Multiply by the factor and put s = " + core::to_text(p) + ".");
-                core::math_line l;
-                l << label_symbol(next_label);
-                l.eq();
-                bracket(l, f, F);
-                at_point(l, p).eq();
-                // the reduced fraction written out while it is short (the course's size)
-                bool small = g.fr.num.size() <= 6 && g.fr.den.size() <= 6;
-                if (small)
-                    l.note("[", "\\left[").frac(N, C).note("]", "\\right]");
-                else
-                    l.note("[N(s)/C(s)]", "\\left[\\frac{N(s)}{C(s)}\\right]");
-                at_point(l, p).eq();
-                ex c = term.numerators[0].empty() ? ex(0) : term.numerators[0][0];
-                l << c;
-                st.math.push_back(l);
-                ++next_label;
-                return;
-            }
-            core::step& st = r.steps.add("Repeated pole s = " + core::to_text(p) +
-                                             " (multiplicity " + std::to_string(m) + ")",
-                                         "a_(m-k) = 1/k! * d^k/ds^k [(s - p)^m F(s)] at s = p. The "
-                                         "derivatives are the Taylor coefficients of "
-                                         "(s - p)^m F(s) = N(s)/C(s) at p: put s = p + h and "
-                                         "divide the truncated series (no differentiation).");
-            for (int k = 0; k < m; ++k) {
-                int j = m - k; // over f^j
-                core::math_line l;
-                l << label_symbol(next_label + j - 1);
-                l.eq();
-                if (k > 0) {
-                    std::string kk = std::to_string(k);
-                    if (k > 1) l.note("1/" + kk + "! * ", "\\frac{1}{" + kk + "!}");
-                    l.note(k == 1 ? "d/ds " : "d^" + kk + "/ds^" + kk + " ",
-                           k == 1 ? "\\frac{d}{ds}" : "\\frac{d^{" + kk + "}}{ds^{" + kk + "}}");
-                }
-                bracket(l, fm, F);
-                at_point(l, p).eq();
-                ex c = term.numerators[j - 1].empty() ? ex(0) : term.numerators[j - 1][0];
-                l << c;
-                st.math.push_back(l);
-            }
-            next_label += m;
-            return;
-        }
-        int d = term.factor.degree();
-        if (ft.kind == factor_term::numeric_roots) {
-            core::step& st = r.steps.add(
-                "Irreducible factor " + core::to_text(f),
-                "No linear or quadratic factors over Q: the exact numerators over it come from "
-                "N(s) * C(s)^-1 modulo the factor (extended Euclid); its roots are computed "
-                "numerically (30 digits) and the residues there by Laurent expansion.");
-            for (int j = 1; j <= m; ++j) {
-                core::math_line l;
-                ex numer = 0;
-                for (int k = d - 1; k >= 0; --k)
-                    numer +=
-                        label_symbol(next_label + (j - 1) * d + (d - 1 - k)) * GiNaC::pow(s, k);
-                l << numer;
-                l.eq() << ft.numerators[j - 1];
-                st.math.push_back(l);
-            }
-            next_label += m * d;
-            return;
-        }
-        bool complex = ft.kind == factor_term::complex_pair;
-        core::step& st = r.steps.add(std::string(complex ? "Complex pair" : "Real pair") +
-                                         " from " + core::to_text(f),
-                                     m == 1 ? "The numerator is [(factor) F(s)] reduced modulo the "
-                                              "factor, i.e. its value at the roots "
-                                              "(extended Euclid: N(s) * C(s)^-1 mod the factor)."
-                                            : "The numerators are the digits of N(s) * C(s)^-1 mod "
-                                              "factor^m written in powers of the factor "
-                                              "(extended Euclid; no differentiation).");
-        for (int j = m; j >= 1; --j) {
-            core::math_line l;
-            int a = next_label + (j - 1) * 2;
-            l << label_symbol(a) * s + label_symbol(a + 1);
-            l.eq() << ft.numerators[j - 1];
-            st.math.push_back(l);
-        }
-        next_label += 2 * m;
-        if (ft.beta.is_zero() && ft.alpha.is_zero()) return;
-        if (!ft.beta.is_zero() || !ft.alpha.is_zero()) {
-            core::math_line l;
-            std::string u = core::to_text(s + ft.alpha), ul = core::to_latex(s + ft.alpha);
-            std::string b = core::to_text(ft.beta), bl = core::to_latex(ft.beta);
-            // (s + alpha)^2 +- beta^2, each square printed as written
-            std::string square = core::power_text(s + ft.alpha, 2) + (complex ? " + " : " - ") +
-                                 core::power_text(ft.beta, 2);
-            std::string square_latex = core::power_latex(s + ft.alpha, 2) + (complex ? " + " : " - ") +
-                                       core::power_latex(ft.beta, 2);
-            l << f;
-            l.note(" = " + square, " = " + square_latex);
-            st.text += complex
-                           ? " Complete the square: the roots are " + pm_text(-ft.alpha, ft.beta) +
-                                 "; L[e^(-at) cos(bt)] = (s+a)/((s+a)^2+b^2), L[e^(-at) sin(bt)] = "
-                                 "b/((s+a)^2+b^2)."
-                           : " Complete the square: the real roots are " +
-                                 core::to_text(-ft.alpha) + " ± " + core::to_text(ft.beta) +
-                                 "; L[e^(-at) cosh(bt)] = (s+a)/((s+a)^2-b^2), "
-                                 "L[e^(-at) sinh(bt)] = b/((s+a)^2-b^2).";
-            st.math.push_back(l);
-            if (m == 1) {
-                // (A s + B)/q = A (s + alpha)/q + ((B - A alpha)/beta) beta/q
-                const ex& R = ft.numerators[0];
-                ex A = R.coeff(s, 1), B = R.coeff(s, 0);
-                ex k2 = GiNaC::normal((B - A * ft.alpha) / ft.beta);
-                std::string q = "(" + square + ")", ql = square_latex;
-                core::math_line l2;
-                l2.note("(", "\\frac{") << R;
-                l2.note(")/" + q + " = ", "}{" + ql + "} = ");
-                bool any = false;
-                if (!A.is_zero()) {
-                    l2 << A;
-                    l2.note("*(" + u + ")/" + q, " \\frac{" + ul + "}{" + ql + "}");
-                    any = true;
-                }
-                if (!k2.is_zero()) {
-                    bool neg = is_a<numeric>(k2) && GiNaC::ex_to<numeric>(k2).is_negative();
-                    if (any || neg) l2.note(neg ? " - " : " + ", neg ? " - " : " + ");
-                    l2 << (neg ? ex(-k2) : k2);
-                    l2.note("*" + b + "/" + q, " \\frac{" + bl + "}{" + ql + "}");
-                }
-                st.math.push_back(l2);
-            }
-        }
-    }
-
-    void step_inverse() {
-        core::step& st = r.steps.add(
-            "Invert term by term",
-            "L^-1[1/(s-p)^n] = t^(n-1)/(n-1)! e^(pt); complex pairs in real form; a delay "
-            "exp(-T*s) shifts the part to t - T and switches it on with Heaviside(t - T).");
-        core::math_line l;
-        // the transform's letter in lower case: f(t) for F, x(t) for X, y(t) for Y
-        std::string lhs =
-            std::string(1,
-                        static_cast<char>(std::tolower(static_cast<unsigned char>(opt.name[0])))) +
-            "(t)";
-        l.note(lhs, lhs).eq() << r.result;
-        st.math.push_back(l);
-    }
-
     // --- theorems -------------------------------------------------------------------------
 
     void theorems(const std::vector<work_group>& groups) {
+        using core::math;
+        const std::string F = opt.transform_label(), f = opt.time_label();
+        auto at = [](const ex& p) {
+            return math("s = " + core::to_display(p), "s = " + core::to_latex(p));
+        };
+        const std::string fvt = "the final value theorem does not apply";
+        const std::string grows = " (" + math(f, f) + " grows without bound)";
         // initial value
         theorem_value iv;
         iv.applies = true;
@@ -563,8 +335,10 @@ struct leaf_builder {
             int dn = static_cast<int>(g.fr.num.size()) - 1, dd = g.fr.den_degree();
             if (dn >= dd) {
                 iv.applies = false;
-                iv.note = "F(s) is not strictly proper: f(t) has an impulse at t = 0 and s*F(s) "
-                          "has no finite limit as s -> oo";
+                iv.note = math(F, F) + " is not strictly proper: " + math(f, f) +
+                          " has an impulse at " + math("t = 0", "t = 0") + " and " +
+                          math("s*" + F, "s\\," + F) +
+                          " has no finite limit as " + math("s -> oo", "s \\to \\infty");
                 break;
             }
             if (dn >= 0 && dn == dd - 1) iv.value += g.c * g.fr.num.back();
@@ -588,31 +362,26 @@ struct leaf_builder {
                 if (!value) throw std::logic_error("final value: pole " + core::to_text(pt.pole));
                 std::complex<double> z = core::to_complex(*value);
                 double tol = 1e-20 * std::max(1.0, std::abs(z));
-                std::string where =
-                    "s = " + core::to_text(pt.pole) + (pt.conjugate ? " (and its conjugate)" : "");
+                std::string where = at(pt.pole) + (pt.conjugate ? " (and its conjugate)" : "");
                 if (z.real() > tol)
-                    offend("pole at " + where +
-                           " in the right half-plane: the final value theorem does not apply (f(t) "
-                           "grows without bound)");
+                    offend("pole at " + where + " in the right half-plane: " + fvt + grows);
                 else if (z.real() >= -tol)
-                    offend("pole at " + where +
-                           " on the imaginary axis: the final value theorem does not apply (f(t) "
-                           "does not settle)");
+                    offend("pole at " + where + " on the imaginary axis: " + fvt + " (" +
+                           math(f, f) + " does not settle)");
                 continue;
             }
             if (ft.kind == factor_term::complex_pair) {
                 int sa = decide_sign(ft.alpha, ctx).sign;
-                std::string where = "s = " + pm_text(-ft.alpha, ft.beta);
+                std::string where = math("s = " + pm_text(-ft.alpha, ft.beta),
+                                         "s = " + pm_latex(-ft.alpha, ft.beta));
                 if (sa == 0)
-                    offend("pole at " + where +
-                           ": the final value theorem does not apply (f(t) keeps oscillating)");
+                    offend("pole at " + where + ": " + fvt + " (" + math(f, f) +
+                           " keeps oscillating)");
                 else if (sa == -1)
-                    offend("pole at " + where +
-                           " in the right half-plane: the final value theorem does not apply (f(t) "
-                           "grows without bound)");
+                    offend("pole at " + where + " in the right half-plane: " + fvt + grows);
                 else if (sa == 2)
-                    offend("the sign of the real part " + core::to_text(-ft.alpha) +
-                           " of the poles " + where +
+                    offend("the sign of the real part " + math(-ft.alpha) + " of the poles " +
+                           where +
                            " is not decided by the assumptions: the final value theorem needs it "
                            "negative");
                 continue;
@@ -623,14 +392,12 @@ struct leaf_builder {
                     continue; // once per factor
                 ex c = GiNaC::normal(ft.factor.coeff(s, 0));
                 int sc = decide_sign(c, ctx).sign, sa = decide_sign(ft.alpha, ctx).sign;
-                std::string where = "s = " + core::to_text(pt.pole);
+                std::string where = at(pt.pole);
                 if (sc == 1 && sa == 1) continue;
                 if (sc == -1 || (sc == 1 && sa == -1))
-                    offend("pole at " + where +
-                           " in the right half-plane: the final value theorem does not apply (f(t) "
-                           "grows without bound)");
+                    offend("pole at " + where + " in the right half-plane: " + fvt + grows);
                 else if (sc == 0)
-                    offend("pole at s = 0: the final value theorem does not apply");
+                    offend("pole at " + at(0) + ": " + fvt);
                 else
                     offend("the signs of the poles " + where +
                            " and its pair are not decided by the assumptions: "
@@ -638,20 +405,17 @@ struct leaf_builder {
                 continue;
             }
             int sp = decide_sign(pt.pole, ctx).sign;
-            std::string where = "s = " + core::to_text(pt.pole);
+            std::string where = at(pt.pole);
             if (sp == -1) continue;
             if (sp == 0) {
                 if (pt.multiplicity == 1) {
                     fv.value += pt.coefficients[0];
                     continue;
                 }
-                offend((pt.multiplicity == 2 ? std::string("double") : "multiple") +
-                       " pole at s = 0: the final value theorem does not apply (f(t) grows without "
-                       "bound)");
+                offend((pt.multiplicity == 2 ? std::string("double") : "multiple") + " pole at " +
+                       at(0) + ": " + fvt + grows);
             } else if (sp == 1) {
-                offend("pole at " + where +
-                       " in the right half-plane: the final value theorem does not apply (f(t) "
-                       "grows without bound)");
+                offend("pole at " + where + " in the right half-plane: " + fvt + grows);
             } else {
                 offend("the sign of the pole " + where +
                        " is not decided by the assumptions: the final value theorem needs it "
@@ -673,6 +437,10 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
     leaf_builder b(ctx, opt);
     inverse_result& r = b.r;
     const ex &s = ctx.s(), &t = ctx.t();
+    r.transform_label = opt.transform_label();
+    r.time_label = opt.time_label();
+    step_writer writer(r.steps, opt, s);
+    bool plain = groups.size() == 1 && groups[0].T.is_zero() && groups[0].c.is_equal(1);
     r.input = 0;
     r.result = 0;
     r.expansion = 0;
@@ -716,7 +484,8 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
         }
         size_t first_factor = r.factors.size(), first_term = r.terms.size(),
                first_impulse = r.impulses.size();
-        if (opt.steps) b.step_decomposition(g, pf, first_factor);
+        if (opt.steps) writer.group(g, pf);
+        if (plain) r.expansion_line = course_expansion(pf, s);
         ex part_t = 0, impulses_t = 0;
         for (size_t k = 0; k < pf.polynomial.size(); ++k) {
             if (pf.polynomial[k].is_zero()) continue;
@@ -772,7 +541,7 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
                     if (j != i)
                         C *=
                             GiNaC::pow(pf.terms[j].factor.expr(s), pf.terms[j].factor.multiplicity);
-                b.step_factor(g, term, r.factors[fi], C);
+                writer.factor(g, term, r.factors[fi], C);
             }
         }
         if (!g.c.is_equal(1)) {
@@ -796,7 +565,9 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
     }
     if (opt.time_domain) {
         b.theorems(groups);
-        if (opt.steps) b.step_inverse();
+        bool delays = std::any_of(groups.begin(), groups.end(),
+                                  [](const work_group& g) { return !g.T.is_zero(); });
+        if (opt.steps) writer.inverse(r, delays);
     }
     return r;
 }

@@ -4,6 +4,7 @@
 #include "core/numeric_roots.h"
 #include "core/refusals.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
@@ -141,7 +142,8 @@ math_line headline(const char* lhs, const char* lhs_latex, const ex& e) {
     return m;
 }
 
-void theorem_field(std::vector<field>& f, const char* label, const laplace::theorem_value& v) {
+void theorem_field(std::vector<field>& f, const std::string& label,
+                   const laplace::theorem_value& v) {
     if (v.applies)
         f.push_back({label, expr_line(v.value)});
     else
@@ -178,25 +180,39 @@ table terms_table(const inverse_result& r, bool time_domain) {
 
 void add_inverse_blocks(report& rep, const inverse_result& r, bool time_domain,
                         const options& opt) {
+    const std::string &F = r.transform_label, &f = r.time_label;
     std::vector<math_line> lines;
-    if (time_domain) lines.push_back(headline("f(t)", "f(t)", r.result));
-    lines.push_back(headline("F(s)", "F(s)", r.expansion));
+    if (time_domain) lines.push_back(headline(f.c_str(), f.c_str(), r.result));
+    if (r.expansion_line.pieces.empty()) {
+        lines.push_back(headline(F.c_str(), F.c_str(), r.expansion));
+    } else {
+        // the polynomial part first, the fractions in the derivation's order
+        math_line m;
+        m.note(F, F).eq();
+        m.pieces.insert(m.pieces.end(), r.expansion_line.pieces.begin(),
+                        r.expansion_line.pieces.end());
+        lines.push_back(m);
+    }
     rep.display(lines);
-    std::vector<field> f;
-    f.push_back(
+    std::vector<field> fields;
+    fields.push_back(
         {"exact",
          text_line(r.exact ? "yes" : "no (numeric poles; their factors are kept exactly)")});
     if (time_domain) {
-        theorem_field(f, "initial value f(0+)", r.initial_value);
-        theorem_field(f, "final value f(oo)", r.final_value);
+        // f(0+) and f(oo) with the time function's name: c(0+) for a response
+        std::string name = f.substr(0, f.find('('));
+        theorem_field(fields, "initial value " + core::math(name + "(0+)", name + "(0^+)"),
+                      r.initial_value);
+        theorem_field(fields, "final value " + core::math(name + "(oo)", name + "(\\infty)"),
+                      r.final_value);
     }
     if (!r.conditions.empty()) {
         std::string c;
         for (const auto& x : r.conditions) c += (c.empty() ? "" : ", ") + x;
-        f.push_back({"valid for", text_line(c)});
+        fields.push_back({"valid for", text_line(c)});
     }
-    if (opt.verify) f.push_back(verification_field(r.check));
-    rep.fields(f);
+    if (opt.verify) fields.push_back(verification_field(r.check));
+    rep.fields(fields);
     if (!r.terms.empty()) rep.add_table(terms_table(r, time_domain));
 }
 
