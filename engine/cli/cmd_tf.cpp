@@ -2,6 +2,7 @@
 #include "cli/common.h"
 #include "core/errors.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/transfer_function.h"
 #include "core/verify.h"
 #include "laplace/ode.h"
@@ -9,6 +10,7 @@
 #include "stability/hidden_modes.h"
 
 #include <algorithm>
+#include <cctype>
 
 namespace sdomain::cli {
 namespace {
@@ -23,7 +25,13 @@ int run_tf(invocation& inv) {
         if (!inv.args.empty()) throw input_error("tf takes either EXPR or --ode EQ, not both");
         laplace::ode_tf o = laplace::ode_transfer_function(inv.value("ode"), ctx);
         g = o.tf;
-        notes.push_back("from the ODE (zero initial values): " + o.output + "(s)/" + o.input + "(s)");
+        // the transforms are capitals: Y(s)/U(s) for y(t) and u(t)
+        auto transform = [](std::string n) {
+            if (!n.empty()) n[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(n[0])));
+            return n + "(s)";
+        };
+        std::string ratio = transform(o.output) + "/" + transform(o.input);
+        notes.push_back("from the ODE (zero initial values): " + core::math("G(s) = " + ratio, "G(s) = " + ratio));
     } else {
         if (inv.args.empty())
             throw input_error("tf needs an argument: sdomain tf EXPR (or tf --ode EQ)");

@@ -5,6 +5,7 @@
 #include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/sign.h"
 #include "laplace/rule_match.h"
 
@@ -73,15 +74,45 @@ struct branch_error {
     ex shift;
 };
 
+// "a = 2, w = 3" with each binding typeset; identity bindings (a = a: the pattern's own
+// letter) are left out, they say nothing.
 std::string binding_text(const compiled_rule& r, const GiNaC::exmap& b) {
     std::string out;
     for (size_t i = 0; i < r.vars.size(); ++i) {
         auto it = b.find(r.vars[i]);
         if (it == b.end()) continue;
+        const std::string& name = r.record->vars[i];
+        std::string value = core::to_display(it->second);
+        if (value == name) continue;
         if (!out.empty()) out += ", ";
-        out += r.record->vars[i] + " = " + core::to_text(it->second);
+        out += core::math(name + " = " + value,
+                          core::latex_name(name) + " = " + core::to_latex(it->second));
     }
     return out;
+}
+
+// The binding leaves the rule as written: every variable is its own letter.
+bool identity_binding(const compiled_rule& r, const GiNaC::exmap& b) {
+    for (size_t i = 0; i < r.vars.size(); ++i) {
+        auto it = b.find(r.vars[i]);
+        if (it != b.end() && core::to_display(it->second) != r.record->vars[i]) return false;
+    }
+    return true;
+}
+
+std::string without_spaces(std::string t) {
+    t.erase(std::remove(t.begin(), t.end(), ' '), t.end());
+    return t;
+}
+
+// A pair's LaTeX "\mathcal{L}\left[x(t)\right] = X(s)" as "x(t) \leftrightarrow X(s)".
+std::string pair_latex(const std::string& latex) {
+    const std::string open = "\\mathcal{L}\\left[", close = "\\right] = ";
+    if (latex.rfind(open, 0) != 0) return latex;
+    size_t c = latex.find(close);
+    if (c == std::string::npos) return latex;
+    return latex.substr(open.size(), c - open.size()) + " \\leftrightarrow " +
+           latex.substr(c + close.size());
 }
 
 // sin, cos, sinh, cosh of an argument whose t coefficient is a negative number, by parity:
@@ -112,30 +143,46 @@ struct engine {
     core::derivation der;
     std::vector<std::string> used;
     std::vector<std::string> shown; ///< identity instances already in the derivation
+    ex last_result;                 ///< the transform the last rule step ended with
     ex t, s;
 
     engine(const core::context& c, const rule_set& rs, bool st)
         : ctx(c), rules(compile_rules(rs, const_cast<core::context&>(c))), steps(st), t(c.t()),
           s(c.s()) {}
 
-    void note_rule(const compiled_rule& r, const GiNaC::exmap& b, const ex& time, const ex& result,
-                   const std::string& extra = {}) {
+    // The rule's step: its statement, and the instance when it is not the statement itself.
+    // Returns the step (nullptr without steps) for the caller's extra lines.
+    core::step* note_rule(const compiled_rule& r, const GiNaC::exmap& b, const ex& time,
+                          const ex& result, const std::string& extra = {},
+                          const std::string& extra_binding = {}) {
         if (std::find(used.begin(), used.end(), r.record->name) == used.end())
             used.push_back(r.record->name);
-        if (!steps) return;
+        last_result = result;
+        if (!steps) return nullptr;
         bool pair = r.record->kind == rule_record::pair;
-        core::step& st = der.add(
-            (pair ? "Pair: " : "Property: ") + r.record->name,
-            std::string(pair ? "The table entry " : "The theorem ") + r.record->time + "  <->  " +
-                r.record->s + (b.empty() ? "" : ", with " + binding_text(r, b)) + extra + ".");
+        std::string bound = binding_text(r, b);
+        if (!extra_binding.empty()) bound += (bound.empty() ? "" : ", ") + extra_binding;
+        std::string statement =
+            core::math(r.record->time + " <-> " + r.record->s,
+                       r.record->latex.empty() ? r.record->time : pair_latex(r.record->latex));
+        core::step& st = der.add((pair ? "Pair: " : "Property: ") + r.record->name,
+                                 std::string(pair ? "The table entry " : "The theorem ") +
+                                     statement + (bound.empty() ? "" : ", with " + bound) + extra +
+                                     ".");
         core::math_line rule;
         rule.note("L[" + r.record->time + "] = " + r.record->s,
                   r.record->latex.empty() ? r.record->time : r.record->latex);
         st.math.push_back(rule);
-        core::math_line l;
-        l.note("L[", "\\mathcal{L}\\left[") << time;
-        l.note("]", "\\right]").eq() << result;
-        st.math.push_back(l);
+        // L[exp(-a*t)] = 1/(s + a) again, for the rule as written, is left out
+        bool same = identity_binding(r, b) &&
+                    without_spaces(core::to_display(result)) == without_spaces(r.record->s);
+        if (!same) {
+            core::math_line l;
+            l.note("L[", "\\mathcal{L}\\left[") << time;
+            l.note("]", "\\right]").eq() << result;
+            st.math.push_back(l);
+        }
+        return &st;
     }
 
     void note_identity(const compiled_rule& r, const GiNaC::exmap& b, const ex& before,
@@ -147,10 +194,14 @@ struct engine {
         std::string instance = r.record->name + ": " + core::to_text(before);
         if (std::find(shown.begin(), shown.end(), instance) != shown.end()) return;
         shown.push_back(instance);
-        core::step& st = der.add("Identity: " + r.record->name,
-                                 "The identity " + r.record->time + " = " + r.record->equals +
-                                     (b.empty() ? "" : ", with " + binding_text(r, b)) +
-                                     ", turns the product into a sum the pairs cover.");
+        std::string bound = binding_text(r, b);
+        core::step& st = der.add(
+            "Identity: " + r.record->name,
+            "The identity " +
+                core::math(r.record->time + " = " + r.record->equals,
+                           r.record->latex.empty() ? r.record->time : r.record->latex) +
+                (bound.empty() ? "" : ", with " + bound) +
+                ", turns the product into a sum the pairs cover.");
         core::math_line rule;
         rule.note(r.record->time + " = " + r.record->equals,
                   r.record->latex.empty() ? r.record->time : r.record->latex);
@@ -433,7 +484,13 @@ struct engine {
                 m[r.dF_sym] = GiNaC::diff(G, ex_to<GiNaC::symbol>(s), ex_to<numeric>(n).to_int());
             }
             ex F = r.s_form.subs(b).subs(m);
-            note_rule(r, b, bare_expr, F, ", f(t) = " + core::to_text(f));
+            // f(t) = f(t) (an abstract f shifted) says nothing
+            std::string fb = core::to_display(f) == "f(t)"
+                                 ? std::string()
+                                 : core::math("f(t) = " + core::to_display(f),
+                                              "f(t) = " + core::to_latex(f));
+            core::step* st = note_rule(r, b, bare_expr, F, {}, fb);
+            if (st && m.count(r.dF_sym)) derivative_line(*st, r, b, bare_expr, G, F);
             if (chain) {
                 chain->push_back(r.record->name);
                 chain->insert(chain->end(), sub.begin(), sub.end());
@@ -442,6 +499,27 @@ struct engine {
         }
         if (have_deepest) throw deepest;
         throw no_rule_error{bare_expr, term};
+    }
+
+    // L[t^n g(t)] = (-1)^n d^n/ds^n [G(s)] = F(s): the derivative written before it is taken.
+    void derivative_line(core::step& st, const compiled_rule& r, const GiNaC::exmap& b,
+                         const ex& time, const ex& G, const ex& F) {
+        ex n = r.dF_order.subs(b);
+        if (!is_a<numeric>(n) || !ex_to<numeric>(n).is_pos_integer()) return;
+        int k = ex_to<numeric>(n).to_int();
+        std::string kk = std::to_string(k), sign = k % 2 ? "-" : "";
+        core::math_line l;
+        l.note("L[", "\\mathcal{L}\\left[") << time;
+        l.note("]", "\\right]").eq();
+        if (k == 1)
+            l.note(sign + "d/ds [", sign + "\\frac{d}{ds}\\left[");
+        else
+            l.note(sign + "d^" + kk + "/ds^" + kk + " [",
+                   sign + "\\frac{d^{" + kk + "}}{ds^{" + kk + "}}\\left[");
+        l << G;
+        l.note("]", "\\right]").eq() << F;
+        if (!st.math.empty() && st.math.size() > 1) st.math.back() = l;
+        else st.math.push_back(l);
     }
 
     // A sum transformed term by term; `chain` collects the rules of every term, once each.
@@ -494,9 +572,13 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
     r.input = f;
     engine eng(ctx, rules, steps);
     try {
-        if (steps) {
+        // one term needs no linearity
+        if (steps && eng.terms_of(f).size() > 1) {
             core::step& st = eng.der.add(
-                "Linearity", "Expand f(t) and transform term by term: L[a f + b g] = a F + b G.");
+                "Linearity", "Expand " + core::math("f(t)", "f(t)") + " and transform term by term: " +
+                                 core::math("L[a f + b g] = a F + b G",
+                                            "\\mathcal{L}[a f + b g] = a F + b G") +
+                                 ".");
             core::math_line l;
             // beside an abstract f(t) the input is not called f(t)
             if (core::has_abstract_function(f))
@@ -562,8 +644,13 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
     r.combined = GiNaC::normal(r.result);
     r.rules_used = eng.used;
     r.steps = std::move(eng.der);
-    if (steps) {
-        core::step& st = r.steps.add("Result", "Add the transforms of the terms.");
+    // a single term whose last step already ends in the answer needs no "Result"
+    bool single = eng.terms_of(f).size() == 1;
+    bool shown = false;
+    if (single && !r.steps.steps.empty())
+        shown = eng.last_result.is_equal(r.result) && r.combined.is_equal(r.result);
+    if (steps && !shown) {
+        core::step& st = r.steps.add("Result", single ? "" : "Add the transforms of the terms.");
         // beside an abstract F(s), the answer is named L[f(t)]
         std::string lt = "F(s)", ll = "F(s)";
         if (core::has_abstract_function(f)) {

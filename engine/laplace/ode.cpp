@@ -8,6 +8,7 @@
 #include "core/numeric_roots.h"
 #include "core/parser.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "laplace/forward.h"
 #include "laplace/rule_match.h"
 
@@ -329,8 +330,11 @@ ode_result finish(ode_result r, const ex& G, const core::context& ctx, bool step
     ex X = (r.initial_terms + G) / r.characteristic;
     r.transform = GiNaC::normal(X);
     if (steps) {
-        core::step& st = r.steps.add("Solve for " + Xs, "Collect " + Xs + " on the left: A(s) " +
-                                                            Xs + " = P(s) + G(s).");
+        core::step& st = r.steps.add("Solve for " + core::math(Xs, Xs),
+                                     "Collect " + core::math(Xs, Xs) + " on the left: " +
+                                         core::math("A(s) " + Xs + " = P(s) + G(s)",
+                                                    "A(s)\\," + Xs + " = P(s) + G(s)") +
+                                         ".");
         core::math_line l;
         l.note("(", "\\left(") << r.characteristic;
         l.note(")*" + Xs + " = ", "\\right) " + Xs + " = ");
@@ -349,6 +353,7 @@ ode_result finish(ode_result r, const ex& G, const core::context& ctx, bool step
     inverse_options opt;
     opt.steps = steps;
     opt.name = r.transform_name;
+    opt.time_name = r.unknown;
     r.inverse = inverse_laplace(r.transform, ctx, opt);
     auto take = [&](ode_result& x, const inverse_result& inv) {
         x.result = inv.result;
@@ -500,8 +505,13 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
         }
         core::step& tr =
             r.steps.add("Transform both sides",
-                        r.transform_name + "(s) = L[" + u + "(t)]; the derivative rule " +
-                            drule->record->s + " applied k times gives L[" + u + "^(k)].");
+                        core::math(r.transform_name + "(s) = L[" + u + "(t)]",
+                                   r.transform_name + "(s) = \\mathcal{L}[" + u + "(t)]") +
+                            "; the derivative rule " +
+                            core::math("L[f'] = " + drule->record->s,
+                                       "\\mathcal{L}[f'] = sF(s) - f(0)") +
+                            " applied k times gives " +
+                            core::math("L[" + u + "^(k)]", "\\mathcal{L}[" + u + "^{(k)}]") + ".");
         core::math_line rule;
         rule.note("L[f'] = " + drule->record->s, drule->record->latex);
         tr.math.push_back(rule);

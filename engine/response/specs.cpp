@@ -238,6 +238,7 @@ specs_result analyze_specs(const ex& G, const core::context& ctx, const specs_op
         laplace::inverse_options io;
         io.steps = opt.steps;
         io.name = "C";
+        io.time_name = "c";
         ex C = GiNaC::normal(r.tf.g.rational_part(s) / s);
         r.step_response = laplace::inverse_laplace(C, ctx, io);
         r.exact = r.step_response.exact;

@@ -93,6 +93,7 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     laplace::inverse_options io;
     io.steps = opt.steps;
     io.name = "C";
+    io.time_name = "c";
     r.output = laplace::inverse_laplace(r.C_s, ctx, io);
     io.name = "E";
     io.steps = false;
