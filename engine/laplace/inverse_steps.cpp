@@ -320,7 +320,8 @@ void step_writer::repeated_pole(const pf_factor_term& term, const ex& C) {
             math("a_(m-k) = (1/k!) d^k/ds^k [(s - p)^m " + F + "] at s = p",
                  "a_{m-k} = \\frac{1}{k!}\\frac{d^{k}}{ds^{k}}\\left[(s-p)^{m} " + F +
                      "\\right]_{s=p}") +
-            ", with " + math(fm) + " " + math(F, F) + " written out and differentiated.");
+            ", with " + math(core::to_display(fm) + " " + F, core::to_latex(fm) + " " + F) +
+            " written out and differentiated.");
     // G = (s - p)^m F(s) cancelled, and its derivatives
     ex G = norm(proper_num / C);
     bool written = m <= 4 && small_fraction(proper_num, C, s);
@@ -427,6 +428,8 @@ void step_writer::quadratic(const pf_factor_term& term, const factor_term& ft) {
         }
     st.math.push_back(sol);
     next_label += d * m;
+    if (!ft.beta.is_zero() || !ft.alpha.is_zero()) complete_square(ft, st);
+    // after the course step is complete: adding a step moves the vector (st would dangle)
     steps.add_proof("The numerators over " + math(f) + " by the extended Euclidean algorithm",
                     m == 1 ? "The engine reduces " + math("N(s) * C(s)^-1", "N(s)\\,C(s)^{-1}") +
                                  " modulo the factor (extended Euclid): the numerator's value "
@@ -434,7 +437,6 @@ void step_writer::quadratic(const pf_factor_term& term, const factor_term& ft) {
                            : "The engine writes " + math("N(s) * C(s)^-1", "N(s)\\,C(s)^{-1}") +
                                  " modulo the factor's power in powers of the factor (extended "
                                  "Euclid; no differentiation).");
-    if (!ft.beta.is_zero() || !ft.alpha.is_zero()) complete_square(ft, st);
 }
 
 // s^2 + b s + c = (s + alpha)^2 +- beta^2, and (A s + B)/q split into the table's forms

@@ -59,7 +59,7 @@ check(len(pair) == 1 and pair[0]["pole"] == "-1 + 2*I", f"the pair {pair}")
 check(j["final_value"] == "3/5", "final value 3/5")
 
 j = run_json("ilaplace", "1/(s^2+4)")
-check(j["final_value"] is None and j["final_value_note"].startswith("pole at s = ±2*I"), f"FVT note {j.get('final_value_note')}")
+check(j["final_value"] is None and j["final_value_note"].startswith("pole at s = ±2j"), f"FVT note {j.get('final_value_note')}")
 
 j = run_json("ilaplace", "1/(s^3+s+1)")
 check(j["exact"] is False and j["factors"][0]["factor"] == "s^3 + s + 1", "numeric poles, exact factor kept")
@@ -180,7 +180,8 @@ check(same_t(j["cases"][4]["result"], "t^3/6"), "a = b = 0: t^3/6")
 code, out, err = run("ilaplace", "(s+3)/((s+1)*(s+2))", "--steps")
 check("a1 = [(s + 1)*F(s)] at s = -1 = [(s + 3)/(s + 2)] at s = -1 = 2" in out, "residue line")
 code, out, err = run("ilaplace", "(s^2+2*s+3)/(s+1)^3", "--steps")
-check("a2 = d/ds [(s + 1)^3*F(s)] at s = -1 = 0" in out and "a1 = 1/2! * d^2/ds^2" in out, "derivative formula")
+check("a2 = d/ds [(s + 1)^3*F(s)] at s = -1 = [2*s + 2] at s = -1 = 0" in out and "a1 = (1/2!) d^2/ds^2" in out,
+      "derivative formula")
 code, out, err = run("ilaplace", "3/(s*(s^2+2*s+5))", "--steps")
 check("s^2 + 2*s + 5 = (s + 1)^2 + 2^2" in out, "completing the square")
 code, out, err = run("ilaplace", "1/(s^2+1)", "--verify", "--format", "json")

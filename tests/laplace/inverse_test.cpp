@@ -1,4 +1,5 @@
 #include "core/errors.h"
+#include "core/prose.h"
 #include "laplace/inverse.h"
 #include "laplace/modes.h"
 #include "laplace_test_util.h"
@@ -282,14 +283,18 @@ TEST_CASE("laplace: initial and final value theorems") {
     CHECK(r.initial_value.value == 1);
     r = inv("1/(s^2+4)", ctx);
     CHECK_FALSE(r.final_value.applies);
-    CHECK(r.final_value.note ==
-          "pole at s = ±2*I: the final value theorem does not apply (f(t) keeps oscillating)");
+    // the note's maths is marked (core/prose.h); read as the text report prints it
+    CHECK(core::prose_text(r.final_value.note) ==
+          "pole at s = ±2j: the final value theorem does not apply (f(t) keeps oscillating)");
+    CHECK(core::prose_latex(r.final_value.note) ==
+          "pole at $s = \\pm 2j$: the final value theorem does not apply ($f(t)$ keeps "
+          "oscillating)");
     r = inv("1/(s*(s-1))", ctx);
     CHECK_FALSE(r.final_value.applies);
-    CHECK(r.final_value.note.find("pole at s = 1 in the right half-plane") == 0);
+    CHECK(core::prose_text(r.final_value.note).find("pole at s = 1 in the right half-plane") == 0);
     r = inv("1/s^2", ctx);
     CHECK_FALSE(r.final_value.applies);
-    CHECK(r.final_value.note.find("double pole at s = 0") == 0);
+    CHECK(core::prose_text(r.final_value.note).find("double pole at s = 0") == 0);
     r = inv("s/(s+1)", ctx);
     CHECK_FALSE(r.initial_value.applies);
     CHECK(r.final_value.applies);
