@@ -7,6 +7,7 @@
 #include "core/expr_util.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/qpoly.h"
 #include "core/radicals.h"
 #include "core/sign.h"
@@ -322,18 +323,29 @@ root_set find_roots(const poly& p, const context& ctx) {
 
 namespace {
 
-const char* method_prose(const poly_factor& f) {
+std::string method_prose(const poly_factor& f) {
     if (f.method == "linear") return "Linear factor.";
     if (f.method == "quadratic") return "Quadratic formula.";
     if (f.method == "biquadratic")
-        return "Biquadratic: a quadratic in u = s^2, then s = +-sqrt(u).";
+        return "Biquadratic: a quadratic in " + math("u = s^2", "u = s^{2}") + ", then " +
+               math("s = ±sqrt(u)", "s = \\pm\\sqrt{u}") + ".";
     if (f.method == "binomial")
         return f.cases.empty()
-                   ? "Binomial a s^n + c: s^n = -c/a, so s = (-c/a)^(1/n) e^(j 2 pi m/n) "
-                     "(or (c/a)^(1/n) e^(j pi (2m + 1)/n) when -c/a < 0), m = 0..n-1."
-                   : "Binomial a s^n + c: s = (-c/a)^(1/n) e^(j 2 pi m/n), m = 0..n-1, "
-                     "with the principal n-th root (right for either sign of -c/a); "
-                     "the real forms depend on the sign of -c/a.";
+                   ? "Binomial " + math("a s^n + c", "a s^{n} + c") + ": " +
+                         math("s^n = -c/a", "s^{n} = -c/a") + ", so " +
+                         math("s = (-c/a)^(1/n) e^(j 2 pi m/n)",
+                              "s = (-c/a)^{1/n} e^{j 2\\pi m/n}") +
+                         " (or " +
+                         math("(c/a)^(1/n) e^(j pi (2m + 1)/n)", "(c/a)^{1/n} e^{j\\pi (2m + 1)/n}") +
+                         " when " + math("-c/a < 0", "-c/a < 0") + "), " +
+                         math("m = 0..n-1", "m = 0, \\dots, n-1") + "."
+                   : "Binomial " + math("a s^n + c", "a s^{n} + c") + ": " +
+                         math("s = (-c/a)^(1/n) e^(j 2 pi m/n)",
+                              "s = (-c/a)^{1/n} e^{j 2\\pi m/n}") +
+                         ", " + math("m = 0..n-1", "m = 0, \\dots, n-1") +
+                         ", with the principal n-th root (right for either sign of " +
+                         math("-c/a", "-c/a") + "); the real forms depend on the sign of " +
+                         math("-c/a", "-c/a") + ".";
     if (f.method == "numeric")
         return "Companion-matrix eigenvalues, polished by Newton's method to 30 digits.";
     return "No closed form for this factor with symbolic coefficients: its roots are kept as "
@@ -352,7 +364,7 @@ math_line root_line(const ex& v, int multiplicity) {
 // The derivation step of factor i: its method, roots and sign cases.
 void factor_step(roots_result& r, int i) {
     const poly_factor& f = r.roots.factors[static_cast<size_t>(i)];
-    step& fs = r.steps.add("Roots of " + to_text(f.expr), method_prose(f));
+    step& fs = r.steps.add("Roots of " + math(f.expr), method_prose(f));
     for (const auto& rt : r.roots.roots)
         if (rt.factor == i) fs.math.push_back(root_line(rt.value, rt.multiplicity));
     for (const auto& c : f.cases) {
@@ -378,9 +390,11 @@ roots_result analyze_roots(const ex& e, const context& ctx) {
     if (r.p.degree() == 0) r.notes.push_back("a non-zero constant has no roots");
     r.roots = find_roots(r.p, ctx);
     step& st = r.steps.add("Factor over the rationals",
-                           "Linear and quadratic factors, binomials a s^n + c and biquadratics "
-                           "a s^4 + b s^2 + c give exact roots; higher irreducible factors are "
-                           "solved numerically.");
+                           "Linear and quadratic factors, binomials " +
+                               math("a s^n + c", "a s^{n} + c") + " and biquadratics " +
+                               math("a s^4 + b s^2 + c", "a s^{4} + b s^{2} + c") +
+                               " give exact roots; higher irreducible factors are solved "
+                               "numerically.");
     math_line l;
     l << r.p.to_expr(s);
     l.eq() << factor_or_self(r.p.to_expr(s));

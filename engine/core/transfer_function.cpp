@@ -4,6 +4,7 @@
 #include "core/errors.h"
 #include "core/expr_util.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/sign.h"
 
 namespace sdomain::core {
@@ -175,7 +176,9 @@ tf_result analyze_tf(const ex& g, const context& ctx, bool cancel, std::vector<h
     r.proper = r.relative_degree >= 0;
     r.strictly_proper = r.relative_degree > 0 || num.is_zero();
 
-    step& st = r.steps.add("Normalise", "Bring G(s) to one fraction N(s)/D(s) with common factors cancelled.");
+    step& st = r.steps.add("Normalise", "Bring " + math("G(s)", "G(s)") + " to one fraction " +
+                                             math("N(s)/D(s)", "N(s)/D(s)") +
+                                             " with common factors cancelled.");
     math_line l;
     l.note("G(s)", "G(s)").eq().frac(r.numerator, r.denominator);
     if (!r.g.delay.is_zero()) l.note("*", " ") << r.delay_factor;
@@ -192,18 +195,19 @@ tf_result analyze_tf(const ex& g, const context& ctx, bool cancel, std::vector<h
         c.math.push_back(lc);
         r.notes.push_back("cancelled the common factor " + to_text(r.g.cancelled));
     }
-    step& p = r.steps.add("Poles", "The roots of the denominator D(s).");
+    step& p = r.steps.add("Poles", "The roots of the denominator " + math("D(s)", "D(s)") + ".");
     math_line lp;
     lp.note("D(s)", "D(s)").eq() << factor_or_self(den.to_expr(s));
     p.math.push_back(lp);
     if (!num.is_zero() && num.degree() > 0) {
-        step& z = r.steps.add("Zeros", "The roots of the numerator N(s).");
+        step& z = r.steps.add("Zeros", "The roots of the numerator " + math("N(s)", "N(s)") + ".");
         math_line lz;
         lz.note("N(s)", "N(s)").eq() << factor_or_self(num.to_expr(s));
         z.math.push_back(lz);
     }
     step& k = r.steps.add("DC gain and type",
-                          "The type is the number of poles at s = 0; the DC gain is G(0).");
+                          "The type is the number of poles at " + math("s = 0", "s = 0") +
+                              "; the DC gain is " + math("G(0)", "G(0)") + ".");
     math_line lk;
     if (r.dc_gain_infinite) lk.note("G(0) = oo (type " + std::to_string(r.type) + ")",
                                     "G(0) = \\infty \\quad (\\text{type } " + std::to_string(r.type) + ")");

@@ -7,6 +7,7 @@
 #include "core/expr_util.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/qpoly.h"
 #include "core/sign.h"
 #include "laplace/inverse_detail.h"
@@ -634,10 +635,14 @@ inverse_result inverse_laplace(const ex& F, const core::context& ctx, const inve
                                     "exp(-T*s) with T >= 0)");
         if (sg != core::sign::positive && sg != core::sign::nonnegative && sg != core::sign::zero) {
             conditions.push_back(core::to_text(g.T) + " >= 0");
-            notes.push_back("the delay " + core::to_text(g.T) + " is taken as >= 0 (for " +
-                            core::to_text(g.T) + " < 0, exp(" +
-                            core::to_text(GiNaC::expand(-g.T * s)) +
-                            ") would be a time advance with no causal inverse)");
+            ex advance = GiNaC::exp(GiNaC::expand(-g.T * s));
+            notes.push_back("the delay " + core::math(g.T) + " is taken as " +
+                            core::math(core::to_display(g.T) + " >= 0",
+                                       core::to_latex(g.T) + " \\ge 0") +
+                            " (for " +
+                            core::math(core::to_display(g.T) + " < 0", core::to_latex(g.T) + " < 0") +
+                            ", " + core::math(advance) +
+                            " would be a time advance with no causal inverse)");
         }
     }
     solver sv{opt};
@@ -652,7 +657,8 @@ inverse_result inverse_laplace(const ex& F, const core::context& ctx, const inve
     if (!r.has_result)
         r.notes.push_back(
             "the answer depends on the parameters: " + std::to_string(r.cases.size()) +
-            " cases (every branch is listed; add --assume to select one)");
+            " cases (every branch is listed; add " + core::math("--assume", "\\texttt{--assume}") +
+            " to select one)");
     return r;
 }
 

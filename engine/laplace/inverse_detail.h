@@ -47,6 +47,7 @@ struct step_writer {
     GiNaC::exmap label_values;
     std::vector<std::pair<GiNaC::ex, GiNaC::ex>> label_terms;
     int group_degree = 0;
+    std::string group_name = "F(s)"; ///< F(s), or R(s) for a delayed part
     bool compared = false; ///< the coefficient equations already shown for this group
 
     step_writer(core::derivation& d, const inverse_options& o, const GiNaC::ex& ss)

@@ -191,7 +191,9 @@ void step_writer::group(const work_group& g, const pf_result& pf) {
     std::string title = "Partial fractions";
     if (!g.T.is_zero()) title += " of the part delayed by " + math(g.T);
     if (constant) title += " of the part with the constant factor " + math(g.c);
-    std::string prose = "Factor the denominator; " + math(F, F) +
+    std::string fname = g.T.is_zero() && !constant ? F : "R(s)";
+    group_name = fname;
+    std::string prose = "Factor the denominator; " + math(fname, fname) +
                         " is a sum of fractions over the factors, " + math("a_k", "a_k") +
                         " the coefficients to find.";
     if (constant)
@@ -201,7 +203,6 @@ void step_writer::group(const work_group& g, const pf_result& pf) {
                  ").";
     core::step& st = steps.add(title, prose);
     core::math_line ml;
-    std::string fname = g.T.is_zero() && !constant ? F : "R(s)";
     ml.note(fname, fname).eq();
     ml.frac(N, g.fr.den_expr(s));
     ml.eq();
@@ -287,7 +288,7 @@ void step_writer::factor(const work_group&, const pf_factor_term& term, const fa
 void step_writer::simple_pole(const pf_factor_term& term, const ex& C) {
     ex f = term.factor.expr(s);
     ex p = norm(-term.factor.coeffs[0]);
-    std::string F = opt.transform_label();
+    const std::string& F = group_name;
     core::step& st = steps.add("Residue at " + point(p),
                                "Cover-up: multiply " + math(F, F) + " by " + math(f) +
                                    ", cancel, and put " + point(p) + ".");
@@ -312,7 +313,7 @@ void step_writer::repeated_pole(const pf_factor_term& term, const ex& C) {
     int m = term.factor.multiplicity;
     ex f = term.factor.expr(s), fm = GiNaC::pow(f, m);
     ex p = norm(-term.factor.coeffs[0]);
-    std::string F = opt.transform_label();
+    const std::string& F = group_name;
     std::string mm = std::to_string(m);
     core::step& st = steps.add(
         "Repeated pole " + point(p) + " (multiplicity " + mm + ")",

@@ -8,6 +8,7 @@
 #include "render/json_support.h"
 #include "render/report.h"
 
+#include <cctype>
 #include <complex>
 
 namespace sdomain::render {
@@ -18,6 +19,42 @@ using laplace::inverse_result;
 using laplace::pole_term;
 
 namespace {
+
+// A condition such as "T >= 0" or "J != 0" (the JSON's plain form) typeset: names by
+// latex_name, the relations as \ge, \le, \ne, products as juxtaposition.
+std::string condition_latex(const std::string& c) {
+    std::string out;
+    for (size_t i = 0; i < c.size();) {
+        char ch = c[i];
+        if (std::isalpha(static_cast<unsigned char>(ch)) || ch == '_') {
+            size_t j = i;
+            while (j < c.size() && (std::isalnum(static_cast<unsigned char>(c[j])) || c[j] == '_')) ++j;
+            out += core::latex_name(c.substr(i, j - i));
+            i = j;
+            continue;
+        }
+        std::string two = c.substr(i, 2);
+        if (two == ">=") out += "\\ge", i += 2;
+        else if (two == "<=") out += "\\le", i += 2;
+        else if (two == "!=") out += "\\ne", i += 2;
+        else if (two == "==") out += "=", i += 2;
+        else if (ch == '*') out += "\\,", ++i;
+        else if (ch == '^' && i + 1 < c.size() && std::isdigit(static_cast<unsigned char>(c[i + 1]))) {
+            size_t j = i + 1;
+            while (j < c.size() && std::isdigit(static_cast<unsigned char>(c[j]))) ++j;
+            out += "^{" + c.substr(i + 1, j - i - 1) + "}";
+            i = j;
+        } else out += ch, ++i;
+    }
+    return out;
+}
+
+// The conditions as one words-and-maths cell: "T >= 0, J != 0".
+math_line conditions_line(const std::vector<std::string>& conditions) {
+    std::string c;
+    for (const auto& x : conditions) c += (c.empty() ? "" : ", ") + core::math(x, condition_latex(x));
+    return text_line(c);
+}
 
 json complex_value(const ex& e) {
     std::optional<GiNaC::numeric> n = core::numeric_value(e);
@@ -206,11 +243,7 @@ void add_inverse_blocks(report& rep, const inverse_result& r, bool time_domain,
         theorem_field(fields, "final value " + core::math(name + "(oo)", name + "(\\infty)"),
                       r.final_value);
     }
-    if (!r.conditions.empty()) {
-        std::string c;
-        for (const auto& x : r.conditions) c += (c.empty() ? "" : ", ") + x;
-        fields.push_back({"valid for", text_line(c)});
-    }
+    if (!r.conditions.empty()) fields.push_back({"valid for", conditions_line(r.conditions)});
     if (opt.verify) fields.push_back(verification_field(r.check));
     rep.fields(fields);
     if (!r.terms.empty()) rep.add_table(terms_table(r, time_domain));
@@ -358,11 +391,7 @@ std::string render_laplace(const laplace::forward_result& r, const options& opt)
         std::string names;
         for (const auto& u : x.rules_used) names += (names.empty() ? "" : ", ") + u;
         std::vector<field> f = {{"rules", text_line(names)}};
-        if (!x.conditions.empty()) {
-            std::string c;
-            for (const auto& y : x.conditions) c += (c.empty() ? "" : ", ") + y;
-            f.push_back({"valid for", text_line(c)});
-        }
+        if (!x.conditions.empty()) f.push_back({"valid for", conditions_line(x.conditions)});
         rep.fields(f);
     };
     if (r.has_result) {
