@@ -74,6 +74,22 @@ bool negative_form(const ex& e) {
     return false;
 }
 
+void coefficient(core::math_line& m, const ex& c);
+
+// num/den with a rational content of num taken out in front: (3/5)*(s + 2)/(s^2 + 2*s + 5)
+// rather than a fraction inside the numerator.
+void content_fraction(core::math_line& m, const ex& num, const ex& den) {
+    ex n = GiNaC::expand(num);
+    ex c = n.is_polynomial(GiNaC::lst{}) ? ex(n.integer_content()) : ex(1);
+    if (!is_a<numeric>(n) && is_a<numeric>(c) && !c.is_equal(1) && !c.is_zero() &&
+        !ex_to<numeric>(c).is_integer()) {
+        coefficient(m, c);
+        m.frac(GiNaC::collect(GiNaC::expand(n / c), GiNaC::lst{}), den);
+        return;
+    }
+    m.frac(num, den);
+}
+
 // "[(s + 1)^3*F(s)]" in both spellings.
 core::math_line& bracket(core::math_line& m, const ex& fpow, const std::string& what) {
     bool bare = is_a<GiNaC::symbol>(fpow) || is_a<GiNaC::power>(fpow);
@@ -170,7 +186,7 @@ core::math_line course_expansion(const pf_result& pf, const ex& s) {
             if (is_a<numeric>(a))
                 l << a * GiNaC::pow(f, -j); // 3/(5*s), 2/(s + 1)
             else
-                l.frac(a, GiNaC::pow(f, j));
+                content_fraction(l, a, GiNaC::pow(f, j));
         }
     }
     if (first) l << ex(0);
@@ -317,12 +333,14 @@ void step_writer::repeated_pole(const pf_factor_term& term, const ex& C) {
     std::string mm = std::to_string(m);
     core::step& st = steps.add(
         "Repeated pole " + point(p) + " (multiplicity " + mm + ")",
-        "The derivative formula: " +
-            math("a_(m-k) = (1/k!) d^k/ds^k [(s - p)^m " + F + "] at s = p",
+        "The derivative formula, with " +
+            math(core::to_display(fm) + " " + F, core::to_latex(fm) + " " + F) +
+            " written out and differentiated:");
+    core::math_line formula;
+    formula.note("a_(m-k) = (1/k!) d^k/ds^k [(s - p)^m " + F + "] at s = p",
                  "a_{m-k} = \\frac{1}{k!}\\frac{d^{k}}{ds^{k}}\\left[(s-p)^{m} " + F +
-                     "\\right]_{s=p}") +
-            ", with " + math(core::to_display(fm) + " " + F, core::to_latex(fm) + " " + F) +
-            " written out and differentiated.");
+                     "\\right]_{s=p}");
+    st.math.push_back(formula);
     // G = (s - p)^m F(s) cancelled, and its derivatives
     ex G = norm(proper_num / C);
     bool written = m <= 4 && small_fraction(proper_num, C, s);
@@ -482,9 +500,9 @@ void step_writer::complete_square(const factor_term& ft, core::step& st) {
     std::string q = "(" + square + ")";
     core::math_line l2;
     if (negative_form(R))
-        l2.note("-", "-").frac(norm(-R), ft.factor);
+        content_fraction(l2.note("-", "-"), norm(-R), ft.factor);
     else
-        l2.frac(R, ft.factor);
+        content_fraction(l2, R, ft.factor);
     l2.eq();
     bool any = false;
     // the sign before the next term: "-" first, " - " or " + " after a term

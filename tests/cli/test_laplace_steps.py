@@ -49,6 +49,7 @@ F = "(s^2+2*s+3)/(s+1)^3"
 out = steps("ilaplace", F, "--steps")
 has_lines(out, [
     "F(s) = (s^2 + 2*s + 3)/((s + 1)^3) = a1/(s + 1) + a2/((s + 1)^2) + a3/((s + 1)^3)",
+    "a_(m-k) = (1/k!) d^k/ds^k [(s - p)^m F(s)] at s = p",
     "[(s + 1)^3*F(s)] = s^2 + 2*s + 3",
     "d/ds [(s + 1)^3*F(s)] = 2*s + 2",
     "d^2/ds^2 [(s + 1)^3*F(s)] = 2",
@@ -82,7 +83,8 @@ has_lines(out, [
     "s^0: 5*a1 = 3",
     "a2 = -3/5,  a3 = -6/5",
     "s^2 + 2*s + 5 = (s + 1)^2 + 2^2",
-    "-(3/5*s + 6/5)/(s^2 + 2*s + 5) = -(3/5)*(s + 1)/((s + 1)^2 + 2^2) - (3/10)*2/((s + 1)^2 + 2^2)",
+    "-(3/5)*(s + 2)/(s^2 + 2*s + 5) = -(3/5)*(s + 1)/((s + 1)^2 + 2^2) - (3/10)*2/((s + 1)^2 + 2^2)",
+    "  F(s) = 3/(5*s) - (3/5)*(s + 2)/(s^2 + 2*s + 5)\n",
     "the roots are -1 ± 2j",
 ], "complex pair")
 d = derivation(out)
@@ -96,6 +98,7 @@ has_lines(tex, [
     r"= -\frac{3}{5}\cdot \frac{s + 1}{\left(s + 1\right)^{2} + 2^{2}} - "
     r"\frac{3}{10}\cdot \frac{2}{\left(s + 1\right)^{2} + 2^{2}}",
     r"the roots are $-1 \pm 2j$",
+    r"F(s) &= \frac{3}{5 s} - \frac{3}{5}\cdot \frac{s + 2}{s^{2} + 2 s + 5}",
 ], "complex pair, LaTeX")
 check("-1 \\frac" not in tex and "+ -" not in tex, "complex pair, LaTeX: no -1 or + -")
 
