@@ -474,9 +474,7 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
     lhs_s = GiNaC::expand(lhs_s);
     r.characteristic = GiNaC::collect(lhs_s.coeff(X, 1), s);
     r.initial_terms = GiNaC::collect(GiNaC::expand(-lhs_s.coeff(X, 0)), s);
-    if (steps) {
-        core::step& st = r.steps.add("The equation", "Linear with constant coefficients, order " +
-                                                         std::to_string(n) + ".");
+    {
         // as written: highest derivative first
         core::math_line l;
         bool first = true;
@@ -496,7 +494,12 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
             first = false;
         }
         l.eq() << r.forcing;
-        st.math.push_back(l);
+        r.equation_line = l;
+    }
+    if (steps) {
+        core::step& st = r.steps.add("The equation", "Linear with constant coefficients, order " +
+                                                         std::to_string(n) + ".");
+        st.math.push_back(r.equation_line);
         for (int k = 0; k < n; ++k) {
             core::math_line ic;
             ic.note(derivative_name(u, k) + "(0)", derivative_name(u, k) + "(0)").eq()

@@ -21,6 +21,8 @@ struct ode_case;
 
 struct ode_result {
     std::string unknown;              ///< the name of the unknown function (x)
+    /// The equation as the course writes it: highest derivative first (x'' + 3x' + 2x = 0).
+    core::math_line equation_line;
     std::string transform_name = "X"; ///< its transform's letter: X, Y (the capital)
     int order = 0;
     std::vector<GiNaC::ex> coefficients; ///< a_k of x^(k), k = 0..order

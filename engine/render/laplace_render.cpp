@@ -466,7 +466,8 @@ std::string render_ode(const laplace::ode_result& r, const std::string& equation
     }
     report rep;
     rep.title = "Differential equation";
-    rep.paragraph(equation);
+    // the equation typeset (as the derivation writes it), the user's text as a fallback
+    rep.paragraph(r.equation_line.pieces.empty() ? equation : core::math(r.equation_line));
     std::string Xs = r.transform_name + "(s)";
     auto blocks = [&](const laplace::ode_result& x) {
         rep.display({headline((r.unknown + "(t)").c_str(), (r.unknown + "(t)").c_str(), x.result),
