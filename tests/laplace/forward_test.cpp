@@ -1,5 +1,6 @@
 #include "core/abstract_function.h"
 #include "core/errors.h"
+#include "core/prose.h"
 #include "laplace/forward.h"
 #include "laplace_test_util.h"
 
@@ -288,4 +289,31 @@ TEST_CASE("laplace: the derivative of an integral, and --verify inside a derived
     r.check = laplace::verify_transform(r, ctx);
     CHECK(r.check.done);
     CHECK(r.check.passed);
+}
+
+// Teaching review defect 12: one term has no linearity step, the pair is not repeated for
+// the rule as written, and no identity binding (a = a) is named.
+TEST_CASE("defect 12: laplace exp(-a*t) --steps has one step") {
+    core::context ctx;
+    auto r = L("exp(-a*t)", ctx);
+    REQUIRE(r.steps.steps.size() == 1);
+    const auto& st = r.steps.steps[0];
+    CHECK(core::prose_text(st.title) == "Pair: exponential");
+    CHECK(core::prose_text(st.text) == "The table entry exp(-a*t) <-> 1/(s + a).");
+    CHECK(core::prose_latex(st.text) ==
+          "The table entry $e^{-at} \\leftrightarrow \\frac{1}{s+a}$.");
+    CHECK(st.math.size() == 1);
+}
+
+// Teaching review defect 15: multiplication by t shows -d/ds of the transform before the result.
+TEST_CASE("defect 15: t*sin(w*t) shows -d/ds[w/(s^2 + w^2)]") {
+    core::context ctx;
+    auto r = L("t*sin(w*t)", ctx);
+    bool found = false;
+    for (const auto& st : r.steps.steps)
+        for (const auto& m : st.math) {
+            std::string t = core::prose_text(core::math(m));
+            if (t.find("= -d/ds [w/(s^2 + w^2)] = ") != std::string::npos) found = true;
+        }
+    CHECK(found);
 }

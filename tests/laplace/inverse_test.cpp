@@ -408,3 +408,53 @@ TEST_CASE("laplace: a factor free of s is a constant of the inverse transform") 
     CHECK_FALSE(laplace::constant_factors_split(bad, ctx));
     CHECK_THROWS_AS(laplace::inverse_laplace(bad, ctx), unsupported_error);
 }
+
+// Teaching review defect 13 (issue 15 item 5): the derivation names the transform and the
+// time function of the object, C(s)/c(t) for a response, F(s)/f(t) by default.
+TEST_CASE("defect 13: inverse_laplace names the transform and the time function") {
+    core::context ctx;
+    laplace::inverse_options o;
+    o.name = "C";
+    o.time_name = "c";
+    auto r = laplace::inverse_laplace(lt::s_expr("1/(s*(s+1))", ctx), ctx, o);
+    CHECK(r.transform_label == "C(s)");
+    CHECK(r.time_label == "c(t)");
+    std::string all;
+    for (const auto& st : r.steps.steps) {
+        all += core::prose_text(st.title) + "\n" + core::prose_text(st.text) + "\n";
+        for (const auto& m : st.math) all += core::prose_text(core::math(m)) + "\n";
+    }
+    CHECK(all.find("a1 = [s*C(s)] at s = 0") != std::string::npos);
+    CHECK(all.find("c(t) = ") != std::string::npos);
+    CHECK(all.find("F(s)") == std::string::npos);
+    CHECK(all.find("f(t)") == std::string::npos);
+    laplace::inverse_options d;
+    CHECK(d.transform_label() == "F(s)");
+    CHECK(d.time_label() == "f(t)");
+    d.name = "X";
+    CHECK(d.time_label() == "x(t)");
+}
+
+// Teaching review defect 10: the engine's own methods are proof steps, the course's are not.
+TEST_CASE("defect 10: series and extended Euclid are --steps=proof steps") {
+    core::context ctx;
+    for (const char* F : {"(s^2+2*s+3)/(s+1)^3", "3/(s*(s^2+2*s+5))"}) {
+        auto r = inv(F, ctx);
+        bool proof = false;
+        for (const auto& st : r.steps.steps) {
+            std::string t = core::prose_text(st.text);
+            bool engine = t.find("extended Euclid") != std::string::npos ||
+                          t.find("truncated series") != std::string::npos;
+            CHECK(engine == st.proof);
+            proof = proof || st.proof;
+        }
+        CHECK(proof);
+    }
+}
+
+// Teaching review defect 9 (improper row): the polynomial part first in the headline.
+TEST_CASE("defect 9: the expansion line puts the polynomial part first") {
+    core::context ctx;
+    auto r = inv("(s^3+5*s^2+9*s+7)/((s+1)*(s+2))", ctx);
+    CHECK(core::prose_text(core::math(r.expansion_line)) == "s + 2 + 2/(s + 1) - 1/(s + 2)");
+}
