@@ -90,6 +90,19 @@ void content_fraction(core::math_line& m, const ex& num, const ex& den) {
     m.frac(num, den);
 }
 
+// num/den as written; a power as the denominator without a second pair of parentheses
+// (a2/(s + 1)^2, not a2/((s + 1)^2)).
+void over(core::math_line& m, const ex& num, const ex& den) {
+    if (is_a<GiNaC::power>(den) && (is_a<GiNaC::symbol>(num) || is_a<numeric>(num)))
+        m.note(core::to_display(num) + "/" + core::to_display(den),
+               "\\frac{" + core::to_latex(num) + "}{" + core::to_latex(den) + "}");
+    else if (is_a<GiNaC::power>(den))
+        m.note(factor_text(num) + "/" + core::to_display(den),
+               "\\frac{" + core::to_latex(num) + "}{" + core::to_latex(den) + "}");
+    else
+        m.frac(num, den);
+}
+
 // "[(s + 1)^3*F(s)]" in both spellings.
 core::math_line& bracket(core::math_line& m, const ex& fpow, const std::string& what) {
     bool bare = is_a<GiNaC::symbol>(fpow) || is_a<GiNaC::power>(fpow);
@@ -220,7 +233,21 @@ void step_writer::group(const work_group& g, const pf_result& pf) {
     core::step& st = steps.add(title, prose);
     core::math_line ml;
     ml.note(fname, fname).eq();
-    ml.frac(N, g.fr.den_expr(s));
+    // F as given first when the monic form differs (1/(s*(T*s + 1)) = (1/T)*1/(s*(s + 1/T)))
+    core::math_line monic;
+    ex den = g.fr.den_expr(s);
+    bool scaled = !N.has(s) && !(is_a<numeric>(N) && ex_to<numeric>(N).is_integer());
+    if (scaled) {
+        coefficient(monic, N);
+        over(monic, 1, den);
+    } else {
+        over(monic, N, den);
+    }
+    if (!(g.R - N / den).is_zero()) {
+        ml << g.R;
+        ml.eq();
+    }
+    ml.pieces.insert(ml.pieces.end(), monic.pieces.begin(), monic.pieces.end());
     ml.eq();
     bool first = true;
     if (!pf.polynomial.empty()) {
@@ -250,7 +277,7 @@ void step_writer::group(const work_group& g, const pf_result& pf) {
             lbl += d;
             if (!first) ml.note(" + ", " + ");
             first = false;
-            ml.frac(numer, GiNaC::pow(f, j));
+            over(ml, numer, GiNaC::pow(f, j));
         }
     }
     st.math.push_back(ml);
@@ -392,14 +419,21 @@ void step_writer::quadratic(const pf_factor_term& term, const factor_term& ft) {
     std::string F = opt.transform_label();
     bool complex = ft.kind == factor_term::complex_pair;
     bool show = !compared && group_degree <= 6;
+    bool alone = label_terms.size() == 1; // F = (a1 s + a2)/f: the numerator is read off
     core::step& st = steps.add(
         std::string(complex ? "Complex pair" : "Real pair") + " from " + math(f),
-        show ? "Compare coefficients: put the fractions over the common denominator and equate "
-               "the numerators, power by power of " +
-                   math("s", "s") + " (the coefficients found by cover-up included)."
-             : std::string("The numerators over ") + math(f) +
-                   " come from the same coefficient equations.");
-    if (show) {
+        alone  ? std::string("The numerator over ") + math(f) + " is the numerator of " +
+                    math(group_name, group_name) + "."
+        : show ? "Compare coefficients: put the fractions over the common denominator and equate "
+                 "the numerators, power by power of " +
+                     math("s", "s") + " (the coefficients found by cover-up included)."
+             : compared ? std::string("The numerators over ") + math(f) +
+                              " come from the same coefficient equations."
+                        : "Compare coefficients: put the fractions over the common denominator "
+                          "and equate the numerators, power by power of " +
+                              math("s", "s") + " (" + std::to_string(group_degree) +
+                              " linear equations, solved exactly; too long to write out here).");
+    if (show && !alone) {
         compared = true;
         // N(s) = sum numerator * cofactor
         core::math_line id;
@@ -467,10 +501,13 @@ void step_writer::complete_square(const factor_term& ft, core::step& st) {
     std::string square_latex =
         core::power_latex(u, 2) + (complex ? " + " : " - ") + core::power_latex(ft.beta, 2);
     // power_text is the canonical form; people read j and the display spacing
-    core::math_line l;
-    l << ft.factor;
-    l.note(" = " + square, " = " + square_latex);
-    st.math.push_back(l);
+    // s^2 + 1 = s^2 + 1^2 says nothing
+    if (!(ft.alpha.is_zero() && ft.beta.is_equal(1))) {
+        core::math_line l;
+        l << ft.factor;
+        l.note(" = " + square, " = " + square_latex);
+        st.math.push_back(l);
+    }
     st.text += " Complete the square: ";
     if (complex)
         st.text += "the roots are " + math(pm_display(-ft.alpha, ft.beta), pm_latex(-ft.alpha, ft.beta)) +

@@ -48,7 +48,7 @@ has_lines(tex, [
 F = "(s^2+2*s+3)/(s+1)^3"
 out = steps("ilaplace", F, "--steps")
 has_lines(out, [
-    "F(s) = (s^2 + 2*s + 3)/((s + 1)^3) = a1/(s + 1) + a2/((s + 1)^2) + a3/((s + 1)^3)",
+    "F(s) = (s^2 + 2*s + 3)/(s + 1)^3 = a1/(s + 1) + a2/(s + 1)^2 + a3/(s + 1)^3",
     "a_(m-k) = (1/k!) d^k/ds^k [(s - p)^m F(s)] at s = p",
     "[(s + 1)^3*F(s)] = s^2 + 2*s + 3",
     "d/ds [(s + 1)^3*F(s)] = 2*s + 2",
