@@ -105,6 +105,18 @@ std::string without_spaces(std::string t) {
     return t;
 }
 
+// A rule's text as people read it: n! for factorial(n), d^n/ds^n F(s) for diff(F(s), s, n).
+std::string readable(std::string t) {
+    auto swap = [&](const std::string& from, const std::string& to) {
+        for (size_t k = t.find(from); k != std::string::npos; k = t.find(from, k + to.size()))
+            t.replace(k, from.size(), to);
+    };
+    swap("factorial(n)", "n!");
+    swap("*diff(F(s), s, n)", " d^n/ds^n F(s)");
+    swap("diff(F(s), s, n)", "d^n/ds^n F(s)");
+    return t;
+}
+
 // A pair's LaTeX "\mathcal{L}\left[x(t)\right] = X(s)" as "x(t) \leftrightarrow X(s)".
 std::string pair_latex(const std::string& latex) {
     const std::string open = "\\mathcal{L}\\left[", close = "\\right] = ";
@@ -163,19 +175,19 @@ struct engine {
         std::string bound = binding_text(r, b);
         if (!extra_binding.empty()) bound += (bound.empty() ? "" : ", ") + extra_binding;
         std::string statement =
-            core::math(r.record->time + " <-> " + r.record->s,
+            core::math(readable(r.record->time) + " <-> " + readable(r.record->s),
                        r.record->latex.empty() ? r.record->time : pair_latex(r.record->latex));
         core::step& st = der.add((pair ? "Pair: " : "Property: ") + r.record->name,
                                  std::string(pair ? "The table entry " : "The theorem ") +
                                      statement + (bound.empty() ? "" : ", with " + bound) + extra +
                                      ".");
         core::math_line rule;
-        rule.note("L[" + r.record->time + "] = " + r.record->s,
+        rule.note("L[" + readable(r.record->time) + "] = " + readable(r.record->s),
                   r.record->latex.empty() ? r.record->time : r.record->latex);
         st.math.push_back(rule);
         // L[exp(-a*t)] = 1/(s + a) again, for the rule as written, is left out
         bool same = identity_binding(r, b) &&
-                    without_spaces(core::to_display(result)) == without_spaces(r.record->s);
+                    without_spaces(core::to_display(result)) == without_spaces(readable(r.record->s));
         if (!same) {
             core::math_line l;
             l.note("L[", "\\mathcal{L}\\left[") << time;
