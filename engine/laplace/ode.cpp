@@ -299,27 +299,38 @@ ex transform_of_derivative(const compiled_rule& rule, const ex& X, const std::ve
 // (it is the convolution of g with the impulse response, plus the free response).
 ode_result abstract_input(ode_result r, const core::context& ctx, bool steps) {
     r.has_result = false;
-    std::string letters = core::abstract_letters(r.forcing), inputs;
-    for (char c : letters) inputs += (inputs.empty() ? "" : ", ") + std::string(1, c) + "(t)";
+    std::string letters = core::abstract_letters(r.forcing);
     std::string x = r.unknown + "(t)";
     inverse_options opt;
     opt.steps = false;
-    std::string h;
+    std::string h, hl;
     try {
         inverse_result ir = inverse_laplace(1 / r.characteristic, ctx, opt);
-        if (ir.has_result) h = " = " + core::to_text(ir.result);
+        if (ir.has_result) {
+            h = " = " + core::to_display(ir.result);
+            hl = " = " + core::to_latex(ir.result);
+        }
     } catch (const unsupported_error&) {
         // no closed-form impulse response: the note names it only
     }
-    r.result_note = "the answer is the transform " + r.transform_name + "(s); " + x + " needs " +
-                    inputs + ": it is the convolution of the right side " +
-                    core::to_text(r.forcing) + " with the impulse response h(t) = L^-1[1/(" +
-                    core::to_text(r.characteristic) + ")]" + h +
+    std::string Xs = r.transform_name + "(s)";
+    std::string impulse =
+        core::math("h(t) = L^-1[1/(" + core::to_display(r.characteristic) + ")]" + h,
+                   "h(t) = \\mathcal{L}^{-1}\\left[\\frac{1}{" + core::to_latex(r.characteristic) +
+                       "}\\right]" + hl);
+    std::string input_names;
+    for (char c : letters) {
+        std::string g = std::string(1, c) + "(t)";
+        input_names += (input_names.empty() ? "" : ", ") + core::math(g, g);
+    }
+    r.result_note = "the answer is the transform " + core::math(Xs, Xs) + "; " + core::math(x, x) +
+                    " needs " + input_names + ": it is the convolution of the right side " +
+                    core::math(r.forcing) + " with the impulse response " + impulse +
                     (r.initial_terms.is_zero() ? "" : ", plus the response to the initial values");
     if (steps)
-        r.steps.add("The time function", r.transform_name + "(s) holds the transform of " + inputs +
-                                             ", so " + x + " has no closed form: " + r.result_note +
-                                             ".");
+        r.steps.add("The time function", core::math(Xs, Xs) + " holds the transform of " +
+                                             input_names + ", so " + core::math(x, x) +
+                                             " has no closed form: " + r.result_note + ".");
     return r;
 }
 
