@@ -1,5 +1,6 @@
 #include "core/abstract_function.h"
 #include "core/errors.h"
+#include "core/prose.h"
 #include "laplace/ode.h"
 #include "laplace_test_util.h"
 
@@ -104,8 +105,10 @@ TEST_CASE("laplace: an ODE with an abstract input gives the transform in terms o
     CHECK(r.cases.empty());
     ex G = core::abstract_function('G', 0, ctx.s());
     CHECK(lt::same(r.transform, (lt::s_expr("a*(s+3)", ctx) + G) / lt::s_expr("s^2+3*s+2", ctx)));
-    CHECK(r.result_note.find("y(t) needs g(t)") != std::string::npos);
-    CHECK(r.result_note.find("exp(-t) - exp(-2*t)") != std::string::npos); // h(t)
+    // the note's maths is marked (core/prose.h): read it as the text report prints it
+    std::string note = core::prose_text(r.result_note);
+    CHECK(note.find("y(t) needs g(t)") != std::string::npos);
+    CHECK(note.find("exp(-t) - exp(-2*t)") != std::string::npos); // h(t)
     // --verify puts a test function in for g and checks the solution that gives
     core::verification v = laplace::verify_ode(r, ctx);
     CHECK(v.done);
