@@ -580,9 +580,9 @@ void step_writer::numeric_factor(const pf_factor_term& term, const factor_term& 
     int m = term.factor.multiplicity, d = term.factor.degree();
     core::step& st = steps.add(
         "Irreducible factor " + math(ft.factor),
-        "No linear or quadratic factors over Q: the numerators over it are exact (the "
-        "coefficient equations); its roots are computed numerically (30 digits) and the "
-        "residues there by Laurent expansion.");
+        "No linear or quadratic factors over " + math("Q", "\\mathbb{Q}") +
+            ": the numerators over it are exact (the coefficient equations); its roots are "
+            "computed numerically (30 digits), and the residues there.");
     for (int j = 1; j <= m; ++j) {
         core::math_line l;
         l << label_numerator(next_label + (j - 1) * d, d, s);
