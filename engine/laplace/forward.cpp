@@ -625,7 +625,13 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
                 // f(t - T) u(t - T) of an abstract f with T < 0 is f advanced in time: no rule
                 // gives it in terms of F(s). The other case stands, with its condition.
                 if (!first_error) first_error = e;
-                left_out.push_back("the case " + cond + " is left out: " + e.what());
+                // (the error's text names the rules file: the note says what it means)
+                bool advance = k == 1 && core::has_abstract_function(f);
+                left_out.push_back(
+                    "the case " + core::math(cond, latex) + " is left out: no transform rule covers it" +
+                    (advance ? " (a function advanced in time has no transform in terms of " +
+                                   core::math("F(s)", "F(s)") + ")"
+                             : std::string()));
                 continue;
             }
             c.assumed.insert(c.assumed.begin(), a);
@@ -642,7 +648,7 @@ forward_result run(const ex& f, const core::context& ctx, const rule_set& rules,
         }
         if (r.cases.empty()) throw *first_error;
         if (left_out.empty()) {
-            r.notes.push_back("the answer depends on the sign of " + core::to_text(b.shift) +
+            r.notes.push_back("the answer depends on the sign of " + core::math(b.shift) +
                               ": both cases are listed");
             return r;
         }
