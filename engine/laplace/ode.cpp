@@ -8,6 +8,7 @@
 #include "core/numeric_roots.h"
 #include "core/parser.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "laplace/forward.h"
 #include "laplace/rule_match.h"
 
@@ -298,27 +299,38 @@ ex transform_of_derivative(const compiled_rule& rule, const ex& X, const std::ve
 // (it is the convolution of g with the impulse response, plus the free response).
 ode_result abstract_input(ode_result r, const core::context& ctx, bool steps) {
     r.has_result = false;
-    std::string letters = core::abstract_letters(r.forcing), inputs;
-    for (char c : letters) inputs += (inputs.empty() ? "" : ", ") + std::string(1, c) + "(t)";
+    std::string letters = core::abstract_letters(r.forcing);
     std::string x = r.unknown + "(t)";
     inverse_options opt;
     opt.steps = false;
-    std::string h;
+    std::string h, hl;
     try {
         inverse_result ir = inverse_laplace(1 / r.characteristic, ctx, opt);
-        if (ir.has_result) h = " = " + core::to_text(ir.result);
+        if (ir.has_result) {
+            h = " = " + core::to_display(ir.result);
+            hl = " = " + core::to_latex(ir.result);
+        }
     } catch (const unsupported_error&) {
         // no closed-form impulse response: the note names it only
     }
-    r.result_note = "the answer is the transform " + r.transform_name + "(s); " + x + " needs " +
-                    inputs + ": it is the convolution of the right side " +
-                    core::to_text(r.forcing) + " with the impulse response h(t) = L^-1[1/(" +
-                    core::to_text(r.characteristic) + ")]" + h +
+    std::string Xs = r.transform_name + "(s)";
+    std::string impulse =
+        core::math("h(t) = L^-1[1/(" + core::to_display(r.characteristic) + ")]" + h,
+                   "h(t) = \\mathcal{L}^{-1}\\left[\\frac{1}{" + core::to_latex(r.characteristic) +
+                       "}\\right]" + hl);
+    std::string input_names;
+    for (char c : letters) {
+        std::string g = std::string(1, c) + "(t)";
+        input_names += (input_names.empty() ? "" : ", ") + core::math(g, g);
+    }
+    r.result_note = "the answer is the transform " + core::math(Xs, Xs) + "; " + core::math(x, x) +
+                    " needs " + input_names + ": it is the convolution of the right side " +
+                    core::math(r.forcing) + " with the impulse response " + impulse +
                     (r.initial_terms.is_zero() ? "" : ", plus the response to the initial values");
     if (steps)
-        r.steps.add("The time function", r.transform_name + "(s) holds the transform of " + inputs +
-                                             ", so " + x + " has no closed form: " + r.result_note +
-                                             ".");
+        r.steps.add("The time function", core::math(Xs, Xs) + " holds the transform of " +
+                                             input_names + ", so " + core::math(x, x) +
+                                             " has no closed form: " + r.result_note + ".");
     return r;
 }
 
@@ -329,8 +341,11 @@ ode_result finish(ode_result r, const ex& G, const core::context& ctx, bool step
     ex X = (r.initial_terms + G) / r.characteristic;
     r.transform = GiNaC::normal(X);
     if (steps) {
-        core::step& st = r.steps.add("Solve for " + Xs, "Collect " + Xs + " on the left: A(s) " +
-                                                            Xs + " = P(s) + G(s).");
+        core::step& st = r.steps.add("Solve for " + core::math(Xs, Xs),
+                                     "Collect " + core::math(Xs, Xs) + " on the left: " +
+                                         core::math("A(s) " + Xs + " = P(s) + G(s)",
+                                                    "A(s)\\," + Xs + " = P(s) + G(s)") +
+                                         ".");
         core::math_line l;
         l.note("(", "\\left(") << r.characteristic;
         l.note(")*" + Xs + " = ", "\\right) " + Xs + " = ");
@@ -349,6 +364,7 @@ ode_result finish(ode_result r, const ex& G, const core::context& ctx, bool step
     inverse_options opt;
     opt.steps = steps;
     opt.name = r.transform_name;
+    opt.time_name = r.unknown;
     r.inverse = inverse_laplace(r.transform, ctx, opt);
     auto take = [&](ode_result& x, const inverse_result& inv) {
         x.result = inv.result;
@@ -469,9 +485,7 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
     lhs_s = GiNaC::expand(lhs_s);
     r.characteristic = GiNaC::collect(lhs_s.coeff(X, 1), s);
     r.initial_terms = GiNaC::collect(GiNaC::expand(-lhs_s.coeff(X, 0)), s);
-    if (steps) {
-        core::step& st = r.steps.add("The equation", "Linear with constant coefficients, order " +
-                                                         std::to_string(n) + ".");
+    {
         // as written: highest derivative first
         core::math_line l;
         bool first = true;
@@ -491,7 +505,12 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
             first = false;
         }
         l.eq() << r.forcing;
-        st.math.push_back(l);
+        r.equation_line = l;
+    }
+    if (steps) {
+        core::step& st = r.steps.add("The equation", "Linear with constant coefficients, order " +
+                                                         std::to_string(n) + ".");
+        st.math.push_back(r.equation_line);
         for (int k = 0; k < n; ++k) {
             core::math_line ic;
             ic.note(derivative_name(u, k) + "(0)", derivative_name(u, k) + "(0)").eq()
@@ -500,8 +519,13 @@ ode_result solve_ode(const std::string& equation, const std::vector<std::string>
         }
         core::step& tr =
             r.steps.add("Transform both sides",
-                        r.transform_name + "(s) = L[" + u + "(t)]; the derivative rule " +
-                            drule->record->s + " applied k times gives L[" + u + "^(k)].");
+                        core::math(r.transform_name + "(s) = L[" + u + "(t)]",
+                                   r.transform_name + "(s) = \\mathcal{L}[" + u + "(t)]") +
+                            "; the derivative rule " +
+                            core::math("L[f'] = " + drule->record->s,
+                                       "\\mathcal{L}[f'] = sF(s) - f(0)") +
+                            " applied k times gives " +
+                            core::math("L[" + u + "^(k)]", "\\mathcal{L}[" + u + "^{(k)}]") + ".");
         core::math_line rule;
         rule.note("L[f'] = " + drule->record->s, drule->record->latex);
         tr.math.push_back(rule);

@@ -4,9 +4,11 @@
 #include "core/numeric_roots.h"
 #include "core/refusals.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
+#include <cctype>
 #include <complex>
 
 namespace sdomain::render {
@@ -17,6 +19,42 @@ using laplace::inverse_result;
 using laplace::pole_term;
 
 namespace {
+
+// A condition such as "T >= 0" or "J != 0" (the JSON's plain form) typeset: names by
+// latex_name, the relations as \ge, \le, \ne, products as juxtaposition.
+std::string condition_latex(const std::string& c) {
+    std::string out;
+    for (size_t i = 0; i < c.size();) {
+        char ch = c[i];
+        if (std::isalpha(static_cast<unsigned char>(ch)) || ch == '_') {
+            size_t j = i;
+            while (j < c.size() && (std::isalnum(static_cast<unsigned char>(c[j])) || c[j] == '_')) ++j;
+            out += core::latex_name(c.substr(i, j - i));
+            i = j;
+            continue;
+        }
+        std::string two = c.substr(i, 2);
+        if (two == ">=") out += "\\ge", i += 2;
+        else if (two == "<=") out += "\\le", i += 2;
+        else if (two == "!=") out += "\\ne", i += 2;
+        else if (two == "==") out += "=", i += 2;
+        else if (ch == '*') out += "\\,", ++i;
+        else if (ch == '^' && i + 1 < c.size() && std::isdigit(static_cast<unsigned char>(c[i + 1]))) {
+            size_t j = i + 1;
+            while (j < c.size() && std::isdigit(static_cast<unsigned char>(c[j]))) ++j;
+            out += "^{" + c.substr(i + 1, j - i - 1) + "}";
+            i = j;
+        } else out += ch, ++i;
+    }
+    return out;
+}
+
+// The conditions as one words-and-maths cell: "T >= 0, J != 0".
+math_line conditions_line(const std::vector<std::string>& conditions) {
+    std::string c;
+    for (const auto& x : conditions) c += (c.empty() ? "" : ", ") + core::math(x, condition_latex(x));
+    return text_line(c);
+}
 
 json complex_value(const ex& e) {
     std::optional<GiNaC::numeric> n = core::numeric_value(e);
@@ -141,7 +179,8 @@ math_line headline(const char* lhs, const char* lhs_latex, const ex& e) {
     return m;
 }
 
-void theorem_field(std::vector<field>& f, const char* label, const laplace::theorem_value& v) {
+void theorem_field(std::vector<field>& f, const std::string& label,
+                   const laplace::theorem_value& v) {
     if (v.applies)
         f.push_back({label, expr_line(v.value)});
     else
@@ -178,25 +217,35 @@ table terms_table(const inverse_result& r, bool time_domain) {
 
 void add_inverse_blocks(report& rep, const inverse_result& r, bool time_domain,
                         const options& opt) {
+    const std::string &F = r.transform_label, &f = r.time_label;
     std::vector<math_line> lines;
-    if (time_domain) lines.push_back(headline("f(t)", "f(t)", r.result));
-    lines.push_back(headline("F(s)", "F(s)", r.expansion));
+    if (time_domain) lines.push_back(headline(f.c_str(), f.c_str(), r.result));
+    if (r.expansion_line.pieces.empty()) {
+        lines.push_back(headline(F.c_str(), F.c_str(), r.expansion));
+    } else {
+        // the polynomial part first, the fractions in the derivation's order
+        math_line m;
+        m.note(F, F).eq();
+        m.pieces.insert(m.pieces.end(), r.expansion_line.pieces.begin(),
+                        r.expansion_line.pieces.end());
+        lines.push_back(m);
+    }
     rep.display(lines);
-    std::vector<field> f;
-    f.push_back(
+    std::vector<field> fields;
+    fields.push_back(
         {"exact",
          text_line(r.exact ? "yes" : "no (numeric poles; their factors are kept exactly)")});
     if (time_domain) {
-        theorem_field(f, "initial value f(0+)", r.initial_value);
-        theorem_field(f, "final value f(oo)", r.final_value);
+        // f(0+) and f(oo) with the time function's name: c(0+) for a response
+        std::string name = f.substr(0, f.find('('));
+        theorem_field(fields, "initial value " + core::math(name + "(0+)", name + "(0^+)"),
+                      r.initial_value);
+        theorem_field(fields, "final value " + core::math(name + "(oo)", name + "(\\infty)"),
+                      r.final_value);
     }
-    if (!r.conditions.empty()) {
-        std::string c;
-        for (const auto& x : r.conditions) c += (c.empty() ? "" : ", ") + x;
-        f.push_back({"valid for", text_line(c)});
-    }
-    if (opt.verify) f.push_back(verification_field(r.check));
-    rep.fields(f);
+    if (!r.conditions.empty()) fields.push_back({"valid for", conditions_line(r.conditions)});
+    if (opt.verify) fields.push_back(verification_field(r.check));
+    rep.fields(fields);
     if (!r.terms.empty()) rep.add_table(terms_table(r, time_domain));
 }
 
@@ -342,11 +391,7 @@ std::string render_laplace(const laplace::forward_result& r, const options& opt)
         std::string names;
         for (const auto& u : x.rules_used) names += (names.empty() ? "" : ", ") + u;
         std::vector<field> f = {{"rules", text_line(names)}};
-        if (!x.conditions.empty()) {
-            std::string c;
-            for (const auto& y : x.conditions) c += (c.empty() ? "" : ", ") + y;
-            f.push_back({"valid for", text_line(c)});
-        }
+        if (!x.conditions.empty()) f.push_back({"valid for", conditions_line(x.conditions)});
         rep.fields(f);
     };
     if (r.has_result) {
@@ -421,7 +466,8 @@ std::string render_ode(const laplace::ode_result& r, const std::string& equation
     }
     report rep;
     rep.title = "Differential equation";
-    rep.paragraph(equation);
+    // the equation typeset (as the derivation writes it), the user's text as a fallback
+    rep.paragraph(r.equation_line.pieces.empty() ? equation : core::math(r.equation_line));
     std::string Xs = r.transform_name + "(s)";
     auto blocks = [&](const laplace::ode_result& x) {
         rep.display({headline((r.unknown + "(t)").c_str(), (r.unknown + "(t)").c_str(), x.result),

@@ -419,10 +419,12 @@ response_result analyze_response(const ex& G, const input_signal& input, const c
     laplace::inverse_options io;
     io.steps = opt.steps;
     io.name = "C";
+    io.time_name = "c";
     const second_order& q = r.id.second;
     bool split = !delayed && r.id.has_second && split_inverse(q, r.C_s, ctx, io, r.output);
     if (!split) r.output = laplace::inverse_laplace(r.C_s, ctx, io);
     io.name = "E";
+    io.time_name = "e";
     io.steps = false;
     if (!(split && split_inverse(q, r.E_s, ctx, io, r.error)))
         r.error = laplace::inverse_laplace(r.E_s, ctx, io);
