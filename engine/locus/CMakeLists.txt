@@ -4,6 +4,7 @@ target_sources(sdomain_engine PRIVATE
   assignment.cpp
   criterion.cpp
   locus.cpp
+  steps.cpp
   loop.cpp
   quadratic.cpp
   rules.cpp
@@ -13,6 +14,7 @@ sdomain_public_headers(
   assignment.h
   criterion.h
   locus.h
+  steps.h
   loop.h
   quadratic.h
   rules.h

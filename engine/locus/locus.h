@@ -42,6 +42,9 @@ struct view_box {
 
 struct root_locus {
     loop_form loop;
+    /// The open loop as the headline shows it (steps.h: headline_loop): the student's own
+    /// factored form, K/(s*(s + 1)*(s + 2)), not the expanded K*B/A.
+    GiNaC::ex headline;
     GiNaC::ex s; ///< the context's s
     /// The equivalent loop K*numerator/denominator, A + K*B and B*A' - B'*A in s.
     GiNaC::ex numerator, denominator, characteristic, break_polynomial;

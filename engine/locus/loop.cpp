@@ -5,6 +5,7 @@
 #include "core/expr_util.h"
 #include "core/poly.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/transfer_function.h"
 
 namespace sdomain::locus {
@@ -96,14 +97,21 @@ loop_form make_loop(const ex& g, core::context& ctx, const std::string& gain_nam
         lf.standard_form = !GiNaC::expand(D).has(K) && GiNaC::expand(N / K).is_polynomial(s) &&
                            !GiNaC::expand(N / K).has(K);
         if (!lf.standard_form)
-            lf.notes.push_back("1 + G = 0 is linear in " + gain_name + ": it reads A(s) + " +
-                               gain_name + "*B(s) = 0 with the equivalent loop " + gain_name +
-                               "*B(s)/A(s) below");
+            lf.notes.push_back(core::math("1 + G = 0", "1 + G = 0") + " is linear in " +
+                               core::math_name(gain_name) + ": it reads " +
+                               core::math("A(s) + " + gain_name + "*B(s) = 0",
+                                          "A(s) + " + core::latex_name(gain_name) + " B(s) = 0") +
+                               " with the equivalent loop " +
+                               core::math(gain_name + "*B(s)/A(s)",
+                                          core::latex_name(gain_name) + " \\frac{B(s)}{A(s)}") +
+                               " below");
     } else {
         P0 = D;
         P1 = N;
-        lf.notes.push_back("G has no " + gain_name + ": the gain " + gain_name +
-                           " multiplies the whole loop, " + gain_name + "*G(s)");
+        lf.notes.push_back(core::math("G", "G") + " has no " + core::math_name(gain_name) +
+                           ": the gain " + core::math_name(gain_name) +
+                           " multiplies the whole loop, " +
+                           core::math(gain_name + "*G(s)", core::latex_name(gain_name) + " G(s)"));
     }
 
     core::qpoly A = rational_poly(P0, s), B = rational_poly(P1, s);
@@ -118,9 +126,10 @@ loop_form make_loop(const ex& g, core::context& ctx, const std::string& gain_nam
         B = core::quo(B, g0);
         lf.fixed = g0;
         lf.notes.push_back(
-            "the factor " + core::to_text(g0.to_expr(s)) +
-            " is common to both sides of A + K*B = 0: its roots are closed-loop poles for "
-            "every gain and are left out of the locus");
+            "the factor " + core::math(g0.to_expr(s)) + " is common to both sides of " +
+            core::math("A + " + gain_name + "*B = 0",
+                       "A + " + core::latex_name(gain_name) + " B = 0") +
+            ": its roots are closed-loop poles for every gain and are left out of the locus");
     }
     if (B.degree() > A.degree())
         throw unsupported_error("the loop has more zeros than poles (" +

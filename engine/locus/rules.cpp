@@ -6,6 +6,7 @@
 #include "core/numeric_roots.h"
 #include "core/poly.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/roots.h"
 
 #include <algorithm>
@@ -275,9 +276,11 @@ break_rule break_points(const core::qpoly& A, const core::qpoly& B, int sign,
             continue;
         }
         if (divides(pt.factor, B)) {
-            r.notes.push_back("s = " + core::to_text(pt.value) +
-                              " is a multiple zero of the loop (K -> oo there): not a break point "
-                              "at a finite gain");
+            r.notes.push_back(core::math("s = " + core::to_display(pt.value),
+                                         "s = " + core::to_latex(pt.value)) +
+                              " is a multiple zero of the loop (" +
+                              core::math("K -> oo", "K \\to \\infty") +
+                              " there): not a break point at a finite gain");
             continue;
         }
         bool real_K;
@@ -349,7 +352,9 @@ jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign,
     }
     if (r.eliminant.is_zero()) {
         r.whole_axis = true;
-        r.notes.push_back("A(jw)*B(-jw) is real for every w: the locus runs along the jw axis");
+        r.notes.push_back(core::math("A(jw)*B(-jw)", "A(j\\omega) B(-j\\omega)") +
+                          " is real for every " + core::math("w", "\\omega") +
+                          ": the locus runs along the " + core::math("jw", "j\\omega") + " axis");
         return r;
     }
     std::vector<algebraic_point> us = roots_of(r.eliminant, ctx);
@@ -364,12 +369,14 @@ jw_rule jw_crossings(const core::qpoly& A, const core::qpoly& B, int sign,
         if (!positive) continue;
         if (divides(u.factor, r.RA) && divides(u.factor, r.IA)) {
             r.notes.push_back(
-                "an open-loop pole lies on the jw axis: a branch starts there at K = 0");
+                "an open-loop pole lies on the " + core::math("jw", "j\\omega") +
+                " axis: a branch starts there at " + core::math("K = 0", "K = 0"));
             continue;
         }
         if (divides(u.factor, r.RB) && divides(u.factor, r.IB)) {
             r.notes.push_back(
-                "an open-loop zero lies on the jw axis: a branch ends there (K -> oo)");
+                "an open-loop zero lies on the " + core::math("jw", "j\\omega") +
+                " axis: a branch ends there (" + core::math("K -> oo", "K \\to \\infty") + ")");
             continue;
         }
         bool use_real = !divides(u.factor, r.RB);

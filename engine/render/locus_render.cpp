@@ -1,6 +1,7 @@
 #include "render/locus_render.h"
 
 #include "core/print.h"
+#include "core/prose.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
@@ -90,18 +91,48 @@ json angles_json(const std::vector<locus::angle_rule>& list, const char* key) {
     return a;
 }
 
-std::string kind_text(point_kind k, bool pos) {
+std::string kind_text(point_kind k, bool pos, const std::string& kn) {
+    std::string kl = core::latex_name(kn);
+    auto rel = [&](const std::string& r) { return core::math(kn + " " + r + " 0", kl + " " + r + " 0"); };
     switch (k) {
     case point_kind::locus:
-        return pos ? "on the locus (K > 0)" : "root locus (K > 0), not this one";
+        return pos ? "on the locus (" + rel(">") + ")" : "root locus (" + rel(">") + "), not this one";
     case point_kind::complementary:
-        return pos ? "complementary locus (K < 0)" : "on the locus (K < 0)";
+        return pos ? "complementary locus (" + rel("<") + ")" : "on the locus (" + rel("<") + ")";
     case point_kind::pole:
-        return "multiple pole (K = 0)";
+        return "multiple pole (" + rel("=") + ")";
     case point_kind::off:
         break;
     }
-    return "complex K: on neither locus";
+    return "complex " + core::math_name(kn) + ": on neither locus";
+}
+
+// The decimal of an exact value that is not rational, for its own table column (short
+// cells that do not wrap: the exact value and its decimal side by side); empty otherwise.
+math_line decimal_line(const ex& e, std::complex<double> v, bool exact) {
+    math_line m;
+    if (GiNaC::is_a<GiNaC::numeric>(e) || !exact) return m;
+    std::string t = v.imag() == 0 ? fixed(v.real(), 6)
+                                  : fixed(v.real(), 6) + (v.imag() < 0 ? " - " : " + ") +
+                                        fixed(std::abs(v.imag()), 6) + "j";
+    m.note(t, t);
+    return m;
+}
+
+// Drop the columns whose cells are all empty (a decimal column of rational values).
+void drop_empty_columns(table& t) {
+    for (size_t c = t.header.size(); c-- > 0;) {
+        bool empty = true;
+        for (const auto& row : t.rows) empty = empty && (c >= row.size() || row[c].pieces.empty());
+        if (!empty) continue;
+        t.header.erase(t.header.begin() + static_cast<long>(c));
+        for (auto& row : t.rows)
+            if (c < row.size()) row.erase(row.begin() + static_cast<long>(c));
+    }
+}
+
+std::string approx_header() {
+    return core::math("~", "\\approx");
 }
 
 math_line value_line(const ex& e, std::complex<double> v, bool exact) {
@@ -293,9 +324,9 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
     }
 
     report rep;
-    rep.title = pos ? "Root locus" : "Complementary root locus (K < 0)";
+    rep.title = pos ? "Root locus" : "Complementary root locus (" + core::math(lf.gain_name + " < 0", core::latex_name(lf.gain_name) + " < 0") + ")";
     math_line head;
-    head.note("G(s)H(s)", "G(s)H(s)").eq().frac(K * Be, Ae);
+    head.note("G(s)H(s)", "G(s)H(s)").eq() << r.headline;
     math_line ch;
     ch.note("characteristic equation: ", "\\text{characteristic equation: }") << r.characteristic;
     ch.note(" = 0", " = 0");
@@ -303,8 +334,10 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
     std::vector<field> f;
     f.push_back({"poles", list_line(r.poles)});
     f.push_back({"zeros", list_line(r.zeros)});
-    f.push_back({"branches", text_line(std::to_string(r.n) + " (n - m = " +
-                                       std::to_string(r.n - r.m) + " to infinity)")});
+    f.push_back({"branches", text_line(std::to_string(r.n) + " (" +
+                                       core::math("n - m = " + std::to_string(r.n - r.m),
+                                                  "n - m = " + std::to_string(r.n - r.m)) +
+                                       " to infinity)")});
     math_line seg;
     if (r.segments.empty()) seg.note("none", "\\text{none}");
     for (size_t i = 0; i < r.segments.size(); ++i) {
@@ -331,42 +364,47 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         f.push_back({"asymptote angles", a});
         f.push_back({"centroid", expr_line(r.asymptotes.centroid)});
     } else {
-        f.push_back({"asymptotes", text_line("none (n = m)")});
+        f.push_back({"asymptotes", text_line("none (" + core::math("n = m", "n = m") + ")")});
     }
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
 
-    std::string kn = lf.gain_name;
+    std::string kn = lf.gain_name, kl = core::latex_name(kn);
+    std::string jw = core::math("jw", "j\\omega");
     if (!r.breaks.points.empty()) {
         table t;
-        t.caption = "Break points (dK/ds = 0)";
-        t.header = {"s", kn, "where"};
-        for (const auto& b : r.breaks.points)
-            t.rows.push_back({value_line(b.s.value, b.s.approx, b.s.exact),
-                              value_line(b.K, b.K_value, b.K_exact && b.kind != point_kind::off),
-                              text_line(kind_text(b.kind, pos))});
+        t.caption = "Break points (" + core::math("d" + kn + "/ds = 0", "\\frac{d" + kl + "}{ds} = 0") + ")";
+        t.header = {core::math("s", "s"), approx_header(), core::math_name(kn), approx_header(), "where"};
+        for (const auto& b : r.breaks.points) {
+            bool k_exact = b.K_exact && b.kind != point_kind::off;
+            t.rows.push_back({expr_line(b.s.value), decimal_line(b.s.value, b.s.approx, b.s.exact),
+                              expr_line(b.K), decimal_line(b.K, b.K_value, k_exact),
+                              text_line(kind_text(b.kind, pos, kn))});
+        }
+        drop_empty_columns(t);
         rep.add_table(t);
     }
     {
         table t;
-        t.caption = "Crossings of the jw axis";
-        t.header = {"omega", kn, "where"};
+        t.caption = "Crossings of the " + jw + " axis";
+        t.header = {core::math_name("omega"), approx_header(), core::math_name(kn), approx_header(), "where"};
         for (const auto& c : r.jw.crossings)
-            t.rows.push_back(
-                {value_line(c.omega, c.omega_value, c.exact), value_line(c.K, c.K_value, c.exact),
-                 text_line(c.on_locus ? "the locus crosses here" : "the other locus")});
+            t.rows.push_back({expr_line(c.omega), decimal_line(c.omega, c.omega_value, c.exact),
+                              expr_line(c.K), decimal_line(c.K, c.K_value, c.exact),
+                              text_line(c.on_locus ? "the locus crosses here" : "the other locus")});
+        drop_empty_columns(t);
         if (!t.rows.empty())
             rep.add_table(t);
         else
-            rep.paragraph(r.jw.whole_axis ? "The locus runs along the jw axis."
-                                          : "The locus does not cross the jw axis.");
+            rep.paragraph(r.jw.whole_axis ? "The locus runs along the " + jw + " axis."
+                                          : "The locus does not cross the " + jw + " axis.");
     }
     for (int pass = 0; pass < 2; ++pass) {
         const auto& list = pass == 0 ? r.departures : r.arrivals;
         if (list.empty()) continue;
         table t;
         t.caption = pass == 0 ? "Departure angles" : "Arrival angles";
-        t.header = {pass == 0 ? "pole" : "zero", "angle (deg)"};
+        t.header = {pass == 0 ? "pole" : "zero", "angle (" + core::math("deg", "{}^\\circ") + ")"};
         for (const auto& a : list) {
             math_line m;
             m << a.angle;
@@ -380,9 +418,10 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
     if (r.traced) {
         const auto& tr = r.trace;
         table t;
-        t.caption = "Branches (traced for " + kn + " from 0 to " +
-                    short_number(r.sign * tr.gain_end) + ", " +
-                    std::to_string(tr.gains.size() - 1) + " steps; --format csv gives the points)";
+        t.caption = "Branches (traced for " + core::math_name(kn) + " from 0 to " +
+                    core::math(short_number(r.sign * tr.gain_end), short_number(r.sign * tr.gain_end)) +
+                    ", " + std::to_string(tr.gains.size() - 1) +
+                    " steps; --format csv gives the points)";
         t.header = {"from", "to"};
         for (const auto& b : tr.branches) {
             math_line to;
@@ -405,11 +444,11 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
     if (r.at) {
         const auto& t = *r.at;
         std::vector<field> af;
-        af.push_back({"s0", expr_line(t.s0)});
+        af.push_back({core::math("s0", "s_0"), expr_line(t.s0)});
         if (t.at_pole) {
-            af.push_back({"on the locus", text_line("yes: an open-loop pole (K = 0)")});
+            af.push_back({"on the locus", text_line("yes: an open-loop pole (" + core::math(kn + " = 0", kl + " = 0") + ")")});
         } else if (t.at_zero) {
-            af.push_back({"on the locus", text_line("yes: an open-loop zero (K -> oo)")});
+            af.push_back({"on the locus", text_line("yes: an open-loop zero (" + core::math(kn + " -> oo", kl + " \\to \\infty") + ")")});
         } else {
             math_line a;
             a << t.angle;
@@ -417,14 +456,14 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
             if (!GiNaC::is_a<GiNaC::numeric>(t.angle))
                 a.note("  (" + fixed(t.angle_value, 4) + " deg)",
                        "\\ (" + fixed(t.angle_value, 4) + "^\\circ)");
-            af.push_back({"angle of G(s0)", a});
+            af.push_back({"angle of " + core::math("G(s0)", "G(s_0)"), a});
             af.push_back({"on the locus",
                           text_line(t.on_locus                  ? "yes (angle criterion)"
                                     : t.kind == point_kind::off ? "no"
                                                                 : "no (on the other locus)")});
-            af.push_back({"|" + kn + "| by the magnitude criterion",
+            af.push_back({core::math("|" + kn + "|", "|" + kl + "|") + " by the magnitude criterion",
                           value_line(t.K_magnitude, t.K_magnitude_value, t.exact)});
-            if (t.kind != point_kind::off) af.push_back({kn, value_line(t.K, t.K_value, t.exact)});
+            if (t.kind != point_kind::off) af.push_back({core::math_name(kn), value_line(t.K, t.K_value, t.exact)});
         }
         rep.paragraph("Test point:");
         rep.fields(af);
