@@ -158,6 +158,8 @@ void find_hidden_modes(blocks_result& r, const core::context& ctx) {
     if (nd.op(1).has(s) || !nd.op(0).is_polynomial(s)) return;
     ex chi = GiNaC::expand(nd.op(0));
     r.characteristic = GiNaC::expand(chi * core::cancelled_product(d.cancellations));
+    ex shown = core::factor_or_self(r.characteristic);
+    r.characteristic_shown = GiNaC::is_a<GiNaC::add>(shown) ? collected_in_s(shown, s) : shown;
     for (auto& t : r.sol.tfs) {
         ex q;
         if (t.num.is_zero() || !GiNaC::divide(chi, GiNaC::expand(t.den), q)) continue;
@@ -189,6 +191,16 @@ void find_hidden_modes(blocks_result& r, const core::context& ctx) {
         r.internally_stable = stability::count_roots(core::qpoly::from_poly(p)).stable();
 }
 
+// The output the block-diagram reduction is written for: the first output at the end of
+// the diagram (parse_diagram.h: default_outputs), else the first output.
+int reduced_output(const diagram& d) {
+    if (d.outputs.empty()) return -1;
+    std::vector<int> ends = default_outputs(d);
+    for (int o : d.outputs)
+        if (std::find(ends.begin(), ends.end(), o) != ends.end()) return o;
+    return d.outputs.front();
+}
+
 } // namespace
 
 blocks_result analyze_blocks(const std::string& text, core::context& ctx,
@@ -206,19 +218,22 @@ blocks_result analyze_blocks(const std::string& text, core::context& ctx,
     if (use_mason) {
         r.mason = mason(d);
         r.loops = r.mason->loops;
-        if (opt.steps) mason_steps(d, *r.mason, mason_terms);
+        if (opt.steps) mason_steps(d, *r.mason, r.sol, mason_terms);
     } else {
         r.loops = find_loops(d, false, &r.loops_complete);
         if (!r.loops_complete) r.notes.push_back("too many loops to list them all");
     }
     if ((opt.steps || opt.verify) && small) {
-        for (size_t k = 0; k < d.outputs.size() && k < max_reduced_outputs; ++k)
-            r.reductions.push_back(reduce_to(d, d.outputs[k], block_algebra_rules(),
-                                             opt.steps ? &reduction : nullptr));
-        if (opt.steps && d.outputs.size() > max_reduced_outputs)
-            r.notes.push_back("the block-diagram reduction is written for the first " +
-                              std::to_string(max_reduced_outputs) +
-                              " outputs (--outputs chooses them)");
+        // The reduction by block-diagram algebra is written once, for the main output, and
+        // only when Mason's formula is not the second method shown; --verify checks it for
+        // the first outputs.
+        int shown = opt.steps && !use_mason ? reduced_output(d) : -1;
+        if (shown >= 0)
+            r.reductions.push_back(reduce_to(d, shown, block_algebra_rules(), &reduction));
+        if (opt.verify)
+            for (size_t k = 0; k < d.outputs.size() && k < max_reduced_outputs; ++k)
+                if (d.outputs[k] != shown)
+                    r.reductions.push_back(reduce_to(d, d.outputs[k], block_algebra_rules()));
     }
     if (opt.steps && !small)
         r.notes.push_back("more than " + std::to_string(max_steps_signals) +

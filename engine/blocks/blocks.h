@@ -42,6 +42,8 @@ struct blocks_result {
     /// (0: not formed, e.g. a dead time or over max_characteristic_degree). Its roots are every mode of the diagram;
     /// a transfer function N/D hides the factors of characteristic / D (sol.tfs[i].hidden_modes).
     GiNaC::ex characteristic = 0;
+    /// `characteristic` as printed: factored, else collected in powers of s.
+    GiNaC::ex characteristic_shown = 0;
     std::optional<bool> internally_stable; ///< every root of `characteristic` in Re s < 0
     /// Cancelled inside the gains as written: hidden from every transfer function.
     std::vector<core::hidden_mode> hidden_in_blocks;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "blocks/loops.h"
+#include "blocks/solve.h"
 #include "core/derivation.h"
 
 #include <vector>
@@ -40,7 +41,11 @@ struct mason_result {
 /// past the loop/path limits and for Delta = 0 (a singular diagram).
 mason_result mason(const diagram& d);
 
-/// The --steps terms: loops, non-touching sets, Delta, paths, Delta_k, T.
-void mason_steps(const diagram& d, const mason_result& m, core::derivation& steps);
+/// The --steps terms as the course writes them: loops, non-touching sets,
+/// Delta = 1 - (sum of loop gains) + ..., each path P_k with its Delta_k, and
+/// T = (sum P_k Delta_k)/Delta over the Delta printed (the transfer functions of `sol`
+/// where they read differently).
+void mason_steps(const diagram& d, const mason_result& m, const solution& sol,
+                 core::derivation& steps);
 
 } // namespace sdomain::blocks

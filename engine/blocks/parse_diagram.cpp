@@ -1,5 +1,7 @@
 #include "blocks/parse_diagram.h"
 
+#include "blocks/loops.h"
+
 #include "core/errors.h"
 #include "core/parser.h"
 #include "core/print.h"
@@ -10,6 +12,22 @@
 #include <set>
 
 namespace sdomain::blocks {
+
+std::vector<int> default_outputs(const diagram& d) {
+    int count = 0;
+    std::vector<int> comp = strong_components(d, &count);
+    std::vector<bool> feeds_on(static_cast<size_t>(count), false);
+    for (const auto& b : d.branches)
+        if (comp[b.from] != comp[b.to]) feeds_on[comp[b.from]] = true;
+    // the last-defined signal of each part that feeds nothing further
+    std::vector<int> last(static_cast<size_t>(count), -1);
+    for (int i : d.order)
+        if (!d.signals[i].input && !feeds_on[comp[i]]) last[comp[i]] = i;
+    std::vector<int> out;
+    for (int i : d.order)
+        if (last[comp[i]] == i) out.push_back(i);
+    return out;
+}
 
 using GiNaC::ex;
 
@@ -350,7 +368,7 @@ private:
                 d_.outputs.push_back(i);
             }
         } else {
-            for (int i : d_.order) {
+            for (int i : default_outputs(d_)) {
                 d_.signals[i].output = true;
                 d_.outputs.push_back(i);
             }

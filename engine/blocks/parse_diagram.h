@@ -24,6 +24,12 @@ struct diagram_options {
 /// unsupported_error for limits.
 diagram parse_diagram(const std::string& text, core::context& ctx, const diagram_options& opt = {});
 
+/// The outputs without --outputs: the signals at the end of the diagram, in equation order.
+/// A signal that no equation uses (a sink) is one; a loop that feeds nothing further gives
+/// the signal it is closed from, its last-defined one (Y in E = R - H*Y; U = C*E; F = D + U;
+/// Y = G*F, where Y is used only by the feedback H). The internal signals E, U, F are not.
+std::vector<int> default_outputs(const diagram& d);
+
 /// Limits (exit 3 beyond them).
 constexpr int max_signals = 200;
 constexpr int max_branches = 2000;

@@ -4,6 +4,7 @@
 #include "core/refusals.h"
 #include "core/errors.h"
 #include "core/print.h"
+#include "core/prose.h"
 
 #include <algorithm>
 #include <functional>
@@ -46,16 +47,17 @@ public:
         if (steps_) {
             std::string others;
             for (int i = 0; i < n_; ++i)
-                if (!terminal_[i]) others += (others.empty() ? "" : ", ") + d_.signals[i].name;
+                if (!terminal_[i]) others += (others.empty() ? "" : ", ") + sig(i);
             std::string ins;
-            for (int u : d_.inputs) ins += (ins.empty() ? "" : ", ") + d_.signals[u].name;
-            steps_->add("Reduce the diagram to " + d_.signals[output_].name,
-                        "Keep the input" + std::string(d_.inputs.size() > 1 ? "s " : " ") + ins +
-                            " and the output " + d_.signals[output_].name +
+            for (int u : d_.inputs) ins += (ins.empty() ? "" : ", ") + sig(u);
+            steps_->add("Reduce the diagram to " + sig(output_),
+                        "The same result by the rules of block-diagram algebra (Table 4-3): keep "
+                        "the input" +
+                            std::string(d_.inputs.size() > 1 ? "s " : " ") + ins +
+                            " and the output " + sig(output_) +
                             (others.empty() ? "" : "; eliminate " + others) +
-                            " by the rules of block-diagram algebra (move branch points and "
-                            "summing points, "
-                            "combine blocks, eliminate feedback loops).");
+                            " (move branch points and summing points, combine blocks, eliminate "
+                            "feedback loops).");
         }
         const int limit = 100000;
         while (r.applications < limit) {
@@ -86,9 +88,9 @@ public:
         }
         if (steps_) {
             core::step& st =
-                steps_->add(d_.signals[output_].name + " reduced",
+                steps_->add(sig(output_) + " reduced",
                             r.complete ? "Only blocks from the inputs to the output are left."
-                                       : "No rule of rules/block_algebra.txt applies any more; the "
+                                       : "No rule of block-diagram algebra applies any more; the "
                                          "diagram is not fully reduced.");
             st.math.push_back(equation_line(d_, output_, r.gains));
         }
@@ -114,6 +116,9 @@ private:
         for (const auto& e : edges_) c += e.alive && e.from == x;
         return c;
     }
+    // A signal's name in prose (typeset in LaTeX and Markdown).
+    std::string sig(int i) const { return core::math(d_.signals[i].name, signal_latex(d_, i)); }
+
     bool has_loop(int x) const {
         for (const auto& e : edges_)
             if (e.alive && e.from == x && e.to == x) return true;
@@ -263,14 +268,19 @@ private:
             alive_node_[x] = false;
         }
         if (!steps_) return true;
-        std::map<std::string, std::string> values;
-        for (const auto& [k, v] : m.node) values[k] = d_.signals[v].name;
-        for (const auto& [k, v] : m.gain) values[k] = core::to_text(v);
+        auto signal_value = [&](int v) { return filled{d_.signals[v].name, signal_latex(d_, v)}; };
+        auto gain_value = [](const ex& g) {
+            ex t = tidy_sign(g);
+            return filled{core::to_display(t), core::to_latex(t)};
+        };
+        std::map<std::string, filled> values;
+        for (const auto& [k, v] : m.node) values[k] = signal_value(v);
+        for (const auto& [k, v] : m.gain) values[k] = gain_value(v);
         if (!combos.empty()) {
             for (const auto& [k, v] : combos.front().node)
-                if (!values.count(k)) values[k] = d_.signals[v].name;
+                if (!values.count(k)) values[k] = signal_value(v);
             for (const auto& [k, v] : combos.front().gain)
-                if (!values.count(k)) values[k] = core::to_text(v);
+                if (!values.count(k)) values[k] = gain_value(v);
         }
         std::map<std::string, ex> gains = m.gain;
         if (!combos.empty())
@@ -279,13 +289,13 @@ private:
             GiNaC::exmap sub;
             for (const auto& [name, sym] : rules_.placeholders)
                 if (gains.count(name)) sub[sym] = gains.at(name);
-            return core::to_text(GiNaC::normal(rule_expression(rules_, expr).subs(sub)));
+            return gain_value(GiNaC::normal(rule_expression(rules_, expr).subs(sub)));
         };
         std::string title = fill_text(r.title, values, evaluate);
         core::step& st = steps_->add(
             title,
             fill_text(r.text, values, evaluate) +
-                (r.course.empty() ? "" : " [" + fill_text(r.course, values, evaluate) + "]"));
+                (r.course.empty() ? "" : " (" + fill_text(r.course, values, evaluate) + ")"));
         st.math = before;
         for (int t : targets) st.math.push_back(equation_of(t));
         return true;

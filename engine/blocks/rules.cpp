@@ -4,8 +4,11 @@
 #include "core/errors.h"
 #include "core/context.h"
 #include "core/parser.h"
+#include "core/prose.h"
 
+#include <algorithm>
 #include <cctype>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -230,6 +233,9 @@ private:
             if (c.kind == condition::distinct) need(c.b);
         }
         for (const std::string* t : {&cur_.text, &cur_.title, &cur_.course})
+            if (std::count(t->begin(), t->end(), '$') % 3 != 0)
+                bad("rule " + cur_.id + ": notation is written $PLAIN$LATEX$ (three $ each)");
+        for (const std::string* t : {&cur_.text, &cur_.title, &cur_.course})
             for (size_t a = t->find("{="); a != std::string::npos; a = t->find("{=", a + 1)) {
                 size_t b = t->find('}', a);
                 if (b == std::string::npos) bad("rule " + cur_.id + ": '{=' without '}'");
@@ -276,27 +282,53 @@ GiNaC::ex rule_expression(const rule_set& rules, const std::string& text) {
     return core::parse(text, scratch, po).value;
 }
 
-std::string fill_text(const std::string& text, const std::map<std::string, std::string>& values,
-                      const std::function<std::string(const std::string&)>& evaluate) {
+namespace {
+
+// The placeholders {X} and {=EXPR} of `text` replaced by one spelling of their values;
+// `mark` wraps each value (as marked mathematics outside $...$, bare inside).
+std::string substitute(const std::string& text, const std::map<std::string, filled>& values,
+                       const std::function<filled(const std::string&)>& evaluate, bool latex,
+                       bool mark) {
     std::string out;
     for (size_t i = 0; i < text.size(); ++i) {
         if (text[i] == '{') {
             size_t close = text.find('}', i);
-            if (close != std::string::npos && evaluate && text[i + 1] == '=') {
-                out += evaluate(text.substr(i + 2, close - i - 2));
+            std::optional<filled> v;
+            if (close != std::string::npos && evaluate && i + 1 < text.size() && text[i + 1] == '=')
+                v = evaluate(text.substr(i + 2, close - i - 2));
+            else if (close != std::string::npos) {
+                auto it = values.find(text.substr(i + 1, close - i - 1));
+                if (it != values.end()) v = it->second;
+            }
+            if (v) {
+                out += mark ? core::math(v->plain, v->latex) : (latex ? v->latex : v->plain);
                 i = close;
                 continue;
             }
-            if (close != std::string::npos) {
-                auto it = values.find(text.substr(i + 1, close - i - 1));
-                if (it != values.end()) {
-                    out += it->second;
-                    i = close;
-                    continue;
-                }
-            }
         }
         out += text[i];
+    }
+    return out;
+}
+
+} // namespace
+
+std::string fill_text(const std::string& text, const std::map<std::string, filled>& values,
+                      const std::function<filled(const std::string&)>& evaluate) {
+    std::string out;
+    size_t i = 0;
+    while (i < text.size()) {
+        size_t a = text.find('$', i);
+        size_t b = a == std::string::npos ? a : text.find('$', a + 1);
+        size_t c = b == std::string::npos ? b : text.find('$', b + 1);
+        if (c == std::string::npos) {
+            out += substitute(text.substr(i), values, evaluate, false, true);
+            break;
+        }
+        out += substitute(text.substr(i, a - i), values, evaluate, false, true);
+        out += core::math(substitute(text.substr(a + 1, b - a - 1), values, evaluate, false, false),
+                          substitute(text.substr(b + 1, c - b - 1), values, evaluate, true, false));
+        i = c + 1;
     }
     return out;
 }

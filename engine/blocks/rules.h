@@ -51,10 +51,17 @@ const rule_set& block_algebra_rules();
 /// Its text (for tests and `--steps` references).
 const std::string& block_algebra_text();
 
-/// "{X} feeds {G}" with the bound names filled in; "{=G1*G2}" is handed to `evaluate`
-/// (an expression in the matched gains, printed).
-std::string fill_text(const std::string& text, const std::map<std::string, std::string>& values,
-                      const std::function<std::string(const std::string&)>& evaluate = {});
+/// A value filled into a rule's text, in both spellings (plain text, LaTeX).
+struct filled {
+    std::string plain, latex;
+};
+
+/// "{X} feeds {G}" with the bound names filled in as marked mathematics (core/prose.h);
+/// "{=G1*G2}" is handed to `evaluate` (an expression in the matched gains). Notation is
+/// written $PLAIN$LATEX$ ("$G_f/(1 - G_f*H_f)$\frac{G_f}{1 - G_f H_f}$"), placeholders
+/// allowed inside: each spelling gets the value's own.
+std::string fill_text(const std::string& text, const std::map<std::string, filled>& values,
+                      const std::function<filled(const std::string&)>& evaluate = {});
 /// An expression of a rule (a give gain or a {=...} in a text) in the placeholder symbols.
 GiNaC::ex rule_expression(const rule_set& rules, const std::string& text);
 

@@ -23,6 +23,67 @@ bool prints_negative(const ex& c) {
     return false;
 }
 
+namespace {
+
+bool has_negative_constant(const ex& sum) {
+    for (const auto& t : sum)
+        if (is_a<GiNaC::numeric>(t)) return GiNaC::ex_to<GiNaC::numeric>(t).is_negative();
+    return false;
+}
+
+bool all_negative(const ex& sum) {
+    for (const auto& t : sum)
+        if (!prints_negative(t)) return false;
+    return true;
+}
+
+} // namespace
+
+ex tidy_sign(const ex& c) {
+    if (!is_a<GiNaC::mul>(c) && !is_a<GiNaC::power>(c)) return c;
+    std::vector<ex> factors;
+    if (is_a<GiNaC::mul>(c))
+        for (const auto& f : c) factors.push_back(f);
+    else
+        factors.push_back(c);
+    bool flip = false, changed = false;
+    for (auto& f : factors) {
+        if (is_a<GiNaC::add>(f) && all_negative(f)) { // (-1 - H2) -> -(1 + H2)
+            f = GiNaC::expand(-f);
+            flip = !flip;
+            changed = true;
+        } else if (is_a<GiNaC::power>(f) && is_a<GiNaC::add>(f.op(0)) &&
+                   is_a<GiNaC::numeric>(f.op(1)) &&
+                   GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_integer() &&
+                   GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative() &&
+                   has_negative_constant(f.op(0))) { // 1/(-1 + G*H) -> -1/(1 - G*H)
+            GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(f.op(1));
+            f = GiNaC::pow(GiNaC::expand(-f.op(0)), k);
+            if (k.is_odd()) flip = !flip;
+            changed = true;
+        }
+    }
+    if (!changed) return c;
+    ex out = flip ? ex(-1) : ex(1);
+    for (const auto& f : factors) out *= f;
+    return out;
+}
+
+core::math_line& show_fraction(core::math_line& m, const ex& num, const ex& den) {
+    if (prints_negative(num) && !den.is_equal(1)) return m.note("-", "-").frac(-num, den);
+    return m.frac(num, den);
+}
+
+std::string fraction_text_signed(const ex& num, const ex& den) {
+    if (prints_negative(num) && !den.is_equal(1)) return "-" + core::fraction_text(-num, den);
+    return core::fraction_text(num, den);
+}
+
+std::string fraction_latex_signed(const ex& num, const ex& den) {
+    if (prints_negative(num) && !den.is_equal(1)) return "-" + core::fraction_latex(-num, den);
+    return core::fraction_latex(num, den);
+}
+
 std::vector<shown_term> shown(const linear_form& f) {
     std::vector<shown_term> v;
     for (const auto& t : f) v.push_back({t.coeff, t.signal, nullptr});
@@ -52,6 +113,7 @@ texts term_texts(const shown_term& t, const diagram& d, bool first) {
         sig = group->front().signal;
         group = nullptr;
     }
+    c = tidy_sign(c);
     bool neg = prints_negative(c);
     if (neg) c = -c;
     texts out;

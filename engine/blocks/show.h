@@ -35,4 +35,15 @@ std::string signal_latex(const diagram& d, int i);
 /// A coefficient that prints with a leading minus (-H, -G/(1 + G*H), -2).
 bool prints_negative(const GiNaC::ex& c);
 
+/// The same product with the signs the course writes: a denominator's constant term
+/// positive (-G1*G2/(1 - G2*H1), never G1*G2/(-1 + G2*H1)) and a sum of negative terms as
+/// a minus (-G3*(1 + H2), never G3*(-1 - H2)). Only the form changes, never the value.
+GiNaC::ex tidy_sign(const GiNaC::ex& c);
+
+/// num/den with a leading minus taken out of the numerator: -G*H/(1 + C*G*H), never
+/// (-G*H)/(1 + C*G*H).
+core::math_line& show_fraction(core::math_line& m, const GiNaC::ex& num, const GiNaC::ex& den);
+std::string fraction_text_signed(const GiNaC::ex& num, const GiNaC::ex& den);
+std::string fraction_latex_signed(const GiNaC::ex& num, const GiNaC::ex& den);
+
 } // namespace sdomain::blocks

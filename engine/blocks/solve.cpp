@@ -5,7 +5,9 @@
 #include "core/refusals.h"
 #include "core/context.h"
 #include "core/errors.h"
+#include "core/poly.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "core/transfer_function.h"
 
 #include <algorithm>
@@ -68,6 +70,18 @@ std::string names(const diagram& d, const std::vector<int>& v) {
     std::string s;
     for (size_t k = 0; k < v.size(); ++k)
         s += (k ? (k + 1 == v.size() ? " and " : ", ") : "") + d.signals[v[k]].name;
+    return s;
+}
+
+// A signal's name in prose: typeset (E_1 for E1) in LaTeX and Markdown.
+std::string sig(const diagram& d, int i) {
+    return core::math(d.signals[i].name, signal_latex(d, i));
+}
+
+std::string prose_names(const diagram& d, const std::vector<int>& v) {
+    std::string s;
+    for (size_t k = 0; k < v.size(); ++k)
+        s += (k ? (k + 1 == v.size() ? " and " : ", ") : "") + sig(d, v[k]);
     return s;
 }
 
@@ -551,7 +565,7 @@ private:
         core::step& st = steps_->add(
             "Signal equations",
             "One equation per signal: each is a sum of blocks times signals. The inputs are " +
-                names(d_, ins) + "; every other signal is unknown.");
+                prose_names(d_, ins) + "; every other signal is unknown.");
         for (int i : d_.order) st.math.push_back(equation_line(d_, i, eq_[i]));
     }
 
@@ -565,10 +579,11 @@ private:
         for (size_t r = 0; r < k; ++r) row[r] = reduced(eq_[cut[r]]);
         if (display_) {
             std::string text =
-                k == 1 ? "Every loop of the diagram passes through " + d_.signals[cut[0]].name +
+                k == 1 ? "Every loop of the diagram passes through " + sig(d_, cut[0]) +
                              ". Substitute the other signals' equations into the equation of " +
-                             d_.signals[cut[0]].name + " until only it and the inputs remain."
-                       : "Every loop of the diagram passes through one of " + names(d_, cut) +
+                             sig(d_, cut[0]) + " until only it and the inputs remain."
+                       : "Every loop of the diagram passes through one of " +
+                             prose_names(d_, cut) +
                              ". Substitute the other signals' equations into theirs until only "
                              "these and the "
                              "inputs remain.";
@@ -588,9 +603,9 @@ private:
         std::vector<bool> solved(k, false);
         core::step* st =
             display_
-                ? &steps_->add(k == 1 ? "Solve for " + d_.signals[cut[0]].name
-                                      : "Solve for " + names(d_, cut),
-                               k == 1 ? "Collect the terms in " + d_.signals[cut[0]].name +
+                ? &steps_->add(k == 1 ? "Solve for " + sig(d_, cut[0])
+                                      : "Solve for " + prose_names(d_, cut),
+                               k == 1 ? "Collect the terms in " + sig(d_, cut[0]) +
                                             " on the left and divide by their coefficient."
                                       : "Solve one signal at a time and substitute it into the "
                                         "other equations (Gauss-Jordan elimination).")
@@ -670,9 +685,8 @@ private:
             sol[i] = normalized(f);
         }
         if (st)
-            st->text += " The remaining equations have no signal to solve for on its own (each 1 - "
-                        "loop gain is "
-                        "0); they are solved together.";
+            st->text += " The remaining equations have no signal to solve for on its own (each "
+                        "1 minus its loop gain is 0); they are solved together.";
         for (size_t i = 0; i < m; ++i) {
             row[open[i]] = sol[i];
             solved[open[i]] = true;
@@ -711,11 +725,12 @@ private:
         for (int o : d_.outputs) {
             if (is_cut_[o]) continue;
             core::step& st = steps_->add(
-                "Substitute back: " + d_.signals[o].name,
+                "Substitute back: " + sig(d_, o),
                 sol.cut.empty()
                     ? "Substitute the equations of the signals it depends on."
-                    : "Substitute the equations down to " + names(d_, sol.cut) +
-                          " and the inputs, then the solution for " + names(d_, sol.cut) + ".");
+                    : "Substitute the equations down to " + prose_names(d_, sol.cut) +
+                          " and the inputs, then the solution for " + prose_names(d_, sol.cut) +
+                          ".");
             if (show_) {
                 auto lines = chain_lines(o);
                 st.math.insert(st.math.end(), lines.begin(), lines.end());
@@ -753,8 +768,8 @@ private:
                 math_line m;
                 m.note(d_.signals[o].name + "/" + d_.signals[t.input].name,
                        "\\frac{" + signal_latex(d_, o) + "}{" + signal_latex(d_, t.input) + "}")
-                    .eq()
-                    .frac(t.num, t.den);
+                    .eq();
+                show_fraction(m, t.num, t.den);
                 if (!t.delay_factor.is_equal(1)) m.note("*", " ") << t.delay_factor;
                 if (several) {
                     std::string zero, zl;
@@ -821,8 +836,16 @@ transfer make_transfer(const ex& coeff, const core::context& ctx, bool simplifie
     t.num = GiNaC::expand(nd.op(0));
     t.den = GiNaC::expand(nd.op(1));
     settle_sign(t.num, t.den, ctx);
+    t.num = collected_in_s(t.num, s);
+    t.den = collected_in_s(t.den, s);
     t.tf = t.num / t.den;
     return t;
+}
+
+ex collected_in_s(const ex& p, const ex& s) {
+    ex e = GiNaC::expand(p);
+    if (!e.has(s) || !e.is_polynomial(s)) return e;
+    return core::poly::from_expr(e, s).to_expr(s);
 }
 
 void throw_singular(const diagram& d, const std::vector<int>& signals) {

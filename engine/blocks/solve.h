@@ -53,6 +53,10 @@ solution solve(const diagram& d, const core::context& ctx, core::derivation* ste
 /// `simplified`: coeff is already GiNaC::normal()ed.
 transfer make_transfer(const GiNaC::ex& coeff, const core::context& ctx, bool simplified = false);
 
+/// A polynomial collected in powers of s, as tf prints it: J*s^2 + s*(F + K*Kh) + K, never
+/// J*s^2 + F*s + K*Kh*s + K (expanded when it is not a polynomial in s).
+GiNaC::ex collected_in_s(const GiNaC::ex& p, const GiNaC::ex& s);
+
 /// Throws the unsupported_error for a singular system, naming the loops through
 /// `signals` (their strongly connected parts).
 [[noreturn]] void throw_singular(const diagram& d, const std::vector<int>& signals);

@@ -64,7 +64,9 @@ const bool registered = register_command({
     "example: sdomain blocks \"E = R - H*Y; U = C*E; F = D + U; Y = G*F\" --inputs R,D --steps",
     {
         {"inputs", "R,D", "the input signals (default: the signals used but never defined)"},
-        {"outputs", "Y", "the output signals (default: every defined signal)"},
+        {"outputs", "Y",
+         "the output signals (default: the signals at the end of the diagram: those no "
+         "equation uses, and the signal a loop that feeds nothing further is closed from)"},
         {"mason", "",
          "Mason's gain formula: loops, non-touching loops, Delta, forward paths, Delta_k"},
         {"file", "PATH", "read the equations (or the graph) from a file"},

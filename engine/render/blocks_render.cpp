@@ -3,6 +3,7 @@
 #include "blocks/show.h"
 #include "core/expr_util.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
@@ -14,13 +15,13 @@ using namespace sdomain::blocks; // NOLINT: one writer, many blocks:: names
 namespace {
 
 std::string tf_text(const transfer& t) {
-    std::string s = core::fraction_text(t.num, t.den);
+    std::string s = fraction_text_signed(t.num, t.den);
     if (!t.delay_factor.is_equal(1)) s = "(" + s + ")*" + core::to_text(t.delay_factor);
     return s;
 }
 
 std::string tf_latex(const transfer& t) {
-    std::string s = core::fraction_latex(t.num, t.den);
+    std::string s = fraction_latex_signed(t.num, t.den);
     if (!t.delay_factor.is_equal(1)) s += " " + core::to_latex(t.delay_factor);
     return s;
 }
@@ -198,7 +199,7 @@ std::string render_blocks(const blocks_result& r, const options& opt) {
     std::vector<math_line> head;
     for (const auto& t : r.sol.tfs) {
         math_line m = ratio(d, t.output, t.input);
-        m.eq().frac(t.num, t.den);
+        show_fraction(m.eq(), t.num, t.den);
         if (!t.delay_factor.is_equal(1)) m.note("*", " ") << t.delay_factor;
         head.push_back(m);
     }
@@ -215,16 +216,17 @@ std::string render_blocks(const blocks_result& r, const options& opt) {
     f.push_back({"inputs", list(d.inputs)});
     f.push_back({"outputs", list(d.outputs)});
     if (!r.sol.cut.empty()) f.push_back({"loops broken at", list(r.sol.cut)});
-    if (r.mason) f.push_back({"Delta", expr_line(r.mason->delta)});
+    if (r.mason) f.push_back({core::math("Delta", "\\Delta"), expr_line(r.mason->delta)});
     if (!r.characteristic.is_zero()) {
         math_line c;
-        c << core::factor_or_self(r.characteristic);
+        c << r.characteristic_shown;
         f.push_back({"characteristic", c});
         if (r.internally_stable)
             f.push_back({"internally stable",
                          text_line(*r.internally_stable
                                        ? "yes"
-                                       : "no (a root of the characteristic polynomial in Re s >= 0)")});
+                                       : "no (a root of the characteristic polynomial in " +
+                                             core::math("Re s >= 0", "\\operatorname{Re} s \\ge 0") + ")")});
     }
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
@@ -246,7 +248,7 @@ std::string render_blocks(const blocks_result& r, const options& opt) {
     if (r.mason) {
         table t;
         t.caption = "Forward paths (Mason)";
-        t.header = {"from", "to", "path", "P_k", "Delta_k"};
+        t.header = {"from", "to", "path", core::math("P_k", "P_k"), core::math("Delta_k", "\\Delta_k")};
         for (const auto& p : r.mason->pairs)
             for (const auto& mp : p.paths)
                 t.rows.push_back({text_line(name(d, p.input), signal_latex(d, p.input)),

@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "core/parser.h"
 #include "core/print.h"
+#include "core/prose.h"
 
 #include <doctest/doctest.h>
 
@@ -68,7 +69,7 @@ std::vector<std::string> signal_names(const blocks_result& r, const std::vector<
 std::string all_math(const core::derivation& d) {
     std::string s;
     for (const auto& st : d.steps) {
-        s += st.title + "\n" + st.text + "\n";
+        s += core::prose_text(st.title) + "\n" + core::prose_text(st.text) + "\n";
         for (const auto& m : st.math) {
             for (const auto& p : m.pieces) s += p.is_expr ? core::to_text(p.expr) : p.plain;
             s += "\n";
@@ -95,7 +96,7 @@ std::pair<std::string, int> error_of(const std::string& text, const std::string&
 
 TEST_CASE("blocks: the course's disturbance diagram, Y = CG/(1+HGC) R + G/(1+HGC) D") {
     core::context ctx;
-    auto r = run(ctx, "E = R - H*Y; U = C*E; F = D + U; Y = G*F", "R,D", "", false, true);
+    auto r = run(ctx, "E = R - H*Y; U = C*E; F = D + U; Y = G*F", "R,D", "E,U,F,Y", false, true);
     CHECK(same(tf_of(r, "Y", "R"), P(ctx, "C*G/(1+H*G*C)")));
     CHECK(same(tf_of(r, "Y", "D"), P(ctx, "G/(1+H*G*C)")));
     CHECK(same(tf_of(r, "E", "R"), P(ctx, "1/(1+H*G*C)")));
@@ -112,7 +113,7 @@ TEST_CASE("blocks: the course's disturbance diagram, Y = CG/(1+HGC) R + G/(1+HGC
     CHECK(m.find("Y = G*D + C*G*E") != std::string::npos);
     CHECK(r.check.done);
     CHECK(r.check.passed);
-    // The reduction by the rules gives the same, for every output.
+    // The reduction by the rules gives the same, for every output (--verify).
     REQUIRE(r.reductions.size() == 4);
     for (const auto& red : r.reductions) {
         CHECK(red.complete);
@@ -141,7 +142,7 @@ TEST_CASE("blocks: inputs default to the signals used but never defined") {
 
 TEST_CASE("blocks: the RLC circuit, a signal called I") {
     core::context ctx;
-    auto r = run(ctx, "I = Ei/(L*s + R + 1/(C*s)); Eo = I/(C*s)", "Ei");
+    auto r = run(ctx, "I = Ei/(L*s + R + 1/(C*s)); Eo = I/(C*s)", "Ei", "I,Eo");
     CHECK(same(tf_of(r, "Eo", "Ei"), P(ctx, "1/(L*C*s^2 + R*C*s + 1)")));
     CHECK(same(tf_of(r, "I", "Ei"), P(ctx, "C*s/(L*C*s^2 + R*C*s + 1)")));
     CHECK(r.d.find("I") >= 0);
@@ -169,7 +170,7 @@ TEST_CASE("blocks: series, parallel and feedback inside blocks, positive and neg
     auto r = run(
         ctx,
         "Y = feedback(G, H)*R; Z = feedback(G, H, +1)*R; W = series(G1, G2)*R + parallel(G1, G2)*Z",
-        "R");
+        "R", "Y,Z,W");
     CHECK(same(tf_of(r, "Y", "R"), P(ctx, "G/(1+G*H)")));
     CHECK(same(tf_of(r, "Z", "R"), P(ctx, "G/(1-G*H)")));
     CHECK(same(tf_of(r, "W", "R"), P(ctx, "G1*G2 + (G1+G2)*G/(1-G*H)")));
@@ -263,7 +264,7 @@ TEST_CASE("blocks: zero diagonal pivots are solved by general elimination") {
     // x1 = x1 + x2 + r and x2 = x2 + x1 + u: each 1 - loop gain is 0, the system is not
     // singular: x2 = -r, x1 = -u.
     core::context ctx;
-    auto r = run(ctx, "X1 = X1 + X2 + R; X2 = X2 + X1 + U", "R,U", "", true);
+    auto r = run(ctx, "X1 = X1 + X2 + R; X2 = X2 + X1 + U", "R,U", "X1,X2", true);
     CHECK(same(tf_of(r, "X1", "U"), -1));
     CHECK(same(tf_of(r, "X1", "R"), 0));
     CHECK(same(tf_of(r, "X2", "R"), -1));

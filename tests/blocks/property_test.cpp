@@ -74,6 +74,11 @@ blocks_result analyze(core::context& ctx, const std::string& text, const std::st
     o.io.have_inputs = true;
     o.io.inputs = inputs;
     o.mason = with_mason;
+    // every signal an output, so that each one is checked
+    core::context scratch;
+    diagram d = parse_diagram(text, scratch, o.io);
+    for (int i : d.order) o.io.outputs += (o.io.outputs.empty() ? "" : ",") + d.signals[i].name;
+    o.io.have_outputs = true;
     return analyze_blocks(text, ctx, o);
 }
 

@@ -33,7 +33,8 @@ check(all(p["delta_k"] == "1" for p in j["forward_paths"]), "delta_k = 1")
 # --- stdin, --file, another directory -------------------------------------------------
 graph = "R -> E : 1\nY -> E : -H\nE -> Y : G\n"
 code, out, err = run("blocks", "-", "--format", "json", stdin=graph)
-check(code == 0 and json.loads(out)["transfer_functions"][1]["tf"] == "G/(1 + G*H)", f"stdin graph: {code} {err}")
+check(code == 0 and [(t["output"], t["tf"]) for t in json.loads(out)["transfer_functions"]] == [("Y", "G/(1 + G*H)")],
+      f"stdin graph: {code} {err} {out[:300]}")
 with tempfile.TemporaryDirectory() as d:
     path = os.path.join(d, "loop.txt")
     with open(path, "w") as f:
