@@ -160,6 +160,18 @@ math_line& gains_formula(math_line& line, const mason_result& m, const std::vect
     return line;
 }
 
+// " = 1 - (loop gains put in) = value", the middle left out when it reads as the value.
+void with_gains(math_line& line, const mason_result& m, const std::vector<bool>& keep,
+                const ex& value) {
+    math_line g;
+    gains_formula(g, m, keep);
+    if (to_plain_text(g) != core::to_display(value)) {
+        line.eq();
+        line.pieces.insert(line.pieces.end(), g.pieces.begin(), g.pieces.end());
+    }
+    line.eq() << value;
+}
+
 void graph_step(const diagram& d, core::derivation& steps) {
     core::step& st = steps.add(
         "Signal-flow graph",
@@ -217,10 +229,7 @@ void determinant_step(const mason_result& m, core::derivation& steps) {
     auto f = determinant_formula(m, all);
     math_line line;
     line.note("Delta", "\\Delta").eq().note(f.first, f.second);
-    if (!m.loops.empty()) {
-        gains_formula(line.eq(), m, all);
-        line.eq() << tidy_sign(m.delta);
-    }
+    if (!m.loops.empty()) with_gains(line, m, all, tidy_sign(m.delta));
     st.math.push_back(line);
 }
 
@@ -254,11 +263,10 @@ void pair_step(const diagram& d, const mason_result& m, const mason_pair& pr,
         auto f = determinant_formula(m, keep);
         math_line c;
         c.note("Delta" + ks, "\\Delta_{" + ks + "}").eq();
-        if (f.first != "1") {
-            c.note(f.first, f.second).eq();
-            gains_formula(c, m, keep).eq();
-        }
-        c << tidy_sign(mp.cofactor);
+        if (f.first != "1")
+            with_gains(c.note(f.first, f.second), m, keep, tidy_sign(mp.cofactor));
+        else
+            c << tidy_sign(mp.cofactor);
         st.math.push_back(c);
         sum_p += (k ? " + " : "") + std::string("P") + ks + "*Delta" + ks;
         sum_l += (k ? " + " : "") + std::string("P_{") + ks + "} \\Delta_{" + ks + "}";
