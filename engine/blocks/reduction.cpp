@@ -271,6 +271,8 @@ private:
         auto signal_value = [&](int v) { return filled{d_.signals[v].name, signal_latex(d_, v)}; };
         auto gain_value = [](const ex& g) {
             ex t = tidy_sign(g);
+            if (negative_inside(t))
+                return filled{"-" + core::to_display(-t), "-" + core::to_latex(-t)};
             return filled{core::to_display(t), core::to_latex(t)};
         };
         std::map<std::string, filled> values;

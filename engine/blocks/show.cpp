@@ -37,7 +37,23 @@ bool all_negative(const ex& sum) {
     return true;
 }
 
+// How many sums in a printed product open with a minus: "(-1 - H2)".
+size_t negative_sums(const std::string& t) {
+    size_t n = 0;
+    for (size_t at = t.find("(-"); at != std::string::npos; at = t.find("(-", at + 1)) ++n;
+    return n;
+}
+
 } // namespace
+
+// The printer moves a product's minus into a sum (G1*G2*(-1 - H2)/(1 - G1*G2*H1), GiNaC
+// keeping the denominator's sign); when the negation prints without that, it reads better.
+bool negative_inside(const ex& c) {
+    if (!is_a<GiNaC::mul>(c)) return false;
+    std::string a = core::to_text(c), b = core::to_text(-c);
+    return !b.empty() && b[0] != '-' && negative_sums(b) < negative_sums(a);
+}
+
 
 ex tidy_sign(const ex& c) {
     if (!is_a<GiNaC::mul>(c) && !is_a<GiNaC::power>(c)) return c;
@@ -114,7 +130,7 @@ texts term_texts(const shown_term& t, const diagram& d, bool first) {
         group = nullptr;
     }
     c = tidy_sign(c);
-    bool neg = prints_negative(c);
+    bool neg = prints_negative(c) || negative_inside(c);
     if (neg) c = -c;
     texts out;
     out.plain = first ? (neg ? "-" : "") : (neg ? " - " : " + ");

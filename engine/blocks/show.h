@@ -40,6 +40,10 @@ bool prints_negative(const GiNaC::ex& c);
 /// a minus (-G3*(1 + H2), never G3*(-1 - H2)). Only the form changes, never the value.
 GiNaC::ex tidy_sign(const GiNaC::ex& c);
 
+/// A product that reads better with its minus in front: -G1*G2*(1 + H2)/(1 - G1*G2*H1)
+/// rather than the printer's G1*G2*(-1 - H2)/(1 - G1*G2*H1).
+bool negative_inside(const GiNaC::ex& c);
+
 /// num/den with a leading minus taken out of the numerator: -G*H/(1 + C*G*H), never
 /// (-G*H)/(1 + C*G*H).
 core::math_line& show_fraction(core::math_line& m, const GiNaC::ex& num, const GiNaC::ex& den);

@@ -2,6 +2,7 @@
 // algebra, series/parallel/feedback inside blocks, and bad input with lines and columns.
 #include "blocks/blocks.h"
 #include "blocks/rules.h"
+#include "blocks/show.h"
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/parser.h"
@@ -407,4 +408,43 @@ TEST_CASE("blocks: numeric blocks, an RC ladder (R = C = 1)") {
     auto r = run(ctx, ladders[1], "", "I1");
     CHECK(same(tf_of(r, "I1", "Vin"), P(ctx, "s*(s+2)/(s^2+3*s+1)")));
     CHECK(core::to_text(r.sol.tfs.front().den) == "s^2 + 3*s + 1");
+}
+
+TEST_CASE("blocks: without --outputs the outputs are the sinks (issue 15: not every signal)") {
+    core::context ctx;
+    auto r = run(ctx, "E = R - H*Y; U = C*E; F = D + U; Y = G*F", "R,D");
+    CHECK(signal_names(r, r.d.outputs) == std::vector<std::string>{"Y"});
+    CHECK(r.sol.tfs.size() == 2);
+    core::context c2; // a true sink after the loop
+    auto r2 = run(c2, "E = R - Y; Y = G*E; Z = K*Y; W = M*Y");
+    CHECK(signal_names(r2, r2.d.outputs) == std::vector<std::string>{"Z", "W"});
+    core::context c3; // two separate loops, each closed from its last signal
+    auto r3 = run(c3, "E = R - Y; Y = G*E; E2 = Y - Z; Z = G2*E2");
+    CHECK(signal_names(r3, r3.d.outputs) == std::vector<std::string>{"Z"});
+}
+
+TEST_CASE("blocks: tidy_sign writes a denominator's constant term positive (issue 15: no -1 + ...)") {
+    core::context ctx;
+    ex G1 = P(ctx, "G1"), G2 = P(ctx, "G2"), H1 = P(ctx, "H1"), H2 = P(ctx, "H2");
+    ex c = G1 * G2 * GiNaC::pow(-1 + G2 * H1 - H2, -1);
+    ex t = tidy_sign(c);
+    CHECK(same(t, c));
+    CHECK(core::to_text(t).rfind("-G1*G2/(1 ", 0) == 0);
+    // a sum of negative terms in an equation line: " - G3*(1 + H2)*B", not "+ G3*(-1 - H2)*B"
+    core::context c2;
+    auto r = run(c2, "E = R - C; A = E + H1*B - H2*C; B = G1*G2*A; C = G3*B", "R", "C", false, true);
+    std::string m = all_math(r.steps);
+    CHECK(m.find("(-1 - H2)") == std::string::npos);
+    CHECK(m.find("A = R - G3*(1 + H2)*B + H1*B") != std::string::npos);
+    CHECK(core::to_text(tidy_sign(G1 / (1 + G1 * H1))) == "G1/(1 + G1*H1)");
+}
+
+TEST_CASE("blocks: Mason's steps keep the Delta printed (issue 15: C/R over 1 - ..., not -1 + ...)") {
+    core::context ctx;
+    auto r = run(ctx, "E = R - C; A = E + H1*B; B = G1*G2*A; C = G3*B", "R", "C", true, true);
+    std::string m = all_math(r.steps);
+    CHECK(m.find("Delta = 1 - (L1 + L2)") != std::string::npos);
+    CHECK(m.find("C/R = (P1*Delta1)/Delta = G1*G2*G3/(1 + G1*G2*G3 - G1*G2*H1)") != std::string::npos);
+    CHECK(m.find("(-1 +") == std::string::npos);
+    CHECK(m.find("Reduce the diagram") == std::string::npos); // Mason is the second method
 }

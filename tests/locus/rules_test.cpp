@@ -3,6 +3,7 @@
 #include "core/context.h"
 #include "core/parser.h"
 #include "core/print.h"
+#include "core/prose.h"
 #include "locus/locus.h"
 
 #include <doctest/doctest.h>
@@ -233,4 +234,27 @@ TEST_CASE("locus: numeric break points of a higher-order loop carry their exact 
         if (b.on_locus) ++real_on;
     }
     CHECK(real_on >= 1); // between 0 and -1
+}
+
+TEST_CASE("locus: the headline keeps the student's factored loop (issue 15, review defect 9)") {
+    fixture f("K/(s*(s+1)*(s+2))");
+    CHECK(core::to_text(f.r.headline) == "K/(s*(s + 1)*(s + 2))");
+    fixture g("K*(s+2)/(s^2+2*s+3)");
+    CHECK(core::to_text(g.r.headline) == "K*(s + 2)/(s^2 + 2*s + 3)");
+    // a loop without K in it: K times the loop, factored
+    fixture h("1/(s^2+3*s+2)");
+    CHECK(core::to_text(h.r.headline) == "K/((s + 1)*(s + 2))");
+}
+
+TEST_CASE("locus: the steps' prose marks its mathematics (issue 15, review defect 2)") {
+    fixture f("K/(s*(s+1)*(s+2))");
+    bool any = false;
+    for (const auto& st : f.r.steps.steps) {
+        std::string words = core::prose_text(st.text);
+        bool bare_arrow = words.find("->") != std::string::npos && !core::has_math(st.text);
+        CHECK_FALSE(bare_arrow);
+        any = any || core::has_math(st.text);
+    }
+    CHECK(any);
+    CHECK(core::prose_latex(f.r.steps.steps[4].text).find("$\\frac{dK}{ds} = 0$") != std::string::npos);
 }
