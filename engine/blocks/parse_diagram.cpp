@@ -13,16 +13,41 @@
 
 namespace sdomain::blocks {
 
+// Branch counts from the first input that reaches each signal (-1: none reaches it).
+std::vector<int> distances_from_inputs(const diagram& d) {
+    const size_t n = d.signals.size();
+    std::vector<int> best(n, -1);
+    for (int u : d.inputs) {
+        std::vector<int> dist(n, -1);
+        std::vector<int> queue = {u};
+        dist[u] = 0;
+        for (size_t q = 0; q < queue.size(); ++q)
+            for (const auto& b : d.branches)
+                if (b.from == queue[q] && dist[b.to] < 0) {
+                    dist[b.to] = dist[queue[q]] + 1;
+                    queue.push_back(b.to);
+                }
+        for (size_t i = 0; i < n; ++i)
+            if (best[i] < 0) best[i] = dist[i];
+    }
+    return best;
+}
+
 std::vector<int> default_outputs(const diagram& d) {
     int count = 0;
     std::vector<int> comp = strong_components(d, &count);
     std::vector<bool> feeds_on(static_cast<size_t>(count), false);
     for (const auto& b : d.branches)
         if (comp[b.from] != comp[b.to]) feeds_on[comp[b.from]] = true;
-    // the last-defined signal of each part that feeds nothing further
+    // of each part that feeds nothing further, the signal farthest from the input (the
+    // later-defined one on a tie): the end of the forward path, where the feedback is taken
+    std::vector<int> dist = distances_from_inputs(d);
     std::vector<int> last(static_cast<size_t>(count), -1);
-    for (int i : d.order)
-        if (!d.signals[i].input && !feeds_on[comp[i]]) last[comp[i]] = i;
+    for (int i : d.order) {
+        if (d.signals[i].input || feeds_on[comp[i]]) continue;
+        int& pick = last[comp[i]];
+        if (pick < 0 || dist[i] >= dist[pick]) pick = i;
+    }
     std::vector<int> out;
     for (int i : d.order)
         if (last[comp[i]] == i) out.push_back(i);

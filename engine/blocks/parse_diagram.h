@@ -26,8 +26,9 @@ diagram parse_diagram(const std::string& text, core::context& ctx, const diagram
 
 /// The outputs without --outputs: the signals at the end of the diagram, in equation order.
 /// A signal that no equation uses (a sink) is one; a loop that feeds nothing further gives
-/// the signal it is closed from, its last-defined one (Y in E = R - H*Y; U = C*E; F = D + U;
-/// Y = G*F, where Y is used only by the feedback H). The internal signals E, U, F are not.
+/// the signal it is closed from, the one farthest from the inputs along the branches (Y in
+/// E = R - H*Y; U = C*E; F = D + U; Y = G*F, where Y is used only by the feedback H; the
+/// later-defined one on a tie). The internal signals E, U, F are not.
 std::vector<int> default_outputs(const diagram& d);
 
 /// Limits (exit 3 beyond them).

@@ -66,7 +66,7 @@ const bool registered = register_command({
         {"inputs", "R,D", "the input signals (default: the signals used but never defined)"},
         {"outputs", "Y",
          "the output signals (default: the signals at the end of the diagram: those no "
-         "equation uses, and the signal a loop that feeds nothing further is closed from)"},
+         "equation uses, and the end of the forward path of a loop that feeds nothing further)"},
         {"mason", "",
          "Mason's gain formula: loops, non-touching loops, Delta, forward paths, Delta_k"},
         {"file", "PATH", "read the equations (or the graph) from a file"},

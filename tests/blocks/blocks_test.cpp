@@ -421,6 +421,9 @@ TEST_CASE("blocks: without --outputs the outputs are the sinks (issue 15: not ev
     core::context c3; // two separate loops, each closed from its last signal
     auto r3 = run(c3, "E = R - Y; Y = G*E; E2 = Y - Z; Z = G2*E2");
     CHECK(signal_names(r3, r3.d.outputs) == std::vector<std::string>{"Z"});
+    core::context c4; // the loop's output is the end of the forward path, not the last equation
+    auto r4 = run(c4, "E = R - Y; Y = (s-1)/(s+2)*U; U = 1/(s-1)*E");
+    CHECK(signal_names(r4, r4.d.outputs) == std::vector<std::string>{"Y"});
 }
 
 TEST_CASE("blocks: tidy_sign writes a denominator's constant term positive (issue 15: no -1 + ...)") {

@@ -74,7 +74,7 @@ code, out, _ = run("tf", "feedback((s-1)/(s+2), 1/(s-1))")
 check("hidden modes  s = 1 (unstable)" in out and "hidden unstable mode s = 1" in out, "tf text names it")
 
 # cancelled_unstable_pole_in_blocks: Y/R = 1/(s+3) hides s = 1.
-j = run_json("blocks", "E = R - Y; Y = (s-1)/(s+2)*U; U = 1/(s-1)*E")
+j = run_json("blocks", "E = R - Y; Y = (s-1)/(s+2)*U; U = 1/(s-1)*E", "--outputs", "U,Y")
 yr = [t for t in j["transfer_functions"] if t["output"] == "Y"][0]
 check(yr["tf"] == "1/(s + 3)", f"Y/R {yr['tf']}")
 check(len(yr["hidden_modes"]) == 1 and yr["hidden_modes"][0]["roots"] == ["1"] and yr["hidden_modes"][0]["stable"] is False,
@@ -85,7 +85,7 @@ check(j["characteristic"] == "s^2 + 2*s - 3" and j["internally_stable"] is False
 check(hurwitz([1, 2, -3]) is False, "numeric: (s-1)(s+3) has a root in the RHP")
 code, out, _ = run("blocks", "E = R - Y; Y = (s-1)/(s+2)*U; U = 1/(s-1)*E")
 check("Y/R = 1/(s + 3) hides a mode" in out and "internally stable  no" in out, "blocks text says it")
-j = run_json("blocks", "E = R - Y; Y = 10/(s*(s+2))*E")
+j = run_json("blocks", "E = R - Y; Y = 10/(s*(s+2))*E", "--outputs", "E,Y")
 check(j["internally_stable"] is True and j["transfer_functions"][1]["hidden_modes"] == [], "ordinary loop: nothing hidden")
 j = run_json("blocks", "E = R - Y; Y = (s+1)/s*s/(s+2)*E")
 check(len(j["hidden_in_blocks"]) == 1 and j["hidden_in_blocks"][0]["roots"] == ["0"], f"cancelled inside a gain: {j['hidden_in_blocks']}")
