@@ -257,10 +257,10 @@ void breaks_step(root_locus& r, const names& nm) {
         "Rule 6: break points",
         "Break points (points where multiple roots of the characteristic equation occur) are "
         "solutions of " +
-            math("d" + kn + "/ds = 0", "\\frac{d" + kl + "}{ds} = 0") + ". From " + nm.KB(" = 0") + ", " +
-            math(kn + " = -A(s)/B(s)", kl + " = -\\frac{A(s)}{B(s)}") + " and " +
+            math("d" + kn + "/ds = 0", "d" + kl + "/ds = 0") + ". From " + nm.KB(" = 0") + ", " +
+            math(kn + " = -A(s)/B(s)", kl + " = -A(s)/B(s)") + " and " +
             math("d" + kn + "/ds = -(B(s)A'(s) - B'(s)A(s))/B(s)^2",
-                 "\\frac{d" + kl + "}{ds} = -\\frac{B(s)A'(s) - B'(s)A(s)}{B(s)^2}") +
+                 "d" + kl + "/ds = -\\bigl(B(s)A'(s) - B'(s)A(s)\\bigr)/B(s)^2") +
             ", so " + math("B(s)A'(s) - B'(s)A(s) = 0", "B(s)A'(s) - B'(s)A(s) = 0") +
             ". The gain at each root tells where it lies: " + nm.K_rel(">", ">", "0", "0") +
             " on the root locus, " + nm.K_rel("<", "<", "0", "0") +
@@ -295,7 +295,7 @@ void breaks_step(root_locus& r, const names& nm) {
     }
 }
 
-// (j*omega)^3 + 3*(j*omega)^2 + 2*(j*omega) + K = 0: the substitution as the course writes it.
+// (j*omega)^3 + 3*(j*omega)^2 + 2*(j*omega) + K: the substitution as the course writes it.
 math_line jw_substitution(const root_locus& r, const std::string& w_name) {
     const ex& K = r.loop.gain;
     math_line sub;
@@ -322,7 +322,6 @@ math_line jw_substitution(const root_locus& r, const std::string& w_name) {
             sub.note("(j*" + w_name + ")^" + std::to_string(k),
                      "(j\\omega)^{" + std::to_string(k) + "}");
     }
-    sub.note(" = 0", " = 0");
     return sub;
 }
 
@@ -337,9 +336,12 @@ void jw_crossing_lines(core::step& st, const root_locus& r, const names& nm,
     }
     for (const auto& c : r.jw.crossings) {
         math_line x;
-        x.note(w_name, "\\omega").eq() << c.omega;
-        approx_note(x, c.omega, c.omega_value);
-        x.note(",  " + nm.kn, ",\\quad " + nm.kl).eq() << c.K;
+        // two lines, omega and then K, so that neither runs off the page
+        math_line wl;
+        wl.note(w_name, "\\omega").eq() << c.omega;
+        approx_note(wl, c.omega, c.omega_value);
+        st.math.push_back(wl);
+        x.note(nm.kn, nm.kl).eq() << c.K;
         approx_note(x, c.K, c.K_value);
         bool positive = c.on_locus == nm.pos;
         std::string where = c.on_locus ? (nm.pos ? "the locus crosses here"
@@ -373,27 +375,37 @@ void jw_step(root_locus& r, const names& nm, core::context& ctx) {
     ex u = GiNaC::pow(w, 2);
     ex re = GiNaC::expand(r.jw.RA.to_expr(u) + K * r.jw.RB.to_expr(u));
     ex im = GiNaC::expand(w * (r.jw.IA.to_expr(u) + K * r.jw.IB.to_expr(u)));
-    st.math.push_back(jw_substitution(r, w_name));
+    // A(jw) + K B(jw) = (jw)^3 + 3 (jw)^2 + 2 (jw) + K, then = (...) + j(...) = 0: each
+    // on its own line under the same short left side
+    auto lhs = [&](math_line& m) {
+        return m.note("A(j*" + w_name + ") + " + nm.kn + "*B(j*" + w_name + ")",
+                      "A(j\\omega) + " + nm.kl + " B(j\\omega)").eq();
+    };
+    math_line sub;
+    lhs(sub);
+    math_line powers = jw_substitution(r, w_name);
+    sub.pieces.insert(sub.pieces.end(), powers.pieces.begin(), powers.pieces.end());
+    st.math.push_back(sub);
     math_line l;
-    l.note("A(j*" + w_name + ") + " + nm.kn + "*B(j*" + w_name + ")",
-           "A(j\\omega) + " + nm.kl + " B(j\\omega)")
-        .eq();
+    lhs(l);
     l.note("(", "\\left(") << re;
     l.note(") + j*(", "\\right) + j\\left(") << im;
     l.note(") = 0", "\\right) = 0");
     st.math.push_back(l);
-    math_line lr;
-    lr.note("real part: ", "\\text{real part: }") << re;
-    lr.note(" = 0,   imaginary part: ", " = 0,\\quad \\text{imaginary part: }") << im;
-    lr.note(" = 0", " = 0");
+    // each part on its own line, the formula first (short left sides align well)
+    math_line lr, li;
+    (lr << re).note(" = 0   (real part)", " = 0\\quad (\\text{real part})");
+    (li << im).note(" = 0   (imaginary part)", " = 0\\quad (\\text{imaginary part})");
     st.math.push_back(lr);
+    st.math.push_back(li);
     if (r.loop.B.degree() > 0 && !r.jw.whole_axis) {
         math_line el;
         ex E = GiNaC::expand(w * r.jw.eliminant.to_expr(u));
-        el.note("eliminating " + nm.kn + ": ", "\\text{eliminating } " + nm.kl + ":\\ ") << E;
+        el << E;
         ex fe = w * factored_expr(r.jw.eliminant.leading(), r.jw.eliminant_factors, u);
         if (!fe.is_equal(E)) el.eq() << fe;
-        el.note(" = 0", " = 0");
+        el.note(" = 0   (" + nm.kn + " eliminated)",
+                " = 0\\quad (" + nm.kl + "\\text{ eliminated})");
         st.math.push_back(el);
     }
     jw_crossing_lines(st, r, nm, w_name);
@@ -434,31 +446,51 @@ void angle_lines(core::step& st, const angle_rule& a, bool dep, const std::strin
         << a.at.value;
     st.math.push_back(h);
     for (const auto& t : a.terms) {
+        // angle(1 + j*sqrt(2)) = 54.7356 deg   (from the zero -2): the vector first, so
+        // that the left sides stay short
         math_line l;
-        l.note(t.is_zero ? "from the zero " : "from the pole ",
-               t.is_zero ? "\\text{from the zero } " : "\\text{from the pole } ")
-            << t.from;
-        l.note(": angle(", ":\\ \\angle\\left(") << GiNaC::expand(a.at.value - t.from);
+        l.note("angle(", "\\angle\\left(") << GiNaC::expand(a.at.value - t.from);
         degrees(l.note(") = ", "\\right) = "), deg(t.angle));
         if (t.multiplicity > 1)
             l.note(" (x" + std::to_string(t.multiplicity) + ")",
                    "\\ (\\times " + std::to_string(t.multiplicity) + ")");
+        l.note(t.is_zero ? "   (from the zero " : "   (from the pole ",
+               t.is_zero ? "\\quad (\\text{from the zero } " : "\\quad (\\text{from the pole } ")
+            << t.from;
+        l.note(")", ")");
         st.math.push_back(l);
     }
     st.math.push_back(net_angle_line(a, dep));
-    math_line th;
+    // theta = 180 deg + phi = 180 deg - 35.2644 deg = 144.7356 deg, brought into
+    // (-180, 180]; then the exact angle where it is not a number
     int k = a.at.multiplicity;
-    th.note(k > 1 ? std::to_string(k) + "*theta = " + base + " deg + phi (mod 360 deg): theta"
-                  : "theta = " + base + " deg + phi (mod 360 deg)",
-            k > 1 ? std::to_string(k) + "\\theta = " + base +
-                        "^\\circ + \\phi \\pmod{360^\\circ}:\\ \\theta"
-                  : "\\theta = " + base + "^\\circ + \\phi \\pmod{360^\\circ}");
-    th.eq() << a.angle;
-    if (!is_a<numeric>(a.angle))
-        degrees(th.note(" = ", " = "), deg(a.angle_value));
-    else
-        th.note(" deg", "^\\circ");
+    double raw = std::stod(base) + a.net;
+    math_line th;
+    th.note(k > 1 ? std::to_string(k) + "*theta" : "theta",
+            k > 1 ? std::to_string(k) + "\\theta" : "\\theta");
+    degrees(th.eq(), base).note(" + phi", " + \\phi").eq();
+    degrees(th, base).note(a.net < 0 ? " - " : " + ", a.net < 0 ? " - " : " + ");
+    degrees(th, deg(std::abs(a.net)));
+    if (k == 1) {
+        bool wraps = std::abs(raw - a.angle_value) > 1e-9;
+        if (wraps) degrees(th.eq(), deg(raw));
+        degrees(th.eq(), deg(a.angle_value));
+        if (wraps) th.note(" (mod 360 deg)", "\\pmod{360^\\circ}");
+    } else {
+        degrees(th.eq(), deg(raw));
+        th.note(" (mod 360 deg): theta", "\\pmod{360^\\circ}:\\ \\theta");
+        degrees(th.eq(), deg(a.angle_value));
+    }
     st.math.push_back(th);
+    if (!is_a<numeric>(a.angle)) {
+        math_line exact;
+        bool sum = !is_a<numeric>(a.angle) && !is_a<GiNaC::symbol>(a.angle);
+        exact.note("exactly: theta", "\\text{exactly: } \\theta").eq();
+        if (sum) exact.note("(", "\\left(");
+        exact << a.angle;
+        exact.note(sum ? ") deg" : " deg", sum ? "\\right)^\\circ" : "^\\circ");
+        st.math.push_back(exact);
+    }
 }
 
 void angles_steps(root_locus& r, const names& nm) {

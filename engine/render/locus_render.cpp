@@ -373,7 +373,7 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
     std::string jw = core::math("jw", "j\\omega");
     if (!r.breaks.points.empty()) {
         table t;
-        t.caption = "Break points (" + core::math("d" + kn + "/ds = 0", "\\frac{d" + kl + "}{ds} = 0") + ")";
+        t.caption = "Break points (" + core::math("d" + kn + "/ds = 0", "d" + kl + "/ds = 0") + ")";
         t.header = {core::math("s", "s"), approx_header(), core::math_name(kn), approx_header(), "where"};
         for (const auto& b : r.breaks.points) {
             bool k_exact = b.K_exact && b.kind != point_kind::off;

@@ -34,9 +34,10 @@ for want in [
     "s = -1 - sqrt(3)/3  (~ -1.57735)",
     "K = -2*sqrt(3)/9  (~ -0.3849)  < 0: on the complementary root locus",
     # the jw crossing: K = 6 at omega = sqrt(2)
-    "(j*omega)^3 + 3*(j*omega)^2 + 2*(j*omega) + K = 0",
+    "A(j*omega) + K*B(j*omega) = (j*omega)^3 + 3*(j*omega)^2 + 2*(j*omega) + K",
     "A(j*omega) + K*B(j*omega) = (K - 3*omega^2) + j*(2*omega - omega^3) = 0",
-    "omega = sqrt(2)  (~ 1.41421),  K = 6  (K > 0: the locus crosses here)",
+    "omega = sqrt(2)  (~ 1.41421)",
+    "K = 6  (K > 0: the locus crosses here)",
 ]:
     check(want in got, f"locus --steps shows {want!r}")
 check("K/(s^3 + 3*s^2 + 2*s)" not in out, "the headline is not the expanded loop")
@@ -58,16 +59,18 @@ code, out, err = run("locus", DEPARTURE, "--steps")
 got = lines_of(out)
 for want in [
     "at the pole p = -1 + j*sqrt(2)",
-    "from the zero -2: angle(1 + j*sqrt(2)) = 54.7356 deg",
-    "from the pole -1 - j*sqrt(2): angle(2*j*sqrt(2)) = 90 deg",
+    "angle(1 + j*sqrt(2)) = 54.7356 deg   (from the zero -2)",
+    "angle(2*j*sqrt(2)) = 90 deg   (from the pole -1 - j*sqrt(2))",
     "phi = 54.7356 deg - 90 deg = -35.2644 deg",
     "s = -2 - sqrt(3)  (~ -3.73205)",
     "K = 2 + 2*sqrt(3)  (~ 5.4641)  > 0: on the root locus",
     "K = -A(s)/B(s) = -(s^2 + 2*s + 3)/(s + 2)",
 ]:
     check(want in got, f"departure --steps shows {want!r}")
-check(any(l.startswith("theta = 180 deg + phi (mod 360 deg) = ") and l.endswith("= 144.7356 deg") for l in got),
-      "theta = 180 deg + phi = 144.7356 deg")
+check("theta = 180 deg + phi = 180 deg - 35.2644 deg = 144.7356 deg" in got, "theta = 180 deg + phi = 144.7356 deg")
+check("theta = 180 deg + phi = 180 deg + 35.2644 deg = 215.2644 deg = -144.7356 deg (mod 360 deg)" in got,
+      "the other pole's angle brought into (-180, 180]")
+check("exactly: theta = (180 - 180*atan(sqrt(2)/2)/pi) deg" in got, "the exact departure angle")
 # no stray index j (the imaginary unit) in the multiplicity rule of a simple pole
 check("j*360" not in out, "no j*360 deg")
 
@@ -81,11 +84,11 @@ def derivation_prose(tex):
 code, tex, err = run("locus", DEPARTURE, "--steps", "--format", "latex")
 check(code == 0, f"latex: {code} {err}")
 prose = "\n".join(derivation_prose(tex))
-for want in ["$K < 0$", "$K > 0$", "$K \\to \\infty$", "$\\frac{dK}{ds} = 0$", "$A(s) + K B(s) = 0$",
+for want in ["$K < 0$", "$K > 0$", "$K \\to \\infty$", "$dK/ds = 0$", "$A(s) + K B(s) = 0$",
              "$\\sigma_A$", "$\\phi_A$", "$s = j\\omega$", "$\\omega > 0$", "$j\\omega$ axis",
              "$\\theta = 180^\\circ + \\phi \\pmod{360^\\circ}$"]:
     check(want in prose, f"latex prose typesets {want!r}")
-for bad in ["\\textless", "\\textgreater", " -> ", " oo", "dK/ds", "sigma\\_A", "phi\\_A", "K*B"]:
+for bad in ["\\textless", "\\textgreater", " -> ", " oo", "sigma\\_A", "phi\\_A", "K*B"]:
     check(bad not in prose, f"latex prose has no bare {bad!r}")
 check("\\paragraph{Crossings of the $j\\omega$ axis}" in tex, "table caption typeset")
 
@@ -97,7 +100,7 @@ check(len(steps_md) >= 6, f"markdown derivation steps {len(steps_md)}")
 for l in steps_md:
     check("$$" not in l, f"no $$ inside a step's prose: {l[:120]}")
     check(" -&gt; " not in l and " oo" not in l and "K &gt;" not in l, f"no ASCII maths in prose: {l[:120]}")
-check("$K \\to \\infty$" in md and "$\\frac{dK}{ds} = 0$" in md, "markdown prose typesets K -> oo and dK/ds")
+check("$K \\to \\infty$" in md and "$dK/ds = 0$" in md, "markdown prose typesets K -> oo and dK/ds")
 
 # --- defect 25: break-point cells stay short (the decimal in its own column) ----------------
 rows = [l for l in md.splitlines() if l.startswith("| $-1 ")]

@@ -256,5 +256,5 @@ TEST_CASE("locus: the steps' prose marks its mathematics (issue 15, review defec
         any = any || core::has_math(st.text);
     }
     CHECK(any);
-    CHECK(core::prose_latex(f.r.steps.steps[4].text).find("$\\frac{dK}{ds} = 0$") != std::string::npos);
+    CHECK(core::prose_latex(f.r.steps.steps[4].text).find("$dK/ds = 0$") != std::string::npos);
 }
