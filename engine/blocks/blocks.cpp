@@ -4,6 +4,8 @@
 #include "core/context.h"
 #include "core/expr_util.h"
 #include "core/print.h"
+#include "core/prose.h"
+#include "blocks/show.h"
 #include "core/qpoly.h"
 #include "stability/hidden_modes.h"
 #include "stability/root_count.h"
@@ -176,7 +178,11 @@ void find_hidden_modes(blocks_result& r, const core::context& ctx) {
         std::string tf = d.signals[t.output].name + "/" + d.signals[t.input].name;
         for (const auto& m : t.hidden_modes)
             if (!m.stable || !*m.stable)
-                r.notes.push_back(tf + " = " + core::to_text(t.tf) + " hides a mode: " +
+                r.notes.push_back(core::math(tf + " = " + core::to_display(t.tf),
+                                             "\\frac{" + signal_latex(d, t.output) + "}{" +
+                                                 signal_latex(d, t.input) + "} = " +
+                                                 core::to_latex(t.tf)) +
+                                  " hides a mode: " +
                                   core::hidden_mode_note(
                                       m, "a root of the diagram's characteristic polynomial, so "
                                          "the diagram is not internally stable"));

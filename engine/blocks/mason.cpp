@@ -244,7 +244,7 @@ void pair_step(const diagram& d, const mason_result& m, const mason_pair& pr,
                   core::math("Delta_k", "\\Delta_k") + ", the " + delta_word +
                   " of the loops that do not touch the path; then " +
                   core::math("T = (sum of P_k*Delta_k)/Delta",
-                             "T = \\frac{\\sum_k P_k \\Delta_k}{\\Delta}") +
+                             "T = \\bigl(\\sum_k P_k \\Delta_k\\bigr)/\\Delta") +
                   ".");
     std::string sum_p, sum_l;
     ex written = 0;

@@ -5,6 +5,7 @@
 #include "core/errors.h"
 #include "core/parser.h"
 #include "core/print.h"
+#include "core/prose.h"
 
 #include <algorithm>
 #include <cctype>
@@ -494,7 +495,7 @@ private:
             for (const auto& n : c)
                 if (n != last) others += (others.empty() ? "" : ", ") + n;
             d_.notes.push_back("line " + std::to_string(f.eq->seg->line) + ": in " +
-                               core::to_text(f.term) + " the input signal is taken to be " + last +
+                               core::math(f.term) + " the input signal is taken to be " + last +
                                " (written last) and " + others +
                                " a block; --inputs says otherwise");
         }

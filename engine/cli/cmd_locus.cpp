@@ -6,6 +6,7 @@
 #include "locus/locus.h"
 #include "render/locus_render.h"
 
+#include <cctype>
 #include <cmath>
 
 namespace sdomain::cli {
@@ -28,6 +29,30 @@ int parse_steps(const std::string& text) {
         throw unsupported_error("--samples: " + text + " gain steps is above the limit of " +
                                 std::to_string(locus::max_locus_steps));
     return static_cast<int>(v);
+}
+
+// A test point in the course's engineering notation: j is the imaginary unit, and a number
+// written against it (2j, 1.5j) is that multiple of j. "-1+2j" reads as -1+2*j.
+std::string with_j_products(const std::string& text) {
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+        char c = text[i];
+        bool after_number = !out.empty() && (std::isdigit(static_cast<unsigned char>(out.back())) ||
+                                             out.back() == '.');
+        bool lone_j = c == 'j' && (i + 1 == text.size() ||
+                                   !(std::isalnum(static_cast<unsigned char>(text[i + 1])) ||
+                                     text[i + 1] == '_'));
+        if (lone_j && after_number) {
+            // only a number's own digits: not the end of a name such as x2j
+            size_t k = out.size();
+            while (k > 0 && (std::isdigit(static_cast<unsigned char>(out[k - 1])) || out[k - 1] == '.'))
+                --k;
+            if (k == 0 || !(std::isalpha(static_cast<unsigned char>(out[k - 1])) || out[k - 1] == '_'))
+                out += '*';
+        }
+        out += c;
+    }
+    return out;
 }
 
 int run_locus(invocation& inv) {
@@ -61,10 +86,15 @@ int run_locus(invocation& inv) {
     if (inv.has("at")) {
         core::parse_options po;
         po.where = core::domain::constants;
-        GiNaC::ex s0 = parse_argument(inv.value("at"), ctx, po, &notes, "--at");
+        po.on_name = [](const std::string& name, int, GiNaC::ex& result) {
+            if (name != "j") return false;
+            result = GiNaC::I; // the course's imaginary unit
+            return true;
+        };
+        GiNaC::ex s0 = parse_argument(with_j_products(inv.value("at")), ctx, po, &notes, "--at");
         if (core::has_symbol(s0))
-            throw input_error("--at: the test point must be a number such as -1+2*I, not " +
-                              core::to_text(s0));
+            throw input_error("--at: the test point must be a number such as -1+2j, not " +
+                              core::to_display(s0));
         opt.at = s0;
     }
     apply_assumptions(inv, ctx);
@@ -91,7 +121,8 @@ const bool registered = register_command({
         {"gain", "NAME", "the gain symbol (default K)"},
         {"negative", "", "the complementary root locus (K < 0)"},
         {"at", "S0",
-         "test point: angle criterion (on the locus?) and the gain by the magnitude criterion"},
+         "test point (-1+2j, j*sqrt(2) or -1+2*I): angle criterion (on the locus?) and the gain "
+         "by the magnitude criterion"},
         {"samples", "N", "gain steps of the traced branches (default 400)"},
         {"kmax", "K",
          "end of the traced gain range, |K| (default: chosen to show every branch's limit)"},

@@ -112,4 +112,11 @@ for r in rows:
 check("| $\\sqrt{2}$ | $1.414214$ | $6$ | the locus crosses here |" in md, "jw crossing row")
 check("(see (1))" not in md and "see (" not in md.split("### Derivation")[0], "no cell pushed below the table")
 
+# --- review defect 21: --at reads the course's j ---------------------------------------------
+for at, want in [("-1+j", "-1 + j"), ("-1+1j", "-1 + j"), ("j*sqrt(2)", "j*sqrt(2)"), ("I*sqrt(2)", "j*sqrt(2)")]:
+    code, out, err = run("locus", COURSE, "--at", at)
+    check(code == 0 and any(l.split() == ["s0"] + want.split() for l in out.splitlines()), f"--at {at}: {code} {err}")
+code, out, err = run("locus", COURSE, "--at", "j*sqrt(2)")
+check("|K| by the magnitude criterion  6" in out, f"the magnitude criterion at j*sqrt(2): {out[-400:]}")
+
 finish()
