@@ -103,7 +103,7 @@ math_line& point_list(math_line& l, const std::vector<algebraic_point>& pts) {
     if (pts.empty()) l.note("none", "\\text{none}");
     for (size_t i = 0; i < pts.size(); ++i) {
         if (i) l.note(", ", ",\\ ");
-        l << pts[i].value;
+        shown_point(l, pts[i]);
         if (pts[i].multiplicity > 1)
             l.note(" (x" + std::to_string(pts[i].multiplicity) + ")",
                    "\\ (\\times " + std::to_string(pts[i].multiplicity) + ")");
@@ -121,9 +121,20 @@ void poles_zeros_step(root_locus& r, const names& nm) {
     math_line a;
     a.note("A(s)", "A(s)").eq() << factored_expr(r.loop.A.leading(), factors_of(r.poles), s);
     st.math.push_back(a);
-    math_line p;
-    point_list(p.note("poles: ", "\\text{poles: }"), r.poles);
-    st.math.push_back(p);
+    // a long list goes on as many lines as it needs, three poles a line
+    for (size_t from = 0; from < std::max<size_t>(r.poles.size(), 1); from += 3) {
+        std::vector<algebraic_point> part(
+            r.poles.begin() + static_cast<long>(std::min(from, r.poles.size())),
+            r.poles.begin() + static_cast<long>(std::min(from + 3, r.poles.size())));
+        math_line p;
+        if (from == 0)
+            p.note("poles: ", "\\text{poles: }");
+        else
+            p.note("       ", "\\phantom{\\text{poles: }}");
+        point_list(p, part);
+        if (from + 3 < r.poles.size()) p.note(",", ",");
+        st.math.push_back(p);
+    }
     math_line b;
     b.note("B(s)", "B(s)").eq() << factored_expr(r.loop.B.leading(), factors_of(r.zeros), s);
     st.math.push_back(b);
@@ -162,11 +173,11 @@ void segments_step(root_locus& r, const names& nm) {
         if (g.lower_infinite)
             l.note("(-oo, ", "(-\\infty, ");
         else
-            l.note("[", "[") << g.lower, l.note(", ", ", ");
+            l.note("[", "[") << short_floats(g.lower), l.note(", ", ", ");
         if (g.upper_infinite)
             l.note("oo)", "\\infty)");
         else
-            l << g.upper, l.note("]", "]");
+            l << short_floats(g.upper), l.note("]", "]");
     }
     st.math.push_back(l);
 }
@@ -222,11 +233,11 @@ void asymptotes_step(root_locus& r, const names& nm) {
 void break_point_line(core::step& st, const break_point& bp, const names& nm) {
     // two lines, s and then K, so that neither runs off the page
     math_line at;
-    at.note("s", "s").eq() << bp.s.value;
+    at.note("s", "s").eq() << short_floats(bp.s.value);
     approx_note(at, bp.s.value, bp.s.approx);
     st.math.push_back(at);
     math_line l;
-    l.note(nm.kn, nm.kl).eq() << bp.K;
+    l.note(nm.kn, nm.kl).eq() << short_floats(bp.K);
     if (bp.kind != point_kind::off) approx_note(l, bp.K, bp.K_value);
     switch (bp.kind) {
     case point_kind::locus:
@@ -338,10 +349,10 @@ void jw_crossing_lines(core::step& st, const root_locus& r, const names& nm,
         math_line x;
         // two lines, omega and then K, so that neither runs off the page
         math_line wl;
-        wl.note(w_name, "\\omega").eq() << c.omega;
+        wl.note(w_name, "\\omega").eq() << short_floats(c.omega);
         approx_note(wl, c.omega, c.omega_value);
         st.math.push_back(wl);
-        x.note(nm.kn, nm.kl).eq() << c.K;
+        x.note(nm.kn, nm.kl).eq() << short_floats(c.K);
         approx_note(x, c.K, c.K_value);
         bool positive = c.on_locus == nm.pos;
         std::string where = c.on_locus ? (nm.pos ? "the locus crosses here"
@@ -443,20 +454,20 @@ void angle_lines(core::step& st, const angle_rule& a, bool dep, const std::strin
     math_line h;
     h.note(dep ? "at the pole p = " : "at the zero z = ",
            dep ? "\\text{at the pole } p = " : "\\text{at the zero } z = ")
-        << a.at.value;
+        << short_floats(a.at.value);
     st.math.push_back(h);
     for (const auto& t : a.terms) {
         // angle(1 + j*sqrt(2)) = 54.7356 deg   (from the zero -2): the vector first, so
         // that the left sides stay short
         math_line l;
-        l.note("angle(", "\\angle\\left(") << GiNaC::expand(a.at.value - t.from);
+        l.note("angle(", "\\angle\\left(") << short_floats(GiNaC::expand(a.at.value - t.from));
         degrees(l.note(") = ", "\\right) = "), deg(t.angle));
         if (t.multiplicity > 1)
             l.note(" (x" + std::to_string(t.multiplicity) + ")",
                    "\\ (\\times " + std::to_string(t.multiplicity) + ")");
         l.note(t.is_zero ? "   (from the zero " : "   (from the pole ",
                t.is_zero ? "\\quad (\\text{from the zero } " : "\\quad (\\text{from the pole } ")
-            << t.from;
+            << short_floats(t.from);
         l.note(")", ")");
         st.math.push_back(l);
     }
@@ -530,7 +541,7 @@ void angles_steps(root_locus& r, const names& nm) {
                 continue;
             }
             math_line l;
-            l.note("theta", "\\theta").eq() << a.angle;
+            l.note("theta", "\\theta").eq() << short_floats(a.angle);
             degrees(l.note("  = ", " = "), deg(a.angle_value));
             l.note("  (branch " + std::to_string(a.branch + 1) + ")",
                    "\\ (\\text{branch } " + std::to_string(a.branch + 1) + ")");
@@ -557,9 +568,9 @@ void branches_step(root_locus& r, const names& nm) {
                         math(num(r.sign * tr.gain_end), num(r.sign * tr.gain_end)) + ":");
     for (const auto& b : tr.branches) {
         math_line l;
-        l.note("from ", "\\text{from } ") << nth_value(r.poles, b.from_pole);
+        l.note("from ", "\\text{from } ") << short_floats(nth_value(r.poles, b.from_pole));
         if (b.to_zero >= 0) {
-            l.note(" to the zero ", "\\text{ to the zero } ") << nth_value(r.zeros, b.to_zero);
+            l.note(" to the zero ", "\\text{ to the zero } ") << short_floats(nth_value(r.zeros, b.to_zero));
         } else if (b.to_infinity) {
             degrees(l.note(" to infinity along the asymptote at ",
                            "\\text{ to infinity along the asymptote at } "),
@@ -634,6 +645,42 @@ void criteria_step(root_locus& r, const names& nm) {
 }
 
 } // namespace
+
+namespace {
+
+numeric six_digits(const numeric& x) {
+    if (x.is_rational()) return x;
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.6g", x.to_double());
+    return numeric(buf);
+}
+
+struct cut_floats : GiNaC::map_function {
+    ex operator()(const ex& e) override {
+        if (is_a<numeric>(e)) {
+            const numeric& x = ex_to<numeric>(e);
+            if (x.is_rational()) return e;
+            return six_digits(x.real()) + GiNaC::I * six_digits(x.imag());
+        }
+        return e.map(*this);
+    }
+};
+
+} // namespace
+
+ex short_floats(const ex& e) {
+    cut_floats f;
+    return f(e);
+}
+
+math_line& shown_point(math_line& l, const algebraic_point& p) {
+    if (p.exact) return l << p.value;
+    std::complex<double> v = p.approx;
+    std::string t = num(v.real());
+    if (v.imag() != 0) t = (v.real() == 0 ? "" : t + (v.imag() < 0 ? " - " : " + ")) +
+                           num(v.real() == 0 ? v.imag() : std::abs(v.imag())) + "j";
+    return l.note(t, t);
+}
 
 ex headline_loop(const root_locus& r) {
     const loop_form& lf = r.loop;

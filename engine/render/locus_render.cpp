@@ -2,6 +2,7 @@
 
 #include "core/print.h"
 #include "core/prose.h"
+#include "locus/steps.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
@@ -152,7 +153,7 @@ math_line list_line(const std::vector<locus::algebraic_point>& pts) {
     if (pts.empty()) m.note("none", "\\text{none}");
     for (size_t i = 0; i < pts.size(); ++i) {
         if (i) m.note(", ", ",\\ ");
-        m << pts[i].value;
+        locus::shown_point(m, pts[i]);
         if (pts[i].multiplicity > 1)
             m.note(" (x" + std::to_string(pts[i].multiplicity) + ")",
                    "\\ (\\times " + std::to_string(pts[i].multiplicity) + ")");
@@ -346,12 +347,12 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         if (g.lower_infinite)
             seg.note("(-oo", "(-\\infty");
         else
-            seg.note("[", "[") << g.lower;
+            seg.note("[", "[") << locus::short_floats(g.lower);
         seg.note(", ", ", ");
         if (g.upper_infinite)
             seg.note("oo)", "\\infty)");
         else
-            seg << g.upper, seg.note("]", "]");
+            seg << locus::short_floats(g.upper), seg.note("]", "]");
     }
     f.push_back({"real-axis segments", seg});
     if (r.asymptotes.count > 0) {
@@ -377,8 +378,8 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         t.header = {core::math("s", "s"), approx_header(), core::math_name(kn), approx_header(), "where"};
         for (const auto& b : r.breaks.points) {
             bool k_exact = b.K_exact && b.kind != point_kind::off;
-            t.rows.push_back({expr_line(b.s.value), decimal_line(b.s.value, b.s.approx, b.s.exact),
-                              expr_line(b.K), decimal_line(b.K, b.K_value, k_exact),
+            t.rows.push_back({expr_line(locus::short_floats(b.s.value)), decimal_line(b.s.value, b.s.approx, b.s.exact),
+                              expr_line(locus::short_floats(b.K)), decimal_line(b.K, b.K_value, k_exact),
                               text_line(kind_text(b.kind, pos, kn))});
         }
         drop_empty_columns(t);
@@ -389,8 +390,8 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         t.caption = "Crossings of the " + jw + " axis";
         t.header = {core::math_name("omega"), approx_header(), core::math_name(kn), approx_header(), "where"};
         for (const auto& c : r.jw.crossings)
-            t.rows.push_back({expr_line(c.omega), decimal_line(c.omega, c.omega_value, c.exact),
-                              expr_line(c.K), decimal_line(c.K, c.K_value, c.exact),
+            t.rows.push_back({expr_line(locus::short_floats(c.omega)), decimal_line(c.omega, c.omega_value, c.exact),
+                              expr_line(locus::short_floats(c.K)), decimal_line(c.K, c.K_value, c.exact),
                               text_line(c.on_locus ? "the locus crosses here" : "the other locus")});
         drop_empty_columns(t);
         if (!t.rows.empty())
@@ -407,11 +408,11 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         t.header = {pass == 0 ? "pole" : "zero", "angle (" + core::math("deg", "{}^\\circ") + ")"};
         for (const auto& a : list) {
             math_line m;
-            m << a.angle;
+            m << locus::short_floats(a.angle);
             if (!GiNaC::is_a<GiNaC::numeric>(a.angle))
                 m.note("  (" + fixed(a.angle_value, 4) + ")",
                        "\\ (" + fixed(a.angle_value, 4) + ")");
-            t.rows.push_back({expr_line(a.at.value), m});
+            t.rows.push_back({expr_line(locus::short_floats(a.at.value)), m});
         }
         rep.add_table(t);
     }
@@ -426,7 +427,7 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         for (const auto& b : tr.branches) {
             math_line to;
             if (b.to_zero >= 0)
-                to << nth_value(r.zeros, b.to_zero);
+                to << locus::short_floats(nth_value(r.zeros, b.to_zero));
             else if (b.to_infinity)
                 to.note("oo along " + fixed(b.asymptote_angle, 4) + " deg",
                         "\\infty \\text{ along } " + fixed(b.asymptote_angle, 4) + "^\\circ");
@@ -437,7 +438,7 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
                             core::format_double(r.sign * tr.infinity_gain) + ")",
                         "\\ (\\text{through } \\infty \\text{ at } " + core::latex_name(kn) +
                             " = " + core::format_double(r.sign * tr.infinity_gain) + ")");
-            t.rows.push_back({expr_line(nth_value(r.poles, b.from_pole)), to});
+            t.rows.push_back({expr_line(locus::short_floats(nth_value(r.poles, b.from_pole))), to});
         }
         rep.add_table(t);
     }
