@@ -103,7 +103,7 @@ loop_form make_loop(const ex& g, core::context& ctx, const std::string& gain_nam
                                           "A(s) + " + core::latex_name(gain_name) + " B(s) = 0") +
                                " with the equivalent loop " +
                                core::math(gain_name + "*B(s)/A(s)",
-                                          core::latex_name(gain_name) + " \\frac{B(s)}{A(s)}") +
+                                          core::latex_name(gain_name) + " B(s)/A(s)") +
                                " below");
     } else {
         P0 = D;

@@ -36,8 +36,9 @@ std::string num(double x) {
     return buf;
 }
 
+// 60 deg, -60 deg; in LaTeX braced, so a minus after words reads as a sign ({-60}^\circ)
 math_line& degrees(math_line& l, const std::string& value) {
-    return l.note(value + " deg", value + "^\\circ");
+    return l.note(value + " deg", "{" + value + "}^\\circ");
 }
 
 // Inline degrees in prose: 180 deg / 180°.
@@ -84,7 +85,7 @@ void characteristic_step(root_locus& r, const names& nm) {
         "Characteristic equation",
         "The closed-loop poles are the roots of " + math("1 + G(s)H(s) = 0", "1 + G(s)H(s) = 0") +
             ". With the open loop " +
-            math(nm.kn + "*B(s)/A(s)", nm.kl + " \\frac{B(s)}{A(s)}") + " this is " + nm.KB(" = 0") + "; the root locus is the set of its roots as " + nm.K() +
+            math(nm.kn + "*B(s)/A(s)", nm.kl + " B(s)/A(s)") + " this is " + nm.KB(" = 0") + "; the root locus is the set of its roots as " + nm.K() +
             (nm.pos ? " goes from 0 to " + math("oo", "\\infty") + "."
                     : " goes from 0 to " + math("-oo", "-\\infty") +
                           " (the complementary root locus)."));

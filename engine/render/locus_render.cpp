@@ -430,7 +430,7 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
                 to << locus::short_floats(nth_value(r.zeros, b.to_zero));
             else if (b.to_infinity)
                 to.note("oo along " + fixed(b.asymptote_angle, 4) + " deg",
-                        "\\infty \\text{ along } " + fixed(b.asymptote_angle, 4) + "^\\circ");
+                        "\\infty \\text{ along } {" + fixed(b.asymptote_angle, 4) + "}^\\circ");
             else
                 to.note("(unsettled)", "\\text{(unsettled)}");
             if (b.through_infinity)
