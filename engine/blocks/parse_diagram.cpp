@@ -1,8 +1,11 @@
 #include "blocks/parse_diagram.h"
 
+#include "blocks/loops.h"
+
 #include "core/errors.h"
 #include "core/parser.h"
 #include "core/print.h"
+#include "core/prose.h"
 
 #include <algorithm>
 #include <cctype>
@@ -10,6 +13,47 @@
 #include <set>
 
 namespace sdomain::blocks {
+
+// Branch counts from the first input that reaches each signal (-1: none reaches it).
+std::vector<int> distances_from_inputs(const diagram& d) {
+    const size_t n = d.signals.size();
+    std::vector<int> best(n, -1);
+    for (int u : d.inputs) {
+        std::vector<int> dist(n, -1);
+        std::vector<int> queue = {u};
+        dist[u] = 0;
+        for (size_t q = 0; q < queue.size(); ++q)
+            for (const auto& b : d.branches)
+                if (b.from == queue[q] && dist[b.to] < 0) {
+                    dist[b.to] = dist[queue[q]] + 1;
+                    queue.push_back(b.to);
+                }
+        for (size_t i = 0; i < n; ++i)
+            if (best[i] < 0) best[i] = dist[i];
+    }
+    return best;
+}
+
+std::vector<int> default_outputs(const diagram& d) {
+    int count = 0;
+    std::vector<int> comp = strong_components(d, &count);
+    std::vector<bool> feeds_on(static_cast<size_t>(count), false);
+    for (const auto& b : d.branches)
+        if (comp[b.from] != comp[b.to]) feeds_on[comp[b.from]] = true;
+    // of each part that feeds nothing further, the signal farthest from the input (the
+    // later-defined one on a tie): the end of the forward path, where the feedback is taken
+    std::vector<int> dist = distances_from_inputs(d);
+    std::vector<int> last(static_cast<size_t>(count), -1);
+    for (int i : d.order) {
+        if (d.signals[i].input || feeds_on[comp[i]]) continue;
+        int& pick = last[comp[i]];
+        if (pick < 0 || dist[i] >= dist[pick]) pick = i;
+    }
+    std::vector<int> out;
+    for (int i : d.order)
+        if (last[comp[i]] == i) out.push_back(i);
+    return out;
+}
 
 using GiNaC::ex;
 
@@ -355,7 +399,7 @@ private:
                 d_.outputs.push_back(i);
             }
         } else {
-            for (int i : d_.order) {
+            for (int i : default_outputs(d_)) {
                 d_.signals[i].output = true;
                 d_.outputs.push_back(i);
             }
@@ -456,7 +500,7 @@ private:
             for (const auto& n : c)
                 if (n != last) others += (others.empty() ? "" : ", ") + n;
             d_.notes.push_back("line " + std::to_string(f.eq->seg->line) + ": in " +
-                               core::to_text(f.term) + " the input signal is taken to be " + last +
+                               core::math(f.term) + " the input signal is taken to be " + last +
                                " (written last) and " + others +
                                " a block; --inputs says otherwise");
         }

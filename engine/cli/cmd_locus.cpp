@@ -61,10 +61,10 @@ int run_locus(invocation& inv) {
     if (inv.has("at")) {
         core::parse_options po;
         po.where = core::domain::constants;
-        GiNaC::ex s0 = parse_argument(inv.value("at"), ctx, po, &notes, "--at");
+        GiNaC::ex s0 = parse_argument(inv.value("at"), ctx, po, &notes, "--at"); // -1+j, 2j, j*sqrt(2)
         if (core::has_symbol(s0))
             throw input_error("--at: the test point must be a number such as -1+2j, not " +
-                              core::to_text(s0));
+                              core::to_display(s0));
         opt.at = s0;
     }
     apply_assumptions(inv, ctx);
@@ -91,7 +91,8 @@ const bool registered = register_command({
         {"gain", "NAME", "the gain symbol (default K)"},
         {"negative", "", "the complementary root locus (K < 0)"},
         {"at", "S0",
-         "test point: angle criterion (on the locus?) and the gain by the magnitude criterion"},
+         "test point (-1+2j, j*sqrt(2) or -1+2*I): angle criterion (on the locus?) and the gain "
+         "by the magnitude criterion"},
         {"samples", "N", "gain steps of the traced branches (default 400)"},
         {"kmax", "K",
          "end of the traced gain range, |K| (default: chosen to show every branch's limit)"},

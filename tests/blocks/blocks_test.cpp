@@ -2,10 +2,12 @@
 // algebra, series/parallel/feedback inside blocks, and bad input with lines and columns.
 #include "blocks/blocks.h"
 #include "blocks/rules.h"
+#include "blocks/show.h"
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/parser.h"
 #include "core/print.h"
+#include "core/prose.h"
 
 #include <doctest/doctest.h>
 
@@ -68,7 +70,7 @@ std::vector<std::string> signal_names(const blocks_result& r, const std::vector<
 std::string all_math(const core::derivation& d) {
     std::string s;
     for (const auto& st : d.steps) {
-        s += st.title + "\n" + st.text + "\n";
+        s += core::prose_text(st.title) + "\n" + core::prose_text(st.text) + "\n";
         for (const auto& m : st.math) {
             for (const auto& p : m.pieces) s += p.is_expr ? core::to_text(p.expr) : p.plain;
             s += "\n";
@@ -95,7 +97,7 @@ std::pair<std::string, int> error_of(const std::string& text, const std::string&
 
 TEST_CASE("blocks: the course's disturbance diagram, Y = CG/(1+HGC) R + G/(1+HGC) D") {
     core::context ctx;
-    auto r = run(ctx, "E = R - H*Y; U = C*E; F = D + U; Y = G*F", "R,D", "", false, true);
+    auto r = run(ctx, "E = R - H*Y; U = C*E; F = D + U; Y = G*F", "R,D", "E,U,F,Y", false, true);
     CHECK(same(tf_of(r, "Y", "R"), P(ctx, "C*G/(1+H*G*C)")));
     CHECK(same(tf_of(r, "Y", "D"), P(ctx, "G/(1+H*G*C)")));
     CHECK(same(tf_of(r, "E", "R"), P(ctx, "1/(1+H*G*C)")));
@@ -112,7 +114,7 @@ TEST_CASE("blocks: the course's disturbance diagram, Y = CG/(1+HGC) R + G/(1+HGC
     CHECK(m.find("Y = G*D + C*G*E") != std::string::npos);
     CHECK(r.check.done);
     CHECK(r.check.passed);
-    // The reduction by the rules gives the same, for every output.
+    // The reduction by the rules gives the same, for every output (--verify).
     REQUIRE(r.reductions.size() == 4);
     for (const auto& red : r.reductions) {
         CHECK(red.complete);
@@ -141,7 +143,7 @@ TEST_CASE("blocks: inputs default to the signals used but never defined") {
 
 TEST_CASE("blocks: the RLC circuit, a signal called I") {
     core::context ctx;
-    auto r = run(ctx, "I = Ei/(L*s + R + 1/(C*s)); Eo = I/(C*s)", "Ei");
+    auto r = run(ctx, "I = Ei/(L*s + R + 1/(C*s)); Eo = I/(C*s)", "Ei", "I,Eo");
     CHECK(same(tf_of(r, "Eo", "Ei"), P(ctx, "1/(L*C*s^2 + R*C*s + 1)")));
     CHECK(same(tf_of(r, "I", "Ei"), P(ctx, "C*s/(L*C*s^2 + R*C*s + 1)")));
     CHECK(r.d.find("I") >= 0);
@@ -169,7 +171,7 @@ TEST_CASE("blocks: series, parallel and feedback inside blocks, positive and neg
     auto r = run(
         ctx,
         "Y = feedback(G, H)*R; Z = feedback(G, H, +1)*R; W = series(G1, G2)*R + parallel(G1, G2)*Z",
-        "R");
+        "R", "Y,Z,W");
     CHECK(same(tf_of(r, "Y", "R"), P(ctx, "G/(1+G*H)")));
     CHECK(same(tf_of(r, "Z", "R"), P(ctx, "G/(1-G*H)")));
     CHECK(same(tf_of(r, "W", "R"), P(ctx, "G1*G2 + (G1+G2)*G/(1-G*H)")));
@@ -263,7 +265,7 @@ TEST_CASE("blocks: zero diagonal pivots are solved by general elimination") {
     // x1 = x1 + x2 + r and x2 = x2 + x1 + u: each 1 - loop gain is 0, the system is not
     // singular: x2 = -r, x1 = -u.
     core::context ctx;
-    auto r = run(ctx, "X1 = X1 + X2 + R; X2 = X2 + X1 + U", "R,U", "", true);
+    auto r = run(ctx, "X1 = X1 + X2 + R; X2 = X2 + X1 + U", "R,U", "X1,X2", true);
     CHECK(same(tf_of(r, "X1", "U"), -1));
     CHECK(same(tf_of(r, "X1", "R"), 0));
     CHECK(same(tf_of(r, "X2", "R"), -1));
@@ -406,4 +408,46 @@ TEST_CASE("blocks: numeric blocks, an RC ladder (R = C = 1)") {
     auto r = run(ctx, ladders[1], "", "I1");
     CHECK(same(tf_of(r, "I1", "Vin"), P(ctx, "s*(s+2)/(s^2+3*s+1)")));
     CHECK(core::to_text(r.sol.tfs.front().den) == "s^2 + 3*s + 1");
+}
+
+TEST_CASE("blocks: without --outputs the outputs are the sinks (issue 15: not every signal)") {
+    core::context ctx;
+    auto r = run(ctx, "E = R - H*Y; U = C*E; F = D + U; Y = G*F", "R,D");
+    CHECK(signal_names(r, r.d.outputs) == std::vector<std::string>{"Y"});
+    CHECK(r.sol.tfs.size() == 2);
+    core::context c2; // a true sink after the loop
+    auto r2 = run(c2, "E = R - Y; Y = G*E; Z = K*Y; W = M*Y");
+    CHECK(signal_names(r2, r2.d.outputs) == std::vector<std::string>{"Z", "W"});
+    core::context c3; // two separate loops, each closed from its last signal
+    auto r3 = run(c3, "E = R - Y; Y = G*E; E2 = Y - Z; Z = G2*E2");
+    CHECK(signal_names(r3, r3.d.outputs) == std::vector<std::string>{"Z"});
+    core::context c4; // the loop's output is the end of the forward path, not the last equation
+    auto r4 = run(c4, "E = R - Y; Y = (s-1)/(s+2)*U; U = 1/(s-1)*E");
+    CHECK(signal_names(r4, r4.d.outputs) == std::vector<std::string>{"Y"});
+}
+
+TEST_CASE("blocks: tidy_sign writes a denominator's constant term positive (issue 15: no -1 + ...)") {
+    core::context ctx;
+    ex G1 = P(ctx, "G1"), G2 = P(ctx, "G2"), H1 = P(ctx, "H1"), H2 = P(ctx, "H2");
+    ex c = G1 * G2 * GiNaC::pow(-1 + G2 * H1 - H2, -1);
+    ex t = tidy_sign(c);
+    CHECK(same(t, c));
+    CHECK(core::to_text(t).rfind("-G1*G2/(1 ", 0) == 0);
+    // a sum of negative terms in an equation line: " - G3*(1 + H2)*B", not "+ G3*(-1 - H2)*B"
+    core::context c2;
+    auto r = run(c2, "E = R - C; A = E + H1*B - H2*C; B = G1*G2*A; C = G3*B", "R", "C", false, true);
+    std::string m = all_math(r.steps);
+    CHECK(m.find("(-1 - H2)") == std::string::npos);
+    CHECK(m.find("A = R - G3*(1 + H2)*B + H1*B") != std::string::npos);
+    CHECK(core::to_text(tidy_sign(G1 / (1 + G1 * H1))) == "G1/(1 + G1*H1)");
+}
+
+TEST_CASE("blocks: Mason's steps keep the Delta printed (issue 15: C/R over 1 - ..., not -1 + ...)") {
+    core::context ctx;
+    auto r = run(ctx, "E = R - C; A = E + H1*B; B = G1*G2*A; C = G3*B", "R", "C", true, true);
+    std::string m = all_math(r.steps);
+    CHECK(m.find("Delta = 1 - (L1 + L2)") != std::string::npos);
+    CHECK(m.find("C/R = (P1*Delta1)/Delta = G1*G2*G3/(1 + G1*G2*G3 - G1*G2*H1)") != std::string::npos);
+    CHECK(m.find("(-1 +") == std::string::npos);
+    CHECK(m.find("Reduce the diagram") == std::string::npos); // Mason is the second method
 }
