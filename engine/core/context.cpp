@@ -52,27 +52,9 @@ GiNaC::ex context::parameter(const std::string& name, int column) {
     GiNaC::ex sym = GiNaC::realsymbol(name);
     by_name_.emplace(name, sym);
     params_.push_back(sym);
-    note_parameter_creation(sym);
     return sym;
 }
 
-namespace {
-// The parameters in the order they were created, newest last (bounded: symbols of finished
-// computations are forgotten; a symbol is never equal to another, so no stale entry can
-// match a new one).
-thread_local std::vector<GiNaC::ex> creation_order;
-} // namespace
-
-void note_parameter_creation(const GiNaC::ex& sym) {
-    if (creation_order.size() >= 4096) creation_order.erase(creation_order.begin(), creation_order.begin() + 2048);
-    creation_order.push_back(sym);
-}
-
-int parameter_creation_rank(const GiNaC::ex& sym) {
-    for (size_t i = creation_order.size(); i-- > 0;)
-        if (creation_order[i].is_equal(sym)) return static_cast<int>(i);
-    return -1;
-}
 
 std::optional<GiNaC::ex> context::find(const std::string& name) const {
     auto it = by_name_.find(name);

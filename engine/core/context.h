@@ -74,12 +74,6 @@ private:
 /// partial-fraction and condition algorithms take degrees and gcds in the parameters.
 std::optional<GiNaC::ex> irrational_parameter_part(const GiNaC::ex& e, const context& ctx);
 
-/// Where a parameter stands in the order parameters were created (the order the user first
-/// wrote them: the parser creates each on first use), -1 when not known. The printers put
-/// parameters in that order (L C s^2 + R C s + 1 for 1/(L s + R + 1/(C s))).
-int parameter_creation_rank(const GiNaC::ex& sym);
-void note_parameter_creation(const GiNaC::ex& sym);
-
 /// Order names the way people count: K1 < K2 < K10, alphabetical otherwise.
 bool natural_less(const std::string& a, const std::string& b);
 

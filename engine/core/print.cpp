@@ -184,6 +184,9 @@ ex reciprocal(const ex& f) {
 // that compute sort keys (each sum's term order, each sub-expression's key text).
 struct print_memo {
     std::map<ex, std::vector<ex>, GiNaC::ex_is_less> terms;
+    /// Does the sum lead with a minus sign, judged before the cosmetic reordering of
+    /// ordered_terms (so that a sum and its negation never both lead positive)?
+    std::map<ex, bool, GiNaC::ex_is_less> leads_negative;
     std::map<ex, std::string, GiNaC::ex_is_less> key_text;
 };
 
@@ -284,15 +287,33 @@ private:
     }
 
     // --- sums ----------------------------------------------------------------------
+    // Moves that make a sum read as the course writes it, without changing which sign it
+    // leads with for the canonical-sign rule: a negative constant after a positive term in
+    // a parameter (zeta^2 - 1, K - 1; but -1 + sqrt(3)/3), and a one-parameter binomial
+    // whose highest term is negative led by its positive term (1 - zeta^2, 2*omega - omega^3).
+    template <class Keyed>
+    void reorder_for_reading(Keyed& keyed, bool numbers_last, bool one_parameter) {
+        if (keyed.size() < 2) return;
+        if (!numbers_last && keyed.front().first.number && negative_term(keyed.front().second)) {
+            bool positive_parametric = false;
+            for (const auto& kv : keyed)
+                positive_parametric = positive_parametric || (!kv.first.number && kv.first.nsym > 0 && !negative_term(kv.second));
+            if (positive_parametric) std::rotate(keyed.begin(), keyed.begin() + 1, keyed.end());
+        }
+        if (one_parameter && keyed.size() == 2 && negative_term(keyed.front().second) && !negative_term(keyed.back().second))
+            std::swap(keyed.front(), keyed.back());
+    }
+
     const std::vector<ex>& ordered_terms(const ex& e) {
         auto memo = memo_->terms.find(e);
         if (memo != memo_->terms.end()) return memo->second;
         check_deadline(); // printing a huge result can take long
         std::vector<ex> terms(e.begin(), e.end());
         const std::optional<ex> s = find_symbol(e, "s"), t = find_symbol(e, "t");
-        // a polynomial in one parameter and numbers only (no s, no t) is written in
-        // descending powers of it too: K^2 - 4*K + 4
-        const std::optional<ex> p = (s || t) ? std::nullopt : sole_parameter_of_polynomial(e);
+        // a polynomial of degree >= 2 in one parameter and numbers only (no s, no t) is
+        // written in descending powers of it too: K^2 - 4*K + 4
+        std::optional<ex> p = (s || t) ? std::nullopt : sole_parameter_of_polynomial(e);
+        if (p && e.degree(*p) < 2) p.reset(); // 1 + K, 1 - H stay as they are
         struct key {
             int sdeg, tdeg, number, nsym, imag, delta;
             double rate;
@@ -319,14 +340,6 @@ private:
         // sums list it first (1 - exp(-t)).
         bool numbers_last = false;
         for (const auto& kv : keyed) numbers_last = numbers_last || kv.first.sdeg != 0 || kv.first.tdeg != 0;
-        // A negative constant does not lead a sum that has a positive term in a parameter:
-        // zeta^2 - 1 and K - 1, as the course writes them, not -1 + zeta^2 (but -1 + sqrt(3)/3).
-        bool negative_number = false, positive_other = false;
-        for (const auto& kv : keyed) {
-            if (kv.first.number) negative_number = negative_number || negative_term(kv.second);
-            else positive_other = positive_other || (kv.first.nsym > 0 && !negative_term(kv.second));
-        }
-        if (negative_number && positive_other) numbers_last = true;
         std::stable_sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
             const key &x = a.first, &y = b.first;
             if (x.sdeg != y.sdeg) return x.sdeg > y.sdeg;
@@ -338,11 +351,10 @@ private:
             if (x.nsym != y.nsym) return x.nsym < y.nsym;
             return natural_less(x.text, y.text);
         });
-        // 1 - zeta^2, 4 - K: a positive constant leads a one-parameter polynomial whose
-        // highest term is negative
-        if (p && keyed.size() > 1 && keyed.back().first.number && !negative_term(keyed.back().second) &&
-            negative_term(keyed.front().second))
-            std::rotate(keyed.begin(), keyed.end() - 1, keyed.end());
+        // The sign the sum leads with is judged on this order, before the cosmetic moves
+        // below, so that a sum and its negation never both lead positive.
+        memo_->leads_negative[e] = !keyed.empty() && negative_term(keyed.front().second);
+        reorder_for_reading(keyed, numbers_last, p.has_value());
         std::vector<ex> out;
         for (auto& kv : keyed) out.push_back(kv.second);
         return memo_->terms.emplace(e, std::move(out)).first->second;
@@ -362,14 +374,10 @@ private:
     }
 
     // Does the sum read with a minus sign first (its first term in print order negative)?
-    // Does the sum read with a minus sign first? Judged on its first term that is not a
-    // plain number (the number is placed by its sign: zeta^2 - 1 but 1 - zeta^2), so that
-    // a sum and its negation never both count as leading positive.
+    // Does the sum read with a minus sign first? (see print_memo::leads_negative)
     bool leads_negative(const ex& sum) {
-        const auto& terms = ordered_terms(sum);
-        for (const auto& term : terms)
-            if (!is_a<numeric>(term)) return negative_term(term);
-        return !terms.empty() && negative_term(terms.front());
+        ordered_terms(sum);
+        return memo_->leads_negative[sum];
     }
 
     // A factor that is a sum, or a sum to an integer power, turned to lead positive;
@@ -456,24 +464,22 @@ private:
         return 5;
     }
 
-    // Among parameters: zeta before the frequencies (2 zeta wn), then the others in the
-    // order the user wrote them (L C s^2 + R C s + 1 for 1/(L s + R + 1/(C s))): the
-    // parser creates parameters on first use, and GiNaC orders symbols by creation.
-    static int parameter_group(const ex& sym) {
-        const std::string& n = ex_to<GiNaC::symbol>(sym).get_name();
+    // Among parameters: zeta before the frequencies (2 zeta wn s), then by name (K1 before
+    // K2 before K10), except that the circuit's L and R stand before C as the course writes
+    // them (L C s^2 + R C s + 1).
+    static int parameter_group(const std::string& n) {
         if (n == "zeta") return 0;
         if (n == "wn" || n == "wd" || n == "w" || n == "omega" || n.rfind("omega_", 0) == 0) return 1;
         return 2;
     }
 
     static bool parameter_before(const ex& a, const ex& b) {
-        int ga = parameter_group(a), gb = parameter_group(b);
+        const std::string &na = ex_to<GiNaC::symbol>(a).get_name(), &nb = ex_to<GiNaC::symbol>(b).get_name();
+        int ga = parameter_group(na), gb = parameter_group(nb);
         if (ga != gb) return ga < gb;
-        if (ga == 1) return natural_less(ex_to<GiNaC::symbol>(a).get_name(), ex_to<GiNaC::symbol>(b).get_name());
-        int ra = parameter_creation_rank(a), rb = parameter_creation_rank(b);
-        if (ra >= 0 && rb >= 0) return ra < rb;
-        if ((ra >= 0) != (rb >= 0)) return ra >= 0;
-        return natural_less(ex_to<GiNaC::symbol>(a).get_name(), ex_to<GiNaC::symbol>(b).get_name());
+        auto circuit = [](const std::string& n) { return n == "L" ? 0 : n == "R" ? 1 : n == "C" ? 2 : -1; };
+        if (circuit(na) >= 0 && circuit(nb) >= 0) return circuit(na) < circuit(nb);
+        return natural_less(na, nb);
     }
 
     struct factor_key {

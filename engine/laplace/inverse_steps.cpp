@@ -61,17 +61,9 @@ std::string factor_latex(const ex& e) {
 
 // A product's factor or a sum's term printed with a leading minus: -2, -a*b, -s - 2.
 bool negative_form(const ex& e) {
-    if (is_a<numeric>(e)) return ex_to<numeric>(e).is_real() && ex_to<numeric>(e).is_negative();
-    if (is_a<GiNaC::mul>(e)) {
-        for (const auto& x : e)
-            if (is_a<numeric>(x)) return negative_form(x);
-        return false;
-    }
-    if (is_a<GiNaC::add>(e)) {
-        std::vector<ex> terms = core::terms_in_print_order(e);
-        return !terms.empty() && negative_form(terms[0]);
-    }
-    return false;
+    // Judged on the printed form, which gathers signs canonically: GiNaC may hold the same
+    // coefficient as 1/(b - a) or -1/(a - b) from run to run.
+    return core::to_text(e).rfind('-', 0) == 0;
 }
 
 void coefficient(core::math_line& m, const ex& c);

@@ -108,9 +108,9 @@ TEST_CASE("blocks: the course's disturbance diagram, Y = CG/(1+HGC) R + G/(1+HGC
     CHECK(same(r.loops[0].gain, P(ctx, "-C*G*H")));
     // The elimination as the course writes it.
     std::string m = all_math(r.steps);
-    CHECK(m.find("E = R - H*G*(D + U)") != std::string::npos);
-    CHECK(m.find("E = R - H*G*D - H*C*G*E") != std::string::npos);
-    CHECK(m.find("(1 + H*C*G)*E = R - H*G*D") != std::string::npos);
+    CHECK(m.find("E = R - G*H*(D + U)") != std::string::npos);
+    CHECK(m.find("E = R - G*H*D - C*G*H*E") != std::string::npos);
+    CHECK(m.find("(1 + C*G*H)*E = R - G*H*D") != std::string::npos);
     CHECK(m.find("Y = G*D + C*G*E") != std::string::npos);
     CHECK(r.check.done);
     CHECK(r.check.passed);
@@ -153,7 +153,7 @@ TEST_CASE("blocks: the RLC circuit, a signal called I") {
     for (const auto& t : r.sol.tfs)
         if (t.output == eo) {
             CHECK(core::to_text(t.num) == "1");
-            CHECK(core::to_text(t.den) == "L*C*s^2 + R*C*s + 1"); // the course's LCs^2 + RCs + 1: parameters in the order written
+            CHECK(core::to_text(t.den) == "L*C*s^2 + R*C*s + 1"); // the course's LCs^2 + RCs + 1
         }
 }
 

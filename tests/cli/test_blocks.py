@@ -14,18 +14,18 @@ COURSE = "E = R - H*Y; U = C*E; F = D + U; Y = G*F"
 # --- JSON fields ----------------------------------------------------------------------
 j = run_json("blocks", COURSE, "--inputs", "R,D", "--outputs", "Y")
 tfs = {(t["output"], t["input"]): t["tf"] for t in j["transfer_functions"]}
-check(tfs == {("Y", "R"): "C*G/(1 + H*C*G)", ("Y", "D"): "G/(1 + H*C*G)"}, f"course tfs {tfs}")
-check(j["superposition"] == [{"output": "Y", "expression": "C*G/(1 + H*C*G)*R + G/(1 + H*C*G)*D",
+check(tfs == {("Y", "R"): "C*G/(1 + C*G*H)", ("Y", "D"): "G/(1 + C*G*H)"}, f"course tfs {tfs}")
+check(j["superposition"] == [{"output": "Y", "expression": "C*G/(1 + C*G*H)*R + G/(1 + C*G*H)*D",
                               "expression_latex": j["superposition"][0]["expression_latex"]}],
       f"superposition {j['superposition']}")
 check([l["path"] for l in j["loops"]] == ["E -> U -> F -> Y -> E"], f"loops {j['loops']}")
-check(j["loops"][0]["gain"] == "-H*C*G", f"loop gain {j['loops'][0]}")
+check(j["loops"][0]["gain"] == "-C*G*H", f"loop gain {j['loops'][0]}")
 check("delta" not in j and "forward_paths" not in j, "no Mason fields without --mason")
 check(j["cut_signals"] == ["E"], f"cut {j['cut_signals']}")
 check([e["rhs"] for e in j["equations"]] == ["R - H*Y", "C*E", "D + U", "G*F"], f"equations {j['equations']}")
 
 j = run_json("blocks", COURSE, "--inputs", "R,D", "--outputs", "Y", "--mason")
-check(j["delta"] == "1 + H*C*G", f"delta {j.get('delta')}")
+check(j["delta"] == "1 + C*G*H", f"delta {j.get('delta')}")
 check(sorted(p["path"] for p in j["forward_paths"]) == ["D -> F -> Y", "R -> E -> U -> F -> Y"],
       f"forward paths {j.get('forward_paths')}")
 check(all(p["delta_k"] == "1" for p in j["forward_paths"]), "delta_k = 1")
@@ -33,7 +33,7 @@ check(all(p["delta_k"] == "1" for p in j["forward_paths"]), "delta_k = 1")
 # --- stdin, --file, another directory -------------------------------------------------
 graph = "R -> E : 1\nY -> E : -H\nE -> Y : G\n"
 code, out, err = run("blocks", "-", "--format", "json", stdin=graph)
-check(code == 0 and [(t["output"], t["tf"]) for t in json.loads(out)["transfer_functions"]] == [("Y", "G/(1 + H*G)")],
+check(code == 0 and [(t["output"], t["tf"]) for t in json.loads(out)["transfer_functions"]] == [("Y", "G/(1 + G*H)")],
       f"stdin graph: {code} {err} {out[:300]}")
 with tempfile.TemporaryDirectory() as d:
     path = os.path.join(d, "loop.txt")
@@ -52,9 +52,9 @@ with tempfile.TemporaryDirectory() as d:
 
 # --- the course's elimination in --steps ----------------------------------------------
 code, out, err = run("blocks", COURSE, "--inputs", "R,D", "--steps")
-for line in ["E = R - H*Y", "E = R - H*G*(D + U)", "E = R - H*G*D - H*C*G*E", "(1 + H*C*G)*E = R - H*G*D",
-             "E = 1/(1 + H*C*G)*R - H*G/(1 + H*C*G)*D", "Y = G*D + C*G*E",
-             "Y/D = G/(1 + H*C*G)   (R = 0)"]:
+for line in ["E = R - H*Y", "E = R - G*H*(D + U)", "E = R - G*H*D - C*G*H*E", "(1 + C*G*H)*E = R - G*H*D",
+             "E = 1/(1 + C*G*H)*R - G*H/(1 + C*G*H)*D", "Y = G*D + C*G*E",
+             "Y/D = G/(1 + C*G*H)   (R = 0)"]:
     check(line in out, f"--steps shows {line!r}")
 check("Moving a summing point beyond a block" in out, "--steps uses the block-diagram rules")
 
@@ -63,7 +63,7 @@ for fmt in ["latex", "markdown", "text"]:
     code, out, err = run("blocks", COURSE, "--inputs", "R,D", "--mason", "--steps", "--format", fmt)
     check(code == 0 and "G" in out, f"format {fmt}: {code} {err}")
 code, out, err = run("blocks", COURSE, "--inputs", "R,D", "--format", "latex")
-check("\\frac{C G}{1 + H C G}" in out, "latex fraction")
+check("\\frac{C G}{1 + C G H}" in out, "latex fraction")
 j = run_json("blocks", COURSE, "--inputs", "R,D", "--verify", "--mason")
 check(j["verified"] is True, f"--verify {j.get('verified')} {j.get('verify_method')}")
 

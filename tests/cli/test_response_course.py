@@ -72,7 +72,7 @@ PD = ("(Kp+Kd*s)/(J*s^2+(F+Kd)*s+Kp)", "--assume", "J>0", "--assume", "F>0", "--
       "--assume", "Kd>0")
 j = run_json("response", *PD)
 labels = [c["label"] for c in j["cases"]]
-check(len(labels) == 3 and all("(F + Kd)^2" in l and "Kp*J" in l for l in labels)  # parameters in the order written
+check(len(labels) == 3 and all("(F + Kd)^2" in l and "J*Kp" in l for l in labels)
       and [l[-3:] for l in labels] == ["< 0", "= 0", "> 0"],
       f"PD cases in one form: {labels}")
 check([c["class"] for c in j["cases"]] == ["underdamped", "critically damped", "overdamped"],

@@ -40,7 +40,8 @@ TEST_CASE("core: text printer, textbook order") {
 // in the order it introduces them.
 TEST_CASE("core: the course's factor and term order (teaching review, defect 9)") {
     CHECK(round("2*s*wn*zeta") == "2*zeta*wn*s");                       // 2 zeta wn s
-    CHECK(round("C*L*s^2 + C*R*s + 1") == "C*L*s^2 + C*R*s + 1");       // written C first
+    CHECK(round("C*L*s^2 + C*R*s + 1") == "L*C*s^2 + R*C*s + 1");       // the course's LCs^2 + RCs + 1
+    CHECK(round("G*C*H") == "C*G*H");                                   // otherwise by name
     CHECK(round("sqrt(zeta^2-1)") == "sqrt(zeta^2 - 1)");               // not sqrt(-1 + zeta^2)
     CHECK(round("sqrt(1-zeta^2)") == "sqrt(1 - zeta^2)");
     CHECK(round("K^2-4*K+4 + K^0") == "K^2 - 4*K + 5");                 // descending powers of K

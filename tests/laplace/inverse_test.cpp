@@ -265,9 +265,9 @@ TEST_CASE("laplace: a parameter-dependent discriminant is decided by the assumpt
         auto r = laplace::inverse_laplace(F, ctx);
         REQUIRE_FALSE(r.has_result);
         REQUIRE(r.cases.size() == 3);
-        CHECK(r.cases[0].condition == "F^2 - 4*K*J < 0"); // parameters in the order written: K/(J*s^2+F*s+K)
+        CHECK(r.cases[0].condition == "F^2 - 4*J*K < 0");
         CHECK(r.cases[1].condition == "J == F^2/(4*K)");
-        CHECK(r.cases[2].condition == "F^2 - 4*K*J > 0");
+        CHECK(r.cases[2].condition == "F^2 - 4*J*K > 0");
         CHECK(lt::same(r.cases[1].result.result, lt::t_expr("4*K^2/F^2*t*exp(-2*K/F*t)", ctx)));
     }
 }
