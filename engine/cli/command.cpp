@@ -39,7 +39,7 @@ const std::vector<option_spec>& global_options() {
     static const std::vector<option_spec> g = {
         {"format", "FMT", "output format: text (default), json, latex, markdown (csv for sampled data)"},
         {"steps", "", "include the derivation the way the course teaches it (--steps=proof adds the engine's certificates: Sturm chains, gcds, cell decompositions)"},
-        {"standalone", "", "with --format latex: a whole document that compiles with pdflatex (article, T1 fontenc, lmodern, amsmath, amssymb, longtable, geometry)"},
+        {"standalone", "", "with --format latex: a whole document that compiles with pdflatex (article, T1 fontenc, lmodern, amsmath, amssymb, array, longtable, graphicx, geometry)"},
         {"assume", "COND", "an assumption such as \"K>0\" or \"0<zeta<1\", quoted (unquoted, the shell reads > as a redirect); repeatable", true},
         {"verify", "", "re-check the answer numerically and report it"},
         {"timeout", "SECONDS", "give up after this long (default 60; 0 = no limit), exit 3"},

@@ -95,7 +95,30 @@ std::string math(const math_line& m) {
     return math(plain, latex);
 }
 
+std::string code(const std::string& text) {
+    std::string tt = "\\texttt{";
+    for (char c : text) {
+        switch (c) {
+        case '\\': tt += "\\textbackslash{}"; break;
+        case '^': tt += "\\textasciicircum{}"; break;
+        case '~': tt += "\\textasciitilde{}"; break;
+        case '{': case '}': case '_': case '%': case '#': case '&': case '$':
+            tt += '\\';
+            tt += c;
+            break;
+        default: tt += c;
+        }
+    }
+    return math(text, tt + "}");
+}
+
 std::string math_name(const std::string& name) { return math(name, latex_name(name)); }
+
+std::vector<std::string> math_pieces_latex(std::string_view prose) {
+    std::vector<std::string> out;
+    walk(prose, [](std::string_view) {}, [&](std::string_view, std::string_view latex) { out.emplace_back(latex); });
+    return out;
+}
 
 bool has_math(std::string_view prose) { return prose.find(math_open) != std::string_view::npos; }
 
@@ -113,6 +136,13 @@ std::string prose_latex(std::string_view prose) {
              out += latex;
              out += '$';
          });
+    return out;
+}
+
+std::string prose_latex(std::string_view prose, const std::function<std::string(const std::string&)>& piece) {
+    std::string out;
+    walk(prose, [&](std::string_view w) { out += latex_words(w); },
+         [&](std::string_view, std::string_view latex) { out += piece(std::string(latex)); });
     return out;
 }
 

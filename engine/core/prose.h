@@ -13,8 +13,10 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace sdomain::core {
 
@@ -27,8 +29,14 @@ std::string math(const std::string& plain, const std::string& latex);
 std::string math(const GiNaC::ex& e);
 /// A formula line inline.
 std::string math(const math_line& m);
+/// Something to type, such as an option (--assume "T>0"): as written in text, in a
+/// typewriter face in LaTeX and Markdown.
+std::string code(const std::string& text);
 /// A name typeset: math_name("zeta") is "zeta" in text and \zeta in LaTeX; K1 -> K_{1}.
 std::string math_name(const std::string& name);
+
+/// The LaTeX of each marked piece, in order.
+std::vector<std::string> math_pieces_latex(std::string_view prose);
 
 /// Does the string hold a marked piece?
 bool has_math(std::string_view prose);
@@ -38,6 +46,8 @@ std::string prose_text(std::string_view prose);
 /// LaTeX text mode: words escaped (< > as \textless{} \textgreater{}, never OT1's ¡ ¿),
 /// each piece in $...$.
 std::string prose_latex(std::string_view prose);
+/// prose_latex with each piece's LaTeX set by `piece` (which writes its own $...$).
+std::string prose_latex(std::string_view prose, const std::function<std::string(const std::string&)>& piece);
 /// Markdown: words escaped for CommonMark (* _ ` [ ] \ literal, < as &lt;), each piece in
 /// $...$ for MathJax and KaTeX.
 std::string prose_markdown(std::string_view prose);

@@ -657,7 +657,7 @@ inverse_result inverse_laplace(const ex& F, const core::context& ctx, const inve
     if (!r.has_result)
         r.notes.push_back(
             "the answer depends on the parameters: " + std::to_string(r.cases.size()) +
-            " cases (every branch is listed; add " + core::math("--assume", "\\texttt{--assume}") +
+            " cases (every branch is listed; add " + core::code("--assume") +
             " to select one)");
     return r;
 }

@@ -54,7 +54,6 @@ report& report::display(std::vector<math_line> lines) {
 
 namespace {
 
-using core::prose_latex;
 using core::prose_markdown;
 using core::prose_text;
 
@@ -262,11 +261,23 @@ std::string write_markdown(const report& r, const options& opt) {
 
 // ---- LaTeX ---------------------------------------------------------------------------
 
+double unbreakable_latex_width(const std::string& f);
+
+// Prose in LaTeX: words escaped, each piece of mathematics inline -- or, when it is too wide
+// to fit a line unbroken, shrunk to the line in a display of its own.
+std::string prose_latex(std::string_view prose) {
+    return core::prose_latex(prose, [](const std::string& f) {
+        if (unbreakable_latex_width(f) <= 80) return "$" + f + "$";
+        return "\n\\[\\resizebox{\\linewidth}{!}{$\\displaystyle " + f + "$}\\]\n";
+    });
+}
+
 // The points of a LaTeX formula at brace depth 0 and outside \left...\right, where a line
 // may be aligned or broken: each " = ", each clause separator (\quad, as in
 // "s = -1:\quad K = 2"), each " + " / " - " between the terms of a sum.
 struct top_level_marks {
     std::vector<size_t> equals, clauses, terms;
+    std::vector<size_t> relations; ///< " < ", " > ", where inline math may break too
 };
 
 top_level_marks scan_top_level(const std::string& s) {
@@ -290,6 +301,7 @@ top_level_marks scan_top_level(const std::string& s) {
         else if (depth == 0 && i > 0 && i + 1 < s.size() && s[i - 1] == ' ' && s[i + 1] == ' ') {
             if (c == '=') m.equals.push_back(i);
             else if (c == '+' || c == '-') m.terms.push_back(i);
+            else if (c == '<' || c == '>') m.relations.push_back(i);
         }
     }
     return m;
@@ -388,14 +400,34 @@ std::vector<std::string> aligned_rows(const std::string& f) {
     return out;
 }
 
+// A formula too wide for the line even when broken (a long factor inside one pair of
+// brackets): shrunk to the line width (graphicx), alone in its display.
+void latex_scaled(const std::string& f, const std::string& indent, std::ostream& os) {
+    os << indent << "\\[\\resizebox{\\linewidth}{!}{$\\displaystyle " << f << "$}\\]\n";
+}
+
 void latex_align(const std::vector<math_line>& lines, const std::string& indent, std::ostream& os) {
     std::vector<std::string> rows;
-    for (const auto& m : lines)
-        for (auto& row : aligned_rows(to_latex(m))) rows.push_back(std::move(row));
-    if (rows.empty()) return;
-    os << indent << "\\begin{align*}\n";
-    for (size_t i = 0; i < rows.size(); ++i) os << indent << "  " << rows[i] << (i + 1 < rows.size() ? " \\\\\n" : "\n");
-    os << indent << "\\end{align*}\n";
+    auto flush = [&]() {
+        if (rows.empty()) return;
+        os << indent << "\\begin{align*}\n";
+        for (size_t i = 0; i < rows.size(); ++i) os << indent << "  " << rows[i] << (i + 1 < rows.size() ? " \\\\\n" : "\n");
+        os << indent << "\\end{align*}\n";
+        rows.clear();
+    };
+    for (const auto& m : lines) {
+        const std::string f = to_latex(m);
+        std::vector<std::string> mine = aligned_rows(f);
+        bool fits = true;
+        for (const auto& row : mine) fits = fits && latex_width(row) <= 1.1 * latex_line_width;
+        if (!fits) {
+            flush();
+            latex_scaled(f, indent, os);
+            continue;
+        }
+        for (auto& row : mine) rows.push_back(std::move(row));
+    }
+    flush();
 }
 
 // A value in a LaTeX table: words as text (they wrap in a p column), notation as inline
@@ -405,28 +437,60 @@ std::string latex_value(const math_line& m) {
     return "$" + to_latex(m) + "$";
 }
 
+double unbreakable_width(const math_line& m);
+
+// Labelled values: a two-column table, except that a value too wide for its column (an
+// expression TeX cannot break inside its brackets) is set as display mathematics under
+// its label.
 void latex_fields(const std::vector<field>& items, std::ostream& os) {
-    os << "\\begin{longtable}{@{}>{\\raggedright\\arraybackslash}p{0.3\\linewidth}>{\\raggedright\\arraybackslash}p{0.66\\linewidth}@{}}\n";
-    for (const auto& f : items) os << "  " << prose_latex(f.label) << " & " << latex_value(f.value) << " \\\\\n";
-    os << "\\end{longtable}\n\n";
+    constexpr double value_column = 0.66 * 80; // characters
+    bool open = false;
+    for (const auto& f : items) {
+        bool wide = unbreakable_width(f.value) > value_column;
+        if (wide) {
+            if (open) os << "\\end{longtable}\n\n";
+            open = false;
+            os << "\\noindent " << prose_latex(f.label) << ":";
+            if (words_only(f.value)) {
+                os << " " << prose_latex(words_plain(f.value)) << "\n\n"; // the whole line's width
+            } else {
+                os << "\n";
+                latex_align({f.value}, "", os);
+            }
+            continue;
+        }
+        if (!open)
+            os << "\\begin{longtable}{@{}>{\\raggedright\\arraybackslash}p{0.3\\linewidth}>{\\raggedright\\arraybackslash}p{0.66\\linewidth}@{}}\n";
+        open = true;
+        os << "  " << prose_latex(f.label) << " & " << latex_value(f.value) << " \\\\\n";
+    }
+    if (open) os << "\\end{longtable}\n\n";
 }
 
 // The widest piece of a cell that TeX cannot break: a word of text, or the mathematics
 // between two top-level relations or operators (inline math breaks only there).
+double unbreakable_latex_width(const std::string& f) {
+    top_level_marks marks = scan_top_level(f);
+    std::vector<size_t> cuts = marks.terms;
+    cuts.insert(cuts.end(), marks.equals.begin(), marks.equals.end());
+    cuts.insert(cuts.end(), marks.relations.begin(), marks.relations.end());
+    double widest = 0;
+    for (const auto& piece : cut_at(f, cuts)) widest = std::max(widest, latex_width(piece));
+    return widest;
+}
+
 double unbreakable_width(const math_line& m) {
     double widest = 0;
     if (words_only(m)) {
-        std::istringstream words(prose_text(words_plain(m)));
+        const std::string prose = words_plain(m);
+        for (const auto& f : core::math_pieces_latex(prose)) widest = std::max(widest, unbreakable_latex_width(f));
+        if (core::has_math(prose)) return widest;
+        std::istringstream words(prose_text(prose));
         std::string w;
         while (words >> w) widest = std::max(widest, double(display_width(w)));
         return widest;
     }
-    std::string f = to_latex(m);
-    top_level_marks marks = scan_top_level(f);
-    std::vector<size_t> cuts = marks.terms;
-    cuts.insert(cuts.end(), marks.equals.begin(), marks.equals.end());
-    for (const auto& piece : cut_at(f, cuts)) widest = std::max(widest, latex_width(piece));
-    return widest;
+    return unbreakable_latex_width(to_latex(m));
 }
 
 double natural_width(const math_line& m) {
@@ -490,7 +554,23 @@ void latex_table(const table& t, std::ostream& os) {
     for (const auto& row : t.rows) cols = std::max(cols, row.size());
     if (cols == 0) return;
     if (!t.caption.empty()) os << "\\paragraph{" << prose_latex(t.caption) << "}\n";
-    const std::string spec = latex_column_spec(t, cols);
+    std::string spec = latex_column_spec(t, cols);
+    table shown = t;
+    std::vector<math_line> below;
+    if (spec.empty()) {
+        // the widest cells go below the table, each cell pointing to its formula
+        const double share = 80.0 / static_cast<double>(cols);
+        for (auto& row : shown.rows)
+            for (auto& cell : row)
+                if (!words_only(cell) && unbreakable_width(cell) > std::max(12.0, share)) {
+                    math_line m;
+                    m.note("(" + std::to_string(below.size() + 1) + ")  ", "(" + std::to_string(below.size() + 1) + ")\\quad ");
+                    m.pieces.insert(m.pieces.end(), cell.pieces.begin(), cell.pieces.end());
+                    below.push_back(m);
+                    cell = text_line("see (" + std::to_string(below.size()) + ")");
+                }
+        spec = latex_column_spec(shown, cols);
+    }
     if (spec.empty()) {
         latex_table_as_list(t, cols, os);
         return;
@@ -500,11 +580,12 @@ void latex_table(const table& t, std::ostream& os) {
         for (size_t i = 0; i < cols; ++i) os << (i ? " & " : "  ") << (i < t.header.size() ? "\\textbf{" + prose_latex(t.header[i]) + "}" : "");
         os << " \\\\ \\hline\n";
     }
-    for (const auto& row : t.rows) {
+    for (const auto& row : shown.rows) {
         for (size_t i = 0; i < cols; ++i) os << (i ? " & " : "  ") << (i < row.size() && !blank(row[i]) ? latex_value(row[i]) : "");
         os << " \\\\\n";
     }
     os << "\\end{longtable}\n\n";
+    latex_align(below, "", os);
 }
 
 std::string write_latex_body(const report& r, const options& opt) {
@@ -519,13 +600,13 @@ std::string write_latex_body(const report& r, const options& opt) {
         }
     }
     if (!r.notes.empty()) {
-        os << "\\begin{itemize}\n";
+        os << "\\begin{itemize}\\raggedright\n";
         for (const auto& n : r.notes) os << "  \\item " << prose_latex(n) << "\n";
         os << "\\end{itemize}\n";
     }
     auto steps = shown_steps(r, opt);
     if (!steps.empty()) {
-        os << "\\paragraph{Derivation}\n\\begin{enumerate}\n";
+        os << "\\paragraph{Derivation}\n\\begin{enumerate}\\raggedright\n";
         for (const core::step* st : steps) {
             os << "  \\item \\textbf{" << (st->proof ? "Check: " : "") << prose_latex(st->title) << "}";
             if (!st->text.empty()) os << " " << prose_latex(st->text);
@@ -602,7 +683,7 @@ const char* latex_preamble() {
            "\\usepackage[T1]{fontenc}\n"
            "\\usepackage{lmodern}\n"
            "\\usepackage{amsmath,amssymb}\n"
-           "\\usepackage{array,longtable}\n"
+           "\\usepackage{array,longtable,graphicx}\n"
            "\\usepackage[a4paper,margin=2cm]{geometry}\n"
            "\\allowdisplaybreaks\n"
            "\\setlength{\\emergencystretch}{3em}\n"

@@ -51,7 +51,8 @@ std::string write(const report& r, const options& opt);
 
 /// The preamble of --standalone LaTeX, which the fragments (without --standalone) also
 /// need: article, T1 fontenc and lmodern (< and > as glyphs), amsmath and amssymb, array
-/// and longtable (tables that wrap and break across pages), geometry (A4, 2 cm margins).
+/// and longtable (tables that wrap and break across pages), graphicx (a formula too wide
+/// to break is shrunk to the line), geometry (A4, 2 cm margins).
 const char* latex_preamble();
 
 /// A math line printed in one style.

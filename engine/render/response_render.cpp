@@ -140,7 +140,7 @@ math_line theorem_line(const laplace::theorem_value& v, const std::vector<std::s
     std::string why = "does not apply: " + v.note;
     if (!hints.empty() && v.note.find("not decided") != std::string::npos) {
         std::string add;
-        for (const auto& h : hints) add += (add.empty() ? "" : " ") + ("--assume \"" + h + "\"");
+        for (const auto& h : hints) add += (add.empty() ? "" : " ") + core::code("--assume \"" + h + "\"");
         why += "; add " + add;
     }
     return text_line(why);

@@ -109,7 +109,7 @@ bool split_inverse(const second_order& q, const ex& F, const core::context& ctx,
     }
     out.notes.insert(out.notes.begin(),
                      "the answer depends on the parameters: " + std::to_string(out.cases.size()) +
-                         " cases, the course's (add --assume to select one)");
+                         " cases, the course's (add " + core::code("--assume") + " to select one)");
     return true;
 }
 
@@ -337,7 +337,7 @@ void response_steps(response_result& r, const core::context& ctx) {
                       "nothing about the response.");
         if (!r.fvt_hints.empty()) {
             std::string add;
-            for (const auto& h : r.fvt_hints) add += (add.empty() ? "" : " ") + ("--assume \"" + h + "\"");
+            for (const auto& h : r.fvt_hints) add += (add.empty() ? "" : " ") + core::code("--assume \"" + h + "\"");
             st.text += " Where the assumptions leave the sign of a pole open, " + add +
                        " decides it.";
         }

@@ -38,7 +38,9 @@ def latex_math(tex):
         out.append(("\\begin{aligned}" + m.group(1) + "\\end{aligned}", True))
     rest = re.sub(r"\\begin\{align\*\}.*?\\end\{align\*\}", " ", tex, flags=re.S)
     for m in re.finditer(r"\\\[(.*?)\\\]", rest, flags=re.S):
-        out.append((m.group(1), True))
+        # LaTeX's own layout around a display (\resizebox of graphicx) is not KaTeX's
+        inner = re.sub(r"^\\resizebox\{[^}]*\}\{!\}\{\$(.*)\$\}$", r"\1", m.group(1).strip(), flags=re.S)
+        out.append((inner, True))
     rest = re.sub(r"\\\[.*?\\\]", " ", rest, flags=re.S)
     for m in re.finditer(r"(?<!\\)\$(.+?)(?<!\\)\$", rest, flags=re.S):
         out.append((m.group(1), False))
