@@ -949,13 +949,26 @@ std::vector<ex> terms_in_print_order(const ex& e) { return printer(style::text).
 std::string power_text(const ex& base, const ex& expo) { return printer(style::text).run_power(base, expo); }
 std::string power_latex(const ex& base, const ex& expo) { return printer(style::latex).run_power(base, expo); }
 
+// Does the text hold `c` outside every pair of parentheses?
+static bool has_top_level(const std::string& t, char c) {
+    int depth = 0;
+    for (char x : t) {
+        if (x == '(') ++depth;
+        else if (x == ')') --depth;
+        else if (x == c && depth == 0) return true;
+    }
+    return false;
+}
+
 std::string fraction_text(const ex& num, const ex& den) {
     if (den.is_equal(1)) return to_text(num);
+    // decided on the printed form, not on GiNaC's structure: the same coefficient may be
+    // held as (a - b)^(-1) or as a product, and must print alike
     auto wrap = [](const ex& e, bool strict) {
         std::string t = to_text(e);
         bool simple = is_a<GiNaC::symbol>(e) || (is_a<numeric>(e) && ex_to<numeric>(e).is_pos_integer()) ||
-                      (!strict && (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e)));
-        if (!strict && is_a<GiNaC::mul>(e) && t.find('/') == std::string::npos && t[0] != '-') simple = true;
+                      (!strict && (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e) || is_a<GiNaC::mul>(e)) &&
+                       t[0] != '-' && !has_top_level(t, '/') && !has_top_level(t, '+') && !has_top_level(t, ' '));
         return simple ? t : "(" + t + ")";
     };
     return wrap(num, false) + "/" + wrap(den, true);
