@@ -229,6 +229,15 @@ entry_rule rule_of(const std::string& name, const std::string& b0, const std::st
                 name_latex(a0) + " " + name_latex(bj) + "}{" + name_latex(b0) + "}"};
 }
 
+// The entry as the 2x2 determinant of the two rows above it, over the row's first element
+// with a minus sign: b1 = -(1/a1) |a0 a2; a1 a3|.
+entry_rule determinant_of(const std::string& b0, const std::string& aj, const std::string& a0,
+                          const std::string& bj) {
+    return {"-(1/" + b0 + ")*|" + a0 + " " + aj + "; " + b0 + " " + bj + "|",
+            "-\\frac{1}{" + name_latex(b0) + "}\\begin{vmatrix} " + name_latex(a0) + " & " + name_latex(aj) +
+                " \\\\ " + name_latex(b0) + " & " + name_latex(bj) + " \\end{vmatrix}"};
+}
+
 // The roots of an auxiliary polynomial in the course's form: s = ±j, s = ±1, s = ±5j.
 entry_rule pairs_of(const core::root_set& rs, const ex& var) {
     std::vector<std::string> plain, latex;
@@ -363,7 +372,15 @@ void step_computed_row(routh_result& r, size_t ri) {
         std::string an = routh_entry_name(ia, static_cast<int>(j) + 1);
         std::string bn = routh_entry_name(ib, static_cast<int>(j) + 1);
         entry_rule e = rule_of(row.names[j], B.names[0], an, A.names[0], bn);
+        entry_rule det = determinant_of(B.names[0], an, A.names[0], bn);
         const ex b0 = shown_entry(B.entries[0]), a0 = shown_entry(A.entries[0]);
+        // b1 = -(1/a1)|a0 a2; a1 a3| = (a1*a2 - a0*a3)/a1 = ...: the 2x2 determinant of the
+        // two rows above, then the course's fraction
+        auto after_name = [](const std::string& rule, const std::string& with) {
+            size_t eq = rule.find(" = ");
+            return eq == std::string::npos ? rule : rule.substr(0, eq + 3) + with + " = " + rule.substr(eq + 3);
+        };
+        e = {after_name(e.plain, det.plain), after_name(e.latex, det.latex)};
         math_line l;
         l.note(e.plain + " = (" + par_text(b0) + "*" + par_text(shown_entry(aj)) + " - " +
                    par_text(a0) + "*" + par_text(shown_entry(bj)) + ")/" + par_text(b0) + " = ",

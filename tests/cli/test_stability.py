@@ -231,4 +231,11 @@ has(out, "  s = z - 1/2:  A(z - 1/2) = ", "shift header")
 has(out, "   Substitute s = z - 1/2: ", "shift step")
 lacks(out, "(1/2)", "shift: no parenthesised 1/2")
 
+# Issue 15 item 4: a Routh entry as the 2x2 determinant of the two rows above, then the
+# course's fraction with the numbers substituted (b1 = 1 for s^4 + 2s^3 + 3s^2 + 4s + 5).
+code, out, _ = run("routh", "s^4+2*s^3+3*s^2+4*s+5", "--steps", "--format", "latex")
+check(code == 0 and r"b_{1} &= -\frac{1}{a_{1}}\begin{vmatrix} a_{0} & a_{2} \\ a_{1} & a_{3} \end{vmatrix}" in out,
+      "Routh entry as a 2x2 determinant (LaTeX)")
+code, out, _ = run("routh", "s^4+2*s^3+3*s^2+4*s+5", "--steps")
+check("b1 = -(1/a1)*|a0 a2; a1 a3| = (a1*a2 - a0*a3)/a1 = (2*3 - 1*4)/2 = 1" in out, "Routh entry as a 2x2 determinant (text)")
 finish()

@@ -176,7 +176,7 @@ TEST_CASE("stability: the derivation follows the course") {
         for (const auto& m : st.math)
             for (const auto& pc : m.pieces)
                 if (!pc.is_expr &&
-                    pc.plain.find("b1 = (a1*a2 - a0*a3)/a1 = (2*24 - 1*48)/2 = ") == 0)
+                    pc.plain.find("b1 = -(1/a1)*|a0 a2; a1 a3| = (a1*a2 - a0*a3)/a1 = (2*24 - 1*48)/2 = ") == 0)
                     formula = true;
     CHECK(formula);
     core::context c2;
