@@ -422,7 +422,7 @@ std::string render_locus(const locus::root_locus& r, const options& opt) {
         t.caption = "Branches (traced for " + core::math_name(kn) + " from 0 to " +
                     core::math(short_number(r.sign * tr.gain_end), short_number(r.sign * tr.gain_end)) +
                     ", " + std::to_string(tr.gains.size() - 1) +
-                    " steps; --format csv gives the points)";
+                    " steps; " + core::code("--format csv") + " gives the points)";
         t.header = {"from", "to"};
         for (const auto& b : tr.branches) {
             math_line to;

@@ -484,7 +484,6 @@ double unbreakable_width(const math_line& m) {
     if (words_only(m)) {
         const std::string prose = words_plain(m);
         for (const auto& f : core::math_pieces_latex(prose)) widest = std::max(widest, unbreakable_latex_width(f));
-        if (core::has_math(prose)) return widest;
         std::istringstream words(prose_text(prose));
         std::string w;
         while (words >> w) widest = std::max(widest, double(display_width(w)));
