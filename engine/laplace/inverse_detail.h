@@ -73,6 +73,9 @@ struct step_writer {
 /// The expansion as the course writes it: the polynomial part first (descending powers),
 /// then each fraction in the order of the factors, a negative numerator as " - ".
 core::math_line course_expansion(const pf_result& pf, const GiNaC::ex& s);
+/// The pair re +- j im inline (core/prose.h), as people read it and typeset, with "s = "
+/// in front when `with_s`.
+std::string conjugate_pair_math(const GiNaC::ex& re, const GiNaC::ex& im, bool with_s);
 
 /// Compute the answer for groups whose every branch question is decided.
 inverse_result leaf_result(std::vector<work_group>& groups, const core::context& ctx,

@@ -142,16 +142,6 @@ std::string point(const ex& p) {
     return core::math("s = " + core::to_display(p), "s = " + core::to_latex(p));
 }
 
-std::string pm_display(const ex& re, const ex& im) {
-    std::string i = core::to_display(im * GiNaC::I);
-    if (re.is_zero()) return "±" + i;
-    return core::to_display(re) + " ± " + i;
-}
-std::string pm_latex(const ex& re, const ex& im) {
-    std::string i = core::to_latex(im * GiNaC::I);
-    if (re.is_zero()) return "\\pm " + i;
-    return core::to_latex(re) + " \\pm " + i;
-}
 
 // Small enough to write out by hand (the course's size).
 bool small_fraction(const ex& num, const ex& den, const ex& s) {
@@ -161,6 +151,13 @@ bool small_fraction(const ex& num, const ex& den, const ex& s) {
 }
 
 } // namespace
+
+std::string conjugate_pair_math(const ex& re, const ex& im, bool with_s) {
+    std::string i = core::to_display(im * GiNaC::I), il = core::to_latex(im * GiNaC::I);
+    std::string plain = re.is_zero() ? "±" + i : core::to_display(re) + " ± " + i;
+    std::string latex = re.is_zero() ? "\\pm " + il : core::to_latex(re) + " \\pm " + il;
+    return with_s ? math("s = " + plain, "s = " + latex) : math(plain, latex);
+}
 
 core::math_line course_expansion(const pf_result& pf, const ex& s) {
     core::math_line l;
@@ -502,7 +499,7 @@ void step_writer::complete_square(const factor_term& ft, core::step& st) {
     }
     st.text += " Complete the square: ";
     if (complex)
-        st.text += "the roots are " + math(pm_display(-ft.alpha, ft.beta), pm_latex(-ft.alpha, ft.beta)) +
+        st.text += "the roots are " + conjugate_pair_math(-ft.alpha, ft.beta, false) +
                    "; the table gives " +
                    math("L[e^(-at) cos(bt)] = (s+a)/((s+a)^2+b^2)",
                         "\\mathcal{L}[e^{-at}\\cos bt] = \\frac{s+a}{(s+a)^2+b^2}") +

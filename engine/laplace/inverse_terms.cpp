@@ -110,17 +110,6 @@ void quadratic_series(int m, const ex& sigma, const ex& beta, std::vector<tserie
     }
 }
 
-// -alpha +- j beta, as people read it (j) and typeset.
-std::string pm_text(const ex& re, const ex& im) {
-    std::string i = core::to_display(im * GiNaC::I);
-    if (re.is_zero()) return "±" + i;
-    return core::to_display(re) + " ± " + i;
-}
-std::string pm_latex(const ex& re, const ex& im) {
-    std::string i = core::to_latex(im * GiNaC::I);
-    if (re.is_zero()) return "\\pm " + i;
-    return core::to_latex(re) + " \\pm " + i;
-}
 
 struct leaf_builder {
     const core::context& ctx;
@@ -372,8 +361,7 @@ struct leaf_builder {
             }
             if (ft.kind == factor_term::complex_pair) {
                 int sa = decide_sign(ft.alpha, ctx).sign;
-                std::string where = math("s = " + pm_text(-ft.alpha, ft.beta),
-                                         "s = " + pm_latex(-ft.alpha, ft.beta));
+                std::string where = conjugate_pair_math(-ft.alpha, ft.beta, true);
                 if (sa == 0)
                     offend("pole at " + where + ": " + fvt + " (" + math(f, f) +
                            " keeps oscillating)");

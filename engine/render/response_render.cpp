@@ -11,6 +11,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace sdomain::render {
 
@@ -210,7 +211,57 @@ std::vector<field> identification_fields(const response::identification& id,
 }
 
 // The user's form kept (the factor (s + 3/5), not (5 s + 3) with a rescaled gain).
+// The symbol s of an expression, if it has one.
+std::optional<ex> symbol_s(const ex& e) {
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == "s") return *it;
+    return std::nullopt;
+}
+
+// Factors printed one by one (GiNaC would multiply (s + 3/5) back into (5 s + 3)/5).
+void factor_list(const std::vector<ex>& fs, std::string& plain, std::string& latex) {
+    for (size_t i = 0; i < fs.size(); ++i) {
+        bool sum = GiNaC::is_a<GiNaC::add>(fs[i]);
+        std::string t = core::to_text(fs[i]), l = core::to_latex(fs[i]);
+        plain += (i ? "*" : "") + (sum && fs.size() > 1 ? "(" + t + ")" : t);
+        latex += (i ? " " : "") + (sum && fs.size() > 1 ? "\\left(" + l + "\\right)" : l);
+    }
+}
+
+// G(s) in the course's pole-zero form when GiNaC has rescaled a factor the user wrote
+// monic: 6000/(s (s + 3/5)(s^2 + 12 s + 100)). False when nothing was rescaled.
+bool written_monic(math_line& m, const ex& e) {
+    std::optional<ex> s = symbol_s(e);
+    if (!s) return false;
+    response::pole_zero_form f = response::monic_form(e, *s);
+    if (!f.rescaled || f.den.empty()) return false;
+    // only where the pole form reads better: a whole-number gain (6000 over (s + 3/5)), not
+    // 1/2 over (s + 1/2) for the course's time-constant form 1/(2 s + 1)
+    GiNaC::numeric c = GiNaC::ex_to<GiNaC::numeric>(f.gain.integer_content());
+    if (!c.is_integer()) return false;
+    // s, then factors by degree: s (s + 3/5)(s^2 + 12 s + 100)
+    auto by_degree = [&](const ex& a, const ex& b) {
+        auto key = [&](const ex& x) {
+            ex base = GiNaC::is_a<GiNaC::power>(x) ? x.op(0) : x;
+            return std::make_pair(base.is_equal(*s) ? 0 : base.degree(*s) + 1, core::to_text(x));
+        };
+        return key(a) < key(b);
+    };
+    std::stable_sort(f.num.begin(), f.num.end(), by_degree);
+    std::stable_sort(f.den.begin(), f.den.end(), by_degree);
+    std::string np, nl, dp, dl;
+    std::vector<ex> num = f.num;
+    if (!f.gain.is_equal(1) || num.empty()) num.insert(num.begin(), f.gain);
+    factor_list(num, np, nl);
+    factor_list(f.den, dp, dl);
+    bool wrap_num = num.size() == 1 && GiNaC::is_a<GiNaC::add>(num[0]);
+    m.note((wrap_num ? "(" + np + ")" : np) + "/" + (f.den.size() > 1 || GiNaC::is_a<GiNaC::add>(f.den[0]) ? "(" + dp + ")" : dp),
+           "\\frac{" + nl + "}{" + dl + "}");
+    return true;
+}
+
 void written(math_line& m, const ex& e) {
+    if (written_monic(m, e)) return;
     ex num, den;
     response::as_written(e, num, den);
     if (den.is_equal(1))

@@ -77,6 +77,38 @@ void as_written(const ex& e, ex& num, ex& den) {
         take(e);
 }
 
+pole_zero_form monic_form(const ex& e, const ex& s) {
+    pole_zero_form out;
+    auto take = [&](const ex& f) {
+        ex base = f, k = 1;
+        if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_integer()) {
+            base = f.op(0);
+            k = f.op(1);
+        }
+        if (!base.has(s)) {
+            out.gain *= f;
+            return;
+        }
+        ex monic = base;
+        if (base.is_polynomial(s) && base.degree(s) >= 1) {
+            ex lc = GiNaC::expand(base).lcoeff(s);
+            if (is_a<numeric>(lc) && !lc.is_equal(1)) {
+                monic = GiNaC::expand(base / lc);
+                out.gain *= GiNaC::pow(lc, k);
+                out.rescaled = true;
+            }
+        }
+        const int power = ex_to<numeric>(k).to_int();
+        if (power < 0) out.den.push_back(power == -1 ? monic : GiNaC::pow(monic, -power));
+        else out.num.push_back(power == 1 ? monic : GiNaC::pow(monic, power));
+    };
+    if (is_a<GiNaC::mul>(e))
+        for (size_t i = 0; i < e.nops(); ++i) take(e.op(i));
+    else
+        take(e);
+    return out;
+}
+
 namespace {
 bool atomic(const ex& e) {
     if (is_a<GiNaC::symbol>(e)) return true;

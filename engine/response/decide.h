@@ -8,6 +8,7 @@
 #include <ginac/ginac.h>
 
 #include <string>
+#include <vector>
 
 namespace sdomain::response {
 
@@ -33,6 +34,17 @@ bool linear_root(const GiNaC::ex& e, const core::context& ctx, GiNaC::ex& p, GiN
 /// and the rest (num), so that 6000/((s^2 + 12 s + 100)(s + 3/5)) is printed through
 /// math_line::frac as written, not as 30000/((5 s + 3)...). den = 1 when there is none.
 void as_written(const GiNaC::ex& e, GiNaC::ex& num, GiNaC::ex& den);
+
+/// G(s) in the pole-zero form the course writes: a gain times factors in s, each with
+/// leading coefficient 1 -- 6000/(s (s + 3/5)(s^2 + 12 s + 100)), not
+/// 30000/(s (5 s + 3)(...)), which GiNaC makes of it. Factors free of s stay in the gain;
+/// a factor that is not a polynomial in s is kept as it is.
+struct pole_zero_form {
+    GiNaC::ex gain = 1;
+    std::vector<GiNaC::ex> num, den; ///< factors, powers included
+    bool rescaled = false;           ///< some factor was made monic
+};
+pole_zero_form monic_form(const GiNaC::ex& e, const GiNaC::ex& s);
 
 /// A value as substituted into a formula: parenthesised unless a symbol or a whole number.
 std::string substituted(const GiNaC::ex& e);

@@ -101,4 +101,13 @@ check("1 - exp(-1) = 0.6321205588" in out and "initial slope" in out, f"step kee
 code, out, err = run("response", "1/(T*s+1)", "--input", "ramp", "--assume", "T>0", "--steps")
 check(not any(l.strip() == "T = T" for l in out.splitlines()), "no identity 'T = T'")
 
+# Issue 15 item 3 (review defect 9): the headline keeps the pole form the student typed,
+# (s + 3/5) with the gain 6000, not GiNaC's (5*s + 3) with 30000; the time-constant form
+# 1/(2*s + 1) stays as it is.
+code, out, _ = run("response", "6000/((s^2+12*s+100)*(s+0.6))")
+check("C(s) = G(s) R(s) = 6000/(s*(s + 3/5)*(s^2 + 12*s + 100))" in out, f"pole form headline: {out[:300]}")
+code, out, _ = run("specs", "6000/((s^2+12*s+100)*(s+0.6))", "--format", "latex")
+check(r"G(s) &= \frac{6000}{\left(s + \frac{3}{5}\right) \left(s^{2} + 12 s + 100\right)}" in out, "pole form headline (LaTeX)")
+code, out, _ = run("response", "1/(2*s+1)")
+check("C(s) = G(s) R(s) = 1/(s*(2*s + 1))" in out, f"time-constant form kept: {out[:200]}")
 finish()

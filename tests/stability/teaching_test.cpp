@@ -5,6 +5,7 @@
 #include "core/context.h"
 #include "core/parser.h"
 #include "core/prose.h"
+#include "support/expr.h"
 
 #include <doctest/doctest.h>
 
@@ -15,18 +16,8 @@ using GiNaC::ex;
 
 namespace {
 
-ex parse_s(const std::string& text, core::context& ctx) {
-    core::parse_options o;
-    o.where = core::domain::s_domain;
-    o.rational_in_s = true;
-    return core::parse(text, ctx, o).value;
-}
-
-ex parse_c(const std::string& text, core::context& ctx) {
-    core::parse_options o;
-    o.where = core::domain::constants;
-    return core::parse(text, ctx, o).value;
-}
+ex parse_s(const std::string& text, core::context& ctx) { return test_support::s_expr(text, ctx); }
+ex parse_c(const std::string& text, core::context& ctx) { return test_support::constants_expr(text, ctx); }
 
 const core::step* find_step(const stability::routh_result& r, const std::string& title) {
     for (const auto& st : r.steps.steps)

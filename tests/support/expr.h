@@ -19,6 +19,12 @@ inline GiNaC::ex s_expr(const std::string& text, sdomain::core::context& ctx) {
     return sdomain::core::parse(text, ctx, o).value;
 }
 
+inline GiNaC::ex constants_expr(const std::string& text, sdomain::core::context& ctx) {
+    sdomain::core::parse_options o;
+    o.where = sdomain::core::domain::constants;
+    return sdomain::core::parse(text, ctx, o).value;
+}
+
 inline GiNaC::ex any_expr(const std::string& text, sdomain::core::context& ctx) {
     return sdomain::core::parse(text, ctx).value;
 }
