@@ -966,9 +966,11 @@ std::string fraction_text(const ex& num, const ex& den) {
     // held as (a - b)^(-1) or as a product, and must print alike
     auto wrap = [](const ex& e, bool strict) {
         std::string t = to_text(e);
+        bool plain_top = t[0] != '-' && !has_top_level(t, '/') && !has_top_level(t, '+') && !has_top_level(t, ' ');
         bool simple = is_a<GiNaC::symbol>(e) || (is_a<numeric>(e) && ex_to<numeric>(e).is_pos_integer()) ||
-                      (!strict && (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e) || is_a<GiNaC::mul>(e)) &&
-                       t[0] != '-' && !has_top_level(t, '/') && !has_top_level(t, '+') && !has_top_level(t, ' '));
+                      (!strict && (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e) || is_a<GiNaC::mul>(e)) && plain_top) ||
+                      // a divisor: a power or a call binds tighter than / ((s + 1)^2, exp(s))
+                      (strict && (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e)) && plain_top && !has_top_level(t, '*'));
         return simple ? t : "(" + t + ")";
     };
     return wrap(num, false) + "/" + wrap(den, true);
@@ -980,6 +982,9 @@ std::string fraction_latex(const ex& num, const ex& den) {
 }
 
 std::string latex_name(const std::string& name) {
+    // x', x'': the name typeset, its primes as primes
+    if (size_t q = name.find('\''); q != std::string::npos && q > 0 && name.find_first_not_of('\'', q) == std::string::npos)
+        return latex_name(name.substr(0, q)) + name.substr(q);
     static const char* greek[] = {"alpha", "beta",  "gamma",   "delta", "epsilon", "zeta",
                                   "eta",   "theta", "iota",    "kappa", "lambda",  "mu",
                                   "nu",    "xi",    "rho",     "sigma", "tau",     "upsilon",
