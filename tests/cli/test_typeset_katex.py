@@ -53,6 +53,8 @@ for fmt in ("markdown", "latex"):
         if code != 0:
             continue
         where = f"{cid} --format {fmt}{' --steps' if steps else ''}"
+        # issue 15 item 4: a student's derivation cites no file of the project
+        check(not re.search(r"DESIGN|\.md\b|rules/", out), f"{where}: cites a project file")
         if fmt == "markdown":
             formulas, words = markdown_math(out)
             check("\\<" not in words, f"{where}: \\< in Markdown words (MathJax 2 shows it literally)")
