@@ -149,6 +149,32 @@ TEST_CASE("render: a long chain of equalities is aligned on = and broken where i
     CHECK(out.find("&= 7") != std::string::npos);               // the next = on its own row
 }
 
+// Issue 15 item 2: a cell too long to read in a column goes below the table as display
+// mathematics, the cell pointing to it (Markdown), and a table too wide for the page keeps
+// its short cells (LaTeX).
+TEST_CASE("render: long table cells go below the table as numbered formulas") {
+    core::context ctx;
+    const ex& s = ctx.s();
+    ex longer = 0;
+    for (int k = 0; k < 12; ++k) longer += GiNaC::pow(s, k) * (1000 + k);
+    render::report r;
+    render::table t;
+    t.header = {"row", "entries"};
+    t.rows.push_back({render::expr_line(GiNaC::pow(s, 2)), render::expr_line(ex(3))});
+    t.rows.push_back({render::expr_line(s), render::expr_line(longer / (s + 7))});
+    r.add_table(t);
+    render::options o;
+    o.fmt = render::format::markdown;
+    std::string md = render::write(r, o);
+    CHECK(md.find("| $s$ | see (1) |") != std::string::npos);
+    CHECK(md.find("(1)\n$$\\frac{1011 s^{11}") != std::string::npos);
+    CHECK(md.find("| $s^{2}$ | $3$ |") != std::string::npos);
+    o.fmt = render::format::latex;
+    std::string tex = render::write(r, o);
+    CHECK(tex.find("$s$ & see (1)") != std::string::npos);
+    CHECK(tex.find("(1)\\quad \\frac{1011 s^{11}") != std::string::npos);
+}
+
 TEST_CASE("render: tf JSON fields") {
     core::context ctx;
     core::parse_options po;
