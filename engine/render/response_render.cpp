@@ -84,6 +84,14 @@ json identification_json(const response::identification& id) {
         put_expr(o, "discriminant", q.discriminant);
         o["canonical"] = q.canonical;
         o["zeros"] = expr_list(q.zeros);
+        if (q.has_impulse_peak) {
+            json pk;
+            put_expr(pk, "t0", q.impulse_t0);
+            pk["t0_value"] = number_value(q.impulse_t0);
+            put_expr(pk, "c_t0", q.impulse_peak);
+            pk["c_t0_value"] = number_value(q.impulse_peak);
+            o["impulse_peak"] = pk;
+        }
         j["second_order"] = o;
     } else {
         j["second_order"] = nullptr;
@@ -153,6 +161,17 @@ std::string readable(std::string c) {
     return c;
 }
 
+// An exact value with its decimal when it is a number: 2*sqrt(3)*pi/9 = 1.2092.
+math_line with_value(const ex& e) {
+    math_line m;
+    m << e;
+    if (!core::has_symbol(e)) {
+        json n = number_value(e);
+        if (n.is_number()) m.note(" = " + short_number(n.get<double>()), " = " + short_number(n.get<double>()));
+    }
+    return m;
+}
+
 // The first-order facts of the input (the step's c(T) and slope, the ramp's lag, the
 // impulse's c(0+)), and the second-order names, typeset (zeta, wn, wd only where it is real).
 std::vector<field> identification_fields(const response::identification& id,
@@ -196,6 +215,11 @@ std::vector<field> identification_fields(const response::identification& id,
             f.push_back({math("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}") +
                              when,
                          expr_line(q.wd)});
+        }
+        if (input == "impulse" && q.has_impulse_peak) {
+            // the course's t0 = tan^-1(sqrt(1 - zeta^2)/zeta)/wd and c(t0)
+            f.push_back({"first peak " + math("t0", "t_0"), with_value(q.impulse_t0)});
+            f.push_back({"peak value " + math("c(t0)", "c(t_0)"), with_value(q.impulse_peak)});
         }
         if (!q.cls.empty()) {
             f.push_back({"class", text_line(q.cls)});

@@ -111,6 +111,16 @@ bool split_undamped(second_order& q, const ex& damping, const ex& dn, const core
 
 } // namespace
 
+// The course's first peak of the impulse response: c(t) = K wn/sqrt(1 - zeta^2)
+// e^(-zeta wn t) sin(wd t) has c'(t0) = 0 at tan(wd t0) = sqrt(1 - zeta^2)/zeta, i.e.
+// wd t0 = acos(zeta), where sin(wd t0) = sqrt(1 - zeta^2).
+void impulse_peak(second_order& q, const core::context& ctx) {
+    ex phi = GiNaC::acos(q.zeta);
+    q.impulse_t0 = tidy(phi / q.wd);
+    q.impulse_peak = tidy(q.K * q.wn * GiNaC::exp(-q.zeta * phi / core::sqrt_simplified(tidy(1 - q.zeta * q.zeta), ctx)));
+    q.has_impulse_peak = true;
+}
+
 identification identify(const core::rational_function& g, const core::context& ctx) {
     identification id;
     const core::poly &num = g.num, &den = g.den;
@@ -198,6 +208,7 @@ identification identify(const core::rational_function& g, const core::context& c
         q.wd = shorter(w1, w2);
         q.has_wd = true;
     }
+    if (q.cls == "underdamped" && q.canonical) impulse_peak(q, ctx);
     return id;
 }
 

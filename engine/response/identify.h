@@ -57,6 +57,11 @@ struct second_order {
     std::string positive_condition, positive_condition_latex; ///< "zeta > 0"
     bool canonical = true; ///< the numerator is a constant
     std::vector<GiNaC::ex> zeros;
+    /// The first peak of the unit-impulse response of an underdamped canonical system (the
+    /// course's t0 = tan^-1(sqrt(1 - zeta^2)/zeta)/wd = acos(zeta)/wd and
+    /// c(t0) = K wn exp(-zeta acos(zeta)/sqrt(1 - zeta^2))).
+    bool has_impulse_peak = false;
+    GiNaC::ex impulse_t0, impulse_peak;
 };
 
 struct identification {

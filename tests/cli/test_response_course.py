@@ -110,4 +110,18 @@ code, out, _ = run("specs", "6000/((s^2+12*s+100)*(s+0.6))", "--format", "latex"
 check(r"G(s) &= \frac{6000}{\left(s + \frac{3}{5}\right) \left(s^{2} + 12 s + 100\right)}" in out, "pole form headline (LaTeX)")
 code, out, _ = run("response", "1/(2*s+1)")
 check("C(s) = G(s) R(s) = 1/(s*(2*s + 1))" in out, f"time-constant form kept: {out[:200]}")
+# Review defect 18: the course's impulse specs t0 and c(t0) of an underdamped system, checked
+# on the exact response: c'(t0) = 0 at the first peak, and c(t0) is its value.
+import sympy as _sp
+_t = _sp.Symbol("t", positive=True)
+for g in ["4/(s^2+2*s+4)", "8/(s^2+2*s+4)", "10/(s^2+s+10)"]:
+    j = run_json("response", g, "--input", "impulse")
+    pk = j["identification"]["second_order"]["impulse_peak"]
+    c = _sp.sympify(j["output"], locals={"t": _t})
+    t0 = _sp.sympify(pk["t0"])
+    check(abs(float(_sp.diff(c, _t).subs(_t, t0))) < 1e-12, f"{g}: c'(t0) = 0 at t0 = {pk['t0']}")
+    check(abs(float(c.subs(_t, t0)) - pk["c_t0_value"]) < 1e-12, f"{g}: c(t0) = {pk['c_t0']}")
+code, out, _ = run("response", "4/(s^2+2*s+4)", "--input", "impulse")
+check("first peak t0" in out and "pi*sqrt(3)/9 = 0.6045997881" in out and "2*exp(-pi*sqrt(3)/9) = 1.092586032" in out,
+      f"impulse peak fields: {out[:900]}")
 finish()
