@@ -448,20 +448,20 @@ private:
         return std::nullopt;
     }
 
-    // Numbers first, then the parameters, then the variable s or t, then sums, exponentials
-    // and the rest: 2 zeta wn s, K (s + 1), L C s^2 -- the course's coefficient before the
-    // power of s.
+    // Numbers first, then the parameters and the sums of parameters, then the variable s or
+    // t, then sums in s or t, exponentials and the rest: 2 zeta wn s, (F + K Kh) s,
+    // K (s + 1), L C s^2 -- the course's coefficient before the power of s.
     static int factor_rank(const ex& f) {
         ex b = is_a<GiNaC::power>(f) ? f.op(0) : f;
         if (is_function(b, "abs")) b = b.op(0);
         if (is_a<numeric>(b) || is_a<GiNaC::constant>(b)) return 0; // sqrt(2), pi
         if (is_a<GiNaC::symbol>(b)) {
             const std::string& n = ex_to<GiNaC::symbol>(b).get_name();
-            return n == "s" || n == "t" ? 2 : 1;
+            return n == "s" || n == "t" ? 3 : 1;
         }
-        if (is_a<GiNaC::add>(b)) return 3;
-        if (is_function(b, "exp")) return 4;
-        return 5;
+        if (is_a<GiNaC::add>(b)) return find_symbol(b, "s") || find_symbol(b, "t") ? 4 : 2;
+        if (is_function(b, "exp")) return 5;
+        return 6;
     }
 
     // Among parameters: zeta before the frequencies (2 zeta wn s), then by name (K1 before

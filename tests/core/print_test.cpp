@@ -46,6 +46,8 @@ TEST_CASE("core: the course's factor and term order (teaching review, defect 9)"
     CHECK(round("sqrt(1-zeta^2)") == "sqrt(1 - zeta^2)");
     CHECK(round("K^2-4*K+4 + K^0") == "K^2 - 4*K + 5");                 // descending powers of K
     CHECK(round("-1 + K") == "K - 1");
+    CHECK(round("s*(F + K*Kh)") == "(F + K*Kh)*s");                     // a coefficient before s
+    CHECK(round("(s + 1)*K*s") == "K*s*(s + 1)");
     CHECK(round("1 - exp(-t)") == "1 - exp(-t)");
     // a sum and its negation print alike up to the sign in front (GiNaC may hold either)
     core::context ctx;
