@@ -141,23 +141,27 @@ std::vector<title_token> title_tokens(const std::string& s) {
     return out;
 }
 
+// A subscript cannot sit inside a superscript: ω_{n} -> ωn there.
+std::string without_subscripts(const std::string& e) {
+    std::string plain;
+    for (size_t k = 0; k < e.size(); ++k) {
+        if (e[k] == '_' && k + 1 < e.size() && e[k + 1] == '{') {
+            ++k;
+            continue;
+        }
+        if (e[k] == '}') continue;
+        plain += e[k];
+    }
+    return plain;
+}
+
 // The text of a superscript: a token, or a parenthesised group without its parentheses.
 std::string exponent_at(const std::vector<title_token>& t, size_t& i) {
     if (i >= t.size()) return "";
     if (t[i].text != "(") {
         std::string e = t[i].kind == title_token::name ? name_markup(t[i].text) : t[i].text;
-        // a subscript cannot sit inside a superscript: ω_{n} -> ωn there
-        std::string plain;
-        for (size_t k = 0; k < e.size(); ++k) {
-            if (e[k] == '_' && k + 1 < e.size() && e[k + 1] == '{') {
-                ++k;
-                continue;
-            }
-            if (e[k] == '}') continue;
-            plain += e[k];
-        }
         ++i;
-        return plain;
+        return without_subscripts(e);
     }
     int depth = 0;
     std::string e;
@@ -170,16 +174,7 @@ std::string exponent_at(const std::vector<title_token>& t, size_t& i) {
         if (t[i].text == "*") continue;
         e += t[i].kind == title_token::name ? name_markup(t[i].text) : t[i].text;
     }
-    std::string plain;
-    for (size_t k = 0; k < e.size(); ++k) {
-        if (e[k] == '_' && k + 1 < e.size() && e[k + 1] == '{') {
-            ++k;
-            continue;
-        }
-        if (e[k] == '}') continue;
-        plain += e[k];
-    }
-    return plain;
+    return without_subscripts(e);
 }
 
 // The course's order in a product of simple factors: numbers, then parameters (ζ before
