@@ -534,14 +534,6 @@ std::string list_text(const std::vector<std::string>& items) {
     return out;
 }
 
-std::string names_text(const std::vector<ex>& params) {
-    std::vector<std::string> v;
-    for (const auto& p : params) v.push_back(core::to_text(p));
-    std::string out;
-    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
-    return out;
-}
-
 condition_result never(const std::string& why) {
     condition_result out;
     out.minimal = true;
@@ -553,8 +545,7 @@ condition_result never(const std::string& why) {
 
 // A Hurwitz determinant D_k (k <= n) that vanishes identically: for a0 != 0 the
 // polynomial is never stable (Hurwitz: every D_k > 0). The why, or "".
-std::string vanishing_minor(const std::vector<ex>& c, const std::vector<ex>& minors,
-                            const std::vector<ex>& params) {
+std::string vanishing_minor(const std::vector<ex>& c, const std::vector<ex>& minors) {
     if (minors.empty() || !minors.back().is_zero()) return "";
     int k = static_cast<int>(minors.size());
     // prose (core/prose.h): the determinant as inline mathematics
@@ -583,7 +574,7 @@ condition_result conditions_generic(const core::poly& p, const std::vector<ex>& 
     // The Hurwitz determinants D_1 ... D_n in one fraction-free pass; the list stops at
     // one that vanishes identically.
     std::vector<ex> minors = hurwitz_minors(c);
-    std::string why = vanishing_minor(c, minors, params);
+    std::string why = vanishing_minor(c, minors);
     if (!why.empty()) return never(why);
 
     // Lienard-Chipart (a0 > 0 after normalising by a0's sign): D_(n-1), D_(n-3), ... > 0
