@@ -36,6 +36,22 @@ std::string format_double(double x) {
     return buf;
 }
 
+std::string format_significant(double x, int digits) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    return buf;
+}
+
+std::string format_fixed(double x, int decimals) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+    std::string s = buf;
+    while (!s.empty() && s.back() == '0') s.pop_back();
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    if (s == "-0") s = "0";
+    return s;
+}
+
 namespace {
 
 // text: the canonical form (I, read back by SymPy); display: the same for people to read

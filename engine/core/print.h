@@ -46,5 +46,9 @@ std::string latex_name(const std::string& name);
 
 /// A double in the shortest form that reads back to the same value ("0.1", "1e-20").
 std::string format_double(double x);
+/// A double for reading with `digits` significant digits (printf %g: "140.296", "2.806e+10").
+std::string format_significant(double x, int digits);
+/// A double with at most `decimals` decimals, trailing zeros dropped ("144.7356", "90", "0").
+std::string format_fixed(double x, int decimals);
 
 } // namespace sdomain::core

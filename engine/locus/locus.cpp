@@ -38,11 +38,7 @@ std::vector<std::complex<double>> with_multiplicity(const std::vector<algebraic_
     return out;
 }
 
-std::string num(double x) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.6g", x);
-    return buf;
-}
+std::string num(double x) { return core::format_significant(x, 6); }
 
 // Features of the picture: poles, zeros, break points on a locus, jw crossings, centroid.
 void frame(root_locus& r) {

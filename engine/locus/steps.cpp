@@ -20,21 +20,9 @@ using GiNaC::numeric;
 namespace {
 
 // Degrees with four decimals ("144.7356", "90").
-std::string deg(double a) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.4f", a);
-    std::string s = buf;
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    if (s == "-0") s = "0";
-    return s;
-}
+std::string deg(double a) { return core::format_fixed(a, 4); }
 
-std::string num(double x) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.6g", x);
-    return buf;
-}
+std::string num(double x) { return core::format_significant(x, 6); }
 
 // 60 deg, -60 deg; in LaTeX braced, so a minus after words reads as a sign ({-60}^\circ)
 math_line& degrees(math_line& l, const std::string& value) {

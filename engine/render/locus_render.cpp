@@ -18,11 +18,7 @@ using locus::point_kind;
 namespace {
 
 // Six significant digits for prose ("140.296", "2.806e+10").
-std::string short_number(double x) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.6g", x);
-    return buf;
-}
+std::string short_number(double x) { return core::format_significant(x, 6); }
 
 json complex_value(std::complex<double> z) {
     return json::array({z.real(), z.imag()});

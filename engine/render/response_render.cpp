@@ -23,11 +23,7 @@ using core::math_name;
 namespace {
 
 // A number for reading (10 significant digits); JSON keeps the full double.
-std::string short_number(double x) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.10g", x);
-    return buf;
-}
+std::string short_number(double x) { return core::format_significant(x, 10); }
 
 json opt_number(const std::optional<double>& v) {
     if (!v || !std::isfinite(*v)) return nullptr;

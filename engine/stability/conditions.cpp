@@ -254,6 +254,16 @@ bool holds_at(const condition& c, const GiNaC::exmap& point) {
     return holds(sg, c.rel);
 }
 
+condition expression_condition(const ex& lhs, core::relation rel) {
+    condition c;
+    c.lhs = lhs;
+    c.rhs = 0;
+    c.rel = rel;
+    c.text = core::to_text(lhs) + " " + relation_text(rel) + " 0";
+    c.latex = core::to_latex(lhs) + " " + relation_text(rel) + " 0";
+    return c;
+}
+
 condition false_condition() {
     condition c;
     c.lhs = 0;

@@ -51,6 +51,8 @@ condition bound_condition(const GiNaC::ex& param, core::relation rel, const GiNa
 bool holds_at(const condition& c, const GiNaC::exmap& point);
 /// A condition that is never true ("False").
 condition false_condition();
+/// `lhs REL 0` as printed (text and LaTeX), lhs kept as it is (a ratio, a product).
+condition expression_condition(const GiNaC::ex& lhs, core::relation rel);
 
 /// Flip a relation for multiplication by a negative number.
 core::relation flipped(core::relation r);

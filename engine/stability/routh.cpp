@@ -201,14 +201,7 @@ condition first_column_condition(const ex& ratio,
     }
     core::relation rel = sg > 0 ? core::relation::gt : core::relation::lt;
     if (kept == 1) return polynomial_condition(kept_num * kept_den, rel, params);
-    ex shown = kept_den.is_equal(1) ? kept_num : kept_num / kept_den;
-    condition c;
-    c.lhs = shown;
-    c.rhs = 0;
-    c.rel = rel;
-    c.text = core::to_text(shown) + " " + relation_text(rel) + " 0";
-    c.latex = core::to_latex(shown) + " " + relation_text(rel) + " 0";
-    return c;
+    return expression_condition(kept_den.is_equal(1) ? kept_num : kept_num / kept_den, rel);
 }
 
 // --- the derivation --------------------------------------------------------------------

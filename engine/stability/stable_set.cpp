@@ -374,13 +374,7 @@ condition_result conditions_two_parameters(const two_parameter_analysis& a,
             out.conditions.push_back(polynomial_condition(prod, r, params));
             continue;
         }
-        condition cd;
-        cd.lhs = prod;
-        cd.rhs = 0;
-        cd.rel = r;
-        cd.text = core::to_text(prod) + " " + relation_text(r) + " 0";
-        cd.latex = core::to_latex(prod) + " " + relation_text(r) + " 0";
-        out.conditions.push_back(cd);
+        out.conditions.push_back(expression_condition(prod, r));
     }
     std::sort(out.conditions.begin(), out.conditions.end(),
               [](const condition& x, const condition& y) { return x.text.size() < y.text.size(); });
