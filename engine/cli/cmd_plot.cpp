@@ -136,7 +136,7 @@ std::vector<system_in> read_systems(invocation& inv, size_t first, core::context
     for (size_t k = first; k < inv.args.size(); ++k) {
         GiNaC::ex g = parse_argument(inv.args[k], ctx, po, &notes,
                                      k == first ? "" : "argument " + std::to_string(k + 1));
-        out.push_back({"", g});
+        out.push_back({"", g, {}, {}});
     }
     GiNaC::exmap subs;
     for (const auto& text : inv.all("subs")) {
@@ -176,7 +176,7 @@ std::vector<system_in> read_systems(invocation& inv, size_t first, core::context
         for (const auto& v : values) {
             GiNaC::ex g = out[0].g.subs(GiNaC::exmap{{*sym, v}});
             fam.push_back(
-                {render::plot::name_markup(name) + " = " + render::plot::short_number(number_of(v, "--family")), g});
+                {render::plot::name_markup(name) + " = " + render::plot::short_number(number_of(v, "--family")), g, {}, {}});
         }
         out = fam;
         // the values as given: a list stays a list (0.5, 1, 2, 5, 10), a progression keeps

@@ -75,7 +75,7 @@ class_case joined(const second_order& q, const condition_text& c, const std::str
     if (c.text.compare(0, p.size(), p) == 0)
         return {core::to_text(q.damping_zero) + " < " + c.text,
                 core::to_latex(q.damping_zero) + " < " + c.latex, cls};
-    return {q.positive_condition + " & " + c.text, q.positive_condition_latex + ",\ " + c.latex,
+    return {q.positive_condition + " & " + c.text, q.positive_condition_latex + ",\\ " + c.latex,
             cls};
 }
 
