@@ -84,3 +84,30 @@ int emit(const invocation& inv, const std::string& text, const core::verificatio
 }
 
 } // namespace sdomain::cli
+
+namespace sdomain::cli {
+
+void apply_subs(const invocation& inv, core::context& ctx, std::vector<GiNaC::ex*> es) {
+    GiNaC::exmap subs;
+    for (const auto& text : inv.all("subs")) {
+        auto eq = text.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw input_error("--subs: NAME=VALUE expected, not '" + text + "'");
+        std::string name = text.substr(0, eq);
+        name.erase(0, name.find_first_not_of(" \t"));
+        name.erase(name.find_last_not_of(" \t") + 1);
+        auto sym = ctx.find(name);
+        bool occurs = false;
+        if (sym)
+            for (GiNaC::ex* e : es) occurs = occurs || e->has(*sym);
+        if (!sym || !occurs)
+            throw input_error("--subs: the parameter '" + name + "' does not occur in the system");
+        core::parse_options po;
+        po.where = core::domain::constants;
+        subs[*sym] = parse_argument(text.substr(eq + 1), ctx, po, nullptr, "--subs");
+    }
+    if (subs.empty()) return;
+    for (GiNaC::ex* e : es) *e = e->subs(subs);
+}
+
+} // namespace sdomain::cli

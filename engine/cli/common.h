@@ -35,3 +35,11 @@ void reserve_routh_epsilon(core::parse_options& opt);
 int emit(const invocation& inv, const std::string& text, const core::verification& check = {});
 
 } // namespace sdomain::cli
+
+namespace sdomain::cli {
+
+/// The values of --subs NAME=VALUE (repeatable) substituted into the systems `es` (each
+/// name must occur in one of them; the value is a constant expression).
+void apply_subs(const invocation& inv, core::context& ctx, std::vector<GiNaC::ex*> es);
+
+} // namespace sdomain::cli

@@ -3,6 +3,8 @@
 set(SDOMAIN_FREQUENCY_SOURCES)
 set(SDOMAIN_FREQUENCY_HEADERS)
 # each module adds itself here
+list(APPEND SDOMAIN_FREQUENCY_SOURCES open_loop.cpp phase.cpp crossings.cpp nyquist.cpp margins.cpp freq.cpp)
+list(APPEND SDOMAIN_FREQUENCY_HEADERS open_loop.h phase.h crossings.h nyquist.h margins.h freq.h)
 if(SDOMAIN_FREQUENCY_SOURCES)
   target_sources(sdomain_engine PRIVATE ${SDOMAIN_FREQUENCY_SOURCES})
   sdomain_public_headers(${SDOMAIN_FREQUENCY_HEADERS})

@@ -17,12 +17,12 @@ namespace sdomain::frequency {
 
 /// A real algebraic number with what is known of it.
 struct algebraic_value {
-    GiNaC::ex exact;          ///< radicals (valid when has_exact)
+    GiNaC::ex exact; ///< radicals (valid when has_exact)
     bool has_exact = false;
-    core::qpoly polynomial;   ///< a polynomial over Q it is a root of (when !has_exact)
-    std::string variable;     ///< the name of polynomial's variable ("omega^2", "x")
+    core::qpoly polynomial; ///< a polynomial over Q it is a root of (when !has_exact)
+    std::string variable;   ///< the name of polynomial's variable ("omega^2", "x")
     double value = 0;
-    std::string digits;       ///< the value to 30 significant digits
+    std::string digits; ///< the value to 30 significant digits
     /// The exact form if there is one, else the decimal.
     GiNaC::ex best() const;
 };
@@ -36,9 +36,9 @@ algebraic_value frequency_from_square(core::real_root u);
 algebraic_value value_at_square(const core::qpoly& p, const core::qpoly& q, core::real_root u);
 
 struct axis_crossing {
-    core::real_root u;      ///< ω² (u = 0 for ω = 0)
-    algebraic_value omega;  ///< ω >= 0
-    algebraic_value value;  ///< L0(jω), real, non-zero
+    core::real_root u;     ///< ω² (u = 0 for ω = 0)
+    algebraic_value omega; ///< ω >= 0
+    algebraic_value value; ///< L0(jω), real, non-zero
     /// How Im L0(jω) changes as ω increases through the crossing: +1 from negative to
     /// positive, −1 the other way, 0 touching (a root of even multiplicity).
     int direction = 0;

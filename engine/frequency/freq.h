@@ -13,23 +13,23 @@
 namespace sdomain::frequency {
 
 struct freq_point {
-    GiNaC::ex omega;            ///< as given (exact)
+    GiNaC::ex omega; ///< as given (exact)
     double omega_value = 0;
-    GiNaC::ex value;            ///< G(jω), exact where possible
-    GiNaC::ex magnitude;        ///< |G(jω)|
-    GiNaC::ex phase;            ///< radians (exact where the atan terms are)
-    GiNaC::ex phase_deg;        ///< degrees (exact where the phase is a rational multiple of π)
+    GiNaC::ex value;     ///< G(jω), exact where possible
+    GiNaC::ex magnitude; ///< |G(jω)|
+    GiNaC::ex phase;     ///< radians (exact where the atan terms are)
+    GiNaC::ex phase_deg; ///< degrees (exact where the phase is a rational multiple of π)
     std::complex<double> value_approx;
     double magnitude_value = 0, magnitude_db = 0, phase_deg_value = 0;
-    bool exact = true;          ///< value, magnitude and phase all exact
-    bool at_pole = false;       ///< ω is a pole on the axis: |G| infinite
+    bool exact = true;    ///< value, magnitude and phase all exact
+    bool at_pole = false; ///< ω is a pole on the axis: |G| infinite
 };
 
 struct freq_result {
     open_loop loop;
-    GiNaC::ex omega;            ///< the symbol
-    GiNaC::ex G_jw;             ///< G(jω) as written by substitution
-    GiNaC::ex real, imag;       ///< Re and Im as rational functions of ω
+    GiNaC::ex omega;      ///< the symbol
+    GiNaC::ex G_jw;       ///< G(jω) as written by substitution
+    GiNaC::ex real, imag; ///< Re and Im as rational functions of ω
     GiNaC::ex magnitude_squared;
     phase_function phase;
     std::vector<freq_point> at;

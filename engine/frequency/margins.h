@@ -27,11 +27,11 @@ namespace sdomain::frequency {
 
 struct phase_crossover {
     algebraic_value omega;
-    algebraic_value value;    ///< L0(jω) (real; times K for a symbolic gain)
-    GiNaC::ex gain_margin;    ///< −1/L(jω): a number, or an expression in K
+    algebraic_value value;        ///< L0(jω) (real; times K for a symbolic gain)
+    GiNaC::ex gain_margin;        ///< −1/L(jω): a number, or an expression in K
     double gain_margin_value = 0; ///< of −1/L0(jω) (the critical gain for a symbolic K)
     double gain_margin_db = 0;    ///< 20 log10 of gain_margin_value
-    bool exact = true;        ///< false for a delay's transcendental crossover
+    bool exact = true;            ///< false for a delay's transcendental crossover
 };
 
 struct gain_crossover {
@@ -40,7 +40,7 @@ struct gain_crossover {
     double phase_margin = 0;      ///< degrees, 180° + ∠L(jω) reduced to (−180°, 180°]
     GiNaC::ex phase_margin_exact; ///< radians, when ω is exact (else 0 and has_exact false)
     bool has_exact = false;
-    double delay_margin = 0;      ///< seconds: the PM in radians (taken in [0, 2π)) over ω
+    double delay_margin = 0; ///< seconds: the PM in radians (taken in [0, 2π)) over ω
 };
 
 struct margins_result {

@@ -37,28 +37,28 @@ struct indentation {
 /// An interval of the gain factor k (L = k·L0): open ends are the crossing values −1/v.
 struct gain_interval {
     bool lower_infinite = false, upper_infinite = false;
-    GiNaC::ex lower, upper;            ///< exact where the crossing value is
+    GiNaC::ex lower, upper; ///< exact where the crossing value is
     double lower_value = 0, upper_value = 0;
-    int N = 0, Z = 0;                  ///< the count inside the interval
-    bool stable = false;               ///< Z = 0
-    int routh_rhp = 0;                 ///< the Routh count at a gain inside
+    int N = 0, Z = 0;    ///< the count inside the interval
+    bool stable = false; ///< Z = 0
+    int routh_rhp = 0;   ///< the Routh count at a gain inside
 };
 
 struct nyquist_result {
     open_loop loop;
     axis_split split;
-    int P = 0;                         ///< open-loop poles with Re s > 0
-    int axis_poles = 0;                ///< open-loop poles on the imaginary axis (with mult.)
-    std::vector<axis_crossing> crossings;   ///< ω >= 0, increasing
-    bool crosses_at_infinity = false;  ///< biproper: L(∞) real non-zero
+    int P = 0;                            ///< open-loop poles with Re s > 0
+    int axis_poles = 0;                   ///< open-loop poles on the imaginary axis (with mult.)
+    std::vector<axis_crossing> crossings; ///< ω >= 0, increasing
+    bool crosses_at_infinity = false;     ///< biproper: L(∞) real non-zero
     double value_at_infinity = 0;
     std::vector<indentation> indentations;
 
     /// Numeric gain: the count at k = 1.
-    std::optional<int> N, Z;           ///< nullopt when the curve passes through −1
+    std::optional<int> N, Z; ///< nullopt when the curve passes through −1
     bool through_minus_one = false;
-    double through_omega = 0;          ///< where it does
-    int routh_rhp = 0, routh_jw = 0;   ///< the characteristic polynomial's Routh count
+    double through_omega = 0;        ///< where it does
+    int routh_rhp = 0, routh_jw = 0; ///< the characteristic polynomial's Routh count
     bool routh_agrees = true;
 
     /// Every interval of the real gain factor k (both signs; k = 1 is in one of them); for

@@ -24,15 +24,15 @@ class context;
 namespace sdomain::frequency {
 
 struct open_loop {
-    GiNaC::ex G, H;     ///< as given (H = 1 for a unity loop)
-    GiNaC::ex L;        ///< G·H reduced (with its delay factor)
-    GiNaC::ex L0;       ///< L without the symbolic gain and the delay: num/den
-    GiNaC::ex gain;     ///< the symbolic gain K with L = K·L0·e^(−Ts), or 1
+    GiNaC::ex G, H; ///< as given (H = 1 for a unity loop)
+    GiNaC::ex L;    ///< G·H reduced (with its delay factor)
+    GiNaC::ex L0;   ///< L without the symbolic gain and the delay: num/den
+    GiNaC::ex gain; ///< the symbolic gain K with L = K·L0·e^(−Ts), or 1
     bool symbolic_gain = false;
-    core::qpoly num, den;   ///< L0 = num/den in s, rational coefficients, den's leading > 0
-    GiNaC::ex delay = 0;    ///< T (a non-negative number) of e^(−Ts)
+    core::qpoly num, den; ///< L0 = num/den in s, rational coefficients, den's leading > 0
+    GiNaC::ex delay = 0;  ///< T (a non-negative number) of e^(−Ts)
     double delay_value = 0;
-    int origin_poles = 0;   ///< poles of L0 at s = 0 minus zeros there (the type, when >= 0)
+    int origin_poles = 0; ///< poles of L0 at s = 0 minus zeros there (the type, when >= 0)
     bool proper = true, strictly_proper = true;
 };
 

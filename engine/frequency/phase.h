@@ -21,21 +21,21 @@ namespace sdomain::frequency {
 
 struct phase_term {
     enum kind_t { gain_sign, origin, real_root, complex_pair, axis_pair, delay } kind = gain_sign;
-    bool zero = false;      ///< a zero (adds phase) or a pole (subtracts)
+    bool zero = false; ///< a zero (adds phase) or a pole (subtracts)
     int multiplicity = 1;
-    GiNaC::ex root;         ///< real_root: the root; pairs: the root with positive imaginary part
-    GiNaC::ex a, b;         ///< pairs: the real factor s² + a·s + b
-    bool exact = true;      ///< false: the root is a numeric approximation
-    std::complex<double> approx; ///< the root's value
-    GiNaC::ex contribution; ///< radians, an expression in ω valid for ω > 0
+    GiNaC::ex root;    ///< real_root: the root; pairs: the root with positive imaginary part
+    GiNaC::ex a, b;    ///< pairs: the real factor s² + a·s + b
+    bool exact = true; ///< false: the root is a numeric approximation
+    std::complex<double> approx;   ///< the root's value
+    GiNaC::ex contribution;        ///< radians, an expression in ω valid for ω > 0
     double at(double omega) const; ///< the contribution in radians (ω >= 0)
 };
 
 struct phase_function {
     std::vector<phase_term> terms;
-    GiNaC::ex expr;          ///< the sum in radians, an expression in ω (ω > 0)
-    bool exact = true;       ///< false when some root is numeric
-    double low = 0;          ///< the limit at ω → 0+ (radians)
+    GiNaC::ex expr;                ///< the sum in radians, an expression in ω (ω > 0)
+    bool exact = true;             ///< false when some root is numeric
+    double low = 0;                ///< the limit at ω → 0+ (radians)
     double at(double omega) const; ///< radians, continuous in ω > 0 (jumps only at axis poles)
     double degrees(double omega) const;
 };

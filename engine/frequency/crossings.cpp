@@ -1,0 +1,246 @@
+#include "frequency/crossings.h"
+
+#include "core/errors.h"
+#include "core/radicals.h"
+
+#include <cln/integer.h>
+#include <cln/rational.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace sdomain::frequency {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+numeric ten_to(int n) {
+    return numeric(10).power(numeric(n));
+}
+
+numeric floor_of(const numeric& q) {
+    return numeric(cln::floor1(cln::the<cln::cl_RA>(q.to_cl_N())));
+}
+
+// The value of a rational to 30 significant digits, by integer arithmetic.
+std::string digits_of(const numeric& q, int digits = 30) {
+    if (q.is_zero()) return "0";
+    numeric a = GiNaC::abs(q);
+    int e = static_cast<int>(std::floor(std::log10(a.to_double())));
+    numeric scaled = a * ten_to(digits - 1 - e);
+    numeric n = floor_of(scaled + numeric(1, 2));
+    std::ostringstream os;
+    os << n;
+    std::string s = os.str();
+    if (static_cast<int>(s.size()) > digits) { // rounding carried into a new digit
+        ++e;
+        s.pop_back();
+    }
+    // place the decimal point
+    std::string out;
+    if (e >= 0 && e < digits) {
+        out = s.substr(0, e + 1);
+        std::string frac = s.substr(e + 1);
+        while (!frac.empty() && frac.back() == '0') frac.pop_back();
+        if (!frac.empty()) out += "." + frac;
+    } else if (e < 0 && e > -8) {
+        out = "0." + std::string(-e - 1, '0') + s;
+        while (out.back() == '0') out.pop_back();
+    } else {
+        std::string frac = s.substr(1);
+        while (!frac.empty() && frac.back() == '0') frac.pop_back();
+        out = s.substr(0, 1) + (frac.empty() ? "" : "." + frac) + "e" + std::to_string(e);
+    }
+    return (q.is_negative() ? "-" : "") + out;
+}
+
+// x in Q(√d): a + b√d.
+struct quadratic_number {
+    numeric a, b;
+};
+
+quadratic_number mul(const quadratic_number& x, const quadratic_number& y, const numeric& d) {
+    return {x.a * y.a + x.b * y.b * d, x.a * y.b + x.b * y.a};
+}
+
+quadratic_number eval_at(const core::qpoly& p, const quadratic_number& u, const numeric& d) {
+    quadratic_number v{0, 0};
+    for (int k = p.degree(); k >= 0; --k) {
+        v = mul(v, u, d);
+        v.a += p.coeff(k);
+    }
+    return v;
+}
+
+// The root u of the quadratic u.p as a + b√d.
+quadratic_number as_quadratic(const core::real_root& u, numeric& d) {
+    numeric a = u.p.coeff(2), b = u.p.coeff(1), c = u.p.coeff(0);
+    d = b * b - 4 * a * c;
+    numeric centre = -b / (2 * a), half = 1 / (2 * a);
+    core::real_root copy = u;
+    // the larger root is centre + |half|√d
+    bool larger = core::compare(copy, centre) > 0;
+    numeric coefficient = GiNaC::abs(half) * (larger ? 1 : -1);
+    return {centre, coefficient};
+}
+
+ex quadratic_expr(const quadratic_number& x, const numeric& d) {
+    return x.a + x.b * core::sqrt_simplified(d);
+}
+
+numeric midpoint(const core::real_root& u) {
+    return (u.lo + u.hi) / 2;
+}
+
+// The root refined so that its midpoint carries the digits asked for.
+core::real_root refined(core::real_root u, int digits = 40) {
+    if (u.is_rational()) return u;
+    double scale = std::max(1.0, std::abs(u.approx()));
+    numeric width = numeric(1) / ten_to(digits);
+    u.refine(width * numeric(static_cast<long>(std::ceil(scale))));
+    return u;
+}
+
+} // namespace
+
+ex algebraic_value::best() const {
+    if (has_exact) return exact;
+    return numeric(value);
+}
+
+algebraic_value frequency_from_square(core::real_root u) {
+    algebraic_value w;
+    if (!u.is_rational() && u.p.degree() == 1) u.lo = u.hi = -u.p.coeff(0) / u.p.coeff(1);
+    bool ok = false;
+    ex ue = u.exact(&ok);
+    if (ok) {
+        w.has_exact = true;
+        w.exact =
+            u.is_rational() ? core::sqrt_simplified(GiNaC::ex_to<numeric>(ue)) : GiNaC::sqrt(ue);
+    }
+    core::real_root r = refined(u, 70);
+    numeric m = midpoint(r);
+    // √m to 30 digits: √m = √(m·10^80)/10^40 with the integer square root
+    numeric big = floor_of(m * ten_to(80));
+    cln::cl_I root = cln::isqrt(cln::the<cln::cl_I>(big.to_cl_N()));
+    numeric sq = numeric(cln::cl_I(root)) / ten_to(40);
+    w.digits = digits_of(sq);
+    w.value = sq.to_double();
+    // ω is a root of p(ω²)
+    std::vector<numeric> c(2 * u.p.degree() + 1, 0);
+    for (int k = 0; k <= u.p.degree(); ++k) c[2 * k] = u.p.coeff(k);
+    w.polynomial = core::qpoly(std::move(c));
+    w.variable = "omega";
+    return w;
+}
+
+algebraic_value value_at_square(const core::qpoly& p, const core::qpoly& q, core::real_root u) {
+    algebraic_value v;
+    if (!u.is_rational() && u.p.degree() == 1) u.lo = u.hi = -u.p.coeff(0) / u.p.coeff(1);
+    if (u.is_rational()) {
+        numeric x = p.eval(u.lo) / q.eval(u.lo);
+        v.has_exact = true;
+        v.exact = x;
+        v.value = x.to_double();
+        v.digits = digits_of(x);
+        return v;
+    }
+    if (u.p.degree() == 2) {
+        numeric d;
+        quadratic_number uq = as_quadratic(u, d);
+        quadratic_number P = eval_at(p, uq, d), Q = eval_at(q, uq, d);
+        // P/Q = P·Q̄/(Q·Q̄) with Q̄ = a − b√d
+        numeric norm = Q.a * Q.a - Q.b * Q.b * d;
+        quadratic_number x = mul(P, {Q.a, -Q.b}, d);
+        x.a = x.a / norm;
+        x.b = x.b / norm;
+        v.has_exact = true;
+        v.exact = quadratic_expr(x, d);
+    }
+    core::real_root r = refined(u, 45);
+    numeric m = midpoint(r);
+    numeric x = p.eval(m) / q.eval(m);
+    v.value = x.to_double();
+    v.digits = digits_of(x);
+    v.variable = "x";
+    return v;
+}
+
+std::vector<axis_crossing> real_axis_crossings(const axis_split& split) {
+    if (split.I.is_zero())
+        throw unsupported_error("L(jw) is real for every w (no isolated real-axis crossings)");
+    core::qpoly odd = split.I;
+    odd.strip_zero_roots(); // I = ω^k · J(ω), k odd: J even
+    core::qpoly J = in_square(odd);
+    core::qpoly Rt = in_square(split.R), Mt = in_square(split.M), At = in_square(split.A);
+    std::vector<axis_crossing> out;
+    // ω = 0: L0(0) finite and non-zero
+    if (!Mt.coeff(0).is_zero() && !Rt.coeff(0).is_zero()) {
+        axis_crossing c;
+        c.u = {core::qpoly({numeric(0), numeric(1)}), 0, 0};
+        c.omega.has_exact = true;
+        c.omega.exact = 0;
+        c.omega.digits = "0";
+        c.value = value_at_square(Rt, Mt, c.u);
+        c.direction = sign_beside(split.I, c.u, +1) - sign_beside(split.I, c.u, -1);
+        c.direction /= 2;
+        out.push_back(c);
+    }
+    // ω > 0: roots of J that are not poles (M = 0) or zeros (A = 0) on the axis
+    core::qpoly Js = core::squarefree_part(J);
+    core::qpoly g = core::gcd(Js, Mt * At);
+    core::qpoly roots_of = g.degree() > 0 ? core::quo(Js, g) : Js;
+    numeric zero = 0;
+    for (core::real_root& u : core::isolate_real_roots_in(roots_of, &zero, nullptr)) {
+        axis_crossing c;
+        c.u = u;
+        c.omega = frequency_from_square(u);
+        c.value = value_at_square(Rt, Mt, u);
+        c.direction = (sign_beside(split.I, u, +1) - sign_beside(split.I, u, -1)) / 2;
+        out.push_back(c);
+    }
+    return out;
+}
+
+int sign_beside(const core::qpoly& p, const core::real_root& u0, int side) {
+    // p(ω) for ω > 0 has the sign of p̃(u) (p even) or of p̃(u) with p = ω p̃(ω²) (p odd)
+    if (p.is_zero()) return 0;
+    core::qpoly q = p;
+    int k = q.strip_zero_roots();
+    bool odd = k % 2 == 1;
+    core::qpoly pt = in_square(q);
+    if (side < 0 && u0.is_rational() && u0.lo.is_zero()) {
+        // ω just below 0: p(−ω) = ±p(ω)
+        int above = sign_beside(p, u0, +1);
+        return odd ? -above : above;
+    }
+    // a punctured neighbourhood of u0 free of pt's roots
+    std::vector<core::qpoly> chain = core::sturm_sequence(core::squarefree_part(pt));
+    bool root_at = false;
+    if (u0.is_rational())
+        root_at = pt.sign_at(u0.lo) == 0;
+    else
+        root_at =
+            core::gcd(core::squarefree_part(pt), u0.p).degree() > 0 &&
+            core::count_real_roots(core::sturm_sequence(core::gcd(core::squarefree_part(pt), u0.p)),
+                                   u0.lo, u0.hi) > 0;
+    core::real_root r = u0;
+    numeric delta = u0.is_rational() ? numeric(1) : numeric(0);
+    for (int guard = 0; guard < 4000; ++guard) {
+        numeric a = r.is_rational() ? r.lo - delta : r.lo,
+                b = r.is_rational() ? r.hi + delta : r.hi;
+        if (a < 0) a = 0;
+        int n = core::count_real_roots(chain, a, b) - (root_at ? 1 : 0);
+        // (a, b] may hold b itself as a root: step past it
+        if (n == 0 && pt.sign_at(a) != 0 && pt.sign_at(b) != 0) return pt.sign_at(side > 0 ? b : a);
+        if (r.is_rational())
+            delta = delta / 2;
+        else
+            r.refine((r.hi - r.lo) / 2);
+    }
+    throw std::runtime_error("sign_beside: no neighbourhood found");
+}
+
+} // namespace sdomain::frequency

@@ -1,0 +1,301 @@
+#include "frequency/margins.h"
+
+#include "core/context.h"
+#include "core/errors.h"
+#include "core/print.h"
+#include "core/prose.h"
+#include "response/brent.inl"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sdomain::frequency {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+double db(double ratio) {
+    return 20 * std::log10(std::abs(ratio));
+}
+
+// The phase crossovers and the positive-axis crossings of a rational loop: exact.
+void split_crossings(margins_result& r, const std::vector<axis_crossing>& crossings) {
+    for (const axis_crossing& c : crossings) {
+        phase_crossover p;
+        p.omega = c.omega;
+        p.value = c.value;
+        p.gain_margin_value = -1 / c.value.value;
+        p.gain_margin_db = db(p.gain_margin_value);
+        ex v = c.value.best();
+        p.gain_margin = GiNaC::normal(-1 / (v * r.loop.gain));
+        if (!c.value.has_exact) r.exact = false;
+        (c.value.value < 0 ? r.phase_crossovers : r.positive_crossings).push_back(p);
+    }
+}
+
+// Gain crossovers: the positive roots u = ω² of Ã(u) − M̃(u) (|L0| = 1), each with the
+// continuous phase and the phase and delay margins.
+void find_gain_crossovers(margins_result& r, const ex& omega) {
+    core::qpoly f = in_square(r.split.A) - in_square(r.split.M);
+    r.gain_crossover_polynomial = f;
+    if (f.is_zero()) {
+        r.phase_margin_reason = "|L(jω)| = 1 at every frequency";
+        return;
+    }
+    numeric zero = 0;
+    for (core::real_root& u :
+         core::isolate_real_roots_in(core::squarefree_part(f), &zero, nullptr)) {
+        gain_crossover g;
+        g.omega = frequency_from_square(u);
+        g.phase_deg = r.phase.degrees(g.omega.value);
+        double pm = 180 + g.phase_deg;
+        pm = pm - 360 * std::ceil((pm - 180) / 360); // (−180°, 180°]
+        g.phase_margin = pm;
+        double pm_rad = std::fmod(pm * pi / 180 + 2 * pi, 2 * pi);
+        g.delay_margin = r.loop.delay_value >= 0 ? pm_rad / g.omega.value : 0;
+        if (g.omega.has_exact && r.phase.exact) {
+            g.phase_margin_exact = GiNaC::Pi + r.phase.expr.subs(omega == g.omega.exact);
+            g.has_exact = true;
+        }
+        r.gain_crossovers.push_back(g);
+    }
+}
+
+// The phase crossovers with a delay: ∠L(jω) = −180° − k·360° (and 0° − k·360° for the
+// positive axis) on the exact continuous phase, bracketed on a logarithmic grid and
+// refined by Brent's method (exact: false).
+void delay_crossovers(margins_result& r) {
+    evaluator L(r.loop);
+    double top = 1;
+    for (const phase_term& t : r.phase.terms)
+        if (t.kind != phase_term::gain_sign && t.kind != phase_term::delay)
+            top = std::max(top, std::abs(t.approx));
+    top = std::max(top, 1 / r.loop.delay_value) * 100;
+    double low = 1e-4 * std::min(1.0, 1 / top);
+    int n = 20000;
+    auto level = [&](double w) { return (r.phase.at(w) + pi) / pi; }; // integers: real axis
+    double prev_w = low, prev = level(low);
+    for (int i = 1; i <= n && r.phase_crossovers.size() + r.positive_crossings.size() < 40; ++i) {
+        double w = low * std::pow(top / low, double(i) / n);
+        double cur = level(w);
+        double k = std::floor(std::max(prev, cur));
+        if (std::floor(prev) != std::floor(cur)) {
+            double target = k;
+            auto f = [&](double x) { return level(x) - target; };
+            double root = response::brent_root(f, prev_w, w, f(prev_w), f(w));
+            std::complex<double> v = L(root);
+            phase_crossover p;
+            p.exact = false;
+            p.omega.value = root;
+            p.omega.digits = core::format_significant(root, 12);
+            double re = v.real() * (std::fmod(std::abs(target), 2) == 0 ? 1 : 1);
+            p.value.value = re;
+            p.value.digits = core::format_significant(re, 12);
+            p.gain_margin_value = -1 / re;
+            p.gain_margin_db = db(p.gain_margin_value);
+            p.gain_margin = numeric(p.gain_margin_value);
+            (re < 0 ? r.phase_crossovers : r.positive_crossings).push_back(p);
+        }
+        prev = cur;
+        prev_w = w;
+    }
+    r.exact = false;
+    r.notes.push_back(
+        "With the delay the phase crossovers solve a transcendental equation: found on the exact "
+        "phase on a grid of 20000 frequencies up to " +
+        core::math(numeric(top)) + " and refined by Brent's method (not exact).");
+}
+
+// The governing margins from the stable interval of gain factors around k = 1.
+void governing_margins(margins_result& r, const nyquist_result& ny) {
+    const gain_interval* here = nullptr;
+    for (const gain_interval& g : ny.ranges) {
+        bool above = g.lower_infinite || g.lower_value < 1;
+        bool below = g.upper_infinite || g.upper_value > 1;
+        if (above && below) here = &g;
+    }
+    r.stable = ny.Z ? std::optional<bool>(*ny.Z == 0 && !ny.through_minus_one)
+                    : std::optional<bool>(false);
+    if (here && here->stable) {
+        r.gain_margin_infinite = here->upper_infinite;
+        if (!here->upper_infinite) {
+            r.gain_margin = here->upper;
+            r.gain_margin_value = here->upper_value;
+            r.gain_margin_db = db(here->upper_value);
+        } else {
+            r.gain_margin_reason =
+                r.phase_crossovers.empty()
+                    ? "the phase never reaches −180°"
+                    : "no gain above the present one makes the closed loop unstable";
+        }
+        // the stable set may go on through k = 0 when the open loop is stable
+        const gain_interval* lowest = here;
+        for (auto it = ny.ranges.rbegin(); it != ny.ranges.rend(); ++it)
+            if (&*it == lowest && it + 1 != ny.ranges.rend() && (it + 1)->stable)
+                lowest = &*(it + 1);
+        r.lower_margin_unbounded = lowest->lower_infinite;
+        if (!lowest->lower_infinite) {
+            r.gain_margin_lower = lowest->lower;
+            r.gain_margin_lower_value = lowest->lower_value;
+        }
+        return;
+    }
+    // unstable (or through −1): the crossover nearest to instability in dB
+    const phase_crossover* best = nullptr;
+    for (const phase_crossover& p : r.phase_crossovers)
+        if (!best || std::abs(p.gain_margin_db) < std::abs(best->gain_margin_db)) best = &p;
+    if (best) {
+        r.gain_margin_infinite = false;
+        r.gain_margin = best->gain_margin;
+        r.gain_margin_value = best->gain_margin_value;
+        r.gain_margin_db = best->gain_margin_db;
+    } else {
+        r.gain_margin_reason = "the phase never reaches −180°";
+    }
+}
+
+void governing_phase_margin(margins_result& r) {
+    if (r.gain_crossovers.empty()) {
+        if (r.phase_margin_reason.empty())
+            r.phase_margin_reason = r.split.A.degree() >= 0 ? "|L(jω)| never equals 1" : "";
+        return;
+    }
+    const gain_crossover* best = &r.gain_crossovers[0];
+    for (const gain_crossover& g : r.gain_crossovers)
+        if (g.phase_margin < best->phase_margin) best = &g;
+    r.phase_margin_infinite = false;
+    r.phase_margin = best->phase_margin;
+    r.phase_margin_omega = best->omega.value;
+    r.delay_margin = best->delay_margin;
+}
+
+// Symbolic gain: the stable intervals of K > 0 and GM(K) on the first of them.
+void symbolic_margins(margins_result& r, const nyquist_result& ny) {
+    r.gain_ranges = ny.ranges;
+    r.routh_agrees = ny.routh_agrees;
+    const gain_interval* first = nullptr;
+    for (const gain_interval& g : ny.ranges)
+        if (g.stable && !g.lower_infinite && g.lower_value >= 0 && !first) first = &g;
+    if (!first) {
+        r.gain_margin_reason = "no K > 0 makes the closed loop stable";
+        return;
+    }
+    r.gain_margin_infinite = first->upper_infinite;
+    if (!first->upper_infinite) {
+        r.gain_margin = GiNaC::normal(first->upper / r.loop.gain);
+        r.gain_margin_value = first->upper_value;
+        r.gain_margin_db = db(first->upper_value);
+    } else {
+        r.gain_margin_reason =
+            "the closed loop is stable for every K above " + core::to_display(first->lower);
+    }
+    if (!first->lower_infinite && !first->lower.is_zero()) {
+        r.lower_margin_unbounded = false;
+        r.gain_margin_lower = GiNaC::normal(first->lower / r.loop.gain);
+        r.gain_margin_lower_value = first->lower_value;
+    }
+    r.phase_margin_reason =
+        "the gain crossovers depend on " + core::math(r.loop.gain) + ": give its value with --subs";
+}
+
+void add_steps(margins_result& r, const ex& omega) {
+    using core::math;
+    core::derivation& st = r.steps;
+    auto& s1 =
+        st.add("Substitute " + math("s = j*omega", "s = j\\omega"),
+               math("L(j*omega) = (R + j*I)/M",
+                    "L(j\\omega) = \\frac{R(\\omega) + jI(\\omega)}{M(\\omega)}") +
+                   " with " +
+                   math("R + j*I = N(j*omega)*D(-j*omega)", "R + jI = N(j\\omega)D(-j\\omega)") +
+                   " and " + math("M = |D(j*omega)|^2", "M = |D(j\\omega)|^2") + ".");
+    core::math_line lr, li, lm;
+    lr.note("R(omega) = ", "R(\\omega) = ") << r.split.R.to_expr(omega);
+    li.note("I(omega) = ", "I(\\omega) = ") << r.split.I.to_expr(omega);
+    lm.note("M(omega) = ", "M(\\omega) = ") << r.split.M.to_expr(omega);
+    s1.math = {lr, li, lm};
+    if (r.loop.delay_value == 0) {
+        auto& s2 = st.add("Phase crossovers",
+                          "The phase is −180° where " + math("L(j*omega)", "L(j\\omega)") +
+                              " is real and negative: " + math("I(omega) = 0", "I(\\omega) = 0") +
+                              " with " + math("R(omega) < 0", "R(\\omega) < 0") +
+                              ". The gain margin there is " +
+                              math("GM = -1/L(j*omega)", "GM = -1/L(j\\omega)") + ".");
+        for (const phase_crossover& p : r.phase_crossovers) {
+            core::math_line m;
+            m.note("omega_pc = ", "\\omega_{pc} = ") << p.omega.best();
+            m.note(":  L(j*omega_pc) = ", ":\\quad L(j\\omega_{pc}) = ")
+                << (p.value.best() * r.loop.gain);
+            m.note(",  GM = ", ",\\quad GM = ") << p.gain_margin;
+            s2.math.push_back(m);
+        }
+        if (r.phase_crossovers.empty()) s2.text += " There is none: the phase never reaches −180°.";
+    }
+    if (!r.loop.symbolic_gain) {
+        auto& s3 = st.add("Gain crossovers", "The magnitude is 1 where " +
+                                                 math("|N(j*omega)|^2 = |D(j*omega)|^2",
+                                                      "|N(j\\omega)|^2 = |D(j\\omega)|^2") +
+                                                 ", a polynomial equation in " +
+                                                 math("omega^2", "\\omega^2") + ":");
+        core::math_line eq;
+        eq << (r.split.A - r.split.M).to_expr(omega);
+        eq.eq() << ex(0);
+        s3.math.push_back(eq);
+        for (const gain_crossover& g : r.gain_crossovers) {
+            core::math_line m;
+            m.note("omega_gc = ", "\\omega_{gc} = ") << g.omega.best();
+            m.note(":  phase " + core::format_significant(g.phase_deg, 10) +
+                       "°,  PM = " + core::format_significant(g.phase_margin, 10) + "°",
+                   ":\\quad \\angle L = " + core::format_significant(g.phase_deg, 10) +
+                       "^\\circ,\\quad PM = " + core::format_significant(g.phase_margin, 10) +
+                       "^\\circ");
+            s3.math.push_back(m);
+        }
+    }
+}
+
+} // namespace
+
+margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
+                               const margins_options& opt) {
+    margins_result r;
+    r.loop = make_open_loop(G, H, ctx, {"margins", true, true});
+    ex omega = omega_symbol(ctx);
+    r.split = split_on_axis(r.loop.num, r.loop.den);
+    r.phase = continuous_phase(r.loop, omega, ctx);
+    if (r.loop.delay_value != 0) {
+        delay_crossovers(r);
+    } else {
+        nyquist_result ny = count_encirclements(r.loop, false);
+        split_crossings(r, ny.crossings);
+        if (r.loop.symbolic_gain) {
+            symbolic_margins(r, ny);
+        } else {
+            governing_margins(r, ny);
+            r.routh_agrees = ny.routh_agrees;
+        }
+    }
+    if (!r.loop.symbolic_gain) {
+        find_gain_crossovers(r, omega);
+        governing_phase_margin(r);
+    }
+    if (r.loop.delay_value != 0) {
+        // governing gain margin: the smallest above 1 among the crossovers
+        const phase_crossover* best = nullptr;
+        for (const phase_crossover& p : r.phase_crossovers)
+            if (!best || p.gain_margin_value < best->gain_margin_value) best = &p;
+        if (best) {
+            r.gain_margin_infinite = false;
+            r.gain_margin = best->gain_margin;
+            r.gain_margin_value = best->gain_margin_value;
+            r.gain_margin_db = best->gain_margin_db;
+        }
+    }
+    if (opt.steps) add_steps(r, omega);
+    return r;
+}
+
+} // namespace sdomain::frequency

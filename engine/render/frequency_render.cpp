@@ -1,0 +1,448 @@
+#include "render/frequency_render.h"
+
+#include "core/print.h"
+#include "core/prose.h"
+#include "render/json_support.h"
+#include "render/report.h"
+
+#include <cmath>
+
+namespace sdomain::render {
+
+using core::math;
+using GiNaC::ex;
+
+namespace {
+
+std::string num(double v, int digits = 10) {
+    return core::format_significant(v, digits);
+}
+
+// An algebraic value in JSON: the exact string (or the decimal), the float, the digits and
+// the polynomial it is a root of when there is no radical form.
+void put_algebraic(json& j, const std::string& key, const frequency::algebraic_value& v) {
+    j[key] = v.has_exact ? core::to_text(v.exact) : v.digits;
+    if (v.has_exact) j[key + "_latex"] = core::to_latex(v.exact);
+    j[key + "_value"] = v.value;
+    if (!v.digits.empty()) j[key + "_digits"] = v.digits;
+    j[key + "_exact"] = v.has_exact;
+    if (!v.has_exact && v.polynomial.degree() > 0) {
+        GiNaC::symbol x(v.variable == "omega" ? "omega" : "x");
+        j[key + "_polynomial"] = core::to_text(v.polynomial.to_expr(x));
+    }
+}
+
+// The exact value, or "root of P near 1.234" for people.
+math_line algebraic_line(const frequency::algebraic_value& v) {
+    if (v.has_exact) {
+        math_line m;
+        m << v.exact;
+        if (!GiNaC::is_a<GiNaC::numeric>(v.exact))
+            m.note(" ≈ " + num(v.value), " \\approx " + num(v.value));
+        return m;
+    }
+    math_line m;
+    m.note(num(v.value, 12), num(v.value, 12));
+    return m;
+}
+
+json gain_interval_json(const frequency::gain_interval& g) {
+    json j;
+    j["lower"] = g.lower_infinite ? json("-oo") : json(core::to_text(g.lower));
+    j["upper"] = g.upper_infinite ? json("oo") : json(core::to_text(g.upper));
+    j["lower_value"] = g.lower_infinite ? json(nullptr) : json(g.lower_value);
+    j["upper_value"] = g.upper_infinite ? json(nullptr) : json(g.upper_value);
+    j["N"] = g.N;
+    j["Z"] = g.Z;
+    j["stable"] = g.stable;
+    j["routh_rhp"] = g.routh_rhp;
+    return j;
+}
+
+// An end of a gain range: exact, or the value to 10 digits.
+std::string end_text(const GiNaC::ex& e, double value, bool latex) {
+    if (GiNaC::is_a<GiNaC::numeric>(e) && !GiNaC::ex_to<GiNaC::numeric>(e).is_rational())
+        return num(value);
+    return latex ? core::to_latex(e) : core::to_display(e);
+}
+
+std::string interval_prose(const frequency::gain_interval& g, const std::string& name,
+                           const std::string& nl) {
+    std::string lo = g.lower_infinite ? "" : end_text(g.lower, g.lower_value, false);
+    std::string hi = g.upper_infinite ? "" : end_text(g.upper, g.upper_value, false);
+    std::string lo_l = g.lower_infinite ? "" : end_text(g.lower, g.lower_value, true);
+    std::string hi_l = g.upper_infinite ? "" : end_text(g.upper, g.upper_value, true);
+    if (g.lower_infinite && g.upper_infinite) return "every " + math(name, nl);
+    if (g.lower_infinite) return math(name + " < " + hi, nl + " < " + hi_l);
+    if (g.upper_infinite) return math(name + " > " + lo, nl + " > " + lo_l);
+    return math(lo + " < " + name + " < " + hi, lo_l + " < " + nl + " < " + hi_l);
+}
+
+std::string gain_name(const frequency::open_loop& loop) {
+    return loop.symbolic_gain ? core::to_text(loop.gain) : "k";
+}
+
+std::string gain_latex(const frequency::open_loop& loop) {
+    return loop.symbolic_gain ? core::to_latex(loop.gain) : "k";
+}
+
+} // namespace
+
+// ---------------------------------------------------------------- freq
+
+std::string render_freq(const frequency::freq_result& r, const options& opt) {
+    if (opt.fmt == format::json) {
+        json j;
+        j["command"] = "freq";
+        put_expr(j, "G", r.loop.L);
+        put_expr(j, "G_jw", r.G_jw);
+        put_expr(j, "real", r.real);
+        put_expr(j, "imag", r.imag);
+        put_expr(j, "magnitude_squared", r.magnitude_squared);
+        put_expr(j, "phase", r.phase.expr);
+        j["phase_exact"] = r.phase.exact;
+        j["phase_unit"] = "rad";
+        j["phase_low_deg"] = r.phase.low * 180 / M_PI;
+        json at = json::array();
+        for (const frequency::freq_point& p : r.at) {
+            json a;
+            put_expr(a, "omega", p.omega);
+            a["omega_value"] = p.omega_value;
+            if (p.at_pole) {
+                a["value"] = "zoo";
+                a["magnitude"] = "oo";
+                a["at_pole"] = true;
+                at.push_back(a);
+                continue;
+            }
+            put_expr(a, "value", p.value);
+            a["value_real"] = p.value_approx.real();
+            a["value_imag"] = p.value_approx.imag();
+            put_expr(a, "magnitude", p.magnitude);
+            a["magnitude_value"] = p.magnitude_value;
+            a["magnitude_db"] = p.magnitude_db;
+            put_expr(a, "phase", p.phase);
+            a["phase_deg"] = p.phase_deg_value;
+            a["phase_deg_exact"] = core::to_text(p.phase_deg);
+            a["exact"] = p.exact;
+            at.push_back(a);
+        }
+        j["at"] = at;
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
+        return dump(j);
+    }
+    report rep;
+    rep.title = "Frequency response";
+    math_line head;
+    head.note("G(j*omega) = ", "G(j\\omega) = ") << r.G_jw;
+    rep.display({head});
+    std::vector<field> f;
+    f.push_back({"real part", expr_line(r.real)});
+    f.push_back({"imaginary part", expr_line(r.imag)});
+    f.push_back({math("|G(j*omega)|^2", "|G(j\\omega)|^2"), expr_line(r.magnitude_squared)});
+    f.push_back({"phase (rad)", expr_line(r.phase.expr)});
+    rep.fields(f);
+    if (!r.at.empty()) {
+        table t;
+        t.header = {math("omega", "\\omega"), math("G(j*omega)", "G(j\\omega)"), math("|G|", "|G|"),
+                    math("|G| (dB)", "|G|\\ (\\mathrm{dB})"), "phase"};
+        for (const frequency::freq_point& p : r.at) {
+            if (p.at_pole) {
+                t.rows.push_back({expr_line(p.omega), text_line("a pole on the axis"),
+                                  text_line("∞"), text_line("∞"), text_line("")});
+                continue;
+            }
+            math_line ph;
+            ph << p.phase_deg;
+            ph.note("°", "^\\circ");
+            t.rows.push_back({expr_line(p.omega), expr_line(p.value), expr_line(p.magnitude),
+                              text_line(num(p.magnitude_db, 6)), ph});
+        }
+        rep.add_table(t);
+    }
+    rep.notes = r.notes;
+    if (opt.steps) rep.steps = &r.steps;
+    return write(rep, opt);
+}
+
+// ---------------------------------------------------------------- margins
+
+namespace {
+
+json crossover_json(const frequency::phase_crossover& p) {
+    json c;
+    put_algebraic(c, "omega", p.omega);
+    put_algebraic(c, "value", p.value);
+    put_expr(c, "gain_margin", p.gain_margin);
+    c["gain_margin_value"] = p.gain_margin_value;
+    c["gain_margin_db"] = p.gain_margin_db;
+    c["exact"] = p.exact;
+    return c;
+}
+
+json margins_json(const frequency::margins_result& r, const options& opt) {
+    json j;
+    j["command"] = "margins";
+    put_expr(j, "L", r.loop.L);
+    if (r.loop.symbolic_gain) j["gain"] = core::to_text(r.loop.gain);
+    json pc = json::array(), pos = json::array(), gc = json::array();
+    for (const auto& p : r.phase_crossovers) pc.push_back(crossover_json(p));
+    for (const auto& p : r.positive_crossings) pos.push_back(crossover_json(p));
+    for (const auto& g : r.gain_crossovers) {
+        json c;
+        put_algebraic(c, "omega", g.omega);
+        c["phase_deg"] = g.phase_deg;
+        c["phase_margin"] = g.phase_margin;
+        if (g.has_exact) put_expr(c, "phase_margin_exact", g.phase_margin_exact);
+        c["delay_margin"] = g.delay_margin;
+        gc.push_back(c);
+    }
+    j["phase_crossovers"] = pc;
+    j["positive_crossings"] = pos;
+    j["gain_crossovers"] = gc;
+    if (!r.loop.symbolic_gain) {
+        GiNaC::symbol x("x");
+        j["gain_crossover_polynomial"] = core::to_text(r.gain_crossover_polynomial.to_expr(x));
+        j["gain_crossover_variable"] = "x = omega^2";
+    }
+    if (r.gain_margin_infinite) {
+        j["gain_margin"] = "oo";
+        j["gain_margin_value"] = nullptr;
+        j["gain_margin_db"] = "oo";
+        j["gain_margin_reason"] = core::prose_text(r.gain_margin_reason);
+    } else {
+        put_expr(j, "gain_margin", r.gain_margin);
+        j["gain_margin_value"] = r.gain_margin_value;
+        j["gain_margin_db"] = r.gain_margin_db;
+    }
+    if (r.lower_margin_unbounded) {
+        j["gain_margin_lower"] = nullptr;
+    } else {
+        put_expr(j, "gain_margin_lower", r.gain_margin_lower);
+        j["gain_margin_lower_value"] = r.gain_margin_lower_value;
+    }
+    if (r.loop.symbolic_gain) {
+        j["phase_margin"] = nullptr;
+        j["phase_margin_reason"] = core::prose_text(r.phase_margin_reason);
+    } else if (r.phase_margin_infinite) {
+        j["phase_margin"] = "oo";
+        j["phase_margin_reason"] = core::prose_text(r.phase_margin_reason);
+    } else {
+        j["phase_margin"] = r.phase_margin;
+        j["phase_margin_omega"] = r.phase_margin_omega;
+        j["delay_margin"] = r.delay_margin;
+    }
+    j["stable"] = r.stable ? json(*r.stable) : json(nullptr);
+    if (r.loop.symbolic_gain) {
+        json ranges = json::array(), stable = json::array();
+        for (const auto& g : r.gain_ranges) {
+            ranges.push_back(gain_interval_json(g));
+            if (g.stable) stable.push_back(gain_interval_json(g));
+        }
+        j["gain_ranges"] = ranges;
+        j["stable_ranges"] = stable;
+    }
+    j["routh_agrees"] = r.routh_agrees;
+    j["exact"] = r.exact;
+    j["notes"] = prose_list(r.notes);
+    put_steps(j, r.steps, opt);
+    return dump(j);
+}
+
+std::vector<field> margins_fields(const frequency::margins_result& r) {
+    std::vector<field> f;
+    for (const auto& p : r.phase_crossovers) {
+        math_line m;
+        m.note("omega_pc = ", "\\omega_{pc} = ");
+        for (const auto& piece : algebraic_line(p.omega).pieces) m.pieces.push_back(piece);
+        m.note(":  GM = ", ":\\quad GM = ") << p.gain_margin;
+        if (!r.loop.symbolic_gain)
+            m.note(" (" + num(p.gain_margin_db, 6) + " dB)",
+                   "\\ (" + num(p.gain_margin_db, 6) + "\\ \\mathrm{dB})");
+        f.push_back({"phase crossover", m});
+    }
+    for (const auto& p : r.positive_crossings) {
+        math_line m;
+        m.note("omega = ", "\\omega = ");
+        for (const auto& piece : algebraic_line(p.omega).pieces) m.pieces.push_back(piece);
+        m.note(":  L = ", ":\\quad L = ") << p.value.best() * r.loop.gain;
+        f.push_back({"crossing of the positive axis", m});
+    }
+    for (const auto& g : r.gain_crossovers) {
+        math_line m;
+        m.note("omega_gc = ", "\\omega_{gc} = ");
+        for (const auto& piece : algebraic_line(g.omega).pieces) m.pieces.push_back(piece);
+        m.note(":  PM = " + num(g.phase_margin) + "°,  delay margin " + num(g.delay_margin, 7) +
+                   " s",
+               ":\\quad PM = " + num(g.phase_margin) + "^\\circ,\\quad \\text{delay margin } " +
+                   num(g.delay_margin, 7) + "\\ \\mathrm{s}");
+        f.push_back({"gain crossover", m});
+    }
+    if (r.gain_margin_infinite) {
+        f.push_back(
+            {"gain margin", text_line(math("oo", "\\infty") + " (" + r.gain_margin_reason + ")")});
+    } else {
+        math_line m;
+        m << r.gain_margin;
+        if (!r.loop.symbolic_gain)
+            m.note(" = " + num(r.gain_margin_db, 6) + " dB",
+                   " = " + num(r.gain_margin_db, 6) + "\\ \\mathrm{dB}");
+        f.push_back({"gain margin", m});
+    }
+    if (!r.lower_margin_unbounded) {
+        std::string words;
+        GiNaC::ex lo = r.gain_margin_lower;
+        if (lo.is_zero())
+            words = "the gain may be lowered to any positive fraction of its value";
+        else if (r.gain_margin_lower_value < 0)
+            words = "the gain may be lowered to 0 and even negated, down to " + math(lo) +
+                    " times its value";
+        else
+            words = "the gain may be lowered to " + math(lo) + " times its value";
+        f.push_back({"lower gain margin", text_line(words)});
+    }
+    if (r.loop.symbolic_gain)
+        f.push_back({"phase margin", text_line(r.phase_margin_reason)});
+    else if (r.phase_margin_infinite)
+        f.push_back({"phase margin",
+                     text_line(math("oo", "\\infty") + " (" + r.phase_margin_reason + ")")});
+    else
+        f.push_back(
+            {"phase margin", text_line(num(r.phase_margin) + "° at " + math("omega", "\\omega") +
+                                       " = " + num(r.phase_margin_omega) + ", delay margin " +
+                                       num(r.delay_margin, 7) + " s")});
+    if (r.loop.symbolic_gain) {
+        std::string st;
+        for (const auto& g : r.gain_ranges)
+            if (g.stable)
+                st += (st.empty() ? "" : " or ") +
+                      interval_prose(g, gain_name(r.loop), gain_latex(r.loop));
+        f.push_back({"closed loop",
+                     text_line(st.empty() ? "unstable for every gain" : "stable for " + st)});
+    } else if (r.stable) {
+        f.push_back({"closed loop", text_line(*r.stable ? "stable" : "unstable")});
+    }
+    return f;
+}
+
+} // namespace
+
+std::string render_margins(const frequency::margins_result& r, const options& opt) {
+    if (opt.fmt == format::json) return margins_json(r, opt);
+    report rep;
+    rep.title = "Gain and phase margins";
+    math_line head;
+    head.note("L(s) = ", "L(s) = ") << r.loop.L;
+    rep.display({head});
+    rep.fields(margins_fields(r));
+    rep.notes = r.notes;
+    if (opt.steps) rep.steps = &r.steps;
+    return write(rep, opt);
+}
+
+// ---------------------------------------------------------------- nyquist
+
+std::string render_nyquist(const frequency::nyquist_result& r, const options& opt) {
+    std::string k = gain_name(r.loop);
+    if (opt.fmt == format::json) {
+        json j;
+        j["command"] = "nyquist";
+        put_expr(j, "L", r.loop.L);
+        if (r.loop.symbolic_gain) j["gain"] = k;
+        j["P"] = r.P;
+        j["axis_poles"] = r.axis_poles;
+        j["N"] = r.N ? json(*r.N) : json(nullptr);
+        j["Z"] = r.Z ? json(*r.Z) : json(nullptr);
+        j["through_minus_one"] = r.through_minus_one;
+        json cr = json::array();
+        for (const auto& c : r.crossings) {
+            json a;
+            put_algebraic(a, "omega", c.omega);
+            put_algebraic(a, "value", c.value);
+            a["direction"] = c.direction;
+            cr.push_back(a);
+        }
+        j["real_axis_crossings"] = cr;
+        if (r.crosses_at_infinity) j["value_at_infinity"] = r.value_at_infinity;
+        json ind = json::array();
+        for (const auto& i : r.indentations) {
+            json a;
+            put_algebraic(a, "omega", i.omega);
+            a["multiplicity"] = i.multiplicity;
+            a["start_deg"] = i.start_deg;
+            a["end_deg"] = i.end_deg;
+            a["encirclements"] = i.encirclements;
+            ind.push_back(a);
+        }
+        j["indentations"] = ind;
+        if (!r.loop.symbolic_gain) {
+            j["routh_rhp"] = r.routh_rhp;
+            j["routh_jw"] = r.routh_jw;
+        }
+        j["routh_agrees"] = r.routh_agrees;
+        json ranges = json::array();
+        for (const auto& g : r.ranges) ranges.push_back(gain_interval_json(g));
+        j["ranges"] = ranges;
+        j["ranges_parameter"] = k;
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
+        return dump(j);
+    }
+    report rep;
+    rep.title = "Nyquist criterion";
+    math_line head;
+    head.note("L(s) = ", "L(s) = ") << r.loop.L;
+    rep.display({head});
+    std::vector<field> f;
+    f.push_back(
+        {"open-loop poles in the right half-plane", text_line("P = " + std::to_string(r.P))});
+    if (r.axis_poles > 0)
+        f.push_back({"poles on the imaginary axis",
+                     text_line(std::to_string(r.axis_poles) + " (indented to the right)")});
+    for (const auto& c : r.crossings) {
+        math_line m;
+        m.note("omega = ", "\\omega = ");
+        for (const auto& piece : algebraic_line(c.omega).pieces) m.pieces.push_back(piece);
+        m.note(":  L0(j*omega) = ", ":\\quad L_0(j\\omega) = ");
+        for (const auto& piece : algebraic_line(c.value).pieces) m.pieces.push_back(piece);
+        f.push_back({"real-axis crossing", m});
+    }
+    if (r.N) {
+        f.push_back({"encirclements of −1 (clockwise)", text_line("N = " + std::to_string(*r.N))});
+        f.push_back({"closed-loop poles in the right half-plane",
+                     text_line("Z = N + P = " + std::to_string(*r.Z) +
+                               (r.routh_agrees ? " (Routh agrees)" : " (Routh disagrees)"))});
+    } else if (r.through_minus_one) {
+        f.push_back(
+            {"the curve", text_line("passes through −1: closed-loop poles on the imaginary axis")});
+    }
+    if (r.loop.symbolic_gain) {
+        std::string st;
+        for (const auto& g : r.ranges)
+            if (g.stable)
+                st += (st.empty() ? "" : " or ") + interval_prose(g, k, gain_latex(r.loop));
+        f.push_back({"closed loop",
+                     text_line(st.empty() ? "unstable for every gain" : "stable for " + st)});
+        f.push_back({"Routh", text_line(r.routh_agrees ? "agrees in every range" : "disagrees")});
+    }
+    rep.fields(f);
+    if (!r.ranges.empty()) {
+        table t;
+        t.caption = r.loop.symbolic_gain
+                        ? "The count for each range of the gain"
+                        : "The count for each range of a gain factor " + math("k", "k") +
+                              " (the loop " + math("k*L(s)", "kL(s)") + ")";
+        t.header = {"range", "N", "Z", "closed loop"};
+        for (const auto& g : r.ranges)
+            t.rows.push_back({text_line(interval_prose(g, k, gain_latex(r.loop))),
+                              text_line(std::to_string(g.N)), text_line(std::to_string(g.Z)),
+                              text_line(g.stable ? "stable" : "unstable")});
+        rep.add_table(t);
+    }
+    rep.notes = r.notes;
+    if (opt.steps) rep.steps = &r.steps;
+    return write(rep, opt);
+}
+
+} // namespace sdomain::render
