@@ -227,14 +227,16 @@ int sign_beside(const core::qpoly& p, const core::real_root& u0, int side) {
             core::count_real_roots(core::sturm_sequence(core::gcd(core::squarefree_part(pt), u0.p)),
                                    u0.lo, u0.hi) > 0;
     core::real_root r = u0;
-    numeric delta = u0.is_rational() ? numeric(1) : numeric(0);
+    numeric delta = 1;
+    bool at_origin = u0.is_rational() && u0.lo.is_zero();
     for (int guard = 0; guard < 4000; ++guard) {
-        numeric a = r.is_rational() ? r.lo - delta : r.lo,
-                b = r.is_rational() ? r.hi + delta : r.hi;
-        if (a < 0) a = 0;
-        int n = core::count_real_roots(chain, a, b) - (root_at ? 1 : 0);
-        // (a, b] may hold b itself as a root: step past it
-        if (n == 0 && pt.sign_at(a) != 0 && pt.sign_at(b) != 0) return pt.sign_at(side > 0 ? b : a);
+        // a punctured neighbourhood (a, b] of u0: u0 ± δ for a rational u0, else the
+        // isolating interval, shrunk until pt has no root there but u0 itself
+        numeric a = r.is_rational() ? r.lo - delta : r.lo, b = r.is_rational() ? r.hi + delta : r.hi;
+        if (at_origin) a = 0; // only ω > 0 matters there
+        int n = core::count_real_roots(chain, a, b) - (root_at && !at_origin ? 1 : 0);
+        if (n == 0 && pt.sign_at(b) != 0 && (at_origin || pt.sign_at(a) != 0))
+            return pt.sign_at(side > 0 || at_origin ? b : a);
         if (r.is_rational())
             delta = delta / 2;
         else

@@ -179,7 +179,7 @@ void symbolic_margins(margins_result& r, const nyquist_result& ny) {
     r.routh_agrees = ny.routh_agrees;
     const gain_interval* first = nullptr;
     for (const gain_interval& g : ny.ranges)
-        if (g.stable && !g.lower_infinite && g.lower_value >= 0 && !first) first = &g;
+        if (g.stable && (g.upper_infinite || g.upper_value > 0) && !first) first = &g;
     if (!first) {
         r.gain_margin_reason = "no K > 0 makes the closed loop stable";
         return;
@@ -193,7 +193,7 @@ void symbolic_margins(margins_result& r, const nyquist_result& ny) {
         r.gain_margin_reason =
             "the closed loop is stable for every K above " + core::to_display(first->lower);
     }
-    if (!first->lower_infinite && !first->lower.is_zero()) {
+    if (!first->lower_infinite && first->lower_value > 0) {
         r.lower_margin_unbounded = false;
         r.gain_margin_lower = GiNaC::normal(first->lower / r.loop.gain);
         r.gain_margin_lower_value = first->lower_value;

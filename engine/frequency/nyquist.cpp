@@ -396,6 +396,9 @@ nyquist_result count_encirclements(const open_loop& loop, bool steps) {
     r.indentations = describe_indentations(loop, d);
     r.ranges = gain_ranges(loop, d, r.P, r.axis_poles == 0);
     if (!loop.symbolic_gain) {
+        if (d.biproper && d.value_at_infinity == -1)
+            throw unsupported_error("L(s) tends to -1 as s grows: 1 + L(s) loses its degree (an improper "
+                                    "closed loop), which the Nyquist criterion does not cover");
         std::optional<int> N = count_for_gain(d, numeric(1));
         r.routh_rhp = routh_rhp(loop, numeric(1), &r.routh_jw);
         if (N) {
@@ -406,7 +409,7 @@ nyquist_result count_encirclements(const open_loop& loop, bool steps) {
             r.through_minus_one = true;
             r.routh_agrees = r.routh_jw > 0;
             for (const axis_crossing& c : d.crossings)
-                if (c.value.digits == "-1") r.through_omega = c.omega.value;
+                if (sign_at_root(d.Rt + d.Mt, c.u) == 0) r.through_omega = c.omega.value;
         }
     } else {
         r.routh_agrees = true;
