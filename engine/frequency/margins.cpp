@@ -5,6 +5,7 @@
 #include "core/print.h"
 #include "core/prose.h"
 #include "response/brent.inl"
+#include "stability/root_count.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,7 +68,72 @@ void find_gain_crossovers(margins_result& r, const ex& omega) {
 
 // The phase crossovers with a delay: ∠L(jω) = −180° − k·360° (and 0° − k·360° for the
 // positive axis) on the exact continuous phase, bracketed on a logarithmic grid and
-// refined by Brent's method (exact: false).
+// refined by Brent's method (exact: false). The Nyquist count from the same crossings (left
+// of −1, twice for ±ω) and the indentation arcs, with numeric signs.
+struct delay_crossing {
+    double omega, value;
+    int direction; ///< sign change of Im L as ω increases
+};
+
+int sign_of(double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
+
+std::vector<delay_crossing> delay_crossings(const margins_result& r, const evaluator& L, double low,
+                                            double top, int n) {
+    std::vector<delay_crossing> out;
+    auto level = [&](double w) { return (r.phase.at(w) + pi) / pi; }; // integers: real axis
+    double prev_w = low, prev = level(low);
+    for (int i = 1; i <= n; ++i) {
+        double w = low * std::pow(top / low, double(i) / n);
+        double cur = level(w);
+        if (std::floor(prev) != std::floor(cur)) {
+            double target = std::floor(std::max(prev, cur));
+            auto f = [&](double x) { return level(x) - target; };
+            double root = response::brent_root(f, prev_w, w, f(prev_w), f(w));
+            double h = 1e-7 * root;
+            int dir = (sign_of(L(root + h).imag()) - sign_of(L(root - h).imag())) / 2;
+            out.push_back({root, L(root).real(), dir});
+        }
+        prev = cur;
+        prev_w = w;
+    }
+    return out;
+}
+
+// N with numeric signs: the crossings left of −1 and the indentation arcs.
+int delay_count(const margins_result& r, const evaluator& L, const std::vector<delay_crossing>& cs) {
+    int N = 0;
+    for (const delay_crossing& c : cs)
+        if (c.value < -1) N += 2 * c.direction;
+    if (r.loop.origin_poles == 0) {
+        std::complex<double> v0 = L(0);
+        if (v0.real() < -1) N += sign_of(L(1e-9).imag());
+    }
+    auto quad = [](std::complex<double> z) { return quadrant(sign_of(z.real()), sign_of(z.imag())); };
+    if (r.loop.origin_poles > 0) {
+        std::complex<double> above = L(1e-9);
+        N += arc_crossings(quad(std::conj(above)), quad(above), r.loop.origin_poles);
+    }
+    for (const phase_term& t : r.phase.terms)
+        if (t.kind == phase_term::axis_pair && !t.zero) {
+            double w0 = std::abs(t.approx.imag()), h = 1e-7 * w0;
+            N += 2 * arc_crossings(quad(L(w0 - h)), quad(L(w0 + h)), t.multiplicity);
+        }
+    return N;
+}
+
+phase_crossover delay_crossover(double omega, double value) {
+    phase_crossover p;
+    p.exact = false;
+    p.omega.value = omega;
+    p.omega.digits = core::format_significant(omega, 12);
+    p.value.value = value;
+    p.value.digits = core::format_significant(value, 12);
+    p.gain_margin_value = -1 / value;
+    p.gain_margin_db = db(p.gain_margin_value);
+    p.gain_margin = numeric(p.gain_margin_value);
+    return p;
+}
+
 void delay_crossovers(margins_result& r) {
     evaluator L(r.loop);
     double top = 1;
@@ -76,38 +142,38 @@ void delay_crossovers(margins_result& r) {
             top = std::max(top, std::abs(t.approx));
     top = std::max(top, 1 / r.loop.delay_value) * 100;
     double low = 1e-4 * std::min(1.0, 1 / top);
-    int n = 20000;
-    auto level = [&](double w) { return (r.phase.at(w) + pi) / pi; }; // integers: real axis
-    double prev_w = low, prev = level(low);
-    for (int i = 1; i <= n && r.phase_crossovers.size() + r.positive_crossings.size() < 40; ++i) {
-        double w = low * std::pow(top / low, double(i) / n);
-        double cur = level(w);
-        double k = std::floor(std::max(prev, cur));
-        if (std::floor(prev) != std::floor(cur)) {
-            double target = k;
-            auto f = [&](double x) { return level(x) - target; };
-            double root = response::brent_root(f, prev_w, w, f(prev_w), f(w));
-            std::complex<double> v = L(root);
-            phase_crossover p;
-            p.exact = false;
-            p.omega.value = root;
-            p.omega.digits = core::format_significant(root, 12);
-            double re = v.real() * (std::fmod(std::abs(target), 2) == 0 ? 1 : 1);
-            p.value.value = re;
-            p.value.digits = core::format_significant(re, 12);
-            p.gain_margin_value = -1 / re;
-            p.gain_margin_db = db(p.gain_margin_value);
-            p.gain_margin = numeric(p.gain_margin_value);
-            (re < 0 ? r.phase_crossovers : r.positive_crossings).push_back(p);
+    std::vector<delay_crossing> cs = delay_crossings(r, L, low, top, 20000);
+    int N = delay_count(r, L, cs);
+    int P = stability::count_roots(r.loop.den).rhp;
+    r.stable = N + P == 0;
+    // list the first crossings of each side; beyond them |L| only falls when the loop is
+    // strictly proper, so the margins there are larger
+    size_t shown_neg = 0, shown_pos = 0, hidden = 0;
+    if (r.loop.origin_poles == 0) {
+        double v0 = L(0).real();
+        (v0 < 0 ? r.phase_crossovers : r.positive_crossings).push_back(delay_crossover(0, v0));
+    }
+    for (const delay_crossing& c : cs) {
+        bool neg = c.value < 0;
+        size_t& shown = neg ? shown_neg : shown_pos;
+        if (shown >= 3 && r.loop.strictly_proper) {
+            ++hidden;
+            continue;
         }
-        prev = cur;
-        prev_w = w;
+        ++shown;
+        (neg ? r.phase_crossovers : r.positive_crossings).push_back(delay_crossover(c.omega, c.value));
     }
     r.exact = false;
     r.notes.push_back(
         "With the delay the phase crossovers solve a transcendental equation: found on the exact "
         "phase on a grid of 20000 frequencies up to " +
-        core::math(numeric(top)) + " and refined by Brent's method (not exact).");
+        core::math(numeric(top)) + " and refined by Brent's method (not exact). The Nyquist count " +
+        core::math("N = " + std::to_string(N), "N = " + std::to_string(N)) + " with " +
+        core::math("P = " + std::to_string(P), "P = " + std::to_string(P)) + " comes from them.");
+    if (hidden > 0)
+        r.notes.push_back(std::to_string(hidden) +
+                          " further crossings at higher frequencies are not listed: there the magnitude "
+                          "is smaller, so their margins are larger.");
 }
 
 // The governing margins from the stable interval of gain factors around k = 1.
@@ -286,7 +352,11 @@ margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
         // governing gain margin: the smallest above 1 among the crossovers
         const phase_crossover* best = nullptr;
         for (const phase_crossover& p : r.phase_crossovers)
-            if (!best || p.gain_margin_value < best->gain_margin_value) best = &p;
+            if (p.gain_margin_value > 1 && (!best || p.gain_margin_value < best->gain_margin_value)) best = &p;
+        if (!best)
+            for (const phase_crossover& p : r.phase_crossovers)
+                if (!best || std::abs(p.gain_margin_db) < std::abs(best->gain_margin_db)) best = &p;
+        if (!best) r.gain_margin_reason = "the phase never reaches −180°";
         if (best) {
             r.gain_margin_infinite = false;
             r.gain_margin = best->gain_margin;

@@ -18,8 +18,8 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
-
 constexpr double pi = 3.14159265358979323846;
+} // namespace
 
 // The quadrant of the point with real part of sign sr and imaginary part of sign si
 // (both non-zero): 0 (+,+), 1 (−,+), 2 (−,−), 3 (+,−).
@@ -49,6 +49,8 @@ int arc_crossings(int a, int b, int m) {
     }
     return count;
 }
+
+namespace {
 
 // Exact sign of f(u) at the real algebraic number u.
 int sign_at_root(const core::qpoly& f, core::real_root u) {

@@ -75,6 +75,13 @@ struct nyquist_options {
 nyquist_result analyze_nyquist(const GiNaC::ex& G, const GiNaC::ex& H, core::context& ctx,
                                const nyquist_options& opt);
 
+/// The quadrant 0 (+,+), 1 (−,+), 2 (−,−), 3 (+,−) of a point with real and imaginary
+/// parts of signs sr, si (non-zero).
+int quadrant(int sr, int si);
+/// The signed crossings of the negative real axis by a path at infinity that turns by
+/// about −m·180° (an indentation's image) from quadrant `from` to quadrant `to`.
+int arc_crossings(int from, int to, int m);
+
 /// The count for an already built loop (margins uses it for the governing margins).
 nyquist_result count_encirclements(const open_loop& loop, bool steps);
 

@@ -222,8 +222,11 @@ phase_function continuous_phase(const open_loop& loop, const ex& omega, const co
     }
     bool negative = loop.num.leading() * loop.den.leading() < 0;
     double total = low_other + (negative ? pi : 0);
-    // bring total into (−π, π] by a multiple of 2π
-    long turns = std::lround(std::floor((pi - total) / (2 * pi)));
+    // bring total into [−π, π) by a multiple of 2π: a negative gain is −180° (the
+    // textbook's −180° + atan(ωT) for 1/(Ts − 1))
+    double q = (pi - total) / (2 * pi);
+    long n = std::lround(q);
+    long turns = std::abs(q - n) < 1e-9 ? n - 1 : static_cast<long>(std::ceil(q)) - 1;
     ex offset = (negative ? ex(GiNaC::Pi) : ex(0)) + 2 * GiNaC::Pi * numeric(turns);
     if (!offset.is_zero()) {
         phase_term g;

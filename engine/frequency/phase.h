@@ -7,7 +7,7 @@
 //   an imaginary-axis pair s² + ω0²: −180° past ω0 (the indentation to the right of the
 //   pole turns the phase by −180°);
 //   a delay e^(−Ts): −ωT; and the gain's sign, chosen so that the phase at ω → 0+ of the
-//   factors other than those at the origin lies in (−180°, 180°].
+//   factors other than those at the origin lies in [−180°, 180°).
 #pragma once
 
 #include "frequency/open_loop.h"
