@@ -1,0 +1,86 @@
+"""Golden tests of bode (issue 16 item 4): the Bode gain and type, the corners, the
+straight-line magnitude and phase (Nise), the resonance and the closed-loop bandwidth,
+exact where the polynomial allows; bad input."""
+import cmath
+import math
+
+from clitest import check, finish, run, run_json
+
+
+def slopes(j):
+    return [m["slope_db_per_decade"] for m in j["magnitude_asymptotes"]]
+
+
+# --- 10/(s(s + 10)): K_B = 1, type 1, one pole corner at 10, -20 then -40 dB/decade ----------
+j = run_json("bode", "10/(s*(s+10))")
+check(j["bode_gain"] == "1" and j["type"] == 1, f"K_B 1, type 1: {j['bode_gain']} {j['type']}")
+c = j["corner_frequencies"]
+check(len(c) == 1 and c[0]["omega"] == "10" and c[0]["kind"] == "pole" and c[0]["order"] == 1
+      and c[0]["factor"] == "real" and c[0]["omega_value"] == 10, f"corner 10: {c}")
+check(slopes(j) == [-20, -40], f"slopes -20, -40: {slopes(j)}")
+m = j["magnitude_asymptotes"]
+check(m[0]["from"] == "0" and m[0]["to"] == "10" and m[1]["to"] == "oo", f"segments 0..10..oo: {m}")
+check(abs(m[1]["from_db_value"] + 20) < 1e-12 and m[1]["from_magnitude"] == "1/10", f"level -20 dB at 10: {m[1]}")
+check(j["bode_form"] == "1/(s*(1 + s/10))", f"Bode form: {j['bode_form']}")
+p = j["phase_asymptotes"]
+check([(x["from"], x["to"], x["from_phase_deg"], x["to_phase_deg"], x["slope_deg_per_decade"]) for x in p] ==
+      [("0", "1", "-90", "-90", "0"), ("1", "100", "-90", "-180", "-45"), ("100", "oo", "-180", "-180", "0")],
+      f"Nise phase: {p}")
+bw = j["bandwidth"]
+check(bw["computed"] and bw["exact"] and bw["omega"] == "sqrt(-40 + 10*sqrt(17))"
+      and bw["equation_in_omega_squared"] == "x^2 + 80*x - 100 = 0", f"bandwidth exact: {bw}")
+check(abs(bw["omega_value"] - math.sqrt(10 * math.sqrt(17) - 40)) < 1e-14, "bandwidth value")
+
+# --- 100(s + 1)/(s(s^2 + 4s + 100)): a zero at 1, a pair wn = 10, zeta = 1/5 --------------------
+j = run_json("bode", "100*(s+1)/(s*(s^2+4*s+100))")
+c = j["corner_frequencies"]
+check(j["bode_gain"] == "1" and j["type"] == 1, "K_B 1, type 1")
+check([(x["omega"], x["kind"], x["order"], x["factor"], x.get("zeta")) for x in c] ==
+      [("1", "zero", 1, "real", None), ("10", "pole", 2, "quadratic", "1/5")], f"corners: {c}")
+check(slopes(j) == [-20, 0, -40], f"slopes: {slopes(j)}")
+r = j["resonances"]
+check(len(r) == 1 and r[0]["omega_r"] == "2*sqrt(23)" and r[0]["M_r"] == "25*sqrt(6)/24",
+      f"w_r = 10 sqrt(0.92) = 2 sqrt(23), M_r = 25 sqrt(6)/24: {r}")
+w = j["bandwidth"]["omega_value"]
+G = lambda s: 100 * (s + 1) / (s * (s * s + 4 * s + 100))
+T = abs(G(1j * w) / (1 + G(1j * w)))
+check(j["bandwidth"]["exact"] is False and abs(T - 1 / math.sqrt(2)) < 1e-12, f"|T(j w_BW)| = 1/sqrt(2): {T}")
+
+# --- 1/s^3: -60 dB/decade, phase -270 deg (not +90) ---------------------------------------------
+j = run_json("bode", "1/s^3")
+check(j["type"] == 3 and slopes(j) == [-60], f"1/s^3: {slopes(j)}")
+check(j["low_frequency_phase_deg"] == "-270" and j["high_frequency_phase_deg"] == "-270", "phase -270")
+check(j["bandwidth"]["computed"] is False and "not stable" in j["bandwidth"]["note"], "unstable closed loop")
+
+# --- the all-pass (1 - s)/(1 + s): flat, phase 0 -> -180 -----------------------------------------
+j = run_json("bode", "(1-s)/(1+s)")
+check(slopes(j) == [0, 0] and j["high_frequency_phase_deg"] == "-180" and j["low_frequency_phase_deg"] == "0",
+      f"all-pass: {slopes(j)} {j['high_frequency_phase_deg']}")
+rhp = [x for x in j["corner_frequencies"] if x["right_half_plane"]]
+check(len(rhp) == 1 and rhp[0]["kind"] == "zero" and rhp[0]["bode_factor"] == "1 - s", f"RHP zero: {rhp}")
+
+# --- a symbolic gain is the Bode gain; in a corner it is refused (exit 3) ----------------------
+j = run_json("bode", "K/(s*(s+1))")
+check(j["bode_gain"] == "K" and j["bode_gain_value"] is None and slopes(j) == [-20, -40], f"K: {j['bode_gain']}")
+code, out, err = run("bode", "1/(s*(T*s+1))")
+check(code == 3 and "parameter T" in err, f"parameter in a corner: exit {code} {err}")
+
+# --- bad input, delay, undamped pair -------------------------------------------------------------
+code, out, err = run("bode", "sin(s)")
+check(code == 2, f"not rational: exit {code}")
+j = run_json("bode", "exp(-2*s)/(s+1)")
+check(j["delay"] == "2" and slopes(j) == [0, -20] and any("delay" in n for n in j["notes"]), "delay noted")
+j = run_json("bode", "1/(s^2+4)")
+jumps = [x for x in j["phase_asymptotes"] if x.get("jump")]
+check(j["corner_frequencies"][0]["zeta"] == "0" and len(jumps) == 1 and jumps[0]["from"] == "2"
+      and jumps[0]["to_phase_deg"] == "-180", f"undamped pair jumps at 2: {jumps}")
+
+# --- the course's construction with --steps -----------------------------------------------------
+code, out, err = run("bode", "10/(s*(s+10))", "--steps")
+check(code == 0 and "G(s) = 10/(s^2 + 10*s) = 1/(s*(1 + s/10))" in out, "Bode form in the steps")
+check("w > 10: -20 - 20 = -40 dB/decade" in out, f"slopes added: {out}")
+code, out, err = run("bode", "10/(s*(s+10))", "--steps", "--format", "latex")
+check(r"\frac{1}{s \left(1 + \frac{s}{10}\right)}" in out and "zeta" not in out.replace(r"\zeta", ""),
+      "latex Bode form, zeta typeset")
+
+finish()
