@@ -206,14 +206,51 @@ bode_corner quadratic_corner(const ex& wn2, const ex& two_zeta_wn, bool exact, b
     return c;
 }
 
+/// Only numbers, sums, products and rational powers (no conjugate, abs, atan2 left by a
+/// complex radical): a corner printed exactly must be one of these.
+bool is_radical(const ex& e) {
+    if (is_a<numeric>(e)) return true;
+    if (is_a<GiNaC::power>(e)) return is_a<numeric>(e.op(1)) && is_radical(e.op(0));
+    if (is_a<GiNaC::add>(e) || is_a<GiNaC::mul>(e)) {
+        for (const auto& x : e)
+            if (!is_radical(x)) return false;
+        return true;
+    }
+    return false;
+}
+
+/// a s^4 + b s^2 + c over Q (irreducible): with D = B^2 - 4C (B = b/a, C = c/a) negative,
+/// (s^2 + p s + q)(s^2 - p s + q), q = sqrt(C), p = sqrt(2q - B); else s^2 = u = (-B +- sqrt(D))/2,
+/// an undamped pair wn^2 = -u for u < 0, the real roots +-sqrt(u) for u > 0.
+void biquadratic_corners(const core::poly& p, bool pole, int m, const ex& s,
+                         std::vector<bode_corner>& out) {
+    ex B = GiNaC::normal(p.coeff(2) / p.coeff(4)), C = GiNaC::normal(p.coeff(0) / p.coeff(4));
+    ex D = GiNaC::normal(B * B - 4 * C);
+    if (to_double(D) < 0) {
+        ex q = sqrt_exact(C), pp = sqrt_exact(GiNaC::normal(2 * q - B));
+        out.push_back(quadratic_corner(q, pp, true, pole, m, s));
+        out.push_back(quadratic_corner(q, -pp, true, pole, m, s));
+        return;
+    }
+    for (int sg : {1, -1}) {
+        ex u = GiNaC::normal((-B + sg * sqrt_exact(D)) / 2);
+        if (to_double(u) < 0) {
+            out.push_back(quadratic_corner(GiNaC::normal(-u), 0, true, pole, m, s));
+        } else {
+            out.push_back(real_corner(sqrt_exact(u), true, pole, m, s));
+            out.push_back(real_corner(-sqrt_exact(u), true, pole, m, s));
+        }
+    }
+}
+
 /// Corners of one irreducible factor (not s itself).
 void factor_corners(const core::root_set& rs, int idx, bool pole, const ex& s,
                     std::vector<bode_corner>& out) {
     const core::poly_factor& f = rs.factors[idx];
     int m = f.multiplicity;
+    core::poly p = core::poly::from_expr(f.expr, s);
     if (f.degree == 2 && f.exact) {
         // a s^2 + b s + c irreducible over Q: a pair unless the discriminant is positive
-        core::poly p = core::poly::from_expr(f.expr, s);
         ex a = p.coeff(2), b = p.coeff(1), c = p.coeff(0);
         double disc = to_double(b * b - 4 * a * c);
         if (disc <= 0) {
@@ -222,20 +259,29 @@ void factor_corners(const core::root_set& rs, int idx, bool pole, const ex& s,
             return;
         }
     }
+    if (f.degree == 4 && f.exact && p.is_rational() && p.coeff(1).is_zero() &&
+        p.coeff(3).is_zero()) {
+        biquadratic_corners(p, pole, m, s, out);
+        return;
+    }
     for (const core::root& r : rs.roots) {
         if (r.factor != idx) continue;
         std::complex<double> z = r.approx;
-        bool real = r.exact ? GiNaC::normal(GiNaC::imag_part(r.value)).is_zero()
-                            : std::abs(z.imag()) <= 1e-25 * std::max(1.0, std::abs(z));
+        bool exact = r.exact;
+        bool real = exact ? GiNaC::normal(GiNaC::imag_part(r.value)).is_zero()
+                          : std::abs(z.imag()) <= 1e-25 * std::max(1.0, std::abs(z));
         if (real) {
-            out.push_back(
-                real_corner(r.exact ? r.value : ex(numeric(z.real())), r.exact, pole, m, s));
+            exact = exact && is_radical(r.value);
+            out.push_back(real_corner(exact ? r.value : ex(numeric(z.real())), exact, pole, m, s));
         } else if (z.imag() > 0) {
-            ex wn2 = r.exact ? GiNaC::normal(GiNaC::expand(r.value * r.value.conjugate()))
-                             : ex(numeric(std::norm(z)));
-            ex b = r.exact ? GiNaC::normal(-2 * GiNaC::real_part(r.value))
-                           : ex(numeric(-2 * z.real()));
-            out.push_back(quadratic_corner(wn2, b, r.exact, pole, m, s));
+            ex wn2 = exact ? GiNaC::normal(GiNaC::expand(r.value * r.value.conjugate())) : ex(0);
+            ex b = exact ? GiNaC::normal(-2 * GiNaC::real_part(r.value)) : ex(0);
+            if (!exact || !is_radical(wn2) || !is_radical(b)) {
+                exact = false; // the radicals did not simplify: the pair from its value
+                wn2 = numeric(std::norm(z));
+                b = numeric(-2 * z.real());
+            }
+            out.push_back(quadratic_corner(wn2, b, exact, pole, m, s));
         }
     }
 }
@@ -433,6 +479,8 @@ void resonances(bode_result& r) {
         // through the squares: w_r^2 = wn^2 (1 - 2 zeta^2), M_r^2 = 1/(4 zeta^2 (1 - zeta^2))
         res.omega_r = sqrt_exact(GiNaC::normal(c.omega * c.omega * (1 - 2 * z2)));
         res.M_r = sqrt_exact(GiNaC::normal(1 / (4 * z2 * (1 - z2))));
+        // a repeated pair peaks at the same frequency, its height to the power m
+        if (c.multiplicity > 1) res.M_r = GiNaC::pow(res.M_r, c.multiplicity);
         if (!c.exact) {
             res.omega_r = GiNaC::evalf(res.omega_r);
             res.M_r = GiNaC::evalf(res.M_r);
@@ -578,8 +626,9 @@ void bode_form_text(bode_result& r) {
         return;
     }
     std::string den = join(dp, "*");
+    bool wrap = n_parts > 1 || num.find('/') != std::string::npos;
     r.bode_form_text =
-        (n_parts > 1 ? "(" + num + ")" : num) + "/" + (dp.size() > 1 ? "(" + den + ")" : den);
+        (wrap ? "(" + num + ")" : num) + "/" + (dp.size() > 1 ? "(" + den + ")" : den);
     r.bode_form_latex = "\\frac{" + numl + "}{" + join(dl, " ") + "}";
 }
 
@@ -736,6 +785,24 @@ void step_phase(bode_result& r) {
         .eq()
         .note(core::to_display(r.high_phase) + " deg", core::to_latex(r.high_phase) + "^\\circ");
     st.math.push_back(lo);
+    for (const auto& seg : r.phase) {
+        if (seg.from.is_zero() || seg.to_infinite) continue; // the flat ends: phi(0), phi(oo)
+        core::math_line l;
+        if (seg.jump) {
+            l.note("w = ", "\\omega = ") << seg.from;
+            l.note(": a jump", ":\\quad\\text{a jump}");
+        } else {
+            l << seg.from;
+            l.note(" < w < ", " < \\omega < ") << seg.to;
+            l.note(": ", ":\\quad ");
+        }
+        std::string a = core::format_significant(seg.from_phase_value, 6),
+                    b = core::format_significant(seg.to_phase_value, 6),
+                    k = core::format_significant(seg.slope_value, 6);
+        l.note(a + " deg to " + b + " deg", a + "^\\circ \\to " + b + "^\\circ");
+        if (!seg.jump) l.note(" (" + k + " deg/decade)", "\\ (" + k + "^\\circ\\text{/decade})");
+        st.math.push_back(l);
+    }
     st.math.push_back(hi);
 }
 
@@ -769,7 +836,13 @@ void step_resonance_bandwidth(bode_result& r) {
         t.note("T(s)", "T(s)").eq() << bw.T;
         e << bw.equation;
         e.eq() << 0;
-        w.note("w_BW", "\\omega_{BW}").eq() << bw.crossings.front().omega;
+        if (bw.crossings.front().exact) {
+            core::math_line xr;
+            xr.note("x", "x").eq() << GiNaC::normal(GiNaC::pow(bw.crossings.front().omega, 2));
+            e.note(", ", ",\\quad ");
+            e.pieces.insert(e.pieces.end(), xr.pieces.begin(), xr.pieces.end());
+        }
+        w.note("w_BW = sqrt(x)", "\\omega_{BW} = \\sqrt{x}").eq() << bw.crossings.front().omega;
         if (bw.crossings.front().exact)
             w.note(" = " + core::format_significant(bw.crossings.front().omega_value, 12),
                    " = " + core::format_significant(bw.crossings.front().omega_value, 12));
@@ -797,6 +870,8 @@ bode_result analyze_bode(const GiNaC::ex& G, const core::context& ctx, bool step
         return core::to_text(a.factor) < core::to_text(b.factor);
     });
     r.corners = cs;
+    for (const auto& c : r.corners)
+        if (!c.exact) r.exact = false;
     r.type = poles0 - zeros0;
     r.bode_gain = GiNaC::normal(rf.num.coeff(zeros0) / rf.den.coeff(poles0));
     r.bode_gain_numeric = ctx.parameters_in(r.bode_gain).empty();

@@ -75,6 +75,16 @@ jumps = [x for x in j["phase_asymptotes"] if x.get("jump")]
 check(j["corner_frequencies"][0]["zeta"] == "0" and len(jumps) == 1 and jumps[0]["from"] == "2"
       and jumps[0]["to_phase_deg"] == "-180", f"undamped pair jumps at 2: {jumps}")
 
+# --- the bandwidth of each loop against |T(jw)| evaluated directly ------------------------------
+for g, f in (("10/(s*(s+10))", lambda s: 10 / (s * (s + 10))),
+             ("100*(s+1)/(s*(s^2+4*s+100))", lambda s: 100 * (s + 1) / (s * (s * s + 4 * s + 100))),
+             ("1/(4*(s^2+2*s+4))", lambda s: 1 / (4 * (s * s + 2 * s + 4))),
+             ("5*(s+2)^2/(s^2*(s+5)^3)", lambda s: 5 * (s + 2) ** 2 / (s ** 2 * (s + 5) ** 3))):
+    b = run_json("bode", g)["bandwidth"]
+    T = lambda w: abs(f(1j * w) / (1 + f(1j * w)))
+    T0 = T(1e-9)
+    check(b["computed"] and abs(T(b["omega_value"]) / T0 - 1 / math.sqrt(2)) < 1e-10, f"{g}: bandwidth {b}")
+
 # --- the course's construction with --steps -----------------------------------------------------
 code, out, err = run("bode", "10/(s*(s+10))", "--steps")
 check(code == 0 and "G(s) = 10/(s^2 + 10*s) = 1/(s*(1 + s/10))" in out, "Bode form in the steps")

@@ -168,3 +168,33 @@ TEST_CASE("bode: G not rational in s is bad input") {
     GiNaC::ex g = test_support::any_expr("sin(s)", ctx);
     CHECK_THROWS_AS(frequency::analyze_bode(g, ctx, false), input_error);
 }
+
+TEST_CASE("bode: a biquadratic factor gives its pairs in radicals, not through conjugates") {
+    core::context ctx;
+    auto r = bode("1/(s^4+3*s^2+1)", ctx);
+    REQUIRE(r.corners.size() == 2);
+    CHECK(r.exact);
+    CHECK(txt(r.corners[0].omega) == "sqrt(3/2 - sqrt(5)/2)");
+    CHECK(txt(r.corners[0].zeta) == "0");
+    CHECK(txt(r.corners[1].omega) == "sqrt(3/2 + sqrt(5)/2)");
+    core::context c2;
+    auto q = bode("1/(s^4+s^2+1)", c2); // (s^2 + s + 1)(s^2 - s + 1)
+    REQUIRE(q.corners.size() == 2);
+    CHECK(txt(q.corners[0].omega) == "1");
+    CHECK(txt(q.corners[0].zeta) == "1/2");
+    CHECK(txt(q.corners[1].zeta) == "-1/2");
+    CHECK(txt(q.high_phase) == "0"); // -180 + 180: the right half-plane pair turns the other way
+}
+
+TEST_CASE("bode: a repeated underdamped pair peaks at the same w_r, M_r to the power m") {
+    core::context ctx;
+    auto r = bode("1/(s^2+2*s+4)^2", ctx);
+    REQUIRE(r.corners.size() == 1);
+    CHECK(r.corners[0].order == 4);
+    CHECK(r.corners[0].multiplicity == 2);
+    CHECK(slopes(r) == std::vector<int>{0, -80});
+    REQUIRE(r.resonances.size() == 1);
+    CHECK(txt(r.resonances[0].omega_r) == "sqrt(2)");
+    CHECK(txt(r.resonances[0].M_r) == "4/3");
+    CHECK(r.bode_form_text == "(1/16)/(1 + s/2 + s^2/4)^2");
+}
