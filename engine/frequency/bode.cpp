@@ -33,9 +33,13 @@ double to_double(const ex& e) {
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+/// Exact: no symbol and no float anywhere in it.
 bool is_exact_number(const ex& e) {
-    return !e.has(GiNaC::wild()) && !core::has_symbol(e) &&
-           !(is_a<numeric>(e) && !ex_to<numeric>(e).is_rational());
+    if (is_a<numeric>(e)) return ex_to<numeric>(e).is_rational();
+    if (is_a<GiNaC::symbol>(e)) return false;
+    for (const auto& x : e)
+        if (!is_exact_number(x)) return false;
+    return true;
 }
 
 /// a == b for two corner frequencies: exactly when both are exact, else to 1e-12.
@@ -59,16 +63,16 @@ ex log10_exact(const ex& x0) {
 /// sqrt(23/25) = sqrt(23)/5); GiNaC leaves sqrt(24) as it is.
 ex sqrt_rational(const numeric& q) {
     if (q.is_zero()) return 0;
+    // n = outside^2 * (what is left), trying the squares of 2 .. 10^5
     auto split = [](numeric n, numeric& outside) {
         outside = 1;
-        numeric inside = 1;
         for (long p = 2; p <= 100000 && numeric(p * p) <= n; ++p) {
             while (GiNaC::irem(n, numeric(p * p)).is_zero()) {
                 n = n / numeric(p * p);
                 outside *= p;
             }
         }
-        return n * inside;
+        return n;
     };
     numeric a, b;
     numeric na = split(q.numer(), a), nb = split(q.denom(), b);
@@ -332,16 +336,14 @@ double db_of(const ex& magnitude, bool& known) {
     return known ? 20 * std::log10(v) : 0;
 }
 
-/// |K_B|: the gain itself when known positive, its negative when known negative.
+/// |K_B|: the gain itself when positive or of open sign (taken positive, noted), its
+/// negative when negative.
 ex abs_gain(const ex& K, int sign) {
-    if (sign > 0) return K;
-    if (sign < 0) return GiNaC::normal(-K);
-    return GiNaC::abs(K);
+    return sign < 0 ? ex(GiNaC::normal(-K)) : K;
 }
 
 void magnitude_segments(bode_result& r, const std::vector<corner_group>& groups) {
-    ex absK = abs_gain(r.bode_gain, r.bode_gain_sign == 0 ? 0 : r.bode_gain_sign);
-    if (r.bode_gain_sign == 0) absK = r.bode_gain; // taken positive (noted)
+    ex absK = abs_gain(r.bode_gain, r.bode_gain_sign);
     // the asymptote at w: |K_B| w^(-N) prod_{w_c < w} (w/w_c)^(slope_c/20)
     auto level = [&](size_t upto, const ex& w) {
         ex m = absK * GiNaC::pow(w, -r.type);
@@ -372,6 +374,8 @@ void magnitude_segments(bode_result& r, const std::vector<corner_group>& groups)
     }
     r.high_slope = slope;
     r.low_magnitude_at_1 = absK;
+    GiNaC::realsymbol omega("omega");
+    r.low_line_db = 20 * log10_exact(absK) - 20 * r.type * log10_exact(omega);
     r.low_db_at_1 = db_of(absK, r.low_db_known);
 }
 
@@ -704,8 +708,8 @@ void step_corners(bode_result& r) {
         l.note(c.factor_text, c.factor_latex);
         std::string sl =
             (c.slope_change > 0 ? "+" : "") + std::to_string(c.slope_change) + " dB/decade";
-        l.note(", " + sl, "\\quad " + std::string(c.slope_change > 0 ? "+" : "") +
-                              std::to_string(c.slope_change) + "\\ \\text{dB/decade}");
+        l.note(", " + sl, "\\quad {" + std::string(c.slope_change > 0 ? "+" : "") +
+                              std::to_string(c.slope_change) + "}\\ \\text{dB/decade}");
         st.math.push_back(l);
     }
 }
@@ -852,6 +856,34 @@ void step_resonance_bandwidth(bode_result& r) {
     }
 }
 
+/// The notes: an open gain sign, right-half-plane factors, the delay, numeric corners, the
+/// phase approximation used.
+void add_notes(bode_result& r, const core::rational_function& rf, const ex& s) {
+    if (r.bode_gain_sign == 0)
+        r.notes.push_back("the sign of " + math("K_B", "K_B") + " = " + math(r.bode_gain) +
+                          " is open: the levels and the phase are given for " +
+                          math("K_B > 0", "K_B > 0") + " (a negative gain adds " +
+                          math("-180 deg", "-180^\\circ") + ")");
+    for (const auto& c : r.corners)
+        if (c.right_half_plane) {
+            r.notes.push_back("right half-plane " + std::string(c.pole ? "pole" : "zero") +
+                              (c.quadratic ? " pair" : "") + " at " + math(c.omega) +
+                              ": the same corner and slope as its mirror, the phase of "
+                              "the opposite sign");
+        }
+    if (!rf.delay.is_zero())
+        r.notes.push_back("the delay " + math(GiNaC::exp(-rf.delay * s)) +
+                          " leaves the magnitude unchanged and adds " +
+                          math("-" + core::to_display(rf.delay) + " w",
+                               "-" + core::to_latex(rf.delay) + "\\,\\omega") +
+                          " rad to the phase (not in the straight lines)");
+    if (!r.exact) r.notes.push_back("some corners are roots found numerically (exact: false)");
+    r.notes.push_back("phase asymptotes: Nise's straight lines (a real factor from a decade below "
+                      "its corner to a "
+                      "decade above, a quadratic pair likewise around " +
+                      math("wn", "\\omega_n") + ")");
+}
+
 } // namespace
 
 bode_result analyze_bode(const GiNaC::ex& G, const core::context& ctx, bool steps) {
@@ -878,10 +910,6 @@ bode_result analyze_bode(const GiNaC::ex& G, const core::context& ctx, bool step
     r.bode_gain_value = r.bode_gain_numeric ? to_double(r.bode_gain) : 0;
     int sg = core::sign_code(core::sign_of(r.bode_gain, ctx));
     r.bode_gain_sign = sg == 2 ? 0 : sg;
-    if (r.bode_gain_sign == 0)
-        r.notes.push_back("the sign of " + math("K_B", "K_B") + " = " + math(r.bode_gain) +
-                          " is open: the levels and the phase are given for " + math("K_B", "K_B") +
-                          " > 0 (a negative gain adds " + math("-180 deg", "-180^\\circ") + ")");
     // the straight lines
     r.low_slope = -20 * r.type;
     r.low_phase = -90 * r.type + (r.bode_gain_sign < 0 ? -180 : 0);
@@ -892,24 +920,7 @@ bode_result analyze_bode(const GiNaC::ex& G, const core::context& ctx, bool step
     phase_segments(r);
     resonances(r);
     bandwidth(r, rf, ctx);
-    for (const auto& c : r.corners)
-        if (c.right_half_plane) {
-            r.notes.push_back("right half-plane " + std::string(c.pole ? "pole" : "zero") +
-                              (c.quadratic ? " pair" : "") + " at " + math(c.omega) +
-                              ": the same corner and slope as its mirror, the phase of "
-                              "the opposite sign");
-        }
-    if (!rf.delay.is_zero())
-        r.notes.push_back("the delay " + math(GiNaC::exp(-rf.delay * s)) +
-                          " leaves the magnitude unchanged and adds " +
-                          math("-" + core::to_display(rf.delay) + " w",
-                               "-" + core::to_latex(rf.delay) + "\\,\\omega") +
-                          " rad to the phase (not in the straight lines)");
-    if (!r.exact) r.notes.push_back("some corners are roots found numerically (exact: false)");
-    r.notes.push_back("phase asymptotes: Nise's straight lines (a real factor from a decade below "
-                      "its corner to a "
-                      "decade above, a quadratic pair likewise around " +
-                      math("wn", "\\omega_n") + ")");
+    add_notes(r, rf, s);
     ex num, den;
     bode_form_parts(r, s, num, den);
     r.bode_form = num / den;

@@ -102,6 +102,8 @@ struct bode_result {
     GiNaC::ex low_phase, high_phase;   ///< degrees (the delay's -wT apart)
     GiNaC::ex low_magnitude_at_1;      ///< |K_B|: the low-frequency line at w = 1
     double low_db_at_1 = 0;
+    /// The low-frequency line in dB as a function of omega: 20 log10|K_B| - 20 N log10(omega).
+    GiNaC::ex low_line_db;
     bool low_db_known = false;
     std::vector<bode_resonance> resonances;
     bode_bandwidth bandwidth;

@@ -121,6 +121,7 @@ std::string render_json(const frequency::bode_result& r, const options& opt) {
     j["low_frequency_slope_db_per_decade"] = r.low_slope;
     j["high_frequency_slope_db_per_decade"] = r.high_slope;
     j["magnitude_at_1"] = text(r.low_magnitude_at_1);
+    put_expr(j, "low_frequency_line_db", r.low_line_db);
     j["db_at_1_value"] = finite(r.low_db_at_1, r.low_db_known);
     json ps = json::array();
     for (const auto& p : r.phase) ps.push_back(phase_json(p));
@@ -166,8 +167,15 @@ math_line to_line(bool infinite, const ex& e) {
     return l;
 }
 
-math_line db_line(double v, bool known) {
-    if (!known) return text_line("");
+/// A level in dB: the value, or 20 log10 of the exact magnitude when a parameter is in it.
+math_line db_line(double v, bool known, const ex& magnitude = 0) {
+    if (!known) {
+        if (magnitude.is_zero()) return text_line("");
+        math_line l;
+        l.note("20 log10(" + core::to_display(magnitude) + ") dB",
+               "20\\log_{10}\\left(" + core::to_latex(magnitude) + "\\right)\\ \\text{dB}");
+        return l;
+    }
     std::string n = core::format_significant(v, 6);
     math_line l;
     l.note(n + " dB", n + "\\ \\text{dB}");
@@ -209,8 +217,10 @@ table magnitude_table(const frequency::bode_result& r) {
     t.caption = "Magnitude asymptotes";
     t.header = {"from", "to", "slope", "level at from", "level at to"};
     for (const auto& m : r.magnitude)
-        t.rows.push_back({expr_line(m.from), to_line(m.to_infinite, m.to), slope_line(m.slope),
-                          db_line(m.from_db, m.from_db_known), db_line(m.to_db, m.to_db_known)});
+        t.rows.push_back(
+            {expr_line(m.from), to_line(m.to_infinite, m.to), slope_line(m.slope),
+             db_line(m.from_db, m.from_db_known, m.from.is_zero() ? ex(0) : m.from_magnitude),
+             db_line(m.to_db, m.to_db_known, m.to_infinite ? ex(0) : m.to_magnitude)});
     return t;
 }
 
@@ -242,9 +252,8 @@ std::string render_bode(const frequency::bode_result& r, const options& opt) {
     f.push_back({"type " + math("N", "N"), text_line(std::to_string(r.type))});
     f.push_back({"low-frequency slope", slope_line(r.low_slope)});
     f.push_back({"high-frequency slope", slope_line(r.high_slope)});
-    if (r.low_db_known)
-        f.push_back({"low-frequency line at " + math("w = 1", "\\omega = 1"),
-                     db_line(r.low_db_at_1, true)});
+    f.push_back({"low-frequency line at " + math("w = 1", "\\omega = 1"),
+                 db_line(r.low_db_at_1, r.low_db_known, r.low_magnitude_at_1)});
     f.push_back({"phase at low frequency", deg_line(r.low_phase)});
     f.push_back({"phase at high frequency", deg_line(r.high_phase)});
     rep.fields(f);

@@ -21,6 +21,8 @@ check(slopes(j) == [-20, -40], f"slopes -20, -40: {slopes(j)}")
 m = j["magnitude_asymptotes"]
 check(m[0]["from"] == "0" and m[0]["to"] == "10" and m[1]["to"] == "oo", f"segments 0..10..oo: {m}")
 check(abs(m[1]["from_db_value"] + 20) < 1e-12 and m[1]["from_magnitude"] == "1/10", f"level -20 dB at 10: {m[1]}")
+check(j["low_frequency_line_db"] == "-20*log(omega)/log(10)", f"low line: {j['low_frequency_line_db']}")
+check(run_json("bode", "1000/(s+1)")["low_frequency_line_db"] == "60", "20 log10 1000 = 60 exactly")
 check(j["bode_form"] == "1/(s*(1 + s/10))", f"Bode form: {j['bode_form']}")
 p = j["phase_asymptotes"]
 check([(x["from"], x["to"], x["from_phase_deg"], x["to_phase_deg"], x["slope_deg_per_decade"]) for x in p] ==
