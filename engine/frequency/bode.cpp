@@ -149,6 +149,17 @@ void quadratic_factor_text(bode_corner& c, const ex& c1, const ex& c2) {
 
 // ---- the corners ------------------------------------------------------------------------
 
+/// G = 0 has no logarithm; complex coefficients have no Bode form (the magnitude is not even in w).
+void refuse_unfit(const core::rational_function& rf) {
+    if (rf.num.is_zero())
+        throw input_error("bode: G = 0 has no Bode plot (its magnitude in dB is -oo)");
+    for (const core::poly* p : {&rf.num, &rf.den})
+        for (const auto& c : p->coeffs())
+            if (!GiNaC::normal(GiNaC::imag_part(c)).is_zero())
+                throw unsupported_error("bode: G has the complex coefficient " + core::to_text(c) +
+                                        "; the Bode form needs real coefficients");
+}
+
 /// The parameter check: a parameter may be a gain, never a corner.
 void refuse_parametric_factor(const core::poly_factor& f, const core::context& ctx) {
     auto ps = ctx.parameters_in(f.expr);
@@ -889,6 +900,7 @@ void add_notes(bode_result& r, const core::rational_function& rf, const ex& s) {
 bode_result analyze_bode(const GiNaC::ex& G, const core::context& ctx, bool steps) {
     const ex& s = ctx.s();
     core::rational_function rf = core::make_rational_function(G, ctx);
+    refuse_unfit(rf);
     bode_result r;
     r.G = rf.to_expr(s);
     r.delay = rf.delay;

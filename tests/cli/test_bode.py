@@ -70,6 +70,10 @@ check(code == 3 and "parameter T" in err, f"parameter in a corner: exit {code} {
 # --- bad input, delay, undamped pair -------------------------------------------------------------
 code, out, err = run("bode", "sin(s)")
 check(code == 2, f"not rational: exit {code}")
+code, out, err = run("bode", "0")
+check(code == 2 and "G = 0" in err, f"G = 0: exit {code} {err}")
+code, out, err = run("bode", "1/(s+I)")
+check(code == 3 and "complex coefficient" in err, f"complex coefficients: exit {code} {err}")
 j = run_json("bode", "exp(-2*s)/(s+1)")
 check(j["delay"] == "2" and slopes(j) == [0, -20] and any("delay" in n for n in j["notes"]), "delay noted")
 j = run_json("bode", "1/(s^2+4)")
@@ -86,6 +90,22 @@ for g, f in (("10/(s*(s+10))", lambda s: 10 / (s * (s + 10))),
     T = lambda w: abs(f(1j * w) / (1 + f(1j * w)))
     T0 = T(1e-9)
     check(b["computed"] and abs(T(b["omega_value"]) / T0 - 1 / math.sqrt(2)) < 1e-10, f"{g}: bandwidth {b}")
+
+# --- every expression field reads back in SymPy and agrees with its value -----------------------
+try:
+    import sympy
+except ImportError:
+    sympy = None
+if sympy is not None:
+    j = run_json("bode", "-2*s^2*(s+3)/((s-2)*(s^2-s+4))")
+    s = sympy.Symbol("s")
+    form = sympy.sympify(j["bode_form"])
+    check(sympy.simplify(form - sympy.sympify("-2*s^2*(s+3)/((s-2)*(s^2-s+4))")) == 0, f"Bode form = G: {form}")
+    for p in j["phase_asymptotes"]:
+        v = float(sympy.sympify(p["to_phase_deg"]))
+        check(abs(v - p["to_phase_value"]) < 1e-9, f"phase {p['to_phase_deg']} = {p['to_phase_value']}")
+    for c in j["corner_frequencies"]:
+        check(abs(float(sympy.sympify(c["omega"])) - c["omega_value"]) < 1e-12, f"corner {c['omega']}")
 
 # --- the course's construction with --steps -----------------------------------------------------
 code, out, err = run("bode", "10/(s*(s+10))", "--steps")
