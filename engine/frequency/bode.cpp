@@ -560,6 +560,7 @@ void bandwidth(bode_result& r, const core::rational_function& rf, const core::co
                     std::to_string(rc.jw) + " imaginary-axis poles): no bandwidth";
         return;
     }
+    bw.closed_loop_degree = P.degree();
     numeric n0 = ex_to<numeric>(rf.num.eval(0)), p0 = ex_to<numeric>(P.eval(0));
     bw.T0 = n0 / p0;
     if (n0.is_zero()) {
@@ -587,12 +588,30 @@ void bandwidth(bode_result& r, const core::rational_function& rf, const core::co
         if (q.degree(x) < 1) continue;
         core::qpoly fq = core::qpoly::from_expr(q, x);
         numeric zero = 0;
-        for (auto& root : core::isolate_real_roots_in(fq, &zero, nullptr))
-            bw.crossings.push_back(bandwidth_crossing(root, fq.degree() <= 2));
+        for (auto& root : core::isolate_real_roots_in(fq, &zero, nullptr)) {
+            bandwidth_root b = bandwidth_crossing(root, fq.degree() <= 2);
+            b.factor = q;
+            b.x_lo = root.lo;
+            b.x_hi = root.hi;
+            bw.crossings.push_back(b);
+        }
     }
     std::sort(bw.crossings.begin(), bw.crossings.end(),
               [](const auto& a, const auto& b) { return a.omega_value < b.omega_value; });
     bw.computed = !bw.crossings.empty();
+    if (bw.crossings.size() > 1) {
+        std::string plain = "w = ", latex = "\\omega = ";
+        for (size_t i = 0; i < bw.crossings.size(); ++i) {
+            plain += (i ? ", " : "") + core::to_display(bw.crossings[i].omega);
+            latex += (i ? ",\\ " : "") + core::to_latex(bw.crossings[i].omega);
+        }
+        r.notes.push_back(math("|T(jw)|", "|T(j\\omega)|") + " crosses " +
+                          math("|T(0)|/sqrt(2)", "|T(0)|/\\sqrt{2}") + " " +
+                          std::to_string(bw.crossings.size()) +
+                          " times (a resonant rise between), at " + math(plain, latex) +
+                          ": the bandwidth is the first, where the response first falls by " +
+                          math("3 dB", "3\\ \\text{dB}"));
+    }
     if (!bw.computed)
         bw.reason = math("|T(jw)|", "|T(j\\omega)|") + " never falls to " +
                     math("|T(0)|/sqrt(2)", "|T(0)|/\\sqrt{2}");
@@ -821,6 +840,31 @@ void step_phase(bode_result& r) {
     st.math.push_back(hi);
 }
 
+/// --steps=proof: how the closed loop's stability and the crossings were decided.
+void bandwidth_proof(bode_result& r) {
+    const auto& bw = r.bandwidth;
+    r.steps.add_proof("Closed-loop stability, exactly",
+                      "The characteristic polynomial " + math("N + D", "N + D") + " of degree " +
+                          std::to_string(bw.closed_loop_degree) +
+                          " has every root in the open left half-plane: counted by the "
+                          "Cauchy index of its Sturm chain after removing the mirrored roots "
+                          "(gcd of " +
+                          math("p(s)", "p(s)") + " and " + math("p(-s)", "p(-s)") + ").");
+    core::step& st = r.steps.add_proof(
+        "The crossings, isolated",
+        "Each irreducible factor of the equation in " + math("x", "x") +
+            " over the rationals; its positive roots isolated by Sturm sequences (exact "
+            "rational intervals), refined by bisection:");
+    for (const auto& c : bw.crossings) {
+        core::math_line l;
+        l << c.factor;
+        l.note(" = 0, x in [", " = 0,\\quad x \\in \\left[") << c.x_lo;
+        l.note(", ", ", ") << c.x_hi;
+        l.note("]", "\\right]");
+        st.math.push_back(l);
+    }
+}
+
 void step_resonance_bandwidth(bode_result& r) {
     for (const auto& res : r.resonances) {
         core::step& st = r.steps.add("Resonance", "The pole pair with " +
@@ -865,6 +909,7 @@ void step_resonance_bandwidth(bode_result& r) {
         st.math.push_back(e);
         st.math.push_back(w);
     }
+    if (r.bandwidth.computed) bandwidth_proof(r);
 }
 
 /// The notes: an open gain sign, right-half-plane factors, the delay, numeric corners, the

@@ -74,6 +74,8 @@ struct bandwidth_root {
     GiNaC::ex omega; ///< exact (radicals), or the value as a float
     double omega_value = 0;
     bool exact = true;
+    GiNaC::ex factor;     ///< the irreducible factor of the equation in x it is a root of
+    GiNaC::ex x_lo, x_hi; ///< its isolating interval in x (Sturm), before refinement
 };
 
 struct bode_bandwidth {
@@ -83,6 +85,7 @@ struct bode_bandwidth {
     GiNaC::ex T0;       ///< T(0)
     GiNaC::ex equation; ///< the polynomial in x = w^2 whose positive roots are listed
     std::vector<bandwidth_root> crossings; ///< sorted; the first is the bandwidth
+    int closed_loop_degree = 0;            ///< of N + D, counted stable exactly (root_count.h)
 };
 
 struct bode_result {

@@ -48,6 +48,11 @@ G = lambda s: 100 * (s + 1) / (s * (s * s + 4 * s + 100))
 T = abs(G(1j * w) / (1 + G(1j * w)))
 check(j["bandwidth"]["exact"] is False and abs(T - 1 / math.sqrt(2)) < 1e-12, f"|T(j w_BW)| = 1/sqrt(2): {T}")
 
+xs = [c["omega_value"] for c in j["bandwidth"]["crossings"]]
+check(len(xs) == 3 and all(abs(abs(G(1j * x) / (1 + G(1j * x))) - 1 / math.sqrt(2)) < 1e-12 for x in xs),
+      f"the resonant rise crosses -3 dB twice more: {xs}")
+check(any("3 times" in n for n in j["notes"]), "the crossings noted")
+
 # --- 1/s^3: -60 dB/decade, phase -270 deg (not +90) ---------------------------------------------
 j = run_json("bode", "1/s^3")
 check(j["type"] == 3 and slopes(j) == [-60], f"1/s^3: {slopes(j)}")
