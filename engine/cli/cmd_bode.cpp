@@ -17,7 +17,8 @@ int run_bode(invocation& inv) {
             "bode has no sampled data: use text, json, latex or markdown (plot bode for curves)");
     frequency::bode_result r = frequency::analyze_bode(g, ctx, inv.out.steps);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
-    return emit(inv, render::render_bode(r, inv.out));
+    if (inv.verify) r.check = frequency::verify_bode(r, ctx);
+    return emit(inv, render::render_bode(r, inv.out), r.check);
 }
 
 const bool registered = register_command({

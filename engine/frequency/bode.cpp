@@ -993,4 +993,59 @@ bode_result analyze_bode(const GiNaC::ex& G, const core::context& ctx, bool step
     return r;
 }
 
+namespace {
+
+std::complex<double> value_at(const ex& e, const ex& s, double w) {
+    ex v = GiNaC::evalf(e.subs(s == GiNaC::I * numeric(w)));
+    if (!is_a<numeric>(v)) return {NAN, NAN};
+    const numeric& n = ex_to<numeric>(v);
+    return {n.real().to_double(), n.imag().to_double()};
+}
+
+/// The straight-line magnitude in dB at w (beyond every corner or below all of them).
+double asymptote_db(const bode_result& r, double w) {
+    double db = r.low_db_at_1 - 20.0 * r.type * std::log10(w);
+    for (const auto& c : r.corners)
+        if (w > c.omega_value) db += c.slope_change * std::log10(w / c.omega_value);
+    return db;
+}
+
+} // namespace
+
+core::verification verify_bode(const bode_result& r, const core::context& ctx) {
+    core::verification v;
+    if (!ctx.parameters_in(r.G).empty()) return v;
+    v.done = true;
+    v.what = "the Bode form against G, the end asymptotes against |G(jw)|, the bandwidth";
+    const ex& s = ctx.s();
+    ex G = r.G.subs(GiNaC::exp(GiNaC::wild()) == 1); // the delay does not change |G|
+    ex form = r.bode_form;
+    auto worse = [&](double e) {
+        if (!(e <= v.max_error)) v.max_error = std::isfinite(e) ? e : 1e300;
+    };
+    if (r.exact) {
+        if (!GiNaC::normal(form - G).is_zero()) worse(1);
+    } else {
+        for (double w : {0.3, 1.7, 5.1}) {
+            std::complex<double> a = value_at(form, s, w), b = value_at(G, s, w);
+            worse(std::abs(a - b) / std::max(1e-300, std::abs(b)));
+        }
+    }
+    // six decades beyond the corners the straight lines are exact to ~1e-11 dB
+    double lo = r.corners.empty() ? 1 : r.corners.front().omega_value / 1e6;
+    double hi = r.corners.empty() ? 1 : r.corners.back().omega_value * 1e6;
+    for (double w : {lo, hi}) {
+        double db = 20 * std::log10(std::abs(value_at(G, s, w)));
+        worse(std::abs(db - asymptote_db(r, w)) / std::max(1.0, std::abs(db)));
+    }
+    if (r.bandwidth.computed) {
+        ex T = r.bandwidth.T;
+        double T0 = std::abs(to_double(r.bandwidth.T0));
+        for (const auto& c : r.bandwidth.crossings)
+            worse(std::abs(std::abs(value_at(T, s, c.omega_value)) * std::sqrt(2.0) / T0 - 1));
+    }
+    v.passed = v.max_error < 1e-6;
+    return v;
+}
+
 } // namespace sdomain::frequency

@@ -11,6 +11,7 @@
 
 #include "core/context.h"
 #include "core/derivation.h"
+#include "core/verification.h"
 
 #include <ginac/ginac.h>
 
@@ -111,9 +112,15 @@ struct bode_result {
     std::vector<bode_resonance> resonances;
     bode_bandwidth bandwidth;
     bool exact = true; ///< every corner exact
+    core::verification check; ///< --verify
     std::vector<std::string> notes;
     core::derivation steps;
 };
+
+/// --verify: the Bode form times the delay equals G (exactly, or at sample points for numeric
+/// corners); |G(jw)| in dB meets the first and last straight lines six decades beyond the
+/// corners; each bandwidth crossing has |T(jw)| = |T(0)|/sqrt(2). Without parameters only.
+core::verification verify_bode(const bode_result& r, const core::context& ctx);
 
 /// Throws input_error when G is not rational in s (times a delay), unsupported_error when a
 /// parameter enters a corner frequency (a parameter may only be a gain).

@@ -137,6 +137,7 @@ std::string render_json(const frequency::bode_result& r, const options& opt) {
     j["bandwidth"] = bandwidth_json(r.bandwidth);
     j["exact"] = r.exact;
     j["notes"] = prose_list(r.notes);
+    put_verification(j, r.check, opt.verify);
     put_steps(j, r.steps, opt);
     return dump(j);
 }
@@ -280,6 +281,7 @@ std::string render_bode(const frequency::bode_result& r, const options& opt) {
     } else {
         extra.push_back({"closed-loop bandwidth", text_line(r.bandwidth.reason)});
     }
+    if (opt.verify) extra.push_back(verification_field(r.check));
     rep.fields(extra);
     rep.notes = r.notes;
     rep.steps = &r.steps;

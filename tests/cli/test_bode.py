@@ -112,6 +112,14 @@ if sympy is not None:
     for c in j["corner_frequencies"]:
         check(abs(float(sympy.sympify(c["omega"])) - c["omega_value"]) < 1e-12, f"corner {c['omega']}")
 
+# --- --verify: the Bode form is G, the end lines meet |G(jw)|, the crossings hold --------------
+for g in ("10/(s*(s+10))", "100*(s+1)/(s*(s^2+4*s+100))", "1/(s^7+s+1)", "-2*s^2*(s+3)/((s-2)*(s^2-s+4))",
+          "1/(s^4+3*s^2+1)", "exp(-2*s)/(s+1)"):
+    code, out, err = run("bode", g, "--verify", "--format", "json")
+    import json as _json
+    jj = _json.loads(out) if code == 0 else {}
+    check(code == 0 and jj.get("verified") is True and jj["verify_max_error"] < 1e-9, f"{g} --verify: {code} {err}")
+
 # --- the course's construction with --steps -----------------------------------------------------
 code, out, err = run("bode", "10/(s*(s+10))", "--steps")
 check(code == 0 and "G(s) = 10/(s^2 + 10*s) = 1/(s*(1 + s/10))" in out, "Bode form in the steps")

@@ -198,3 +198,16 @@ TEST_CASE("bode: a repeated underdamped pair peaks at the same w_r, M_r to the p
     CHECK(txt(r.resonances[0].M_r) == "4/3");
     CHECK(r.bode_form_text == "(1/16)/(1 + s/2 + s^2/4)^2");
 }
+
+TEST_CASE("bode: the self-check holds for exact, numeric and right-half-plane corners") {
+    for (const char* g : {"10/(s*(s+10))", "1/(s^7+s+1)", "-2*s^2*(s+3)/((s-2)*(s^2-s+4))",
+                          "100*(s+1)/(s*(s^2+4*s+100))"}) {
+        core::context ctx;
+        auto r = bode(g, ctx);
+        core::verification v = frequency::verify_bode(r, ctx);
+        CAPTURE(g);
+        CHECK(v.done);
+        CHECK(v.passed);
+        CHECK(v.max_error < 1e-9);
+    }
+}
