@@ -152,7 +152,7 @@ void quadratic_factor_text(bode_corner& c, const ex& c1, const ex& c2) {
 /// G = 0 has no logarithm; complex coefficients have no Bode form (the magnitude is not even in w).
 void refuse_unfit(const core::rational_function& rf) {
     if (rf.num.is_zero())
-        throw input_error("bode: G = 0 has no Bode plot (its magnitude in dB is -oo)");
+        throw input_error("bode: G = 0 has no Bode plot (its magnitude in dB is minus infinity)");
     for (const core::poly* p : {&rf.num, &rf.den})
         for (const auto& c : p->coeffs())
             if (!GiNaC::normal(GiNaC::imag_part(c)).is_zero())
@@ -170,6 +170,7 @@ void refuse_parametric_factor(const core::poly_factor& f, const core::context& c
         ", so a corner frequency would; a parameter may only be a gain (give it a value)");
 }
 
+/// A real pole or zero r: the corner |r|, the factor 1 + s/|r| (1 - s/r in the right half-plane).
 bode_corner real_corner(const ex& r, bool exact, bool pole, int m, const ex& s) {
     bode_corner c;
     c.pole = pole;

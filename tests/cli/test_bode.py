@@ -1,7 +1,7 @@
 """Golden tests of bode (issue 16 item 4): the Bode gain and type, the corners, the
 straight-line magnitude and phase (Nise), the resonance and the closed-loop bandwidth,
 exact where the polynomial allows; bad input."""
-import cmath
+import json
 import math
 
 from clitest import check, finish, run, run_json
@@ -116,8 +116,7 @@ if sympy is not None:
 for g in ("10/(s*(s+10))", "100*(s+1)/(s*(s^2+4*s+100))", "1/(s^7+s+1)", "-2*s^2*(s+3)/((s-2)*(s^2-s+4))",
           "1/(s^4+3*s^2+1)", "exp(-2*s)/(s+1)"):
     code, out, err = run("bode", g, "--verify", "--format", "json")
-    import json as _json
-    jj = _json.loads(out) if code == 0 else {}
+    jj = json.loads(out) if code == 0 else {}
     check(code == 0 and jj.get("verified") is True and jj["verify_max_error"] < 1e-9, f"{g} --verify: {code} {err}")
 
 # --- the course's construction with --steps -----------------------------------------------------
