@@ -1,6 +1,7 @@
 #include "frequency/crossings.h"
 
 #include "core/errors.h"
+#include "core/print.h"
 #include "core/radicals.h"
 
 #include <cln/integer.h>
@@ -107,7 +108,7 @@ core::real_root refined(core::real_root u, int digits = 40) {
 
 ex algebraic_value::best() const {
     if (has_exact) return exact;
-    return numeric(value);
+    return numeric(core::format_significant(value, 15).c_str());
 }
 
 algebraic_value frequency_from_square(core::real_root u) {
@@ -232,7 +233,8 @@ int sign_beside(const core::qpoly& p, const core::real_root& u0, int side) {
     for (int guard = 0; guard < 4000; ++guard) {
         // a punctured neighbourhood (a, b] of u0: u0 ± δ for a rational u0, else the
         // isolating interval, shrunk until pt has no root there but u0 itself
-        numeric a = r.is_rational() ? r.lo - delta : r.lo, b = r.is_rational() ? r.hi + delta : r.hi;
+        numeric a = r.is_rational() ? r.lo - delta : r.lo,
+                b = r.is_rational() ? r.hi + delta : r.hi;
         if (at_origin) a = 0; // only ω > 0 matters there
         int n = core::count_real_roots(chain, a, b) - (root_at && !at_origin ? 1 : 0);
         if (n == 0 && pt.sign_at(b) != 0 && (at_origin || pt.sign_at(a) != 0))

@@ -42,6 +42,7 @@ void split_crossings(margins_result& r, const std::vector<axis_crossing>& crossi
 // continuous phase and the phase and delay margins.
 void find_gain_crossovers(margins_result& r, const ex& omega) {
     core::qpoly f = in_square(r.split.A) - in_square(r.split.M);
+    if (f.leading() < 0) f = f * numeric(-1);
     r.gain_crossover_polynomial = f;
     if (f.is_zero()) {
         r.phase_margin_reason = "|L(jω)| = 1 at every frequency";
@@ -75,7 +76,9 @@ struct delay_crossing {
     int direction; ///< sign change of Im L as ω increases
 };
 
-int sign_of(double x) { return x > 0 ? 1 : x < 0 ? -1 : 0; }
+int sign_of(double x) {
+    return x > 0 ? 1 : x < 0 ? -1 : 0;
+}
 
 std::vector<delay_crossing> delay_crossings(const margins_result& r, const evaluator& L, double low,
                                             double top, int n) {
@@ -100,7 +103,8 @@ std::vector<delay_crossing> delay_crossings(const margins_result& r, const evalu
 }
 
 // N with numeric signs: the crossings left of −1 and the indentation arcs.
-int delay_count(const margins_result& r, const evaluator& L, const std::vector<delay_crossing>& cs) {
+int delay_count(const margins_result& r, const evaluator& L,
+                const std::vector<delay_crossing>& cs) {
     int N = 0;
     for (const delay_crossing& c : cs)
         if (c.value < -1) N += 2 * c.direction;
@@ -108,7 +112,9 @@ int delay_count(const margins_result& r, const evaluator& L, const std::vector<d
         std::complex<double> v0 = L(0);
         if (v0.real() < -1) N += sign_of(L(1e-9).imag());
     }
-    auto quad = [](std::complex<double> z) { return quadrant(sign_of(z.real()), sign_of(z.imag())); };
+    auto quad = [](std::complex<double> z) {
+        return quadrant(sign_of(z.real()), sign_of(z.imag()));
+    };
     if (r.loop.origin_poles > 0) {
         std::complex<double> above = L(1e-9);
         N += arc_crossings(quad(std::conj(above)), quad(above), r.loop.origin_poles);
@@ -161,19 +167,22 @@ void delay_crossovers(margins_result& r) {
             continue;
         }
         ++shown;
-        (neg ? r.phase_crossovers : r.positive_crossings).push_back(delay_crossover(c.omega, c.value));
+        (neg ? r.phase_crossovers : r.positive_crossings)
+            .push_back(delay_crossover(c.omega, c.value));
     }
     r.exact = false;
     r.notes.push_back(
         "With the delay the phase crossovers solve a transcendental equation: found on the exact "
         "phase on a grid of 20000 frequencies up to " +
-        core::math(numeric(top)) + " and refined by Brent's method (not exact). The Nyquist count " +
+        core::math(numeric(top)) +
+        " and refined by Brent's method (not exact). The Nyquist count " +
         core::math("N = " + std::to_string(N), "N = " + std::to_string(N)) + " with " +
         core::math("P = " + std::to_string(P), "P = " + std::to_string(P)) + " comes from them.");
     if (hidden > 0)
-        r.notes.push_back(std::to_string(hidden) +
-                          " further crossings at higher frequencies are not listed: there the magnitude "
-                          "is smaller, so their margins are larger.");
+        r.notes.push_back(
+            std::to_string(hidden) +
+            " further crossings at higher frequencies are not listed: there the magnitude "
+            "is smaller, so their margins are larger.");
 }
 
 // The governing margins from the stable interval of gain factors around k = 1.
@@ -268,6 +277,33 @@ void symbolic_margins(margins_result& r, const nyquist_result& ny) {
         "the gain crossovers depend on " + core::math(r.loop.gain) + ": give its value with --subs";
 }
 
+// What the margins mean for the loop: how far the gain may move before a closed-loop pole
+// reaches the imaginary axis (from the Nyquist count over the gain, checked by Routh).
+void add_governing_step(margins_result& r) {
+    using core::math;
+    std::string t;
+    if (r.loop.symbolic_gain) {
+        if (r.gain_margin_infinite) return;
+        t = "The gain margin is the factor by which " + math(r.loop.gain) +
+            " may grow before the closed loop becomes unstable: " +
+            math(core::math_line().note("GM = ", "GM = ") << r.gain_margin) +
+            ", which is 1 at the Routh critical gain.";
+    } else if (r.stable && *r.stable) {
+        t = r.gain_margin_infinite
+                ? "No increase of the gain makes the closed loop unstable."
+                : "The gain may grow by the factor " + math(r.gain_margin) + " (" +
+                      core::format_significant(r.gain_margin_db, 6) +
+                      " dB) before a closed-loop pole reaches the imaginary axis.";
+        if (!r.phase_margin_infinite)
+            t += " The phase may lag by " + core::format_significant(r.phase_margin, 10) +
+                 "° more (a delay of " + core::format_significant(r.delay_margin, 7) +
+                 " s) before it does.";
+    } else if (r.stable) {
+        t = "The closed loop is unstable: the margins say how far the loop is from the boundary.";
+    }
+    if (!t.empty()) r.steps.add("The margins", t);
+}
+
 void add_steps(margins_result& r, const ex& omega) {
     using core::math;
     core::derivation& st = r.steps;
@@ -310,6 +346,14 @@ void add_steps(margins_result& r, const ex& omega) {
         eq << (r.split.A - r.split.M).to_expr(omega);
         eq.eq() << ex(0);
         s3.math.push_back(eq);
+        if (r.gain_crossover_polynomial.degree() >= 1) {
+            GiNaC::symbol x("x");
+            core::math_line in_x;
+            in_x.note("x = omega^2:  ", "x = \\omega^2:\\quad ")
+                << r.gain_crossover_polynomial.to_expr(x);
+            in_x.eq() << ex(0);
+            s3.math.push_back(in_x);
+        }
         for (const gain_crossover& g : r.gain_crossovers) {
             core::math_line m;
             m.note("omega_gc = ", "\\omega_{gc} = ") << g.omega.best();
@@ -321,6 +365,7 @@ void add_steps(margins_result& r, const ex& omega) {
             s3.math.push_back(m);
         }
     }
+    add_governing_step(r);
 }
 
 } // namespace
@@ -352,7 +397,8 @@ margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
         // governing gain margin: the smallest above 1 among the crossovers
         const phase_crossover* best = nullptr;
         for (const phase_crossover& p : r.phase_crossovers)
-            if (p.gain_margin_value > 1 && (!best || p.gain_margin_value < best->gain_margin_value)) best = &p;
+            if (p.gain_margin_value > 1 && (!best || p.gain_margin_value < best->gain_margin_value))
+                best = &p;
         if (!best)
             for (const phase_crossover& p : r.phase_crossovers)
                 if (!best || std::abs(p.gain_margin_db) < std::abs(best->gain_margin_db)) best = &p;

@@ -379,6 +379,41 @@ void add_steps(nyquist_result& r, const counting_data& d) {
     }
 }
 
+// L(jω) real at every ω (an even L, such as 1/s^2 or 1/(s^2 + 1)): the curve runs along
+// the real axis. When it passes through −1 (k·R̃ + M̃ has a root u > 0 that is no pole) the
+// closed loop has poles on the axis; otherwise the crossings are not isolated and the count
+// needs more than the crossings.
+nyquist_result real_on_axis(nyquist_result& r) {
+    r.split = split_on_axis(r.loop.num, r.loop.den);
+    stability::root_counts open = stability::count_roots(r.loop.den);
+    r.P = open.rhp;
+    r.axis_poles = open.jw;
+    if (r.loop.symbolic_gain)
+        throw unsupported_error(
+            "nyquist: L(jw) is real at every w, so the crossings are not isolated: give "
+            "the gain with --subs");
+    core::qpoly Rt = in_square(r.split.R), Mt = in_square(r.split.M);
+    core::qpoly f = core::squarefree_part(Rt + Mt);
+    core::qpoly g = core::gcd(f, Mt);
+    if (g.degree() > 0) f = core::quo(f, g);
+    numeric zero = 0;
+    std::vector<core::real_root> at = core::isolate_real_roots_in(f, &zero, nullptr);
+    bool through = !at.empty() || (r.loop.origin_poles == 0 && (Rt + Mt).coeff(0).is_zero());
+    r.routh_rhp = routh_rhp(r.loop, numeric(1), &r.routh_jw);
+    if (!through)
+        throw unsupported_error(
+            "nyquist: L(jw) is real at every w and the curve does not pass through -1: "
+            "the count is not decided by isolated crossings");
+    r.through_minus_one = true;
+    r.through_omega = at.empty() ? 0.0 : frequency_from_square(at[0]).value;
+    r.routh_agrees = r.routh_jw > 0;
+    r.notes.push_back(
+        "L(jω) is real at every frequency: the curve runs along the real axis and passes "
+        "through −1 at ω = " +
+        core::format_significant(r.through_omega, 10) + ".");
+    return r;
+}
+
 } // namespace
 
 nyquist_result count_encirclements(const open_loop& loop, bool steps) {
@@ -387,6 +422,7 @@ nyquist_result count_encirclements(const open_loop& loop, bool steps) {
             "nyquist: a loop with a delay is not supported (the count needs a rational L)");
     nyquist_result r;
     r.loop = loop;
+    if (split_on_axis(loop.num, loop.den).I.is_zero()) return real_on_axis(r);
     counting_data d = prepare(loop);
     r.split = d.split;
     stability::root_counts open = stability::count_roots(loop.den);
@@ -399,8 +435,9 @@ nyquist_result count_encirclements(const open_loop& loop, bool steps) {
     r.ranges = gain_ranges(loop, d, r.P, r.axis_poles == 0);
     if (!loop.symbolic_gain) {
         if (d.biproper && d.value_at_infinity == -1)
-            throw unsupported_error("L(s) tends to -1 as s grows: 1 + L(s) loses its degree (an improper "
-                                    "closed loop), which the Nyquist criterion does not cover");
+            throw unsupported_error(
+                "L(s) tends to -1 as s grows: 1 + L(s) loses its degree (an improper "
+                "closed loop), which the Nyquist criterion does not cover");
         std::optional<int> N = count_for_gain(d, numeric(1));
         r.routh_rhp = routh_rhp(loop, numeric(1), &r.routh_jw);
         if (N) {

@@ -18,6 +18,15 @@ std::string num(double v, int digits = 10) {
     return core::format_significant(v, digits);
 }
 
+// A value for people: an exact expression as it is, a float to 10 significant digits.
+GiNaC::ex shown(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::numeric>(e) && !GiNaC::ex_to<GiNaC::numeric>(e).is_rational()) {
+        double v = GiNaC::ex_to<GiNaC::numeric>(e).to_double();
+        return GiNaC::numeric(core::format_significant(v, 10).c_str());
+    }
+    return e;
+}
+
 // An algebraic value in JSON: the exact string (or the decimal), the float, the digits and
 // the polynomial it is a root of when there is no radical form.
 void put_algebraic(json& j, const std::string& key, const frequency::algebraic_value& v) {
@@ -256,7 +265,7 @@ std::vector<field> margins_fields(const frequency::margins_result& r) {
         math_line m;
         m.note("omega_pc = ", "\\omega_{pc} = ");
         for (const auto& piece : algebraic_line(p.omega).pieces) m.pieces.push_back(piece);
-        m.note(":  GM = ", ":\\quad GM = ") << p.gain_margin;
+        m.note(":  GM = ", ":\\quad GM = ") << shown(p.gain_margin);
         if (!r.loop.symbolic_gain)
             m.note(" (" + num(p.gain_margin_db, 6) + " dB)",
                    "\\ (" + num(p.gain_margin_db, 6) + "\\ \\mathrm{dB})");
@@ -266,7 +275,7 @@ std::vector<field> margins_fields(const frequency::margins_result& r) {
         math_line m;
         m.note("omega = ", "\\omega = ");
         for (const auto& piece : algebraic_line(p.omega).pieces) m.pieces.push_back(piece);
-        m.note(":  L = ", ":\\quad L = ") << p.value.best() * r.loop.gain;
+        m.note(":  L = ", ":\\quad L = ") << shown(p.value.best()) * r.loop.gain;
         f.push_back({"crossing of the positive axis", m});
     }
     for (const auto& g : r.gain_crossovers) {
@@ -284,7 +293,7 @@ std::vector<field> margins_fields(const frequency::margins_result& r) {
             {"gain margin", text_line(math("oo", "\\infty") + " (" + r.gain_margin_reason + ")")});
     } else {
         math_line m;
-        m << r.gain_margin;
+        m << shown(r.gain_margin);
         if (!r.loop.symbolic_gain)
             m.note(" = " + num(r.gain_margin_db, 6) + " dB",
                    " = " + num(r.gain_margin_db, 6) + "\\ \\mathrm{dB}");
@@ -296,10 +305,10 @@ std::vector<field> margins_fields(const frequency::margins_result& r) {
         if (lo.is_zero())
             words = "the gain may be lowered to any positive fraction of its value";
         else if (r.gain_margin_lower_value < 0)
-            words = "the gain may be lowered to 0 and even negated, down to " + math(lo) +
+            words = "the gain may be lowered to 0 and even negated, down to " + math(shown(lo)) +
                     " times its value";
         else
-            words = "the gain may be lowered to " + math(lo) + " times its value";
+            words = "the gain may be lowered to " + math(shown(lo)) + " times its value";
         f.push_back({"lower gain margin", text_line(words)});
     }
     if (r.loop.symbolic_gain)
