@@ -126,8 +126,8 @@ void add_steps(freq_result& r, const axis_split& split) {
 freq_result analyze_freq(const ex& G, const std::vector<ex>& omegas, core::context& ctx,
                          bool steps) {
     freq_result r;
+    r.omega = omega_symbol(ctx); // first: a parameter called omega is bad input
     r.loop = make_open_loop(G, 1, ctx, {"freq", false, true});
-    r.omega = omega_symbol(ctx);
     const ex& w = r.omega;
     r.G_jw = r.loop.L.subs(ctx.s() == GiNaC::I * w);
     axis_split split = split_on_axis(r.loop.num, r.loop.den);

@@ -373,8 +373,8 @@ void add_steps(margins_result& r, const ex& omega) {
 margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
                                const margins_options& opt) {
     margins_result r;
+    ex omega = omega_symbol(ctx); // first: a parameter called omega is bad input
     r.loop = make_open_loop(G, H, ctx, {"margins", true, true});
-    ex omega = omega_symbol(ctx);
     r.split = split_on_axis(r.loop.num, r.loop.den);
     r.phase = continuous_phase(r.loop, omega, ctx);
     if (r.loop.delay_value != 0) {
