@@ -3,9 +3,13 @@
 #include "core/errors.h"
 #include "core/print.h"
 #include "core/radicals.h"
+#include "stability/isolation.h"
 
 #include <cln/integer.h>
 #include <cln/rational.h>
+#include <cln/float.h>
+#include <cln/real.h>
+#include <cln/lfloat.h>
 
 #include <cmath>
 #include <sstream>
@@ -96,11 +100,53 @@ numeric midpoint(const core::real_root& u) {
 }
 
 // The root refined so that its midpoint carries the digits asked for.
+// The root refined so that its interval is narrower than 10^-digits (relative): Newton's
+// method in long floats from the double approximation, the result made rigorous by the
+// exact signs at its two ends (bisection when they do not bracket the root).
 core::real_root refined(core::real_root u, int digits = 40) {
     if (u.is_rational()) return u;
-    double scale = std::max(1.0, std::abs(u.approx()));
-    numeric width = numeric(1) / ten_to(digits);
-    u.refine(width * numeric(static_cast<long>(std::ceil(scale))));
+    // a double start: bisection on the isolating interval in double arithmetic
+    double a = u.lo.to_double(), b = u.hi.to_double();
+    auto pd = [&](double x) { return u.p.eval_double(x); };
+    double fa = pd(a);
+    for (int it = 0; it < 80 && b - a > 1e-17 * std::max(1.0, std::abs(a)); ++it) {
+        double mid = 0.5 * (a + b), fm = pd(mid);
+        if ((fm > 0) == (fa > 0)) {
+            a = mid;
+            fa = fm;
+        } else {
+            b = mid;
+        }
+    }
+    double start = 0.5 * (a + b);
+    double scale = std::max(1.0, std::abs(start));
+    numeric width = numeric(static_cast<long>(std::ceil(scale))) / ten_to(digits);
+    if (u.hi - u.lo <= width) return u;
+    cln::float_format_t fmt = cln::float_format(digits + 10);
+    std::vector<cln::cl_F> c;
+    for (const numeric& a : u.p.coeffs()) c.push_back(cln::cl_float(cln::the<cln::cl_RA>(a.to_cl_N()), fmt));
+    cln::cl_F x = cln::cl_float(start, fmt);
+    for (int it = 0; it < 8; ++it) {
+        cln::cl_F v = cln::cl_float(0, fmt), d = cln::cl_float(0, fmt);
+        for (size_t k = c.size(); k-- > 0;) {
+            d = d * x + v;
+            v = v * x + c[k];
+        }
+        if (cln::zerop(d)) break;
+        x = x - v / d;
+    }
+    numeric mid(cln::rational(x));
+    numeric lo = mid - width / 4, hi = mid + width / 4;
+    if (lo > u.lo && hi < u.hi) {
+        std::vector<numeric> ic = stability::primitive_integer(u.p);
+        int slo = stability::integer_sign_at(ic, lo), shi = stability::integer_sign_at(ic, hi);
+        if (slo != 0 && shi != 0 && slo != shi) {
+            u.lo = lo;
+            u.hi = hi;
+            return u;
+        }
+    }
+    u.refine(width);
     return u;
 }
 
@@ -121,7 +167,7 @@ algebraic_value frequency_from_square(core::real_root u) {
         w.exact =
             u.is_rational() ? core::sqrt_simplified(GiNaC::ex_to<numeric>(ue)) : GiNaC::sqrt(ue);
     }
-    core::real_root r = refined(u, 70);
+    core::real_root r = refined(u, 45);
     numeric m = midpoint(r);
     // √m to 30 digits: √m = √(m·10^80)/10^40 with the integer square root
     numeric big = floor_of(m * ten_to(80));
@@ -160,9 +206,17 @@ algebraic_value value_at_square(const core::qpoly& p, const core::qpoly& q, core
         v.has_exact = true;
         v.exact = quadratic_expr(x, d);
     }
+    // p/q at the midpoint in 60-digit floats (an exact rational evaluation at a 45-digit
+    // point costs ten times as much and gives no more of the 30 digits shown)
     core::real_root r = refined(u, 45);
-    numeric m = midpoint(r);
-    numeric x = p.eval(m) / q.eval(m);
+    cln::float_format_t fmt = cln::float_format(60);
+    cln::cl_F m = cln::cl_float(cln::the<cln::cl_RA>(midpoint(r).to_cl_N()), fmt);
+    auto eval = [&](const core::qpoly& f) {
+        cln::cl_F v = cln::cl_float(0, fmt);
+        for (int k = f.degree(); k >= 0; --k) v = v * m + cln::cl_float(cln::the<cln::cl_RA>(f.coeff(k).to_cl_N()), fmt);
+        return v;
+    };
+    numeric x(cln::rational(eval(p) / eval(q)));
     v.value = x.to_double();
     v.digits = digits_of(x);
     v.variable = "x";
@@ -177,6 +231,7 @@ std::vector<axis_crossing> real_axis_crossings(const axis_split& split) {
     core::qpoly J = in_square(odd);
     core::qpoly Rt = in_square(split.R), Mt = in_square(split.M), At = in_square(split.A);
     std::vector<axis_crossing> out;
+    sign_near near_I(split.I);
     // ω = 0: L0(0) finite and non-zero
     if (!Mt.coeff(0).is_zero() && !Rt.coeff(0).is_zero()) {
         axis_crossing c;
@@ -185,66 +240,81 @@ std::vector<axis_crossing> real_axis_crossings(const axis_split& split) {
         c.omega.exact = 0;
         c.omega.digits = "0";
         c.value = value_at_square(Rt, Mt, c.u);
-        c.direction = sign_beside(split.I, c.u, +1) - sign_beside(split.I, c.u, -1);
-        c.direction /= 2;
+        c.direction = (near_I.beside(c.u, +1) - near_I.beside(c.u, -1)) / 2;
         out.push_back(c);
     }
     // ω > 0: roots of J that are not poles (M = 0) or zeros (A = 0) on the axis
     core::qpoly Js = core::squarefree_part(J);
     core::qpoly g = core::gcd(Js, Mt * At);
     core::qpoly roots_of = g.degree() > 0 ? core::quo(Js, g) : Js;
-    numeric zero = 0;
-    for (core::real_root& u : core::isolate_real_roots_in(roots_of, &zero, nullptr)) {
+    for (core::real_root& u : positive_roots(roots_of)) {
         axis_crossing c;
         c.u = u;
         c.omega = frequency_from_square(u);
         c.value = value_at_square(Rt, Mt, u);
-        c.direction = (sign_beside(split.I, u, +1) - sign_beside(split.I, u, -1)) / 2;
+        c.direction = (near_I.beside(u, +1) - near_I.beside(u, -1)) / 2;
         out.push_back(c);
     }
     return out;
 }
 
-int sign_beside(const core::qpoly& p, const core::real_root& u0, int side) {
-    // p(ω) for ω > 0 has the sign of p̃(u) (p even) or of p̃(u) with p = ω p̃(ω²) (p odd)
-    if (p.is_zero()) return 0;
+sign_near::sign_near(const core::qpoly& p) {
+    // p(ω) for ω > 0 has the sign of p̃(u) with p = ω^k p̃(ω²)
+    if (p.is_zero()) return;
     core::qpoly q = p;
     int k = q.strip_zero_roots();
-    bool odd = k % 2 == 1;
-    core::qpoly pt = in_square(q);
-    if (side < 0 && u0.is_rational() && u0.lo.is_zero()) {
-        // ω just below 0: p(−ω) = ±p(ω)
-        int above = sign_beside(p, u0, +1);
-        return odd ? -above : above;
+    odd_ = k % 2 == 1;
+    pt_ = in_square(q);
+    sqf_ = core::squarefree_part(pt_);
+    chain_ = core::sturm_sequence(sqf_);
+}
+
+int sign_near::beside(const core::real_root& u0, int side) const {
+    if (pt_.is_zero()) return 0;
+    bool at_origin = u0.is_rational() && u0.lo.is_zero();
+    if (side < 0 && at_origin) { // ω just below 0: p(−ω) = ±p(ω)
+        int above = beside(u0, +1);
+        return odd_ ? -above : above;
     }
-    // a punctured neighbourhood of u0 free of pt's roots
-    std::vector<core::qpoly> chain = core::sturm_sequence(core::squarefree_part(pt));
     bool root_at = false;
-    if (u0.is_rational())
-        root_at = pt.sign_at(u0.lo) == 0;
-    else
-        root_at =
-            core::gcd(core::squarefree_part(pt), u0.p).degree() > 0 &&
-            core::count_real_roots(core::sturm_sequence(core::gcd(core::squarefree_part(pt), u0.p)),
-                                   u0.lo, u0.hi) > 0;
+    if (u0.is_rational()) {
+        root_at = pt_.sign_at(u0.lo) == 0;
+    } else {
+        core::qpoly g = core::gcd(sqf_, u0.p);
+        root_at = g.degree() > 0 && core::count_real_roots(core::sturm_sequence(g), u0.lo, u0.hi) > 0;
+    }
+    // a punctured neighbourhood (a, b] of u0 free of p̃'s roots but u0 itself: u0 ± δ for
+    // a rational u0, else its isolating interval, shrunk until it is
     core::real_root r = u0;
     numeric delta = 1;
-    bool at_origin = u0.is_rational() && u0.lo.is_zero();
     for (int guard = 0; guard < 4000; ++guard) {
-        // a punctured neighbourhood (a, b] of u0: u0 ± δ for a rational u0, else the
-        // isolating interval, shrunk until pt has no root there but u0 itself
-        numeric a = r.is_rational() ? r.lo - delta : r.lo,
-                b = r.is_rational() ? r.hi + delta : r.hi;
+        numeric a = r.is_rational() ? r.lo - delta : r.lo, b = r.is_rational() ? r.hi + delta : r.hi;
         if (at_origin) a = 0; // only ω > 0 matters there
-        int n = core::count_real_roots(chain, a, b) - (root_at && !at_origin ? 1 : 0);
-        if (n == 0 && pt.sign_at(b) != 0 && (at_origin || pt.sign_at(a) != 0))
-            return pt.sign_at(side > 0 || at_origin ? b : a);
+        int n = core::count_real_roots(chain_, a, b) - (root_at && !at_origin ? 1 : 0);
+        if (n == 0 && pt_.sign_at(b) != 0 && (at_origin || pt_.sign_at(a) != 0))
+            return pt_.sign_at(side > 0 || at_origin ? b : a);
         if (r.is_rational())
             delta = delta / 2;
         else
             r.refine((r.hi - r.lo) / 2);
     }
-    throw std::runtime_error("sign_beside: no neighbourhood found");
+    throw std::runtime_error("sign_near: no neighbourhood found");
+}
+
+std::vector<core::real_root> positive_roots(const core::qpoly& p) {
+    std::vector<core::real_root> out;
+    if (p.degree() < 1) return out;
+    bool zero_root = p.coeff(0).is_zero();
+    for (core::real_root& r : stability::isolate_roots(p)) {
+        // decide r > 0: its interval (lo, hi] may still straddle 0 when 0 is no root
+        while (!r.is_rational() && r.lo < 0 && r.hi > 0 && !zero_root) stability::bisect(r);
+        if (r.is_rational() ? r.lo > 0 : r.lo >= 0) out.push_back(r);
+    }
+    return out;
+}
+
+int sign_beside(const core::qpoly& p, const core::real_root& u, int side) {
+    return sign_near(p).beside(u, side);
 }
 
 } // namespace sdomain::frequency

@@ -48,7 +48,24 @@ struct axis_crossing {
 /// I ≡ 0 (L0(jω) real for every ω) is unsupported (exit 3).
 std::vector<axis_crossing> real_axis_crossings(const axis_split& split);
 
-/// Sign of the polynomial p(ω) just above (side = +1) or below (−1) the root ω = √u.
+/// Sign of the polynomial p(ω) (even or odd) just above (side = +1) or below (−1) the
+/// frequency ω = √u, u a real algebraic number >= 0 (any polynomial's root). The Sturm chain
+/// of p is built once for many questions.
+class sign_near {
+public:
+    explicit sign_near(const core::qpoly& p);
+    int beside(const core::real_root& u, int side) const;
+
+private:
+    bool odd_ = false;
+    core::qpoly pt_, sqf_; ///< p = ω^k p̃(ω²): p̃ and its square-free part
+    std::vector<core::qpoly> chain_;
+};
+
+/// The roots u > 0 of p, increasing (integer Sturm isolation, stability/isolation.h).
+std::vector<core::real_root> positive_roots(const core::qpoly& p);
+
+/// One question of sign_near.
 int sign_beside(const core::qpoly& p, const core::real_root& u, int side);
 
 } // namespace sdomain::frequency

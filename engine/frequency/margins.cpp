@@ -48,9 +48,7 @@ void find_gain_crossovers(margins_result& r, const ex& omega) {
         r.phase_margin_reason = "|L(jω)| = 1 at every frequency";
         return;
     }
-    numeric zero = 0;
-    for (core::real_root& u :
-         core::isolate_real_roots_in(core::squarefree_part(f), &zero, nullptr)) {
+    for (core::real_root& u : positive_roots(f)) {
         gain_crossover g;
         g.omega = frequency_from_square(u);
         g.phase_deg = r.phase.degrees(g.omega.value);

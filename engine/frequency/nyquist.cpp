@@ -73,35 +73,34 @@ struct pole_on_axis {
     int multiplicity = 1;
 };
 
-// The poles jω0 (ω0 > 0) of L0 on the axis: the positive roots of M̃(u) = |D(j√u)|², each
-// of multiplicity 2m in M̃.
-std::vector<pole_on_axis> axis_poles(const core::qpoly& Mt) {
+// The poles jω0 (ω0 > 0) of L0 on the axis, from the mirror split of D (root_count.h):
+// D = s^z g(s) q(s) with g(s) = h(s²); each root u < 0 of h is a pair ±j√(−u), so ω0² is a
+// positive root of h(−x), with its multiplicity from the square-free decomposition of h.
+std::vector<pole_on_axis> axis_poles(const stability::mirror_split& split) {
     std::vector<pole_on_axis> out;
-    std::vector<core::qpoly> parts = core::squarefree_decomposition(Mt);
-    numeric zero = 0;
+    if (split.h.degree() < 1) return out;
+    std::vector<core::qpoly> parts = core::squarefree_decomposition(split.h.mirrored());
     for (size_t i = 0; i < parts.size(); ++i) {
         if (parts[i].degree() < 1) continue;
-        for (core::real_root& u : core::isolate_real_roots_in(parts[i], &zero, nullptr))
-            out.push_back({u, static_cast<int>(i + 1) / 2});
+        for (core::real_root& u : positive_roots(parts[i])) out.push_back({u, static_cast<int>(i + 1)});
     }
-    std::sort(out.begin(), out.end(), [](const pole_on_axis& x, const pole_on_axis& y) {
-        return x.u.approx() < y.u.approx();
-    });
+    std::sort(out.begin(), out.end(),
+              [](const pole_on_axis& x, const pole_on_axis& y) { return x.u.approx() < y.u.approx(); });
     return out;
 }
 
 // The crossings of the negative real axis by the images of the indentations, for the gain
 // sign `ks`: the quadrant just below and just above the pole from the exact signs of R, I.
-int indentation_count(const axis_split& split, const core::real_root& u, int m, bool origin,
-                      int ks) {
-    int sr_above = ks * sign_beside(split.R, u, +1), si_above = ks * sign_beside(split.I, u, +1);
+int indentation_count(const sign_near& R, const sign_near& I, const core::real_root& u, int m,
+                      bool origin, int ks) {
+    int sr_above = ks * R.beside(u, +1), si_above = ks * I.beside(u, +1);
     int sr_below, si_below;
     if (origin) { // ω < 0: R even, I odd
         sr_below = sr_above;
         si_below = -si_above;
     } else {
-        sr_below = ks * sign_beside(split.R, u, -1);
-        si_below = ks * sign_beside(split.I, u, -1);
+        sr_below = ks * R.beside(u, -1);
+        si_below = ks * I.beside(u, -1);
     }
     int n = arc_crossings(quadrant(sr_below, si_below), quadrant(sr_above, si_above), m);
     return origin ? n : 2 * n; // the mirror arc at −jω0 crosses alike
@@ -116,6 +115,8 @@ struct counting_data {
     bool biproper = false;
     numeric value_at_infinity = 0;
     int im_sign_at_infinity = 0; ///< sign of I(ω) as ω → +∞
+    std::vector<numeric> values;          ///< each crossing's value to 30 digits
+    std::vector<int> arcs_plus, arcs_minus; ///< each pole's arc count for k > 0, k < 0
 };
 
 // N for the gain factor k (a non-zero rational): crossings of (−∞, −1) by k·L0.
@@ -123,16 +124,18 @@ struct counting_data {
 std::optional<int> count_for_gain(const counting_data& d, const numeric& k) {
     int ks = k > 0 ? 1 : -1;
     int N = 0;
-    core::qpoly f = d.Rt * k + d.Mt; // k·v < −1 ⇔ k R̃ + M̃ < 0
-    for (const axis_crossing& c : d.crossings) {
-        int s = sign_at_root(f, c.u);
+    for (size_t i = 0; i < d.crossings.size(); ++i) {
+        const axis_crossing& c = d.crossings[i];
+        // k·v < −1 ⇔ k R̃ + M̃ < 0: decided by the 30-digit value unless k·v is within
+        // 1e-20 of −1, then exactly
+        numeric t = k * d.values[i] + 1;
+        int s = t > 0 ? 1 : -1;
+        if (GiNaC::abs(t) < numeric(1, 10).power(20) * (1 + GiNaC::abs(k * d.values[i])))
+            s = sign_at_root(d.Rt * k + d.Mt, c.u);
         if (s == 0) return std::nullopt;
         if (s < 0) N += (c.u.is_rational() && c.u.lo.is_zero() ? 1 : 2) * c.direction * ks;
     }
-    for (size_t i = 0; i < d.poles.size(); ++i) {
-        bool origin = d.origin_pole && i == 0;
-        N += indentation_count(d.split, d.poles[i].first, d.poles[i].second, origin, ks);
-    }
+    for (size_t i = 0; i < d.poles.size(); ++i) N += ks > 0 ? d.arcs_plus[i] : d.arcs_minus[i];
     if (d.biproper) {
         numeric v = k * d.value_at_infinity;
         if (v == -1) return std::nullopt;
@@ -141,7 +144,9 @@ std::optional<int> count_for_gain(const counting_data& d, const numeric& k) {
     return N;
 }
 
-counting_data prepare(const open_loop& loop) {
+numeric parse_decimal(const std::string& digits);
+
+counting_data prepare(const open_loop& loop, const stability::mirror_split& den_split) {
     counting_data d;
     d.split = split_on_axis(loop.num, loop.den);
     d.Rt = in_square(d.split.R);
@@ -152,7 +157,15 @@ counting_data prepare(const open_loop& loop) {
         d.poles.push_back(
             {core::real_root{core::qpoly({numeric(0), numeric(1)}), 0, 0}, loop.origin_poles});
     }
-    for (const pole_on_axis& p : axis_poles(d.Mt)) d.poles.push_back({p.u, p.multiplicity});
+    for (const pole_on_axis& p : axis_poles(den_split)) d.poles.push_back({p.u, p.multiplicity});
+    sign_near near_R(d.split.R), near_I(d.split.I);
+    for (size_t i = 0; i < d.poles.size(); ++i) {
+        bool origin = d.origin_pole && i == 0;
+        const auto& [u, m] = d.poles[i];
+        d.arcs_plus.push_back(indentation_count(near_R, near_I, u, m, origin, 1));
+        d.arcs_minus.push_back(indentation_count(near_R, near_I, u, m, origin, -1));
+    }
+    for (const axis_crossing& c : d.crossings) d.values.push_back(parse_decimal(c.value.digits));
     d.biproper = loop.num.degree() == loop.den.degree();
     if (d.biproper) d.value_at_infinity = loop.num.leading() / loop.den.leading();
     d.im_sign_at_infinity = d.split.I.is_zero() ? 0 : (d.split.I.leading() > 0 ? 1 : -1);
@@ -313,7 +326,7 @@ std::vector<indentation> describe_indentations(const open_loop& loop, const coun
         std::complex<double> before = origin ? std::conj(L(eps)) : L(w0 - eps);
         ind.start_deg = std::arg(before) * 180 / pi;
         ind.end_deg = ind.start_deg - 180.0 * ind.multiplicity;
-        ind.encirclements = indentation_count(d.split, u, ind.multiplicity, origin, 1);
+        ind.encirclements = d.arcs_plus[i];
         out.push_back(ind);
     }
     return out;
@@ -423,9 +436,10 @@ nyquist_result count_encirclements(const open_loop& loop, bool steps) {
     nyquist_result r;
     r.loop = loop;
     if (split_on_axis(loop.num, loop.den).I.is_zero()) return real_on_axis(r);
-    counting_data d = prepare(loop);
+    stability::mirror_split den_split = stability::split_and_count(loop.den);
+    counting_data d = prepare(loop, den_split);
     r.split = d.split;
-    stability::root_counts open = stability::count_roots(loop.den);
+    const stability::root_counts& open = den_split.counts;
     r.P = open.rhp;
     r.axis_poles = open.jw;
     r.crossings = d.crossings;

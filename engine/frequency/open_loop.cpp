@@ -63,9 +63,14 @@ open_loop make_open_loop(const ex& G, const ex& H, const core::context& ctx,
     loop.gain = split_gain(rational, ctx, opt);
     loop.symbolic_gain = !loop.gain.is_equal(1);
     loop.L0 = loop.symbolic_gain ? GiNaC::normal(rational / loop.gain) : rational;
-    core::rational_function r0 = core::make_rational_function(loop.L0, ctx);
-    loop.num = rational_poly(r0.num, opt.command);
-    loop.den = rational_poly(r0.den, opt.command);
+    if (loop.symbolic_gain) {
+        core::rational_function r0 = core::make_rational_function(loop.L0, ctx);
+        loop.num = rational_poly(r0.num, opt.command);
+        loop.den = rational_poly(r0.den, opt.command);
+    } else { // already reduced
+        loop.num = rational_poly(rf.num, opt.command);
+        loop.den = rational_poly(rf.den, opt.command);
+    }
     if (loop.den.leading() < 0) {
         loop.num = loop.num * numeric(-1);
         loop.den = loop.den * numeric(-1);
