@@ -111,7 +111,7 @@ struct bode_result {
     bool low_db_known = false;
     std::vector<bode_resonance> resonances;
     bode_bandwidth bandwidth;
-    bool exact = true; ///< every corner exact
+    bool exact = true;        ///< every corner exact
     core::verification check; ///< --verify
     std::vector<std::string> notes;
     core::derivation steps;

@@ -5,11 +5,11 @@
 #include "core/radicals.h"
 #include "stability/isolation.h"
 
-#include <cln/integer.h>
-#include <cln/rational.h>
 #include <cln/float.h>
-#include <cln/real.h>
+#include <cln/integer.h>
 #include <cln/lfloat.h>
+#include <cln/rational.h>
+#include <cln/real.h>
 
 #include <cmath>
 #include <sstream>
@@ -124,7 +124,8 @@ core::real_root refined(core::real_root u, int digits = 40) {
     if (u.hi - u.lo <= width) return u;
     cln::float_format_t fmt = cln::float_format(digits + 10);
     std::vector<cln::cl_F> c;
-    for (const numeric& a : u.p.coeffs()) c.push_back(cln::cl_float(cln::the<cln::cl_RA>(a.to_cl_N()), fmt));
+    for (const numeric& a : u.p.coeffs())
+        c.push_back(cln::cl_float(cln::the<cln::cl_RA>(a.to_cl_N()), fmt));
     cln::cl_F x = cln::cl_float(start, fmt);
     for (int it = 0; it < 8; ++it) {
         cln::cl_F v = cln::cl_float(0, fmt), d = cln::cl_float(0, fmt);
@@ -151,6 +152,16 @@ core::real_root refined(core::real_root u, int digits = 40) {
 }
 
 } // namespace
+
+ex shown_number(const ex& e) {
+    if (GiNaC::is_a<numeric>(e) && !GiNaC::ex_to<numeric>(e).is_rational())
+        return numeric(core::format_significant(GiNaC::ex_to<numeric>(e).to_double(), 10).c_str());
+    return e;
+}
+
+ex algebraic_value::shown() const {
+    return has_exact ? exact : shown_number(numeric(value));
+}
 
 ex algebraic_value::best() const {
     if (has_exact) return exact;
@@ -213,7 +224,8 @@ algebraic_value value_at_square(const core::qpoly& p, const core::qpoly& q, core
     cln::cl_F m = cln::cl_float(cln::the<cln::cl_RA>(midpoint(r).to_cl_N()), fmt);
     auto eval = [&](const core::qpoly& f) {
         cln::cl_F v = cln::cl_float(0, fmt);
-        for (int k = f.degree(); k >= 0; --k) v = v * m + cln::cl_float(cln::the<cln::cl_RA>(f.coeff(k).to_cl_N()), fmt);
+        for (int k = f.degree(); k >= 0; --k)
+            v = v * m + cln::cl_float(cln::the<cln::cl_RA>(f.coeff(k).to_cl_N()), fmt);
         return v;
     };
     numeric x(cln::rational(eval(p) / eval(q)));
@@ -281,14 +293,16 @@ int sign_near::beside(const core::real_root& u0, int side) const {
         root_at = pt_.sign_at(u0.lo) == 0;
     } else {
         core::qpoly g = core::gcd(sqf_, u0.p);
-        root_at = g.degree() > 0 && core::count_real_roots(core::sturm_sequence(g), u0.lo, u0.hi) > 0;
+        root_at =
+            g.degree() > 0 && core::count_real_roots(core::sturm_sequence(g), u0.lo, u0.hi) > 0;
     }
     // a punctured neighbourhood (a, b] of u0 free of p̃'s roots but u0 itself: u0 ± δ for
     // a rational u0, else its isolating interval, shrunk until it is
     core::real_root r = u0;
     numeric delta = 1;
     for (int guard = 0; guard < 4000; ++guard) {
-        numeric a = r.is_rational() ? r.lo - delta : r.lo, b = r.is_rational() ? r.hi + delta : r.hi;
+        numeric a = r.is_rational() ? r.lo - delta : r.lo,
+                b = r.is_rational() ? r.hi + delta : r.hi;
         if (at_origin) a = 0; // only ω > 0 matters there
         int n = core::count_real_roots(chain_, a, b) - (root_at && !at_origin ? 1 : 0);
         if (n == 0 && pt_.sign_at(b) != 0 && (at_origin || pt_.sign_at(a) != 0))

@@ -23,9 +23,14 @@ struct algebraic_value {
     std::string variable;   ///< the name of polynomial's variable ("omega^2", "x")
     double value = 0;
     std::string digits; ///< the value to 30 significant digits
-    /// The exact form if there is one, else the decimal.
+    /// The exact form if there is one, else the decimal (15 digits).
     GiNaC::ex best() const;
+    /// For people: the exact form, or the decimal to 10 digits.
+    GiNaC::ex shown() const;
 };
+
+/// A float rounded to 10 significant digits for people (anything else as it is).
+GiNaC::ex shown_number(const GiNaC::ex& e);
 
 /// The frequency ω = √u of a root u >= 0 of a polynomial in u = ω² (u refined as needed).
 algebraic_value frequency_from_square(core::real_root u);

@@ -45,7 +45,8 @@ void find_gain_crossovers(margins_result& r, const ex& omega) {
     if (f.leading() < 0) f = f * numeric(-1);
     r.gain_crossover_polynomial = f;
     if (f.is_zero()) {
-        r.phase_margin_reason = "|L(jω)| = 1 at every frequency";
+        r.phase_margin_reason =
+            core::math("|L(j*omega)| = 1", "|L(j\\omega)| = 1") + " at every frequency";
         return;
     }
     for (core::real_root& u : positive_roots(f)) {
@@ -202,7 +203,7 @@ void governing_margins(margins_result& r, const nyquist_result& ny) {
         } else {
             r.gain_margin_reason =
                 r.phase_crossovers.empty()
-                    ? "the phase never reaches −180°"
+                    ? "the phase never reaches " + core::math("-180°", "-180^\\circ")
                     : "no gain above the present one makes the closed loop unstable";
         }
         // the stable set may go on through k = 0 when the open loop is stable
@@ -227,14 +228,17 @@ void governing_margins(margins_result& r, const nyquist_result& ny) {
         r.gain_margin_value = best->gain_margin_value;
         r.gain_margin_db = best->gain_margin_db;
     } else {
-        r.gain_margin_reason = "the phase never reaches −180°";
+        r.gain_margin_reason = "the phase never reaches " + core::math("-180°", "-180^\\circ");
     }
 }
 
 void governing_phase_margin(margins_result& r) {
     if (r.gain_crossovers.empty()) {
         if (r.phase_margin_reason.empty())
-            r.phase_margin_reason = r.split.A.degree() >= 0 ? "|L(jω)| never equals 1" : "";
+            r.phase_margin_reason =
+                r.split.A.degree() >= 0
+                    ? core::math("|L(j*omega)|", "|L(j\\omega)|") + " never equals 1"
+                    : "";
         return;
     }
     const gain_crossover* best = &r.gain_crossovers[0];
@@ -289,13 +293,13 @@ void add_governing_step(margins_result& r) {
     } else if (r.stable && *r.stable) {
         t = r.gain_margin_infinite
                 ? "No increase of the gain makes the closed loop unstable."
-                : "The gain may grow by the factor " + math(r.gain_margin) + " (" +
+                : "The gain may grow by the factor " + math(shown_number(r.gain_margin)) + " (" +
                       core::format_significant(r.gain_margin_db, 6) +
                       " dB) before a closed-loop pole reaches the imaginary axis.";
         if (!r.phase_margin_infinite)
-            t += " The phase may lag by " + core::format_significant(r.phase_margin, 10) +
-                 "° more (a delay of " + core::format_significant(r.delay_margin, 7) +
-                 " s) before it does.";
+            t += " The phase may lag by " + core::format_significant(r.phase_margin, 10) + "" +
+                 core::math("°", "^\\circ") + " more (a delay of " +
+                 core::format_significant(r.delay_margin, 7) + " s) before it does.";
     } else if (r.stable) {
         t = "The closed loop is unstable: the margins say how far the loop is from the boundary.";
     }
@@ -319,42 +323,45 @@ void add_steps(margins_result& r, const ex& omega) {
     s1.math = {lr, li, lm};
     if (r.loop.delay_value == 0) {
         auto& s2 = st.add("Phase crossovers",
-                          "The phase is −180° where " + math("L(j*omega)", "L(j\\omega)") +
+                          "The phase is " + math("-180°", "-180^\\circ") + " where " +
+                              math("L(j*omega)", "L(j\\omega)") +
                               " is real and negative: " + math("I(omega) = 0", "I(\\omega) = 0") +
                               " with " + math("R(omega) < 0", "R(\\omega) < 0") +
                               ". The gain margin there is " +
                               math("GM = -1/L(j*omega)", "GM = -1/L(j\\omega)") + ".");
         for (const phase_crossover& p : r.phase_crossovers) {
             core::math_line m;
-            m.note("omega_pc = ", "\\omega_{pc} = ") << p.omega.best();
+            m.note("omega_pc = ", "\\omega_{pc} = ") << p.omega.shown();
             m.note(":  L(j*omega_pc) = ", ":\\quad L(j\\omega_{pc}) = ")
-                << (p.value.best() * r.loop.gain);
-            m.note(",  GM = ", ",\\quad GM = ") << p.gain_margin;
+                << (p.value.shown() * r.loop.gain);
+            m.note(",  GM = ", ",\\quad GM = ") << shown_number(p.gain_margin);
             s2.math.push_back(m);
         }
-        if (r.phase_crossovers.empty()) s2.text += " There is none: the phase never reaches −180°.";
+        if (r.phase_crossovers.empty())
+            s2.text +=
+                " There is none: the phase never reaches " + math("-180°", "-180^\\circ") + ".";
     }
     if (!r.loop.symbolic_gain) {
-        auto& s3 = st.add("Gain crossovers", "The magnitude is 1 where " +
-                                                 math("|N(j*omega)|^2 = |D(j*omega)|^2",
-                                                      "|N(j\\omega)|^2 = |D(j\\omega)|^2") +
-                                                 ", a polynomial equation in " +
-                                                 math("omega^2", "\\omega^2") + ":");
+        auto& s3 = st.add(
+            "Gain crossovers",
+            "The magnitude is 1 where " +
+                math("|N(j*omega)|^2 = |D(j*omega)|^2", "|N(j\\omega)|^2 = |D(j\\omega)|^2") +
+                ", a polynomial equation in " + math("omega^2", "\\omega^2") + ": with " +
+                math("x = omega^2", "x = \\omega^2") + ", the positive roots of " +
+                math("P(x) = 0", "P(x) = 0") + ".");
         core::math_line eq;
-        eq << (r.split.A - r.split.M).to_expr(omega);
-        eq.eq() << ex(0);
+        eq.note("|N(j*omega)|^2 - |D(j*omega)|^2 = ", "|N(j\\omega)|^2 - |D(j\\omega)|^2 = ")
+            << (r.split.A - r.split.M).to_expr(omega);
         s3.math.push_back(eq);
         if (r.gain_crossover_polynomial.degree() >= 1) {
             GiNaC::symbol x("x");
             core::math_line in_x;
-            in_x.note("x = omega^2:  ", "x = \\omega^2:\\quad ")
-                << r.gain_crossover_polynomial.to_expr(x);
-            in_x.eq() << ex(0);
+            in_x.note("P(x) = ", "P(x) = ") << r.gain_crossover_polynomial.to_expr(x);
             s3.math.push_back(in_x);
         }
         for (const gain_crossover& g : r.gain_crossovers) {
             core::math_line m;
-            m.note("omega_gc = ", "\\omega_{gc} = ") << g.omega.best();
+            m.note("omega_gc = ", "\\omega_{gc} = ") << g.omega.shown();
             m.note(":  phase " + core::format_significant(g.phase_deg, 10) +
                        "°,  PM = " + core::format_significant(g.phase_margin, 10) + "°",
                    ":\\quad \\angle L = " + core::format_significant(g.phase_deg, 10) +
@@ -400,7 +407,8 @@ margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
         if (!best)
             for (const phase_crossover& p : r.phase_crossovers)
                 if (!best || std::abs(p.gain_margin_db) < std::abs(best->gain_margin_db)) best = &p;
-        if (!best) r.gain_margin_reason = "the phase never reaches −180°";
+        if (!best)
+            r.gain_margin_reason = "the phase never reaches " + core::math("-180°", "-180^\\circ");
         if (best) {
             r.gain_margin_infinite = false;
             r.gain_margin = best->gain_margin;

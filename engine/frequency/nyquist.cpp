@@ -82,10 +82,12 @@ std::vector<pole_on_axis> axis_poles(const stability::mirror_split& split) {
     std::vector<core::qpoly> parts = core::squarefree_decomposition(split.h.mirrored());
     for (size_t i = 0; i < parts.size(); ++i) {
         if (parts[i].degree() < 1) continue;
-        for (core::real_root& u : positive_roots(parts[i])) out.push_back({u, static_cast<int>(i + 1)});
+        for (core::real_root& u : positive_roots(parts[i]))
+            out.push_back({u, static_cast<int>(i + 1)});
     }
-    std::sort(out.begin(), out.end(),
-              [](const pole_on_axis& x, const pole_on_axis& y) { return x.u.approx() < y.u.approx(); });
+    std::sort(out.begin(), out.end(), [](const pole_on_axis& x, const pole_on_axis& y) {
+        return x.u.approx() < y.u.approx();
+    });
     return out;
 }
 
@@ -114,8 +116,8 @@ struct counting_data {
     bool origin_pole = false;
     bool biproper = false;
     numeric value_at_infinity = 0;
-    int im_sign_at_infinity = 0; ///< sign of I(ω) as ω → +∞
-    std::vector<numeric> values;          ///< each crossing's value to 30 digits
+    int im_sign_at_infinity = 0;            ///< sign of I(ω) as ω → +∞
+    std::vector<numeric> values;            ///< each crossing's value to 30 digits
     std::vector<int> arcs_plus, arcs_minus; ///< each pole's arc count for k > 0, k < 0
 };
 
@@ -341,7 +343,7 @@ void add_steps(nyquist_result& r, const counting_data& d) {
                           " with positive real part: P = " + std::to_string(r.P) + ".");
     s1.math.push_back(core::math_line() << r.loop.L);
     auto& s2 =
-        st.add("The real and imaginary parts on s = jω",
+        st.add("The real and imaginary parts on " + math("s = j*omega", "s = j\\omega"),
                "With " + math("s = j*omega", "s = j\\omega") + ", " +
                    math("L(j*omega) = (R + j*I)/M",
                         "L(j\\omega) = \\frac{R(\\omega) + jI(\\omega)}{M(\\omega)}") +
@@ -359,19 +361,21 @@ void add_steps(nyquist_result& r, const counting_data& d) {
                           math("L(j*omega) = R/M", "L(j\\omega) = R(\\omega)/M(\\omega)") + ".");
     for (const axis_crossing& c : d.crossings) {
         core::math_line m;
-        m.note("omega = ", "\\omega = ") << c.omega.best();
-        m.note(":  L(j*omega) = ", ":\\quad L(j\\omega) = ") << c.value.best();
+        m.note("omega = ", "\\omega = ") << c.omega.shown();
+        m.note(":  L(j*omega) = ", ":\\quad L(j\\omega) = ") << c.value.shown();
         s3.math.push_back(m);
     }
     if (!r.indentations.empty()) {
         std::string t =
             "Around each pole on the imaginary axis the contour goes to the right on a small "
-            "semicircle; its image is an arc at infinity turning clockwise by 180° for each "
+            "semicircle; its image is an arc at infinity turning clockwise by " +
+            math("180°", "180^\\circ") +
+            " for each "
             "order of the pole.";
         auto& s4 = st.add("Indentations", t);
         for (const indentation& ind : r.indentations) {
             core::math_line m;
-            m.note("omega = ", "\\omega = ") << ind.omega.best();
+            m.note("omega = ", "\\omega = ") << ind.omega.shown();
             m.note(",  order " + std::to_string(ind.multiplicity) +
                        ",  crossings of the negative axis: " + std::to_string(ind.encirclements),
                    ",\\quad \\text{order } " + std::to_string(ind.multiplicity) +
@@ -381,10 +385,10 @@ void add_steps(nyquist_result& r, const counting_data& d) {
         }
     }
     if (r.N) {
-        st.add("Encirclements of −1",
+        st.add("Encirclements of " + math(ex(-1)),
                "Each crossing left of " + math(ex(-1)) +
                    " counts +1 when the curve goes up through the axis (clockwise about " +
-                   math(ex(-1)) + ") and −1 when it goes down, twice for " +
+                   math(ex(-1)) + ") and " + math(ex(-1)) + " when it goes down, twice for " +
                    math("omega > 0", "\\omega > 0") +
                    " (the mirror image for negative frequencies): N = " + std::to_string(*r.N) +
                    ", so Z = N + P = " + std::to_string(*r.Z) +
@@ -420,10 +424,11 @@ nyquist_result real_on_axis(nyquist_result& r) {
     r.through_minus_one = true;
     r.through_omega = at.empty() ? 0.0 : frequency_from_square(at[0]).value;
     r.routh_agrees = r.routh_jw > 0;
-    r.notes.push_back(
-        "L(jω) is real at every frequency: the curve runs along the real axis and passes "
-        "through −1 at ω = " +
-        core::format_significant(r.through_omega, 10) + ".");
+    r.notes.push_back(core::math("L(j*omega)", "L(j\\omega)") +
+                      " is real at every frequency: the curve runs along the real axis and passes "
+                      "through " +
+                      core::math(ex(-1)) + " at " + core::math("omega", "\\omega") + " = " +
+                      core::format_significant(r.through_omega, 10) + ".");
     return r;
 }
 

@@ -47,7 +47,7 @@ math_line algebraic_line(const frequency::algebraic_value& v) {
         math_line m;
         m << v.exact;
         if (!GiNaC::is_a<GiNaC::numeric>(v.exact))
-            m.note(" ≈ " + num(v.value), " \\approx " + num(v.value));
+            m.note(" ~ " + num(v.value), " \\approx " + num(v.value));
         return m;
     }
     math_line m;
@@ -85,6 +85,11 @@ std::string interval_prose(const frequency::gain_interval& g, const std::string&
     if (g.lower_infinite) return math(name + " < " + hi, nl + " < " + hi_l);
     if (g.upper_infinite) return math(name + " > " + lo, nl + " > " + lo_l);
     return math(lo + " < " + name + " < " + hi, lo_l + " < " + nl + " < " + hi_l);
+}
+
+// The loop as the user wrote it (G H, factors kept), not expanded.
+GiNaC::ex as_given(const frequency::open_loop& loop) {
+    return loop.H.is_equal(1) ? loop.G : loop.G * loop.H;
 }
 
 std::string gain_name(const frequency::open_loop& loop) {
@@ -159,7 +164,8 @@ std::string render_freq(const frequency::freq_result& r, const options& opt) {
         for (const frequency::freq_point& p : r.at) {
             if (p.at_pole) {
                 t.rows.push_back({expr_line(p.omega), text_line("a pole on the axis"),
-                                  text_line("∞"), text_line("∞"), text_line("")});
+                                  text_line(math("oo", "\\infty")),
+                                  text_line(math("oo", "\\infty")), text_line("")});
                 continue;
             }
             math_line ph;
@@ -318,9 +324,10 @@ std::vector<field> margins_fields(const frequency::margins_result& r) {
                      text_line(math("oo", "\\infty") + " (" + r.phase_margin_reason + ")")});
     else
         f.push_back(
-            {"phase margin", text_line(num(r.phase_margin) + "° at " + math("omega", "\\omega") +
-                                       " = " + num(r.phase_margin_omega) + ", delay margin " +
-                                       num(r.delay_margin, 7) + " s")});
+            {"phase margin",
+             text_line(math(num(r.phase_margin) + "°", num(r.phase_margin) + "^\\circ") + " at " +
+                       math("omega", "\\omega") + " = " + num(r.phase_margin_omega) +
+                       ", delay margin " + num(r.delay_margin, 7) + " s")});
     if (r.loop.symbolic_gain) {
         std::string st;
         for (const auto& g : r.gain_ranges)
@@ -342,7 +349,7 @@ std::string render_margins(const frequency::margins_result& r, const options& op
     report rep;
     rep.title = "Gain and phase margins";
     math_line head;
-    head.note("L(s) = ", "L(s) = ") << r.loop.L;
+    head.note("L(s) = ", "L(s) = ") << as_given(r.loop);
     rep.display({head});
     rep.fields(margins_fields(r));
     rep.notes = r.notes;
@@ -401,11 +408,11 @@ std::string render_nyquist(const frequency::nyquist_result& r, const options& op
     report rep;
     rep.title = "Nyquist criterion";
     math_line head;
-    head.note("L(s) = ", "L(s) = ") << r.loop.L;
+    head.note("L(s) = ", "L(s) = ") << as_given(r.loop);
     rep.display({head});
     std::vector<field> f;
-    f.push_back(
-        {"open-loop poles in the right half-plane", text_line("P = " + std::to_string(r.P))});
+    f.push_back({"open-loop poles in the right half-plane",
+                 text_line(math("P = " + std::to_string(r.P), "P = " + std::to_string(r.P)))});
     if (r.axis_poles > 0)
         f.push_back({"poles on the imaginary axis",
                      text_line(std::to_string(r.axis_poles) + " (indented to the right)")});
@@ -418,13 +425,16 @@ std::string render_nyquist(const frequency::nyquist_result& r, const options& op
         f.push_back({"real-axis crossing", m});
     }
     if (r.N) {
-        f.push_back({"encirclements of −1 (clockwise)", text_line("N = " + std::to_string(*r.N))});
+        f.push_back(
+            {"encirclements of " + math(GiNaC::ex(-1)) + " (clockwise)",
+             text_line(math("N = " + std::to_string(*r.N), "N = " + std::to_string(*r.N)))});
         f.push_back({"closed-loop poles in the right half-plane",
-                     text_line("Z = N + P = " + std::to_string(*r.Z) +
+                     text_line(math("Z = N + P = " + std::to_string(*r.Z),
+                                    "Z = N + P = " + std::to_string(*r.Z)) +
                                (r.routh_agrees ? " (Routh agrees)" : " (Routh disagrees)"))});
     } else if (r.through_minus_one) {
-        f.push_back(
-            {"the curve", text_line("passes through −1: closed-loop poles on the imaginary axis")});
+        f.push_back({"the curve", text_line("passes through " + math(GiNaC::ex(-1)) +
+                                            ": closed-loop poles on the imaginary axis")});
     }
     if (r.loop.symbolic_gain) {
         std::string st;
