@@ -99,6 +99,26 @@ const std::vector<stop>& stops() {
         {"Is this point on the locus?",
          "The angle criterion at j*sqrt(2) holds, and the magnitude criterion gives K = 6.",
          {"locus", "K/(s*(s+1)*(s+2))", "--at", "I*sqrt(2)"}},
+        {"The frequency response, exactly",
+         "1/(s+1) at w = 1: Re and Im as rational functions of w, |G| = sqrt(2)/2 and -45 deg "
+         "exactly; the phase is a continuous sum of atan terms, never unwrapped samples.",
+         {"freq", "1/(s+1)", "--omega", "1"}},
+        {"Gain margin as a function of K",
+         "K/(s(s+1)(s+2)): the phase crossover w = sqrt(2) does not depend on K, GM = 6/K -- "
+         "the Routh critical gain 6 again.",
+         {"margins", "K/(s*(s+1)*(s+2))"}},
+        {"Margins exactly",
+         "MATLAB's allmargin example 25/(s^3+10s^2+10s+10): GM = 18/5 at w = sqrt(10), PM = "
+         "29.11 deg, delay margin 0.2847 s.",
+         {"margins", "25/(s^3+10*s^2+10*s+10)", "--steps"}},
+        {"The Nyquist criterion without sampling",
+         "K(s+1)/(s(s-1)): P = 1; N from the exact crossing at w = 1 and the indentation at the "
+         "origin; Z = N + P = 0 for K > 1, as Routh says.",
+         {"nyquist", "K*(s+1)/(s*(s-1))"}},
+        {"The Bode construction",
+         "100(s+1)/(s(s^2+4s+100)): the Bode form, corners at 1 and 10 (zeta = 1/5), the slopes "
+         "added segment by segment, the resonance peak.",
+         {"bode", "100*(s+1)/(s*(s^2+4*s+100))", "--steps"}},
     };
     return s;
 }
