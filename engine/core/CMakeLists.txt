@@ -5,6 +5,7 @@ target_sources(sdomain_engine PRIVATE
   context.cpp
   deadline.cpp
   delta.cpp
+  descartes.cpp
   derivation.cpp
   errors.cpp
   limits.cpp
@@ -28,6 +29,7 @@ sdomain_public_headers(
   cancellation.h
   context.h
   deadline.h
+  descartes.h
   delta.h
   digits.h
   derivation.h

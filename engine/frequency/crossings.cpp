@@ -1,6 +1,7 @@
 #include "frequency/crossings.h"
 
 #include "core/errors.h"
+#include "core/descartes.h"
 #include "core/print.h"
 #include "core/radicals.h"
 #include "stability/isolation.h"
@@ -316,15 +317,10 @@ int sign_near::beside(const core::real_root& u0, int side) const {
 }
 
 std::vector<core::real_root> positive_roots(const core::qpoly& p) {
-    std::vector<core::real_root> out;
-    if (p.degree() < 1) return out;
-    bool zero_root = p.coeff(0).is_zero();
-    for (core::real_root& r : stability::isolate_roots(p)) {
-        // decide r > 0: its interval (lo, hi] may still straddle 0 when 0 is no root
-        while (!r.is_rational() && r.lo < 0 && r.hi > 0 && !zero_root) stability::bisect(r);
-        if (r.is_rational() ? r.lo > 0 : r.lo >= 0) out.push_back(r);
-    }
-    return out;
+    if (p.degree() < 1) return {};
+    core::qpoly q = p;
+    q.strip_zero_roots();
+    return core::descartes_positive_roots(core::squarefree_fast(q));
 }
 
 int sign_beside(const core::qpoly& p, const core::real_root& u, int side) {

@@ -7,6 +7,7 @@
 #include "core/transfer_function.h"
 
 #include <cmath>
+#include <optional>
 
 namespace sdomain::frequency {
 
@@ -44,14 +45,79 @@ core::qpoly rational_poly(const core::poly& p, const std::string& command) {
     }
 }
 
-} // namespace
 
-open_loop make_open_loop(const ex& G, const ex& H, const core::context& ctx,
-                         const loop_options& opt) {
-    open_loop loop;
-    loop.G = G;
-    loop.H = H;
-    core::rational_function rf = core::make_rational_function(G * H, ctx);
+
+// L as num/den over Q by a walk of the expression (sums, products, integer powers of
+// polynomials with rational coefficients in s): no symbolic normalisation. Nothing when
+// anything else occurs (a parameter, a delay, a function): then the general path.
+struct fraction {
+    core::qpoly num, den;
+};
+
+std::optional<fraction> rational_parts(const ex& e, const ex& s) {
+    if (GiNaC::is_a<numeric>(e)) {
+        const numeric& c = GiNaC::ex_to<numeric>(e);
+        if (!c.is_rational()) return std::nullopt;
+        return fraction{core::qpoly({c}), core::qpoly({numeric(1)})};
+    }
+    if (e.is_equal(s)) return fraction{core::qpoly({numeric(0), numeric(1)}), core::qpoly({numeric(1)})};
+    if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+        bool sum = GiNaC::is_a<GiNaC::add>(e);
+        fraction acc{core::qpoly({numeric(sum ? 0 : 1)}), core::qpoly({numeric(1)})};
+        for (size_t i = 0; i < e.nops(); ++i) {
+            std::optional<fraction> f = rational_parts(e.op(i), s);
+            if (!f) return std::nullopt;
+            if (sum && acc.den == f->den) {
+                acc.num = acc.num + f->num;
+            } else if (sum) {
+                acc.num = acc.num * f->den + f->num * acc.den;
+                acc.den = acc.den * f->den;
+            } else {
+                acc.num = acc.num * f->num;
+                acc.den = acc.den * f->den;
+            }
+        }
+        return acc;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<numeric>(e.op(1)) &&
+        GiNaC::ex_to<numeric>(e.op(1)).is_integer()) {
+        long n = GiNaC::ex_to<numeric>(e.op(1)).to_long();
+        if (std::abs(n) > 64) return std::nullopt;
+        std::optional<fraction> b = rational_parts(e.op(0), s);
+        if (!b) return std::nullopt;
+        fraction r{core::qpoly({numeric(1)}), core::qpoly({numeric(1)})};
+        for (long k = 0; k < std::abs(n); ++k) {
+            r.num = r.num * b->num;
+            r.den = r.den * b->den;
+        }
+        if (n < 0) std::swap(r.num, r.den);
+        return r;
+    }
+    return std::nullopt;
+}
+
+// The fast path for a numeric rational L: cancelled by the gcd over Q, the denominator monic
+// (the control convention, as core::make_rational_function does).
+bool numeric_loop(open_loop& loop, const ex& L, const core::context& ctx) {
+    std::optional<fraction> f = rational_parts(L, ctx.s());
+    if (!f || f->den.is_zero() || f->num.is_zero()) return false;
+    core::qpoly g = core::gcd(f->num, f->den);
+    if (g.degree() > 0) {
+        f->num = core::quo(f->num, g);
+        f->den = core::quo(f->den, g);
+    }
+    numeric lc = f->den.leading();
+    loop.num = f->num * (1 / lc);
+    loop.den = f->den * (1 / lc);
+    loop.L = loop.num.to_expr(ctx.s()) / loop.den.to_expr(ctx.s());
+    loop.L0 = loop.L;
+    loop.gain = 1;
+    return true;
+}
+
+// The general path: core's normalisation (delays, a symbolic gain).
+void general_loop(open_loop& loop, const ex& L, const core::context& ctx, const loop_options& opt) {
+    core::rational_function rf = core::make_rational_function(L, ctx);
     loop.L = rf.to_expr(ctx.s());
     loop.delay = rf.delay;
     if (!rf.delay.is_zero()) {
@@ -75,6 +141,16 @@ open_loop make_open_loop(const ex& G, const ex& H, const core::context& ctx,
         loop.num = loop.num * numeric(-1);
         loop.den = loop.den * numeric(-1);
     }
+}
+
+} // namespace
+
+open_loop make_open_loop(const ex& G, const ex& H, const core::context& ctx,
+                         const loop_options& opt) {
+    open_loop loop;
+    loop.G = G;
+    loop.H = H;
+    if (!numeric_loop(loop, G * H, ctx)) general_loop(loop, G * H, ctx, opt);
     if (loop.num.is_zero()) throw unsupported_error(opt.command + ": the loop is identically zero");
     loop.proper = loop.num.degree() <= loop.den.degree();
     loop.strictly_proper = loop.num.degree() < loop.den.degree();
