@@ -546,11 +546,11 @@ int run_plot(invocation& inv) {
     bool words = inv.out.fmt == render::format::text || inv.out.fmt == render::format::markdown ||
                  inv.out.fmt == render::format::latex;
     if (!file.empty()) {
-        write_picture(file, render::svg::to_svg(f.chart), f.chart.width);
+        write_picture(file, render::plot::figure_svg(f), render::plot::figure_width(f));
         if (words && !inv.out.steps) return emit(inv, written_line(f, file));
     } else if (words) {
         // no file: the SVG itself on stdout is what a pipeline wants
-        return emit(inv, render::svg::to_svg(f.chart));
+        return emit(inv, render::plot::figure_svg(f));
     }
     return emit(inv, render::plot::render_figure(f, inv.out, file));
 }

@@ -3,6 +3,7 @@
 #include "render/json_support.h"
 #include "render/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -61,6 +62,9 @@ const char* shape_name(svg::marker::shape_t s) {
     return "dot";
 }
 
+void add_elements(const svg::chart& c, bool panels, json& curves, json& markers, json& lines,
+                  json& regions, json& texts);
+
 std::string to_json(const figure& f, const std::string& file) {
     const svg::chart& c = f.chart;
     json j;
@@ -85,41 +89,98 @@ std::string to_json(const figure& f, const std::string& file) {
     }
     j["systems"] = systems;
     put_facts(j, f.facts);
-    json curves = json::array();
+    std::vector<const svg::chart*> charts{&c};
+    for (const auto& b : f.below) charts.push_back(&b);
+    bool panels = charts.size() > 1;
+    if (panels) {
+        json ps = json::array();
+        for (const svg::chart* pc : charts) {
+            svg::plot_area pa = svg::area_of(*pc);
+            json o;
+            o["name"] = pc->panel;
+            o["xlabel"] = svg::plain_text(*pc, pc->xlabel);
+            o["ylabel"] = svg::plain_text(*pc, pc->ylabel);
+            o["x_range"] = {pa.xmin, pa.xmax};
+            o["y_range"] = {pa.ymin, pa.ymax};
+            o["x_scale"] = pc->x_log ? "log" : "linear";
+            ps.push_back(o);
+        }
+        j["panels"] = ps;
+        j["height"] = c.height + [&] {
+            double h = 0;
+            for (const auto& b : f.below) h += b.height;
+            return h;
+        }();
+    }
+    j["x_scale"] = c.x_log ? "log" : "linear";
+    // the elements of every panel, each with its panel's name when there are several
+    json curves = json::array(), markers = json::array(), lines = json::array(),
+         regions = json::array(), texts = json::array();
+    for (const svg::chart* pc : charts)
+        add_elements(*pc, panels, curves, markers, lines, regions, texts);
+    j["curves"] = curves;
+    j["markers"] = markers;
+    j["lines"] = lines;
+    j["regions"] = regions;
+    j["texts"] = texts;
+    if (!f.tables.empty()) {
+        json data = json::array();
+        for (const auto& t : f.tables) {
+            json o;
+            o["label"] = svg::plain_text(c, t.label);
+            o["columns"] = t.columns;
+            json rows = json::array();
+            for (const auto& r : t.rows) {
+                json row = json::array();
+                for (double v : r) row.push_back(number_or_null(v));
+                rows.push_back(row);
+            }
+            o["rows"] = rows;
+            data.push_back(o);
+        }
+        j["data"] = data;
+    }
+    j["notes"] = f.notes;
+    return dump(j);
+}
+
+void add_elements(const svg::chart& c, bool panels, json& curves, json& markers, json& lines,
+                  json& regions, json& texts) {
+    auto tag = [&](json& o) {
+        if (panels) o["panel"] = c.panel;
+    };
     for (const auto& cu : c.curves) {
         json o;
         put_meta(o, cu.info);
+        tag(o);
         o["label"] = svg::plain_text(c, cu.label);
         o["points"] = points_json(cu.pts);
         curves.push_back(o);
     }
-    j["curves"] = curves;
-    json markers = json::array();
     for (const auto& m : c.markers) {
         json o;
         put_meta(o, m.info);
+        tag(o);
         o["label"] = svg::plain_text(c, m.label);
         o["shape"] = shape_name(m.shape);
         o["x"] = number_or_null(m.at.x);
         o["y"] = number_or_null(m.at.y);
         markers.push_back(o);
     }
-    j["markers"] = markers;
-    json lines = json::array();
     for (const auto& l : c.lines) {
         json o;
         put_meta(o, l.info);
+        tag(o);
         o["label"] = svg::plain_text(c, l.label);
         o["from"] = point_json(l.a);
         o["to"] = point_json(l.b);
         o["infinite"] = l.infinite;
         lines.push_back(o);
     }
-    j["lines"] = lines;
-    json regions = json::array();
     for (const auto& r : c.regions) {
         json o;
         put_meta(o, r.info);
+        tag(o);
         o["label"] = svg::plain_text(c, r.label);
         json parts = json::array();
         if (!r.outline.empty()) parts.push_back(points_json(r.outline));
@@ -127,18 +188,14 @@ std::string to_json(const figure& f, const std::string& file) {
         o["polygons"] = parts;
         regions.push_back(o);
     }
-    j["regions"] = regions;
-    json texts = json::array();
     for (const auto& n : c.notes) {
         json o;
         put_meta(o, n.info);
+        tag(o);
         o["text"] = svg::plain_text(c, n.text);
         o["at"] = point_json(n.at);
         texts.push_back(o);
     }
-    j["texts"] = texts;
-    j["notes"] = f.notes;
-    return dump(j);
 }
 
 std::string csv_field(const std::string& s) {
@@ -155,7 +212,23 @@ std::string csv_num(double v) {
     return b;
 }
 
+// The sampled data: one row per sample, the system's label first.
+std::string tables_csv(const figure& f) {
+    std::ostringstream o;
+    o << "system";
+    for (const auto& col : f.tables[0].columns) o << "," << col;
+    o << "\n";
+    for (const auto& t : f.tables)
+        for (const auto& r : t.rows) {
+            o << csv_field(svg::plain_text(f.chart, t.label));
+            for (double v : r) o << "," << csv_num(v);
+            o << "\n";
+        }
+    return o.str();
+}
+
 std::string to_csv(const figure& f) {
+    if (!f.tables.empty()) return tables_csv(f);
     const svg::chart& c = f.chart;
     std::ostringstream o;
     o << "element,index,segment,role,name,label,x,y\n";
@@ -219,10 +292,13 @@ std::string to_report(const figure& f, const options& opt, const std::string& fi
         r.fields(items);
     }
     std::vector<field> marks;
-    for (const auto& m : c.markers)
-        if (!m.label.empty())
-            marks.push_back({m.info.name.empty() ? m.info.role : m.info.name,
-                             text_line(svg::plain_text(c, m.label))});
+    std::vector<const svg::chart*> charts{&c};
+    for (const auto& b : f.below) charts.push_back(&b);
+    for (const svg::chart* pc : charts)
+        for (const auto& m : pc->markers)
+            if (!m.label.empty())
+                marks.push_back({m.info.name.empty() ? m.info.role : m.info.name,
+                                 text_line(svg::plain_text(*pc, m.label))});
     if (!marks.empty()) {
         r.paragraph("Marked:");
         r.fields(marks);
@@ -253,6 +329,19 @@ std::string short_complex(double re, double im, int digits) {
     std::string ims = short_number(std::abs(im), digits) + "j";
     if (std::abs(re) <= 1e-12 * std::max(1.0, scale)) return (im < 0 ? "-" : "") + ims;
     return short_number(re, digits) + (im < 0 ? " - " : " + ") + ims;
+}
+
+std::string figure_svg(const figure& f) {
+    if (f.below.empty()) return svg::to_svg(f.chart);
+    std::vector<svg::chart> panels{f.chart};
+    panels.insert(panels.end(), f.below.begin(), f.below.end());
+    return svg::to_svg(panels);
+}
+
+double figure_width(const figure& f) {
+    double w = f.chart.width;
+    for (const auto& b : f.below) w = std::max(w, b.width);
+    return w;
 }
 
 std::string render_figure(const figure& f, const options& opt, const std::string& file) {

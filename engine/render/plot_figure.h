@@ -29,9 +29,21 @@ struct system_facts {
     std::vector<fact> facts;
 };
 
+/// Sampled data of one system (a frequency response: omega, re, im, db, phase_deg), given
+/// by --format csv/json as columns.
+struct data_table {
+    std::string label;
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+};
+
 struct figure {
-    std::string kind; ///< step, impulse, ramp, pzmap, locus, region
+    std::string kind; ///< step, impulse, ramp, pzmap, locus, region, bode, nyquist, nichols
     svg::chart chart;
+    /// Panels drawn below `chart` in the same picture, sharing its horizontal axis (the
+    /// phase under a Bode magnitude).
+    std::vector<svg::chart> below;
+    std::vector<data_table> tables;
     std::vector<system_facts> systems;
     std::vector<fact> facts; ///< of the figure as a whole
     std::vector<std::string> notes;
@@ -39,6 +51,11 @@ struct figure {
 
 /// Largest number of systems in one figure (several G, or a family).
 constexpr int max_systems = 24;
+
+/// The figure's picture: its chart, with the panels below it stacked under it.
+std::string figure_svg(const figure& f);
+/// The picture's width in pixels.
+double figure_width(const figure& f);
 
 /// The figure as text, Markdown, LaTeX, JSON or CSV. `file` names the picture written
 /// (empty: none).

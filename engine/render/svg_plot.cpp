@@ -23,7 +23,14 @@ const char* const id_mark = "@ID@";
 struct frame {
     double left, top, right, bottom; // pixels
     double xmin, xmax, ymin, ymax;   // data
-    double px(double x) const { return left + (x - xmin) / (xmax - xmin) * (right - left); }
+    bool logx = false;               // x drawn at log10(x) (x <= 0: not drawable, NaN)
+    double px(double x) const {
+        if (logx) {
+            if (!(x > 0)) return std::numeric_limits<double>::quiet_NaN();
+            return left + std::log10(x / xmin) / std::log10(xmax / xmin) * (right - left);
+        }
+        return left + (x - xmin) / (xmax - xmin) * (right - left);
+    }
     double py(double y) const { return bottom - (y - ymin) / (ymax - ymin) * (bottom - top); }
 };
 
@@ -160,6 +167,7 @@ void data_bounds(const chart& c, double& x0, double& x1, double& y0, double& y1)
     x1 = y1 = -std::numeric_limits<double>::infinity();
     auto take = [&](point p) {
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+        if (c.x_log && !(p.x > 0)) return;
         x0 = std::min(x0, p.x);
         x1 = std::max(x1, p.x);
         y0 = std::min(y0, p.y);
@@ -231,13 +239,14 @@ frame make_frame(const chart& c) {
     f.left = 70;
     f.right = c.width - 20;
     f.top = c.title.empty() ? 20 : 44;
-    f.bottom = c.height - 52;
+    f.bottom = c.height - (c.x_tick_labels || !c.xlabel.empty() ? 52 : 12);
+    f.logx = c.x_log;
     if (c.legend == legend_place::outside_right) {
         auto entries = legend_entries(c, assign_colours(c));
         if (!entries.empty()) f.right = c.width - 14 - legend_width(c, entries) - 10;
     }
     resolve_ranges(c, f.xmin, f.xmax, f.ymin, f.ymax);
-    if (c.equal_aspect) {
+    if (c.equal_aspect && !c.x_log) {
         // widen one range so that one unit is as long on both axes
         double sx = (f.right - f.left) / (f.xmax - f.xmin),
                sy = (f.bottom - f.top) / (f.ymax - f.ymin);
@@ -521,6 +530,51 @@ std::string tick_label(double v, double step) {
     return s;
 }
 
+namespace {
+
+// The label of the decade 10^k: decimals near 1, a power beyond.
+std::string decade_label(int k) {
+    if (k >= 0 && k <= 3) return std::string("1") + std::string(static_cast<size_t>(k), '0');
+    if (k < 0 && k >= -3) return "0." + std::string(static_cast<size_t>(-k - 1), '0') + "1";
+    return "10^{" + std::to_string(k) + "}";
+}
+
+// m × 10^k as a label (m = 2 or 5, for ranges shorter than two decades).
+std::string minor_label(int m, int k) {
+    if (k >= 0 && k <= 3) return std::to_string(m) + std::string(static_cast<size_t>(k), '0');
+    if (k < 0 && k >= -3)
+        return "0." + std::string(static_cast<size_t>(-k - 1), '0') + std::to_string(m);
+    return std::to_string(m) + "·10^{" + std::to_string(k) + "}";
+}
+
+} // namespace
+
+std::vector<log_tick> log_ticks(double lo, double hi) {
+    std::vector<log_tick> out;
+    if (!(lo > 0) || !(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return out;
+    const double eps = 1e-9;
+    int k0 = static_cast<int>(std::floor(std::log10(lo) + eps)),
+        k1 = static_cast<int>(std::ceil(std::log10(hi) - eps));
+    int decades = k1 - k0;
+    int every = decades > 30 ? 5 : decades > 12 ? 2 : 1;
+    bool label_minor = std::log10(hi / lo) < 2 - eps;
+    for (int k = k0; k <= k1; ++k) {
+        double base = std::pow(10.0, k);
+        for (int m = 1; m <= 9; ++m) {
+            double v = m * base;
+            if (v < lo * (1 - eps) || v > hi * (1 + eps)) continue;
+            log_tick t;
+            t.value = v;
+            t.major = m == 1;
+            if (t.major && k % every == 0) t.label = decade_label(k);
+            if (!t.major && label_minor && (m == 2 || m == 5)) t.label = minor_label(m, k);
+            if (!t.major && decades > 12) continue; // minor ticks would merge
+            out.push_back(t);
+        }
+    }
+    return out;
+}
+
 void resolve_ranges(const chart& c, double& xmin, double& xmax, double& ymin, double& ymax) {
     double x0, x1, y0, y1;
     data_bounds(c, x0, x1, y0, y1);
@@ -535,9 +589,17 @@ void resolve_ranges(const chart& c, double& xmin, double& xmax, double& ymin, do
         a -= d;
         b += d;
     };
-    if (c.xmin < c.xmax)
+    if (c.xmin < c.xmax && (!c.x_log || c.xmin > 0))
         xmin = c.xmin, xmax = c.xmax;
-    else {
+    else if (c.x_log) {
+        // the data's decades (a single value: the decade either side)
+        xmin = x0 > 0 ? x0 : 0.1;
+        xmax = x1 > xmin ? x1 : xmin;
+        if (xmax < xmin * 1.0001) {
+            xmin /= 10;
+            xmax *= 10;
+        }
+    } else {
         xmin = x0, xmax = x1;
         pad(xmin, xmax, 0.0);
     }
@@ -588,15 +650,42 @@ std::vector<placed_label> place_marker_labels(const chart& c) {
     return place_labels(c, f, legend_box(c, f, entries, drawn), drawn);
 }
 
-std::string to_svg(const chart& c) {
+namespace {
+
+// A tick of the horizontal axis as drawn: its value, its label (markup; empty: none) and
+// whether its grid line is a major one.
+struct x_tick {
+    double value;
+    std::string label;
+    bool major;
+};
+
+std::vector<x_tick> x_ticks(const chart& c, const frame& f) {
+    std::vector<x_tick> out;
+    if (c.x_log) {
+        for (const auto& t : log_ticks(f.xmin, f.xmax)) out.push_back({t.value, t.label, t.major});
+    } else {
+        auto xt = nice_ticks(f.xmin, f.xmax, 8);
+        double step = xt.size() > 1 ? xt[1] - xt[0] : 1;
+        for (double x : xt) out.push_back({x, tick_label(x, step), true});
+    }
+    if (!c.x_tick_labels)
+        for (auto& t : out) t.label.clear();
+    return out;
+}
+
+// The SVG elements of one chart (its ids prefixed with `id`) and its defs.
+struct chart_parts {
+    std::string defs, body;
+};
+
+chart_parts draw_chart(const chart& c, const std::string& id) {
     frame f = make_frame(c);
     colours col = assign_colours(c);
     auto entries = legend_entries(c, col);
     auto drawn = drawn_points(c, f);
     box lbox = legend_box(c, f, entries, drawn);
     auto labels = place_labels(c, f, lbox, drawn);
-    const std::string id = id_mark;
-
     std::ostringstream o;
     if (!c.title.empty()) {
         // a long G(s) in the title is set smaller rather than cut off at the edges
@@ -608,14 +697,16 @@ std::string to_svg(const chart& c) {
     }
 
     // grid and ticks
-    auto xt = nice_ticks(f.xmin, f.xmax, 8), yt = nice_ticks(f.ymin, f.ymax, 6);
+    auto xt = x_ticks(c, f);
+    auto yt = nice_ticks(f.ymin, f.ymax, 6);
     if (!c.y_ticks) yt.clear();
-    double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
+    double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
     o << "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">\n";
     if (c.grid) {
-        for (double x : xt)
-            o << "<line x1=\"" << num(f.px(x)) << "\" y1=\"" << num(f.top) << "\" x2=\""
-              << num(f.px(x)) << "\" y2=\"" << num(f.bottom) << "\"/>\n";
+        for (const auto& t : xt)
+            o << "<line x1=\"" << num(f.px(t.value)) << "\" y1=\"" << num(f.top) << "\" x2=\""
+              << num(f.px(t.value)) << "\" y2=\"" << num(f.bottom) << "\""
+              << (t.major ? "" : " stroke=\"#f0f0f0\"") << "/>\n";
         for (double y : yt)
             o << "<line x1=\"" << num(f.left) << "\" y1=\"" << num(f.py(y)) << "\" x2=\""
               << num(f.right) << "\" y2=\"" << num(f.py(y)) << "\"/>\n";
@@ -660,11 +751,18 @@ std::string to_svg(const chart& c) {
       << num(f.right - f.left) << "\" height=\"" << num(f.bottom - f.top)
       << "\" fill=\"none\" data-xmin=\"" << exact_num(f.xmin) << "\" data-xmax=\""
       << exact_num(f.xmax) << "\" data-ymin=\"" << exact_num(f.ymin) << "\" data-ymax=\""
-      << exact_num(f.ymax) << "\"/>\n</g>\n";
+      << exact_num(f.ymax) << "\"" << (c.x_log ? " data-xscale=\"log\"" : "") << "/>\n";
+    if (c.x_log)
+        for (const auto& t : xt) // tick marks inside the frame's lower edge
+            o << "<line class=\"tick\" x1=\"" << num(f.px(t.value)) << "\" y1=\"" << num(f.bottom)
+              << "\" x2=\"" << num(f.px(t.value)) << "\" y2=\"" << num(f.bottom - (t.major ? 6 : 3))
+              << "\"/>\n";
+    o << "</g>\n";
     o << "<g class=\"ticks\" fill=\"#333\">\n";
-    for (double x : xt)
-        o << "<text x=\"" << num(f.px(x)) << "\" y=\"" << num(f.bottom + 16)
-          << "\" text-anchor=\"middle\">" << tick_label(x, xstep) << "</text>\n";
+    for (const auto& t : xt)
+        if (!t.label.empty())
+            o << "<text x=\"" << num(f.px(t.value)) << "\" y=\"" << num(f.bottom + 16)
+              << "\" text-anchor=\"middle\">" << text_body(t.label, c.x_log, 12) << "</text>\n";
     for (double y : yt)
         o << "<text x=\"" << num(f.left - 6) << "\" y=\"" << num(f.py(y) + 4)
           << "\" text-anchor=\"end\">" << tick_label(y, ystep) << "</text>\n";
@@ -694,7 +792,7 @@ std::string to_svg(const chart& c) {
         // split at non-finite points
         std::vector<std::vector<point>> runs(1);
         for (auto p : cu.pts) {
-            if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || (c.x_log && !(p.x > 0))) {
                 if (!runs.back().empty()) runs.emplace_back();
                 continue;
             }
@@ -811,22 +909,32 @@ std::string to_svg(const chart& c) {
         }
         o << "</g>\n";
     }
-    std::string body = o.str();
-
+    chart_parts out;
+    out.body = o.str();
     std::ostringstream head;
-    head << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(c.width) << "\" height=\""
-         << num(c.height) << "\" viewBox=\"0 0 " << num(c.width) << " " << num(c.height)
-         << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
-    head << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    head << "<defs><clipPath id=\"" << id << "plot\"><rect x=\"" << num(f.left) << "\" y=\""
+    head << "<clipPath id=\"" << id << "plot\"><rect x=\"" << num(f.left) << "\" y=\""
          << num(f.top) << "\" width=\"" << num(f.right - f.left) << "\" height=\""
          << num(f.bottom - f.top) << "\"/></clipPath>"
          << "<marker id=\"" << id
          << "arrow\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"7\" "
             "markerHeight=\"7\" "
             "orient=\"auto-start-reverse\"><path d=\"M0,0 L10,5 L0,10 z\" "
-            "fill=\"context-stroke\"/></marker></defs>\n";
-    std::string doc = head.str() + body + "</svg>\n";
+            "fill=\"context-stroke\"/></marker>";
+    out.defs = head.str();
+    return out;
+}
+
+std::string svg_head(double width, double height) {
+    std::ostringstream head;
+    head << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(width) << "\" height=\""
+         << num(height) << "\" viewBox=\"0 0 " << num(width) << " " << num(height)
+         << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n";
+    head << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    return head.str();
+}
+
+// The document with its id placeholder replaced by a prefix from its hash.
+std::string with_ids(const std::string& doc) {
     char prefix[24];
     std::snprintf(prefix, sizeof prefix, "sd%08llx-",
                   static_cast<unsigned long long>(fnv1a(doc) & 0xffffffffULL));
@@ -841,6 +949,31 @@ std::string to_svg(const chart& c) {
     }
     out.append(doc, pos, std::string::npos);
     return out;
+}
+
+} // namespace
+
+std::string to_svg(const chart& c) {
+    chart_parts p = draw_chart(c, id_mark);
+    return with_ids(svg_head(c.width, c.height) + "<defs>" + p.defs + "</defs>\n" + p.body +
+                    "</svg>\n");
+}
+
+std::string to_svg(const std::vector<chart>& panels) {
+    if (panels.size() == 1) return to_svg(panels[0]);
+    double width = 0, height = 0;
+    for (const auto& c : panels) width = std::max(width, c.width);
+    std::string defs, body;
+    for (size_t k = 0; k < panels.size(); ++k) {
+        const chart& c = panels[k];
+        chart_parts p = draw_chart(c, std::string(id_mark) + "p" + std::to_string(k) + "-");
+        defs += p.defs;
+        body += "<g class=\"panel\"" +
+                (c.panel.empty() ? std::string() : " data-panel=\"" + esc(c.panel) + "\"") +
+                " transform=\"translate(0," + num(height) + ")\">\n" + p.body + "</g>\n";
+        height += c.height;
+    }
+    return with_ids(svg_head(width, height) + "<defs>" + defs + "</defs>\n" + body + "</svg>\n");
 }
 
 } // namespace sdomain::render::svg

@@ -96,6 +96,11 @@ struct chart {
     bool equal_aspect = false; ///< same scale on both axes (s-plane pictures)
     bool grid = true;
     bool y_ticks = true; ///< false: no ticks on the vertical axis (a gain axis has no y)
+    /// A logarithmic horizontal axis (x > 0; the ranges are the values, not their logs):
+    /// decades labelled 0.1, 1, 10 (10^k beyond 10^±3), minor ticks at 2…9 × 10^k.
+    bool x_log = false;
+    bool x_tick_labels = true; ///< false: ticks without labels (an upper panel sharing x)
+    std::string panel;         ///< the panel's name in a stacked figure ("magnitude")
     legend_place legend = legend_place::top_right;
     /// Place marker labels where they overlap nothing (other labels, markers, the legend,
     /// curves) and stay inside the plot area; otherwise they go up and right of the marker.
@@ -114,11 +119,27 @@ std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 /// A tick label: shortest decimal form at the tick spacing ("0.5", "10", "-2").
 std::string tick_label(double v, double step);
 
+/// A tick of a logarithmic axis: the decades (major, labelled) and 2…9 × 10^k (minor;
+/// labelled 2 and 5 when the range spans less than two decades).
+struct log_tick {
+    double value = 0;
+    bool major = false;
+    std::string label; ///< markup ("10^{-4}", "0.1", "1", "100"), empty for unlabelled
+};
+/// The ticks of a logarithmic axis over [lo, hi] (0 < lo < hi); more than 12 decades label
+/// every second (or fifth) decade.
+std::vector<log_tick> log_ticks(double lo, double hi);
+
 /// The ranges the chart is drawn with (explicit, or from the data), after nice rounding.
 void resolve_ranges(const chart& c, double& xmin, double& xmax, double& ymin, double& ymax);
 
 /// Draw the chart as a standalone SVG document.
 std::string to_svg(const chart& c);
+
+/// Charts stacked from top to bottom in one SVG document (each panel a group translated
+/// down by the heights above it; a Bode magnitude over its phase). The width is the
+/// widest panel's.
+std::string to_svg(const std::vector<chart>& panels);
 
 /// Pixel position of a data point in the drawn chart (for tests of what is drawn).
 point to_pixel(const chart& c, point p);
