@@ -7,7 +7,16 @@
 #include "core/expr_util.h"
 #include "core/print.h"
 #include "core/transfer_function.h"
+#if __has_include("frequency/bode.h")
+#include "frequency/bode.h"
+#define SDOMAIN_PLOT_BODE_ASYMPTOTES 1
+#endif
+#include "frequency/margins.h"
+#include "frequency/nyquist.h"
+#include "frequency/open_loop.h"
+#include "frequency/phase.h"
 #include "locus/locus.h"
+#include "render/plot_frequency.h"
 #include "render/plot_locus.h"
 #include "render/plot_pzmap.h"
 #include "render/plot_region.h"
@@ -23,6 +32,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <list>
 #include <sstream>
 #include <unistd.h>
@@ -30,7 +40,11 @@
 namespace sdomain::cli {
 namespace {
 
-const char* const kinds = "step, impulse, ramp, pzmap, locus, region";
+const char* const kinds = "step, impulse, ramp, pzmap, locus, region, bode, nyquist, nichols";
+
+bool frequency_kind(const std::string& kind) {
+    return kind == "bode" || kind == "nyquist" || kind == "nichols";
+}
 
 double number_of(const GiNaC::ex& v, const std::string& what) {
     GiNaC::ex f = GiNaC::evalf(v);
@@ -442,6 +456,154 @@ render::plot::figure region_plot(invocation& inv, core::context& ctx,
     return render::plot::region_figure(pn, ctx.s(), x, y, &r, opt);
 }
 
+// The engine's results a frequency picture is laid out from (stable addresses).
+struct frequency_results {
+    std::list<frequency::open_loop> loops;
+    std::list<frequency::phase_function> phases;
+    std::list<frequency::margins_result> margins;
+    std::list<frequency::nyquist_result> nyquist;
+};
+
+render::plot::frequency_system frequency_system_of(const system_in& s, const std::string& kind,
+                                                   core::context& ctx, const GiNaC::ex& omega,
+                                                   frequency_results& r) {
+    render::plot::frequency_system fs;
+    fs.label = s.label;
+    fs.expression = core::to_text(s.g);
+    frequency::loop_options lo;
+    lo.command = "plot " + kind;
+    lo.require_proper = false; // an improper loop has a Bode diagram, not margins
+    lo.allow_gain = false;
+    r.loops.push_back(frequency::make_open_loop(s.g, GiNaC::ex(1), ctx, lo));
+    fs.loop = &r.loops.back();
+    r.phases.push_back(frequency::continuous_phase(r.loops.back(), omega, ctx));
+    fs.phase = &r.phases.back();
+    render::svg::chart marked;
+    marked.markup = true;
+    std::string who = s.label == "G(s)" ? "" : render::svg::plain_text(marked, s.label) + ": ";
+    try {
+        r.margins.push_back(
+            frequency::analyze_margins(s.g, GiNaC::ex(1), ctx, frequency::margins_options{}));
+        fs.margins = &r.margins.back();
+    } catch (const unsupported_error& e) {
+        fs.notes.push_back(who + "no margins marked (" + e.what() + ")");
+    }
+    try {
+        r.nyquist.push_back(
+            frequency::analyze_nyquist(s.g, GiNaC::ex(1), ctx, frequency::nyquist_options{}));
+        fs.nyquist = &r.nyquist.back();
+    } catch (const unsupported_error& e) {
+        if (kind == "nyquist") fs.notes.push_back(who + "no encirclement count (" + e.what() + ")");
+    }
+    return fs;
+}
+
+// The straight-line asymptotes of `bode` (frequency/bode.h) as pieces to draw; none when
+// the construction does not apply (the figure says nothing of them then).
+void add_asymptotes(render::plot::frequency_system& fs, const system_in& s, core::context& ctx) {
+#ifdef SDOMAIN_PLOT_BODE_ASYMPTOTES
+    frequency::bode_result b;
+    try {
+        b = frequency::analyze_bode(s.g, ctx, false);
+    } catch (const unsupported_error&) {
+        return;
+    } catch (const input_error&) {
+        return;
+    }
+    const double inf = std::numeric_limits<double>::infinity();
+    auto value = [](const GiNaC::ex& e) { return render::plot::complex_value(e).real(); };
+    for (const auto& m : b.magnitude) {
+        render::plot::asymptote_piece p;
+        p.omega0 = value(m.from);
+        p.omega1 = m.to_infinite ? inf : value(m.to);
+        p.slope = m.slope;
+        if (m.from_db_known && p.omega0 > 0) {
+            p.omega_ref = p.omega0;
+            p.value_ref = m.from_db;
+        } else if (m.to_db_known && !m.to_infinite) {
+            p.omega_ref = p.omega1;
+            p.value_ref = m.to_db;
+        } else if (!(p.omega0 > 0) && b.low_db_known) {
+            p.omega_ref = 1; // the low-frequency line: 20 log10 |K_B| at ω = 1
+            p.value_ref = b.low_db_at_1;
+        } else {
+            fs.magnitude_asymptotes.clear();
+            break;
+        }
+        fs.magnitude_asymptotes.push_back(p);
+    }
+    if (!b.delay.is_zero()) return; // the straight-line phase leaves the delay's −ωT out
+    for (const auto& ph : b.phase) {
+        if (ph.jump) continue; // the pieces either side meet in a vertical step
+        render::plot::asymptote_piece p;
+        p.omega0 = value(ph.from);
+        p.omega1 = ph.to_infinite ? inf : value(ph.to);
+        p.slope = ph.slope_value;
+        if (p.omega0 > 0) {
+            p.omega_ref = p.omega0;
+            p.value_ref = ph.from_phase_value;
+        } else if (!ph.to_infinite) {
+            p.omega_ref = p.omega1;
+            p.value_ref = ph.to_phase_value;
+        } else {
+            p.value_ref = ph.from_phase_value;
+            p.slope = 0;
+        }
+        fs.phase_asymptotes.push_back(p);
+    }
+#else
+    (void)fs;
+    (void)s;
+    (void)ctx;
+#endif
+}
+
+double positive_option(invocation& inv, const char* name, core::context& ctx) {
+    if (!inv.has(name)) return 0;
+    std::string what = std::string("--") + name;
+    double v = number_of(parse_constant(inv.value(name), ctx, what), what);
+    if (!(v > 0) || v > 1e12) throw input_error(what + ": a positive frequency (rad/s)");
+    return v;
+}
+
+render::plot::figure frequency_plot(invocation& inv, const std::string& kind, core::context& ctx,
+                                    std::vector<std::string>& notes) {
+    std::string family_title;
+    std::vector<system_in> systems =
+        read_systems(inv, 1, ctx, transfer_function_options(), notes, family_title);
+    apply_assumptions(inv, ctx);
+    render::plot::frequency_plot_options opt;
+    opt.omega_min = positive_option(inv, "omega-min", ctx);
+    opt.omega_max = positive_option(inv, "omega-max", ctx);
+    if (opt.omega_min > 0 && opt.omega_max > 0 && !(opt.omega_min < opt.omega_max))
+        throw input_error("--omega-min must be below --omega-max");
+    opt.asymptotes = !inv.has("no-asymptotes");
+    opt.margins = !inv.has("no-marks");
+    opt.title = inv.value("title");
+    if (opt.title.empty()) {
+        std::string what = kind == "bode"      ? "Bode diagram"
+                           : kind == "nyquist" ? "Nyquist diagram"
+                                               : "Nichols chart";
+        if (!family_title.empty())
+            opt.title = what + "s of " + family_title;
+        else if (systems.size() == 1)
+            opt.title = what + " of " + render::plot::math_markup(systems[0].g);
+        else
+            opt.title = what + "s";
+    }
+    for (const auto& s : systems) require_numeric(s, ctx);
+    GiNaC::ex omega = frequency::omega_symbol(ctx);
+    frequency_results results;
+    std::vector<render::plot::frequency_system> in;
+    for (const auto& s : systems) {
+        in.push_back(frequency_system_of(s, kind, ctx, omega, results));
+        if (kind == "bode" && opt.asymptotes) add_asymptotes(in.back(), s, ctx);
+    }
+    if (kind == "bode") return render::plot::bode_figure(in, opt);
+    if (kind == "nyquist") return render::plot::nyquist_figure(in, opt);
+    return render::plot::nichols_figure(in, opt);
+}
+
 bool ends_with(const std::string& file, const std::string& e) {
     return file.size() >= e.size() && file.compare(file.size() - e.size(), e.size(), e) == 0;
 }
@@ -504,7 +666,7 @@ std::string written_line(const render::plot::figure& f, const std::string& file)
 int run_plot(invocation& inv) {
     const std::string kind = inv.args[0];
     if (kind != "step" && kind != "impulse" && kind != "ramp" && kind != "pzmap" &&
-        kind != "locus" && kind != "region")
+        kind != "locus" && kind != "region" && !frequency_kind(kind))
         throw input_error("plot: unknown plot kind '" + kind + "' (one of " + kinds + ")");
     if (inv.args.size() < 2)
         throw input_error("plot " + kind + " needs a system: sdomain plot " + kind +
@@ -516,9 +678,13 @@ int run_plot(invocation& inv) {
     };
     only("band", kind == "step", "step");
     only("envelope", kind == "step", "step");
-    only("no-marks", kind == "step", "step");
+    only("no-marks", kind == "step" || frequency_kind(kind), "step, bode, nyquist and nichols");
     only("tmax", response_kind, "step, impulse and ramp");
-    only("family", response_kind || kind == "pzmap", "step, impulse, ramp and pzmap");
+    only("family", response_kind || kind == "pzmap" || frequency_kind(kind),
+         "step, impulse, ramp, pzmap, bode, nyquist and nichols");
+    only("omega-min", frequency_kind(kind), "bode, nyquist and nichols");
+    only("omega-max", frequency_kind(kind), "bode, nyquist and nichols");
+    only("no-asymptotes", kind == "bode", "bode");
     only("zeta-lines", kind == "pzmap", "pzmap");
     only("wn-circles", kind == "pzmap", "pzmap");
     only("grid", kind == "pzmap", "pzmap");
@@ -540,6 +706,8 @@ int run_plot(invocation& inv) {
         f = pzmap_plot(inv, ctx, notes);
     else if (kind == "locus")
         f = locus_plot(inv, ctx, notes);
+    else if (frequency_kind(kind))
+        f = frequency_plot(inv, kind, ctx, notes);
     else
         f = region_plot(inv, ctx, notes);
     f.notes.insert(f.notes.begin(), notes.begin(), notes.end());
@@ -558,8 +726,9 @@ int run_plot(invocation& inv) {
 const bool registered = register_command({
     "plot",
     "pictures: step/impulse/ramp responses with specs, pole-zero maps, root loci, stability "
-    "regions",
-    "plot step|impulse|ramp|pzmap|locus|region ARG... [-o FILE.svg|FILE.png|FILE.pdf]",
+    "regions, Bode, Nyquist and Nichols diagrams",
+    "plot step|impulse|ramp|pzmap|locus|region|bode|nyquist|nichols ARG... "
+    "[-o FILE.svg|FILE.png|FILE.pdf]",
     "plot step G [G2 ...]       unit-step responses from the closed form; one system shows c(oo),\n"
     "                           the +-2% band (--band 5), td, tr, tp with Mp and ts\n"
     "plot impulse|ramp G ...    impulse / ramp responses\n"
@@ -571,6 +740,13 @@ const bool registered = register_command({
     "                           D-decomposition: real-, complex- and infinite-root boundaries,\n"
     "                           the stable set shaded, each region labelled with its RHP roots;\n"
     "                           one parameter: the gain axis with the stable intervals\n"
+    "plot bode G [G2 ...]       |G(jw)| in dB over the continuous phase on a log-w axis, the\n"
+    "                           asymptotes dashed, GM at each phase crossover, PM at each gain\n"
+    "                           crossover (--no-marks: none); --omega-min/--omega-max\n"
+    "plot nyquist G [G2 ...]    G(jw) for w from -oo to oo (w < 0 dashed) with arrows, -1, the\n"
+    "                           unit circle, the real-axis crossings, the arcs at infinity of\n"
+    "                           the indentations around poles on the jw axis; N, P, Z\n"
+    "plot nichols G [G2 ...]    dB against the phase, the critical point (-180 deg, 0 dB)\n"
     "G with a parameter: --subs NAME=VALUE, or --family \"zeta=0.1,0.2,...,1\" (one curve per "
     "value).\n"
     "-o FILE.svg writes SVG; FILE.png and FILE.pdf go through rsvg-convert (librsvg2-bin), and\n"
@@ -579,7 +755,9 @@ const bool registered = register_command({
     "examples: sdomain plot step \"4/(s^2+2*s+4)\" -o step.svg\n"
     "          sdomain plot step \"1/(s^2+2*zeta*s+1)\" --family \"zeta=0.1,0.2,...,1\" -o "
     "family.svg\n"
-    "          sdomain plot region \"s^4+K2*s^3+(2+K1)*s^2+K2*s+K1\" --x K1 --y K2 -o region.png",
+    "          sdomain plot region \"s^4+K2*s^3+(2+K1)*s^2+K2*s+K1\" --x K1 --y K2 -o region.png\n"
+    "          sdomain plot bode \"K/(s*(s+1)*(s+2))\" --family \"K=1,2,5\" -o bode.png\n"
+    "          sdomain plot nyquist \"1/(s*(s^2+4))\" -o nyquist.svg",
     {
         {"o", "FILE", "the picture: FILE.svg, FILE.png or FILE.pdf"},
         {"output", "FILE", "the same as -o"},
@@ -589,8 +767,11 @@ const bool registered = register_command({
          "one curve per value of the parameter ('...' continues a progression)"},
         {"band", "2|5", "step: the settling band in percent (default 2)"},
         {"envelope", "", "step: the envelope 1 +- e^(-zeta wn t)/sqrt(1-zeta^2) (second order)"},
-        {"no-marks", "", "step: no td, tr, tp, ts markers"},
+        {"no-marks", "", "step: no td, tr, tp, ts markers; bode/nyquist/nichols: no margins"},
         {"tmax", "T", "step/impulse/ramp: the time span"},
+        {"omega-min", "W", "bode/nyquist/nichols: the lowest frequency (rad/s)"},
+        {"omega-max", "W", "bode/nyquist/nichols: the highest frequency (rad/s)"},
+        {"no-asymptotes", "", "bode: no straight-line asymptotes"},
         {"zeta-lines", "Z1,Z2,...|auto", "pzmap: lines of constant damping"},
         {"wn-circles", "W1,W2,...|auto", "pzmap: circles of constant natural frequency"},
         {"grid", "", "pzmap: default zeta lines and wn circles"},

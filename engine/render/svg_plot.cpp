@@ -660,12 +660,22 @@ struct x_tick {
     bool major;
 };
 
+// The multiples of `step` in [lo, hi] (at most 40 of them; beyond: nice ticks).
+std::vector<double> step_ticks(double lo, double hi, double step) {
+    if (!(hi > lo) || (hi - lo) / step > 40) return nice_ticks(lo, hi, 6);
+    std::vector<double> out;
+    for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k += 1)
+        out.push_back(k == 0 ? 0 : k * step);
+    return out;
+}
+
 std::vector<x_tick> x_ticks(const chart& c, const frame& f) {
     std::vector<x_tick> out;
     if (c.x_log) {
         for (const auto& t : log_ticks(f.xmin, f.xmax)) out.push_back({t.value, t.label, t.major});
     } else {
-        auto xt = nice_ticks(f.xmin, f.xmax, 8);
+        auto xt =
+            c.x_step > 0 ? step_ticks(f.xmin, f.xmax, c.x_step) : nice_ticks(f.xmin, f.xmax, 8);
         double step = xt.size() > 1 ? xt[1] - xt[0] : 1;
         for (double x : xt) out.push_back({x, tick_label(x, step), true});
     }
@@ -698,7 +708,7 @@ chart_parts draw_chart(const chart& c, const std::string& id) {
 
     // grid and ticks
     auto xt = x_ticks(c, f);
-    auto yt = nice_ticks(f.ymin, f.ymax, 6);
+    auto yt = c.y_step > 0 ? step_ticks(f.ymin, f.ymax, c.y_step) : nice_ticks(f.ymin, f.ymax, 6);
     if (!c.y_ticks) yt.clear();
     double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
     o << "<g class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"1\">\n";
@@ -912,9 +922,9 @@ chart_parts draw_chart(const chart& c, const std::string& id) {
     chart_parts out;
     out.body = o.str();
     std::ostringstream head;
-    head << "<clipPath id=\"" << id << "plot\"><rect x=\"" << num(f.left) << "\" y=\""
-         << num(f.top) << "\" width=\"" << num(f.right - f.left) << "\" height=\""
-         << num(f.bottom - f.top) << "\"/></clipPath>"
+    head << "<clipPath id=\"" << id << "plot\"><rect x=\"" << num(f.left) << "\" y=\"" << num(f.top)
+         << "\" width=\"" << num(f.right - f.left) << "\" height=\"" << num(f.bottom - f.top)
+         << "\"/></clipPath>"
          << "<marker id=\"" << id
          << "arrow\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"7\" "
             "markerHeight=\"7\" "

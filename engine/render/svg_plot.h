@@ -99,6 +99,9 @@ struct chart {
     /// A logarithmic horizontal axis (x > 0; the ranges are the values, not their logs):
     /// decades labelled 0.1, 1, 10 (10^k beyond 10^±3), minor ticks at 2…9 × 10^k.
     bool x_log = false;
+    /// Linear axes: ticks at the multiples of these steps when > 0 (45° for a phase axis),
+    /// otherwise "nice" ticks.
+    double x_step = 0, y_step = 0;
     bool x_tick_labels = true; ///< false: ticks without labels (an upper panel sharing x)
     std::string panel;         ///< the panel's name in a stacked figure ("magnitude")
     legend_place legend = legend_place::top_right;
