@@ -718,112 +718,96 @@ void add_crossing_markers(svg::chart& c, const frequency::nyquist_result& n,
 
 } // namespace
 
-figure nyquist_figure(const std::vector<frequency_system>& systems,
-                      const frequency_plot_options& opt) {
-    figure fig;
-    fig.kind = "nyquist";
-    double lo, hi;
-    frequency_range(systems, opt, lo, hi);
-    if (opt.omega_min <= 0) lo /= 100;
-    svg::chart c = frequency_chart(opt, "Nyquist diagram");
-    c.xlabel = "Re G(jω)";
-    c.ylabel = "Im G(jω)";
-    c.equal_aspect = true;
-    c.width = 640;
-    c.height = 560;
-    bool single = systems.size() == 1;
-    double radius = 1;
-    bool any_arcs = false;
-    std::vector<svg::point> extent{{-1, -1}, {1, 1}};
-    for (size_t i = 0; i < systems.size(); ++i) {
-        const auto& s = systems[i];
-        double top = hi;
-        if (opt.omega_max <= 0)
-            top = s.loop->delay_value > 0 ? std::max(hi, 50 / s.loop->delay_value) : hi * 100;
-        std::vector<frequency_sample> pts = sample_between(s, lo, top);
-        nyquist_view v = view_of(s, pts);
-        radius = std::max(radius, v.radius);
-        any_arcs = any_arcs || v.arcs;
-        nyquist_parts parts = nyquist_curve(s, pts, v.radius);
-        std::string col = colour_of(i, systems.size());
-        svg::curve pos;
-        pos.pts = parts.positive;
-        pos.color = col;
-        pos.label = single ? "ω > 0" : s.label;
-        pos.arrows_at = {0.25, 0.6};
-        pos.info.role = "nyquist";
-        pos.info.name = s.label;
-        svg::curve neg;
-        for (auto it = parts.positive.rbegin(); it != parts.positive.rend(); ++it)
-            neg.pts.push_back({it->x, -it->y});
-        neg.color = col;
-        neg.width = 1.4;
-        neg.dash = "6 4";
-        neg.label = single ? "ω < 0" : "";
-        neg.arrows_at = {0.4, 0.75};
-        neg.info.role = "nyquist_mirror";
-        neg.info.name = s.label;
-        c.curves.push_back(pos);
-        c.curves.push_back(neg);
-        for (size_t k = 0; k < parts.arcs.size(); ++k) {
-            auto add_arc = [&](const std::vector<svg::point>& a, bool mirror) {
-                svg::curve cu;
-                cu.pts = a;
-                cu.color = col;
-                cu.width = 1.4;
-                cu.dash = "2 3";
-                cu.arrows_at = {0.5};
-                cu.info.role = "indentation_arc";
-                cu.info.name = (mirror ? "-" : "") + short_number(parts.arc_poles[k].first);
-                cu.info.values = {{"omega", (mirror ? -1 : 1) * parts.arc_poles[k].first},
-                                  {"multiplicity", static_cast<double>(parts.arc_poles[k].second)},
-                                  {"radius", v.radius},
-                                  {"sweep_deg", 180.0 * parts.arc_poles[k].second}};
-                c.curves.push_back(cu);
-            };
-            add_arc(parts.arcs[k], false);
-            // what the arc stands for, inside it (off the real axis, where the crossings are)
-            const auto& arc = parts.arcs[k];
-            svg::point mid = arc[arc.size() * 3 / 8];
-            if (std::abs(mid.y) < 0.25 * v.radius) mid = arc[arc.size() * 5 / 8];
-            double w0 = parts.arc_poles[k].first;
-            int mult = parts.arc_poles[k].second;
-            svg::text_note note;
-            note.at = {0.9 * mid.x, 0.9 * mid.y};
-            note.text =
-                "arc at ∞ (s = " + (w0 == 0 ? std::string("0") : "±" + short_number(w0) + "j") +
-                (mult > 1 ? ", ×" + std::to_string(mult) : "") + ")";
-            note.anchor = mid.x < -0.3 * v.radius  ? "start"
-                          : mid.x > 0.3 * v.radius ? "end"
-                                                   : "middle";
-            note.color = col;
-            note.size = 10;
-            note.halo = true;
-            note.info.role = "indentation_note";
-            c.notes.push_back(note);
-            if (parts.arc_poles[k].first > 0) {
-                // the mirror arcs are listed after the arcs of ω0 > 0, in the same order
-                size_t j = 0;
-                for (size_t q = 0; q < k; ++q) j += parts.arc_poles[q].first > 0 ? 1 : 0;
-                add_arc(parts.mirror_arcs[j], true);
-            }
-        }
-        for (const auto& p : parts.positive)
-            if (std::isfinite(p.x)) {
-                extent.push_back(p);
-                extent.push_back({p.x, -p.y});
-            }
-        for (const auto& a : parts.arcs)
-            for (const auto& p : a) {
-                extent.push_back(p);
-                extent.push_back({p.x, -p.y});
-            }
-        if (s.nyquist) add_crossing_markers(c, *s.nyquist, col);
-        fig.systems.push_back(facts_of(s));
-        fig.tables.push_back(table_of(s, pts));
-        for (const auto& n : s.notes) fig.notes.push_back(n);
+namespace {
+
+// The curve for ω > 0 and its mirror image for ω < 0 (conjugate, traversed from ω = −∞).
+void add_nyquist_curves(svg::chart& c, const frequency_system& s, const nyquist_parts& parts,
+                        const std::string& col, bool single) {
+    svg::curve pos;
+    pos.pts = parts.positive;
+    pos.color = col;
+    pos.label = single ? "ω > 0" : s.label;
+    pos.arrows_at = {0.25, 0.6};
+    pos.info.role = "nyquist";
+    pos.info.name = s.label;
+    svg::curve neg;
+    for (auto it = parts.positive.rbegin(); it != parts.positive.rend(); ++it)
+        neg.pts.push_back({it->x, -it->y});
+    neg.color = col;
+    neg.width = 1.4;
+    neg.dash = "6 4";
+    neg.label = single ? "ω < 0" : "";
+    neg.arrows_at = {0.4, 0.75};
+    neg.info.role = "nyquist_mirror";
+    neg.info.name = s.label;
+    c.curves.push_back(pos);
+    c.curves.push_back(neg);
+}
+
+svg::curve arc_curve(const std::vector<svg::point>& pts, double omega, int multiplicity,
+                     double radius, const std::string& col) {
+    svg::curve cu;
+    cu.pts = pts;
+    cu.color = col;
+    cu.width = 1.4;
+    cu.dash = "2 3";
+    cu.arrows_at = {0.5};
+    cu.info.role = "indentation_arc";
+    cu.info.name = short_number(omega);
+    cu.info.values = {{"omega", omega},
+                      {"multiplicity", static_cast<double>(multiplicity)},
+                      {"radius", radius},
+                      {"sweep_deg", 180.0 * multiplicity}};
+    return cu;
+}
+
+// What an arc stands for, written inside it off the real axis (where the crossings are).
+svg::text_note arc_note(const std::vector<svg::point>& arc, double omega, int multiplicity,
+                        double radius, const std::string& col) {
+    svg::point mid = arc[arc.size() * 3 / 8];
+    if (std::abs(mid.y) < 0.25 * radius) mid = arc[arc.size() * 5 / 8];
+    svg::text_note note;
+    note.at = {0.9 * mid.x, 0.9 * mid.y};
+    note.text =
+        "arc at ∞ (s = " + (omega == 0 ? std::string("0") : "±" + short_number(omega) + "j") +
+        (multiplicity > 1 ? ", ×" + std::to_string(multiplicity) : "") + ")";
+    note.anchor = mid.x < -0.3 * radius ? "start" : mid.x > 0.3 * radius ? "end" : "middle";
+    note.color = col;
+    note.size = 10;
+    note.halo = true;
+    note.info.role = "indentation_note";
+    return note;
+}
+
+// The arcs at infinity of one system (with their mirror images at −jω0), a note for each
+// pole not noted yet (a family shares its poles).
+void add_arcs(svg::chart& c, const nyquist_parts& parts, double radius, const std::string& col,
+              std::vector<double>& noted) {
+    size_t mirror = 0;
+    for (size_t k = 0; k < parts.arcs.size(); ++k) {
+        auto [w0, mult] = parts.arc_poles[k];
+        c.curves.push_back(arc_curve(parts.arcs[k], w0, mult, radius, col));
+        if (w0 > 0)
+            c.curves.push_back(arc_curve(parts.mirror_arcs[mirror++], -w0, mult, radius, col));
+        bool seen = false;
+        for (double n : noted) seen = seen || std::abs(n - w0) <= 1e-9 * std::max(1.0, w0);
+        if (seen) continue;
+        noted.push_back(w0);
+        c.notes.push_back(arc_note(parts.arcs[k], w0, mult, radius, col));
     }
-    // the unit circle and the critical point
+}
+
+void add_unit_circle_and_critical_point(svg::chart& c) {
+    // the real axis as a guide (drawn over the chart's axis): labels keep off it
+    svg::line axis;
+    axis.a = {0, 0};
+    axis.b = {1, 0};
+    axis.infinite = true;
+    axis.color = "#555";
+    axis.dash.clear();
+    axis.width = 1;
+    axis.info.role = "real_axis";
+    c.lines.push_back(axis);
     svg::curve unit;
     unit.pts = clockwise_arc(1, 0, -360);
     unit.color = "#999";
@@ -839,19 +823,73 @@ figure nyquist_figure(const std::vector<frequency_system>& systems,
     m1.label = "−1";
     m1.info.role = "critical_point";
     c.markers.insert(c.markers.begin(), m1);
+}
+
+// The drawn box: every drawn point and its mirror image, the unit circle, a margin.
+void fit_box(svg::chart& c, const std::vector<nyquist_parts>& all) {
     view_box box{-1, 1, -1, 1};
-    for (auto p : extent) {
+    auto take = [&](svg::point p) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
         box.xmin = std::min(box.xmin, p.x);
         box.xmax = std::max(box.xmax, p.x);
-        box.ymin = std::min(box.ymin, p.y);
-        box.ymax = std::max(box.ymax, p.y);
+        box.ymin = std::min({box.ymin, p.y, -p.y});
+        box.ymax = std::max({box.ymax, p.y, -p.y});
+    };
+    for (const auto& parts : all) {
+        for (auto p : parts.positive) take(p);
+        for (const auto& a : parts.arcs)
+            for (auto p : a) take(p);
     }
     box = box.grown(0.06);
     c.xmin = box.xmin;
     c.xmax = box.xmax;
     c.ymin = box.ymin;
     c.ymax = box.ymax;
-    if (any_arcs)
+}
+
+} // namespace
+
+figure nyquist_figure(const std::vector<frequency_system>& systems,
+                      const frequency_plot_options& opt) {
+    figure fig;
+    fig.kind = "nyquist";
+    double lo, hi;
+    frequency_range(systems, opt, lo, hi);
+    if (opt.omega_min <= 0) lo /= 100; // towards ω = 0 and ω = ∞: the curve's ends
+    svg::chart c = frequency_chart(opt, "Nyquist diagram");
+    c.xlabel = "Re G(jω)";
+    c.ylabel = "Im G(jω)";
+    c.equal_aspect = true;
+    c.height = 560;
+    // the samples, and one radius for every system (a family's arcs coincide)
+    std::vector<std::vector<frequency_sample>> all;
+    double radius = 1;
+    bool arcs = false;
+    for (const auto& s : systems) {
+        double top = hi;
+        if (opt.omega_max <= 0)
+            top = s.loop->delay_value > 0 ? std::max(hi, 50 / s.loop->delay_value) : hi * 100;
+        all.push_back(sample_between(s, lo, top));
+        nyquist_view v = view_of(s, all.back());
+        radius = std::max(radius, v.radius);
+        arcs = arcs || v.arcs;
+    }
+    std::vector<nyquist_parts> drawn;
+    std::vector<double> noted;
+    for (size_t i = 0; i < systems.size(); ++i) {
+        const auto& s = systems[i];
+        std::string col = colour_of(i, systems.size());
+        drawn.push_back(nyquist_curve(s, all[i], radius));
+        add_nyquist_curves(c, s, drawn.back(), col, systems.size() == 1);
+        add_arcs(c, drawn.back(), radius, col, noted);
+        if (s.nyquist) add_crossing_markers(c, *s.nyquist, col);
+        fig.systems.push_back(facts_of(s));
+        fig.tables.push_back(table_of(s, all[i]));
+        for (const auto& n : s.notes) fig.notes.push_back(n);
+    }
+    add_unit_circle_and_critical_point(c);
+    fit_box(c, drawn);
+    if (arcs)
         fig.notes.push_back("the arcs at infinity (the images of the small semicircles around the "
                             "poles on the jω axis) are drawn at radius " +
                             short_number(radius) + ", turning clockwise by 180° per multiplicity");
