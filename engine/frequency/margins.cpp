@@ -1,0 +1,417 @@
+#include "frequency/margins.h"
+
+#include "core/context.h"
+#include "core/errors.h"
+#include "core/print.h"
+#include "core/prose.h"
+#include "response/brent.inl"
+#include "stability/root_count.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sdomain::frequency {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+double db(double ratio) {
+    return 20 * std::log10(std::abs(ratio));
+}
+
+// The phase crossovers and the positive-axis crossings of a rational loop: exact.
+void split_crossings(margins_result& r, const std::vector<axis_crossing>& crossings) {
+    for (const axis_crossing& c : crossings) {
+        phase_crossover p;
+        p.omega = c.omega;
+        p.value = c.value;
+        p.gain_margin_value = -1 / c.value.value;
+        p.gain_margin_db = db(p.gain_margin_value);
+        ex v = c.value.best();
+        p.gain_margin = GiNaC::normal(-1 / (v * r.loop.gain));
+        if (!c.value.has_exact) r.exact = false;
+        (c.value.value < 0 ? r.phase_crossovers : r.positive_crossings).push_back(p);
+    }
+}
+
+// Gain crossovers: the positive roots u = ω² of Ã(u) − M̃(u) (|L0| = 1), each with the
+// continuous phase and the phase and delay margins.
+void find_gain_crossovers(margins_result& r, const ex& omega) {
+    core::qpoly f = in_square(r.split.A) - in_square(r.split.M);
+    if (f.leading() < 0) f = f * numeric(-1);
+    r.gain_crossover_polynomial = f;
+    if (f.is_zero()) {
+        r.phase_margin_reason = "|L(jω)| = 1 at every frequency";
+        return;
+    }
+    numeric zero = 0;
+    for (core::real_root& u :
+         core::isolate_real_roots_in(core::squarefree_part(f), &zero, nullptr)) {
+        gain_crossover g;
+        g.omega = frequency_from_square(u);
+        g.phase_deg = r.phase.degrees(g.omega.value);
+        double pm = 180 + g.phase_deg;
+        pm = pm - 360 * std::ceil((pm - 180) / 360); // (−180°, 180°]
+        g.phase_margin = pm;
+        double pm_rad = std::fmod(pm * pi / 180 + 2 * pi, 2 * pi);
+        g.delay_margin = r.loop.delay_value >= 0 ? pm_rad / g.omega.value : 0;
+        if (g.omega.has_exact && r.phase.exact) {
+            g.phase_margin_exact = GiNaC::Pi + r.phase.expr.subs(omega == g.omega.exact);
+            g.has_exact = true;
+        }
+        r.gain_crossovers.push_back(g);
+    }
+}
+
+// The phase crossovers with a delay: ∠L(jω) = −180° − k·360° (and 0° − k·360° for the
+// positive axis) on the exact continuous phase, bracketed on a logarithmic grid and
+// refined by Brent's method (exact: false). The Nyquist count from the same crossings (left
+// of −1, twice for ±ω) and the indentation arcs, with numeric signs.
+struct delay_crossing {
+    double omega, value;
+    int direction; ///< sign change of Im L as ω increases
+};
+
+int sign_of(double x) {
+    return x > 0 ? 1 : x < 0 ? -1 : 0;
+}
+
+std::vector<delay_crossing> delay_crossings(const margins_result& r, const evaluator& L, double low,
+                                            double top, int n) {
+    std::vector<delay_crossing> out;
+    auto level = [&](double w) { return (r.phase.at(w) + pi) / pi; }; // integers: real axis
+    double prev_w = low, prev = level(low);
+    for (int i = 1; i <= n; ++i) {
+        double w = low * std::pow(top / low, double(i) / n);
+        double cur = level(w);
+        if (std::floor(prev) != std::floor(cur)) {
+            double target = std::floor(std::max(prev, cur));
+            auto f = [&](double x) { return level(x) - target; };
+            double root = response::brent_root(f, prev_w, w, f(prev_w), f(w));
+            double h = 1e-7 * root;
+            int dir = (sign_of(L(root + h).imag()) - sign_of(L(root - h).imag())) / 2;
+            out.push_back({root, L(root).real(), dir});
+        }
+        prev = cur;
+        prev_w = w;
+    }
+    return out;
+}
+
+// N with numeric signs: the crossings left of −1 and the indentation arcs.
+int delay_count(const margins_result& r, const evaluator& L,
+                const std::vector<delay_crossing>& cs) {
+    int N = 0;
+    for (const delay_crossing& c : cs)
+        if (c.value < -1) N += 2 * c.direction;
+    if (r.loop.origin_poles == 0) {
+        std::complex<double> v0 = L(0);
+        if (v0.real() < -1) N += sign_of(L(1e-9).imag());
+    }
+    auto quad = [](std::complex<double> z) {
+        return quadrant(sign_of(z.real()), sign_of(z.imag()));
+    };
+    if (r.loop.origin_poles > 0) {
+        std::complex<double> above = L(1e-9);
+        N += arc_crossings(quad(std::conj(above)), quad(above), r.loop.origin_poles);
+    }
+    for (const phase_term& t : r.phase.terms)
+        if (t.kind == phase_term::axis_pair && !t.zero) {
+            double w0 = std::abs(t.approx.imag()), h = 1e-7 * w0;
+            N += 2 * arc_crossings(quad(L(w0 - h)), quad(L(w0 + h)), t.multiplicity);
+        }
+    return N;
+}
+
+phase_crossover delay_crossover(double omega, double value) {
+    phase_crossover p;
+    p.exact = false;
+    p.omega.value = omega;
+    p.omega.digits = core::format_significant(omega, 12);
+    p.value.value = value;
+    p.value.digits = core::format_significant(value, 12);
+    p.gain_margin_value = -1 / value;
+    p.gain_margin_db = db(p.gain_margin_value);
+    p.gain_margin = numeric(p.gain_margin_value);
+    return p;
+}
+
+void delay_crossovers(margins_result& r) {
+    evaluator L(r.loop);
+    double top = 1;
+    for (const phase_term& t : r.phase.terms)
+        if (t.kind != phase_term::gain_sign && t.kind != phase_term::delay)
+            top = std::max(top, std::abs(t.approx));
+    top = std::max(top, 1 / r.loop.delay_value) * 100;
+    double low = 1e-4 * std::min(1.0, 1 / top);
+    std::vector<delay_crossing> cs = delay_crossings(r, L, low, top, 20000);
+    int N = delay_count(r, L, cs);
+    int P = stability::count_roots(r.loop.den).rhp;
+    r.stable = N + P == 0;
+    // list the first crossings of each side; beyond them |L| only falls when the loop is
+    // strictly proper, so the margins there are larger
+    size_t shown_neg = 0, shown_pos = 0, hidden = 0;
+    if (r.loop.origin_poles == 0) {
+        double v0 = L(0).real();
+        (v0 < 0 ? r.phase_crossovers : r.positive_crossings).push_back(delay_crossover(0, v0));
+    }
+    for (const delay_crossing& c : cs) {
+        bool neg = c.value < 0;
+        size_t& shown = neg ? shown_neg : shown_pos;
+        if (shown >= 3 && r.loop.strictly_proper) {
+            ++hidden;
+            continue;
+        }
+        ++shown;
+        (neg ? r.phase_crossovers : r.positive_crossings)
+            .push_back(delay_crossover(c.omega, c.value));
+    }
+    r.exact = false;
+    r.notes.push_back(
+        "With the delay the phase crossovers solve a transcendental equation: found on the exact "
+        "phase on a grid of 20000 frequencies up to " +
+        core::math(numeric(top)) +
+        " and refined by Brent's method (not exact). The Nyquist count " +
+        core::math("N = " + std::to_string(N), "N = " + std::to_string(N)) + " with " +
+        core::math("P = " + std::to_string(P), "P = " + std::to_string(P)) + " comes from them.");
+    if (hidden > 0)
+        r.notes.push_back(
+            std::to_string(hidden) +
+            " further crossings at higher frequencies are not listed: there the magnitude "
+            "is smaller, so their margins are larger.");
+}
+
+// The governing margins from the stable interval of gain factors around k = 1.
+void governing_margins(margins_result& r, const nyquist_result& ny) {
+    const gain_interval* here = nullptr;
+    for (const gain_interval& g : ny.ranges) {
+        bool above = g.lower_infinite || g.lower_value < 1;
+        bool below = g.upper_infinite || g.upper_value > 1;
+        if (above && below) here = &g;
+    }
+    r.stable = ny.Z ? std::optional<bool>(*ny.Z == 0 && !ny.through_minus_one)
+                    : std::optional<bool>(false);
+    if (here && here->stable) {
+        r.gain_margin_infinite = here->upper_infinite;
+        if (!here->upper_infinite) {
+            r.gain_margin = here->upper;
+            r.gain_margin_value = here->upper_value;
+            r.gain_margin_db = db(here->upper_value);
+        } else {
+            r.gain_margin_reason =
+                r.phase_crossovers.empty()
+                    ? "the phase never reaches −180°"
+                    : "no gain above the present one makes the closed loop unstable";
+        }
+        // the stable set may go on through k = 0 when the open loop is stable
+        const gain_interval* lowest = here;
+        for (auto it = ny.ranges.rbegin(); it != ny.ranges.rend(); ++it)
+            if (&*it == lowest && it + 1 != ny.ranges.rend() && (it + 1)->stable)
+                lowest = &*(it + 1);
+        r.lower_margin_unbounded = lowest->lower_infinite;
+        if (!lowest->lower_infinite) {
+            r.gain_margin_lower = lowest->lower;
+            r.gain_margin_lower_value = lowest->lower_value;
+        }
+        return;
+    }
+    // unstable (or through −1): the crossover nearest to instability in dB
+    const phase_crossover* best = nullptr;
+    for (const phase_crossover& p : r.phase_crossovers)
+        if (!best || std::abs(p.gain_margin_db) < std::abs(best->gain_margin_db)) best = &p;
+    if (best) {
+        r.gain_margin_infinite = false;
+        r.gain_margin = best->gain_margin;
+        r.gain_margin_value = best->gain_margin_value;
+        r.gain_margin_db = best->gain_margin_db;
+    } else {
+        r.gain_margin_reason = "the phase never reaches −180°";
+    }
+}
+
+void governing_phase_margin(margins_result& r) {
+    if (r.gain_crossovers.empty()) {
+        if (r.phase_margin_reason.empty())
+            r.phase_margin_reason = r.split.A.degree() >= 0 ? "|L(jω)| never equals 1" : "";
+        return;
+    }
+    const gain_crossover* best = &r.gain_crossovers[0];
+    for (const gain_crossover& g : r.gain_crossovers)
+        if (g.phase_margin < best->phase_margin) best = &g;
+    r.phase_margin_infinite = false;
+    r.phase_margin = best->phase_margin;
+    r.phase_margin_omega = best->omega.value;
+    r.delay_margin = best->delay_margin;
+}
+
+// Symbolic gain: the stable intervals of K > 0 and GM(K) on the first of them.
+void symbolic_margins(margins_result& r, const nyquist_result& ny) {
+    r.gain_ranges = ny.ranges;
+    r.routh_agrees = ny.routh_agrees;
+    const gain_interval* first = nullptr;
+    for (const gain_interval& g : ny.ranges)
+        if (g.stable && (g.upper_infinite || g.upper_value > 0) && !first) first = &g;
+    if (!first) {
+        r.gain_margin_reason = "no K > 0 makes the closed loop stable";
+        return;
+    }
+    r.gain_margin_infinite = first->upper_infinite;
+    if (!first->upper_infinite) {
+        r.gain_margin = GiNaC::normal(first->upper / r.loop.gain);
+        r.gain_margin_value = first->upper_value;
+        r.gain_margin_db = db(first->upper_value);
+    } else {
+        r.gain_margin_reason =
+            "the closed loop is stable for every K above " + core::to_display(first->lower);
+    }
+    if (!first->lower_infinite && first->lower_value > 0) {
+        r.lower_margin_unbounded = false;
+        r.gain_margin_lower = GiNaC::normal(first->lower / r.loop.gain);
+        r.gain_margin_lower_value = first->lower_value;
+    }
+    r.phase_margin_reason =
+        "the gain crossovers depend on " + core::math(r.loop.gain) + ": give its value with --subs";
+}
+
+// What the margins mean for the loop: how far the gain may move before a closed-loop pole
+// reaches the imaginary axis (from the Nyquist count over the gain, checked by Routh).
+void add_governing_step(margins_result& r) {
+    using core::math;
+    std::string t;
+    if (r.loop.symbolic_gain) {
+        if (r.gain_margin_infinite) return;
+        t = "The gain margin is the factor by which " + math(r.loop.gain) +
+            " may grow before the closed loop becomes unstable: " +
+            math(core::math_line().note("GM = ", "GM = ") << r.gain_margin) +
+            ", which is 1 at the Routh critical gain.";
+    } else if (r.stable && *r.stable) {
+        t = r.gain_margin_infinite
+                ? "No increase of the gain makes the closed loop unstable."
+                : "The gain may grow by the factor " + math(r.gain_margin) + " (" +
+                      core::format_significant(r.gain_margin_db, 6) +
+                      " dB) before a closed-loop pole reaches the imaginary axis.";
+        if (!r.phase_margin_infinite)
+            t += " The phase may lag by " + core::format_significant(r.phase_margin, 10) +
+                 "° more (a delay of " + core::format_significant(r.delay_margin, 7) +
+                 " s) before it does.";
+    } else if (r.stable) {
+        t = "The closed loop is unstable: the margins say how far the loop is from the boundary.";
+    }
+    if (!t.empty()) r.steps.add("The margins", t);
+}
+
+void add_steps(margins_result& r, const ex& omega) {
+    using core::math;
+    core::derivation& st = r.steps;
+    auto& s1 =
+        st.add("Substitute " + math("s = j*omega", "s = j\\omega"),
+               math("L(j*omega) = (R + j*I)/M",
+                    "L(j\\omega) = \\frac{R(\\omega) + jI(\\omega)}{M(\\omega)}") +
+                   " with " +
+                   math("R + j*I = N(j*omega)*D(-j*omega)", "R + jI = N(j\\omega)D(-j\\omega)") +
+                   " and " + math("M = |D(j*omega)|^2", "M = |D(j\\omega)|^2") + ".");
+    core::math_line lr, li, lm;
+    lr.note("R(omega) = ", "R(\\omega) = ") << r.split.R.to_expr(omega);
+    li.note("I(omega) = ", "I(\\omega) = ") << r.split.I.to_expr(omega);
+    lm.note("M(omega) = ", "M(\\omega) = ") << r.split.M.to_expr(omega);
+    s1.math = {lr, li, lm};
+    if (r.loop.delay_value == 0) {
+        auto& s2 = st.add("Phase crossovers",
+                          "The phase is −180° where " + math("L(j*omega)", "L(j\\omega)") +
+                              " is real and negative: " + math("I(omega) = 0", "I(\\omega) = 0") +
+                              " with " + math("R(omega) < 0", "R(\\omega) < 0") +
+                              ". The gain margin there is " +
+                              math("GM = -1/L(j*omega)", "GM = -1/L(j\\omega)") + ".");
+        for (const phase_crossover& p : r.phase_crossovers) {
+            core::math_line m;
+            m.note("omega_pc = ", "\\omega_{pc} = ") << p.omega.best();
+            m.note(":  L(j*omega_pc) = ", ":\\quad L(j\\omega_{pc}) = ")
+                << (p.value.best() * r.loop.gain);
+            m.note(",  GM = ", ",\\quad GM = ") << p.gain_margin;
+            s2.math.push_back(m);
+        }
+        if (r.phase_crossovers.empty()) s2.text += " There is none: the phase never reaches −180°.";
+    }
+    if (!r.loop.symbolic_gain) {
+        auto& s3 = st.add("Gain crossovers", "The magnitude is 1 where " +
+                                                 math("|N(j*omega)|^2 = |D(j*omega)|^2",
+                                                      "|N(j\\omega)|^2 = |D(j\\omega)|^2") +
+                                                 ", a polynomial equation in " +
+                                                 math("omega^2", "\\omega^2") + ":");
+        core::math_line eq;
+        eq << (r.split.A - r.split.M).to_expr(omega);
+        eq.eq() << ex(0);
+        s3.math.push_back(eq);
+        if (r.gain_crossover_polynomial.degree() >= 1) {
+            GiNaC::symbol x("x");
+            core::math_line in_x;
+            in_x.note("x = omega^2:  ", "x = \\omega^2:\\quad ")
+                << r.gain_crossover_polynomial.to_expr(x);
+            in_x.eq() << ex(0);
+            s3.math.push_back(in_x);
+        }
+        for (const gain_crossover& g : r.gain_crossovers) {
+            core::math_line m;
+            m.note("omega_gc = ", "\\omega_{gc} = ") << g.omega.best();
+            m.note(":  phase " + core::format_significant(g.phase_deg, 10) +
+                       "°,  PM = " + core::format_significant(g.phase_margin, 10) + "°",
+                   ":\\quad \\angle L = " + core::format_significant(g.phase_deg, 10) +
+                       "^\\circ,\\quad PM = " + core::format_significant(g.phase_margin, 10) +
+                       "^\\circ");
+            s3.math.push_back(m);
+        }
+    }
+    add_governing_step(r);
+}
+
+} // namespace
+
+margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
+                               const margins_options& opt) {
+    margins_result r;
+    r.loop = make_open_loop(G, H, ctx, {"margins", true, true});
+    ex omega = omega_symbol(ctx);
+    r.split = split_on_axis(r.loop.num, r.loop.den);
+    r.phase = continuous_phase(r.loop, omega, ctx);
+    if (r.loop.delay_value != 0) {
+        delay_crossovers(r);
+    } else {
+        nyquist_result ny = count_encirclements(r.loop, false);
+        split_crossings(r, ny.crossings);
+        if (r.loop.symbolic_gain) {
+            symbolic_margins(r, ny);
+        } else {
+            governing_margins(r, ny);
+            r.routh_agrees = ny.routh_agrees;
+        }
+    }
+    if (!r.loop.symbolic_gain) {
+        find_gain_crossovers(r, omega);
+        governing_phase_margin(r);
+    }
+    if (r.loop.delay_value != 0) {
+        // governing gain margin: the smallest above 1 among the crossovers
+        const phase_crossover* best = nullptr;
+        for (const phase_crossover& p : r.phase_crossovers)
+            if (p.gain_margin_value > 1 && (!best || p.gain_margin_value < best->gain_margin_value))
+                best = &p;
+        if (!best)
+            for (const phase_crossover& p : r.phase_crossovers)
+                if (!best || std::abs(p.gain_margin_db) < std::abs(best->gain_margin_db)) best = &p;
+        if (!best) r.gain_margin_reason = "the phase never reaches −180°";
+        if (best) {
+            r.gain_margin_infinite = false;
+            r.gain_margin = best->gain_margin;
+            r.gain_margin_value = best->gain_margin_value;
+            r.gain_margin_db = best->gain_margin_db;
+        }
+    }
+    if (opt.steps) add_steps(r, omega);
+    return r;
+}
+
+} // namespace sdomain::frequency
