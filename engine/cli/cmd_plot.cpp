@@ -464,8 +464,10 @@ struct frequency_results {
     std::list<frequency::nyquist_result> nyquist;
 };
 
+// Each analysis names its own frequency variable ω (omega_symbol refuses a second one), so
+// each runs in a copy of the context (the copies share s and the parameters).
 render::plot::frequency_system frequency_system_of(const system_in& s, const std::string& kind,
-                                                   core::context& ctx, const GiNaC::ex& omega,
+                                                   const core::context& ctx,
                                                    frequency_results& r) {
     render::plot::frequency_system fs;
     fs.label = s.label;
@@ -476,21 +478,28 @@ render::plot::frequency_system frequency_system_of(const system_in& s, const std
     lo.allow_gain = false;
     r.loops.push_back(frequency::make_open_loop(s.g, GiNaC::ex(1), ctx, lo));
     fs.loop = &r.loops.back();
-    r.phases.push_back(frequency::continuous_phase(r.loops.back(), omega, ctx));
-    fs.phase = &r.phases.back();
     render::svg::chart marked;
     marked.markup = true;
     std::string who = s.label == "G(s)" ? "" : render::svg::plain_text(marked, s.label) + ": ";
     try {
+        core::context mctx = ctx;
         r.margins.push_back(
-            frequency::analyze_margins(s.g, GiNaC::ex(1), ctx, frequency::margins_options{}));
+            frequency::analyze_margins(s.g, GiNaC::ex(1), mctx, frequency::margins_options{}));
         fs.margins = &r.margins.back();
+        fs.phase = &r.margins.back().phase;
     } catch (const unsupported_error& e) {
         fs.notes.push_back(who + "no margins marked (" + e.what() + ")");
     }
+    if (!fs.phase) {
+        core::context pctx = ctx;
+        GiNaC::ex omega = frequency::omega_symbol(pctx);
+        r.phases.push_back(frequency::continuous_phase(r.loops.back(), omega, pctx));
+        fs.phase = &r.phases.back();
+    }
     try {
+        core::context nctx = ctx;
         r.nyquist.push_back(
-            frequency::analyze_nyquist(s.g, GiNaC::ex(1), ctx, frequency::nyquist_options{}));
+            frequency::analyze_nyquist(s.g, GiNaC::ex(1), nctx, frequency::nyquist_options{}));
         fs.nyquist = &r.nyquist.back();
     } catch (const unsupported_error& e) {
         if (kind == "nyquist") fs.notes.push_back(who + "no encirclement count (" + e.what() + ")");
@@ -592,11 +601,10 @@ render::plot::figure frequency_plot(invocation& inv, const std::string& kind, co
             opt.title = what + "s";
     }
     for (const auto& s : systems) require_numeric(s, ctx);
-    GiNaC::ex omega = frequency::omega_symbol(ctx);
     frequency_results results;
     std::vector<render::plot::frequency_system> in;
     for (const auto& s : systems) {
-        in.push_back(frequency_system_of(s, kind, ctx, omega, results));
+        in.push_back(frequency_system_of(s, kind, ctx, results));
         if (kind == "bode" && opt.asymptotes) add_asymptotes(in.back(), s, ctx);
     }
     if (kind == "bode") return render::plot::bode_figure(in, opt);

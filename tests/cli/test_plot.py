@@ -408,7 +408,7 @@ check(p.returncode == 3 and "rsvg-convert" in p.stderr and "librsvg2-bin" in p.s
 
 # --- bad input --------------------------------------------------------------------------------
 for args, what in (
-    (("plot", "bode", "1/(s+1)"), "unknown plot kind"),
+    (("plot", "hodograph", "1/(s+1)"), "unknown plot kind"),
     (("plot", "region", "s^2 + K1*s + K2", "--x", "K1", "--y", "K3"), "does not occur"),
     (("plot", "step", "1/(s^2+2*zeta*s+1)", "--family", "wn=1,2"), "does not occur"),
     (("plot", "step", "1/(s^2+2*zeta*s+1)"), "give it a value"),
