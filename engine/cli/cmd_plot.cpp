@@ -467,8 +467,7 @@ struct frequency_results {
 // Each analysis names its own frequency variable ω (omega_symbol refuses a second one), so
 // each runs in a copy of the context (the copies share s and the parameters).
 render::plot::frequency_system frequency_system_of(const system_in& s, const std::string& kind,
-                                                   const core::context& ctx,
-                                                   frequency_results& r) {
+                                                   const core::context& ctx, frequency_results& r) {
     render::plot::frequency_system fs;
     fs.label = s.label;
     fs.expression = core::to_text(s.g);
