@@ -781,12 +781,22 @@ svg::text_note arc_note(const std::vector<svg::point>& arc, double omega, int mu
 
 // The arcs at infinity of one system (with their mirror images at −jω0), a note for each
 // pole not noted yet (a family shares its poles).
-void add_arcs(svg::chart& c, const nyquist_parts& parts, double radius, const std::string& col,
-              std::vector<double>& noted) {
+void add_arcs(svg::chart& c, const nyquist_parts& parts, const frequency::nyquist_result* n,
+              double radius, const std::string& col, std::vector<double>& noted) {
     size_t mirror = 0;
     for (size_t k = 0; k < parts.arcs.size(); ++k) {
         auto [w0, mult] = parts.arc_poles[k];
         c.curves.push_back(arc_curve(parts.arcs[k], w0, mult, radius, col));
+        // the engine's indentation: the arc's angles at infinity and its crossings of the
+        // negative real axis (the drawn arc joins the curve where it leaves the disc)
+        if (n)
+            for (const auto& ind : n->indentations)
+                if (std::abs(ind.omega.value - w0) <= 1e-9 * std::max(1.0, w0)) {
+                    auto& v = c.curves.back().info.values;
+                    v.push_back({"start_deg", ind.start_deg});
+                    v.push_back({"end_deg", ind.end_deg});
+                    v.push_back({"encirclements", static_cast<double>(ind.encirclements)});
+                }
         if (w0 > 0)
             c.curves.push_back(arc_curve(parts.mirror_arcs[mirror++], -w0, mult, radius, col));
         bool seen = false;
@@ -881,7 +891,7 @@ figure nyquist_figure(const std::vector<frequency_system>& systems,
         std::string col = colour_of(i, systems.size());
         drawn.push_back(nyquist_curve(s, all[i], radius));
         add_nyquist_curves(c, s, drawn.back(), col, systems.size() == 1);
-        add_arcs(c, drawn.back(), radius, col, noted);
+        add_arcs(c, drawn.back(), s.nyquist, radius, col, noted);
         if (s.nyquist) add_crossing_markers(c, *s.nyquist, col);
         fig.systems.push_back(facts_of(s));
         fig.tables.push_back(table_of(s, all[i]));

@@ -163,6 +163,9 @@ if arcs:
     check(max(p[0] for p in a) > 0.99 * r, "the arc passes the positive real axis (to the right)")
     check(close(math.hypot(*pos[0]), r, 1e-9), "the curve is clipped at the arc's radius")
     check(close(a[-1][0], pos[0][0], 1e-9) and close(a[-1][1], pos[0][1], 1e-9), "the arc joins the curve")
+    check(abs(arcs[0]["start_deg_value"] - 90) < 1e-3 and abs(arcs[0]["end_deg_value"] + 90) < 1e-3,
+          f"the engine's arc at infinity from 90 deg to -90 deg: {arcs[0]}")
+    check(math.degrees(math.atan2(a[0][1], a[0][0])) > 90, "drawn from the mirror's end, beyond +90 deg (Re -> -3/4)")
 sn = jn["systems"][0]
 check(sn.get("N_value") == 0 and sn.get("P_value") == 0 and sn.get("Z_value") == 0, f"N P Z: {sn}")
 
