@@ -774,7 +774,6 @@ svg::text_note arc_note(const std::vector<svg::point>& arc, double omega, int mu
     note.anchor = mid.x < -0.3 * radius ? "start" : mid.x > 0.3 * radius ? "end" : "middle";
     note.color = col;
     note.size = 10;
-    note.halo = true;
     note.info.role = "indentation_note";
     return note;
 }

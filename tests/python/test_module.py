@@ -90,7 +90,7 @@ if shutil.which("rsvg-convert"):
     check(open(d + "/step.png", "rb").read(4) == b"\x89PNG", "save('x.png') writes a PNG")
     shutil.rmtree(d)
 try:
-    sdomain.plot("bode", "1/(s+1)")
+    sdomain.plot("hodograph", "1/(s+1)")
     check(False, "unknown plot kind raises")
 except Exception as e:
     check("unknown plot kind" in str(e), f"unknown plot kind: {e}")
