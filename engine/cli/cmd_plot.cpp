@@ -566,11 +566,12 @@ void add_asymptotes(render::plot::frequency_system& fs, const system_in& s, core
 #endif
 }
 
-double positive_option(invocation& inv, const char* name, core::context& ctx) {
+double positive_option(invocation& inv, const char* name, core::context& ctx,
+                       const char* what_it_is) {
     if (!inv.has(name)) return 0;
     std::string what = std::string("--") + name;
     double v = number_of(parse_constant(inv.value(name), ctx, what), what);
-    if (!(v > 0) || v > 1e12) throw input_error(what + ": a positive frequency (rad/s)");
+    if (!(v > 0) || v > 1e12) throw input_error(what + ": " + what_it_is);
     return v;
 }
 
@@ -581,8 +582,9 @@ render::plot::figure frequency_plot(invocation& inv, const std::string& kind, co
         read_systems(inv, 1, ctx, transfer_function_options(), notes, family_title);
     apply_assumptions(inv, ctx);
     render::plot::frequency_plot_options opt;
-    opt.omega_min = positive_option(inv, "omega-min", ctx);
-    opt.omega_max = positive_option(inv, "omega-max", ctx);
+    opt.omega_min = positive_option(inv, "omega-min", ctx, "a positive frequency (rad/s)");
+    opt.omega_max = positive_option(inv, "omega-max", ctx, "a positive frequency (rad/s)");
+    opt.radius = positive_option(inv, "radius", ctx, "a positive radius");
     if (opt.omega_min > 0 && opt.omega_max > 0 && !(opt.omega_min < opt.omega_max))
         throw input_error("--omega-min must be below --omega-max");
     opt.asymptotes = !inv.has("no-asymptotes");
@@ -692,6 +694,7 @@ int run_plot(invocation& inv) {
     only("omega-min", frequency_kind(kind), "bode, nyquist and nichols");
     only("omega-max", frequency_kind(kind), "bode, nyquist and nichols");
     only("no-asymptotes", kind == "bode", "bode");
+    only("radius", kind == "nyquist", "nyquist");
     only("zeta-lines", kind == "pzmap", "pzmap");
     only("wn-circles", kind == "pzmap", "pzmap");
     only("grid", kind == "pzmap", "pzmap");
@@ -752,7 +755,8 @@ const bool registered = register_command({
     "                           crossover (--no-marks: none); --omega-min/--omega-max\n"
     "plot nyquist G [G2 ...]    G(jw) for w from -oo to oo (w < 0 dashed) with arrows, -1, the\n"
     "                           unit circle, the real-axis crossings, the arcs at infinity of\n"
-    "                           the indentations around poles on the jw axis; N, P, Z\n"
+    "                           the indentations around poles on the jw axis; N, P, Z;\n"
+    "                           --radius R: the disc drawn (zoom in on -1)\n"
     "plot nichols G [G2 ...]    dB against the phase, the critical point (-180 deg, 0 dB)\n"
     "G with a parameter: --subs NAME=VALUE, or --family \"zeta=0.1,0.2,...,1\" (one curve per "
     "value).\n"
@@ -779,6 +783,7 @@ const bool registered = register_command({
         {"omega-min", "W", "bode/nyquist/nichols: the lowest frequency (rad/s)"},
         {"omega-max", "W", "bode/nyquist/nichols: the highest frequency (rad/s)"},
         {"no-asymptotes", "", "bode: no straight-line asymptotes"},
+        {"radius", "R", "nyquist: the disc drawn (the arcs at infinity on its edge)"},
         {"zeta-lines", "Z1,Z2,...|auto", "pzmap: lines of constant damping"},
         {"wn-circles", "W1,W2,...|auto", "pzmap: circles of constant natural frequency"},
         {"grid", "", "pzmap: default zeta lines and wn circles"},

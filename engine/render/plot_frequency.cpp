@@ -631,13 +631,126 @@ nyquist_view view_of(const frequency_system& s, const std::vector<frequency_samp
     return v;
 }
 
-struct nyquist_parts {
-    std::vector<svg::point> positive; ///< ω > 0, clipped, breaks between the parts
-    std::vector<std::vector<svg::point>> arcs, mirror_arcs;
-    std::vector<std::pair<double, int>> arc_poles; ///< ω0 and multiplicity of each arc
+/// An arc at infinity as drawn: the image of a stretch of the path outside the disc that
+/// passes through infinity at poles on the axis, drawn on the disc's edge from where the
+/// curve leaves the disc to where it comes back, turning as the whole stretch does.
+struct infinity_arc {
+    std::vector<svg::point> pts;
+    double sweep = 0;     ///< clockwise, degrees
+    bool mirrored = true; ///< false: the stretch through ω = 0 (its own mirror image)
+    std::vector<std::pair<double, int>> poles; ///< ω0 >= 0 and multiplicity of each pole passed
 };
 
-// The clipped curve for ω > 0 and the arcs at infinity joining its parts at the poles.
+struct nyquist_parts {
+    std::vector<svg::point> positive; ///< ω > 0, clipped to the disc, breaks between the parts
+    std::vector<infinity_arc> arcs;   ///< for ω > 0 (the mirror images are drawn from them)
+};
+
+double angle_change(svg::point a, svg::point b) {
+    return std::remainder(degrees_of(b) - degrees_of(a), 360.0);
+}
+
+// Walks the path for ω > 0 (pieces between the poles on the axis), counting the angle it
+// turns through outside the disc of radius r: each pole passed turns it clockwise by about
+// 180°·m (from the samples just before to just after), the samples outside add their own
+// turning. A stretch outside that began at ω = 0 (a pole at the origin, or L(0) outside the
+// disc) is symmetric: the mirror image before ω = 0 turns as much.
+class arc_walk {
+public:
+    arc_walk(double r, nyquist_parts& out) : r_(r), out_(out) {}
+
+    void start(svg::point first, const axis_point* origin) {
+        if (inside(first) && !origin) return;
+        running_ = true;
+        symmetric_ = true;
+        turned_ = 0;
+        poles_.clear();
+        prev_ = first;
+        // from the mirror image's last sample (the conjugate) to the first
+        svg::point conj{first.x, -first.y};
+        if (origin) {
+            turned_ = -sweep_near(degrees_of(conj), degrees_of(first), origin->multiplicity) / 2;
+            poles_.push_back({0, origin->multiplicity});
+        } else {
+            turned_ = angle_change(conj, first) / 2;
+        }
+        if (inside(first)) finish(first); // the samples near ω = 0 inside (a very large disc)
+    }
+
+    void step(svg::point a, svg::point b) { // consecutive samples of one piece
+        bool ia = inside(a), ib = inside(b);
+        if (running_) {
+            if (ib) {
+                svg::point entry = meet(a, b, true);
+                turned_ += angle_change(prev_, entry);
+                finish(entry);
+            } else {
+                turned_ += angle_change(prev_, b);
+                prev_ = b;
+            }
+        } else if (ia && !ib) {
+            exit_ = meet(a, b, false);
+            running_ = true;
+            symmetric_ = false;
+            turned_ = angle_change(exit_, b);
+            poles_.clear();
+            prev_ = b;
+        }
+    }
+
+    void pole(svg::point before, svg::point after, const axis_point& p) {
+        if (!running_) { // the samples beside the pole are inside (a very large disc)
+            exit_ = before;
+            running_ = true;
+            symmetric_ = false;
+            turned_ = 0;
+            poles_.clear();
+        } else {
+            turned_ += angle_change(prev_, before);
+        }
+        turned_ -= sweep_near(degrees_of(before), degrees_of(after), p.multiplicity);
+        poles_.push_back({p.omega, p.multiplicity});
+        prev_ = after;
+        if (inside(after)) finish(after);
+    }
+
+private:
+    bool inside(svg::point p) const { return std::hypot(p.x, p.y) <= r_; }
+
+    // where the segment a -> b meets the circle (entering: the first meeting)
+    svg::point meet(svg::point a, svg::point b, bool entering) const {
+        double dx = b.x - a.x, dy = b.y - a.y;
+        double A = dx * dx + dy * dy, B = 2 * (a.x * dx + a.y * dy),
+               C = a.x * a.x + a.y * a.y - r_ * r_;
+        double d = std::sqrt(std::max(0.0, B * B - 4 * A * C));
+        double t = entering ? (-B - d) / (2 * A) : (-B + d) / (2 * A);
+        t = std::min(1.0, std::max(0.0, t));
+        return {a.x + t * dx, a.y + t * dy};
+    }
+
+    void finish(svg::point entry) {
+        running_ = false;
+        if (poles_.empty()) return; // a finite excursion out of the disc: left as a gap
+        infinity_arc arc;
+        arc.poles = poles_;
+        arc.mirrored = !symmetric_;
+        // counter-clockwise turning of the stretch; the arc turns clockwise by its negative
+        double total = symmetric_ ? 2 * turned_ : turned_;
+        arc.sweep = -total;
+        double from = symmetric_ ? -degrees_of(entry) : degrees_of(exit_);
+        arc.pts = clockwise_arc(r_, from, arc.sweep);
+        out_.arcs.push_back(arc);
+    }
+
+    double r_;
+    nyquist_parts& out_;
+    bool running_ = false, symmetric_ = false;
+    double turned_ = 0;
+    svg::point prev_{}, exit_{};
+    std::vector<std::pair<double, int>> poles_;
+};
+
+// The clipped curve for ω > 0 and the arcs at infinity joining its parts.
 nyquist_parts nyquist_curve(const frequency_system& s, const std::vector<frequency_sample>& pts,
                             double r) {
     nyquist_parts out;
@@ -649,45 +762,49 @@ nyquist_parts nyquist_curve(const frequency_system& s, const std::vector<frequen
         }
         pieces.back().push_back({p.value.real(), p.value.imag()});
     }
-    std::vector<std::vector<svg::point>> clipped_pieces;
-    for (const auto& pc : pieces) clipped_pieces.push_back(clip_disc(pc, r));
-    for (size_t k = 0; k < clipped_pieces.size(); ++k) {
-        if (k > 0 && !out.positive.empty()) out.positive.push_back(gap());
-        out.positive.insert(out.positive.end(), clipped_pieces[k].begin(), clipped_pieces[k].end());
+    for (size_t k = 0; k < pieces.size(); ++k) {
+        std::vector<svg::point> c = clip_disc(pieces[k], r);
+        if (!out.positive.empty() && !c.empty()) out.positive.push_back(gap());
+        out.positive.insert(out.positive.end(), c.begin(), c.end());
     }
-    // piece k and k+1 are separated by the k-th axis pole (zeros: no arc, the curve passes
-    // through 0); the origin pole precedes piece 0
+    // the poles between the pieces, in the order sample_between broke the samples
     std::vector<axis_point> ap = axis_points(s);
-    size_t piece = 0;
+    const axis_point* origin = nullptr;
+    std::vector<const axis_point*> between;
     for (const auto& a : ap) {
         if (a.omega == 0) {
-            if (a.zero || clipped_pieces[0].empty()) continue;
-            svg::point first = clipped_pieces[0].front();
-            double to = degrees_of(first), from = -to;
-            out.arcs.push_back(clockwise_arc(r, from, sweep_near(from, to, a.multiplicity)));
-            out.arc_poles.push_back({0, a.multiplicity});
-            continue;
+            if (!a.zero) origin = &a;
+        } else if (a.omega > pts.front().omega && a.omega < pts.back().omega) {
+            between.push_back(&a);
         }
-        if (piece + 1 >= clipped_pieces.size()) break;
-        const auto& before = clipped_pieces[piece];
-        const auto& after = clipped_pieces[piece + 1];
-        ++piece;
-        if (a.zero || before.empty() || after.empty()) continue;
-        double from = degrees_of(before.back()), to = degrees_of(after.front());
-        auto arc = clockwise_arc(r, from, sweep_near(from, to, a.multiplicity));
-        out.arcs.push_back(arc);
-        // the pole at −jω0: the mirror image of the arc, traversed the other way
-        std::vector<svg::point> mirror;
-        for (auto it = arc.rbegin(); it != arc.rend(); ++it) mirror.push_back({it->x, -it->y});
-        out.mirror_arcs.push_back(mirror);
-        out.arc_poles.push_back({a.omega, a.multiplicity});
+    }
+    arc_walk walk(r, out);
+    bool started = false;
+    for (size_t k = 0; k < pieces.size(); ++k) {
+        const auto& pc = pieces[k];
+        if (pc.empty()) continue;
+        if (!started) {
+            walk.start(pc.front(), origin);
+            started = true;
+        } else if (k - 1 < between.size() && !between[k - 1]->zero && !pieces[k - 1].empty()) {
+            walk.pole(pieces[k - 1].back(), pc.front(), *between[k - 1]);
+        }
+        for (size_t i = 0; i + 1 < pc.size(); ++i) walk.step(pc[i], pc[i + 1]);
     }
     return out;
 }
 
-void add_crossing_markers(svg::chart& c, const frequency::nyquist_result& n,
-                          const std::string& col) {
+// The crossings of the real axis inside the disc drawn, marked with their values; those
+// outside it listed in a note.
+void add_crossing_markers(svg::chart& c, const frequency::nyquist_result& n, double radius,
+                          const std::string& col, std::vector<std::string>& notes) {
+    std::string outside;
     for (const auto& x : n.crossings) {
+        if (std::abs(x.value.value) > radius * (1 + 1e-9)) {
+            outside += (outside.empty() ? "" : ", ") + short_number(x.value.value) +
+                       " (ω = " + short_number(x.omega.value) + ")";
+            continue;
+        }
         svg::marker m;
         m.at = {x.value.value, 0};
         m.shape = svg::marker::diamond;
@@ -712,8 +829,11 @@ void add_crossing_markers(svg::chart& c, const frequency::nyquist_result& n,
         m.info.role = "real_axis_crossing";
         m.info.name = "infinity";
         m.info.values = {{"value", n.value_at_infinity}};
-        c.markers.push_back(m);
+        if (std::abs(n.value_at_infinity) <= radius * (1 + 1e-9)) c.markers.push_back(m);
     }
+    if (!outside.empty())
+        notes.push_back("real-axis crossings outside the drawn disc (radius " +
+                        short_number(radius) + "): " + outside);
 }
 
 } // namespace
@@ -762,15 +882,13 @@ svg::curve arc_curve(const std::vector<svg::point>& pts, double omega, int multi
 }
 
 // What an arc stands for, written inside it off the real axis (where the crossings are).
-svg::text_note arc_note(const std::vector<svg::point>& arc, double omega, int multiplicity,
-                        double radius, const std::string& col) {
+svg::text_note arc_note(const std::vector<svg::point>& arc, const std::string& poles, double radius,
+                        const std::string& col) {
     svg::point mid = arc[arc.size() * 3 / 8];
     if (std::abs(mid.y) < 0.25 * radius) mid = arc[arc.size() * 5 / 8];
     svg::text_note note;
     note.at = {0.9 * mid.x, 0.9 * mid.y};
-    note.text =
-        "arc at ∞ (s = " + (omega == 0 ? std::string("0") : "±" + short_number(omega) + "j") +
-        (multiplicity > 1 ? ", ×" + std::to_string(multiplicity) : "") + ")";
+    note.text = "arc at ∞ (s = " + poles + ")";
     note.anchor = mid.x < -0.3 * radius ? "start" : mid.x > 0.3 * radius ? "end" : "middle";
     note.color = col;
     note.size = 10;
@@ -778,31 +896,46 @@ svg::text_note arc_note(const std::vector<svg::point>& arc, double omega, int mu
     return note;
 }
 
-// The arcs at infinity of one system (with their mirror images at −jω0), a note for each
-// pole not noted yet (a family shares its poles).
+std::string poles_text(const std::vector<std::pair<double, int>>& poles) {
+    std::string t;
+    for (const auto& [w0, m] : poles)
+        t += (t.empty() ? "" : ", ") + (w0 == 0 ? std::string("0") : "±" + short_number(w0) + "j") +
+             (m > 1 ? " ×" + std::to_string(m) : "");
+    return t;
+}
+
+// The arcs at infinity of one system (with their mirror images for ω < 0), a note for each
+// not noted yet (a family shares its poles).
 void add_arcs(svg::chart& c, const nyquist_parts& parts, const frequency::nyquist_result* n,
-              double radius, const std::string& col, std::vector<double>& noted) {
-    size_t mirror = 0;
-    for (size_t k = 0; k < parts.arcs.size(); ++k) {
-        auto [w0, mult] = parts.arc_poles[k];
-        c.curves.push_back(arc_curve(parts.arcs[k], w0, mult, radius, col));
+              double radius, const std::string& col, std::vector<std::string>& noted) {
+    for (const auto& arc : parts.arcs) {
+        double w0 = arc.poles.front().first;
+        int mult = arc.poles.front().second;
+        svg::curve cu = arc_curve(arc.pts, w0, mult, radius, col);
+        cu.info.values.push_back({"turn_deg", arc.sweep});
         // the engine's indentation: the arc's angles at infinity and its crossings of the
         // negative real axis (the drawn arc joins the curve where it leaves the disc)
-        if (n)
+        if (n && arc.poles.size() == 1)
             for (const auto& ind : n->indentations)
                 if (std::abs(ind.omega.value - w0) <= 1e-9 * std::max(1.0, w0)) {
-                    auto& v = c.curves.back().info.values;
-                    v.push_back({"start_deg", ind.start_deg});
-                    v.push_back({"end_deg", ind.end_deg});
-                    v.push_back({"encirclements", static_cast<double>(ind.encirclements)});
+                    cu.info.values.push_back({"start_deg", ind.start_deg});
+                    cu.info.values.push_back({"end_deg", ind.end_deg});
+                    cu.info.values.push_back(
+                        {"encirclements", static_cast<double>(ind.encirclements)});
                 }
-        if (w0 > 0)
-            c.curves.push_back(arc_curve(parts.mirror_arcs[mirror++], -w0, mult, radius, col));
-        bool seen = false;
-        for (double n : noted) seen = seen || std::abs(n - w0) <= 1e-9 * std::max(1.0, w0);
-        if (seen) continue;
-        noted.push_back(w0);
-        c.notes.push_back(arc_note(parts.arcs[k], w0, mult, radius, col));
+        c.curves.push_back(cu);
+        if (arc.mirrored) {
+            std::vector<svg::point> m;
+            for (auto it = arc.pts.rbegin(); it != arc.pts.rend(); ++it)
+                m.push_back({it->x, -it->y});
+            svg::curve mc = arc_curve(m, -w0, mult, radius, col);
+            mc.info.values.push_back({"turn_deg", arc.sweep});
+            c.curves.push_back(mc);
+        }
+        std::string what = poles_text(arc.poles);
+        if (std::find(noted.begin(), noted.end(), what) != noted.end()) continue;
+        noted.push_back(what);
+        c.notes.push_back(arc_note(arc.pts, what, radius, col));
     }
 }
 
@@ -847,7 +980,7 @@ void fit_box(svg::chart& c, const std::vector<nyquist_parts>& all) {
     for (const auto& parts : all) {
         for (auto p : parts.positive) take(p);
         for (const auto& a : parts.arcs)
-            for (auto p : a) take(p);
+            for (auto p : a.pts) take(p);
     }
     box = box.grown(0.06);
     c.xmin = box.xmin;
@@ -883,15 +1016,16 @@ figure nyquist_figure(const std::vector<frequency_system>& systems,
         radius = std::max(radius, v.radius);
         arcs = arcs || v.arcs;
     }
+    if (opt.radius > 0) radius = opt.radius;
     std::vector<nyquist_parts> drawn;
-    std::vector<double> noted;
+    std::vector<std::string> noted;
     for (size_t i = 0; i < systems.size(); ++i) {
         const auto& s = systems[i];
         std::string col = colour_of(i, systems.size());
         drawn.push_back(nyquist_curve(s, all[i], radius));
         add_nyquist_curves(c, s, drawn.back(), col, systems.size() == 1);
         add_arcs(c, drawn.back(), s.nyquist, radius, col, noted);
-        if (s.nyquist) add_crossing_markers(c, *s.nyquist, col);
+        if (s.nyquist) add_crossing_markers(c, *s.nyquist, radius, col, fig.notes);
         fig.systems.push_back(facts_of(s));
         fig.tables.push_back(table_of(s, all[i]));
         for (const auto& n : s.notes) fig.notes.push_back(n);

@@ -48,6 +48,9 @@ struct frequency_system {
 struct frequency_plot_options {
     std::string title;
     double omega_min = 0, omega_max = 0; ///< 0: chosen from the corners and crossovers
+    /// Nyquist: the radius of the disc the curve is drawn in, the arcs at infinity on its
+    /// edge (0: 2.5 times the largest crossing, or the whole curve when it stays finite).
+    double radius = 0;
     bool asymptotes = true;
     bool margins = true;
 };

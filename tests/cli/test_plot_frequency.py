@@ -191,6 +191,51 @@ check(len(curves(jc, "indentation_arc")) == 2, "1/(s^2+1): arcs at +-j")
 xc = markers(jc, "real_axis_crossing")  # G(jw) is real for every w: no count, the curve drawn
 check(all(abs(p[1]) < 1e-12 for p in points(curves(jc, "nyquist")[0])), "1/(s^2+1): the curve on the real axis")
 
+# --- the picture's own count: the drawn closed curve (w > 0, its mirror image, the arcs at
+# infinity) winds around -1 as often as the engine's N says, clockwise (also when --radius cuts
+# the crossings out of the disc: the arcs then turn as the stretch outside does) -----------------
+
+
+def drawn_N(j):
+    """Clockwise windings of the drawn curves around -1 (signed crossings of the ray x < -1)."""
+    ccw = 0
+    for c in j["curves"]:
+        if c.get("role") not in ("nyquist", "nyquist_mirror", "indentation_arc"):
+            continue
+        pts = c["points"]
+        for a, b in zip(pts, pts[1:]):
+            if a is None or b is None:
+                continue
+            if (a[1] > 0) != (b[1] > 0):
+                x = a[0] + (b[0] - a[0]) * (0 - a[1]) / (b[1] - a[1])
+                if x < -1:
+                    ccw += 1 if a[1] > 0 else -1
+    return -ccw
+
+
+for args, want in (
+    (("K/(s*(s+1)*(s+2))", "--subs", "K=1"), 0),
+    (("K/(s*(s+1)*(s+2))", "--subs", "K=10"), 2),
+    (("1/(s*(s^2+4))",), 2),
+    (("(s+1)/(s^2*(s-1))",), None),
+    (("K*(s+1)/(s*(s-1))", "--subs", "K=1/2"), None),
+    (("K*(s+1)/(s*(s-1))", "--subs", "K=2"), None),
+    (("10*(s+1)^2/(s^3*(s/20+1)^2)",), 0),
+    (("10*(s+1)^2/(s^3*(s/20+1)^2)", "--radius", "3"), 0),
+    (("(s+1)/(s^2*(s+10))",), 0),
+):
+    jw = run_json("plot", "nyquist", *args)
+    n = jw["systems"][0].get("N_value")
+    check(n is not None and (want is None or n == want), f"{args}: N = {n}, expected {want}")
+    check(drawn_N(jw) == n, f"{args}: the drawn curve winds {drawn_N(jw)} times around -1, N = {n}")
+jr = run_json("plot", "nyquist", "10*(s+1)^2/(s^3*(s/20+1)^2)", "--radius", "3")
+ar = curves(jr, "indentation_arc")
+check(len(ar) == 1 and ar[0]["radius_value"] == 3, "--radius 3: one arc on the circle of radius 3")
+check([round(m["x"], 4) for m in markers(jr, "real_axis_crossing")] == [-0.3118],
+      f"--radius 3: only the crossing inside the disc is marked: {markers(jr, 'real_axis_crossing')}")
+check(any("-16.04" in n and "outside" in n for n in jr["notes"]), f"the crossing outside named in a note: {jr['notes']}")
+check(max(math.hypot(*p) for p in points(curves(jr, "nyquist")[0])) <= 3 + 1e-9, "--radius 3: the curve inside the disc")
+
 # --- Nichols ------------------------------------------------------------------------------------------
 jh = run_json("plot", "nichols", "1/(s*(s+1)*(s+2))")
 hc = points(curves(jh, "nichols")[0])
