@@ -48,9 +48,7 @@ void find_gain_crossovers(margins_result& r, const ex& omega) {
         r.phase_margin_reason = "|L(jω)| = 1 at every frequency";
         return;
     }
-    numeric zero = 0;
-    for (core::real_root& u :
-         core::isolate_real_roots_in(core::squarefree_part(f), &zero, nullptr)) {
+    for (core::real_root& u : positive_roots(f)) {
         gain_crossover g;
         g.omega = frequency_from_square(u);
         g.phase_deg = r.phase.degrees(g.omega.value);
@@ -373,8 +371,8 @@ void add_steps(margins_result& r, const ex& omega) {
 margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
                                const margins_options& opt) {
     margins_result r;
+    ex omega = omega_symbol(ctx); // first: a parameter called omega is bad input
     r.loop = make_open_loop(G, H, ctx, {"margins", true, true});
-    ex omega = omega_symbol(ctx);
     r.split = split_on_axis(r.loop.num, r.loop.den);
     r.phase = continuous_phase(r.loop, omega, ctx);
     if (r.loop.delay_value != 0) {
