@@ -7,9 +7,10 @@ with 53.4107861777 deg; the Nyquist curve is G(jw) with its mirror image, the cr
 their exact values (-1/6 at sqrt(2)), the arcs at infinity of the indentations turn clockwise
 by 180 deg per multiplicity; the data (csv/json) are the samples; the SVG is well-formed XML
 with one curve per system and panel."""
-import cmath
+import json
 import math
 import os
+import random
 import tempfile
 import xml.etree.ElementTree as ET
 
@@ -199,17 +200,24 @@ check(all(abs(p[1]) < 1e-12 for p in points(curves(jc, "nyquist")[0])), "1/(s^2+
 def drawn_N(j):
     """Clockwise windings of the drawn curves around -1 (signed crossings of the ray x < -1)."""
     ccw = 0
+    segments = []
     for c in j["curves"]:
         if c.get("role") not in ("nyquist", "nyquist_mirror", "indentation_arc"):
             continue
         pts = c["points"]
-        for a, b in zip(pts, pts[1:]):
-            if a is None or b is None:
-                continue
-            if (a[1] > 0) != (b[1] > 0):
-                x = a[0] + (b[0] - a[0]) * (0 - a[1]) / (b[1] - a[1])
-                if x < -1:
-                    ccw += 1 if a[1] > 0 else -1
+        segments += list(zip(pts, pts[1:]))
+        first = points(c)[0]
+        row = j["data"][0]["rows"][0]
+        if c["role"] == "nyquist" and first == [row[1], row[2]]:
+            # no arc through w = 0: the mirror image meets the curve at G(0) (the first sample
+            # and its conjugate, a step too small to see)
+            segments.append(([first[0], -first[1]], first))
+    for a, b in segments:
+        if a is None or b is None or (a[1] > 0) == (b[1] > 0):
+            continue
+        x = a[0] + (b[0] - a[0]) * (0 - a[1]) / (b[1] - a[1])
+        if x < -1:
+            ccw += 1 if a[1] > 0 else -1
     return -ccw
 
 
@@ -223,11 +231,39 @@ for args, want in (
     (("10*(s+1)^2/(s^3*(s/20+1)^2)",), 0),
     (("10*(s+1)^2/(s^3*(s/20+1)^2)", "--radius", "3"), 0),
     (("(s+1)/(s^2*(s+10))",), 0),
+    (("40*(s-1)/(s^2+6)",), 1),  # G(0) = -20/3 < -1: the curve meets its mirror image there
+    (("10/((s^2+3*s+1)*(s-1))",), 1),
 ):
     jw = run_json("plot", "nyquist", *args)
     n = jw["systems"][0].get("N_value")
     check(n is not None and (want is None or n == want), f"{args}: N = {n}, expected {want}")
     check(drawn_N(jw) == n, f"{args}: the drawn curve winds {drawn_N(jw)} times around -1, N = {n}")
+# seeded random loops (poles at the origin and on the axis, unstable factors, gains of both
+# signs): the picture's winding is the engine's N every time
+rng = random.Random(16)
+for k in range(60):
+    factors = []
+    for _ in range(rng.randint(1, 4)):
+        t = rng.random()
+        if t < 0.2:
+            factors.append("s")
+        elif t < 0.35:
+            factors.append(f"(s^2+{rng.randint(1, 9)})")
+        elif t < 0.6:
+            factors.append(f"(s+{rng.randint(-3, 6)})")
+        else:
+            factors.append(f"(s^2+{rng.randint(-2, 4)}*s+{rng.randint(1, 12)})")
+    num = rng.choice(["1", "(s+1)", "(s+2)", "(s-1)", "(s^2+s+1)", "(s+3)^2"])
+    g = f"{rng.choice(['1/2', '1', '3', '10', '40', '-1'])}*{num}/({'*'.join(factors)})"
+    code, out, err = run("plot", "nyquist", g, "--format", "json")
+    if code != 0:
+        check(code == 3, f"{g}: exit {code} {err.strip()}")
+        continue
+    jw = json.loads(out)
+    n = jw["systems"][0].get("N_value")
+    if n is not None:  # None: the curve passes through -1
+        check(drawn_N(jw) == n, f"{g}: the drawn curve winds {drawn_N(jw)} times around -1, N = {n}")
+
 jr = run_json("plot", "nyquist", "10*(s+1)^2/(s^3*(s/20+1)^2)", "--radius", "3")
 ar = curves(jr, "indentation_arc")
 check(len(ar) == 1 and ar[0]["radius_value"] == 3, "--radius 3: one arc on the circle of radius 3")
