@@ -250,7 +250,7 @@ void phase_range(const std::vector<std::vector<frequency_sample>>& all,
                 hi = std::max(hi, p.phase_deg);
             }
     if (!std::isfinite(lo)) lo = -180, hi = 0;
-    bool constant = hi - lo < 1;
+    double data_lo = lo, data_hi = hi;
     if (lo < -90 && lo > -180) lo = -180;
     if (hi > -270 - 1e-9 && hi < -180) hi = -180;
     for (const auto& s : systems)
@@ -262,10 +262,10 @@ void phase_range(const std::vector<std::vector<frequency_sample>>& all,
             }
     lo = std::floor((lo + 1e-6) / 45) * 45;
     hi = std::ceil((hi - 1e-6) / 45) * 45;
-    if (constant) {
-        lo -= 45;
-        hi += 45;
-    }
+    // a stretch of constant phase on an edge (1/s^3 at -270°, a pair on the axis) is drawn
+    // inside the frame, not on it
+    if (std::abs(data_lo - lo) < 0.05) lo -= 45;
+    if (std::abs(data_hi - hi) < 0.05) hi += 45;
     if (hi - lo < 90) hi = lo + 90;
 }
 
@@ -410,8 +410,12 @@ void add_asymptote(svg::chart& c, const std::vector<asymptote_piece>& pieces,
             double w = std::max(w0, lo);
             shift = 360 * std::round((phase->degrees(w) - p.at(w)) / 360);
         }
-        pts.push_back({w0, p.at(w0) + shift});
-        pts.push_back({w1, p.at(w1) + shift});
+        svg::point p0{w0, p.at(w0) + shift}, p1{w1, p.at(w1) + shift};
+        // the pieces meet end to end: each joint once (a repeated point draws a stray cap)
+        if (pts.empty() || std::abs(pts.back().x - p0.x) > 1e-12 * p0.x ||
+            std::abs(pts.back().y - p0.y) > 1e-9)
+            pts.push_back(p0);
+        pts.push_back(p1);
     }
     svg::curve cu;
     cu.pts = clipped(pts, box, true);
