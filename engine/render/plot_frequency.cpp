@@ -143,8 +143,15 @@ const double axis_gap = 1e-4;
 
 // --- helpers of the figures ----------------------------------------------------------------
 
+/// An algebraic value for the JSON: its exact form, else its 30 digits.
 std::string omega_text(const frequency::algebraic_value& v) {
-    return core::to_text(v.best());
+    if (v.has_exact) return core::to_text(v.exact);
+    return v.digits.empty() ? core::to_text(v.best()) : v.digits;
+}
+
+/// The same for a fact: the exact form only (the fact's value carries the number).
+std::string exact_text(const frequency::algebraic_value& v) {
+    return v.has_exact ? core::to_text(v.exact) : std::string();
 }
 
 /// The phase crossover that sets the governing gain margin (null when none does).
@@ -167,7 +174,7 @@ void add_margin_facts(system_facts& sf, const frequency::margins_result& m) {
         sf.facts.push_back({"gain_margin", core::to_text(m.gain_margin), m.gain_margin_value});
         sf.facts.push_back({"gain_margin_db", "", m.gain_margin_db});
         if (const auto* x = governing_crossover(m))
-            sf.facts.push_back({"phase_crossover", omega_text(x->omega), x->omega.value});
+            sf.facts.push_back({"phase_crossover", exact_text(x->omega), x->omega.value});
     }
     if (m.phase_margin_infinite) {
         sf.facts.push_back({"phase_margin", "oo", std::nullopt});
@@ -179,7 +186,7 @@ void add_margin_facts(system_facts& sf, const frequency::margins_result& m) {
         for (const auto& x : m.gain_crossovers)
             if (std::abs(x.omega.value - m.phase_margin_omega) <=
                 1e-12 * std::max(1.0, m.phase_margin_omega))
-                w = omega_text(x.omega);
+                w = exact_text(x.omega);
         sf.facts.push_back({"gain_crossover", w, m.phase_margin_omega});
         sf.facts.push_back({"delay_margin", "", m.delay_margin});
     }
@@ -820,7 +827,7 @@ void add_crossing_markers(svg::chart& c, const frequency::nyquist_result& n, dou
         m.info.values = {{"omega", x.omega.value},
                          {"value", x.value.value},
                          {"direction", static_cast<double>(x.direction)}};
-        m.info.exact = {{"omega", omega_text(x.omega)}, {"value", core::to_text(x.value.best())}};
+        m.info.exact = {{"omega", omega_text(x.omega)}, {"value", omega_text(x.value)}};
         c.markers.push_back(m);
     }
     if (n.crosses_at_infinity) {
