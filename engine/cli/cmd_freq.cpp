@@ -2,6 +2,7 @@
 #include "cli/common.h"
 #include "core/errors.h"
 #include "frequency/freq.h"
+#include "frequency/verify.h"
 #include "render/frequency_render.h"
 
 namespace sdomain::cli {
@@ -32,7 +33,8 @@ int run_freq(invocation& inv) {
     for (const auto& w : inv.all("omega")) omegas.push_back(read_omega(w, ctx));
     frequency::freq_result r = frequency::analyze_freq(g, omegas, ctx, inv.out.steps);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
-    return emit(inv, render::render_freq(r, inv.out));
+    if (inv.verify) r.check = frequency::verify_freq(r);
+    return emit(inv, render::render_freq(r, inv.out), r.check);
 }
 
 const bool registered = register_command({

@@ -2,6 +2,7 @@
 #include "cli/common.h"
 #include "core/errors.h"
 #include "frequency/margins.h"
+#include "frequency/verify.h"
 #include "render/frequency_render.h"
 
 namespace sdomain::cli {
@@ -20,7 +21,8 @@ int run_margins(invocation& inv) {
         throw input_error("margins has no sampled data: use plot bode --format csv");
     frequency::margins_result r = frequency::analyze_margins(g, h, ctx, {inv.out.steps});
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
-    return emit(inv, render::render_margins(r, inv.out));
+    if (inv.verify) r.check = frequency::verify_margins(r);
+    return emit(inv, render::render_margins(r, inv.out), r.check);
 }
 
 const bool registered = register_command({

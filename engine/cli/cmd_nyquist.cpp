@@ -2,6 +2,7 @@
 #include "cli/common.h"
 #include "core/errors.h"
 #include "frequency/nyquist.h"
+#include "frequency/verify.h"
 #include "render/frequency_render.h"
 
 namespace sdomain::cli {
@@ -20,7 +21,8 @@ int run_nyquist(invocation& inv) {
         throw input_error("nyquist has no sampled data: use plot nyquist --format csv");
     frequency::nyquist_result r = frequency::analyze_nyquist(g, h, ctx, {inv.out.steps});
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
-    return emit(inv, render::render_nyquist(r, inv.out));
+    if (inv.verify) r.check = frequency::verify_nyquist(r);
+    return emit(inv, render::render_nyquist(r, inv.out), r.check);
 }
 
 const bool registered = register_command({

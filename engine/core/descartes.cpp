@@ -17,9 +17,11 @@ using ivec = std::vector<cln::cl_I>; // integer coefficients, lowest power first
 
 ivec integer_coefficients(const qpoly& p) {
     cln::cl_I l = 1;
-    for (const numeric& c : p.coeffs()) l = cln::lcm(l, cln::denominator(cln::the<cln::cl_RA>(c.to_cl_N())));
+    for (const numeric& c : p.coeffs())
+        l = cln::lcm(l, cln::denominator(cln::the<cln::cl_RA>(c.to_cl_N())));
     ivec out;
-    for (const numeric& c : p.coeffs()) out.push_back(cln::the<cln::cl_I>(cln::the<cln::cl_RA>(c.to_cl_N()) * l));
+    for (const numeric& c : p.coeffs())
+        out.push_back(cln::the<cln::cl_I>(cln::the<cln::cl_RA>(c.to_cl_N()) * l));
     return out;
 }
 
@@ -64,7 +66,7 @@ long bound_exponent(const ivec& c) {
 }
 
 struct node {
-    ivec q;              ///< the polynomial in x with u = a + w x
+    ivec q; ///< the polynomial in x with u = a + w x
     cln::cl_RA a, w;
 };
 
@@ -112,7 +114,8 @@ std::vector<real_root> descartes_positive_roots(const qpoly& p) {
         stack.push_back({std::move(right), nd.a + half, half});
         stack.push_back({std::move(left), nd.a, half});
     }
-    std::sort(out.begin(), out.end(), [](const real_root& x, const real_root& y) { return x.lo < y.lo; });
+    std::sort(out.begin(), out.end(),
+              [](const real_root& x, const real_root& y) { return x.lo < y.lo; });
     return out;
 }
 
@@ -121,7 +124,9 @@ namespace {
 using u64 = std::uint64_t;
 constexpr u64 prime = 2305843009213693951ULL; // 2^61 - 1
 
-u64 mulmod(u64 a, u64 b) { return static_cast<u64>((static_cast<unsigned __int128>(a) * b) % prime); }
+u64 mulmod(u64 a, u64 b) {
+    return static_cast<u64>((static_cast<unsigned __int128>(a) * b) % prime);
+}
 
 u64 powmod(u64 a, u64 k) {
     u64 r = 1;

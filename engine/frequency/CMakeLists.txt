@@ -7,7 +7,8 @@ target_sources(sdomain_engine PRIVATE
   nyquist.cpp
   margins.cpp
   freq.cpp
-  bode.cpp)
+  bode.cpp
+  verify.cpp)
 
 sdomain_public_headers(
   open_loop.h
@@ -16,4 +17,5 @@ sdomain_public_headers(
   nyquist.h
   margins.h
   freq.h
-  bode.h)
+  bode.h
+  verify.h)

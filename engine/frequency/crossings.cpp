@@ -1,7 +1,7 @@
 #include "frequency/crossings.h"
 
-#include "core/errors.h"
 #include "core/descartes.h"
+#include "core/errors.h"
 #include "core/print.h"
 #include "core/radicals.h"
 #include "stability/isolation.h"

@@ -147,7 +147,7 @@ freq_result analyze_freq(const ex& G, const std::vector<ex>& omegas, core::conte
     r.phase = continuous_phase(r.loop, w, ctx);
     for (const ex& w0 : omegas) r.at.push_back(evaluate_at(r, split, w0));
     if (r.loop.symbolic_gain)
-        r.notes.push_back("The phase is that of " + core::math(r.loop.gain) + " > 0.");
+        r.notes.push_back("The phase is that of " + core::math(r.loop.gain > 0) + ".");
     if (!r.phase.exact)
         r.notes.push_back("Some roots are numeric: the phase terms carry their decimal values.");
     if (steps) add_steps(r, split);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/derivation.h"
+#include "core/verification.h"
 #include "frequency/open_loop.h"
 #include "frequency/phase.h"
 
@@ -35,6 +36,7 @@ struct freq_result {
     std::vector<freq_point> at;
     std::vector<std::string> notes;
     core::derivation steps;
+    core::verification check; ///< filled by --verify
 };
 
 /// `omegas`: the frequencies asked for (non-negative numbers, checked by the caller).

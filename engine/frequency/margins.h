@@ -14,6 +14,7 @@
 #pragma once
 
 #include "core/derivation.h"
+#include "core/verification.h"
 #include "frequency/crossings.h"
 #include "frequency/nyquist.h"
 #include "frequency/open_loop.h"
@@ -74,6 +75,7 @@ struct margins_result {
     bool exact = true;
     std::vector<std::string> notes;
     core::derivation steps;
+    core::verification check; ///< filled by --verify
 };
 
 struct margins_options {

@@ -296,6 +296,7 @@ std::vector<gain_interval> gain_ranges(const open_loop& loop, const counting_dat
         if (!N) continue; // cannot happen strictly inside an interval
         gi.N = *N;
         gi.Z = *N + P;
+        gi.sample = k.to_double();
         int jw = 0;
         gi.routh_rhp = routh_rhp(loop, k, &jw);
         gi.stable = gi.Z == 0 && jw == 0;
@@ -340,8 +341,10 @@ void add_steps(nyquist_result& r, const counting_data& d) {
     ex w = GiNaC::symbol("omega");
     auto& s1 = st.add("Open-loop poles in the right half-plane",
                       "P counts the poles of " + math("L(s) = G(s)H(s)", "L(s) = G(s)H(s)") +
-                          " with positive real part: P = " + std::to_string(r.P) + ".");
-    s1.math.push_back(core::math_line() << r.loop.L);
+                          " with positive real part: " +
+                          math("P = " + std::to_string(r.P), "P = " + std::to_string(r.P)) + ".");
+    s1.math.push_back(core::math_line().note("L(s) = ", "L(s) = ")
+                      << (r.loop.H.is_equal(1) ? r.loop.G : r.loop.G * r.loop.H));
     auto& s2 =
         st.add("The real and imaginary parts on " + math("s = j*omega", "s = j\\omega"),
                "With " + math("s = j*omega", "s = j\\omega") + ", " +
@@ -385,14 +388,17 @@ void add_steps(nyquist_result& r, const counting_data& d) {
         }
     }
     if (r.N) {
-        st.add("Encirclements of " + math(ex(-1)),
-               "Each crossing left of " + math(ex(-1)) +
-                   " counts +1 when the curve goes up through the axis (clockwise about " +
-                   math(ex(-1)) + ") and " + math(ex(-1)) + " when it goes down, twice for " +
-                   math("omega > 0", "\\omega > 0") +
-                   " (the mirror image for negative frequencies): N = " + std::to_string(*r.N) +
-                   ", so Z = N + P = " + std::to_string(*r.Z) +
-                   " closed-loop poles in the right half-plane.");
+        st.add(
+            "Encirclements of " + math(ex(-1)),
+            "Each crossing left of " + math(ex(-1)) + " counts " + math(ex(1)) +
+                " when the curve goes up through the axis (clockwise about " + math(ex(-1)) +
+                ") and " + math(ex(-1)) + " when it goes down, twice for " +
+                math("omega > 0", "\\omega > 0") +
+                " (the mirror image for negative frequencies), and each arc at infinity counts "
+                "its crossings of the negative axis: " +
+                math("N = " + std::to_string(*r.N), "N = " + std::to_string(*r.N)) + ", so " +
+                math("Z = N + P = " + std::to_string(*r.Z), "Z = N + P = " + std::to_string(*r.Z)) +
+                " closed-loop poles in the right half-plane.");
     }
 }
 

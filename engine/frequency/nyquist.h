@@ -14,6 +14,7 @@
 #pragma once
 
 #include "core/derivation.h"
+#include "core/verification.h"
 #include "frequency/crossings.h"
 #include "frequency/open_loop.h"
 
@@ -42,6 +43,7 @@ struct gain_interval {
     int N = 0, Z = 0;    ///< the count inside the interval
     bool stable = false; ///< Z = 0
     int routh_rhp = 0;   ///< the Routh count at a gain inside
+    double sample = 0;   ///< that gain
 };
 
 struct nyquist_result {
@@ -66,6 +68,7 @@ struct nyquist_result {
     std::vector<gain_interval> ranges;
     std::vector<std::string> notes;
     core::derivation steps;
+    core::verification check; ///< filled by --verify
 };
 
 struct nyquist_options {

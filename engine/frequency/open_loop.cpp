@@ -45,8 +45,6 @@ core::qpoly rational_poly(const core::poly& p, const std::string& command) {
     }
 }
 
-
-
 // L as num/den over Q by a walk of the expression (sums, products, integer powers of
 // polynomials with rational coefficients in s): no symbolic normalisation. Nothing when
 // anything else occurs (a parameter, a delay, a function): then the general path.
@@ -60,7 +58,8 @@ std::optional<fraction> rational_parts(const ex& e, const ex& s) {
         if (!c.is_rational()) return std::nullopt;
         return fraction{core::qpoly({c}), core::qpoly({numeric(1)})};
     }
-    if (e.is_equal(s)) return fraction{core::qpoly({numeric(0), numeric(1)}), core::qpoly({numeric(1)})};
+    if (e.is_equal(s))
+        return fraction{core::qpoly({numeric(0), numeric(1)}), core::qpoly({numeric(1)})};
     if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
         bool sum = GiNaC::is_a<GiNaC::add>(e);
         fraction acc{core::qpoly({numeric(sum ? 0 : 1)}), core::qpoly({numeric(1)})};

@@ -143,6 +143,7 @@ std::string render_freq(const frequency::freq_result& r, const options& opt) {
         }
         j["at"] = at;
         j["notes"] = prose_list(r.notes);
+        put_verification(j, r.check, opt.verify);
         put_steps(j, r.steps, opt);
         return dump(j);
     }
@@ -156,6 +157,7 @@ std::string render_freq(const frequency::freq_result& r, const options& opt) {
     f.push_back({"imaginary part", expr_line(r.imag)});
     f.push_back({math("|G(j*omega)|^2", "|G(j\\omega)|^2"), expr_line(r.magnitude_squared)});
     f.push_back({"phase (rad)", expr_line(r.phase.expr)});
+    if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     if (!r.at.empty()) {
         table t;
@@ -261,6 +263,7 @@ json margins_json(const frequency::margins_result& r, const options& opt) {
     j["routh_agrees"] = r.routh_agrees;
     j["exact"] = r.exact;
     j["notes"] = prose_list(r.notes);
+    put_verification(j, r.check, opt.verify);
     put_steps(j, r.steps, opt);
     return dump(j);
 }
@@ -351,7 +354,9 @@ std::string render_margins(const frequency::margins_result& r, const options& op
     math_line head;
     head.note("L(s) = ", "L(s) = ") << as_given(r.loop);
     rep.display({head});
-    rep.fields(margins_fields(r));
+    std::vector<field> fields = margins_fields(r);
+    if (opt.verify) fields.push_back(verification_field(r.check));
+    rep.fields(fields);
     rep.notes = r.notes;
     if (opt.steps) rep.steps = &r.steps;
     return write(rep, opt);
@@ -402,6 +407,7 @@ std::string render_nyquist(const frequency::nyquist_result& r, const options& op
         j["ranges"] = ranges;
         j["ranges_parameter"] = k;
         j["notes"] = prose_list(r.notes);
+        put_verification(j, r.check, opt.verify);
         put_steps(j, r.steps, opt);
         return dump(j);
     }
@@ -445,6 +451,7 @@ std::string render_nyquist(const frequency::nyquist_result& r, const options& op
                      text_line(st.empty() ? "unstable for every gain" : "stable for " + st)});
         f.push_back({"Routh", text_line(r.routh_agrees ? "agrees in every range" : "disagrees")});
     }
+    if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     if (!r.ranges.empty()) {
         table t;

@@ -48,7 +48,8 @@ int main() {
         frequency::evaluator L(loop);
         const std::size_t n = 1000000;
         std::vector<double> w(n);
-        for (std::size_t i = 0; i < n; ++i) w[i] = std::pow(10.0, -3 + 6.0 * double(i) / double(n - 1));
+        for (std::size_t i = 0; i < n; ++i)
+            w[i] = std::pow(10.0, -3 + 6.0 * double(i) / double(n - 1));
         std::vector<std::complex<double>> out(n);
         double t = best_of(10, [&] { L.evaluate(w.data(), n, out.data()); });
         std::printf("%-62s %10.3f\n", "G(jw) of a degree-10 G at 10^6 frequencies (target 20)", t);

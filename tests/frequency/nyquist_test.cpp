@@ -1,7 +1,7 @@
 // The Nyquist count from exact crossings and indentation arcs, against the Routh count.
 #include "core/context.h"
-#include "core/parser.h"
 #include "core/errors.h"
+#include "core/parser.h"
 #include "core/print.h"
 #include "frequency/margins.h"
 #include "frequency/nyquist.h"
@@ -32,8 +32,10 @@ std::string ranges_of(const frequency::nyquist_result& r) {
     std::string out;
     char buf[64];
     for (const auto& g : r.ranges) {
-        std::string lo = g.lower_infinite ? "-oo" : (std::snprintf(buf, sizeof buf, "%.6g", g.lower_value), buf);
-        std::string hi = g.upper_infinite ? "oo" : (std::snprintf(buf, sizeof buf, "%.6g", g.upper_value), buf);
+        std::string lo =
+            g.lower_infinite ? "-oo" : (std::snprintf(buf, sizeof buf, "%.6g", g.lower_value), buf);
+        std::string hi =
+            g.upper_infinite ? "oo" : (std::snprintf(buf, sizeof buf, "%.6g", g.upper_value), buf);
         out += (out.empty() ? "" : " ") + lo + ".." + hi + ":" + std::to_string(g.Z);
     }
     return out;
@@ -76,13 +78,16 @@ TEST_CASE("nyquist: type 2 and type 3 loops") {
     CHECK(ranges_of(r3) == "-oo..0:1 0..0.5:2 0.5..oo:0");
 }
 
-TEST_CASE("nyquist: a conditionally stable loop (Nise): stable for K < 15.61 and 67.51 < K < 163.6") {
+TEST_CASE(
+    "nyquist: a conditionally stable loop (Nise): stable for K < 15.61 and 67.51 < K < 163.6") {
     auto r = nyquist_of("K*(s^2+2*s+4)/(s*(s+4)*(s+6)*(s^2+7/5*s+1))");
-    CHECK(ranges_of(r) == "-oo..0:1 0..15.6106:0 15.6106..67.5126:2 67.5126..163.557:0 163.557..oo:2");
+    CHECK(ranges_of(r) ==
+          "-oo..0:1 0..15.6106:0 15.6106..67.5126:2 67.5126..163.557:0 163.557..oo:2");
     CHECK(r.routh_agrees);
 }
 
-TEST_CASE("nyquist: a biproper loop K(s-1)/(s+1): stable for -1 < K < 1, the split at K = 0 merged") {
+TEST_CASE(
+    "nyquist: a biproper loop K(s-1)/(s+1): stable for -1 < K < 1, the split at K = 0 merged") {
     auto r = nyquist_of("K*(s-1)/(s+1)");
     CHECK(ranges_of(r) == "-oo..-1:1 -1..1:0 1..oo:1");
 }
@@ -141,7 +146,8 @@ TEST_CASE("nyquist property: 600 seeded random loops, Z from the count equals th
         if (pick(rng) < 40) { // a stable part instead: factors s + a, s^2 + b s + c
             core::qpoly st({GiNaC::numeric(1)});
             for (int k = 0; k < n; ++k)
-                st = st * core::qpoly({GiNaC::numeric(std::uniform_int_distribution<int>(1, 9)(rng)), 1});
+                st = st * core::qpoly(
+                              {GiNaC::numeric(std::uniform_int_distribution<int>(1, 9)(rng)), 1});
             den = st * axis;
         }
         core::qpoly num = random_poly(rng, m, false);
@@ -169,18 +175,20 @@ TEST_CASE("nyquist property: 600 seeded random loops, Z from the count equals th
         // every crossing solves Im L(jw) = 0
         for (const auto& c : r.crossings) {
             double w = c.omega.value;
-            CHECK(std::abs(r.split.I.eval_double(w)) <= 1e-12 * std::max(1.0, scale_at(r.split.I, w)));
+            CHECK(std::abs(r.split.I.eval_double(w)) <=
+                  1e-12 * std::max(1.0, scale_at(r.split.I, w)));
         }
     }
     CHECK(checked >= 500);
     CHECK(with_axis >= 50);
     CHECK(unstable >= 100);
     CHECK(checked - unstable >= 100);
-    MESSAGE("checked " << checked << " loops, " << with_axis << " with poles on the axis, " << unstable
-                       << " unstable, " << through << " through -1");
+    MESSAGE("checked " << checked << " loops, " << with_axis << " with poles on the axis, "
+                       << unstable << " unstable, " << through << " through -1");
 }
 
-TEST_CASE("margins property: GM times K is the Routh critical gain, gain crossovers solve |L| = 1") {
+TEST_CASE(
+    "margins property: GM times K is the Routh critical gain, gain crossovers solve |L| = 1") {
     std::mt19937 rng(1616);
     int compared = 0;
     for (int i = 0; i < 150; ++i) {
@@ -191,10 +199,12 @@ TEST_CASE("margins property: GM times K is the Routh critical gain, gain crossov
         // stable-ish open loops: roots with negative real parts
         core::qpoly den({GiNaC::numeric(1)});
         for (int k = 0; k < n; ++k)
-            den = den * core::qpoly({GiNaC::numeric(std::uniform_int_distribution<int>(1, 9)(rng)), 1});
+            den = den *
+                  core::qpoly({GiNaC::numeric(std::uniform_int_distribution<int>(1, 9)(rng)), 1});
         core::qpoly num({GiNaC::numeric(1)});
         for (int k = 0; k < m; ++k)
-            num = num * core::qpoly({GiNaC::numeric(std::uniform_int_distribution<int>(1, 9)(rng)), 1});
+            num = num *
+                  core::qpoly({GiNaC::numeric(std::uniform_int_distribution<int>(1, 9)(rng)), 1});
         GiNaC::ex K = ctx.parameter("K");
         GiNaC::ex L = K * num.to_expr(s) / den.to_expr(s);
         INFO("loop " << i << ": " << core::to_text(L));
@@ -232,12 +242,13 @@ TEST_CASE("margins property: GM times K is the Routh critical gain, gain crossov
         }
         // at K = 1: the gain crossovers solve |N(jw)|^2 = |D(jw)|^2
         core::context c1;
-        frequency::margins_result r1 = frequency::analyze_margins(
-            num.to_expr(c1.s()) / den.to_expr(c1.s()), 1, c1, {});
+        frequency::margins_result r1 =
+            frequency::analyze_margins(num.to_expr(c1.s()) / den.to_expr(c1.s()), 1, c1, {});
         for (const auto& g : r1.gain_crossovers) {
             double w = g.omega.value;
             core::qpoly f = r1.split.A - r1.split.M;
-            CHECK(std::abs(f.eval_double(w)) <= 1e-12 * std::max(1.0, scale_at(r1.split.A, w) + scale_at(r1.split.M, w)));
+            CHECK(std::abs(f.eval_double(w)) <=
+                  1e-12 * std::max(1.0, scale_at(r1.split.A, w) + scale_at(r1.split.M, w)));
         }
     }
     CHECK(compared >= 50);

@@ -63,7 +63,8 @@ TEST_CASE("phase: right-half-plane pole and zero take the right branch") {
     CHECK(z.ph.degrees(1e9) == doctest::Approx(-180).epsilon(1e-6));
 }
 
-TEST_CASE("phase: an underdamped pair passes -90 deg at wn continuously, and a RHP pair turns the other way") {
+TEST_CASE("phase: an underdamped pair passes -90 deg at wn continuously, and a RHP pair turns the "
+          "other way") {
     phase_case c("1/(s^2+s+4)");
     CHECK(c.ph.degrees(2) == doctest::Approx(-90));
     CHECK(c.ph.degrees(1.99) > -90);
