@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sdomain::frequency {
 
@@ -250,6 +251,41 @@ void governing_phase_margin(margins_result& r) {
     r.delay_margin = best->delay_margin;
 }
 
+// The smallest phase margin of k·L0 (k > 0 rational): the positive roots of
+// k²Ã(u) − M̃(u), exact; nullopt when |kL0| never equals 1.
+std::optional<margins_result::pm_point> phase_margin_at(const margins_result& r, const numeric& k) {
+    core::qpoly f = in_square(r.split.A) * (k * k) - in_square(r.split.M);
+    std::optional<margins_result::pm_point> best;
+    for (core::real_root& u : positive_roots(f)) {
+        double w = frequency_from_square(u).value;
+        double pm = 180 + r.phase.degrees(w);
+        pm = pm - 360 * std::ceil((pm - 180) / 360);
+        if (!best || pm < best->phase_margin) {
+            double rad = std::fmod(pm * pi / 180 + 2 * pi, 2 * pi);
+            best = margins_result::pm_point{k.to_double(), w, pm, rad / w};
+        }
+    }
+    return best;
+}
+
+// PM(K) on a grid over the first stable range (0, Kc): Kc·i/10, i = 1..10 (K = Kc gives
+// PM = 0); an unbounded range: decades from 10^-2 to 10^2 times its lower end (or 1).
+void phase_margin_curve(margins_result& r, const gain_interval& range) {
+    std::vector<numeric> ks;
+    if (!range.upper_infinite) {
+        numeric top = numeric(core::format_significant(range.upper_value, 15).c_str());
+        if (GiNaC::is_a<numeric>(range.upper)) top = GiNaC::ex_to<numeric>(range.upper);
+        for (int i = 1; i <= 10; ++i) ks.push_back(top * numeric(i, 10));
+    } else {
+        numeric base = range.lower_infinite || range.lower_value <= 0
+                           ? numeric(1)
+                           : numeric(core::format_significant(range.lower_value, 15).c_str()) * 2;
+        for (int e = -2; e <= 2; ++e) ks.push_back(base * numeric(10).power(e));
+    }
+    for (const numeric& k : ks)
+        if (auto p = phase_margin_at(r, k)) r.phase_margin_curve.push_back(*p);
+}
+
 // Symbolic gain: the stable intervals of K > 0 and GM(K) on the first of them.
 void symbolic_margins(margins_result& r, const nyquist_result& ny) {
     r.gain_ranges = ny.ranges;
@@ -275,8 +311,10 @@ void symbolic_margins(margins_result& r, const nyquist_result& ny) {
         r.gain_margin_lower = GiNaC::normal(first->lower / r.loop.gain);
         r.gain_margin_lower_value = first->lower_value;
     }
-    r.phase_margin_reason =
-        "the gain crossovers depend on " + core::math(r.loop.gain) + ": give its value with --subs";
+    r.phase_margin_reason = "the gain crossovers depend on " + core::math(r.loop.gain) +
+                            ": the phase margin over " + core::math(r.loop.gain) +
+                            " is tabulated below, or give its value with --subs";
+    phase_margin_curve(r, *first);
 }
 
 // What the margins mean for the loop: how far the gain may move before a closed-loop pole

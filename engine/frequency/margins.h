@@ -71,6 +71,12 @@ struct margins_result {
     /// Symbolic gain K: the stable intervals of K (from the Nyquist count over K) and the
     /// Routh analysis of the characteristic polynomial, which must agree.
     std::vector<gain_interval> gain_ranges;
+    /// Symbolic gain: the phase margin as a function of K, at K values across the first
+    /// stable range (each exact: the roots of K²|N(jω)|² − |D(jω)|², the smallest PM).
+    struct pm_point {
+        double K = 0, omega = 0, phase_margin = 0, delay_margin = 0;
+    };
+    std::vector<pm_point> phase_margin_curve;
     bool routh_agrees = true;
     bool exact = true;
     std::vector<std::string> notes;

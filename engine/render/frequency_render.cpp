@@ -47,7 +47,7 @@ math_line algebraic_line(const frequency::algebraic_value& v) {
         math_line m;
         m << v.exact;
         if (!GiNaC::is_a<GiNaC::numeric>(v.exact))
-            m.note(" ~ " + num(v.value), " \\approx " + num(v.value));
+            m.note(" ≈ " + num(v.value), " \\approx " + num(v.value));
         return m;
     }
     math_line m;
@@ -252,6 +252,11 @@ json margins_json(const frequency::margins_result& r, const options& opt) {
     }
     j["stable"] = r.stable ? json(*r.stable) : json(nullptr);
     if (r.loop.symbolic_gain) {
+        json curve = json::array();
+        for (const auto& p : r.phase_margin_curve)
+            curve.push_back({{"K", p.K}, {"omega", p.omega}, {"phase_margin", p.phase_margin},
+                             {"delay_margin", p.delay_margin}});
+        j["phase_margin_curve"] = curve;
         json ranges = json::array(), stable = json::array();
         for (const auto& g : r.gain_ranges) {
             ranges.push_back(gain_interval_json(g));
@@ -357,6 +362,17 @@ std::string render_margins(const frequency::margins_result& r, const options& op
     std::vector<field> fields = margins_fields(r);
     if (opt.verify) fields.push_back(verification_field(r.check));
     rep.fields(fields);
+    if (!r.phase_margin_curve.empty()) {
+        table t;
+        std::string k = core::math(r.loop.gain);
+        t.caption = "The phase margin as a function of " + k;
+        t.header = {k, math("omega_gc", "\\omega_{gc}"), "PM", "delay margin"};
+        for (const auto& p : r.phase_margin_curve)
+            t.rows.push_back({text_line(num(p.K, 6)), text_line(num(p.omega, 6)),
+                              text_line(math(num(p.phase_margin, 6) + "°", num(p.phase_margin, 6) + "^\\circ")),
+                              text_line(num(p.delay_margin, 6) + " s")});
+        rep.add_table(t);
+    }
     rep.notes = r.notes;
     if (opt.steps) rep.steps = &r.steps;
     return write(rep, opt);

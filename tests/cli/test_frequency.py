@@ -31,6 +31,13 @@ k_routh = [r for r in st["ranges"]["K"]]
 check(len(k_routh) == 1 and k_routh[0]["upper"] == "6", f"Routh range: {k_routh}")
 check([(r["lower"], r["upper"]) for r in j["stable_ranges"]] == [("0", "6")], f"stable K: {j['stable_ranges']}")
 check(j["routh_agrees"] is True, "Routh agrees")
+# PM as a function of K over the stable range: 0 at the Routh gain K = 6 (w_gc = sqrt(2) there)
+curve = j["phase_margin_curve"]
+check(len(curve) == 10 and abs(curve[-1]["K"] - 6) < 1e-12 and abs(curve[-1]["phase_margin"]) < 1e-9
+      and abs(curve[-1]["omega"] - math.sqrt(2)) < 1e-12, f"PM(K) ends at 0 for K = 6: {curve[-1]}")
+check(all(a["phase_margin"] > b["phase_margin"] for a, b in zip(curve, curve[1:])), "PM falls with K")
+k1 = run_json("margins", "K/(s*(s+1)*(s+2))", "--subs", "K=3")
+check(abs(k1["phase_margin"] - curve[4]["phase_margin"]) < 1e-9, "PM(3) of the curve = margins --subs K=3")
 
 # K = 1: PM 53.4107861777 deg, w_gc^2 a root of x^3 + 5x^2 + 4x - 1
 j = run_json("margins", "K/(s*(s+1)*(s+2))", "--subs", "K=1")
