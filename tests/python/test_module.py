@@ -58,6 +58,20 @@ except AttributeError as e:
     check("has no field" in str(e), "AttributeError names the fields")
 
 check("tf" in sdomain.commands() and "roots" in sdomain.commands(), "commands()")
+# the frequency-domain commands (issue 16) are in the module too
+for c in ("freq", "margins", "nyquist", "bode"):
+    check(c in sdomain.commands() and callable(getattr(sdomain, c, None)), f"sdomain.{c}")
+m = sdomain.margins("K/(s*(s+1)*(s+2))")
+check(m.gain_margin == "6/K" and m.phase_crossovers[0]["omega"] == "sqrt(2)", f"margins: GM {m.gain_margin}")
+m1 = sdomain.margins("K/(s*(s+1)*(s+2))", subs="K=1")
+check(abs(m1.phase_margin - 53.4107861777) < 1e-9, f"margins --subs: PM {m1.phase_margin}")
+n = sdomain.nyquist("K*(s+1)/(s*(s-1))")
+check(n.P == 1 and n.routh_agrees and n.ranges[-1]["Z"] == 0, "nyquist")
+f = sdomain.freq("1/(s+1)", omega="1")
+check(f.at[0]["magnitude"] == "sqrt(2)/2" and f.at[0]["phase_deg_exact"] == "-45", "freq --omega")
+check(sdomain.bode("10/(s*(s+10))").corner_frequencies[0]["omega"] == "10", "bode")
+b = sdomain.plot("bode", "1/(s*(s+1)*(s+2))")
+check(b.svg.startswith("<svg") and b.data["kind"] == "bode", "plot bode")
 
 # plots: an object with _repr_svg_ for Jupyter, and the figure's data beside it
 p = sdomain.plot("step", "4/(s^2+2*s+4)")
