@@ -16,6 +16,9 @@ namespace {
 using ivec = std::vector<cln::cl_I>; // integer coefficients, lowest power first
 
 ivec integer_coefficients(const qpoly& p) {
+    for (const numeric& c : p.coeffs())
+        if (!c.is_rational())
+            throw std::invalid_argument("descartes: a coefficient is not rational");
     cln::cl_I l = 1;
     for (const numeric& c : p.coeffs())
         l = cln::lcm(l, cln::denominator(cln::the<cln::cl_RA>(c.to_cl_N())));
@@ -167,6 +170,13 @@ int gcd_degree_mod(std::vector<u64> a, std::vector<u64> b) {
 }
 
 } // namespace
+
+bool coprime_fast(const qpoly& a, const qpoly& b) {
+    if (a.degree() < 1 || b.degree() < 1) return !a.is_zero() && !b.is_zero();
+    ivec ca = integer_coefficients(a), cb = integer_coefficients(b);
+    std::vector<u64> am = reduce(ca), bm = reduce(cb);
+    return am.size() == ca.size() && bm.size() == cb.size() && gcd_degree_mod(am, bm) == 0;
+}
 
 qpoly squarefree_fast(const qpoly& p) {
     if (p.degree() < 2) return p;

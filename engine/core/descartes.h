@@ -20,4 +20,7 @@ std::vector<real_root> descartes_positive_roots(const qpoly& p);
 /// (the usual case, found without rational arithmetic), else squarefree_part(p).
 qpoly squarefree_fast(const qpoly& p);
 
+/// true when a gcd modulo a large prime shows a and b coprime over Q (false: they may not be).
+bool coprime_fast(const qpoly& a, const qpoly& b);
+
 } // namespace sdomain::core

@@ -154,6 +154,28 @@ core::real_root refined(core::real_root u, int digits = 40) {
 
 } // namespace
 
+numeric rational_of_decimal(const std::string& digits) {
+    // "d.ddd" or "d.ddde-12" → rational
+    std::string s = digits;
+    int exp10 = 0;
+    if (auto e = s.find('e'); e != std::string::npos) {
+        exp10 = std::stoi(s.substr(e + 1));
+        s = s.substr(0, e);
+    }
+    bool neg = !s.empty() && s[0] == '-';
+    if (neg) s = s.substr(1);
+    std::string intpart = s, frac;
+    if (auto dot = s.find('.'); dot != std::string::npos) {
+        intpart = s.substr(0, dot);
+        frac = s.substr(dot + 1);
+    }
+    numeric n(0);
+    for (char c : intpart + frac) n = n * 10 + (c - '0');
+    numeric scale = numeric(10).power(numeric(static_cast<int>(frac.size()) - exp10));
+    n = n / scale;
+    return neg ? -n : n;
+}
+
 ex shown_number(const ex& e) {
     if (GiNaC::is_a<numeric>(e) && !GiNaC::ex_to<numeric>(e).is_rational())
         return numeric(core::format_significant(GiNaC::ex_to<numeric>(e).to_double(), 10).c_str());
@@ -257,9 +279,12 @@ std::vector<axis_crossing> real_axis_crossings(const axis_split& split) {
         out.push_back(c);
     }
     // ω > 0: roots of J that are not poles (M = 0) or zeros (A = 0) on the axis
-    core::qpoly Js = core::squarefree_part(J);
-    core::qpoly g = core::gcd(Js, Mt * At);
-    core::qpoly roots_of = g.degree() > 0 ? core::quo(Js, g) : Js;
+    core::qpoly Js = core::squarefree_fast(J);
+    core::qpoly roots_of = Js;
+    if (!core::coprime_fast(Js, Mt * At)) {
+        core::qpoly g = core::gcd(Js, Mt * At);
+        if (g.degree() > 0) roots_of = core::quo(Js, g);
+    }
     for (core::real_root& u : positive_roots(roots_of)) {
         axis_crossing c;
         c.u = u;

@@ -29,6 +29,9 @@ struct algebraic_value {
     GiNaC::ex shown() const;
 };
 
+/// The rational a decimal string stands for ("1.25", "-3.5e-7").
+GiNaC::numeric rational_of_decimal(const std::string& digits);
+
 /// A float rounded to 10 significant digits for people (anything else as it is).
 GiNaC::ex shown_number(const GiNaC::ex& e);
 

@@ -273,13 +273,15 @@ std::optional<margins_result::pm_point> phase_margin_at(const margins_result& r,
 void phase_margin_curve(margins_result& r, const gain_interval& range) {
     std::vector<numeric> ks;
     if (!range.upper_infinite) {
-        numeric top = numeric(core::format_significant(range.upper_value, 15).c_str());
-        if (GiNaC::is_a<numeric>(range.upper)) top = GiNaC::ex_to<numeric>(range.upper);
+        numeric top = rational_of_decimal(core::format_significant(range.upper_value, 15));
+        if (GiNaC::is_a<numeric>(range.upper) && GiNaC::ex_to<numeric>(range.upper).is_rational())
+            top = GiNaC::ex_to<numeric>(range.upper);
         for (int i = 1; i <= 10; ++i) ks.push_back(top * numeric(i, 10));
     } else {
-        numeric base = range.lower_infinite || range.lower_value <= 0
-                           ? numeric(1)
-                           : numeric(core::format_significant(range.lower_value, 15).c_str()) * 2;
+        numeric base =
+            range.lower_infinite || range.lower_value <= 0
+                ? numeric(1)
+                : rational_of_decimal(core::format_significant(range.lower_value, 15)) * 2;
         for (int e = -2; e <= 2; ++e) ks.push_back(base * numeric(10).power(e));
     }
     for (const numeric& k : ks)

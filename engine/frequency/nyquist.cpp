@@ -4,6 +4,8 @@
 #include "core/errors.h"
 #include "core/print.h"
 #include "core/prose.h"
+#include "stability/fast_count.h"
+#include "stability/isolation.h"
 #include "stability/root_count.h"
 
 #include <cln/integer.h>
@@ -146,8 +148,6 @@ std::optional<int> count_for_gain(const counting_data& d, const numeric& k) {
     return N;
 }
 
-numeric parse_decimal(const std::string& digits);
-
 counting_data prepare(const open_loop& loop, const stability::mirror_split& den_split) {
     counting_data d;
     d.split = split_on_axis(loop.num, loop.den);
@@ -167,7 +167,8 @@ counting_data prepare(const open_loop& loop, const stability::mirror_split& den_
         d.arcs_plus.push_back(indentation_count(near_R, near_I, u, m, origin, 1));
         d.arcs_minus.push_back(indentation_count(near_R, near_I, u, m, origin, -1));
     }
-    for (const axis_crossing& c : d.crossings) d.values.push_back(parse_decimal(c.value.digits));
+    for (const axis_crossing& c : d.crossings)
+        d.values.push_back(rational_of_decimal(c.value.digits));
     d.biproper = loop.num.degree() == loop.den.degree();
     if (d.biproper) d.value_at_infinity = loop.num.leading() / loop.den.leading();
     d.im_sign_at_infinity = d.split.I.is_zero() ? 0 : (d.split.I.leading() > 0 ? 1 : -1);
@@ -183,33 +184,11 @@ struct critical_gain {
     double value = 0;
 };
 
-numeric parse_decimal(const std::string& digits) {
-    // "d.ddd" or "d.ddde-12" → rational
-    std::string s = digits;
-    int exp10 = 0;
-    if (auto e = s.find('e'); e != std::string::npos) {
-        exp10 = std::stoi(s.substr(e + 1));
-        s = s.substr(0, e);
-    }
-    bool neg = !s.empty() && s[0] == '-';
-    if (neg) s = s.substr(1);
-    std::string intpart = s, frac;
-    if (auto dot = s.find('.'); dot != std::string::npos) {
-        intpart = s.substr(0, dot);
-        frac = s.substr(dot + 1);
-    }
-    numeric n(0);
-    for (char c : intpart + frac) n = n * 10 + (c - '0');
-    numeric scale = numeric(10).power(numeric(static_cast<int>(frac.size()) - exp10));
-    n = n / scale;
-    return neg ? -n : n;
-}
-
 std::vector<critical_gain> critical_gains(const counting_data& d) {
     std::vector<critical_gain> out;
     for (const axis_crossing& c : d.crossings) {
         critical_gain g;
-        numeric v = parse_decimal(c.value.digits);
+        numeric v = rational_of_decimal(c.value.digits);
         g.approx = -1 / v;
         g.value = g.approx.to_double();
         if (c.value.has_exact) {
@@ -249,9 +228,22 @@ numeric between(const numeric& a, const numeric& b) {
     return mid;
 }
 
-int routh_rhp(const open_loop& loop, const numeric& k, int* jw) {
+// The Routh count of D + kN: the 64-bit integer Routh array when the coefficients fit (a
+// regular array decides at once), the exact counter otherwise.
+stability::root_counts closed_loop_counts(const open_loop& loop, const numeric& k) {
     core::qpoly chr = loop.den + loop.num * k;
-    stability::root_counts c = stability::count_roots(chr);
+    std::vector<numeric> c = stability::primitive_integer(chr);
+    std::vector<std::int64_t> high;
+    for (auto it = c.rbegin(); it != c.rend(); ++it) {
+        if (!it->is_integer() || GiNaC::abs(*it) > numeric(1L << 40))
+            return stability::count_roots(chr);
+        high.push_back(it->to_long());
+    }
+    return stability::count_roots_fast(high).counts;
+}
+
+int routh_rhp(const open_loop& loop, const numeric& k, int* jw) {
+    stability::root_counts c = closed_loop_counts(loop, k);
     if (jw) *jw = c.jw;
     return c.rhp;
 }

@@ -1,10 +1,13 @@
 #include "frequency/phase.h"
 
 #include "core/context.h"
+#include "core/descartes.h"
 #include "core/roots.h"
+#include "stability/isolation.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sdomain::frequency {
 
@@ -27,15 +30,91 @@ public:
     term_builder(const ex& omega, bool zero, std::vector<phase_term>& out)
         : w_(omega), zero_(zero), out_(out) {}
 
+    // The roots of p: those at the origin and the rational ones peeled off first (isolated
+    // by Descartes' rule, each confirmed exactly), the rest from core::find_roots, which
+    // factors over Q (the costly step, now on what is left).
     void add_polynomial(const core::qpoly& p, const core::context& ctx) {
         if (p.degree() < 1) return;
-        core::root_set rs = core::find_roots(p.to_poly(), ctx);
+        core::qpoly q = p;
+        int z = q.strip_zero_roots();
+        if (z > 0) add_real(exact_root(0, z), z);
+        for (const numeric& r : rational_roots(q)) {
+            core::qpoly lin({-r, numeric(1)}), quot, rest;
+            int m = 0;
+            for (;;) {
+                core::divmod(q, lin, quot, rest);
+                if (!rest.is_zero()) break;
+                q = quot;
+                ++m;
+            }
+            if (m > 0) add_real(exact_root(r, m), m);
+        }
+        if (q.degree() < 1) return;
+        core::root_set rs = core::find_roots(q.to_poly(), ctx);
         for (size_t f = 0; f < rs.factors.size(); ++f) add_factor(rs, static_cast<int>(f), ctx);
     }
 
 private:
     ex w_;
     bool zero_;
+
+    static core::root exact_root(const numeric& r, int m) {
+        core::root out;
+        out.value = r;
+        out.multiplicity = m;
+        out.exact = true;
+        out.has_approx = true;
+        out.approx = {r.to_double(), 0};
+        return out;
+    }
+
+    // The rational roots of q (q(0) != 0): each real root isolated, its continued-fraction
+    // convergents tried exactly.
+    static std::vector<numeric> rational_roots(const core::qpoly& q) {
+        std::vector<numeric> out;
+        core::qpoly sq = core::squarefree_fast(q);
+        std::vector<numeric> ic = stability::primitive_integer(sq);
+        for (int side : {1, -1}) {
+            core::qpoly f = side > 0 ? sq : sq.mirrored();
+            for (core::real_root u : core::descartes_positive_roots(f)) {
+                if (u.is_rational()) {
+                    out.push_back(side * u.lo);
+                    continue;
+                }
+                stability::refine_root(u, numeric(1, 1L << 50) * (1 + GiNaC::abs(u.hi)));
+                if (u.is_rational()) {
+                    out.push_back(side * u.lo);
+                    continue;
+                }
+                if (auto r = convergent_root(f, u)) out.push_back(side * *r);
+            }
+        }
+        return out;
+    }
+
+    // A convergent h/k of the root's value that is a root of f inside its interval.
+    static std::optional<numeric> convergent_root(const core::qpoly& f, const core::real_root& u) {
+        double x = 0.5 * (u.lo.to_double() + u.hi.to_double());
+        long h0 = 1, h1 = 0, k0 = 0, k1 = 1;
+        double y = x;
+        for (int it = 0; it < 30; ++it) {
+            double a = std::floor(y);
+            if (std::abs(a) > 1e12) break;
+            long ai = static_cast<long>(a);
+            long h = ai * h0 + h1, k = ai * k0 + k1;
+            h1 = h0;
+            h0 = h;
+            k1 = k0;
+            k0 = k;
+            if (k > 1000000000L) break;
+            numeric c(h, k);
+            if (c >= u.lo && c <= u.hi && f.sign_at(c) == 0) return c;
+            double frac = y - a;
+            if (frac < 1e-15) break;
+            y = 1 / frac;
+        }
+        return std::nullopt;
+    }
     std::vector<phase_term>& out_;
 
     ex sign() const { return zero_ ? ex(1) : ex(-1); }
