@@ -1,6 +1,5 @@
 // sdomain margins G [--H H]: gain and phase margins, exactly; with a symbolic gain, GM(K).
 #include "cli/common.h"
-#include "core/errors.h"
 #include "frequency/margins.h"
 #include "frequency/verify.h"
 #include "render/frequency_render.h"
@@ -11,14 +10,8 @@ namespace {
 int run_margins(invocation& inv) {
     core::context ctx;
     std::vector<std::string> notes;
-    GiNaC::ex g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
-    GiNaC::ex h = 1;
-    if (inv.has("H"))
-        h = parse_argument(inv.value("H"), ctx, transfer_function_options(), &notes, "--H");
-    apply_subs(inv, ctx, {&g, &h});
-    apply_assumptions(inv, ctx);
-    if (inv.out.fmt == render::format::csv)
-        throw input_error("margins has no sampled data: use plot bode --format csv");
+    GiNaC::ex g, h;
+    read_open_loop(inv, ctx, g, h, notes, "plot bode");
     frequency::margins_result r = frequency::analyze_margins(g, h, ctx, {inv.out.steps});
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
     if (inv.verify) r.check = frequency::verify_margins(r);

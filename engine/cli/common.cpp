@@ -10,9 +10,9 @@
 
 namespace sdomain::cli {
 
-GiNaC::ex parse_argument(const std::string& text, core::context& ctx, const core::parse_options& opt,
-                         std::vector<std::string>* notes, const std::string& what,
-                         std::vector<core::cancellation>* cancellations) {
+GiNaC::ex parse_argument(const std::string& text, core::context& ctx,
+                         const core::parse_options& opt, std::vector<std::string>* notes,
+                         const std::string& what, std::vector<core::cancellation>* cancellations) {
     try {
         core::parse_options o = opt;
         o.track_cancellations = cancellations != nullptr;
@@ -108,6 +108,19 @@ void apply_subs(const invocation& inv, core::context& ctx, std::vector<GiNaC::ex
     }
     if (subs.empty()) return;
     for (GiNaC::ex* e : es) *e = e->subs(subs);
+}
+
+void read_open_loop(invocation& inv, core::context& ctx, GiNaC::ex& g, GiNaC::ex& h,
+                    std::vector<std::string>& notes, const std::string& sampled) {
+    g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
+    h = 1;
+    if (inv.has("H"))
+        h = parse_argument(inv.value("H"), ctx, transfer_function_options(), &notes, "--H");
+    apply_subs(inv, ctx, {&g, &h});
+    apply_assumptions(inv, ctx);
+    if (inv.out.fmt == render::format::csv)
+        throw input_error(inv.command->name + " has no sampled data: use " + sampled +
+                          " --format csv");
 }
 
 } // namespace sdomain::cli

@@ -16,8 +16,9 @@ namespace sdomain::cli {
 /// With `cancellations`, the pole-zero cancellations met while building the expression are
 /// appended to it (a transfer function built from parts: hidden modes); when some were not
 /// checked (size budget), a note says so.
-GiNaC::ex parse_argument(const std::string& text, core::context& ctx, const core::parse_options& opt,
-                         std::vector<std::string>* notes = nullptr, const std::string& what = {},
+GiNaC::ex parse_argument(const std::string& text, core::context& ctx,
+                         const core::parse_options& opt, std::vector<std::string>* notes = nullptr,
+                         const std::string& what = {},
                          std::vector<core::cancellation>* cancellations = nullptr);
 
 /// Add the --assume conditions to the context (after the expressions were read, so the
@@ -41,5 +42,11 @@ namespace sdomain::cli {
 /// The values of --subs NAME=VALUE (repeatable) substituted into the systems `es` (each
 /// name must occur in one of them; the value is a constant expression).
 void apply_subs(const invocation& inv, core::context& ctx, std::vector<GiNaC::ex*> es);
+
+/// The loop of a frequency-domain command: G (the argument) and H (--H, default 1), with
+/// --subs and the assumptions applied. `sampled` names the command that has the sampled
+/// data, for the refusal of --format csv.
+void read_open_loop(invocation& inv, core::context& ctx, GiNaC::ex& g, GiNaC::ex& h,
+                    std::vector<std::string>& notes, const std::string& sampled);
 
 } // namespace sdomain::cli

@@ -1,5 +1,7 @@
 #include "frequency/freq.h"
 
+#include "frequency/numbers.h"
+
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/print.h"
@@ -15,13 +17,6 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
-
-double as_double(const ex& e) {
-    ex v = GiNaC::evalf(e);
-    return GiNaC::is_a<numeric>(v) ? GiNaC::ex_to<numeric>(v).real().to_double() : std::nan("");
-}
 
 // Simplify an exact real number built from rationals and square roots.
 ex tidy(const ex& e) {
@@ -50,7 +45,7 @@ std::optional<ex> rational_angle(const ex& z, double approx) {
 freq_point evaluate_at(const freq_result& r, const axis_split& split, const ex& w0) {
     freq_point p;
     p.omega = w0;
-    p.omega_value = as_double(w0);
+    p.omega_value = real_double(w0);
     const ex& w = r.omega;
     ex M = split.M.to_expr(w).subs(w == w0);
     if (tidy(M).is_zero()) {
@@ -76,12 +71,12 @@ freq_point evaluate_at(const freq_result& r, const axis_split& split, const ex& 
     p.phase_deg = GiNaC::normal(phase * 180 / GiNaC::Pi);
     bool rational_pi = GiNaC::is_a<numeric>(GiNaC::normal(phase / GiNaC::Pi));
     if (!rational_pi) {
-        if (auto exact = rational_angle(k * (re + GiNaC::I * im) / k, as_double(phase))) {
+        if (auto exact = rational_angle(k * (re + GiNaC::I * im) / k, real_double(phase))) {
             p.phase = *exact;
             p.phase_deg = GiNaC::normal(*exact * 180 / GiNaC::Pi);
             rational_pi = true;
         } else {
-            p.phase_deg = numeric(as_double(phase) * 180 / pi);
+            p.phase_deg = numeric(real_double(phase) * 180 / pi);
         }
     }
     // numbers (the symbolic gain, if any, at 1)
@@ -91,7 +86,7 @@ freq_point evaluate_at(const freq_result& r, const axis_split& split, const ex& 
     if (GiNaC::is_a<numeric>(vv))
         p.value_approx = {GiNaC::ex_to<numeric>(vv).real().to_double(),
                           GiNaC::ex_to<numeric>(vv).imag().to_double()};
-    p.magnitude_value = as_double(magnitude.subs(r.loop.gain == k1));
+    p.magnitude_value = real_double(magnitude.subs(r.loop.gain == k1));
     p.magnitude_db = 20 * std::log10(p.magnitude_value);
     p.phase_deg_value = r.phase.degrees(p.omega_value);
     if (p.omega_value == 0) p.phase_deg_value = r.phase.low * 180 / pi;

@@ -1,5 +1,7 @@
 #include "frequency/margins.h"
 
+#include "frequency/numbers.h"
+
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/print.h"
@@ -17,8 +19,6 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 double db(double ratio) {
     return 20 * std::log10(std::abs(ratio));

@@ -1,5 +1,7 @@
 #include "frequency/nyquist.h"
 
+#include "frequency/numbers.h"
+
 #include "core/context.h"
 #include "core/errors.h"
 #include "core/print.h"
@@ -19,9 +21,7 @@ namespace sdomain::frequency {
 using GiNaC::ex;
 using GiNaC::numeric;
 
-namespace {
-constexpr double pi = 3.14159265358979323846;
-} // namespace
+namespace {} // namespace
 
 // The quadrant of the point with real part of sign sr and imaginary part of sign si
 // (both non-zero): 0 (+,+), 1 (−,+), 2 (−,−), 3 (+,−).

@@ -1,5 +1,7 @@
 #include "frequency/phase.h"
 
+#include "frequency/numbers.h"
+
 #include "core/context.h"
 #include "core/descartes.h"
 #include "core/roots.h"
@@ -15,14 +17,6 @@ using GiNaC::ex;
 using GiNaC::numeric;
 
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
-
-double to_double(const ex& e) {
-    ex v = GiNaC::evalf(e);
-    if (GiNaC::is_a<numeric>(v)) return GiNaC::ex_to<numeric>(v).real().to_double();
-    return std::nan("");
-}
 
 // The terms of one polynomial's roots (zeros of the numerator or poles of the denominator).
 class term_builder {
@@ -212,7 +206,7 @@ private:
     }
 
     void finish_pair(phase_term& t, bool on_axis) {
-        double a = to_double(t.a);
+        double a = real_double(t.a);
         if (on_axis) {
             t.kind = phase_term::axis_pair;
             push(t, GiNaC::Pi * GiNaC::step(w_ - GiNaC::sqrt(t.b)));
@@ -250,7 +244,7 @@ double phase_term::at(double w) const {
     double m = multiplicity;
     switch (kind) {
     case gain_sign:
-        return to_double(contribution);
+        return real_double(contribution);
     case origin:
         return sign * m * pi / 2;
     case delay:

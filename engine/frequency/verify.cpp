@@ -1,5 +1,7 @@
 #include "frequency/verify.h"
 
+#include "frequency/numbers.h"
+
 #include "core/numeric_roots.h"
 
 #include <algorithm>
@@ -13,7 +15,6 @@ using GiNaC::numeric;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 using cplx = std::complex<double>;
 
 double rel(double got, double want) {
@@ -32,11 +33,6 @@ double angle_diff(double a, double b) {
     if (d > 180) d -= 360;
     if (d <= -180) d += 360;
     return d;
-}
-
-double as_double(const ex& e) {
-    ex v = GiNaC::evalf(e);
-    return GiNaC::is_a<numeric>(v) ? GiNaC::ex_to<numeric>(v).real().to_double() : std::nan("");
 }
 
 // Closed-loop poles of D + k N with Re s > 0, counted with multiplicity, numerically.
@@ -135,9 +131,9 @@ core::verification verify_freq(const freq_result& r) {
         cplx want = k * L(w);
         if (!std::isfinite(want.real())) continue;
         ex wsym = r.omega;
-        double re = as_double(r.real.subs(at_one).subs(wsym == w));
-        double im = as_double(r.imag.subs(at_one).subs(wsym == w));
-        double m2 = as_double(r.magnitude_squared.subs(at_one).subs(wsym == w));
+        double re = real_double(r.real.subs(at_one).subs(wsym == w));
+        double im = real_double(r.imag.subs(at_one).subs(wsym == w));
+        double m2 = real_double(r.magnitude_squared.subs(at_one).subs(wsym == w));
         double scale = std::max(1.0, std::abs(want));
         note(v, std::abs(cplx(re, im) - want) / scale, 1e-9);
         note(v, std::abs(m2 - std::norm(want)) / std::max(1.0, std::norm(want)), 1e-9);

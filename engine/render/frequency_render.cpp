@@ -104,49 +104,55 @@ std::string gain_latex(const frequency::open_loop& loop) {
 
 // ---------------------------------------------------------------- freq
 
-std::string render_freq(const frequency::freq_result& r, const options& opt) {
-    if (opt.fmt == format::json) {
-        json j;
-        j["command"] = "freq";
-        put_expr(j, "G", r.loop.L);
-        put_expr(j, "G_jw", r.G_jw);
-        put_expr(j, "real", r.real);
-        put_expr(j, "imag", r.imag);
-        put_expr(j, "magnitude_squared", r.magnitude_squared);
-        put_expr(j, "phase", r.phase.expr);
-        j["phase_exact"] = r.phase.exact;
-        j["phase_unit"] = "rad";
-        j["phase_low_deg"] = r.phase.low * 180 / M_PI;
-        json at = json::array();
-        for (const frequency::freq_point& p : r.at) {
-            json a;
-            put_expr(a, "omega", p.omega);
-            a["omega_value"] = p.omega_value;
-            if (p.at_pole) {
-                a["value"] = "zoo";
-                a["magnitude"] = "oo";
-                a["at_pole"] = true;
-                at.push_back(a);
-                continue;
-            }
-            put_expr(a, "value", p.value);
-            a["value_real"] = p.value_approx.real();
-            a["value_imag"] = p.value_approx.imag();
-            put_expr(a, "magnitude", p.magnitude);
-            a["magnitude_value"] = p.magnitude_value;
-            a["magnitude_db"] = p.magnitude_db;
-            put_expr(a, "phase", p.phase);
-            a["phase_deg"] = p.phase_deg_value;
-            a["phase_deg_exact"] = core::to_text(p.phase_deg);
-            a["exact"] = p.exact;
+namespace {
+
+json freq_json(const frequency::freq_result& r, const options& opt) {
+    json j;
+    j["command"] = "freq";
+    put_expr(j, "G", r.loop.L);
+    put_expr(j, "G_jw", r.G_jw);
+    put_expr(j, "real", r.real);
+    put_expr(j, "imag", r.imag);
+    put_expr(j, "magnitude_squared", r.magnitude_squared);
+    put_expr(j, "phase", r.phase.expr);
+    j["phase_exact"] = r.phase.exact;
+    j["phase_unit"] = "rad";
+    j["phase_low_deg"] = r.phase.low * 180 / M_PI;
+    json at = json::array();
+    for (const frequency::freq_point& p : r.at) {
+        json a;
+        put_expr(a, "omega", p.omega);
+        a["omega_value"] = p.omega_value;
+        if (p.at_pole) {
+            a["value"] = "zoo";
+            a["magnitude"] = "oo";
+            a["at_pole"] = true;
             at.push_back(a);
+            continue;
         }
-        j["at"] = at;
-        j["notes"] = prose_list(r.notes);
-        put_verification(j, r.check, opt.verify);
-        put_steps(j, r.steps, opt);
-        return dump(j);
+        put_expr(a, "value", p.value);
+        a["value_real"] = p.value_approx.real();
+        a["value_imag"] = p.value_approx.imag();
+        put_expr(a, "magnitude", p.magnitude);
+        a["magnitude_value"] = p.magnitude_value;
+        a["magnitude_db"] = p.magnitude_db;
+        put_expr(a, "phase", p.phase);
+        a["phase_deg"] = p.phase_deg_value;
+        a["phase_deg_exact"] = core::to_text(p.phase_deg);
+        a["exact"] = p.exact;
+        at.push_back(a);
     }
+    j["at"] = at;
+    j["notes"] = prose_list(r.notes);
+    put_verification(j, r.check, opt.verify);
+    put_steps(j, r.steps, opt);
+    return j;
+}
+
+} // namespace
+
+std::string render_freq(const frequency::freq_result& r, const options& opt) {
+    if (opt.fmt == format::json) return dump(freq_json(r, opt));
     report rep;
     rep.title = "Frequency response";
     math_line head;
@@ -254,7 +260,9 @@ json margins_json(const frequency::margins_result& r, const options& opt) {
     if (r.loop.symbolic_gain) {
         json curve = json::array();
         for (const auto& p : r.phase_margin_curve)
-            curve.push_back({{"K", p.K}, {"omega", p.omega}, {"phase_margin", p.phase_margin},
+            curve.push_back({{"K", p.K},
+                             {"omega", p.omega},
+                             {"phase_margin", p.phase_margin},
                              {"delay_margin", p.delay_margin}});
         j["phase_margin_curve"] = curve;
         json ranges = json::array(), stable = json::array();
@@ -368,9 +376,10 @@ std::string render_margins(const frequency::margins_result& r, const options& op
         t.caption = "The phase margin as a function of " + k;
         t.header = {k, math("omega_gc", "\\omega_{gc}"), "PM", "delay margin"};
         for (const auto& p : r.phase_margin_curve)
-            t.rows.push_back({text_line(num(p.K, 6)), text_line(num(p.omega, 6)),
-                              text_line(math(num(p.phase_margin, 6) + "°", num(p.phase_margin, 6) + "^\\circ")),
-                              text_line(num(p.delay_margin, 6) + " s")});
+            t.rows.push_back(
+                {text_line(num(p.K, 6)), text_line(num(p.omega, 6)),
+                 text_line(math(num(p.phase_margin, 6) + "°", num(p.phase_margin, 6) + "^\\circ")),
+                 text_line(num(p.delay_margin, 6) + " s")});
         rep.add_table(t);
     }
     rep.notes = r.notes;
@@ -380,61 +389,61 @@ std::string render_margins(const frequency::margins_result& r, const options& op
 
 // ---------------------------------------------------------------- nyquist
 
-std::string render_nyquist(const frequency::nyquist_result& r, const options& opt) {
-    std::string k = gain_name(r.loop);
-    if (opt.fmt == format::json) {
-        json j;
-        j["command"] = "nyquist";
-        put_expr(j, "L", r.loop.L);
-        if (r.loop.symbolic_gain) j["gain"] = k;
-        j["P"] = r.P;
-        j["axis_poles"] = r.axis_poles;
-        j["N"] = r.N ? json(*r.N) : json(nullptr);
-        j["Z"] = r.Z ? json(*r.Z) : json(nullptr);
-        j["through_minus_one"] = r.through_minus_one;
-        json cr = json::array();
-        for (const auto& c : r.crossings) {
-            json a;
-            put_algebraic(a, "omega", c.omega);
-            put_algebraic(a, "value", c.value);
-            a["direction"] = c.direction;
-            cr.push_back(a);
-        }
-        j["real_axis_crossings"] = cr;
-        if (r.crosses_at_infinity) j["value_at_infinity"] = r.value_at_infinity;
-        json ind = json::array();
-        for (const auto& i : r.indentations) {
-            json a;
-            put_algebraic(a, "omega", i.omega);
-            a["multiplicity"] = i.multiplicity;
-            a["start_deg"] = i.start_deg;
-            a["end_deg"] = i.end_deg;
-            a["encirclements"] = i.encirclements;
-            ind.push_back(a);
-        }
-        j["indentations"] = ind;
-        if (!r.loop.symbolic_gain) {
-            j["routh_rhp"] = r.routh_rhp;
-            j["routh_jw"] = r.routh_jw;
-        }
-        j["routh_agrees"] = r.routh_agrees;
-        json ranges = json::array();
-        for (const auto& g : r.ranges) ranges.push_back(gain_interval_json(g));
-        j["ranges"] = ranges;
-        j["ranges_parameter"] = k;
-        j["notes"] = prose_list(r.notes);
-        put_verification(j, r.check, opt.verify);
-        put_steps(j, r.steps, opt);
-        return dump(j);
+namespace {
+
+json nyquist_json(const frequency::nyquist_result& r, const options& opt) {
+    json j;
+    j["command"] = "nyquist";
+    put_expr(j, "L", r.loop.L);
+    if (r.loop.symbolic_gain) j["gain"] = gain_name(r.loop);
+    j["P"] = r.P;
+    j["axis_poles"] = r.axis_poles;
+    j["N"] = r.N ? json(*r.N) : json(nullptr);
+    j["Z"] = r.Z ? json(*r.Z) : json(nullptr);
+    j["through_minus_one"] = r.through_minus_one;
+    json cr = json::array();
+    for (const auto& c : r.crossings) {
+        json a;
+        put_algebraic(a, "omega", c.omega);
+        put_algebraic(a, "value", c.value);
+        a["direction"] = c.direction;
+        cr.push_back(a);
     }
-    report rep;
-    rep.title = "Nyquist criterion";
-    math_line head;
-    head.note("L(s) = ", "L(s) = ") << as_given(r.loop);
-    rep.display({head});
+    j["real_axis_crossings"] = cr;
+    if (r.crosses_at_infinity) j["value_at_infinity"] = r.value_at_infinity;
+    json ind = json::array();
+    for (const auto& i : r.indentations) {
+        json a;
+        put_algebraic(a, "omega", i.omega);
+        a["multiplicity"] = i.multiplicity;
+        a["start_deg"] = i.start_deg;
+        a["end_deg"] = i.end_deg;
+        a["encirclements"] = i.encirclements;
+        ind.push_back(a);
+    }
+    j["indentations"] = ind;
+    if (!r.loop.symbolic_gain) {
+        j["routh_rhp"] = r.routh_rhp;
+        j["routh_jw"] = r.routh_jw;
+    }
+    j["routh_agrees"] = r.routh_agrees;
+    json ranges = json::array();
+    for (const auto& g : r.ranges) ranges.push_back(gain_interval_json(g));
+    j["ranges"] = ranges;
+    j["ranges_parameter"] = gain_name(r.loop);
+    j["notes"] = prose_list(r.notes);
+    put_verification(j, r.check, opt.verify);
+    put_steps(j, r.steps, opt);
+    return j;
+}
+
+// P, the crossings, N and Z (or the curve through −1), the stable gains.
+std::vector<field> nyquist_fields(const frequency::nyquist_result& r) {
+    auto count = [](const std::string& what, int n) {
+        return text_line(math(what + std::to_string(n), what + std::to_string(n)));
+    };
     std::vector<field> f;
-    f.push_back({"open-loop poles in the right half-plane",
-                 text_line(math("P = " + std::to_string(r.P), "P = " + std::to_string(r.P)))});
+    f.push_back({"open-loop poles in the right half-plane", count("P = ", r.P)});
     if (r.axis_poles > 0)
         f.push_back({"poles on the imaginary axis",
                      text_line(std::to_string(r.axis_poles) + " (indented to the right)")});
@@ -448,8 +457,7 @@ std::string render_nyquist(const frequency::nyquist_result& r, const options& op
     }
     if (r.N) {
         f.push_back(
-            {"encirclements of " + math(GiNaC::ex(-1)) + " (clockwise)",
-             text_line(math("N = " + std::to_string(*r.N), "N = " + std::to_string(*r.N)))});
+            {"encirclements of " + math(GiNaC::ex(-1)) + " (clockwise)", count("N = ", *r.N)});
         f.push_back({"closed-loop poles in the right half-plane",
                      text_line(math("Z = N + P = " + std::to_string(*r.Z),
                                     "Z = N + P = " + std::to_string(*r.Z)) +
@@ -462,26 +470,43 @@ std::string render_nyquist(const frequency::nyquist_result& r, const options& op
         std::string st;
         for (const auto& g : r.ranges)
             if (g.stable)
-                st += (st.empty() ? "" : " or ") + interval_prose(g, k, gain_latex(r.loop));
+                st += (st.empty() ? "" : " or ") +
+                      interval_prose(g, gain_name(r.loop), gain_latex(r.loop));
         f.push_back({"closed loop",
                      text_line(st.empty() ? "unstable for every gain" : "stable for " + st)});
         f.push_back({"Routh", text_line(r.routh_agrees ? "agrees in every range" : "disagrees")});
     }
+    return f;
+}
+
+// N and Z for each range of the gain (K, or a factor k of a numeric loop).
+table nyquist_ranges_table(const frequency::nyquist_result& r) {
+    table t;
+    t.caption = r.loop.symbolic_gain
+                    ? "The count for each range of the gain"
+                    : "The count for each range of a gain factor " + math("k", "k") +
+                          " (the loop " + math("k*L(s)", "kL(s)") + ")";
+    t.header = {"range", "N", "Z", "closed loop"};
+    for (const auto& g : r.ranges)
+        t.rows.push_back({text_line(interval_prose(g, gain_name(r.loop), gain_latex(r.loop))),
+                          text_line(std::to_string(g.N)), text_line(std::to_string(g.Z)),
+                          text_line(g.stable ? "stable" : "unstable")});
+    return t;
+}
+
+} // namespace
+
+std::string render_nyquist(const frequency::nyquist_result& r, const options& opt) {
+    if (opt.fmt == format::json) return dump(nyquist_json(r, opt));
+    report rep;
+    rep.title = "Nyquist criterion";
+    math_line head;
+    head.note("L(s) = ", "L(s) = ") << as_given(r.loop);
+    rep.display({head});
+    std::vector<field> f = nyquist_fields(r);
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
-    if (!r.ranges.empty()) {
-        table t;
-        t.caption = r.loop.symbolic_gain
-                        ? "The count for each range of the gain"
-                        : "The count for each range of a gain factor " + math("k", "k") +
-                              " (the loop " + math("k*L(s)", "kL(s)") + ")";
-        t.header = {"range", "N", "Z", "closed loop"};
-        for (const auto& g : r.ranges)
-            t.rows.push_back({text_line(interval_prose(g, k, gain_latex(r.loop))),
-                              text_line(std::to_string(g.N)), text_line(std::to_string(g.Z)),
-                              text_line(g.stable ? "stable" : "unstable")});
-        rep.add_table(t);
-    }
+    if (!r.ranges.empty()) rep.add_table(nyquist_ranges_table(r));
     rep.notes = r.notes;
     if (opt.steps) rep.steps = &r.steps;
     return write(rep, opt);
