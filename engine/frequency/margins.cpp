@@ -425,7 +425,7 @@ margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
     if (r.loop.delay_value != 0) {
         delay_crossovers(r);
     } else {
-        nyquist_result ny = count_encirclements(r.loop, false);
+        nyquist_result ny = count_encirclements(r.loop, false, false);
         split_crossings(r, ny.crossings);
         if (r.loop.symbolic_gain) {
             symbolic_margins(r, ny);

@@ -248,7 +248,7 @@ int routh_rhp(const open_loop& loop, const numeric& k, int* jw) {
     return c.rhp;
 }
 
-std::vector<gain_interval> gain_ranges(const open_loop& loop, const counting_data& d, int P,
+std::vector<gain_interval> gain_ranges(const open_loop& loop, const counting_data& d, int P, bool routh,
                                        bool axis_free) {
     std::vector<critical_gain> crit = critical_gains(d);
     // the split points: the critical gains and 0
@@ -289,9 +289,9 @@ std::vector<gain_interval> gain_ranges(const open_loop& loop, const counting_dat
         gi.N = *N;
         gi.Z = *N + P;
         gi.sample = k.to_double();
-        int jw = 0;
-        gi.routh_rhp = routh_rhp(loop, k, &jw);
-        gi.stable = gi.Z == 0 && jw == 0;
+        // inside a range no closed-loop pole is on the axis (they cross it at the ends)
+        gi.routh_rhp = routh ? routh_rhp(loop, k, nullptr) : gi.Z;
+        gi.stable = gi.Z == 0;
         // k = 0 is no critical gain when no pole lies on the axis: k·L shrinks to the origin
         // from both sides, so N = 0 on both
         bool split_at_zero =
@@ -432,7 +432,7 @@ nyquist_result real_on_axis(nyquist_result& r) {
 
 } // namespace
 
-nyquist_result count_encirclements(const open_loop& loop, bool steps) {
+nyquist_result count_encirclements(const open_loop& loop, bool steps, bool routh_every_range) {
     if (loop.delay_value != 0)
         throw unsupported_error(
             "nyquist: a loop with a delay is not supported (the count needs a rational L)");
@@ -449,7 +449,7 @@ nyquist_result count_encirclements(const open_loop& loop, bool steps) {
     r.crosses_at_infinity = d.biproper;
     r.value_at_infinity = d.value_at_infinity.to_double();
     r.indentations = describe_indentations(loop, d);
-    r.ranges = gain_ranges(loop, d, r.P, r.axis_poles == 0);
+    r.ranges = gain_ranges(loop, d, r.P, routh_every_range || loop.symbolic_gain, r.axis_poles == 0);
     if (!loop.symbolic_gain) {
         if (d.biproper && d.value_at_infinity == -1)
             throw unsupported_error(
