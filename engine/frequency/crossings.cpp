@@ -106,8 +106,11 @@ numeric midpoint(const core::real_root& u) {
 // exact signs at its two ends (bisection when they do not bracket the root).
 core::real_root refined(core::real_root u, int digits = 40) {
     if (u.is_rational()) return u;
-    // a double start: bisection on the isolating interval in double arithmetic
     double a = u.lo.to_double(), b = u.hi.to_double();
+    numeric width =
+        numeric(static_cast<long>(std::ceil(std::max(1.0, std::abs(b))))) / ten_to(digits);
+    if (u.hi - u.lo <= width) return u; // refined already
+    // a double start: bisection on the isolating interval in double arithmetic
     auto pd = [&](double x) { return u.p.eval_double(x); };
     double fa = pd(a);
     for (int it = 0; it < 80 && b - a > 1e-17 * std::max(1.0, std::abs(a)); ++it) {
@@ -120,9 +123,6 @@ core::real_root refined(core::real_root u, int digits = 40) {
         }
     }
     double start = 0.5 * (a + b);
-    double scale = std::max(1.0, std::abs(start));
-    numeric width = numeric(static_cast<long>(std::ceil(scale))) / ten_to(digits);
-    if (u.hi - u.lo <= width) return u;
     cln::float_format_t fmt = cln::float_format(digits + 10);
     std::vector<cln::cl_F> c;
     for (const numeric& a : u.p.coeffs())
@@ -285,12 +285,21 @@ std::vector<axis_crossing> real_axis_crossings(const axis_split& split) {
         core::qpoly g = core::gcd(Js, Mt * At);
         if (g.degree() > 0) roots_of = core::quo(Js, g);
     }
+    // J square-free and no root of J left out: an isolating interval of a root u holds no
+    // other root of J, so I changes sign across √u as J does from lo to hi
+    bool simple = J == Js && roots_of == Js;
+    std::vector<numeric> Jint = stability::primitive_integer(J);
     for (core::real_root& u : positive_roots(roots_of)) {
         axis_crossing c;
-        c.u = u;
-        c.omega = frequency_from_square(u);
-        c.value = value_at_square(Rt, Mt, u);
-        c.direction = (near_I.beside(u, +1) - near_I.beside(u, -1)) / 2;
+        c.u = refined(u, 45); // once, for ω and the value
+        c.omega = frequency_from_square(c.u);
+        c.value = value_at_square(Rt, Mt, c.u);
+        if (simple && !c.u.is_rational())
+            c.direction = (stability::integer_sign_at(Jint, c.u.hi) -
+                           stability::integer_sign_at(Jint, c.u.lo)) /
+                          2;
+        else
+            c.direction = (near_I.beside(c.u, +1) - near_I.beside(c.u, -1)) / 2;
         out.push_back(c);
     }
     return out;
@@ -303,12 +312,15 @@ sign_near::sign_near(const core::qpoly& p) {
     int k = q.strip_zero_roots();
     odd_ = k % 2 == 1;
     pt_ = in_square(q);
-    sqf_ = core::squarefree_part(pt_);
-    chain_ = core::sturm_sequence(sqf_);
 }
 
 int sign_near::beside(const core::real_root& u0, int side) const {
     if (pt_.is_zero()) return 0;
+    if (!ready_) {
+        sqf_ = core::squarefree_part(pt_);
+        chain_ = core::sturm_sequence(sqf_);
+        ready_ = true;
+    }
     bool at_origin = u0.is_rational() && u0.lo.is_zero();
     if (side < 0 && at_origin) { // ω just below 0: p(−ω) = ±p(ω)
         int above = beside(u0, +1);

@@ -66,11 +66,13 @@ public:
 
 private:
     bool odd_ = false;
-    core::qpoly pt_, sqf_; ///< p = ω^k p̃(ω²): p̃ and its square-free part
-    std::vector<core::qpoly> chain_;
+    core::qpoly pt_;                         ///< p = ω^k p̃(ω²)
+    mutable core::qpoly sqf_;                ///< p̃'s square-free part, on first use
+    mutable std::vector<core::qpoly> chain_; ///< its Sturm chain, on first use
+    mutable bool ready_ = false;
 };
 
-/// The roots u > 0 of p, increasing (integer Sturm isolation, stability/isolation.h).
+/// The roots u > 0 of p, increasing (Descartes' rule, core/descartes.h).
 std::vector<core::real_root> positive_roots(const core::qpoly& p);
 
 /// One question of sign_near.

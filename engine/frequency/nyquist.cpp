@@ -93,6 +93,36 @@ std::vector<pole_on_axis> axis_poles(const stability::mirror_split& split) {
     return out;
 }
 
+// The open-loop poles: s^z times the rest; a regular integer Routh array of the rest gives
+// P with no pole on the axis at once (no pairs ±jω0: h = 1), else the mirror split.
+stability::mirror_split open_loop_split(const open_loop& loop) {
+    core::qpoly rest = loop.den;
+    int z = rest.strip_zero_roots();
+    std::vector<numeric> c = stability::primitive_integer(rest);
+    std::vector<std::int64_t> high;
+    bool small = true;
+    for (auto it = c.rbegin(); it != c.rend() && small; ++it) {
+        small = it->is_integer() && GiNaC::abs(*it) <= numeric(1L << 40);
+        if (small) high.push_back(it->to_long());
+    }
+    if (small && rest.degree() >= 1) {
+        stability::fast_counts f = stability::count_roots_fast(high);
+        if (f.regular) {
+            stability::mirror_split m;
+            m.origin = z;
+            m.p1 = rest;
+            m.g = m.h = core::qpoly({numeric(1)});
+            m.q = rest;
+            m.rhp_q = f.counts.rhp;
+            m.counts = f.counts;
+            m.counts.origin = z;
+            m.counts.jw += z;
+            return m;
+        }
+    }
+    return stability::split_and_count(loop.den);
+}
+
 // The crossings of the negative real axis by the images of the indentations, for the gain
 // sign `ks`: the quadrant just below and just above the pole from the exact signs of R, I.
 int indentation_count(const sign_near& R, const sign_near& I, const core::real_root& u, int m,
@@ -248,8 +278,8 @@ int routh_rhp(const open_loop& loop, const numeric& k, int* jw) {
     return c.rhp;
 }
 
-std::vector<gain_interval> gain_ranges(const open_loop& loop, const counting_data& d, int P, bool routh,
-                                       bool axis_free) {
+std::vector<gain_interval> gain_ranges(const open_loop& loop, const counting_data& d, int P,
+                                       bool routh, bool axis_free) {
     std::vector<critical_gain> crit = critical_gains(d);
     // the split points: the critical gains and 0
     std::vector<critical_gain> points;
@@ -439,7 +469,7 @@ nyquist_result count_encirclements(const open_loop& loop, bool steps, bool routh
     nyquist_result r;
     r.loop = loop;
     if (split_on_axis(loop.num, loop.den).I.is_zero()) return real_on_axis(r);
-    stability::mirror_split den_split = stability::split_and_count(loop.den);
+    stability::mirror_split den_split = open_loop_split(loop);
     counting_data d = prepare(loop, den_split);
     r.split = d.split;
     const stability::root_counts& open = den_split.counts;
@@ -449,7 +479,8 @@ nyquist_result count_encirclements(const open_loop& loop, bool steps, bool routh
     r.crosses_at_infinity = d.biproper;
     r.value_at_infinity = d.value_at_infinity.to_double();
     r.indentations = describe_indentations(loop, d);
-    r.ranges = gain_ranges(loop, d, r.P, routh_every_range || loop.symbolic_gain, r.axis_poles == 0);
+    r.ranges =
+        gain_ranges(loop, d, r.P, routh_every_range || loop.symbolic_gain, r.axis_poles == 0);
     if (!loop.symbolic_gain) {
         if (d.biproper && d.value_at_infinity == -1)
             throw unsupported_error(

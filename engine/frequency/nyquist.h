@@ -88,6 +88,7 @@ int arc_crossings(int from, int to, int m);
 /// The count for an already built loop (margins uses it for the governing margins). With
 /// `routh_every_range` false a numeric loop is checked by Routh at k = 1 only (each range's
 /// routh_rhp is then its Z).
-nyquist_result count_encirclements(const open_loop& loop, bool steps, bool routh_every_range = true);
+nyquist_result count_encirclements(const open_loop& loop, bool steps,
+                                   bool routh_every_range = true);
 
 } // namespace sdomain::frequency
