@@ -1,6 +1,7 @@
 // sdomain freq G [--omega W]...: G(jω) exactly, with values at given frequencies.
 #include "cli/common.h"
 #include "core/errors.h"
+#include "core/sign.h"
 #include "frequency/freq.h"
 #include "frequency/verify.h"
 #include "render/frequency_render.h"
@@ -9,15 +10,27 @@ namespace sdomain::cli {
 namespace {
 
 // --omega W: a non-negative constant (exact: 1, 1/2, sqrt(2)).
-GiNaC::ex read_omega(const std::string& text, core::context& ctx) {
+GiNaC::ex read_omega(const std::string& text, core::context& ctx, const GiNaC::ex& g) {
     core::parse_options po;
     po.where = core::domain::constants;
     GiNaC::ex w = parse_argument(text, ctx, po, nullptr, "--omega");
     GiNaC::ex v = GiNaC::evalf(w);
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-        throw input_error("--omega: a real number expected, not '" + text + "'");
-    if (GiNaC::ex_to<GiNaC::numeric>(v).is_negative())
-        throw input_error("--omega: the frequency must be >= 0, not " + text);
+    if (GiNaC::is_a<GiNaC::numeric>(v)) {
+        if (!GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+            throw input_error("--omega: a real number expected, not '" + text + "'");
+        if (GiNaC::ex_to<GiNaC::numeric>(v).is_negative())
+            throw input_error("--omega: the frequency must be >= 0, not " + text);
+        return w;
+    }
+    // an expression in the system's parameters (omega = wn): real, and not negative
+    for (const GiNaC::ex& p : ctx.parameters_in(w))
+        if (!g.has(p))
+            throw input_error("--omega: '" + text +
+                              "' is not a number, nor an expression in the parameters of G");
+    if (!w.info(GiNaC::info_flags::real) || core::sign_of(w, ctx) == core::sign::negative)
+        throw input_error("--omega: a real number or a non-negative expression in the parameters "
+                          "expected, not '" +
+                          text + "'");
     return w;
 }
 
@@ -30,10 +43,10 @@ int run_freq(invocation& inv) {
     if (inv.out.fmt == render::format::csv)
         throw input_error("freq has no sampled data: use plot bode --format csv");
     std::vector<GiNaC::ex> omegas;
-    for (const auto& w : inv.all("omega")) omegas.push_back(read_omega(w, ctx));
+    for (const auto& w : inv.all("omega")) omegas.push_back(read_omega(w, ctx, g));
     frequency::freq_result r = frequency::analyze_freq(g, omegas, ctx, inv.out.steps);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
-    if (inv.verify) r.check = frequency::verify_freq(r);
+    if (inv.verify) r.check = frequency::verify_freq(r, ctx.s());
     return emit(inv, render::render_freq(r, inv.out), r.check);
 }
 

@@ -7,6 +7,7 @@ target_sources(sdomain_engine PRIVATE
   nyquist.cpp
   margins.cpp
   freq.cpp
+  freq_symbolic.cpp
   bode.cpp
   verify.cpp)
 
@@ -17,5 +18,6 @@ sdomain_public_headers(
   nyquist.h
   margins.h
   freq.h
+  freq_symbolic.h
   bode.h
   verify.h)

@@ -1,4 +1,5 @@
 #include "frequency/freq.h"
+#include "frequency/freq_symbolic.h"
 
 #include "frequency/numbers.h"
 
@@ -94,7 +95,7 @@ freq_point evaluate_at(const freq_result& r, const axis_split& split, const ex& 
     return p;
 }
 
-void add_steps(freq_result& r, const axis_split& split) {
+void add_steps(freq_result& r) {
     using core::math;
     auto& s1 = r.steps.add("Substitute " + math("s = j*omega", "s = j\\omega"));
     s1.math.push_back(core::math_line().note("G(j*omega) = ", "G(j\\omega) = ") << r.G_jw);
@@ -109,7 +110,10 @@ void add_steps(freq_result& r, const axis_split& split) {
     auto& s3 = r.steps.add("Magnitude");
     s3.math.push_back(core::math_line().note("|G(j*omega)|^2 = ", "|G(j\\omega)|^2 = ")
                       << r.magnitude_squared);
-    (void)split;
+    if (!r.phase_known) {
+        r.steps.add("Phase", "Not given: " + r.phase_note + ".");
+        return;
+    }
     auto& s4 = r.steps.add("Phase", "The sum of each factor's angle, continuous in " +
                                         math("omega", "\\omega") + " (radians):");
     s4.math.push_back(core::math_line().note("arg G(j*omega) = ", "\\angle G(j\\omega) = ")
@@ -122,6 +126,12 @@ freq_result analyze_freq(const ex& G, const std::vector<ex>& omegas, core::conte
                          bool steps) {
     freq_result r;
     r.omega = omega_symbol(ctx); // first: a parameter called omega is bad input
+    if (has_parameters(G, ctx)) {
+        freq_result sr = analyze_freq_symbolic(G, omegas, ctx, r.omega);
+        sr.symbolic = true;
+        if (steps) add_steps(sr);
+        return sr;
+    }
     r.loop = make_open_loop(G, 1, ctx, {"freq", false, true});
     const ex& w = r.omega;
     r.G_jw = r.loop.L.subs(ctx.s() == GiNaC::I * w);
@@ -145,7 +155,7 @@ freq_result analyze_freq(const ex& G, const std::vector<ex>& omegas, core::conte
         r.notes.push_back("The phase is that of " + core::math(r.loop.gain > 0) + ".");
     if (!r.phase.exact)
         r.notes.push_back("Some roots are numeric: the phase terms carry their decimal values.");
-    if (steps) add_steps(r, split);
+    if (steps) add_steps(r);
     return r;
 }
 

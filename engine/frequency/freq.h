@@ -33,6 +33,9 @@ struct freq_result {
     GiNaC::ex real, imag; ///< Re and Im as rational functions of ω
     GiNaC::ex magnitude_squared;
     phase_function phase;
+    bool phase_known = true; ///< false: a factor's angle needs signs not assumed
+    std::string phase_note;  ///< why not (prose)
+    bool symbolic = false;   ///< parameters other than one gain (no numeric values)
     std::vector<freq_point> at;
     std::vector<std::string> notes;
     core::derivation steps;

@@ -3,6 +3,7 @@
 #include "frequency/numbers.h"
 
 #include "core/numeric_roots.h"
+#include "frequency/numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -121,7 +122,46 @@ std::vector<double> axis_pole_frequencies(const nyquist_result& r) {
 
 } // namespace
 
-core::verification verify_freq(const freq_result& r) {
+namespace {
+
+void collect_symbols(const ex& e, GiNaC::exset& out) {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) out.insert(e);
+    for (size_t i = 0; i < e.nops(); ++i) collect_symbols(e.op(i), out);
+}
+
+// With parameters: the parts and |G|² against G(jω) itself, at positive values of the
+// parameters (an identity in them; the phase depends on their signs and is not checked).
+core::verification verify_freq_symbolic(const freq_result& r, const ex& s) {
+    core::verification v;
+    GiNaC::exset syms;
+    collect_symbols(r.loop.L, syms);
+    GiNaC::exmap values;
+    double x = 0.7;
+    for (const ex& sym : syms)
+        if (!sym.is_equal(s)) {
+            values[sym] = numeric(x);
+            x += 0.6;
+        }
+    for (double w : {0.3, 1.1, 2.9}) {
+        GiNaC::exmap at = values;
+        at[r.omega] = numeric(w);
+        ex g = GiNaC::evalf(r.loop.L.subs(values).subs(s == GiNaC::I * numeric(w)));
+        if (!GiNaC::is_a<numeric>(g)) continue;
+        cplx want(GiNaC::ex_to<numeric>(g).real().to_double(),
+                  GiNaC::ex_to<numeric>(g).imag().to_double());
+        double re = real_double(r.real.subs(at)), im = real_double(r.imag.subs(at));
+        double m2 = real_double(r.magnitude_squared.subs(at));
+        note(v, std::abs(cplx(re, im) - want) / std::max(1.0, std::abs(want)), 1e-9);
+        note(v, std::abs(m2 - std::norm(want)) / std::max(1.0, std::norm(want)), 1e-9);
+    }
+    v.what = "the parts and |G|^2 against G(jw) at positive values of the parameters";
+    return v;
+}
+
+} // namespace
+
+core::verification verify_freq(const freq_result& r, const ex& s) {
+    if (r.symbolic) return verify_freq_symbolic(r, s);
     core::verification v;
     evaluator L(r.loop);
     double k = r.loop.symbolic_gain ? 1.0 : 1.0;

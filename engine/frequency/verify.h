@@ -13,7 +13,8 @@
 
 namespace sdomain::frequency {
 
-core::verification verify_freq(const freq_result& r);
+/// `s`: the Laplace variable of the context.
+core::verification verify_freq(const freq_result& r, const GiNaC::ex& s);
 core::verification verify_margins(const margins_result& r);
 core::verification verify_nyquist(const nyquist_result& r);
 

@@ -27,6 +27,10 @@ GiNaC::ex shown(const GiNaC::ex& e) {
     return e;
 }
 
+json finite_or_null(double v) {
+    return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
 // An algebraic value in JSON: the exact string (or the decimal), the float, the digits and
 // the polynomial it is a root of when there is no radical form.
 void put_algebraic(json& j, const std::string& key, const frequency::algebraic_value& v) {
@@ -114,10 +118,16 @@ json freq_json(const frequency::freq_result& r, const options& opt) {
     put_expr(j, "real", r.real);
     put_expr(j, "imag", r.imag);
     put_expr(j, "magnitude_squared", r.magnitude_squared);
-    put_expr(j, "phase", r.phase.expr);
+    if (r.phase_known) {
+        put_expr(j, "phase", r.phase.expr);
+    } else {
+        j["phase"] = nullptr;
+        j["phase_note"] = core::prose_text(r.phase_note);
+    }
     j["phase_exact"] = r.phase.exact;
     j["phase_unit"] = "rad";
-    j["phase_low_deg"] = r.phase.low * 180 / M_PI;
+    j["phase_low_deg"] = finite_or_null(r.phase.low * 180 / M_PI);
+    j["symbolic"] = r.symbolic;
     json at = json::array();
     for (const frequency::freq_point& p : r.at) {
         json a;
@@ -131,14 +141,19 @@ json freq_json(const frequency::freq_result& r, const options& opt) {
             continue;
         }
         put_expr(a, "value", p.value);
-        a["value_real"] = p.value_approx.real();
-        a["value_imag"] = p.value_approx.imag();
+        a["value_real"] = r.symbolic ? json(nullptr) : json(p.value_approx.real());
+        a["value_imag"] = r.symbolic ? json(nullptr) : json(p.value_approx.imag());
         put_expr(a, "magnitude", p.magnitude);
-        a["magnitude_value"] = p.magnitude_value;
-        a["magnitude_db"] = p.magnitude_db;
-        put_expr(a, "phase", p.phase);
-        a["phase_deg"] = p.phase_deg_value;
-        a["phase_deg_exact"] = core::to_text(p.phase_deg);
+        a["magnitude_value"] = finite_or_null(p.magnitude_value);
+        a["magnitude_db"] = finite_or_null(p.magnitude_db);
+        if (r.phase_known) {
+            put_expr(a, "phase", p.phase);
+            a["phase_deg"] = finite_or_null(p.phase_deg_value);
+            a["phase_deg_exact"] = core::to_text(p.phase_deg);
+        } else {
+            a["phase"] = nullptr;
+            a["phase_deg"] = nullptr;
+        }
         a["exact"] = p.exact;
         at.push_back(a);
     }
@@ -162,7 +177,8 @@ std::string render_freq(const frequency::freq_result& r, const options& opt) {
     f.push_back({"real part", expr_line(r.real)});
     f.push_back({"imaginary part", expr_line(r.imag)});
     f.push_back({math("|G(j*omega)|^2", "|G(j\\omega)|^2"), expr_line(r.magnitude_squared)});
-    f.push_back({"phase (rad)", expr_line(r.phase.expr)});
+    f.push_back({"phase (rad)", r.phase_known ? expr_line(r.phase.expr)
+                                              : text_line("not given: " + r.phase_note)});
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     if (!r.at.empty()) {
@@ -176,11 +192,15 @@ std::string render_freq(const frequency::freq_result& r, const options& opt) {
                                   text_line(math("oo", "\\infty")), text_line("")});
                 continue;
             }
-            math_line ph;
-            ph << p.phase_deg;
-            ph.note("°", "^\\circ");
-            t.rows.push_back({expr_line(p.omega), expr_line(p.value), expr_line(p.magnitude),
-                              text_line(num(p.magnitude_db, 6)), ph});
+            math_line ph = text_line("");
+            if (r.phase_known) {
+                ph = math_line();
+                ph << p.phase_deg;
+                ph.note("°", "^\\circ");
+            }
+            math_line db = r.symbolic ? text_line("") : text_line(num(p.magnitude_db, 6));
+            t.rows.push_back(
+                {expr_line(p.omega), expr_line(p.value), expr_line(p.magnitude), db, ph});
         }
         rep.add_table(t);
     }

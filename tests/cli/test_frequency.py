@@ -14,6 +14,15 @@ a = j["at"][0]
 check(a["magnitude"] == "sqrt(2)/2" and a["phase_deg_exact"] == "-45" and a["phase"] == "-pi/4", f"at 1: {a}")
 check(abs(a["magnitude_db"] + 10 * math.log10(2)) < 1e-12, f"-3.01 dB: {a['magnitude_db']}")
 check(j["at"][1]["phase_deg_exact"] == "-60" and j["at"][1]["magnitude"] == "1/2", f"at sqrt(3): {j['at'][1]}")
+# with parameters: the parts as rational functions of w and the parameters; the phase needs signs
+j = run_json("freq", "1/(T*s+1)")
+check(j["symbolic"] is True and j["real"] == "1/(1 + omega^2*T^2)" and j["phase"] is None
+      and "T*s + 1" in j["phase_note"], f"phase without the sign of T: {j.get('phase_note')}")
+j = run_json("freq", "1/(T*s+1)", "--assume", "T>0")
+check(j["phase"] == "-atan(omega*T)", f"phase with T > 0: {j['phase']}")
+j = run_json("freq", "1/(T*s+1)", "--assume", "T<0")
+# T < 0: the pole -1/T is in the right half-plane; G(0) = 1, so the phase starts at 0 and rises
+check(j["phase"] == "-atan(omega*T)", f"phase with T < 0 (a right-half-plane pole): {j['phase']}")
 # a type-3 loop: the phase is -270 deg, never +90
 j = run_json("freq", "1/s^3", "--omega", "2")
 check(j["phase"] == "-3*pi/2" and j["at"][0]["phase_deg"] == -270, f"1/s^3: {j['phase']} {j['at'][0]['phase_deg']}")
@@ -98,6 +107,8 @@ code, out, err = run("freq", "1/(s+1)", "--omega", "abc")
 check(code == 2 and err.startswith("error:"), f"omega not a number: {code} {err}")
 code, out, err = run("margins", "1/(s+1)", "--subs", "K=2")
 check(code == 2, f"--subs of a missing parameter: {code} {err}")
+code, out, err = run("freq", "1/(s+1)", "--omega", "x")
+check(code == 2 and "parameters of G" in err, f"omega a stray symbol: {code} {err}")
 code, out, err = run("freq", "1/(s+omega)")
 check(code == 2 and "omega" in err, f"omega as a parameter: {code} {err}")
 finish()
