@@ -38,7 +38,8 @@ std::string power_latex(const GiNaC::ex& base, const GiNaC::ex& expo);
 
 /// num/den as written, without GiNaC's re-normalisation of the denominator
 /// ((s + 3)/(s^2 + 3*s + 2), never 5/(5*s + 3) for 1/(s + 3/5)).
-std::string fraction_text(const GiNaC::ex& num, const GiNaC::ex& den);
+/// With `display`, written for people (to_display: the imaginary unit as j).
+std::string fraction_text(const GiNaC::ex& num, const GiNaC::ex& den, bool display = false);
 std::string fraction_latex(const GiNaC::ex& num, const GiNaC::ex& den);
 
 /// LaTeX spelling of a symbol name: zeta -> \zeta, wn -> \omega_n, K1 -> K_{1}.

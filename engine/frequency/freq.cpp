@@ -8,6 +8,7 @@
 #include "core/print.h"
 #include "core/prose.h"
 #include "core/radicals.h"
+#include "core/transfer_function.h"
 
 #include <cmath>
 #include <optional>
@@ -98,7 +99,10 @@ freq_point evaluate_at(const freq_result& r, const axis_split& split, const ex& 
 void add_steps(freq_result& r) {
     using core::math;
     auto& s1 = r.steps.add("Substitute " + math("s = j*omega", "s = j\\omega"));
-    s1.math.push_back(core::math_line().note("G(j*omega) = ", "G(j\\omega) = ") << r.G_jw);
+    s1.math.push_back(core::math_line()
+                          .note("G(j*omega) = ", "G(j\\omega) = ")
+                          .note(core::fraction_text(r.G_jw_num, r.G_jw_den, true),
+                                core::fraction_latex(r.G_jw_num, r.G_jw_den)));
     auto& s2 =
         r.steps.add("Real and imaginary parts",
                     "Multiply numerator and denominator by the conjugate of the denominator, " +
@@ -122,6 +126,14 @@ void add_steps(freq_result& r) {
 
 } // namespace
 
+void substituted_parts(freq_result& r, const core::context& ctx) {
+    core::rational_function rf = core::make_rational_function(r.loop.L, ctx);
+    ex jw = GiNaC::I * r.omega;
+    r.G_jw_num = GiNaC::expand(rf.num.to_expr(ctx.s()).subs(ctx.s() == jw));
+    r.G_jw_den = GiNaC::expand(rf.den.to_expr(ctx.s()).subs(ctx.s() == jw));
+    if (!rf.delay.is_zero()) r.G_jw_num = r.G_jw_num * GiNaC::exp(-rf.delay * jw);
+}
+
 freq_result analyze_freq(const ex& G, const std::vector<ex>& omegas, core::context& ctx,
                          bool steps) {
     freq_result r;
@@ -135,6 +147,7 @@ freq_result analyze_freq(const ex& G, const std::vector<ex>& omegas, core::conte
     r.loop = make_open_loop(G, 1, ctx, {"freq", false, true});
     const ex& w = r.omega;
     r.G_jw = r.loop.L.subs(ctx.s() == GiNaC::I * w);
+    substituted_parts(r, ctx);
     axis_split split = split_on_axis(r.loop.num, r.loop.den);
     ex M = split.M.to_expr(w);
     ex k = r.loop.gain;

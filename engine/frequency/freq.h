@@ -29,7 +29,8 @@ struct freq_point {
 struct freq_result {
     open_loop loop;
     GiNaC::ex omega;      ///< the symbol
-    GiNaC::ex G_jw;       ///< G(jω) as written by substitution
+    GiNaC::ex G_jw;             ///< G(jω) by substitution (GiNaC may hold −N/−D)
+    GiNaC::ex G_jw_num, G_jw_den; ///< its numerator and denominator as written: N(jω), D(jω)
     GiNaC::ex real, imag; ///< Re and Im as rational functions of ω
     GiNaC::ex magnitude_squared;
     phase_function phase;
@@ -41,6 +42,10 @@ struct freq_result {
     core::derivation steps;
     core::verification check; ///< filled by --verify
 };
+
+/// G_jw_num and G_jw_den of r from r.loop.L: N(jω) and D(jω) expanded, the delay on the
+/// numerator (a fixed form to print: the quotient GiNaC holds may carry either sign).
+void substituted_parts(freq_result& r, const core::context& ctx);
 
 /// `omegas`: the frequencies asked for (non-negative numbers, checked by the caller).
 freq_result analyze_freq(const GiNaC::ex& G, const std::vector<GiNaC::ex>& omegas,

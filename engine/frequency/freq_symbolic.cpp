@@ -197,6 +197,7 @@ freq_result analyze_freq_symbolic(const ex& G, const std::vector<ex>& omegas, co
     r.loop.L = rf.to_expr(ctx.s());
     r.loop.gain = 1;
     r.G_jw = r.loop.L.subs(ctx.s() == GiNaC::I * w);
+    substituted_parts(r, ctx);
     // G = s^(−z) N1/D1: G(jω) = (−j)^z ω^(−z) N1(jω)D1(−jω)/|D1(jω)|², so that a pole at
     // the origin does not stand as a factor ω² of both parts
     core::poly n1 = rf.num, d1 = rf.den;

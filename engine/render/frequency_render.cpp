@@ -114,7 +114,8 @@ json freq_json(const frequency::freq_result& r, const options& opt) {
     json j;
     j["command"] = "freq";
     put_expr(j, "G", r.loop.L);
-    put_expr(j, "G_jw", r.G_jw);
+    j["G_jw"] = core::fraction_text(r.G_jw_num, r.G_jw_den);
+    j["G_jw_latex"] = core::fraction_latex(r.G_jw_num, r.G_jw_den);
     put_expr(j, "real", r.real);
     put_expr(j, "imag", r.imag);
     put_expr(j, "magnitude_squared", r.magnitude_squared);
@@ -171,7 +172,9 @@ std::string render_freq(const frequency::freq_result& r, const options& opt) {
     report rep;
     rep.title = "Frequency response";
     math_line head;
-    head.note("G(j*omega) = ", "G(j\\omega) = ") << r.G_jw;
+    head.note("G(j*omega) = ", "G(j\\omega) = ")
+        .note(core::fraction_text(r.G_jw_num, r.G_jw_den, true),
+              core::fraction_latex(r.G_jw_num, r.G_jw_den));
     rep.display({head});
     std::vector<field> f;
     f.push_back({"real part", expr_line(r.real)});
