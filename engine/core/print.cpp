@@ -113,8 +113,7 @@ std::optional<ex> sole_parameter_of_polynomial(const ex& e) {
         }
         if (is_a<numeric>(rest)) continue;
         ex b = is_a<GiNaC::power>(rest) ? rest.op(0) : rest;
-        if (is_a<GiNaC::power>(rest) &&
-            !(is_a<numeric>(rest.op(1)) && ex_to<numeric>(rest.op(1)).is_pos_integer()))
+        if (is_a<GiNaC::power>(rest) && !(is_a<numeric>(rest.op(1)) && ex_to<numeric>(rest.op(1)).is_pos_integer()))
             return std::nullopt;
         if (!is_a<GiNaC::symbol>(b)) return std::nullopt;
         if (sym && !sym->is_equal(b)) return std::nullopt;
@@ -187,8 +186,7 @@ bool is_reciprocal(const ex& f) {
     // (x^(-1))^(4/5) = x^(-4/5)) as x^(4/5), another number for a negative x; it is
     // written as it is, (1/x)^(-4/5)
     const ex& b = f.op(0);
-    return !(is_a<GiNaC::power>(b) && is_a<numeric>(b.op(1)) &&
-             ex_to<numeric>(b.op(1)).is_negative());
+    return !(is_a<GiNaC::power>(b) && is_a<numeric>(b.op(1)) && ex_to<numeric>(b.op(1)).is_negative());
 }
 
 // 1/f for a reciprocal f = x^(-r): x^r as written (GiNaC not asked to evaluate it).
@@ -247,20 +245,16 @@ private:
     // --- numbers -------------------------------------------------------------------
     void print_real(const numeric& n, std::ostream& os, int p) {
         if (n.is_integer()) {
-            if (n.is_negative() && p > in_sum)
-                os << (latex() ? "\\left(" : "(") << n << (latex() ? "\\right)" : ")");
-            else
-                os << n;
+            if (n.is_negative() && p > in_sum) os << (latex() ? "\\left(" : "(") << n << (latex() ? "\\right)" : ")");
+            else os << n;
         } else if (n.is_rational()) {
             bool neg = n.is_negative();
             numeric a = GiNaC::abs(n.numer()), b = n.denom();
             if (latex()) {
                 // (1/2)^t: a fraction as a base is wrapped too
                 if ((neg && p > in_sum) || p >= in_power)
-                    os << "\\left(" << (neg ? "-" : "") << "\\frac{" << a << "}{" << b
-                       << "}\\right)";
-                else
-                    os << (neg ? "-" : "") << "\\frac{" << a << "}{" << b << "}";
+                    os << "\\left(" << (neg ? "-" : "") << "\\frac{" << a << "}{" << b << "}\\right)";
+                else os << (neg ? "-" : "") << "\\frac{" << a << "}{" << b << "}";
             } else {
                 bool paren = p >= in_product && (neg || p >= in_quotient);
                 if (paren) os << "(";
@@ -286,8 +280,7 @@ private:
         const char* i_name = unit();
         auto imag_part = [&](const numeric& v, std::ostream& o) {
             // v*I with v > 0 (2j in display and LaTeX, as engineers write it)
-            if (v == 1)
-                o << i_name;
+            if (v == 1) o << i_name;
             else {
                 print_real(v, o, in_product);
                 o << (st_ == style::text ? "*" : v.is_integer() ? "" : " ") << i_name;
@@ -320,13 +313,10 @@ private:
         if (!numbers_last && keyed.front().first.number && negative_term(keyed.front().second)) {
             bool positive_parametric = false;
             for (const auto& kv : keyed)
-                positive_parametric =
-                    positive_parametric ||
-                    (!kv.first.number && kv.first.nsym > 0 && !negative_term(kv.second));
+                positive_parametric = positive_parametric || (!kv.first.number && kv.first.nsym > 0 && !negative_term(kv.second));
             if (positive_parametric) std::rotate(keyed.begin(), keyed.begin() + 1, keyed.end());
         }
-        if (one_parameter && keyed.size() == 2 && negative_term(keyed.front().second) &&
-            !negative_term(keyed.back().second))
+        if (one_parameter && keyed.size() == 2 && negative_term(keyed.front().second) && !negative_term(keyed.back().second))
             std::swap(keyed.front(), keyed.back());
     }
 
@@ -365,15 +355,13 @@ private:
         // Polynomials in s or t list their constant last (s^2 + 3*s + 2, t - 2); other
         // sums list it first (1 - exp(-t)).
         bool numbers_last = false;
-        for (const auto& kv : keyed)
-            numbers_last = numbers_last || kv.first.sdeg != 0 || kv.first.tdeg != 0;
+        for (const auto& kv : keyed) numbers_last = numbers_last || kv.first.sdeg != 0 || kv.first.tdeg != 0;
         std::stable_sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
             const key &x = a.first, &y = b.first;
             if (x.sdeg != y.sdeg) return x.sdeg > y.sdeg;
             if (x.delta != y.delta) return x.delta > y.delta;
             if (x.imag != y.imag) return x.imag < y.imag;
-            if (x.number != y.number)
-                return numbers_last ? x.number < y.number : x.number > y.number;
+            if (x.number != y.number) return numbers_last ? x.number < y.number : x.number > y.number;
             if (x.tdeg != y.tdeg) return x.tdeg > y.tdeg;
             if (x.rate != y.rate) return x.rate > y.rate; // slowest exponential first
             if (x.nsym != y.nsym) return x.nsym < y.nsym;
@@ -497,19 +485,15 @@ private:
     // them (L C s^2 + R C s + 1).
     static int parameter_group(const std::string& n) {
         if (n == "zeta") return 0;
-        if (n == "wn" || n == "wd" || n == "w" || n == "omega" || n.rfind("omega_", 0) == 0)
-            return 1;
+        if (n == "wn" || n == "wd" || n == "w" || n == "omega" || n.rfind("omega_", 0) == 0) return 1;
         return 2;
     }
 
     static bool parameter_before(const ex& a, const ex& b) {
-        const std::string &na = ex_to<GiNaC::symbol>(a).get_name(),
-                          &nb = ex_to<GiNaC::symbol>(b).get_name();
+        const std::string &na = ex_to<GiNaC::symbol>(a).get_name(), &nb = ex_to<GiNaC::symbol>(b).get_name();
         int ga = parameter_group(na), gb = parameter_group(nb);
         if (ga != gb) return ga < gb;
-        auto circuit = [](const std::string& n) {
-            return n == "L" ? 0 : n == "R" ? 1 : n == "C" ? 2 : -1;
-        };
+        auto circuit = [](const std::string& n) { return n == "L" ? 0 : n == "R" ? 1 : n == "C" ? 2 : -1; };
         if (circuit(na) >= 0 && circuit(nb) >= 0) return circuit(na) < circuit(nb);
         return natural_less(na, nb);
     }
@@ -524,13 +508,11 @@ private:
         if (fs.size() < 2) return fs;
         // one key per factor (printing is the expensive part)
         std::vector<std::pair<factor_key, ex>> keyed;
-        for (const auto& f : fs)
-            keyed.push_back({{factor_rank(f), factor_symbol(f), key_text(f)}, f});
+        for (const auto& f : fs) keyed.push_back({{factor_rank(f), factor_symbol(f), key_text(f)}, f});
         std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
             const factor_key &x = a.first, &y = b.first;
             if (x.rank != y.rank) return x.rank < y.rank;
-            if (x.rank == 1 && x.sym && y.sym && !x.sym->is_equal(*y.sym))
-                return parameter_before(*x.sym, *y.sym);
+            if (x.rank == 1 && x.sym && y.sym && !x.sym->is_equal(*y.sym)) return parameter_before(*x.sym, *y.sym);
             return natural_less(x.text, y.text);
         });
         for (size_t i = 0; i < fs.size(); ++i) fs[i] = keyed[i].second;
@@ -552,10 +534,8 @@ private:
         split_coefficient(e, c, rest);
         std::vector<ex> num, den;
         auto classify = [&](const ex& f) {
-            if (is_reciprocal(f))
-                den.push_back(reciprocal(f));
-            else
-                num.push_back(f);
+            if (is_reciprocal(f)) den.push_back(reciprocal(f));
+            else num.push_back(f);
         };
         auto take = [&](const ex& f) {
             // sqrt(a^2*b) is |a|*sqrt(b): its factors join this product
@@ -621,17 +601,13 @@ private:
         std::vector<ex> numf;
         bool has_i = false;
         for (const auto& f : num) {
-            if (f.is_equal(GiNaC::I))
-                has_i = true;
-            else
-                numf.push_back(f);
+            if (f.is_equal(GiNaC::I)) has_i = true;
+            else numf.push_back(f);
         }
         numf = ordered_factors(numf);
         den = ordered_factors(den); // GiNaC's own order depends on symbol creation order
-        if (latex())
-            print_mul_latex(a, b, has_i, numf, den, os);
-        else
-            print_mul_text(a, b, has_i, numf, den, os);
+        if (latex()) print_mul_latex(a, b, has_i, numf, den, os);
+        else print_mul_text(a, b, has_i, numf, den, os);
         if (paren) os << (latex() ? "\\right)" : ")");
     }
 
@@ -644,18 +620,16 @@ private:
         };
         // A rational times radicals or constants reads best as sqrt(3)/3, 2*sqrt(3)/9, pi/2.
         // ... and so does a rational times a monomial in the parameters: K/2, 3*K^2/4.
-        bool constants_only =
-            !numf.empty() && std::all_of(numf.begin(), numf.end(), [](const ex& f) {
-                // (not s or t: 2/3*s and 3/5*t stay as the coefficient of a power)
-                auto parameter = [](const ex& x) {
-                    const ex& y = is_function(x, "abs") ? x.op(0) : x; // Abs(K)/2 like K/2
-                    return is_a<GiNaC::symbol>(y) && !is_named(y, "s") && !is_named(y, "t");
-                };
-                return is_a<GiNaC::constant>(f) || parameter(f) ||
-                       (is_a<GiNaC::power>(f) &&
-                        (is_a<numeric>(f.op(0)) || f.op(1).is_equal(numeric(1, 2)) ||
-                         (parameter(f.op(0)) && is_a<numeric>(f.op(1)))));
-            });
+        bool constants_only = !numf.empty() && std::all_of(numf.begin(), numf.end(), [](const ex& f) {
+            // (not s or t: 2/3*s and 3/5*t stay as the coefficient of a power)
+            auto parameter = [](const ex& x) {
+                const ex& y = is_function(x, "abs") ? x.op(0) : x; // Abs(K)/2 like K/2
+                return is_a<GiNaC::symbol>(y) && !is_named(y, "s") && !is_named(y, "t");
+            };
+            return is_a<GiNaC::constant>(f) || parameter(f) ||
+                   (is_a<GiNaC::power>(f) && (is_a<numeric>(f.op(0)) || f.op(1).is_equal(numeric(1, 2)) ||
+                                              (parameter(f.op(0)) && is_a<numeric>(f.op(1)))));
+        });
         if (den.empty() && b != 1 && constants_only) {
             if (a != 1) {
                 sep();
@@ -774,8 +748,7 @@ private:
             os << "^";
             bool simple = (is_a<numeric>(expo) && ex_to<numeric>(expo).is_nonneg_integer()) ||
                           is_a<GiNaC::symbol>(expo);
-            if (simple)
-                print(expo, os, in_power);
+            if (simple) print(expo, os, in_power);
             else {
                 os << "(";
                 print(expo, os, in_sum);
@@ -889,12 +862,9 @@ private:
         if (is_dirac_delta(e, &order)) {
             if (latex()) {
                 os << "\\delta";
-                if (order == 1)
-                    os << "'";
-                else if (order == 2)
-                    os << "''";
-                else if (order > 2)
-                    os << "^{(" << order << ")}";
+                if (order == 1) os << "'";
+                else if (order == 2) os << "''";
+                else if (order > 2) os << "^{(" << order << ")}";
                 os << "\\left(";
                 print(e.op(0), os, in_sum);
                 os << "\\right)";
@@ -931,17 +901,14 @@ private:
                 return;
             }
             static const std::map<std::string, std::string> known = {
-                {"sin", "\\sin"},     {"cos", "\\cos"},     {"tan", "\\tan"},
-                {"sinh", "\\sinh"},   {"cosh", "\\cosh"},   {"tanh", "\\tanh"},
-                {"acos", "\\arccos"}, {"asin", "\\arcsin"}, {"atan", "\\arctan"},
-                {"log", "\\ln"}};
+                {"sin", "\\sin"},   {"cos", "\\cos"},   {"tan", "\\tan"},       {"sinh", "\\sinh"},
+                {"cosh", "\\cosh"}, {"tanh", "\\tanh"}, {"acos", "\\arccos"},   {"asin", "\\arcsin"},
+                {"atan", "\\arctan"}, {"log", "\\ln"}};
             auto it = known.find(name);
             os << (it != known.end() ? it->second : "\\operatorname{" + name + "}") << "\\left(";
         } else {
-            if (name == "step")
-                name = "Heaviside";
-            else if (name == "abs")
-                name = "Abs";
+            if (name == "step") name = "Heaviside";
+            else if (name == "abs") name = "Abs";
             os << name << "(";
         }
         for (size_t i = 0; i < args.size(); ++i) {
@@ -959,10 +926,8 @@ private:
             const std::string& n = ex_to<GiNaC::symbol>(e).get_name();
             os << (latex() ? latex_name(n) : n);
         } else if (is_a<GiNaC::constant>(e)) {
-            if (e.is_equal(GiNaC::Pi))
-                os << (latex() ? "\\pi" : "pi");
-            else
-                os << e;
+            if (e.is_equal(GiNaC::Pi)) os << (latex() ? "\\pi" : "pi");
+            else os << e;
         } else if (is_a<GiNaC::add>(e)) {
             print_add(e, os, p);
         } else if (is_a<GiNaC::mul>(e)) {
@@ -985,45 +950,28 @@ private:
             os << (latex() ? latex_ops[k] : text_ops[k]);
             print(r.rhs(), os, in_sum);
         } else {
-            if (latex())
-                e.print(GiNaC::print_latex(os));
-            else
-                os << e;
+            if (latex()) e.print(GiNaC::print_latex(os));
+            else os << e;
         }
     }
 };
 
 } // namespace
 
-std::string to_text(const ex& e) {
-    return printer(style::text).run(e);
-}
-std::string to_display(const ex& e) {
-    return printer(style::display).run(e);
-}
-std::string to_latex(const ex& e) {
-    return printer(style::latex).run(e);
-}
-std::vector<ex> terms_in_print_order(const ex& e) {
-    return printer(style::text).terms_of(e);
-}
-std::string power_text(const ex& base, const ex& expo) {
-    return printer(style::text).run_power(base, expo);
-}
-std::string power_latex(const ex& base, const ex& expo) {
-    return printer(style::latex).run_power(base, expo);
-}
+std::string to_text(const ex& e) { return printer(style::text).run(e); }
+std::string to_display(const ex& e) { return printer(style::display).run(e); }
+std::string to_latex(const ex& e) { return printer(style::latex).run(e); }
+std::vector<ex> terms_in_print_order(const ex& e) { return printer(style::text).terms_of(e); }
+std::string power_text(const ex& base, const ex& expo) { return printer(style::text).run_power(base, expo); }
+std::string power_latex(const ex& base, const ex& expo) { return printer(style::latex).run_power(base, expo); }
 
 // Does the text hold `c` outside every pair of parentheses?
 static bool has_top_level(const std::string& t, char c) {
     int depth = 0;
     for (char x : t) {
-        if (x == '(')
-            ++depth;
-        else if (x == ')')
-            --depth;
-        else if (x == c && depth == 0)
-            return true;
+        if (x == '(') ++depth;
+        else if (x == ')') --depth;
+        else if (x == c && depth == 0) return true;
     }
     return false;
 }
@@ -1035,16 +983,11 @@ std::string fraction_text(const ex& num, const ex& den, bool display) {
     // held as (a - b)^(-1) or as a product, and must print alike
     auto wrap = [&text](const ex& e, bool strict) {
         std::string t = text(e);
-        bool plain_top = t[0] != '-' && !has_top_level(t, '/') && !has_top_level(t, '+') &&
-                         !has_top_level(t, ' ');
-        bool simple = is_a<GiNaC::symbol>(e) ||
-                      (is_a<numeric>(e) && ex_to<numeric>(e).is_pos_integer()) ||
-                      (!strict &&
-                       (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e) || is_a<GiNaC::mul>(e)) &&
-                       plain_top) ||
+        bool plain_top = t[0] != '-' && !has_top_level(t, '/') && !has_top_level(t, '+') && !has_top_level(t, ' ');
+        bool simple = is_a<GiNaC::symbol>(e) || (is_a<numeric>(e) && ex_to<numeric>(e).is_pos_integer()) ||
+                      (!strict && (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e) || is_a<GiNaC::mul>(e)) && plain_top) ||
                       // a divisor: a power or a call binds tighter than / ((s + 1)^2, exp(s))
-                      (strict && (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e)) && plain_top &&
-                       !has_top_level(t, '*'));
+                      (strict && (is_a<GiNaC::power>(e) || is_a<GiNaC::function>(e)) && plain_top && !has_top_level(t, '*'));
         return simple ? t : "(" + t + ")";
     };
     return wrap(num, false) + "/" + wrap(den, true);
@@ -1057,14 +1000,14 @@ std::string fraction_latex(const ex& num, const ex& den) {
 
 std::string latex_name(const std::string& name) {
     // x', x'': the name typeset, its primes as primes
-    if (size_t q = name.find('\'');
-        q != std::string::npos && q > 0 && name.find_first_not_of('\'', q) == std::string::npos)
+    if (size_t q = name.find('\''); q != std::string::npos && q > 0 && name.find_first_not_of('\'', q) == std::string::npos)
         return latex_name(name.substr(0, q)) + name.substr(q);
-    static const char* greek[] = {
-        "alpha", "beta",    "gamma",  "delta", "epsilon", "zeta",  "eta",   "theta",
-        "iota",  "kappa",   "lambda", "mu",    "nu",      "xi",    "rho",   "sigma",
-        "tau",   "upsilon", "phi",    "chi",   "psi",     "omega", "Gamma", "Delta",
-        "Theta", "Lambda",  "Xi",     "Sigma", "Phi",     "Psi",   "Omega", "varepsilon"};
+    static const char* greek[] = {"alpha", "beta",  "gamma",   "delta", "epsilon", "zeta",
+                                  "eta",   "theta", "iota",    "kappa", "lambda",  "mu",
+                                  "nu",    "xi",    "rho",     "sigma", "tau",     "upsilon",
+                                  "phi",   "chi",   "psi",     "omega", "Gamma",   "Delta",
+                                  "Theta", "Lambda", "Xi",     "Sigma", "Phi",     "Psi",
+                                  "Omega", "varepsilon"};
     auto greek_of = [&](const std::string& n) -> std::string {
         if (n == "epsilon") return "\\varepsilon"; // the course's epsilon, as in its prose
         for (const char* g : greek)
@@ -1079,8 +1022,7 @@ std::string latex_name(const std::string& name) {
     if (sub.empty() && name.size() >= 2 && name[0] == 'w' && name.size() <= 3) {
         head = "w";
         sub = name.substr(1);
-    } else if (sub.empty() && name.size() == 2 &&
-               std::isupper(static_cast<unsigned char>(name[0])) &&
+    } else if (sub.empty() && name.size() == 2 && std::isupper(static_cast<unsigned char>(name[0])) &&
                std::islower(static_cast<unsigned char>(name[1]))) {
         head = name.substr(0, 1); // Kp -> K_p
         sub = name.substr(1);
