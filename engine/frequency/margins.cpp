@@ -288,6 +288,26 @@ void phase_margin_curve(margins_result& r, const gain_interval& range) {
         if (auto p = phase_margin_at(r, k)) r.phase_margin_curve.push_back(*p);
 }
 
+// L(jω) real at every ω (an even L) and negative somewhere: −180° over a whole band, no
+// isolated phase crossover to give a margin at.
+void refuse_negative_band(const margins_result& r) {
+    if (!r.split.I.is_zero()) return;
+    core::qpoly Rt = in_square(r.split.R);
+    // one point in each gap between the positive roots of R̃ (its sign is constant there)
+    std::vector<numeric> points;
+    numeric prev = 0;
+    for (const core::real_root& u : positive_roots(Rt)) {
+        points.push_back((prev + u.lo) / 2);
+        prev = u.hi;
+    }
+    points.push_back(prev + 1);
+    for (const numeric& x : points)
+        if (Rt.sign_at(x) < 0)
+            throw unsupported_error(
+                "L(jw) is real at every w and negative over a band of frequencies: the "
+                "phase is -180 deg there, with no isolated crossover for a margin");
+}
+
 // Symbolic gain: the stable intervals of K > 0 and GM(K) on the first of them.
 void symbolic_margins(margins_result& r, const nyquist_result& ny) {
     r.gain_ranges = ny.ranges;
@@ -425,6 +445,7 @@ margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
     if (r.loop.delay_value != 0) {
         delay_crossovers(r);
     } else {
+        refuse_negative_band(r);
         nyquist_result ny = count_encirclements(r.loop, false, false);
         split_crossings(r, ny.crossings);
         if (r.loop.symbolic_gain) {

@@ -435,7 +435,7 @@ nyquist_result real_on_axis(nyquist_result& r) {
     r.axis_poles = open.jw;
     if (r.loop.symbolic_gain)
         throw unsupported_error(
-            "nyquist: L(jw) is real at every w, so the crossings are not isolated: give "
+            "L(jw) is real at every w, so its crossings of the real axis are not isolated: give "
             "the gain with --subs");
     core::qpoly Rt = in_square(r.split.R), Mt = in_square(r.split.M);
     core::qpoly f = core::squarefree_part(Rt + Mt);
@@ -445,10 +445,22 @@ nyquist_result real_on_axis(nyquist_result& r) {
     std::vector<core::real_root> at = core::isolate_real_roots_in(f, &zero, nullptr);
     bool through = !at.empty() || (r.loop.origin_poles == 0 && (Rt + Mt).coeff(0).is_zero());
     r.routh_rhp = routh_rhp(r.loop, numeric(1), &r.routh_jw);
+    if (!through && r.axis_poles == 0) {
+        // a bounded curve on the real axis that misses −1 winds around it no times
+        r.N = 0;
+        r.Z = r.P;
+        r.routh_agrees = *r.Z == r.routh_rhp && r.routh_jw == 0;
+        r.notes.push_back(
+            core::math("L(j*omega)", "L(j\\omega)") +
+            " is real at every frequency and finite: the curve runs along the real axis, "
+            "misses " +
+            core::math(ex(-1)) + " and encircles nothing.");
+        return r;
+    }
     if (!through)
-        throw unsupported_error(
-            "nyquist: L(jw) is real at every w and the curve does not pass through -1: "
-            "the count is not decided by isolated crossings");
+        throw unsupported_error("L(jw) is real at every w, with poles on the imaginary axis, and "
+                                "the curve does not pass "
+                                "through -1: the count is not decided by isolated crossings");
     r.through_minus_one = true;
     r.through_omega = at.empty() ? 0.0 : frequency_from_square(at[0]).value;
     r.routh_agrees = r.routh_jw > 0;
@@ -465,7 +477,8 @@ nyquist_result real_on_axis(nyquist_result& r) {
 nyquist_result count_encirclements(const open_loop& loop, bool steps, bool routh_every_range) {
     if (loop.delay_value != 0)
         throw unsupported_error(
-            "nyquist: a loop with a delay is not supported (the count needs a rational L)");
+            "nyquist: a loop with a delay is not supported (the count needs a rational L; margins "
+            "gives the crossovers of a delayed loop)");
     nyquist_result r;
     r.loop = loop;
     if (split_on_axis(loop.num, loop.den).I.is_zero()) return real_on_axis(r);

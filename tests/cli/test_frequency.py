@@ -94,6 +94,16 @@ check(j["N"] is None and j["through_minus_one"] is True and j["routh_agrees"] is
 j = run_json("nyquist", "1/(s^2*(s+1))")
 check(j["Z"] == 2 and j["routh_rhp"] == 2, f"type 2: {j['Z']}")
 
+# L(jw) real at every w (an even loop): no isolated crossing, but the count is still decided
+j = run_json("nyquist", "1/(s^4+1)")
+check(j["N"] == 0 and j["Z"] == 2 and j["routh_agrees"] is True, f"even loop missing -1: {j['N']} {j['Z']}")
+j = run_json("nyquist", "(s^2-1)/(s^4+1)")
+check(j["through_minus_one"] is True and j["routh_agrees"] is True, "even loop through -1 at w = 1")
+code, out, err = run("margins", "(s^2-1)/(s^4+1)")
+check(code == 3 and "band" in err, f"margins of a loop at -180 deg over a band: {code} {err}")
+j = run_json("margins", "2")
+check(j["gain_margin"] == "oo" and j["stable"] is True, "a constant loop")
+
 # --- bad input -------------------------------------------------------------------------------------
 code, out, err = run("margins", "s^2/(s+1)")
 check(code == 3 and "proper" in err, f"improper: {code} {err}")
