@@ -28,10 +28,10 @@ struct freq_point {
 
 struct freq_result {
     open_loop loop;
-    GiNaC::ex omega;      ///< the symbol
-    GiNaC::ex G_jw;             ///< G(jω) by substitution (GiNaC may hold −N/−D)
+    GiNaC::ex omega;              ///< the symbol
+    GiNaC::ex G_jw;               ///< G(jω) by substitution (GiNaC may hold −N/−D)
     GiNaC::ex G_jw_num, G_jw_den; ///< its numerator and denominator as written: N(jω), D(jω)
-    GiNaC::ex real, imag; ///< Re and Im as rational functions of ω
+    GiNaC::ex real, imag;         ///< Re and Im as rational functions of ω
     GiNaC::ex magnitude_squared;
     phase_function phase;
     bool phase_known = true; ///< false: a factor's angle needs signs not assumed

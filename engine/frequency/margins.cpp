@@ -103,14 +103,15 @@ std::vector<delay_crossing> delay_crossings(const margins_result& r, const evalu
 }
 
 // N with numeric signs: the crossings left of −1 and the indentation arcs.
-int delay_count(const margins_result& r, const evaluator& L,
-                const std::vector<delay_crossing>& cs) {
+// N for the gain factor k > 0 (k·L crosses left of −1 where k·value < −1).
+int delay_count(const margins_result& r, const evaluator& L, const std::vector<delay_crossing>& cs,
+                double k = 1) {
     int N = 0;
     for (const delay_crossing& c : cs)
-        if (c.value < -1) N += 2 * c.direction;
+        if (k * c.value < -1) N += 2 * c.direction;
     if (r.loop.origin_poles == 0) {
         std::complex<double> v0 = L(0);
-        if (v0.real() < -1) N += sign_of(L(1e-9).imag());
+        if (k * v0.real() < -1) N += sign_of(L(1e-9).imag());
     }
     auto quad = [](std::complex<double> z) {
         return quadrant(sign_of(z.real()), sign_of(z.imag()));
@@ -138,6 +139,35 @@ phase_crossover delay_crossover(double omega, double value) {
     p.gain_margin_db = db(p.gain_margin_value);
     p.gain_margin = numeric(p.gain_margin_value);
     return p;
+}
+
+// With a symbolic gain K > 0: the count between the critical gains −1/v of the crossings
+// left of the origin (all those found, listed or not), numeric like the crossings.
+void delay_gain_ranges(margins_result& r, const evaluator& L, const std::vector<delay_crossing>& cs,
+                       int P) {
+    std::vector<double> crit;
+    for (const delay_crossing& c : cs)
+        if (c.value < 0) crit.push_back(-1 / c.value);
+    if (r.loop.origin_poles == 0 && L(0).real() < 0) crit.push_back(-1 / L(0).real());
+    std::sort(crit.begin(), crit.end());
+    double lo = 0;
+    for (size_t i = 0; i <= crit.size(); ++i) {
+        gain_interval g;
+        g.lower = numeric(lo);
+        g.lower_value = lo;
+        g.upper_infinite = i == crit.size();
+        if (!g.upper_infinite) {
+            g.upper = numeric(crit[i]);
+            g.upper_value = crit[i];
+        }
+        g.sample = g.upper_infinite ? lo * 2 + 1 : 0.5 * (lo + crit[i]);
+        g.N = delay_count(r, L, cs, g.sample);
+        g.Z = g.N + P;
+        g.stable = g.Z == 0;
+        g.routh_rhp = g.Z;
+        r.gain_ranges.push_back(g);
+        if (!g.upper_infinite) lo = crit[i];
+    }
 }
 
 void delay_crossovers(margins_result& r) {
@@ -170,14 +200,25 @@ void delay_crossovers(margins_result& r) {
         (neg ? r.phase_crossovers : r.positive_crossings)
             .push_back(delay_crossover(c.omega, c.value));
     }
+    if (r.loop.symbolic_gain) { // the margins are critical gains over K; the verdict depends on K
+        for (auto* list : {&r.phase_crossovers, &r.positive_crossings})
+            for (phase_crossover& p : *list) p.gain_margin = p.gain_margin / r.loop.gain;
+        r.stable.reset();
+        delay_gain_ranges(r, L, cs, P);
+        r.phase_margin_reason = "the gain crossovers depend on " + core::math(r.loop.gain) +
+                                ": give its value with --subs";
+    }
     r.exact = false;
     r.notes.push_back(
         "With the delay the phase crossovers solve a transcendental equation: found on the exact "
         "phase on a grid of 20000 frequencies up to " +
-        core::math(numeric(top)) +
-        " and refined by Brent's method (not exact). The Nyquist count " +
-        core::math("N = " + std::to_string(N), "N = " + std::to_string(N)) + " with " +
-        core::math("P = " + std::to_string(P), "P = " + std::to_string(P)) + " comes from them.");
+        core::math(numeric(top)) + " and refined by Brent's method (not exact)." +
+        (r.loop.symbolic_gain
+             ? std::string()
+             : " The Nyquist count " +
+                   core::math("N = " + std::to_string(N), "N = " + std::to_string(N)) + " with " +
+                   core::math("P = " + std::to_string(P), "P = " + std::to_string(P)) +
+                   " comes from them."));
     if (hidden > 0)
         r.notes.push_back(
             std::to_string(hidden) +
@@ -316,7 +357,10 @@ void symbolic_margins(margins_result& r, const nyquist_result& ny) {
     for (const gain_interval& g : ny.ranges)
         if (g.stable && (g.upper_infinite || g.upper_value > 0) && !first) first = &g;
     if (!first) {
+        r.gain_margin_infinite = false;
+        r.gain_margin_none = true;
         r.gain_margin_reason = "no K > 0 makes the closed loop stable";
+        r.phase_margin_reason = r.gain_margin_reason;
         return;
     }
     r.gain_margin_infinite = first->upper_infinite;
@@ -433,6 +477,29 @@ void add_steps(margins_result& r, const ex& omega) {
     add_governing_step(r);
 }
 
+// The governing gain margin of a delayed loop: the smallest above 1 among the crossovers (or
+// the one nearest to 0 dB when none is); with a symbolic gain K, Kc/K with Kc the smallest
+// critical gain, and the closed loop's verdict left open.
+void governing_delay_margins(margins_result& r) {
+    const phase_crossover* best = nullptr;
+    double floor_value = r.loop.symbolic_gain ? 0 : 1;
+    for (const phase_crossover& p : r.phase_crossovers)
+        if (p.gain_margin_value > floor_value &&
+            (!best || p.gain_margin_value < best->gain_margin_value))
+            best = &p;
+    if (!best && !r.loop.symbolic_gain)
+        for (const phase_crossover& p : r.phase_crossovers)
+            if (!best || std::abs(p.gain_margin_db) < std::abs(best->gain_margin_db)) best = &p;
+    if (!best) {
+        r.gain_margin_reason = "the phase never reaches " + core::math("-180°", "-180^\\circ");
+        return;
+    }
+    r.gain_margin_infinite = false;
+    r.gain_margin = best->gain_margin;
+    r.gain_margin_value = best->gain_margin_value;
+    r.gain_margin_db = best->gain_margin_db;
+}
+
 } // namespace
 
 margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
@@ -459,24 +526,7 @@ margins_result analyze_margins(const ex& G, const ex& H, core::context& ctx,
         find_gain_crossovers(r, omega);
         governing_phase_margin(r);
     }
-    if (r.loop.delay_value != 0) {
-        // governing gain margin: the smallest above 1 among the crossovers
-        const phase_crossover* best = nullptr;
-        for (const phase_crossover& p : r.phase_crossovers)
-            if (p.gain_margin_value > 1 && (!best || p.gain_margin_value < best->gain_margin_value))
-                best = &p;
-        if (!best)
-            for (const phase_crossover& p : r.phase_crossovers)
-                if (!best || std::abs(p.gain_margin_db) < std::abs(best->gain_margin_db)) best = &p;
-        if (!best)
-            r.gain_margin_reason = "the phase never reaches " + core::math("-180°", "-180^\\circ");
-        if (best) {
-            r.gain_margin_infinite = false;
-            r.gain_margin = best->gain_margin;
-            r.gain_margin_value = best->gain_margin_value;
-            r.gain_margin_db = best->gain_margin_db;
-        }
-    }
+    if (r.loop.delay_value != 0) governing_delay_margins(r);
     if (opt.steps) add_steps(r, omega);
     return r;
 }

@@ -59,7 +59,8 @@ struct margins_result {
     bool gain_margin_infinite = true;
     GiNaC::ex gain_margin;
     double gain_margin_value = 0, gain_margin_db = 0;
-    std::string gain_margin_reason; ///< why "oo"
+    std::string gain_margin_reason; ///< why "oo" (or why none)
+    bool gain_margin_none = false;  ///< no stable gain to measure a margin from (symbolic K)
     bool lower_margin_unbounded = true;
     GiNaC::ex gain_margin_lower;
     double gain_margin_lower_value = 0;

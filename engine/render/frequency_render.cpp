@@ -216,11 +216,28 @@ std::string render_freq(const frequency::freq_result& r, const options& opt) {
 
 namespace {
 
-json crossover_json(const frequency::phase_crossover& p) {
+// GM(K) = c/K with a decimal c (a delay's crossover) written as such: the printer would give
+// the float a factor 1.
+void put_gain_margin(json& c, const std::string& key, const GiNaC::ex& gm,
+                     const frequency::open_loop& loop) {
+    if (loop.symbolic_gain) {
+        GiNaC::ex k = GiNaC::normal(gm * loop.gain);
+        if (GiNaC::is_a<GiNaC::numeric>(k) && !GiNaC::ex_to<GiNaC::numeric>(k).is_rational()) {
+            std::string n =
+                core::format_significant(GiNaC::ex_to<GiNaC::numeric>(k).to_double(), 15);
+            c[key] = n + "/" + core::to_text(loop.gain);
+            c[key + "_latex"] = "\\frac{" + n + "}{" + core::to_latex(loop.gain) + "}";
+            return;
+        }
+    }
+    put_expr(c, key, gm);
+}
+
+json crossover_json(const frequency::phase_crossover& p, const frequency::open_loop& loop) {
     json c;
     put_algebraic(c, "omega", p.omega);
     put_algebraic(c, "value", p.value);
-    put_expr(c, "gain_margin", p.gain_margin);
+    put_gain_margin(c, "gain_margin", p.gain_margin, loop);
     c["gain_margin_value"] = p.gain_margin_value;
     c["gain_margin_db"] = p.gain_margin_db;
     c["exact"] = p.exact;
@@ -233,8 +250,8 @@ json margins_json(const frequency::margins_result& r, const options& opt) {
     put_expr(j, "L", r.loop.L);
     if (r.loop.symbolic_gain) j["gain"] = core::to_text(r.loop.gain);
     json pc = json::array(), pos = json::array(), gc = json::array();
-    for (const auto& p : r.phase_crossovers) pc.push_back(crossover_json(p));
-    for (const auto& p : r.positive_crossings) pos.push_back(crossover_json(p));
+    for (const auto& p : r.phase_crossovers) pc.push_back(crossover_json(p, r.loop));
+    for (const auto& p : r.positive_crossings) pos.push_back(crossover_json(p, r.loop));
     for (const auto& g : r.gain_crossovers) {
         json c;
         put_algebraic(c, "omega", g.omega);
@@ -252,13 +269,17 @@ json margins_json(const frequency::margins_result& r, const options& opt) {
         j["gain_crossover_polynomial"] = core::to_text(r.gain_crossover_polynomial.to_expr(x));
         j["gain_crossover_variable"] = "x = omega^2";
     }
-    if (r.gain_margin_infinite) {
+    if (r.gain_margin_none) {
+        j["gain_margin"] = nullptr;
+        j["gain_margin_value"] = nullptr;
+        j["gain_margin_reason"] = core::prose_text(r.gain_margin_reason);
+    } else if (r.gain_margin_infinite) {
         j["gain_margin"] = "oo";
         j["gain_margin_value"] = nullptr;
         j["gain_margin_db"] = "oo";
         j["gain_margin_reason"] = core::prose_text(r.gain_margin_reason);
     } else {
-        put_expr(j, "gain_margin", r.gain_margin);
+        put_gain_margin(j, "gain_margin", r.gain_margin, r.loop);
         j["gain_margin_value"] = r.gain_margin_value;
         j["gain_margin_db"] = r.gain_margin_db;
     }
@@ -304,13 +325,35 @@ json margins_json(const frequency::margins_result& r, const options& opt) {
     return dump(j);
 }
 
+// c·K (times) or c/K (over) for a symbolic gain K, the coefficient exact or to 10 digits; a
+// number alone otherwise.
+void put_gain_term(math_line& m, const GiNaC::ex& value, const frequency::open_loop& loop,
+                   bool over) {
+    if (!loop.symbolic_gain) {
+        m << shown(value);
+        return;
+    }
+    GiNaC::ex c = GiNaC::normal(over ? value * loop.gain : value / loop.gain);
+    if (GiNaC::is_a<GiNaC::numeric>(c) && !GiNaC::ex_to<GiNaC::numeric>(c).is_rational()) {
+        std::string n = num(GiNaC::ex_to<GiNaC::numeric>(c).to_double());
+        std::string k = core::to_display(loop.gain), kl = core::to_latex(loop.gain);
+        if (over)
+            m.note(n + "/" + k, "\\frac{" + n + "}{" + kl + "}");
+        else
+            m.note(n + "*" + k, n + "\\, " + kl);
+        return;
+    }
+    m << value;
+}
+
 std::vector<field> margins_fields(const frequency::margins_result& r) {
     std::vector<field> f;
     for (const auto& p : r.phase_crossovers) {
         math_line m;
         m.note("omega_pc = ", "\\omega_{pc} = ");
         for (const auto& piece : algebraic_line(p.omega).pieces) m.pieces.push_back(piece);
-        m.note(":  GM = ", ":\\quad GM = ") << shown(p.gain_margin);
+        m.note(":  GM = ", ":\\quad GM = ");
+        put_gain_term(m, p.gain_margin, r.loop, true);
         if (!r.loop.symbolic_gain)
             m.note(" (" + num(p.gain_margin_db, 6) + " dB)",
                    "\\ (" + num(p.gain_margin_db, 6) + "\\ \\mathrm{dB})");
@@ -320,7 +363,8 @@ std::vector<field> margins_fields(const frequency::margins_result& r) {
         math_line m;
         m.note("omega = ", "\\omega = ");
         for (const auto& piece : algebraic_line(p.omega).pieces) m.pieces.push_back(piece);
-        m.note(":  L = ", ":\\quad L = ") << shown(p.value.best()) * r.loop.gain;
+        m.note(":  L = ", ":\\quad L = ");
+        put_gain_term(m, p.value.best() * r.loop.gain, r.loop, false);
         f.push_back({"crossing of the positive axis", m});
     }
     for (const auto& g : r.gain_crossovers) {
@@ -333,12 +377,14 @@ std::vector<field> margins_fields(const frequency::margins_result& r) {
                    num(g.delay_margin, 7) + "\\ \\mathrm{s}");
         f.push_back({"gain crossover", m});
     }
-    if (r.gain_margin_infinite) {
+    if (r.gain_margin_none) {
+        f.push_back({"gain margin", text_line("none: " + r.gain_margin_reason)});
+    } else if (r.gain_margin_infinite) {
         f.push_back(
             {"gain margin", text_line(math("oo", "\\infty") + " (" + r.gain_margin_reason + ")")});
     } else {
         math_line m;
-        m << shown(r.gain_margin);
+        put_gain_term(m, r.gain_margin, r.loop, true);
         if (!r.loop.symbolic_gain)
             m.note(" = " + num(r.gain_margin_db, 6) + " dB",
                    " = " + num(r.gain_margin_db, 6) + "\\ \\mathrm{dB}");

@@ -81,6 +81,17 @@ w = j["phase_crossovers"][0]["omega_value"]
 check(abs(-math.atan(w) - w + math.pi) < 1e-9, f"phase -180 deg at {w}")
 check(abs(j["gain_margin_value"] - math.sqrt(1 + w * w) / 2) < 1e-9, f"GM {j['gain_margin_value']}")
 
+# a symbolic gain with a delay: GM(K) = Kc/K with Kc the first critical gain (numeric)
+j = run_json("margins", "K*exp(-s)/(s+1)")
+w = j["phase_crossovers"][0]["omega_value"]
+check(j["gain_margin"].endswith("/K") and abs(j["gain_margin_value"] - math.sqrt(1 + w * w)) < 1e-9,
+      f"GM(K) with a delay: {j['gain_margin']}")
+check([(r["lower_value"], r["stable"]) for r in j["stable_ranges"]] == [(0.0, True)]
+      and abs(j["stable_ranges"][0]["upper_value"] - j["gain_margin_value"]) < 1e-12, f"stable K: {j['stable_ranges']}")
+# never stable: no margin to give
+j = run_json("margins", "K/(s^2*(s+1))")
+check(j["gain_margin"] is None and "no K > 0" in j["gain_margin_reason"], f"never stable: {j['gain_margin']}")
+
 # --- nyquist ------------------------------------------------------------------------------------
 j = run_json("nyquist", "K*(s+1)/(s*(s-1))")
 check(j["P"] == 1 and j["routh_agrees"] is True, f"P = 1: {j['P']}")
