@@ -58,7 +58,7 @@ function(sdomain_public_headers)
   endforeach()
 endfunction()
 
-set(SDOMAIN_AREAS core render stability laplace response locus blocks frequency)
+set(SDOMAIN_AREAS core render stability laplace response locus blocks frequency design)
 foreach(area ${SDOMAIN_AREAS})
   if(EXISTS ${PROJECT_SOURCE_DIR}/engine/${area}/CMakeLists.txt)
     add_subdirectory(engine/${area})

@@ -115,6 +115,10 @@ const std::vector<stop>& stops() {
          "K(s+1)/(s(s-1)): P = 1; N from the exact crossing at w = 1 and the indentation at the "
          "origin; Z = N + P = 0 for K > 1, as Routh says.",
          {"nyquist", "K*(s+1)/(s*(s-1))"}},
+        {"The gain for a damping ratio",
+         "K/(s(s+1)(s+2)) with zeta = 1/2: the zeta-ray meets the locus at K = 28/27, poles "
+         "-1/3 +- j*sqrt(3)/3 and -7/3 -- exactly, not by clicking on a plot.",
+         {"design", "K/(s*(s+1)*(s+2))", "--zeta", "1/2", "--steps"}},
         {"The Bode construction",
          "100(s+1)/(s(s^2+4s+100)): the Bode form, corners at 1 and 10 (zeta = 1/5), the slopes "
          "added segment by segment, the resonance peak.",

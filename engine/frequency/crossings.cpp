@@ -177,9 +177,14 @@ numeric rational_of_decimal(const std::string& digits) {
 }
 
 ex shown_number(const ex& e) {
-    if (GiNaC::is_a<numeric>(e) && !GiNaC::ex_to<numeric>(e).is_rational())
-        return numeric(core::format_significant(GiNaC::ex_to<numeric>(e).to_double(), 10).c_str());
-    return e;
+    if (!GiNaC::is_a<numeric>(e) || GiNaC::ex_to<numeric>(e).is_rational()) return e;
+    const numeric& z = GiNaC::ex_to<numeric>(e);
+    auto rounded = [](const numeric& x) -> ex {
+        if (x.is_rational()) return x;
+        return numeric(core::format_significant(x.to_double(), 10).c_str());
+    };
+    if (z.is_real()) return rounded(z);
+    return rounded(z.real()) + GiNaC::I * rounded(z.imag());
 }
 
 ex algebraic_value::shown() const {

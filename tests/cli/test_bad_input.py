@@ -12,7 +12,7 @@ corpus = json.load(open(os.path.join(HERE, "..", "bad_input", "corpus.json"), en
 check(len(corpus) >= 100, f"the corpus has {len(corpus)} entries, fewer than 100")
 commands = {e["args"][0] for e in corpus}
 for c in ("tf", "roots", "routh", "stability", "hurwitz", "laplace", "ilaplace", "parfrac", "ode",
-          "locus", "blocks", "batch", "freq", "margins", "nyquist", "bode"):
+          "locus", "blocks", "batch", "freq", "margins", "nyquist", "bode", "design"):
     check(c in commands, f"the corpus has no entry for {c}")
 
 names = set()

@@ -10,7 +10,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 CASES = os.path.join(HERE, "..", "cases")
 # Commands with a typeset report (plot writes pictures; batch and tour write other commands).
 TYPESET = {"tf", "roots", "routh", "stability", "hurwitz", "laplace", "ilaplace", "parfrac", "ode",
-           "response", "specs", "sserror", "locus", "blocks", "freq", "margins", "nyquist", "bode"}
+           "response", "specs", "sserror", "locus", "blocks", "freq", "margins", "nyquist", "bode", "design"}
 
 
 def examples(bin_path):

@@ -1,0 +1,60 @@
+// sdomain design G --zeta Z | --pole S0: the gain for a damping ratio or a closed-loop pole.
+#include "cli/common.h"
+#include "core/errors.h"
+#include "design/zeta_ray.h"
+#include "render/design_render.h"
+
+namespace sdomain::cli {
+namespace {
+
+int run_design(invocation& inv) {
+    if (inv.args[0] == "zn" || inv.args[0] == "lead" || inv.args[0] == "lag")
+        throw unsupported_error("design " + inv.args[0] +
+                                " is not available yet (issue 17): use --zeta or --pole");
+    core::context ctx;
+    std::vector<std::string> notes;
+    GiNaC::ex g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
+    apply_subs(inv, ctx, {&g});
+    apply_assumptions(inv, ctx);
+    if (inv.has("zeta") == inv.has("pole"))
+        throw input_error("design needs one of --zeta Z or --pole S0");
+    core::parse_options po;
+    po.where = core::domain::constants;
+    if (inv.has("zeta")) {
+        GiNaC::ex z = parse_argument(inv.value("zeta"), ctx, po, nullptr, "--zeta");
+        if (!GiNaC::is_a<GiNaC::numeric>(z))
+            throw input_error("--zeta: a number expected, not '" + inv.value("zeta") + "'");
+        design::zeta_result r = design::gain_for_zeta(g, z, ctx, inv.out.steps);
+        r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
+        if (inv.verify) r.check = design::verify_zeta(r);
+        return emit(inv, render::render_gain_for_zeta(r, inv.out), r.check);
+    }
+    GiNaC::ex s0 = parse_argument(inv.value("pole"), ctx, po, nullptr, "--pole");
+    design::pole_result r = design::gain_for_pole(g, s0, ctx, inv.out.steps);
+    r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
+    if (inv.verify) r.check = design::verify_pole(r);
+    return emit(inv, render::render_gain_for_pole(r, inv.out), r.check);
+}
+
+const bool registered = register_command({
+    "design",
+    "the gain for a damping ratio (the zeta-ray) or for a closed-loop pole, exactly",
+    "design G --zeta Z | --pole S0",
+    "G = K*L0(s) (or L0 with the gain as a factor). --zeta Z (0 < Z <= 1): every K > 0 where the\n"
+    "root locus meets the ray s = r(-Z + j*sqrt(1 - Z^2)): Im(D(s) N(conj s)) = 0 is a polynomial\n"
+    "in r = wn, its positive roots isolated exactly; K = -D(s)/N(s), the other closed-loop poles "
+    "and\n"
+    "whether the pair dominates (Z = 1: the break points on the negative real axis). --pole S0:\n"
+    "the angle criterion at S0 and the gain by the magnitude criterion.\n"
+    "Specification sets, Ziegler-Nichols and lead/lag design are not available yet.\n"
+    "example: sdomain design \"K/(s*(s+1)*(s+2))\" --zeta 1/2",
+    {{"zeta", "Z", "the damping ratio of the closed-loop pair (0 < Z <= 1)"},
+     {"pole", "S0", "a closed-loop pole to place (exact, e.g. -1+j)"},
+     {"subs", "NAME=VALUE", "substitute a value for a parameter", true}},
+    1,
+    1,
+    run_design,
+});
+
+} // namespace
+} // namespace sdomain::cli
