@@ -84,6 +84,14 @@ void split_pair(ray_gain& g) {
     g.dominance = g.others.empty() || re_pair == 0 ? 0 : nearest / re_pair;
 }
 
+// Does f vanish at the real algebraic number u (exactly: a common factor with a root in u's
+// interval)?
+bool zero_at(const core::qpoly& f, const core::real_root& u) {
+    if (u.is_rational()) return f.sign_at(u.lo) == 0;
+    core::qpoly g = core::gcd(f, u.p);
+    return g.degree() > 0 && core::count_real_roots(core::sturm_sequence(g), u.lo, u.hi) > 0;
+}
+
 // ζ = 1: a double pole at s = −r, the break points on the negative real axis.
 core::qpoly critical_condition(const core::qpoly& D, const core::qpoly& N, core::qpoly& Kn,
                                core::qpoly& Kd) {
@@ -157,11 +165,10 @@ zeta_result gain_for_zeta(const ex& G, const ex& zeta_in, core::context& ctx, bo
     }
     if (r.condition.is_zero())
         throw unsupported_error(
-            "design: the whole ζ-ray lies on the locus (every r gives a real K)");
+            "design: the whole zeta-ray lies on the locus (every r gives a real K)");
     for (core::real_root& u : frequency::positive_roots(r.condition)) {
         ray_gain g;
-        if (Kd.sign_at(u.is_rational() ? u.lo : (u.lo + u.hi) / 2) == 0 && u.is_rational())
-            continue; // a zero on the ray
+        if (zero_at(Kd, u)) continue; // a zero of the loop on the ray: no finite K
         g.wn = frequency::value_at_square(core::qpoly({numeric(0), numeric(1)}),
                                           core::qpoly({numeric(1)}), u);
         g.K = frequency::value_at_square(Kn, Kd, u);
