@@ -38,10 +38,8 @@ void on_ray(const core::qpoly& p, const numeric& zeta, const numeric& c2, core::
 }
 
 numeric rational_number(const ex& e, const std::string& what) {
-    ex v = GiNaC::evalf(e);
     if (!GiNaC::is_a<numeric>(e) || !GiNaC::ex_to<numeric>(e).is_rational())
         throw unsupported_error(what + " must be a rational number here (exact on the ray)");
-    (void)v;
     return GiNaC::ex_to<numeric>(e);
 }
 

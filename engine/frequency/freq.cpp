@@ -73,7 +73,7 @@ freq_point evaluate_at(const freq_result& r, const axis_split& split, const ex& 
     p.phase_deg = GiNaC::normal(phase * 180 / GiNaC::Pi);
     bool rational_pi = GiNaC::is_a<numeric>(GiNaC::normal(phase / GiNaC::Pi));
     if (!rational_pi) {
-        if (auto exact = rational_angle(k * (re + GiNaC::I * im) / k, real_double(phase))) {
+        if (auto exact = rational_angle(re + GiNaC::I * im, real_double(phase))) {
             p.phase = *exact;
             p.phase_deg = GiNaC::normal(*exact * 180 / GiNaC::Pi);
             rational_pi = true;

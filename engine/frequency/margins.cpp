@@ -24,6 +24,17 @@ double db(double ratio) {
     return 20 * std::log10(std::abs(ratio));
 }
 
+// 180° + the phase, reduced to (−180°, 180°].
+double phase_margin_of(double phase_deg) {
+    double pm = 180 + phase_deg;
+    return pm - 360 * std::ceil((pm - 180) / 360);
+}
+
+// The delay that uses up the phase margin: PM in radians, taken in [0, 2π), over ω.
+double delay_margin_of(double pm_deg, double omega) {
+    return std::fmod(pm_deg * pi / 180 + 2 * pi, 2 * pi) / omega;
+}
+
 // The phase crossovers and the positive-axis crossings of a rational loop: exact.
 void split_crossings(margins_result& r, const std::vector<axis_crossing>& crossings) {
     for (const axis_crossing& c : crossings) {
@@ -54,11 +65,8 @@ void find_gain_crossovers(margins_result& r, const ex& omega) {
         gain_crossover g;
         g.omega = frequency_from_square(u);
         g.phase_deg = r.phase.degrees(g.omega.value);
-        double pm = 180 + g.phase_deg;
-        pm = pm - 360 * std::ceil((pm - 180) / 360); // (−180°, 180°]
-        g.phase_margin = pm;
-        double pm_rad = std::fmod(pm * pi / 180 + 2 * pi, 2 * pi);
-        g.delay_margin = r.loop.delay_value >= 0 ? pm_rad / g.omega.value : 0;
+        g.phase_margin = phase_margin_of(g.phase_deg);
+        g.delay_margin = delay_margin_of(g.phase_margin, g.omega.value);
         if (g.omega.has_exact && r.phase.exact) {
             g.phase_margin_exact = GiNaC::Pi + r.phase.expr.subs(omega == g.omega.exact);
             g.has_exact = true;
@@ -299,12 +307,9 @@ std::optional<margins_result::pm_point> phase_margin_at(const margins_result& r,
     std::optional<margins_result::pm_point> best;
     for (core::real_root& u : positive_roots(f)) {
         double w = frequency_from_square(u).value;
-        double pm = 180 + r.phase.degrees(w);
-        pm = pm - 360 * std::ceil((pm - 180) / 360);
-        if (!best || pm < best->phase_margin) {
-            double rad = std::fmod(pm * pi / 180 + 2 * pi, 2 * pi);
-            best = margins_result::pm_point{k.to_double(), w, pm, rad / w};
-        }
+        double pm = phase_margin_of(r.phase.degrees(w));
+        if (!best || pm < best->phase_margin)
+            best = margins_result::pm_point{k.to_double(), w, pm, delay_margin_of(pm, w)};
     }
     return best;
 }

@@ -164,11 +164,10 @@ core::verification verify_freq(const freq_result& r, const ex& s) {
     if (r.symbolic) return verify_freq_symbolic(r, s);
     core::verification v;
     evaluator L(r.loop);
-    double k = r.loop.symbolic_gain ? 1.0 : 1.0;
     GiNaC::exmap at_one;
     if (r.loop.symbolic_gain) at_one[r.loop.gain] = 1;
     for (double w : {0.1, 0.7, 1.3, 4.0, 17.0}) {
-        cplx want = k * L(w);
+        cplx want = L(w); // a symbolic gain at 1
         if (!std::isfinite(want.real())) continue;
         ex wsym = r.omega;
         double re = real_double(r.real.subs(at_one).subs(wsym == w));
