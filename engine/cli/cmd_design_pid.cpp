@@ -1,0 +1,11 @@
+// sdomain design pid G (placeholder until the sub-command lands; issue 17).
+#include "cli/design_commands.h"
+#include "core/errors.h"
+
+namespace sdomain::cli {
+
+int run_design_pid(invocation&) {
+    throw unsupported_error("design pid is not available yet (issue 17)");
+}
+
+} // namespace sdomain::cli
