@@ -26,7 +26,7 @@ for args, status, what in [
     (["design", "K/(s*(s+1))", "--zeta", "abc"], 2, "zeta not a number"),
     (["design", "K/(s*(s+1))"], 2, "neither --zeta nor --pole"),
     (["design", "K*T/(s*(s+1))", "--zeta", "1/2"], 3, "two parameters"),
-    (["design", "zn", "--zeta", "1/2"], 3, "zn not yet"),
+    (["design", "zn"], 2, "zn without a loop"),
 ]:
     code, out, err = run(*args)
     check(code == status and err.startswith("error:"), f"{what}: exit {code} {err.strip()}")
