@@ -12,21 +12,28 @@ namespace {
 int run_gain_design(invocation& inv) {
     if (inv.args.size() != 1)
         throw input_error("design takes one transfer function (or zn|lead|lag|pid G)");
-    design_only(inv, {"zeta", "pole", "subs"}, "design G");
+    design_only(inv, {"zeta", "wn", "sigma", "pole", "subs"}, "design G");
     core::context ctx;
     std::vector<std::string> notes;
     GiNaC::ex g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
     apply_subs(inv, ctx, {&g});
     apply_assumptions(inv, ctx);
-    if (inv.has("zeta") == inv.has("pole"))
-        throw input_error("design needs one of --zeta Z or --pole S0");
+    int given = inv.has("zeta") + inv.has("wn") + inv.has("sigma") + inv.has("pole");
+    if (given != 1)
+        throw input_error("design needs one of --zeta Z, --wn W, --sigma S or --pole S0");
     core::parse_options po;
     po.where = core::domain::constants;
-    if (inv.has("zeta")) {
-        GiNaC::ex z = parse_argument(inv.value("zeta"), ctx, po, nullptr, "--zeta");
-        if (!GiNaC::is_a<GiNaC::numeric>(z))
-            throw input_error("--zeta: a number expected, not '" + inv.value("zeta") + "'");
-        design::zeta_result r = design::gain_for_zeta(g, z, ctx, inv.out.steps);
+    for (const char* curve : {"zeta", "wn", "sigma"}) {
+        if (!inv.has(curve)) continue;
+        GiNaC::ex z = parse_argument(inv.value(curve), ctx, po, nullptr, std::string("--") + curve);
+        GiNaC::ex zv = GiNaC::evalf(z);
+        if (!GiNaC::is_a<GiNaC::numeric>(zv) || !GiNaC::ex_to<GiNaC::numeric>(zv).is_real())
+            throw input_error(std::string("--") + curve + ": a number expected, not '" +
+                              inv.value(curve) + "'");
+        design::zeta_result r = curve[0] == 'z' ? design::gain_for_zeta(g, z, ctx, inv.out.steps)
+                                : curve[0] == 'w'
+                                    ? design::gain_for_wn(g, z, ctx, inv.out.steps)
+                                    : design::gain_for_sigma(g, z, ctx, inv.out.steps);
         r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
         if (inv.verify) r.check = design::verify_zeta(r);
         return emit(inv, render::render_gain_for_zeta(r, inv.out), r.check);

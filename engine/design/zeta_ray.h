@@ -5,6 +5,9 @@
 // condition is the polynomial Di·Nr − Dr·Ni over Q in r = ωn: its positive roots (isolated
 // exactly) give K = −(Dr Nr + c² Di Ni)/(Nr² + c² Ni²) > 0 and the other closed-loop poles.
 // ζ = 1 (critical damping) is a double real pole: the break points D N' − D' N = 0 at s = −r.
+// `--wn W` is the same on the circle |s| = W, parametrised by ζ: s = W(−ζ + j√(1 − ζ²)), the
+// split polynomials in ζ ∈ (0, 1) (Chebyshev's recurrence); `--sigma S` on the vertical line
+// s = −S + jω, the shifted polynomials split on the axis, in u = ω² > 0.
 // `--pole S0`: the gain that puts a closed-loop pole at S0 by the magnitude criterion, when the
 // angle criterion holds there.
 #pragma once
@@ -21,22 +24,29 @@
 
 namespace sdomain::design {
 
+/// The curve the closed-loop pair is asked to lie on.
+enum class curve_kind { zeta_ray, wn_circle, sigma_line };
+
 struct ray_gain {
-    frequency::algebraic_value wn; ///< r = |s|: the natural frequency of the pair
-    frequency::algebraic_value K;  ///< the gain (> 0)
-    GiNaC::ex pole;                ///< the pole on the ray (upper half-plane), exact where r is
-    std::vector<GiNaC::ex> poles;  ///< every closed-loop pole at that K
-    std::vector<GiNaC::ex> others; ///< the poles other than the pair on the ray
+    frequency::algebraic_value wn;   ///< r = |s|: the natural frequency of the pair
+    frequency::algebraic_value zeta; ///< its damping ratio (the given one on the ζ-ray)
+    frequency::algebraic_value K;    ///< the gain (> 0)
+    GiNaC::ex pole;                  ///< the pole on the ray (upper half-plane), exact where r is
+    std::vector<GiNaC::ex> poles;    ///< every closed-loop pole at that K
+    std::vector<GiNaC::ex> others;   ///< the poles other than the pair on the ray
     bool exact = true;
     bool dominant = false; ///< every other pole lies left of the pair
     double dominance = 0;  ///< min |Re other| / |Re pair| (0 when there is no other)
 };
 
 struct zeta_result {
+    curve_kind kind = curve_kind::zeta_ray;
     frequency::open_loop loop;
-    GiNaC::ex zeta;              ///< as given (0 < zeta <= 1)
-    GiNaC::ex c;                 ///< sqrt(1 - zeta^2), exact
-    core::qpoly condition;       ///< in r: its positive roots are the ray's crossings
+    GiNaC::ex zeta;              ///< as given (0 < zeta <= 1; the ζ-ray only)
+    GiNaC::ex c;                 ///< sqrt(1 - zeta^2), exact (the ζ-ray only)
+    GiNaC::ex target;            ///< the given ζ, ωn or σ
+    std::string variable;        ///< of the condition: "r", "zeta" or "omega^2"
+    core::qpoly condition;       ///< its roots in range are the curve's crossings
     std::vector<ray_gain> gains; ///< K > 0, increasing r
     std::vector<std::string> notes;
     core::derivation steps;
@@ -46,6 +56,12 @@ struct zeta_result {
 /// `zeta` a number in (0, 1] (checked here: input_error otherwise).
 zeta_result gain_for_zeta(const GiNaC::ex& G, const GiNaC::ex& zeta, core::context& ctx,
                           bool steps);
+/// Every K > 0 with a closed-loop pole on |s| = wn (wn > 0 rational), upper half of the left
+/// half-plane, s = −wn included.
+zeta_result gain_for_wn(const GiNaC::ex& G, const GiNaC::ex& wn, core::context& ctx, bool steps);
+/// Every K > 0 with a closed-loop pole on Re s = −sigma (sigma > 0 rational), Im s >= 0.
+zeta_result gain_for_sigma(const GiNaC::ex& G, const GiNaC::ex& sigma, core::context& ctx,
+                           bool steps);
 
 struct pole_result {
     frequency::open_loop loop;

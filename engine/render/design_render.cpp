@@ -19,7 +19,28 @@ void put_value(json& j, const std::string& key, const frequency::algebraic_value
 }
 
 std::string zeta_title(const design::zeta_result& r) {
-    return "Gain for " + math(core::math_line().note("zeta = ", "\\zeta = ") << r.zeta);
+    switch (r.kind) {
+    case design::curve_kind::zeta_ray:
+        return "Gain for " + math(core::math_line().note("zeta = ", "\\zeta = ") << r.zeta);
+    case design::curve_kind::wn_circle:
+        return "Gain for " + math(core::math_line().note("omega_n = ", "\\omega_n = ") << r.target);
+    case design::curve_kind::sigma_line:
+        return "Gain for a real part " + math(-r.target);
+    }
+    return {};
+}
+
+const char* method_name(design::curve_kind k) {
+    return k == design::curve_kind::zeta_ray    ? "zeta"
+           : k == design::curve_kind::wn_circle ? "wn"
+                                                : "sigma";
+}
+
+std::string curve_name(design::curve_kind k) {
+    return k == design::curve_kind::zeta_ray ? "the " + math("zeta", "\\zeta") + "-ray"
+           : k == design::curve_kind::wn_circle
+               ? "the circle " + math("|s| = omega_n", "|s| = \\omega_n")
+               : "the line " + math("Re s = -sigma", "\\mathrm{Re}\\, s = -\\sigma");
 }
 
 } // namespace
@@ -28,16 +49,18 @@ std::string render_gain_for_zeta(const design::zeta_result& r, const options& op
     if (opt.fmt == format::json) {
         json j;
         j["command"] = "design";
-        j["method"] = "zeta";
+        j["method"] = method_name(r.kind);
         put_expr(j, "L", r.loop.L);
-        put_expr(j, "zeta", r.zeta);
-        GiNaC::symbol x("r");
+        put_expr(j, method_name(r.kind), r.target);
+        GiNaC::symbol x(r.variable == "omega^2" ? "u" : r.variable);
         j["condition_polynomial"] = core::to_text(r.condition.to_expr(x));
+        j["condition_variable"] = r.variable == "omega^2" ? "u = omega^2" : r.variable;
         json gains = json::array();
         for (const auto& g : r.gains) {
             json a;
             put_value(a, "K", g.K);
             put_value(a, "wn", g.wn);
+            put_value(a, "zeta", g.zeta);
             put_expr(a, "pole", g.pole);
             a["poles"] = expr_list(g.poles);
             a["other_poles"] = expr_list(g.others);
@@ -58,17 +81,26 @@ std::string render_gain_for_zeta(const design::zeta_result& r, const options& op
     head.note("L(s) = ", "L(s) = ") << (r.loop.H.is_equal(1) ? r.loop.G : r.loop.G * r.loop.H);
     rep.display({head});
     table t;
-    t.caption = "Where the root locus meets the " + math("zeta", "\\zeta") + "-ray";
-    t.header = {math("omega_n", "\\omega_n"), "K", "pole on the ray", "other closed-loop poles",
-                "dominant"};
+    bool ray = r.kind == design::curve_kind::zeta_ray;
+    t.caption = "Where the root locus meets " + curve_name(r.kind);
+    t.header = {ray ? math("omega_n", "\\omega_n") : math("zeta", "\\zeta"), "K",
+                "pole on the " + std::string(ray                                       ? "ray"
+                                             : r.kind == design::curve_kind::wn_circle ? "circle"
+                                                                                       : "line"),
+                "other closed-loop poles", "dominant"};
+    if (r.kind == design::curve_kind::sigma_line)
+        t.header.insert(t.header.begin() + 1, math("omega_n", "\\omega_n"));
     for (const auto& g : r.gains) {
         std::string others;
         for (const auto& z : g.others)
             others += (others.empty() ? "" : ", ") + math(frequency::shown_number(z));
-        t.rows.push_back({expr_line(g.wn.shown()), expr_line(g.K.shown()),
-                          expr_line(frequency::shown_number(g.pole)),
-                          text_line(others.empty() ? "none" : others),
-                          text_line(g.dominant ? "yes" : "no")});
+        std::vector<math_line> row = {
+            expr_line(ray ? g.wn.shown() : g.zeta.shown()), expr_line(g.K.shown()),
+            expr_line(frequency::shown_number(g.pole)), text_line(others.empty() ? "none" : others),
+            text_line(g.dominant ? "yes" : "no")};
+        if (r.kind == design::curve_kind::sigma_line)
+            row.insert(row.begin() + 1, expr_line(g.wn.shown()));
+        t.rows.push_back(row);
     }
     if (!t.rows.empty()) rep.add_table(t);
     if (opt.verify) rep.fields(std::vector<field>{verification_field(r.check)});
