@@ -627,7 +627,8 @@ private:
                 return is_a<GiNaC::symbol>(y) && !is_named(y, "s") && !is_named(y, "t");
             };
             return is_a<GiNaC::constant>(f) || parameter(f) ||
-                   (is_a<GiNaC::power>(f) && (is_a<numeric>(f.op(0)) || f.op(1).is_equal(numeric(1, 2)) ||
+                   (is_a<GiNaC::power>(f) && (is_a<numeric>(f.op(0)) || is_a<GiNaC::constant>(f.op(0)) ||
+                                              f.op(1).is_equal(numeric(1, 2)) ||
                                               (parameter(f.op(0)) && is_a<numeric>(f.op(1)))));
         });
         if (den.empty() && b != 1 && constants_only) {

@@ -8,6 +8,7 @@
 namespace sdomain::render {
 
 using core::math;
+using GiNaC::ex;
 
 namespace {
 
@@ -147,6 +148,161 @@ std::string render_gain_for_pole(const design::pole_result& r, const options& op
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     rep.notes = r.notes;
+    return write(rep, opt);
+}
+
+namespace {
+
+// A spec as people read it: "Mp <= 10 %", "e_ss (ramp) <= 1/5", "stable".
+math_line spec_label(const design::spec_constraint& c) {
+    math_line m;
+    if (c.name == "stability") return m.note("stable", "\\text{stable}"), m;
+    if (c.name == "Mp") {
+        m.note("Mp <= ", "M_p \\le ") << c.limit * 100;
+        m.note(" %", "\\,\\%");
+        return m;
+    }
+    if (c.name.rfind("ess_", 0) == 0) {
+        std::string in = c.name.substr(4);
+        m.note("e_ss (" + in + ") <= ", "e_{ss}\\ (\\text{" + in + "}) \\le ") << c.limit;
+        return m;
+    }
+    std::string latex = c.name == "ts" ? "t_s" : c.name == "tr" ? "t_r" : "t_p";
+    m.note(c.name + " <= ", latex + " \\le ") << c.limit;
+    return m;
+}
+
+std::string spec_words(const design::spec_constraint& c) {
+    return math(spec_label(c));
+}
+
+ex end_value(const design::gain_end& e) {
+    return e.has_exact ? e.exact : ex(frequency::shown_number(GiNaC::numeric(e.value)));
+}
+
+// "10 <= K", "0 < K <= 2.8", "K > 0" for one interval.
+math_line interval_line(const design::gain_interval_set& iv, const ex& K) {
+    math_line m;
+    bool from_zero = iv.lower.value == 0 && iv.lower.open;
+    if (from_zero && iv.upper.infinite) return m << K, m.note(" > ", " > ") << ex(0), m;
+    if (iv.upper.infinite) {
+        m << K;
+        m.note(iv.lower.open ? " > " : " >= ", iv.lower.open ? " > " : " \\ge ");
+        return m << end_value(iv.lower), m;
+    }
+    {
+        m << end_value(iv.lower);
+        m.note(iv.lower.open ? " < " : " <= ", iv.lower.open ? " < " : " \\le ");
+    }
+    m << K;
+    if (!iv.upper.infinite) {
+        m.note(iv.upper.open ? " < " : " <= ", iv.upper.open ? " < " : " \\le ");
+        m << end_value(iv.upper);
+    }
+    return m;
+}
+
+std::string set_words(const std::vector<design::gain_interval_set>& set, const ex& K) {
+    if (set.empty()) return "no K";
+    std::string out;
+    for (const auto& iv : set) out += (out.empty() ? "" : " or ") + math(interval_line(iv, K));
+    return out;
+}
+
+json end_json(const design::gain_end& e) {
+    if (e.infinite) return nullptr;
+    return e.has_exact ? json(core::to_text(e.exact)) : json(core::format_significant(e.value, 12));
+}
+
+json intervals_json(const std::vector<design::gain_interval_set>& set) {
+    json a = json::array();
+    for (const auto& iv : set) {
+        json o;
+        o["lower"] = end_json(iv.lower);
+        o["upper"] = end_json(iv.upper);
+        o["lower_open"] = iv.lower.open;
+        o["upper_open"] = iv.upper.open;
+        o["lower_value"] = iv.lower.value;
+        o["upper_value"] = iv.upper.infinite ? json(nullptr) : json(iv.upper.value);
+        o["lower_reason"] = iv.lower.reason;
+        o["upper_reason"] = iv.upper.infinite ? json(nullptr) : json(iv.upper.reason);
+        o["exact"] = iv.lower.has_exact && (iv.upper.infinite || iv.upper.has_exact);
+        a.push_back(o);
+    }
+    return a;
+}
+
+// "empty: e_ss (ramp) <= 1/5 needs 10 <= K, Mp <= 10 % needs K <= 2.86" — every spec that
+// bounds K, in words.
+std::string conflict_words(const design::admissible_result& r, const ex& K) {
+    std::string out;
+    for (const auto& c : r.specs) {
+        bool all = c.set.size() == 1 && c.set[0].lower.value == 0 && c.set[0].upper.infinite;
+        if (all) continue;
+        out += (out.empty() ? "" : ", ") + spec_words(c) + " needs " + set_words(c.set, K);
+    }
+    return "empty: " + out;
+}
+
+} // namespace
+
+std::string render_admissible(const design::admissible_result& r, const options& opt) {
+    ex K = r.loop.symbolic_gain ? r.gain : ex(GiNaC::symbol("k"));
+    if (opt.fmt == format::json) {
+        json j;
+        j["command"] = "design";
+        j["method"] = "specifications";
+        put_expr(j, "L", r.loop.L);
+        j["gain"] = core::to_text(K);
+        j["type"] = r.type;
+        j["admissible"] = intervals_json(r.admissible);
+        j["empty"] = r.admissible.empty();
+        json reasons = json::array();
+        for (const auto& iv : r.admissible)
+            reasons.push_back(
+                {{"lower", iv.lower.reason},
+                 {"upper", iv.upper.infinite ? json(nullptr) : json(iv.upper.reason)}});
+        j["reasons"] = reasons;
+        if (r.admissible.empty()) j["conflict"] = core::prose_text(conflict_words(r, K));
+        json specs = json::array();
+        for (const auto& c : r.specs) {
+            json o;
+            o["spec"] = c.name;
+            o["limit"] = core::to_text(c.limit);
+            o["set"] = intervals_json(c.set);
+            o["exact"] = c.exact;
+            o["method"] = c.method;
+            specs.push_back(o);
+        }
+        j["specs"] = specs;
+        j["exact"] = r.exact;
+        j["notes"] = prose_list(r.notes);
+        put_steps(j, r.steps, opt);
+        return dump(j);
+    }
+    report rep;
+    rep.title = "Admissible gains";
+    math_line head;
+    head.note("L(s) = ", "L(s) = ") << (r.loop.symbolic_gain ? r.loop.L : K * r.loop.L);
+    rep.display({head});
+    table t;
+    t.caption = "What each specification allows";
+    t.header = {"specification", "gains", "found by"};
+    for (const auto& c : r.specs)
+        t.rows.push_back({spec_label(c), text_line(set_words(c.set, K)),
+                          text_line(c.method + (c.exact ? "" : " (numeric)"))});
+    rep.add_table(t);
+    std::vector<field> f;
+    f.push_back({"admissible", text_line(r.admissible.empty() ? conflict_words(r, K)
+                                                              : set_words(r.admissible, K))});
+    for (const auto& iv : r.admissible) {
+        std::string bound = "lower end: " + iv.lower.reason;
+        if (!iv.upper.infinite) bound += "; upper end: " + iv.upper.reason;
+        f.push_back({"bounded by", text_line(bound)});
+    }
+    rep.fields(f);
+    rep.notes = r.notes;
+    if (opt.steps) rep.steps = &r.steps;
     return write(rep, opt);
 }
 

@@ -20,6 +20,28 @@ check(run_json("design", "K/(s*(s+1)*(s+2))", "--zeta", "0.5")["gains"][0]["K"] 
 j = run_json("design", "K/(s*(s+1)*(s+2))", "--zeta", "1")
 check(abs(j["gains"][0]["K_value"] - 2 * math.sqrt(3) / 9) < 1e-12, f"zeta = 1: {j['gains']}")
 
+# --wn and --sigma: the circle and the line
+j = run_json("design", "K/(s*(s+1)*(s+2))", "--sigma", "1/3")
+check([g["K"] for g in j["gains"]] == ["10/27", "28/27"] and j["method"] == "sigma", f"--sigma: {j['gains']}")
+j = run_json("design", "K/(s*(s+1)*(s+2))", "--wn", "2/3")
+check([g["zeta"] for g in j["gains"]] == ["1/2", "1"], f"--wn: {j['gains']}")
+
+# specification sets: the course's compromise, stated exactly
+j = run_json("design", "K/(s*(s+2))", "--mp", "10%", "--ess-ramp", "0.2")
+check(j["empty"] is True and j["admissible"] == [], f"empty set: {j['admissible']}")
+check("e_ss (ramp) <= 1/5 needs K >= 10" in j["conflict"] and "Mp <= 10 % needs 0 < K <= 1 + pi^2/log(10)^2" in j["conflict"],
+      f"the conflict named: {j.get('conflict')}")
+j = run_json("design", "K/(s*(s+2))", "--mp", "0.2", "--ess-ramp", "1")
+a = j["admissible"]
+check(len(a) == 1 and a[0]["lower"] == "2" and not a[0]["lower_open"] and abs(a[0]["upper_value"] - (1 + math.pi**2 / math.log(5)**2)) < 1e-12,
+      f"interval: {a}")
+check(j["reasons"] == [{"lower": "ess_ramp", "upper": "Mp"}], f"reasons: {j['reasons']}")
+# a higher-order loop: the Mp end is bracketed on the exact response, exact: false
+j = run_json("design", "K/(s*(s+1)*(s+2))", "--mp", "20%", "--ess-ramp", "2")
+a = j["admissible"]
+check(j["exact"] is False and len(a) == 1 and a[0]["lower"] == "1" and abs(a[0]["upper_value"] - 1.1958) < 1e-3,
+      f"sampled Mp end: {a}")
+
 for args, status, what in [
     (["design", "K/(s*(s+1))", "--zeta", "0"], 2, "zeta = 0"),
     (["design", "K/(s*(s+1))", "--zeta", "3/2"], 2, "zeta > 1"),
@@ -27,6 +49,9 @@ for args, status, what in [
     (["design", "K/(s*(s+1))"], 2, "neither --zeta nor --pole"),
     (["design", "K*T/(s*(s+1))", "--zeta", "1/2"], 3, "two parameters"),
     (["design", "zn"], 2, "zn without a loop"),
+    (["design", "K/(s*(s+2))", "--mp", "150"], 2, "Mp of 150 without %"),
+    (["design", "K/(s*(s+2))", "--ts", "-1"], 2, "negative ts"),
+    (["design", "K/(s*(s+2))", "--band", "3", "--ts", "1"], 2, "band 3"),
 ]:
     code, out, err = run(*args)
     check(code == status and err.startswith("error:"), f"{what}: exit {code} {err.strip()}")

@@ -30,6 +30,7 @@ TEST_CASE("core: text printer, textbook order") {
     CHECK(round("Heaviside(t-2)") == "Heaviside(t - 2)");
     CHECK(round("DiracDelta(t) + 2*DiracDelta(t, 1) + exp(-t)") == "2*DiracDelta(t, 1) + DiracDelta(t) + exp(-t)");
     CHECK(round("pi/2") == "pi/2");
+    CHECK(round("pi^2/4") == "pi^2/4"); // not 1/4*pi^2 (design: tp <= T needs K >= 1 + pi^2/4)
     CHECK(round("sqrt(3)/3 - 1") == "-1 + sqrt(3)/3");
     CHECK(round("(-2)^3") == "-8");
     CHECK(round("x^(1/3)") == "x^(1/3)");

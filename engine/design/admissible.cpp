@@ -1,0 +1,348 @@
+#include "design/admissible.h"
+
+#include "core/context.h"
+#include "core/errors.h"
+#include "core/print.h"
+#include "core/prose.h"
+#include "frequency/crossings.h"
+#include "frequency/nyquist.h"
+#include "response/specs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace sdomain::design {
+
+using GiNaC::ex;
+using GiNaC::numeric;
+
+namespace {
+
+// An expression holds no float (then it is exact).
+bool exact_expr(const ex& e) {
+    if (GiNaC::is_a<numeric>(e))
+        return GiNaC::ex_to<numeric>(e).is_rational() || GiNaC::ex_to<numeric>(e).is_crational();
+    for (size_t i = 0; i < e.nops(); ++i)
+        if (!exact_expr(e.op(i))) return false;
+    return true;
+}
+
+double to_double(const ex& e) {
+    ex v = GiNaC::evalf(e);
+    return GiNaC::is_a<numeric>(v) ? GiNaC::ex_to<numeric>(v).real().to_double() : std::nan("");
+}
+
+gain_end finite_end(const ex& value, bool open, const std::string& reason) {
+    gain_end e;
+    e.exact = value;
+    e.has_exact = exact_expr(value);
+    e.value = to_double(value);
+    e.open = open;
+    e.reason = reason;
+    return e;
+}
+
+gain_end zero_end() {
+    return finite_end(0, true, "K > 0");
+}
+
+gain_end infinite_end() {
+    gain_end e;
+    e.infinite = true;
+    e.open = true;
+    return e;
+}
+
+// {K >= b} or {K <= b} within K > 0.
+std::vector<gain_interval_set> at_least(const ex& b, const std::string& reason) {
+    if (to_double(b) <= 0) return {{zero_end(), infinite_end()}};
+    return {{finite_end(b, false, reason), infinite_end()}};
+}
+
+std::vector<gain_interval_set> at_most(const ex& b, const std::string& reason) {
+    if (to_double(b) <= 0) return {};
+    return {{zero_end(), finite_end(b, false, reason)}};
+}
+
+// The stable intervals of K > 0, from the Nyquist count (its ends the crossing values).
+spec_constraint stability_set(const frequency::open_loop& loop) {
+    spec_constraint c;
+    c.name = "stability";
+    c.limit = 0;
+    c.method = "the Nyquist count between the crossing values, checked by Routh";
+    frequency::nyquist_result ny = frequency::count_encirclements(loop, false, false);
+    for (const frequency::gain_interval& g : ny.ranges) {
+        if (!g.stable || (!g.upper_infinite && g.upper_value <= 0)) continue;
+        gain_interval_set s;
+        s.lower = g.lower_infinite || g.lower_value <= 0 ? zero_end()
+                                                         : finite_end(g.lower, true, "stability");
+        s.upper = g.upper_infinite ? infinite_end() : finite_end(g.upper, true, "stability");
+        c.exact = c.exact && s.lower.has_exact && (s.upper.infinite || s.upper.has_exact);
+        c.set.push_back(s);
+    }
+    return c;
+}
+
+// e_ss through the static error constant of the input's order q (0 step, 1 ramp, 2
+// parabola): K·c with c = lim s^type L0 when type = q; 0 above, infinite below.
+spec_constraint error_set(const admissible_result& r, int q, const numeric& E,
+                          const std::string& name) {
+    spec_constraint c;
+    c.name = name;
+    c.limit = E;
+    c.method = "the static error constant";
+    if (r.type > q) {
+        c.set = {{zero_end(), infinite_end()}};
+        c.notes.push_back("The loop's type is above the input's order: " +
+                          core::math("e_ss = 0", "e_{ss} = 0") + " for every K.");
+        return c;
+    }
+    if (r.type < q) {
+        c.notes.push_back("The loop's type is below the input's order: " +
+                          core::math("e_ss = oo", "e_{ss} = \\infty") + " for every K.");
+        return c;
+    }
+    numeric k0 = GiNaC::ex_to<numeric>(r.error_constant), a = abs(k0);
+    if (q > 0) {
+        c.set = at_least(1 / (E * a), name); // 1/(K|c|) <= E
+        return c;
+    }
+    // |1/(1 + K c)| <= E  <=>  |1 + K c| >= 1/E
+    if (k0 > 0) {
+        c.set = at_least((1 / E - 1) / k0, name);
+        return c;
+    }
+    if (E > 1) c.set = at_most((1 - 1 / E) / a, name);
+    std::vector<gain_interval_set> high = at_least((1 + 1 / E) / a, name);
+    c.set.insert(c.set.end(), high.begin(), high.end());
+    return c;
+}
+
+// Mp and tp of the second-order closed loop d2 s² + d1 s + d0 + K n0 (no zeros), exactly.
+bool second_order(const frequency::open_loop& loop) {
+    return loop.den.degree() == 2 && loop.num.degree() == 0 && loop.num.coeff(0) > 0 &&
+           loop.den.coeff(1) > 0 && loop.delay.is_zero();
+}
+
+spec_constraint second_order_set(const frequency::open_loop& loop, const std::string& name,
+                                 const numeric& limit) {
+    spec_constraint c;
+    c.name = name;
+    c.limit = limit;
+    numeric d0 = loop.den.coeff(0), d1 = loop.den.coeff(1), d2 = loop.den.coeff(2),
+            n0 = loop.num.coeff(0);
+    if (name == "Mp") {
+        c.method = "zeta of the second-order closed loop";
+        if (limit >= 1) return c.set = {{zero_end(), infinite_end()}}, c;
+        // ζ >= ζm with ζm² = ln²Mp/(π² + ln²Mp) (ζm = 1 for Mp = 0)
+        ex zm2 = limit.is_zero()
+                     ? ex(1)
+                     : GiNaC::pow(GiNaC::log(ex(1 / limit)), 2) /
+                           (GiNaC::pow(GiNaC::Pi, 2) + GiNaC::pow(GiNaC::log(ex(1 / limit)), 2));
+        c.set = at_most(GiNaC::expand(GiNaC::normal((d1 * d1 / (4 * d2 * zm2) - d0) / n0)), name);
+        return c;
+    }
+    // tp = π/ωd <= T  <=>  ωd² = (d0 + K n0)/d2 − d1²/(4 d2²) >= π²/T²
+    c.method = "omega_d of the second-order closed loop";
+    c.set = at_least(
+        GiNaC::normal((d2 * GiNaC::pow(GiNaC::Pi, 2) / (limit * limit) + d1 * d1 / (4 * d2) - d0) /
+                      n0),
+        name);
+    return c;
+}
+
+// The spec's value at a rational gain from the exact step response (nullopt: not met —
+// unstable, no peak, ...).
+std::optional<double> spec_at(const frequency::open_loop& loop, const std::string& name,
+                              const numeric& k, int band, const core::context& ctx) {
+    const ex& s = ctx.s();
+    ex N = loop.num.to_expr(s) * k, T = N / (loop.den.to_expr(s) + N);
+    try {
+        response::specs_options so;
+        so.band_percent = band;
+        so.steps = false;
+        response::specs_result r = response::analyze_specs(T, ctx, so);
+        if (name == "Mp") return r.Mp.value ? *r.Mp.value : 0.0;
+        if (name == "tp") return r.tp.value;
+        if (name == "ts") return r.ts.value;
+        return r.tr.value;
+    } catch (const std::exception&) { // unstable at k, no peak, ...
+        return std::nullopt;
+    }
+}
+
+numeric rational_near(double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.12g", x);
+    return frequency::rational_of_decimal(buf);
+}
+
+// The set where spec_at <= limit, on a geometric grid of K over each stable interval, each
+// change of verdict bisected to 1e-9 (relative).
+spec_constraint sampled_set(const frequency::open_loop& loop, const spec_constraint& stable,
+                            const std::string& name, const numeric& limit, double scale, int band,
+                            const core::context& ctx) {
+    spec_constraint c;
+    c.name = name;
+    c.limit = limit;
+    c.exact = false;
+    c.method = "the exact step response at each gain, bracketed and bisected";
+    double L = limit.to_double();
+    auto ok = [&](double k) {
+        auto v = spec_at(loop, name, rational_near(k), band, ctx);
+        return v && *v <= L;
+    };
+    for (const gain_interval_set& iv : stable.set) {
+        double lo = iv.lower.value, hi = iv.upper.infinite ? 0 : iv.upper.value;
+        double a = lo > 0 ? lo : (hi > 0 ? hi : scale) * 1e-4, b = hi > 0 ? hi : scale * 1e3;
+        const int n = 48;
+        std::vector<double> ks(n);
+        std::vector<char> pass(n);
+        for (int i = 0; i < n; ++i) {
+            ks[i] = a * std::pow(b / a, (i + 0.5) / n);
+            pass[i] = ok(ks[i]);
+        }
+        auto bisect = [&](double x, double y) { // verdict(x) != verdict(y)
+            bool px = ok(x);
+            while (y / x - 1 > 1e-9) {
+                double m = std::sqrt(x * y);
+                (ok(m) == px ? x : y) = m;
+            }
+            gain_end e = finite_end(rational_near(std::sqrt(x * y)), false, name);
+            e.has_exact = false; // a bracket, not the end itself
+            return e;
+        };
+        for (int i = 0; i < n; ++i) {
+            if (!pass[i] || (i > 0 && pass[i - 1])) continue;
+            gain_interval_set s;
+            s.lower = i == 0 ? iv.lower : bisect(ks[i - 1], ks[i]);
+            int j = i;
+            while (j + 1 < n && pass[j + 1]) ++j;
+            s.upper = j == n - 1 ? iv.upper : bisect(ks[j], ks[j + 1]);
+            c.set.push_back(s);
+        }
+        if (iv.upper.infinite)
+            c.notes.push_back(
+                "Checked up to " +
+                core::math(core::math_line().note("K = ", "K = ") << ex(rational_near(b))) +
+                "; beyond, the verdict there is assumed to hold.");
+    }
+    return c;
+}
+
+// The larger of two lower ends / the smaller of two upper ends (ties: the open one).
+const gain_end& tighter_lower(const gain_end& a, const gain_end& b) {
+    if (a.value != b.value) return a.value > b.value ? a : b;
+    return a.open ? a : b;
+}
+
+const gain_end& tighter_upper(const gain_end& a, const gain_end& b) {
+    if (a.infinite != b.infinite) return a.infinite ? b : a;
+    if (a.value != b.value) return a.value < b.value ? a : b;
+    return a.open ? a : b;
+}
+
+std::vector<gain_interval_set> intersect(const std::vector<gain_interval_set>& x,
+                                         const std::vector<gain_interval_set>& y) {
+    std::vector<gain_interval_set> out;
+    for (const auto& p : x)
+        for (const auto& q : y) {
+            gain_interval_set s{tighter_lower(p.lower, q.lower), tighter_upper(p.upper, q.upper)};
+            bool nonempty = s.upper.infinite || s.lower.value < s.upper.value ||
+                            (s.lower.value == s.upper.value && !s.lower.open && !s.upper.open);
+            if (nonempty) out.push_back(s);
+        }
+    std::sort(out.begin(), out.end(),
+              [](const auto& a, const auto& b) { return a.lower.value < b.lower.value; });
+    return out;
+}
+
+// The static error constant of L0 for its type: lim s^type L0(s).
+void error_constant(admissible_result& r) {
+    r.type = std::max(0, r.loop.origin_poles);
+    r.error_constant =
+        r.loop.num.coeff(0).is_zero() ? numeric(0) : r.loop.num.coeff(0) / r.loop.den.coeff(r.type);
+}
+
+void check_request(const spec_request& q) {
+    if (q.mp && (*q.mp < 0 || *q.mp >= 1))
+        throw input_error("--mp: the overshoot must be in [0, 100%), not " + core::to_text(*q.mp));
+    for (auto [v, name] : {std::pair{q.ts, "ts"},
+                           {q.tr, "tr"},
+                           {q.tp, "tp"},
+                           {q.ess_step, "ess-step"},
+                           {q.ess_ramp, "ess-ramp"},
+                           {q.ess_parabola, "ess-parabola"}})
+        if (v && !(*v > 0))
+            throw input_error(std::string("--") + name + ": a positive number expected, not " +
+                              core::to_text(*v));
+}
+
+void add_steps(admissible_result& r) {
+    using core::math;
+    auto& s = r.steps.add("Each specification alone",
+                          "The gains that meet each specification, intersected with the "
+                          "stable range:");
+    for (const spec_constraint& c : r.specs) {
+        core::math_line m;
+        m.note(c.name + ": ", c.name + ":\\ ");
+        if (c.set.empty()) m.note("no K", "\\text{no } K");
+        for (size_t i = 0; i < c.set.size(); ++i) {
+            const auto& iv = c.set[i];
+            if (i) m.note(" or ", "\\ \\text{or}\\ ");
+            m << (iv.lower.has_exact ? iv.lower.exact : ex(numeric(iv.lower.value)));
+            m.note(iv.lower.open ? " < K" : " <= K", iv.lower.open ? " < K" : " \\le K");
+            if (!iv.upper.infinite) {
+                m.note(iv.upper.open ? " < " : " <= ", iv.upper.open ? " < " : " \\le ");
+                m << (iv.upper.has_exact ? iv.upper.exact : ex(numeric(iv.upper.value)));
+            }
+        }
+        s.math.push_back(m);
+    }
+}
+
+} // namespace
+
+admissible_result admissible_gains(const ex& G, const spec_request& req, core::context& ctx,
+                                   bool steps) {
+    check_request(req);
+    admissible_result r;
+    r.loop = frequency::make_open_loop(G, 1, ctx, {"design", true, true});
+    if (!r.loop.delay.is_zero())
+        throw unsupported_error("design with specifications: a loop with a delay is not supported");
+    r.gain = r.loop.gain;
+    error_constant(r);
+    r.specs.push_back(stability_set(r.loop));
+    auto add = [&](spec_constraint c) { r.specs.push_back(std::move(c)); };
+    if (req.ess_step) add(error_set(r, 0, *req.ess_step, "ess_step"));
+    if (req.ess_ramp) add(error_set(r, 1, *req.ess_ramp, "ess_ramp"));
+    if (req.ess_parabola) add(error_set(r, 2, *req.ess_parabola, "ess_parabola"));
+    bool so = second_order(r.loop);
+    if (req.mp && so) add(second_order_set(r.loop, "Mp", *req.mp));
+    if (req.tp && so) add(second_order_set(r.loop, "tp", *req.tp));
+    // the scale of the sampled search: the largest finite end met so far (at least 1)
+    double scale = 1;
+    for (const auto& c : r.specs)
+        for (const auto& iv : c.set) {
+            scale = std::max(scale, iv.lower.value);
+            if (!iv.upper.infinite) scale = std::max(scale, iv.upper.value);
+        }
+    const spec_constraint& stable = r.specs.front();
+    for (auto [v, name] : {std::pair{so ? std::nullopt : req.mp, "Mp"},
+                           {so ? std::nullopt : req.tp, "tp"},
+                           {req.ts, "ts"},
+                           {req.tr, "tr"}})
+        if (v) add(sampled_set(r.loop, stable, name, *v, scale, req.band_percent, ctx));
+    r.admissible = r.specs.front().set;
+    for (size_t i = 1; i < r.specs.size(); ++i)
+        r.admissible = intersect(r.admissible, r.specs[i].set);
+    for (const auto& c : r.specs) {
+        r.exact = r.exact && c.exact;
+        r.notes.insert(r.notes.end(), c.notes.begin(), c.notes.end());
+    }
+    if (steps) add_steps(r);
+    return r;
+}
+
+} // namespace sdomain::design
