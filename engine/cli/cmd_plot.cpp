@@ -8,6 +8,8 @@
 #include "core/print.h"
 #include "core/transfer_function.h"
 #if __has_include("frequency/bode.h")
+#include "design/spec_check.h"
+#include "design/zeta_ray.h"
 #include "frequency/bode.h"
 #define SDOMAIN_PLOT_BODE_ASYMPTOTES 1
 #endif
@@ -139,8 +141,8 @@ std::vector<double> parse_number_list(const std::string& text, core::context& ct
 struct system_in {
     std::string label;
     GiNaC::ex g;
-    GiNaC::ex given;                       ///< before --subs (the parameters' names)
-    std::vector<std::string> subs_signs;   ///< "T>0" for --subs T=1: the values' signs
+    GiNaC::ex given;                     ///< before --subs (the parameters' names)
+    std::vector<std::string> subs_signs; ///< "T>0" for --subs T=1: the values' signs
 };
 
 std::vector<system_in> read_systems(invocation& inv, size_t first, core::context& ctx,
@@ -189,16 +191,19 @@ std::vector<system_in> read_systems(invocation& inv, size_t first, core::context
         std::vector<system_in> fam;
         for (const auto& v : values) {
             GiNaC::ex g = out[0].g.subs(GiNaC::exmap{{*sym, v}});
-            fam.push_back(
-                {render::plot::name_markup(name) + " = " + render::plot::short_number(number_of(v, "--family")), g, {}, {}});
+            fam.push_back({render::plot::name_markup(name) + " = " +
+                               render::plot::short_number(number_of(v, "--family")),
+                           g,
+                           {},
+                           {}});
         }
         out = fam;
         // the values as given: a list stays a list (0.5, 1, 2, 5, 10), a progression keeps
         // its "..." (0.1, 0.2, ..., 1)
         std::string given;
         for (const auto& it : split(list, ',')) given += (given.empty() ? "" : ", ") + it;
-        family_title = render::plot::math_markup(base) + " for " +
-                       render::plot::name_markup(name) + " = " + given;
+        family_title = render::plot::math_markup(base) + " for " + render::plot::name_markup(name) +
+                       " = " + given;
     }
     if (out.size() > static_cast<size_t>(render::plot::max_systems))
         throw unsupported_error("plot: more than " + std::to_string(render::plot::max_systems) +
@@ -232,6 +237,31 @@ std::string symbolic_final_error(const system_in& s, const response::input_signa
     } catch (const std::exception&) {
         return ""; // the numeric value stands alone
     }
+}
+
+// plot step --mp X --ts T --tp T --tr T: the specs marked as met or not (design/spec_check).
+void limits_of(const invocation& inv, const response::specs_result& r, core::context& ctx,
+               render::plot::response_plot_options& opt) {
+    design::spec_request q;
+    auto read = [&](const char* name, std::optional<GiNaC::numeric>& slot) {
+        if (!inv.has(name)) return;
+        std::string text = inv.value(name);
+        bool percent = !text.empty() && text.back() == '%';
+        if (percent) text.pop_back();
+        GiNaC::ex v = parse_constant(text, ctx, std::string("--") + name);
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || !(GiNaC::ex_to<GiNaC::numeric>(v) >= 0))
+            throw input_error(std::string("--") + name + ": a non-negative number expected");
+        GiNaC::numeric x = GiNaC::ex_to<GiNaC::numeric>(v);
+        if (percent && std::string(name) != "mp")
+            throw input_error(std::string("--") + name + ": a percentage applies to --mp only");
+        slot = percent ? x / 100 : x;
+    };
+    read("mp", q.mp);
+    read("ts", q.ts);
+    read("tp", q.tp);
+    read("tr", q.tr);
+    for (const design::spec_check& c : design::check_specs(r, q))
+        opt.limits.push_back({c.name, c.limit, c.value, c.met});
 }
 
 render::plot::figure response_plot(invocation& inv, const std::string& kind, core::context& ctx,
@@ -297,6 +327,7 @@ render::plot::figure response_plot(invocation& inv, const std::string& kind, cor
                 so.steps = false;
                 specs.push_back(response::analyze_specs(s.g, ctx, so));
                 rs.specs = &specs.back();
+                if (systems.size() == 1) limits_of(inv, specs.back(), ctx, opt);
                 const auto& sp = specs.back();
                 if (sp.id.has_second && sp.id.second.canonical && sp.has_damping && sp.has_wd) {
                     double z = render::plot::complex_value(sp.zeta).real();
@@ -356,6 +387,24 @@ render::plot::figure pzmap_plot(invocation& inv, core::context& ctx,
     return render::plot::pzmap_figure(in, opt);
 }
 
+// plot locus --zeta Z: the ray and where the locus meets it, from design (the zeta-ray).
+void add_zeta_design(const invocation& inv, const GiNaC::ex& g, core::context& ctx,
+                     render::plot::locus_plot_options& opt) {
+    core::parse_options po;
+    po.where = core::domain::constants;
+    GiNaC::ex z = parse_argument(inv.value("zeta"), ctx, po, nullptr, "--zeta");
+    if (!GiNaC::is_a<GiNaC::numeric>(z))
+        throw input_error("--zeta: a number expected, not '" + inv.value("zeta") + "'");
+    design::zeta_result d = design::gain_for_zeta(g, z, ctx, false);
+    opt.zeta = GiNaC::ex_to<GiNaC::numeric>(z).to_double();
+    for (const design::ray_gain& k : d.gains) {
+        GiNaC::ex v = GiNaC::evalf(k.pole);
+        const auto& n = GiNaC::ex_to<GiNaC::numeric>(v);
+        opt.designs.push_back({n.real().to_double(), n.imag().to_double(), k.K.value,
+                               core::to_text(k.K.best()), core::to_text(k.pole)});
+    }
+}
+
 render::plot::figure locus_plot(invocation& inv, core::context& ctx,
                                 std::vector<std::string>& notes) {
     if (inv.args.size() != 2) throw input_error("plot locus takes one open loop GH");
@@ -379,6 +428,7 @@ render::plot::figure locus_plot(invocation& inv, core::context& ctx,
     render::plot::locus_plot_options opt;
     opt.title = inv.value("title");
     if (opt.title.empty()) opt.title = "Root locus of " + render::plot::math_markup(g);
+    if (inv.has("zeta")) add_zeta_design(inv, g, ctx, opt);
     render::plot::figure f = render::plot::locus_figure(r, opt);
     return f;
 }
@@ -633,7 +683,7 @@ void write_picture(const std::string& file, const std::string& svg, double width
     if (std::system("command -v rsvg-convert >/dev/null 2>&1") != 0)
         throw unsupported_error(
             what + " output needs rsvg-convert (Debian package librsvg2-bin), which is not "
-            "installed; write FILE.svg instead");
+                   "installed; write FILE.svg instead");
     char tmpl[] = "/tmp/sdomain-plot-XXXXXX";
     int fd = mkstemp(tmpl);
     if (fd < 0) throw unsupported_error(what + " output: cannot create a temporary file");
@@ -701,6 +751,9 @@ int run_plot(invocation& inv) {
     only("gain", kind == "locus", "locus");
     only("negative", kind == "locus", "locus");
     only("kmax", kind == "locus", "locus");
+    only("zeta", kind == "locus", "locus");
+    for (const char* spec : {"mp", "ts", "tp", "tr"})
+        only(spec, kind == "step" && inv.args.size() == 2, "step (one system)");
     only("x", kind == "region", "region");
     only("y", kind == "region", "region");
     only("box", kind == "region", "region");
@@ -790,6 +843,11 @@ const bool registered = register_command({
         {"gain", "NAME", "locus: the gain symbol (default K)"},
         {"negative", "", "locus: the complementary locus (K < 0)"},
         {"kmax", "K", "locus: end of the traced gain range"},
+        {"zeta", "Z", "locus: draw the zeta-ray and mark the gains where the locus meets it"},
+        {"mp", "X", "step: mark the overshoot limit (10% or 0.1), met or not"},
+        {"ts", "T", "step: mark the settling-time limit, met or not"},
+        {"tp", "T", "step: mark the peak-time limit, met or not"},
+        {"tr", "T", "step: mark the rise-time limit, met or not"},
         {"x", "NAME", "region: the parameter on the horizontal axis"},
         {"y", "NAME", "region: the parameter on the vertical axis"},
         {"box", "x0,x1,y0,y1", "region: the part of the plane drawn (one parameter: x0,x1)"},

@@ -279,26 +279,94 @@ void check_request(const spec_request& q) {
                               core::to_text(*v));
 }
 
+// One spec's set as a line: "K >= 10", "0 < K <= 2.86", "no K".
+core::math_line set_line(const spec_constraint& c, const ex& K) {
+    core::math_line m;
+    if (c.set.empty()) return m.note("no K", "\\text{no } K"), m;
+    for (size_t i = 0; i < c.set.size(); ++i) {
+        const auto& iv = c.set[i];
+        if (i) m.note("  or  ", "\\quad\\text{or}\\quad ");
+        auto val = [](const gain_end& e) {
+            return e.has_exact ? e.exact : ex(frequency::shown_number(numeric(e.value)));
+        };
+        if (iv.upper.infinite) {
+            m << K;
+            m.note(iv.lower.open ? " > " : " >= ", iv.lower.open ? " > " : " \\ge ")
+                << val(iv.lower);
+            continue;
+        }
+        m << val(iv.lower);
+        m.note(iv.lower.open ? " < " : " <= ", iv.lower.open ? " < " : " \\le ") << K;
+        m.note(iv.upper.open ? " < " : " <= ", iv.upper.open ? " < " : " \\le ") << val(iv.upper);
+    }
+    return m;
+}
+
+// The course's way to each spec's bound on K.
 void add_steps(admissible_result& r) {
     using core::math;
-    auto& s = r.steps.add("Each specification alone",
-                          "The gains that meet each specification, intersected with the "
-                          "stable range:");
+    ex K = r.loop.symbolic_gain ? r.gain : ex(GiNaC::symbol("k"));
+    ex s = GiNaC::symbol("s");
+    const char* constant[] = {"K_p", "K_v", "K_a"};
     for (const spec_constraint& c : r.specs) {
-        core::math_line m;
-        m.note(c.name + ": ", c.name + ":\\ ");
-        if (c.set.empty()) m.note("no K", "\\text{no } K");
-        for (size_t i = 0; i < c.set.size(); ++i) {
-            const auto& iv = c.set[i];
-            if (i) m.note(" or ", "\\ \\text{or}\\ ");
-            m << (iv.lower.has_exact ? iv.lower.exact : ex(numeric(iv.lower.value)));
-            m.note(iv.lower.open ? " < K" : " <= K", iv.lower.open ? " < K" : " \\le K");
-            if (!iv.upper.infinite) {
-                m.note(iv.upper.open ? " < " : " <= ", iv.upper.open ? " < " : " \\le ");
-                m << (iv.upper.has_exact ? iv.upper.exact : ex(numeric(iv.upper.value)));
+        core::step* st = nullptr;
+        if (c.name == "stability") {
+            st = &r.steps.add("Stability", "The closed loop is stable (the Nyquist count, checked by "
+                                           "Routh) for:");
+        } else if (c.name.rfind("ess_", 0) == 0) {
+            int q = c.name == "ess_step" ? 0 : c.name == "ess_ramp" ? 1 : 2;
+            st = &r.steps.add("The steady-state error", "The static error constant of the type-" +
+                                                            std::to_string(r.type) +
+                                                            " loop, and the error it leaves:");
+            if (r.type == q) {
+                core::math_line m;
+                std::string lim = q == 0   ? "lim_{s->0} L(s)"
+                                  : q == 1 ? "lim_{s->0} s*L(s)"
+                                           : "lim_{s->0} s^2*L(s)";
+                std::string liml = q == 0   ? "\\lim_{s\\to 0} L(s)"
+                                   : q == 1 ? "\\lim_{s\\to 0} s\\,L(s)"
+                                            : "\\lim_{s\\to 0} s^2 L(s)";
+                m.note(std::string(constant[q]) + " = " + lim + " = ",
+                       std::string(constant[q]) + " = " + liml + " = ")
+                    << K * r.error_constant;
+                st->math.push_back(m);
+                core::math_line e;
+                e.note("e_ss = ", "e_{ss} = ")
+                    << (q == 0 ? 1 / (1 + K * r.error_constant) : 1 / (K * r.error_constant));
+                e.note(" <= ", " \\le ") << c.limit;
+                st->math.push_back(e);
             }
+        } else if (c.exact && (c.name == "Mp" || c.name == "tp")) {
+            numeric d0 = r.loop.den.coeff(0), d1 = r.loop.den.coeff(1), d2 = r.loop.den.coeff(2),
+                    n0 = r.loop.num.coeff(0);
+            st = &r.steps.add(
+                "The second-order closed loop",
+                "From " +
+                    math(core::math_line().note("s^2 + 2*zeta*omega_n*s + omega_n^2 = ",
+                                                "s^2 + 2\\zeta\\omega_n s + \\omega_n^2 = ")
+                         << GiNaC::expand((d2 * GiNaC::pow(s, 2) + d1 * s + d0 + K * n0) / d2)) +
+                    ":");
+            core::math_line m;
+            if (c.name == "Mp") {
+                m.note("zeta = ", "\\zeta = ") << d1 / (2 * GiNaC::sqrt(d2 * (d0 + K * n0)));
+                m.note(" >= ", " \\ge ");
+                m.note("ln(1/Mp)/sqrt(pi^2 + ln(1/Mp)^2)",
+                       "\\frac{\\ln(1/M_p)}{\\sqrt{\\pi^2 + \\ln^2(1/M_p)}}");
+            } else {
+                m.note("omega_d^2 = ", "\\omega_d^2 = ")
+                    << GiNaC::expand((d0 + K * n0) / d2 - d1 * d1 / (4 * d2 * d2));
+                m.note(" >= (pi/tp)^2", " \\ge (\\pi/t_p)^2");
+            }
+            st->math.push_back(m);
+        } else {
+            st = &r.steps.add("The " + c.name + " of the exact step response",
+                              "Computed from the closed form of the step response at each gain, "
+                              "the ends bracketed and bisected:");
         }
-        s.math.push_back(m);
+        core::math_line res;
+        if (c.name != "stability") res.note("=>  ", "\\Rightarrow\\ ");
+        for (auto& piece : set_line(c, K).pieces) res.pieces.push_back(piece);
+        st->math.push_back(res);
     }
 }
 

@@ -23,7 +23,8 @@ void add_angle_ray(svg::chart& c, const view_box& view, std::complex<double> at,
                    bool departure) {
     double len = 0.13 * std::min(view.width(), view.height());
     double a = degrees * M_PI / 180;
-    svg::point p{at.real(), at.imag()}, q{at.real() + len * std::cos(a), at.imag() + len * std::sin(a)};
+    svg::point p{at.real(), at.imag()},
+        q{at.real() + len * std::cos(a), at.imag() + len * std::sin(a)};
     svg::curve ray;
     ray.pts = departure ? std::vector<svg::point>{p, q} : std::vector<svg::point>{q, p};
     ray.color = "#e67e22";
@@ -42,6 +43,47 @@ void add_angle_ray(svg::chart& c, const view_box& view, std::complex<double> at,
     c.lines.push_back(ref);
 }
 
+// The ζ-ray (both halves, from the origin out of the view) and the design points on it.
+void add_design(svg::chart& c, figure& fig, const view_box& view, const std::string& kn,
+                const locus_plot_options& opt) {
+    if (!opt.zeta) return;
+    double z = *opt.zeta, im = std::sqrt(std::max(0.0, 1 - z * z));
+    double far = 8 * std::max(view.width(), view.height());
+    for (int sign : {1, -1}) {
+        svg::line l;
+        l.a = {0, 0};
+        l.b = {-z * far, sign * im * far};
+        l.color = "#9467bd";
+        l.dash = "6 3";
+        l.width = 1.2;
+        l.info.role = "zeta_ray";
+        if (sign > 0) l.label = "ζ = " + short_number(z);
+        l.info.name = "zeta=" + short_number(z);
+        l.info.values = {{"zeta", z}};
+        c.lines.push_back(l);
+    }
+    for (const design_point& d : opt.designs)
+        for (int sign : {1, -1}) {
+            if (sign < 0 && d.im == 0) continue;
+            svg::marker m;
+            m.at = {d.re, sign * d.im};
+            m.shape = svg::marker::dot;
+            m.size = 6;
+            m.color = "#9467bd";
+            if (sign > 0) m.label = gain_label(kn, d.K);
+            m.info.role = "design_point";
+            m.info.exact = {{"s", d.s_text}, {"K", d.K_text}};
+            m.info.values = {{"re", d.re}, {"im", sign * d.im}, {"K", d.K}, {"zeta", z}};
+            c.markers.push_back(m);
+        }
+    for (size_t i = 0; i < opt.designs.size(); ++i) {
+        const design_point& d = opt.designs[i];
+        std::string key =
+            opt.designs.size() == 1 ? "design_point" : "design_point_" + std::to_string(i + 1);
+        fig.facts.push_back({key, kn + " = " + d.K_text + ", s = " + d.s_text, d.K});
+    }
+}
+
 } // namespace
 
 figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
@@ -50,8 +92,7 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
     svg::chart& c = fig.chart;
     const std::string& kn = r.loop.gain_name;
     bool pos = r.sign > 0;
-    c.title =
-        opt.title.empty() ? "Root locus of " + math_markup(r.loop.loop_expr(r.s)) : opt.title;
+    c.title = opt.title.empty() ? "Root locus of " + math_markup(r.loop.loop_expr(r.s)) : opt.title;
     c.xlabel = "Re s  (σ, 1/s)";
     c.ylabel = "Im s  (jω, rad/s)";
     c.equal_aspect = true;
@@ -199,6 +240,7 @@ figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt) {
             c.markers.push_back(m);
         }
     }
+    add_design(c, fig, view, kn, opt);
     for (const auto& x : r.jw.crossings)
         if (x.on_locus)
             fig.facts.push_back(

@@ -5,6 +5,10 @@
 // has not computed; the branches are only cut to the view.
 #pragma once
 
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "locus/locus.h"
 #include "render/plot_figure.h"
 
@@ -12,8 +16,18 @@
 
 namespace sdomain::render::plot {
 
+/// A design point to mark: a closed-loop pole (upper half-plane; its conjugate is marked
+/// too) at the gain K (design --zeta / plot locus --zeta).
+struct design_point {
+    double re = 0, im = 0;
+    double K = 0;
+    std::string K_text, s_text; ///< exact, for the data
+};
+
 struct locus_plot_options {
     std::string title;
+    std::optional<double> zeta;        ///< draw the ray of this damping ratio
+    std::vector<design_point> designs; ///< where the locus meets it
 };
 
 figure locus_figure(const locus::root_locus& r, const locus_plot_options& opt);

@@ -105,6 +105,32 @@ void add_spec_marks(svg::chart& ch, const response_system& s, const response::sp
     (void)s;
 }
 
+// The limits asked for (plot step --mp/--ts/...): Mp as the level c(oo)(1 + Mp), a time as a
+// vertical line; green when the response meets it, red when not.
+void add_spec_limits(svg::chart& ch, figure& fig, const response::specs_result& r,
+                     const std::vector<spec_limit>& limits) {
+    for (const spec_limit& l : limits) {
+        svg::line g;
+        g.infinite = true;
+        bool level = l.name == "Mp";
+        double y = r.final_value_number * (1 + l.limit);
+        g.a = level ? svg::point{0, y} : svg::point{l.limit, 0};
+        g.b = level ? svg::point{1, y} : svg::point{l.limit, 1};
+        g.color = l.met ? "#2ca02c" : "#d62728";
+        g.dash = "6 3";
+        g.width = 1.3;
+        std::string what = level ? "M_{p} ≤ " + short_number(100 * l.limit, 4) + "%"
+                                 : "t_{" + l.name.substr(1) + "} ≤ " + short_number(l.limit);
+        g.label = what + (l.met ? " (met)" : " (not met)");
+        g.info.role = "spec_limit";
+        g.info.name = l.name;
+        g.info.values = {{"limit", l.limit}, {"met", l.met ? 1.0 : 0.0}};
+        if (l.value) g.info.values.push_back({"measured", *l.value});
+        ch.lines.push_back(g);
+        fig.facts.push_back({l.name + "_spec", l.met ? "met" : "not met", l.limit});
+    }
+}
+
 void add_facts(system_facts& sf, const response_system& s) {
     if (!s.specs) {
         if (s.final_value) sf.facts.push_back({"final_value", "", *s.final_value});
@@ -148,8 +174,7 @@ double time_span(const std::vector<response_system>& systems, double hint) {
 // The ramp response's steady-state error e_ss = lim (t - c(t)): a double arrow from c up to
 // r(t) = t late in the picture, labelled with its value, as in the course's figure.
 void mark_ramp_lag(svg::chart& ch, const response_system& s, double tmax) {
-    if (!s.final_error || !std::isfinite(*s.final_error) || !(std::abs(*s.final_error) > 0))
-        return;
+    if (!s.final_error || !std::isfinite(*s.final_error) || !(std::abs(*s.final_error) > 0)) return;
     double e = *s.final_error, t = 0.78 * tmax;
     if (!(std::abs(e) < 0.9 * t)) return; // the lag is not visible at this span
     double lo = t - e, mid = t - e / 2;
@@ -175,7 +200,8 @@ void mark_ramp_lag(svg::chart& ch, const response_system& s, double tmax) {
     n.info.role = "steady_state_error";
     n.info.values = {{"e_ss", e}, {"t", t}, {"r", t}, {"c", lo}};
     if (!s.final_error_exact.empty()) n.info.exact = {{"e_ss", s.final_error_exact}};
-    if (!s.final_error_symbolic.empty()) n.info.exact.push_back({"e_ss_symbolic", s.final_error_symbolic});
+    if (!s.final_error_symbolic.empty())
+        n.info.exact.push_back({"e_ss_symbolic", s.final_error_symbolic});
     ch.notes.push_back(n);
 }
 
@@ -247,6 +273,7 @@ figure response_figure(const std::vector<response_system>& systems,
         const auto& r = *s.specs;
         if (single) {
             if (opt.marks) add_spec_marks(ch, s, r, "#c0392b");
+            add_spec_limits(ch, fig, r, opt.limits);
         } else if (opt.marks && r.tp.value) {
             double c = 0;
             if (auto t = mark_time(r, "tp", c)) { // the peak of each curve, unlabelled

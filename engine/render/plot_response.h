@@ -37,6 +37,15 @@ struct response_system {
     std::string final_error_symbolic; ///< before --subs: "T" (the label reads e_ss = T = 2)
 };
 
+/// A specification drawn on a step response: its limit (a level for Mp, a time for the
+/// others) and whether the response meets it (design::check_specs).
+struct spec_limit {
+    std::string name; ///< "Mp", "ts", "tp", "tr"
+    double limit = 0;
+    std::optional<double> value;
+    bool met = false;
+};
+
 struct response_plot_options {
     std::string input = "step"; ///< step, impulse, ramp
     int band_percent = 2;
@@ -46,6 +55,7 @@ struct response_plot_options {
     double tmax = 0; ///< 0: from the systems (specs' span, or the slowest pole)
     std::string title;
     int samples = 600;
+    std::vector<spec_limit> limits; ///< one step response: the specs to mark
 };
 
 /// `tmax_hint`: a span from the engine (default_tmax) used when no specs give one.

@@ -42,6 +42,17 @@ a = j["admissible"]
 check(j["exact"] is False and len(a) == 1 and a[0]["lower"] == "1" and abs(a[0]["upper_value"] - 1.1958) < 1e-3,
       f"sampled Mp end: {a}")
 
+# plot locus --zeta: the ray and the design point with its exact K
+j = run_json("plot", "locus", "K/(s*(s+1)*(s+2))", "--zeta", "1/2")
+pts = [m for m in j["markers"] if m.get("role") == "design_point"]
+check(len(pts) == 2 and pts[0]["K"] == "28/27" and abs(pts[0]["re_value"] + 1 / 3) < 1e-12, f"design points: {pts}")
+check(any(l.get("role") == "zeta_ray" for l in j["lines"]), "the zeta-ray is drawn")
+# plot step --mp --ts: the limits, met or not, from the exact specs (Mp 15.5 %, ts 12.49)
+j = run_json("plot", "step", "(28/27)/(s^3+3*s^2+2*s+28/27)", "--mp", "20%", "--ts", "12")
+lim = {l["name"]: l for l in j["lines"] if l.get("role") == "spec_limit"}
+check(lim["Mp"]["met_value"] == 1.0 and lim["Mp"]["from"][1] == 1.2, f"Mp limit: {lim.get('Mp')}")
+check(lim["ts"]["met_value"] == 0.0 and abs(lim["ts"]["measured_value"] - 12.4876) < 1e-3, f"ts limit: {lim.get('ts')}")
+
 for args, status, what in [
     (["design", "K/(s*(s+1))", "--zeta", "0"], 2, "zeta = 0"),
     (["design", "K/(s*(s+1))", "--zeta", "3/2"], 2, "zeta > 1"),
@@ -52,6 +63,8 @@ for args, status, what in [
     (["design", "K/(s*(s+2))", "--mp", "150"], 2, "Mp of 150 without %"),
     (["design", "K/(s*(s+2))", "--ts", "-1"], 2, "negative ts"),
     (["design", "K/(s*(s+2))", "--band", "3", "--ts", "1"], 2, "band 3"),
+    (["plot", "pzmap", "1/(s+1)", "--zeta", "1/2"], 2, "--zeta on a pzmap"),
+    (["plot", "step", "1/(s+1)", "2/(s+2)", "--mp", "10%"], 2, "--mp on a family"),
 ]:
     code, out, err = run(*args)
     check(code == status and err.startswith("error:"), f"{what}: exit {code} {err.strip()}")
