@@ -119,6 +119,10 @@ const std::vector<stop>& stops() {
          "K/(s(s+1)(s+2)) with zeta = 1/2: the zeta-ray meets the locus at K = 28/27, poles "
          "-1/3 +- j*sqrt(3)/3 and -7/3 -- exactly, not by clicking on a plot.",
          {"design", "K/(s*(s+1)*(s+2))", "--zeta", "1/2", "--steps"}},
+        {"The compromise of K, stated exactly",
+         "K/(s(s+2)): e_ss <= 0.2 for a ramp needs K >= 10, Mp <= 10 % needs K <= 1 + "
+         "pi^2/ln^2(10) = 2.86 -- no gain does both.",
+         {"design", "K/(s*(s+2))", "--mp", "10%", "--ess-ramp", "0.2", "--steps"}},
         {"The Bode construction",
          "100(s+1)/(s(s^2+4s+100)): the Bode form, corners at 1 and 10 (zeta = 1/5), the slopes "
          "added segment by segment, the resonance peak.",

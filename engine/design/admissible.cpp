@@ -133,7 +133,7 @@ spec_constraint second_order_set(const frequency::open_loop& loop, const std::st
     numeric d0 = loop.den.coeff(0), d1 = loop.den.coeff(1), d2 = loop.den.coeff(2),
             n0 = loop.num.coeff(0);
     if (name == "Mp") {
-        c.method = "zeta of the second-order closed loop";
+        c.method = core::math("zeta", "\\zeta") + " of the second-order closed loop";
         if (limit >= 1) return c.set = {{zero_end(), infinite_end()}}, c;
         // ζ >= ζm with ζm² = ln²Mp/(π² + ln²Mp) (ζm = 1 for Mp = 0)
         ex zm2 = limit.is_zero()
@@ -144,7 +144,7 @@ spec_constraint second_order_set(const frequency::open_loop& loop, const std::st
         return c;
     }
     // tp = π/ωd <= T  <=>  ωd² = (d0 + K n0)/d2 − d1²/(4 d2²) >= π²/T²
-    c.method = "omega_d of the second-order closed loop";
+    c.method = core::math("omega_d", "\\omega_d") + " of the second-order closed loop";
     c.set = at_least(
         GiNaC::normal((d2 * GiNaC::pow(GiNaC::Pi, 2) / (limit * limit) + d1 * d1 / (4 * d2) - d0) /
                       n0),
@@ -352,6 +352,9 @@ void add_steps(admissible_result& r) {
                 m.note(" >= ", " \\ge ");
                 m.note("ln(1/Mp)/sqrt(pi^2 + ln(1/Mp)^2)",
                        "\\frac{\\ln(1/M_p)}{\\sqrt{\\pi^2 + \\ln^2(1/M_p)}}");
+                double L = std::log(1 / GiNaC::ex_to<numeric>(c.limit).to_double());
+                if (!GiNaC::ex_to<numeric>(c.limit).is_zero())
+                    m.note(" = ", " = ") << frequency::shown_number(numeric(L / std::hypot(M_PI, L)));
             } else {
                 m.note("omega_d^2 = ", "\\omega_d^2 = ")
                     << GiNaC::expand((d0 + K * n0) / d2 - d1 * d1 / (4 * d2 * d2));

@@ -283,7 +283,7 @@ std::string render_admissible(const design::admissible_result& r, const options&
     report rep;
     rep.title = "Admissible gains";
     math_line head;
-    head.note("L(s) = ", "L(s) = ") << (r.loop.symbolic_gain ? r.loop.L : K * r.loop.L);
+    head.note("L(s) = ", "L(s) = ") << (r.loop.symbolic_gain ? r.loop.G : K * r.loop.G);
     rep.display({head});
     table t;
     t.caption = "What each specification allows";
