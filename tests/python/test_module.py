@@ -72,6 +72,13 @@ check(f.at[0]["magnitude"] == "sqrt(2)/2" and f.at[0]["phase_deg_exact"] == "-45
 check(sdomain.bode("10/(s*(s+10))").corner_frequencies[0]["omega"] == "10", "bode")
 b = sdomain.plot("bode", "1/(s*(s+1)*(s+2))")
 check(b.svg.startswith("<svg") and b.data["kind"] == "bode", "plot bode")
+# design (issue 17): the zeta-ray gain and a spec set, keywords as the options
+d = sdomain.design("K/(s*(s+1)*(s+2))", zeta="1/2")
+check(d.gains[0]["K"] == "28/27" and d.gains[0]["dominant"], f"design --zeta: {d.gains}")
+a = sdomain.design("K/(s*(s+2))", mp="10%", ess_ramp="0.2")
+check(a.empty and "needs K >= 10" in a.conflict, f"design specs: {a.admissible}")
+l = sdomain.plot("locus", "K/(s*(s+1)*(s+2))", zeta="1/2")
+check(any(m.get("role") == "design_point" for m in l.data["markers"]), "plot locus zeta=")
 
 # plots: an object with _repr_svg_ for Jupyter, and the figure's data beside it
 p = sdomain.plot("step", "4/(s^2+2*s+4)")
