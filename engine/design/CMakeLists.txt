@@ -2,3 +2,5 @@
 # gain for a closed-loop pole, exactly.
 target_sources(sdomain_engine PRIVATE zeta_ray.cpp)
 sdomain_public_headers(zeta_ray.h)
+target_sources(sdomain_engine PRIVATE ziegler_nichols.cpp)
+sdomain_public_headers(ziegler_nichols.h)
