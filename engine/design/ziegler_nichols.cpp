@@ -1,6 +1,7 @@
 #include "design/ziegler_nichols.h"
 
 #include "core/errors.h"
+#include "core/numeric_roots.h"
 #include "core/parser.h"
 #include "core/print.h"
 #include "core/prose.h"
@@ -135,6 +136,12 @@ void numeric_crossing(zn_result& r, const core::context& ctx) {
     stability::routh_result rr = stability::analyze_routh(r.characteristic, ctx, ro);
     if (!rr.one_parameter)
         throw unsupported_error("design zn: no exact stable range in the gain for this loop");
+    bool plain = !rr.table.rows.empty();
+    for (const auto& row : rr.table.rows)
+        plain = plain && !row.entries.empty() && !row.entries[0].has(stability::epsilon_symbol());
+    if (plain)
+        for (const auto& row : rr.table.rows)
+            r.first_column.push_back({row.power, tidy(row.entries[0])});
     const double inf = std::numeric_limits<double>::infinity();
     const stability::range_view* first = nullptr;
     for (const auto& rg : rr.ranges) {
@@ -160,13 +167,14 @@ void numeric_crossing(zn_result& r, const core::context& ctx) {
                           " up to the ultimate gain (conditionally stable for small gains)");
     }
     if (!first->upper) {
-        r.none_reason = "the closed loop stays stable for every larger gain (" +
+        r.stays_stable = true;
+        r.none_reason = "the closed loop is stable for every " +
                         math(core::to_text(K) + " > " +
                                  (first->lower && first->lower->value > 0 ? first->lower->text : "0"),
                              core::to_latex(K) + " > " +
                                  (first->lower && first->lower->value > 0 ? first->lower->latex
                                                                           : "0")) +
-                        "): no pair of poles ever reaches the imaginary axis, so there is no "
+                        ": no pair of poles ever reaches the imaginary axis, so there is no "
                         "ultimate gain and the closed-loop method does not apply";
         return;
     }
@@ -205,6 +213,10 @@ void numeric_crossing(zn_result& r, const core::context& ctx) {
     r.found = true;
     set_value(first->upper->value == at->gain.value ? at->gain : *first->upper, r.Ku, r.Ku_value,
               r.exact, &r.Ku_text, &r.Ku_latex);
+    if (!r.exact && !r.Ku_text.empty())
+        r.notes.push_back("the ultimate gain is an algebraic number of degree above 2, " +
+                          math(core::to_text(K) + "u = " + r.Ku_text, core::to_latex(K) + "_u = " + r.Ku_latex) +
+                          " (a root of the Routh boundary polynomial): its values are given to 10 digits");
     auto w = read_number(at->omega[pair]);
     r.omega_u_value = at->omega_value[pair];
     if (w && r.exact) {
@@ -328,13 +340,23 @@ zn_row make_row(const std::string& name, const ex& Kp, const ex& Ti, const ex& T
 }
 
 void fill_table(zn_result& r, const ex& s) {
-    r.Pu = tidy(2 * GiNaC::Pi / r.omega_u);
     r.Pu_value = 2 * M_PI / r.omega_u_value;
+    // With symbolic parameters omega_u = sqrt(a*b) is kept as one unit (a placeholder while
+    // simplifying): 2*pi/sqrt(a*b), not 2*pi/(sqrt(a)*sqrt(b)).
+    GiNaC::symbol w("omega_u");
+    bool unit = r.symbolic && GiNaC::is_a<GiNaC::power>(r.omega_u);
+    ex omega = unit ? ex(w) : r.omega_u;
+    ex Pu = r.exact ? tidy(2 * GiNaC::Pi / omega) : ex(numeric(r.Pu_value));
     const ex& Ku = r.Ku;
-    const ex& Pu = r.Pu;
     r.table.push_back(make_row("P", numeric(1, 2) * Ku, 0, 0, s));
     r.table.push_back(make_row("PI", numeric(9, 20) * Ku, Pu * numeric(5, 6), 0, s));
     r.table.push_back(make_row("PID", numeric(3, 5) * Ku, Pu / 2, Pu / 8, s));
+    r.Pu = Pu;
+    if (!unit) return;
+    GiNaC::exmap back{{w, r.omega_u}};
+    r.Pu = r.Pu.subs(back);
+    for (auto& row : r.table)
+        for (ex* e : {&row.Kp, &row.Ti, &row.Td, &row.Ki, &row.Kd, &row.C}) *e = e->subs(back);
 }
 
 // A gain as a rational within double precision: the tuned loop's response is computed from
@@ -371,6 +393,20 @@ void tuned_specs(zn_result& r, const core::context& ctx) {
 
 // --- the course's steps ----------------------------------------------------------------
 
+} // namespace
+
+std::string stable_range(const zn_result& r) {
+    std::string kt = core::to_text(r.gain), kl = core::to_latex(r.gain);
+    ex ku = frequency::shown_number(r.Ku);
+    ex lo = frequency::shown_number(r.stable_lower);
+    core::math_line m;
+    m << lo;
+    m.note(" < " + kt + " < ", " < " + kl + " < ") << ku;
+    return math(m);
+}
+
+namespace {
+
 core::math_line at_line(const std::string& plain, const std::string& latex, const ex& value) {
     core::math_line m;
     m.note(plain, latex) << value;
@@ -399,29 +435,61 @@ void steps_characteristic(zn_result& r) {
 void steps_crossing(zn_result& r, const core::context& ctx) {
     std::string kt = core::to_text(r.gain), kl = core::to_latex(r.gain);
     core::math_line ku;
-    ku.note(kt + "_u = ", kl + "_u = ") << r.Ku;
+    ku.note(kt + "u = ", kl + "_u = ") << frequency::shown_number(r.Ku);
     if (!r.symbolic && r.auxiliary_power > 0) {
         std::string row_z = math("s^" + std::to_string(r.zero_power),
                                  "s^{" + std::to_string(r.zero_power) + "}");
         std::string row_a = math("s^" + std::to_string(r.auxiliary_power),
                                  "s^{" + std::to_string(r.auxiliary_power) + "}");
+        if (!r.first_column.empty()) {
+            auto& rs = r.steps.add("The Routh array",
+                                   "The first column of the Routh array in terms of " +
+                                       math(r.gain) + "; the loop is stable while every entry is "
+                                       "positive, for " + stable_range(r) + ":");
+            for (const auto& [power, entry] : r.first_column) {
+                core::math_line m;
+                m.note("s^" + std::to_string(power) + ":  ",
+                       "s^{" + std::to_string(power) + "}:\\quad ");
+                // (6 - K)/3 as the course writes it, not 2 - K/3
+                ex nd = GiNaC::numer_denom(GiNaC::normal(entry));
+                ex num = GiNaC::expand(nd.op(0)), den = nd.op(1);
+                numeric l = 1;
+                for (int i = 0; i <= num.degree(r.gain); ++i) {
+                    ex c = num.coeff(r.gain, i);
+                    if (GiNaC::is_a<numeric>(c)) l = GiNaC::lcm(l, GiNaC::ex_to<numeric>(c).denom());
+                }
+                if (!l.is_equal(1)) {
+                    num = GiNaC::expand(num * l);
+                    den = GiNaC::expand(den * l);
+                }
+                if (den.is_equal(1))
+                    m << entry;
+                else
+                    m.frac(num, den);
+                rs.math.push_back(m);
+            }
+        }
         auto& st = r.steps.add(
             "The critical gain",
-            "The loop is stable up to " + math(core::math_line() << r.gain) + " = " +
-                math(r.Ku) + ", where row " + row_z +
-                " of the Routh array vanishes (a row of zeros). The auxiliary polynomial "
+            "At " + math(core::math_line().note(kt + " = ", kl + " = ") << r.Ku) + " row " +
+                row_z + " of the Routh array vanishes (a row of zeros). The auxiliary polynomial "
                 "from row " + row_a + " at that gain has its roots on the imaginary axis:");
         st.math.push_back(ku);
         core::math_line a;
         a.note("A(s) = ", "A(s) = ") << r.auxiliary;
-        a.note(" = 0,  s = ±j*", " = 0,\\quad s = \\pm j") << r.omega_u;
+        if (r.omega_u.is_equal(1))
+            a.note(" = 0,  s = ±j", " = 0,\\quad s = \\pm j");
+        else
+            a.note(" = 0,  s = ±j*", " = 0,\\quad s = \\pm j") << r.omega_u;
+        core::math_line wu;
+        wu.note("omega_u = ", "\\omega_u = ") << r.omega_u;
+        st.math.push_back(wu);
         st.math.push_back(a);
     } else if (!r.symbolic) {
         auto& st = r.steps.add(
             "The critical gain",
-            "The loop is stable up to " + math(core::math_line() << r.gain) + " = " +
-                math(r.exact ? r.Ku : ex(numeric(r.Ku_value))) +
-                ", where a pair of closed-loop poles reaches the imaginary axis: " +
+            "The loop is stable for " + stable_range(r) +
+                "; at the upper end a pair of closed-loop poles reaches the imaginary axis: " +
                 math("D(j*omega) + K*N(j*omega) = 0", "D(j\\omega) + K N(j\\omega) = 0") +
                 " there.");
         st.math.push_back(ku);
@@ -442,10 +510,10 @@ void steps_crossing(zn_result& r, const core::context& ctx) {
                 ", then the gain:");
         core::math_line re, im;
         re.note("Re:  ", "\\operatorname{Re}:\\quad ")
-            << GiNaC::expand(Dr.subs(u == w2) + r.gain * Nr.subs(u == w2));
+            << GiNaC::collect(GiNaC::expand(Dr.subs(u == w2) + r.gain * Nr.subs(u == w2)), w);
         re.eq() << ex(0);
         im.note("Im:  ", "\\operatorname{Im}:\\quad ")
-            << GiNaC::expand(w * (Di.subs(u == w2) + r.gain * Ni.subs(u == w2)));
+            << GiNaC::collect(GiNaC::expand(w * (Di.subs(u == w2) + r.gain * Ni.subs(u == w2))), w);
         im.eq() << ex(0);
         core::math_line wu;
         wu.note("omega_u = ", "\\omega_u = ") << r.omega_u;
@@ -454,7 +522,7 @@ void steps_crossing(zn_result& r, const core::context& ctx) {
     auto& pu = r.steps.add("The ultimate period",
                            "The oscillation at the ultimate gain has the period " +
                                math("Pu = 2*pi/omega_u", "P_u = 2\\pi/\\omega_u") + ":");
-    pu.math.push_back(at_line("P_u = ", "P_u = ", r.Pu));
+    pu.math.push_back(at_line("Pu = ", "P_u = ", frequency::shown_number(r.Pu)));
 }
 
 void steps_table(zn_result& r) {
@@ -470,16 +538,17 @@ void steps_table(zn_result& r) {
     for (size_t i = 0; i < r.table.size(); ++i) {
         const zn_row& row = r.table[i];
         core::math_line m;
-        m.note(row.controller + ":  Kp = " + kp_rule[i] + "*" + kt + "_u = ",
+        m.note(row.controller + ":  Kp = " + kp_rule[i] + "*" + kt + "u = ",
                "\\text{" + row.controller + "}:\\quad K_p = " + kp_rule[i] + "\\cdot " + kl +
                    "_u = ")
-            << row.Kp;
+            << frequency::shown_number(row.Kp);
         if (row.has_ti) {
             m.note(i == 1 ? ",  Ti = Pu/1.2 = " : ",  Ti = Pu/2 = ",
                    i == 1 ? ",\\quad T_i = P_u/1.2 = " : ",\\quad T_i = P_u/2 = ")
-                << row.Ti;
+                << frequency::shown_number(row.Ti);
         }
-        if (row.has_td) m.note(",  Td = Pu/8 = ", ",\\quad T_d = P_u/8 = ") << row.Td;
+        if (row.has_td)
+            m.note(",  Td = Pu/8 = ", ",\\quad T_d = P_u/8 = ") << frequency::shown_number(row.Td);
         st.math.push_back(m);
     }
 }
@@ -523,11 +592,43 @@ zn_result ziegler_nichols(const ex& G, core::context& ctx, const zn_options& opt
     return r;
 }
 
+namespace {
+
+// No ultimate gain because the loop stays stable: the closed-loop poles at sampled gains
+// above the range's lower end all lie in the left half-plane (numeric roots).
+core::verification verify_none(const zn_result& r) {
+    core::verification v;
+    if (!r.stays_stable || r.symbolic) {
+        v.what = "no ultimate gain to check";
+        return v;
+    }
+    v.done = true;
+    v.what = "the closed-loop poles in the left half-plane at sampled gains (numeric roots)";
+    auto D = core::qpoly::rational_from_expr(r.D, r.s), N = core::qpoly::rational_from_expr(r.N, r.s);
+    if (!D || !N) {
+        v.done = false;
+        return v;
+    }
+    for (double k : {0.5, 1.0, 10.0, 100.0, 1e4}) {
+        numeric K = frequency::rational_of_decimal(std::to_string(k + r.stable_lower_value));
+        auto roots = core::solve_numeric(*D + *N * K, 30);
+        for (const auto& z : roots.roots) {
+            double re = core::to_complex(z).real();
+            if (!(re < 0)) v.passed = false;
+            v.max_error = std::max(v.max_error, std::max(0.0, re));
+        }
+    }
+    return v;
+}
+
+} // namespace
+
 core::verification verify_zn(const zn_result& r) {
     core::verification v;
-    if (!r.found) return v;
+    if (!r.found) return verify_none(r);
     v.done = true;
-    v.what = "D(j omega_u) + Ku N(j omega_u) = 0 in doubles, and the table against the rules";
+    v.what = "the characteristic equation at the ultimate gain and frequency, and the table "
+             "against the rules, in doubles";
     // symbolic parameters at sample values: the crossing is an identity in them
     GiNaC::exmap at;
     double sample = 1.3;

@@ -56,6 +56,7 @@ struct zn_result {
     bool symbolic = false;    ///< parameters other than K
     bool found = false;       ///< an ultimate gain exists
     std::string none_reason;  ///< prose, when !found
+    bool stays_stable = false; ///< !found because the loop is stable for every larger K
     bool exact = true;        ///< Ku, omega_u exact (false: numeric)
     GiNaC::ex Ku, omega_u, Pu;
     std::string Ku_text, Ku_latex; ///< CRootOf form when !exact and Ku is algebraic
@@ -68,6 +69,7 @@ struct zn_result {
     int band_percent = 2;
     // For the course's steps (numeric loops): the Routh row that vanishes at Ku and the
     // auxiliary polynomial of the row above.
+    std::vector<std::pair<int, GiNaC::ex>> first_column; ///< (power, entry) in K
     GiNaC::ex auxiliary = 0;
     int auxiliary_power = -1, zero_power = -1;
     GiNaC::ex omega_square = 0; ///< symbolic loops: the crossing condition's root ω²
@@ -86,6 +88,9 @@ struct zn_options {
 /// loop, a gain that is not a factor, several candidate gains without --gain, a crossing
 /// condition of degree > 1 in ω² with symbolic parameters).
 zn_result ziegler_nichols(const GiNaC::ex& G, core::context& ctx, const zn_options& opt);
+
+/// The stable range of the proportional gain below Ku as prose ("0 < K < 6").
+std::string stable_range(const zn_result& r);
 
 /// --verify: |D(jω_u) + Ku N(jω_u)| in doubles (relative to the size of the terms), and the
 /// table rows against the rule.

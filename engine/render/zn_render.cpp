@@ -3,6 +3,7 @@
 #include "core/print.h"
 #include "core/prose.h"
 #include "core/refusals.h"
+#include "frequency/crossings.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
@@ -24,7 +25,7 @@ math_line value_line(const ex& e, bool exact) {
     math_line m;
     std::optional<GiNaC::numeric> n = core::numeric_value(e);
     if (!exact && n) {
-        m.note(core::format_significant(n->to_double(), 6));
+        m << frequency::shown_number(e);
         return m;
     }
     m << e;
@@ -137,7 +138,7 @@ std::string render_json(const design::zn_result& r, const options& opt) {
 }
 
 std::string gain_name(const design::zn_result& r, const std::string& sub) {
-    return math(core::to_text(r.gain) + sub, core::to_latex(r.gain) + "_" + (sub == "u" ? "u" : sub));
+    return math(core::to_text(r.gain) + sub, core::to_latex(r.gain) + "_" + sub);
 }
 
 table settings_table(const design::zn_result& r) {
@@ -206,14 +207,8 @@ std::string render_ziegler_nichols(const design::zn_result& r, const options& op
         f.push_back({"crossing frequency " + math("omega_u", "\\omega_u"), value_line(r.omega_u, r.exact)});
         f.push_back({"ultimate period " + math("Pu = 2*pi/omega_u", "P_u = 2\\pi/\\omega_u"),
                      value_line(r.Pu, r.exact)});
-        if (!r.symbolic) {
-            std::string lo = core::to_text(r.stable_lower), lol = core::to_latex(r.stable_lower);
-            f.push_back({"stable proportional gains",
-                         text_line(math(lo + " < " + core::to_text(r.gain) + " < " +
-                                            core::to_text(r.gain) + "_u",
-                                        lol + " < " + core::to_latex(r.gain) + " < " +
-                                            core::to_latex(r.gain) + "_u"))});
-        }
+        if (!r.symbolic)
+            f.push_back({"stable proportional gains", text_line(design::stable_range(r))});
         for (const auto& c : r.conditions) f.push_back({"requires", text_line(c)});
     }
     if (!r.others.empty()) {
@@ -222,9 +217,10 @@ std::string render_ziegler_nichols(const design::zn_result& r, const options& op
             o += (o.empty() ? "" : "; ") +
                  math(core::math_line().note(core::to_text(r.gain) + " = ",
                                              core::to_latex(r.gain) + " = ")
-                      << c.K);
+                      << frequency::shown_number(c.K));
             if (c.kind == "imaginary_axis")
-                o += " (" + math(core::math_line().note("omega = ", "\\omega = ") << c.omega) + ")";
+                o += " (" + math(core::math_line().note("omega = ", "\\omega = ")
+                                    << frequency::shown_number(c.omega)) + ")";
             else if (c.kind == "origin")
                 o += " (a root at " + math("s = 0", "s = 0") + ")";
         }
