@@ -161,10 +161,10 @@ void numeric_crossing(zn_result& r, const core::context& ctx) {
     if (first->lower && first->lower->value > 0) {
         bool ex_ok = true;
         set_value(*first->lower, r.stable_lower, r.stable_lower_value, ex_ok);
-        r.notes.push_back("the loop is stable only for " +
-                          math(first->lower->text + " < " + core::to_text(K),
-                               first->lower->latex + " < " + core::to_latex(K)) +
-                          " up to the ultimate gain (conditionally stable for small gains)");
+        r.notes.push_back("the proportional loop is unstable for small gains: stable only from " +
+                          math(core::to_text(K) + " = " + first->lower->text,
+                               core::to_latex(K) + " = " + first->lower->latex) +
+                          " up to the ultimate gain");
     }
     if (!first->upper) {
         r.stays_stable = true;
@@ -378,6 +378,27 @@ void tuned_specs(zn_result& r, const core::context& ctx) {
         rounded = rounded || !C.is_equal(row.C);
         ex CL = GiNaC::normal(C * r.L0);
         ex T = GiNaC::normal(CL / (1 + CL));
+        if (auto q = core::qpoly::rational_from_expr(GiNaC::numer_denom(T).op(1), r.s)) {
+            std::string rhp;
+            for (const auto& z : core::solve_numeric(*q, 30).roots) {
+                std::complex<double> p = core::to_complex(z);
+                if (p.real() < 0 || p.imag() < 0) continue;
+                std::string v = "s = " + core::format_significant(p.real(), 4);
+                core::math_line m;
+                if (p.imag() > 0)
+                    m.note(v + " ± " + core::format_significant(p.imag(), 4) + "j",
+                           v + " \\pm " + core::format_significant(p.imag(), 4) + "j");
+                else
+                    m.note(v, v);
+                rhp += (rhp.empty() ? "" : ", ") + math(m);
+            }
+            if (!rhp.empty()) {
+                row.unstable = true;
+                row.specs_note = "the tuned " + row.controller + " loop is unstable (closed-loop poles " +
+                                 rhp + ")";
+                continue;
+            }
+        }
         try {
             row.specs = std::make_shared<response::specs_result>(response::analyze_specs(T, ctx, so));
         } catch (const unsupported_error& e) {
@@ -474,7 +495,6 @@ void steps_crossing(zn_result& r, const core::context& ctx) {
             "At " + math(core::math_line().note(kt + " = ", kl + " = ") << r.Ku) + " row " +
                 row_z + " of the Routh array vanishes (a row of zeros). The auxiliary polynomial "
                 "from row " + row_a + " at that gain has its roots on the imaginary axis:");
-        st.math.push_back(ku);
         core::math_line a;
         a.note("A(s) = ", "A(s) = ") << r.auxiliary;
         if (r.omega_u.is_equal(1))
@@ -483,8 +503,7 @@ void steps_crossing(zn_result& r, const core::context& ctx) {
             a.note(" = 0,  s = ±j*", " = 0,\\quad s = \\pm j") << r.omega_u;
         core::math_line wu;
         wu.note("omega_u = ", "\\omega_u = ") << r.omega_u;
-        st.math.push_back(wu);
-        st.math.push_back(a);
+        st.math = {ku, a, wu};
     } else if (!r.symbolic) {
         auto& st = r.steps.add(
             "The critical gain",
@@ -582,9 +601,9 @@ zn_result ziegler_nichols(const ex& G, core::context& ctx, const zn_options& opt
                        "the gain " + math(r.gain) + " multiplies the given loop (" +
                            math("1 + " + core::to_text(r.gain) + "*G(s) = 0",
                                 "1 + " + core::to_latex(r.gain) + " G(s) = 0") +
-                           "): " + math(core::to_text(r.gain) + "_u", core::to_latex(r.gain) + "_u") +
-                           " is the proportional gain in series with G, and the tuned "
-                           "controller C(s) replaces it");
+                           "): " + math(core::to_text(r.gain) + "u", core::to_latex(r.gain) + "_u") +
+                           " is the proportional gain in series with " + math("G(s)", "G(s)") +
+                           ", and the tuned controller " + math("C(s)", "C(s)") + " replaces it");
     if (opt.steps) {
         steps_crossing(r, ctx);
         steps_table(r);

@@ -37,6 +37,7 @@ struct zn_row {
     /// The step specs of the tuned unity loop C·L0/(1 + C·L0) (numeric loops only).
     std::shared_ptr<response::specs_result> specs;
     std::string specs_note; ///< why there are none (unstable tuned loop, ...)
+    bool unstable = false;  ///< the tuned loop has a closed-loop pole with Re s >= 0
 };
 
 /// Another finite end of a stable range of K > 0 (a conditionally stable loop).

@@ -86,6 +86,7 @@ json table_json(const design::zn_result& r) {
         if (!r.symbolic) {
             a["specs"] = specs_json(row, r.band_percent);
             if (!row.specs_note.empty()) a["specs_note"] = core::prose_text(row.specs_note);
+            a["tuned_loop_stable"] = !row.unstable;
         }
         rows.push_back(a);
     }
@@ -164,14 +165,18 @@ std::string seconds(const std::optional<double>& v) {
 
 table specs_table(const design::zn_result& r) {
     table t;
-    t.caption = "Unit-step response of each tuned loop " +
-                math("C(s)*L0(s)/(1 + C(s)*L0(s))", "C(s)L_0(s)/(1 + C(s)L_0(s))") +
-                " (numeric)";
+    t.caption = r.gain_in_loop
+                    ? "Unit-step response of each tuned loop " +
+                          math("C(s)*L0(s)/(1 + C(s)*L0(s))", "C(s)L_0(s)/(1 + C(s)L_0(s))") +
+                          ", " + math("C(s)", "C(s)") + " in place of " + math(r.gain) + " (numeric)"
+                    : "Unit-step response of each tuned loop " +
+                          math("C(s)*G(s)/(1 + C(s)*G(s))", "C(s)G(s)/(1 + C(s)G(s))") +
+                          " (numeric)";
     t.header = {"controller", math("Mp", "M_p"), math("tp", "t_p"), math("tr", "t_r"),
                 math("ts", "t_s") + " (" + std::to_string(r.band_percent) + " %)"};
     for (const auto& row : r.table) {
         if (!row.specs) {
-            t.rows.push_back({text_line(row.controller), text_line("not computed (see the notes)"),
+            t.rows.push_back({text_line(row.controller), text_line(row.unstable ? "unstable (see the notes)" : "not computed (see the notes)"),
                               text_line(""), text_line(""), text_line("")});
             continue;
         }
@@ -235,7 +240,9 @@ std::string render_ziegler_nichols(const design::zn_result& r, const options& op
     rep.notes = r.notes;
     for (const auto& row : r.table)
         if (!row.specs && !row.specs_note.empty() && !r.symbolic)
-            rep.notes.push_back("no step specs for the " + row.controller + " loop: " + row.specs_note);
+            rep.notes.push_back(row.unstable ? row.specs_note
+                                             : "no step specs for the " + row.controller +
+                                                   " loop: " + row.specs_note);
     if (opt.steps) rep.steps = &r.steps;
     return write(rep, opt);
 }

@@ -52,6 +52,13 @@ j = run_json("design", "zn", "K*(s^2+2*s+4)/(s*(s+4)*(s+6)*(s^2+7/5*s+1))")
 check(abs(j["Ku_value"] - 15.6106) < 1e-3 and len(j["other_crossings"]) == 2, f"conditional: {j['Ku_value']}")
 check(j["Ku"].startswith("CRootOf(") and j["exact"] is False, f"an algebraic Ku: {j['Ku']}")
 
+# open-loop unstable: stable between two gains; the PI row's tuned loop is unstable and says so
+j = run_json("design", "zn", "K*(s+1)/(s*(s-1)*(s+6)*(s+10))")
+check(same(j["Ku"], "555/2 + 15*sqrt(601)/2") and same(j["stable_range"]["lower"], "555/2 - 15*sqrt(601)/2"),
+      f"stable between two gains: {j['stable_range']}")
+check(j["table"][1]["tuned_loop_stable"] is False and j["table"][1]["specs"] is None,
+      f"the unstable PI loop: {j['table'][1].get('specs_note')}")
+
 # the text shows the table; --steps the course's derivation
 code, out, err = run("design", "zn", "K/(s*(s+1)*(s+2))", "--steps")
 check(code == 0 and "row s^1" in out and "3*s^2 + 6" in out and "PID" in out, f"steps: {out[:400]}")

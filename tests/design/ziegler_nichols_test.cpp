@@ -140,3 +140,20 @@ TEST_CASE("zn: a dead time, two gains, or a gain that is not a factor are refuse
     GiNaC::ex g = core::parse("K*exp(-s)/(s+1)", c3, opt).value;
     CHECK_THROWS_AS(design::ziegler_nichols(g, c3, {}), sdomain::unsupported_error);
 }
+
+TEST_CASE("zn: an open-loop unstable K(s+1)/(s(s-1)(s+6)(s+10)) is stable only between two "
+          "gains; Ku is the upper end and a tuned loop that is unstable says so") {
+    core::context ctx;
+    auto r = zn("K*(s+1)/(s*(s-1)*(s+6)*(s+10))", ctx);
+    REQUIRE(r.found);
+    CHECK(r.exact);
+    CHECK(GiNaC::normal(r.Ku - (GiNaC::numeric(555, 2) + 15 * GiNaC::sqrt(GiNaC::ex(601)) / 2)).is_zero());
+    CHECK(r.stable_lower_value == doctest::Approx(555.0 / 2 - 15 * std::sqrt(601.0) / 2));
+    REQUIRE(r.others.size() == 1); // the lower end, where the loop becomes stable
+    CHECK(r.others[0].omega_value > 0);
+    REQUIRE(r.table.size() == 3);
+    CHECK(r.table[1].unstable); // ZN's PI destabilises this loop
+    CHECK(r.table[1].specs == nullptr);
+    CHECK(r.table[1].specs_note.find("unstable") != std::string::npos);
+    CHECK(verify_zn(r).passed);
+}
