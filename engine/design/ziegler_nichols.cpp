@@ -102,6 +102,9 @@ void choose_gain(zn_result& r, core::context& ctx, const zn_options& opt) {
     if (r.D.degree(s) < r.N.degree(s))
         throw unsupported_error("design zn: the loop is improper (more zeros than poles)");
     if (r.N.is_zero()) throw input_error("design zn: the loop is zero");
+    if (r.D.degree(s) == 0)
+        throw unsupported_error("design zn: the loop is a static gain (no poles): the closed "
+                                "loop has no poles to reach the imaginary axis");
     ex lead = r.D.lcoeff(s);
     if (GiNaC::is_a<numeric>(lead) && GiNaC::ex_to<numeric>(lead).is_negative()) {
         r.N = -r.N;
@@ -343,8 +346,12 @@ void fill_table(zn_result& r, const ex& s) {
     r.Pu_value = 2 * M_PI / r.omega_u_value;
     // With symbolic parameters omega_u = sqrt(a*b) is kept as one unit (a placeholder while
     // simplifying): 2*pi/sqrt(a*b), not 2*pi/(sqrt(a)*sqrt(b)).
+    // Likewise a nested radical, sqrt(1 - 2*sqrt(5)/5): normal() would rewrite it by its
+    // negative conjugate and bring in j.
     GiNaC::symbol w("omega_u");
-    bool unit = r.symbolic && GiNaC::is_a<GiNaC::power>(r.omega_u);
+    ex w2 = GiNaC::normal(GiNaC::pow(r.omega_u, 2));
+    bool rational_square = GiNaC::is_a<numeric>(w2) && GiNaC::ex_to<numeric>(w2).is_rational();
+    bool unit = r.exact && !rational_square;
     ex omega = unit ? ex(w) : r.omega_u;
     ex Pu = r.exact ? tidy(2 * GiNaC::Pi / omega) : ex(numeric(r.Pu_value));
     const ex& Ku = r.Ku;

@@ -157,3 +157,22 @@ TEST_CASE("zn: an open-loop unstable K(s+1)/(s(s-1)(s+6)(s+10)) is stable only b
     CHECK(r.table[1].specs_note.find("unstable") != std::string::npos);
     CHECK(verify_zn(r).passed);
 }
+
+TEST_CASE("zn: a nested radical omega_u keeps Pu real: K/(s+1)^10 gives Pu = 2*pi/sqrt(1 - 2*sqrt(5)/5), "
+          "not a form with j") {
+    core::context ctx;
+    auto r = zn("K/(s+1)^10", ctx);
+    REQUIRE(r.found);
+    CHECK(r.exact);
+    CHECK(text(r.omega_u) == "sqrt(1 - 2*sqrt(5)/5)");
+    CHECK_FALSE(r.Pu.has(GiNaC::I));
+    for (const auto& row : r.table)
+        for (const GiNaC::ex& e : {row.Kp, row.Ti, row.Td, row.Ki, row.Kd}) CHECK_FALSE(e.has(GiNaC::I));
+    CHECK(r.Pu_value == doctest::Approx(2 * M_PI / std::sqrt(1 - 2 * std::sqrt(5.0) / 5)));
+    CHECK(verify_zn(r).passed);
+}
+
+TEST_CASE("zn: a static gain has no poles to move: refused") {
+    core::context ctx;
+    CHECK_THROWS_AS(zn("5", ctx), sdomain::unsupported_error);
+}
