@@ -653,8 +653,8 @@ core::verification verify_zn(const zn_result& r) {
     core::verification v;
     if (!r.found) return verify_none(r);
     v.done = true;
-    v.what = "the characteristic equation at the ultimate gain and frequency, and the table "
-             "against the rules, in doubles";
+    v.what = "the characteristic equation at the ultimate gain and frequency, stable below it "
+             "and unstable above it (numeric roots), and the table against the rules, in doubles";
     // symbolic parameters at sample values: the crossing is an identity in them
     GiNaC::exmap at;
     double sample = 1.3;
@@ -682,6 +682,36 @@ core::verification verify_zn(const zn_result& r) {
         if (err > v.max_error || std::isnan(err)) v.max_error = std::isnan(err) ? 1 : err;
     };
     note(std::abs(d + Ku * n) / std::max(scale, 1e-300));
+    // Ku ends the stable range: stable at Ku/2, unstable at 3Ku/2 (numeric roots; with
+    // symbolic parameters at the sample values, when they give a positive Ku)
+    if (Ku > 0 && w > 0) {
+        auto rational = [](double x) {
+            std::ostringstream os;
+            os << std::setprecision(17) << x;
+            return frequency::rational_of_decimal(os.str());
+        };
+        auto poly_at = [&](double k) {
+            std::vector<numeric> c;
+            for (int i = 0; i <= r.D.degree(r.s); ++i) {
+                numeric di = rational(num(r.D.coeff(r.s, i)));
+                numeric ni = i <= r.N.degree(r.s) ? rational(num(r.N.coeff(r.s, i))) : numeric(0);
+                c.push_back(di + rational(k) * ni);
+            }
+            return core::qpoly(c);
+        };
+        auto max_re = [&](double k) {
+            double m = -1e300;
+            for (const auto& z : core::solve_numeric(poly_at(k), 30).roots)
+                m = std::max(m, core::to_complex(z).real());
+            return m;
+        };
+        double lower = r.symbolic ? 0 : r.stable_lower_value;
+        if (max_re((lower + Ku) / 2) >= 0) note(1);
+        double above = 1.5 * Ku; // below the next end of a stable range, if any
+        for (const auto& c : r.others)
+            if (c.K_value > Ku) above = std::min(above, (Ku + c.K_value) / 2);
+        if (max_re(above) <= 0) note(1);
+    }
     note(std::abs(Pu - 2 * M_PI / w) / Pu);
     const double kp[] = {0.5, 0.45, 0.6}, ti[] = {0, 1 / 1.2, 0.5}, td[] = {0, 0, 0.125};
     for (size_t i = 0; i < r.table.size() && i < 3; ++i) {
