@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <complex>
 #include <iomanip>
 #include <limits>
@@ -460,43 +461,47 @@ void steps_characteristic(zn_result& r) {
     st.math.push_back(m);
 }
 
+// The first column of the Routh array in K, as fractions the way the course writes them.
+void steps_routh(zn_result& r, const std::string& verdict) {
+    if (r.first_column.empty()) return;
+    auto& rs = r.steps.add("The Routh array",
+                           "The first column of the Routh array in terms of " + math(r.gain) +
+                               (verdict.empty() ? ":" : "; " + verdict + ":"));
+    for (const auto& [power, entry] : r.first_column) {
+        core::math_line m;
+        m.note("s^" + std::to_string(power) + ":  ", "s^{" + std::to_string(power) + "}:\\quad ");
+        // (6 - K)/3 as the course writes it, not 2 - K/3
+        ex nd = GiNaC::numer_denom(GiNaC::normal(entry));
+        ex num = GiNaC::expand(nd.op(0)), den = nd.op(1);
+        numeric l = 1;
+        for (int i = 0; i <= num.degree(r.gain); ++i) {
+            ex c = num.coeff(r.gain, i);
+            if (GiNaC::is_a<numeric>(c)) l = GiNaC::lcm(l, GiNaC::ex_to<numeric>(c).denom());
+        }
+        if (!l.is_equal(1)) {
+            num = GiNaC::expand(num * l);
+            den = GiNaC::expand(den * l);
+        }
+        if (den.is_equal(1))
+            m << entry;
+        else
+            m.frac(num, den);
+        rs.math.push_back(m);
+    }
+}
+
 void steps_crossing(zn_result& r, const core::context& ctx) {
     std::string kt = core::to_text(r.gain), kl = core::to_latex(r.gain);
     core::math_line ku;
     ku.note(kt + "u = ", kl + "_u = ") << frequency::shown_number(r.Ku);
+    if (!r.symbolic)
+        steps_routh(r, "the loop is stable while every entry is positive, for " + stable_range(r) +
+                           (r.others.empty() ? "" : " (the first of its stable ranges)"));
     if (!r.symbolic && r.auxiliary_power > 0) {
         std::string row_z = math("s^" + std::to_string(r.zero_power),
                                  "s^{" + std::to_string(r.zero_power) + "}");
         std::string row_a = math("s^" + std::to_string(r.auxiliary_power),
                                  "s^{" + std::to_string(r.auxiliary_power) + "}");
-        if (!r.first_column.empty()) {
-            auto& rs = r.steps.add("The Routh array",
-                                   "The first column of the Routh array in terms of " +
-                                       math(r.gain) + "; the loop is stable while every entry is "
-                                       "positive, for " + stable_range(r) + ":");
-            for (const auto& [power, entry] : r.first_column) {
-                core::math_line m;
-                m.note("s^" + std::to_string(power) + ":  ",
-                       "s^{" + std::to_string(power) + "}:\\quad ");
-                // (6 - K)/3 as the course writes it, not 2 - K/3
-                ex nd = GiNaC::numer_denom(GiNaC::normal(entry));
-                ex num = GiNaC::expand(nd.op(0)), den = nd.op(1);
-                numeric l = 1;
-                for (int i = 0; i <= num.degree(r.gain); ++i) {
-                    ex c = num.coeff(r.gain, i);
-                    if (GiNaC::is_a<numeric>(c)) l = GiNaC::lcm(l, GiNaC::ex_to<numeric>(c).denom());
-                }
-                if (!l.is_equal(1)) {
-                    num = GiNaC::expand(num * l);
-                    den = GiNaC::expand(den * l);
-                }
-                if (den.is_equal(1))
-                    m << entry;
-                else
-                    m.frac(num, den);
-                rs.math.push_back(m);
-            }
-        }
         auto& st = r.steps.add(
             "The critical gain",
             "At " + math(core::math_line().note(kt + " = ", kl + " = ") << r.Ku) + " row " +
@@ -515,7 +520,7 @@ void steps_crossing(zn_result& r, const core::context& ctx) {
         auto& st = r.steps.add(
             "The critical gain",
             "The loop is stable for " + stable_range(r) +
-                "; at the upper end a pair of closed-loop poles reaches the imaginary axis: " +
+                (r.others.empty() ? "" : " (the first of its stable ranges)") + "; at the upper end a pair of closed-loop poles reaches the imaginary axis: " +
                 math("D(j*omega) + K*N(j*omega) = 0", "D(j\\omega) + K N(j\\omega) = 0") +
                 " there.");
         st.math.push_back(ku);
@@ -593,7 +598,12 @@ zn_result ziegler_nichols(const ex& G, core::context& ctx, const zn_options& opt
         numeric_crossing(r, ctx);
     if (opt.steps) steps_characteristic(r);
     if (!r.found) {
-        if (opt.steps) r.steps.add("No ultimate gain", "Here " + r.none_reason + ".");
+        if (opt.steps) {
+            steps_routh(r, "");
+            std::string why = r.none_reason;
+            if (!why.empty()) why[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(why[0])));
+            r.steps.add("No ultimate gain", why + ".");
+        }
         return r;
     }
     if (r.symbolic) {
