@@ -112,10 +112,7 @@ void choose_gain(zn_result& r, core::context& ctx, const zn_options& opt) {
         r.D = -r.D;
     }
     r.characteristic = GiNaC::collect(GiNaC::expand(r.D + r.gain * r.N), s);
-    for (const ex& p : ctx.parameters_in(r.L0)) {
-        (void)p;
-        r.symbolic = true;
-    }
+    r.symbolic = !ctx.parameters_in(r.L0).empty();
 }
 
 // --- numeric loops: the exact stable ranges of K ---------------------------------------
@@ -134,58 +131,15 @@ void set_value(const stability::number_view& v, ex& exact, double& value, bool& 
     if (latex) *latex = v.latex;
 }
 
-void numeric_crossing(zn_result& r, const core::context& ctx) {
-    stability::routh_options ro;
-    ro.steps = false;
-    stability::routh_result rr = stability::analyze_routh(r.characteristic, ctx, ro);
-    if (!rr.one_parameter)
-        throw unsupported_error("design zn: no exact stable range in the gain for this loop");
-    bool plain = !rr.table.rows.empty();
-    for (const auto& row : rr.table.rows)
-        plain = plain && !row.entries.empty() && !row.entries[0].has(stability::epsilon_symbol());
-    if (plain)
-        for (const auto& row : rr.table.rows)
-            r.first_column.push_back({row.power, tidy(row.entries[0])});
-    const double inf = std::numeric_limits<double>::infinity();
-    const stability::range_view* first = nullptr;
-    for (const auto& rg : rr.ranges) {
-        double up = rg.upper ? rg.upper->value : inf;
-        if (up > 0) {
-            first = &rg;
-            break;
-        }
-    }
-    const ex& K = r.gain;
-    if (!first) {
-        r.none_reason = "the closed loop is unstable for every " +
-                        math(core::to_text(K) + " > 0", core::to_latex(K) + " > 0") +
-                        ": there is no stable proportional loop to start the experiment from";
-        return;
-    }
-    if (first->lower && first->lower->value > 0) {
-        bool ex_ok = true;
-        set_value(*first->lower, r.stable_lower, r.stable_lower_value, ex_ok);
-        r.notes.push_back("the proportional loop is unstable for small gains: stable only from " +
-                          math(core::to_text(K) + " = " + first->lower->text,
-                               core::to_latex(K) + " = " + first->lower->latex) +
-                          " up to the ultimate gain");
-    }
-    if (!first->upper) {
-        r.stays_stable = true;
-        r.none_reason = "the closed loop is stable for every " +
-                        math(core::to_text(K) + " > " +
-                                 (first->lower && first->lower->value > 0 ? first->lower->text : "0"),
-                             core::to_latex(K) + " > " +
-                                 (first->lower && first->lower->value > 0 ? first->lower->latex
-                                                                          : "0")) +
-                        ": no pair of poles ever reaches the imaginary axis, so there is no "
-                        "ultimate gain and the closed-loop method does not apply";
-        return;
-    }
-    const stability::boundary_view* at = nullptr;
-    for (const auto& b : rr.boundary)
-        if (b.gain.text == first->upper->text) at = &b;
-    // the other finite ends with K > 0
+// The first stable range that reaches K > 0 (the one holding small K when there is one).
+const stability::range_view* first_range(const stability::routh_result& rr) {
+    for (const auto& rg : rr.ranges)
+        if (!rg.upper || rg.upper->value > 0) return &rg;
+    return nullptr;
+}
+
+// The other finite ends of stable ranges at K > 0 (a conditionally stable loop).
+void other_ends(zn_result& r, const stability::routh_result& rr, const stability::boundary_view* at) {
     for (const auto& b : rr.boundary) {
         if (&b == at || b.gain.value <= 0) continue;
         zn_crossing c;
@@ -201,42 +155,101 @@ void numeric_crossing(zn_result& r, const core::context& ctx) {
             }
         r.others.push_back(c);
     }
-    int pair = -1;
-    if (at)
-        for (size_t i = 0; i < at->omega.size(); ++i)
-            if (at->omega_value[i] > 0 && pair < 0) pair = static_cast<int>(i);
-    if (!at || pair < 0) {
-        r.none_reason = "at " + math(core::to_text(K) + " = " + first->upper->text,
-                                     core::to_latex(K) + " = " + first->upper->latex) +
+}
+
+// Why there is no ultimate gain when the first range ends elsewhere than on the axis, or
+// does not end.
+void no_ultimate_gain(zn_result& r, const stability::range_view* first,
+                      const stability::boundary_view* at) {
+    const ex& K = r.gain;
+    std::string kt = core::to_text(K), kl = core::to_latex(K);
+    if (!first) {
+        r.none_reason = "the closed loop is unstable for every " + math(kt + " > 0", kl + " > 0") +
+                        ": there is no stable proportional loop to start the experiment from";
+    } else if (!first->upper) {
+        bool above = first->lower && first->lower->value > 0;
+        r.stays_stable = true;
+        r.none_reason = "the closed loop is stable for every " +
+                        math(kt + " > " + (above ? first->lower->text : "0"),
+                             kl + " > " + (above ? first->lower->latex : "0")) +
+                        ": no pair of poles ever reaches the imaginary axis, so there is no "
+                        "ultimate gain and the closed-loop method does not apply";
+    } else {
+        r.none_reason = "at " + math(kt + " = " + first->upper->text, kl + " = " + first->upper->latex) +
                         " the loop becomes unstable through " +
                         (at ? at->description : std::string("a degree drop")) +
                         ", not by a pair on the imaginary axis: no sustained oscillation, so "
                         "there is no ultimate gain";
-        return;
     }
+}
+
+// Ku and omega_u at the upper end of the first range (the lowest pair when several cross).
+void ultimate_gain(zn_result& r, const stability::range_view& first,
+                   const stability::boundary_view& at, size_t pair) {
+    const ex& K = r.gain;
     r.found = true;
-    set_value(first->upper->value == at->gain.value ? at->gain : *first->upper, r.Ku, r.Ku_value,
-              r.exact, &r.Ku_text, &r.Ku_latex);
+    set_value(at.gain, r.Ku, r.Ku_value, r.exact, &r.Ku_text, &r.Ku_latex);
+    if (first.lower && first.lower->value > 0) {
+        bool e = true;
+        set_value(*first.lower, r.stable_lower, r.stable_lower_value, e);
+        r.notes.push_back("the proportional loop is unstable for small gains: stable only from " +
+                          math(core::to_text(K) + " = " + first.lower->text,
+                               core::to_latex(K) + " = " + first.lower->latex) +
+                          " up to the ultimate gain");
+    }
     if (!r.exact && !r.Ku_text.empty())
         r.notes.push_back("the ultimate gain is an algebraic number of degree above 2, " +
-                          math(core::to_text(K) + "u = " + r.Ku_text, core::to_latex(K) + "_u = " + r.Ku_latex) +
-                          " (a root of the Routh boundary polynomial): its values are given to 10 digits");
-    auto w = read_number(at->omega[pair]);
-    r.omega_u_value = at->omega_value[pair];
+                          math(core::to_text(K) + "u = " + r.Ku_text,
+                               core::to_latex(K) + "_u = " + r.Ku_latex) +
+                          " (a root of the Routh boundary polynomial): its values are given to "
+                          "10 digits");
+    auto w = read_number(at.omega[pair]);
+    r.omega_u_value = at.omega_value[pair];
     if (w && r.exact) {
         r.omega_u = *w;
     } else {
         r.omega_u = numeric(r.omega_u_value);
         r.exact = false;
     }
-    if (at->omega.size() > 1)
+    int pairs = 0;
+    for (double v : at.omega_value) pairs += v > 0;
+    if (pairs > 1)
         r.notes.push_back("several pairs reach the imaginary axis at the ultimate gain; " +
-                          math("omega_u", "\\omega_u") + " is the lowest of them");
-    if (at->auxiliary_solved) {
-        r.auxiliary = at->auxiliary;
-        r.auxiliary_power = at->auxiliary_power;
-        r.zero_power = at->zero_power;
+                          math("omega_u", "\\omega_u") + " is the lowest of their frequencies");
+    if (at.auxiliary_solved) {
+        r.auxiliary = at.auxiliary;
+        r.auxiliary_power = at.auxiliary_power;
+        r.zero_power = at.zero_power;
     }
+}
+
+void numeric_crossing(zn_result& r, const core::context& ctx) {
+    stability::routh_options ro;
+    ro.steps = false;
+    stability::routh_result rr = stability::analyze_routh(r.characteristic, ctx, ro);
+    if (!rr.one_parameter)
+        throw unsupported_error("design zn: no exact stable range in the gain for this loop");
+    bool plain = !rr.table.rows.empty();
+    for (const auto& row : rr.table.rows)
+        plain = plain && !row.entries.empty() && !row.entries[0].has(stability::epsilon_symbol());
+    if (plain)
+        for (const auto& row : rr.table.rows)
+            r.first_column.push_back({row.power, tidy(row.entries[0])});
+    const stability::range_view* first = first_range(rr);
+    const stability::boundary_view* at = nullptr;
+    if (first && first->upper)
+        for (const auto& b : rr.boundary)
+            if (b.gain.text == first->upper->text) at = &b;
+    other_ends(r, rr, at);
+    int pair = -1;
+    if (at)
+        for (size_t i = 0; i < at->omega.size(); ++i)
+            if (at->omega_value[i] > 0 && (pair < 0 || at->omega_value[i] < at->omega_value[pair]))
+                pair = static_cast<int>(i);
+    if (!at || pair < 0)
+        no_ultimate_gain(r, first, at);
+    else
+        ultimate_gain(r, *first, *at, static_cast<size_t>(pair));
 }
 
 // --- symbolic loops: Re and Im of D(jω) + K N(jω) ----------------------------------------
