@@ -553,7 +553,10 @@ void closed_loop_specs(lead_result& r, core::context& ctx) {
 }
 
 std::string deg_text(const angle_value& a) {
-    return math(core::math_line() << a.degrees_shown()) + "°";
+    core::math_line m;
+    m << a.degrees_shown();
+    m.note("°", "^\\circ");
+    return math(m);
 }
 
 // "s0 + 2", "s0", "s0 - (-1 + j)": the vector from a root to s0 as the course writes it.
@@ -566,6 +569,13 @@ std::string vector_text(const ex& root, bool latex) {
     if (!real) return s0 + " - (" + show(root) + ")";
     if (GiNaC::ex_to<numeric>(v) < 0) return s0 + " + " + show(-root);
     return s0 + " - " + show(root);
+}
+
+core::math_line theta_line(const angle_value& theta) {
+    core::math_line m;
+    m.note("theta = angle s0 = ", "\\theta = \\angle s_0 = ") << theta.degrees_shown();
+    m.note("°", "^\\circ");
+    return m;
 }
 
 void lead_steps(lead_result& r, const lead_work& w) {
@@ -584,7 +594,7 @@ void lead_steps(lead_result& r, const lead_work& w) {
     s1.math.push_back(math_line().note("s0 = ", "s_0 = ") << r.s0);
     // 2. the angle of G
     auto& s2 = r.steps.add(
-        "The angle of G at " + math("s0", "s_0"),
+        "The angle of " + math("G", "G") + " at " + math("s0", "s_0"),
         "Each zero adds the angle " + math("phi_i", "\\phi_i") + " of the vector from it to " +
             math("s0", "s_0") + ", each pole subtracts its " + math("theta_i", "\\theta_i") + ":");
     int iz = 0, ip = 0;
@@ -643,14 +653,14 @@ void lead_steps(lead_result& r, const lead_work& w) {
     if (r.method == "bisector") {
         auto& s4 = r.steps.add(
             "The bisector construction",
-            "Draw the horizontal line PA through " + math("P = s0", "P = s_0") +
-                " and the line PO to the origin; bisect the angle APO and draw two lines at " +
+            "Draw the horizontal line " + math("PA", "PA") + " through " +
+                math("P = s0", "P = s_0") + " and the line " + math("PO", "PO") +
+                " to the origin; bisect the angle " + math("APO", "APO") + " and draw two lines at " +
                 math("±phi/2", "\\pm\\phi/2") +
                 " from the bisector: they meet the negative real axis at the zero and the pole. "
                 "With " +
-                math(math_line().note("theta = angle s0 = ", "\\theta = \\angle s_0 = ")
-                     << r.theta.degrees_shown()) +
-                "° the zero line makes " + math("(theta + phi)/2", "(\\theta + \\phi)/2") +
+                math(theta_line(r.theta)) +
+                " the zero line makes " + math("(theta + phi)/2", "(\\theta + \\phi)/2") +
                 " and the pole line " + math("(theta - phi)/2", "(\\theta - \\phi)/2") +
                 " with the real axis:");
         (void)s4;
@@ -874,7 +884,11 @@ std::vector<ex> numeric_or_exact_roots(const std::vector<ex>& coeffs, const core
         }
     }
     core::qpoly p(c);
-    if (exact) return core::find_roots(p.to_poly(), ctx).values_with_multiplicity();
+    if (exact) {
+        core::root_set rs = core::find_roots(p.to_poly(), ctx);
+        exact = rs.exact;
+        return rs.values_with_multiplicity();
+    }
     std::vector<ex> out;
     for (const numeric& z : core::solve_numeric(core::squarefree_part(p), 30).roots)
         out.push_back(z);
@@ -894,8 +908,19 @@ void lag_steps(lag_result& r) {
                                                              math("1/Ka", "1/K_a")) +
                                ":");
     math_line l1;
-    l1.note(kn + " needed = ", kl + "^{\\text{needed}} = ") << r.constant_needed;
-    l1.note(",  " + kn + " now = ", ",\\quad " + kl + "^{\\text{now}} = ");
+    if (r.request.order == 0)
+        l1.note(kn + " needed = 1/e_ss - 1 = ", kl + "^{\\text{needed}} = 1/e_{ss} - 1 = ");
+    else
+        l1.note(kn + " needed = 1/e_ss = ", kl + "^{\\text{needed}} = 1/e_{ss} = ");
+    l1 << r.constant_needed;
+    const std::string lim = r.request.order == 0   ? "lim_{s->0} G(s)"
+                            : r.request.order == 1 ? "lim_{s->0} s*G(s)"
+                                                   : "lim_{s->0} s^2*G(s)";
+    const std::string llim = r.request.order == 0   ? "\\lim_{s\\to 0} G(s)"
+                             : r.request.order == 1 ? "\\lim_{s\\to 0} s\\,G(s)"
+                                                    : "\\lim_{s\\to 0} s^2 G(s)";
+    l1.note(",  " + kn + " now = " + lim + " = ",
+            ",\\quad " + kl + "^{\\text{now}} = " + llim + " = ");
     if (r.constant_infinite)
         l1.note("oo", "\\infty");
     else
@@ -913,13 +938,31 @@ void lag_steps(lag_result& r) {
     s2.math.push_back(l2);
     auto& s3 = r.steps.add("The angle it costs at " + math("s0", "s_0"),
                            "The pair near the origin adds a small negative angle at the "
-                           "dominant pole:");
-    math_line l3;
+                           "dominant pole, and changes its magnitude little:");
+    math_line l3, l4;
     l3.note("angle(s0 + z) - angle(s0 + p) = ", "\\angle(s_0 + z) - \\angle(s_0 + p) = ")
         << r.angle.exact;
     l3.eq() << r.angle.degrees_shown();
     l3.note("°", "^\\circ");
-    s3.math.push_back(l3);
+    l4.note("|s0 + z|/|s0 + p| = ", "|s_0 + z|/|s_0 + p| = ")
+        << frequency::shown_number(numeric(r.magnitude));
+    s3.math = {l3, l4};
+    auto& s4 = r.steps.add("The closed loop with the lag",
+                           "At the same gain the roots of " +
+                               math("D(s)(s + p) + K N(s)(s + z) = 0",
+                                    "D(s)(s + p) + K\\,N(s)(s + z) = 0") +
+                               (r.poles_exact ? std::string(":") : std::string(" (numeric):")));
+    math_line l5, l6;
+    l5 << r.characteristic;
+    l5.eq() << ex(0);
+    l6.note("s = ", "s = ");
+    bool first = true;
+    for (const ex& z : r.closed_loop_poles) {
+        if (!first) l6.note(",  ", ",\\quad ");
+        l6 << frequency::shown_number(z);
+        first = false;
+    }
+    s4.math = {l5, l6};
 }
 
 } // namespace
@@ -1005,6 +1048,7 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
     // the closed loop with the lag at the same K
     ex chr = GiNaC::expand(r.loop.den.to_expr(s) * (s + r.pole) +
                            r.K * r.loop.num.to_expr(s) * (s + r.zero));
+    r.characteristic = chr;
     std::vector<ex> coeffs;
     for (int k = 0; k <= chr.degree(s); ++k) coeffs.push_back(chr.coeff(s, k));
     r.closed_loop_poles = numeric_or_exact_roots(coeffs, ctx, r.poles_exact);

@@ -172,7 +172,7 @@ std::string render_lead(const design::lead_result& r, const options& opt) {
         f.push_back({r.method == "bisector" ? "compensator zero (bisector)" : "compensator zero (given)",
                      exact_and_value(-r.zero.exact)});
         f.push_back({"compensator pole", exact_and_value(-r.pole.exact)});
-        f.push_back({"K (magnitude criterion)", exact_and_value(r.K.exact)});
+        f.push_back({math("K", "K") + " (magnitude criterion)", exact_and_value(r.K.exact)});
         math_line c;
         c.note("Gc(s) = ", "G_c(s) = ");
         if (GiNaC::is_a<GiNaC::add>(r.K.exact)) {
@@ -189,7 +189,7 @@ std::string render_lead(const design::lead_result& r, const options& opt) {
         f.push_back({"dominant", text_line(r.dominant ? "yes" : "no")});
         specs_fields(f, r.specs, r.specs_note);
     } else if (r.method == "gain") {
-        f.push_back({"K (gain alone)", exact_and_value(r.K.exact)});
+        f.push_back({math("K", "K") + " (the gain alone)", exact_and_value(r.K.exact)});
     }
     if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
@@ -250,7 +250,10 @@ std::string render_lag(const design::lag_result& r, const options& opt) {
                 math(core::math_line().note("e_ss = ", "e_{ss} = ") << r.request.ess);
     rep.display({loop_line(r.loop)});
     std::vector<field> f;
-    f.push_back({r.K_source == "zeta" ? "gain (for the damping ratio)" : "gain (as given)",
+    f.push_back({r.K_source == "zeta"
+                     ? "gain " + math("K", "K") + " for " +
+                           math(core::math_line().note("zeta = ", "\\zeta = ") << *r.request.zeta)
+                     : "gain (as given)",
                  exact_and_value(r.K)});
     f.push_back({"dominant pole", exact_and_value(r.s0)});
     f.push_back({math(kn, kl) + " needed", expr_line(r.constant_needed)});
@@ -263,8 +266,8 @@ std::string render_lag(const design::lag_result& r, const options& opt) {
     }
     if (r.lag_needed) {
         f.push_back({math("beta", "\\beta") + " (improvement)", exact_and_value(r.beta)});
-        f.push_back({"zero", exact_and_value(-r.zero)});
-        f.push_back({"pole", exact_and_value(-r.pole)});
+        f.push_back({"compensator zero", exact_and_value(-r.zero)});
+        f.push_back({"compensator pole", exact_and_value(-r.pole)});
         math_line c;
         c.note("Gc(s) = ", "G_c(s) = ");
         c.frac(GiNaC::symbol("s") + r.zero, GiNaC::symbol("s") + r.pole);

@@ -2,15 +2,18 @@
 and a given zero), a lag for a ramp error, the course's angle sum in --steps, bad input."""
 import math
 
+import sympy as sp
+
 from clitest import check, finish, run, run_json
 
 S3 = math.sqrt(3)
+S = sp.Symbol("s")
 
 # G = 4/(s(s+2)), zeta = 1/2, wn = 4: s0 = -2 + j 2 sqrt(3), deficiency 30°, bisector zero
 # 4 sqrt(3) - 4 (Ogata's -2.9), pole 2 + 2 sqrt(3) (-5.4), K = 3 + sqrt(3) (4.68 rounded)
 j = run_json("design", "lead", "4/(s*(s+2))", "--zeta", "1/2", "--wn", "4", "--verify")
 check(j["desired_pole"] == "-2 + 2*I*sqrt(3)", f"s0: {j['desired_pole']}")
-check(j["angle_deficiency"] == "1/6*Pi" or j["angle_deficiency"] == "Pi/6", f"phi: {j['angle_deficiency']}")
+check(j["angle_deficiency"] == "pi/6", f"phi: {j['angle_deficiency']}")
 check(abs(j["angle_deficiency_deg"] - 30) < 1e-12, "phi in degrees")
 check(j["placement"] == "bisector", "bisector by default")
 check(j["zero"] == "-4 + 4*sqrt(3)" and abs(j["zero_value"] - (4 * S3 - 4)) < 1e-12, f"zero: {j['zero']}")
@@ -21,8 +24,9 @@ check(sorted(j["closed_loop_poles"]) == sorted(["-2 + 2*I*sqrt(3)", "-2 - 2*I*sq
       f"closed loop: {j['closed_loop_poles']}")
 check(j["specs"]["exact"] is False and j["specs"]["Mp"] is not None, f"specs: {j['specs']}")
 check(j["verified"] is True, "--verify")
-check("(s + 2 + 2*sqrt(3))" in j["compensator"].replace("(2 + 2*sqrt(3) + s)", "(s + 2 + 2*sqrt(3))")
-      or "s" in j["compensator"], f"compensator: {j['compensator']}")
+gc = sp.sympify(j["compensator"], locals={"s": S})
+want = (3 + sp.sqrt(3)) * (S + 4 * sp.sqrt(3) - 4) / (S + 2 + 2 * sp.sqrt(3))
+check(sp.simplify(gc - want) == 0, f"compensator: {j['compensator']}")
 
 # --zero 2: the pole from the angle condition, -4; K = 4
 j = run_json("design", "lead", "4/(s*(s+2))", "--zeta", "1/2", "--wn", "4", "--zero", "2")
@@ -43,11 +47,12 @@ check(j["lead_needed"] is False and j["compensator"] is None and j["angle_defici
 # the course's angle sum in --steps
 code, out, err = run("design", "lead", "4/(s*(s+2))", "--zeta", "1/2", "--wn", "4", "--steps")
 check(code == 0, f"steps: {err}")
-check("theta1 - theta2" in out.replace(" - theta", " - theta") or "theta" in out, "the angle sum")
-check("bisect" in out and "magnitude criterion" in out.lower(), "bisector and magnitude steps")
-for bad in ["sqrt(1 - zeta^2)", "zeta", " wn", "s0^", "->", "+-"]:
-    pass
-check("-210" in out and "30" in out, "the sum -210° and the deficiency 30°")
+check("theta2 = angle(s0 + 2) = angle(2*j*sqrt(3)) = pi/2 = 90°" in out, "a pole's angle at s0")
+check("angle G(s0) = -theta1 - theta2 = -120° - 90° = -210°" in out, "the course's angle sum")
+check("phi = -180° - angle G(s0) = 30°" in out, "the deficiency")
+check("angle(s0 + z) = (theta + phi)/2 = 75°" in out and "angle(s0 + p) = (theta - phi)/2 = 45°" in out,
+      "the bisector's lines")
+check("(s^2 + 4*s + 16)(s + 2*sqrt(3))" in out, "the closed loop divided by the pair")
 
 # lag: K/(s(s+2)) at zeta = 1/2 (K = 4, Kv = 2), ramp error 1/20: beta = 10, zero -1/10,
 # pole -1/100, the angle -atan(30 sqrt(3)/1297) = -2.294°
