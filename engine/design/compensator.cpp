@@ -380,6 +380,7 @@ void angle_terms(lead_result& r, const lead_work& w, const core::context& ctx) {
             t.root = z.value;
             t.multiplicity = z.multiplicity;
             t.factor = GiNaC::expand(r.s0 - z.value);
+            const tower saved = T; // a root's own square root must not stay in the tower
             std::optional<qd> zr = to_qd(z.value.real_part()), zi = to_qd(z.value.imag_part());
             std::complex<double> v = s0 - complex_of(z.value);
             if (zr && zi && sign(*zi) == 0) {
@@ -394,6 +395,7 @@ void angle_terms(lead_result& r, const lead_work& w, const core::context& ctx) {
                     all_exact = false;
                 }
             }
+            T = saved;
             int sgn = is_zero_term ? 1 : -1;
             sum += sgn * t.multiplicity * t.angle.deg;
             if (t.angle.has_exact) exact_sum += sgn * t.multiplicity * t.angle.exact;
@@ -453,9 +455,11 @@ fe bisector_zero(lead_result& r, const lead_work& w) {
     }
     cx minus = w.s0 * conj(w.u); // angle θ − φ
     if (sign(minus.im) <= 0)
-        throw input_error("design lead: the bisector construction needs the deficiency below "
-                          "the angle of s0 (" +
-                          core::format_significant(r.theta.deg, 6) + "°); give --zero z");
+        throw unsupported_error("design lead: the bisector construction needs the deficiency (" +
+                                core::format_significant(r.deficiency.deg, 6) +
+                                "°) below the angle of s0 (" +
+                                core::format_significant(r.theta.deg, 6) +
+                                "°): give --zero z, or use two lead stages");
     fe cot = is_zero(prod.im) ? fe{} : (m + prod.re) / prod.im;
     return w.y0 * cot - w.x0;
 }
@@ -518,19 +522,28 @@ void closed_loop(lead_result& r, const lead_work& w, const fe& z, const fe& p, c
         r.poles_exact = false;
     }
     for (const ex& z0 : r.other_poles) r.closed_loop_poles.push_back(z0);
+    // Dominance: every other pole left of s0, except a real one nearly cancelled by the
+    // compensator zero (within 10 % of z), whose residue is small.
     double re0 = dbl(w.x0), nearest = 1e300;
-    for (const ex& z0 : r.other_poles) nearest = std::min(nearest, -complex_of(z0).real());
-    r.dominant = r.other_poles.empty() || nearest > -re0 * (1 + 1e-12);
-    r.dominance = r.other_poles.empty() ? 0 : nearest / -re0;
+    bool cancelled_right = false;
     for (const ex& z0 : r.other_poles) {
         std::complex<double> v = complex_of(z0);
-        if (std::abs(v.imag()) < 1e-12 && std::abs(v.real() + dbl(z)) < 0.1 * dbl(z))
-            r.notes.push_back("The closed-loop pole " + math(frequency::shown_number(
-                                                             GiNaC::evalf(z0))) +
+        bool near_zero = std::abs(v.imag()) < 1e-12 && std::abs(v.real() + dbl(z)) < 0.1 * dbl(z);
+        if (near_zero) {
+            r.notes.push_back("The closed-loop pole " + math(frequency::shown_number(GiNaC::evalf(z0))) +
                               " lies near the compensator zero " +
-                              math(-frequency::shown_number(GiNaC::evalf(to_ex(z)))) +
-                              ": their effect on the response nearly cancels.");
+                              math(frequency::shown_number(GiNaC::evalf(-to_ex(z)))) +
+                              ": their effects on the response nearly cancel.");
+            cancelled_right = cancelled_right || v.real() >= re0;
+            continue;
+        }
+        nearest = std::min(nearest, -v.real());
     }
+    r.dominant = nearest == 1e300 || nearest > -re0 * (1 + 1e-12);
+    r.dominance = nearest == 1e300 ? 0 : nearest / -re0;
+    if (r.dominant && cancelled_right)
+        r.notes.push_back("The pair at " + math("s0", "s_0") +
+                          " dominates the poles that are not nearly cancelled.");
     // T(s) = K N(s)(s + z) / characteristic: numeric coefficients unless all are rational.
     bool rational = !T.has_d && !T.has_e;
     ex num = 0, den = 0;

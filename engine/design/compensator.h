@@ -91,7 +91,7 @@ struct lead_result {
 };
 
 /// `design lead G`: input_error for ζ outside (0, 1), ωn <= 0, s0 not in the left
-/// half-plane or on the real axis, a zero that leaves no pole; unsupported_error when the
+/// half-plane or on the real axis, a zero that leaves no pole; unsupported_error when the bisector cannot (φ >= ∠s0), the
 /// deficiency is 180° or more (one stage cannot) or s0 is not exact in Q(√d).
 lead_result design_lead(const GiNaC::ex& G, const lead_request& req, core::context& ctx,
                         bool steps);
