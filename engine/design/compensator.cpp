@@ -717,7 +717,7 @@ void lead_steps(lead_result& r, const lead_work& w) {
     auto& s6 = r.steps.add("The magnitude criterion",
                            math("|Gc(s0) G(s0)| = 1", "|G_c(s_0)G(s_0)| = 1") + " gives " +
                                math("K = |s0 + p| / (|s0 + z| |G(s0)|)",
-                                    "K = \\frac{|s_0 + p|}{|s_0 + z|\\,|G(s_0)|}") + ":");
+                                    "K = |s_0 + p| / (|s_0 + z|\\,|G(s_0)|)") + ":");
     math_line km;
     km.note("|G(s0)| = ", "|G(s_0)| = ") << r.magnitude_G;
     km.note(",  K = ", ",\\quad K = ") << r.K.exact;
@@ -732,12 +732,12 @@ void lead_steps(lead_result& r, const lead_work& w) {
                                math("(s - s0)(s - conj(s0))",
                                     "(s - s_0)(s - \\bar{s}_0)") + " leaves no remainder:");
     math_line c1, c2;
-    c1 << r.characteristic;
-    c1.eq().note("(", "\\left(") << r.pair_factor;
-    c1.note(")(", "\\right)\\left(") << r.quotient;
-    c1.note(")", "\\right)");
-    s7.math.push_back(c1);
-    (void)c2;
+    c1.note("D(s)(s + p) + K N(s)(s + z) = ", "D(s)(s + p) + K\\,N(s)(s + z) = ")
+        << r.characteristic;
+    c2.eq().note("(", "\\left(") << r.pair_factor;
+    c2.note(")(", "\\right)\\left(") << r.quotient;
+    c2.note(")", "\\right)");
+    s7.math = {c1, c2};
     (void)w;
 }
 

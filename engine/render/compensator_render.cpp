@@ -226,6 +226,7 @@ std::string render_lag(const design::lag_result& r, const options& opt) {
             put_expr(j, "pole", r.pole);
             j["pole_value"] = number_value(r.pole);
             put_expr(j, "compensator", r.compensator);
+            put_expr(j, "constant_with_lag", GiNaC::normal(r.constant_now * r.zero / r.pole));
             put_angle(j, "angle_deficiency", r.angle);
             j["magnitude_ratio"] = r.magnitude;
             j["closed_loop_poles"] = expr_list(r.closed_loop_poles);
@@ -266,6 +267,8 @@ std::string render_lag(const design::lag_result& r, const options& opt) {
     }
     if (r.lag_needed) {
         f.push_back({math("beta", "\\beta") + " (improvement)", exact_and_value(r.beta)});
+        f.push_back({math(kn, kl) + " with the lag",
+                     expr_line(GiNaC::normal(r.constant_now * r.zero / r.pole))});
         f.push_back({"compensator zero", exact_and_value(-r.zero)});
         f.push_back({"compensator pole", exact_and_value(-r.pole)});
         math_line c;
