@@ -277,6 +277,10 @@ angle_value angle_of(const ex& x, const ex& y, const ex& q, double xd, double yd
         a.exact = GiNaC::Pi + at;
     else
         a.exact = -GiNaC::Pi + at;
+    // numbers that are floats already (a numeric dominant pole) give no exact angle
+    if (GiNaC::is_a<numeric>(GiNaC::evalf(q)) && GiNaC::is_a<numeric>(q) &&
+        !GiNaC::ex_to<numeric>(q).is_rational())
+        a.has_exact = false;
     return a;
 }
 
@@ -946,16 +950,19 @@ void lag_steps(lag_result& r) {
                                math("beta = z/p", "\\beta = z/p") + "; " + r.zero_rule + ":");
     math_line l2;
     l2.note("beta = ", "\\beta = ") << r.beta;
-    l2.note(",  z = ", ",\\quad z = ") << r.zero;
-    l2.note(",  p = z/beta = ", ",\\quad p = z/\\beta = ") << r.pole;
+    l2.note(",  z = ", ",\\quad z = ") << frequency::shown_number(r.zero);
+    l2.note(",  p = z/beta = ", ",\\quad p = z/\\beta = ") << frequency::shown_number(r.pole);
     s2.math.push_back(l2);
     auto& s3 = r.steps.add("The angle it costs at " + math("s0", "s_0"),
                            "The pair near the origin adds a small negative angle at the "
                            "dominant pole, and changes its magnitude little:");
     math_line l3, l4;
-    l3.note("angle(s0 + z) - angle(s0 + p) = ", "\\angle(s_0 + z) - \\angle(s_0 + p) = ")
-        << r.angle.exact;
-    l3.eq() << r.angle.degrees_shown();
+    l3.note("angle(s0 + z) - angle(s0 + p) = ", "\\angle(s_0 + z) - \\angle(s_0 + p) = ");
+    if (r.angle.has_exact) {
+        l3 << r.angle.exact;
+        l3.eq();
+    }
+    l3 << r.angle.degrees_shown();
     l3.note("°", "^\\circ");
     l4.note("|s0 + z|/|s0 + p| = ", "|s_0 + z|/|s_0 + p| = ")
         << frequency::shown_number(numeric(r.magnitude));
@@ -966,7 +973,11 @@ void lag_steps(lag_result& r) {
                                     "D(s)(s + p) + K\\,N(s)(s + z) = 0") +
                                (r.poles_exact ? std::string(":") : std::string(" (numeric):")));
     math_line l5, l6;
-    l5 << r.characteristic;
+    ex shown_chr = 0;
+    for (size_t k = 0; k < r.characteristic_coeffs.size(); ++k)
+        shown_chr += frequency::shown_number(r.characteristic_coeffs[k]) *
+                     GiNaC::pow(r.s_symbol, static_cast<int>(k));
+    l5 << shown_chr;
     l5.eq() << ex(0);
     l6.note("s = ", "s = ");
     bool first = true;
@@ -1062,6 +1073,8 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
     ex chr = GiNaC::expand(r.loop.den.to_expr(s) * (s + r.pole) +
                            r.K * r.loop.num.to_expr(s) * (s + r.zero));
     r.characteristic = chr;
+    r.s_symbol = s;
+    for (int k = 0; k <= chr.degree(s); ++k) r.characteristic_coeffs.push_back(chr.coeff(s, k));
     std::vector<ex> coeffs;
     for (int k = 0; k <= chr.degree(s); ++k) coeffs.push_back(chr.coeff(s, k));
     r.closed_loop_poles = numeric_or_exact_roots(coeffs, ctx, r.poles_exact);

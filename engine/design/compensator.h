@@ -125,6 +125,8 @@ struct lag_result {
     angle_value angle;        ///< ∠(s0 + z) − ∠(s0 + p), the angle the lag costs at s0
     double magnitude = 1;     ///< |s0 + z|/|s0 + p|
     GiNaC::ex characteristic; ///< D(s)(s + p) + K N(s)(s + z)
+    std::vector<GiNaC::ex> characteristic_coeffs; ///< its coefficients, low first
+    GiNaC::ex s_symbol;
     std::vector<GiNaC::ex> closed_loop_poles; ///< with the lag, at the same K
     bool poles_exact = false;
     GiNaC::ex new_pole;       ///< the dominant pair with the lag (upper one)

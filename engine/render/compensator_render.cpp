@@ -61,8 +61,18 @@ ex shown(const ex& e) {
 }
 
 // An exact number and, when it is irrational, its decimal beside it.
+bool is_float(const ex& e) {
+    if (!GiNaC::is_a<GiNaC::numeric>(e)) return false;
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    return !n.real().is_rational() || !n.imag().is_rational();
+}
+
 math_line exact_and_value(const ex& e) {
     math_line m;
+    if (is_float(e)) {
+        m << shown(e);
+        return m;
+    }
     m << e;
     if (!GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::ex_to<GiNaC::numeric>(e).is_rational()) {
         m.note(" = ", " = ") << shown(e);
@@ -211,6 +221,7 @@ std::string render_lag(const design::lag_result& r, const options& opt) {
         j["K_exact"] = r.K_exact;
         j["K_from"] = r.K_source;
         put_expr(j, "desired_pole", r.s0);
+        j["desired_pole_exact"] = !is_float(r.s0);
         put_expr(j, "constant_needed", r.constant_needed);
         if (r.constant_infinite)
             j["constant_now"] = "oo";
@@ -222,6 +233,7 @@ std::string render_lag(const design::lag_result& r, const options& opt) {
             j["beta_value"] = number_value(r.beta);
             put_expr(j, "zero", r.zero);
             j["zero_value"] = number_value(r.zero);
+            j["zero_exact"] = !is_float(r.zero);
             j["zero_rule"] = core::prose_text(r.zero_rule);
             put_expr(j, "pole", r.pole);
             j["pole_value"] = number_value(r.pole);
@@ -273,7 +285,8 @@ std::string render_lag(const design::lag_result& r, const options& opt) {
         f.push_back({"compensator pole", exact_and_value(-r.pole)});
         math_line c;
         c.note("Gc(s) = ", "G_c(s) = ");
-        c.frac(GiNaC::symbol("s") + r.zero, GiNaC::symbol("s") + r.pole);
+        c.frac(GiNaC::symbol("s") + (is_float(r.zero) ? shown(r.zero) : r.zero),
+               GiNaC::symbol("s") + (is_float(r.pole) ? shown(r.pole) : r.pole));
         f.push_back({"compensator", c});
         f.push_back({"angle at the dominant pole", angle_line(r.angle)});
         f.push_back({"closed-loop poles with the lag" + std::string(r.poles_exact ? "" : " (numeric)"),
