@@ -184,3 +184,49 @@ TEST_CASE("lag: the gain as given, the step error, and the refusals") {
     auto z = design::design_lag(parse_s("8/(s*(s+4))", ctx), q, ctx, false);
     CHECK(!z.lag_needed);
 }
+
+TEST_CASE("lead: complex plant poles -1 +- 2j at s0 = -3/2 + j 3 sqrt(3)/2: zero 4 - sqrt(13), "
+          "pole 12 + 3 sqrt(13), K = 13 + 4 sqrt(13)") {
+    core::context ctx;
+    auto r = design::design_lead(parse_s("(s+3)/(s*(s^2+2*s+5))", ctx), spec(numeric(1, 2), 3),
+                                 ctx, false);
+    REQUIRE(r.designed);
+    CHECK(r.terms.size() == 4); // the zero -3 and the poles 0, -1 +- 2j
+    CHECK(same(r.deficiency.exact, GiNaC::Pi - GiNaC::atan(2 * r3)));
+    CHECK(same(r.zero.exact, 4 - GiNaC::sqrt(ex(13))));
+    CHECK(same(r.pole.exact, 12 + 3 * GiNaC::sqrt(ex(13))));
+    CHECK(same(r.K.exact, 13 + 4 * GiNaC::sqrt(ex(13))));
+    CHECK(r.s0_is_pole);
+}
+
+TEST_CASE("lead: a closed-loop pole nearly cancelled by the compensator zero does not spoil "
+          "dominance") {
+    core::context ctx;
+    // 10/(s(s+1)(s+5)) at zeta = 0.6, wn = 2: a closed-loop pole at -1.0143 beside the zero
+    // at -1.0078, right of s0 = -1.2 + 1.6j
+    auto r = design::design_lead(parse_s("10/(s*(s+1)*(s+5))", ctx),
+                                 spec(numeric(3, 5), 2), ctx, false);
+    REQUIRE(r.designed);
+    CHECK(r.s0_is_pole);
+    CHECK(r.dominant);
+}
+
+TEST_CASE("lead: a deficiency above the angle of s0 leaves the bisector no pole: unsupported") {
+    core::context ctx;
+    auto g = parse_s("5/((s+1)^2*(s+3)*(s+6))", ctx);
+    CHECK_THROWS_AS(design::design_lead(g, spec(numeric(7, 10), 3), ctx, false),
+                    unsupported_error);
+}
+
+TEST_CASE("lag: a numeric dominant pole gives decimals, not an exact-looking float angle") {
+    core::context ctx;
+    design::lag_request q;
+    q.order = 1;
+    q.ess = numeric(1, 20);
+    auto r = design::design_lag(parse_s("10/(s*(s+1)*(s+5))", ctx), q, ctx, false);
+    REQUIRE(r.lag_needed);
+    CHECK(same(r.beta, 10));
+    CHECK(!r.angle.has_exact);
+    CHECK(r.angle.deg == doctest::Approx(-1.0845).epsilon(1e-3));
+    CHECK(design::verify_lag(r).passed);
+}
