@@ -762,6 +762,12 @@ lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx
     r.loop = frequency::make_open_loop(G, 1, ctx, {"design lead", false, true});
     lead_work w;
     set_desired_pole(r, w);
+    if (r.loop.symbolic_gain)
+        r.notes.push_back("The gain " + math(r.loop.gain) + " of " + math("G", "G") +
+                          " is the compensator's gain: the loop is " +
+                          math(core::math_line().note("K*(s + z)/(s + p)*", "K\\,\\frac{s + z}{s + p}\\,")
+                               << GiNaC::factor(GiNaC::normal(r.loop.L0))) +
+                          ".");
     w.D0 = eval(r.loop.den, w.s0);
     w.N0 = eval(r.loop.num, w.s0);
     if (is_zero(w.N0.re) && is_zero(w.N0.im))
