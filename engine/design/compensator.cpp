@@ -16,9 +16,9 @@
 
 namespace sdomain::design {
 
+using core::math;
 using GiNaC::ex;
 using GiNaC::numeric;
-using core::math;
 
 namespace {
 
@@ -41,25 +41,37 @@ struct tower {
 };
 thread_local tower T;
 
-qd operator+(const qd& x, const qd& y) { return {x.a + y.a, x.b + y.b}; }
-qd operator-(const qd& x, const qd& y) { return {x.a - y.a, x.b - y.b}; }
-qd operator-(const qd& x) { return {-x.a, -x.b}; }
+qd operator+(const qd& x, const qd& y) {
+    return {x.a + y.a, x.b + y.b};
+}
+qd operator-(const qd& x, const qd& y) {
+    return {x.a - y.a, x.b - y.b};
+}
+qd operator-(const qd& x) {
+    return {-x.a, -x.b};
+}
 qd operator*(const qd& x, const qd& y) {
     return {x.a * y.a + x.b * y.b * T.d, x.a * y.b + x.b * y.a};
 }
-bool is_zero(const qd& x) { return x.a.is_zero() && x.b.is_zero(); }
+bool is_zero(const qd& x) {
+    return x.a.is_zero() && x.b.is_zero();
+}
 qd inverse(const qd& x) {
     numeric n = x.a * x.a - x.b * x.b * T.d;
     return {x.a / n, -x.b / n};
 }
-int sign_of(const numeric& x) { return x.is_zero() ? 0 : (x > 0 ? 1 : -1); }
+int sign_of(const numeric& x) {
+    return x.is_zero() ? 0 : (x > 0 ? 1 : -1);
+}
 int sign(const qd& x) {
     int sa = sign_of(x.a), sb = sign_of(x.b);
     if (sb == 0) return sa;
     if (sa == 0 || sa == sb) return sa == 0 ? sb : sa;
     return sa * sign_of(x.a * x.a - x.b * x.b * T.d);
 }
-double dbl(const qd& x) { return x.a.to_double() + x.b.to_double() * std::sqrt(T.d.to_double()); }
+double dbl(const qd& x) {
+    return x.a.to_double() + x.b.to_double() * std::sqrt(T.d.to_double());
+}
 ex to_ex(const qd& x) {
     if (x.b.is_zero()) return x.a;
     return x.a + x.b * GiNaC::sqrt(ex(T.d));
@@ -68,20 +80,34 @@ ex to_ex(const qd& x) {
 struct fe {
     qd A, B;
 };
-fe from(const numeric& q) { return {{q, 0}, {}}; }
-fe from(const qd& q) { return {q, {}}; }
-fe operator+(const fe& x, const fe& y) { return {x.A + y.A, x.B + y.B}; }
-fe operator-(const fe& x, const fe& y) { return {x.A - y.A, x.B - y.B}; }
-fe operator-(const fe& x) { return {-x.A, -x.B}; }
+fe from(const numeric& q) {
+    return {{q, 0}, {}};
+}
+fe from(const qd& q) {
+    return {q, {}};
+}
+fe operator+(const fe& x, const fe& y) {
+    return {x.A + y.A, x.B + y.B};
+}
+fe operator-(const fe& x, const fe& y) {
+    return {x.A - y.A, x.B - y.B};
+}
+fe operator-(const fe& x) {
+    return {-x.A, -x.B};
+}
 fe operator*(const fe& x, const fe& y) {
     return {x.A * y.A + x.B * y.B * T.e, x.A * y.B + x.B * y.A};
 }
-bool is_zero(const fe& x) { return is_zero(x.A) && is_zero(x.B); }
+bool is_zero(const fe& x) {
+    return is_zero(x.A) && is_zero(x.B);
+}
 fe inverse(const fe& x) {
     qd n = inverse(x.A * x.A - x.B * x.B * T.e);
     return {x.A * n, -(x.B * n)};
 }
-fe operator/(const fe& x, const fe& y) { return x * inverse(y); }
+fe operator/(const fe& x, const fe& y) {
+    return x * inverse(y);
+}
 int sign(const fe& x) {
     int sa = sign(x.A), sb = sign(x.B);
     if (sb == 0) return sa;
@@ -185,13 +211,21 @@ std::optional<qd> to_qd(const ex& e_in) {
 struct cx {
     fe re, im;
 };
-cx operator+(const cx& x, const cx& y) { return {x.re + y.re, x.im + y.im}; }
+cx operator+(const cx& x, const cx& y) {
+    return {x.re + y.re, x.im + y.im};
+}
 cx operator*(const cx& x, const cx& y) {
     return {x.re * y.re - x.im * y.im, x.re * y.im + x.im * y.re};
 }
-cx conj(const cx& x) { return {x.re, -x.im}; }
-cx real(const fe& x) { return {x, {}}; }
-ex to_ex(const cx& x) { return GiNaC::expand(to_ex(x.re) + GiNaC::I * to_ex(x.im)); }
+cx conj(const cx& x) {
+    return {x.re, -x.im};
+}
+cx real(const fe& x) {
+    return {x, {}};
+}
+ex to_ex(const cx& x) {
+    return GiNaC::expand(to_ex(x.re) + GiNaC::I * to_ex(x.im));
+}
 
 cx eval(const core::qpoly& p, const cx& s) {
     cx v;
@@ -239,7 +273,9 @@ std::complex<double> complex_of(const ex& e) {
     return {n.real().to_double(), n.imag().to_double()};
 }
 
-bool exactly_zero(const ex& e) { return GiNaC::normal(GiNaC::expand(e)).is_zero(); }
+bool exactly_zero(const ex& e) {
+    return GiNaC::normal(GiNaC::expand(e)).is_zero();
+}
 
 // ∠(x + jy) exactly: a multiple of π/12 recognised by an exact tangent test, else the
 // arctangent of y/x placed in its quadrant (q = y/x simplified by the caller).
@@ -250,8 +286,8 @@ angle_value angle_of(const ex& x, const ex& y, const ex& q, double xd, double yd
     if (std::abs(a.deg - 15 * k15) < 1e-7) {
         int k = static_cast<int>(k15);
         const ex r3 = GiNaC::sqrt(ex(3));
-        const ex tan15[12] = {0,      2 - r3,  r3 / 3, 1,      r3,      2 + r3,
-                              0,      -2 - r3, -r3,    -1,     -r3 / 3, -2 + r3};
+        const ex tan15[12] = {0, 2 - r3,  r3 / 3, 1,  r3,      2 + r3,
+                              0, -2 - r3, -r3,    -1, -r3 / 3, -2 + r3};
         bool ok = false;
         if (k == 6 || k == -6)
             ok = exactly_zero(x);
@@ -270,7 +306,7 @@ angle_value angle_of(const ex& x, const ex& y, const ex& q, double xd, double yd
     a.has_exact = true;
     // atan(q) with the sign outside: -atan(3/5), not atan(-3/5)
     ex at = GiNaC::evalf(q).info(GiNaC::info_flags::negative) ? -GiNaC::atan(GiNaC::normal(-q))
-                                                               : GiNaC::atan(q);
+                                                              : GiNaC::atan(q);
     if (xd > 0)
         a.exact = at;
     else if (yd >= 0)
@@ -359,8 +395,9 @@ void set_desired_pole(lead_result& r, lead_work& w) {
         y = to_qd(wn * core::sqrt_simplified(1 - zeta * zeta));
         if (!y) throw std::logic_error("design lead: sqrt(1 - zeta^2)");
     }
-    if (sign(*y) == 0) throw input_error("design lead: the desired pole must be complex (s0 = " +
-                                         core::to_text(to_ex(*x)) + " is real)");
+    if (sign(*y) == 0)
+        throw input_error("design lead: the desired pole must be complex (s0 = " +
+                          core::to_text(to_ex(*x)) + " is real)");
     if (sign(*x) >= 0)
         throw input_error("design lead: the desired pole must lie in the left half-plane");
     w.x0 = from(*x);
@@ -459,11 +496,10 @@ fe bisector_zero(lead_result& r, const lead_work& w) {
     }
     cx minus = w.s0 * conj(w.u); // angle θ − φ
     if (sign(minus.im) <= 0)
-        throw unsupported_error("design lead: the bisector construction needs the deficiency (" +
-                                core::format_significant(r.deficiency.deg, 6) +
-                                "°) below the angle of s0 (" +
-                                core::format_significant(r.theta.deg, 6) +
-                                "°): give --zero z, or use two lead stages");
+        throw unsupported_error(
+            "design lead: the bisector construction needs the deficiency (" +
+            core::format_significant(r.deficiency.deg, 6) + "°) below the angle of s0 (" +
+            core::format_significant(r.theta.deg, 6) + "°): give --zero z, or use two lead stages");
     fe cot = is_zero(prod.im) ? fe{} : (m + prod.re) / prod.im;
     return w.y0 * cot - w.x0;
 }
@@ -480,8 +516,7 @@ fe pole_for_zero(lead_result& r, const lead_work& w, const fe& z) {
                           "°: move the zero to the right");
     fe p = w.y0 * v.re / v.im - w.x0;
     if (sign(p) <= 0)
-        throw input_error("design lead: the pole would be at s = " +
-                          core::to_display(-to_ex(p)) +
+        throw input_error("design lead: the pole would be at s = " + core::to_display(-to_ex(p)) +
                           ", not in the left half-plane: move the zero to the right");
     return p;
 }
@@ -534,7 +569,8 @@ void closed_loop(lead_result& r, const lead_work& w, const fe& z, const fe& p, c
         std::complex<double> v = complex_of(z0);
         bool near_zero = std::abs(v.imag()) < 1e-12 && std::abs(v.real() + dbl(z)) < 0.1 * dbl(z);
         if (near_zero) {
-            r.notes.push_back("The closed-loop pole " + math(frequency::shown_number(GiNaC::evalf(z0))) +
+            r.notes.push_back("The closed-loop pole " +
+                              math(frequency::shown_number(GiNaC::evalf(z0))) +
                               " lies near the compensator zero " +
                               math(frequency::shown_number(GiNaC::evalf(-to_ex(z)))) +
                               ": their effects on the response nearly cancel.");
@@ -599,42 +635,44 @@ void lead_steps(lead_result& r, const lead_work& w) {
     using core::math_line;
     const lead_request& q = r.request;
     // 1. the desired pole
-    auto& s1 = r.steps.add("The desired closed-loop pole",
-                           q.at ? "The dominant closed-loop pole is given:"
-                                : "With " + math(math_line().note("zeta = ", "\\zeta = ") << q.zeta) +
-                                      " and " +
-                                      math(math_line().note("omega_n = ", "\\omega_n = ") << q.wn) +
-                                      ", " +
-                                      math("s0 = -zeta*omega_n + j*omega_n*sqrt(1 - zeta^2)",
-                                           "s_0 = -\\zeta\\omega_n + j\\omega_n\\sqrt{1-\\zeta^2}") +
-                                      ":");
+    auto& s1 = r.steps.add(
+        "The desired closed-loop pole",
+        q.at ? "The dominant closed-loop pole is given:"
+             : "With " + math(math_line().note("zeta = ", "\\zeta = ") << q.zeta) + " and " +
+                   math(math_line().note("omega_n = ", "\\omega_n = ") << q.wn) + ", " +
+                   math("s0 = -zeta*omega_n + j*omega_n*sqrt(1 - zeta^2)",
+                        "s_0 = -\\zeta\\omega_n + j\\omega_n\\sqrt{1-\\zeta^2}") +
+                   ":");
     s1.math.push_back(math_line().note("s0 = ", "s_0 = ") << r.s0);
     // 2. the angle of G
-    auto& s2 = r.steps.add(
-        "The angle of " + math("G", "G") + " at " + math("s0", "s_0"),
-        "Each zero adds the angle " + math("phi_i", "\\phi_i") + " of the vector from it to " +
-            math("s0", "s_0") + ", each pole subtracts its " + math("theta_i", "\\theta_i") + ":");
+    auto& s2 = r.steps.add("The angle of " + math("G", "G") + " at " + math("s0", "s_0"),
+                           "Each zero adds the angle " + math("phi_i", "\\phi_i") +
+                               " of the vector from it to " + math("s0", "s_0") +
+                               ", each pole subtracts its " + math("theta_i", "\\theta_i") + ":");
     int iz = 0, ip = 0;
     math_line sum, values;
     sum.note("angle G(s0) = ", "\\angle G(s_0) = ");
     bool first = true;
     for (const angle_term& t : r.terms) {
-        std::string name = t.is_zero ? "phi" + std::to_string(++iz) : "theta" + std::to_string(++ip);
+        std::string name =
+            t.is_zero ? "phi" + std::to_string(++iz) : "theta" + std::to_string(++ip);
         std::string lname = t.is_zero ? "\\phi_{" + std::to_string(iz) + "}"
                                       : "\\theta_{" + std::to_string(ip) + "}";
         math_line l;
         l.note(name + " = angle(" + vector_text(t.root, false) + ") = angle(",
                lname + " = \\angle\\left(" + vector_text(t.root, true) +
-                   "\\right) = \\angle\\left(") << t.factor;
+                   "\\right) = \\angle\\left(")
+            << t.factor;
         l.note(")", "\\right)");
-        bool rational_deg = t.angle.has_exact &&
-                            GiNaC::is_a<numeric>(GiNaC::normal(t.angle.exact / GiNaC::Pi));
+        bool rational_deg =
+            t.angle.has_exact && GiNaC::is_a<numeric>(GiNaC::normal(t.angle.exact / GiNaC::Pi));
         if (t.angle.has_exact) l.eq() << t.angle.exact;
         l.eq() << t.angle.degrees_shown();
         l.note("°", "^\\circ");
         (void)rational_deg;
-        if (t.multiplicity > 1) l.note("  (" + std::to_string(t.multiplicity) + " times)",
-                                       "\\quad (\\times " + std::to_string(t.multiplicity) + ")");
+        if (t.multiplicity > 1)
+            l.note("  (" + std::to_string(t.multiplicity) + " times)",
+                   "\\quad (\\times " + std::to_string(t.multiplicity) + ")");
         s2.math.push_back(l);
         std::string mult = t.multiplicity > 1 ? std::to_string(t.multiplicity) : "";
         std::string sign = t.is_zero ? (first ? "" : " + ") : (first ? "-" : " - ");
@@ -651,20 +689,29 @@ void lead_steps(lead_result& r, const lead_work& w) {
     sum.note("°", "^\\circ");
     s2.math.push_back(sum);
     // 3. the deficiency
-    auto& s3 = r.steps.add("The angle deficiency",
-                           "By the angle criterion the compensator must add " +
-                               math("phi", "\\phi") + " so that " +
-                               math("angle Gc(s0) G(s0) = -180°",
-                                    "\\angle G_c(s_0)G(s_0) = -180^\\circ") + ":");
+    auto& s3 = r.steps.add(
+        "The angle deficiency",
+        "By the angle criterion the compensator must add " + math("phi", "\\phi") + " so that " +
+            math("angle Gc(s0) G(s0) = -180°", "\\angle G_c(s_0)G(s_0) = -180^\\circ") + ":");
     math_line d;
     d.note("phi = -180° - angle G(s0) = ", "\\phi = -180^\\circ - \\angle G(s_0) = ");
-    if (r.deficiency.has_exact && !GiNaC::is_a<numeric>(GiNaC::normal(r.deficiency.exact / GiNaC::Pi))) {
+    if (r.deficiency.has_exact &&
+        !GiNaC::is_a<numeric>(GiNaC::normal(r.deficiency.exact / GiNaC::Pi))) {
         d << r.deficiency.exact;
         d.eq();
     }
     d << r.deficiency.degrees_shown();
     d.note("°", "^\\circ");
     s3.math.push_back(d);
+    if (r.method == "gain") {
+        auto& g = r.steps.add("The magnitude criterion",
+                              math("s0", "s_0") + " is on the root locus of " + math("G", "G") +
+                                  "; " + math("|K G(s0)| = 1", "|K\\,G(s_0)| = 1") + " gives:");
+        math_line k;
+        k.note("|G(s0)| = ", "|G(s_0)| = ") << r.magnitude_G;
+        k.note(",  K = 1/|G(s0)| = ", ",\\quad K = 1/|G(s_0)| = ") << r.K.exact;
+        g.math.push_back(k);
+    }
     if (!r.designed) return;
     // 4. the zero and the pole
     if (r.method == "bisector") {
@@ -672,22 +719,21 @@ void lead_steps(lead_result& r, const lead_work& w) {
             "The bisector construction",
             "Draw the horizontal line " + math("PA", "PA") + " through " +
                 math("P = s0", "P = s_0") + " and the line " + math("PO", "PO") +
-                " to the origin; bisect the angle " + math("APO", "APO") + " and draw two lines at " +
-                math("±phi/2", "\\pm\\phi/2") +
+                " to the origin; bisect the angle " + math("APO", "APO") +
+                " and draw two lines at " + math("±phi/2", "\\pm\\phi/2") +
                 " from the bisector: they meet the negative real axis at the zero and the pole. "
                 "With " +
-                math(theta_line(r.theta)) +
-                " the zero line makes " + math("(theta + phi)/2", "(\\theta + \\phi)/2") +
-                " and the pole line " + math("(theta - phi)/2", "(\\theta - \\phi)/2") +
-                " with the real axis:");
+                math(theta_line(r.theta)) + " the zero line makes " +
+                math("(theta + phi)/2", "(\\theta + \\phi)/2") + " and the pole line " +
+                math("(theta - phi)/2", "(\\theta - \\phi)/2") + " with the real axis:");
         (void)s4;
     } else {
-        r.steps.add("The zero given",
-                    "The zero is placed at " +
-                        math(math_line().note("s = ", "s = ") << -r.zero.exact) +
-                        "; the pole follows from the angle condition " +
-                        math("angle(s0 + z) - angle(s0 + p) = phi",
-                             "\\angle(s_0 + z) - \\angle(s_0 + p) = \\phi") + ":");
+        r.steps.add("The zero given", "The zero is placed at " +
+                                          math(math_line().note("s = ", "s = ") << -r.zero.exact) +
+                                          "; the pole follows from the angle condition " +
+                                          math("angle(s0 + z) - angle(s0 + p) = phi",
+                                               "\\angle(s_0 + z) - \\angle(s_0 + p) = \\phi") +
+                                          ":");
     }
     auto& s5 = r.steps.steps.back();
     math_line za, pa, zf, pf;
@@ -718,23 +764,23 @@ void lead_steps(lead_result& r, const lead_work& w) {
     else
         s5.math = {za, pa, pf};
     // 5. the magnitude criterion
-    auto& s6 = r.steps.add("The magnitude criterion",
-                           math("|Gc(s0) G(s0)| = 1", "|G_c(s_0)G(s_0)| = 1") + " gives " +
-                               math("K = |s0 + p| / (|s0 + z| |G(s0)|)",
-                                    "K = |s_0 + p| / (|s_0 + z|\\,|G(s_0)|)") + ":");
+    auto& s6 = r.steps.add(
+        "The magnitude criterion",
+        math("|Gc(s0) G(s0)| = 1", "|G_c(s_0)G(s_0)| = 1") + " gives " +
+            math("K = |s0 + p| / (|s0 + z| |G(s0)|)", "K = |s_0 + p| / (|s_0 + z|\\,|G(s_0)|)") +
+            ":");
     math_line km;
     km.note("|G(s0)| = ", "|G(s_0)| = ") << r.magnitude_G;
     km.note(",  K = ", ",\\quad K = ") << r.K.exact;
     km.note(" = ", " = ") << frequency::shown_number(numeric(r.K.value));
     s6.math.push_back(km);
     // 6. the closed loop
-    auto& s7 = r.steps.add("The closed loop",
-                           "The characteristic polynomial " +
-                               math("D(s)(s + p) + K N(s)(s + z)",
-                                    "D(s)(s + p) + K\\,N(s)(s + z)") +
-                               " divided by the pair's factor " +
-                               math("(s - s0)(s - conj(s0))",
-                                    "(s - s_0)(s - \\bar{s}_0)") + " leaves no remainder:");
+    auto& s7 = r.steps.add(
+        "The closed loop",
+        "The characteristic polynomial " +
+            math("D(s)(s + p) + K N(s)(s + z)", "D(s)(s + p) + K\\,N(s)(s + z)") +
+            " divided by the pair's factor " +
+            math("(s - s0)(s - conj(s0))", "(s - s_0)(s - \\bar{s}_0)") + " leaves no remainder:");
     math_line c1, c2;
     c1.note("D(s)(s + p) + K N(s)(s + z) = ", "D(s)(s + p) + K\\,N(s)(s + z) = ")
         << r.characteristic;
@@ -763,11 +809,12 @@ lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx
     lead_work w;
     set_desired_pole(r, w);
     if (r.loop.symbolic_gain)
-        r.notes.push_back("The gain " + math(r.loop.gain) + " of " + math("G", "G") +
-                          " is the compensator's gain: the loop is " +
-                          math(core::math_line().note("K*(s + z)/(s + p)*", "K\\,\\frac{s + z}{s + p}\\,")
-                               << GiNaC::factor(GiNaC::normal(r.loop.L0))) +
-                          ".");
+        r.notes.push_back(
+            "The gain " + math(r.loop.gain) + " of " + math("G", "G") +
+            " is the compensator's gain: the loop is " +
+            math(core::math_line().note("K*(s + z)/(s + p)*", "K\\,\\frac{s + z}{s + p}\\,")
+                 << GiNaC::factor(GiNaC::normal(r.loop.L0))) +
+            ".");
     w.D0 = eval(r.loop.den, w.s0);
     w.N0 = eval(r.loop.num, w.s0);
     if (is_zero(w.N0.re) && is_zero(w.N0.im))
@@ -777,7 +824,8 @@ lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx
     angle_terms(r, w, ctx);
     angle_deficiency(r, w);
     {
-        fe num2 = w.N0.re * w.N0.re + w.N0.im * w.N0.im, den2 = w.D0.re * w.D0.re + w.D0.im * w.D0.im;
+        fe num2 = w.N0.re * w.N0.re + w.N0.im * w.N0.im,
+           den2 = w.D0.re * w.D0.re + w.D0.im * w.D0.im;
         r.magnitude_G = core::sqrt_simplified(GiNaC::expand(to_ex(num2 / den2)), ctx, false);
     }
     int s_im = sign(w.u.im), s_re = sign(w.u.re);
@@ -802,7 +850,8 @@ lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx
     if (!r.lead_needed) {
         r.method = "none";
         r.notes.push_back("The angle deficiency is negative: the loop already has more than "
-                          "enough angle at " + math("s0", "s_0") +
+                          "enough angle at " +
+                          math("s0", "s_0") +
                           ". A lead adds a positive angle and cannot help; a lag (or moving " +
                           math("s0", "s_0") + ") is needed.");
         if (steps) lead_steps(r, w);
@@ -873,8 +922,12 @@ core::verification verify_lead(const lead_result& r) {
 
 namespace {
 
-const char* constant_name(int order) { return order == 0 ? "Kp" : order == 1 ? "Kv" : "Ka"; }
-const char* constant_latex(int order) { return order == 0 ? "K_p" : order == 1 ? "K_v" : "K_a"; }
+const char* constant_name(int order) {
+    return order == 0 ? "Kp" : order == 1 ? "Kv" : "Ka";
+}
+const char* constant_latex(int order) {
+    return order == 0 ? "K_p" : order == 1 ? "K_v" : "K_a";
+}
 
 // The dominant pole of the loop as given: the closed-loop pole farthest right (upper one).
 ex dominant_pole(const core::qpoly& chr, const core::context& ctx) {
@@ -921,15 +974,14 @@ std::vector<ex> numeric_or_exact_roots(const std::vector<ex>& coeffs, const core
 void lag_steps(lag_result& r) {
     using core::math_line;
     std::string kn = constant_name(r.request.order), kl = constant_latex(r.request.order);
-    auto& s1 = r.steps.add("The error constant needed",
-                           "The loop is of type " + std::to_string(r.type) + "; " +
-                               math("e_ss", "e_{ss}") + " of the " +
-                               (r.request.order == 0   ? std::string("unit step is ") +
-                                                             math("1/(1 + Kp)", "1/(1 + K_p)")
-                                : r.request.order == 1 ? "unit ramp is " + math("1/Kv", "1/K_v")
-                                                       : "unit parabola is " +
-                                                             math("1/Ka", "1/K_a")) +
-                               ":");
+    auto& s1 = r.steps.add(
+        "The error constant needed",
+        "The loop is of type " + std::to_string(r.type) + "; " + math("e_ss", "e_{ss}") +
+            " of the " +
+            (r.request.order == 0 ? std::string("unit step is ") + math("1/(1 + Kp)", "1/(1 + K_p)")
+             : r.request.order == 1 ? "unit ramp is " + math("1/Kv", "1/K_v")
+                                    : "unit parabola is " + math("1/Ka", "1/K_a")) +
+            ":");
     math_line l1;
     if (r.request.order == 0)
         l1.note(kn + " needed = 1/e_ss - 1 = ", kl + "^{\\text{needed}} = 1/e_{ss} - 1 = ");
@@ -950,10 +1002,11 @@ void lag_steps(lag_result& r) {
         l1 << r.constant_now;
     s1.math.push_back(l1);
     if (!r.lag_needed) return;
-    auto& s2 = r.steps.add("The lag pair",
-                           "The lag " + math("Gc(s) = (s + z)/(s + p)", "G_c(s) = \\frac{s + z}{s + p}") +
-                               " multiplies " + math(kn, kl) + " by " +
-                               math("beta = z/p", "\\beta = z/p") + "; " + r.zero_rule + ":");
+    auto& s2 =
+        r.steps.add("The lag pair",
+                    "The lag " + math("Gc(s) = (s + z)/(s + p)", "G_c(s) = \\frac{s + z}{s + p}") +
+                        " multiplies " + math(kn, kl) + " by " +
+                        math("beta = z/p", "\\beta = z/p") + "; " + r.zero_rule + ":");
     math_line l2;
     l2.note("beta = ", "\\beta = ") << r.beta;
     l2.note(",  z = ", ",\\quad z = ") << frequency::shown_number(r.zero);
@@ -973,11 +1026,11 @@ void lag_steps(lag_result& r) {
     l4.note("|s0 + z|/|s0 + p| = ", "|s_0 + z|/|s_0 + p| = ")
         << frequency::shown_number(numeric(r.magnitude));
     s3.math = {l3, l4};
-    auto& s4 = r.steps.add("The closed loop with the lag",
-                           "At the same gain the roots of " +
-                               math("D(s)(s + p) + K N(s)(s + z) = 0",
-                                    "D(s)(s + p) + K\\,N(s)(s + z) = 0") +
-                               (r.poles_exact ? std::string(":") : std::string(" (numeric):")));
+    auto& s4 = r.steps.add(
+        "The closed loop with the lag",
+        "At the same gain the roots of " +
+            math("D(s)(s + p) + K N(s)(s + z) = 0", "D(s)(s + p) + K\\,N(s)(s + z) = 0") +
+            (r.poles_exact ? std::string(":") : std::string(" (numeric):")));
     math_line l5, l6;
     ex shown_chr = 0;
     for (size_t k = 0; k < r.characteristic_coeffs.size(); ++k)
@@ -1049,9 +1102,10 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
     r.beta = GiNaC::normal(r.constant_needed / r.constant_now);
     r.lag_needed = GiNaC::evalf(r.beta - 1).info(GiNaC::info_flags::positive);
     if (!r.lag_needed) {
-        r.notes.push_back("The gain already meets the error: " + math(constant_name(m), constant_latex(m)) + " = " +
-                          math(core::math_line() << r.constant_now) + " is at least " +
-                          math(core::math_line() << r.constant_needed) + ", no lag is needed.");
+        r.notes.push_back(
+            "The gain already meets the error: " + math(constant_name(m), constant_latex(m)) +
+            " = " + math(core::math_line() << r.constant_now) + " is at least " +
+            math(core::math_line() << r.constant_needed) + ", no lag is needed.");
         if (steps) lag_steps(r);
         return r;
     }
@@ -1063,7 +1117,8 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
     } else {
         r.zero = GiNaC::normal(-GiNaC::expand(r.s0).real_part() / 10);
         r.zero_rule = "the zero a tenth of the dominant pole's distance from the imaginary "
-                      "axis, " + math("z = |Re s0|/10", "z = |\\mathrm{Re}\\,s_0|/10");
+                      "axis, " +
+                      math("z = |Re s0|/10", "z = |\\mathrm{Re}\\,s_0|/10");
     }
     r.pole = GiNaC::normal(r.zero / r.beta);
     const ex s = ctx.s();
@@ -1101,11 +1156,11 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
     ex num_r = 0, den_r = 0;
     bool rational = r.poles_exact;
     for (int k = 0; k <= num.degree(s); ++k)
-        num_r += (rational ? num.coeff(s, k) : ex(rational_approx(num.coeff(s, k)))) *
-                 GiNaC::pow(s, k);
+        num_r +=
+            (rational ? num.coeff(s, k) : ex(rational_approx(num.coeff(s, k)))) * GiNaC::pow(s, k);
     for (int k = 0; k <= chr.degree(s); ++k)
-        den_r += (rational ? chr.coeff(s, k) : ex(rational_approx(chr.coeff(s, k)))) *
-                 GiNaC::pow(s, k);
+        den_r +=
+            (rational ? chr.coeff(s, k) : ex(rational_approx(chr.coeff(s, k)))) * GiNaC::pow(s, k);
     r.closed_loop = num_r / den_r;
     try {
         response::specs_options o;
@@ -1127,8 +1182,7 @@ core::verification verify_lag(const lag_result& r) {
         v.what = "no compensator to check";
         return v;
     }
-    double K = complex_of(r.K).real(), z = complex_of(r.zero).real(),
-           p = complex_of(r.pole).real();
+    double K = complex_of(r.K).real(), z = complex_of(r.zero).real(), p = complex_of(r.pole).real();
     for (const ex& pole : r.closed_loop_poles) {
         std::complex<double> s = complex_of(pole), dv = 0, nv = 0;
         double scale = 0;
@@ -1138,10 +1192,12 @@ core::verification verify_lag(const lag_result& r) {
         }
         for (int k = r.loop.num.degree(); k >= 0; --k)
             nv = nv * s + r.loop.num.coeff(k).to_double();
-        double e = std::abs(dv * (s + p) + K * nv * (s + z)) / std::max(1.0, scale * (std::abs(s) + p));
+        double e =
+            std::abs(dv * (s + p) + K * nv * (s + z)) / std::max(1.0, scale * (std::abs(s) + p));
         v.max_error = std::max(v.max_error, e);
     }
-    double before = complex_of(r.constant_now).real(), needed = complex_of(r.constant_needed).real();
+    double before = complex_of(r.constant_now).real(),
+           needed = complex_of(r.constant_needed).real();
     double after = before * z / p;
     v.max_error = std::max(v.max_error, std::abs(after - needed) / needed);
     v.passed = v.max_error <= 1e-9;

@@ -45,23 +45,23 @@ struct angle_value {
 
 /// The angle one pole or zero of G contributes at s0 (the course's θ_i, φ_i).
 struct angle_term {
-    bool is_zero = false;  ///< a zero (φ_i, counted +) or a pole (θ_i, counted −)
-    GiNaC::ex root;        ///< the pole or zero of G (exact or numeric)
-    GiNaC::ex factor;      ///< s0 − root, the vector from the root to s0
-    angle_value angle;     ///< ∠(s0 − root)
+    bool is_zero = false; ///< a zero (φ_i, counted +) or a pole (θ_i, counted −)
+    GiNaC::ex root;       ///< the pole or zero of G (exact or numeric)
+    GiNaC::ex factor;     ///< s0 − root, the vector from the root to s0
+    angle_value angle;    ///< ∠(s0 − root)
     int multiplicity = 1;
 };
 
 struct lead_request {
-    GiNaC::ex zeta, wn;        ///< --zeta --wn (both) or
-    std::optional<GiNaC::ex> at; ///< --at S0
+    GiNaC::ex zeta, wn;            ///< --zeta --wn (both) or
+    std::optional<GiNaC::ex> at;   ///< --at S0
     std::optional<GiNaC::ex> zero; ///< --zero z: the compensator zero at s = −z
 };
 
 struct lead_result {
     frequency::open_loop loop;
     lead_request request;
-    GiNaC::ex s0;                 ///< the desired pole (upper half-plane), exact
+    GiNaC::ex s0;                  ///< the desired pole (upper half-plane), exact
     std::vector<angle_term> terms; ///< sorted: zeros first, then poles, by printed form
     angle_value angle_G;           ///< ∠G(s0) (in (−360°, 0°] as the sum is written)
     angle_value deficiency;        ///< φ in (−180°, 180°]
@@ -81,7 +81,7 @@ struct lead_result {
     std::vector<GiNaC::ex> other_poles;
     bool poles_exact = true;
     bool dominant = false;
-    double dominance = 0; ///< min |Re other| / |Re s0| (0: no other pole)
+    double dominance = 0;  ///< min |Re other| / |Re s0| (0: no other pole)
     GiNaC::ex closed_loop; ///< T(s) (numeric coefficients when they are not rational)
     std::optional<response::specs_result> specs;
     std::string specs_note;
@@ -91,8 +91,9 @@ struct lead_result {
 };
 
 /// `design lead G`: input_error for ζ outside (0, 1), ωn <= 0, s0 not in the left
-/// half-plane or on the real axis, a zero that leaves no pole; unsupported_error when the bisector cannot (φ >= ∠s0), the
-/// deficiency is 180° or more (one stage cannot) or s0 is not exact in Q(√d).
+/// half-plane or on the real axis, a zero that leaves no pole; unsupported_error when the bisector
+/// cannot (φ >= ∠s0), the deficiency is 180° or more (one stage cannot) or s0 is not exact in
+/// Q(√d).
 lead_result design_lead(const GiNaC::ex& G, const lead_request& req, core::context& ctx,
                         bool steps);
 
@@ -101,8 +102,8 @@ lead_result design_lead(const GiNaC::ex& G, const lead_request& req, core::conte
 core::verification verify_lead(const lead_result& r);
 
 struct lag_request {
-    int order = 1;             ///< 0 step, 1 ramp, 2 parabola
-    GiNaC::ex ess;             ///< the error allowed
+    int order = 1;                 ///< 0 step, 1 ramp, 2 parabola
+    GiNaC::ex ess;                 ///< the error allowed
     std::optional<GiNaC::ex> zeta; ///< the loop's gain for this damping ratio
     std::optional<GiNaC::ex> zero; ///< --zero z
 };
@@ -110,17 +111,17 @@ struct lag_request {
 struct lag_result {
     frequency::open_loop loop;
     lag_request request;
-    int type = 0;             ///< the loop's type
-    std::string constant;     ///< "Kp", "Kv" or "Ka"
-    GiNaC::ex K;              ///< the loop's gain (from --zeta or as given)
+    int type = 0;         ///< the loop's type
+    std::string constant; ///< "Kp", "Kv" or "Ka"
+    GiNaC::ex K;          ///< the loop's gain (from --zeta or as given)
     bool K_exact = true;
-    std::string K_source;     ///< "zeta" or "given"
-    GiNaC::ex s0;             ///< the dominant pole at K (upper half-plane)
+    std::string K_source; ///< "zeta" or "given"
+    GiNaC::ex s0;         ///< the dominant pole at K (upper half-plane)
     GiNaC::ex constant_now, constant_needed, beta;
     bool constant_infinite = false; ///< the type exceeds the order: e_ss = 0 already
     bool lag_needed = false;
-    GiNaC::ex zero, pole;     ///< z, p = z/β (Gc = (s + z)/(s + p))
-    std::string zero_rule;    ///< how z was chosen
+    GiNaC::ex zero, pole;  ///< z, p = z/β (Gc = (s + z)/(s + p))
+    std::string zero_rule; ///< how z was chosen
     GiNaC::ex compensator;
     angle_value angle;        ///< ∠(s0 + z) − ∠(s0 + p), the angle the lag costs at s0
     double magnitude = 1;     ///< |s0 + z|/|s0 + p|
@@ -129,9 +130,9 @@ struct lag_result {
     GiNaC::ex s_symbol;
     std::vector<GiNaC::ex> closed_loop_poles; ///< with the lag, at the same K
     bool poles_exact = false;
-    GiNaC::ex new_pole;       ///< the dominant pair with the lag (upper one)
+    GiNaC::ex new_pole; ///< the dominant pair with the lag (upper one)
     double new_zeta = 0;
-    double shift = 0;         ///< |new pole − s0|
+    double shift = 0; ///< |new pole − s0|
     GiNaC::ex closed_loop;
     std::optional<response::specs_result> specs;
     std::string specs_note;

@@ -83,7 +83,8 @@ math_line exact_and_value(const ex& e) {
 math_line angle_line(const design::angle_value& a) {
     math_line m;
     ex deg = a.degrees_shown();
-    bool rational_deg = a.has_exact && GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(a.exact / GiNaC::Pi));
+    bool rational_deg =
+        a.has_exact && GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(a.exact / GiNaC::Pi));
     if (a.has_exact && !rational_deg) {
         m << a.exact;
         m.note(" rad = ", " = ");
@@ -171,16 +172,16 @@ std::string render_lead(const design::lead_result& r, const options& opt) {
         return dump(j);
     }
     report rep;
-    rep.title = "Lead compensator for " +
-                math(core::math_line().note("s0 = ", "s_0 = ") << r.s0);
+    rep.title = "Lead compensator for " + math(core::math_line().note("s0 = ", "s_0 = ") << r.s0);
     rep.display({loop_line(r.loop)});
     std::vector<field> f;
     f.push_back({"desired pole", exact_and_value(r.s0)});
     f.push_back({"angle of " + math("G(s0)", "G(s_0)"), angle_line(r.angle_G)});
     f.push_back({"angle deficiency", angle_line(r.deficiency)});
     if (r.designed) {
-        f.push_back({r.method == "bisector" ? "compensator zero (bisector)" : "compensator zero (given)",
-                     exact_and_value(-r.zero.exact)});
+        f.push_back(
+            {r.method == "bisector" ? "compensator zero (bisector)" : "compensator zero (given)",
+             exact_and_value(-r.zero.exact)});
         f.push_back({"compensator pole", exact_and_value(-r.pole.exact)});
         f.push_back({math("K", "K") + " (magnitude criterion)", exact_and_value(r.K.exact)});
         math_line c;
@@ -195,7 +196,8 @@ std::string render_lead(const design::lead_result& r, const options& opt) {
         c.frac(GiNaC::symbol("s") + r.zero.exact, GiNaC::symbol("s") + r.pole.exact);
         f.push_back({"compensator", c});
         f.push_back({"closed-loop poles", text_line(poles_text(r.closed_loop_poles))});
-        f.push_back({math("s0", "s_0") + " a closed-loop pole", text_line(r.s0_is_pole ? "yes, exactly" : "no")});
+        f.push_back({math("s0", "s_0") + " a closed-loop pole",
+                     text_line(r.s0_is_pole ? "yes, exactly" : "no")});
         f.push_back({"dominant", text_line(r.dominant ? "yes" : "no")});
         specs_fields(f, r.specs, r.specs_note);
     } else if (r.method == "gain") {
@@ -289,11 +291,13 @@ std::string render_lag(const design::lag_result& r, const options& opt) {
                GiNaC::symbol("s") + (is_float(r.pole) ? shown(r.pole) : r.pole));
         f.push_back({"compensator", c});
         f.push_back({"angle at the dominant pole", angle_line(r.angle)});
-        f.push_back({"closed-loop poles with the lag" + std::string(r.poles_exact ? "" : " (numeric)"),
-                     text_line(poles_text(r.closed_loop_poles))});
+        f.push_back(
+            {"closed-loop poles with the lag" + std::string(r.poles_exact ? "" : " (numeric)"),
+             text_line(poles_text(r.closed_loop_poles))});
         math_line np;
         np << shown(r.new_pole);
-        np.note(",  zeta = ", ",\\quad \\zeta = ") << frequency::shown_number(GiNaC::numeric(r.new_zeta));
+        np.note(",  zeta = ", ",\\quad \\zeta = ")
+            << frequency::shown_number(GiNaC::numeric(r.new_zeta));
         f.push_back({"dominant pole with the lag", np});
         specs_fields(f, r.specs, r.specs_note);
     }

@@ -20,7 +20,9 @@ ex parse_s(const std::string& g, core::context& ctx) {
     return core::parse(g, ctx, opt).value;
 }
 
-bool same(const ex& a, const ex& b) { return GiNaC::normal(GiNaC::expand(a - b)).is_zero(); }
+bool same(const ex& a, const ex& b) {
+    return GiNaC::normal(GiNaC::expand(a - b)).is_zero();
+}
 
 const ex r3 = GiNaC::sqrt(ex(3));
 
@@ -188,8 +190,8 @@ TEST_CASE("lag: the gain as given, the step error, and the refusals") {
 TEST_CASE("lead: complex plant poles -1 +- 2j at s0 = -3/2 + j 3 sqrt(3)/2: zero 4 - sqrt(13), "
           "pole 12 + 3 sqrt(13), K = 13 + 4 sqrt(13)") {
     core::context ctx;
-    auto r = design::design_lead(parse_s("(s+3)/(s*(s^2+2*s+5))", ctx), spec(numeric(1, 2), 3),
-                                 ctx, false);
+    auto r = design::design_lead(parse_s("(s+3)/(s*(s^2+2*s+5))", ctx), spec(numeric(1, 2), 3), ctx,
+                                 false);
     REQUIRE(r.designed);
     CHECK(r.terms.size() == 4); // the zero -3 and the poles 0, -1 +- 2j
     CHECK(same(r.deficiency.exact, GiNaC::Pi - GiNaC::atan(2 * r3)));
@@ -204,8 +206,8 @@ TEST_CASE("lead: a closed-loop pole nearly cancelled by the compensator zero doe
     core::context ctx;
     // 10/(s(s+1)(s+5)) at zeta = 0.6, wn = 2: a closed-loop pole at -1.0143 beside the zero
     // at -1.0078, right of s0 = -1.2 + 1.6j
-    auto r = design::design_lead(parse_s("10/(s*(s+1)*(s+5))", ctx),
-                                 spec(numeric(3, 5), 2), ctx, false);
+    auto r =
+        design::design_lead(parse_s("10/(s*(s+1)*(s+5))", ctx), spec(numeric(3, 5), 2), ctx, false);
     REQUIRE(r.designed);
     CHECK(r.s0_is_pole);
     CHECK(r.dominant);
@@ -214,8 +216,7 @@ TEST_CASE("lead: a closed-loop pole nearly cancelled by the compensator zero doe
 TEST_CASE("lead: a deficiency above the angle of s0 leaves the bisector no pole: unsupported") {
     core::context ctx;
     auto g = parse_s("5/((s+1)^2*(s+3)*(s+6))", ctx);
-    CHECK_THROWS_AS(design::design_lead(g, spec(numeric(7, 10), 3), ctx, false),
-                    unsupported_error);
+    CHECK_THROWS_AS(design::design_lead(g, spec(numeric(7, 10), 3), ctx, false), unsupported_error);
 }
 
 TEST_CASE("lag: a numeric dominant pole gives decimals, not an exact-looking float angle") {
