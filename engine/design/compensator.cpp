@@ -631,10 +631,10 @@ core::math_line theta_line(const angle_value& theta) {
     return m;
 }
 
-void lead_steps(lead_result& r, const lead_work& w) {
+// 1. s0 from ζ and ωn (or given).
+void step_desired_pole(lead_result& r) {
     using core::math_line;
     const lead_request& q = r.request;
-    // 1. the desired pole
     auto& s1 = r.steps.add(
         "The desired closed-loop pole",
         q.at ? "The dominant closed-loop pole is given:"
@@ -644,7 +644,11 @@ void lead_steps(lead_result& r, const lead_work& w) {
                         "s_0 = -\\zeta\\omega_n + j\\omega_n\\sqrt{1-\\zeta^2}") +
                    ":");
     s1.math.push_back(math_line().note("s0 = ", "s_0 = ") << r.s0);
-    // 2. the angle of G
+}
+
+// 2. The angle of G at s0 as the course writes it: φ_i of the zeros, θ_i of the poles.
+void step_angle_sum(lead_result& r) {
+    using core::math_line;
     auto& s2 = r.steps.add("The angle of " + math("G", "G") + " at " + math("s0", "s_0"),
                            "Each zero adds the angle " + math("phi_i", "\\phi_i") +
                                " of the vector from it to " + math("s0", "s_0") +
@@ -664,12 +668,9 @@ void lead_steps(lead_result& r, const lead_work& w) {
                    "\\right) = \\angle\\left(")
             << t.factor;
         l.note(")", "\\right)");
-        bool rational_deg =
-            t.angle.has_exact && GiNaC::is_a<numeric>(GiNaC::normal(t.angle.exact / GiNaC::Pi));
         if (t.angle.has_exact) l.eq() << t.angle.exact;
         l.eq() << t.angle.degrees_shown();
         l.note("°", "^\\circ");
-        (void)rational_deg;
         if (t.multiplicity > 1)
             l.note("  (" + std::to_string(t.multiplicity) + " times)",
                    "\\quad (\\times " + std::to_string(t.multiplicity) + ")");
@@ -688,7 +689,11 @@ void lead_steps(lead_result& r, const lead_work& w) {
     sum.eq() << r.angle_G.degrees_shown();
     sum.note("°", "^\\circ");
     s2.math.push_back(sum);
-    // 3. the deficiency
+}
+
+// 3. The deficiency (and, when it is 0, the gain alone).
+void step_deficiency(lead_result& r) {
+    using core::math_line;
     auto& s3 = r.steps.add(
         "The angle deficiency",
         "By the angle criterion the compensator must add " + math("phi", "\\phi") + " so that " +
@@ -712,10 +717,13 @@ void lead_steps(lead_result& r, const lead_work& w) {
         k.note(",  K = 1/|G(s0)| = ", ",\\quad K = 1/|G(s_0)| = ") << r.K.exact;
         g.math.push_back(k);
     }
-    if (!r.designed) return;
-    // 4. the zero and the pole
+}
+
+// 4. The zero and the pole: the bisector construction or the zero given.
+void step_placement(lead_result& r) {
+    using core::math_line;
     if (r.method == "bisector") {
-        auto& s4 = r.steps.add(
+        r.steps.add(
             "The bisector construction",
             "Draw the horizontal line " + math("PA", "PA") + " through " +
                 math("P = s0", "P = s_0") + " and the line " + math("PO", "PO") +
@@ -726,7 +734,6 @@ void lead_steps(lead_result& r, const lead_work& w) {
                 math(theta_line(r.theta)) + " the zero line makes " +
                 math("(theta + phi)/2", "(\\theta + \\phi)/2") + " and the pole line " +
                 math("(theta - phi)/2", "(\\theta - \\phi)/2") + " with the real axis:");
-        (void)s4;
     } else {
         r.steps.add("The zero given", "The zero is placed at " +
                                           math(math_line().note("s = ", "s = ") << -r.zero.exact) +
@@ -763,7 +770,11 @@ void lead_steps(lead_result& r, const lead_work& w) {
         s5.math = {za, pa, zf, pf};
     else
         s5.math = {za, pa, pf};
-    // 5. the magnitude criterion
+}
+
+// 5. K by the magnitude criterion.
+void step_magnitude(lead_result& r) {
+    using core::math_line;
     auto& s6 = r.steps.add(
         "The magnitude criterion",
         math("|Gc(s0) G(s0)| = 1", "|G_c(s_0)G(s_0)| = 1") + " gives " +
@@ -774,7 +785,11 @@ void lead_steps(lead_result& r, const lead_work& w) {
     km.note(",  K = ", ",\\quad K = ") << r.K.exact;
     km.note(" = ", " = ") << frequency::shown_number(numeric(r.K.value));
     s6.math.push_back(km);
-    // 6. the closed loop
+}
+
+// 6. The characteristic polynomial divided by the pair's factor.
+void step_closed_loop(lead_result& r) {
+    using core::math_line;
     auto& s7 = r.steps.add(
         "The closed loop",
         "The characteristic polynomial " +
@@ -788,7 +803,16 @@ void lead_steps(lead_result& r, const lead_work& w) {
     c2.note(")(", "\\right)\\left(") << r.quotient;
     c2.note(")", "\\right)");
     s7.math = {c1, c2};
-    (void)w;
+}
+
+void lead_steps(lead_result& r) {
+    step_desired_pole(r);
+    step_angle_sum(r);
+    step_deficiency(r);
+    if (!r.designed) return;
+    step_placement(r);
+    step_magnitude(r);
+    step_closed_loop(r);
 }
 
 } // namespace
@@ -844,7 +868,7 @@ lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx
                           " lies on the root locus of G, no lead is needed; the gain alone "
                           "places the pole there.");
         r.designed = false;
-        if (steps) lead_steps(r, w);
+        if (steps) lead_steps(r);
         return r;
     }
     if (!r.lead_needed) {
@@ -854,7 +878,7 @@ lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx
                           math("s0", "s_0") +
                           ". A lead adds a positive angle and cannot help; a lag (or moving " +
                           math("s0", "s_0") + ") is needed.");
-        if (steps) lead_steps(r, w);
+        if (steps) lead_steps(r);
         return r;
     }
     fe z;
@@ -892,7 +916,7 @@ lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx
         r.notes.push_back("The pair at " + math("s0", "s_0") +
                           " is not dominant: another closed-loop pole lies to its right.");
     closed_loop_specs(r, ctx);
-    if (steps) lead_steps(r, w);
+    if (steps) lead_steps(r);
     return r;
 }
 
@@ -1050,17 +1074,13 @@ void lag_steps(lag_result& r) {
 
 } // namespace
 
-lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, bool steps) {
-    lag_result r;
-    r.request = req;
-    r.loop = frequency::make_open_loop(G, 1, ctx, {"design lag", false, true});
-    numeric E = number_of(req.ess, "the steady-state error");
-    if (!(E > 0)) throw input_error("design lag: the steady-state error must be > 0");
-    if (req.order == 0 && !(E < 1))
-        throw input_error("design lag: a unit-step error must be below 1");
-    // the gain and the dominant pole
-    if (req.zeta) {
-        zeta_result zr = gain_for_zeta(G, *req.zeta, ctx, false);
+namespace {
+
+// The loop's gain (for --zeta, the first dominant crossing of the ζ-ray; else as given) and
+// the dominant pole at that gain.
+void lag_gain(lag_result& r, const ex& G, core::context& ctx) {
+    if (r.request.zeta) {
+        zeta_result zr = gain_for_zeta(G, *r.request.zeta, ctx, false);
         if (zr.gains.empty())
             throw input_error("design lag: the root locus does not meet the zeta-ray");
         const ray_gain* g = &zr.gains.front();
@@ -1073,17 +1093,21 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
         r.K_exact = g->K.has_exact;
         r.s0 = g->pole;
         r.K_source = "zeta";
-    } else {
-        if (r.loop.symbolic_gain)
-            throw input_error("design lag: give --zeta Z (the gain for a damping ratio) or a "
-                              "value for the gain with --subs");
-        r.K = 1;
-        r.s0 = dominant_pole(r.loop.den + r.loop.num, ctx);
-        r.K_source = "given";
+        return;
     }
+    if (r.loop.symbolic_gain)
+        throw input_error("design lag: give --zeta Z (the gain for a damping ratio) or a "
+                          "value for the gain with --subs");
+    r.K = 1;
+    r.s0 = dominant_pole(r.loop.den + r.loop.num, ctx);
+    r.K_source = "given";
+}
+
+// The error constant needed and the one now; false when no lag is needed (with a note).
+bool lag_constants(lag_result& r, const numeric& E) {
+    int m = r.request.order;
     r.type = r.loop.origin_poles;
-    r.constant = constant_name(req.order);
-    int m = req.order;
+    r.constant = constant_name(m);
     if (r.type < m)
         throw unsupported_error(std::string("design lag: the loop is of type ") +
                                 std::to_string(r.type) + ", so " + constant_name(m) +
@@ -1092,25 +1116,26 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
     r.constant_needed = m == 0 ? ex(1 / E - 1) : ex(1 / E);
     if (r.type > m) {
         r.constant_infinite = true;
-        r.lag_needed = false;
         r.notes.push_back("The loop is of type " + std::to_string(r.type) + ": " +
                           math("e_ss", "e_{ss}") + " is already 0, no lag is needed.");
-        if (steps) lag_steps(r);
-        return r;
+        return false;
     }
     r.constant_now = GiNaC::normal(r.K * r.loop.num.coeff(0) / r.loop.den.coeff(m));
     r.beta = GiNaC::normal(r.constant_needed / r.constant_now);
-    r.lag_needed = GiNaC::evalf(r.beta - 1).info(GiNaC::info_flags::positive);
-    if (!r.lag_needed) {
+    if (!GiNaC::evalf(r.beta - 1).info(GiNaC::info_flags::positive)) {
         r.notes.push_back(
             "The gain already meets the error: " + math(constant_name(m), constant_latex(m)) +
             " = " + math(core::math_line() << r.constant_now) + " is at least " +
             math(core::math_line() << r.constant_needed) + ", no lag is needed.");
-        if (steps) lag_steps(r);
-        return r;
+        return false;
     }
-    if (req.zero) {
-        r.zero = *req.zero;
+    return true;
+}
+
+// The pair: the zero (given, or |Re s0|/10), the pole z/β, and what it costs at s0.
+void lag_pair(lag_result& r, const ex& s) {
+    if (r.request.zero) {
+        r.zero = *r.request.zero;
         r.zero_rule = "the zero as given";
         if (!GiNaC::evalf(r.zero).info(GiNaC::info_flags::positive))
             throw input_error("--zero: the zero must lie in the left half-plane (z > 0)");
@@ -1121,7 +1146,6 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
                       math("z = |Re s0|/10", "z = |\\mathrm{Re}\\,s_0|/10");
     }
     r.pole = GiNaC::normal(r.zero / r.beta);
-    const ex s = ctx.s();
     r.compensator = (s + r.zero) / (s + r.pole);
     // the angle at s0: the angle of (s0 + z)·conj(s0 + p)
     ex w = GiNaC::expand((r.s0 + r.zero) * GiNaC::conjugate(GiNaC::expand(r.s0 + r.pole)));
@@ -1130,37 +1154,47 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
     r.angle = angle_of(x, y, GiNaC::normal(y / x), wd.real(), wd.imag());
     std::complex<double> s0d = complex_of(r.s0);
     r.magnitude = std::abs(s0d + complex_of(r.zero)) / std::abs(s0d + complex_of(r.pole));
-    // the closed loop with the lag at the same K
+}
+
+bool all_rational(const std::vector<ex>& v) {
+    for (const ex& x : v)
+        if (!GiNaC::is_a<numeric>(x) || !GiNaC::ex_to<numeric>(x).is_rational()) return false;
+    return true;
+}
+
+// The closed loop with the lag at the same K: its poles, the pair nearest s0, the specs.
+void lag_closed_loop(lag_result& r, core::context& ctx) {
+    const ex s = ctx.s();
     ex chr = GiNaC::expand(r.loop.den.to_expr(s) * (s + r.pole) +
                            r.K * r.loop.num.to_expr(s) * (s + r.zero));
+    ex num = GiNaC::expand(r.K * r.loop.num.to_expr(s) * (s + r.zero));
     r.characteristic = chr;
     r.s_symbol = s;
     for (int k = 0; k <= chr.degree(s); ++k) r.characteristic_coeffs.push_back(chr.coeff(s, k));
-    std::vector<ex> coeffs;
-    for (int k = 0; k <= chr.degree(s); ++k) coeffs.push_back(chr.coeff(s, k));
-    r.closed_loop_poles = numeric_or_exact_roots(coeffs, ctx, r.poles_exact);
+    r.closed_loop_poles = numeric_or_exact_roots(r.characteristic_coeffs, ctx, r.poles_exact);
+    std::complex<double> s0d = complex_of(r.s0);
     double best = 1e300;
     for (const ex& z : r.closed_loop_poles) {
         std::complex<double> c = complex_of(z);
         if (c.imag() < -1e-12) continue;
-        double dist = std::abs(c - s0d);
-        if (dist < best) {
-            best = dist;
+        if (std::abs(c - s0d) < best) {
+            best = std::abs(c - s0d);
             r.new_pole = z;
         }
     }
     std::complex<double> np = complex_of(r.new_pole);
     r.shift = best;
     r.new_zeta = -np.real() / std::abs(np);
-    ex num = GiNaC::expand(r.K * r.loop.num.to_expr(s) * (s + r.zero));
+    std::vector<ex> nc;
+    for (int k = 0; k <= num.degree(s); ++k) nc.push_back(num.coeff(s, k));
+    bool rational = all_rational(nc) && all_rational(r.characteristic_coeffs);
     ex num_r = 0, den_r = 0;
-    bool rational = r.poles_exact;
-    for (int k = 0; k <= num.degree(s); ++k)
-        num_r +=
-            (rational ? num.coeff(s, k) : ex(rational_approx(num.coeff(s, k)))) * GiNaC::pow(s, k);
-    for (int k = 0; k <= chr.degree(s); ++k)
-        den_r +=
-            (rational ? chr.coeff(s, k) : ex(rational_approx(chr.coeff(s, k)))) * GiNaC::pow(s, k);
+    for (size_t k = 0; k < nc.size(); ++k)
+        num_r += (rational ? nc[k] : ex(rational_approx(nc[k]))) * GiNaC::pow(s, k);
+    for (size_t k = 0; k < r.characteristic_coeffs.size(); ++k) {
+        const ex& c = r.characteristic_coeffs[k];
+        den_r += (rational ? c : ex(rational_approx(c))) * GiNaC::pow(s, k);
+    }
     r.closed_loop = num_r / den_r;
     try {
         response::specs_options o;
@@ -1168,6 +1202,24 @@ lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, b
         r.specs = response::analyze_specs(r.closed_loop, ctx, o);
     } catch (const std::exception& e) {
         r.specs_note = e.what();
+    }
+}
+
+} // namespace
+
+lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, bool steps) {
+    lag_result r;
+    r.request = req;
+    r.loop = frequency::make_open_loop(G, 1, ctx, {"design lag", false, true});
+    numeric E = number_of(req.ess, "the steady-state error");
+    if (!(E > 0)) throw input_error("design lag: the steady-state error must be > 0");
+    if (req.order == 0 && !(E < 1))
+        throw input_error("design lag: a unit-step error must be below 1");
+    lag_gain(r, G, ctx);
+    r.lag_needed = lag_constants(r, E);
+    if (r.lag_needed) {
+        lag_pair(r, ctx.s());
+        lag_closed_loop(r, ctx);
     }
     if (steps) lag_steps(r);
     return r;
