@@ -120,57 +120,107 @@ math_line loop_line(const frequency::open_loop& loop) {
     return head;
 }
 
+std::string lead_json(const design::lead_result& r, const options& opt) {
+    json j;
+    j["command"] = "design";
+    j["method"] = "lead";
+    put_expr(j, "L", r.loop.L);
+    put_expr(j, "desired_pole", r.s0);
+    put_angle(j, "angle_G", r.angle_G);
+    put_angle(j, "angle_deficiency", r.deficiency);
+    j["lead_needed"] = r.lead_needed;
+    j["placement"] = r.method;
+    if (r.designed || r.method == "gain") {
+        put_expr(j, "compensator", r.compensator);
+        put_value(j, "K", r.K);
+    } else {
+        j["compensator"] = nullptr;
+        j["K"] = nullptr;
+    }
+    if (r.designed) {
+        put_value(j, "zero", r.zero);
+        put_value(j, "pole", r.pole);
+        put_angle(j, "zero_angle", r.zero_angle);
+        put_angle(j, "pole_angle", r.pole_angle);
+        put_expr(j, "characteristic_polynomial", r.characteristic);
+        j["closed_loop_poles"] = expr_list(r.closed_loop_poles);
+        j["other_poles"] = expr_list(r.other_poles);
+        j["poles_exact"] = r.poles_exact;
+        j["desired_pole_is_closed_loop_pole"] = r.s0_is_pole;
+        j["dominant"] = r.dominant;
+        j["dominance_ratio"] = r.dominance;
+        j["specs"] = specs_json(r.specs, r.specs_note);
+    } else {
+        j["closed_loop_poles"] = nullptr;
+    }
+    json terms = json::array();
+    for (const auto& t : r.terms) {
+        json a;
+        a["kind"] = t.is_zero ? "zero" : "pole";
+        put_expr(a, "at", t.root);
+        a["multiplicity"] = t.multiplicity;
+        put_angle(a, "angle", t.angle);
+        terms.push_back(a);
+    }
+    j["angles"] = terms;
+    j["notes"] = prose_list(r.notes);
+    put_verification(j, r.check, opt.verify);
+    put_steps(j, r.steps, opt);
+    return dump(j);
+}
+
+std::string lag_json(const design::lag_result& r, const options& opt) {
+    json j;
+    j["command"] = "design";
+    j["method"] = "lag";
+    put_expr(j, "L", r.loop.L);
+    j["type"] = r.type;
+    j["constant"] = r.constant;
+    put_expr(j, "K", r.K);
+    j["K_value"] = number_value(r.K);
+    j["K_exact"] = r.K_exact;
+    j["K_from"] = r.K_source;
+    put_expr(j, "desired_pole", r.s0);
+    j["desired_pole_exact"] = !is_float(r.s0);
+    put_expr(j, "constant_needed", r.constant_needed);
+    if (r.constant_infinite)
+        j["constant_now"] = "oo";
+    else
+        put_expr(j, "constant_now", r.constant_now);
+    j["lag_needed"] = r.lag_needed;
+    if (r.lag_needed) {
+        put_expr(j, "beta", r.beta);
+        j["beta_value"] = number_value(r.beta);
+        put_expr(j, "zero", r.zero);
+        j["zero_value"] = number_value(r.zero);
+        j["zero_exact"] = !is_float(r.zero);
+        j["zero_rule"] = core::prose_text(r.zero_rule);
+        put_expr(j, "pole", r.pole);
+        j["pole_value"] = number_value(r.pole);
+        put_expr(j, "compensator", r.compensator);
+        put_expr(j, "constant_with_lag", GiNaC::normal(r.constant_now * r.zero / r.pole));
+        put_angle(j, "angle_deficiency", r.angle);
+        j["magnitude_ratio"] = r.magnitude;
+        j["closed_loop_poles"] = expr_list(r.closed_loop_poles);
+        j["poles_exact"] = r.poles_exact;
+        put_expr(j, "dominant_pole", r.new_pole);
+        j["dominant_zeta"] = r.new_zeta;
+        j["dominant_shift"] = r.shift;
+        j["specs"] = specs_json(r.specs, r.specs_note);
+    } else {
+        j["compensator"] = nullptr;
+        j["closed_loop_poles"] = nullptr;
+    }
+    j["notes"] = prose_list(r.notes);
+    put_verification(j, r.check, opt.verify);
+    put_steps(j, r.steps, opt);
+    return dump(j);
+}
+
 } // namespace
 
 std::string render_lead(const design::lead_result& r, const options& opt) {
-    if (opt.fmt == format::json) {
-        json j;
-        j["command"] = "design";
-        j["method"] = "lead";
-        put_expr(j, "L", r.loop.L);
-        put_expr(j, "desired_pole", r.s0);
-        put_angle(j, "angle_G", r.angle_G);
-        put_angle(j, "angle_deficiency", r.deficiency);
-        j["lead_needed"] = r.lead_needed;
-        j["placement"] = r.method;
-        if (r.designed || r.method == "gain") {
-            put_expr(j, "compensator", r.compensator);
-            put_value(j, "K", r.K);
-        } else {
-            j["compensator"] = nullptr;
-            j["K"] = nullptr;
-        }
-        if (r.designed) {
-            put_value(j, "zero", r.zero);
-            put_value(j, "pole", r.pole);
-            put_angle(j, "zero_angle", r.zero_angle);
-            put_angle(j, "pole_angle", r.pole_angle);
-            put_expr(j, "characteristic_polynomial", r.characteristic);
-            j["closed_loop_poles"] = expr_list(r.closed_loop_poles);
-            j["other_poles"] = expr_list(r.other_poles);
-            j["poles_exact"] = r.poles_exact;
-            j["desired_pole_is_closed_loop_pole"] = r.s0_is_pole;
-            j["dominant"] = r.dominant;
-            j["dominance_ratio"] = r.dominance;
-            j["specs"] = specs_json(r.specs, r.specs_note);
-        } else {
-            j["closed_loop_poles"] = nullptr;
-        }
-        json terms = json::array();
-        for (const auto& t : r.terms) {
-            json a;
-            a["kind"] = t.is_zero ? "zero" : "pole";
-            put_expr(a, "at", t.root);
-            a["multiplicity"] = t.multiplicity;
-            put_angle(a, "angle", t.angle);
-            terms.push_back(a);
-        }
-        j["angles"] = terms;
-        j["notes"] = prose_list(r.notes);
-        put_verification(j, r.check, opt.verify);
-        put_steps(j, r.steps, opt);
-        return dump(j);
-    }
+    if (opt.fmt == format::json) return lead_json(r, opt);
     report rep;
     rep.title = "Lead compensator for " + math(core::math_line().note("s0 = ", "s_0 = ") << r.s0);
     rep.display({loop_line(r.loop)});
@@ -211,53 +261,7 @@ std::string render_lead(const design::lead_result& r, const options& opt) {
 }
 
 std::string render_lag(const design::lag_result& r, const options& opt) {
-    if (opt.fmt == format::json) {
-        json j;
-        j["command"] = "design";
-        j["method"] = "lag";
-        put_expr(j, "L", r.loop.L);
-        j["type"] = r.type;
-        j["constant"] = r.constant;
-        put_expr(j, "K", r.K);
-        j["K_value"] = number_value(r.K);
-        j["K_exact"] = r.K_exact;
-        j["K_from"] = r.K_source;
-        put_expr(j, "desired_pole", r.s0);
-        j["desired_pole_exact"] = !is_float(r.s0);
-        put_expr(j, "constant_needed", r.constant_needed);
-        if (r.constant_infinite)
-            j["constant_now"] = "oo";
-        else
-            put_expr(j, "constant_now", r.constant_now);
-        j["lag_needed"] = r.lag_needed;
-        if (r.lag_needed) {
-            put_expr(j, "beta", r.beta);
-            j["beta_value"] = number_value(r.beta);
-            put_expr(j, "zero", r.zero);
-            j["zero_value"] = number_value(r.zero);
-            j["zero_exact"] = !is_float(r.zero);
-            j["zero_rule"] = core::prose_text(r.zero_rule);
-            put_expr(j, "pole", r.pole);
-            j["pole_value"] = number_value(r.pole);
-            put_expr(j, "compensator", r.compensator);
-            put_expr(j, "constant_with_lag", GiNaC::normal(r.constant_now * r.zero / r.pole));
-            put_angle(j, "angle_deficiency", r.angle);
-            j["magnitude_ratio"] = r.magnitude;
-            j["closed_loop_poles"] = expr_list(r.closed_loop_poles);
-            j["poles_exact"] = r.poles_exact;
-            put_expr(j, "dominant_pole", r.new_pole);
-            j["dominant_zeta"] = r.new_zeta;
-            j["dominant_shift"] = r.shift;
-            j["specs"] = specs_json(r.specs, r.specs_note);
-        } else {
-            j["compensator"] = nullptr;
-            j["closed_loop_poles"] = nullptr;
-        }
-        j["notes"] = prose_list(r.notes);
-        put_verification(j, r.check, opt.verify);
-        put_steps(j, r.steps, opt);
-        return dump(j);
-    }
+    if (opt.fmt == format::json) return lag_json(r, opt);
     std::string kn = r.request.order == 0 ? "Kp" : r.request.order == 1 ? "Kv" : "Ka";
     std::string kl = r.request.order == 0 ? "K_p" : r.request.order == 1 ? "K_v" : "K_a";
     report rep;
