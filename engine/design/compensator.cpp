@@ -826,6 +826,65 @@ GiNaC::ex angle_value::degrees_shown() const {
     return numeric(core::format_significant(deg, 10).c_str());
 }
 
+namespace {
+
+// φ = 0: s0 is on the locus and the gain alone places it; φ < 0: a lead cannot help.
+void no_lead(lead_result& r, const lead_work& w) {
+    if (sign(w.u.im) == 0) {
+        r.method = "gain";
+        fe K = w.u.re / (w.N0.re * w.N0.re + w.N0.im * w.N0.im); // −D(s0)/N(s0), real
+        r.K = value_of(K);
+        r.compensator = r.K.exact;
+        r.notes.push_back("The angle deficiency is 0: " + math("s0", "s_0") +
+                          " lies on the root locus of " + math("G", "G") +
+                          ", no lead is needed; the gain alone places the pole there.");
+        return;
+    }
+    r.method = "none";
+    r.notes.push_back("The angle deficiency is negative: the loop already has more than "
+                      "enough angle at " +
+                      math("s0", "s_0") +
+                      ". A lead adds a positive angle and cannot help; a lag (or moving " +
+                      math("s0", "s_0") + ") is needed.");
+}
+
+// The zero (given or by the bisector), the pole from the angle condition, and K by the
+// magnitude criterion K = −D(s0)(s0 + p) / (N(s0)(s0 + z)), real and > 0.
+void place_lead(lead_result& r, const lead_work& w, fe& z, fe& p, fe& K, const ex& s) {
+    if (r.request.zero) {
+        std::optional<qd> zq = to_qd(*r.request.zero);
+        if (!zq)
+            throw input_error("--zero: a number expected, not " + core::to_text(*r.request.zero));
+        if (sign(*zq) <= 0)
+            throw input_error("--zero: the zero must lie in the left half-plane (z > 0)");
+        z = from(*zq);
+        r.method = "zero";
+    } else {
+        z = bisector_zero(r, w);
+        r.method = "bisector";
+    }
+    r.zero_angle = angle_of(w.s0 + real(z));
+    p = pole_for_zero(r, w, z);
+    r.pole_angle = angle_of(w.s0 + real(p));
+    cx c1 = cx{-w.D0.re, -w.D0.im} * (w.s0 + real(p)), c2 = w.N0 * (w.s0 + real(z));
+    cx k = c1 * conj(c2);
+    if (!is_zero(k.im)) throw std::logic_error("design lead: K is not real");
+    K = k.re / (c2.re * c2.re + c2.im * c2.im);
+    r.zero = value_of(z);
+    r.pole = value_of(p);
+    r.K = value_of(K);
+    r.compensator = r.K.exact * (s + r.zero.exact) / (s + r.pole.exact);
+    r.designed = true;
+    if (r.deficiency.deg > 60)
+        r.notes.push_back("The deficiency " + deg_text(r.deficiency) +
+                          " is large for one lead stage (more than " + math("60°", "60^\\circ") +
+                          "): the pole moves far "
+                          "out and the gain grows; two stages of " +
+                          math("phi/2", "\\phi/2") + " each are usual.");
+}
+
+} // namespace
+
 lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx, bool steps) {
     lead_result r;
     r.request = req;
@@ -847,75 +906,23 @@ lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx
     r.theta = angle_of(w.s0);
     angle_terms(r, w, ctx);
     angle_deficiency(r, w);
-    {
-        fe num2 = w.N0.re * w.N0.re + w.N0.im * w.N0.im,
-           den2 = w.D0.re * w.D0.re + w.D0.im * w.D0.im;
-        r.magnitude_G = core::sqrt_simplified(GiNaC::expand(to_ex(num2 / den2)), ctx, false);
-    }
-    int s_im = sign(w.u.im), s_re = sign(w.u.re);
-    if (s_im == 0 && s_re < 0)
+    fe num2 = w.N0.re * w.N0.re + w.N0.im * w.N0.im, den2 = w.D0.re * w.D0.re + w.D0.im * w.D0.im;
+    r.magnitude_G = core::sqrt_simplified(GiNaC::expand(to_ex(num2 / den2)), ctx, false);
+    if (sign(w.u.im) == 0 && sign(w.u.re) < 0)
         throw unsupported_error("design lead: the angle deficiency is 180°: one lead stage "
                                 "cannot add it (use two stages)");
-    r.lead_needed = s_im > 0;
-    if (s_im == 0) { // φ = 0: s0 is on the locus, the gain alone places it
-        r.method = "gain";
-        fe K = from(numeric(0));
-        cx ratio = cx{-w.D0.re, -w.D0.im} * conj(w.N0);
-        K = ratio.re / (w.N0.re * w.N0.re + w.N0.im * w.N0.im);
-        r.K = value_of(K);
-        r.compensator = r.K.exact;
-        r.notes.push_back("The angle deficiency is 0: " + math("s0", "s_0") +
-                          " lies on the root locus of G, no lead is needed; the gain alone "
-                          "places the pole there.");
-        r.designed = false;
-        if (steps) lead_steps(r);
-        return r;
-    }
+    r.lead_needed = sign(w.u.im) > 0;
     if (!r.lead_needed) {
-        r.method = "none";
-        r.notes.push_back("The angle deficiency is negative: the loop already has more than "
-                          "enough angle at " +
-                          math("s0", "s_0") +
-                          ". A lead adds a positive angle and cannot help; a lag (or moving " +
-                          math("s0", "s_0") + ") is needed.");
-        if (steps) lead_steps(r);
-        return r;
-    }
-    fe z;
-    if (req.zero) {
-        std::optional<qd> zq = to_qd(*req.zero);
-        if (!zq) throw input_error("--zero: a number expected, not " + core::to_text(*req.zero));
-        if (sign(*zq) <= 0)
-            throw input_error("--zero: the zero must lie in the left half-plane (z > 0)");
-        z = from(*zq);
-        r.method = "zero";
+        no_lead(r, w);
     } else {
-        z = bisector_zero(r, w);
-        r.method = "bisector";
+        fe z, p, K;
+        place_lead(r, w, z, p, K, ctx.s());
+        closed_loop(r, w, z, p, K, ctx);
+        if (!r.dominant)
+            r.notes.push_back("The pair at " + math("s0", "s_0") +
+                              " is not dominant: another closed-loop pole lies to its right.");
+        closed_loop_specs(r, ctx);
     }
-    r.zero_angle = angle_of(w.s0 + real(z));
-    fe p = pole_for_zero(r, w, z);
-    r.pole_angle = angle_of(w.s0 + real(p));
-    // K by the magnitude criterion: K = −D(s0)(s0 + p) / (N(s0)(s0 + z)), real and > 0.
-    cx c1 = cx{-w.D0.re, -w.D0.im} * (w.s0 + real(p)), c2 = w.N0 * (w.s0 + real(z));
-    cx k = c1 * conj(c2);
-    if (!is_zero(k.im)) throw std::logic_error("design lead: K is not real");
-    fe K = k.re / (c2.re * c2.re + c2.im * c2.im);
-    r.zero = value_of(z);
-    r.pole = value_of(p);
-    r.K = value_of(K);
-    r.compensator = r.K.exact * (ctx.s() + r.zero.exact) / (ctx.s() + r.pole.exact);
-    r.designed = true;
-    if (r.deficiency.deg > 60)
-        r.notes.push_back("The deficiency " + deg_text(r.deficiency) +
-                          " is large for one lead stage (more than 60°): the pole moves far "
-                          "out and the gain grows; two stages of " +
-                          math("phi/2", "\\phi/2") + " each are usual.");
-    closed_loop(r, w, z, p, K, ctx);
-    if (!r.dominant)
-        r.notes.push_back("The pair at " + math("s0", "s_0") +
-                          " is not dominant: another closed-loop pole lies to its right.");
-    closed_loop_specs(r, ctx);
     if (steps) lead_steps(r);
     return r;
 }
