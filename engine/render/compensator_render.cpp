@@ -29,6 +29,12 @@ void put_angle(json& j, const std::string& key, const design::angle_value& a) {
         j[key] = nullptr;
     }
     j[key + "_deg"] = a.deg;
+    ex deg = a.degrees_shown();
+    // the degrees exactly when the angle is a rational multiple of π (30 for π/6)
+    j[key + "_deg_exact"] = a.has_exact && GiNaC::is_a<GiNaC::numeric>(deg) &&
+                                    GiNaC::ex_to<GiNaC::numeric>(deg).is_rational()
+                                ? json(core::to_text(deg))
+                                : json(nullptr);
     j[key + "_exact"] = a.has_exact;
 }
 
@@ -47,6 +53,20 @@ json specs_json(const std::optional<response::specs_result>& s, const std::strin
     j["band_percent"] = s->band_percent;
     j["exact"] = false;
     return j;
+}
+
+json complex_values(const std::vector<ex>& v) {
+    json a = json::array();
+    for (const ex& z : v) {
+        ex n = GiNaC::evalf(z);
+        if (!GiNaC::is_a<GiNaC::numeric>(n)) {
+            a.push_back(nullptr);
+            continue;
+        }
+        const GiNaC::numeric& c = GiNaC::ex_to<GiNaC::numeric>(n);
+        a.push_back(json::array({c.real().to_double(), c.imag().to_double()}));
+    }
+    return a;
 }
 
 std::string poles_text(const std::vector<ex>& v) {
@@ -144,6 +164,7 @@ std::string lead_json(const design::lead_result& r, const options& opt) {
         put_angle(j, "pole_angle", r.pole_angle);
         put_expr(j, "characteristic_polynomial", r.characteristic);
         j["closed_loop_poles"] = expr_list(r.closed_loop_poles);
+        j["closed_loop_poles_value"] = complex_values(r.closed_loop_poles);
         j["other_poles"] = expr_list(r.other_poles);
         j["poles_exact"] = r.poles_exact;
         j["desired_pole_is_closed_loop_pole"] = r.s0_is_pole;
@@ -202,6 +223,7 @@ std::string lag_json(const design::lag_result& r, const options& opt) {
         put_angle(j, "angle_deficiency", r.angle);
         j["magnitude_ratio"] = r.magnitude;
         j["closed_loop_poles"] = expr_list(r.closed_loop_poles);
+        j["closed_loop_poles_value"] = complex_values(r.closed_loop_poles);
         j["poles_exact"] = r.poles_exact;
         put_expr(j, "dominant_pole", r.new_pole);
         j["dominant_zeta"] = r.new_zeta;
