@@ -569,11 +569,14 @@ void closed_loop(lead_result& r, const lead_work& w, const fe& z, const fe& p, c
         std::complex<double> v = complex_of(z0);
         bool near_zero = std::abs(v.imag()) < 1e-12 && std::abs(v.real() + dbl(z)) < 0.1 * dbl(z);
         if (near_zero) {
+            bool exact_cancel = std::abs(v.real() + dbl(z)) < 1e-12 * std::max(1.0, dbl(z));
             r.notes.push_back("The closed-loop pole " +
                               math(frequency::shown_number(GiNaC::evalf(z0))) +
-                              " lies near the compensator zero " +
+                              (exact_cancel ? " is cancelled by the compensator zero "
+                                            : " lies near the compensator zero ") +
                               math(frequency::shown_number(GiNaC::evalf(-to_ex(z)))) +
-                              ": their effects on the response nearly cancel.");
+                              (exact_cancel ? ": it does not appear in the response."
+                                            : ": their effects on the response nearly cancel."));
             cancelled_right = cancelled_right || v.real() >= re0;
             continue;
         }
