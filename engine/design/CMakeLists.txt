@@ -3,5 +3,5 @@
 # specifications, Ziegler-Nichols from the exact critical gain, lead/lag compensators and PID
 # stabilising regions.
 target_sources(sdomain_engine PRIVATE zeta_ray.cpp admissible.cpp spec_check.cpp
-                                      ziegler_nichols.cpp)
-sdomain_public_headers(zeta_ray.h admissible.h spec_check.h ziegler_nichols.h)
+                                      ziegler_nichols.cpp compensator.cpp)
+sdomain_public_headers(zeta_ray.h admissible.h spec_check.h ziegler_nichols.h compensator.h)
