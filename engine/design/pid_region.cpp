@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace sdomain::design {
 
@@ -40,6 +41,11 @@ void split_plant(pid_region_result& r, const core::context& ctx) {
     if (!r.N.is_polynomial(s) || !r.D.is_polynomial(s))
         throw input_error("design pid: G must be rational in s");
     if (r.N.is_zero()) throw input_error("design pid: G = 0 (no loop to stabilise)");
+    for (const ex* e : {&r.N, &r.D})
+        if (!core::qpoly::rational_from_expr(*e, s))
+            throw unsupported_error("design pid: G needs rational coefficients (the region is "
+                                    "decided exactly over the rationals): " +
+                                    core::to_text(r.G));
     // a positive leading coefficient of D (the course's A(s) = a_0 s^n + ..., a_0 > 0)
     ex lc = r.D.lcoeff(s);
     if (GiNaC::is_a<numeric>(lc) && GiNaC::ex_to<numeric>(lc).is_negative()) {
@@ -76,7 +82,23 @@ std::string reading_form(const std::string& text) {
 bool divides(const ex& f, const ex& g) {
     if (g.is_zero()) return false;
     ex q;
-    return GiNaC::divide(GiNaC::expand(g), GiNaC::expand(f), q);
+    try {
+        return GiNaC::divide(GiNaC::expand(g), GiNaC::expand(f), q);
+    } catch (const std::exception&) { // irrational coefficients: the quotient's denominator
+        return GiNaC::is_a<numeric>(GiNaC::denom(GiNaC::normal(g / f)));
+    }
+}
+
+// A curve linear in y whose coefficient depends on x, read as y = (its rational function
+// of x): Kd = (Kp^2 - 54*Kp - 324)/(6*Kp + 36) rather than a polynomial in both = 0.
+void solve_for_y(pid_curve& c, const ex& x, const ex& y) {
+    ex f = GiNaC::expand(c.f);
+    if (f.degree(y) != 1) return;
+    ex a1 = f.coeff(y, 1), a0 = f.coeff(y, 0);
+    if (GiNaC::is_a<numeric>(a1) || !a1.has(x)) return; // solved already
+    ex rhs = GiNaC::normal(-a0 / a1);
+    c.plain = core::to_text(y) + " = " + core::to_text(rhs);
+    c.latex = core::to_latex(y) + " = " + core::to_latex(rhs);
 }
 
 // f with a positive leading coefficient in y (then in x): Ki - 4*Kp - 8, not 8 - Ki + 4*Kp.
@@ -136,6 +158,7 @@ void boundary_curves(pid_region_result& r,
             pc.equation = eq.text;
             pc.plain = reading_form(eq.text);
             pc.latex = eq.latex;
+            solve_for_y(pc, r.x, r.y);
             classify(pc, a, a0, an, p.degree());
             // Roots change half-plane only through these three kinds of curve (the
             // D-decomposition): a condition on another factor of the first column only
@@ -252,9 +275,9 @@ std::pair<double, double> plot_range(const std::optional<pid_extent>& e, double 
         lo = sample - 10;
         hi = sample + 10;
     } else if (std::isnan(lo)) {
-        lo = hi - std::max({10.0, 2 * std::abs(hi - sample), std::abs(hi)});
+        lo = hi - std::max({20.0, 2 * std::abs(hi - sample), std::abs(hi)});
     } else if (std::isnan(hi)) {
-        hi = lo + std::max({10.0, 2 * std::abs(sample - lo), std::abs(lo)});
+        hi = lo + std::max({20.0, 2 * std::abs(sample - lo), std::abs(lo)});
     }
     double w = std::max(hi - lo, 1e-6);
     lo -= 0.1 * w;
@@ -276,7 +299,10 @@ void add_controller_steps(pid_region_result& r, const core::context& ctx) {
     core::step& c = r.steps.add(
         "PID controller",
         "The controller " + math("C(s) = Kp + Ki/s + Kd*s", "C(s) = K_p + \\frac{K_i}{s} + K_d s") +
-            " over one denominator, with " + math(fixed, fixed_l) + ":");
+            " over one denominator, with " + math(fixed, fixed_l) +
+            (r.pd ? " (no integral term: a PD controller, without the pole at " +
+                        math("s = 0", "s = 0") + "):"
+                  : ":"));
     core::math_line l;
     l.note("C(s) = (Kd*s^2 + Kp*s + Ki)/s = ", "C(s) = \\frac{K_d s^2 + K_p s + K_i}{s} = ")
         << r.controller;
@@ -286,64 +312,65 @@ void add_controller_steps(pid_region_result& r, const core::context& ctx) {
         "The closed-loop poles are the roots of " +
             math("1 + C(s)G(s) = 0", "1 + C(s)G(s) = 0") + "; with " +
             math("G(s) = N(s)/D(s)", "G(s) = N(s)/D(s)") + ", multiplied by " +
-            math("s D(s)", "s\\,D(s)") + ":");
+            (r.pd ? math("D(s)", "D(s)") : math("s D(s)", "s\\,D(s)")) + ":");
     core::math_line g;
     g.note("G(s) = ", "G(s) = ") << r.G;
     e.math.push_back(g);
     core::math_line a;
-    a.note("A(s) = s*D(s) + (Kd*s^2 + Kp*s + Ki)*N(s) = ",
-           "A(s) = s\\,D(s) + (K_d s^2 + K_p s + K_i)\\,N(s) = ");
+    if (r.pd)
+        a.note("A(s) = D(s) + (Kd*s + Kp)*N(s) = ", "A(s) = D(s) + (K_d s + K_p)\\,N(s) = ");
+    else
+        a.note("A(s) = s*D(s) + (Kd*s^2 + Kp*s + Ki)*N(s) = ",
+               "A(s) = s\\,D(s) + (K_d s^2 + K_p s + K_i)\\,N(s) = ");
     ex cnum = GiNaC::numer(GiNaC::normal(r.controller));
-    a << (r.N.is_equal(1) ? s * r.D + cnum : s * r.D + cnum * r.N);
+    ex sd = r.pd ? r.D : s * r.D;
+    a << (r.N.is_equal(1) ? sd + cnum : sd + cnum * r.N);
     e.math.push_back(a);
     core::math_line b;
     b.note("A(s) = ", "A(s) = ") << r.characteristic;
     e.math.push_back(b);
 }
 
+// Prose only (it wraps): each curve with how the roots cross it, the extent, a stable point.
 void add_boundary_step(pid_region_result& r) {
     if (r.empty && *r.empty) return;
-    core::step& st = r.steps.add(
-        "Boundary of the stable set",
-        r.boundary.empty()
-            ? "No curve bounds the stable set."
-            : "On each boundary curve a condition turns into an equality and roots reach the "
-              "imaginary axis:");
-    for (const auto& c : r.boundary) {
-        core::math_line l;
-        l.note(c.plain, c.latex);
-        l.note(":  " + core::prose_text(c.description),
-               ":\\quad \\text{" + core::prose_latex_in_text(c.description) + "}");
-        st.math.push_back(l);
+    std::string text;
+    for (size_t i = 0; i < r.boundary.size(); ++i) {
+        const pid_curve& c = r.boundary[i];
+        text += std::string(i == 0 ? "The conditions turn into equalities on " : "; on ") +
+                math(c.plain, c.latex) + ", where " + c.description;
     }
-    if (r.x_extent && r.y_extent) {
-        core::math_line l;
-        std::string b = r.bounded ? (*r.bounded ? "bounded" : "unbounded") : "extent";
-        l.note(b + ":  " + extent_text(*r.x_extent, false) + ",  " +
-                   extent_text(*r.y_extent, false),
-               "\\text{" + b + "}:\\quad " + extent_text(*r.x_extent, true) + ",\\ " +
-                   extent_text(*r.y_extent, true));
-        st.math.push_back(l);
-    }
-    if (r.sample) {
-        core::math_line l;
-        l.note("stable point:  " + gain_name(r.x) + " = " + core::to_text(r.sample->first) +
-                   ", " + gain_name(r.y) + " = " + core::to_text(r.sample->second),
-               "\\text{stable point}:\\quad " + core::to_latex(r.x) + " = " +
-                   core::to_latex(r.sample->first) + ",\\ " + core::to_latex(r.y) + " = " +
-                   core::to_latex(r.sample->second));
-        st.math.push_back(l);
-    }
+    text = text.empty() ? "No curve bounds the stable set." : text + ".";
+    if (r.x_extent && r.y_extent)
+        text += std::string(" The set is ") +
+                (r.bounded ? (*r.bounded ? "bounded" : "unbounded") : "within") + ": " +
+                math(extent_text(*r.x_extent, false) + ", " + extent_text(*r.y_extent, false),
+                     extent_text(*r.x_extent, true) + ",\\ " + extent_text(*r.y_extent, true)) +
+                ".";
+    if (r.sample)
+        text += " A stable point: " +
+                math(gain_name(r.x) + " = " + core::to_text(r.sample->first) + ", " +
+                         gain_name(r.y) + " = " + core::to_text(r.sample->second),
+                     core::to_latex(r.x) + " = " + core::to_latex(r.sample->first) + ",\\ " +
+                         core::to_latex(r.y) + " = " + core::to_latex(r.sample->second)) +
+                ".";
+    r.steps.add("Boundary of the stable set", text);
 }
 
 std::string plot_command(const pid_region_result& r) {
-    std::string cmd = "sdomain plot region \"(Kd*s^2+Kp*s+Ki)/s*(" + core::to_text(r.G) +
+    std::string g = core::to_text(r.G);
+    g.erase(std::remove(g.begin(), g.end(), ' '), g.end());
+    std::string cmd = "sdomain plot region \"(Kd*s^2+Kp*s+Ki)/s*(" + g +
                       ")\" --subs " + gain_name(r.fixed_param) + "=" +
                       core::to_text(r.fixed_value) + " --x " + gain_name(r.x) + " --y " +
                       gain_name(r.y);
     if (r.plot_box.size() == 4) {
         std::string b;
-        for (double v : r.plot_box) b += (b.empty() ? "" : ",") + core::format_double(v);
+        for (double v : r.plot_box) {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%.6g", v);
+            b += (b.empty() ? "" : ",") + std::string(buf);
+        }
         cmd += " --box " + b;
     }
     return cmd;
@@ -369,9 +396,13 @@ pid_region_result pid_region(const GiNaC::ex& G, pid_fixed fixed, const GiNaC::e
     r.y = fixed == pid_fixed::kd ? r.ki : r.kd;
     const ex& s = ctx.s();
     const GiNaC::exmap fix{{r.fixed_param, value}};
-    ex cnum = (r.kd * s * s + r.kp * s + r.ki).subs(fix);
-    r.controller = cnum / s;
-    r.characteristic = GiNaC::collect(GiNaC::expand(s * r.D + cnum * r.N), s);
+    // Ki = 0: C(s) = Kd s + Kp has no pole at s = 0 (s*D would add a root there that the
+    // loop does not have)
+    r.pd = fixed == pid_fixed::ki && value.is_zero();
+    ex cnum = r.pd ? r.kd * s + r.kp : (r.kd * s * s + r.kp * s + r.ki).subs(fix);
+    r.controller = r.pd ? cnum : cnum / s;
+    r.characteristic =
+        GiNaC::collect(GiNaC::expand((r.pd ? r.D : s * r.D) + cnum * r.N), s);
     if (steps) add_controller_steps(r, ctx);
 
     stability::routh_options ro;
@@ -477,8 +508,7 @@ core::verification verify_pid_region(const pid_region_result& r, const core::con
     v.passed = v.passed && passed;
     v.what = (v.what.empty() ? std::string() : v.what + "; ") + "the stable sample and " +
              std::to_string(checked > 0 ? checked - (r.sample ? 1 : 0) : 0) +
-             " cell samples of the (" + core::to_text(r.x) + ", " + core::to_text(r.y) +
-             ") plane: the largest real part of the numeric roots (Eigen) has the sign of the "
+             " cell samples of the (" + math(r.x) + ", " + math(r.y) + ") plane: the largest real part of the numeric roots (Eigen) has the sign of the "
              "exact verdict and of the conditions";
     return v;
 }

@@ -61,6 +61,7 @@ struct pid_region_result {
     GiNaC::ex fixed_value;   ///< its value (rational)
     GiNaC::ex x, y;          ///< the plane: (Kp, Ki) or (Kp, Kd)
     GiNaC::ex controller;    ///< C(s) with the fixed gain substituted
+    bool pd = false;         ///< Ki = 0: C(s) = Kd s + Kp, A(s) = D(s) + (Kd s + Kp) N(s)
     GiNaC::ex characteristic = 0; ///< A(s), expanded, in s, x, y
     stability::routh_result routh; ///< its stability analysis (the conditions)
     std::vector<pid_curve> boundary;

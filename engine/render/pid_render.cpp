@@ -100,8 +100,7 @@ std::string render_json(const design::pid_region_result& r, const options& opt) 
 }
 
 std::string stable_for(const design::pid_region_result& r) {
-    if (never(r))
-        return "no point of the " + plane(r) + " plane: " + r.routh.conditions.empty_reason;
+    if (never(r)) return "no gains (" + r.routh.conditions.empty_reason + ")";
     if (r.routh.conditions.conditions.empty()) return "every " + plane(r);
     return stability::stable_set_prose(r.routh);
 }
@@ -116,9 +115,9 @@ std::string extent_math(const design::pid_region_result& r) {
 
 std::string bounded_words(const design::pid_region_result& r) {
     std::string e = extent_math(r);
-    if (!r.bounded) return "not decided" + (e.empty() ? "" : "; it reaches " + e);
-    if (*r.bounded) return "yes" + (e.empty() ? "" : ": " + e);
-    return "no" + (e.empty() ? "" : ": " + e);
+    std::string spans = e.empty() ? "" : "; it spans " + e;
+    if (!r.bounded) return "not decided" + spans;
+    return (*r.bounded ? "yes" : "no") + spans;
 }
 
 

@@ -69,12 +69,22 @@ code, out, err = run("design", "pid", "1/(s^2+3*s+2)", "--kd", "1", "--steps")
 check(code == 0 and "Kp > 1/4*Ki - 2" in out and "Ki = 4*Kp + 8: a pair of roots crosses" in out,
       f"text output:\n{out}")
 
+# Ki = 0: a PD controller, no root at s = 0 (s*D(s) would make it never stable)
+j = run_json("design", "pid", "1/((s+1)*(s+2))", "--ki", "0")
+check(j["empty"] is False and sp.expand(expr(j["characteristic"]) - (s**2 + (3 + Kd)*s + Kp + 2)) == 0,
+      f"Ki = 0: {j['characteristic']} empty {j['empty']}")
+# the box prints short numbers
+j = run_json("design", "pid", "10/(2*s^3+12*s^2+22*s+12)", "--kd", "0")
+box = j["plot_command"].split("--box ")[1]
+check(all(len(v) <= 6 for v in box.split(",")), f"--box {box}")
+
 for args, status, what in [
     (["design", "pid", "1/((s+a)*(s+2))", "--kd", "1"], 3, "a free parameter"),
     (["design", "pid", "1/(s+1)", "--kd", "1", "--ki", "2"], 2, "both --kd and --ki"),
     (["design", "pid", "1/(s+1)"], 2, "neither --kd nor --ki"),
     (["design", "pid", "1/(s+1)", "--kd", "1", "--zeta", "1/2"], 2, "an option of another form"),
     (["design", "pid", "1/(s+1)", "--kd", "x"], 2, "--kd not a number"),
+    (["design", "pid", "1/(s^2+sqrt(2)*s+1)", "--kd", "1"], 3, "irrational coefficients"),
 ]:
     code, out, err = run(*args)
     check(code == status and err.startswith("error:"), f"{what}: exit {code} {err.strip()}")

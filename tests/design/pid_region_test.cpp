@@ -177,3 +177,38 @@ TEST_CASE("design pid: a free parameter in G is unsupported, named; a fixed gain
     CHECK_THROWS_AS(design::pid_region(g, design::pid_fixed::kd, GiNaC::sqrt(ex(2)), c2, false),
                     input_error);
 }
+
+TEST_CASE("design pid: Ki = 0 is a PD controller, without a root at s = 0 for every gain") {
+    // C(s) = Kd s + Kp: A(s) = D + (Kd s + Kp) N = s^2 + (3 + Kd) s + Kp + 2, stable iff
+    // Kd > -3 and Kp > -2 (s*D would have added a root at s = 0: never stable).
+    core::context ctx;
+    auto r = region("1/((s+1)*(s+2))", design::pid_fixed::ki, 0, ctx);
+    const ex s = ctx.s(), kp = r.kp, kd = r.kd;
+    CHECK(r.pd);
+    CHECK(same_poly(r.characteristic, s * s + (3 + kd) * s + kp + 2));
+    REQUIRE(r.empty);
+    CHECK_FALSE(*r.empty);
+    CHECK(has_curve(r, kd + 3, "complex_root"));
+    CHECK(has_curve(r, kp + 2, "real_root"));
+    auto truth = [](double x, double y) { return x > -2 && y > -3; };
+    CHECK(check_box(r, -10, 10, -10, 10, 1000, 11u, truth, {kp + 2, kd + 3}) >= 900);
+}
+
+TEST_CASE("design pid: Kd = -1 on 1/(s+1) drops the degree on Kp = -1 (an infinite-root boundary)") {
+    // A(s) = s (s + 1) + (-s^2 + Kp s + Ki) = (1 + Kp) s + Ki: stable iff Ki (1 + Kp) > 0.
+    core::context ctx;
+    auto r = region("1/(s+1)", design::pid_fixed::kd, -1, ctx);
+    const ex kp = r.kp, ki = r.ki;
+    CHECK(has_curve(r, kp + 1, "infinite_root"));
+    CHECK(has_curve(r, ki, "real_root"));
+    REQUIRE(r.bounded);
+    CHECK_FALSE(*r.bounded);
+    CHECK(design::pid_region_contains(r, -2, -1));
+    CHECK_FALSE(design::pid_region_contains(r, -2, 1));
+}
+
+TEST_CASE("design pid: irrational coefficients in G are unsupported (not an internal error)") {
+    core::context ctx;
+    CHECK_THROWS_AS(region("1/(s^2+sqrt(2)*s+1)", design::pid_fixed::kd, 1, ctx),
+                    unsupported_error);
+}
