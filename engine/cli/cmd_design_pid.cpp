@@ -20,7 +20,8 @@ int run_design_pid(invocation& inv) {
     core::parse_options po = transfer_function_options();
     po.rational_parameters = true;
     po.allow_delay = false;
-    GiNaC::ex g = parse_argument(inv.args[0], ctx, po, &notes);
+    std::vector<core::cancellation> cancelled; // hidden modes of G
+    GiNaC::ex g = parse_argument(inv.args[0], ctx, po, &notes, {}, &cancelled);
     apply_subs(inv, ctx, {&g});
     const bool kd = inv.has("kd");
     const char* opt = kd ? "kd" : "ki";
@@ -28,7 +29,8 @@ int run_design_pid(invocation& inv) {
     co.where = core::domain::constants;
     GiNaC::ex value = parse_argument(inv.value(opt), ctx, co, &notes, std::string("--") + opt);
     design::pid_region_result r = design::pid_region(
-        g, kd ? design::pid_fixed::kd : design::pid_fixed::ki, value, ctx, inv.out.steps);
+        g, kd ? design::pid_fixed::kd : design::pid_fixed::ki, value, ctx, inv.out.steps,
+        cancelled);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
     if (inv.verify) r.check = design::verify_pid_region(r, ctx);
     return emit(inv, render::render_pid_region(r, inv.out), r.check);

@@ -390,7 +390,10 @@ render::plot::figure region_plot(invocation& inv, core::context& ctx,
     core::parse_options po = transfer_function_options();
     po.rational_parameters = true;
     po.allow_delay = false;
-    GiNaC::ex g = parse_argument(inv.args[1], ctx, po, &notes);
+    // a factor cancelled inside the loop (s/s in (Kd*s^2+Kp*s+Ki)/s*s/(s+1)) is a
+    // closed-loop mode all the same, as in `stability`
+    std::vector<core::cancellation> cancelled;
+    GiNaC::ex g = parse_argument(inv.args[1], ctx, po, &notes, {}, &cancelled);
     // --subs first: the parameters that stay are the axes
     GiNaC::exmap subs;
     for (const auto& text : inv.all("subs")) {
@@ -448,7 +451,8 @@ render::plot::figure region_plot(invocation& inv, core::context& ctx,
     core::tf_result tf = core::analyze_tf(g, ctx);
     bool polynomial = tf.g.den.degree() == 0;
     stability::routh_result r = polynomial ? stability::analyze_routh(g, ctx, ro)
-                                           : stability::analyze_stability(g, 1, false, ctx, ro);
+                                           : stability::analyze_stability(g, 1, false, ctx, ro,
+                                                                          cancelled);
     GiNaC::ex p = r.polynomial.to_expr(ctx.s());
     if (!two) return render::plot::gain_axis_figure(r, opt);
     // the polynomial with its denominators cleared (they do not depend on s)

@@ -5,6 +5,7 @@
 #include "core/prose.h"
 #include "core/qpoly.h"
 #include "stability/algebraic.h"
+#include "stability/hidden_modes.h"
 #include "stability/two_parameter.h"
 
 #include <Eigen/Eigenvalues>
@@ -312,7 +313,12 @@ void add_controller_steps(pid_region_result& r, const core::context& ctx) {
         "The closed-loop poles are the roots of " +
             math("1 + C(s)G(s) = 0", "1 + C(s)G(s) = 0") + "; with " +
             math("G(s) = N(s)/D(s)", "G(s) = N(s)/D(s)") + ", multiplied by " +
-            (r.pd ? math("D(s)", "D(s)") : math("s D(s)", "s\\,D(s)")) + ":");
+            (r.pd ? math("D(s)", "D(s)") : math("s D(s)", "s\\,D(s)")) +
+            (r.hidden_factor.is_equal(1)
+                 ? ":"
+                 : "; the factor cancelled inside " + math("G(s)", "G(s)") +
+                       " is a mode of the loop all the same and stays in " +
+                       math("A(s)", "A(s)") + ":"));
     core::math_line g;
     g.note("G(s) = ", "G(s) = ") << r.G;
     e.math.push_back(g);
@@ -326,6 +332,13 @@ void add_controller_steps(pid_region_result& r, const core::context& ctx) {
     ex sd = r.pd ? r.D : s * r.D;
     a << (r.N.is_equal(1) ? sd + cnum : sd + cnum * r.N);
     e.math.push_back(a);
+    if (!r.hidden_factor.is_equal(1)) {
+        core::math_line h;
+        h.note("A(s) = (", "A(s) = \\left(") << GiNaC::collect(GiNaC::expand(sd + cnum * r.N), s);
+        h.note(")*(", "\\right)\\left(") << r.hidden_factor;
+        h.note(")", "\\right)");
+        e.math.push_back(h);
+    }
     core::math_line b;
     b.note("A(s) = ", "A(s) = ") << r.characteristic;
     e.math.push_back(b);
@@ -359,6 +372,10 @@ void add_boundary_step(pid_region_result& r) {
 
 std::string plot_command(const pid_region_result& r) {
     std::string g = core::to_text(r.G);
+    if (!r.hidden_factor.is_equal(1)) { // written so that plot region sees the cancellation
+        const std::string h = core::to_text(r.hidden_factor);
+        g = "(" + h + ")*(" + g + ")/(" + h + ")";
+    }
     g.erase(std::remove(g.begin(), g.end(), ' '), g.end());
     std::string cmd = "sdomain plot region \"(Kd*s^2+Kp*s+Ki)/s*(" + g +
                       ")\" --subs " + gain_name(r.fixed_param) + "=" +
@@ -379,7 +396,8 @@ std::string plot_command(const pid_region_result& r) {
 } // namespace
 
 pid_region_result pid_region(const GiNaC::ex& G, pid_fixed fixed, const GiNaC::ex& value,
-                             core::context& ctx, bool steps) {
+                             core::context& ctx, bool steps,
+                             const std::vector<core::cancellation>& cancelled) {
     pid_region_result r;
     r.G = G;
     split_plant(r, ctx);
@@ -401,8 +419,15 @@ pid_region_result pid_region(const GiNaC::ex& G, pid_fixed fixed, const GiNaC::e
     r.pd = fixed == pid_fixed::ki && value.is_zero();
     ex cnum = r.pd ? r.kd * s + r.kp : (r.kd * s * s + r.kp * s + r.ki).subs(fix);
     r.controller = r.pd ? cnum : cnum / s;
-    r.characteristic =
-        GiNaC::collect(GiNaC::expand((r.pd ? r.D : s * r.D) + cnum * r.N), s);
+    const ex reduced = (r.pd ? r.D : s * r.D) + cnum * r.N;
+    std::vector<core::hidden_mode> modes = stability::classify_hidden_modes(cancelled, ctx);
+    r.hidden_factor = stability::unstable_part(modes);
+    for (const auto& m : modes)
+        r.notes.push_back(core::hidden_mode_note(
+            m, m.stable && *m.stable
+                   ? std::string()
+                   : "a closed-loop pole for every gain, so no gains stabilise the loop"));
+    r.characteristic = GiNaC::collect(GiNaC::expand(reduced * r.hidden_factor), s);
     if (steps) add_controller_steps(r, ctx);
 
     stability::routh_options ro;
@@ -412,7 +437,8 @@ pid_region_result pid_region(const GiNaC::ex& G, pid_fixed fixed, const GiNaC::e
     r.routh.open_loop = r.controller * r.G;
     r.routh.characteristic = r.characteristic;
     for (auto& st : r.routh.steps.steps) r.steps.steps.push_back(st);
-    r.notes = r.routh.notes;
+    r.routh.hidden_modes = modes;
+    r.notes.insert(r.notes.end(), r.routh.notes.begin(), r.routh.notes.end());
 
     // The same polynomial decomposed with Kp first: the cells over Kp intervals say
     // whether the set is bounded, and give its samples in (x, y).

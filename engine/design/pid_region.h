@@ -10,6 +10,7 @@
 // horizontal gain Kp first), a stable sample, and the `plot region` command that draws it.
 #pragma once
 
+#include "core/cancellation.h"
 #include "core/context.h"
 #include "core/derivation.h"
 #include "core/verification.h"
@@ -63,6 +64,7 @@ struct pid_region_result {
     GiNaC::ex controller;    ///< C(s) with the fixed gain substituted
     bool pd = false;         ///< Ki = 0: C(s) = Kd s + Kp, A(s) = D(s) + (Kd s + Kp) N(s)
     GiNaC::ex characteristic = 0; ///< A(s), expanded, in s, x, y
+    GiNaC::ex hidden_factor = 1;  ///< the cancelled modes of G kept in A(s) (1: none)
     stability::routh_result routh; ///< its stability analysis (the conditions)
     std::vector<pid_curve> boundary;
     std::optional<bool> empty, bounded; ///< nullopt: not decided
@@ -89,8 +91,13 @@ std::string extent_text(const pid_extent& e, bool latex);
 /// The stable set of the PID loop with G numeric (no parameter: unsupported_error naming
 /// them), `value` the fixed gain (a rational number: input_error otherwise). The gains are
 /// created in `ctx` as Kp, Ki, Kd (G must not use these names).
+/// `cancelled`: the pole-zero cancellations met while G was built (core::parse with
+/// track_cancellations); a cancelled factor not known to be stable is a closed-loop mode
+/// and stays in A(s) (as in stability::analyze_stability), so one with a root in Re s >= 0
+/// leaves no stable gains.
 pid_region_result pid_region(const GiNaC::ex& G, pid_fixed fixed, const GiNaC::ex& value,
-                             core::context& ctx, bool steps);
+                             core::context& ctx, bool steps,
+                             const std::vector<core::cancellation>& cancelled = {});
 
 /// Does the stable set contain (x, y)? By the conditions (exact at rational points).
 bool pid_region_contains(const pid_region_result& r, const GiNaC::numeric& x,

@@ -78,6 +78,18 @@ j = run_json("design", "pid", "10/(2*s^3+12*s^2+22*s+12)", "--kd", "0")
 box = j["plot_command"].split("--box ")[1]
 check(all(len(v) <= 6 for v in box.split(",")), f"--box {box}")
 
+# regression: plot region kept no hidden mode, so (Kd*s^2+Kp*s+Ki)/s * s/(s+1) (s cancelled)
+# was shaded stable for Kp > -1, Ki > -1; the root at s = 0 makes it never stable, as
+# design pid and stability say
+j = run_json("design", "pid", "s/(s+1)", "--kd", "1")
+check(j["empty"] is True, f"s/(s+1): empty {j['empty']}")
+code, out, err = run("plot", "region", "(Kd*s^2+Kp*s+Ki)/s*(s/(s+1))", "--subs", "Kd=1", "--x", "Kp",
+                     "--y", "Ki", "--format", "json")
+import json
+p = json.loads(out) if code == 0 else {}
+check(code == 0 and p["systems"][0]["conditions"] == "False" and "no stable point in the box" in p["notes"],
+      f"plot region with a hidden mode: {p.get('systems')} {p.get('notes')}")
+
 for args, status, what in [
     (["design", "pid", "1/((s+a)*(s+2))", "--kd", "1"], 3, "a free parameter"),
     (["design", "pid", "1/(s+1)", "--kd", "1", "--ki", "2"], 2, "both --kd and --ki"),

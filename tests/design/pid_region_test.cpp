@@ -212,3 +212,18 @@ TEST_CASE("design pid: irrational coefficients in G are unsupported (not an inte
     CHECK_THROWS_AS(region("1/(s^2+sqrt(2)*s+1)", design::pid_fixed::kd, 1, ctx),
                     unsupported_error);
 }
+
+TEST_CASE("design pid: an unstable mode cancelled inside G stays in A(s), so no gains stabilise") {
+    core::context ctx;
+    core::parse_options o;
+    o.where = core::domain::s_domain;
+    o.rational_in_s = true;
+    o.track_cancellations = true;
+    core::parsed p = core::parse("(s-1)/((s-1)*(s+2))", ctx, o);
+    auto r = design::pid_region(p.value, design::pid_fixed::kd, 1, ctx, false, p.cancellations);
+    const ex s = ctx.s();
+    CHECK(same_poly(r.hidden_factor, s - 1));
+    CHECK(same_poly(r.characteristic, (2 * s * s + (2 + r.kp) * s + r.ki) * (s - 1)));
+    REQUIRE(r.empty);
+    CHECK(*r.empty);
+}
