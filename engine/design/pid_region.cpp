@@ -356,7 +356,8 @@ void add_boundary_step(pid_region_result& r) {
     text = text.empty() ? "No curve bounds the stable set." : text + ".";
     if (r.x_extent && r.y_extent)
         text += std::string(" The set is ") +
-                (r.bounded ? (*r.bounded ? "bounded" : "unbounded") : "within") + ": " +
+                (r.bounded ? (*r.bounded ? "bounded" : "unbounded") : "of undecided extent") +
+                "; its gains range over " +
                 math(extent_text(*r.x_extent, false) + ", " + extent_text(*r.y_extent, false),
                      extent_text(*r.x_extent, true) + ",\\ " + extent_text(*r.y_extent, true)) +
                 ".";
@@ -473,7 +474,9 @@ pid_region_result pid_region(const GiNaC::ex& G, pid_fixed fixed, const GiNaC::e
 std::string extent_text(const pid_extent& e, bool latex) {
     auto end = [&](const pid_end& v) {
         if (v.exact) return latex ? core::to_latex(v.value) : core::to_text(v.value);
-        return (latex ? "\\approx " : "~") + core::format_double(v.approx);
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.6g", v.approx);
+        return (latex ? "\\approx " : "~") + std::string(buf);
     };
     const std::string k = latex ? core::to_latex(e.gain) : core::to_text(e.gain);
     if (e.lower.finite && e.upper.finite) return end(e.lower) + " < " + k + " < " + end(e.upper);

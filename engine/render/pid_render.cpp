@@ -115,7 +115,7 @@ std::string extent_math(const design::pid_region_result& r) {
 
 std::string bounded_words(const design::pid_region_result& r) {
     std::string e = extent_math(r);
-    std::string spans = e.empty() ? "" : "; it spans " + e;
+    std::string spans = e.empty() ? "" : "; its gains range over " + e;
     if (!r.bounded) return "not decided" + spans;
     return (*r.bounded ? "yes" : "no") + spans;
 }
