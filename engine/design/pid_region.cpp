@@ -354,10 +354,9 @@ void add_boundary_step(pid_region_result& r) {
                 math(c.plain, c.latex) + ", where " + c.description;
     }
     text = text.empty() ? "No curve bounds the stable set." : text + ".";
-    if (r.x_extent && r.y_extent)
+    if (r.x_extent && r.y_extent && r.bounded)
         text += std::string(" The set is ") +
-                (r.bounded ? (*r.bounded ? "bounded" : "unbounded") : "of undecided extent") +
-                "; its gains range over " +
+                (*r.bounded ? "bounded" : "unbounded") + "; its gains range over " +
                 math(extent_text(*r.x_extent, false) + ", " + extent_text(*r.y_extent, false),
                      extent_text(*r.x_extent, true) + ",\\ " + extent_text(*r.y_extent, true)) +
                 ".";
@@ -453,6 +452,11 @@ pid_region_result pid_region(const GiNaC::ex& G, pid_fixed fixed, const GiNaC::e
         // the other way round for the extent along y
         auto b = stability::analyze_two_parameters(r.routh.polynomial, r.y, r.x, ctx, fc);
         if (b) r.y_extent = extent_along(*b);
+        // bounded exactly when both projections are (decided on the cells, whatever the
+        // curves do at the ends of an interval)
+        if (r.x_extent && r.y_extent)
+            r.bounded = r.x_extent->lower.finite && r.x_extent->upper.finite &&
+                        r.y_extent->lower.finite && r.y_extent->upper.finite;
         if (r.sample) {
             auto [x0, x1] = plot_range(r.x_extent, r.sample->first.to_double());
             auto [y0, y1] = plot_range(r.y_extent, r.sample->second.to_double());
