@@ -38,7 +38,13 @@ struct ex_ring {
         if (a.is_zero()) return 0;
         if (b.is_equal(1)) return a;
         ex q;
-        if (!GiNaC::divide(a, b, q)) throw std::logic_error("Bareiss: inexact division");
+        try {
+            if (!GiNaC::divide(a, b, q)) throw std::logic_error("Bareiss: inexact division");
+        } catch (const std::invalid_argument&) {
+            // coefficients with radicals (sqrt(2)): GiNaC's divide wants Q; the division is
+            // exact all the same, and normal() treats the radicals as symbols
+            q = GiNaC::normal(a / b);
+        }
         return GiNaC::expand(q);
     }
 };

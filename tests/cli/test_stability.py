@@ -238,4 +238,8 @@ check(code == 0 and r"b_{1} &= -\frac{1}{a_{1}}\begin{vmatrix} a_{0} & a_{2} \\ 
       "Routh entry as a 2x2 determinant (LaTeX)")
 code, out, _ = run("routh", "s^4+2*s^3+3*s^2+4*s+5", "--steps")
 check("b1 = -(1/a1)*|a0 a2; a1 a3| = (a1*a2 - a0*a3)/a1 = (2*3 - 1*4)/2 = 1" in out, "Routh entry as a 2x2 determinant (text)")
+# regression: a radical coefficient with two gains was an internal error (the Hurwitz
+# determinants' Bareiss division called GiNaC's divide, which wants Q)
+j = run_json("stability", "(s^2+Kp*s+Ki)/s/(s^2+sqrt(2)*s+1)")
+check(sorted(j["conditions"]) == sorted(["Ki < (1 + sqrt(2))*Kp + 1 + sqrt(2)", "Ki > 0"]), f"radical coefficient: {j['conditions']}")
 finish()
