@@ -347,19 +347,43 @@ GiNaC::ex hurwitz_last(const std::vector<GiNaC::ex>& a) {
     return GiNaC::expand(H.determinant());
 }
 
-view_box default_box(const problem& pr) {
-    // the stable part of a coarse probe of [-10, 10]^2, grown, with the origin
+// The stable part of a coarse probe of [-R, R]^2: its extent, and whether it touches the
+// probe's edge (then the set may go on beyond it).
+struct probe_extent {
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    bool touches = false;
+    bool empty() const { return x0 > x1; }
+};
+
+probe_extent probe(const problem& pr, double R) {
+    probe_extent e;
     const int n = 40;
     for (int i = 0; i <= n; ++i)
         for (int j = 0; j <= n; ++j) {
-            double x = -10 + 20.0 * i / n, y = -10 + 20.0 * j / n;
+            double x = -R + 2 * R * i / n, y = -R + 2 * R * j / n;
             if (!pr.stable(x, y)) continue;
-            x0 = std::min(x0, x);
-            x1 = std::max(x1, x);
-            y0 = std::min(y0, y);
-            y1 = std::max(y1, y);
+            e.x0 = std::min(e.x0, x);
+            e.x1 = std::max(e.x1, x);
+            e.y0 = std::min(e.y0, y);
+            e.y1 = std::max(e.y1, y);
+            e.touches = e.touches || i == 0 || j == 0 || i == n || j == n;
         }
+    return e;
+}
+
+view_box default_box(const problem& pr) {
+    // the stable part of a coarse probe of [-10, 10]^2, grown, with the origin; when it runs
+    // into the probe's edge, a larger probe (up to [-10^4, 10^4]^2) that holds the whole
+    // stable set is taken instead (an unbounded set keeps the first probe)
+    probe_extent e = probe(pr, 10);
+    for (double R = 40; e.touches && R <= 1e4; R *= 4) {
+        probe_extent wide = probe(pr, R);
+        if (!wide.empty() && !wide.touches) {
+            e = wide;
+            break;
+        }
+    }
+    double x0 = e.x0, x1 = e.x1, y0 = e.y0, y1 = e.y1;
     if (x0 > x1) return {-10, 10, -10, 10};
     x0 = std::min(x0, 0.0);
     y0 = std::min(y0, 0.0);

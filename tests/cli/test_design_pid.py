@@ -102,4 +102,9 @@ for args, status, what in [
     check(code == status and err.startswith("error:"), f"{what}: exit {code} {err.strip()}")
 code, out, err = run("design", "pid", "1/((s+a)*(s+2))", "--kd", "1")
 check("a" in err and "--subs" in err, f"names the parameter: {err.strip()}")
+# regression: without --box, plot region probed [-10, 10]^2 only and cut this bounded region
+# (-6 < Kp < 66, 0 < Ki < 36) off, so it looked unbounded
+j = run_json("plot", "region", "(Kd*s^2+Kp*s+Ki)/s*(1/((s+1)*(s+2)*(s+3)))", "--subs", "Kd=1", "--x", "Kp", "--y", "Ki")
+check(j["x_range"][0] <= -6 and j["x_range"][1] >= 66 and j["y_range"][1] >= 36, f"default box holds the region: {j['x_range']} {j['y_range']}")
 finish()
+
