@@ -123,6 +123,17 @@ const std::vector<stop>& stops() {
          "K/(s(s+2)): e_ss <= 0.2 for a ramp needs K >= 10, Mp <= 10 % needs K <= 1 + "
          "pi^2/ln^2(10) = 2.86 -- no gain does both.",
          {"design", "K/(s*(s+2))", "--mp", "10%", "--ess-ramp", "0.2", "--steps"}},
+        {"Ziegler-Nichols from the exact critical gain",
+         "K/(s(s+1)(s+2)): the s^1 row vanishes at Ku = 6, the auxiliary polynomial gives "
+         "w_u = sqrt(2), Pu = sqrt(2)*pi, and the PID row Kp = 18/5, Ti = Pu/2, Td = Pu/8.",
+         {"design", "zn", "K/(s*(s+1)*(s+2))", "--steps"}},
+        {"A lead compensator by the angle deficiency",
+         "Ogata's 4/(s(s+2)) for zeta = 1/2, wn = 4: a deficiency of 30 deg, the bisector's zero "
+         "and pole, K = 3 + sqrt(3); s0 is a closed-loop pole exactly.",
+         {"design", "lead", "4/(s*(s+2))", "--zeta", "1/2", "--wn", "4", "--steps"}},
+        {"The PID gains that stabilise a plant",
+         "1/((s+1)(s+2)(s+3)) with Kd = 1: 0 < Ki < (66 - Kp)(Kp + 6)/36, a bounded region.",
+         {"design", "pid", "1/((s+1)*(s+2)*(s+3))", "--kd", "1"}},
         {"The Bode construction",
          "100(s+1)/(s(s^2+4s+100)): the Bode form, corners at 1 and 10 (zeta = 1/5), the slopes "
          "added segment by segment, the resonance peak.",
