@@ -47,7 +47,8 @@ int run_spec_design(invocation& inv, const GiNaC::ex& g, core::context& ctx,
     }
     design::admissible_result r = design::admissible_gains(g, q, ctx, inv.out.steps);
     r.notes.insert(r.notes.begin(), notes.begin(), notes.end());
-    return emit(inv, render::render_admissible(r, inv.out));
+    if (inv.verify) r.check = design::verify_admissible(r, ctx);
+    return emit(inv, render::render_admissible(r, inv.out), r.check);
 }
 
 int run_gain_design(invocation& inv) {

@@ -2,6 +2,7 @@
 
 #include "core/context.h"
 #include "core/errors.h"
+#include "core/numeric_roots.h"
 #include "core/print.h"
 #include "core/prose.h"
 #include "frequency/crossings.h"
@@ -311,8 +312,9 @@ void add_steps(admissible_result& r) {
     for (const spec_constraint& c : r.specs) {
         core::step* st = nullptr;
         if (c.name == "stability") {
-            st = &r.steps.add("Stability", "The closed loop is stable (the Nyquist count, checked by "
-                                           "Routh) for:");
+            st = &r.steps.add("Stability",
+                              "The closed loop is stable (the Nyquist count, checked by "
+                              "Routh) for:");
         } else if (c.name.rfind("ess_", 0) == 0) {
             int q = c.name == "ess_step" ? 0 : c.name == "ess_ramp" ? 1 : 2;
             st = &r.steps.add("The steady-state error", "The static error constant of the type-" +
@@ -354,7 +356,8 @@ void add_steps(admissible_result& r) {
                        "\\frac{\\ln(1/M_p)}{\\sqrt{\\pi^2 + \\ln^2(1/M_p)}}");
                 double L = std::log(1 / GiNaC::ex_to<numeric>(c.limit).to_double());
                 if (!GiNaC::ex_to<numeric>(c.limit).is_zero())
-                    m.note(" = ", " = ") << frequency::shown_number(numeric(L / std::hypot(M_PI, L)));
+                    m.note(" = ", " = ")
+                        << frequency::shown_number(numeric(L / std::hypot(M_PI, L)));
             } else {
                 m.note("omega_d^2 = ", "\\omega_d^2 = ")
                     << GiNaC::expand((d0 + K * n0) / d2 - d1 * d1 / (4 * d2 * d2));
@@ -412,8 +415,77 @@ admissible_result admissible_gains(const ex& G, const spec_request& req, core::c
         r.exact = r.exact && c.exact;
         r.notes.insert(r.notes.end(), c.notes.begin(), c.notes.end());
     }
+    r.band_percent = req.band_percent;
     if (steps) add_steps(r);
     return r;
+}
+
+namespace {
+
+// The spec's value at the gain k, by the formula (e_ss) or the exact step response.
+std::optional<double> value_at(const admissible_result& r, const spec_constraint& c, double k,
+                               const core::context& ctx) {
+    double e = GiNaC::ex_to<numeric>(r.error_constant).to_double();
+    if (c.name == "ess_step") return r.type > 0 ? 0.0 : std::abs(1 / (1 + k * e));
+    if (c.name == "ess_ramp" || c.name == "ess_parabola") {
+        int q = c.name == "ess_ramp" ? 1 : 2;
+        if (r.type > q) return 0.0;
+        if (r.type < q) return std::nullopt;
+        return 1 / (k * std::abs(e));
+    }
+    return spec_at(r.loop, c.name, rational_near(k), r.band_percent, ctx);
+}
+
+bool met(const std::optional<double>& v, const spec_constraint& c) {
+    return v && *v <= GiNaC::ex_to<numeric>(c.limit).to_double() * (1 + 1e-12);
+}
+
+bool stable_numerically(const frequency::open_loop& loop, double k) {
+    core::qpoly chr = loop.den + loop.num * rational_near(k);
+    for (const auto& z : core::solve_numeric(core::squarefree_part(chr), 20).roots)
+        if (!(core::to_complex(z).real() < 0)) return false;
+    return true;
+}
+
+} // namespace
+
+core::verification verify_admissible(const admissible_result& r, const core::context& ctx) {
+    core::verification v;
+    v.done = true;
+    v.what = "stability by numeric roots and every spec at a gain inside each interval; each "
+             "spec's ends by its value there";
+    auto fail = [&](double err) {
+        v.max_error = std::max(v.max_error, err);
+        if (err > 1e-6) v.passed = false;
+    };
+    for (const auto& iv : r.admissible) {
+        double k =
+            iv.upper.infinite ? 2 * iv.lower.value + 1 : (iv.lower.value + iv.upper.value) / 2;
+        if (!stable_numerically(r.loop, k)) fail(1);
+        for (const auto& c : r.specs)
+            if (c.name != "stability" && !met(value_at(r, c, k, ctx), c)) fail(1);
+    }
+    for (const auto& c : r.specs) {
+        if (c.name == "stability") continue;
+        double limit = GiNaC::ex_to<numeric>(c.limit).to_double();
+        for (const auto& iv : c.set)
+            for (const gain_end* e : {&iv.lower, &iv.upper}) {
+                if (e->infinite || e->reason != c.name || e->value <= 0) continue;
+                if (c.exact) {
+                    auto x = value_at(r, c, e->value, ctx);
+                    fail(x ? std::abs(*x - limit) / std::max(1.0, limit) : 1);
+                } else {
+                    bool in = met(
+                             value_at(r, c, e->value * (e == &iv.lower ? 1 + 1e-6 : 1 - 1e-6), ctx),
+                             c),
+                         out = met(
+                             value_at(r, c, e->value * (e == &iv.lower ? 1 - 1e-6 : 1 + 1e-6), ctx),
+                             c);
+                    if (!in || out) fail(1);
+                }
+            }
+    }
+    return v;
 }
 
 } // namespace sdomain::design

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "core/derivation.h"
+#include "core/verification.h"
 #include "frequency/open_loop.h"
 
 #include <ginac/ginac.h>
@@ -64,13 +65,21 @@ struct admissible_result {
     std::vector<spec_constraint> specs; ///< stability first
     std::vector<gain_interval_set> admissible;
     bool exact = true;
+    int band_percent = 2;
     std::vector<std::string> notes;
     core::derivation steps;
+    core::verification check; ///< --verify
 };
 
 /// Throws input_error for a spec out of range (Mp outside [0, 1), a time or an error <= 0)
 /// and unsupported_error for loops the Nyquist count refuses (a delay, improper).
 admissible_result admissible_gains(const GiNaC::ex& G, const spec_request& req, core::context& ctx,
                                    bool steps);
+
+/// --verify, independently of how the set was found: stability at a gain inside each
+/// admissible interval by numeric roots (Eigen), every spec met there, and each end a spec
+/// puts: the spec's value equal to its limit (exact ends) or the verdict changing across it
+/// (bracketed ends, 1e-6 either side).
+core::verification verify_admissible(const admissible_result& r, const core::context& ctx);
 
 } // namespace sdomain::design

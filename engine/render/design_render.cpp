@@ -277,6 +277,7 @@ std::string render_admissible(const design::admissible_result& r, const options&
         j["specs"] = specs;
         j["exact"] = r.exact;
         j["notes"] = prose_list(r.notes);
+        put_verification(j, r.check, opt.verify);
         put_steps(j, r.steps, opt);
         return dump(j);
     }
@@ -300,6 +301,7 @@ std::string render_admissible(const design::admissible_result& r, const options&
         if (!iv.upper.infinite) bound += "; upper end: " + iv.upper.reason;
         f.push_back({"bounded by", text_line(bound)});
     }
+    if (opt.verify) f.push_back(verification_field(r.check));
     rep.fields(f);
     rep.notes = r.notes;
     if (opt.steps) rep.steps = &r.steps;

@@ -109,7 +109,7 @@ TEST_CASE("design specs: Mp <= 20 % of K/(s(s+1)(s+2)) from the exact response: 
     CHECK(up.value == doctest::Approx(1.1958).epsilon(1e-3));
 }
 
-TEST_CASE("design specs: Mp outside [0, 1) and non-positive times are bad input") {
+TEST_CASE("design specs: an Mp of 100 % or more and a non-positive time are bad input") {
     core::context ctx;
     GiNaC::ex g = parse_s("K/(s*(s+2))", ctx);
     design::spec_request q;
