@@ -64,6 +64,21 @@ double qpoly::eval_double(double x) const {
     return r;
 }
 
+std::complex<double> qpoly::eval_complex(std::complex<double> z) const {
+    std::complex<double> r = 0;
+    for (auto it = c_.rbegin(); it != c_.rend(); ++it) r = r * z + it->to_double();
+    return r;
+}
+
+double qpoly::term_scale(double r) const {
+    double s = 0, rk = 1;
+    for (const numeric& c : c_) {
+        s += std::abs(c.to_double()) * rk;
+        rk *= r;
+    }
+    return s;
+}
+
 qpoly qpoly::derivative() const {
     std::vector<numeric> d;
     for (size_t i = 1; i < c_.size(); ++i) d.push_back(c_[i] * numeric(static_cast<long>(i)));

@@ -5,6 +5,7 @@
 
 #include <ginac/ginac.h>
 
+#include <complex>
 #include <optional>
 #include <vector>
 
@@ -35,6 +36,10 @@ public:
     /// Sign (-1, 0, 1) at x; exact.
     int sign_at(const GiNaC::numeric& x) const;
     double eval_double(double x) const;
+    /// p(z) in complex doubles (Horner's rule), and Σ |c_k| r^k: the size of the terms at
+    /// |z| = r, the scale for a relative residual |p(z)|.
+    std::complex<double> eval_complex(std::complex<double> z) const;
+    double term_scale(double r) const;
     qpoly derivative() const;
     GiNaC::ex to_expr(const GiNaC::ex& x) const;
     poly to_poly() const;

@@ -939,9 +939,8 @@ core::verification verify_lead(const lead_result& r) {
         v.what = "no compensator to check";
         return v;
     }
-    std::complex<double> s = complex_of(r.s0), dv = 0, nv = 0;
-    for (int k = r.loop.den.degree(); k >= 0; --k) dv = dv * s + r.loop.den.coeff(k).to_double();
-    for (int k = r.loop.num.degree(); k >= 0; --k) nv = nv * s + r.loop.num.coeff(k).to_double();
+    std::complex<double> s = complex_of(r.s0), dv = r.loop.den.eval_complex(s),
+                         nv = r.loop.num.eval_complex(s);
     std::complex<double> gc = r.K.value * (s + r.zero.value) / (s + r.pole.value);
     std::complex<double> l = gc * nv / dv;
     double e1 = std::abs(l + 1.0);
@@ -1246,14 +1245,9 @@ core::verification verify_lag(const lag_result& r) {
     }
     double K = complex_of(r.K).real(), z = complex_of(r.zero).real(), p = complex_of(r.pole).real();
     for (const ex& pole : r.closed_loop_poles) {
-        std::complex<double> s = complex_of(pole), dv = 0, nv = 0;
-        double scale = 0;
-        for (int k = r.loop.den.degree(); k >= 0; --k) {
-            dv = dv * s + r.loop.den.coeff(k).to_double();
-            scale += std::abs(r.loop.den.coeff(k).to_double()) * std::pow(std::abs(s), k);
-        }
-        for (int k = r.loop.num.degree(); k >= 0; --k)
-            nv = nv * s + r.loop.num.coeff(k).to_double();
+        std::complex<double> s = complex_of(pole), dv = r.loop.den.eval_complex(s),
+                             nv = r.loop.num.eval_complex(s);
+        double scale = r.loop.den.term_scale(std::abs(s));
         double e =
             std::abs(dv * (s + p) + K * nv * (s + z)) / std::max(1.0, scale * (std::abs(s) + p));
         v.max_error = std::max(v.max_error, e);

@@ -455,14 +455,9 @@ core::verification verify_zeta(const zeta_result& r) {
     core::verification v;
     for (const ray_gain& g : r.gains) {
         double zeta = g.zeta.value;
-        std::complex<double> s = complex_of(g.pole), dv = 0, nv = 0;
-        double scale = 0;
-        for (int k = r.loop.den.degree(); k >= 0; --k)
-            dv = dv * s + r.loop.den.coeff(k).to_double();
-        for (int k = r.loop.num.degree(); k >= 0; --k)
-            nv = nv * s + r.loop.num.coeff(k).to_double();
-        for (int k = 0; k <= r.loop.den.degree(); ++k)
-            scale += std::abs(r.loop.den.coeff(k).to_double()) * std::pow(std::abs(s), k);
+        std::complex<double> s = complex_of(g.pole), dv = r.loop.den.eval_complex(s),
+                             nv = r.loop.num.eval_complex(s);
+        double scale = r.loop.den.term_scale(std::abs(s));
         double e1 = std::abs(dv + g.K.value * nv) / std::max(1.0, scale);
         double e2 = std::abs(s.real() / std::abs(s) + zeta) +
                     std::abs(std::abs(s) - g.wn.value) / std::max(1.0, g.wn.value);
@@ -510,9 +505,8 @@ pole_result gain_for_pole(const ex& G, const ex& s0, core::context& ctx, bool st
 
 core::verification verify_pole(const pole_result& r) {
     core::verification v;
-    std::complex<double> s = complex_of(r.s0), dv = 0, nv = 0;
-    for (int k = r.loop.den.degree(); k >= 0; --k) dv = dv * s + r.loop.den.coeff(k).to_double();
-    for (int k = r.loop.num.degree(); k >= 0; --k) nv = nv * s + r.loop.num.coeff(k).to_double();
+    std::complex<double> s = complex_of(r.s0), dv = r.loop.den.eval_complex(s),
+                         nv = r.loop.num.eval_complex(s);
     double angle = std::arg(nv / dv) * 180 / frequency::pi;
     double off = std::abs(std::abs(angle) - 180);
     v.done = true;

@@ -2,6 +2,7 @@
 
 #include "core/print.h"
 #include "core/prose.h"
+#include "render/frequency_render.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
@@ -13,13 +14,6 @@ using core::math;
 using GiNaC::ex;
 
 namespace {
-
-void put_value(json& j, const std::string& key, const frequency::algebraic_value& v) {
-    j[key] = v.has_exact ? core::to_text(v.exact) : v.digits;
-    if (v.has_exact) j[key + "_latex"] = core::to_latex(v.exact);
-    j[key + "_value"] = v.value;
-    j[key + "_exact"] = v.has_exact;
-}
 
 void put_angle(json& j, const std::string& key, const design::angle_value& a) {
     if (a.has_exact) {
@@ -152,14 +146,14 @@ std::string lead_json(const design::lead_result& r, const options& opt) {
     j["placement"] = r.method;
     if (r.designed || r.method == "gain") {
         put_expr(j, "compensator", r.compensator);
-        put_value(j, "K", r.K);
+        put_algebraic(j, "K", r.K);
     } else {
         j["compensator"] = nullptr;
         j["K"] = nullptr;
     }
     if (r.designed) {
-        put_value(j, "zero", r.zero);
-        put_value(j, "pole", r.pole);
+        put_algebraic(j, "zero", r.zero);
+        put_algebraic(j, "pole", r.pole);
         put_angle(j, "zero_angle", r.zero_angle);
         put_angle(j, "pole_angle", r.pole_angle);
         put_expr(j, "characteristic_polynomial", r.characteristic);

@@ -2,6 +2,7 @@
 
 #include "core/print.h"
 #include "core/prose.h"
+#include "render/frequency_render.h"
 #include "render/json_support.h"
 #include "render/report.h"
 
@@ -11,13 +12,6 @@ using core::math;
 using GiNaC::ex;
 
 namespace {
-
-void put_value(json& j, const std::string& key, const frequency::algebraic_value& v) {
-    j[key] = v.has_exact ? core::to_text(v.exact) : v.digits;
-    if (v.has_exact) j[key + "_latex"] = core::to_latex(v.exact);
-    j[key + "_value"] = v.value;
-    j[key + "_exact"] = v.has_exact;
-}
 
 std::string zeta_title(const design::zeta_result& r) {
     switch (r.kind) {
@@ -59,9 +53,9 @@ std::string render_gain_for_zeta(const design::zeta_result& r, const options& op
         json gains = json::array();
         for (const auto& g : r.gains) {
             json a;
-            put_value(a, "K", g.K);
-            put_value(a, "wn", g.wn);
-            put_value(a, "zeta", g.zeta);
+            put_algebraic(a, "K", g.K);
+            put_algebraic(a, "wn", g.wn);
+            put_algebraic(a, "zeta", g.zeta);
             put_expr(a, "pole", g.pole);
             a["poles"] = expr_list(g.poles);
             a["other_poles"] = expr_list(g.others);

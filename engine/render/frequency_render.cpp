@@ -31,20 +31,6 @@ json finite_or_null(double v) {
     return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-// An algebraic value in JSON: the exact string (or the decimal), the float, the digits and
-// the polynomial it is a root of when there is no radical form.
-void put_algebraic(json& j, const std::string& key, const frequency::algebraic_value& v) {
-    j[key] = v.has_exact ? core::to_text(v.exact) : v.digits;
-    if (v.has_exact) j[key + "_latex"] = core::to_latex(v.exact);
-    j[key + "_value"] = v.value;
-    if (!v.digits.empty()) j[key + "_digits"] = v.digits;
-    j[key + "_exact"] = v.has_exact;
-    if (!v.has_exact && v.polynomial.degree() > 0) {
-        GiNaC::symbol x(v.variable == "omega" ? "omega" : "x");
-        j[key + "_polynomial"] = core::to_text(v.polynomial.to_expr(x));
-    }
-}
-
 // The exact value, or "root of P near 1.234" for people.
 math_line algebraic_line(const frequency::algebraic_value& v) {
     if (v.has_exact) {
@@ -105,6 +91,20 @@ std::string gain_latex(const frequency::open_loop& loop) {
 }
 
 } // namespace
+
+// An algebraic value in JSON: the exact string (or the decimal), the float, the digits and
+// the polynomial it is a root of when there is no radical form.
+void put_algebraic(json& j, const std::string& key, const frequency::algebraic_value& v) {
+    j[key] = v.has_exact ? core::to_text(v.exact) : v.digits;
+    if (v.has_exact) j[key + "_latex"] = core::to_latex(v.exact);
+    j[key + "_value"] = v.value;
+    if (!v.digits.empty()) j[key + "_digits"] = v.digits;
+    j[key + "_exact"] = v.has_exact;
+    if (!v.has_exact && v.polynomial.degree() > 0) {
+        GiNaC::symbol x(v.variable == "omega" ? "omega" : "x");
+        j[key + "_polynomial"] = core::to_text(v.polynomial.to_expr(x));
+    }
+}
 
 // ---------------------------------------------------------------- freq
 
