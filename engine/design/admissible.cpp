@@ -223,11 +223,16 @@ spec_constraint sampled_set(const frequency::open_loop& loop, const spec_constra
             s.upper = j == n - 1 ? iv.upper : bisect(ks[j], ks[j + 1]);
             c.set.push_back(s);
         }
-        if (iv.upper.infinite)
-            c.notes.push_back(
-                "Checked up to " +
-                core::math(core::math_line().note("K = ", "K = ") << ex(rational_near(b))) +
-                "; beyond, the verdict there is assumed to hold.");
+        auto K_is = [](double k) {
+            return core::math(core::math_line().note("K = ", "K = ")
+                              << frequency::shown_number(numeric(k)));
+        };
+        if (iv.upper.infinite && pass[n - 1])
+            c.notes.push_back(c.name + ": checked up to " + K_is(b) +
+                              "; beyond, the verdict there is taken to hold.");
+        if (!(lo > 0) && pass[0])
+            c.notes.push_back(c.name + ": checked down to " + K_is(a) +
+                              "; below, the verdict there is taken to hold.");
     }
     return c;
 }
