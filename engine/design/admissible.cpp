@@ -105,6 +105,13 @@ spec_constraint error_set(const admissible_result& r, int q, const numeric& E,
         return c;
     }
     numeric k0 = GiNaC::ex_to<numeric>(r.error_constant), a = abs(k0);
+    if (k0.is_zero()) { // a zero of L0 at s = 0: the output settles at 0, e_ss = 1 for any K
+        if (E >= 1) c.set = {{zero_end(), infinite_end()}};
+        c.notes.push_back("The loop has a zero at the origin: the step response settles at 0, "
+                          "so " +
+                          core::math("e_ss = 1", "e_{ss} = 1") + " for every K.");
+        return c;
+    }
     if (q > 0) {
         c.set = at_least(1 / (E * a), name); // 1/(K|c|) <= E
         return c;

@@ -891,7 +891,7 @@ void place_lead(lead_result& r, const lead_work& w, fe& z, fe& p, fe& K, const e
 lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx, bool steps) {
     lead_result r;
     r.request = req;
-    r.loop = frequency::make_open_loop(G, 1, ctx, {"design lead", false, true});
+    r.loop = frequency::make_open_loop(G, 1, ctx, {"design lead", true, true});
     lead_work w;
     set_desired_pole(r, w);
     if (r.loop.symbolic_gain)
@@ -905,6 +905,10 @@ lead_result design_lead(const ex& G, const lead_request& req, core::context& ctx
     w.N0 = eval(r.loop.num, w.s0);
     if (is_zero(w.N0.re) && is_zero(w.N0.im))
         throw input_error("design lead: the loop has a zero at s0");
+    // a pole of G at s0: |G(s0)| is infinite, so no finite lead puts a closed-loop pole there
+    if (is_zero(w.D0.re) && is_zero(w.D0.im))
+        throw unsupported_error("design lead: s0 is a pole of the loop: no lead compensator puts "
+                                "a closed-loop pole there");
     w.u = cx{-w.D0.re, -w.D0.im} * conj(w.N0);
     r.theta = angle_of(w.s0);
     angle_terms(r, w, ctx);
@@ -1219,7 +1223,7 @@ void lag_closed_loop(lag_result& r, core::context& ctx) {
 lag_result design_lag(const ex& G, const lag_request& req, core::context& ctx, bool steps) {
     lag_result r;
     r.request = req;
-    r.loop = frequency::make_open_loop(G, 1, ctx, {"design lag", false, true});
+    r.loop = frequency::make_open_loop(G, 1, ctx, {"design lag", true, true});
     numeric E = number_of(req.ess, "the steady-state error");
     if (!(E > 0)) throw input_error("design lag: the steady-state error must be > 0");
     if (req.order == 0 && !(E < 1))

@@ -16,9 +16,9 @@
 
 namespace sdomain::design {
 
+using core::math;
 using GiNaC::ex;
 using GiNaC::numeric;
-using core::math;
 
 namespace {
 
@@ -28,11 +28,10 @@ void split_plant(pid_region_result& r, const core::context& ctx) {
     std::vector<ex> free = ctx.parameters_in(r.G);
     if (!free.empty()) {
         std::string names;
-        for (size_t i = 0; i < free.size(); ++i)
-            names += (i ? ", " : "") + core::to_text(free[i]);
+        for (size_t i = 0; i < free.size(); ++i) names += (i ? ", " : "") + core::to_text(free[i]);
         throw unsupported_error("design pid: G has the free parameter" +
-                                std::string(free.size() > 1 ? "s " : " ") + names +
-                                ": give " + (free.size() > 1 ? "them values" : "it a value") +
+                                std::string(free.size() > 1 ? "s " : " ") + names + ": give " +
+                                (free.size() > 1 ? "them values" : "it a value") +
                                 " with --subs NAME=VALUE (the region is in two gains)");
     }
     const ex& s = ctx.s();
@@ -42,6 +41,12 @@ void split_plant(pid_region_result& r, const core::context& ctx) {
     if (!r.N.is_polynomial(s) || !r.D.is_polynomial(s))
         throw input_error("design pid: G must be rational in s");
     if (r.N.is_zero()) throw input_error("design pid: G = 0 (no loop to stabilise)");
+    // an improper plant under a PID (derivative on top) is no physical loop, and its
+    // characteristic polynomial is of a degree the two-gain decomposition is slow on
+    if (r.N.degree(s) > r.D.degree(s))
+        throw unsupported_error("design pid needs a proper plant G (degree of the numerator " +
+                                std::to_string(r.N.degree(s)) + " > degree of the denominator " +
+                                std::to_string(r.D.degree(s)) + ")");
     for (const ex* e : {&r.N, &r.D})
         if (!core::qpoly::rational_from_expr(*e, s))
             throw unsupported_error("design pid: G needs rational coefficients (the region is "
@@ -113,8 +118,8 @@ ex oriented(const ex& f, const ex& x, const ex& y) {
 }
 
 // How the roots cross the curve f = 0 (see pid_curve::kind), and the words for it.
-void classify(pid_curve& c, const std::optional<stability::two_parameter_analysis>& a,
-              const ex& a0, const ex& an, int n) {
+void classify(pid_curve& c, const std::optional<stability::two_parameter_analysis>& a, const ex& a0,
+              const ex& an, int n) {
     const std::string k = std::to_string(n - 1);
     if (divides(c.f, an)) {
         c.kind = "real_root";
@@ -290,7 +295,9 @@ std::pair<double, double> plot_range(const std::optional<pid_extent>& e, double 
     return {std::floor(lo / step) * step, std::ceil(hi / step) * step};
 }
 
-std::string gain_name(const ex& k) { return core::to_text(k); }
+std::string gain_name(const ex& k) {
+    return core::to_text(k);
+}
 
 void add_controller_steps(pid_region_result& r, const core::context& ctx) {
     const ex& s = ctx.s();
@@ -310,15 +317,13 @@ void add_controller_steps(pid_region_result& r, const core::context& ctx) {
     c.math.push_back(l);
     core::step& e = r.steps.add(
         "Characteristic equation",
-        "The closed-loop poles are the roots of " +
-            math("1 + C(s)G(s) = 0", "1 + C(s)G(s) = 0") + "; with " +
-            math("G(s) = N(s)/D(s)", "G(s) = N(s)/D(s)") + ", multiplied by " +
+        "The closed-loop poles are the roots of " + math("1 + C(s)G(s) = 0", "1 + C(s)G(s) = 0") +
+            "; with " + math("G(s) = N(s)/D(s)", "G(s) = N(s)/D(s)") + ", multiplied by " +
             (r.pd ? math("D(s)", "D(s)") : math("s D(s)", "s\\,D(s)")) +
-            (r.hidden_factor.is_equal(1)
-                 ? ":"
-                 : "; the factor cancelled inside " + math("G(s)", "G(s)") +
-                       " is a mode of the loop all the same and stays in " +
-                       math("A(s)", "A(s)") + ":"));
+            (r.hidden_factor.is_equal(1) ? ":"
+                                         : "; the factor cancelled inside " + math("G(s)", "G(s)") +
+                                               " is a mode of the loop all the same and stays in " +
+                                               math("A(s)", "A(s)") + ":"));
     core::math_line g;
     g.note("G(s) = ", "G(s) = ") << r.G;
     e.math.push_back(g);
@@ -355,8 +360,8 @@ void add_boundary_step(pid_region_result& r) {
     }
     text = text.empty() ? "No curve bounds the stable set." : text + ".";
     if (r.x_extent && r.y_extent && r.bounded)
-        text += std::string(" The set is ") +
-                (*r.bounded ? "bounded" : "unbounded") + "; its gains range over " +
+        text += std::string(" The set is ") + (*r.bounded ? "bounded" : "unbounded") +
+                "; its gains range over " +
                 math(extent_text(*r.x_extent, false) + ", " + extent_text(*r.y_extent, false),
                      extent_text(*r.x_extent, true) + ",\\ " + extent_text(*r.y_extent, true)) +
                 ".";
@@ -377,10 +382,9 @@ std::string plot_command(const pid_region_result& r) {
         g = "(" + h + ")*(" + g + ")/(" + h + ")";
     }
     g.erase(std::remove(g.begin(), g.end(), ' '), g.end());
-    std::string cmd = "sdomain plot region \"(Kd*s^2+Kp*s+Ki)/s*(" + g +
-                      ")\" --subs " + gain_name(r.fixed_param) + "=" +
-                      core::to_text(r.fixed_value) + " --x " + gain_name(r.x) + " --y " +
-                      gain_name(r.y);
+    std::string cmd = "sdomain plot region \"(Kd*s^2+Kp*s+Ki)/s*(" + g + ")\" --subs " +
+                      gain_name(r.fixed_param) + "=" + core::to_text(r.fixed_value) + " --x " +
+                      gain_name(r.x) + " --y " + gain_name(r.y);
     if (r.plot_box.size() == 4) {
         std::string b;
         for (double v : r.plot_box) {
@@ -462,8 +466,7 @@ pid_region_result pid_region(const GiNaC::ex& G, pid_fixed fixed, const GiNaC::e
             auto [y0, y1] = plot_range(r.y_extent, r.sample->second.to_double());
             r.plot_box = {x0, x1, y0, y1};
         }
-    }
-    else
+    } else
         r.notes.push_back("the decomposition in (" + math(r.x) + ", " + math(r.y) +
                           ") was not possible (non-rational coefficients or size limits): "
                           "whether the set is bounded is left open");
@@ -493,8 +496,7 @@ bool pid_region_contains(const pid_region_result& r, const numeric& x, const num
     const GiNaC::exmap at{{r.x, x}, {r.y, y}};
     for (const auto& c : r.routh.conditions.conditions) {
         if (c.text == "False") return false;
-        std::optional<int> sg =
-            c.rhs_exact ? exact_sign(c.lhs - c.rhs, at) : std::optional<int>();
+        std::optional<int> sg = c.rhs_exact ? exact_sign(c.lhs - c.rhs, at) : std::optional<int>();
         bool ok = sg ? stability::holds(*sg, c.rel) : stability::holds_at(c, at);
         if (!ok) return false;
     }
@@ -541,7 +543,8 @@ core::verification verify_pid_region(const pid_region_result& r, const core::con
     v.passed = v.passed && passed;
     v.what = (v.what.empty() ? std::string() : v.what + "; ") + "the stable sample and " +
              std::to_string(checked > 0 ? checked - (r.sample ? 1 : 0) : 0) +
-             " cell samples of the (" + math(r.x) + ", " + math(r.y) + ") plane: the largest real part of the numeric roots (Eigen) has the sign of the "
+             " cell samples of the (" + math(r.x) + ", " + math(r.y) +
+             ") plane: the largest real part of the numeric roots (Eigen) has the sign of the "
              "exact verdict and of the conditions";
     return v;
 }

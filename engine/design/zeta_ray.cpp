@@ -389,7 +389,7 @@ zeta_result gain_for_zeta(const ex& G, const ex& zeta_in, core::context& ctx, bo
     if (!(zeta > 0) || zeta > 1)
         throw input_error("--zeta: the damping ratio must be in (0, 1], not " +
                           core::to_text(zeta_in));
-    r.loop = frequency::make_open_loop(G, 1, ctx, {"design", false, true});
+    r.loop = frequency::make_open_loop(G, 1, ctx, {"design", true, true});
     numeric c2 = 1 - zeta * zeta;
     r.c = core::sqrt_simplified(c2);
     split D = on_ray(r.loop.den, zeta, c2), N = on_ray(r.loop.num, zeta, c2);
@@ -414,7 +414,7 @@ zeta_result gain_for_wn(const ex& G, const ex& wn, core::context& ctx, bool step
     r.target = wn;
     r.variable = "zeta";
     numeric W = positive_number(wn, "wn");
-    r.loop = frequency::make_open_loop(G, 1, ctx, {"design", false, true});
+    r.loop = frequency::make_open_loop(G, 1, ctx, {"design", true, true});
     split D = on_circle(r.loop.den, W), N = on_circle(r.loop.num, W);
     curve_equations eq = equations(D, N, core::qpoly({numeric(1), numeric(0), numeric(-1)}));
     r.condition = eq.condition;
@@ -437,7 +437,7 @@ zeta_result gain_for_sigma(const ex& G, const ex& sigma, core::context& ctx, boo
     r.target = sigma;
     r.variable = "omega^2";
     numeric S = positive_number(sigma, "sigma");
-    r.loop = frequency::make_open_loop(G, 1, ctx, {"design", false, true});
+    r.loop = frequency::make_open_loop(G, 1, ctx, {"design", true, true});
     split D = on_line(r.loop.den, S), N = on_line(r.loop.num, S);
     curve_equations eq = equations(D, N, variable());
     r.condition = eq.condition;
@@ -475,11 +475,14 @@ core::verification verify_zeta(const zeta_result& r) {
 pole_result gain_for_pole(const ex& G, const ex& s0, core::context& ctx, bool steps) {
     pole_result r;
     r.s0 = s0;
-    r.loop = frequency::make_open_loop(G, 1, ctx, {"design", false, true});
+    r.loop = frequency::make_open_loop(G, 1, ctx, {"design", true, true});
     ex D = r.loop.den.to_expr(ctx.s()).subs(ctx.s() == s0),
        N = r.loop.num.to_expr(ctx.s()).subs(ctx.s() == s0);
     if (GiNaC::normal(N).is_zero())
         throw input_error("--pole: the loop has a zero there (K would be infinite)");
+    if (GiNaC::normal(D).is_zero())
+        throw input_error("--pole: the loop has a pole there (the root locus starts there, at "
+                          "K = 0)");
     r.value = GiNaC::normal(GiNaC::expand(-D * GiNaC::conjugate(N)) /
                             GiNaC::expand(N * GiNaC::conjugate(N)));
     r.value = GiNaC::normal(GiNaC::expand(r.value));

@@ -12,8 +12,8 @@
 #include "stability/routh_table.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <complex>
 #include <iomanip>
 #include <limits>
@@ -72,8 +72,8 @@ void choose_gain(zn_result& r, core::context& ctx, const zn_options& opt) {
         if (factors.size() > 1) {
             std::string names;
             for (const ex& p : factors) names += (names.empty() ? "" : ", ") + core::to_text(p);
-            throw unsupported_error("design zn: several parameters are gains of the loop (" + names +
-                                    "): choose the one to tune with --gain NAME");
+            throw unsupported_error("design zn: several parameters are gains of the loop (" +
+                                    names + "): choose the one to tune with --gain NAME");
         }
         if (factors.size() == 1) r.gain = factors[0];
     }
@@ -139,7 +139,8 @@ const stability::range_view* first_range(const stability::routh_result& rr) {
 }
 
 // The other finite ends of stable ranges at K > 0 (a conditionally stable loop).
-void other_ends(zn_result& r, const stability::routh_result& rr, const stability::boundary_view* at) {
+void other_ends(zn_result& r, const stability::routh_result& rr,
+                const stability::boundary_view* at) {
     for (const auto& b : rr.boundary) {
         if (&b == at || b.gain.value <= 0) continue;
         zn_crossing c;
@@ -169,13 +170,22 @@ void no_ultimate_gain(zn_result& r, const stability::range_view* first,
     } else if (!first->upper) {
         bool above = first->lower && first->lower->value > 0;
         r.stays_stable = true;
-        r.none_reason = "the closed loop is stable for every " +
-                        math(kt + " > " + (above ? first->lower->text : "0"),
-                             kl + " > " + (above ? first->lower->latex : "0")) +
-                        ": no pair of poles ever reaches the imaginary axis, so there is no "
-                        "ultimate gain and the closed-loop method does not apply";
+        if (above) {
+            bool e = true;
+            set_value(*first->lower, r.stable_lower, r.stable_lower_value, e);
+        }
+        r.none_reason =
+            "the closed loop is stable for every " +
+            math(kt + " > " + (above ? first->lower->text : "0"),
+                 kl + " > " + (above ? first->lower->latex : "0")) +
+            (above ? ": it becomes stable there, and raising the gain never makes it "
+                     "oscillate again, so there is no ultimate gain and the closed-loop method "
+                     "does not apply"
+                   : ": no pair of poles ever reaches the imaginary axis, so there is no "
+                     "ultimate gain and the closed-loop method does not apply");
     } else {
-        r.none_reason = "at " + math(kt + " = " + first->upper->text, kl + " = " + first->upper->latex) +
+        r.none_reason = "at " +
+                        math(kt + " = " + first->upper->text, kl + " = " + first->upper->latex) +
                         " the loop becomes unstable through " +
                         (at ? at->description : std::string("a degree drop")) +
                         ", not by a pair on the imaginary axis: no sustained oscillation, so "
@@ -198,11 +208,11 @@ void ultimate_gain(zn_result& r, const stability::range_view& first,
                           " up to the ultimate gain");
     }
     if (!r.exact && !r.Ku_text.empty())
-        r.notes.push_back("the ultimate gain is an algebraic number of degree above 2, " +
-                          math(core::to_text(K) + "u = " + r.Ku_text,
-                               core::to_latex(K) + "_u = " + r.Ku_latex) +
-                          " (a root of the Routh boundary polynomial): its values are given to "
-                          "10 digits");
+        r.notes.push_back(
+            "the ultimate gain is an algebraic number of degree above 2, " +
+            math(core::to_text(K) + "u = " + r.Ku_text, core::to_latex(K) + "_u = " + r.Ku_latex) +
+            " (a root of the Routh boundary polynomial): its values are given to "
+            "10 digits");
     auto w = read_number(at.omega[pair]);
     r.omega_u_value = at.omega_value[pair];
     if (w && r.exact) {
@@ -292,8 +302,9 @@ void symbolic_crossing(zn_result& r, const core::context& ctx) {
     // Dr + K Nr = 0 and Di + K Ni = 0 (ω ≠ 0): K real where Dr Ni - Di Nr = 0.
     ex cond = GiNaC::expand(Dr * Ni - Di * Nr);
     if (cond.is_zero() || !cond.has(u))
-        throw unsupported_error("design zn: the crossing condition on the imaginary axis does "
-                                "not fix the frequency for these parameters; give values with --subs");
+        throw unsupported_error(
+            "design zn: the crossing condition on the imaginary axis does "
+            "not fix the frequency for these parameters; give values with --subs");
     ex f = GiNaC::factor(cond);
     std::vector<ex> parts;
     if (GiNaC::is_a<GiNaC::mul>(f))
@@ -305,9 +316,9 @@ void symbolic_crossing(zn_result& r, const core::context& ctx) {
         if (GiNaC::is_a<GiNaC::power>(q)) q = q.op(0);
         if (!q.has(u) || q.is_equal(u)) continue;
         if (q.degree(u) != 1)
-            throw unsupported_error("design zn: the crossing condition has degree " +
-                                    std::to_string(q.degree(u)) +
-                                    " in omega^2 with symbolic parameters; give values with --subs");
+            throw unsupported_error(
+                "design zn: the crossing condition has degree " + std::to_string(q.degree(u)) +
+                " in omega^2 with symbolic parameters; give values with --subs");
         linear.push_back(q);
     }
     if (linear.size() != 1)
@@ -325,8 +336,8 @@ void symbolic_crossing(zn_result& r, const core::context& ctx) {
     if (impossible) {
         r.conditions.clear();
         r.none_reason = "under the assumptions the only crossing of the imaginary axis (" +
-                        math(core::to_text(r.gain) + " = " + core::to_text(Ku) + ", omega^2 = " +
-                                 core::to_text(u0),
+                        math(core::to_text(r.gain) + " = " + core::to_text(Ku) +
+                                 ", omega^2 = " + core::to_text(u0),
                              core::to_latex(r.gain) + " = " + core::to_latex(Ku) +
                                  ",\\ \\omega^2 = " + core::to_latex(u0)) +
                         ") is not at a positive gain and a real frequency: no ultimate gain";
@@ -415,13 +426,14 @@ void tuned_specs(zn_result& r, const core::context& ctx) {
             }
             if (!rhp.empty()) {
                 row.unstable = true;
-                row.specs_note = "the tuned " + row.controller + " loop is unstable (closed-loop poles " +
-                                 rhp + ")";
+                row.specs_note = "the tuned " + row.controller +
+                                 " loop is unstable (closed-loop poles " + rhp + ")";
                 continue;
             }
         }
         try {
-            row.specs = std::make_shared<response::specs_result>(response::analyze_specs(T, ctx, so));
+            row.specs =
+                std::make_shared<response::specs_result>(response::analyze_specs(T, ctx, so));
         } catch (const unsupported_error& e) {
             row.specs_note = e.what();
         } catch (const input_error& e) {
@@ -477,9 +489,9 @@ void steps_characteristic(zn_result& r) {
 // The first column of the Routh array in K, as fractions the way the course writes them.
 void steps_routh(zn_result& r, const std::string& verdict) {
     if (r.first_column.empty()) return;
-    auto& rs = r.steps.add("The Routh array",
-                           "The first column of the Routh array in terms of " + math(r.gain) +
-                               (verdict.empty() ? ":" : "; " + verdict + ":"));
+    auto& rs = r.steps.add("The Routh array", "The first column of the Routh array in terms of " +
+                                                  math(r.gain) +
+                                                  (verdict.empty() ? ":" : "; " + verdict + ":"));
     for (const auto& [power, entry] : r.first_column) {
         core::math_line m;
         m.note("s^" + std::to_string(power) + ":  ", "s^{" + std::to_string(power) + "}:\\quad ");
@@ -511,15 +523,16 @@ void steps_crossing(zn_result& r, const core::context& ctx) {
         steps_routh(r, "the loop is stable while every entry is positive, for " + stable_range(r) +
                            (r.others.empty() ? "" : " (the first of its stable ranges)"));
     if (!r.symbolic && r.auxiliary_power > 0) {
-        std::string row_z = math("s^" + std::to_string(r.zero_power),
-                                 "s^{" + std::to_string(r.zero_power) + "}");
+        std::string row_z =
+            math("s^" + std::to_string(r.zero_power), "s^{" + std::to_string(r.zero_power) + "}");
         std::string row_a = math("s^" + std::to_string(r.auxiliary_power),
                                  "s^{" + std::to_string(r.auxiliary_power) + "}");
         auto& st = r.steps.add(
             "The critical gain",
-            "At " + math(core::math_line().note(kt + " = ", kl + " = ") << r.Ku) + " row " +
-                row_z + " of the Routh array vanishes (a row of zeros). The auxiliary polynomial "
-                "from row " + row_a + " at that gain has its roots on the imaginary axis:");
+            "At " + math(core::math_line().note(kt + " = ", kl + " = ") << r.Ku) + " row " + row_z +
+                " of the Routh array vanishes (a row of zeros). The auxiliary polynomial "
+                "from row " +
+                row_a + " at that gain has its roots on the imaginary axis:");
         core::math_line a;
         a.note("A(s) = ", "A(s) = ") << r.auxiliary;
         if (r.omega_u.is_equal(1))
@@ -533,7 +546,8 @@ void steps_crossing(zn_result& r, const core::context& ctx) {
         auto& st = r.steps.add(
             "The critical gain",
             "The loop is stable for " + stable_range(r) +
-                (r.others.empty() ? "" : " (the first of its stable ranges)") + "; at the upper end a pair of closed-loop poles reaches the imaginary axis: " +
+                (r.others.empty() ? "" : " (the first of its stable ranges)") +
+                "; at the upper end a pair of closed-loop poles reaches the imaginary axis: " +
                 math("D(j*omega) + K*N(j*omega) = 0", "D(j\\omega) + K N(j\\omega) = 0") +
                 " there.");
         st.math.push_back(ku);
@@ -546,10 +560,11 @@ void steps_crossing(zn_result& r, const core::context& ctx) {
         ex w2 = GiNaC::pow(w, 2);
         auto& st = r.steps.add(
             "The crossing of the imaginary axis",
-            "On the axis " + math("s = j*omega", "s = j\\omega") + " the real and imaginary parts of " +
+            "On the axis " + math("s = j*omega", "s = j\\omega") +
+                " the real and imaginary parts of " +
                 math("D(j*omega) + " + kt + "*N(j*omega)", "D(j\\omega) + " + kl + " N(j\\omega)") +
-                " vanish together (" + math("omega != 0", "\\omega \\ne 0") +
-                "); eliminating " + math(r.gain) + " gives " +
+                " vanish together (" + math("omega != 0", "\\omega \\ne 0") + "); eliminating " +
+                math(r.gain) + " gives " +
                 math(core::math_line().note("omega^2 = ", "\\omega^2 = ") << r.omega_square) +
                 ", then the gain:");
         core::math_line re, im;
@@ -571,13 +586,12 @@ void steps_crossing(zn_result& r, const core::context& ctx) {
 
 void steps_table(zn_result& r) {
     std::string kt = core::to_text(r.gain), kl = core::to_latex(r.gain);
-    auto& st = r.steps.add(
-        "The Ziegler–Nichols rows",
-        "The closed-loop (ultimate-gain) rules give each controller " +
-            math("C(s) = Kp*(1 + 1/(Ti*s) + Td*s)",
-                 "C(s) = K_p\\left(1 + \\frac{1}{T_i s} + T_d s\\right)") + ", with " +
-            math("Ki = Kp/Ti", "K_i = K_p/T_i") + " and " + math("Kd = Kp*Td", "K_d = K_p T_d") +
-            ":");
+    auto& st = r.steps.add("The Ziegler–Nichols rows",
+                           "The closed-loop (ultimate-gain) rules give each controller " +
+                               math("C(s) = Kp*(1 + 1/(Ti*s) + Td*s)",
+                                    "C(s) = K_p\\left(1 + \\frac{1}{T_i s} + T_d s\\right)") +
+                               ", with " + math("Ki = Kp/Ti", "K_i = K_p/T_i") + " and " +
+                               math("Kd = Kp*Td", "K_d = K_p T_d") + ":");
     const char* kp_rule[] = {"0.5", "0.45", "0.6"};
     for (size_t i = 0; i < r.table.size(); ++i) {
         const zn_row& row = r.table[i];
@@ -614,7 +628,8 @@ zn_result ziegler_nichols(const ex& G, core::context& ctx, const zn_options& opt
         if (opt.steps) {
             steps_routh(r, "");
             std::string why = r.none_reason;
-            if (!why.empty()) why[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(why[0])));
+            if (!why.empty())
+                why[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(why[0])));
             r.steps.add("No ultimate gain", why + ".");
         }
         return r;
@@ -627,13 +642,14 @@ zn_result ziegler_nichols(const ex& G, core::context& ctx, const zn_options& opt
     if (r.symbolic) r.Pu_value = std::nan("");
     if (!r.symbolic) tuned_specs(r, ctx);
     if (!r.gain_in_loop)
-        r.notes.insert(r.notes.begin(),
-                       "the gain " + math(r.gain) + " multiplies the given loop (" +
-                           math("1 + " + core::to_text(r.gain) + "*G(s) = 0",
-                                "1 + " + core::to_latex(r.gain) + " G(s) = 0") +
-                           "): " + math(core::to_text(r.gain) + "u", core::to_latex(r.gain) + "_u") +
-                           " is the proportional gain in series with " + math("G(s)", "G(s)") +
-                           ", and the tuned controller " + math("C(s)", "C(s)") + " replaces it");
+        r.notes.insert(
+            r.notes.begin(),
+            "the gain " + math(r.gain) + " multiplies the given loop (" +
+                math("1 + " + core::to_text(r.gain) + "*G(s) = 0",
+                     "1 + " + core::to_latex(r.gain) + " G(s) = 0") +
+                "): " + math(core::to_text(r.gain) + "u", core::to_latex(r.gain) + "_u") +
+                " is the proportional gain in series with " + math("G(s)", "G(s)") +
+                ", and the tuned controller " + math("C(s)", "C(s)") + " replaces it");
     if (opt.steps) {
         steps_crossing(r, ctx);
         steps_table(r);
@@ -653,7 +669,8 @@ core::verification verify_none(const zn_result& r) {
     }
     v.done = true;
     v.what = "the closed-loop poles in the left half-plane at sampled gains (numeric roots)";
-    auto D = core::qpoly::rational_from_expr(r.D, r.s), N = core::qpoly::rational_from_expr(r.N, r.s);
+    auto D = core::qpoly::rational_from_expr(r.D, r.s),
+         N = core::qpoly::rational_from_expr(r.N, r.s);
     if (!D || !N) {
         v.done = false;
         return v;

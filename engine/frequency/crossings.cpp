@@ -203,8 +203,8 @@ algebraic_value frequency_from_square(core::real_root u) {
     ex ue = u.exact(&ok);
     if (ok) {
         w.has_exact = true;
-        w.exact =
-            u.is_rational() ? core::sqrt_simplified(GiNaC::ex_to<numeric>(ue)) : GiNaC::sqrt(ue);
+        bool rational = GiNaC::is_a<numeric>(ue) && GiNaC::ex_to<numeric>(ue).is_rational();
+        w.exact = rational ? core::sqrt_simplified(GiNaC::ex_to<numeric>(ue)) : GiNaC::sqrt(ue);
     }
     core::real_root r = refined(u, 45);
     numeric m = midpoint(r);
@@ -225,6 +225,15 @@ algebraic_value frequency_from_square(core::real_root u) {
 algebraic_value value_at_square(const core::qpoly& p, const core::qpoly& q, core::real_root u) {
     algebraic_value v;
     if (!u.is_rational() && u.p.degree() == 1) u.lo = u.hi = -u.p.coeff(0) / u.p.coeff(1);
+    if (!u.is_rational() && u.p.degree() == 2) {
+        // a reducible quadratic (a square discriminant) has rational roots: in Q(√d) with d
+        // a square the norm of a non-zero number can vanish
+        numeric d;
+        quadratic_number uq = as_quadratic(u, d);
+        ex root = core::sqrt_simplified(d);
+        if (GiNaC::is_a<numeric>(root) && GiNaC::ex_to<numeric>(root).is_rational())
+            u.lo = u.hi = uq.a + uq.b * GiNaC::ex_to<numeric>(root);
+    }
     if (u.is_rational()) {
         numeric x = p.eval(u.lo) / q.eval(u.lo);
         v.has_exact = true;

@@ -119,3 +119,17 @@ TEST_CASE("design specs: an Mp of 100 % or more and a non-positive time are bad 
     q.ts = GiNaC::numeric(0);
     CHECK_THROWS_AS(design::admissible_gains(g, q, ctx, false), sdomain::input_error);
 }
+
+TEST_CASE("design specs: a zero of the loop at s = 0 leaves e_ss = 1 for a step, not a division "
+          "by zero (fuzz)") {
+    core::context ctx;
+    design::spec_request q;
+    q.ess_step = GiNaC::numeric(1, 2);
+    auto r =
+        design::admissible_gains(parse_s("5*K*s*(s+7)/((s+5)*(s+3/4)*(s-3))", ctx), q, ctx, false);
+    CHECK(r.admissible.empty());
+    q.ess_step = GiNaC::numeric(1);
+    r = design::admissible_gains(parse_s("5*K*s*(s+7)/((s+5)*(s+3/4)*(s-3))", ctx), q, ctx, false);
+    REQUIRE(r.admissible.size() == r.specs.front().set.size());
+    CHECK(spec(r, "ess_step").set.size() == 1); // every K > 0
+}

@@ -231,3 +231,18 @@ TEST_CASE("lag: a numeric dominant pole gives decimals, not an exact-looking flo
     CHECK(r.angle.deg == doctest::Approx(-1.0845).epsilon(1e-3));
     CHECK(design::verify_lag(r).passed);
 }
+
+TEST_CASE("lead: s0 at a pole of G is refused, not a division by zero (fuzz)") {
+    core::context ctx;
+    // zeta = 1/2, wn = 1 puts s0 on s^2 + s + 1, a factor of the plant's denominator
+    CHECK_THROWS_AS(design::design_lead(parse_s("(s+9)/(s*(s^2+s+1)*(s+7))", ctx),
+                                        spec(numeric(1, 2), numeric(1)), ctx, false),
+                    sdomain::unsupported_error);
+}
+
+TEST_CASE("lead: an improper loop is refused, not an internal error (fuzz)") {
+    core::context ctx;
+    CHECK_THROWS_AS(design::design_lead(parse_s("5*s*(s-9)*(s+1)/(s+2)", ctx),
+                                        spec(numeric(1, 2), numeric(2)), ctx, false),
+                    sdomain::unsupported_error);
+}

@@ -61,8 +61,8 @@ std::string random_loop(std::mt19937& rng) {
     return num + "/(" + den + ")";
 }
 
-// Sweep K over 1e-3 .. 1e3 (a grid off the round values, where double poles sit): every change of `count` not explained by `excused` must be
-// bracketed by a gain found.
+// Sweep K over 1e-3 .. 1e3 (a grid off the round values, where double poles sit): every change of
+// `count` not explained by `excused` must be bracketed by a gain found.
 void sweep(const design::zeta_result& r, const std::function<int(double)>& count,
            const std::function<bool(double, double)>& excused) {
     double k0 = 1e-3;
@@ -195,4 +195,28 @@ TEST_CASE("design property: 120 seeded loops and sigma: every K puts a pole on R
         sweep(r, left, [](double, double) { return false; });
     }
     CHECK(found >= 60);
+}
+
+TEST_CASE("design: an improper loop is refused, not a division by zero (fuzz)") {
+    core::context ctx;
+    CHECK_THROWS_AS(design::gain_for_sigma(parse_s("5*K*s*(s+5)*(s^2+6*s+8)/(s+1)", ctx),
+                                           GiNaC::numeric(1), ctx, false),
+                    sdomain::unsupported_error);
+}
+
+TEST_CASE("design: --pole at a pole of the loop is bad input, not a failed check (fuzz)") {
+    core::context ctx;
+    CHECK_THROWS_AS(
+        design::gain_for_pole(parse_s("K*(s-7)/(s+2)", ctx), GiNaC::numeric(-2), ctx, false),
+        sdomain::input_error);
+}
+
+TEST_CASE("design: a reducible quadratic condition (u + 2)(8u - 163) has the rational root u = "
+          "163/8, not a division by zero in Q(sqrt d) (fuzz)") {
+    core::context ctx;
+    auto r = design::gain_for_sigma(parse_s("K*(s^2+6*s+7)/((s+1/8)*s*(s+1))", ctx),
+                                    GiNaC::numeric(3), ctx, false);
+    REQUIRE(r.gains.size() == 1);
+    CHECK(core::to_text(r.gains[0].K.exact) == "9165/1432");
+    CHECK(core::to_text(r.gains[0].pole) == "-3 + I*sqrt(326)/4");
 }

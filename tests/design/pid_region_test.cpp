@@ -29,7 +29,9 @@ design::pid_region_result region(const std::string& g, design::pid_fixed fixed,
     return design::pid_region(plant(g, ctx), fixed, value, ctx, true);
 }
 
-bool same_poly(const ex& a, const ex& b) { return GiNaC::expand(a - b).is_zero(); }
+bool same_poly(const ex& a, const ex& b) {
+    return GiNaC::expand(a - b).is_zero();
+}
 
 // The curve f = 0 is among the boundary curves (up to a constant factor), of this kind.
 bool has_curve(const design::pid_region_result& r, const ex& f, const std::string& kind) {
@@ -117,7 +119,8 @@ TEST_CASE("design pid: 1/((s+1)(s+2)(s+3)) with Kd = 1 is 0 < Ki < (66 - Kp)(Kp 
     CHECK(n >= 1000);
 }
 
-TEST_CASE("design pid: 1/((s+1)(s+2)(s+3)) with Ki = 1 is unbounded in Kd, one hyperbola bounds it") {
+TEST_CASE(
+    "design pid: 1/((s+1)(s+2)(s+3)) with Ki = 1 is unbounded in Kd, one hyperbola bounds it") {
     // A(s) = s^4 + 6 s^3 + (11 + Kd) s^2 + (6 + Kp) s + 1; b1 = (6 Kd + 60 - Kp)/6, b2 = 1,
     // b1 c1 = b1 (6 + Kp) - 6: stable iff Kp < 6 Kd + 60 and (6 Kd + 60 - Kp)(Kp + 6) > 36.
     // On b1 = 0 the second fails (b1 c1 = -6): only the hyperbola is the boundary.
@@ -164,7 +167,8 @@ TEST_CASE("design pid: a non-minimum-phase (1 - s)/(s + 1) with Kd = 1 has no st
     CHECK_FALSE(design::pid_region_contains(r, 3, 5));
 }
 
-TEST_CASE("design pid: a free parameter in G is unsupported, named; a fixed gain must be rational") {
+TEST_CASE(
+    "design pid: a free parameter in G is unsupported, named; a fixed gain must be rational") {
     core::context ctx;
     try {
         region("1/(s+a)", design::pid_fixed::kd, 1, ctx);
@@ -194,7 +198,8 @@ TEST_CASE("design pid: Ki = 0 is a PD controller, without a root at s = 0 for ev
     CHECK(check_box(r, -10, 10, -10, 10, 1000, 11u, truth, {kp + 2, kd + 3}) >= 900);
 }
 
-TEST_CASE("design pid: Kd = -1 on 1/(s+1) drops the degree on Kp = -1 (an infinite-root boundary)") {
+TEST_CASE(
+    "design pid: Kd = -1 on 1/(s+1) drops the degree on Kp = -1 (an infinite-root boundary)") {
     // A(s) = s (s + 1) + (-s^2 + Kp s + Ki) = (1 + Kp) s + Ki: stable iff Ki (1 + Kp) > 0.
     core::context ctx;
     auto r = region("1/(s+1)", design::pid_fixed::kd, -1, ctx);
@@ -226,4 +231,10 @@ TEST_CASE("design pid: an unstable mode cancelled inside G stays in A(s), so no 
     CHECK(same_poly(r.characteristic, (2 * s * s + (2 + r.kp) * s + r.ki) * (s - 1)));
     REQUIRE(r.empty);
     CHECK(*r.empty);
+}
+
+TEST_CASE("design pid: an improper plant is refused, not a 40 s decomposition (fuzz)") {
+    core::context ctx;
+    CHECK_THROWS_AS(region("(s^2+6*s+3)*(s+2)/((s-5)*s)", design::pid_fixed::kd, numeric(1), ctx),
+                    sdomain::unsupported_error);
 }

@@ -26,7 +26,9 @@ design::zn_result zn(const std::string& g, core::context& ctx, bool steps = fals
     return design::ziegler_nichols(parse_s(g, ctx), ctx, o);
 }
 
-std::string text(const GiNaC::ex& e) { return core::to_text(e); }
+std::string text(const GiNaC::ex& e) {
+    return core::to_text(e);
+}
 } // namespace
 
 TEST_CASE("zn: K/(s(s+1)(s+2)) has Ku = 6, omega_u = sqrt(2), Pu = sqrt(2)*pi and the PID row "
@@ -61,7 +63,8 @@ TEST_CASE("zn: K/(s(s+1)(s+2)) has Ku = 6, omega_u = sqrt(2), Pu = sqrt(2)*pi an
     CHECK(verify_zn(r).passed);
 }
 
-TEST_CASE("zn: 10/(2s^3+12s^2+22s+12) has the critical loop-gain multiplier 12 at omega = sqrt(11)") {
+TEST_CASE(
+    "zn: 10/(2s^3+12s^2+22s+12) has the critical loop-gain multiplier 12 at omega = sqrt(11)") {
     core::context ctx;
     auto r = zn("10/(2*s^3+12*s^2+22*s+12)", ctx);
     REQUIRE(r.found);
@@ -147,7 +150,8 @@ TEST_CASE("zn: an open-loop unstable K(s+1)/(s(s-1)(s+6)(s+10)) is stable only b
     auto r = zn("K*(s+1)/(s*(s-1)*(s+6)*(s+10))", ctx);
     REQUIRE(r.found);
     CHECK(r.exact);
-    CHECK(GiNaC::normal(r.Ku - (GiNaC::numeric(555, 2) + 15 * GiNaC::sqrt(GiNaC::ex(601)) / 2)).is_zero());
+    CHECK(GiNaC::normal(r.Ku - (GiNaC::numeric(555, 2) + 15 * GiNaC::sqrt(GiNaC::ex(601)) / 2))
+              .is_zero());
     CHECK(r.stable_lower_value == doctest::Approx(555.0 / 2 - 15 * std::sqrt(601.0) / 2));
     REQUIRE(r.others.size() == 1); // the lower end, where the loop becomes stable
     CHECK(r.others[0].omega_value > 0);
@@ -158,8 +162,9 @@ TEST_CASE("zn: an open-loop unstable K(s+1)/(s(s-1)(s+6)(s+10)) is stable only b
     CHECK(verify_zn(r).passed);
 }
 
-TEST_CASE("zn: a nested radical omega_u keeps Pu real: K/(s+1)^10 gives Pu = 2*pi/sqrt(1 - 2*sqrt(5)/5), "
-          "not a form with j") {
+TEST_CASE(
+    "zn: a nested radical omega_u keeps Pu real: K/(s+1)^10 gives Pu = 2*pi/sqrt(1 - 2*sqrt(5)/5), "
+    "not a form with j") {
     core::context ctx;
     auto r = zn("K/(s+1)^10", ctx);
     REQUIRE(r.found);
@@ -167,7 +172,8 @@ TEST_CASE("zn: a nested radical omega_u keeps Pu real: K/(s+1)^10 gives Pu = 2*p
     CHECK(text(r.omega_u) == "sqrt(1 - 2*sqrt(5)/5)");
     CHECK_FALSE(r.Pu.has(GiNaC::I));
     for (const auto& row : r.table)
-        for (const GiNaC::ex& e : {row.Kp, row.Ti, row.Td, row.Ki, row.Kd}) CHECK_FALSE(e.has(GiNaC::I));
+        for (const GiNaC::ex& e : {row.Kp, row.Ti, row.Td, row.Ki, row.Kd})
+            CHECK_FALSE(e.has(GiNaC::I));
     CHECK(r.Pu_value == doctest::Approx(2 * M_PI / std::sqrt(1 - 2 * std::sqrt(5.0) / 5)));
     CHECK(verify_zn(r).passed);
 }
@@ -175,4 +181,17 @@ TEST_CASE("zn: a nested radical omega_u keeps Pu real: K/(s+1)^10 gives Pu = 2*p
 TEST_CASE("zn: a static gain has no poles to move: refused") {
     core::context ctx;
     CHECK_THROWS_AS(zn("5", ctx), sdomain::unsupported_error);
+}
+
+TEST_CASE("zn: a loop that becomes stable at K = 57/7 and stays so has no ultimate gain, and its "
+          "check samples above 57/7 (fuzz: --verify failed)") {
+    core::context ctx;
+    auto r = zn("K*s*(s+7)/((s-8)*(s-1)*(s+1))", ctx);
+    CHECK_FALSE(r.found);
+    CHECK(r.stays_stable);
+    CHECK(r.stable_lower_value == doctest::Approx(57.0 / 7));
+    CHECK(r.none_reason.find("becomes stable") != std::string::npos);
+    auto v = design::verify_zn(r);
+    CHECK(v.done);
+    CHECK(v.passed);
 }
