@@ -10,8 +10,10 @@
 #include "response/specs.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace sdomain::design {
 
@@ -162,22 +164,34 @@ spec_constraint second_order_set(const frequency::open_loop& loop, const std::st
 
 // The spec's value at a rational gain from the exact step response (nullopt: not met —
 // unstable, no peak, ...).
-std::optional<double> spec_at(const frequency::open_loop& loop, const std::string& name,
-                              const numeric& k, int band, const core::context& ctx) {
+// The step specs at one gain (Mp, tp, ts, tr; nullopt each when there is none), kept for the
+// other specs asked about the same gain: one exact step response per gain.
+using spec_sample = std::array<std::optional<double>, 4>;
+using spec_cache = std::map<std::string, spec_sample>;
+
+spec_sample specs_at(const frequency::open_loop& loop, const numeric& k, int band,
+                     const core::context& ctx, spec_cache& cache) {
+    std::string key = core::to_text(k);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
     const ex& s = ctx.s();
     ex N = loop.num.to_expr(s) * k, T = N / (loop.den.to_expr(s) + N);
+    spec_sample v;
     try {
         response::specs_options so;
         so.band_percent = band;
         so.steps = false;
         response::specs_result r = response::analyze_specs(T, ctx, so);
-        if (name == "Mp") return r.Mp.value ? *r.Mp.value : 0.0;
-        if (name == "tp") return r.tp.value;
-        if (name == "ts") return r.ts.value;
-        return r.tr.value;
-    } catch (const std::exception&) { // unstable at k, no peak, ...
-        return std::nullopt;
+        v = {r.Mp.value ? *r.Mp.value : 0.0, r.tp.value, r.ts.value, r.tr.value};
+    } catch (const unsupported_error&) { // unstable at k, ...
     }
+    return cache[key] = v;
+}
+
+std::optional<double> spec_at(const frequency::open_loop& loop, const std::string& name,
+                              const numeric& k, int band, const core::context& ctx,
+                              spec_cache& cache) {
+    spec_sample v = specs_at(loop, k, band, ctx, cache);
+    return v[name == "Mp" ? 0 : name == "tp" ? 1 : name == "ts" ? 2 : 3];
 }
 
 numeric rational_near(double x) {
@@ -190,15 +204,16 @@ numeric rational_near(double x) {
 // change of verdict bisected to 1e-9 (relative).
 spec_constraint sampled_set(const frequency::open_loop& loop, const spec_constraint& stable,
                             const std::string& name, const numeric& limit, double scale, int band,
-                            const core::context& ctx) {
+                            const core::context& ctx, spec_cache& cache) {
     spec_constraint c;
     c.name = name;
     c.limit = limit;
     c.exact = false;
-    c.method = "the exact step response at each gain, bracketed and bisected";
+    c.method = "the exact step response at each gain, bracketed and bisected (where the other "
+               "specifications hold)";
     double L = limit.to_double();
     auto ok = [&](double k) {
-        auto v = spec_at(loop, name, rational_near(k), band, ctx);
+        auto v = spec_at(loop, name, rational_near(k), band, ctx, cache);
         return v && *v <= L;
     };
     for (const gain_interval_set& iv : stable.set) {
@@ -295,7 +310,7 @@ void check_request(const spec_request& q) {
 // One spec's set as a line: "K >= 10", "0 < K <= 2.86", "no K".
 core::math_line set_line(const spec_constraint& c, const ex& K) {
     core::math_line m;
-    if (c.set.empty()) return m.note("no K", "\\text{no } K"), m;
+    if (c.set.empty()) return m.note("no ", "\\text{no } ") << K, m;
     for (size_t i = 0; i < c.set.size(); ++i) {
         const auto& iv = c.set[i];
         if (i) m.note("  or  ", "\\quad\\text{or}\\quad ");
@@ -350,7 +365,10 @@ void add_steps(admissible_result& r) {
                 e.note(" <= ", " \\le ") << c.limit;
                 st->math.push_back(e);
             }
-        } else if (c.exact && (c.name == "Mp" || c.name == "tp")) {
+        } else if (!c.searched) {
+            st = &r.steps.add("The " + c.name,
+                              "Not searched: the other specifications leave no gain.");
+        } else if (second_order(r.loop) && (c.name == "Mp" || c.name == "tp")) {
             numeric d0 = r.loop.den.coeff(0), d1 = r.loop.den.coeff(1), d2 = r.loop.den.coeff(2),
                     n0 = r.loop.num.coeff(0);
             st = &r.steps.add(
@@ -381,6 +399,7 @@ void add_steps(admissible_result& r) {
                               "Computed from the closed form of the step response at each gain, "
                               "the ends bracketed and bisected:");
         }
+        if (!c.searched) continue;
         core::math_line res;
         if (c.name != "stability") res.note("=>  ", "\\Rightarrow\\ ");
         for (auto& piece : set_line(c, K).pieces) res.pieces.push_back(piece);
@@ -414,12 +433,28 @@ admissible_result admissible_gains(const ex& G, const spec_request& req, core::c
             scale = std::max(scale, iv.lower.value);
             if (!iv.upper.infinite) scale = std::max(scale, iv.upper.value);
         }
-    const spec_constraint& stable = r.specs.front();
+    // the sampled specs are searched only where the exact ones leave gains (the admissible
+    // set lies there); none is searched when that window is empty
+    spec_cache cache;
+    spec_constraint window = r.specs.front();
+    for (size_t i = 1; i < r.specs.size(); ++i) window.set = intersect(window.set, r.specs[i].set);
     for (auto [v, name] : {std::pair{so ? std::nullopt : req.mp, "Mp"},
                            {so ? std::nullopt : req.tp, "tp"},
                            {req.ts, "ts"},
-                           {req.tr, "tr"}})
-        if (v) add(sampled_set(r.loop, stable, name, *v, scale, req.band_percent, ctx));
+                           {req.tr, "tr"}}) {
+        if (!v) continue;
+        if (window.set.empty()) {
+            spec_constraint c;
+            c.name = name;
+            c.limit = *v;
+            c.searched = false;
+            c.exact = false;
+            c.method = "not searched: the other specifications leave no gain";
+            add(c);
+            continue;
+        }
+        add(sampled_set(r.loop, window, name, *v, scale, req.band_percent, ctx, cache));
+    }
     r.admissible = r.specs.front().set;
     for (size_t i = 1; i < r.specs.size(); ++i)
         r.admissible = intersect(r.admissible, r.specs[i].set);
@@ -436,7 +471,7 @@ namespace {
 
 // The spec's value at the gain k, by the formula (e_ss) or the exact step response.
 std::optional<double> value_at(const admissible_result& r, const spec_constraint& c, double k,
-                               const core::context& ctx) {
+                               const core::context& ctx, spec_cache& cache) {
     double e = GiNaC::ex_to<numeric>(r.error_constant).to_double();
     if (c.name == "ess_step") return r.type > 0 ? 0.0 : std::abs(1 / (1 + k * e));
     if (c.name == "ess_ramp" || c.name == "ess_parabola") {
@@ -445,7 +480,7 @@ std::optional<double> value_at(const admissible_result& r, const spec_constraint
         if (r.type < q) return std::nullopt;
         return 1 / (k * std::abs(e));
     }
-    return spec_at(r.loop, c.name, rational_near(k), r.band_percent, ctx);
+    return spec_at(r.loop, c.name, rational_near(k), r.band_percent, ctx, cache);
 }
 
 bool met(const std::optional<double>& v, const spec_constraint& c) {
@@ -463,6 +498,7 @@ bool stable_numerically(const frequency::open_loop& loop, double k) {
 
 core::verification verify_admissible(const admissible_result& r, const core::context& ctx) {
     core::verification v;
+    spec_cache cache;
     v.done = true;
     v.what = "stability by numeric roots and every spec at a gain inside each interval; each "
              "spec's ends by its value there";
@@ -475,7 +511,7 @@ core::verification verify_admissible(const admissible_result& r, const core::con
             iv.upper.infinite ? 2 * iv.lower.value + 1 : (iv.lower.value + iv.upper.value) / 2;
         if (!stable_numerically(r.loop, k)) fail(1);
         for (const auto& c : r.specs)
-            if (c.name != "stability" && !met(value_at(r, c, k, ctx), c)) fail(1);
+            if (c.name != "stability" && !met(value_at(r, c, k, ctx, cache), c)) fail(1);
     }
     for (const auto& c : r.specs) {
         if (c.name == "stability") continue;
@@ -484,15 +520,15 @@ core::verification verify_admissible(const admissible_result& r, const core::con
             for (const gain_end* e : {&iv.lower, &iv.upper}) {
                 if (e->infinite || e->reason != c.name || e->value <= 0) continue;
                 if (c.exact) {
-                    auto x = value_at(r, c, e->value, ctx);
+                    auto x = value_at(r, c, e->value, ctx, cache);
                     fail(x ? std::abs(*x - limit) / std::max(1.0, limit) : 1);
                 } else {
-                    bool in = met(
-                             value_at(r, c, e->value * (e == &iv.lower ? 1 + 1e-6 : 1 - 1e-6), ctx),
-                             c),
-                         out = met(
-                             value_at(r, c, e->value * (e == &iv.lower ? 1 - 1e-6 : 1 + 1e-6), ctx),
-                             c);
+                    bool in = met(value_at(r, c, e->value * (e == &iv.lower ? 1 + 1e-6 : 1 - 1e-6),
+                                           ctx, cache),
+                                  c),
+                         out = met(value_at(r, c, e->value * (e == &iv.lower ? 1 - 1e-6 : 1 + 1e-6),
+                                            ctx, cache),
+                                   c);
                     if (!in || out) fail(1);
                 }
             }

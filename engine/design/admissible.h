@@ -51,9 +51,10 @@ struct spec_constraint {
     std::string
         name; ///< "stability", "Mp", "ts", "tr", "tp", "ess_step", "ess_ramp", "ess_parabola"
     GiNaC::ex limit;                    ///< the number asked for (0 for stability)
-    std::vector<gain_interval_set> set; ///< K > 0 meeting it (within the stable set for times)
+    std::vector<gain_interval_set> set; ///< K > 0 meeting it (times: where the exact specs hold)
     bool exact = true;
-    std::string method; ///< prose: how the set was found
+    std::string method;   ///< prose: how the set was found
+    bool searched = true; ///< false: not looked at (the exact specs leave no gain already)
     std::vector<std::string> notes;
 };
 

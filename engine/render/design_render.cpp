@@ -197,7 +197,7 @@ math_line interval_line(const design::gain_interval_set& iv, const ex& K) {
 }
 
 std::string set_words(const std::vector<design::gain_interval_set>& set, const ex& K) {
-    if (set.empty()) return "no K";
+    if (set.empty()) return "no " + math(K);
     std::string out;
     for (const auto& iv : set) out += (out.empty() ? "" : " or ") + math(interval_line(iv, K));
     return out;
@@ -232,7 +232,7 @@ std::string conflict_words(const design::admissible_result& r, const ex& K) {
     std::string out;
     for (const auto& c : r.specs) {
         bool all = c.set.size() == 1 && c.set[0].lower.value == 0 && c.set[0].upper.infinite;
-        if (all) continue;
+        if (all || !c.searched) continue;
         out += (out.empty() ? "" : ", ") + spec_words(c) + " needs " + set_words(c.set, K);
     }
     return "empty: " + out;
@@ -265,6 +265,7 @@ std::string render_admissible(const design::admissible_result& r, const options&
             o["limit"] = core::to_text(c.limit);
             o["set"] = intervals_json(c.set);
             o["exact"] = c.exact;
+            o["searched"] = c.searched;
             o["method"] = c.method;
             specs.push_back(o);
         }
@@ -284,7 +285,7 @@ std::string render_admissible(const design::admissible_result& r, const options&
     t.caption = "What each specification allows";
     t.header = {"specification", "gains", "found by"};
     for (const auto& c : r.specs)
-        t.rows.push_back({spec_label(c), text_line(set_words(c.set, K)),
+        t.rows.push_back({spec_label(c), text_line(c.searched ? set_words(c.set, K) : "—"),
                           text_line(c.method + (c.exact ? "" : " (numeric)"))});
     rep.add_table(t);
     std::vector<field> f;

@@ -53,6 +53,14 @@ lim = {l["name"]: l for l in j["lines"] if l.get("role") == "spec_limit"}
 check(lim["Mp"]["met_value"] == 1.0 and lim["Mp"]["from"][1] == 1.2, f"Mp limit: {lim.get('Mp')}")
 check(lim["ts"]["met_value"] == 0.0 and abs(lim["ts"]["measured_value"] - 12.4876) < 1e-3, f"ts limit: {lim.get('ts')}")
 
+# regressions from a fuzz of the design forms: --steps with a spec left unsearched (the exact
+# ones leave no gain) was a division by zero; a sampled spec is searched only where the exact
+# specs hold (this loop took 36 s when Mp was searched over the whole stable range)
+for loop in ["K*s/(s+1)", "K*s*(s+4/3)*(s+9/4)*(s+5)/((s+3)*(s+9)*s*(s^2+2*s+4)*(s^2+1))"]:
+    j = run_json("design", loop, "--mp", "0.3", "--ess-ramp", "1", "--steps")
+    mp = [c for c in j["specs"] if c["spec"] == "Mp"][0]
+    check(j["empty"] and mp["searched"] is False, f"{loop}: Mp not searched: {mp}")
+
 for args, status, what in [
     (["design", "K/(s*(s+1))", "--zeta", "0"], 2, "zeta = 0"),
     (["design", "K/(s*(s+1))", "--zeta", "3/2"], 2, "zeta > 1"),
