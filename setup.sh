@@ -80,8 +80,11 @@ case "${1:-tour}" in
     if [ "${SDOMAIN_SANITIZE:-1}" != 0 ]; then
       echo "setup: the test suite under AddressSanitizer + UBSan ($SAN_DIR)"
       sanitizer_build
-      # the installed-package test links a consumer without the sanitizers
-      ctest --test-dir "$SAN_DIR" --output-on-failure -j "$JOBS" -E '^package\.'
+      # the installed-package test links a consumer without the sanitizers; the typesetting
+      # tests (KaTeX and pdflatex over every command's output: 9 of this run's 24 CPU-minutes
+      # under the sanitizers) check layout, not memory: they run in the release build above; the
+      # same renderers run under the sanitizers in cli.golden, cli.verify and the fuzzers
+      ctest --test-dir "$SAN_DIR" --output-on-failure -j "$JOBS" -E '^(package\.|cli\.typeset_)'
       echo "setup: fuzzing (deterministic: the committed corpus, then ${SDOMAIN_FUZZ_RUNS:-4000} fixed-seed mutations per target)"
       tests/fuzz/run_fuzzers.sh "$SAN_DIR" "${SDOMAIN_FUZZ_RUNS:-4000}"
     fi
