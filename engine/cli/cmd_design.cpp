@@ -15,24 +15,6 @@ namespace {
 
 const char* const spec_options[] = {"mp", "ts", "tr", "tp", "ess-step", "ess-ramp", "ess-parabola"};
 
-// A spec's number: a rational constant > 0 (decimals read exactly); --mp also as "10%".
-GiNaC::numeric spec_number(const invocation& inv, const std::string& opt, core::context& ctx) {
-    std::string text = inv.value(opt);
-    bool percent = !text.empty() && text.back() == '%';
-    if (percent) text.pop_back();
-    core::parse_options po;
-    po.where = core::domain::constants;
-    GiNaC::ex v = parse_argument(text, ctx, po, nullptr, "--" + opt);
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_rational())
-        throw input_error("--" + opt + ": a number expected, not '" + inv.value(opt) + "'");
-    GiNaC::numeric x = GiNaC::ex_to<GiNaC::numeric>(v);
-    if (percent && opt != "mp")
-        throw input_error("--" + opt + ": a percentage applies to --mp only");
-    if (opt == "mp" && !percent && x >= 1)
-        throw input_error("--mp: write the overshoot as 10% or 0.1, not " + inv.value(opt));
-    return percent ? x / 100 : x;
-}
-
 int run_spec_design(invocation& inv, const GiNaC::ex& g, core::context& ctx,
                     const std::vector<std::string>& notes) {
     design::spec_request q;
@@ -115,6 +97,23 @@ int run_design(invocation& inv) {
 }
 
 } // namespace
+
+GiNaC::numeric spec_number(const invocation& inv, const std::string& opt, core::context& ctx) {
+    std::string text = inv.value(opt);
+    bool percent = !text.empty() && text.back() == '%';
+    if (percent) text.pop_back();
+    core::parse_options po;
+    po.where = core::domain::constants;
+    GiNaC::ex v = parse_argument(text, ctx, po, nullptr, "--" + opt);
+    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_rational())
+        throw input_error("--" + opt + ": a number expected, not '" + inv.value(opt) + "'");
+    GiNaC::numeric x = GiNaC::ex_to<GiNaC::numeric>(v);
+    if (percent && opt != "mp")
+        throw input_error("--" + opt + ": a percentage applies to --mp only");
+    if (opt == "mp" && !percent && x >= 1)
+        throw input_error("--mp: write the overshoot as 10% or 0.1, not " + inv.value(opt));
+    return percent ? x / 100 : x;
+}
 
 void design_only(const invocation& inv, std::initializer_list<const char*> allowed,
                  const std::string& form) {

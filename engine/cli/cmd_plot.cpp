@@ -2,6 +2,7 @@
 // (step/impulse/ramp responses with their specs, pole-zero maps, root loci, stability
 // regions). The figure data also comes as --format json (curves and markers) or csv.
 #include "cli/common.h"
+#include "cli/design_commands.h"
 #include "core/assumptions.h"
 #include "core/errors.h"
 #include "core/expr_util.h"
@@ -245,16 +246,9 @@ void limits_of(const invocation& inv, const response::specs_result& r, core::con
     design::spec_request q;
     auto read = [&](const char* name, std::optional<GiNaC::numeric>& slot) {
         if (!inv.has(name)) return;
-        std::string text = inv.value(name);
-        bool percent = !text.empty() && text.back() == '%';
-        if (percent) text.pop_back();
-        GiNaC::ex v = parse_constant(text, ctx, std::string("--") + name);
-        if (!GiNaC::is_a<GiNaC::numeric>(v) || !(GiNaC::ex_to<GiNaC::numeric>(v) >= 0))
+        slot = spec_number(inv, name, ctx);
+        if (*slot < 0)
             throw input_error(std::string("--") + name + ": a non-negative number expected");
-        GiNaC::numeric x = GiNaC::ex_to<GiNaC::numeric>(v);
-        if (percent && std::string(name) != "mp")
-            throw input_error(std::string("--") + name + ": a percentage applies to --mp only");
-        slot = percent ? x / 100 : x;
     };
     read("mp", q.mp);
     read("ts", q.ts);
@@ -500,9 +494,9 @@ render::plot::figure region_plot(invocation& inv, core::context& ctx,
     ro.steps = false;
     core::tf_result tf = core::analyze_tf(g, ctx);
     bool polynomial = tf.g.den.degree() == 0;
-    stability::routh_result r = polynomial ? stability::analyze_routh(g, ctx, ro)
-                                           : stability::analyze_stability(g, 1, false, ctx, ro,
-                                                                          cancelled);
+    stability::routh_result r = polynomial
+                                    ? stability::analyze_routh(g, ctx, ro)
+                                    : stability::analyze_stability(g, 1, false, ctx, ro, cancelled);
     GiNaC::ex p = r.polynomial.to_expr(ctx.s());
     if (!two) return render::plot::gain_axis_figure(r, opt);
     // the polynomial with its denominators cleared (they do not depend on s)
