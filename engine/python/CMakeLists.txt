@@ -9,12 +9,20 @@ if(NOT pybind11_FOUND)
   message(STATUS "pybind11 not found: the Python module is not built")
   return()
 endif()
-pybind11_add_module(_sdomain MODULE NO_EXTRAS module.cpp $<TARGET_OBJECTS:sdomain_cli>)
+# one bind_*.cpp per concept (binding.h); they register themselves with module.cpp
+file(GLOB SDOMAIN_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+pybind11_add_module(_sdomain MODULE NO_EXTRAS ${SDOMAIN_PYTHON_SOURCES} $<TARGET_OBJECTS:sdomain_cli>)
 target_link_libraries(_sdomain PRIVATE sdomain::engine)
 target_include_directories(_sdomain PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 set(SDOMAIN_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/sdomain)
 set_target_properties(_sdomain PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SDOMAIN_PYTHON_DIR})
-add_custom_command(TARGET _sdomain POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/sdomain/__init__.py
-          ${SDOMAIN_PYTHON_DIR}/__init__.py)
+file(GLOB SDOMAIN_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdomain/*.py)
+foreach(f ${SDOMAIN_PYTHON_FILES})
+  add_custom_command(TARGET _sdomain POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${SDOMAIN_PYTHON_DIR}/)
+endforeach()
+# the package's .py files also when only they changed (no relink of _sdomain)
+add_custom_target(sdomain_python_files ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${SDOMAIN_PYTHON_FILES} ${SDOMAIN_PYTHON_DIR}/
+  DEPENDS _sdomain ${SDOMAIN_PYTHON_FILES})
 set(SDOMAIN_PYTHON_PATH ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")

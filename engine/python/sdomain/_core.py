@@ -1,0 +1,270 @@
+"""The package's base: the engine's errors as exceptions, `run` (a command in-process),
+`Result` (a command's JSON fields as attributes), `Plot`, and one function per command.
+
+Every command of the CLI is a function: positional arguments are the command's
+arguments, keywords are its options (``assume=["K>0"]``, ``steps=True``, ``H="1/s"``,
+``ic=["x(0)=1"]``). Results have the JSON fields as attributes, render themselves in
+Jupyter (Markdown with math, SVG for plots), and convert to SymPy with ``.sympy()``.
+Bad input raises ``ParseError`` (with ``.column``), unsupported input ``Unsupported``.
+"""
+import json as _json
+import re as _re
+
+from . import _sdomain
+
+__all__ = ["Result", "Plot", "Error", "ParseError", "Unsupported", "InternalError", "run", "commands"]
+
+
+class Error(Exception):
+    """An error reported by the engine; ``column`` is where the input went wrong (or None)."""
+
+    def __init__(self, message, column=None, status=None):
+        super().__init__(message)
+        self.message = message
+        self.column = column
+        self.status = status
+
+
+class ParseError(Error):
+    """Bad input (the CLI's exit status 2)."""
+
+
+class Unsupported(Error):
+    """Valid input beyond what is supported, or over a limit (exit status 3)."""
+
+
+class InternalError(Error):
+    """A bug in the engine (exit status 1)."""
+
+
+def _raise(status, err):
+    line = err.strip().splitlines()[0] if err.strip() else "error: unknown failure"
+    message = line[len("error: "):] if line.startswith("error: ") else line
+    m = _re.search(r"\(column (\d+)\)\s*$", message)
+    column = int(m.group(1)) if m else None
+    cls = ParseError if status == 2 else Unsupported if status == 3 else InternalError
+    raise cls(message, column, status)
+
+
+def _argv(command, args, options):
+    argv = [command] + [str(a) for a in args]
+    for key, value in options.items():
+        name = "--" + key.replace("_", "-")  # zeta_lines= is --zeta-lines
+        if value is None or value is False:
+            continue
+        if value is True:
+            argv.append(name)
+        elif isinstance(value, (list, tuple)):
+            for v in value:
+                argv += [name, str(v)]
+        else:
+            argv += [name, str(value)]
+    if "timeout" not in options:
+        argv += ["--timeout", "0"]  # no limit unless asked; a deadline raises Unsupported
+    return argv
+
+
+def run(command, *args, format="json", **options):
+    """Run a command and return its output text in `format` (raises on errors)."""
+    argv = _argv(command, args, options) + ["--format", format]
+    status, out, err = _sdomain.run(argv)
+    if status != 0:
+        _raise(status, err)
+    return out
+
+
+class Result:
+    """A command's result: the JSON fields as attributes (``r.poles``, ``r.conditions``)."""
+
+    def __init__(self, command, args, options, data):
+        self._command, self._args, self._options = command, args, options
+        self._data = data
+
+    def __getattr__(self, name):
+        data = self.__dict__.get("_data", {})
+        if name in data:
+            return data[name]
+        raise AttributeError(f"{self._command} result has no field {name!r}; fields: {', '.join(data)}")
+
+    def __getitem__(self, key):
+        return self._data[key]
+
+    def __contains__(self, key):
+        return key in self._data
+
+    def __dir__(self):
+        return list(super().__dir__()) + list(self._data)
+
+    def keys(self):
+        return self._data.keys()
+
+    def json(self):
+        """The result as a dict (the CLI's JSON)."""
+        return self._data
+
+    def text(self):
+        return run(self._command, *self._args, format="text", **self._options)
+
+    def markdown(self):
+        return run(self._command, *self._args, format="markdown", **self._options)
+
+    def latex(self):
+        return run(self._command, *self._args, format="latex", **self._options)
+
+    def _repr_markdown_(self):
+        return self.markdown()
+
+    def __repr__(self):
+        return self.text()
+
+    def sympy(self):
+        """The result with every expression field converted to a SymPy object (needs SymPy)."""
+        return _to_sympy(self._data)
+
+
+def _to_sympy(value):
+    import sympy
+
+    def convert(text):
+        names = set(_re.findall(r"[A-Za-z_][A-Za-z_0-9]*", text))
+        local = {n: sympy.Symbol(n, real=True) for n in names}
+        local.update({"I": sympy.I, "pi": sympy.pi, "oo": sympy.oo, "exp": sympy.exp, "sin": sympy.sin,
+                      "cos": sympy.cos, "sqrt": sympy.sqrt, "Heaviside": sympy.Heaviside,
+                      "DiracDelta": sympy.DiracDelta, "sinh": sympy.sinh, "cosh": sympy.cosh,
+                      "acos": sympy.acos, "atan": sympy.atan, "log": sympy.log, "tan": sympy.tan,
+                      "asin": sympy.asin, "Abs": sympy.Abs, "tanh": sympy.tanh})
+        local["s"] = sympy.Symbol("s")
+        # abstract functions f(t), F(s) and their derivatives at a point (README, laplace)
+        local.update({"Derivative": sympy.Derivative, "Subs": sympy.Subs})
+        for n in names:
+            if len(n) == 1 and n not in ("s", "t", "I", "E") and _re.search(r"\b" + n + r"\s*\(", text):
+                local[n] = sympy.Function(n)
+        return sympy.sympify(text.replace("^", "**"), locals=local)
+
+    def walk(v, key=""):
+        if isinstance(v, dict):
+            return {k: walk(x, k) for k, x in v.items()}
+        if isinstance(v, list):
+            return [walk(x, key) for x in v]
+        if isinstance(v, str) and not key.endswith("_latex") and key not in (
+                "command", "kind", "class", "note", "text", "title", "condition_latex", "verify_method"):
+            try:
+                if _re.search(r"(<|>|==|!=)", v):
+                    return sympy.parse_expr(v.replace("^", "**"), evaluate=True) if False else _relation(v, convert)
+                return convert(v)
+            except Exception:  # noqa: BLE001 - not an expression: keep the text
+                return v
+        return v
+
+    return walk(value)
+
+
+def _relation(text, convert):
+    import sympy
+    parts = _re.split(r"(<=|>=|<|>|==|!=)", text)
+    ops = {"<": sympy.Lt, ">": sympy.Gt, "<=": sympy.Le, ">=": sympy.Ge, "==": sympy.Eq, "!=": sympy.Ne}
+    rels = [ops[parts[i]](convert(parts[i - 1]), convert(parts[i + 1])) for i in range(1, len(parts), 2)]
+    return sympy.And(*rels)
+
+
+class Plot:
+    """A picture (SVG). Jupyter shows it through ``_repr_svg_``; ``_repr_html_`` (an ``<img>``
+    with the SVG as a data URI) and ``_repr_png_`` (through rsvg-convert, when installed) keep
+    it visible where SVG markup is stripped, as in nbconvert's HTML export. ``.svg`` is the
+    text, ``.png()`` the PNG bytes, ``.save(path)`` writes .svg, .png or .pdf."""
+
+    def __init__(self, svg, data=None):
+        self.svg = svg
+        self.data = data
+
+    def _repr_svg_(self):
+        return self.svg
+
+    def _repr_html_(self):
+        import base64
+
+        b64 = base64.b64encode(self.svg.encode("utf-8")).decode("ascii")
+        title = ""
+        if isinstance(self.data, dict) and self.data.get("title"):
+            import html
+
+            title = html.escape(self.data["title"], quote=True)
+        return f'<img src="data:image/svg+xml;base64,{b64}" alt="{title}"/>'
+
+    def _repr_png_(self):
+        try:
+            return self.png()
+        except (OSError, RuntimeError):
+            return None  # no rsvg-convert: the SVG and HTML forms remain
+
+    def _convert(self, fmt, width=None):
+        import subprocess
+
+        argv = ["rsvg-convert", "-f", fmt]
+        if fmt == "png":
+            argv += ["-b", "white"] + (["-w", str(int(width))] if width else [])
+        p = subprocess.run(argv, input=self.svg.encode("utf-8"), capture_output=True)
+        if p.returncode != 0 or not p.stdout:
+            raise RuntimeError(f"rsvg-convert could not convert the plot: {p.stderr.decode()[:200]}")
+        return p.stdout
+
+    def png(self, width=None):
+        """The picture as PNG bytes (needs rsvg-convert, Debian package librsvg2-bin)."""
+        if width is None and isinstance(self.data, dict):
+            width = self.data.get("width")
+        return self._convert("png", width)
+
+    def save(self, path):
+        """Write the picture: ``path`` ending in .png or .pdf converts it (rsvg-convert)."""
+        if path.endswith(".png") or path.endswith(".pdf"):
+            data = self.png() if path.endswith(".png") else self._convert("pdf")
+            with open(path, "wb") as f:
+                f.write(data)
+            return
+        with open(path, "w") as f:
+            f.write(self.svg)
+
+
+def _command(name):
+    def call(*args, **options):
+        out = run(name, *args, format="json", **options)
+        return Result(name, args, options, _json.loads(out))
+
+    call.__name__ = name
+    call.__doc__ = f"sdomain {name}: see `sdomain {name} --help` (keywords are its options)."
+    return call
+
+
+def plot(kind, *args, **options):
+    """sdomain plot KIND ...: returns a Plot (SVG) ; keywords are the plot options."""
+    import os
+    import tempfile
+
+    fd, path = tempfile.mkstemp(suffix=".svg")
+    os.close(fd)
+    try:
+        argv = _argv("plot", (kind,) + args, dict(options, o=path))
+        status, out, err = _sdomain.run(argv + ["--format", "json"])
+        if status != 0:
+            _raise(status, err)
+        with open(path) as f:
+            svg = f.read()
+        return Plot(svg, _json.loads(out) if out.strip().startswith("{") else None)
+    finally:
+        os.unlink(path)
+
+
+for _name in _sdomain.commands():
+    if _name in ("tour", "batch", "plot"):
+        continue
+    globals()[_name] = _command(_name)
+    __all__.append(_name)
+if "plot" in _sdomain.commands():
+    __all__.append("plot")
+else:
+    del plot
+
+
+def commands():
+    """The commands this build of the engine has."""
+    return [c for c in _sdomain.commands() if c not in ("tour", "batch")]
