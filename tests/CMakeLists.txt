@@ -62,11 +62,15 @@ set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)
 
 # The Python module and the notebooks (Debian's python3, the build's module).
 if(TARGET _sdomain)
-  add_test(NAME python.module COMMAND ${SDOMAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
-  set_tests_properties(python.module PROPERTIES ENVIRONMENT "PYTHONPATH=${SDOMAIN_PYTHON_PATH}")
-  add_test(NAME python.determinism COMMAND ${SDOMAIN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_determinism.py)
-  set_tests_properties(python.determinism PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${SDOMAIN_PYTHON_PATH};SDOMAIN_BIN=$<TARGET_FILE:sdomain>")
+  # one CTest per tests/python/test_NAME.py: python.NAME
+  file(GLOB SDOMAIN_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test ${SDOMAIN_PYTHON_TESTS})
+    get_filename_component(name ${test} NAME_WE)
+    string(REGEX REPLACE "^test_" "" name ${name})
+    add_test(NAME python.${name} COMMAND ${SDOMAIN_PYTHON} ${test})
+    set_tests_properties(python.${name} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${SDOMAIN_PYTHON_PATH};SDOMAIN_BIN=$<TARGET_FILE:sdomain>")
+  endforeach()
 endif()
 if(TARGET _sdomain)
   add_test(NAME python.notebooks
