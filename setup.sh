@@ -56,6 +56,26 @@ build() {
     cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release
   fi
   cmake --build "$BUILD_DIR" -j "$JOBS"
+  link_python_package
+}
+
+# `import sdomain` from any folder: a sdomain.pth naming this build's package folder, in the
+# site-packages of Debian's python3 (/usr/local/lib/python3.X/dist-packages as root, the
+# user's site-packages otherwise). A later setup of another clone points it there instead.
+link_python_package() {
+  local py=/usr/bin/python3 pkg="$PWD/$BUILD_DIR/python"
+  [ -d "$pkg/sdomain" ] && [ -x "$py" ] || return 0
+  local site
+  if [ "$(id -u)" -eq 0 ]; then
+    site=$("$py" -c 'import site; print(site.getsitepackages()[0])')
+  else
+    site=$("$py" -c 'import site; print(site.getusersitepackages())')
+  fi
+  mkdir -p "$site"
+  if [ "$(cat "$site/sdomain.pth" 2>/dev/null)" != "$pkg" ]; then
+    echo "$pkg" > "$site/sdomain.pth"
+    echo "setup: import sdomain now finds $pkg (through $site/sdomain.pth)"
+  fi
 }
 
 # The sanitizer build: clang, ASan + UBSan, and the libFuzzer targets. GiNaC/CLN leak a
@@ -77,6 +97,9 @@ case "${1:-tour}" in
   tour)  "$BUILD_DIR/sdomain" tour ;;
   test)
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+    if [ -d "$BUILD_DIR/python/sdomain" ]; then # the setup made the package importable anywhere
+      (cd / && env -u PYTHONPATH /usr/bin/python3 -c "import sdomain; print('setup: python3 from /:', sdomain.__file__)")
+    fi
     if [ "${SDOMAIN_SANITIZE:-1}" != 0 ]; then
       echo "setup: the test suite under AddressSanitizer + UBSan ($SAN_DIR)"
       sanitizer_build

@@ -57,7 +57,10 @@ endif()
 # The installed package works for a consumer project (find_package(sdomain)).
 add_test(NAME package.consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/package-test
+                 -DPYTHON=$<IF:$<TARGET_EXISTS:_sdomain>,${SDOMAIN_PYTHON},>
+                 -DPYTHON_DIR=${SDOMAIN_PYTHON_INSTALL_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)
 
 # The Python module and the notebooks (Debian's python3, the build's module).

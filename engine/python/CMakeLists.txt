@@ -26,3 +26,10 @@ add_custom_target(sdomain_python_files ALL
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${SDOMAIN_PYTHON_FILES} ${SDOMAIN_PYTHON_DIR}/
   DEPENDS _sdomain ${SDOMAIN_PYTHON_FILES})
 set(SDOMAIN_PYTHON_PATH ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
+
+# `cmake --install`: the package into <prefix>/lib/python3.X/dist-packages/sdomain, a folder
+# Debian's python3 searches for the prefixes /usr/local (the default) and /usr.
+set(SDOMAIN_PYTHON_INSTALL_DIR "lib/python3.${Python_VERSION_MINOR}/dist-packages" CACHE STRING
+    "where cmake --install puts the Python package (relative to the prefix)")
+install(TARGETS _sdomain LIBRARY DESTINATION ${SDOMAIN_PYTHON_INSTALL_DIR}/sdomain)
+install(FILES ${SDOMAIN_PYTHON_FILES} DESTINATION ${SDOMAIN_PYTHON_INSTALL_DIR}/sdomain)

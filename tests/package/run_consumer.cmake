@@ -37,4 +37,14 @@ execute_process(COMMAND ${prefix}/bin/sdomain tf "1/(s+1)" --format json RESULT_
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the installed CLI does not run")
 endif()
+# the Python package, installed beside them, imports from anywhere with that folder on the path
+if(PYTHON)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_DIR} ${PYTHON} -c
+                          "import sdomain; print(sdomain.__file__); print(sdomain.roots('s^2+3*s+2').roots)"
+                  WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(want "${prefix}/${PYTHON_DIR}/sdomain/__init__.py\n['-1', '-2']\n")
+  if(NOT rc EQUAL 0 OR NOT out STREQUAL want)
+    message(FATAL_ERROR "the installed Python package printed:\n${out}${err}\nwant:\n${want}")
+  endif()
+endif()
 message(STATUS "consumer ok")
