@@ -18,8 +18,8 @@ JOBS=${SDOMAIN_JOBS:-2}
 # Tools and libraries (a fresh Debian 12 may lack even g++ and cmake).
 PACKAGES=(
   g++ make cmake ninja-build pkg-config git ca-certificates
-  python3 python3-dev python3-sympy pybind11-dev
-  python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib jupyter-notebook
+  python3 python3-dev python3-sympy python3-numpy pybind11-dev
+  python3-nbclient python3-nbformat python3-nbconvert python3-ipykernel python3-matplotlib jupyter-notebook
   libginac-dev libcln-dev libgmp-dev libeigen3-dev doctest-dev nlohmann-json3-dev
   libbenchmark-dev librsvg2-bin
   texlive-latex-base texlive-latex-recommended lmodern nodejs libjs-katex

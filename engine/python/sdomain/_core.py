@@ -176,6 +176,7 @@ class Plot:
     def __init__(self, svg, data=None):
         self.svg = svg
         self.data = data
+        self._png = {}  # width -> PNG bytes: Jupyter asks for every form on each display
 
     def _repr_svg_(self):
         return self.svg
@@ -212,7 +213,9 @@ class Plot:
         """The picture as PNG bytes (needs rsvg-convert, Debian package librsvg2-bin)."""
         if width is None and isinstance(self.data, dict):
             width = self.data.get("width")
-        return self._convert("png", width)
+        if width not in self._png:
+            self._png[width] = self._convert("png", width)
+        return self._png[width]
 
     def save(self, path):
         """Write the picture: ``path`` ending in .png or .pdf converts it (rsvg-convert)."""
