@@ -196,8 +196,11 @@ ex reciprocal(const ex& f) {
     return GiNaC::power(f.op(0), r).hold();
 }
 
+} // namespace
+
 // What one top-level print has worked out about its sums, shared by the nested printers
-// that compute sort keys (each sum's term order, each sub-expression's key text).
+// that compute sort keys (each sum's term order, each sub-expression's key text), and by
+// the prints of one text_session.
 struct print_memo {
     std::map<ex, std::vector<ex>, GiNaC::ex_is_less> terms;
     /// Does the sum lead with a minus sign, judged before the cosmetic reordering of
@@ -205,6 +208,8 @@ struct print_memo {
     std::map<ex, bool, GiNaC::ex_is_less> leads_negative;
     std::map<ex, std::string, GiNaC::ex_is_less> key_text;
 };
+
+namespace {
 
 class printer {
 public:
@@ -960,6 +965,10 @@ private:
 } // namespace
 
 std::string to_text(const ex& e) { return printer(style::text).run(e); }
+
+text_session::text_session() : memo_(std::make_shared<print_memo>()) {}
+text_session::~text_session() = default;
+std::string text_session::operator()(const ex& e) { return printer(style::text, memo_).run(e); }
 std::string to_display(const ex& e) { return printer(style::display).run(e); }
 std::string to_latex(const ex& e) { return printer(style::latex).run(e); }
 std::vector<ex> terms_in_print_order(const ex& e) { return printer(style::text).terms_of(e); }

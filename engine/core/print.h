@@ -10,6 +10,7 @@
 
 #include <ginac/ginac.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,23 @@ namespace sdomain::core {
 std::string latex_text_escape(const std::string& t);
 
 std::string to_text(const GiNaC::ex& e);
+
+struct print_memo;
+/// Several expressions printed exactly as to_text prints each, sharing what the printer
+/// works out about their common sub-expressions (each sum's term order, each sort key):
+/// for a result that prints a sum and then its terms one by one (ilaplace's f(t) and its
+/// modes), which separate to_text calls would work out again each time.
+class text_session {
+public:
+    text_session();
+    ~text_session();
+    text_session(const text_session&) = delete;
+    text_session& operator=(const text_session&) = delete;
+    std::string operator()(const GiNaC::ex& e);
+
+private:
+    std::shared_ptr<print_memo> memo_;
+};
 /// to_text for people to read (text reports, derivations): the imaginary unit is the
 /// course's j (-1 + 2j, j*sqrt(3)); sdomain's parser reads it back, SymPy does not.
 std::string to_display(const GiNaC::ex& e);

@@ -113,7 +113,10 @@ struct inverse_case {
 struct inverse_options {
     bool time_domain = true; ///< false: partial fractions only (parfrac)
     bool steps = true;       ///< fill the derivation
-    int max_cases = 32;      ///< more parametric branches than this: exit 3
+    /// Build expansion_line (the course's written expansion, for reports); off for callers
+    /// that only want the values (the Python module), as it costs a sixth of the transform.
+    bool course_form = true;
+    int max_cases = 32; ///< more parametric branches than this: exit 3
     /// The transform's name in the derivation and the headline: F by default, X or Y for
     /// ODEs, C for a response.
     std::string name = "F";

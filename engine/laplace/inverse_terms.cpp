@@ -1,7 +1,7 @@
 // The per-factor work of the inverse transform: real-form time functions, poles and
 // residues, the limit theorems, and the derivation as the course writes it.
-#include "core/digits.h"
 #include "core/delta.h"
+#include "core/digits.h"
 #include "core/errors.h"
 #include "core/numeric_roots.h"
 #include "core/print.h"
@@ -109,7 +109,6 @@ void quadratic_series(int m, const ex& sigma, const ex& beta, std::vector<tserie
             lin(ex(2 * k - 1) / (2 * k * sigma), I[k], ex(-1) / (2 * k * sigma), times_t(J[k]));
     }
 }
-
 
 struct leaf_builder {
     const core::context& ctx;
@@ -326,8 +325,8 @@ struct leaf_builder {
                 iv.applies = false;
                 iv.note = math(F, F) + " is not strictly proper: " + math(f, f) +
                           " has an impulse at " + math("t = 0", "t = 0") + " and " +
-                          math("s*" + F, "s\\," + F) +
-                          " has no finite limit as " + math("s -> oo", "s \\to \\infty");
+                          math("s*" + F, "s\\," + F) + " has no finite limit as " +
+                          math("s -> oo", "s \\to \\infty");
                 break;
             }
             if (dn >= 0 && dn == dd - 1) iv.value += g.c * g.fr.num.back();
@@ -418,6 +417,43 @@ struct leaf_builder {
     }
 };
 
+// Slowest poles first: by the mean real part of the roots of each factor (factors with
+// symbolic coefficients keep their order, after the others); ties by degree, then by the
+// printed form (GiNaC's factor order follows its hashes, which vary from run to run). The
+// keys are computed once per factor, not in every comparison.
+void sort_slowest_first(std::vector<pf_factor_term>& terms, const ex& s) {
+    struct keyed {
+        double rate;
+        int degree;
+        std::string text;
+        pf_factor_term term;
+    };
+    std::vector<keyed> v;
+    v.reserve(terms.size());
+    for (auto& x : terms) {
+        int d = x.factor.degree();
+        const ex& c = x.factor.coeffs[d - 1];
+        double rate = !is_a<numeric>(c) || !ex_to<numeric>(c).is_real()
+                          ? -1e300
+                          : -ex_to<numeric>(c).to_double() / d;
+        v.push_back({rate, d, std::string(), std::move(x)});
+    }
+    // the printed form only where it decides (equal rate and degree)
+    for (size_t k = 0; k < v.size(); ++k)
+        for (size_t m = 0; m < v.size(); ++m)
+            if (k != m && v[k].rate == v[m].rate && v[k].degree == v[m].degree &&
+                v[k].text.empty()) {
+                v[k].text = core::to_text(v[k].term.factor.expr(s));
+                break;
+            }
+    std::stable_sort(v.begin(), v.end(), [](const keyed& x, const keyed& y) {
+        if (x.rate != y.rate) return x.rate > y.rate;
+        if (x.degree != y.degree) return x.degree < y.degree;
+        return core::natural_less(x.text, y.text);
+    });
+    for (size_t k = 0; k < v.size(); ++k) terms[k] = std::move(v[k].term);
+}
+
 } // namespace
 
 inverse_result leaf_result(std::vector<work_group>& groups, const core::context& ctx,
@@ -449,31 +485,11 @@ inverse_result leaf_result(std::vector<work_group>& groups, const core::context&
                 "two factors of the denominator share a root for these parameter values; "
                 "this case is not supported");
         }
-        {
-            // slowest poles first: by the mean real part of the roots of each factor
-            // (factors with symbolic coefficients keep their order, after the others)
-            auto key = [](const pf_factor_term& x) {
-                int d = x.factor.degree();
-                const ex& c = x.factor.coeffs[d - 1];
-                if (!is_a<numeric>(c) || !ex_to<numeric>(c).is_real()) return -1e300;
-                return -ex_to<numeric>(c).to_double() / d;
-            };
-            std::stable_sort(pf.terms.begin(), pf.terms.end(),
-                             [&](const pf_factor_term& x, const pf_factor_term& y) {
-                                 double kx = key(x), ky = key(y);
-                                 if (kx != ky) return kx > ky;
-                                 if (x.factor.degree() != y.factor.degree())
-                                     return x.factor.degree() < y.factor.degree();
-                                 // symbolic factors by their printed form: GiNaC's factor
-                                 // order follows its hashes, which vary from run to run
-                                 return core::natural_less(core::to_text(x.factor.expr(s)),
-                                                           core::to_text(y.factor.expr(s)));
-                             });
-        }
+        sort_slowest_first(pf.terms, s);
         size_t first_factor = r.factors.size(), first_term = r.terms.size(),
                first_impulse = r.impulses.size();
         if (opt.steps) writer.group(g, pf);
-        if (plain) r.expansion_line = course_expansion(pf, s);
+        if (plain && opt.course_form) r.expansion_line = course_expansion(pf, s);
         ex part_t = 0, impulses_t = 0;
         for (size_t k = 0; k < pf.polynomial.size(); ++k) {
             if (pf.polynomial[k].is_zero()) continue;

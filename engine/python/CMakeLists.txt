@@ -15,7 +15,11 @@ pybind11_add_module(_sdomain MODULE NO_EXTRAS ${SDOMAIN_PYTHON_SOURCES} $<TARGET
 target_link_libraries(_sdomain PRIVATE sdomain::engine)
 target_include_directories(_sdomain PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 set(SDOMAIN_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/sdomain)
-set_target_properties(_sdomain PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SDOMAIN_PYTHON_DIR})
+# the engine is compiled with default visibility: the bindings too, so that both see one
+# copy of every inline function and its statics (hidden ones made the engine misread
+# rules: "no transform rule covers Heaviside(t - T)" in-process, issue 18)
+set_target_properties(_sdomain PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SDOMAIN_PYTHON_DIR}
+                      CXX_VISIBILITY_PRESET default VISIBILITY_INLINES_HIDDEN OFF)
 file(GLOB SDOMAIN_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdomain/*.py)
 foreach(f ${SDOMAIN_PYTHON_FILES})
   add_custom_command(TARGET _sdomain POST_BUILD

@@ -57,6 +57,10 @@ try:
 except AttributeError as e:
     check("has no field" in str(e), "AttributeError names the fields")
 
+# regression: bindings compiled with hidden visibility (pybind11's default) beside the engine's
+# default-visibility objects made the in-process engine miss the delay rule
+r = sdomain.laplace("Heaviside(t-T)")
+check([c["result"] for c in r.cases] == ["exp(-T*s)/s", "1/s"], f"in-process laplace of Heaviside(t-T): {r.cases}")
 check("tf" in sdomain.commands() and "roots" in sdomain.commands(), "commands()")
 # the frequency-domain commands (issue 16) are in the module too
 for c in ("freq", "margins", "nyquist", "bode"):
