@@ -13,3 +13,5 @@ Bad input raises ``ParseError`` (with ``.column``), unsupported input ``Unsuppor
 """
 from ._core import *  # noqa: F401,F403 - errors, run, Result, Plot, the command functions
 from ._core import __all__  # noqa: F401
+from ._expr import *  # noqa: F401,F403,E402 - Expr, Root
+from ._tf import *  # noqa: F401,F403,E402 - TransferFunction, tf, from_sympy, feedback, series, parallel

@@ -1,0 +1,144 @@
+// Exact expressions for Python (sdomain.Expr): canonical text, LaTeX, numeric value,
+// substitution and exact equality. Python keeps only the canonical text (core::to_text);
+// every call parses it again in a fresh context under the engine lock.
+//
+// The engine's errors cross into Python as _sdomain.EngineInputError (bad input, the CLI's
+// status 2) and _sdomain.EngineUnsupported (status 3), with the message as the CLI prints
+// it ("what (column N)"); the package turns them into sdomain.ParseError / Unsupported.
+// The translator registered here serves every binding.
+#include "core/context.h"
+#include "core/errors.h"
+#include "core/parser.h"
+#include "core/print.h"
+#include "python/binding.h"
+
+#include <pybind11/complex.h>
+#include <pybind11/stl.h>
+
+#include <complex>
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace py = pybind11;
+
+namespace sdomain::python {
+namespace {
+
+using GiNaC::ex;
+
+PyObject* input_error_type = nullptr;
+PyObject* unsupported_type = nullptr;
+
+void translate(std::exception_ptr p) {
+    try {
+        if (p) std::rethrow_exception(p);
+    } catch (const input_error& e) {
+        PyErr_SetString(input_error_type, describe(e).c_str());
+    } catch (const unsupported_error& e) {
+        PyErr_SetString(unsupported_type, describe(e).c_str());
+    }
+}
+
+// Every symbol of e (s, t and the parameters), ordered by name.
+std::vector<std::string> symbol_names(const ex& e) {
+    std::map<std::string, bool> names;
+    struct collect : GiNaC::visitor, GiNaC::symbol::visitor {
+        std::map<std::string, bool>* out;
+        void visit(const GiNaC::symbol& s) override { (*out)[s.get_name()] = true; }
+    } v;
+    v.out = &names;
+    e.traverse(v);
+    std::vector<std::string> out;
+    for (const auto& [n, _] : names) out.push_back(n);
+    return out;
+}
+
+// The complex value of a symbol-free expression (nullopt when it has none: a symbol,
+// or a value that is not a finite number).
+std::optional<std::complex<double>> numeric_value(const ex& e) {
+    if (!symbol_names(e).empty()) return std::nullopt;
+    ex v = e.evalf();
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) return std::nullopt;
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(v);
+    return std::complex<double>(GiNaC::real(n).to_double(), GiNaC::imag(n).to_double());
+}
+
+ex parse_any(const std::string& text, core::context& ctx) {
+    core::parse_options opt;
+    opt.allow_tf_ops = true;
+    return core::parse(text, ctx, opt).value;
+}
+
+using info = std::tuple<std::string, std::vector<std::string>, std::optional<std::complex<double>>>;
+
+info describe_expr(const ex& e) {
+    return {core::to_text(e), symbol_names(e), numeric_value(e)};
+}
+
+/// (canonical text, symbol names, complex value or None).
+info expr_info(const std::string& text) {
+    engine_lock lock;
+    core::context ctx;
+    return describe_expr(parse_any(text, ctx));
+}
+
+/// expr_info of each text (one call for a list: coefficients, roots).
+std::vector<info> expr_infos(const std::vector<std::string>& texts) {
+    engine_lock lock;
+    core::context ctx;
+    std::vector<info> out;
+    for (const auto& t : texts) out.push_back(describe_expr(parse_any(t, ctx)));
+    return out;
+}
+
+std::string expr_latex(const std::string& text) {
+    engine_lock lock;
+    core::context ctx;
+    return core::to_latex(parse_any(text, ctx));
+}
+
+/// text with each name replaced by the value (text of a constant expression): its info.
+info expr_subs(const std::string& text, const std::map<std::string, std::string>& values) {
+    engine_lock lock;
+    core::context ctx;
+    ex e = parse_any(text, ctx);
+    GiNaC::exmap m;
+    for (const auto& [name, value] : values) {
+        std::optional<ex> sym = ctx.find(name);
+        ex v = parse_any(value, ctx);
+        if (sym) m[*sym] = v;
+    }
+    return describe_expr(GiNaC::normal(e.subs(m)));
+}
+
+/// a and b are the same expression: a - b normalises to 0.
+bool expr_equal(const std::string& a, const std::string& b) {
+    engine_lock lock;
+    core::context ctx;
+    ex d = parse_any(a, ctx) - parse_any(b, ctx);
+    return GiNaC::normal(d).is_zero() || GiNaC::normal(GiNaC::expand(d)).is_zero();
+}
+
+void bind(py::module_& m) {
+    static py::exception<std::exception> input_exc(m, "EngineInputError");
+    static py::exception<std::exception> unsupported_exc(m, "EngineUnsupported");
+    input_error_type = input_exc.ptr();
+    unsupported_type = unsupported_exc.ptr();
+    py::register_exception_translator(&translate);
+    m.def("expr_info", &expr_info, py::arg("text"),
+          "(canonical text, symbol names, complex value or None) of an expression.");
+    m.def("expr_infos", &expr_infos, py::arg("texts"), "expr_info of each text.");
+    m.def("expr_latex", &expr_latex, py::arg("text"), "The expression in LaTeX.");
+    m.def("expr_subs", &expr_subs, py::arg("text"), py::arg("values"),
+          "expr_info of the expression with names replaced by values (texts).");
+    m.def("expr_equal", &expr_equal, py::arg("a"), py::arg("b"),
+          "True when a - b normalises to 0.");
+}
+
+const bool registered = register_binding(&bind);
+
+} // namespace
+} // namespace sdomain::python
