@@ -2,6 +2,7 @@
 num/den round trips, SymPy round trips on 200+ random rational functions, poles, zeros,
 DC gain, evaluation, errors. Run with PYTHONPATH=build/python and SDOMAIN_BIN (CTest sets
 both)."""
+import cmath
 import json
 import os
 import random
@@ -124,7 +125,7 @@ check(raises(sdomain.ParseError, K.subs, L=1) is not None, "subs of a name not i
 check(abs(g(1j) - 1 / (1 + 1j)) < 1e-15 and abs(g(0) - 1) < 1e-15, "G(s0)")
 check(abs(K.evalf(s=1j, K=2) - 2 / (1j * (1j + 1))) < 1e-15, "evalf with parameters")
 check(tf("1/(s^2+1)")(1j) == complex("inf"), "G at a pole is inf")
-check(abs(D(1j) - complex(0.5403023058681398, -0.8414709848078965) / (1 + 1j)) < 1e-15, "G(s0) with a delay")
+check(abs(D(1j) - cmath.exp(-2j) / (1 + 1j)) < 1e-15, "G(s0) with a delay")
 check(raises(TypeError, K, 1j) is not None, "G(s0) with symbols raises TypeError")
 try:
     import numpy
@@ -230,6 +231,35 @@ for text, cls, column in [("(s+1))/(s+2", sdomain.ParseError, 6), ("1/0", sdomai
           f"{text}: {type(err).__name__} column {err and err.column}, want {cls.__name__} {column}")
 check(raises(sdomain.ParseError, tf, "1/s", assume=["K>"]) is not None, "bad assumption")
 check(raises(TypeError, tf) is not None and raises(TypeError, tf, "1/s", num=[1]) is not None, "tf arguments")
+
+# --- str(G) is a valid CLI argument (every command reads it back as the same G) -------
+for G in [tf("K/(s*(s+1))").feedback(), tf("exp(-2*s)/(s+1)") * tf("1/(s+3)"), tf(num=[0.5, 1], den=[3, 1, 2]),
+          tf("(1/2)/(s+1)"), tf("wn^2/(s^2+2*zeta*wn*s+wn^2)", assume=["0<zeta<1", "wn>0"]), -tf("1/(s-2)")]:
+    got = cli_tf(str(G), *G.assume)
+    check(G == got["transfer_function"] and got["order"] == G.order and got["type"] == G.type,
+          f"the CLI reads str(G) = {G} as {got['transfer_function']}")
+    check(len(got["poles"]) == len(G.poles()) and all(p == q for p, q in zip(G.poles(), got["poles"])),
+          f"poles of {G} agree with the CLI's")
+ode = "y''' + 6*y'' + 11*y' + 6*y = 2*u' + u"
+cli_ode = json.loads(subprocess.run([BIN, "tf", "--ode", ode, "--format", "json"], capture_output=True,
+                                    text=True).stdout)
+check(tf(ode=ode) == cli_ode["transfer_function"] and tf(ode=ode).order == 3, f"ode against tf --ode: {tf(ode=ode)}")
+
+# --- threads: the engine lock serialises; results equal the serial ones -----------------
+from concurrent.futures import ThreadPoolExecutor
+
+systems = [tf(f"{k}/(s*(s+{k % 5 + 1})*(s+{k % 3 + 2}))") for k in range(1, 41)]
+
+
+def work(G):
+    L = G.feedback()
+    return (L.text, [r.text for r in L.poles()], L.dcgain().text, (2 * G - G).text)
+
+
+serial = [work(G) for G in systems]
+with ThreadPoolExecutor(4) as pool:
+    threaded = list(pool.map(work, systems * 2))
+check(threaded == serial * 2, "4 threads give the serial results")
 
 # --- speed: one locked engine call per operation ----------------------------------------
 g, h = tf("10/(s*(s+2))"), tf("1/(s+5)")
