@@ -15,6 +15,8 @@
 #include <pybind11/complex.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <cctype>
 #include <complex>
 #include <map>
 #include <optional>
@@ -25,6 +27,48 @@
 namespace py = pybind11;
 
 namespace sdomain::python {
+
+// GiNaC orders the terms of a normal form (and picks the sign of a denominator whose
+// leading coefficient has no known sign) by the creation order of the symbols. Creating the
+// parameters of `text` first, in name order, makes the canonical text a function of the
+// expression alone, not of the order in which its names were written (K*(s+a)/(T*s+1) and
+// a feedback(...) built from parts give the same text, and the same hash).
+void create_parameters_in_name_order(const std::string& text, core::context& ctx) {
+    std::vector<std::string> names;
+    for (size_t i = 0; i < text.size();) {
+        unsigned char c = static_cast<unsigned char>(text[i]);
+        if (!(std::isalpha(c) || c == '_')) {
+            // skip a number with its exponent or engineering suffix (1e-3, 2j)
+            if (std::isdigit(c) || c == '.')
+                while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) ||
+                                           text[i] == '.' || text[i] == '_'))
+                    ++i;
+            else
+                ++i;
+            continue;
+        }
+        size_t j = i;
+        while (j < text.size() &&
+               (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_'))
+            ++j;
+        std::string name = text.substr(i, j - i);
+        size_t k = j;
+        while (k < text.size() && text[k] == ' ') ++k;
+        bool call = k < text.size() && text[k] == '(';
+        if (!call && !core::context::is_reserved(name)) names.push_back(name);
+        i = j;
+    }
+    std::sort(names.begin(), names.end(), core::natural_less);
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    for (const auto& n : names) {
+        try {
+            ctx.parameter(n);
+        } catch (const std::exception&) {
+            // not a parameter (nan, oo, a limit): the parser reports it where it occurs
+        }
+    }
+}
+
 namespace {
 
 using GiNaC::ex;
@@ -67,6 +111,7 @@ std::optional<std::complex<double>> numeric_value(const ex& e) {
 }
 
 ex parse_any(const std::string& text, core::context& ctx) {
+    create_parameters_in_name_order(text, ctx);
     core::parse_options opt;
     opt.allow_tf_ops = true;
     return core::parse(text, ctx, opt).value;

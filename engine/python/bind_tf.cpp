@@ -10,6 +10,7 @@
 #include "core/parser.h"
 #include "core/print.h"
 #include "core/prose.h"
+#include "core/sign.h"
 #include "core/transfer_function.h"
 #include "laplace/ode.h"
 #include "python/binding.h"
@@ -27,6 +28,11 @@
 namespace py = pybind11;
 
 namespace sdomain::python {
+
+// bind_expr.cpp: the parameters of a text created in name order (a canonical text that
+// does not depend on the order the names were written in).
+void create_parameters_in_name_order(const std::string& text, core::context& ctx);
+
 namespace {
 
 using GiNaC::ex;
@@ -37,6 +43,14 @@ core::parse_options tf_options() {
     opt.rational_in_s = true;
     opt.allow_delay = true;
     return opt;
+}
+
+// Parse a transfer function (parameters created in name order first).
+core::parsed parse_tf(const std::string& text, core::context& ctx, bool track = false) {
+    create_parameters_in_name_order(text, ctx);
+    core::parse_options opt = tf_options();
+    opt.track_cancellations = track;
+    return core::parse(text, ctx, opt);
 }
 
 void add_assumptions(core::context& ctx, const std::vector<std::string>& assume) {
@@ -55,6 +69,23 @@ ex substitute(const ex& g, core::context& ctx, const std::map<std::string, std::
         m[*sym] = core::parse(value, ctx, po).value;
     }
     return m.empty() ? g : g.subs(m);
+}
+
+// A denominator whose leading coefficient has no known sign (-T*s + 1, T unknown) keeps the
+// sign GiNaC's normal form gave it, which follows its internal (hash) order and so varies
+// with the process's history. Made to read with a leading plus (to_text decides that
+// deterministically: a sum and its negation never both lead positive), the text of G is a
+// function of G alone, and equal functions hash equal.
+void canonical_sign(core::rational_function& rf, const core::context& ctx) {
+    if (rf.den.is_rational()) return; // monic already
+    core::sign sg = core::sign_of(rf.den.leading(), ctx);
+    if (sg == core::sign::positive || sg == core::sign::nonnegative || sg == core::sign::negative ||
+        sg == core::sign::nonpositive)
+        return; // decided: the engine made it positive
+    if (core::to_text(rf.den.leading()).rfind('-', 0) == 0) {
+        rf.num = rf.num * ex(-1);
+        rf.den = rf.den * ex(-1);
+    }
 }
 
 std::string tf_text(const core::rational_function& rf, const ex& s) {
@@ -101,9 +132,7 @@ py::dict tf_make(const std::string& text, const std::vector<std::string>& assume
     if (ode) {
         g = laplace::ode_transfer_function(text, ctx).tf;
     } else {
-        core::parse_options opt = tf_options();
-        opt.track_cancellations = true;
-        core::parsed p = core::parse(text, ctx, opt);
+        core::parsed p = parse_tf(text, ctx, true);
         g = p.value;
         cancelled = p.cancellations;
     }
@@ -111,6 +140,7 @@ py::dict tf_make(const std::string& text, const std::vector<std::string>& assume
     g = substitute(g, ctx, subs);
     const ex& s = ctx.s();
     core::rational_function rf = core::make_rational_function(g, ctx);
+    canonical_sign(rf, ctx);
     if (ode && !rf.cancelled.is_equal(1)) {
         // the ODE's own common factor: a mode of the equation the ratio Y/U does not show
         core::cancellation c;
@@ -172,7 +202,7 @@ py::list unsolved_list(const core::root_set& rs) {
 py::dict tf_roots(const std::string& text, const std::vector<std::string>& assume) {
     engine_lock lock;
     core::context ctx;
-    ex g = core::parse(text, ctx, tf_options()).value;
+    ex g = parse_tf(text, ctx).value;
     add_assumptions(ctx, assume);
     core::tf_result r = core::analyze_tf(g, ctx);
     py::dict d;
@@ -190,8 +220,9 @@ py::dict tf_roots(const std::string& text, const std::vector<std::string>& assum
 std::string tf_latex(const std::string& text) {
     engine_lock lock;
     core::context ctx;
-    ex g = core::parse(text, ctx, tf_options()).value;
+    ex g = parse_tf(text, ctx).value;
     core::rational_function rf = core::make_rational_function(g, ctx);
+    canonical_sign(rf, ctx);
     const ex& s = ctx.s();
     std::string t = core::fraction_latex(rf.num.to_expr(s), rf.den.to_expr(s));
     if (!rf.delay.is_zero()) t += " " + core::to_latex(GiNaC::exp(-rf.delay * s));
@@ -217,7 +248,7 @@ std::complex<double> tf_eval(const std::string& text, std::complex<double> s0,
                              const std::map<std::string, std::string>& subs) {
     engine_lock lock;
     core::context ctx;
-    ex g = substitute(core::parse(text, ctx, tf_options()).value, ctx, subs);
+    ex g = substitute(parse_tf(text, ctx).value, ctx, subs);
     core::rational_function rf = core::make_rational_function(g, ctx);
     ex at = GiNaC::numeric(s0.real()) + GiNaC::numeric(s0.imag()) * GiNaC::I;
     std::complex<double> n = complex_value(rf.num.eval(at), ctx);
@@ -231,8 +262,8 @@ std::complex<double> tf_eval(const std::string& text, std::complex<double> s0,
 bool tf_equal(const std::string& a, const std::string& b) {
     engine_lock lock;
     core::context ctx;
-    ex ga = core::parse(a, ctx, tf_options()).value;
-    ex gb = core::parse(b, ctx, tf_options()).value;
+    ex ga = parse_tf(a, ctx).value;
+    ex gb = parse_tf(b, ctx).value;
     return GiNaC::normal(ga - gb).is_zero();
 }
 

@@ -67,6 +67,7 @@ check(Expr("(s+1)^2") == Expr("s^2+2*s+1"), "(s+1)^2 == s^2+2s+1")
 check(Expr("1/(s+1) - 1/(s+2)") == "1/((s+1)*(s+2))", "partial fractions equal, with a string")
 check(Expr("sqrt(2)") != Expr("1.4142135623730951"), "sqrt(2) is not its float")
 check(Expr("1/2") == 0.5 and Expr("K") != Expr("k"), "numbers and case-sensitive names")
+check(Expr("s") != "(s" and Expr("s") != [1], "== with no expression is False")
 check(len({Expr("s+1"), Expr("1+s"), Expr("s+2")}) == 2, "hash on the canonical text")
 
 # infinity (a DC gain with a pole at 0)

@@ -94,6 +94,16 @@ for gt, ht in pairs:
         obj = make()
         want = cli_tf(expr)["transfer_function"]
         check(obj == want and obj.text == tf(want).text, f"{expr}: {obj} vs the CLI's {want}")
+# the canonical text is a function of G alone: the same whatever symbols the process made
+# before (GiNaC orders terms by hashes that follow symbol creation)
+texts = set()
+for i in range(30):
+    Expr("*".join(f"z{i}_{k}" for k in range(i % 7 + 1)) + "+T*a*K*b")
+    texts.add(tf("K*(s+a)/(s*(s+b))").feedback("1/(T*s+1)", sign=+1).text)
+    texts.add(tf("(-K*T*s^2 - (K + K*T*a)*s - K*a)/(-T*s^3 - (1 + T*b)*s^2 + (K - b)*s + K*a)").text)
+check(len(texts) == 1, f"one canonical text, not {texts}")
+check(tf("1/(-T*s+1)").den[0] == Expr("T") and tf("1/(-a*s+1)", assume=["a<0"]).den[0] == Expr("-a"),
+      "an undecided leading sign reads positive; a decided one is made positive")
 check(sdomain.feedback("10/(s*(s+2))") == "10/(s^2+2*s+10)", "sdomain.feedback with a string")
 check(tf("K/(s*(s+1))").feedback() == "K/(s^2+s+K)", "feedback with H = 1")
 check(tf("1/(s+1)") ** -2 == "(s+1)^2" and tf("1/(s+1)") ** 0 == 1, "negative and zero powers")
@@ -270,6 +280,19 @@ for _ in range(n):
 per_call = (time.perf_counter() - t0) / n
 print(f"feedback of small systems: {per_call * 1e6:.0f} us per call")
 check(per_call < 5e-3, f"feedback takes {per_call * 1e3:.2f} ms")
+
+check(tf("1/s") != "t+1" and tf("1/s") != "(s" and not (tf("1/s") == object()), "== with no TF is False")
+
+# --- the docstrings' examples -----------------------------------------------------------
+import doctest
+
+from sdomain import _expr, _tf
+
+names = {"sdomain": sdomain, "tf": tf, "from_sympy": sdomain.from_sympy, "feedback": sdomain.feedback,
+         "Expr": Expr}
+for module in (_expr, _tf):
+    result = doctest.testmod(module, extraglobs=names)
+    check(result.failed == 0 and result.attempted > 0, f"doctests of {module.__name__}: {result}")
 
 print(f"{len(failures)} failures")
 sys.exit(1 if failures else 0)

@@ -15,7 +15,7 @@ import re as _re
 from fractions import Fraction as _Fraction
 
 from . import _sdomain
-from ._core import _raise
+from ._core import Error, _raise
 
 __all__ = ["Expr", "Root"]
 
@@ -235,7 +235,10 @@ class Expr:
             return True
         if self._text in _INFINITY or o in _INFINITY:
             return False
-        return bool(_engine(_sdomain.expr_equal, self._text, o))
+        try:
+            return bool(_engine(_sdomain.expr_equal, self._text, o))
+        except Error:  # the other side is no expression (a string that does not parse)
+            return False
 
     def __ne__(self, other):
         r = self.__eq__(other)
@@ -254,7 +257,7 @@ class Root(Expr):
     parameters: use ``r.evalf(K=...)``), ``r.multiplicity`` how often it is a root.
 
         >>> sdomain.tf("1/(s^2+2*s+5)").poles()
-        [Root('-1+2*I'), Root('-1-2*I')]
+        [Root('-1 + 2*I'), Root('-1 - 2*I')]
     """
 
     __slots__ = ("exact", "multiplicity", "value")

@@ -3,7 +3,7 @@
     >>> import sdomain
     >>> G = sdomain.tf("K/(s*(s+1))")
     >>> G.feedback()
-    TransferFunction('K/(s^2+s+K)')
+    TransferFunction('K/(s^2 + s + K)')
     >>> sdomain.tf(num=[1, 3], den=[1, 3, 2]).poles()
     [Root('-1'), Root('-2')]
 
@@ -16,7 +16,7 @@ command (``sdomain.stability(str(G), assume=G.assume)``).
 import json as _json
 
 from . import _sdomain
-from ._core import Result, run
+from ._core import Error, Result, run
 from ._expr import Expr, Root, _convert, _engine, _sympy_text, _value_text
 
 __all__ = ["TransferFunction", "tf", "from_sympy", "feedback", "series", "parallel"]
@@ -141,7 +141,12 @@ class TransferFunction:
                 o = _value_text(other)
             except TypeError:
                 return NotImplemented
-        return self._text == o or bool(_engine(_sdomain.tf_equal, self._text, o))
+        if self._text == o:
+            return True
+        try:
+            return bool(_engine(_sdomain.tf_equal, self._text, o))
+        except Error:  # the other side is no transfer function ("t + 1", "x = 2")
+            return False
 
     def __ne__(self, other):
         r = self.__eq__(other)
@@ -363,7 +368,7 @@ def feedback(G, H=1, sign=-1):
     for +1; a TransferFunction (G, H: TransferFunctions, strings or numbers).
 
         >>> feedback("10/(s*(s+2))")
-        TransferFunction('10/(s^2+2*s+10)')"""
+        TransferFunction('10/(s^2 + 2*s + 10)')"""
     if sign not in (1, -1):
         raise ValueError("the feedback sign must be +1 (positive) or -1 (negative)")
     return _combine("feedback({0},{1}" + (",+1)" if sign == 1 else ")"), G, H)
@@ -414,7 +419,7 @@ def tf(G=None, *, num=None, den=None, ode=None, assume=None):
     Unsupported.
 
         >>> tf(num=[0.5], den=[1, 1])
-        TransferFunction('1/2/(s+1)')
+        TransferFunction('(1/2)/(s + 1)')
     """
     assume = tuple(assume or ())
     if ode is not None:
@@ -442,5 +447,5 @@ def from_sympy(expr, assume=None):
 
         >>> import sympy; s, K = sympy.symbols("s K")
         >>> from_sympy(K/(s**2 + 3*s + 2))
-        TransferFunction('K/(s^2+3*s+2)')"""
+        TransferFunction('K/(s^2 + 3*s + 2)')"""
     return TransferFunction._make(_sympy_text(expr), tuple(assume or ()))
