@@ -70,6 +70,21 @@ O = tf(ode="y'' + 3*y' + 2*y = u' + u")
 check(O == tf("1/(s+2)"), f"ode tf {O}")
 check(len(O.hidden_modes) == 1 and O.hidden_modes[0]["factor"] == "s + 1", f"ode hidden mode {O.hidden_modes}")
 
+check(O.numerator == "s + 1" and O.denominator == "s^2 + 3*s + 2" and O.common_factor == "s + 1",
+      "the analysis of an ODE keeps its polynomials (tf --ode), fields as attributes")
+A = tf("K/(s*(s+1))", assume=["K>0"]).analysis(steps=True)
+check(isinstance(A, sdomain.Result) and A.poles == ["0", "-1"] and A.steps, "analysis() with options")
+check(tf("(s+1)/((s+1)*(s+2))").transfer_function == "1/(s + 2)", "a field of the analysis as an attribute")
+check(raises(AttributeError, getattr, tf("1/s"), "no_such_field") is not None, "an unknown attribute raises")
+import copy
+import pickle
+
+P = tf("K/(s+1)", assume=["K>0"])
+P.poles()
+P.numerator
+check(pickle.loads(pickle.dumps(P)) == P and copy.deepcopy(P).assume == ["K>0"] and copy.copy(P).text == P.text,
+      "pickle and copy")
+
 # --- arithmetic and feedback against the CLI's tf --------------------------------------
 pairs = [
     ("10/(s*(s+2))", "1"), ("1/(s+1)", "1/(s+2)"), ("K/(s*(s+1))", "1"), ("K/(s*(s+1))", "1/(s+5)"),

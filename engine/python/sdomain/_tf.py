@@ -78,18 +78,32 @@ class TransferFunction:
     ``G == H`` is exact equality of the normalised functions (G - H normalises to 0).
     """
 
-    __slots__ = ("_text", "_assume", "_info", "_hidden", "_roots", "_latex", "_coeffs")
+    __slots__ = ("_text", "_assume", "_info", "_hidden", "_roots", "_latex", "_coeffs", "_source", "_result")
 
     @classmethod
-    def _make(cls, text, assume=(), subs=None, ode=False, hidden=()):
+    def _make(cls, text, assume=(), subs=None, ode=False, hidden=(), source=False):
         info = _engine(_sdomain.tf_make, text, list(assume), dict(subs or {}), bool(ode))
         g = cls.__new__(cls)
         g._text = info["text"]
         g._assume = tuple(assume)
         g._info = info
         g._hidden = list(hidden) + list(info["hidden_modes"])
-        g._roots = g._latex = g._coeffs = None
+        g._roots = g._latex = g._coeffs = g._result = None
+        # what the tf command analyses: the text as the user gave it (its notes, hidden
+        # modes), the ODE (tf --ode keeps its polynomials whole), else the canonical text
+        g._source = ((), {"ode": text}) if ode else ((text,), {}) if source else ((g._text,), {})
         return g
+
+    _STATE = ("_text", "_assume", "_info", "_hidden", "_source")
+
+    def __getstate__(self):
+        # the value only (copy, pickle); the caches are filled again when asked
+        return {k: getattr(self, k) for k in self._STATE}
+
+    def __setstate__(self, state):
+        for k in self._STATE:
+            setattr(self, k, state[k])
+        self._roots = self._latex = self._coeffs = self._result = None
 
     def __init__(self, G, assume=None):
         """``TransferFunction(text_or_G, assume=None)``: the same as ``sdomain.tf``."""
@@ -276,12 +290,30 @@ class TransferFunction:
         """G(0) as an Expr; ``Expr('oo')`` (float: inf) for a pole at s = 0."""
         return Expr(self._roots_data()["dc_gain"])
 
-    def analysis(self):
-        """The full ``tf`` command on G: a Result (fields numerator, poles, notes, ...;
-        ``.markdown()``, ``.text()``, ``steps`` with ``run``)."""
-        options = {"assume": list(self._assume)} if self._assume else {}
-        data = _json.loads(run("tf", self._text, format="json", **options))
-        return Result("tf", (self._text,), options, data)
+    def analysis(self, **options):
+        """The full ``tf`` command on G: a Result with the CLI's JSON fields (numerator,
+        poles, notes, hidden_modes, ...; ``.markdown()``, ``.text()``). Keywords are the
+        command's options (``steps=True``, ``verify=True``). G made from a string or an ODE
+        is analysed as given (``tf --ode EQ`` keeps the ODE's polynomials: its
+        ``common_factor``); otherwise its canonical text is."""
+        args, source_options = self._source
+        options = dict(source_options, **options)
+        if self._assume:
+            options["assume"] = list(self._assume)
+        data = _json.loads(run("tf", *args, format="json", **options))
+        return Result("tf", args, options, data)
+
+    def __getattr__(self, name):
+        # The analysis's fields as attributes (G.numerator, G.transfer_function,
+        # G.common_factor): the tf command runs once, on first use.
+        if name.startswith("_"):
+            raise AttributeError(name)
+        if self._result is None:
+            self._result = self.analysis()
+        if name in self._result:
+            return self._result[name]
+        raise AttributeError(f"TransferFunction has no attribute {name!r} (nor has its tf analysis: "
+                             f"{', '.join(self._result.keys())})")
 
     def __call__(self, s):
         """G(s) at a complex number (or each element of an array: a numpy array); the
@@ -437,7 +469,7 @@ def tf(G=None, *, num=None, den=None, ode=None, assume=None):
     if isinstance(G, TransferFunction):
         return TransferFunction._make(G._text, _merge([G._assume, assume]), hidden=G._hidden)
     if isinstance(G, str):
-        return TransferFunction._make(G, assume)
+        return TransferFunction._make(G, assume, source=True)
     return TransferFunction._make(_value_text(G), assume)
 
 
