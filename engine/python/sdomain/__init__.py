@@ -13,3 +13,4 @@ Bad input raises ``ParseError`` (with ``.column``), unsupported input ``Unsuppor
 """
 from ._core import *  # noqa: F401,F403 - errors, run, Result, Plot, the command functions
 from ._core import __all__  # noqa: F401
+from ._sampling import *  # noqa: F401,F403,E402 - response, locus, freq with numpy data
