@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <ostream>
+#include <vector>
 
 namespace sdomain::cli {
 namespace {
@@ -78,13 +79,13 @@ int run_response(invocation& inv) {
             const std::size_t block = 8192, total = static_cast<std::size_t>(n);
             double dt = tmax / static_cast<double>(total - 1);
             response::sampled_response s;
-            std::string text = "t,c,e\n";
-            text.reserve(block * 72);
+            // one buffer for a block's text, written at once (to_chars straight into it)
+            std::vector<char> text(block * render::csv_row_chars);
+            inv.os->write("t,c,e\n", 6);
             for (std::size_t first = 0; first < total; first += block) {
                 response::sample_block(m, first, std::min(block, total - first), dt, s);
-                render::append_response_csv(s, text);
-                inv.os->write(text.data(), static_cast<std::streamsize>(text.size()));
-                text.clear();
+                char* end = render::write_response_csv(s, text.data());
+                inv.os->write(text.data(), static_cast<std::streamsize>(end - text.data()));
             }
             return 0;
         }

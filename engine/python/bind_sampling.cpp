@@ -205,11 +205,13 @@ public:
     py::tuple samples(const real_array& t_in) const {
         real_array t = t_in;
         std::size_t n = static_cast<std::size_t>(t.size());
-        std::vector<py::ssize_t> shape(t.shape(), t.shape() + t.ndim());
-        py::array_t<double> c(shape), e(shape);
+        // c and e in one (2, n) buffer, handed out as its two rows: one allocation, which
+        // glibc keeps in its heap for the next call (two separate 8 MB arrays are returned to
+        // the system and faulted in afresh, page by page, every time: most of the cost)
+        py::array_t<double> both({static_cast<py::ssize_t>(2), static_cast<py::ssize_t>(n)});
         const double* tp = t.data();
-        double* cp = c.mutable_data();
-        double* ep = e.mutable_data();
+        double* cp = both.mutable_data();
+        double* ep = cp + n;
         bool uniform;
         {
             py::gil_scoped_release release; // numbers only: other threads run meanwhile
@@ -225,6 +227,9 @@ public:
                 }
             }
         }
+        std::vector<py::ssize_t> shape(t.shape(), t.shape() + t.ndim());
+        py::object c = both[py::int_(0)].attr("reshape")(shape);
+        py::object e = both[py::int_(1)].attr("reshape")(shape);
         return py::make_tuple(c, e, uniform);
     }
 
