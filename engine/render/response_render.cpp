@@ -15,17 +15,15 @@
 
 namespace sdomain::render {
 
-using core::math_name;
 using GiNaC::ex;
 using response::limit_value;
 using response::spec_value;
+using core::math_name;
 
 namespace {
 
 // A number for reading (10 significant digits); JSON keeps the full double.
-std::string short_number(double x) {
-    return core::format_significant(x, 10);
-}
+std::string short_number(double x) { return core::format_significant(x, 10); }
 
 json opt_number(const std::optional<double>& v) {
     if (!v || !std::isfinite(*v)) return nullptr;
@@ -138,8 +136,7 @@ void put_dominant(json& j, const response::dominant_result& d) {
 }
 
 // A final value, or why the theorem does not apply (with the assumption that would let it).
-math_line theorem_line(const laplace::theorem_value& v,
-                       const std::vector<std::string>& hints = {}) {
+math_line theorem_line(const laplace::theorem_value& v, const std::vector<std::string>& hints = {}) {
     math_line m;
     if (v.applies) {
         m << v.value;
@@ -148,8 +145,7 @@ math_line theorem_line(const laplace::theorem_value& v,
     std::string why = "does not apply: " + v.note;
     if (!hints.empty() && v.note.find("not decided") != std::string::npos) {
         std::string add;
-        for (const auto& h : hints)
-            add += (add.empty() ? "" : " ") + core::code("--assume \"" + h + "\"");
+        for (const auto& h : hints) add += (add.empty() ? "" : " ") + core::code("--assume \"" + h + "\"");
         why += "; add " + add;
     }
     return text_line(why);
@@ -167,8 +163,7 @@ math_line with_value(const ex& e) {
     m << e;
     if (!core::has_symbol(e)) {
         json n = number_value(e);
-        if (n.is_number())
-            m.note(" = " + short_number(n.get<double>()), " = " + short_number(n.get<double>()));
+        if (n.is_number()) m.note(" = " + short_number(n.get<double>()), " = " + short_number(n.get<double>()));
     }
     return m;
 }
@@ -197,8 +192,8 @@ std::vector<field> identification_fields(const response::identification& id,
         } else if (input == "ramp" && o.canonical) {
             f.push_back({"steady-state lag", expr_line(o.T)});
         } else if (input == "impulse" && o.canonical) {
-            f.push_back(
-                {math("c(0+) = K/T", "c(0^+) = K/T") + " (the peak)", expr_line(o.impulse_c0)});
+            f.push_back({math("c(0+) = K/T", "c(0^+) = K/T") + " (the peak)",
+                         expr_line(o.impulse_c0)});
         }
     }
     if (id.has_second && !id.second.wn.is_zero()) {
@@ -213,10 +208,9 @@ std::vector<field> identification_fields(const response::identification& id,
                 for (const auto& c : q.cases)
                     if (c.cls == "underdamped")
                         when = " (" + math(readable(c.condition), c.condition_latex) + ")";
-            f.push_back(
-                {math("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}") +
-                     when,
-                 expr_line(q.wd)});
+            f.push_back({math("wd = wn sqrt(1 - zeta^2)", "\\omega_d = \\omega_n\\sqrt{1 - \\zeta^2}") +
+                             when,
+                         expr_line(q.wd)});
         }
         if (input == "impulse" && q.has_impulse_peak) {
             // the course's t0 = tan^-1(sqrt(1 - zeta^2)/zeta)/wd and c(t0)
@@ -228,8 +222,8 @@ std::vector<field> identification_fields(const response::identification& id,
         } else {
             std::string m;
             for (const auto& c : q.cases)
-                m += (m.empty() ? "" : "; ") + math(readable(c.condition), c.condition_latex) +
-                     ": " + c.cls;
+                m += (m.empty() ? "" : "; ") + math(readable(c.condition), c.condition_latex) + ": " +
+                     c.cls;
             f.push_back({"class", text_line(m)});
         }
     }
@@ -240,8 +234,7 @@ std::vector<field> identification_fields(const response::identification& id,
 // The symbol s of an expression, if it has one.
 std::optional<ex> symbol_s(const ex& e) {
     for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
-        if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == "s")
-            return *it;
+        if (GiNaC::is_a<GiNaC::symbol>(*it) && GiNaC::ex_to<GiNaC::symbol>(*it).get_name() == "s") return *it;
     return std::nullopt;
 }
 
@@ -282,8 +275,7 @@ bool written_monic(math_line& m, const ex& e) {
     factor_list(num, np, nl);
     factor_list(f.den, dp, dl);
     bool wrap_num = num.size() == 1 && GiNaC::is_a<GiNaC::add>(num[0]);
-    m.note((wrap_num ? "(" + np + ")" : np) + "/" +
-               (f.den.size() > 1 || GiNaC::is_a<GiNaC::add>(f.den[0]) ? "(" + dp + ")" : dp),
+    m.note((wrap_num ? "(" + np + ")" : np) + "/" + (f.den.size() > 1 || GiNaC::is_a<GiNaC::add>(f.den[0]) ? "(" + dp + ")" : dp),
            "\\frac{" + nl + "}{" + dl + "}");
     return true;
 }
@@ -390,8 +382,7 @@ std::string render_response(const response::response_result& r, const options& o
     in.note("r(t) = ", "r(t) = ") << r.input.r_t;
     in.note(",  R(s) = ", ",\\quad R(s) = ") << r.input.R_s;
     f.push_back({"input", in});
-    const std::string cinf = core::math("c(oo)", "c(\\infty)"),
-                      einf = core::math("e(oo)", "e(\\infty)");
+    const std::string cinf = core::math("c(oo)", "c(\\infty)"), einf = core::math("e(oo)", "e(\\infty)");
     if (r.has_result || r.final_value.applies)
         f.push_back({"final value " + cinf, theorem_line(r.final_value, r.fvt_hints)});
     if (r.has_result || r.final_error.applies)
@@ -623,8 +614,7 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
     f.push_back({"final value " + core::math("c(oo)", "c(\\infty)"), expr_line(r.final_value)});
     std::string from = r.from_dominant ? " (dominant poles)" : "";
     if (r.has_damping) {
-        if (core::to_text(r.zeta) != "zeta")
-            f.push_back({math_name("zeta") + from, expr_line(r.zeta)});
+        if (core::to_text(r.zeta) != "zeta") f.push_back({math_name("zeta") + from, expr_line(r.zeta)});
         if (core::to_text(r.wn) != "wn") f.push_back({math_name("wn"), expr_line(r.wn)});
         if (r.has_wd) {
             std::string when; // wd is real in the underdamped case only
@@ -685,9 +675,9 @@ std::string render_specs(const response::specs_result& r, const options& opt) {
         math_line mx = value_cell(r.Mp_max);
         mx.note(" (" + short_number(100 * *r.Mp_max) + "%)",
                 "\\ (" + short_number(100 * *r.Mp_max) + "\\%)");
-        t.rows.push_back(
-            {text_line(math("Mp_max", "M_{p,max}") + " (at " + math("t_max", "t_{max}") + ")"), mx,
-             text_line(""), text_line("")});
+        t.rows.push_back({text_line(math("Mp_max", "M_{p,max}") + " (at " +
+                                    math("t_max", "t_{max}") + ")"),
+                          mx, text_line(""), text_line("")});
     }
     t.rows.push_back({name("ts", "t_s", "(" + std::to_string(r.band_percent) + "%)"),
                       value_cell(r.ts.value), formula_cell(r.ts, false), formula_cell(r.ts, true)});
@@ -843,9 +833,9 @@ std::string render_sserror(const response::sserror_result& r, const options& opt
     if (!r.stable && !r.conditions.empty()) {
         st = "stable when ";
         for (size_t i = 0; i < r.conditions.size(); ++i)
-            st += (i ? " and " : "") + core::math(r.conditions[i], i < r.conditions_latex.size()
-                                                                       ? r.conditions_latex[i]
-                                                                       : r.conditions[i]);
+            st += (i ? " and " : "") +
+                  core::math(r.conditions[i],
+                             i < r.conditions_latex.size() ? r.conditions_latex[i] : r.conditions[i]);
     }
     f.push_back({"closed loop", text_line(st)});
     rep.fields(f);
