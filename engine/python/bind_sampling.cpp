@@ -99,51 +99,80 @@ py::list impulses_list(const laplace::compiled_modes& m) {
     return out;
 }
 
+/// What compile_response keeps of the analysis: text and numbers only.
+struct compiled_system {
+    std::string G, c_text, e_text, compile_error;
+    std::vector<std::string> parameters;
+    bool cases = false, compiled = false;
+    double tmax = 0;
+    response::compiled_response m; ///< complex doubles (when `compiled`)
+};
+
+/// The engine's part of compile_response (no Python object: run with the GIL released).
+compiled_system compile_system(const std::string& g_text, const std::string& input,
+                               const std::vector<std::string>& subs,
+                               const std::vector<std::string>& assume) {
+    core::context ctx;
+    cli::invocation inv = make_invocation(subs, assume);
+    GiNaC::ex g = cli::parse_argument(g_text, ctx, cli::transfer_function_options());
+    response::input_signal in;
+    try {
+        in = response::read_input(input, ctx);
+    } catch (const parse_error& e) {
+        throw parse_error(std::string("--input: ") + e.what(), e.column());
+    } catch (const input_error& e) {
+        throw input_error(std::string("--input: ") + e.what(), e.column());
+    }
+    cli::apply_subs(inv, ctx, {&g});
+    cli::apply_assumptions(inv, ctx);
+    response::response_options ro;
+    ro.steps = false;
+    response::response_result r = response::analyze_response(g, in, ctx, ro);
+    compiled_system cs;
+    cs.G = core::to_text(g);
+    for (const auto& p : r.parameters) cs.parameters.push_back(core::to_text(p));
+    cs.cases = !r.has_result;
+    cs.tmax = response::default_tmax(r);
+    if (cs.cases || !cs.parameters.empty()) return cs;
+    try {
+        cs.m = response::compile_response(r);
+        cs.compiled = true;
+    } catch (const unsupported_error& e) {
+        // the report exists (the CLI gives it); only the samples are refused
+        cs.compile_error = describe(e);
+        return cs;
+    }
+    cs.c_text = core::to_text(r.c_t);
+    cs.e_text = core::to_text(r.e_t);
+    return cs;
+}
+
 /// response G --input SIGNAL, compiled for sampling. Returns the canonical text of G (after
 /// --subs: what the CLI renders the report of), and either the compiled modes or why there
-/// are none ("parameters": the names left; "cases": the answer is split).
+/// are none ("parameters": the names left; "cases": the answer is split; "compile_error").
 py::dict compile_response(const std::string& g_text, const std::string& input,
                           const std::vector<std::string>& subs,
                           const std::vector<std::string>& assume) {
     return guarded([&] {
-        core::context ctx;
-        cli::invocation inv = make_invocation(subs, assume);
-        GiNaC::ex g = cli::parse_argument(g_text, ctx, cli::transfer_function_options());
-        response::input_signal in;
-        try {
-            in = response::read_input(input, ctx);
-        } catch (const parse_error& e) {
-            throw parse_error(std::string("--input: ") + e.what(), e.column());
-        } catch (const input_error& e) {
-            throw input_error(std::string("--input: ") + e.what(), e.column());
+        compiled_system cs;
+        {
+            py::gil_scoped_release release; // the analysis touches no Python object
+            cs = compile_system(g_text, input, subs, assume);
         }
-        cli::apply_subs(inv, ctx, {&g});
-        cli::apply_assumptions(inv, ctx);
-        response::response_options ro;
-        ro.steps = false;
-        response::response_result r = response::analyze_response(g, in, ctx, ro);
         py::dict d;
-        d["G"] = core::to_text(g);
-        py::list params;
-        for (const auto& p : r.parameters) params.append(core::to_text(p));
-        d["parameters"] = params;
-        d["cases"] = !r.has_result;
-        d["tmax"] = response::default_tmax(r);
-        if (!r.has_result || !r.parameters.empty()) return d;
-        response::compiled_response m;
-        try {
-            m = response::compile_response(r);
-        } catch (const unsupported_error& e) {
-            // the report exists (the CLI gives it); only the samples are refused
-            d["compile_error"] = describe(e);
-            return d;
-        }
+        d["G"] = cs.G;
+        d["parameters"] = cs.parameters;
+        d["cases"] = cs.cases;
+        d["tmax"] = cs.tmax;
+        if (!cs.compile_error.empty()) d["compile_error"] = cs.compile_error;
+        if (!cs.compiled) return d;
+        const response::compiled_response& m = cs.m;
         d["c"] = terms_list(m.c);
         d["e"] = terms_list(m.e);
         d["c_impulses"] = impulses_list(m.output);
         d["e_impulses"] = impulses_list(m.error);
-        d["c_text"] = core::to_text(r.c_t);
-        d["e_text"] = core::to_text(r.e_t);
+        d["c_text"] = cs.c_text;
+        d["e_text"] = cs.e_text;
         d["final_value"] = m.has_final_value ? py::object(py::float_(m.final_value)) : py::none();
         d["final_error"] = m.has_final_error ? py::object(py::float_(m.final_error)) : py::none();
         return d;
@@ -251,76 +280,138 @@ py::array_t<double> real_array_of(const std::vector<double>& v) {
     return a;
 }
 
-/// locus GH: the engine's traced branches (as `sdomain locus` traces them).
+/// What trace_locus keeps: the trace (complex doubles) and the loop's numeric data.
+struct traced_locus {
+    locus::trace_result trace;
+    locus::locus_problem problem; ///< plain numbers (A, B, poles, zeros, ...)
+    bool traced = false;
+    std::string G;
+};
+
+/// The engine's part of trace_locus (no Python object: run with the GIL released).
+traced_locus trace_system(const std::string& g_text, const std::string& gain, bool negative,
+                          int steps, const std::string& kmax,
+                          const std::vector<std::string>& assume) {
+    core::context ctx;
+    cli::invocation inv = make_invocation({}, assume);
+    try {
+        ctx.parameter(gain); // the gain is the first parameter, as cmd_locus.cpp reads it
+    } catch (const input_error& e) {
+        throw input_error(std::string("--gain: ") + e.what());
+    }
+    GiNaC::ex g = cli::parse_argument(g_text, ctx, cli::transfer_function_options());
+    locus::locus_options opt;
+    opt.sign = negative ? -1 : 1;
+    if (steps < 1) throw input_error("--samples: at least 1 gain step");
+    if (steps > locus::max_locus_steps)
+        throw unsupported_error("--samples: " + std::to_string(steps) +
+                                " gain steps is above the limit of " +
+                                std::to_string(locus::max_locus_steps));
+    opt.steps = steps;
+    if (!kmax.empty()) {
+        core::parse_options po;
+        po.where = core::domain::constants;
+        GiNaC::ex k = GiNaC::evalf(cli::parse_argument(kmax, ctx, po, nullptr, "--kmax"));
+        if (!GiNaC::is_a<GiNaC::numeric>(k) || !GiNaC::ex_to<GiNaC::numeric>(k).is_real() ||
+            !GiNaC::ex_to<GiNaC::numeric>(k).is_positive())
+            throw input_error(
+                "--kmax: the end of the gain range must be a positive number (|K| for --negative)");
+        opt.gain_end = GiNaC::ex_to<GiNaC::numeric>(k).to_double();
+        if (!std::isfinite(opt.gain_end) || opt.gain_end > 1e100)
+            throw unsupported_error("--kmax: " + kmax + " is beyond the range traced (1e100)");
+    }
+    cli::apply_assumptions(inv, ctx);
+    locus::loop_form loop = locus::make_loop(g, ctx, gain);
+    locus::root_locus r = locus::analyze_locus(loop, ctx, opt);
+    traced_locus t;
+    t.trace = std::move(r.trace);
+    t.problem = r.problem;
+    t.traced = r.traced;
+    t.G = core::to_text(g);
+    return t;
+}
+
+/// locus GH: the engine's traced branches (as `sdomain locus` traces them): gains (signed),
+/// points (n_branches x n_gains complex; NaN where a branch has no point), A and B (lowest
+/// power first), the open-loop poles and zeros.
 py::dict trace_locus(const std::string& g_text, const std::string& gain, bool negative, int steps,
                      const std::string& kmax, const std::vector<std::string>& assume) {
     return guarded([&] {
-        core::context ctx;
-        cli::invocation inv = make_invocation({}, assume);
-        try {
-            ctx.parameter(gain);
-        } catch (const input_error& e) {
-            throw input_error(std::string("--gain: ") + e.what());
+        traced_locus t;
+        {
+            py::gil_scoped_release release; // the analysis touches no Python object
+            t = trace_system(g_text, gain, negative, steps, kmax, assume);
         }
-        GiNaC::ex g = cli::parse_argument(g_text, ctx, cli::transfer_function_options());
-        locus::locus_options opt;
-        opt.sign = negative ? -1 : 1;
-        if (steps < 1) throw input_error("--samples: at least 1 gain step");
-        if (steps > locus::max_locus_steps)
-            throw unsupported_error("--samples: " + std::to_string(steps) +
-                                    " gain steps is above the limit of " +
-                                    std::to_string(locus::max_locus_steps));
-        opt.steps = steps;
-        if (!kmax.empty()) {
-            core::parse_options po;
-            po.where = core::domain::constants;
-            GiNaC::ex k = GiNaC::evalf(cli::parse_argument(kmax, ctx, po, nullptr, "--kmax"));
-            if (!GiNaC::is_a<GiNaC::numeric>(k) || !GiNaC::ex_to<GiNaC::numeric>(k).is_real() ||
-                !GiNaC::ex_to<GiNaC::numeric>(k).is_positive())
-                throw input_error("--kmax: the end of the gain range must be a positive number");
-            opt.gain_end = GiNaC::ex_to<GiNaC::numeric>(k).to_double();
-            if (!std::isfinite(opt.gain_end) || opt.gain_end > 1e100)
-                throw unsupported_error("--kmax: " + kmax + " is beyond the range traced (1e100)");
-        }
-        cli::apply_assumptions(inv, ctx);
-        locus::loop_form loop = locus::make_loop(g, ctx, gain);
-        locus::root_locus r = locus::analyze_locus(loop, ctx, opt);
-        const locus::trace_result& tr = r.trace;
+        const locus::trace_result& tr = t.trace;
         std::size_t nb = tr.branches.size(), np = tr.gains.size();
         py::array_t<std::complex<double>> pts(
             {static_cast<py::ssize_t>(nb), static_cast<py::ssize_t>(np)});
         auto* out = pts.mutable_data();
+        const double nan = std::numeric_limits<double>::quiet_NaN();
         py::list from_pole, to_zero, to_infinity;
         for (std::size_t b = 0; b < nb; ++b) {
             const auto& s = tr.branches[b].s;
             for (std::size_t i = 0; i < np; ++i)
-                out[b * np + i] =
-                    i < s.size() ? s[i]
-                                 : std::complex<double>(std::numeric_limits<double>::quiet_NaN(),
-                                                        std::numeric_limits<double>::quiet_NaN());
+                out[b * np + i] = i < s.size() ? s[i] : std::complex<double>(nan, nan);
             from_pole.append(tr.branches[b].from_pole);
             to_zero.append(tr.branches[b].to_zero);
             to_infinity.append(tr.branches[b].to_infinity);
         }
         py::dict d;
-        d["traced"] = r.traced;
+        d["traced"] = t.traced;
         d["gains"] = real_array_of(tr.gains);
         d["points"] = pts;
         d["from_pole"] = from_pole;
         d["to_zero"] = to_zero;
         d["to_infinity"] = to_infinity;
-        d["A"] = real_array_of(r.problem.A); // lowest power first, A monic
-        d["B"] = real_array_of(r.problem.B);
-        d["poles"] = complex_array(r.problem.poles);
-        d["zeros"] = complex_array(r.problem.zeros);
+        d["A"] = real_array_of(t.problem.A);
+        d["B"] = real_array_of(t.problem.B);
+        d["poles"] = complex_array(t.problem.poles);
+        d["zeros"] = complex_array(t.problem.zeros);
         d["complete"] = tr.complete;
         d["max_residual"] = tr.max_residual;
-        d["G"] = core::to_text(g);
+        d["G"] = t.G;
         return d;
     });
 }
 
 // ---- the frequency response -------------------------------------------------------------
+
+/// What compile_freq keeps: L = k*num/den*e^(-Ts) in doubles and the phase's terms.
+struct compiled_freq {
+    std::string G, gain, phase_note; ///< gain: the symbolic gain's name ("" for none)
+    std::vector<double> num, den;    ///< lowest power first
+    double delay = 0;
+    bool phase_known = true;
+    /// (kind, signed multiplicity: + for a zero, the root, the constant of a gain_sign term)
+    std::vector<std::tuple<int, int, std::complex<double>, double>> phase_terms;
+};
+
+/// The engine's part of compile_freq (no Python object: run with the GIL released).
+compiled_freq compile_freq_system(const std::string& g_text, const std::vector<std::string>& subs,
+                                  const std::vector<std::string>& assume) {
+    core::context ctx;
+    cli::invocation inv = make_invocation(subs, assume);
+    GiNaC::ex g = cli::parse_argument(g_text, ctx, cli::transfer_function_options());
+    cli::apply_subs(inv, ctx, {&g});
+    cli::apply_assumptions(inv, ctx);
+    frequency::freq_result r = frequency::analyze_freq(g, {}, ctx, false);
+    const frequency::open_loop& L = r.loop;
+    compiled_freq f;
+    f.G = core::to_text(g);
+    f.num = to_doubles(L.num);
+    f.den = to_doubles(L.den);
+    f.delay = L.delay_value;
+    if (L.symbolic_gain) f.gain = core::to_text(L.gain);
+    f.phase_known = r.phase_known;
+    f.phase_note = r.phase_note;
+    for (const auto& t : r.phase.terms) {
+        int m = (t.zero ? 1 : -1) * t.multiplicity;
+        double constant = t.kind == frequency::phase_term::gain_sign ? t.at(0) : 0;
+        f.phase_terms.emplace_back(static_cast<int>(t.kind), m, t.approx, constant);
+    }
+    return f;
+}
 
 /// freq G: L = k*num/den*e^(-Ts) in doubles (coefficients lowest power first) and the
 /// continuous phase's terms (kind, signed multiplicity, root, constant), as the Bode plot
@@ -328,28 +419,20 @@ py::dict trace_locus(const std::string& g_text, const std::string& gain, bool ne
 py::dict compile_freq(const std::string& g_text, const std::vector<std::string>& subs,
                       const std::vector<std::string>& assume) {
     return guarded([&] {
-        core::context ctx;
-        cli::invocation inv = make_invocation(subs, assume);
-        GiNaC::ex g = cli::parse_argument(g_text, ctx, cli::transfer_function_options());
-        cli::apply_subs(inv, ctx, {&g});
-        cli::apply_assumptions(inv, ctx);
-        frequency::freq_result r = frequency::analyze_freq(g, {}, ctx, false);
-        const frequency::open_loop& L = r.loop;
-        py::dict d;
-        d["G"] = core::to_text(g);
-        d["num"] = to_doubles(L.num);
-        d["den"] = to_doubles(L.den);
-        d["delay"] = L.delay_value;
-        d["gain"] = L.symbolic_gain ? py::object(py::str(core::to_text(L.gain))) : py::none();
-        d["phase_known"] = r.phase_known;
-        d["phase_note"] = r.phase_note;
-        py::list terms;
-        for (const auto& t : r.phase.terms) {
-            int m = (t.zero ? 1 : -1) * t.multiplicity;
-            double constant = t.kind == frequency::phase_term::gain_sign ? t.at(0) : 0;
-            terms.append(py::make_tuple(static_cast<int>(t.kind), m, t.approx, constant));
+        compiled_freq f;
+        {
+            py::gil_scoped_release release; // the analysis touches no Python object
+            f = compile_freq_system(g_text, subs, assume);
         }
-        d["phase_terms"] = terms;
+        py::dict d;
+        d["G"] = f.G;
+        d["num"] = f.num;
+        d["den"] = f.den;
+        d["delay"] = f.delay;
+        d["gain"] = f.gain.empty() ? py::object(py::none()) : py::object(py::str(f.gain));
+        d["phase_known"] = f.phase_known;
+        d["phase_note"] = f.phase_note;
+        d["phase_terms"] = f.phase_terms;
         return d;
     });
 }
