@@ -217,6 +217,27 @@ if cli:
 else:
     print("SDOMAIN_BIN not set: the CSV comparison is skipped")
 
+# ---- threads: compiling (engine lock) and sampling (no lock, GIL released) from 4 threads ----
+
+from concurrent.futures import ThreadPoolExecutor  # noqa: E402
+
+systems = [f"{k}/((s+1)*(s^2+{k}*s+{k + 3}))" for k in range(1, 9)]
+tt = np.linspace(0, 10, 50001)
+
+
+def job(i):
+    G = systems[i % len(systems)]
+    c, e = sdomain.response(G).samples(tt)
+    L = sdomain.locus(f"K/((s+{i % 3 + 1})*(s^2+2*s+5))", samples=40)
+    g = sdomain.freq(G).evaluate(np.array([0.5, 2.0]))
+    return c[::997].tolist(), e[-1], L.points[:, -1].tolist(), g.tolist()
+
+
+serial = [job(i) for i in range(32)]
+with ThreadPoolExecutor(4) as pool:
+    parallel = list(pool.map(job, range(32)))
+check(serial == parallel, "4 threads: the same results as the serial run")
+
 if failures:
     print(f"{len(failures)} failure(s)")
     sys.exit(1)
