@@ -31,7 +31,6 @@
 #include <limits>
 #include <new>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace py = pybind11;
@@ -224,9 +223,6 @@ void sample_blocks(const response::mode_sum& m, double t0, double dt, std::size_
         m.sample(t0 + dt * static_cast<double>(first), dt, std::min(block, n - first), out + first);
 }
 
-/// From this many samples c and e are sampled on two threads (a thread costs ~50 us).
-constexpr std::size_t parallel_from = 200000;
-
 /// c(t) and e(t) compiled: complex doubles only (no engine lock needed to sample).
 class mode_pair {
 public:
@@ -250,12 +246,7 @@ public:
             py::gil_scoped_release release; // numbers only: other threads run meanwhile
             double t0 = 0, dt = 0;
             uniform = uniform_grid(tp, n, t0, dt);
-            if (uniform && n >= parallel_from) {
-                // c on a second thread, e on this one (numbers only, no shared state)
-                std::thread other([&] { sample_blocks(c_, t0, dt, n, cp); });
-                sample_blocks(e_, t0, dt, n, ep);
-                other.join();
-            } else if (uniform) {
+            if (uniform) {
                 sample_blocks(c_, t0, dt, n, cp);
                 sample_blocks(e_, t0, dt, n, ep);
             } else {

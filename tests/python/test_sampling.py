@@ -56,7 +56,7 @@ cases = [
     ("1/((s+1)^3*(s+2))", "step", np.linspace(0, 15, 30001)),
     ("(s+3)/(s^2+2*s+5)", "ramp", np.arange(0, 10, 0.001)),
     ("10/(s*(s+2))", "parabola", np.linspace(0, 5, 5001)),
-    ("1/((s+1)*(s+2)*(s+3)*(s+4)*(s^2+s+1)*(s^2+2*s+5))", "step", np.linspace(0, 16, 1000001)),  # two threads
+    ("1/((s+1)*(s+2)*(s+3)*(s+4)*(s^2+s+1)*(s^2+2*s+5))", "step", np.linspace(0, 16, 1000001)),
     ("1/((s^2+1)^2)", "step", np.linspace(0, 30, 40001)),
     ("2*exp(-1.25*s)*(s+0.5)/((s+0.2)^2*(s^2+0.4*s+9))", "ramp", np.linspace(0, 40, 64001)),
 ]
@@ -210,7 +210,7 @@ if cli:
     lines = p.stdout.splitlines()
     check(lines[0] == "t,c,e" and len(lines) == 250002, f"CSV rows {len(lines)}")
     data = np.array([[float(x) for x in ln.split(",")] for ln in lines[1:]])
-    t = np.linspace(0, 16, 250001)  # above parallel_from: c and e on two threads
+    t = np.linspace(0, 16, 250001)
     c, e = sdomain.response(G).samples(t)
     check(np.max(np.abs(data[:, 0] - t)) <= 4e-15 * 16, "CSV t")
     check(np.array_equal(data[:, 1], c) and np.array_equal(data[:, 2], e), "CSV c, e = samples (the same numbers)")
