@@ -9,6 +9,7 @@
 #include "core/parser.h"
 #include "laplace/inverse.h"
 #include "laplace/modes.h"
+#include "render/response_render.h"
 #include "response/mode_sum.h"
 #include "response/signals.h"
 #include "response/specs.h"
@@ -72,6 +73,14 @@ int main() {
     });
     std::printf("%-64s %10.3f\n", "10^6 samples of t, c(t), e(t) in blocks of 8192 (as the CLI)",
                 blocks);
+    std::vector<char> text(8192 * render::csv_row_chars);
+    double csv = best_of(5, [&] {
+        for (size_t first = 0; first < n; first += 8192) {
+            response::sample_block(m, first, std::min<size_t>(8192, n - first), dt, block);
+            render::write_response_csv(block, text.data());
+        }
+    });
+    std::printf("%-64s %10.3f\n", "the same written as CSV text (to_chars, as the CLI)", csv);
     double both = best_of(10, [&] { response::sample_response(m, n, 20.0); });
     std::printf("%-64s %10.3f\n", "the same into three fresh 8 MB arrays (page faults included)",
                 both);
