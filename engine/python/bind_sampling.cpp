@@ -437,6 +437,33 @@ py::dict compile_freq(const std::string& g_text, const std::vector<std::string>&
     });
 }
 
+/// k * N(jw)/D(jw) * e^(-jwT) at every w (Horner's rule in complex doubles; N, D lowest
+/// power first), with the GIL released: plain numbers only.
+py::array_t<std::complex<double>> freq_values(const std::vector<double>& num,
+                                              const std::vector<double>& den, double delay,
+                                              double k, const real_array& omega_in) {
+    real_array omega = omega_in;
+    std::vector<py::ssize_t> shape(omega.shape(), omega.shape() + omega.ndim());
+    py::array_t<std::complex<double>> out(shape);
+    const double* w = omega.data();
+    std::complex<double>* g = out.mutable_data();
+    std::size_t n = static_cast<std::size_t>(omega.size());
+    {
+        py::gil_scoped_release release;
+        auto horner = [](const std::vector<double>& c, std::complex<double> z) {
+            std::complex<double> v = 0;
+            for (std::size_t i = c.size(); i-- > 0;) v = v * z + c[i];
+            return v;
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            std::complex<double> jw(0, w[i]);
+            std::complex<double> v = k * horner(num, jw) / horner(den, jw);
+            g[i] = delay != 0 ? v * std::exp(-jw * delay) : v;
+        }
+    }
+    return out;
+}
+
 void bind(py::module_& m) {
     m.def("compile_response", &compile_response, py::arg("G"), py::arg("input") = "step",
           py::arg("subs") = std::vector<std::string>{},
@@ -456,6 +483,10 @@ void bind(py::module_& m) {
           py::arg("assume") = std::vector<std::string>{},
           "trace_locus(G, gain, negative, steps, kmax, assume) -> dict: gains, points "
           "(n_branches x n_gains complex), A, B, poles, zeros.");
+    m.def("freq_values", &freq_values, py::arg("num"), py::arg("den"), py::arg("delay"),
+          py::arg("k"), py::arg("omega"),
+          "freq_values(num, den, delay, k, omega) -> complex128 array k*N(jw)/D(jw)*exp(-jwT) "
+          "(coefficients lowest power first).");
     m.def("compile_freq", &compile_freq, py::arg("G"), py::arg("subs") = std::vector<std::string>{},
           py::arg("assume") = std::vector<std::string>{},
           "compile_freq(G, subs, assume) -> dict: num, den (lowest power first), delay, "

@@ -267,6 +267,7 @@ class FrequencyResponse(_LazyResult):
         if assume:
             cli_options["assume"] = assume
         _LazyResult.__init__(self, "freq", (text,), cli_options)
+        self._num_low, self._den_low = d["num"], d["den"]
         self.num = _np.array(d["num"][::-1], dtype=_np.float64)
         self.den = _np.array(d["den"][::-1], dtype=_np.float64)
         self.delay = float(d["delay"])
@@ -287,15 +288,12 @@ class FrequencyResponse(_LazyResult):
 
     def evaluate(self, omega, **values):
         """``F.evaluate(omega, **values)`` -> complex128 array G(j*omega) (omega a numpy array,
-        list or scalar in rad/s; a complex for a scalar). A symbolic gain takes its value
-        from the keyword (``K=2``). At a pole on the axis the value is inf/nan (numpy's)."""
+        list or scalar in rad/s; a complex for a scalar), by Horner's rule in the engine
+        (GIL released). A symbolic gain takes its value from the keyword (``K=2``). At a
+        pole on the axis the value is inf or nan."""
         k = self._k(values)
         w = _np.asarray(omega, dtype=_np.float64)
-        jw = 1j * w
-        with _np.errstate(divide="ignore", invalid="ignore"):
-            g = k * _np.polyval(self.num, jw) / _np.polyval(self.den, jw)
-        if self.delay:
-            g = g * _np.exp(-jw * self.delay)
+        g = _sdomain.freq_values(self._num_low, self._den_low, self.delay, k, w)
         return complex(g) if w.ndim == 0 else g
 
     def magnitude_db(self, omega, **values):
