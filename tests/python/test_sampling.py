@@ -124,7 +124,11 @@ check(abs(c[0] - 2 * (1 - np.exp(-2))) < 1e-14, "subs=")
 r = sdomain.response("1/(T*s+1)", input="ramp", assume=["T>0"])
 check(r.output == "t - T + T*exp(-t/T)" and r.final_error == "T", f"fields kept: {r.output} {r.final_error}")
 check("c(t)" in r.text() and r._repr_markdown_().startswith("##"), "text() and markdown")
-check(isinstance(sdomain.response("1/(s+1)", samples=5).json()["samples"]["c"], list), "samples= option kept")
+r = sdomain.response("1/(s+1)", samples=5, tmax=4)
+check(isinstance(r.json()["samples"]["c"], list), "samples= option kept")
+# the notebooks index the report's samples: r.samples["t"] still works beside r.samples(t)
+check(r.samples["t"] == [0, 1, 2, 3, 4] and abs(r.samples["c"][1] - (1 - np.exp(-1))) < 1e-15, "samples[...]")
+check(np.allclose(r.samples(np.array(r.samples["t"]))[0], r.samples["c"], rtol=0, atol=1e-15), "samples(t) = samples['c']")
 
 # impulses of c(t) cannot be samples
 r = sdomain.response("(s+2)/(s+1)", input="impulse")

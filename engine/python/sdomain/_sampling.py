@@ -146,7 +146,8 @@ class Response(_LazyResult):
             self._modes[key] = _sdomain.ModePair(d["c"], d["e"])
         return self._modes[key]
 
-    def samples(self, t, impulses="raise", **values):
+    @property
+    def samples(self):
         """``r.samples(t, impulses="raise", **values)`` -> (c, e): c(t) and e(t) = r(t) - c(t)
         at the times t (numpy array of any shape, list or scalar) as float64 arrays of t's
         shape (floats for a scalar t).
@@ -160,13 +161,51 @@ class Response(_LazyResult):
         their values from the keywords (compiled once per set of values); without them a
         TypeError names them. Impulses of c(t) (an improper G(s)R(s)) raise Unsupported;
         ``impulses="omit"`` samples the smooth part.
+
+        Indexed, ``r.samples["t"]`` / ``["c"]`` / ``["e"]`` are the report's own samples (the
+        JSON field ``samples`` of the CLI's ``samples=N`` option), as before.
         """
+        return _Samples(self)
+
+    def _sample(self, t, impulses="raise", **values):
+        """The samples (c, e) at t: r.samples(t, ...) calls this."""
         pair = self._mode_pair(values, impulses)
         ta = _np.asarray(t, dtype=_np.float64)
         c, e, _ = pair.samples(ta)
         if ta.ndim == 0:
             return float(c), float(e)
         return c, e
+
+
+class _Samples:
+    """``r.samples``: called with times, the numpy samples ``(c, e)``; indexed with "t", "c" or
+    "e", the samples of the report (the JSON field ``samples`` of the CLI's ``samples=N``)."""
+
+    def __init__(self, response):
+        self._response = response
+        self.__doc__ = Response.samples.__doc__
+
+    def __call__(self, t, impulses="raise", **values):
+        return self._response._sample(t, impulses, **values)
+
+    def _field(self):
+        data = self._response._data.get("samples")
+        if data is None:
+            raise KeyError("the report has no samples: give samples=N to sdomain.response, or call "
+                           "r.samples(t) with the times")
+        return data
+
+    def __getitem__(self, key):
+        return self._field()[key]
+
+    def __contains__(self, key):
+        return "samples" in self._response._data and key in self._field()
+
+    def keys(self):
+        return self._field().keys()
+
+    def __repr__(self):
+        return "<samples of the response: call with times t -> (c, e)>"
 
 
 def _unsupported(message):
