@@ -168,6 +168,9 @@ for G, n in [("K/(s*(s+1)*(s+2))", 3), ("K*(s+2)/(s*(s+1))", 2), ("K*(s+3)/((s+1
         pts = np.sort_complex(L.points[:, j])
         check(np.max(np.abs(roots - pts)) < 1e-6 * max(1, np.max(np.abs(roots))), f"{G}: roots at gain {j}")
     check("asymptotes" in L.keys() and "branches" in L.json(), f"{G}: the report's fields kept")
+    # the notebooks read the report's branches as br["points"] ([re, im] pairs): still so
+    pts = np.array([complex(x, y) for x, y in L.branches[0]["points"]])
+    check(len(pts) > 10 and abs(pts[0] - L.branches[0][0]) < 1e-9, f"{G}: br['points'] as before")
 
 L = sdomain.locus("K*(s+2)/(s*(s+1))", samples=50, kmax=20)
 check(len(L.gains) >= 51 and abs(L.gains[-1] - 20) < 1e-12, f"samples/kmax: {len(L.gains)} {L.gains[-1]}")

@@ -238,8 +238,9 @@ class Locus(_LazyResult):
     ``.gains``: float64 array of the gains K of the trace (signed: K <= 0 for negative=True),
     |K| increasing from 0. ``.points``: complex128 array (n_branches, n_gains), the closed-loop
     poles at each gain, branch by branch (never swapped). ``.branches``: the rows of
-    ``.points`` as a list of complex128 arrays. ``.from_pole`` / ``.to_zero`` (index or -1) /
-    ``.to_infinity`` per branch; ``.open_loop_poles``, ``.open_loop_zeros``; ``.A``, ``.B``
+    ``.points`` as a list of complex128 arrays (each also indexable by the report's branch
+    fields, ``br["points"]``; the JSON branches are ``L["branches"]``). ``.from_pole`` /
+    ``.to_zero`` (index or -1) / ``.to_infinity`` per branch; ``.open_loop_poles``, ``.open_loop_zeros``; ``.A``, ``.B``
     the coefficients of A(s) + K B(s) (highest power first, A monic).
 
         >>> L = sdomain.locus("K/(s*(s+1)*(s+2))")
@@ -259,11 +260,34 @@ class Locus(_LazyResult):
         _LazyResult.__init__(self, "locus", (text,), cli_options)
         self.gains = d["gains"]
         self.points = d["points"]
-        self.branches = list(self.points)
+        self.branches = [_Branch.of(row, self, i) for i, row in enumerate(self.points)]
         self.from_pole, self.to_zero, self.to_infinity = d["from_pole"], d["to_zero"], d["to_infinity"]
         self.open_loop_poles, self.open_loop_zeros = d["poles"], d["zeros"]
         self.A, self.B = d["A"][::-1].copy(), d["B"][::-1].copy()
         self.traced, self.complete, self.max_residual = d["traced"], d["complete"], d["max_residual"]
+
+
+class _Branch(_np.ndarray):
+    """One traced branch: a complex128 array (the closed-loop pole at each of ``Locus.gains``).
+    Indexed with a string it is the report's branch (the JSON field ``branches[i]``:
+    ``br["points"]`` as [re, im] pairs, ``br["from"]``, ...), as the notebooks read it."""
+
+    @classmethod
+    def of(cls, row, owner, index):
+        b = _np.asarray(row).view(cls)
+        b._owner, b._index = owner, index
+        return b
+
+    def __array_finalize__(self, obj):
+        self._owner = getattr(obj, "_owner", None)
+        self._index = getattr(obj, "_index", None)
+
+    def __getitem__(self, key):
+        if isinstance(key, str):
+            if self._owner is None:
+                raise KeyError(key)
+            return self._owner._data["branches"][self._index][key]
+        return _np.ndarray.__getitem__(self, key)
 
 
 def locus(G, gain="K", negative=False, samples=None, kmax=None, assume=None, **options):
