@@ -437,18 +437,28 @@ std::string render_response(const response::response_result& r, const options& o
     return write(rep, opt);
 }
 
-void append_response_csv(const response::sampled_response& s, std::string& out) {
-    char buf[96];
-    auto put = [&](double v, char end) {
-        auto res = std::to_chars(buf, buf + sizeof buf - 1, v);
-        *res.ptr++ = end;
-        out.append(buf, res.ptr);
+char* write_response_csv(const response::sampled_response& s, char* out) {
+    // shortest round-trip decimals (std::to_chars), written in place: no intermediate
+    // string per number (most of the time is to_chars itself)
+    auto put = [](char* p, double v, char end) {
+        p = std::to_chars(p, p + csv_number_chars, v).ptr;
+        *p++ = end;
+        return p;
     };
-    for (size_t i = 0; i < s.t.size(); ++i) {
-        put(s.t[i], ',');
-        put(s.c[i], ',');
-        put(s.e[i], '\n');
+    const std::size_t n = s.t.size();
+    const double *t = s.t.data(), *c = s.c.data(), *e = s.e.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        out = put(out, t[i], ',');
+        out = put(out, c[i], ',');
+        out = put(out, e[i], '\n');
     }
+    return out;
+}
+
+void append_response_csv(const response::sampled_response& s, std::string& out) {
+    std::vector<char> buf(s.t.size() * csv_row_chars);
+    char* end = write_response_csv(s, buf.data());
+    out.append(buf.data(), end);
 }
 
 std::string render_response_csv(const response::sampled_response& s) {

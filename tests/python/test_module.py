@@ -13,7 +13,7 @@ def check(cond, what):
         print("FAIL", what)
 
 
-r = sdomain.tf("(s+3)/((s+1)*(s+2))")
+r = sdomain.tf("(s+3)/((s+1)*(s+2))").analysis()
 check(r.poles == ["-1", "-2"] and r.zeros == ["-3"], f"tf poles/zeros {r.poles} {r.zeros}")
 check(r.dc_gain == "3/2" and r.type == 0 and r["order"] == 2, "tf fields")
 check("poles" in r and "poles" in dir(r), "fields listed")
@@ -23,7 +23,7 @@ check(md.startswith("## Transfer function") and "\\frac{s + 3}{s^{2} + 3 s + 2}"
 check("denominator  s^2 + 3*s + 2" in repr(r), "repr is the text form")
 check("\\frac" in r.latex(), "latex()")
 
-r = sdomain.tf("wn^2/(s^2+2*zeta*wn*s+wn^2)", assume=["0<zeta<1", "wn>0"], steps=True)
+r = sdomain.tf("wn^2/(s^2+2*zeta*wn*s+wn^2)", assume=["0<zeta<1", "wn>0"]).analysis(steps=True)
 check(r.poles[0] == "-zeta*wn + I*wn*sqrt(1 - zeta^2)", f"assume keyword: {r.poles}")
 check(isinstance(r.steps, list) and r.steps, "steps keyword")
 
@@ -31,7 +31,7 @@ try:
     import sympy
     s = sdomain.roots("s^3+2*s^2+s+2").sympy()
     check(set(s["roots"]) == {sympy.Integer(-2), sympy.I, -sympy.I}, f"sympy roots {s['roots']}")
-    k = sdomain.tf("K/(s+1)").sympy()
+    k = sdomain.tf("K/(s+1)").analysis().sympy()
     check(sympy.simplify(k["numerator"] - sympy.Symbol("K", real=True)) == 0, "sympy keeps parameters real")
     # abstract functions: F(s) and f'(0) as SymPy's own objects (issue 14 item 11)
     a = sdomain.laplace("diff(f(t), t, 2)").sympy()
@@ -160,7 +160,7 @@ try:
     check(False, "timeout: no exception")
 except sdomain.Unsupported as e:
     check("time limit exceeded" in e.message and e.status == 3, f"timeout message {e.message!r}")
-check(sdomain.tf("1/(s+1)").poles == ["-1"], "the engine works after a timeout")
+check(sdomain.tf("1/(s+1)").poles() == ["-1"], "the engine works after a timeout")
 
 if failures:
     print(f"{len(failures)} failed")

@@ -84,7 +84,8 @@ class Result:
         data = self.__dict__.get("_data", {})
         if name in data:
             return data[name]
-        raise AttributeError(f"{self._command} result has no field {name!r}; fields: {', '.join(data)}")
+        command = self.__dict__.get("_command", "the")  # not self._command: no recursion when unpickling
+        raise AttributeError(f"{command} result has no field {name!r}; fields: {', '.join(data)}")
 
     def __getitem__(self, key):
         return self._data[key]
@@ -228,8 +229,19 @@ class Plot:
             f.write(self.svg)
 
 
+def _with_assumptions(args, options):
+    """A TransferFunction argument passes as its text (str) and brings its assumptions."""
+    extra = [a for x in args for a in (getattr(x, "assume", None) or [])]
+    if not extra:
+        return options
+    given = options.get("assume") or []
+    given = [given] if isinstance(given, str) else list(given)
+    return dict(options, assume=given + [a for a in extra if a not in given])
+
+
 def _command(name):
     def call(*args, **options):
+        options = _with_assumptions(args, options)
         out = run(name, *args, format="json", **options)
         return Result(name, args, options, _json.loads(out))
 
