@@ -142,7 +142,11 @@ def _to_sympy(value):
                 local[n] = sympy.Function(n)
         return sympy.sympify(text.replace("^", "**"), locals=local)
 
+    from ._expr import Expr
+
     def walk(v, key=""):
+        if isinstance(v, Expr):
+            v = v.text
         if isinstance(v, dict):
             return {k: walk(x, k) for k, x in v.items()}
         if isinstance(v, list):
@@ -239,11 +243,41 @@ def _with_assumptions(args, options):
     return dict(options, assume=given + [a for a in extra if a not in given])
 
 
+# Fields whose text is no expression although it has a LaTeX twin (relations, prose).
+_NOT_EXPRESSIONS = ("condition", "conditions", "note", "notes", "text", "title", "label", "kind", "class")
+
+
+def _expressions(value):
+    """The JSON with every expression field (a string with a LaTeX twin, X beside X_latex, or
+    a list of them) as an sdomain.Expr that keeps the twin: exact values, not text."""
+    from ._expr import Expr
+
+    def expr(text, latex):
+        if not isinstance(text, str) or _re.search(r"(<|>|==|!=|&|\|)", text):
+            return text
+        return Expr._canonical(text, latex if isinstance(latex, str) else None)
+
+    if isinstance(value, list):
+        return [_expressions(v) for v in value]
+    if not isinstance(value, dict):
+        return value
+    out = {}
+    for key, v in value.items():
+        twin = value.get(key + "_latex")
+        if key.endswith("_latex") or key in _NOT_EXPRESSIONS or twin is None:
+            out[key] = _expressions(v)
+        elif isinstance(v, list) and isinstance(twin, list) and len(twin) == len(v):
+            out[key] = [expr(x, y) for x, y in zip(v, twin)]
+        else:
+            out[key] = expr(v, twin)
+    return out
+
+
 def _command(name):
     def call(*args, **options):
         options = _with_assumptions(args, options)
         out = run(name, *args, format="json", **options)
-        return Result(name, args, options, _json.loads(out))
+        return Result(name, args, options, _expressions(_json.loads(out)))
 
     call.__name__ = name
     call.__doc__ = f"sdomain {name}: see `sdomain {name} --help` (keywords are its options)."

@@ -115,7 +115,7 @@ class Expr:
         0.7071067811865476
     """
 
-    __slots__ = ("_text", "_symbols", "_value", "_latex")
+    __slots__ = ("_text", "_sym", "_val", "_latex")
 
     def __init__(self, value):
         if isinstance(value, Expr):
@@ -129,7 +129,7 @@ class Expr:
         self._set(canonical, tuple(symbols), number)
 
     def _set(self, text, symbols, value):
-        self._text, self._symbols, self._value = text, tuple(symbols), value
+        self._text, self._sym, self._val = text, tuple(symbols), value
         self._latex = None
 
     @classmethod
@@ -137,6 +137,32 @@ class Expr:
         e = cls.__new__(cls)
         e._set(*info)
         return e
+
+    @classmethod
+    def _canonical(cls, text, latex=None):
+        """An Expr of text the engine printed (already canonical), with its LaTeX twin when
+        the engine gave one: no engine call until its symbols or value are asked for."""
+        e = cls.__new__(cls)
+        e._text, e._sym, e._val, e._latex = text, None, None, latex
+        return e
+
+    def _info(self):
+        if self._sym is None:
+            if self._text in _INFINITY:
+                self._sym, self._val = (), complex(_inf(self._text), 0)
+            else:
+                _, symbols, self._val = _engine(_sdomain.expr_info, self._text)
+                self._sym = tuple(symbols)
+
+    @property
+    def _symbols(self):
+        self._info()
+        return self._sym
+
+    @property
+    def _value(self):
+        self._info()
+        return self._val
 
     @property
     def text(self):
@@ -162,6 +188,19 @@ class Expr:
     def sympy(self):
         """The expression as a SymPy object (parameters real symbols, s complex)."""
         return _convert(self._text)
+
+    def _sympy_(self):  # sympy.sympify(e), and e in SymPy arithmetic
+        return self.sympy()
+
+    # The text's own methods (e.replace, e.startswith, "K" in e) act on the text, so code
+    # that read the fields as strings keeps working; arithmetic is not string arithmetic.
+    def __getattr__(self, name):
+        if not name.startswith("_") and hasattr(str, name):
+            return getattr(self._text, name)
+        raise AttributeError(f"{type(self).__name__} has no attribute {name!r}")
+
+    def __contains__(self, part):
+        return part in self._text
 
     def _need_number(self):
         if self._symbols:
