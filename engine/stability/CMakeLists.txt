@@ -12,7 +12,8 @@ target_sources(sdomain_engine PRIVATE
   two_parameter.cpp
   root_count.cpp
   routh_table.cpp
-  fast_count.cpp)
+  fast_count.cpp
+  batch_hurwitz.cpp)
 
 sdomain_public_headers(
   algebraic.h
@@ -26,4 +27,5 @@ sdomain_public_headers(
   two_parameter.h
   root_count.h
   routh_table.h
-  fast_count.h)
+  fast_count.h
+  batch_hurwitz.h)
