@@ -13,3 +13,4 @@ Bad input raises ``ParseError`` (with ``.column``), unsupported input ``Unsuppor
 """
 from ._core import *  # noqa: F401,F403 - errors, run, Result, Plot, the command functions
 from ._core import __all__  # noqa: F401
+from ._hurwitz import *  # noqa: F401,F403 - sdomain.hurwitz on numpy arrays (issue 18 item 4)
