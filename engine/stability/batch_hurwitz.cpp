@@ -24,14 +24,16 @@ namespace {
 // exact (a power of two), so s is a constant of the analysis.
 //
 // Each row r carries one bound E_r >= |x - X| for all its entries x (X the exact value of
-// the same multiple of the textbook entry; the inputs are exact: E = 0) and their largest
-// magnitude M_r = max |x|. For c = s (P1 - P2), P1 = b0 a', P2 = a0 b', computed as
-// fl(fl(P1) - fl(P2)):
+// the same multiple of the textbook entry; the inputs are exact: E = 0) and the largest
+// magnitude M_r of its entries after the first (x_1, x_2, ...: the a', b' below). For
+// c = s (P1 - P2), P1 = b0 a', P2 = a0 b', computed as fl(fl(P1) - fl(P2)):
 //     |fl(fl(P1) - fl(P2)) - (P1 - P2)| <= gamma_2 (|P1| + |P2|)        (the rounding)
 //     |b0 a' - B0 A'| <= |b0| E_a + E_b (M_a + E_a), the same for a0 b'  (the operands' errors)
 // so, one bound for the whole row c:
 //     E_c = |s| [gamma_2 (|b0| M_a + |a0| M_b) + |b0| E_a + E_b (M_a + E_a)
-//                + |a0| E_b + E_a (M_b + E_b)].
+//                + |a0| E'_b + E_a (M_b + E'_b)],
+// with E'_b = 0 when row b has a single entry (its b' are the padding zeros, exact) and
+// E_b otherwise.
 // (One bound per row instead of one per entry: a few times looser, four times fewer
 // operations per entry.) The bound itself is computed in floating point: every term is
 // non-negative, so the computed value is at least (1 - u)^20 times the exact one; kappa =
@@ -99,7 +101,8 @@ std::size_t workspace_size(int n, int L) {
 
 // Loads L rows (row l at base + l * stride), scales each by a power of two (exact: its
 // largest coefficient in [1, 2)), and lays out the first two Routh rows (the even and the
-// odd coefficients) in r0 and r1, zero-padded, with their largest magnitudes m0 and m1.
+// odd coefficients) in r0 and r1, zero-padded, with the largest magnitudes m0 and m1 of
+// their entries after the first.
 // Returns the lane flags in `flags`.
 template <int L, class T>
 void load_rows(const T* base, std::size_t stride, int n, double* coef, double* r0, double* r1,
@@ -134,7 +137,7 @@ void load_rows(const T* base, std::size_t stride, int n, double* coef, double* r
             double x = coef[j * L + l], y = x * scale[l];
             if (x != 0 && std::fabs(y) < tiny_input) flags[l] |= flag_exact;
             dst[l] = y;
-            m[l] = max_abs(m[l], y);
+            if (j >= 2) m[l] = max_abs(m[l], y); // the entries after the first
         }
     }
 }
@@ -167,6 +170,7 @@ void filter_block(const T* base, std::size_t stride, int n, double* work, filter
         const double* __restrict bv = val[ib];
         double* __restrict cv = val[ic];
         const int len = (n - k) / 2 + 1;
+        const bool b_single = (n - k + 1) / 2 + 1 == 1; // row b's b' are the exact padding
         // per lane: the pivots, the exact scale s, and the row's bound (see the analysis)
         double b0[L], a0[L], s[L], m[L];
         std::uint64_t bits[L];
@@ -183,8 +187,9 @@ void filter_block(const T* base, std::size_t stride, int n, double* work, filter
         for (int l = 0; l < L; ++l) {
             const double pb = std::fabs(b0[l]), pa = std::fabs(a0[l]);
             const double ea = bound[ia][l], eb = bound[ib][l], ma = mag[ia][l], mb = mag[ib][l];
+            const double eb1 = b_single ? 0 : eb;
             const double bracket = gamma2 * (pb * ma + pa * mb) + pb * ea + eb * (ma + ea) +
-                                   pa * eb + ea * (mb + eb) + eta_b;
+                                   pa * eb1 + ea * (mb + eb1) + eta_b;
             bound[ic][l] = std::fabs(s[l]) * kappa * bracket + eta;
             m[l] = 0;
         }
@@ -192,11 +197,9 @@ void filter_block(const T* base, std::size_t stride, int n, double* work, filter
             const double* __restrict a1 = av + (j + 1) * L;
             const double* __restrict b1 = bv + (j + 1) * L;
             double* __restrict c = cv + j * L;
-            for (int l = 0; l < L; ++l) {
-                const double x = (b0[l] * a1[l] - a0[l] * b1[l]) * s[l];
-                c[l] = x;
-                m[l] = max_abs(m[l], x);
-            }
+            for (int l = 0; l < L; ++l) c[l] = (b0[l] * a1[l] - a0[l] * b1[l]) * s[l];
+            if (j > 0) // the magnitude of the entries after the first
+                for (int l = 0; l < L; ++l) m[l] = max_abs(m[l], c[l]);
         }
         for (int l = 0; l < L; ++l) {
             cv[len * L + l] = 0; // the padding

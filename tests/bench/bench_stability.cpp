@@ -6,6 +6,7 @@
 #include "core/context.h"
 #include "core/parser.h"
 #include "core/qpoly.h"
+#include "stability/batch_hurwitz.h"
 #include "stability/root_count.h"
 #include "stability/routh.h"
 
@@ -33,6 +34,35 @@ stability::routh_result analyse(const std::string& text, bool steps = false) {
     stability::routh_options ro;
     ro.steps = steps;
     return stability::analyze_routh(p, ctx, ro);
+}
+// 10^6 random degree-8 rows through the batch: ns per row, and the rows left to the exact
+// counter.
+void batch_rows() {
+    const size_t rows = 1000000, cols = 9;
+    std::mt19937_64 rng(18);
+    std::uniform_int_distribution<int> digit(1, 9);
+    std::uniform_real_distribution<double> unit(0, 1);
+    std::vector<std::int64_t> ints(rows * cols);
+    std::vector<double> floats(rows * cols);
+    for (auto& v : ints) v = digit(rng);
+    for (auto& v : floats) v = unit(rng);
+    std::vector<std::uint8_t> stable(rows);
+    std::vector<stability::filter_status> status(rows);
+    stability::batch_output out;
+    out.stable = stable.data();
+    auto report = [&](const char* what, auto* data) {
+        double filter_ms =
+            best_of(3, [&] { stability::hurwitz_filter(data, rows, cols, status.data(), out); });
+        stability::batch_report r;
+        double ms = best_of(3, [&] { r = stability::hurwitz_batch(data, rows, cols, out); });
+        size_t n_stable = 0;
+        for (auto s : stable) n_stable += s;
+        std::printf("%-46s %6d %10.2f  filter %.1f ns/row, %.1f ns/row in all; %zu rows to the "
+                    "exact counter, %zu stable\n",
+                    what, 8, ms, filter_ms * 1e6 / rows, ms * 1e6 / rows, r.exact, n_stable);
+    };
+    report("batch: 10^6 rows, integers 1..9", ints.data());
+    report("batch: 10^6 rows, floats in (0, 1)", floats.data());
 }
 } // namespace
 
@@ -75,5 +105,6 @@ int main() {
         for (const auto& p : polys) stability::count_roots(p);
     });
     std::printf("%-46s %6s %10.2f\n", "exact counts, 10,000 random polynomials", "1-12", ms);
+    batch_rows();
     return 0;
 }

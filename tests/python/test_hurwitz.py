@@ -114,6 +114,19 @@ one = [sdomain.hurwitz(row.astype(object), counts=True) for row in M[:40]]  # th
 check(all(one[i] == c[i] for i in range(40)), "filter + fallback equal the exact path")
 check(c.certified.sum() > 150, f"most random rows certified in floating point: {c.certified.sum()}")
 
+# threads: the filter runs without the engine lock or the GIL, the fallbacks under the lock
+from concurrent.futures import ThreadPoolExecutor
+
+batches = [rng.integers(-3, 4, size=(2000, 6)) for _ in range(8)]
+for b in batches:
+    b[:, 0] = 1
+serial = [sdomain.hurwitz(b, counts=True) for b in batches]
+with ThreadPoolExecutor(4) as pool:
+    threaded = list(pool.map(lambda b: sdomain.hurwitz(b, counts=True), batches * 2))
+check(all((t.rhp == serial[i % 8].rhp).all() and (t.jw == serial[i % 8].jw).all()
+          for i, t in enumerate(threaded)), "4 threads give the serial answers")
+check(sum(int((~s.certified).sum()) for s in serial) > 100, "the threads used the exact counter")
+
 # errors
 e = raises(ValueError, sdomain.hurwitz, np.array([[1.0, 2.0], [np.nan, 1.0]]))
 check(e is not None and "row 1" in e, f"NaN names the row: {e}")
