@@ -4,9 +4,12 @@
 #include "core/qpoly.h"
 #include "stability/fast_count.h"
 
+#include <algorithm>
 #include <cfloat>
+#include <climits>
 #include <cmath>
 #include <cstring>
+#include <numeric>
 #include <string>
 
 namespace sdomain::stability {
@@ -276,22 +279,154 @@ GiNaC::numeric exact_value(double x) {
     return e >= 0 ? r * two.power(e) : r / two.power(-e);
 }
 
-// Exact counts of integer coefficients: those of p(s) (s + 1) less its root at -1. The
-// rows here are mostly the ones with a zero in the first column of their array, which in
-// random data is a coincidence of the coefficients the extra factor removes, so the int64
-// Routh array of the product decides them (fast); a row of zeros (roots on the imaginary
-// axis) or an overflow goes on to the exact counter (count_roots_fast does that).
-root_counts integer_counts(const std::vector<std::int64_t>& p) {
-    std::vector<std::int64_t> q(p.size() + 1, 0);
+// The Routh array of integer coefficients (highest first, p[0] != 0 and p(0) != 0) in
+// int64, fraction-free: each row sign(b0) (b0 a_{j+1} - a0 b_{j+1}), a positive multiple
+// of the textbook row (divided by its content when large), as count_roots_fast. It ends
+// regular (the sign changes are the right-half-plane roots), at a row of zeros (the row
+// above it is the auxiliary polynomial), or undecided (a zero first entry in a non-zero
+// row, an overflow).
+struct integer_routh {
+    enum { regular, zero_row, undecided } kind = undecided;
+    int changes = 0;               ///< sign changes in the first column above the end
+    int zero_row_index = 0;        ///< the row of zeros, k
+    std::vector<std::int64_t> aux; ///< row k - 1: A(s) = sum aux[j] s^(n-k+1-2j)
+};
+
+integer_routh run_integer_routh(const std::vector<std::int64_t>& p) {
+    using i64 = std::int64_t;
+    integer_routh r;
+    const int n = static_cast<int>(p.size()) - 1;
+    std::vector<i64> a, b, c;
+    for (int i = 0; i <= n; i += 2) a.push_back(p[i]);
+    for (int i = 1; i <= n; i += 2) b.push_back(p[i]);
+    int last = p[0] > 0 ? 1 : -1;
+    if (n == 0) {
+        r.kind = integer_routh::regular;
+        return r;
+    }
+    for (int row = 1;; ++row) { // b is row `row`, a the row above
+        bool zero = true;
+        for (i64 v : b) zero = zero && v == 0;
+        if (zero) {
+            r.kind = integer_routh::zero_row;
+            r.zero_row_index = row;
+            r.aux = a;
+            return r;
+        }
+        if (b[0] == 0) return r; // undecided
+        const int sg = b[0] > 0 ? 1 : -1;
+        r.changes += sg != last;
+        last = sg;
+        if (row == n) {
+            r.kind = integer_routh::regular;
+            return r;
+        }
+        c.assign(a.size() - 1, 0);
+        i64 big = 0;
+        for (std::size_t j = 0; j + 1 < a.size(); ++j) {
+            i64 bj = j + 1 < b.size() ? b[j + 1] : 0, x, y, v;
+            if (__builtin_mul_overflow(b[0], a[j + 1], &x) ||
+                __builtin_mul_overflow(a[0], bj, &y) || __builtin_sub_overflow(x, y, &v) ||
+                v == INT64_MIN)
+                return r; // undecided: the exact counter
+            c[j] = sg > 0 ? v : -v;
+            big = std::max(big, v < 0 ? -v : v);
+        }
+        // keep the numbers small with positive divisors only (the signs stay): the pivot
+        // two rows up, |a0|, when it divides the row (it does in exact arithmetic, as in
+        // Bareiss' elimination; checked, not assumed), else the row's content when large
+        const i64 pa = a[0] < 0 ? -a[0] : a[0];
+        bool divides = pa > 1;
+        for (std::size_t j = 0; divides && j < c.size(); ++j) divides = c[j] % pa == 0;
+        if (divides) {
+            for (i64& v : c) v /= pa;
+        } else if (big > (i64(1) << 24)) {
+            i64 g = 0;
+            for (i64 v : c) g = std::gcd(g, v < 0 ? -v : v);
+            if (g > 1)
+                for (i64& v : c) v /= g;
+        }
+        a.swap(b);
+        b.swap(c);
+    }
+}
+
+// Negative real roots (with multiplicity) of h(u) = sum h[j] u^(m-j), m = 1 or 2, h(0) !=
+// 0, by the signs of its coefficients and discriminant; -1 when not decided here.
+int negative_roots(const std::vector<std::int64_t>& h) {
+    auto sgn = [](std::int64_t v) { return v > 0 ? 1 : v < 0 ? -1 : 0; };
+    if (h.size() == 2) return sgn(h[0]) == sgn(h[1]) ? 1 : 0; // the root -h1/h0
+    if (h.size() != 3) return -1;
+    const std::int64_t lim = std::int64_t(1) << 61;
+    for (auto v : h)
+        if (v >= lim || v <= -lim) return -1;
+    const __int128 disc = __int128(h[1]) * h[1] - 4 * __int128(h[0]) * h[2];
+    if (disc < 0) return 0;                // a complex pair u: no root on the axis
+    if (sgn(h[0]) != sgn(h[2])) return 1;  // real roots of opposite signs
+    return sgn(h[0]) == sgn(h[1]) ? 2 : 0; // same sign, that of the sum -h1/h0
+}
+
+// Counts from an integer Routh array that ended regular or at a row of zeros whose
+// auxiliary polynomial A(s) = h(s^2) has degree 2 or 4 (the case of the random rows with
+// roots on the axis); false otherwise. With a row of zeros at row k, every row above is
+// A times the row of q = p / A (the Routh steps are Euclid's on the even and odd parts),
+// so the sign changes above it are q's right-half-plane roots (and q has none on the
+// axis); A's roots are +-sqrt(u) for the roots u of h: a pair on the axis for each u < 0,
+// one in each half-plane for every other u.
+bool counts_from_routh(const integer_routh& r, int n, root_counts& out) {
+    out = root_counts{};
+    if (r.kind == integer_routh::regular) {
+        out.rhp = r.changes;
+        out.lhp = n - r.changes;
+        return true;
+    }
+    if (r.kind != integer_routh::zero_row) return false;
+    const int d = n - r.zero_row_index + 1; // degree of A
+    if (d % 2 != 0 || r.aux.size() != static_cast<std::size_t>(d / 2 + 1) || r.aux.back() == 0)
+        return false;
+    const int neg = negative_roots(r.aux);
+    if (neg < 0) return false;
+    const int m = d / 2, q_degree = n - d;
+    out.rhp = r.changes + (m - neg);
+    out.lhp = (q_degree - r.changes) + (m - neg);
+    out.jw = 2 * neg;
+    return true;
+}
+
+// Exact counts of integer coefficients. Roots at the origin are split off; then the int64
+// Routh arrays of p, of its reversal s^n p(1/s) (roots 1/r: the same half-planes and
+// axis), of p(s) (s + 1) and of its reversal (less the root at -1) are tried in turn: a
+// zero in the first column of one is, in random data, a coincidence of the coefficients
+// the others do not share. A regular array decides, and so does a row of zeros whose
+// auxiliary polynomial has degree 2 or 4; anything else goes to the exact counter
+// (count_roots_fast, then root_count.h).
+root_counts integer_counts(const std::vector<std::int64_t>& c) {
+    std::size_t first = 0, end = c.size();
+    while (first < end && c[first] == 0) ++first;
+    int origin = 0;
+    while (end > first + 1 && c[end - 1] == 0) --end, ++origin;
+    std::vector<std::int64_t> p(c.begin() + first, c.begin() + end);
+    const int n = static_cast<int>(p.size()) - 1;
+    std::vector<std::int64_t> q(p.size() + 1, 0); // p(s) (s + 1)
     bool fits = true;
     for (std::size_t j = 0; j < p.size(); ++j) {
         fits = fits && !__builtin_add_overflow(q[j], p[j], &q[j]);
         q[j + 1] = p[j];
     }
-    if (!fits) return count_roots_fast(p).counts;
-    root_counts c = count_roots_fast(q).counts;
-    c.lhp -= 1;
-    return c;
+    root_counts out;
+    bool done = false;
+    for (int attempt = 0; attempt < 4 && !done; ++attempt) {
+        const bool times = attempt >= 2;
+        if (times && !fits) break;
+        std::vector<std::int64_t> x = times ? q : p;
+        if (attempt % 2 == 1) std::reverse(x.begin(), x.end());
+        done = counts_from_routh(run_integer_routh(x), times ? n + 1 : n, out);
+        if (done && times) out.lhp -= 1; // the root at -1
+    }
+    if (!done) return count_roots_fast(c).counts;
+    out.origin = origin;
+    out.jw += origin;
+    return out;
 }
 
 template <class T>

@@ -13,10 +13,12 @@
 //      A double is an exact dyadic rational, so the filter decides about the polynomial
 //      with exactly the given coefficients; integers below 2^53 are exact doubles.
 //   2. Otherwise (an entry too small to trust, a zero in the first column, a row of zeros:
-//      roots on the imaginary axis, huge integers) the exact counter decides: for integer
-//      rows count_roots_fast (int64 Routh, then the exact counter), for the others the
-//      doubles converted to their exact rational values and count_roots (root_count.h).
-//
+//      roots on the imaginary axis, huge integers) the exact pass decides. Integer rows
+//      (and float rows holding integers): int64 Routh arrays of p, of its reversal, of
+//      p(s)(s+1) and of its reversal, where a row of zeros with an auxiliary polynomial
+//      of degree 2 or 4 is counted exactly by the signs of its coefficients; what is left,
+//      and every other row (the doubles converted to their exact rational values), goes
+//      to the exact counter (count_roots_fast / count_roots of root_count.h).
 // The filter (hurwitz_filter) is plain double arithmetic: it touches no GiNaC object,
 // allocates once per call, and may run without the engine lock. The exact pass touches
 // GiNaC (the Python module takes the engine lock for it).

@@ -237,3 +237,25 @@ TEST_CASE("batch hurwitz: scaled rows certify alike") {
     }
     check_all(m);
 }
+
+TEST_CASE("batch hurwitz: integer products with roots on the axis, mirrored and repeated") {
+    // products of factors with known roots: the integer fallback (auxiliary polynomials of
+    // degree 2 and 4 from a row of zeros) and the exact counter behind it
+    std::mt19937 rng(1818);
+    const std::vector<std::vector<std::int64_t>> factors = {
+        {1, 1}, {1, 3}, {1, -2}, {1, 0, 1}, {1, 0, 4}, {1, 0, -1}, {1, 0, -9}, {1, 2, 5},
+        {1, -2, 5}, {1, 0}, {1, 0, 0, 0, 4}, {1, 0, 3, 0, 2}, {1, 0, 2, 0, 1}, {2, 1}, {1, 1, 1}};
+    matrix<std::int64_t> m;
+    m.cols = 13;
+    for (int i = 0; i < 1200; ++i) {
+        std::vector<std::int64_t> p = {1 + static_cast<int>(rng() % 3)};
+        int k = 1 + static_cast<int>(rng() % 4);
+        for (int f = 0; f < k && p.size() < 9; ++f) p = times(p, factors[rng() % factors.size()]);
+        m.rows.push_back(p);
+        stability::root_counts want = reference(p);
+        stability::root_counts got = stability::exact_row_counts(p.data(), p.size());
+        INFO("row " << i);
+        CHECK(got == want);
+    }
+    check_all(m);
+}

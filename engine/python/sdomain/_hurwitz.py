@@ -7,7 +7,8 @@
 Every answer is exact. Each row goes through the Routh array in floating point with a
 certified bound on every error (a floating-point filter); a row the filter cannot decide
 (a zero in the first column, roots on the imaginary axis, an entry too small to trust)
-goes to the exact counter (integer Routh array, then gcd(p(s), p(-s)) and a Sturm chain).
+goes to the exact pass (integer Routh arrays for integer rows, then the exact counter:
+gcd(p(s), p(-s)) and a Sturm chain).
 Floats are taken as the exact binary values they hold (0.1 is 3602879701896397/2^55).
 Leading zeros in a row are a lower degree: ``[0, 1, 3, 2]`` is ``s^2 + 3 s + 2``.
 A string argument runs the CLI's ``hurwitz`` command and returns its Result.
@@ -36,8 +37,8 @@ Re s < 0), ``rhp`` (Re s > 0), ``jw`` (on the imaginary axis, the origin include
 class HurwitzCounts:
     """Root counts of many polynomials, one entry per row, as numpy arrays: ``stable``
     (bool), ``rhp``, ``jw``, ``lhp``, ``origin`` (int32), and ``certified`` (bool: True
-    where the floating-point filter decided, False where the exact counter did; the
-    answers are exact either way).
+    where the floating-point filter decided, False where the exact pass did: integer
+    Routh arrays, then the exact counter; the answers are exact either way).
 
         >>> c = sdomain.hurwitz(np.array([[1, 3, 3, 1], [1, 0, 1, 0]]), counts=True)
         >>> c.rhp, c.jw
