@@ -16,7 +16,10 @@ namespace sdomain::stability {
 
 namespace {
 
-// The error analysis (u = 2^-53, round to nearest; every quantity is a double).
+// The error analysis (every quantity is a double). u is the unit roundoff: 2^-53 when
+// rounding to nearest; the constants below are for u = 2^-52, so that the bounds also
+// hold in any directed rounding mode a caller may have set (and, with eta, under
+// flush-to-zero), at the price of a bound twice as wide.
 //
 // Rows of the array are kept as POSITIVE multiples of the textbook rows, without division:
 // from rows a (k-2) and b (k-1) the next row is
@@ -41,16 +44,16 @@ namespace {
 // operations per entry.) The bound itself is computed in floating point: every term is
 // non-negative, so the computed value is at least (1 - u)^20 times the exact one; kappa =
 // 1 + 2^-45 covers that. Underflow is the only other rounding: each underflowing operation
-// errs by at most 2^-1075 absolute; eta_b = 2^-1000 added inside the bracket and eta =
-// 2^-500 after it cover them (eta also keeps the bounds away from subnormal numbers,
-// which are slow). Overflow gives infinities or NaNs, and a comparison |x| > E with
-// either is false: the row goes to the exact counter.
+// errs by at most 2^-1074 absolute (2^-1022 flushed to zero); eta_b = 2^-1000 added inside the
+// bracket and eta = 2^-500 after it cover them (eta also keeps the bounds away from subnormal
+// numbers, which are slow). Overflow gives infinities or NaNs, and a comparison |x| > E with either
+// is false: the row goes to the exact counter.
 //
 // A first-column entry with |x| > e_x has the sign of X and X != 0; all n + 1 of them so
 // certify a regular array (Routh: no root on the imaginary axis, the sign changes are
 // the roots in the right half-plane).
-constexpr double u = 0x1p-53;
-constexpr double gamma2 = 2 * u * (1 + 4 * u); // >= 2u / (1 - 2u)
+constexpr double u = 0x1p-52;                  // 2^-53 rounding to nearest, 2^-52 in any mode
+constexpr double gamma2 = 2 * u * (1 + 4 * u); // >= gamma_2 = 2u / (1 - 2u)
 constexpr double kappa = 1 + 0x1p-45;
 constexpr double eta = 0x1p-500;
 constexpr double eta_b = 0x1p-1000;

@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cfenv>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -110,8 +111,8 @@ TEST_CASE("batch hurwitz: known rows, the filter and the fallbacks") {
         {0, 0, 1, 3, 2},                  // leading zeros: s^2+3s+2
         {1, 3, 2, 0},                     // a root at the origin
         {5},                              // a constant: no roots, stable
-        {1, 1, 1, 1 + 0x1p-50},           // first-column entry -2^-50: certified, rhp 2
-        {1, 1, 1, 1 + 0x1p-52},           // -2^-52 is below the bound: the exact counter
+        {1, 1, 1, 1 + 0x1p-48},           // first-column entry -2^-48: certified, rhp 2
+        {1, 1, 1, 1 + 0x1p-52},           // -2^-52 is below the bound: the exact pass
         {0.5, 0.25, 0.125},               // dyadic floats
     };
     outcome o = run(m);
@@ -243,8 +244,9 @@ TEST_CASE("batch hurwitz: integer products with roots on the axis, mirrored and 
     // degree 2 and 4 from a row of zeros) and the exact counter behind it
     std::mt19937 rng(1818);
     const std::vector<std::vector<std::int64_t>> factors = {
-        {1, 1}, {1, 3}, {1, -2}, {1, 0, 1}, {1, 0, 4}, {1, 0, -1}, {1, 0, -9}, {1, 2, 5},
-        {1, -2, 5}, {1, 0}, {1, 0, 0, 0, 4}, {1, 0, 3, 0, 2}, {1, 0, 2, 0, 1}, {2, 1}, {1, 1, 1}};
+        {1, 1},          {1, 3},          {1, -2},         {1, 0, 1},  {1, 0, 4},
+        {1, 0, -1},      {1, 0, -9},      {1, 2, 5},       {1, -2, 5}, {1, 0},
+        {1, 0, 0, 0, 4}, {1, 0, 3, 0, 2}, {1, 0, 2, 0, 1}, {2, 1},     {1, 1, 1}};
     matrix<std::int64_t> m;
     m.cols = 13;
     for (int i = 0; i < 1200; ++i) {
@@ -258,4 +260,37 @@ TEST_CASE("batch hurwitz: integer products with roots on the axis, mirrored and 
         CHECK(got == want);
     }
     check_all(m);
+}
+
+TEST_CASE("batch hurwitz: the bounds hold in the directed rounding modes") {
+    // the constants are for u = 2^-52: the certified answers stay exact when a caller
+    // has set another rounding mode
+    std::mt19937_64 rng(1812);
+    std::uniform_real_distribution<double> u(-1, 1);
+    matrix<double> m;
+    m.cols = 10;
+    for (int i = 0; i < 600; ++i) {
+        int n = 1 + static_cast<int>(rng() % 9);
+        std::vector<double> r(n + 1);
+        for (auto& v : r) v = u(rng);
+        if (i % 4 == 0) // near a pair on the axis
+            r = times<double>({1, 0, std::fabs(u(rng)) + 0.1},
+                              std::vector<double>(r.begin(), r.begin() + std::max(1, n - 1)));
+        if (r.size() > m.cols) r.resize(m.cols);
+        m.rows.push_back(r);
+    }
+    for (int mode : {FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
+        const int saved = std::fegetround();
+        std::fesetround(mode);
+        outcome o = run(m);
+        std::fesetround(saved);
+        for (size_t i = 0; i < m.rows.size(); ++i) {
+            if (o.status[i] != filter_status::certified) continue;
+            stability::root_counts want = reference(m.rows[i]);
+            INFO("mode " << mode << " row " << i);
+            CHECK(o.rhp[i] == want.rhp);
+            CHECK(o.lhp[i] == want.lhp);
+            CHECK(want.jw == 0);
+        }
+    }
 }
