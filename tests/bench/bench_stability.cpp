@@ -35,8 +35,8 @@ stability::routh_result analyse(const std::string& text, bool steps = false) {
     ro.steps = steps;
     return stability::analyze_routh(p, ctx, ro);
 }
-// 10^6 random degree-8 rows through the batch: ns per row, and the rows left to the exact
-// counter.
+// 10^6 random degree-8 rows through the batch: ns per row, and the rows the filter left
+// to the exact pass (integer Routh arrays, then the exact counter).
 void batch_rows() {
     const size_t rows = 1000000, cols = 9;
     std::mt19937_64 rng(18);
@@ -57,9 +57,10 @@ void batch_rows() {
         double ms = best_of(3, [&] { r = stability::hurwitz_batch(data, rows, cols, out); });
         size_t n_stable = 0;
         for (auto s : stable) n_stable += s;
-        std::printf("%-46s %6d %10.2f  filter %.1f ns/row, %.1f ns/row in all; %zu rows to the "
-                    "exact counter, %zu stable\n",
-                    what, 8, ms, filter_ms * 1e6 / rows, ms * 1e6 / rows, r.exact, n_stable);
+        std::printf(
+            "%-46s %6d %10.2f  filter %.1f ns/row, %.1f ns/row in all; %zu rows to the exact "
+            "pass, %zu stable\n",
+            what, 8, ms, filter_ms * 1e6 / rows, ms * 1e6 / rows, r.exact, n_stable);
     };
     report("batch: 10^6 rows, integers 1..9", ints.data());
     report("batch: 10^6 rows, floats in (0, 1)", floats.data());
