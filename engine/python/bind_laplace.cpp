@@ -89,7 +89,7 @@ struct fields_builder {
             d[key] = text(v.value);
         } else {
             d[key] = py::none();
-            d[(std::string(key) + "_note").c_str()] = v.note;
+            d[(std::string(key) + "_note").c_str()] = core::prose_text(v.note);
         }
     }
 

@@ -27,5 +27,6 @@ from ._sampling import *  # noqa: F401,F403
 from ._sampling import __all__ as _sampling_all
 from ._hurwitz import *  # noqa: F401,F403
 from ._hurwitz import __all__ as _hurwitz_all
+from ._laplace import *  # noqa: F401,F403
 
 __all__ = sorted(set(_core_all) | set(_expr_all) | set(_tf_all) | set(_sampling_all) | set(_hurwitz_all))

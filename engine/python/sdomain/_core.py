@@ -253,7 +253,7 @@ def _expressions(value):
     from ._expr import Expr
 
     def expr(text, latex):
-        if not isinstance(text, str) or _re.search(r"(<|>|==|!=|&|\|)", text):
+        if not isinstance(text, str) or _re.search(r"[<>=!&|]", text):  # relations stay text
             return text
         return Expr._canonical(text, latex if isinstance(latex, str) else None)
 
