@@ -6,6 +6,8 @@ import concurrent.futures
 import sys
 import threading
 
+import numpy as np
+
 import sdomain
 
 failures = []
@@ -29,6 +31,14 @@ CALLS = [
     lambda: sdomain.run("parfrac", "(s^2+2*s+3)/((s+1)^3)", format="latex"),
     lambda: sdomain.run("margins", "K/(s*(s+1)*(s+2))"),
     lambda: sdomain.run("sserror", "10/(s*(s+2))"),
+    # the objects: arithmetic, feedback and roots of transfer functions, the in-process
+    # transform, numpy samples, locus branches and the vectorised Hurwitz test
+    lambda: repr((sdomain.tf("K/(s*(s+1))") * sdomain.tf("(s+2)/(s+3)")).feedback().subs(K=2).poles()),
+    lambda: str(sdomain.ilaplace("(s+3)/(s*(s^2+2*s+5))").result),
+    lambda: repr(sdomain.response("4/(s^2+2*s+4)").samples(np.linspace(0, 5, 11))[0].round(12).tolist()),
+    lambda: repr(np.round(sdomain.locus("K/(s*(s+2))", samples=20).points, 9).tolist()),
+    lambda: repr(sdomain.hurwitz(np.array([[1, 3, 3, 1], [1, 1, 2, 8], [1, 2, 1, 2]]), counts=True).rhp.tolist()),
+    lambda: sdomain.Expr("sqrt(8) + K").latex(),
 ]
 
 
