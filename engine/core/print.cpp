@@ -170,7 +170,14 @@ void split_coefficient(const ex& e, numeric& coeff, ex& rest) {
         const ex& last = e.op(e.nops() - 1); // GiNaC keeps the overall coefficient last
         if (is_a<numeric>(last)) {
             coeff = canonical(ex_to<numeric>(last));
-            rest = e / last;
+            // the other factors as they stand (evaluated, distinct bases, coefficient 1):
+            // e / last would evaluate the product again (a quarter of a big print's time)
+            if (e.nops() == 2) {
+                rest = e.op(0);
+            } else {
+                GiNaC::exvector factors(e.begin(), std::prev(e.end()));
+                rest = GiNaC::dynallocate<GiNaC::mul>(factors).setflag(GiNaC::status_flags::evaluated);
+            }
             return;
         }
     }
@@ -248,22 +255,32 @@ private:
     }
 
     // --- numbers -------------------------------------------------------------------
+    // An integer as its digits: machine-sized ones directly (GiNaC's operator<< sets up a
+    // print context for each number, a tenth of a big print's time), others through CLN.
+    struct digits {
+        const numeric& n;
+        friend std::ostream& operator<<(std::ostream& os, const digits& d) {
+            if (d.n.is_integer() && d.n.int_length() < 62) return os << d.n.to_long();
+            return os << d.n;
+        }
+    };
+
     void print_real(const numeric& n, std::ostream& os, int p) {
         if (n.is_integer()) {
-            if (n.is_negative() && p > in_sum) os << (latex() ? "\\left(" : "(") << n << (latex() ? "\\right)" : ")");
-            else os << n;
+            if (n.is_negative() && p > in_sum) os << (latex() ? "\\left(" : "(") << digits{n} << (latex() ? "\\right)" : ")");
+            else os << digits{n};
         } else if (n.is_rational()) {
             bool neg = n.is_negative();
             numeric a = GiNaC::abs(n.numer()), b = n.denom();
             if (latex()) {
                 // (1/2)^t: a fraction as a base is wrapped too
                 if ((neg && p > in_sum) || p >= in_power)
-                    os << "\\left(" << (neg ? "-" : "") << "\\frac{" << a << "}{" << b << "}\\right)";
-                else os << (neg ? "-" : "") << "\\frac{" << a << "}{" << b << "}";
+                    os << "\\left(" << (neg ? "-" : "") << "\\frac{" << digits{a} << "}{" << digits{b} << "}\\right)";
+                else os << (neg ? "-" : "") << "\\frac{" << digits{a} << "}{" << digits{b} << "}";
             } else {
                 bool paren = p >= in_product && (neg || p >= in_quotient);
                 if (paren) os << "(";
-                os << (neg ? "-" : "") << a << "/" << b;
+                os << (neg ? "-" : "") << digits{a} << "/" << digits{b};
                 if (paren) os << ")";
             }
         } else {
@@ -338,7 +355,7 @@ private:
         struct key {
             int sdeg, tdeg, number, nsym, imag, delta;
             double rate;
-            std::string text;
+            ex text; ///< the sign-stripped term: its text breaks ties (printed only then)
         };
         std::vector<std::pair<key, ex>> keyed;
         for (const auto& term : terms) {
@@ -354,7 +371,7 @@ private:
             ex rest;
             split_coefficient(term, c, rest);
             // the key is the term without its sign, whichever sign GiNaC keeps inside it
-            k.text = key_text(negative_term(rest) ? ex(-rest) : rest);
+            k.text = negative_term(rest) ? ex(-rest) : rest;
             keyed.emplace_back(k, term);
         }
         // Polynomials in s or t list their constant last (s^2 + 3*s + 2, t - 2); other
@@ -370,7 +387,7 @@ private:
             if (x.tdeg != y.tdeg) return x.tdeg > y.tdeg;
             if (x.rate != y.rate) return x.rate > y.rate; // slowest exponential first
             if (x.nsym != y.nsym) return x.nsym < y.nsym;
-            return natural_less(x.text, y.text);
+            return natural_less(key_text(x.text), key_text(y.text));
         });
         // The sign the sum leads with is judged on this order, before the cosmetic moves
         // below, so that a sum and its negation never both lead positive.
@@ -506,19 +523,18 @@ private:
     struct factor_key {
         int rank;
         std::optional<ex> sym;
-        std::string text;
     };
 
     std::vector<ex> ordered_factors(std::vector<ex> fs) {
         if (fs.size() < 2) return fs;
-        // one key per factor (printing is the expensive part)
+        // cheap keys per factor; the printed form (the expensive part) only breaks ties
         std::vector<std::pair<factor_key, ex>> keyed;
-        for (const auto& f : fs) keyed.push_back({{factor_rank(f), factor_symbol(f), key_text(f)}, f});
-        std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+        for (const auto& f : fs) keyed.push_back({{factor_rank(f), factor_symbol(f)}, f});
+        std::stable_sort(keyed.begin(), keyed.end(), [this](const auto& a, const auto& b) {
             const factor_key &x = a.first, &y = b.first;
             if (x.rank != y.rank) return x.rank < y.rank;
             if (x.rank == 1 && x.sym && y.sym && !x.sym->is_equal(*y.sym)) return parameter_before(*x.sym, *y.sym);
-            return natural_less(x.text, y.text);
+            return natural_less(key_text(a.second), key_text(b.second)); // printed only on a tie
         });
         for (size_t i = 0; i < fs.size(); ++i) fs[i] = keyed[i].second;
         return fs;

@@ -45,4 +45,34 @@ def ilaplace(F, assume=None, steps=False, **options):
         # the command reads some inputs this fast path does not (constants set aside), and
         # gives the error with its column otherwise
         return _command(F, **opts)
-    return _core.Result("ilaplace", (F,), opts, _exact(fields))
+    return _InverseResult("ilaplace", (F,), opts, fields)
+
+
+class _InverseResult(_core.Result):
+    """The result of the fast path: each field turned into exact values (Expr) when it is
+    first read, not all of them when the result is made."""
+
+    def __init__(self, command, args, options, data):
+        super().__init__(command, args, options, data)
+        self._wrapped = set()
+
+    def _field(self, name):
+        data = self.__dict__["_data"]
+        if name in data and name not in self._wrapped:
+            data[name] = _exact(data[name], name)
+            self._wrapped.add(name)
+
+    def __getattr__(self, name):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        self._field(name)
+        return super().__getattr__(name)
+
+    def __getitem__(self, key):
+        self._field(key)
+        return super().__getitem__(key)
+
+    def json(self):
+        for name in list(self._data):
+            self._field(name)
+        return self._data
