@@ -26,7 +26,12 @@ class Error(Exception):
 
 
 class ParseError(Error):
-    """Bad input (the CLI's exit status 2)."""
+    """Bad input (the CLI's exit status 2): ``message`` says what, ``column`` where (1-based).
+
+        >>> try: sdomain.tf("(s+1))")
+        ... except sdomain.ParseError as e: print(e.column)
+        6
+    """
 
 
 class Unsupported(Error):
@@ -34,7 +39,8 @@ class Unsupported(Error):
 
 
 class InternalError(Error):
-    """A bug in the engine (exit status 1)."""
+    """A bug in the engine (the CLI's exit status 1): please report it with the input. The
+    interpreter goes on; the engine is in a clean state for the next call."""
 
 
 def _raise(status, err):
@@ -97,6 +103,7 @@ class Result:
         return list(super().__dir__()) + list(self._data)
 
     def keys(self):
+        """The names of the fields (the JSON's keys): ``list(r.keys())``."""
         return self._data.keys()
 
     def json(self):
@@ -104,12 +111,15 @@ class Result:
         return self._data
 
     def text(self):
+        """The command's text report (what the CLI prints), computed when asked."""
         return run(self._command, *self._args, format="text", **self._options)
 
     def markdown(self):
+        """The derivation as Markdown with $...$ math (what Jupyter shows), computed when asked."""
         return run(self._command, *self._args, format="markdown", **self._options)
 
     def latex(self):
+        """The derivation as LaTeX (align*, tables; a document with standalone=True)."""
         return run(self._command, *self._args, format="latex", **self._options)
 
     def _repr_markdown_(self):
@@ -280,12 +290,72 @@ def _command(name):
         return Result(name, args, options, _expressions(_json.loads(out)))
 
     call.__name__ = name
-    call.__doc__ = f"sdomain {name}: see `sdomain {name} --help` (keywords are its options)."
+    call.__doc__ = _command_doc(name)
     return call
 
 
+def _python_example(line):
+    """`sdomain routh "s^3 + K" --steps` as the Python call sdomain.routh("s^3 + K", steps=True)."""
+    import shlex
+
+    try:
+        words = shlex.split(line)
+    except ValueError:
+        return None
+    if len(words) < 2 or words[0] != "sdomain":
+        return None
+    command, rest = words[1], words[2:]
+    args, keywords, k = [], {}, 0
+    while k < len(rest):
+        w = rest[k]
+        if w.startswith("--") and len(w) > 2:
+            key, _, value = w[2:].partition("=")
+            key = key.replace("-", "_")
+            if not value and k + 1 < len(rest) and not rest[k + 1].startswith("--"):
+                value, k = rest[k + 1], k + 1
+            keywords.setdefault(key, []).append(value if value else True)
+        elif keywords:
+            return None  # a positional after an option: not a call the converter reads
+        else:
+            args.append(repr(w))
+        k += 1
+    keys = [f"{key}={v[0]!r}" if len(v) == 1 else f"{key}={v!r}" for key, v in keywords.items()]
+    return f"sdomain.{command}({', '.join(args + keys)})"
+
+
+def _command_doc(name):
+    """The function's docstring: the command's own help, its example as a Python call."""
+    status, text, _ = _sdomain.run([name, "--help"])
+    if status != 0 or not text.strip():
+        return f"sdomain {name}: see `sdomain {name} --help` (keywords are its options)."
+    lines = text.rstrip().splitlines()
+    usage = lines[0].replace("usage: sdomain ", "")
+    summary = next((l for l in lines[1:] if l.strip()), "")
+    examples = [_python_example(l.split("example:", 1)[1].strip()) for l in lines if l.startswith("example:")]
+    doc = [f"{name}({usage.split(' ', 1)[1] if ' ' in usage else ''}, **options) -> Result: {summary}", "",
+           "Positional arguments are the command's arguments; keywords are its options (--shift SIGMA",
+           "is shift=SIGMA, a flag is flag=True, a repeated option takes a list). Returns a Result:",
+           "the command's JSON fields as attributes (expressions as sdomain.Expr), displayed in",
+           "Jupyter as the derivation; .text(), .markdown(), .latex() give the other formats.",
+           "Raises ParseError (with .column) for bad input, Unsupported beyond what is supported.", ""]
+    doc += [f"    >>> {e}" for e in examples if e]
+    doc += ["", "The command's help:", ""] + ["    " + l for l in lines]
+    return "\n".join(doc)
+
+
 def plot(kind, *args, **options):
-    """sdomain plot KIND ...: returns a Plot (SVG) ; keywords are the plot options."""
+    """plot(kind, G, ..., **options) -> Plot: a picture of the command ``sdomain plot KIND``.
+
+    ``kind`` is step, impulse, ramp, pzmap, locus, bode, nyquist or region; the other
+    positional arguments are the systems (strings or TransferFunctions), keywords the plot
+    options (``zeta=0.5``, ``mp="10%"``, ``subs=["K=2"]``). The Plot shows itself in Jupyter
+    (SVG, with PNG and an <img> for exported notebooks), ``.save("fig.png")`` writes it and
+    ``.data`` holds the figure's curves and marks.
+
+        >>> sdomain.plot("step", "4/(s^2+2*s+4)")
+        >>> sdomain.plot("locus", "K/(s*(s+1)*(s+2))", zeta=0.5)
+    """
+    options = _with_assumptions(args, options)
     import os
     import tempfile
 

@@ -450,6 +450,9 @@ def tf(G=None, *, num=None, den=None, ode=None, assume=None):
     Bad input raises ParseError (``.column`` in the text given), unsupported input
     Unsupported.
 
+        >>> G = sdomain.tf("K/(s*(s+1))")
+        >>> G.feedback().subs(K=2).poles()
+        [Root('-1/2 + 1/2*I*sqrt(7)'), Root('-1/2 - 1/2*I*sqrt(7)')]
         >>> tf(num=[0.5], den=[1, 1])
         TransferFunction('(1/2)/(s + 1)')
     """
