@@ -46,5 +46,15 @@ for name in sdomain.commands():
             check(False, f"the example of sdomain.{name} runs: {code}: {type(e).__name__}: {e}")
 check(ran >= 15, f"the examples ran ({ran})")
 
+# the examples in the modules' docstrings give what they say (doctest)
+import doctest  # noqa: E402
+import importlib  # noqa: E402
+
+for module in ("sdomain", "sdomain._expr", "sdomain._tf", "sdomain._laplace", "sdomain._sampling", "sdomain._hurwitz"):
+    m = importlib.import_module(module)
+    result = doctest.testmod(m, extraglobs={"sdomain": sdomain, "np": __import__("numpy")}, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE,
+                             verbose=False, report=False)
+    check(result.failed == 0, f"doctest {module}: {result.failed} of {result.attempted} examples failed")
+
 print("all passed" if not failures else f"{len(failures)} failed")
 sys.exit(1 if failures else 0)

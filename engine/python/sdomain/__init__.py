@@ -3,7 +3,7 @@
     >>> import sdomain
     >>> G = sdomain.tf("K/(s*(s+1))")
     >>> G.feedback().subs(K=2).poles()
-    [Root('-1/2 + 1/2*I*sqrt(7)'), Root('-1/2 - 1/2*I*sqrt(7)')]
+    [Root('-1/2 + I*sqrt(7)/2'), Root('-1/2 - I*sqrt(7)/2')]
 
 Transfer functions are objects (``sdomain.tf``, arithmetic, ``feedback``, ``series``,
 ``parallel``); exact values are ``sdomain.Expr`` (text, ``float()``, ``.evalf(K=2)``,

@@ -80,6 +80,7 @@ def hurwitz(coeffs, counts=False, **options):
         >>> sdomain.hurwitz([1, 2, 1, 2], counts=True)        # (s + 2)(s^2 + 1)
         Counts(stable=False, rhp=0, jw=2, lhp=1, origin=0)
         >>> sdomain.hurwitz("1 3 3 1").stable                 # a string: the CLI command
+        True
 
     Returns a bool (1-D input) or a boolean numpy array (2-D); with ``counts=True`` a
     ``Counts`` (1-D) or a ``HurwitzCounts`` of arrays (2-D). A string runs the CLI's

@@ -1,10 +1,12 @@
 """Sampled data as numpy arrays: time responses, root-locus branches, frequency responses.
 
     >>> import numpy as np, sdomain
-    >>> r = sdomain.response("1/(s^2+s+1)")
-    >>> c, e = r.samples(np.linspace(0, 10, 1001))
+    >>> c, e = sdomain.response("1/(s^2+s+1)").samples(np.array([0.0, 1.0]))
+    >>> np.round(c, 6)
+    array([0.    , 0.3403])
     >>> L = sdomain.locus("K/(s*(s+1)*(s+2))")
-    >>> L.branches[0][:3], L.gains[:3]
+    >>> L.points.shape, L.gains[0], L.branches[0][0]
+    ((3, 401), 0.0, 0j)
     >>> sdomain.freq("1/(s+1)").evaluate(np.array([0.0, 1.0]))
     array([1. +0.j , 0.5-0.5j])
 
@@ -19,7 +21,7 @@ import json as _json
 import numpy as _np
 
 from . import _sdomain
-from ._core import Result, _raise, run
+from ._core import Result, _expressions, _raise, run
 
 __all__ = ["response", "locus", "freq", "Response", "Locus", "FrequencyResponse"]
 
@@ -63,7 +65,7 @@ class _LazyResult(Result):
 
     def __getattr__(self, name):
         if name == "_data":
-            data = _json.loads(run(self._command, *self._args, format="json", **self._options))
+            data = _expressions(_json.loads(run(self._command, *self._args, format="json", **self._options)))
             self.__dict__["_data"] = data
             return data
         if name.startswith("__") or name in ("_command", "_args", "_options"):
@@ -222,8 +224,11 @@ def response(G, input="step", subs=None, assume=None, **options):
     ``subs="K=2"`` (or a list / dict) substituted into G first.
 
         >>> r = sdomain.response("6000/((s^2+12*s+100)*(s+0.6))")
-        >>> r.c_t                                   # the report's field, as the CLI's JSON
-        >>> c, e = r.samples(np.linspace(0, 10, 10**6))
+        >>> r.final_value                           # the report's field, as the CLI's JSON
+        Expr('100')
+        >>> c, e = r.samples(np.linspace(0, 30, 10**6))
+        >>> round(float(c[-1]), 3), c.dtype
+        (100.0, dtype('float64'))
     """
     return Response(G, input, subs, assume, options)
 
@@ -244,7 +249,8 @@ class Locus(_LazyResult):
     the coefficients of A(s) + K B(s) (highest power first, A monic).
 
         >>> L = sdomain.locus("K/(s*(s+1)*(s+2))")
-        >>> L.points.shape, L.gains[-1]
+        >>> L.points.shape, L.open_loop_poles
+        ((3, 401), array([ 0.+0.j, -1.+0.j, -2.+0.j]))
     """
 
     def __init__(self, G, gain, negative, samples, kmax, assume, options):
@@ -297,7 +303,10 @@ def locus(G, gain="K", negative=False, samples=None, kmax=None, assume=None, **o
     ``.branches`` as numpy arrays (see Locus).
 
         >>> L = sdomain.locus("K*(s+2)/(s^2+2*s+3)")
-        >>> L.branches[0][-1]      # near the zero -2 at the end of the trace
+        >>> L.to_zero, L.to_infinity  # branch 1 ends at the zero -2, branch 0 leaves to -oo
+        ([-1, 0], [True, False])
+        >>> round(L.branches[1][-1].real, 1)
+        -2.0
     """
     return Locus(G, gain, negative, samples, kmax, assume, options)
 
@@ -312,8 +321,11 @@ class FrequencyResponse(_LazyResult):
     plus numpy evaluation of G(jw) = k N(jw)/D(jw) e^(-jwT).
 
         >>> F = sdomain.freq("10/(s*(s+1))")
-        >>> F.evaluate(np.logspace(-1, 2, 500))      # complex128
-        >>> F.magnitude_db(w), F.phase_deg(w)         # float64 (phase continuous, as Bode)
+        >>> w = np.array([1.0])
+        >>> F.evaluate(w)                             # complex128
+        array([-5.-5.j])
+        >>> F.magnitude_db(w).round(4), F.phase_deg(w)  # float64 (phase continuous, as Bode)
+        (array([16.9897]), array([-135.]))
 
     ``.num``, ``.den``: the coefficients of N and D (highest power first, float64);
     ``.delay``: T; ``.gain``: the name of a symbolic gain K (then give ``K=`` to the methods)

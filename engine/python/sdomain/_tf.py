@@ -16,7 +16,7 @@ command (``sdomain.stability(str(G), assume=G.assume)``).
 import json as _json
 
 from . import _sdomain
-from ._core import Error, Result, run
+from ._core import Error, Result, _expressions, run
 from ._expr import Expr, Root, _convert, _engine, _sympy_text, _value_text
 
 __all__ = ["TransferFunction", "tf", "from_sympy", "feedback", "series", "parallel"]
@@ -300,7 +300,7 @@ class TransferFunction:
         options = dict(source_options, **options)
         if self._assume:
             options["assume"] = list(self._assume)
-        data = _json.loads(run("tf", *args, format="json", **options))
+        data = _expressions(_json.loads(run("tf", *args, format="json", **options)))
         return Result("tf", args, options, data)
 
     def __getattr__(self, name):
@@ -452,7 +452,7 @@ def tf(G=None, *, num=None, den=None, ode=None, assume=None):
 
         >>> G = sdomain.tf("K/(s*(s+1))")
         >>> G.feedback().subs(K=2).poles()
-        [Root('-1/2 + 1/2*I*sqrt(7)'), Root('-1/2 - 1/2*I*sqrt(7)')]
+        [Root('-1/2 + I*sqrt(7)/2'), Root('-1/2 - I*sqrt(7)/2')]
         >>> tf(num=[0.5], den=[1, 1])
         TransferFunction('(1/2)/(s + 1)')
     """
