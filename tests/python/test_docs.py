@@ -6,13 +6,7 @@ import sys
 
 import sdomain
 
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL", what)
+from checks import check, failures  # noqa: E402 - tests/python/checks.py
 
 
 names = sorted(sdomain.__all__)

@@ -8,13 +8,7 @@ import numpy as np
 
 import sdomain
 
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL", what)
+from checks import check, failures  # noqa: E402 - tests/python/checks.py
 
 
 def raises(cls, f, *args, **kw):

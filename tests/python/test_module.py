@@ -4,13 +4,7 @@ import sys
 
 import sdomain
 
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL", what)
+from checks import check, failures  # noqa: E402 - tests/python/checks.py
 
 
 r = sdomain.tf("(s+3)/((s+1)*(s+2))").analysis()

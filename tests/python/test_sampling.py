@@ -10,13 +10,7 @@ import numpy as np
 
 import sdomain
 
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL", what)
+from checks import check, failures  # noqa: E402 - tests/python/checks.py
 
 
 # ---- response samples = the closed form to 1e-12 -------------------------------------------

@@ -14,13 +14,7 @@ from fractions import Fraction
 import sdomain
 from sdomain import Expr, TransferFunction, tf
 
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL", what)
+from checks import check, failures  # noqa: E402 - tests/python/checks.py
 
 
 def raises(exc, fn, *args, **kw):

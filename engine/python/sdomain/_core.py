@@ -134,25 +134,8 @@ class Result:
 
 
 def _to_sympy(value):
-    import sympy
-
-    def convert(text):
-        names = set(_re.findall(r"[A-Za-z_][A-Za-z_0-9]*", text))
-        local = {n: sympy.Symbol(n, real=True) for n in names}
-        local.update({"I": sympy.I, "pi": sympy.pi, "oo": sympy.oo, "exp": sympy.exp, "sin": sympy.sin,
-                      "cos": sympy.cos, "sqrt": sympy.sqrt, "Heaviside": sympy.Heaviside,
-                      "DiracDelta": sympy.DiracDelta, "sinh": sympy.sinh, "cosh": sympy.cosh,
-                      "acos": sympy.acos, "atan": sympy.atan, "log": sympy.log, "tan": sympy.tan,
-                      "asin": sympy.asin, "Abs": sympy.Abs, "tanh": sympy.tanh})
-        local["s"] = sympy.Symbol("s")
-        # abstract functions f(t), F(s) and their derivatives at a point (README, laplace)
-        local.update({"Derivative": sympy.Derivative, "Subs": sympy.Subs})
-        for n in names:
-            if len(n) == 1 and n not in ("s", "t", "I", "E") and _re.search(r"\b" + n + r"\s*\(", text):
-                local[n] = sympy.Function(n)
-        return sympy.sympify(text.replace("^", "**"), locals=local)
-
     from ._expr import Expr
+    from ._expr import _convert as convert  # the one text -> SymPy reader
 
     def walk(v, key=""):
         if isinstance(v, Expr):
@@ -165,7 +148,7 @@ def _to_sympy(value):
                 "command", "kind", "class", "note", "text", "title", "condition_latex", "verify_method"):
             try:
                 if _re.search(r"(<|>|==|!=)", v):
-                    return sympy.parse_expr(v.replace("^", "**"), evaluate=True) if False else _relation(v, convert)
+                    return _relation(v, convert)
                 return convert(v)
             except Exception:  # noqa: BLE001 - not an expression: keep the text
                 return v

@@ -96,6 +96,11 @@ def _convert(text):
                   "acos": sympy.acos, "atan": sympy.atan, "log": sympy.log, "tan": sympy.tan,
                   "asin": sympy.asin, "Abs": sympy.Abs, "abs": sympy.Abs, "tanh": sympy.tanh})
     local["s"] = sympy.Symbol("s")
+    # abstract functions f(t), F(s) and their derivatives at a point (laplace's rules)
+    local.update({"Derivative": sympy.Derivative, "Subs": sympy.Subs})
+    for n in names:
+        if len(n) == 1 and n not in ("s", "t", "I", "E") and _re.search(r"\b" + n + r"\s*\(", text):
+            local[n] = sympy.Function(n)
     return sympy.sympify(text.replace("^", "**"), locals=local)
 
 
