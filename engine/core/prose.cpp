@@ -146,10 +146,25 @@ std::string prose_latex(std::string_view prose, const std::function<std::string(
     return out;
 }
 
+namespace {
+// A code piece (code()) in Markdown is a code span, not math: MathJax reads \texttt's
+// argument as plain text, so its LaTeX escapes (\textasciicircum{}) would show literally.
+void markdown_code(std::string& out, std::string_view plain) {
+    bool tick = plain.find('`') != std::string_view::npos;
+    out += tick ? "`` " : "`";
+    out += plain;
+    out += tick ? " ``" : "`";
+}
+} // namespace
+
 std::string prose_markdown(std::string_view prose) {
     std::string out;
     walk(prose, [&](std::string_view w) { out += markdown_words(w); },
-         [&](std::string_view, std::string_view latex) {
+         [&](std::string_view plain, std::string_view latex) {
+             if (latex.substr(0, 8) == "\\texttt{") {
+                 markdown_code(out, plain);
+                 return;
+             }
              out += '$';
              out += latex;
              out += '$';

@@ -10,25 +10,13 @@ import subprocess
 import tempfile
 
 from clitest import BIN, check, finish
-from typeset_corpus import render_all
+from typeset_corpus import markdown_math, render_all
 
 KATEX = "/usr/share/javascript/katex/katex.js"
 NODE = shutil.which("node") or shutil.which("nodejs")
 check(NODE is not None and os.path.exists(KATEX), "node and libjs-katex are installed (by ./setup.sh)")
 if NODE is None or not os.path.exists(KATEX):
     finish()
-
-
-def markdown_math(md):
-    """The formulas of a Markdown text: $$...$$ (display) and $...$ (inline), not \\$."""
-    out = []
-    rest = md
-    for m in re.finditer(r"\$\$(.+?)\$\$", md, flags=re.S):
-        out.append((m.group(1), True))
-    rest = re.sub(r"\$\$(.+?)\$\$", " ", md, flags=re.S)
-    for m in re.finditer(r"(?<![\\$])\$(?!\$)(.+?)(?<!\\)\$", rest):
-        out.append((m.group(1), False))
-    return out, rest
 
 
 def latex_math(tex):

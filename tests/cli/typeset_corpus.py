@@ -3,6 +3,7 @@ tests/cases (those that are not bad input) and every stop of `sdomain tour`, eac
 argument list of one sdomain command."""
 import json
 import os
+import re
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
@@ -44,3 +45,15 @@ def render_all(bin_path, fmt, extra=(), steps_modes=(False, True)):
 
     with ThreadPoolExecutor(max_workers=2) as pool:
         return dict(pool.map(one, jobs))
+
+
+def markdown_math(md):
+    """The formulas of a Markdown text: $$...$$ (display) and $...$ (inline), not \\$."""
+    out = []
+    rest = md
+    for m in re.finditer(r"\$\$(.+?)\$\$", md, flags=re.S):
+        out.append((m.group(1), True))
+    rest = re.sub(r"\$\$(.+?)\$\$", " ", md, flags=re.S)
+    for m in re.finditer(r"(?<![\\$])\$(?!\$)(.+?)(?<!\\)\$", rest):
+        out.append((m.group(1), False))
+    return out, rest
