@@ -3,7 +3,8 @@
 // every call parses it again in a fresh context under the engine lock.
 //
 // The engine's errors cross into Python as _sdomain.EngineInputError (bad input, the CLI's
-// status 2) and _sdomain.EngineUnsupported (status 3), with the message as the CLI prints
+// status 2), _sdomain.EngineUnsupported (status 3) and _sdomain.EngineInternal (status 1, any
+// other failure of the engine), with the message as the CLI prints
 // it ("what (column N)"); the package turns them into sdomain.ParseError / Unsupported.
 // The translator registered here serves every binding.
 #include "core/context.h"
@@ -75,7 +76,12 @@ using GiNaC::ex;
 
 PyObject* input_error_type = nullptr;
 PyObject* unsupported_type = nullptr;
+PyObject* internal_type = nullptr;
 
+// The engine's errors as the package's: bad input, unsupported, and any other failure of the
+// engine (GiNaC's and CLN's own exceptions) as an internal error; pybind11's own exceptions
+// (a TypeError of the arguments, a ValueError a binding raises) and running out of memory
+// pass on to pybind11's translation.
 void translate(std::exception_ptr p) {
     try {
         if (p) std::rethrow_exception(p);
@@ -83,6 +89,14 @@ void translate(std::exception_ptr p) {
         PyErr_SetString(input_error_type, describe(e).c_str());
     } catch (const unsupported_error& e) {
         PyErr_SetString(unsupported_type, describe(e).c_str());
+    } catch (const py::builtin_exception&) {
+        throw;
+    } catch (const py::error_already_set&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        PyErr_SetString(internal_type, e.what());
     }
 }
 
@@ -168,10 +182,10 @@ bool expr_equal(const std::string& a, const std::string& b) {
 }
 
 void bind(py::module_& m) {
-    static py::exception<std::exception> input_exc(m, "EngineInputError");
-    static py::exception<std::exception> unsupported_exc(m, "EngineUnsupported");
-    input_error_type = input_exc.ptr();
-    unsupported_type = unsupported_exc.ptr();
+    // never destroyed: their references must not be dropped after the interpreter is gone
+    input_error_type = (new py::exception<std::exception>(m, "EngineInputError"))->ptr();
+    unsupported_type = (new py::exception<std::exception>(m, "EngineUnsupported"))->ptr();
+    internal_type = (new py::exception<std::exception>(m, "EngineInternal"))->ptr();
     py::register_exception_translator(&translate);
     m.def("expr_info", &expr_info, py::arg("text"),
           "(canonical text, symbol names, complex value or None) of an expression.");

@@ -159,6 +159,13 @@ py::tuple inverse(const std::string& text, const std::vector<std::string>& assum
         return py::make_tuple(2, std::string(e.what()));
     } catch (const unsupported_error& e) {
         return py::make_tuple(3, std::string(e.what()));
+    } catch (const py::error_already_set&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        // a failure of the engine: the package runs the command, which reports it
+        return py::make_tuple(1, std::string(e.what()));
     }
 }
 

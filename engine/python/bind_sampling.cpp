@@ -63,6 +63,8 @@ py::dict guarded(const std::function<py::dict()>& body) {
         return error_dict(3, e.what());
     } catch (const std::bad_alloc&) {
         return error_dict(3, "out of memory (the problem is too large)");
+    } catch (const py::error_already_set&) {
+        throw; // Python's own error (a MemoryError building the result): not the engine's
     } catch (const std::exception& e) {
         return error_dict(1, std::string("internal error: ") + e.what() +
                                  " (please report this as a bug)");

@@ -246,6 +246,8 @@ std::complex<double> complex_value(const ex& e, const core::context& ctx) {
 /// G(s0) with the parameters given values (texts of constants); a pole gives inf.
 std::complex<double> tf_eval(const std::string& text, std::complex<double> s0,
                              const std::map<std::string, std::string>& subs) {
+    if (!std::isfinite(s0.real()) || !std::isfinite(s0.imag()))
+        throw input_error("G(s) is evaluated at a finite s only");
     engine_lock lock;
     core::context ctx;
     ex g = substitute(parse_tf(text, ctx).value, ctx, subs);

@@ -24,8 +24,8 @@ bool register_binding(binder b);
 
 /// The engine's process-wide lock. Construct it with the GIL held: the GIL is released only
 /// while waiting for the lock (so a thread inside the engine can take the GIL back to build
-/// its Python results), then held again; `release_gil()` hands the GIL back for a long
-/// computation that touches no Python object.
+/// its Python results), then held again; a py::gil_scoped_release inside the locked scope
+/// hands the GIL back for a long computation that touches no Python object.
 class engine_lock {
 public:
     engine_lock();

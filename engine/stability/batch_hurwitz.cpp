@@ -338,6 +338,7 @@ integer_routh run_integer_routh(const std::vector<std::int64_t>& p) {
         // keep the numbers small with positive divisors only (the signs stay): the pivot
         // two rows up, |a0|, when it divides the row (it does in exact arithmetic, as in
         // Bareiss' elimination; checked, not assumed), else the row's content when large
+        if (a[0] == INT64_MIN) return r; // |a0| is no i64: undecided here
         const i64 pa = a[0] < 0 ? -a[0] : a[0];
         bool divides = pa > 1;
         for (std::size_t j = 0; divides && j < c.size(); ++j) divides = c[j] % pa == 0;

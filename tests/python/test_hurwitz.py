@@ -142,6 +142,11 @@ check(raises(TypeError, sdomain.hurwitz, [1, 2], assume=["K>0"]) is not None, "o
 # an empty batch
 check(sdomain.hurwitz(np.zeros((0, 4))).shape == (0,), "no rows")
 
+# regression (review of issue 18): a leading coefficient of -2^63 overflowed |a0| in the
+# integer Routh pass; -2^63 s^2 + s + 1 has one root of each sign
+c = sdomain.hurwitz(np.array([[np.iinfo(np.int64).min, 1, 1]]), counts=True)[0]
+check((c.rhp, c.jw, c.lhp) == (1, 0, 1), f"int64 minimum as the leading coefficient: {c}")
+
 if failures:
     print(f"{len(failures)} failure(s)")
     sys.exit(1)

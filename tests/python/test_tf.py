@@ -303,5 +303,13 @@ for module in (_expr, _tf):
     result = doctest.testmod(module, extraglobs=names)
     check(result.failed == 0 and result.attempted > 0, f"doctests of {module.__name__}: {result}")
 
+# regression (review of issue 18): G(nan) made CLN throw a bare RuntimeError
+for bad in (float("nan"), complex(1, float("inf"))):
+    try:
+        sdomain.tf("1/(s+1)")(bad)
+        check(False, f"G({bad}) raises")
+    except sdomain.ParseError as e:
+        check("finite" in str(e), f"G({bad}): {e}")
+
 print(f"{len(failures)} failures")
 sys.exit(1 if failures else 0)

@@ -34,6 +34,8 @@ def _engine(fn, *args):
         status, message = 2, str(e)
     except _sdomain.EngineUnsupported as e:
         status, message = 3, str(e)
+    except _sdomain.EngineInternal as e:
+        status, message = 1, "internal error: " + str(e)
     _raise(status, "error: " + message)  # outside the except: no chained C++ traceback
 
 
