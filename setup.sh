@@ -98,7 +98,8 @@ case "${1:-tour}" in
   test)
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
     if [ -d "$BUILD_DIR/python/sdomain" ]; then # the setup made the package importable anywhere
-      (cd / && env -u PYTHONPATH /usr/bin/python3 -c "import sdomain; print('setup: python3 from /:', sdomain.__file__)")
+      (cd / && env -u PYTHONPATH /usr/bin/python3 -c \
+        "import sdomain; print('setup: python3 in / imports', sdomain.__file__, '->', sdomain.tf('1/(s+1)').poles())")
     fi
     if [ "${SDOMAIN_SANITIZE:-1}" != 0 ]; then
       echo "setup: the test suite under AddressSanitizer + UBSan ($SAN_DIR)"
