@@ -100,15 +100,15 @@ numeric midpoint(const core::real_root& u) {
     return (u.lo + u.hi) / 2;
 }
 
-// The root refined so that its midpoint carries the digits asked for.
 // The root refined so that its interval is narrower than 10^-digits (relative): Newton's
 // method in long floats from the double approximation, the result made rigorous by the
 // exact signs at its two ends (bisection when they do not bracket the root).
 core::real_root refined(core::real_root u, int digits = 40) {
     if (u.is_rational()) return u;
     double a = u.lo.to_double(), b = u.hi.to_double();
-    numeric width =
-        numeric(static_cast<long>(std::ceil(std::max(1.0, std::abs(b))))) / ten_to(digits);
+    // relative to max(1, |hi|), exactly (a huge root's magnitude is no long: 2.1e34 was)
+    numeric magnitude = GiNaC::abs(u.hi);
+    numeric width = (magnitude < 1 ? numeric(1) : magnitude) / ten_to(digits);
     if (u.hi - u.lo <= width) return u; // refined already
     // a double start: bisection on the isolating interval in double arithmetic
     auto pd = [&](double x) { return u.p.eval_double(x); };
