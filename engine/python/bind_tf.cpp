@@ -4,6 +4,7 @@
 // returns plain values. Combinations (G*H, feedback(G, H), ...) are written by the package
 // as one expression over the operands' texts, so the engine's parser builds and
 // normalises them in one context and one call, and records what cancels (hidden modes).
+#include "cli/common.h"
 #include "core/assumptions.h"
 #include "core/context.h"
 #include "core/errors.h"
@@ -37,18 +38,10 @@ namespace {
 
 using GiNaC::ex;
 
-core::parse_options tf_options() {
-    core::parse_options opt;
-    opt.where = core::domain::s_domain;
-    opt.rational_in_s = true;
-    opt.allow_delay = true;
-    return opt;
-}
-
 // Parse a transfer function (parameters created in name order first).
 core::parsed parse_tf(const std::string& text, core::context& ctx, bool track = false) {
     create_parameters_in_name_order(text, ctx);
-    core::parse_options opt = tf_options();
+    core::parse_options opt = cli::transfer_function_options();
     opt.track_cancellations = track;
     return core::parse(text, ctx, opt);
 }

@@ -8,15 +8,8 @@ from fractions import Fraction
 import sdomain
 from sdomain import Expr
 
-from checks import check, failures  # noqa: E402 - tests/python/checks.py
+from checks import check, failures, raises  # noqa: E402 - tests/python/checks.py
 
-
-def raises(exc, fn, *args, **kw):
-    try:
-        fn(*args, **kw)
-    except exc as e:
-        return e
-    return None
 
 
 # canonical text, repr, str
