@@ -49,14 +49,7 @@ int run_response(invocation& inv) {
     std::vector<std::string> notes;
     GiNaC::ex g = parse_argument(inv.args[0], ctx, transfer_function_options(), &notes);
     std::string input_text = inv.value("input", "step");
-    response::input_signal in;
-    try {
-        in = response::read_input(input_text, ctx);
-    } catch (const parse_error& e) {
-        throw parse_error(std::string("--input: ") + e.what(), e.column());
-    } catch (const input_error& e) {
-        throw input_error(std::string("--input: ") + e.what(), e.column());
-    }
+    response::input_signal in = read_input_option(input_text, ctx);
     apply_assumptions(inv, ctx);
     bool csv = inv.out.fmt == render::format::csv;
     bool sampled = inv.has("samples");

@@ -59,6 +59,16 @@ void apply_assumptions(const invocation& inv, core::context& ctx) {
     }
 }
 
+response::input_signal read_input_option(const std::string& text, core::context& ctx) {
+    try {
+        return response::read_input(text, ctx);
+    } catch (const parse_error& e) {
+        throw parse_error(std::string("--input: ") + e.what(), e.column());
+    } catch (const input_error& e) {
+        throw input_error(std::string("--input: ") + e.what(), e.column());
+    }
+}
+
 core::parse_options transfer_function_options() {
     core::parse_options opt;
     opt.where = core::domain::s_domain;
@@ -87,8 +97,28 @@ int emit(const invocation& inv, const std::string& text, const core::verificatio
 
 namespace sdomain::cli {
 
-void apply_subs(const invocation& inv, core::context& ctx, std::vector<GiNaC::ex*> es) {
+void substitute_values(core::context& ctx,
+                       const std::vector<std::pair<std::string, std::string>>& values,
+                       std::vector<GiNaC::ex*> es, const std::string& what) {
     GiNaC::exmap subs;
+    for (const auto& [name, value] : values) {
+        if (name == "s") throw input_error(what + ": s is the Laplace variable, not a parameter");
+        auto sym = ctx.find(name);
+        bool occurs = false;
+        if (sym)
+            for (GiNaC::ex* e : es) occurs = occurs || e->has(*sym);
+        if (!sym || !occurs)
+            throw input_error(what + ": the parameter '" + name + "' does not occur in the system");
+        core::parse_options po;
+        po.where = core::domain::constants;
+        subs[*sym] = parse_argument(value, ctx, po, nullptr, what);
+    }
+    if (subs.empty()) return;
+    for (GiNaC::ex* e : es) *e = e->subs(subs);
+}
+
+void apply_subs(const invocation& inv, core::context& ctx, std::vector<GiNaC::ex*> es) {
+    std::vector<std::pair<std::string, std::string>> values;
     for (const auto& text : inv.all("subs")) {
         auto eq = text.find('=');
         if (eq == std::string::npos || eq == 0)
@@ -96,18 +126,9 @@ void apply_subs(const invocation& inv, core::context& ctx, std::vector<GiNaC::ex
         std::string name = text.substr(0, eq);
         name.erase(0, name.find_first_not_of(" \t"));
         name.erase(name.find_last_not_of(" \t") + 1);
-        auto sym = ctx.find(name);
-        bool occurs = false;
-        if (sym)
-            for (GiNaC::ex* e : es) occurs = occurs || e->has(*sym);
-        if (!sym || !occurs)
-            throw input_error("--subs: the parameter '" + name + "' does not occur in the system");
-        core::parse_options po;
-        po.where = core::domain::constants;
-        subs[*sym] = parse_argument(text.substr(eq + 1), ctx, po, nullptr, "--subs");
+        values.emplace_back(name, text.substr(eq + 1));
     }
-    if (subs.empty()) return;
-    for (GiNaC::ex* e : es) *e = e->subs(subs);
+    substitute_values(ctx, values, std::move(es), "--subs");
 }
 
 void read_open_loop(invocation& inv, core::context& ctx, GiNaC::ex& g, GiNaC::ex& h,

@@ -6,8 +6,11 @@
 #include "core/context.h"
 #include "core/parser.h"
 #include "core/verification.h"
+#include "response/signals.h"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace sdomain::cli {
 
@@ -25,6 +28,9 @@ GiNaC::ex parse_argument(const std::string& text, core::context& ctx,
 /// parameters keep the order of the expression).
 void apply_assumptions(const invocation& inv, core::context& ctx);
 
+/// The --input SIGNAL of a response (step, ramp, A*t^2, ...), its errors naming the option.
+response::input_signal read_input_option(const std::string& text, core::context& ctx);
+
 /// Parse options for a transfer function G(s): rational in s, delays allowed.
 core::parse_options transfer_function_options();
 
@@ -38,6 +44,12 @@ int emit(const invocation& inv, const std::string& text, const core::verificatio
 } // namespace sdomain::cli
 
 namespace sdomain::cli {
+
+/// Replace each named parameter by its value (a constant's text) in every expression; `what`
+/// names the source in errors (a name that does not occur, s, a value that is no constant).
+void substitute_values(core::context& ctx,
+                       const std::vector<std::pair<std::string, std::string>>& values,
+                       std::vector<GiNaC::ex*> es, const std::string& what);
 
 /// The values of --subs NAME=VALUE (repeatable) substituted into the systems `es` (each
 /// name must occur in one of them; the value is a constant expression).

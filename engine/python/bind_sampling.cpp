@@ -117,14 +117,7 @@ compiled_system compile_system(const std::string& g_text, const std::string& inp
     core::context ctx;
     cli::invocation inv = make_invocation(subs, assume);
     GiNaC::ex g = cli::parse_argument(g_text, ctx, cli::transfer_function_options());
-    response::input_signal in;
-    try {
-        in = response::read_input(input, ctx);
-    } catch (const parse_error& e) {
-        throw parse_error(std::string("--input: ") + e.what(), e.column());
-    } catch (const input_error& e) {
-        throw input_error(std::string("--input: ") + e.what(), e.column());
-    }
+    response::input_signal in = cli::read_input_option(input, ctx);
     cli::apply_subs(inv, ctx, {&g});
     cli::apply_assumptions(inv, ctx);
     response::response_options ro;

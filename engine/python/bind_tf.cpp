@@ -30,10 +30,6 @@ namespace py = pybind11;
 
 namespace sdomain::python {
 
-// bind_expr.cpp: the parameters of a text created in name order (a canonical text that
-// does not depend on the order the names were written in).
-void create_parameters_in_name_order(const std::string& text, core::context& ctx);
-
 namespace {
 
 using GiNaC::ex;
@@ -50,18 +46,10 @@ void add_assumptions(core::context& ctx, const std::vector<std::string>& assume)
     for (const auto& a : assume) core::add_assumption(ctx, a);
 }
 
-// Replace each named parameter of ctx by the value (a constant expression's text).
-ex substitute(const ex& g, core::context& ctx, const std::map<std::string, std::string>& values) {
-    GiNaC::exmap m;
-    core::parse_options po;
-    po.where = core::domain::constants;
-    for (const auto& [name, value] : values) {
-        std::optional<ex> sym = ctx.find(name);
-        if (!sym) throw input_error("subs: " + name + " does not occur in the transfer function");
-        if (name == "s") throw input_error("subs: s is the Laplace variable, not a parameter");
-        m[*sym] = core::parse(value, ctx, po).value;
-    }
-    return m.empty() ? g : g.subs(m);
+// G with each named parameter replaced by its value (a constant's text).
+ex substitute(ex g, core::context& ctx, const std::map<std::string, std::string>& values) {
+    cli::substitute_values(ctx, {values.begin(), values.end()}, {&g}, "subs");
+    return g;
 }
 
 // A denominator whose leading coefficient has no known sign (-T*s + 1, T unknown) keeps the

@@ -13,6 +13,11 @@
 #include <pybind11/pybind11.h>
 
 #include <mutex>
+#include <string>
+
+namespace sdomain::core {
+class context;
+}
 
 namespace sdomain::python {
 
@@ -35,5 +40,10 @@ public:
 private:
     std::unique_lock<std::mutex> lock_;
 };
+
+/// The parameters of `text` created in `ctx` in name order before it is parsed, so that its
+/// canonical text does not depend on the order the names were written in (bind_expr.cpp;
+/// used by every binding that prints a canonical form: Expr, TransferFunction).
+void create_parameters_in_name_order(const std::string& text, core::context& ctx);
 
 } // namespace sdomain::python
